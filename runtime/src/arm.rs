@@ -1,0 +1,108 @@
+//! The trait every planar arm implements: generated solvers and the num-dual reference alike.
+
+use nalgebra::{SMatrix, SVector};
+
+use crate::minors;
+
+/// Every kinematic quantity at one configuration, as returned by [`PlanarArm::evaluate`].
+///
+/// Fields follow the paper's notation (Eqs. 3, 4, 11, 15). Where a quantity is
+/// undefined the field holds what the raw method documents (non-finite values);
+/// [`SafeArm::try_evaluate`](crate::SafeArm::try_evaluate) turns that into an error.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, PlanarArm};
+/// let arm = DhArm::paper();
+/// let e = arm.evaluate(&[0.3, 1.0, -0.5].into());
+/// assert!((e.manipulability - e.det_jjt.sqrt()).abs() < 1e-12);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Evaluation<const N: usize, const M: usize, const R: usize> {
+    /// Task coordinates f(θ): (x, y) or (x, y, φ).
+    pub position: SVector<f64, M>,
+    /// J = ∂f/∂θ (Eq. 3).
+    pub jacobian: SMatrix<f64, M, N>,
+    /// ∇²F_i, one n×n Hessian per task coordinate (Eqs. 2, 4).
+    pub task_hessians: [SMatrix<f64, N, N>; M],
+    /// D = det(J Jᵀ).
+    pub det_jjt: f64,
+    /// H = sqrt(D) (Eq. 15).
+    pub manipulability: f64,
+    /// ∇H; not finite where D = 0.
+    pub manipulability_gradient: SVector<f64, N>,
+    /// ∇²H; not finite where D = 0.
+    pub manipulability_hessian: SMatrix<f64, N, N>,
+    /// Z of Eq. 11; not finite where det J_m = 0.
+    pub null_basis: SMatrix<f64, N, R>,
+}
+
+/// A kinematically redundant planar arm: N joints, M task coordinates, R = N − M.
+///
+/// Implemented by `#[derive(PlanarArm)]` with closed-form code and by
+/// [`DhArm`](crate::DhArm) with forward-mode dual numbers. The dimensions are
+/// checked at compile time by [`Dims`](crate::Dims).
+///
+/// The methods are *raw*: they never panic, and on the sets where a quantity is
+/// undefined they return non-finite numbers, as documented per method. Use
+/// [`SafeArm`](crate::SafeArm) for typed errors instead.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, PlanarArm};
+/// let arm = DhArm::paper();
+/// let q = [0.0, 0.5, 0.5].into();
+/// let j = arm.jacobian(&q);
+/// let z = arm.null_basis(&q);
+/// assert!((j * z).norm() < 1e-12); // Eq. 3: J Z = 0
+/// ```
+pub trait PlanarArm<const N: usize, const M: usize, const R: usize> {
+    /// Task coordinates f(θ) (Eq. 16 for the paper's arm).
+    fn position(&self, q: &SVector<f64, N>) -> SVector<f64, M>;
+
+    /// Jacobian J = ∂f/∂θ (Eqs. 3, 17). Defined everywhere.
+    fn jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, M, N>;
+
+    /// Hessians ∇²F_i = ∂²f_i/∂θ², one per task coordinate (Eq. 4). Defined everywhere.
+    fn task_hessians(&self, q: &SVector<f64, N>) -> [SMatrix<f64, N, N>; M];
+
+    /// D = det(J Jᵀ), the squared manipulability. Defined everywhere, ≥ 0.
+    ///
+    /// The default sums the squares of the m×m minors of J (Cauchy–Binet),
+    /// which stays accurate as D → 0.
+    fn det_jjt(&self, q: &SVector<f64, N>) -> f64 {
+        minors::det_jjt(&self.jacobian(q))
+    }
+
+    /// Manipulability H = sqrt(det(J Jᵀ)) (Eq. 15). Defined everywhere, ≥ 0.
+    fn manipulability(&self, q: &SVector<f64, N>) -> f64;
+
+    /// ∇H = ∇D / (2H). Where D = 0 (a kinematic singularity) H is not
+    /// differentiable and the entries are not finite (NaN or ±∞).
+    fn manipulability_gradient(&self, q: &SVector<f64, N>) -> SVector<f64, N>;
+
+    /// ∇²H = ∇²D/(2H) − ∇D∇Dᵀ/(4H³). Not finite where D = 0.
+    fn manipulability_hessian(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N>;
+
+    /// Z = [J_m⁻¹ J_r ; −I_r] with J = [J_m | J_r] (Eq. 11, exactly as printed).
+    ///
+    /// Not finite where det J_m = 0, even where J has full rank there; it also
+    /// flips sign across that set. For anything that must be continuous use
+    /// [`NullBasis::Adjugate`](crate::NullBasis) or [`NullBasis::Unit`](crate::NullBasis).
+    fn null_basis(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, R>;
+
+    /// All of the above at one configuration. Generated code shares every
+    /// subexpression between the quantities; the default calls each method.
+    fn evaluate(&self, q: &SVector<f64, N>) -> Evaluation<N, M, R> {
+        Evaluation {
+            position: self.position(q),
+            jacobian: self.jacobian(q),
+            task_hessians: self.task_hessians(q),
+            det_jjt: self.det_jjt(q),
+            manipulability: self.manipulability(q),
+            manipulability_gradient: self.manipulability_gradient(q),
+            manipulability_hessian: self.manipulability_hessian(q),
+            null_basis: self.null_basis(q),
+        }
+    }
+}

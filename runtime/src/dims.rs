@@ -1,0 +1,31 @@
+//! The compile-time check that `N`, `M` and `R` describe a redundant planar arm.
+
+/// Marker whose associated constant fails to evaluate, at compile time, unless
+/// `M` is 2 (position) or 3 (pose), `R ≥ 1` and `N = M + R`.
+///
+/// Every generic entry point of the runtime evaluates [`Dims::CHECK`], so a
+/// mismatched `PlanarArm<N, M, R>` is rejected when it is monomorphised, not at
+/// run time.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::Dims;
+/// let () = Dims::<3, 2, 1>::CHECK; // three joints, planar position task
+/// ```
+/// ```compile_fail
+/// use nullspace_runtime::Dims;
+/// let () = Dims::<3, 2, 2>::CHECK; // R ≠ N − M: rejected by the compiler
+/// ```
+pub struct Dims<const N: usize, const M: usize, const R: usize>;
+
+impl<const N: usize, const M: usize, const R: usize> Dims<N, M, R> {
+    /// Evaluates to `()` for a valid triple; a compile error otherwise.
+    pub const CHECK: () = {
+        assert!(
+            M == 2 || M == 3,
+            "M must be 2 (position task) or 3 (pose task)"
+        );
+        assert!(R >= 1, "a redundant arm needs R = N - M >= 1");
+        assert!(N == M + R, "N must equal M + R");
+    };
+}

@@ -1,0 +1,45 @@
+//! Runtime of **nullspace**: the [`PlanarArm`] trait that generated solvers implement,
+//! the num-dual reference [`DhArm`], and the optimality analysis of redundant planar arms.
+//!
+//! The analysis follows *On the Singularities of Optimality Constraint-based Resolved
+//! Motion Methods for a Redundant Manipulator*; equation numbers in the docs are the paper's.
+//! See `docs/theory.md` for the map from each equation to the item implementing it.
+//!
+//! # Example
+//! ```
+//! use nullspace_runtime::{DhArm, Extremum, NullBasis, SafeArm, Tolerances};
+//! let arm = DhArm::paper();
+//! let o = arm
+//!     .try_optimality(&[0.0, 1.2, 0.8].into(), NullBasis::Unit, &Tolerances::default())
+//!     .unwrap();
+//! assert!(o.curvature[(0, 0)].is_finite());
+//! # let _ = Extremum::Maximum;
+//! ```
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+mod arm;
+mod dh;
+mod dims;
+pub mod linalg;
+pub mod minors;
+pub mod null_basis;
+mod optimality;
+pub mod reference;
+mod safe;
+
+pub use arm::{Evaluation, PlanarArm};
+pub use dh::{DhArm, DhError, Joint, JointKind, Task};
+pub use dims::Dims;
+/// The linear-algebra crate of every signature here, re-exported so versions agree.
+pub use nalgebra;
+pub use nalgebra::{SMatrix, SVector};
+pub use null_basis::NullBasis;
+pub use optimality::{Extremum, Optimality, bordered_hessian, classify, multiplier};
+pub use safe::{EvalError, SafeArm, Tolerances};
+
+/// Re-exports for generated code; not a stable API.
+#[doc(hidden)]
+pub mod __private {
+    pub use nalgebra;
+}

@@ -1,0 +1,187 @@
+//! Small determinants over column subsets of J: Cauchy–Binet for D and the
+//! adjugate (generalised cross product) null basis with its derivatives.
+
+use nalgebra::{SMatrix, SVector};
+
+/// Determinant of the k×k matrix `entry(row, col)`, k = `size` ≤ 3, by cofactor expansion.
+fn det_small(size: usize, entry: &dyn Fn(usize, usize) -> f64) -> f64 {
+    let e = entry;
+    match size {
+        1 => e(0, 0),
+        2 => e(0, 0) * e(1, 1) - e(0, 1) * e(1, 0),
+        3 => {
+            e(0, 0) * (e(1, 1) * e(2, 2) - e(1, 2) * e(2, 1))
+                - e(0, 1) * (e(1, 0) * e(2, 2) - e(1, 2) * e(2, 0))
+                + e(0, 2) * (e(1, 0) * e(2, 1) - e(1, 1) * e(2, 0))
+        }
+        _ => unreachable!("task dimension is 2 or 3 (checked by Dims)"),
+    }
+}
+
+/// det of the square submatrix J[:, cols].
+pub(crate) fn det_cols<const M: usize, const N: usize>(
+    j: &SMatrix<f64, M, N>,
+    cols: &[usize],
+) -> f64 {
+    det_small(M, &|r, c| j[(r, cols[c])])
+}
+
+/// ∂/∂θ_l of det J[:, cols], from the task Hessians (∂J_{i,c}/∂θ_l = (∇²F_i)_{c,l}):
+/// the sum over columns of the determinant with that column differentiated.
+fn det_cols_derivative<const M: usize, const N: usize>(
+    j: &SMatrix<f64, M, N>,
+    hessians: &[SMatrix<f64, N, N>; M],
+    cols: &[usize],
+    l: usize,
+) -> f64 {
+    (0..M)
+        .map(|d| {
+            det_small(M, &|r, c| {
+                if c == d {
+                    hessians[r][(cols[c], l)]
+                } else {
+                    j[(r, cols[c])]
+                }
+            })
+        })
+        .sum()
+}
+
+/// Calls `visit` with every increasing M-subset of 0..N.
+fn for_each_subset<const M: usize, const N: usize>(mut visit: impl FnMut(&[usize])) {
+    let mut idx: [usize; M] = core::array::from_fn(|i| i);
+    if M > N {
+        return;
+    }
+    loop {
+        visit(&idx);
+        let Some(p) = (0..M).rev().find(|&p| idx[p] < N - M + p) else {
+            return;
+        };
+        idx[p] += 1;
+        for q in p + 1..M {
+            idx[q] = idx[q - 1] + 1;
+        }
+    }
+}
+
+/// D = det(J Jᵀ) = Σ over m-column subsets S of det(J[:, S])² (Cauchy–Binet).
+///
+/// A sum of squares: it cannot go negative and keeps its relative accuracy
+/// near singularities, where forming J Jᵀ first cancels catastrophically.
+pub fn det_jjt<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>) -> f64 {
+    let mut d = 0.0;
+    for_each_subset::<M, N>(|cols| d += det_cols(j, cols).powi(2));
+    d
+}
+
+/// The columns {0, …, m−1, m+k}: J_m and the k-th redundant column.
+fn block_columns<const M: usize>(k: usize) -> [usize; 4] {
+    let mut s = [0, 1, 2, 3];
+    s[M] = M + k;
+    s
+}
+
+/// det(J_m)·Z of Eq. 11: column k is the generalised cross product of the
+/// columns of J_m and the k-th redundant column, v_{s_i} = (−1)^{i+m+1} det J[:, S∖s_i].
+///
+/// A polynomial in the entries of J, so smooth everywhere; for R = 1 it is the
+/// vector of signed m×m minors, of length exactly H, and nonzero wherever J has full rank.
+pub fn adjugate_null_basis<const N: usize, const M: usize, const R: usize>(
+    j: &SMatrix<f64, M, N>,
+) -> SMatrix<f64, N, R> {
+    adjugate_columns::<N, M, R>(|cols| det_cols(j, cols))
+}
+
+/// ∂/∂θ_l of [`adjugate_null_basis`], one n×r matrix per joint l.
+pub fn adjugate_null_basis_derivatives<const N: usize, const M: usize, const R: usize>(
+    j: &SMatrix<f64, M, N>,
+    hessians: &[SMatrix<f64, N, N>; M],
+) -> [SMatrix<f64, N, R>; N] {
+    core::array::from_fn(|l| {
+        adjugate_columns::<N, M, R>(|cols| det_cols_derivative(j, hessians, cols, l))
+    })
+}
+
+/// Fills the generalised cross products, with `minor(cols)` standing for det J[:, cols]
+/// or a derivative of it (both are linear in the same signed minors).
+fn adjugate_columns<const N: usize, const M: usize, const R: usize>(
+    minor: impl Fn(&[usize]) -> f64,
+) -> SMatrix<f64, N, R> {
+    let mut z = SMatrix::<f64, N, R>::zeros();
+    for k in 0..R {
+        let s = block_columns::<M>(k);
+        for i in 0..=M {
+            let rest = complement::<M>(&s, i);
+            let sign = if (i + M + 1).is_multiple_of(2) {
+                1.0
+            } else {
+                -1.0
+            };
+            z[(s[i], k)] = sign * minor(&rest[..M]);
+        }
+    }
+    z
+}
+
+/// S without its i-th element (the first M entries of the result).
+fn complement<const M: usize>(s: &[usize; 4], i: usize) -> [usize; 3] {
+    let mut out = [0; 3];
+    let mut w = 0;
+    for (p, &c) in s.iter().take(M + 1).enumerate() {
+        if p != i {
+            out[w] = c;
+            w += 1;
+        }
+    }
+    out
+}
+
+/// det J_m, the determinant of the first m columns (the denominator of Eq. 11).
+pub fn det_jm<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>) -> f64 {
+    let cols: [usize; 3] = [0, 1, 2];
+    det_cols(j, &cols[..M])
+}
+
+/// The gradient of det J_m, used where Eq. 11's Z is differentiated.
+pub(crate) fn det_jm_gradient<const M: usize, const N: usize>(
+    j: &SMatrix<f64, M, N>,
+    hessians: &[SMatrix<f64, N, N>; M],
+) -> SVector<f64, N> {
+    let cols: [usize; 3] = [0, 1, 2];
+    SVector::from_fn(|l, _| det_cols_derivative(j, hessians, &cols[..M], l))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn subsets_are_all_visited_once() {
+        let mut seen = Vec::new();
+        for_each_subset::<3, 5>(|s| seen.push(s.to_vec()));
+        assert_eq!(seen.len(), 10);
+        assert_eq!(seen.first().unwrap(), &vec![0, 1, 2]);
+        assert_eq!(seen.last().unwrap(), &vec![2, 3, 4]);
+    }
+
+    #[test]
+    fn cauchy_binet_matches_the_definition() {
+        let j = SMatrix::<f64, 3, 5>::from_fn(|r, c| {
+            ((r * 7 + c * 3) % 5) as f64 - 1.7 + 0.1 * c as f64
+        });
+        let direct = (j * j.transpose()).determinant();
+        assert!((det_jjt(&j) - direct).abs() <= 1e-9 * direct.abs().max(1.0));
+    }
+
+    #[test]
+    fn adjugate_basis_is_det_jm_times_eq11() {
+        let j = SMatrix::<f64, 2, 4>::new(1.0, 2.0, -0.5, 0.3, 0.7, -1.1, 2.0, 0.9);
+        let z = adjugate_null_basis::<4, 2, 2>(&j);
+        assert!((j * z).norm() < 1e-12);
+        let d = det_jm(&j);
+        // the lower block of det(J_m)·Z is −det(J_m)·I.
+        assert!((z[(2, 0)] + d).abs() < 1e-12 && z[(3, 0)].abs() < 1e-12);
+        assert!((z[(3, 1)] + d).abs() < 1e-12 && z[(2, 1)].abs() < 1e-12);
+    }
+}

@@ -1,0 +1,157 @@
+//! The optimality quantities of Sections II–III: λ, B, ZᵀBZ, g, y, J_e and Eq. 14.
+//!
+//! Everything here is computed from an [`Evaluation`], so it runs unchanged on
+//! generated solvers and on the num-dual reference.
+
+use nalgebra::{SMatrix, SVector};
+
+use crate::{Dims, Evaluation, NullBasis, null_basis};
+
+/// What ZᵀBZ says about a point of the measure constraint locus (Eq. 10).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Extremum {
+    /// ZᵀBZ negative definite: H has a strict local maximum along the self-motion manifold.
+    Maximum,
+    /// ZᵀBZ positive definite: a strict local minimum.
+    Minimum,
+    /// Eigenvalues of both signs (possible only for R ≥ 2): a saddle.
+    Saddle,
+    /// Some eigenvalue is zero within tolerance: an inflection (Eq. 12 boundary), undecided at second order.
+    Degenerate,
+}
+
+/// λ = (J Jᵀ)⁻¹ J ∇H, the multiplier of Eqs. 8–9 (λᵀ = ∇Hᵀ J⁺).
+///
+/// On the MCL ∇H = Jᵀλ exactly; elsewhere λ is the least-squares fit. NaN where J Jᵀ is singular.
+pub fn multiplier<const N: usize, const M: usize, const R: usize>(
+    e: &Evaluation<N, M, R>,
+) -> SVector<f64, M> {
+    let jjt = e.jacobian * e.jacobian.transpose();
+    let rhs = e.jacobian * e.manipulability_gradient;
+    crate::linalg::solve(&jjt, &rhs).unwrap_or_else(|| SVector::from_element(f64::NAN))
+}
+
+/// B = ∇²H − Σ λ_i ∇²F_i (Eq. 10, with the sign corrected).
+///
+/// The paper prints B = ∇²H **+** Σ λ_i ∇²F_i. Eqs. 4 and 8 give, along the
+/// self-motion manifold, ∇Hᵀ dZ/dl = λᵀ J dZ/dl = −Σ λ_i Zᵀ∇²F_i Z, hence the minus
+/// sign. The test `tests/curvature.rs` confirms it by measuring d²H/dl² along traced
+/// manifolds: with unit Z, d²H/dl² = ZᵀBZ holds with the minus sign, on and off the
+/// MCL, and the printed sign misses by the size of the λ term.
+pub fn bordered_hessian<const N: usize, const M: usize, const R: usize>(
+    e: &Evaluation<N, M, R>,
+    lambda: &SVector<f64, M>,
+) -> SMatrix<f64, N, N> {
+    let mut b = e.manipulability_hessian;
+    for (h, l) in e.task_hessians.iter().zip(lambda.iter()) {
+        b -= h * *l;
+    }
+    b
+}
+
+/// Classifies a symmetric r×r curvature matrix ZᵀBZ; eigenvalues within `tol` of 0 are degenerate.
+///
+/// # Example
+/// ```
+/// use nalgebra::SMatrix;
+/// use nullspace_runtime::{classify, Extremum};
+/// assert_eq!(classify(&SMatrix::<f64, 1, 1>::new(-2.0), 1e-9), Extremum::Maximum);
+/// assert_eq!(classify(&SMatrix::<f64, 1, 1>::new(0.0), 1e-9), Extremum::Degenerate);
+/// ```
+pub fn classify<const R: usize>(curvature: &SMatrix<f64, R, R>, tol: f64) -> Extremum {
+    let eig = crate::linalg::symmetric_eigenvalues(curvature);
+    if eig.iter().any(|v| v.abs() <= tol || !v.is_finite()) {
+        Extremum::Degenerate
+    } else if eig.iter().all(|&v| v < 0.0) {
+        Extremum::Maximum
+    } else if eig.iter().all(|&v| v > 0.0) {
+        Extremum::Minimum
+    } else {
+        Extremum::Saddle
+    }
+}
+
+/// The optimality quantities at one configuration, for one choice of null basis.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, NullBasis, Optimality, PlanarArm};
+/// let arm = DhArm::paper();
+/// let e = arm.evaluate(&[0.0, 1.2, 0.8].into());
+/// let o = Optimality::new(&e, NullBasis::Unit);
+/// assert!((e.jacobian * o.z).norm() < 1e-12);
+/// // g is dH/dl along the unit tangent (Eq. 7).
+/// assert!((o.g[0] - e.manipulability_gradient.dot(&o.z.column(0))).abs() < 1e-12);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Optimality<const N: usize, const M: usize, const R: usize> {
+    /// The basis used for Z, g and y.
+    pub basis: NullBasis,
+    /// Z, n×r.
+    pub z: SMatrix<f64, N, R>,
+    /// λ (Eq. 9).
+    pub lambda: SVector<f64, M>,
+    /// B (Eq. 10, sign corrected; see [`bordered_hessian`]).
+    pub b: SMatrix<f64, N, N>,
+    /// ZᵀBZ, r×r (Eq. 10); with `NullBasis::Unit` and R = 1 it equals d²H/dl².
+    pub curvature: SMatrix<f64, R, R>,
+    /// g = Zᵀ∇H (Eq. 7); g = 0 is the measure constraint locus (MCL).
+    pub g: SVector<f64, R>,
+    /// y = ∂g/∂θ, r×n (Eq. 13): the rows the extended Jacobian adds to J.
+    pub y: SMatrix<f64, R, N>,
+}
+
+impl<const N: usize, const M: usize, const R: usize> Optimality<N, M, R> {
+    /// Computes every quantity from one evaluation. Entries are non-finite where
+    /// D = 0, or where the chosen basis is undefined (see [`NullBasis`]).
+    pub fn new(e: &Evaluation<N, M, R>, basis: NullBasis) -> Self {
+        let () = Dims::<N, M, R>::CHECK;
+        let z = null_basis::compute::<N, M, R>(basis, &e.jacobian);
+        let dz = null_basis::derivatives::<N, M, R>(basis, &e.jacobian, &e.task_hessians);
+        let lambda = multiplier(e);
+        let b = bordered_hessian(e, &lambda);
+        let curvature = z.transpose() * b * z;
+        let g = z.transpose() * e.manipulability_gradient;
+        // Eq. 13: y_{k,l} = ∂/∂θ_l (Z_kᵀ ∇H) = (∂Z_k/∂θ_l)ᵀ∇H + Z_kᵀ (∇²H)_{:,l}.
+        let mut y = z.transpose() * e.manipulability_hessian;
+        for (l, dzl) in dz.iter().enumerate() {
+            let col = dzl.transpose() * e.manipulability_gradient;
+            for k in 0..R {
+                y[(k, l)] += col[k];
+            }
+        }
+        Self {
+            basis,
+            z,
+            lambda,
+            b,
+            curvature,
+            g,
+            y,
+        }
+    }
+
+    /// J_e = [J ; y], the n×n extended Jacobian of the optimality-constraint method.
+    pub fn extended_jacobian(&self, jacobian: &SMatrix<f64, M, N>) -> SMatrix<f64, N, N> {
+        let mut je = SMatrix::<f64, N, N>::zeros();
+        je.fixed_view_mut::<M, N>(0, 0).copy_from(jacobian);
+        je.fixed_view_mut::<R, N>(M, 0).copy_from(&self.y);
+        je
+    }
+
+    /// Zᵀyᵀ (Eq. 14), r×r. With J of full rank, J_e is singular exactly when this
+    /// is: an algorithmic singularity. On the MCL with unit Z and R = 1 it equals ZᵀBZ.
+    pub fn eq14(&self) -> SMatrix<f64, R, R> {
+        self.z.transpose() * self.y.transpose()
+    }
+
+    /// The classification of ZᵀBZ, with eigenvalues below `rel_tol`·‖B‖·max‖Z_k‖² called degenerate.
+    pub fn extremum(&self, rel_tol: f64) -> Extremum {
+        let zmax = self
+            .z
+            .column_iter()
+            .map(|c| c.norm_squared())
+            .fold(0.0, f64::max);
+        classify(&self.curvature, rel_tol * self.b.norm() * zmax)
+    }
+}

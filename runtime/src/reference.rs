@@ -1,0 +1,136 @@
+//! The num-dual reference: `DhArm` implements [`PlanarArm`] by automatic differentiation.
+//!
+//! Only the forward kinematics f is written by hand ([`DhArm::forward`], generic
+//! over the dual scalar); every derivative comes from forward-mode dual numbers:
+//!
+//! | quantity | how |
+//! |---|---|
+//! | J | `num_dual::jacobian` of f (`DualVec`, first order) |
+//! | ∇²F_i | `num_dual::hessian` of f_i (`Dual2Vec`, second order) |
+//! | H | sqrt(det(J Jᵀ)) with J from `jacobian`, det(J Jᵀ) formed directly |
+//! | ∇H | `gradient` of H: `DualVec` outside, `DualVec` inside for J (2nd derivatives of f) |
+//! | ∇²H | `hessian` of H: `Dual2Vec` outside, `DualVec<Dual2Vec>` inside (3rd derivatives of f) |
+//! | Z (Eq. 11) | J_m⁻¹ J_r from the reference J |
+//!
+//! The nesting works because num-dual's drivers are generic over the inner
+//! scalar: `jacobian` called on a vector of `Dual2Vec` returns a Jacobian whose
+//! entries still carry the outer derivatives. det(J Jᵀ) is formed from J Jᵀ on
+//! purpose, not by Cauchy–Binet as generated code does, so the two stay independent.
+
+use nalgebra::{Const, SMatrix, SVector};
+use num_dual::{Dual2Vec, DualNum, DualVec};
+
+use crate::{DhArm, JointKind, PlanarArm, Task};
+
+/// A dual scalar over f64 that the reference can differentiate through.
+pub trait Scalar: DualNum<Primitive = f64> + Copy {}
+impl<T: DualNum<Primitive = f64> + Copy> Scalar for T {}
+
+impl<const N: usize, const M: usize, const R: usize> DhArm<N, M, R> {
+    /// Forward kinematics f(θ), generic over the scalar (f64 or any dual number).
+    ///
+    /// φ_k, the absolute angle of link k, adds θ_k (and the offset) at a revolute
+    /// joint; a prismatic joint adds its fixed angle and extends its link by θ_k.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::DhArm;
+    /// let x = DhArm::paper().forward(&[0.0f64, 0.0, 0.0].into());
+    /// assert_eq!((x[0], x[1]), (7.5, 0.0));
+    /// ```
+    pub fn forward<D: Scalar>(&self, q: &SVector<D, N>) -> SVector<D, M> {
+        let zero = D::from(0.0);
+        let (mut phi, mut x, mut y) = (zero, zero, zero);
+        for (joint, &qk) in self.joints().iter().zip(q.iter()) {
+            let length = match joint.kind {
+                JointKind::Revolute => {
+                    phi += qk + joint.theta;
+                    D::from(joint.a)
+                }
+                JointKind::Prismatic => {
+                    phi += D::from(joint.theta);
+                    qk + joint.a
+                }
+            };
+            let (s, c) = phi.sin_cos();
+            x += length * c;
+            y += length * s;
+        }
+        let mut out = SVector::<D, M>::from_element(zero);
+        out[0] = x;
+        out[1] = y;
+        if self.task() == Task::Pose {
+            out[2] = phi;
+        }
+        out
+    }
+
+    /// J(θ) by forward-mode AD, still generic so that outer duals can differentiate it.
+    fn jacobian_generic<D: Scalar>(&self, q: &SVector<D, N>) -> SMatrix<D, M, N> {
+        let (_, j) = num_dual::jacobian(|x: SVector<DualVec<D, Const<N>>, N>| self.forward(&x), q);
+        j
+    }
+
+    /// H(θ) = sqrt(det(J Jᵀ)), J Jᵀ formed explicitly, generic over the scalar.
+    /// NaN where rounding makes det(J Jᵀ) negative (only at kinematic singularities).
+    fn manipulability_generic<D: Scalar>(&self, q: &SVector<D, N>) -> D {
+        let j = self.jacobian_generic(q);
+        let g = SMatrix::<D, M, M>::from_fn(|r, c| {
+            (0..N).fold(D::from(0.0), |acc, k| acc + j[(r, k)] * j[(c, k)])
+        });
+        let det = if M == 2 {
+            g[(0, 0)] * g[(1, 1)] - g[(0, 1)] * g[(1, 0)]
+        } else {
+            g[(0, 0)] * (g[(1, 1)] * g[(2, 2)] - g[(1, 2)] * g[(2, 1)])
+                - g[(0, 1)] * (g[(1, 0)] * g[(2, 2)] - g[(1, 2)] * g[(2, 0)])
+                + g[(0, 2)] * (g[(1, 0)] * g[(2, 1)] - g[(1, 1)] * g[(2, 0)])
+        };
+        det.sqrt()
+    }
+}
+
+impl<const N: usize, const M: usize, const R: usize> PlanarArm<N, M, R> for DhArm<N, M, R> {
+    fn position(&self, q: &SVector<f64, N>) -> SVector<f64, M> {
+        self.forward(q)
+    }
+
+    fn jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, M, N> {
+        self.jacobian_generic(q)
+    }
+
+    fn task_hessians(&self, q: &SVector<f64, N>) -> [SMatrix<f64, N, N>; M] {
+        core::array::from_fn(|i| {
+            let (_, _, h) = num_dual::hessian(
+                |x: SVector<Dual2Vec<f64, Const<N>>, N>| self.forward(&x)[i],
+                q,
+            );
+            h
+        })
+    }
+
+    fn manipulability(&self, q: &SVector<f64, N>) -> f64 {
+        // det(J Jᵀ) formed directly can round below zero at a singularity; H is 0 there.
+        let h = self.manipulability_generic(q);
+        if h.is_nan() { 0.0 } else { h }
+    }
+
+    fn manipulability_gradient(&self, q: &SVector<f64, N>) -> SVector<f64, N> {
+        let (_, g) = num_dual::gradient(
+            |x: SVector<DualVec<f64, Const<N>>, N>| self.manipulability_generic(&x),
+            q,
+        );
+        g
+    }
+
+    fn manipulability_hessian(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
+        let (_, _, h) = num_dual::hessian(
+            |x: SVector<Dual2Vec<f64, Const<N>>, N>| self.manipulability_generic(&x),
+            q,
+        );
+        h
+    }
+
+    fn null_basis(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, R> {
+        crate::null_basis::eq11(&self.jacobian(q))
+    }
+}

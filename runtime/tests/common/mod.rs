@@ -1,0 +1,92 @@
+//! Shared test support: random designs and configurations, finite differences.
+#![allow(dead_code)]
+
+use nalgebra::{SMatrix, SVector};
+use nullspace_runtime::{DhArm, Joint, JointKind, PlanarArm, Task};
+use proptest::prelude::*;
+
+/// ‖a − b‖_F ≤ rel·‖b‖_F + abs.
+pub fn close<const A: usize, const B: usize>(
+    a: &SMatrix<f64, A, B>,
+    b: &SMatrix<f64, A, B>,
+    rel: f64,
+    abs: f64,
+) -> bool {
+    (a - b).norm() <= rel * b.norm() + abs
+}
+
+/// ‖a − b‖_F / max(‖b‖_F, floor).
+pub fn rel_err<const A: usize, const B: usize>(
+    a: &SMatrix<f64, A, B>,
+    b: &SMatrix<f64, A, B>,
+    floor: f64,
+) -> f64 {
+    (a - b).norm() / b.norm().max(floor)
+}
+
+/// Central differences of a vector function: column l is ∂f/∂θ_l.
+pub fn fd_jacobian<const N: usize, const K: usize>(
+    f: impl Fn(&SVector<f64, N>) -> SVector<f64, K>,
+    q: &SVector<f64, N>,
+    h: f64,
+) -> SMatrix<f64, K, N> {
+    let mut out = SMatrix::<f64, K, N>::zeros();
+    for l in 0..N {
+        let mut qp = *q;
+        let mut qm = *q;
+        qp[l] += h;
+        qm[l] -= h;
+        out.set_column(l, &((f(&qp) - f(&qm)) / (2.0 * h)));
+    }
+    out
+}
+
+/// A random joint: mostly revolute, link lengths in [0.3, 3], offsets in [−π, π].
+pub fn joint() -> impl Strategy<Value = Joint> {
+    (prop::bool::weighted(0.75), 0.3f64..3.0, -3.1f64..3.1).prop_map(|(rev, a, theta)| {
+        let kind = if rev {
+            JointKind::Revolute
+        } else {
+            JointKind::Prismatic
+        };
+        Joint { kind, a, theta }
+    })
+}
+
+/// A random valid design of N joints for a task of M coordinates (the first joint
+/// is revolute for pose tasks, so orientation is controllable).
+pub fn design<const N: usize, const M: usize, const R: usize>()
+-> impl Strategy<Value = DhArm<N, M, R>> {
+    prop::array::uniform(joint()).prop_map(|mut joints: [Joint; N]| {
+        let task = if M == 2 { Task::Position } else { Task::Pose };
+        if task == Task::Pose {
+            joints[0].kind = JointKind::Revolute;
+        }
+        DhArm::new(task, joints).expect("valid random design")
+    })
+}
+
+/// A random configuration: angles in [−π, π], prismatic extensions in [−0.2, 1].
+pub fn configuration<const N: usize>() -> impl Strategy<Value = [f64; N]> {
+    prop::array::uniform(-3.1f64..3.1)
+}
+
+/// Maps raw random numbers to a configuration of `arm` (prismatic joints get extensions).
+pub fn config_for<const N: usize, const M: usize, const R: usize>(
+    arm: &DhArm<N, M, R>,
+    raw: [f64; N],
+) -> SVector<f64, N> {
+    SVector::from_fn(|k, _| match arm.joints()[k].kind {
+        JointKind::Revolute => raw[k],
+        JointKind::Prismatic => 0.4 + raw[k] / 5.0,
+    })
+}
+
+/// H/‖J‖^m, a scale-free distance from kinematic singularities.
+pub fn singularity_ratio<const N: usize, const M: usize, const R: usize>(
+    arm: &impl PlanarArm<N, M, R>,
+    q: &SVector<f64, N>,
+) -> f64 {
+    let j = arm.jacobian(q);
+    arm.manipulability(q) / j.norm().powi(M as i32)
+}
