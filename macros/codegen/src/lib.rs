@@ -3,6 +3,12 @@
 //! benchmarked outside the proc-macro.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
+// Index loops mirror the subscripts of the formulas they implement.
+#![allow(clippy::needless_range_loop)]
+
+pub mod model;
+pub mod spec;
+pub mod sym;
 
 use proc_macro2::TokenStream;
 

@@ -1,0 +1,302 @@
+//! The kinematic model of an [`ArmSpec`] as symbolic expressions: f, J, ∇²F_i,
+//! D, H, ∇H, ∇²H, Eq. 11's Z, the adjugate null basis, g and y.
+//!
+//! Formulation, chosen to keep expressions small as n grows:
+//! - f is built from suffix sums p_j = ℓ_j + p_{j+1} of the link vectors, so the
+//!   derivatives of f (J, ∇²F_i, and the third derivatives inside ∇²H) hash-cons
+//!   onto the same few vectors: ∂f/∂θ_j = R90 p_j, ∂²f/∂θ_i∂θ_j = −p_{max(i,j)}.
+//! - D, the value, is the Cauchy–Binet sum of squared m×m minors of J: a sum of
+//!   squares that keeps its relative accuracy as D → 0.
+//! - ∇D and ∇²D are derivatives of det(J Jᵀ) (the same function), whose m×m Gram
+//!   matrix keeps them O(n²) and O(n³) where Cauchy–Binet would be O(n^(m+1)).
+//! - ∇H = ∇D/(2H) and ∇²H = (∇²D − 2∇H∇Hᵀ)/(2H), instead of differentiating sqrt twice.
+//! - y = ∂(Z_adjᵀ∇H)/∂θ is assembled from ∂Z_adj/∂θ and ∇²H (Eq. 13).
+
+use crate::spec::{ArmSpec, JointKind, Task, Value};
+use crate::sym::{Graph, Id};
+
+/// Every output of the model, as ids into `graph`. Matrices are row-major `Vec`s.
+pub struct Model {
+    /// The expression DAG.
+    pub graph: Graph,
+    /// n, m, r.
+    pub n: usize,
+    /// Task dimension.
+    pub m: usize,
+    /// Redundancy.
+    pub r: usize,
+    /// f (m).
+    pub position: Vec<Id>,
+    /// J (m × n).
+    pub jacobian: Vec<Vec<Id>>,
+    /// ∇²F_i (m × n × n).
+    pub task_hessians: Vec<Vec<Vec<Id>>>,
+    /// D = det(J Jᵀ) by Cauchy–Binet.
+    pub det_jjt: Id,
+    /// H = sqrt(D).
+    pub manipulability: Id,
+    /// ∇H (n).
+    pub gradient: Vec<Id>,
+    /// ∇²H (n × n).
+    pub hessian: Vec<Vec<Id>>,
+    /// Z of Eq. 11 (n × r).
+    pub null_basis: Vec<Vec<Id>>,
+    /// det(J_m)·Z, the adjugate basis (n × r).
+    pub adjugate: Vec<Vec<Id>>,
+    /// g = Z_adjᵀ∇H (r).
+    pub g: Vec<Id>,
+    /// y = ∂g/∂θ (r × n).
+    pub y: Vec<Vec<Id>>,
+}
+
+fn value(g: &mut Graph, v: Value) -> Id {
+    match v {
+        Value::Const(c) => g.constant(c),
+        Value::Param(k) => g.param(k),
+    }
+}
+
+/// det of the square matrix `a` (size 1..=3) of ids, by cofactors along its last row.
+fn det(g: &mut Graph, a: &[Vec<Id>]) -> Id {
+    match a.len() {
+        1 => a[0][0],
+        2 => {
+            let p = g.mul(a[0][0], a[1][1]);
+            let q = g.mul(a[0][1], a[1][0]);
+            g.sub(p, q)
+        }
+        3 => {
+            // Along the last row, so 2×2 minors of the first two (position) rows are shared.
+            let mut terms = Vec::new();
+            for c in 0..3 {
+                let cols: Vec<usize> = (0..3).filter(|&k| k != c).collect();
+                let sub: Vec<Vec<Id>> = (0..2)
+                    .map(|r| cols.iter().map(|&k| a[r][k]).collect())
+                    .collect();
+                let minor = det(g, &sub);
+                let t = g.mul(a[2][c], minor);
+                terms.push(if c == 1 { g.neg(t) } else { t });
+            }
+            g.sum(terms)
+        }
+        _ => unreachable!("m is 2 or 3"),
+    }
+}
+
+/// det J[:, cols].
+fn minor(g: &mut Graph, j: &[Vec<Id>], cols: &[usize]) -> Id {
+    let sub: Vec<Vec<Id>> = j
+        .iter()
+        .map(|row| cols.iter().map(|&c| row[c]).collect())
+        .collect();
+    det(g, &sub)
+}
+
+/// All increasing k-subsets of 0..n, in lexicographic order.
+fn subsets(n: usize, k: usize) -> Vec<Vec<usize>> {
+    if k == 0 {
+        return vec![vec![]];
+    }
+    let mut out = Vec::new();
+    for first in 0..n {
+        for rest in subsets(n, k - 1) {
+            if rest.first().is_none_or(|&r| r > first) {
+                out.push([vec![first], rest].concat());
+            }
+        }
+    }
+    out
+}
+
+impl Model {
+    /// Builds every quantity for the spec.
+    pub fn build(spec: &ArmSpec) -> Model {
+        let (n, m) = (spec.n(), spec.m());
+        let r = n - m;
+        let mut g = Graph::new();
+
+        // Forward kinematics (Eq. 16): absolute angles φ_k and link vectors ℓ_k.
+        let mut phi = g.constant(0.0);
+        let mut links = Vec::with_capacity(n);
+        for (k, joint) in spec.joints.iter().enumerate() {
+            let theta = value(&mut g, joint.theta);
+            let a = value(&mut g, joint.a);
+            let q = g.var(k as u16);
+            let length = match joint.kind {
+                JointKind::Revolute => {
+                    let t = g.add(q, theta);
+                    phi = g.add(phi, t);
+                    a
+                }
+                JointKind::Prismatic => {
+                    phi = g.add(phi, theta);
+                    g.add(a, q)
+                }
+            };
+            let (c, s) = (g.cos(phi), g.sin(phi));
+            links.push((g.mul(length, c), g.mul(length, s)));
+        }
+        // p_j = ℓ_j + p_{j+1}, tip to base.
+        let (mut px, mut py) = (g.constant(0.0), g.constant(0.0));
+        for &(lx, ly) in links.iter().rev() {
+            px = g.add(lx, px);
+            py = g.add(ly, py);
+        }
+        let mut position = vec![px, py];
+        if spec.task == Task::Pose {
+            position.push(phi);
+        }
+
+        let jacobian: Vec<Vec<Id>> = position
+            .iter()
+            .map(|&f| (0..n).map(|k| g.diff(f, k as u16)).collect())
+            .collect();
+        let task_hessians: Vec<Vec<Vec<Id>>> = jacobian
+            .iter()
+            .map(|row| symmetric(n, |k, l| g.diff(row[k], l as u16)))
+            .collect();
+
+        // D by Cauchy–Binet.
+        let squares: Vec<Id> = subsets(n, m)
+            .iter()
+            .map(|cols| {
+                let d = minor(&mut g, &jacobian, cols);
+                g.powi(d, 2)
+            })
+            .collect();
+        let det_jjt = g.sum(squares);
+        let manipulability = g.sqrt(det_jjt);
+
+        // ∇D and ∇²D from det(J Jᵀ).
+        let gram: Vec<Vec<Id>> = (0..m)
+            .map(|a| {
+                (0..m)
+                    .map(|b| {
+                        let terms: Vec<Id> = (0..n)
+                            .map(|c| g.mul(jacobian[a][c], jacobian[b][c]))
+                            .collect();
+                        g.sum(terms)
+                    })
+                    .collect()
+            })
+            .collect();
+        let det_gram = det(&mut g, &gram);
+        let grad_d: Vec<Id> = (0..n).map(|k| g.diff(det_gram, k as u16)).collect();
+        let hess_d = symmetric(n, |k, l| g.diff(grad_d[k], l as u16));
+
+        let two = g.constant(2.0);
+        let two_h = g.mul(two, manipulability);
+        let gradient: Vec<Id> = grad_d.iter().map(|&d| g.div(d, two_h)).collect();
+        let hessian = symmetric(n, |k, l| {
+            let gg = g.mul(gradient[k], gradient[l]);
+            let two_gg = g.mul(two, gg);
+            let num = g.sub(hess_d[k][l], two_gg);
+            g.div(num, two_h)
+        });
+
+        // Null bases: the adjugate columns, then Eq. 11 = adjugate / det J_m.
+        let mut adjugate = vec![vec![g.constant(0.0); r]; n];
+        for k in 0..r {
+            let mut s: Vec<usize> = (0..m).collect();
+            s.push(m + k);
+            for i in 0..=m {
+                let rest: Vec<usize> = s
+                    .iter()
+                    .enumerate()
+                    .filter(|&(p, _)| p != i)
+                    .map(|(_, &c)| c)
+                    .collect();
+                let v = minor(&mut g, &jacobian, &rest);
+                adjugate[s[i]][k] = if (i + m + 1) % 2 == 0 { v } else { g.neg(v) };
+            }
+        }
+        let cols: Vec<usize> = (0..m).collect();
+        let det_jm = minor(&mut g, &jacobian, &cols);
+        let null_basis: Vec<Vec<Id>> = (0..n)
+            .map(|i| {
+                (0..r)
+                    .map(|k| match i {
+                        _ if i < m => g.div(adjugate[i][k], det_jm),
+                        _ if i == m + k => g.constant(-1.0),
+                        _ => g.constant(0.0),
+                    })
+                    .collect()
+            })
+            .collect();
+
+        // g = Z_adjᵀ∇H (Eq. 7) and y = ∂g/∂θ (Eq. 13).
+        let gvec: Vec<Id> = (0..r)
+            .map(|k| {
+                let terms: Vec<Id> = (0..n).map(|i| g.mul(adjugate[i][k], gradient[i])).collect();
+                g.sum(terms)
+            })
+            .collect();
+        let y: Vec<Vec<Id>> = (0..r)
+            .map(|k| {
+                (0..n)
+                    .map(|l| {
+                        let mut terms = Vec::with_capacity(2 * n);
+                        for i in 0..n {
+                            let dz = g.diff(adjugate[i][k], l as u16);
+                            terms.push(g.mul(dz, gradient[i]));
+                            terms.push(g.mul(adjugate[i][k], hessian[i][l]));
+                        }
+                        g.sum(terms)
+                    })
+                    .collect()
+            })
+            .collect();
+
+        Model {
+            graph: g,
+            n,
+            m,
+            r,
+            position,
+            jacobian,
+            task_hessians,
+            det_jjt,
+            manipulability,
+            gradient,
+            hessian,
+            null_basis,
+            adjugate,
+            g: gvec,
+            y,
+        }
+    }
+}
+
+/// An n×n symmetric matrix from its upper triangle, `entry(k, l)` for k ≤ l.
+fn symmetric(n: usize, mut entry: impl FnMut(usize, usize) -> Id) -> Vec<Vec<Id>> {
+    let mut out = vec![vec![Id(0); n]; n];
+    for k in 0..n {
+        for l in k..n {
+            let e = entry(k, l);
+            out[k][l] = e;
+            out[l][k] = e;
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn subsets_are_lexicographic() {
+        assert_eq!(
+            subsets(4, 2),
+            vec![
+                vec![0, 1],
+                vec![0, 2],
+                vec![0, 3],
+                vec![1, 2],
+                vec![1, 3],
+                vec![2, 3]
+            ]
+        );
+        assert_eq!(subsets(5, 3).len(), 10);
+    }
+}
