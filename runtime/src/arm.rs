@@ -2,7 +2,7 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use crate::minors;
+use crate::{DhArm, DhError, NullBasis, Optimality, minors};
 
 /// Every kinematic quantity at one configuration, as returned by [`PlanarArm::evaluate`].
 ///
@@ -91,6 +91,19 @@ pub trait PlanarArm<const N: usize, const M: usize, const R: usize> {
     /// [`NullBasis::Adjugate`](crate::NullBasis) or [`NullBasis::Unit`](crate::NullBasis).
     fn null_basis(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, R>;
 
+    /// det(J_m)·Z, the adjugate null basis ([`NullBasis::Adjugate`]): smooth, and for
+    /// R = 1 of length H. Defined everywhere.
+    fn adjugate_null_basis(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, R> {
+        minors::adjugate_null_basis(&self.jacobian(q))
+    }
+
+    /// (g, y) for the adjugate basis: g = Z_adjᵀ∇H (Eq. 7) and y = ∂g/∂θ (Eq. 13),
+    /// the rows the extended Jacobian adds to J. Not finite where D = 0.
+    fn optimality_constraint(&self, q: &SVector<f64, N>) -> (SVector<f64, R>, SMatrix<f64, R, N>) {
+        let o = Optimality::new(&self.evaluate(q), NullBasis::Adjugate);
+        (o.g, o.y)
+    }
+
     /// All of the above at one configuration. Generated code shares every
     /// subexpression between the quantities; the default calls each method.
     fn evaluate(&self, q: &SVector<f64, N>) -> Evaluation<N, M, R> {
@@ -104,5 +117,26 @@ pub trait PlanarArm<const N: usize, const M: usize, const R: usize> {
             manipulability_hessian: self.manipulability_hessian(q),
             null_basis: self.null_basis(q),
         }
+    }
+}
+
+/// An arm that can describe itself as a runtime [`DhArm`], so that it can be
+/// checked against the num-dual reference. `#[derive(PlanarArm)]` implements it
+/// from the same attributes and the struct's field values.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, ToDhArm};
+/// let arm = DhArm::paper();
+/// assert_eq!(arm.to_dh_arm().unwrap(), arm);
+/// ```
+pub trait ToDhArm<const N: usize, const M: usize, const R: usize> {
+    /// The description; fails if a field parameter is not finite.
+    fn to_dh_arm(&self) -> Result<DhArm<N, M, R>, DhError>;
+}
+
+impl<const N: usize, const M: usize, const R: usize> ToDhArm<N, M, R> for DhArm<N, M, R> {
+    fn to_dh_arm(&self) -> Result<DhArm<N, M, R>, DhError> {
+        Ok(self.clone())
     }
 }

@@ -19,6 +19,7 @@
 #![warn(missing_docs)]
 
 mod arm;
+mod compare;
 mod dh;
 mod dims;
 pub mod linalg;
@@ -28,7 +29,8 @@ mod optimality;
 pub mod reference;
 mod safe;
 
-pub use arm::{Evaluation, PlanarArm};
+pub use arm::{Evaluation, PlanarArm, ToDhArm};
+pub use compare::{Discrepancy, compare_with_reference};
 pub use dh::{DhArm, DhError, Joint, JointKind, Task};
 pub use dims::Dims;
 /// The linear-algebra crate of every signature here, re-exported so versions agree.

@@ -1,25 +1,62 @@
 //! Code generation for `#[derive(PlanarArm)]`: attributes → validated spec →
 //! symbolic expressions → Rust tokens. A plain library, so it can be tested and
 //! benchmarked outside the proc-macro.
+//!
+//! | file | job |
+//! |---|---|
+//! | `attr.rs` | the attribute grammar |
+//! | `ast.rs` | the derive input, validated into a [`spec::ArmSpec`] (errors collected by `ctxt.rs`) |
+//! | `sym/` | the symbolic engine: hash-consed DAG, simplification, differentiation, interpreter |
+//! | `model.rs` | the kinematic quantities as expressions |
+//! | `emit.rs` | expressions → straight-line Rust |
+//! | `expand.rs` | the trait impls |
+//! | `fallback.rs` | the impl emitted beside errors |
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 // Index loops mirror the subscripts of the formulas they implement.
 #![allow(clippy::needless_range_loop)]
 
+mod ast;
+mod attr;
+mod ctxt;
+pub mod emit;
+mod expand;
+mod fallback;
 pub mod model;
 pub mod spec;
 pub mod sym;
 
+pub use expand::Stats;
 use proc_macro2::TokenStream;
 
-/// Expands `#[derive(PlanarArm)]` for the given item.
+/// Expands `#[derive(PlanarArm)]` for the given item: the impls, or the errors
+/// (all of them, spanned) beside a fallback impl.
 ///
 /// # Example
 /// ```
-/// let item: syn::DeriveInput = syn::parse_quote!(struct Arm;);
-/// let _tokens = nullspace_codegen::derive_planar_arm(&item);
+/// let item: syn::DeriveInput = syn::parse_quote! {
+///     #[dh(revolute, a = 3.0)]
+///     #[dh(revolute, a = 2.5)]
+///     #[dh(revolute, a = 2.0)]
+///     struct PaperArm;
+/// };
+/// let tokens = nullspace_codegen::derive_planar_arm(&item);
+/// assert!(tokens.to_string().contains("PlanarArm < 3usize , 2usize , 1usize >"));
 /// ```
 pub fn derive_planar_arm(input: &syn::DeriveInput) -> TokenStream {
-    syn::Error::new_spanned(&input.ident, "#[derive(PlanarArm)] is not implemented yet")
-        .to_compile_error()
+    expand_with_stats(input).0
+}
+
+/// [`derive_planar_arm`] with the size of what was emitted (zero on errors).
+pub fn expand_with_stats(input: &syn::DeriveInput) -> (TokenStream, Stats) {
+    match ast::Input::from_syn(input) {
+        Ok(valid) => expand::expand(&valid),
+        Err((errors, shape)) => {
+            let mut tokens = errors.to_compile_error();
+            if let Some(shape) = shape {
+                tokens.extend(fallback::fallback(input, &shape));
+            }
+            (tokens, Stats::default())
+        }
+    }
 }

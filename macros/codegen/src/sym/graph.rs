@@ -77,6 +77,11 @@ impl Graph {
         }
     }
 
+    /// The id of a node, if the graph has it.
+    pub fn lookup(&self, node: Node) -> Option<Id> {
+        self.index.get(&node).copied()
+    }
+
     fn intern(&mut self, node: Node) -> Id {
         if let Some(&id) = self.index.get(&node) {
             return id;
@@ -346,7 +351,7 @@ fn frexp(x: f64) -> (f64, i32) {
 }
 
 /// The children of a node.
-pub(crate) fn children(node: Node) -> Vec<Id> {
+pub fn children(node: Node) -> Vec<Id> {
     match node {
         Node::Const(_) | Node::Var(_) | Node::Param(_) => vec![],
         Node::Add(a, b) | Node::Mul(a, b) | Node::Div(a, b) => vec![a, b],

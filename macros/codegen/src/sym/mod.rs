@@ -9,4 +9,4 @@ mod diff;
 mod eval;
 mod graph;
 
-pub use graph::{Graph, Id, Node};
+pub use graph::{Graph, Id, Node, children};

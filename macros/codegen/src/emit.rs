@@ -1,0 +1,209 @@
+//! Emission: symbolic outputs → straight-line Rust, one `let` per shared subexpression.
+
+use std::collections::HashMap;
+
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+use crate::sym::{Graph, Id, Node};
+
+/// Straight-line code that computes `roots` from `q` (joint vector) and `p0, p1, …`
+/// (parameters, bound by the caller): the statements, then one expression per root.
+pub struct Block {
+    /// `let` statements, children before parents.
+    pub stmts: TokenStream,
+    /// One expression (an identifier or a literal) per root, in order.
+    pub outputs: Vec<TokenStream>,
+    /// How many `let` bindings the block has.
+    pub lets: usize,
+    /// Which parameters the block reads.
+    pub params_used: Vec<u16>,
+}
+
+/// How often each reachable node is used by its parents within the block.
+fn use_counts(g: &Graph, roots: &[Id]) -> HashMap<Id, usize> {
+    let mut count: HashMap<Id, usize> = HashMap::new();
+    let mut stack: Vec<Id> = roots.to_vec();
+    for &r in roots {
+        *count.entry(r).or_default() += 1;
+    }
+    let mut seen = std::collections::HashSet::new();
+    while let Some(id) = stack.pop() {
+        if !seen.insert(id) {
+            continue;
+        }
+        for c in crate::sym::children(g.node(id)) {
+            *count.entry(c).or_default() += 1;
+            stack.push(c);
+        }
+    }
+    count
+}
+
+/// Emits the code for `roots`.
+pub fn block(g: &Graph, roots: &[Id]) -> Block {
+    let count = use_counts(g, roots);
+    let mut reachable: Vec<Id> = count.keys().copied().collect();
+    reachable.sort();
+    let root_set: std::collections::HashSet<Id> = roots.iter().copied().collect();
+
+    // A node gets a name if it is shared, an output, or a call worth naming.
+    let named = |id: Id| match g.node(id) {
+        Node::Const(_) => false,
+        Node::Var(_) | Node::Param(_) => true,
+        Node::Sin(_) | Node::Cos(_) | Node::Sqrt(_) => true,
+        _ => count[&id] > 1 || root_set.contains(&id),
+    };
+
+    let mut names: HashMap<Id, TokenStream> = HashMap::new();
+    let mut stmts = TokenStream::new();
+    let mut lets = 0;
+    let mut params_used = Vec::new();
+    for &id in &reachable {
+        match g.node(id) {
+            Node::Var(k) => {
+                let k = k as usize;
+                let name = format_ident!("q{}", k);
+                stmts.extend(quote!(let #name = q[#k];));
+                names.insert(id, quote!(#name));
+            }
+            Node::Param(k) => {
+                params_used.push(k);
+                let name = format_ident!("p{}", k);
+                names.insert(id, quote!(#name));
+            }
+            Node::Sin(a) | Node::Cos(a) if !names.contains_key(&id) => {
+                let arg = expr(g, a, &names);
+                // sin and cos of one angle come from one sin_cos call.
+                let sin = lookup(g, Node::Sin(a)).filter(|s| count.contains_key(s));
+                let cos = lookup(g, Node::Cos(a)).filter(|c| count.contains_key(c));
+                match (sin, cos) {
+                    (Some(s), Some(c)) => {
+                        let (sn, cn) = (format_ident!("s{}", s.0), format_ident!("c{}", c.0));
+                        stmts.extend(quote!(let (#sn, #cn) = (#arg).sin_cos();));
+                        names.insert(s, quote!(#sn));
+                        names.insert(c, quote!(#cn));
+                    }
+                    _ => {
+                        let (name, call) = if matches!(g.node(id), Node::Sin(_)) {
+                            (format_ident!("s{}", id.0), quote!(sin))
+                        } else {
+                            (format_ident!("c{}", id.0), quote!(cos))
+                        };
+                        stmts.extend(quote!(let #name = (#arg).#call();));
+                        names.insert(id, quote!(#name));
+                    }
+                }
+                lets += 1;
+            }
+            Node::Sin(_) | Node::Cos(_) => {}
+            _ if named(id) => {
+                let e = expr_top(g, id, &names);
+                let name = format_ident!("t{}", id.0);
+                stmts.extend(quote!(let #name = #e;));
+                names.insert(id, quote!(#name));
+                lets += 1;
+            }
+            _ => {}
+        }
+    }
+    let outputs = roots.iter().map(|&r| expr(g, r, &names)).collect();
+    Block {
+        stmts,
+        outputs,
+        lets,
+        params_used,
+    }
+}
+
+fn lookup(g: &Graph, node: Node) -> Option<Id> {
+    g.lookup(node)
+}
+
+/// A node as an operand: its name, a literal, or a parenthesised expression.
+fn expr(g: &Graph, id: Id, names: &HashMap<Id, TokenStream>) -> TokenStream {
+    if let Some(n) = names.get(&id) {
+        return n.clone();
+    }
+    match g.node(id) {
+        Node::Const(bits) => constant(f64::from_bits(bits)),
+        _ => {
+            let e = expr_top(g, id, names);
+            quote!((#e))
+        }
+    }
+}
+
+/// A node's defining expression (children as operands).
+fn expr_top(g: &Graph, id: Id, names: &HashMap<Id, TokenStream>) -> TokenStream {
+    let op = |c: Id| expr(g, c, names);
+    match g.node(id) {
+        Node::Const(bits) => constant(f64::from_bits(bits)),
+        Node::Var(_) | Node::Param(_) => names[&id].clone(),
+        Node::Add(a, b) => match (g.node(a), g.node(b)) {
+            (_, Node::Neg(y)) if !names.contains_key(&b) => {
+                let (x, y) = (op(a), op(y));
+                quote!(#x - #y)
+            }
+            (Node::Neg(x), _) if !names.contains_key(&a) => {
+                let (x, y) = (op(x), op(b));
+                quote!(#y - #x)
+            }
+            _ => {
+                let (x, y) = (op(a), op(b));
+                quote!(#x + #y)
+            }
+        },
+        Node::Mul(a, b) => {
+            let (x, y) = (op(a), op(b));
+            quote!(#x * #y)
+        }
+        Node::Neg(a) => {
+            let x = op(a);
+            quote!(-#x)
+        }
+        Node::Div(a, b) => {
+            let (x, y) = (op(a), op(b));
+            quote!(#x / #y)
+        }
+        Node::Powi(a, 2) if names.contains_key(&a) => {
+            let x = op(a);
+            quote!(#x * #x)
+        }
+        Node::Powi(a, k) => {
+            let x = op(a);
+            quote!(#x.powi(#k))
+        }
+        Node::Sin(a) => {
+            let x = op(a);
+            quote!(#x.sin())
+        }
+        Node::Cos(a) => {
+            let x = op(a);
+            quote!(#x.cos())
+        }
+        Node::Sqrt(a) => {
+            let x = op(a);
+            quote!(#x.sqrt())
+        }
+    }
+}
+
+/// An f64 literal; negative and non-finite values as expressions.
+fn constant(v: f64) -> TokenStream {
+    if v.is_nan() {
+        quote!(::core::f64::NAN)
+    } else if v.is_infinite() {
+        if v > 0.0 {
+            quote!(::core::f64::INFINITY)
+        } else {
+            quote!((-::core::f64::INFINITY))
+        }
+    } else if v < 0.0 {
+        let l = Literal::f64_suffixed(-v);
+        quote!((-#l))
+    } else {
+        let l = Literal::f64_suffixed(v);
+        quote!(#l)
+    }
+}

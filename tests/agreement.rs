@@ -1,0 +1,385 @@
+//! Generated solvers against the num-dual reference: 25 designs, n = 3..10,
+//! position and pose, revolute and prismatic, literal and field parameters;
+//! every quantity at 1,000 random configurations away from singular sets.
+
+// Repeated #[dh(revolute, ...)] trips a false positive of clippy (rust-clippy#13238).
+#![allow(clippy::duplicated_attributes)]
+
+use nullspace::{Discrepancy, PlanarArm, SVector, ToDhArm, compare_with_reference, minors};
+use proptest::prelude::*;
+use proptest::strategy::ValueTree;
+use proptest::test_runner::TestRunner;
+
+const CONFIGS: usize = 1000;
+
+#[derive(PlanarArm)]
+#[dh(revolute, a = 3.0)]
+#[dh(revolute, a = 2.5)]
+#[dh(revolute, a = 2.0)]
+struct Paper;
+
+#[derive(PlanarArm)]
+#[arm(task = position)]
+#[dh(revolute, a = l1)]
+#[dh(revolute, a = l2, theta = t2)]
+#[dh(revolute, a = l3, theta = -0.4)]
+struct PaperFields {
+    l1: f64,
+    l2: f64,
+    l3: f64,
+    t2: f64,
+}
+
+#[derive(PlanarArm)]
+#[dh(revolute, a = 1.0)]
+#[dh(prismatic, a = 0.8, theta = 0.5)]
+#[dh(revolute, a = 0.9)]
+struct Rpr;
+
+#[derive(PlanarArm)]
+#[dh(prismatic, a = base, theta = 0.3)]
+#[dh(revolute, a = 1.5, theta = 0.2)]
+#[dh(revolute, a = 1)]
+struct Prr {
+    base: f64,
+}
+
+#[derive(PlanarArm)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 0.9)]
+#[dh(revolute, a = 0.7)]
+#[dh(revolute, a = 0.5)]
+struct R4;
+
+#[derive(PlanarArm)]
+#[arm(task = pose)]
+#[dh(revolute, a = 1.2)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 0.8)]
+#[dh(revolute, a = 0.5)]
+struct Pose4;
+
+#[derive(PlanarArm)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 0.8, theta = -0.3)]
+#[dh(prismatic, a = ext, theta = 0.1)]
+#[dh(revolute, a = 0.6)]
+struct Rrpr {
+    ext: f64,
+}
+
+#[derive(PlanarArm)]
+#[arm(task = pose)]
+#[dh(revolute, a = 1.0)]
+#[dh(prismatic, a = 0.5, theta = 0.3)]
+#[dh(revolute, a = 0.8)]
+#[dh(revolute, a = 0.4)]
+struct PosePrismatic4;
+
+#[derive(PlanarArm)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 1.0)]
+struct R5;
+
+#[derive(PlanarArm)]
+#[arm(task = pose)]
+#[dh(revolute, a = 1.1)]
+#[dh(revolute, a = 0.9, theta = t)]
+#[dh(revolute, a = 0.8)]
+#[dh(revolute, a = 0.6)]
+#[dh(revolute, a = 0.3)]
+struct Pose5 {
+    t: f64,
+}
+
+#[derive(PlanarArm)]
+#[dh(revolute, a = 1.0)]
+#[dh(prismatic, a = 0.4, theta = 1.0)]
+#[dh(revolute, a = 0.7)]
+#[dh(prismatic, a = 0.3, theta = -0.5)]
+#[dh(revolute, a = 0.5)]
+struct Mixed5;
+
+#[derive(PlanarArm)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 0.9)]
+#[dh(revolute, a = 0.8)]
+#[dh(revolute, a = 0.7)]
+#[dh(revolute, a = 0.6)]
+#[dh(revolute, a = 0.5)]
+struct R6;
+
+#[derive(PlanarArm)]
+#[arm(task = pose)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 0.9)]
+#[dh(revolute, a = 0.8)]
+#[dh(revolute, a = 0.7)]
+#[dh(revolute, a = 0.6)]
+#[dh(revolute, a = 0.5)]
+struct Pose6;
+
+#[derive(PlanarArm)]
+#[dh(prismatic, a = 0.5)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 0.9)]
+#[dh(revolute, a = 0.8)]
+#[dh(revolute, a = 0.7)]
+#[dh(revolute, a = 0.6)]
+struct Prrrrr;
+
+#[derive(PlanarArm)]
+#[arm(task = pose)]
+#[dh(revolute, a = a1)]
+#[dh(prismatic, a = a2, theta = 0.7)]
+#[dh(revolute, a = a3)]
+#[dh(revolute, a = 0.7, theta = t4)]
+#[dh(revolute, a = 0.6)]
+#[dh(revolute, a = 0.2)]
+struct PoseFields6 {
+    a1: f64,
+    a2: f64,
+    a3: f64,
+    t4: f64,
+}
+
+#[derive(PlanarArm)]
+#[dh(revolute, a = 1)]
+#[dh(revolute, a = 1)]
+#[dh(revolute, a = 1)]
+#[dh(revolute, a = 1)]
+#[dh(revolute, a = 1)]
+#[dh(revolute, a = 1)]
+#[dh(revolute, a = 1)]
+struct R7;
+
+#[derive(PlanarArm)]
+#[arm(task = pose)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 0.9)]
+#[dh(prismatic, a = 0.4, theta = -0.6)]
+#[dh(revolute, a = 0.8)]
+#[dh(revolute, a = 0.7)]
+#[dh(prismatic, a = 0.3, theta = 0.9)]
+#[dh(revolute, a = 0.5)]
+struct PoseMixed7;
+
+#[derive(PlanarArm)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 0.95)]
+#[dh(revolute, a = 0.9)]
+#[dh(revolute, a = 0.85)]
+#[dh(revolute, a = 0.8)]
+#[dh(revolute, a = 0.75)]
+#[dh(revolute, a = 0.7)]
+#[dh(revolute, a = 0.65)]
+struct R8;
+
+#[derive(PlanarArm)]
+#[arm(task = pose)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 0.95)]
+#[dh(revolute, a = 0.9)]
+#[dh(revolute, a = 0.85)]
+#[dh(revolute, a = 0.8)]
+#[dh(revolute, a = 0.75)]
+#[dh(revolute, a = 0.7)]
+#[dh(revolute, a = 0.65)]
+struct Pose8;
+
+#[derive(PlanarArm)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 0.9)]
+#[dh(revolute, a = 0.8)]
+#[dh(revolute, a = 0.7)]
+#[dh(revolute, a = 0.6)]
+#[dh(revolute, a = 0.5)]
+#[dh(revolute, a = 0.4)]
+#[dh(revolute, a = 0.3)]
+#[dh(revolute, a = 0.2)]
+struct R9;
+
+#[derive(PlanarArm)]
+#[arm(task = pose)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 0.9)]
+#[dh(revolute, a = 0.8)]
+#[dh(revolute, a = 0.7)]
+#[dh(revolute, a = 0.6)]
+#[dh(revolute, a = 0.5)]
+#[dh(revolute, a = 0.4)]
+#[dh(revolute, a = 0.3)]
+#[dh(revolute, a = 0.2)]
+struct Pose9;
+
+#[derive(PlanarArm)]
+#[dh(revolute, a = 1)]
+#[dh(revolute, a = 1)]
+#[dh(revolute, a = 1)]
+#[dh(revolute, a = 1)]
+#[dh(revolute, a = 1)]
+#[dh(revolute, a = 1)]
+#[dh(revolute, a = 1)]
+#[dh(revolute, a = 1)]
+#[dh(revolute, a = 1)]
+#[dh(revolute, a = 1)]
+struct R10;
+
+#[derive(PlanarArm)]
+#[arm(task = pose)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 0.9)]
+#[dh(revolute, a = 0.8)]
+#[dh(revolute, a = 0.7)]
+#[dh(revolute, a = 0.6)]
+#[dh(revolute, a = 0.5)]
+#[dh(revolute, a = 0.4)]
+#[dh(revolute, a = 0.3)]
+#[dh(revolute, a = 0.2)]
+#[dh(revolute, a = 0.1)]
+struct Pose10;
+
+#[derive(PlanarArm)]
+#[dh(revolute, a = a1)]
+#[dh(prismatic, a = 0.5, theta = 0.4)]
+#[dh(revolute, a = a3, theta = t3)]
+#[dh(revolute, a = 0.7)]
+#[dh(prismatic, a = 0.3, theta = -1.2)]
+#[dh(revolute, a = 0.6)]
+#[dh(revolute, a = a7)]
+#[dh(revolute, a = 0.4)]
+#[dh(prismatic, a = 0.2, theta = 0.8)]
+#[dh(revolute, a = 0.3)]
+struct Mixed10 {
+    a1: f64,
+    a3: f64,
+    t3: f64,
+    a7: f64,
+}
+
+#[derive(PlanarArm)]
+#[arm(task = pose)]
+#[dh(revolute, a = 2.0)]
+#[dh(revolute, a = 1.0, theta = 1.5707963267948966)]
+#[dh(revolute, a = 0.5)]
+#[dh(revolute, a = 0.0)]
+struct PoseZeroLink;
+
+/// Random configurations away from singular sets: H/‖J‖^m and |det J_m|/‖J_m‖^m
+/// at least 1e-2, and Eq. 11's Z of moderate size.
+fn agreement<const N: usize, const M: usize, const R: usize, A>(name: &str, arm: &A) -> Discrepancy
+where
+    A: PlanarArm<N, M, R> + ToDhArm<N, M, R>,
+{
+    let reference = arm.to_dh_arm().unwrap();
+    let mut runner = TestRunner::deterministic();
+    let mut worst = Discrepancy::default();
+    let mut accepted = 0;
+    let mut tried = 0;
+    while accepted < CONFIGS {
+        tried += 1;
+        assert!(
+            tried < 50 * CONFIGS,
+            "{name}: too few regular configurations"
+        );
+        let raw = prop::array::uniform::<_, N>(-3.1f64..3.1)
+            .new_tree(&mut runner)
+            .unwrap()
+            .current();
+        let q = SVector::<f64, N>::from_fn(|k, _| match reference.joints()[k].kind {
+            nullspace::JointKind::Revolute => raw[k],
+            nullspace::JointKind::Prismatic => 0.3 + raw[k] / 6.0,
+        });
+        let j = reference.jacobian(&q);
+        let ratio = minors::det_jjt(&j).sqrt() / j.norm().powi(M as i32);
+        let jm = minors::det_jm(&j).abs() / j.fixed_view::<M, M>(0, 0).norm().powi(M as i32);
+        if ratio < 1e-2 || jm < 1e-2 || reference.null_basis(&q).norm() > 50.0 {
+            continue;
+        }
+        accepted += 1;
+        worst = worst.max(compare_with_reference(arm, &q).unwrap());
+    }
+    let ok = worst.fields().iter().all(|&(field, v)| {
+        let tol = if matches!(field, "manipulability_hessian" | "y") {
+            1e-9
+        } else {
+            1e-10
+        };
+        v <= tol
+    });
+    println!(
+        "{name:>16} n = {N:>2}, m = {M}: worst {:.1e} ({} configurations)",
+        worst.worst(),
+        accepted
+    );
+    assert!(ok, "{name}: {worst:#?}");
+    worst
+}
+
+#[test]
+fn generated_code_agrees_with_the_reference() {
+    let runs = [
+        agreement("Paper", &Paper),
+        agreement(
+            "PaperFields",
+            &PaperFields {
+                l1: 3.0,
+                l2: 2.5,
+                l3: 2.0,
+                t2: 0.3,
+            },
+        ),
+        agreement("Rpr", &Rpr),
+        agreement("Prr", &Prr { base: 0.7 }),
+        agreement("R4", &R4),
+        agreement("Pose4", &Pose4),
+        agreement("Rrpr", &Rrpr { ext: 0.5 }),
+        agreement("PosePrismatic4", &PosePrismatic4),
+        agreement("PoseZeroLink", &PoseZeroLink),
+        agreement("R5", &R5),
+        agreement("Pose5", &Pose5 { t: -0.7 }),
+        agreement("Mixed5", &Mixed5),
+        agreement("R6", &R6),
+        agreement("Pose6", &Pose6),
+        agreement("Prrrrr", &Prrrrr),
+        agreement(
+            "PoseFields6",
+            &PoseFields6 {
+                a1: 1.3,
+                a2: 0.4,
+                a3: 0.9,
+                t4: 0.25,
+            },
+        ),
+        agreement("R7", &R7),
+        agreement("PoseMixed7", &PoseMixed7),
+        agreement("R8", &R8),
+        agreement("Pose8", &Pose8),
+        agreement("R9", &R9),
+        agreement("Pose9", &Pose9),
+        agreement("R10", &R10),
+        agreement("Pose10", &Pose10),
+        agreement(
+            "Mixed10",
+            &Mixed10 {
+                a1: 1.2,
+                a3: 0.8,
+                t3: 0.2,
+                a7: 0.5,
+            },
+        ),
+    ];
+    let worst = runs
+        .into_iter()
+        .fold(Discrepancy::default(), Discrepancy::max);
+    println!(
+        "worst per quantity over {} designs × {CONFIGS} configurations:",
+        25
+    );
+    for (field, v) in worst.fields() {
+        println!("  {field:>24}: {v:.2e}");
+    }
+}
