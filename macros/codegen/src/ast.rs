@@ -64,7 +64,9 @@ impl<'a> Input<'a> {
         let task_span = arm.task.map_or_else(|| input.ident.span(), |(_, s)| s);
         let n = dh.len();
         let m = task.dim();
-        if n == 0 {
+        if fields.is_none() {
+            // an enum or union: already reported, and counting joints would only add noise
+        } else if n == 0 {
             cx.error_spanned_by(&input.ident, "#[derive(PlanarArm)] needs one #[dh(revolute | prismatic, a = ...)] attribute per joint, base to tip");
         } else if n <= m {
             let task_name = if task == Task::Position {
@@ -97,7 +99,9 @@ impl<'a> Input<'a> {
             cx.push(syn::Error::new(task_span, "a pose task needs at least one revolute joint: with prismatic joints only, the orientation never changes"));
         }
 
-        let shape_ok = n > m && n <= MAX_JOINTS;
+        // A fallback impl needs valid dimensions, and a struct it can name without generics.
+        let shape_ok =
+            n > m && n <= MAX_JOINTS && fields.is_some() && input.generics.params.is_empty();
         if let Err(e) = cx.check() {
             return Err((e, shape_ok.then_some(Shape { n, task })));
         }
@@ -144,6 +148,7 @@ fn joint<'a>(
 ) -> Option<JointSpec> {
     let kind = match d.kind {
         Some((k, _)) => Some(k),
+        None if d.reported => None,
         None => {
             cx.error_spanned_by(
                 d.original,
@@ -154,6 +159,7 @@ fn joint<'a>(
     };
     let a = match &d.a {
         Some(v) => resolve(cx, v, fields, params),
+        None if d.reported => None,
         None => {
             cx.error_spanned_by(
                 d.original,

@@ -26,6 +26,8 @@ pub struct DhAttr<'a> {
     pub a: Option<ValueAttr>,
     /// `theta = ...`.
     pub theta: Option<ValueAttr>,
+    /// Whether parsing it already reported an error (then nothing is "missing").
+    pub reported: bool,
 }
 
 /// The parsed `#[arm(...)]`.
@@ -72,7 +74,9 @@ pub fn parse_dh<'a>(cx: &Ctxt, attr: &'a Attribute) -> DhAttr<'a> {
         kind: None,
         a: None,
         theta: None,
+        reported: false,
     };
+    let before = cx.len();
     let result = attr.parse_nested_meta(|meta| {
         let Some(ident) = meta.path.get_ident().cloned() else {
             cx.error_spanned_by(&meta.path, "expected `revolute`, `prismatic`, `a = ...` or `theta = ...` in #[dh]");
@@ -121,6 +125,7 @@ pub fn parse_dh<'a>(cx: &Ctxt, attr: &'a Attribute) -> DhAttr<'a> {
     if let Err(e) = result {
         cx.push(e);
     }
+    out.reported = cx.len() > before;
     out
 }
 

@@ -18,6 +18,8 @@ pub struct Block {
     pub lets: usize,
     /// Which parameters the block reads.
     pub params_used: Vec<u16>,
+    /// Arithmetic operations and calls (one per reachable non-leaf node).
+    pub ops: usize,
 }
 
 /// How often each reachable node is used by its parents within the block.
@@ -108,11 +110,16 @@ pub fn block(g: &Graph, roots: &[Id]) -> Block {
         }
     }
     let outputs = roots.iter().map(|&r| expr(g, r, &names)).collect();
+    let ops = reachable
+        .iter()
+        .filter(|&&id| !matches!(g.node(id), Node::Const(_) | Node::Var(_) | Node::Param(_)))
+        .count();
     Block {
         stmts,
         outputs,
         lets,
         params_used,
+        ops,
     }
 }
 

@@ -15,6 +15,8 @@ use crate::sym::Id;
 pub struct Stats {
     /// `let` bindings in `evaluate`, the bundle.
     pub bundle_lets: usize,
+    /// Arithmetic operations and calls in the bundle.
+    pub bundle_ops: usize,
     /// Nodes in the model's graph.
     pub nodes: usize,
 }
@@ -56,7 +58,7 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
                     #value
                 }
             },
-            b.lets,
+            (b.lets, b.ops),
         )
     };
     let flat = |mat: &[Vec<Id>]| mat.iter().flatten().copied().collect::<Vec<Id>>();
@@ -143,7 +145,7 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
         .chain(flat(&model.hessian))
         .chain(flat(&model.null_basis))
         .collect();
-    let (evaluate, bundle_lets) = method(
+    let (evaluate, (bundle_lets, bundle_ops)) = method(
         quote!(evaluate),
         quote!(::nullspace::Evaluation<#n, #m, #r>),
         &bundle_roots,
@@ -197,6 +199,7 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
         tokens,
         Stats {
             bundle_lets,
+            bundle_ops,
             nodes: model.graph.len(),
         },
     )
@@ -220,8 +223,8 @@ fn to_dh_arm(input: &Input) -> TokenStream {
     let value = |v: Value| match v {
         Value::Const(c) => quote!(#c),
         Value::Param(k) => {
-            let (field, _) = input.param_fields[k as usize];
-            quote!(self.#field)
+            let (field, ty) = input.param_fields[k as usize];
+            quote_spanned!(ty.span()=> { let v: f64 = self.#field; v })
         }
     };
     let joints = spec.joints.iter().map(|j| {

@@ -1,0 +1,11 @@
+use nullspace::PlanarArm;
+
+#[derive(PlanarArm)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 1.0)]
+struct Arm<T> {
+    tag: T,
+}
+
+fn main() {}

@@ -1,0 +1,7 @@
+use nullspace::PlanarArm;
+
+#[derive(PlanarArm)]
+#[arm(task = position)]
+struct Arm;
+
+fn main() {}

@@ -1,0 +1,10 @@
+use nullspace::PlanarArm;
+
+#[derive(PlanarArm)]
+#[arm(task = pose)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 1.0)]
+struct Arm;
+
+fn main() {}

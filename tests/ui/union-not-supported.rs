@@ -1,0 +1,9 @@
+use nullspace::PlanarArm;
+
+#[derive(PlanarArm)]
+#[dh(revolute, a = 1.0)]
+union Arm {
+    a: f64,
+}
+
+fn main() {}

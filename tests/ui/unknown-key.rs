@@ -1,0 +1,9 @@
+use nullspace::PlanarArm;
+
+#[derive(PlanarArm)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, length = 1.0)]
+#[dh(revolute, a = 1.0)]
+struct Arm;
+
+fn main() {}

@@ -1,0 +1,11 @@
+use nullspace::PlanarArm;
+
+#[derive(PlanarArm)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = l2)]
+#[dh(revolute, a = 1.0)]
+struct Arm {
+    l2: f32,
+}
+
+fn main() {}
