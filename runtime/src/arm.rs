@@ -2,7 +2,7 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use crate::{DhArm, DhError, NullBasis, Optimality, minors};
+use crate::{DhArm, DhError, JointKind, NullBasis, Optimality, minors};
 
 /// Every kinematic quantity at one configuration, as returned by [`PlanarArm::evaluate`].
 ///
@@ -57,6 +57,9 @@ pub struct Evaluation<const N: usize, const M: usize, const R: usize> {
 /// assert!((j * z).norm() < 1e-12); // Eq. 3: J Z = 0
 /// ```
 pub trait PlanarArm<const N: usize, const M: usize, const R: usize> {
+    /// The kind of every joint, base to tip (revolute coordinates live on a circle).
+    fn joint_kinds(&self) -> [JointKind; N];
+
     /// Task coordinates f(θ) (Eq. 16 for the paper's arm).
     fn position(&self, q: &SVector<f64, N>) -> SVector<f64, M>;
 

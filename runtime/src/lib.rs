@@ -18,6 +18,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod analysis;
 mod arm;
 mod compare;
 mod dh;
@@ -26,6 +27,8 @@ pub mod linalg;
 pub mod minors;
 pub mod null_basis;
 mod optimality;
+#[cfg(feature = "plot")]
+pub mod plot;
 pub mod reference;
 mod safe;
 

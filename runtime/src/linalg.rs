@@ -93,3 +93,56 @@ pub fn symmetric_eigenvalues<const K: usize>(a: &SMatrix<f64, K, K>) -> SVector<
     e.as_mut_slice().sort_by(f64::total_cmp);
     e
 }
+
+/// Singular values of an R×C matrix (R ≤ C), descending, by one-sided Jacobi
+/// rotations on the rows: accurate to working precision even for tiny σ, which
+/// the eigenvalues of A Aᵀ are not.
+///
+/// # Example
+/// ```
+/// use nalgebra::SMatrix;
+/// let s = nullspace_runtime::linalg::singular_values(&SMatrix::<f64, 2, 3>::new(3.0, 0.0, 0.0, 0.0, 4.0, 0.0));
+/// assert!((s[0] - 4.0).abs() < 1e-12 && (s[1] - 3.0).abs() < 1e-12);
+/// ```
+pub fn singular_values<const R: usize, const C: usize>(a: &SMatrix<f64, R, C>) -> SVector<f64, R> {
+    let mut u = *a;
+    for _ in 0..60 {
+        let mut rotated = false;
+        for p in 0..R {
+            for q in p + 1..R {
+                let alpha = u.row(p).norm_squared();
+                let beta = u.row(q).norm_squared();
+                let gamma = u.row(p).dot(&u.row(q));
+                if gamma == 0.0 || gamma.abs() <= f64::EPSILON * (alpha * beta).sqrt() {
+                    continue;
+                }
+                rotated = true;
+                let zeta = (beta - alpha) / (2.0 * gamma);
+                let t = zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt());
+                let t = if zeta == 0.0 { 1.0 } else { t };
+                let c = 1.0 / (1.0 + t * t).sqrt();
+                let s = c * t;
+                for k in 0..C {
+                    let (x, y) = (u[(p, k)], u[(q, k)]);
+                    u[(p, k)] = c * x - s * y;
+                    u[(q, k)] = s * x + c * y;
+                }
+            }
+        }
+        if !rotated {
+            break;
+        }
+    }
+    let mut s = SVector::<f64, R>::from_fn(|i, _| u.row(i).norm());
+    s.as_mut_slice().sort_by(|x, y| y.total_cmp(x));
+    s
+}
+
+/// The minimum-norm solution of A x = b for a full-row-rank R×C matrix A (R ≤ C):
+/// x = Aᵀ (A Aᵀ)⁻¹ b. `None` where A Aᵀ is singular.
+pub fn min_norm_solve<const R: usize, const C: usize>(
+    a: &SMatrix<f64, R, C>,
+    b: &SVector<f64, R>,
+) -> Option<SVector<f64, C>> {
+    solve(&(a * a.transpose()), b).map(|w| a.transpose() * w)
+}

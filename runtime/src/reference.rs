@@ -90,6 +90,10 @@ impl<const N: usize, const M: usize, const R: usize> DhArm<N, M, R> {
 }
 
 impl<const N: usize, const M: usize, const R: usize> PlanarArm<N, M, R> for DhArm<N, M, R> {
+    fn joint_kinds(&self) -> [JointKind; N] {
+        self.joints().map(|j| j.kind)
+    }
+
     fn position(&self, q: &SVector<f64, N>) -> SVector<f64, M> {
         self.forward(q)
     }

@@ -177,10 +177,18 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
     );
 
     let to_dh = to_dh_arm(input);
+    let kinds = input.spec.joints.iter().map(|j| match j.kind {
+        JointKind::Revolute => quote!(::nullspace::JointKind::Revolute),
+        JointKind::Prismatic => quote!(::nullspace::JointKind::Prismatic),
+    });
     let tokens = quote! {
         #[automatically_derived]
         #[allow(clippy::all, clippy::pedantic, clippy::nursery, unused_parens)]
         impl ::nullspace::PlanarArm<#n, #m, #r> for #ident {
+            #[inline]
+            fn joint_kinds(&self) -> [::nullspace::JointKind; #n] {
+                [#(#kinds),*]
+            }
             #position
             #jacobian
             #task_hessians

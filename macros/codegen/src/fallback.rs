@@ -19,6 +19,7 @@ pub fn fallback(input: &DeriveInput, shape: &Shape) -> TokenStream {
         #[automatically_derived]
         #[allow(unused)]
         impl ::nullspace::PlanarArm<#n, #m, #r> for #ident {
+            fn joint_kinds(&self) -> [::nullspace::JointKind; #n] #body
             fn position(&self, #q) -> #na::SVector<f64, #m> #body
             fn jacobian(&self, #q) -> #na::SMatrix<f64, #m, #n> #body
             fn task_hessians(&self, #q) -> [#na::SMatrix<f64, #n, #n>; #m] #body

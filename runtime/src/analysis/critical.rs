@@ -1,0 +1,117 @@
+//! Critical points of H on a self-motion manifold (g = 0, Eq. 7), refined on the
+//! square system [f(θ) − x ; g(θ)] = 0 and classified by ZᵀBZ (Eq. 10).
+
+use nalgebra::SVector;
+
+use super::manifold::Manifold;
+use super::{AnalysisError, torus_distance, wrap};
+use crate::{Extremum, JointKind, NullBasis, Optimality, PlanarArm, SafeArm, Tolerances, linalg};
+
+/// One configuration of the MCL on a self-motion manifold.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CriticalPoint<const N: usize> {
+    /// θ, revolute coordinates wrapped to (−π, π].
+    pub theta: SVector<f64, N>,
+    /// H there.
+    pub h: f64,
+    /// ZᵀBZ with unit Z: d²H/dl² along the manifold.
+    pub curvature: f64,
+    /// What the curvature says.
+    pub kind: Extremum,
+    /// The largest H of all the maxima found.
+    pub global_max: bool,
+}
+
+/// g and the extended Jacobian with the unit basis at q.
+fn constraint<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
+    arm: &A,
+    q: &SVector<f64, N>,
+) -> Result<Optimality<N, M, 1>, AnalysisError> {
+    Ok(arm.try_optimality(q, NullBasis::Unit, &Tolerances::default())?)
+}
+
+/// Newton on [f(θ) − x ; g(θ)] = 0 with J_e = [J ; y] (the extended Jacobian).
+fn refine<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
+    arm: &A,
+    x: &SVector<f64, M>,
+    seed: &SVector<f64, N>,
+) -> Option<SVector<f64, N>> {
+    let mut q = *seed;
+    for _ in 0..30 {
+        let o = constraint(arm, &q).ok()?;
+        let mut r = SVector::<f64, N>::zeros();
+        r.fixed_view_mut::<M, 1>(0, 0)
+            .copy_from(&(x - arm.position(&q)));
+        r[M] = -o.g[0];
+        let je = o.extended_jacobian(&arm.jacobian(&q));
+        let dq = linalg::solve(&je, &r)?;
+        q += dq;
+        if dq.norm() < 1e-14 * (1.0 + q.norm()) {
+            break;
+        }
+    }
+    let o = constraint(arm, &q).ok()?;
+    let ok = (x - arm.position(&q)).norm() < 1e-11 * (1.0 + x.norm())
+        && o.g[0].abs() < 1e-10 * (1.0 + o.b.norm());
+    ok.then_some(q)
+}
+
+/// Every point of the traced manifolds where g = Zᵀ∇H changes sign, refined by
+/// Newton on the extended system and classified; sorted by H, largest first.
+///
+/// `rel_tol` decides degeneracy (see [`Optimality::extremum`]). Sign changes are
+/// read with the unit null basis, which keeps its orientation along the manifold.
+///
+/// # Errors
+/// [`AnalysisError::Eval`] if a manifold passes through a kinematic singularity
+/// where g is undefined.
+pub fn critical_points<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
+    arm: &A,
+    x: &SVector<f64, M>,
+    manifolds: &[Manifold<N>],
+    rel_tol: f64,
+) -> Result<Vec<CriticalPoint<N>>, AnalysisError> {
+    let revolute = arm.joint_kinds().map(|k| k == JointKind::Revolute);
+    let mut found: Vec<CriticalPoint<N>> = Vec::new();
+    for m in manifolds {
+        let mut pts = m.points.clone();
+        if m.stop == super::TraceStop::Closed {
+            pts.push(m.points[0]);
+        }
+        let gs: Vec<f64> = pts
+            .iter()
+            .map(|q| constraint(arm, q).map(|o| o.g[0]))
+            .collect::<Result<_, _>>()?;
+        for k in 0..pts.len().saturating_sub(1) {
+            if gs[k].signum() == gs[k + 1].signum() && gs[k] != 0.0 {
+                continue;
+            }
+            // secant guess between the two points, then Newton
+            let s = gs[k] / (gs[k] - gs[k + 1]);
+            let guess = pts[k] + (pts[k + 1] - pts[k]) * s;
+            let Some(q) = refine(arm, x, &guess) else {
+                continue;
+            };
+            let q = SVector::<f64, N>::from_fn(|i, _| if revolute[i] { wrap(q[i]) } else { q[i] });
+            if found
+                .iter()
+                .any(|c| torus_distance(&revolute, &c.theta, &q) < 1e-7)
+            {
+                continue;
+            }
+            let o = constraint(arm, &q)?;
+            found.push(CriticalPoint {
+                theta: q,
+                h: arm.manipulability(&q),
+                curvature: o.curvature[(0, 0)],
+                kind: o.extremum(rel_tol),
+                global_max: false,
+            });
+        }
+    }
+    found.sort_by(|a, b| b.h.total_cmp(&a.h));
+    if let Some(best) = found.iter_mut().find(|c| c.kind == Extremum::Maximum) {
+        best.global_max = true;
+    }
+    Ok(found)
+}

@@ -1,0 +1,89 @@
+//! Task trajectories x_d(t): the paper's circle (Eq. 18), straight lines, closures.
+
+use nalgebra::SVector;
+
+/// A desired task trajectory x_d(t) on [0, `duration`].
+pub trait Task<const M: usize> {
+    /// x_d(t).
+    fn position(&self, t: f64) -> SVector<f64, M>;
+    /// ẋ_d(t).
+    fn velocity(&self, t: f64) -> SVector<f64, M>;
+    /// The end time.
+    fn duration(&self) -> f64;
+}
+
+/// Eq. 18: x(t) = (−r cos 2πt + c, −r sin 2πt), one counter-clockwise turn in unit time,
+/// from (c − r, 0) through (c + r, 0) at t = 1/2.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::{Circle, Task};
+/// let c = Circle { r: 1.0, c: 3.0 };
+/// assert!((c.position(0.5)[0] - 4.0).abs() < 1e-12);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Circle {
+    /// Radius r.
+    pub r: f64,
+    /// x1-position c of the centre.
+    pub c: f64,
+}
+
+impl Task<2> for Circle {
+    fn position(&self, t: f64) -> SVector<f64, 2> {
+        let (s, co) = (std::f64::consts::TAU * t).sin_cos();
+        SVector::from([-self.r * co + self.c, -self.r * s])
+    }
+    fn velocity(&self, t: f64) -> SVector<f64, 2> {
+        let w = std::f64::consts::TAU;
+        let (s, co) = (w * t).sin_cos();
+        SVector::from([self.r * w * s, -self.r * w * co])
+    }
+    fn duration(&self) -> f64 {
+        1.0
+    }
+}
+
+/// A straight line from `from` to `to` at constant speed over `duration`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Line<const M: usize> {
+    /// Start.
+    pub from: SVector<f64, M>,
+    /// End.
+    pub to: SVector<f64, M>,
+    /// Time to travel it.
+    pub duration: f64,
+}
+
+impl<const M: usize> Task<M> for Line<M> {
+    fn position(&self, t: f64) -> SVector<f64, M> {
+        self.from + (self.to - self.from) * (t / self.duration)
+    }
+    fn velocity(&self, _t: f64) -> SVector<f64, M> {
+        (self.to - self.from) / self.duration
+    }
+    fn duration(&self) -> f64 {
+        self.duration
+    }
+}
+
+/// Any closure x_d(t); the velocity comes from a central difference (step 1e-6·duration).
+pub struct FnTask<F> {
+    /// x_d(t).
+    pub f: F,
+    /// The end time.
+    pub duration: f64,
+}
+
+impl<const M: usize, F: Fn(f64) -> SVector<f64, M>> Task<M> for FnTask<F> {
+    fn position(&self, t: f64) -> SVector<f64, M> {
+        (self.f)(t)
+    }
+    fn velocity(&self, t: f64) -> SVector<f64, M> {
+        let h = 1e-6 * self.duration.max(1e-300);
+        ((self.f)(t + h) - (self.f)(t - h)) / (2.0 * h)
+    }
+    fn duration(&self) -> f64 {
+        self.duration
+    }
+}

@@ -1,0 +1,374 @@
+//! Tracking a task with the extended Jacobian method or gradient projection,
+//! integrated by Dormand–Prince 5(4) with error control, stopping cleanly at singularities.
+
+use nalgebra::{SMatrix, SVector};
+
+use super::task::Task;
+use super::{AnalysisError, wrap};
+use crate::{JointKind, PlanarArm, linalg};
+
+/// The redundancy-resolution scheme.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Method {
+    /// J_e θ̇ = [ẋ_d + K e ; −K g] with J_e = [J ; y] (Eq. 13): stays on the MCL g = 0.
+    ExtendedJacobian {
+        /// K, the error feedback gain [1/s].
+        gain: f64,
+    },
+    /// θ̇ = J⁺(ẋ_d + K e) + k (I − J⁺J) ∇H: climbs H in the null space.
+    GradientProjection {
+        /// K, the task error gain [1/s].
+        gain: f64,
+        /// k, the null-space gradient gain.
+        k: f64,
+    },
+}
+
+/// How a tracking run ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Outcome {
+    /// The whole task was tracked.
+    Completed,
+    /// σ_min(J)/σ_max(J) fell below the threshold: J loses rank.
+    KinematicSingularity,
+    /// J has full rank but σ_min(J_e)/σ_max(J_e) fell below the threshold (Eq. 14).
+    AlgorithmicSingularity,
+    /// The step limit, or the smallest step, was reached first.
+    StepLimit,
+}
+
+/// Error control and stopping thresholds of [`track`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TrackOptions {
+    /// Relative tolerance of the local error.
+    pub rtol: f64,
+    /// Absolute tolerance of the local error [rad].
+    pub atol: f64,
+    /// Largest step [s] (also the sampling interval of the record).
+    pub max_step: f64,
+    /// Most accepted steps.
+    pub max_steps: usize,
+    /// Kinematic singularity below this σ_min(J)/σ_max(J).
+    pub kinematic: f64,
+    /// Algorithmic singularity below this σ_min(J_e)/σ_max(J_e), rows of J_e scaled to unit length.
+    pub algorithmic: f64,
+}
+
+impl Default for TrackOptions {
+    fn default() -> Self {
+        Self {
+            rtol: 1e-10,
+            atol: 1e-12,
+            max_step: 2e-3,
+            max_steps: 200_000,
+            kinematic: 1e-3,
+            algorithmic: 1e-3,
+        }
+    }
+}
+
+/// One accepted step of a run, with the margins to each kind of singularity.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample<const N: usize> {
+    /// Time.
+    pub t: f64,
+    /// θ(t).
+    pub theta: SVector<f64, N>,
+    /// σ_min(J)/σ_max(J).
+    pub sigma_j: f64,
+    /// σ_min(J_e)/σ_max(J_e), rows scaled (extended Jacobian runs; NaN otherwise).
+    pub sigma_je: f64,
+    /// H.
+    pub h: f64,
+    /// ‖f(θ) − x_d(t)‖.
+    pub error: f64,
+    /// g with the adjugate basis (0 on the MCL).
+    pub g: f64,
+}
+
+/// The record of a run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Tracking<const N: usize> {
+    /// How it ended.
+    pub outcome: Outcome,
+    /// The time reached.
+    pub t_end: f64,
+    /// θ at that time.
+    pub theta_end: SVector<f64, N>,
+    /// For a completed task that ends where it started (a cyclic task): whether the
+    /// joint path closed, |θ(end) − θ(0)| modulo 2π below 1e-6. `None` otherwise.
+    pub closed: Option<bool>,
+    /// Every accepted step.
+    pub samples: Vec<Sample<N>>,
+}
+
+/// The ratio σ_min/σ_max of a matrix with rows scaled to unit length.
+fn conditioning<const R: usize, const C: usize>(a: &SMatrix<f64, R, C>) -> f64 {
+    let mut s = *a;
+    for mut row in s.row_iter_mut() {
+        let n = row.norm();
+        if n > 0.0 {
+            row /= n;
+        }
+    }
+    let sv = linalg::singular_values(&s);
+    if sv[0] > 0.0 { sv[R - 1] / sv[0] } else { 0.0 }
+}
+
+struct Rates<const N: usize> {
+    dq: SVector<f64, N>,
+    sigma_j: f64,
+    sigma_je: f64,
+}
+
+fn rates<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
+    arm: &A,
+    task: &dyn Task<M>,
+    method: &Method,
+    t: f64,
+    q: &SVector<f64, N>,
+) -> Option<Rates<N>> {
+    let j = arm.jacobian(q);
+    let sv = linalg::singular_values(&j);
+    let sigma_j = if sv[0] > 0.0 { sv[M - 1] / sv[0] } else { 0.0 };
+    let e = task.position(t) - arm.position(q);
+    match *method {
+        Method::ExtendedJacobian { gain } => {
+            let (g, y) = arm.optimality_constraint(q);
+            let mut je = SMatrix::<f64, N, N>::zeros();
+            je.fixed_view_mut::<M, N>(0, 0).copy_from(&j);
+            je.fixed_view_mut::<1, N>(M, 0).copy_from(&y);
+            let mut rhs = SVector::<f64, N>::zeros();
+            rhs.fixed_view_mut::<M, 1>(0, 0)
+                .copy_from(&(task.velocity(t) + e * gain));
+            rhs[M] = -gain * g[0];
+            let sigma_je = conditioning(&je);
+            let dq = linalg::solve(&je, &rhs)?;
+            Some(Rates {
+                dq,
+                sigma_j,
+                sigma_je,
+            })
+        }
+        Method::GradientProjection { gain, k } => {
+            let v = task.velocity(t) + e * gain;
+            let jp = j.transpose()
+                * linalg::solve(&(j * j.transpose()), &SMatrix::<f64, M, M>::identity())?;
+            let grad = arm.manipulability_gradient(q);
+            let null = SMatrix::<f64, N, N>::identity() - jp * j;
+            let dq = jp * v + null * grad * k;
+            Some(Rates {
+                dq,
+                sigma_j,
+                sigma_je: f64::NAN,
+            })
+        }
+    }
+}
+
+// Dormand–Prince 5(4) tableau.
+const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+const A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
+];
+const B5: [f64; 7] = [
+    35.0 / 384.0,
+    0.0,
+    500.0 / 1113.0,
+    125.0 / 192.0,
+    -2187.0 / 6784.0,
+    11.0 / 84.0,
+    0.0,
+];
+const B4: [f64; 7] = [
+    5179.0 / 57600.0,
+    0.0,
+    7571.0 / 16695.0,
+    393.0 / 640.0,
+    -92097.0 / 339200.0,
+    187.0 / 2100.0,
+    1.0 / 40.0,
+];
+
+/// Tracks `task` from `start` with `method`: integrates θ̇ by Dormand–Prince 5(4)
+/// with local error control, and stops at the end, at a kinematic or algorithmic
+/// singularity (by the thresholds in `opts`), or at the step limit.
+///
+/// # Errors
+/// [`AnalysisError::NonFinite`] for a non-finite start, [`AnalysisError::InvalidOption`]
+/// for non-positive tolerances.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, SVector, analysis::{track, Circle, Method, Outcome, TrackOptions}};
+/// let arm = DhArm::paper();
+/// let run = track(&arm, &Circle { r: 0.2, c: 5.0 }, &Method::GradientProjection { gain: 10.0, k: 0.0 },
+///                 &SVector::from([-0.5, 0.6, 0.6]), &TrackOptions::default()).unwrap();
+/// # let _ = run;
+/// ```
+pub fn track<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
+    arm: &A,
+    task: &dyn Task<M>,
+    method: &Method,
+    start: &SVector<f64, N>,
+    opts: &TrackOptions,
+) -> Result<Tracking<N>, AnalysisError> {
+    if start.iter().any(|v| !v.is_finite()) {
+        return Err(AnalysisError::NonFinite {
+            what: "start configuration",
+        });
+    }
+    if !(opts.rtol > 0.0 && opts.atol > 0.0 && opts.max_step > 0.0 && task.duration() > 0.0) {
+        return Err(AnalysisError::InvalidOption(
+            "tolerances, max_step and the task duration must be positive".into(),
+        ));
+    }
+    let revolute = arm.joint_kinds().map(|k| k == JointKind::Revolute);
+    let t_end = task.duration();
+    let (mut t, mut q) = (0.0, *start);
+    let mut h = opts.max_step * 0.1;
+    let mut samples = Vec::new();
+    let record = |t: f64, q: &SVector<f64, N>, r: &Rates<N>, samples: &mut Vec<Sample<N>>| {
+        samples.push(Sample {
+            t,
+            theta: *q,
+            sigma_j: r.sigma_j,
+            sigma_je: r.sigma_je,
+            h: arm.manipulability(q),
+            error: (task.position(t) - arm.position(q)).norm(),
+            g: arm.optimality_constraint(q).0[0],
+        });
+    };
+    let stop = |r: &Rates<N>| -> Option<Outcome> {
+        if r.sigma_j < opts.kinematic {
+            Some(Outcome::KinematicSingularity)
+        } else if r.sigma_je < opts.algorithmic {
+            Some(Outcome::AlgorithmicSingularity)
+        } else {
+            None
+        }
+    };
+    let finish = |outcome, t, q: SVector<f64, N>, samples| {
+        let closed = (outcome == Outcome::Completed
+            && (task.position(t_end) - task.position(0.0)).norm() < 1e-9)
+            .then(|| {
+                (0..N).all(|k| {
+                    let d = q[k] - start[k];
+                    (if revolute[k] { wrap(d) } else { d }).abs() < 1e-6
+                })
+            });
+        Ok(Tracking {
+            outcome,
+            t_end: t,
+            theta_end: q,
+            closed,
+            samples,
+        })
+    };
+    let Some(mut k1) = rates(arm, task, method, t, &q) else {
+        return finish(Outcome::AlgorithmicSingularity, t, q, samples);
+    };
+    record(t, &q, &k1, &mut samples);
+    if let Some(o) = stop(&k1) {
+        return finish(o, t, q, samples);
+    }
+    for _ in 0..opts.max_steps {
+        if t >= t_end {
+            return finish(Outcome::Completed, t, q, samples);
+        }
+        h = h.min(opts.max_step).min(t_end - t);
+        let mut k = [k1.dq; 7];
+        let mut failed = false;
+        for s in 1..7 {
+            let mut qs = q;
+            for (p, kp) in k.iter().enumerate().take(s) {
+                qs += kp * (A[s][p] * h);
+            }
+            match rates(arm, task, method, t + C[s] * h, &qs) {
+                Some(r) if r.dq.iter().all(|v| v.is_finite()) => k[s] = r.dq,
+                _ => {
+                    failed = true;
+                    break;
+                }
+            }
+        }
+        let (q5, err) = if failed {
+            (q, f64::INFINITY)
+        } else {
+            let q5 = q
+                + (0..7).fold(SVector::<f64, N>::zeros(), |acc, s| {
+                    acc + k[s] * (B5[s] * h)
+                });
+            let q4 = q
+                + (0..7).fold(SVector::<f64, N>::zeros(), |acc, s| {
+                    acc + k[s] * (B4[s] * h)
+                });
+            let err = (0..N)
+                .map(|i| {
+                    ((q5[i] - q4[i]) / (opts.atol + opts.rtol * q5[i].abs().max(q[i].abs())))
+                        .powi(2)
+                })
+                .sum::<f64>()
+                / N as f64;
+            (q5, err.sqrt())
+        };
+        if err <= 1.0 {
+            t += h;
+            q = q5;
+            let Some(r) = rates(arm, task, method, t, &q) else {
+                return finish(Outcome::AlgorithmicSingularity, t, q, samples);
+            };
+            record(t, &q, &r, &mut samples);
+            if let Some(o) = stop(&r) {
+                return finish(o, t, q, samples);
+            }
+            k1 = r;
+        }
+        let factor = if err == 0.0 {
+            5.0
+        } else {
+            (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+        };
+        h *= factor;
+        if h < 1e-12 * t_end {
+            // The solution runs away faster than any step can follow: a singularity
+            // the thresholds did not catch yet; classify by the last margins.
+            let o = if k1.sigma_j < 10.0 * opts.kinematic {
+                Outcome::KinematicSingularity
+            } else if k1.sigma_je.is_finite() {
+                Outcome::AlgorithmicSingularity
+            } else {
+                Outcome::StepLimit
+            };
+            return finish(o, t, q, samples);
+        }
+    }
+    finish(Outcome::StepLimit, t, q, samples)
+}

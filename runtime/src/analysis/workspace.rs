@@ -1,0 +1,148 @@
+//! The paper's conclusion: the invertible workspace of a start, and the two-stage
+//! method (start from the global maximum of H, then track with the extended Jacobian).
+
+use nalgebra::SVector;
+
+use super::AnalysisError;
+use super::critical::{CriticalPoint, critical_points};
+use super::manifold::{TraceOptions, components, torus_seeds};
+use super::task::{FnTask, Task};
+use super::track::{Method, Outcome, TrackOptions, Tracking, track};
+use crate::PlanarArm;
+
+/// Why a radial sweep of the MCL branch ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum RadialStop {
+    /// An algorithmic singularity (Eq. 14): the branch turns back in |x|.
+    Algorithmic,
+    /// A kinematic singularity: the edge of the workspace, or an interior singular circle.
+    Kinematic,
+    /// The sweep reached its end (the base, inward) without a singularity.
+    End,
+    /// The integrator's limits were reached first.
+    Limit,
+}
+
+/// The interval of |x| that the MCL branch through a start covers before a
+/// singularity, for a position task: by rotational symmetry of planar arms, the
+/// extended Jacobian method from that start tracks any path whose |x| stays inside.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InvertibleWorkspace {
+    /// Smallest |x| reached moving inward, and why it stopped.
+    pub inner: (f64, RadialStop),
+    /// Largest |x| reached moving outward, and why it stopped.
+    pub outer: (f64, RadialStop),
+}
+
+impl InvertibleWorkspace {
+    /// Whether every |x| in [lo, hi] is covered.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::analysis::{InvertibleWorkspace, RadialStop};
+    /// let w = InvertibleWorkspace { inner: (1.5, RadialStop::Kinematic), outer: (7.0, RadialStop::Kinematic) };
+    /// assert!(w.covers(2.0, 4.0) && !w.covers(1.0, 4.0));
+    /// ```
+    pub fn covers(&self, lo: f64, hi: f64) -> bool {
+        self.inner.0 <= lo && hi <= self.outer.0
+    }
+}
+
+fn radial_stop(o: Outcome) -> RadialStop {
+    match o {
+        Outcome::Completed => RadialStop::End,
+        Outcome::KinematicSingularity => RadialStop::Kinematic,
+        Outcome::AlgorithmicSingularity => RadialStop::Algorithmic,
+        Outcome::StepLimit => RadialStop::Limit,
+    }
+}
+
+/// Sweeps |x| inward to the base and outward past the reach from `start` (a point of
+/// the MCL) with the extended Jacobian method, and reports where each sweep stopped.
+///
+/// `reach` bounds |f(θ)| from above (for revolute arms, the sum of the link lengths).
+///
+/// # Errors
+/// [`AnalysisError::NonFinite`] or [`AnalysisError::InvalidOption`] for bad inputs.
+pub fn invertible_workspace<const N: usize, A: PlanarArm<N, 2, 1>>(
+    arm: &A,
+    start: &SVector<f64, N>,
+    reach: f64,
+    opts: &TrackOptions,
+) -> Result<InvertibleWorkspace, AnalysisError> {
+    if !reach.is_finite() || reach <= 0.0 {
+        return Err(AnalysisError::InvalidOption(format!(
+            "reach must be positive and finite, not {reach}"
+        )));
+    }
+    let x0 = arm.position(start);
+    let rho0 = x0.norm();
+    if rho0 == 0.0 {
+        return Err(AnalysisError::InvalidOption(
+            "the start sits on the base: |x| has no direction".into(),
+        ));
+    }
+    let dir = x0 / rho0;
+    let method = Method::ExtendedJacobian { gain: 10.0 };
+    let sweep = |to: f64| -> Result<(f64, RadialStop), AnalysisError> {
+        let task = FnTask {
+            f: move |t: f64| dir * (rho0 + (to - rho0) * t),
+            duration: 1.0,
+        };
+        let run = track(
+            arm,
+            &task,
+            &method,
+            start,
+            &TrackOptions {
+                max_step: 1e-3,
+                ..*opts
+            },
+        )?;
+        Ok((
+            arm.position(&run.theta_end).norm(),
+            radial_stop(run.outcome),
+        ))
+    };
+    Ok(InvertibleWorkspace {
+        inner: sweep(0.0)?,
+        outer: sweep(1.5 * reach)?,
+    })
+}
+
+/// The two-stage method for a 3-joint position arm: the critical points of H on the
+/// self-motion manifold of x_d(0), then a run of the extended Jacobian method from the
+/// global maximum.
+///
+/// # Errors
+/// [`AnalysisError::Unreachable`] if x_d(0) is out of reach; [`AnalysisError::InvalidOption`]
+/// if the manifold has no maximum of H.
+pub fn two_stage<A: PlanarArm<3, 2, 1>>(
+    arm: &A,
+    task: &dyn Task<2>,
+    gain: f64,
+    opts: &TrackOptions,
+) -> Result<(CriticalPoint<3>, Tracking<3>), AnalysisError> {
+    let x0 = task.position(0.0);
+    let seeds = torus_seeds(arm, &x0, 96);
+    if seeds.is_empty() {
+        return Err(AnalysisError::Unreachable {
+            x: x0[0],
+            y: x0[1],
+            residual: f64::NAN,
+        });
+    }
+    let manifolds = components(arm, &seeds, &x0, &TraceOptions::default())?;
+    let points = critical_points(arm, &x0, &manifolds, 1e-9)?;
+    let best = points.into_iter().find(|c| c.global_max).ok_or_else(|| {
+        AnalysisError::InvalidOption("the initial self-motion manifold has no maximum of H".into())
+    })?;
+    let run = track(
+        arm,
+        task,
+        &Method::ExtendedJacobian { gain },
+        &best.theta,
+        opts,
+    )?;
+    Ok((best, run))
+}
