@@ -66,7 +66,7 @@ fn figures(
         CurveSet, Marker, TorusFigure, TrajectoryPanel, write_task_paths, write_trajectories,
     };
     use plotters::style::RGBColor;
-    let (blue, red, green, black) = (
+    let (blue, red, green, black): (RGBColor, RGBColor, RGBColor, RGBColor) = (
         RGBColor(31, 119, 180),
         RGBColor(214, 39, 40),
         RGBColor(44, 160, 44),

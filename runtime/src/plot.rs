@@ -225,7 +225,7 @@ impl TorusFigure<'_> {
                     chart.draw_series(LineSeries::new(pts, style))
                 }
                 .map_err(draw_err)?;
-                if first {
+                if first && !set.label.is_empty() {
                     let color = set.color;
                     series.label(set.label.as_str()).legend(move |(x, y)| {
                         PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
