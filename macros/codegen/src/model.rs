@@ -184,14 +184,17 @@ impl Model {
         let grad_d: Vec<Id> = (0..n).map(|k| g.diff(det_gram, k as u16)).collect();
         let hess_d = symmetric(n, |k, l| g.diff(grad_d[k], l as u16));
 
+        // one division, shared: 1/(2H)
         let two = g.constant(2.0);
+        let one = g.constant(1.0);
         let two_h = g.mul(two, manipulability);
-        let gradient: Vec<Id> = grad_d.iter().map(|&d| g.div(d, two_h)).collect();
+        let inv = g.div(one, two_h);
+        let gradient: Vec<Id> = grad_d.iter().map(|&d| g.mul(d, inv)).collect();
         let hessian = symmetric(n, |k, l| {
             let gg = g.mul(gradient[k], gradient[l]);
             let two_gg = g.mul(two, gg);
             let num = g.sub(hess_d[k][l], two_gg);
-            g.div(num, two_h)
+            g.mul(num, inv)
         });
 
         // Null bases: the adjugate columns, then Eq. 11 = adjugate / det J_m.

@@ -164,6 +164,12 @@ impl Graph {
             let c = self.constant(ca + cb);
             return self.mul(c, xa);
         }
+        // factor a common constant: c·x + c·y = c·(x + y)
+        if ca == cb && ca != 1.0 {
+            let s = self.add(xa, xb);
+            let c = self.constant(ca);
+            return self.mul(c, s);
+        }
         let (a, b) = if a <= b { (a, b) } else { (b, a) };
         self.intern(Node::Add(a, b))
     }
@@ -229,6 +235,15 @@ impl Graph {
             (_, Node::Neg(y)) => {
                 let p = self.mul(a, y);
                 self.neg(p)
+            }
+            // (c·x)·y = c·(x·y): constants outermost, where they fold together
+            (Node::Mul(c, x), _) if self.as_const(c).is_some() && self.as_const(b).is_none() => {
+                let p = self.mul(x, b);
+                self.mul(c, p)
+            }
+            (_, Node::Mul(c, y)) if self.as_const(c).is_some() && self.as_const(a).is_none() => {
+                let p = self.mul(a, y);
+                self.mul(c, p)
             }
             // x·x = x²
             _ if a == b => self.powi(a, 2),

@@ -1,0 +1,217 @@
+//! Generated solvers against the num-dual reference and the trig floor, per n:
+//! the bundle (`evaluate`), single methods, and n `sin_cos` calls on black-boxed inputs.
+//!
+//! Run: `cargo bench --bench kinematics`; ratios: `python3 benches/report.py`.
+#![allow(clippy::duplicated_attributes)] // repeated #[dh] (rust-clippy#13238)
+
+use std::hint::black_box;
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use nullspace::{DhArm, PlanarArm, SVector, ToDhArm};
+
+#[derive(PlanarArm)]
+#[arm(task = position)]
+#[dh(revolute, a = 3.00)]
+#[dh(revolute, a = 2.50)]
+#[dh(revolute, a = 2.00)]
+struct Position3;
+
+#[derive(PlanarArm)]
+#[arm(task = position)]
+#[dh(revolute, a = 1.00)]
+#[dh(revolute, a = 0.95)]
+#[dh(revolute, a = 0.90)]
+#[dh(revolute, a = 0.85)]
+struct Position4;
+
+#[derive(PlanarArm)]
+#[arm(task = position)]
+#[dh(revolute, a = 1.00)]
+#[dh(revolute, a = 0.95)]
+#[dh(revolute, a = 0.90)]
+#[dh(revolute, a = 0.85)]
+#[dh(revolute, a = 0.80)]
+#[dh(revolute, a = 0.75)]
+struct Position6;
+
+#[derive(PlanarArm)]
+#[arm(task = position)]
+#[dh(revolute, a = 1.00)]
+#[dh(revolute, a = 0.95)]
+#[dh(revolute, a = 0.90)]
+#[dh(revolute, a = 0.85)]
+#[dh(revolute, a = 0.80)]
+#[dh(revolute, a = 0.75)]
+#[dh(revolute, a = 0.70)]
+struct Position7;
+
+#[derive(PlanarArm)]
+#[arm(task = position)]
+#[dh(revolute, a = 1.00)]
+#[dh(revolute, a = 0.95)]
+#[dh(revolute, a = 0.90)]
+#[dh(revolute, a = 0.85)]
+#[dh(revolute, a = 0.80)]
+#[dh(revolute, a = 0.75)]
+#[dh(revolute, a = 0.70)]
+#[dh(revolute, a = 0.65)]
+struct Position8;
+
+#[derive(PlanarArm)]
+#[arm(task = position)]
+#[dh(revolute, a = 1.00)]
+#[dh(revolute, a = 0.95)]
+#[dh(revolute, a = 0.90)]
+#[dh(revolute, a = 0.85)]
+#[dh(revolute, a = 0.80)]
+#[dh(revolute, a = 0.75)]
+#[dh(revolute, a = 0.70)]
+#[dh(revolute, a = 0.65)]
+#[dh(revolute, a = 0.60)]
+#[dh(revolute, a = 0.55)]
+struct Position10;
+
+#[derive(PlanarArm)]
+#[arm(task = position)]
+#[dh(revolute, a = 1.00)]
+#[dh(revolute, a = 0.95)]
+#[dh(revolute, a = 0.90)]
+#[dh(revolute, a = 0.85)]
+#[dh(revolute, a = 0.80)]
+#[dh(revolute, a = 0.75)]
+#[dh(revolute, a = 0.70)]
+#[dh(revolute, a = 0.65)]
+#[dh(revolute, a = 0.60)]
+#[dh(revolute, a = 0.55)]
+#[dh(revolute, a = 0.50)]
+#[dh(revolute, a = 0.45)]
+struct Position12;
+
+#[derive(PlanarArm)]
+#[arm(task = pose)]
+#[dh(revolute, a = 1.00)]
+#[dh(revolute, a = 0.95)]
+#[dh(revolute, a = 0.90)]
+#[dh(revolute, a = 0.85)]
+struct Pose4;
+
+#[derive(PlanarArm)]
+#[arm(task = pose)]
+#[dh(revolute, a = 1.00)]
+#[dh(revolute, a = 0.95)]
+#[dh(revolute, a = 0.90)]
+#[dh(revolute, a = 0.85)]
+#[dh(revolute, a = 0.80)]
+#[dh(revolute, a = 0.75)]
+struct Pose6;
+
+#[derive(PlanarArm)]
+#[arm(task = pose)]
+#[dh(revolute, a = 1.00)]
+#[dh(revolute, a = 0.95)]
+#[dh(revolute, a = 0.90)]
+#[dh(revolute, a = 0.85)]
+#[dh(revolute, a = 0.80)]
+#[dh(revolute, a = 0.75)]
+#[dh(revolute, a = 0.70)]
+struct Pose7;
+
+#[derive(PlanarArm)]
+#[arm(task = pose)]
+#[dh(revolute, a = 1.00)]
+#[dh(revolute, a = 0.95)]
+#[dh(revolute, a = 0.90)]
+#[dh(revolute, a = 0.85)]
+#[dh(revolute, a = 0.80)]
+#[dh(revolute, a = 0.75)]
+#[dh(revolute, a = 0.70)]
+#[dh(revolute, a = 0.65)]
+struct Pose8;
+
+#[derive(PlanarArm)]
+#[arm(task = pose)]
+#[dh(revolute, a = 1.00)]
+#[dh(revolute, a = 0.95)]
+#[dh(revolute, a = 0.90)]
+#[dh(revolute, a = 0.85)]
+#[dh(revolute, a = 0.80)]
+#[dh(revolute, a = 0.75)]
+#[dh(revolute, a = 0.70)]
+#[dh(revolute, a = 0.65)]
+#[dh(revolute, a = 0.60)]
+#[dh(revolute, a = 0.55)]
+struct Pose10;
+
+#[derive(PlanarArm)]
+#[arm(task = pose)]
+#[dh(revolute, a = 1.00)]
+#[dh(revolute, a = 0.95)]
+#[dh(revolute, a = 0.90)]
+#[dh(revolute, a = 0.85)]
+#[dh(revolute, a = 0.80)]
+#[dh(revolute, a = 0.75)]
+#[dh(revolute, a = 0.70)]
+#[dh(revolute, a = 0.65)]
+#[dh(revolute, a = 0.60)]
+#[dh(revolute, a = 0.55)]
+#[dh(revolute, a = 0.50)]
+#[dh(revolute, a = 0.45)]
+struct Pose12;
+
+/// A configuration away from singularities.
+fn config<const N: usize>() -> SVector<f64, N> {
+    SVector::from_fn(|k, _| 0.3 + 0.45 * k as f64)
+}
+
+fn bench_arm<const N: usize, const M: usize, const R: usize, A>(c: &mut Criterion, name: &str, arm: &A)
+where
+    A: PlanarArm<N, M, R> + ToDhArm<N, M, R>,
+{
+    let reference: DhArm<N, M, R> = arm.to_dh_arm().unwrap();
+    let q = config::<N>();
+    let mut g = c.benchmark_group(name);
+    g.bench_function(BenchmarkId::new("generated_bundle", N), |b| b.iter(|| black_box(arm).evaluate(black_box(&q))));
+    g.bench_function(BenchmarkId::new("generated_jacobian", N), |b| b.iter(|| black_box(arm).jacobian(black_box(&q))));
+    g.bench_function(BenchmarkId::new("generated_manipulability_hessian", N), |b| {
+        b.iter(|| black_box(arm).manipulability_hessian(black_box(&q)))
+    });
+    g.bench_function(BenchmarkId::new("generated_optimality_constraint", N), |b| {
+        b.iter(|| black_box(arm).optimality_constraint(black_box(&q)))
+    });
+    g.bench_function(BenchmarkId::new("reference_bundle", N), |b| b.iter(|| black_box(&reference).evaluate(black_box(&q))));
+    g.bench_function(BenchmarkId::new("trig_floor", N), |b| {
+        b.iter(|| {
+            let q = black_box(q);
+            let mut acc = 0.0;
+            for k in 0..N {
+                let (s, c) = q[k].sin_cos();
+                acc += s + c;
+            }
+            acc
+        })
+    });
+    g.finish();
+}
+
+fn kinematics(c: &mut Criterion) {
+    bench_arm::<3, 2, 1, _>(c, "position_3", &Position3);
+    bench_arm::<4, 2, 2, _>(c, "position_4", &Position4);
+    bench_arm::<6, 2, 4, _>(c, "position_6", &Position6);
+    bench_arm::<7, 2, 5, _>(c, "position_7", &Position7);
+    bench_arm::<8, 2, 6, _>(c, "position_8", &Position8);
+    bench_arm::<10, 2, 8, _>(c, "position_10", &Position10);
+    bench_arm::<12, 2, 10, _>(c, "position_12", &Position12);
+    bench_arm::<4, 3, 1, _>(c, "pose_4", &Pose4);
+    bench_arm::<6, 3, 3, _>(c, "pose_6", &Pose6);
+    bench_arm::<7, 3, 4, _>(c, "pose_7", &Pose7);
+    bench_arm::<8, 3, 5, _>(c, "pose_8", &Pose8);
+    bench_arm::<10, 3, 7, _>(c, "pose_10", &Pose10);
+    bench_arm::<12, 3, 9, _>(c, "pose_12", &Pose12);
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(30).warm_up_time(std::time::Duration::from_millis(300)).measurement_time(std::time::Duration::from_millis(800));
+    targets = kinematics
+}
+criterion_main!(benches);
