@@ -163,22 +163,33 @@ fn config<const N: usize>() -> SVector<f64, N> {
     SVector::from_fn(|k, _| 0.3 + 0.45 * k as f64)
 }
 
-fn bench_arm<const N: usize, const M: usize, const R: usize, A>(c: &mut Criterion, name: &str, arm: &A)
-where
+fn bench_arm<const N: usize, const M: usize, const R: usize, A>(
+    c: &mut Criterion,
+    name: &str,
+    arm: &A,
+) where
     A: PlanarArm<N, M, R> + ToDhArm<N, M, R>,
 {
     let reference: DhArm<N, M, R> = arm.to_dh_arm().unwrap();
     let q = config::<N>();
     let mut g = c.benchmark_group(name);
-    g.bench_function(BenchmarkId::new("generated_bundle", N), |b| b.iter(|| black_box(arm).evaluate(black_box(&q))));
-    g.bench_function(BenchmarkId::new("generated_jacobian", N), |b| b.iter(|| black_box(arm).jacobian(black_box(&q))));
-    g.bench_function(BenchmarkId::new("generated_manipulability_hessian", N), |b| {
-        b.iter(|| black_box(arm).manipulability_hessian(black_box(&q)))
+    g.bench_function(BenchmarkId::new("generated_bundle", N), |b| {
+        b.iter(|| black_box(arm).evaluate(black_box(&q)))
     });
-    g.bench_function(BenchmarkId::new("generated_optimality_constraint", N), |b| {
-        b.iter(|| black_box(arm).optimality_constraint(black_box(&q)))
+    g.bench_function(BenchmarkId::new("generated_jacobian", N), |b| {
+        b.iter(|| black_box(arm).jacobian(black_box(&q)))
     });
-    g.bench_function(BenchmarkId::new("reference_bundle", N), |b| b.iter(|| black_box(&reference).evaluate(black_box(&q))));
+    g.bench_function(
+        BenchmarkId::new("generated_manipulability_hessian", N),
+        |b| b.iter(|| black_box(arm).manipulability_hessian(black_box(&q))),
+    );
+    g.bench_function(
+        BenchmarkId::new("generated_optimality_constraint", N),
+        |b| b.iter(|| black_box(arm).optimality_constraint(black_box(&q))),
+    );
+    g.bench_function(BenchmarkId::new("reference_bundle", N), |b| {
+        b.iter(|| black_box(&reference).evaluate(black_box(&q)))
+    });
     g.bench_function(BenchmarkId::new("trig_floor", N), |b| {
         b.iter(|| {
             let q = black_box(q);

@@ -20,7 +20,9 @@ pub use manifold::{Manifold, TraceOptions, TraceStop, components, torus_seeds, t
 pub use maps::{Curve, MapOptions, Slice, TorusMap, algorithmic_singular_points};
 pub use newton::{NewtonOptions, project};
 pub use task::{Circle, FnTask, Line, Task};
-pub use track::{Method, Outcome, Sample, TrackOptions, Tracking, track};
+pub use track::{
+    Method, Outcome, Sample, TrackOptions, Tracking, extended_jacobian_velocity, track,
+};
 pub use workspace::{InvertibleWorkspace, RadialStop, invertible_workspace, two_stage};
 
 /// Wraps an angle to (−π, π].
