@@ -373,6 +373,30 @@ fn main() {
             })).collect::<Vec<_>>(),
             "sfs_fraction": map.sfs_fraction(),
             "algorithmic_singular_points": alg.iter().map(|&(a, b)| [a, b]).collect::<Vec<_>>(),
+            // what produced these numbers, so a result file can be traced and reproduced
+            "meta": {
+                "crate_version": env!("CARGO_PKG_VERSION"),
+                "design": {"task": "position", "joints": [
+                    {"kind": "revolute", "a": 3.0, "theta": 0.0},
+                    {"kind": "revolute", "a": 2.5, "theta": 0.0},
+                    {"kind": "revolute", "a": 2.0, "theta": 0.0},
+                ]},
+                "task": {"circle": {"r": task.r, "c": task.c}, "x0": [x0[0], x0[1]]},
+                "options": {
+                    "torus_seed_grid": 96,
+                    "map_grid": map.grid,
+                    "classification_rel_tol": 1e-9,
+                    "extended_jacobian_gain": 10.0,
+                    "gradient_projection": {"gain": 10.0, "k": 1.0},
+                    "track": {"rtol": opts.rtol, "atol": opts.atol, "max_step": opts.max_step, "max_steps": opts.max_steps},
+                },
+                "thresholds": {
+                    "kinematic_sigma_ratio": opts.kinematic,
+                    "algorithmic_sigma_ratio": opts.algorithmic,
+                    "map_kinematic_ratio": MapOptions::default().kinematic,
+                    "safe_layer": {"kinematic": nullspace::Tolerances::default().kinematic, "minor": nullspace::Tolerances::default().minor},
+                },
+            },
         });
         let tmp = format!("{path}.tmp");
         std::fs::write(&tmp, serde_json::to_string_pretty(&doc).unwrap())
