@@ -303,7 +303,7 @@ where
         worst = worst.max(compare_with_reference(arm, &q).unwrap());
     }
     let ok = worst.fields().iter().all(|&(field, v)| {
-        let tol = if matches!(field, "manipulability_hessian" | "y") {
+        let tol = if matches!(field, "manipulability_hessian" | "y" | "adjugate_curvature") {
             1e-9
         } else {
             1e-10

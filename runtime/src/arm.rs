@@ -107,6 +107,13 @@ pub trait PlanarArm<const N: usize, const M: usize, const R: usize> {
         (o.g, o.y)
     }
 
+    /// Z_adjᵀ B Z_adj (r×r) with B = ∇²H − Σ λ_i ∇²F_i (Eq. 10, sign corrected) and
+    /// the adjugate basis. Its definiteness is that of ZᵀBZ in any basis; for R = 1,
+    /// dividing by D gives d²H/dl² (unit Z). Not finite where D = 0.
+    fn adjugate_curvature(&self, q: &SVector<f64, N>) -> SMatrix<f64, R, R> {
+        Optimality::new(&self.evaluate(q), NullBasis::Adjugate).curvature
+    }
+
     /// All of the above at one configuration. Generated code shares every
     /// subexpression between the quantities; the default calls each method.
     fn evaluate(&self, q: &SVector<f64, N>) -> Evaluation<N, M, R> {

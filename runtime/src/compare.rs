@@ -37,6 +37,8 @@ pub struct Discrepancy {
     pub g: f64,
     /// y (adjugate basis).
     pub y: f64,
+    /// Z_adjᵀ B Z_adj.
+    pub curvature: f64,
     /// `evaluate` against the individual methods of the same arm.
     pub bundle: f64,
 }
@@ -51,7 +53,7 @@ impl Discrepancy {
     }
 
     /// Every discrepancy with its name.
-    pub fn fields(&self) -> [(&'static str, f64); 12] {
+    pub fn fields(&self) -> [(&'static str, f64); 13] {
         [
             ("position", self.position),
             ("jacobian", self.jacobian),
@@ -64,6 +66,7 @@ impl Discrepancy {
             ("adjugate_null_basis", self.adjugate),
             ("g", self.g),
             ("y", self.y),
+            ("adjugate_curvature", self.curvature),
             ("evaluate vs methods", self.bundle),
         ]
     }
@@ -83,6 +86,7 @@ impl Discrepancy {
             adjugate: f(self.adjugate, other.adjugate),
             g: f(self.g, other.g),
             y: f(self.y, other.y),
+            curvature: f(self.curvature, other.curvature),
             bundle: f(self.bundle, other.bundle),
         }
     }
@@ -157,6 +161,7 @@ where
         ),
         g: rel(&g, &rg),
         y: rel(&y, &ry),
+        curvature: rel(&arm.adjugate_curvature(q), &reference.adjugate_curvature(q)),
         bundle,
     })
 }

@@ -120,6 +120,12 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
         &flat(&model.adjugate),
         &matrix(n, r),
     );
+    let (curvature, _) = method(
+        quote!(adjugate_curvature),
+        quote!(#na::SMatrix<f64, #r, #r>),
+        &flat(&model.curvature),
+        &matrix(r, r),
+    );
     let constraint_roots: Vec<Id> = model.g.iter().copied().chain(flat(&model.y)).collect();
     let (constraint, _) = method(
         quote!(optimality_constraint),
@@ -199,6 +205,7 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
             #null_basis
             #adjugate
             #constraint
+            #curvature
             #evaluate
         }
         #to_dh

@@ -47,6 +47,10 @@ pub struct Model {
     pub g: Vec<Id>,
     /// y = ∂g/∂θ (r × n).
     pub y: Vec<Vec<Id>>,
+    /// λ = (J Jᵀ)⁻¹ J ∇H (Eq. 9), through adj(J Jᵀ)/D.
+    pub lambda: Vec<Id>,
+    /// Z_adjᵀ B Z_adj (r × r) with B = ∇²H − Σ λ_i ∇²F_i (Eq. 10, sign corrected).
+    pub curvature: Vec<Vec<Id>>,
 }
 
 fn value(g: &mut Graph, v: Value) -> Id {
@@ -90,6 +94,30 @@ fn minor(g: &mut Graph, j: &[Vec<Id>], cols: &[usize]) -> Id {
         .map(|row| cols.iter().map(|&c| row[c]).collect())
         .collect();
     det(g, &sub)
+}
+
+/// The adjugate (transposed cofactors) of a 2×2 or 3×3 matrix of ids.
+fn adjugate_matrix(g: &mut Graph, a: &[Vec<Id>]) -> Vec<Vec<Id>> {
+    let k = a.len();
+    (0..k)
+        .map(|i| {
+            (0..k)
+                .map(|j| {
+                    // cofactor (j, i)
+                    let sub: Vec<Vec<Id>> = (0..k)
+                        .filter(|&r| r != j)
+                        .map(|r| (0..k).filter(|&c| c != i).map(|c| a[r][c]).collect())
+                        .collect();
+                    let d = det(g, &sub);
+                    if (i + j).is_multiple_of(2) {
+                        d
+                    } else {
+                        g.neg(d)
+                    }
+                })
+                .collect()
+        })
+        .collect()
 }
 
 /// All increasing k-subsets of 0..n, in lexicographic order.
@@ -250,7 +278,57 @@ impl Model {
             })
             .collect();
 
+        // λ = adj(G) J∇H / D (Eq. 9) and Z_adjᵀ B Z_adj (Eq. 10).
+        let jgrad: Vec<Id> = (0..m)
+            .map(|a| {
+                let terms: Vec<Id> = (0..n).map(|c| g.mul(jacobian[a][c], gradient[c])).collect();
+                g.sum(terms)
+            })
+            .collect();
+        let adj_gram = adjugate_matrix(&mut g, &gram);
+        let lambda: Vec<Id> = (0..m)
+            .map(|a| {
+                let terms: Vec<Id> = (0..m).map(|b| g.mul(adj_gram[a][b], jgrad[b])).collect();
+                let num = g.sum(terms);
+                g.div(num, det_jjt)
+            })
+            .collect();
+        let b = symmetric(n, |k, l| {
+            let terms: Vec<Id> = (0..m)
+                .map(|i| {
+                    let t = g.mul(lambda[i], task_hessians[i][k][l]);
+                    g.neg(t)
+                })
+                .collect();
+            let s = g.sum(terms);
+            g.add(hessian[k][l], s)
+        });
+        let bz: Vec<Vec<Id>> = (0..n)
+            .map(|i| {
+                (0..r)
+                    .map(|k| {
+                        let terms: Vec<Id> =
+                            (0..n).map(|j| g.mul(b[i][j], adjugate[j][k])).collect();
+                        g.sum(terms)
+                    })
+                    .collect()
+            })
+            .collect();
+        let curvature: Vec<Vec<Id>> = (0..r)
+            .map(|k| {
+                (0..r)
+                    .map(|l| {
+                        let terms: Vec<Id> =
+                            (0..n).map(|i| g.mul(adjugate[i][k], bz[i][l])).collect();
+                        g.sum(terms)
+                    })
+                    .collect()
+            })
+            .collect();
+
         Model {
+            lambda,
+            curvature,
             graph: g,
             n,
             m,

@@ -122,6 +122,18 @@ fn check<const N: usize, const M: usize, const R: usize>(
             ) < 1e-10
         );
         prop_assert!(rel(&flat(&model.y), &tr(o.y.transpose().as_slice())) < 1e-9);
+        prop_assert!(
+            rel(
+                &model.lambda.iter().map(|&i| at(i)).collect::<Vec<_>>(),
+                o.lambda.as_slice()
+            ) < 1e-9
+        );
+        prop_assert!(
+            rel(
+                &flat(&model.curvature),
+                &tr(o.curvature.transpose().as_slice())
+            ) < 1e-9
+        );
     }
     Ok(())
 }

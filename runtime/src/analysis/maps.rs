@@ -122,16 +122,21 @@ impl<const N: usize> TorusMap<N> {
             .into_par_iter()
             .map(|k| {
                 let q = slice.at(axis[k % n], axis[k / n]);
-                let e = arm.evaluate(&q);
-                let d = minors::det_jjt(&e.jacobian);
-                let ratio = d.sqrt() / e.jacobian.norm().powi(M as i32);
-                let (g, c) = if ratio > opts.kinematic {
-                    let o = Optimality::new(&e, NullBasis::Unit);
-                    (o.g[0], linalg::symmetric_eigenvalues(&o.curvature)[R - 1])
-                } else {
+                let j = arm.jacobian(&q);
+                let d = minors::det_jjt(&j);
+                let ratio = d.sqrt() / j.norm().powi(M as i32);
+                let (g, c) = if ratio <= opts.kinematic {
                     (f64::NAN, f64::NAN)
+                } else if R == 1 {
+                    // the adjugate null vector has length H: unit-Z values by scaling,
+                    // from the generated g and Z_adjᵀBZ_adj
+                    let (g, _) = arm.optimality_constraint(&q);
+                    (g[0] / d.sqrt(), arm.adjugate_curvature(&q)[(0, 0)] / d)
+                } else {
+                    let o = Optimality::new(&arm.evaluate(&q), NullBasis::Unit);
+                    (o.g[0], linalg::symmetric_eigenvalues(&o.curvature)[R - 1])
                 };
-                [d, g, c, e.position.fixed_view::<2, 1>(0, 0).norm()]
+                [d, g, c, arm.position(&q).fixed_view::<2, 1>(0, 0).norm()]
             })
             .collect();
         let col = |i: usize| cells.iter().map(|c| c[i]).collect::<Vec<f64>>();
