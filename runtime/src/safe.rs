@@ -8,8 +8,13 @@ use crate::{Evaluation, NullBasis, Optimality, PlanarArm, minors};
 /// Thresholds that decide when a configuration counts as singular.
 ///
 /// Both are dimensionless ratios, so they do not depend on the arm's scale:
-/// - kinematic: H / ‖J‖_F^m, about σ_min/σ_max of J;
+/// - kinematic: ρ = H / ‖J‖_F^m, about σ_min/σ_max of J;
 /// - Eq. 11 pole: |det J_m| / ‖J_m‖_F^m.
+///
+/// The defaults follow from the measurement in `docs/accuracy.md`: the relative error of
+/// D, H, ∇H and ZᵀBZ from generated code stays below 28·u/ρ (u = 2⁻⁵³) on every path
+/// measured, so at ρ ≥ 1e-8 what the safe layer returns is good to about 3e-7. Raise
+/// `kinematic` for tighter accuracy: the bound scales as 1/ρ.
 ///
 /// # Example
 /// ```

@@ -9,4 +9,5 @@ mod diff;
 mod eval;
 mod graph;
 
+pub use eval::Real;
 pub use graph::{Graph, Id, Node, children};
