@@ -43,6 +43,7 @@ fn outcome(o: Outcome) -> &'static str {
         Outcome::KinematicSingularity => "kinematic_singularity",
         Outcome::AlgorithmicSingularity => "algorithmic_singularity",
         Outcome::StepLimit => "step_limit",
+        Outcome::TimeLimit => "time_limit",
     }
 }
 

@@ -162,6 +162,73 @@ fn step_limit_is_an_outcome() {
 }
 
 #[test]
+fn every_iterative_routine_stops_at_its_limits_with_what_it_has() {
+    use std::time::Duration;
+    let x0 = SVector::from([2.0, 0.0]);
+    let seed = SVector::from([0.0, 1.0, 1.0]);
+    // continuation: steps and time
+    let m = trace(
+        &Paper,
+        &seed,
+        &x0,
+        &TraceOptions {
+            max_steps: 5,
+            ..TraceOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!((m.stop, m.points.len()), (TraceStop::MaxSteps, 6));
+    let m = trace(
+        &Paper,
+        &seed,
+        &x0,
+        &TraceOptions {
+            time_limit: Some(Duration::ZERO),
+            ..TraceOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!((m.stop, m.points.len()), (TraceStop::TimeLimit, 1));
+    // tracking: time (steps are tested above)
+    let run = track(
+        &Paper,
+        &Circle { r: 1.0, c: 3.0 },
+        &Method::ExtendedJacobian { gain: 10.0 },
+        &m.points[0],
+        &TrackOptions {
+            time_limit: Some(Duration::ZERO),
+            ..TrackOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!((run.outcome, run.samples.len()), (Outcome::TimeLimit, 1));
+    // Newton: the iteration limit, with the best residual so far
+    match project(
+        &Paper,
+        &SVector::from([0.0, 0.2, 0.2]),
+        &x0,
+        &NewtonOptions {
+            max_iterations: 1,
+            ..NewtonOptions::default()
+        },
+    ) {
+        Err(AnalysisError::Unreachable { residual, .. }) => {
+            assert!(residual.is_finite() && residual > 0.0)
+        }
+        other => panic!("{other:?}"),
+    }
+    // grids: the largest accepted size
+    let too_big = MapOptions {
+        grid: MAX_GRID + 1,
+        ..MapOptions::default()
+    };
+    assert!(matches!(
+        TorusMap::compute(&Paper, Slice::theta23().unwrap(), &too_big),
+        Err(AnalysisError::InvalidOption(_))
+    ));
+}
+
+#[test]
 fn maps_and_algorithmic_singular_points() {
     let map = TorusMap::compute(
         &Paper,

@@ -77,7 +77,7 @@ fn expand(src: &str) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 2000, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: if std::env::var_os("NULLSPACE_LONG_TESTS").is_some() { 50_000 } else { 2000 }, failure_persistence: None, ..ProptestConfig::default() })]
     #[test]
     fn random_attributes_never_panic(src in item()) {
         expand(&src)?;

@@ -17,6 +17,8 @@ pub struct TraceOptions {
     pub max_step: f64,
     /// Most accepted steps.
     pub max_steps: usize,
+    /// Wall-clock budget; `None` for none.
+    pub time_limit: Option<std::time::Duration>,
     /// Newton's limits for the corrector.
     pub newton: NewtonOptions,
 }
@@ -28,6 +30,7 @@ impl Default for TraceOptions {
             min_step: 1e-7,
             max_step: 0.05,
             max_steps: 20_000,
+            time_limit: None,
             newton: NewtonOptions {
                 max_iterations: 8,
                 tolerance: 1e-12,
@@ -43,6 +46,8 @@ pub enum TraceStop {
     Closed,
     /// The step limit was reached first (the manifold may be unbounded).
     MaxSteps,
+    /// The time limit was reached first; the points traced so far are kept.
+    TimeLimit,
     /// The corrector failed at the smallest step: a kinematic singularity, where
     /// two manifolds touch, or a fold.
     Singular,
@@ -138,7 +143,16 @@ pub fn trace<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
     let mut q = start;
     let mut u = tangent(arm, &q);
     let mut h = opts.step;
+    let started = std::time::Instant::now();
     for _ in 0..opts.max_steps {
+        if opts.time_limit.is_some_and(|t| started.elapsed() >= t) {
+            return Ok(Manifold {
+                points,
+                arc,
+                length,
+                stop: TraceStop::TimeLimit,
+            });
+        }
         let next = loop {
             let p = q + u * h;
             if let Some((qn, iters)) = correct(arm, x, &p, &u, &opts.newton) {

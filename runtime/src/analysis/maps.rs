@@ -43,6 +43,9 @@ impl<const N: usize> Slice<N> {
     }
 }
 
+/// The largest grid a map accepts: 2^14 cells a side, 2.7e8 cells (about a minute on two cores).
+pub const MAX_GRID: usize = 16_384;
+
 /// Grid size and the scale-free kinematic threshold of a map.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MapOptions {
@@ -91,7 +94,7 @@ impl<const N: usize> TorusMap<N> {
     /// Evaluates the map, rows in parallel (rayon).
     ///
     /// # Errors
-    /// [`AnalysisError::InvalidOption`] for a grid smaller than 4 or axes out of range
+    /// [`AnalysisError::InvalidOption`] for a grid outside 4..=[`MAX_GRID`] or axes out of range
     /// or equal; [`AnalysisError::NonFinite`] for a non-finite base.
     ///
     /// # Example
@@ -106,9 +109,9 @@ impl<const N: usize> TorusMap<N> {
         opts: &MapOptions,
     ) -> Result<Self, AnalysisError> {
         let (a, b) = slice.axes;
-        if opts.grid < 4 || a >= N || b >= N || a == b {
+        if !(4..=MAX_GRID).contains(&opts.grid) || a >= N || b >= N || a == b {
             return Err(AnalysisError::InvalidOption(format!(
-                "a map needs grid ≥ 4 and two distinct joints below {N}: grid {}, axes {:?}",
+                "a map needs 4 ≤ grid ≤ {MAX_GRID} and two distinct joints below {N}: grid {}, axes {:?}",
                 opts.grid, slice.axes
             )));
         }

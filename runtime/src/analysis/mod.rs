@@ -17,7 +17,7 @@ mod workspace;
 pub use critical::{CriticalPoint, critical_points};
 pub use error::AnalysisError;
 pub use manifold::{Manifold, TraceOptions, TraceStop, components, torus_seeds, trace};
-pub use maps::{Curve, MapOptions, Slice, TorusMap, algorithmic_singular_points};
+pub use maps::{Curve, MAX_GRID, MapOptions, Slice, TorusMap, algorithmic_singular_points};
 pub use newton::{NewtonOptions, project};
 pub use task::{Circle, FnTask, Line, Task};
 pub use track::{

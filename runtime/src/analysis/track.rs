@@ -35,6 +35,8 @@ pub enum Outcome {
     AlgorithmicSingularity,
     /// The step limit, or the smallest step, was reached first.
     StepLimit,
+    /// The time limit was reached first.
+    TimeLimit,
 }
 
 /// Error control and stopping thresholds of [`track`].
@@ -48,6 +50,8 @@ pub struct TrackOptions {
     pub max_step: f64,
     /// Most accepted steps.
     pub max_steps: usize,
+    /// Wall-clock budget; `None` for none.
+    pub time_limit: Option<std::time::Duration>,
     /// Kinematic singularity below this σ_min(J)/σ_max(J).
     pub kinematic: f64,
     /// Algorithmic singularity below this σ_min(J_e)/σ_max(J_e), rows of J_e scaled to unit length.
@@ -61,6 +65,7 @@ impl Default for TrackOptions {
             atol: 1e-12,
             max_step: 2e-3,
             max_steps: 200_000,
+            time_limit: None,
             kinematic: 1e-3,
             algorithmic: 1e-3,
         }
@@ -340,9 +345,13 @@ pub fn track<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
     if let Some(o) = stop(&k1) {
         return finish(o, t, q, samples);
     }
+    let started = std::time::Instant::now();
     for _ in 0..opts.max_steps {
         if t >= t_end {
             return finish(Outcome::Completed, t, q, samples);
+        }
+        if opts.time_limit.is_some_and(|l| started.elapsed() >= l) {
+            return finish(Outcome::TimeLimit, t, q, samples);
         }
         h = h.min(opts.max_step).min(t_end - t);
         let mut k = [k1.dq; 7];
