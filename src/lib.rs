@@ -11,6 +11,7 @@
 //! let h = arm.manipulability(&[0.0, 1.0, 1.0].into());
 //! assert!(h > 0.0);
 //! ```
+#![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
 
 pub use nullspace_derive::PlanarArm;

@@ -15,24 +15,32 @@
 //! assert!(o.curvature[(0, 0)].is_finite());
 //! # let _ = Extremum::Maximum;
 //! ```
+#![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+#[cfg(feature = "std")]
 pub mod analysis;
 mod arm;
+#[cfg(feature = "std")]
 mod compare;
 mod dh;
 mod dims;
 pub mod linalg;
+#[doc(hidden)]
+pub mod math;
 pub mod minors;
 pub mod null_basis;
 mod optimality;
 #[cfg(feature = "plot")]
 pub mod plot;
+#[cfg(feature = "std")]
 pub mod reference;
 mod safe;
+mod step;
 
 pub use arm::{Evaluation, PlanarArm, ToDhArm};
+#[cfg(feature = "std")]
 pub use compare::{Discrepancy, compare_with_reference};
 pub use dh::{DhArm, DhError, Joint, JointKind, Task};
 pub use dims::Dims;
@@ -42,9 +50,11 @@ pub use nalgebra::{SMatrix, SVector};
 pub use null_basis::NullBasis;
 pub use optimality::{Extremum, Optimality, bordered_hessian, classify, multiplier};
 pub use safe::{EvalError, SafeArm, Tolerances};
+pub use step::extended_jacobian_velocity;
 
 /// Re-exports for generated code; not a stable API.
 #[doc(hidden)]
 pub mod __private {
+    pub use crate::math;
     pub use nalgebra;
 }

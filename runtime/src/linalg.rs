@@ -3,6 +3,8 @@
 
 use nalgebra::{SMatrix, SVector};
 
+use crate::math::sqrt;
+
 /// Solves A X = B by Gaussian elimination with partial pivoting; `None` if a pivot
 /// is exactly zero or the result is not finite.
 ///
@@ -61,9 +63,9 @@ pub fn symmetric_eigenvalues<const K: usize>(a: &SMatrix<f64, K, K>) -> SVector<
     for _ in 0..50 {
         let off: f64 = (0..K)
             .flat_map(|i| (0..K).filter(move |&j| j != i).map(move |j| (i, j)))
-            .map(|(i, j)| a[(i, j)].powi(2))
+            .map(|(i, j)| a[(i, j)] * a[(i, j)])
             .sum();
-        if off <= f64::EPSILON.powi(2) * a.norm_squared() || !off.is_finite() {
+        if off <= f64::EPSILON * f64::EPSILON * a.norm_squared() || !off.is_finite() {
             break;
         }
         for p in 0..K {
@@ -72,9 +74,9 @@ pub fn symmetric_eigenvalues<const K: usize>(a: &SMatrix<f64, K, K>) -> SVector<
                     continue;
                 }
                 let theta = (a[(q, q)] - a[(p, p)]) / (2.0 * a[(p, q)]);
-                let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
+                let t = theta.signum() / (theta.abs() + sqrt(theta * theta + 1.0));
                 let t = if theta == 0.0 { 1.0 } else { t };
-                let c = 1.0 / (t * t + 1.0).sqrt();
+                let c = 1.0 / sqrt(t * t + 1.0);
                 let s = t * c;
                 for k in 0..K {
                     let (akp, akq) = (a[(k, p)], a[(k, q)]);
@@ -90,7 +92,7 @@ pub fn symmetric_eigenvalues<const K: usize>(a: &SMatrix<f64, K, K>) -> SVector<
         }
     }
     let mut e = a.diagonal();
-    e.as_mut_slice().sort_by(f64::total_cmp);
+    e.as_mut_slice().sort_unstable_by(f64::total_cmp);
     e
 }
 
@@ -113,14 +115,14 @@ pub fn singular_values<const R: usize, const C: usize>(a: &SMatrix<f64, R, C>) -
                 let alpha = u.row(p).norm_squared();
                 let beta = u.row(q).norm_squared();
                 let gamma = u.row(p).dot(&u.row(q));
-                if gamma == 0.0 || gamma.abs() <= f64::EPSILON * (alpha * beta).sqrt() {
+                if gamma == 0.0 || gamma.abs() <= f64::EPSILON * sqrt(alpha * beta) {
                     continue;
                 }
                 rotated = true;
                 let zeta = (beta - alpha) / (2.0 * gamma);
-                let t = zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt());
+                let t = zeta.signum() / (zeta.abs() + sqrt(1.0 + zeta * zeta));
                 let t = if zeta == 0.0 { 1.0 } else { t };
-                let c = 1.0 / (1.0 + t * t).sqrt();
+                let c = 1.0 / sqrt(1.0 + t * t);
                 let s = c * t;
                 for k in 0..C {
                     let (x, y) = (u[(p, k)], u[(q, k)]);
@@ -134,7 +136,7 @@ pub fn singular_values<const R: usize, const C: usize>(a: &SMatrix<f64, R, C>) -
         }
     }
     let mut s = SVector::<f64, R>::from_fn(|i, _| u.row(i).norm());
-    s.as_mut_slice().sort_by(|x, y| y.total_cmp(x));
+    s.as_mut_slice().sort_unstable_by(|x, y| y.total_cmp(x));
     s
 }
 

@@ -71,7 +71,10 @@ fn for_each_subset<const M: usize, const N: usize>(mut visit: impl FnMut(&[usize
 /// near singularities, where forming J Jᵀ first cancels catastrophically.
 pub fn det_jjt<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>) -> f64 {
     let mut d = 0.0;
-    for_each_subset::<M, N>(|cols| d += det_cols(j, cols).powi(2));
+    for_each_subset::<M, N>(|cols| {
+        let m = det_cols(j, cols);
+        d += m * m;
+    });
     d
 }
 

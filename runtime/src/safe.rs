@@ -97,9 +97,9 @@ fn finite<T: AsRef<[f64]>>(quantity: &'static str, values: T) -> Result<(), Eval
 
 /// H/‖J‖_F^m; 0 for J = 0.
 fn kinematic_ratio<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>) -> f64 {
-    let scale = j.norm().powi(M as i32);
+    let scale = crate::math::powi(j.norm(), M as i32);
     if scale > 0.0 {
-        minors::det_jjt(j).sqrt() / scale
+        crate::math::sqrt(minors::det_jjt(j)) / scale
     } else {
         0.0
     }
@@ -125,7 +125,7 @@ fn check_minor<const M: usize, const N: usize>(
     tol: &Tolerances,
 ) -> Result<(), EvalError> {
     let jm = j.fixed_view::<M, M>(0, 0);
-    let scale = jm.norm().powi(M as i32);
+    let scale = crate::math::powi(jm.norm(), M as i32);
     let ratio = if scale > 0.0 {
         minors::det_jm(j).abs() / scale
     } else {

@@ -82,7 +82,9 @@ pub fn block(g: &Graph, roots: &[Id]) -> Block {
                 match (sin, cos) {
                     (Some(s), Some(c)) => {
                         let (sn, cn) = (format_ident!("s{}", s.0), format_ident!("c{}", c.0));
-                        stmts.extend(quote!(let (#sn, #cn) = (#arg).sin_cos();));
+                        stmts.extend(
+                            quote!(let (#sn, #cn) = ::nullspace::__private::math::sin_cos(#arg);),
+                        );
                         names.insert(s, quote!(#sn));
                         names.insert(c, quote!(#cn));
                     }
@@ -92,7 +94,8 @@ pub fn block(g: &Graph, roots: &[Id]) -> Block {
                         } else {
                             (format_ident!("c{}", id.0), quote!(cos))
                         };
-                        stmts.extend(quote!(let #name = (#arg).#call();));
+                        stmts
+                            .extend(quote!(let #name = ::nullspace::__private::math::#call(#arg);));
                         names.insert(id, quote!(#name));
                     }
                 }
@@ -179,19 +182,19 @@ fn expr_top(g: &Graph, id: Id, names: &HashMap<Id, TokenStream>) -> TokenStream 
         }
         Node::Powi(a, k) => {
             let x = op(a);
-            quote!(#x.powi(#k))
+            quote!(::nullspace::__private::math::powi(#x, #k))
         }
         Node::Sin(a) => {
             let x = op(a);
-            quote!(#x.sin())
+            quote!(::nullspace::__private::math::sin(#x))
         }
         Node::Cos(a) => {
             let x = op(a);
-            quote!(#x.cos())
+            quote!(::nullspace::__private::math::cos(#x))
         }
         Node::Sqrt(a) => {
             let x = op(a);
-            quote!(#x.sqrt())
+            quote!(::nullspace::__private::math::sqrt(#x))
         }
     }
 }

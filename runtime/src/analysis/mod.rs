@@ -14,15 +14,14 @@ mod task;
 mod track;
 mod workspace;
 
+pub use crate::step::extended_jacobian_velocity;
 pub use critical::{CriticalPoint, critical_points};
 pub use error::AnalysisError;
 pub use manifold::{Manifold, TraceOptions, TraceStop, components, torus_seeds, trace};
 pub use maps::{Curve, MAX_GRID, MapOptions, Slice, TorusMap, algorithmic_singular_points};
 pub use newton::{NewtonOptions, project};
 pub use task::{Circle, FnTask, Line, Task};
-pub use track::{
-    Method, Outcome, Sample, TrackOptions, Tracking, extended_jacobian_velocity, track,
-};
+pub use track::{Method, Outcome, Sample, TrackOptions, Tracking, track};
 pub use workspace::{InvertibleWorkspace, RadialStop, invertible_workspace, two_stage};
 
 /// Wraps an angle to (−π, π].

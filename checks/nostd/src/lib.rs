@@ -1,0 +1,46 @@
+//! A `#![no_std]` library, no allocator: a derived 4-link arm with field parameters and
+//! one step of the extended Jacobian method, as an embedded controller would run it.
+//! `cargo build -p nullspace-nostd-check` builds it with `nullspace`'s `std` feature off.
+#![no_std]
+#![forbid(unsafe_code)]
+#![allow(clippy::duplicated_attributes)] // repeated #[dh] (rust-clippy#13238)
+
+use nullspace::{PlanarArm, SVector, extended_jacobian_velocity};
+
+/// A 4-link position arm whose last two link lengths are set at run time.
+#[derive(PlanarArm)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = 0.8)]
+#[dh(revolute, a = l3)]
+#[dh(revolute, a = l4, theta = 0.1)]
+pub struct Arm4 {
+    /// Third link length [m].
+    pub l3: f64,
+    /// Fourth link length [m].
+    pub l4: f64,
+}
+
+/// One control cycle: θ̇ that tracks (x_d, ẋ_d) while keeping g = 0; `None` at a singular J_e.
+pub fn control_step(
+    arm: &Arm4,
+    q: &SVector<f64, 4>,
+    x_d: &SVector<f64, 2>,
+    xdot_d: &SVector<f64, 2>,
+) -> Option<SVector<f64, 4>> {
+    extended_jacobian_velocity(arm, x_d, xdot_d, 10.0, q)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_step_moves_the_tip_as_asked() {
+        let arm = Arm4 { l3: 0.6, l4: 0.4 };
+        let q = SVector::from([0.1, 0.7, -0.4, 0.9]);
+        let x = arm.position(&q);
+        let v = SVector::from([0.05, -0.02]);
+        let dq = control_step(&arm, &q, &x, &v).unwrap();
+        assert!((arm.jacobian(&q) * dq - v).norm() < 1e-9);
+    }
+}

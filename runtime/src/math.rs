@@ -1,0 +1,55 @@
+//! The few float functions that `core` lacks, from `std` when it is there and from
+//! `libm` (a pure-Rust port of musl's) otherwise. Generated code calls these too, so one
+//! derive serves both `std` and `no_std` users.
+
+/// √x.
+#[inline]
+pub fn sqrt(x: f64) -> f64 {
+    #[cfg(feature = "std")]
+    {
+        x.sqrt()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        libm::sqrt(x)
+    }
+}
+
+/// (sin x, cos x).
+#[inline]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    #[cfg(feature = "std")]
+    {
+        x.sin_cos()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        libm::sincos(x)
+    }
+}
+
+/// sin x.
+#[inline]
+pub fn sin(x: f64) -> f64 {
+    sin_cos(x).0
+}
+
+/// cos x.
+#[inline]
+pub fn cos(x: f64) -> f64 {
+    sin_cos(x).1
+}
+
+/// xᵏ by repeated squaring (exact for small k; what `f64::powi` does for constant k).
+#[inline]
+pub fn powi(x: f64, k: i32) -> f64 {
+    let (mut base, mut e, mut acc) = (if k < 0 { 1.0 / x } else { x }, k.unsigned_abs(), 1.0);
+    while e > 0 {
+        if e & 1 == 1 {
+            acc *= base;
+        }
+        base *= base;
+        e >>= 1;
+    }
+    acc
+}

@@ -1,0 +1,60 @@
+//! One step of the extended Jacobian method, without allocation or `std`: what an
+//! embedded controller calls every cycle.
+
+use nalgebra::{SMatrix, SVector};
+
+use crate::{PlanarArm, linalg};
+
+/// J_e = [J ; y] and the right-hand side [ẋ_d + K e ; −K g] of the extended Jacobian method.
+pub(crate) fn extended_system<
+    const N: usize,
+    const M: usize,
+    const R: usize,
+    A: PlanarArm<N, M, R>,
+>(
+    arm: &A,
+    j: &SMatrix<f64, M, N>,
+    x_d: &SVector<f64, M>,
+    xdot_d: &SVector<f64, M>,
+    gain: f64,
+    q: &SVector<f64, N>,
+) -> (SMatrix<f64, N, N>, SVector<f64, N>) {
+    let (g, y) = arm.optimality_constraint(q);
+    let mut je = SMatrix::<f64, N, N>::zeros();
+    je.fixed_view_mut::<M, N>(0, 0).copy_from(j);
+    je.fixed_view_mut::<R, N>(M, 0).copy_from(&y);
+    let mut rhs = SVector::<f64, N>::zeros();
+    rhs.fixed_view_mut::<M, 1>(0, 0)
+        .copy_from(&(xdot_d + (x_d - arm.position(q)) * gain));
+    rhs.fixed_view_mut::<R, 1>(M, 0).copy_from(&(-g * gain));
+    (je, rhs)
+}
+
+/// One evaluation of the extended Jacobian method: θ̇ solving
+/// J_e θ̇ = [ẋ_d + K (x_d − f(θ)) ; −K g] with J_e = [J ; y] and the adjugate g, y
+/// (`PlanarArm::optimality_constraint`). No allocation; `None` where J_e is singular.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, PlanarArm, SVector, extended_jacobian_velocity};
+/// let arm = DhArm::paper();
+/// let q = SVector::from([0.0, 1.2, 0.8]);
+/// let x = arm.position(&q);
+/// let dq = extended_jacobian_velocity(&arm, &x, &SVector::from([0.1, 0.0]), 10.0, &q).unwrap();
+/// assert!(((arm.jacobian(&q) * dq)[0] - 0.1).abs() < 1e-9);
+/// ```
+pub fn extended_jacobian_velocity<
+    const N: usize,
+    const M: usize,
+    const R: usize,
+    A: PlanarArm<N, M, R>,
+>(
+    arm: &A,
+    x_d: &SVector<f64, M>,
+    xdot_d: &SVector<f64, M>,
+    gain: f64,
+    q: &SVector<f64, N>,
+) -> Option<SVector<f64, N>> {
+    let (je, rhs) = extended_system(arm, &arm.jacobian(q), x_d, xdot_d, gain, q);
+    linalg::solve(&je, &rhs)
+}
