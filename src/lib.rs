@@ -13,6 +13,7 @@
 //! ```
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
+#![warn(missing_docs)]
 
 pub use nullspace_derive::PlanarArm;
 pub use nullspace_runtime::*;

@@ -7,9 +7,9 @@ use crate::Dims;
 /// How a joint moves.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum JointKind {
-    /// The joint variable adds to the link's angle; `theta` is a constant offset [rad].
+    /// The joint variable adds to the link's angle; `theta` is a constant offset \[rad\].
     Revolute,
-    /// The joint variable adds to the link's length; `theta` is its fixed angle [rad].
+    /// The joint variable adds to the link's length; `theta` is its fixed angle \[rad\].
     Prismatic,
 }
 
@@ -26,9 +26,9 @@ pub enum JointKind {
 pub struct Joint {
     /// Revolute or prismatic.
     pub kind: JointKind,
-    /// Link length a [m] (for a prismatic joint, its length at zero extension).
+    /// Link length a \[m\] (for a prismatic joint, its length at zero extension).
     pub a: f64,
-    /// Constant angle offset (revolute) or fixed angle (prismatic) [rad], relative to the previous link.
+    /// Constant angle offset (revolute) or fixed angle (prismatic) \[rad\], relative to the previous link.
     pub theta: f64,
 }
 

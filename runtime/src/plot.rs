@@ -132,7 +132,7 @@ pub struct Marker {
 pub struct TorusFigure<'a> {
     /// Title.
     pub title: String,
-    /// Axis names, e.g. ("θ2 [rad]", "θ3 [rad]").
+    /// Axis names, e.g. `("θ2 [rad]", "θ3 [rad]")`.
     pub axes: (String, String),
     /// Grid values (row-major, θ_a fastest) whose cells are shaded where ≥ 0 (or NaN).
     pub shade: Option<(&'a [f64], usize, String)>,

@@ -14,9 +14,9 @@ use nullspace::{PlanarArm, SVector, extended_jacobian_velocity};
 #[dh(revolute, a = l3)]
 #[dh(revolute, a = l4, theta = 0.1)]
 pub struct Arm4 {
-    /// Third link length [m].
+    /// Third link length \[m\].
     pub l3: f64,
-    /// Fourth link length [m].
+    /// Fourth link length \[m\].
     pub l4: f64,
 }
 

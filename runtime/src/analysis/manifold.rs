@@ -9,7 +9,7 @@ use crate::{JointKind, NullBasis, PlanarArm, linalg, null_basis};
 /// Step control and limits of [`trace`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TraceOptions {
-    /// First step length [rad, m].
+    /// First step length \[rad, m\].
     pub step: f64,
     /// Smallest step before the trace gives up (a singularity or a fold).
     pub min_step: f64,

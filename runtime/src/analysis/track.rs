@@ -13,12 +13,12 @@ use crate::{JointKind, PlanarArm, linalg};
 pub enum Method {
     /// J_e θ̇ = [ẋ_d + K e ; −K g] with J_e = [J ; y] (Eq. 13): stays on the MCL g = 0.
     ExtendedJacobian {
-        /// K, the error feedback gain [1/s].
+        /// K, the error feedback gain \[1/s\].
         gain: f64,
     },
     /// θ̇ = J⁺(ẋ_d + K e) + k (I − J⁺J) ∇H: climbs H in the null space.
     GradientProjection {
-        /// K, the task error gain [1/s].
+        /// K, the task error gain \[1/s\].
         gain: f64,
         /// k, the null-space gradient gain.
         k: f64,
@@ -45,9 +45,9 @@ pub enum Outcome {
 pub struct TrackOptions {
     /// Relative tolerance of the local error.
     pub rtol: f64,
-    /// Absolute tolerance of the local error [rad].
+    /// Absolute tolerance of the local error \[rad\].
     pub atol: f64,
-    /// Largest step [s] (also the sampling interval of the record).
+    /// Largest step \[s\] (also the sampling interval of the record).
     pub max_step: f64,
     /// Most accepted steps.
     pub max_steps: usize,
