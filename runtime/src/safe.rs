@@ -252,10 +252,8 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
         finite_input(q)?;
         let e = self.evaluate(q);
         check_kinematic(&e.jacobian, tol)?;
-        if basis == NullBasis::Eq11 {
-            check_minor(&e.jacobian, tol)?;
-        } else if R > 1 {
-            // the adjugate columns vanish where det J_m does.
+        // Eq. 11 divides by det J_m; for R > 1 the adjugate columns also lose rank there.
+        if basis == NullBasis::Eq11 || R > 1 {
             check_minor(&e.jacobian, tol)?;
         }
         let o = Optimality::new(&e, basis);
