@@ -2,7 +2,7 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use crate::{DhArm, DhError, JointKind, NullBasis, Optimality, minors};
+use crate::{DhArm, DhError, JointKind, Real};
 
 /// Every kinematic quantity at one configuration, as returned by [`PlanarArm::evaluate`].
 ///
@@ -18,26 +18,27 @@ use crate::{DhArm, DhError, JointKind, NullBasis, Optimality, minors};
 /// assert!((e.manipulability - e.det_jjt.sqrt()).abs() < 1e-12);
 /// ```
 #[derive(Clone, Debug, PartialEq)]
-pub struct Evaluation<const N: usize, const M: usize, const R: usize> {
+pub struct Evaluation<const N: usize, const M: usize, const R: usize, T = f64> {
     /// Task coordinates f(θ): (x, y) or (x, y, φ).
-    pub position: SVector<f64, M>,
+    pub position: SVector<T, M>,
     /// J = ∂f/∂θ (Eq. 3).
-    pub jacobian: SMatrix<f64, M, N>,
+    pub jacobian: SMatrix<T, M, N>,
     /// ∇²F_i, one n×n Hessian per task coordinate (Eqs. 2, 4).
-    pub task_hessians: [SMatrix<f64, N, N>; M],
+    pub task_hessians: [SMatrix<T, N, N>; M],
     /// D = det(J Jᵀ).
-    pub det_jjt: f64,
+    pub det_jjt: T,
     /// H = sqrt(D) (Eq. 15).
-    pub manipulability: f64,
+    pub manipulability: T,
     /// ∇H; not finite where D = 0.
-    pub manipulability_gradient: SVector<f64, N>,
+    pub manipulability_gradient: SVector<T, N>,
     /// ∇²H; not finite where D = 0.
-    pub manipulability_hessian: SMatrix<f64, N, N>,
+    pub manipulability_hessian: SMatrix<T, N, N>,
     /// Z of Eq. 11; not finite where det J_m = 0.
-    pub null_basis: SMatrix<f64, N, R>,
+    pub null_basis: SMatrix<T, N, R>,
 }
 
-/// A kinematically redundant planar arm: N joints, M task coordinates, R = N − M.
+/// A kinematically redundant planar arm: N joints, M task coordinates, R = N − M,
+/// computing in the scalar type `T` (`f64` unless the struct is generic, see [`Real`]).
 ///
 /// Implemented by `#[derive(PlanarArm)]` with closed-form code and by
 /// [`DhArm`](crate::DhArm) with forward-mode dual numbers. The dimensions are
@@ -56,67 +57,58 @@ pub struct Evaluation<const N: usize, const M: usize, const R: usize> {
 /// let z = arm.null_basis(&q);
 /// assert!((j * z).norm() < 1e-12); // Eq. 3: J Z = 0
 /// ```
-pub trait PlanarArm<const N: usize, const M: usize, const R: usize> {
+pub trait PlanarArm<const N: usize, const M: usize, const R: usize, T: Real = f64> {
     /// The kind of every joint, base to tip (revolute coordinates live on a circle).
     fn joint_kinds(&self) -> [JointKind; N];
 
     /// Task coordinates f(θ) (Eq. 16 for the paper's arm).
-    fn position(&self, q: &SVector<f64, N>) -> SVector<f64, M>;
+    fn position(&self, q: &SVector<T, N>) -> SVector<T, M>;
 
     /// Jacobian J = ∂f/∂θ (Eqs. 3, 17). Defined everywhere.
-    fn jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, M, N>;
+    fn jacobian(&self, q: &SVector<T, N>) -> SMatrix<T, M, N>;
 
     /// Hessians ∇²F_i = ∂²f_i/∂θ², one per task coordinate (Eq. 4). Defined everywhere.
-    fn task_hessians(&self, q: &SVector<f64, N>) -> [SMatrix<f64, N, N>; M];
+    fn task_hessians(&self, q: &SVector<T, N>) -> [SMatrix<T, N, N>; M];
 
     /// D = det(J Jᵀ), the squared manipulability. Defined everywhere, ≥ 0.
     ///
-    /// The default sums the squares of the m×m minors of J (Cauchy–Binet),
-    /// which stays accurate as D → 0.
-    fn det_jjt(&self, q: &SVector<f64, N>) -> f64 {
-        minors::det_jjt(&self.jacobian(q))
-    }
+    /// Implementations sum the squares of the m×m minors of J (Cauchy–Binet),
+    /// which stays accurate as D → 0 ([`minors::det_jjt`](crate::minors::det_jjt)).
+    fn det_jjt(&self, q: &SVector<T, N>) -> T;
 
     /// Manipulability H = sqrt(det(J Jᵀ)) (Eq. 15). Defined everywhere, ≥ 0.
-    fn manipulability(&self, q: &SVector<f64, N>) -> f64;
+    fn manipulability(&self, q: &SVector<T, N>) -> T;
 
     /// ∇H = ∇D / (2H). Where D = 0 (a kinematic singularity) H is not
     /// differentiable and the entries are not finite (NaN or ±∞).
-    fn manipulability_gradient(&self, q: &SVector<f64, N>) -> SVector<f64, N>;
+    fn manipulability_gradient(&self, q: &SVector<T, N>) -> SVector<T, N>;
 
     /// ∇²H = ∇²D/(2H) − ∇D∇Dᵀ/(4H³). Not finite where D = 0.
-    fn manipulability_hessian(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N>;
+    fn manipulability_hessian(&self, q: &SVector<T, N>) -> SMatrix<T, N, N>;
 
     /// Z = [J_m⁻¹ J_r ; −I_r] with J = [J_m | J_r] (Eq. 11, exactly as printed).
     ///
     /// Not finite where det J_m = 0, even where J has full rank there; it also
     /// flips sign across that set. For anything that must be continuous use
     /// [`NullBasis::Adjugate`](crate::NullBasis) or [`NullBasis::Unit`](crate::NullBasis).
-    fn null_basis(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, R>;
+    fn null_basis(&self, q: &SVector<T, N>) -> SMatrix<T, N, R>;
 
     /// det(J_m)·Z, the adjugate null basis ([`NullBasis::Adjugate`]): smooth, and for
     /// R = 1 of length H. Defined everywhere.
-    fn adjugate_null_basis(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, R> {
-        minors::adjugate_null_basis(&self.jacobian(q))
-    }
+    fn adjugate_null_basis(&self, q: &SVector<T, N>) -> SMatrix<T, N, R>;
 
     /// (g, y) for the adjugate basis: g = Z_adjᵀ∇H (Eq. 7) and y = ∂g/∂θ (Eq. 13),
     /// the rows the extended Jacobian adds to J. Not finite where D = 0.
-    fn optimality_constraint(&self, q: &SVector<f64, N>) -> (SVector<f64, R>, SMatrix<f64, R, N>) {
-        let o = Optimality::new(&self.evaluate(q), NullBasis::Adjugate);
-        (o.g, o.y)
-    }
+    fn optimality_constraint(&self, q: &SVector<T, N>) -> (SVector<T, R>, SMatrix<T, R, N>);
 
     /// Z_adjᵀ B Z_adj (r×r) with B = ∇²H − Σ λ_i ∇²F_i (Eq. 10, sign corrected) and
     /// the adjugate basis. Its definiteness is that of ZᵀBZ in any basis; for R = 1,
     /// dividing by D gives d²H/dl² (unit Z). Not finite where D = 0.
-    fn adjugate_curvature(&self, q: &SVector<f64, N>) -> SMatrix<f64, R, R> {
-        Optimality::new(&self.evaluate(q), NullBasis::Adjugate).curvature
-    }
+    fn adjugate_curvature(&self, q: &SVector<T, N>) -> SMatrix<T, R, R>;
 
     /// All of the above at one configuration. Generated code shares every
     /// subexpression between the quantities; the default calls each method.
-    fn evaluate(&self, q: &SVector<f64, N>) -> Evaluation<N, M, R> {
+    fn evaluate(&self, q: &SVector<T, N>) -> Evaluation<N, M, R, T> {
         Evaluation {
             position: self.position(q),
             jacobian: self.jacobian(q),

@@ -34,6 +34,7 @@ pub mod null_basis;
 mod optimality;
 #[cfg(feature = "plot")]
 pub mod plot;
+mod real;
 #[cfg(feature = "std")]
 pub mod reference;
 mod safe;
@@ -48,7 +49,11 @@ pub use dims::Dims;
 pub use nalgebra;
 pub use nalgebra::{SMatrix, SVector};
 pub use null_basis::NullBasis;
+/// The dual numbers [`Real`] is implemented for, re-exported so versions agree.
+#[cfg(feature = "std")]
+pub use num_dual;
 pub use optimality::{Extremum, Optimality, bordered_hessian, classify, multiplier};
+pub use real::Real;
 pub use safe::{EvalError, SafeArm, Tolerances};
 pub use step::extended_jacobian_velocity;
 

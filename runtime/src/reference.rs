@@ -137,4 +137,21 @@ impl<const N: usize, const M: usize, const R: usize> PlanarArm<N, M, R> for DhAr
     fn null_basis(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, R> {
         crate::null_basis::eq11(&self.jacobian(q))
     }
+
+    fn det_jjt(&self, q: &SVector<f64, N>) -> f64 {
+        crate::minors::det_jjt(&self.jacobian(q))
+    }
+
+    fn adjugate_null_basis(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, R> {
+        crate::minors::adjugate_null_basis(&self.jacobian(q))
+    }
+
+    fn optimality_constraint(&self, q: &SVector<f64, N>) -> (SVector<f64, R>, SMatrix<f64, R, N>) {
+        let o = crate::Optimality::new(&self.evaluate(q), crate::NullBasis::Adjugate);
+        (o.g, o.y)
+    }
+
+    fn adjugate_curvature(&self, q: &SVector<f64, N>) -> SMatrix<f64, R, R> {
+        crate::Optimality::new(&self.evaluate(q), crate::NullBasis::Adjugate).curvature
+    }
 }

@@ -1,11 +1,12 @@
 use nullspace::PlanarArm;
 
+// One type parameter is the scalar; a second one (or a lifetime) has no meaning.
 #[derive(PlanarArm)]
 #[dh(revolute, a = 1.0)]
 #[dh(revolute, a = 1.0)]
 #[dh(revolute, a = 1.0)]
-struct Arm<T> {
-    tag: T,
+struct Arm<'a, T> {
+    tag: &'a T,
 }
 
 fn main() {}

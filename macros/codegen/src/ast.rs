@@ -15,6 +15,8 @@ pub struct Input<'a> {
     pub spec: ArmSpec,
     /// The field read for each runtime parameter, in index order, with its type.
     pub param_fields: Vec<(&'a Ident, &'a Type)>,
+    /// The struct's one type parameter, the scalar its solvers compute in (`f64` if none).
+    pub scalar: Option<&'a Ident>,
 }
 
 /// What could be learnt from an input with errors, for the fallback impl.
@@ -56,9 +58,7 @@ impl<'a> Input<'a> {
                 }
             }
         }
-        if !input.generics.params.is_empty() {
-            cx.error_spanned_by(&input.generics, "generic parameters are not supported by #[derive(PlanarArm)]: link lengths and angles that vary are `f64` fields");
-        }
+        let scalar = scalar_param(&cx, &input.generics);
 
         let task = arm.task.map_or(Task::Position, |(t, _)| t);
         let task_span = arm.task.map_or_else(|| input.ident.span(), |(_, s)| s);
@@ -88,7 +88,7 @@ impl<'a> Input<'a> {
         let mut params: Vec<(&'a Ident, &'a Type)> = Vec::new();
         let mut joints = Vec::new();
         for d in &dh {
-            joints.push(joint(&cx, d, fields, &mut params));
+            joints.push(joint(&cx, d, fields, scalar, &mut params));
         }
         if task == Task::Pose
             && !dh.is_empty()
@@ -114,8 +114,25 @@ impl<'a> Input<'a> {
             ident: &input.ident,
             spec,
             param_fields: params,
+            scalar,
         })
     }
+}
+
+/// The scalar type parameter: none, or exactly one type parameter without a where
+/// clause (`struct Arm<T>`); anything else is reported.
+fn scalar_param<'a>(cx: &Ctxt, generics: &'a syn::Generics) -> Option<&'a Ident> {
+    let mut types = generics.type_params();
+    let first = types.next();
+    let only_types = generics
+        .params
+        .iter()
+        .all(|p| matches!(p, syn::GenericParam::Type(_)));
+    if !only_types || types.next().is_some() || generics.where_clause.is_some() {
+        cx.error_spanned_by(generics, "#[derive(PlanarArm)] takes at most one generic parameter, a type: the scalar the solvers compute in (`struct Arm<T> { l1: T }`, used as `Arm<f64>`, `Arm<f32>` or `Arm<Dual64>`)");
+        return None;
+    }
+    first.map(|t| &t.ident)
 }
 
 /// The named fields (empty for unit structs); errors for enums and unions.
@@ -144,6 +161,7 @@ fn joint<'a>(
     cx: &Ctxt,
     d: &DhAttr,
     fields: Option<&'a Fields>,
+    scalar: Option<&Ident>,
     params: &mut Vec<(&'a Ident, &'a Type)>,
 ) -> Option<JointSpec> {
     let kind = match d.kind {
@@ -158,7 +176,7 @@ fn joint<'a>(
         }
     };
     let a = match &d.a {
-        Some(v) => resolve(cx, v, fields, params),
+        Some(v) => resolve(cx, v, fields, scalar, params),
         None if d.reported => None,
         None => {
             cx.error_spanned_by(
@@ -169,7 +187,7 @@ fn joint<'a>(
         }
     };
     let theta = match &d.theta {
-        Some(v) => resolve(cx, v, fields, params),
+        Some(v) => resolve(cx, v, fields, scalar, params),
         None => Some(Value::Const(0.0)),
     };
     Some(JointSpec {
@@ -183,6 +201,7 @@ fn resolve<'a>(
     cx: &Ctxt,
     v: &ValueAttr,
     fields: Option<&'a Fields>,
+    scalar: Option<&Ident>,
     params: &mut Vec<(&'a Ident, &'a Type)>,
 ) -> Option<Value> {
     match v {
@@ -194,7 +213,14 @@ fn resolve<'a>(
                 return None;
             };
             let ident = field.ident.as_ref().unwrap();
-            if let Some(found) = wrong_primitive(&field.ty) {
+            if let Some(t) = scalar {
+                let is_scalar =
+                    matches!(&field.ty, Type::Path(p) if p.qself.is_none() && p.path.is_ident(t));
+                if !is_scalar {
+                    cx.error_spanned_by(&field.ty, format!("field `{name}` is a link length or angle in #[dh] of an arm generic over `{t}`, so its type must be `{t}`"));
+                    return None;
+                }
+            } else if let Some(found) = wrong_primitive(&field.ty) {
                 cx.error_spanned_by(&field.ty, format!("field `{name}` is a link length or angle in #[dh], so it must be `f64`, not `{found}`"));
                 return None;
             }

@@ -2,7 +2,7 @@
 
 use std::collections::HashMap;
 
-use proc_macro2::{Literal, TokenStream};
+use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::sym::{Graph, Id, Node};
@@ -42,165 +42,185 @@ fn use_counts(g: &Graph, roots: &[Id]) -> HashMap<Id, usize> {
     count
 }
 
-/// Emits the code for `roots`.
-pub fn block(g: &Graph, roots: &[Id]) -> Block {
-    let count = use_counts(g, roots);
-    let mut reachable: Vec<Id> = count.keys().copied().collect();
-    reachable.sort();
-    let root_set: std::collections::HashSet<Id> = roots.iter().copied().collect();
+/// Emits the code for `roots`, computing in `f64` (`scalar` = `None`) or in the
+/// type parameter `scalar`: then constants become `Real::from_f64` calls.
+pub fn block(g: &Graph, roots: &[Id], scalar: Option<&Ident>) -> Block {
+    let e = Emitter { g, scalar };
+    e.block(roots)
+}
 
-    // A node gets a name if it is shared, an output, or a call worth naming.
-    let named = |id: Id| match g.node(id) {
-        Node::Const(_) => false,
-        Node::Var(_) | Node::Param(_) => true,
-        Node::Sin(_) | Node::Cos(_) | Node::Sqrt(_) => true,
-        _ => count[&id] > 1 || root_set.contains(&id),
-    };
+/// The graph and the scalar it is emitted for.
+struct Emitter<'a> {
+    g: &'a Graph,
+    scalar: Option<&'a Ident>,
+}
 
-    let mut names: HashMap<Id, TokenStream> = HashMap::new();
-    let mut stmts = TokenStream::new();
-    let mut lets = 0;
-    let mut params_used = Vec::new();
-    for &id in &reachable {
-        match g.node(id) {
-            Node::Var(k) => {
-                let k = k as usize;
-                let name = format_ident!("q{}", k);
-                stmts.extend(quote!(let #name = q[#k];));
-                names.insert(id, quote!(#name));
-            }
-            Node::Param(k) => {
-                params_used.push(k);
-                let name = format_ident!("p{}", k);
-                names.insert(id, quote!(#name));
-            }
-            Node::Sin(a) | Node::Cos(a) if !names.contains_key(&id) => {
-                let arg = expr(g, a, &names);
-                // sin and cos of one angle come from one sin_cos call.
-                let sin = lookup(g, Node::Sin(a)).filter(|s| count.contains_key(s));
-                let cos = lookup(g, Node::Cos(a)).filter(|c| count.contains_key(c));
-                match (sin, cos) {
-                    (Some(s), Some(c)) => {
-                        let (sn, cn) = (format_ident!("s{}", s.0), format_ident!("c{}", c.0));
-                        stmts.extend(
-                            quote!(let (#sn, #cn) = ::nullspace::__private::math::sin_cos(#arg);),
-                        );
-                        names.insert(s, quote!(#sn));
-                        names.insert(c, quote!(#cn));
-                    }
-                    _ => {
-                        let (name, call) = if matches!(g.node(id), Node::Sin(_)) {
-                            (format_ident!("s{}", id.0), quote!(sin))
-                        } else {
-                            (format_ident!("c{}", id.0), quote!(cos))
-                        };
-                        stmts
-                            .extend(quote!(let #name = ::nullspace::__private::math::#call(#arg);));
-                        names.insert(id, quote!(#name));
-                    }
+impl Emitter<'_> {
+    fn block(&self, roots: &[Id]) -> Block {
+        let g = self.g;
+        let count = use_counts(g, roots);
+        let mut reachable: Vec<Id> = count.keys().copied().collect();
+        reachable.sort();
+        let root_set: std::collections::HashSet<Id> = roots.iter().copied().collect();
+
+        // A node gets a name if it is shared, an output, or a call worth naming.
+        let named = |id: Id| match g.node(id) {
+            Node::Const(_) => false,
+            Node::Var(_) | Node::Param(_) => true,
+            Node::Sin(_) | Node::Cos(_) | Node::Sqrt(_) => true,
+            _ => count[&id] > 1 || root_set.contains(&id),
+        };
+
+        let mut names: HashMap<Id, TokenStream> = HashMap::new();
+        let mut stmts = TokenStream::new();
+        let mut lets = 0;
+        let mut params_used = Vec::new();
+        for &id in &reachable {
+            match g.node(id) {
+                Node::Var(k) => {
+                    let k = k as usize;
+                    let name = format_ident!("q{}", k);
+                    stmts.extend(quote!(let #name = q[#k];));
+                    names.insert(id, quote!(#name));
                 }
-                lets += 1;
+                Node::Param(k) => {
+                    params_used.push(k);
+                    let name = format_ident!("p{}", k);
+                    names.insert(id, quote!(#name));
+                }
+                Node::Sin(a) | Node::Cos(a) if !names.contains_key(&id) => {
+                    let arg = self.expr(a, &names);
+                    // sin and cos of one angle come from one sin_cos call.
+                    let sin = g.lookup(Node::Sin(a)).filter(|s| count.contains_key(s));
+                    let cos = g.lookup(Node::Cos(a)).filter(|c| count.contains_key(c));
+                    match (sin, cos) {
+                        (Some(s), Some(c)) => {
+                            let (sn, cn) = (format_ident!("s{}", s.0), format_ident!("c{}", c.0));
+                            stmts
+                                .extend(quote!(let (#sn, #cn) = ::nullspace::Real::sin_cos(#arg);));
+                            names.insert(s, quote!(#sn));
+                            names.insert(c, quote!(#cn));
+                        }
+                        _ => {
+                            let (name, call) = if matches!(g.node(id), Node::Sin(_)) {
+                                (format_ident!("s{}", id.0), quote!(sin))
+                            } else {
+                                (format_ident!("c{}", id.0), quote!(cos))
+                            };
+                            stmts.extend(quote!(let #name = ::nullspace::Real::#call(#arg);));
+                            names.insert(id, quote!(#name));
+                        }
+                    }
+                    lets += 1;
+                }
+                Node::Sin(_) | Node::Cos(_) => {}
+                _ if named(id) => {
+                    let e = self.expr_top(id, &names);
+                    let name = format_ident!("t{}", id.0);
+                    stmts.extend(quote!(let #name = #e;));
+                    names.insert(id, quote!(#name));
+                    lets += 1;
+                }
+                _ => {}
             }
-            Node::Sin(_) | Node::Cos(_) => {}
-            _ if named(id) => {
-                let e = expr_top(g, id, &names);
-                let name = format_ident!("t{}", id.0);
-                stmts.extend(quote!(let #name = #e;));
-                names.insert(id, quote!(#name));
-                lets += 1;
-            }
-            _ => {}
+        }
+        let outputs = roots.iter().map(|&r| self.expr(r, &names)).collect();
+        let ops = reachable
+            .iter()
+            .filter(|&&id| !matches!(g.node(id), Node::Const(_) | Node::Var(_) | Node::Param(_)))
+            .count();
+        Block {
+            stmts,
+            outputs,
+            lets,
+            params_used,
+            ops,
         }
     }
-    let outputs = roots.iter().map(|&r| expr(g, r, &names)).collect();
-    let ops = reachable
-        .iter()
-        .filter(|&&id| !matches!(g.node(id), Node::Const(_) | Node::Var(_) | Node::Param(_)))
-        .count();
-    Block {
-        stmts,
-        outputs,
-        lets,
-        params_used,
-        ops,
-    }
-}
 
-fn lookup(g: &Graph, node: Node) -> Option<Id> {
-    g.lookup(node)
-}
-
-/// A node as an operand: its name, a literal, or a parenthesised expression.
-fn expr(g: &Graph, id: Id, names: &HashMap<Id, TokenStream>) -> TokenStream {
-    if let Some(n) = names.get(&id) {
-        return n.clone();
-    }
-    match g.node(id) {
-        Node::Const(bits) => constant(f64::from_bits(bits)),
-        _ => {
-            let e = expr_top(g, id, names);
-            quote!((#e))
+    /// A node as an operand: its name, a literal, or a parenthesised expression.
+    fn expr(&self, id: Id, names: &HashMap<Id, TokenStream>) -> TokenStream {
+        let g = self.g;
+        if let Some(n) = names.get(&id) {
+            return n.clone();
         }
-    }
-}
-
-/// A node's defining expression (children as operands).
-fn expr_top(g: &Graph, id: Id, names: &HashMap<Id, TokenStream>) -> TokenStream {
-    let op = |c: Id| expr(g, c, names);
-    match g.node(id) {
-        Node::Const(bits) => constant(f64::from_bits(bits)),
-        Node::Var(_) | Node::Param(_) => names[&id].clone(),
-        Node::Add(a, b) => match (g.node(a), g.node(b)) {
-            (_, Node::Neg(y)) if !names.contains_key(&b) => {
-                let (x, y) = (op(a), op(y));
-                quote!(#x - #y)
-            }
-            (Node::Neg(x), _) if !names.contains_key(&a) => {
-                let (x, y) = (op(x), op(b));
-                quote!(#y - #x)
-            }
+        match g.node(id) {
+            Node::Const(bits) => self.constant(f64::from_bits(bits)),
             _ => {
-                let (x, y) = (op(a), op(b));
-                quote!(#x + #y)
+                let e = self.expr_top(id, names);
+                quote!((#e))
             }
-        },
-        Node::Mul(a, b) => {
-            let (x, y) = (op(a), op(b));
-            quote!(#x * #y)
         }
-        Node::Neg(a) => {
-            let x = op(a);
-            quote!(-#x)
+    }
+
+    /// A node's defining expression (children as operands).
+    fn expr_top(&self, id: Id, names: &HashMap<Id, TokenStream>) -> TokenStream {
+        let g = self.g;
+        let op = |c: Id| self.expr(c, names);
+        match g.node(id) {
+            Node::Const(bits) => self.constant(f64::from_bits(bits)),
+            Node::Var(_) | Node::Param(_) => names[&id].clone(),
+            Node::Add(a, b) => match (g.node(a), g.node(b)) {
+                (_, Node::Neg(y)) if !names.contains_key(&b) => {
+                    let (x, y) = (op(a), op(y));
+                    quote!(#x - #y)
+                }
+                (Node::Neg(x), _) if !names.contains_key(&a) => {
+                    let (x, y) = (op(x), op(b));
+                    quote!(#y - #x)
+                }
+                _ => {
+                    let (x, y) = (op(a), op(b));
+                    quote!(#x + #y)
+                }
+            },
+            Node::Mul(a, b) => {
+                let (x, y) = (op(a), op(b));
+                quote!(#x * #y)
+            }
+            Node::Neg(a) => {
+                let x = op(a);
+                quote!(-#x)
+            }
+            Node::Div(a, b) => {
+                let (x, y) = (op(a), op(b));
+                quote!(#x / #y)
+            }
+            Node::Powi(a, 2) if names.contains_key(&a) => {
+                let x = op(a);
+                quote!(#x * #x)
+            }
+            Node::Powi(a, k) => {
+                let x = op(a);
+                quote!(::nullspace::Real::powi(#x, #k))
+            }
+            Node::Sin(a) => {
+                let x = op(a);
+                quote!(::nullspace::Real::sin(#x))
+            }
+            Node::Cos(a) => {
+                let x = op(a);
+                quote!(::nullspace::Real::cos(#x))
+            }
+            Node::Sqrt(a) => {
+                let x = op(a);
+                quote!(::nullspace::Real::sqrt(#x))
+            }
         }
-        Node::Div(a, b) => {
-            let (x, y) = (op(a), op(b));
-            quote!(#x / #y)
-        }
-        Node::Powi(a, 2) if names.contains_key(&a) => {
-            let x = op(a);
-            quote!(#x * #x)
-        }
-        Node::Powi(a, k) => {
-            let x = op(a);
-            quote!(::nullspace::__private::math::powi(#x, #k))
-        }
-        Node::Sin(a) => {
-            let x = op(a);
-            quote!(::nullspace::__private::math::sin(#x))
-        }
-        Node::Cos(a) => {
-            let x = op(a);
-            quote!(::nullspace::__private::math::cos(#x))
-        }
-        Node::Sqrt(a) => {
-            let x = op(a);
-            quote!(::nullspace::__private::math::sqrt(#x))
+    }
+
+    /// A constant in the block's scalar type.
+    fn constant(&self, v: f64) -> TokenStream {
+        let c = f64_constant(v);
+        match self.scalar {
+            None => c,
+            Some(t) => quote!(<#t as ::nullspace::Real>::from_f64(#c)),
         }
     }
 }
 
 /// An f64 literal; negative and non-finite values as expressions.
-fn constant(v: f64) -> TokenStream {
+fn f64_constant(v: f64) -> TokenStream {
     if v.is_nan() {
         quote!(::core::f64::NAN)
     } else if v.is_infinite() {

@@ -27,7 +27,14 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
     let ident = input.ident;
     let (n, m, r) = (model.n, model.m, model.r);
     let na = quote!(::nullspace::__private::nalgebra);
-    let vec_n = quote!(#na::SVector<f64, #n>);
+    // The scalar: f64, or the struct's type parameter.
+    let sc = match input.scalar {
+        Some(t) => quote!(#t),
+        None => quote!(f64),
+    };
+    let vec_n = quote!(#na::SVector<#sc, #n>);
+    let vector = |len: usize| vector(&sc, len);
+    let matrix = |rows: usize, cols: usize| matrix(&sc, rows, cols);
 
     // Parameters are read from fields; the type ascription sits at the field's
     // type, so a non-f64 field is reported there.
@@ -37,7 +44,14 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
             .map(|&k| {
                 let (field, ty) = input.param_fields[k as usize];
                 let name = quote::format_ident!("p{}", k);
-                quote_spanned!(ty.span()=> let #name: f64 = self.#field;)
+                let sc = match input.scalar {
+                    Some(t) => {
+                        let t = syn::Ident::new(&t.to_string(), ty.span());
+                        quote!(#t)
+                    }
+                    None => quote_spanned!(ty.span()=> f64),
+                };
+                quote_spanned!(ty.span()=> let #name: #sc = self.#field;)
             })
             .collect()
     };
@@ -45,7 +59,7 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
                   ret: TokenStream,
                   roots: &[Id],
                   build: &dyn Fn(&[TokenStream]) -> TokenStream| {
-        let b = emit::block(&model.graph, roots);
+        let b = emit::block(&model.graph, roots, input.scalar);
         let params = bind_params(&b);
         let stmts = &b.stmts;
         let value = build(&b.outputs);
@@ -71,28 +85,28 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
 
     let (position, _) = method(
         quote!(position),
-        quote!(#na::SVector<f64, #m>),
+        quote!(#na::SVector<#sc, #m>),
         &model.position,
         &vector(m),
     );
     let (jacobian, _) = method(
         quote!(jacobian),
-        quote!(#na::SMatrix<f64, #m, #n>),
+        quote!(#na::SMatrix<#sc, #m, #n>),
         &flat(&model.jacobian),
         &matrix(m, n),
     );
     let (task_hessians, _) = method(
         quote!(task_hessians),
-        quote!([#na::SMatrix<f64, #n, #n>; #m]),
+        quote!([#na::SMatrix<#sc, #n, #n>; #m]),
         &hess_roots,
         &hessians,
     );
-    let (det_jjt, _) = method(quote!(det_jjt), quote!(f64), &[model.det_jjt], &|o| {
+    let (det_jjt, _) = method(quote!(det_jjt), quote!(#sc), &[model.det_jjt], &|o| {
         o[0].clone()
     });
     let (manipulability, _) = method(
         quote!(manipulability),
-        quote!(f64),
+        quote!(#sc),
         &[model.manipulability],
         &|o| o[0].clone(),
     );
@@ -104,32 +118,32 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
     );
     let (hessian, _) = method(
         quote!(manipulability_hessian),
-        quote!(#na::SMatrix<f64, #n, #n>),
+        quote!(#na::SMatrix<#sc, #n, #n>),
         &flat(&model.hessian),
         &matrix(n, n),
     );
     let (null_basis, _) = method(
         quote!(null_basis),
-        quote!(#na::SMatrix<f64, #n, #r>),
+        quote!(#na::SMatrix<#sc, #n, #r>),
         &flat(&model.null_basis),
         &matrix(n, r),
     );
     let (adjugate, _) = method(
         quote!(adjugate_null_basis),
-        quote!(#na::SMatrix<f64, #n, #r>),
+        quote!(#na::SMatrix<#sc, #n, #r>),
         &flat(&model.adjugate),
         &matrix(n, r),
     );
     let (curvature, _) = method(
         quote!(adjugate_curvature),
-        quote!(#na::SMatrix<f64, #r, #r>),
+        quote!(#na::SMatrix<#sc, #r, #r>),
         &flat(&model.curvature),
         &matrix(r, r),
     );
     let constraint_roots: Vec<Id> = model.g.iter().copied().chain(flat(&model.y)).collect();
     let (constraint, _) = method(
         quote!(optimality_constraint),
-        quote!((#na::SVector<f64, #r>, #na::SMatrix<f64, #r, #n>)),
+        quote!((#na::SVector<#sc, #r>, #na::SMatrix<#sc, #r, #n>)),
         &constraint_roots,
         &|o| {
             let g = vector(r)(&o[..r]);
@@ -153,7 +167,7 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
         .collect();
     let (evaluate, (bundle_lets, bundle_ops)) = method(
         quote!(evaluate),
-        quote!(::nullspace::Evaluation<#n, #m, #r>),
+        quote!(::nullspace::Evaluation<#n, #m, #r, #sc>),
         &bundle_roots,
         &|o| {
             let mut parts = Vec::new();
@@ -187,10 +201,14 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
         JointKind::Revolute => quote!(::nullspace::JointKind::Revolute),
         JointKind::Prismatic => quote!(::nullspace::JointKind::Prismatic),
     });
+    let (impl_generics, ty_generics) = match input.scalar {
+        Some(t) => (quote!(<#t: ::nullspace::Real>), quote!(<#t>)),
+        None => (quote!(), quote!()),
+    };
     let tokens = quote! {
         #[automatically_derived]
         #[allow(clippy::all, clippy::pedantic, clippy::nursery, unused_parens)]
-        impl ::nullspace::PlanarArm<#n, #m, #r> for #ident {
+        impl #impl_generics ::nullspace::PlanarArm<#n, #m, #r, #sc> for #ident #ty_generics {
             #[inline]
             fn joint_kinds(&self) -> [::nullspace::JointKind; #n] {
                 [#(#kinds),*]
@@ -220,19 +238,21 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
     )
 }
 
-/// `SVector::<f64, len>` from the outputs.
-fn vector(len: usize) -> impl Fn(&[TokenStream]) -> TokenStream {
-    move |o| quote!(::nullspace::__private::nalgebra::SVector::<f64, #len>::from_column_slice(&[#(#o),*]))
+/// `SVector::<sc, len>` from the outputs.
+fn vector(sc: &TokenStream, len: usize) -> impl Fn(&[TokenStream]) -> TokenStream {
+    move |o| quote!(::nullspace::__private::nalgebra::SVector::<#sc, #len>::from_column_slice(&[#(#o),*]))
 }
 
-/// `SMatrix::<f64, rows, cols>` from the outputs, row-major.
-fn matrix(rows: usize, cols: usize) -> impl Fn(&[TokenStream]) -> TokenStream {
-    move |o| quote!(::nullspace::__private::nalgebra::SMatrix::<f64, #rows, #cols>::from_row_slice(&[#(#o),*]))
+/// `SMatrix::<sc, rows, cols>` from the outputs, row-major.
+fn matrix(sc: &TokenStream, rows: usize, cols: usize) -> impl Fn(&[TokenStream]) -> TokenStream {
+    move |o| quote!(::nullspace::__private::nalgebra::SMatrix::<#sc, #rows, #cols>::from_row_slice(&[#(#o),*]))
 }
 
-/// `ToDhArm`: the same description as a runtime `DhArm`, fields read at call time.
+/// `ToDhArm`: the same description as a runtime `DhArm`, fields read at call time
+/// (for a generic arm, on its `f64` instance).
 fn to_dh_arm(input: &Input) -> TokenStream {
     let ident = input.ident;
+    let f64_instance = input.scalar.map(|_| quote!(<f64>));
     let spec = &input.spec;
     let (n, m, r) = (spec.n(), spec.m(), spec.r());
     let value = |v: Value| match v {
@@ -257,7 +277,7 @@ fn to_dh_arm(input: &Input) -> TokenStream {
     quote! {
         #[automatically_derived]
         #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
-        impl ::nullspace::ToDhArm<#n, #m, #r> for #ident {
+        impl ::nullspace::ToDhArm<#n, #m, #r> for #ident #f64_instance {
             fn to_dh_arm(&self) -> ::core::result::Result<::nullspace::DhArm<#n, #m, #r>, ::nullspace::DhError> {
                 ::nullspace::DhArm::new(#task, [#(#joints),*])
             }

@@ -27,6 +27,10 @@ pub fn fallback(input: &DeriveInput, shape: &Shape) -> TokenStream {
             fn manipulability_gradient(&self, #q) -> #na::SVector<f64, #n> #body
             fn manipulability_hessian(&self, #q) -> #na::SMatrix<f64, #n, #n> #body
             fn null_basis(&self, #q) -> #na::SMatrix<f64, #n, #r> #body
+            fn det_jjt(&self, #q) -> f64 #body
+            fn adjugate_null_basis(&self, #q) -> #na::SMatrix<f64, #n, #r> #body
+            fn optimality_constraint(&self, #q) -> (#na::SVector<f64, #r>, #na::SMatrix<f64, #r, #n>) #body
+            fn adjugate_curvature(&self, #q) -> #na::SMatrix<f64, #r, #r> #body
         }
     }
 }

@@ -41,7 +41,7 @@ use proc_macro2::TokenStream;
 ///     struct PaperArm;
 /// };
 /// let tokens = nullspace_codegen::derive_planar_arm(&item);
-/// assert!(tokens.to_string().contains("PlanarArm < 3usize , 2usize , 1usize >"));
+/// assert!(tokens.to_string().contains("PlanarArm < 3usize , 2usize , 1usize , f64 >"));
 /// ```
 pub fn derive_planar_arm(input: &syn::DeriveInput) -> TokenStream {
     expand_with_stats(input).0

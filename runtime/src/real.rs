@@ -1,0 +1,150 @@
+//! The scalar types generated solvers compute in: `f64`, `f32` and (with `std`) the
+//! dual numbers of num-dual, so that a solver can be differentiated through.
+
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+/// A number a generated solver can compute with: field arithmetic, sin, cos, sqrt
+/// and integer powers.
+///
+/// Implemented for `f64` and `f32` (from `std` or, without it, `libm`) and, with the
+/// `std` feature, for num-dual's `Dual`, `Dual2`, `Dual3`, `HyperDual` and
+/// `DualVec<_, Const<K>>` over any of these, so derivatives of any generated quantity
+/// with respect to joint angles *or* link lengths come from one evaluation.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::Real;
+/// fn hypot<T: Real>(a: T, b: T) -> T {
+///     (a * a + b * b).sqrt()
+/// }
+/// assert_eq!(hypot(3.0_f64, 4.0), 5.0);
+/// assert_eq!(hypot(3.0_f32, 4.0), 5.0);
+/// assert_eq!(<f32 as Real>::from_f64(0.5), 0.5_f32);
+/// ```
+pub trait Real:
+    nalgebra::Scalar
+    + Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
+    /// The constant `c` in this type (rounded for `f32`; derivative parts zero).
+    fn from_f64(c: f64) -> Self;
+    /// (sin x, cos x), from one call.
+    fn sin_cos(self) -> (Self, Self);
+    /// √x.
+    fn sqrt(self) -> Self;
+    /// xᵏ.
+    fn powi(self, k: i32) -> Self;
+    /// sin x.
+    #[inline]
+    fn sin(self) -> Self {
+        self.sin_cos().0
+    }
+    /// cos x.
+    #[inline]
+    fn cos(self) -> Self {
+        self.sin_cos().1
+    }
+}
+
+impl Real for f64 {
+    #[inline(always)]
+    fn from_f64(c: f64) -> Self {
+        c
+    }
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        crate::math::sin_cos(self)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        crate::math::sqrt(self)
+    }
+    #[inline(always)]
+    fn powi(self, k: i32) -> Self {
+        crate::math::powi(self, k)
+    }
+}
+
+impl Real for f32 {
+    #[inline(always)]
+    fn from_f64(c: f64) -> Self {
+        c as f32
+    }
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        #[cfg(feature = "std")]
+        {
+            f32::sin_cos(self)
+        }
+        #[cfg(not(feature = "std"))]
+        {
+            libm::sincosf(self)
+        }
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        #[cfg(feature = "std")]
+        {
+            f32::sqrt(self)
+        }
+        #[cfg(not(feature = "std"))]
+        {
+            libm::sqrtf(self)
+        }
+    }
+    #[inline(always)]
+    fn powi(self, k: i32) -> Self {
+        // Repeated squaring, as for f64, so both types round alike.
+        let (mut base, mut e, mut acc) =
+            (if k < 0 { 1.0 / self } else { self }, k.unsigned_abs(), 1.0);
+        while e > 0 {
+            if e & 1 == 1 {
+                acc *= base;
+            }
+            base *= base;
+            e >>= 1;
+        }
+        acc
+    }
+}
+
+/// One impl per num-dual type, over any inner `T: Real` (so duals of duals work).
+#[cfg(feature = "std")]
+macro_rules! dual_real {
+    ($($ty:ty => [$($gen:tt)*]),* $(,)?) => {$(
+        impl<T: Real + num_dual::DualNum $($gen)*> Real for $ty
+        where
+            $ty: num_dual::DualNum<InnerDual = T> + Copy,
+        {
+            #[inline]
+            fn from_f64(c: f64) -> Self {
+                <Self as num_dual::DualNum>::from_re(<T as Real>::from_f64(c))
+            }
+            #[inline]
+            fn sin_cos(self) -> (Self, Self) {
+                num_dual::DualNum::sin_cos(&self)
+            }
+            #[inline]
+            fn sqrt(self) -> Self {
+                num_dual::DualNum::sqrt(&self)
+            }
+            #[inline]
+            fn powi(self, k: i32) -> Self {
+                num_dual::DualNum::powi(&self, k)
+            }
+        }
+    )*};
+}
+
+#[cfg(feature = "std")]
+dual_real!(
+    num_dual::Dual<T> => [],
+    num_dual::Dual2<T> => [],
+    num_dual::Dual3<T> => [],
+    num_dual::HyperDual<T> => [],
+    num_dual::DualVec<T, nalgebra::Const<K>> => [, const K: usize],
+);
