@@ -10,13 +10,8 @@
 
 use std::time::Instant;
 
-use nullspace::analysis::{
-    Circle, CriticalPoint, MapOptions, Method, Outcome, Slice, TorusMap, TraceOptions,
-    TrackOptions, Tracking, algorithmic_singular_points, components, critical_points,
-    invertible_workspace, torus_seeds, track, wrap,
-};
-use nullspace::{Extremum, PlanarArm, SVector};
-use serde_json::json;
+use nullspace::analysis::{Study, StudyOptions};
+use nullspace::{PlanarArm, ToDhArm};
 
 /// The arm of Section IV: l1 = 3, l2 = 2.5, l3 = 2, position task.
 #[derive(PlanarArm)]
@@ -25,200 +20,6 @@ use serde_json::json;
 #[dh(revolute, a = 2.5)]
 #[dh(revolute, a = 2.0)]
 struct PaperArm;
-
-const REACH: f64 = 7.5;
-
-fn kind(k: Extremum) -> &'static str {
-    match k {
-        Extremum::Maximum => "maximum",
-        Extremum::Minimum => "minimum",
-        Extremum::Saddle => "saddle",
-        Extremum::Degenerate => "degenerate",
-    }
-}
-
-fn outcome(o: Outcome) -> &'static str {
-    match o {
-        Outcome::Completed => "completed",
-        Outcome::KinematicSingularity => "kinematic_singularity",
-        Outcome::AlgorithmicSingularity => "algorithmic_singularity",
-        Outcome::StepLimit => "step_limit",
-        Outcome::TimeLimit => "time_limit",
-    }
-}
-
-fn wrapped(q: &SVector<f64, 3>) -> [f64; 3] {
-    [wrap(q[0]), wrap(q[1]), wrap(q[2])]
-}
-
-/// Figs. 2–4 and the task-space paths.
-#[cfg(feature = "plot")]
-fn figures(
-    arm: &PaperArm,
-    map: &TorusMap<3>,
-    points: &[CriticalPoint<3>],
-    alg: &[(f64, f64)],
-    runs: &[(usize, &str, Tracking<3>)],
-    task: &Circle,
-    dir: &std::path::Path,
-) -> Result<Vec<String>, nullspace::plot::PlotError> {
-    use nullspace::analysis::Task;
-    use nullspace::plot::{
-        CurveSet, Marker, TorusFigure, TrajectoryPanel, write_task_paths, write_trajectories,
-    };
-    use plotters::style::RGBColor;
-    let (blue, red, green, black): (RGBColor, RGBColor, RGBColor, RGBColor) = (
-        RGBColor(31, 119, 180),
-        RGBColor(214, 39, 40),
-        RGBColor(44, 160, 44),
-        RGBColor(0, 0, 0),
-    );
-    let axes = ("θ2 [rad]".to_string(), "θ3 [rad]".to_string());
-    let mcl = map.mcl();
-    let radii: Vec<(f64, Vec<nullspace::analysis::Curve>)> = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]
-        .iter()
-        .map(|&r| (r, map.manifold(r)))
-        .collect();
-    let mut files = Vec::new();
-
-    // Fig. 2: the MCL (dotted) with self-motion manifolds (solid).
-    let mut curves = vec![CurveSet {
-        curves: &mcl,
-        color: red,
-        dotted: true,
-        label: "MCL: g = Zᵀ∇H = 0".into(),
-    }];
-    for (r, c) in &radii {
-        curves.push(CurveSet {
-            curves: c,
-            color: blue,
-            dotted: false,
-            label: if *r == 1.0 {
-                "self-motion manifolds |x| = 1, 2, …, 7".into()
-            } else {
-                String::new()
-            },
-        });
-    }
-    let fig2 = TorusFigure {
-        title: "Fig. 2: MCL with self-motion manifolds".into(),
-        axes: axes.clone(),
-        shade: None,
-        curves,
-        markers: vec![],
-    };
-    files.extend(fig2.write(dir, "fig2_mcl")?);
-
-    // Fig. 3: the SFS (unshaded), inflection curves, manifolds |x| = 2 and 4, critical points.
-    let inflection = map.inflection();
-    let markers: Vec<Marker> = points
-        .iter()
-        .enumerate()
-        .map(|(i, c)| Marker {
-            at: (wrap(c.theta[1]), wrap(c.theta[2])),
-            label: format!(
-                "#{i} {}",
-                if c.global_max {
-                    "global max"
-                } else {
-                    kind(c.kind)
-                }
-            ),
-            color: if c.kind == Extremum::Maximum {
-                green
-            } else {
-                red
-            },
-        })
-        .chain(alg.iter().map(|&at| Marker {
-            at,
-            label: "alg.".into(),
-            color: black,
-        }))
-        .collect();
-    let fig3 = TorusFigure {
-        title: "Fig. 3: singularity-free space (unshaded), r = 1, c = 3".into(),
-        axes: axes.clone(),
-        shade: Some((
-            &map.curvature,
-            map.grid,
-            "ZᵀBZ ≥ 0 (outside the SFS)".into(),
-        )),
-        curves: vec![
-            CurveSet {
-                curves: &inflection,
-                color: black,
-                dotted: false,
-                label: "inflection: ZᵀBZ = 0".into(),
-            },
-            CurveSet {
-                curves: &mcl,
-                color: red,
-                dotted: true,
-                label: "MCL".into(),
-            },
-            CurveSet {
-                curves: &radii[1].1,
-                color: blue,
-                dotted: true,
-                label: "self-motion manifold |x| = 2".into(),
-            },
-            CurveSet {
-                curves: &radii[3].1,
-                color: green,
-                dotted: true,
-                label: "self-motion manifold |x| = 4".into(),
-            },
-        ],
-        markers,
-    };
-    files.extend(fig3.write(dir, "fig3_sfs")?);
-
-    // Fig. 4: joint trajectories of the extended Jacobian runs.
-    let ej: Vec<&(usize, &str, Tracking<3>)> =
-        runs.iter().filter(|r| r.1 == "extended_jacobian").collect();
-    let panels: Vec<TrajectoryPanel> = ej
-        .iter()
-        .map(|(i, _, r)| TrajectoryPanel {
-            title: format!(
-                "start #{i} ({}): {} at t = {:.3}",
-                kind(points[*i].kind),
-                outcome(r.outcome),
-                r.t_end
-            ),
-            samples: r
-                .samples
-                .iter()
-                .map(|s| (s.t, s.theta.iter().copied().collect()))
-                .collect(),
-            singular_stop: r.outcome != Outcome::Completed,
-        })
-        .collect();
-    files.extend(write_trajectories(&panels, 3, dir, "fig4_trajectories")?);
-
-    // Task space.
-    let desired: Vec<(f64, f64)> = (0..=200)
-        .map(|k| task.position(k as f64 / 200.0))
-        .map(|x| (x[0], x[1]))
-        .collect();
-    let paths: Vec<nullspace::plot::TaskPath> = ej
-        .iter()
-        .map(|(i, _, r)| {
-            let path = r
-                .samples
-                .iter()
-                .map(|s| arm.position(&s.theta))
-                .map(|x| (x[0], x[1]))
-                .collect();
-            (format!("start #{i}"), path, r.outcome != Outcome::Completed)
-        })
-        .collect();
-    files.extend(write_task_paths(&desired, &paths, dir, "task_space")?);
-    Ok(files
-        .iter()
-        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
-        .collect())
-}
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -233,174 +34,29 @@ fn main() {
     let started = Instant::now();
 
     let arm = PaperArm;
-    let task = Circle { r: 1.0, c: 3.0 };
-    let x0 = SVector::from([2.0, 0.0]);
-
-    // Stage 1: every configuration on the self-motion manifold of (2, 0) with g = 0.
-    let seeds = torus_seeds(&arm, &x0, 96);
-    let manifolds =
-        components(&arm, &seeds, &x0, &TraceOptions::default()).expect("(2, 0) is reachable");
-    let points: Vec<CriticalPoint<3>> =
-        critical_points(&arm, &x0, &manifolds, 1e-9).expect("regular manifold");
-    println!(
-        "Self-motion manifold of x = (2, 0): {} component(s), length {:.4} rad",
-        manifolds.len(),
-        manifolds.iter().map(|m| m.length).sum::<f64>()
-    );
-    println!("\nCritical points of H (g = Zᵀ∇H = 0), refined on [f − x ; g] = 0:");
-    println!(
-        "{:>3}  {:>9} {:>9} {:>9}  {:>8} {:>10}  {:<10}",
-        "#", "θ1", "θ2", "θ3", "H", "ZᵀBZ", "kind"
-    );
-    for (i, c) in points.iter().enumerate() {
-        let t = wrapped(&c.theta);
-        println!(
-            "{i:>3}  {:>9.5} {:>9.5} {:>9.5}  {:>8.4} {:>10.4}  {:<10} {}",
-            t[0],
-            t[1],
-            t[2],
-            c.h,
-            c.curvature,
-            kind(c.kind),
-            if c.global_max { "global max" } else { "" }
-        );
-    }
-
-    // Stage 2: track the circle from each start, with both methods.
-    let methods = [
-        ("extended_jacobian", Method::ExtendedJacobian { gain: 10.0 }),
-        (
-            "gradient_projection",
-            Method::GradientProjection { gain: 10.0, k: 1.0 },
-        ),
-    ];
-    let opts = TrackOptions::default();
-    let mut runs: Vec<(usize, &str, Tracking<3>)> = Vec::new();
-    println!("\nTracking the circle of Eq. 18 (r = 1, c = 3) from each start:");
-    println!(
-        "{:>3}  {:<20} {:<24} {:>7} {:>7}  {:>22}",
-        "#", "method", "outcome", "t_end", "closed", "invertible |x| range"
-    );
-    for (i, c) in points.iter().enumerate() {
-        let w = invertible_workspace(&arm, &c.theta, REACH, &opts).expect("valid start");
-        for (name, m) in &methods {
-            let run = track(&arm, &task, m, &c.theta, &opts).expect("valid start");
-            let closed = run.closed.map_or("-".to_string(), |b| b.to_string());
-            let range = if *name == "extended_jacobian" {
-                format!(
-                    "[{:.3}, {:.3}]{}",
-                    w.inner.0,
-                    w.outer.0,
-                    if w.covers(2.0, 4.0) {
-                        " ⊇ [2, 4]"
-                    } else {
-                        ""
-                    }
-                )
-            } else {
-                String::new()
-            };
-            println!(
-                "{i:>3}  {name:<20} {:<24} {:>7.4} {:>7}  {range:>22}",
-                outcome(run.outcome),
-                run.t_end,
-                closed
-            );
-            runs.push((i, name, run));
-        }
-    }
-
-    // The two-stage method: start from the global maximum.
-    if let Some((i, best)) = points.iter().enumerate().find(|(_, c)| c.global_max) {
-        let run = &runs
-            .iter()
-            .find(|(k, n, _)| *k == i && *n == "extended_jacobian")
-            .unwrap()
-            .2;
-        println!(
-            "\nTwo-stage choice: start #{i} (H = {:.4}, the global maximum): {} at t = {:.4}, joint path closed: {:?}",
-            best.h,
-            outcome(run.outcome),
-            run.t_end,
-            run.closed
-        );
-    }
-
-    // The θ2–θ3 maps (Figs. 2–3).
-    let map = TorusMap::compute(
-        &arm,
-        Slice::theta23().unwrap(),
-        &MapOptions {
-            grid: 256,
-            ..Default::default()
-        },
-    )
-    .expect("valid map");
-    let alg = algorithmic_singular_points(&arm, &map);
-    println!(
-        "\nθ2–θ3 torus ({}×{} grid): SFS fraction {:.4}; {} algorithmic singular points (MCL ∩ ZᵀBZ = 0, Newton-refined):",
-        map.grid,
-        map.grid,
-        map.sfs_fraction(),
-        alg.len()
-    );
-    for (a, b) in &alg {
-        println!("    (θ2, θ3) = ({a:>8.5}, {b:>8.5})");
-    }
+    let study = Study::run(&arm, &StudyOptions::paper(7.5)).expect("the paper's study runs");
+    print!("{study}");
 
     #[cfg(feature = "plot")]
-    match figures(
-        &arm,
-        &map,
-        &points,
-        &alg,
-        &runs,
-        &task,
-        std::path::Path::new(&out_dir),
-    ) {
-        Ok(files) => println!("\nFigures written to {out_dir}/: {}", files.join(", ")),
+    match study.write_figures(&arm, std::path::Path::new(&out_dir)) {
+        Ok(files) => {
+            let names: Vec<String> = files
+                .iter()
+                .filter_map(|p| p.file_name())
+                .map(|n| n.to_string_lossy().into_owned())
+                .collect();
+            println!("\nFigures written to {out_dir}/: {}", names.join(", "));
+        }
         Err(e) => eprintln!("\nfigures not written: {e}"),
     }
     #[cfg(not(feature = "plot"))]
     let _ = out_dir;
 
     if let Some(path) = json_path {
-        let doc = json!({
-            "critical_points": points.iter().map(|c| json!({
-                "theta": wrapped(&c.theta), "h": c.h, "curvature": c.curvature, "kind": kind(c.kind), "global_max": c.global_max,
-            })).collect::<Vec<_>>(),
-            "tracking": runs.iter().map(|(i, name, r)| json!({
-                "start": i, "method": name, "outcome": outcome(r.outcome), "t_end": r.t_end, "closed": r.closed, "theta_end": wrapped(&r.theta_end),
-            })).collect::<Vec<_>>(),
-            "sfs_fraction": map.sfs_fraction(),
-            "algorithmic_singular_points": alg.iter().map(|&(a, b)| [a, b]).collect::<Vec<_>>(),
-            // what produced these numbers, so a result file can be traced and reproduced
-            "meta": {
-                "crate_version": env!("CARGO_PKG_VERSION"),
-                "design": {"task": "position", "joints": [
-                    {"kind": "revolute", "a": 3.0, "theta": 0.0},
-                    {"kind": "revolute", "a": 2.5, "theta": 0.0},
-                    {"kind": "revolute", "a": 2.0, "theta": 0.0},
-                ]},
-                "task": {"circle": {"r": task.r, "c": task.c}, "x0": [x0[0], x0[1]]},
-                "options": {
-                    "torus_seed_grid": 96,
-                    "map_grid": map.grid,
-                    "classification_rel_tol": 1e-9,
-                    "extended_jacobian_gain": 10.0,
-                    "gradient_projection": {"gain": 10.0, "k": 1.0},
-                    "track": {"rtol": opts.rtol, "atol": opts.atol, "max_step": opts.max_step, "max_steps": opts.max_steps},
-                },
-                "thresholds": {
-                    "kinematic_sigma_ratio": opts.kinematic,
-                    "algorithmic_sigma_ratio": opts.algorithmic,
-                    "map_kinematic_ratio": MapOptions::default().kinematic,
-                    "safe_layer": {"kinematic": nullspace::Tolerances::default().kinematic, "minor": nullspace::Tolerances::default().minor},
-                },
-            },
-        });
+        let dh = arm.to_dh_arm().expect("literal design");
+        let summary = study.summary(Some((dh.task(), dh.joints().to_vec())));
         let tmp = format!("{path}.tmp");
-        std::fs::write(&tmp, serde_json::to_string_pretty(&doc).unwrap())
+        std::fs::write(&tmp, serde_json::to_string_pretty(&summary).unwrap())
             .and_then(|()| std::fs::rename(&tmp, &path))
             .expect("writable JSON path");
         println!("JSON written to {path}");

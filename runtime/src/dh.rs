@@ -6,6 +6,11 @@ use crate::Dims;
 
 /// How a joint moves.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize),
+    serde(rename_all = "snake_case")
+)]
 pub enum JointKind {
     /// The joint variable adds to the link's angle; `theta` is a constant offset \[rad\].
     Revolute,
@@ -23,6 +28,7 @@ pub enum JointKind {
 /// assert_eq!(j.theta, 0.1);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Joint {
     /// Revolute or prismatic.
     pub kind: JointKind,
@@ -59,6 +65,11 @@ impl Joint {
 
 /// What the end effector must do.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize),
+    serde(rename_all = "snake_case")
+)]
 pub enum Task {
     /// Position (x, y): M = 2.
     Position,

@@ -9,6 +9,11 @@ use crate::{Dims, Evaluation, NullBasis, null_basis};
 
 /// What ZᵀBZ says about a point of the measure constraint locus (Eq. 10).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize),
+    serde(rename_all = "snake_case")
+)]
 pub enum Extremum {
     /// ZᵀBZ negative definite: H has a strict local maximum along the self-motion manifold.
     Maximum,

@@ -1,6 +1,8 @@
 //! Figures with plotters (feature `plot`): torus maps (Figs. 2–3), joint trajectories
 //! (Fig. 4) and task-space paths, each written as PNG and SVG, atomically.
 
+mod study;
+
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 

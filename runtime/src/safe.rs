@@ -23,6 +23,7 @@ use crate::{Evaluation, NullBasis, Optimality, PlanarArm, minors};
 /// assert!(strict.kinematic > Tolerances::default().kinematic);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Tolerances {
     /// Below this ratio a configuration is a kinematic singularity (∇H, ∇²H, λ undefined).
     pub kinematic: f64,

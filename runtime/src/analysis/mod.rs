@@ -10,6 +10,8 @@ mod error;
 mod manifold;
 mod maps;
 mod newton;
+mod study;
+mod summary;
 mod task;
 mod track;
 mod workspace;
@@ -20,6 +22,11 @@ pub use error::AnalysisError;
 pub use manifold::{Manifold, TraceOptions, TraceStop, components, torus_seeds, trace};
 pub use maps::{Curve, MAX_GRID, MapOptions, Slice, TorusMap, algorithmic_singular_points};
 pub use newton::{NewtonOptions, project};
+pub use study::{Study, StudyOptions, StudyRun, extremum_name, outcome_name, wrapped};
+pub use summary::{
+    CircleSummary, DesignSummary, GainsSummary, Meta, OptionsSummary, PointSummary, RunSummary,
+    StudySummary, TaskSummary, ThresholdSummary, TrackSummary,
+};
 pub use task::{Circle, FnTask, Line, Task};
 pub use track::{Method, Outcome, Sample, TrackOptions, Tracking, track};
 pub use workspace::{InvertibleWorkspace, RadialStop, invertible_workspace, two_stage};

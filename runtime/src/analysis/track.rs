@@ -27,6 +27,11 @@ pub enum Method {
 
 /// How a tracking run ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize),
+    serde(rename_all = "snake_case")
+)]
 pub enum Outcome {
     /// The whole task was tracked.
     Completed,

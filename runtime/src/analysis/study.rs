@@ -1,0 +1,304 @@
+//! Section IV end to end for a 3-joint position arm: critical points of H on the
+//! self-motion manifold of a target, tracking of a circle (Eq. 18) from each with
+//! both methods, invertible workspaces, the two-stage choice and the θ2–θ3 maps.
+//! The example `paper` and the `nullspace analyze` command are this, printed.
+
+use core::fmt;
+
+use nalgebra::SVector;
+
+use super::{
+    AnalysisError, Circle, CriticalPoint, InvertibleWorkspace, Manifold, MapOptions, Method,
+    Outcome, Slice, TorusMap, TraceOptions, TrackOptions, Tracking, algorithmic_singular_points,
+    components, critical_points, invertible_workspace, torus_seeds, track, wrap,
+};
+use crate::{Extremum, PlanarArm};
+
+/// What to study, and how finely.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StudyOptions {
+    /// The target whose self-motion manifold holds the starts (the paper: (2, 0)).
+    pub target: [f64; 2],
+    /// The cyclic task (the paper: r = 1, c = 3).
+    pub circle: Circle,
+    /// The reach, the largest |x| swept by the invertible workspace (Σ|a_i| for revolute arms).
+    pub reach: f64,
+    /// Grid of the |f(0, θ2, θ3)| contours that seed the manifold's components.
+    pub seed_grid: usize,
+    /// Side of the θ2–θ3 map grid.
+    pub map_grid: usize,
+    /// Relative tolerance under which ZᵀBZ counts as zero when classifying.
+    pub classification_rel_tol: f64,
+    /// K of the extended Jacobian method.
+    pub extended_jacobian_gain: f64,
+    /// (K, k) of gradient projection.
+    pub gradient_projection: (f64, f64),
+    /// Error control and thresholds of every tracking run.
+    pub track: TrackOptions,
+}
+
+impl StudyOptions {
+    /// The paper's settings for an arm of the given reach.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::analysis::StudyOptions;
+    /// let o = StudyOptions::paper(7.5);
+    /// assert_eq!((o.target, o.circle.r, o.circle.c), ([2.0, 0.0], 1.0, 3.0));
+    /// ```
+    pub fn paper(reach: f64) -> Self {
+        Self {
+            target: [2.0, 0.0],
+            circle: Circle { r: 1.0, c: 3.0 },
+            reach,
+            seed_grid: 96,
+            map_grid: 256,
+            classification_rel_tol: 1e-9,
+            extended_jacobian_gain: 10.0,
+            gradient_projection: (10.0, 1.0),
+            track: TrackOptions::default(),
+        }
+    }
+
+    /// The two methods, named as in reports.
+    pub fn methods(&self) -> [(&'static str, Method); 2] {
+        let (gain, k) = self.gradient_projection;
+        [
+            (
+                "extended_jacobian",
+                Method::ExtendedJacobian {
+                    gain: self.extended_jacobian_gain,
+                },
+            ),
+            (
+                "gradient_projection",
+                Method::GradientProjection { gain, k },
+            ),
+        ]
+    }
+}
+
+/// One tracking run: from which start, with which method, and how it went.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StudyRun {
+    /// Index into [`Study::points`].
+    pub start: usize,
+    /// `"extended_jacobian"` or `"gradient_projection"`.
+    pub method: &'static str,
+    /// The run.
+    pub tracking: Tracking<3>,
+}
+
+/// Everything Section IV computes for one arm.
+#[derive(Clone, Debug)]
+pub struct Study {
+    /// The options it ran with.
+    pub options: StudyOptions,
+    /// Components of the self-motion manifold of the target.
+    pub manifolds: Vec<Manifold<3>>,
+    /// Critical points of H on them, largest H first.
+    pub points: Vec<CriticalPoint<3>>,
+    /// The invertible workspace of each start, by index.
+    pub workspaces: Vec<InvertibleWorkspace>,
+    /// Two runs per start.
+    pub runs: Vec<StudyRun>,
+    /// The θ2–θ3 maps.
+    pub map: TorusMap<3>,
+    /// MCL ∩ {ZᵀBZ = 0}, Newton-refined.
+    pub algorithmic: Vec<(f64, f64)>,
+}
+
+impl Study {
+    /// Runs the study.
+    ///
+    /// # Errors
+    /// [`AnalysisError`] when the target is unreachable, the manifold is not regular
+    /// or an option is out of range.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::DhArm;
+    /// use nullspace_runtime::analysis::{Study, StudyOptions};
+    /// let opts = StudyOptions { map_grid: 32, ..StudyOptions::paper(7.5) };
+    /// let study = Study::run(&DhArm::paper(), &opts).unwrap();
+    /// assert_eq!(study.points.len(), 12);
+    /// assert!(study.two_stage_start().is_some());
+    /// ```
+    pub fn run<A: PlanarArm<3, 2, 1> + Sync>(
+        arm: &A,
+        options: &StudyOptions,
+    ) -> Result<Self, AnalysisError> {
+        let x0 = SVector::from(options.target);
+        let seeds = torus_seeds(arm, &x0, options.seed_grid);
+        let manifolds = components(arm, &seeds, &x0, &TraceOptions::default())?;
+        let points = critical_points(arm, &x0, &manifolds, options.classification_rel_tol)?;
+        let mut workspaces = Vec::new();
+        let mut runs = Vec::new();
+        for (i, c) in points.iter().enumerate() {
+            workspaces.push(invertible_workspace(
+                arm,
+                &c.theta,
+                options.reach,
+                &options.track,
+            )?);
+            for (method, m) in options.methods() {
+                let tracking = track(arm, &options.circle, &m, &c.theta, &options.track)?;
+                runs.push(StudyRun {
+                    start: i,
+                    method,
+                    tracking,
+                });
+            }
+        }
+        let map_options = MapOptions {
+            grid: options.map_grid,
+            ..MapOptions::default()
+        };
+        let map = TorusMap::compute(arm, Slice::theta23()?, &map_options)?;
+        let algorithmic = algorithmic_singular_points(arm, &map);
+        Ok(Self {
+            options: *options,
+            manifolds,
+            points,
+            workspaces,
+            runs,
+            map,
+            algorithmic,
+        })
+    }
+
+    /// The two-stage method's start: the global maximum of H on the manifold.
+    pub fn two_stage_start(&self) -> Option<usize> {
+        self.points.iter().position(|c| c.global_max)
+    }
+
+    /// The run from `start` with `method`.
+    pub fn run_of(&self, start: usize, method: &str) -> Option<&StudyRun> {
+        self.runs
+            .iter()
+            .find(|r| r.start == start && r.method == method)
+    }
+}
+
+/// The report's name for a class.
+pub fn extremum_name(k: Extremum) -> &'static str {
+    match k {
+        Extremum::Maximum => "maximum",
+        Extremum::Minimum => "minimum",
+        Extremum::Saddle => "saddle",
+        Extremum::Degenerate => "degenerate",
+    }
+}
+
+/// The report's name for an outcome.
+pub fn outcome_name(o: Outcome) -> &'static str {
+    match o {
+        Outcome::Completed => "completed",
+        Outcome::KinematicSingularity => "kinematic_singularity",
+        Outcome::AlgorithmicSingularity => "algorithmic_singularity",
+        Outcome::StepLimit => "step_limit",
+        Outcome::TimeLimit => "time_limit",
+    }
+}
+
+/// θ with every coordinate wrapped to (−π, π] (the study's arms are revolute on the torus).
+pub fn wrapped(q: &SVector<f64, 3>) -> [f64; 3] {
+    [wrap(q[0]), wrap(q[1]), wrap(q[2])]
+}
+
+/// The tables of the paper's Section IV.
+impl fmt::Display for Study {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let o = &self.options;
+        let [x, y] = o.target;
+        writeln!(
+            f,
+            "Self-motion manifold of x = ({x}, {y}): {} component(s), length {:.4} rad",
+            self.manifolds.len(),
+            self.manifolds.iter().map(|m| m.length).sum::<f64>()
+        )?;
+        writeln!(
+            f,
+            "\nCritical points of H (g = Zᵀ∇H = 0), refined on [f − x ; g] = 0:"
+        )?;
+        writeln!(
+            f,
+            "{:>3}  {:>9} {:>9} {:>9}  {:>8} {:>10}  {:<10}",
+            "#", "θ1", "θ2", "θ3", "H", "ZᵀBZ", "kind"
+        )?;
+        for (i, c) in self.points.iter().enumerate() {
+            let t = wrapped(&c.theta);
+            writeln!(
+                f,
+                "{i:>3}  {:>9.5} {:>9.5} {:>9.5}  {:>8.4} {:>10.4}  {:<10} {}",
+                t[0],
+                t[1],
+                t[2],
+                c.h,
+                c.curvature,
+                extremum_name(c.kind),
+                if c.global_max { "global max" } else { "" }
+            )?;
+        }
+        let (r, c) = (o.circle.r, o.circle.c);
+        writeln!(
+            f,
+            "\nTracking the circle of Eq. 18 (r = {r}, c = {c}) from each start:"
+        )?;
+        writeln!(
+            f,
+            "{:>3}  {:<20} {:<24} {:>7} {:>7}  {:>22}",
+            "#", "method", "outcome", "t_end", "closed", "invertible |x| range"
+        )?;
+        let (lo, hi) = ((c - r).abs(), c + r);
+        for run in &self.runs {
+            let t = &run.tracking;
+            let closed = t.closed.map_or("-".to_string(), |b| b.to_string());
+            let range = if run.method == "extended_jacobian" {
+                let w = &self.workspaces[run.start];
+                let covers = if w.covers(lo, hi) {
+                    format!(" ⊇ [{lo}, {hi}]")
+                } else {
+                    String::new()
+                };
+                format!("[{:.3}, {:.3}]{covers}", w.inner.0, w.outer.0)
+            } else {
+                String::new()
+            };
+            writeln!(
+                f,
+                "{:>3}  {:<20} {:<24} {:>7.4} {:>7}  {range:>22}",
+                run.start,
+                run.method,
+                outcome_name(t.outcome),
+                t.t_end,
+                closed
+            )?;
+        }
+        if let Some(i) = self.two_stage_start()
+            && let Some(run) = self.run_of(i, "extended_jacobian")
+        {
+            let t = &run.tracking;
+            writeln!(
+                f,
+                "\nTwo-stage choice: start #{i} (H = {:.4}, the global maximum): {} at t = {:.4}, joint path closed: {:?}",
+                self.points[i].h,
+                outcome_name(t.outcome),
+                t.t_end,
+                t.closed
+            )?;
+        }
+        writeln!(
+            f,
+            "\nθ2–θ3 torus ({}×{} grid): SFS fraction {:.4}; {} algorithmic singular points (MCL ∩ ZᵀBZ = 0, Newton-refined):",
+            self.map.grid,
+            self.map.grid,
+            self.map.sfs_fraction(),
+            self.algorithmic.len()
+        )?;
+        for (a, b) in &self.algorithmic {
+            writeln!(f, "    (θ2, θ3) = ({a:>8.5}, {b:>8.5})")?;
+        }
+        Ok(())
+    }
+}
