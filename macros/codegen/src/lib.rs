@@ -47,6 +47,24 @@ pub fn derive_planar_arm(input: &syn::DeriveInput) -> TokenStream {
     expand_with_stats(input).0
 }
 
+/// The impls, or the errors (combined into one `syn::Error`) without a fallback:
+/// for front ends other than the derive, which report errors their own way.
+///
+/// # Example
+/// ```
+/// let item: syn::DeriveInput = syn::parse_quote! {
+///     #[dh(revolute, a = 1.0)]
+///     #[dh(revolute, a = 1.0)]
+///     struct TooShort;
+/// };
+/// let e = nullspace_codegen::try_expand(&item).unwrap_err();
+/// assert!(e.to_string().contains("at least 3 joints"));
+/// ```
+pub fn try_expand(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
+    let valid = ast::Input::from_syn(input).map_err(|(e, _)| e)?;
+    Ok(expand::expand(&valid).0)
+}
+
 /// [`derive_planar_arm`] with the size of what was emitted (zero on errors).
 pub fn expand_with_stats(input: &syn::DeriveInput) -> (TokenStream, Stats) {
     match ast::Input::from_syn(input) {

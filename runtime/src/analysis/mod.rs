@@ -22,7 +22,7 @@ pub use error::AnalysisError;
 pub use manifold::{Manifold, TraceOptions, TraceStop, components, torus_seeds, trace};
 pub use maps::{Curve, MAX_GRID, MapOptions, Slice, TorusMap, algorithmic_singular_points};
 pub use newton::{NewtonOptions, project};
-pub use study::{Study, StudyOptions, StudyRun, extremum_name, outcome_name, wrapped};
+pub use study::{Stage, Study, StudyOptions, StudyRun, extremum_name, outcome_name, wrapped};
 pub use summary::{
     CircleSummary, DesignSummary, GainsSummary, Meta, OptionsSummary, PointSummary, RunSummary,
     StudySummary, TaskSummary, ThresholdSummary, TrackSummary,

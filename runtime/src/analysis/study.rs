@@ -89,6 +89,26 @@ pub struct StudyRun {
     pub tracking: Tracking<3>,
 }
 
+/// How far [`Study::run_observed`] has got, for progress reports.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Stage {
+    /// Tracing the self-motion manifold and finding its critical points.
+    Manifold,
+    /// `done` of `total` starts tracked (both methods, and the invertible workspace).
+    Tracking {
+        /// Starts finished.
+        done: usize,
+        /// Starts in all.
+        total: usize,
+    },
+    /// Computing the θ2–θ3 maps on a `grid`×`grid` torus.
+    Map {
+        /// Side of the grid.
+        grid: usize,
+    },
+}
+
 /// Everything Section IV computes for one arm.
 #[derive(Clone, Debug)]
 pub struct Study {
@@ -128,6 +148,30 @@ impl Study {
         arm: &A,
         options: &StudyOptions,
     ) -> Result<Self, AnalysisError> {
+        Self::run_observed(arm, options, &mut |_| {})
+    }
+
+    /// [`Study::run`], calling `observe` as each stage starts.
+    ///
+    /// # Errors
+    /// As [`Study::run`].
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::DhArm;
+    /// use nullspace_runtime::analysis::{Stage, Study, StudyOptions};
+    /// let mut stages = Vec::new();
+    /// let opts = StudyOptions { map_grid: 16, ..StudyOptions::paper(7.5) };
+    /// Study::run_observed(&DhArm::paper(), &opts, &mut |s| stages.push(s)).unwrap();
+    /// assert_eq!(stages.first(), Some(&Stage::Manifold));
+    /// assert_eq!(stages.last(), Some(&Stage::Map { grid: 16 }));
+    /// ```
+    pub fn run_observed<A: PlanarArm<3, 2, 1> + Sync>(
+        arm: &A,
+        options: &StudyOptions,
+        observe: &mut dyn FnMut(Stage),
+    ) -> Result<Self, AnalysisError> {
+        observe(Stage::Manifold);
         let x0 = SVector::from(options.target);
         let seeds = torus_seeds(arm, &x0, options.seed_grid);
         let manifolds = components(arm, &seeds, &x0, &TraceOptions::default())?;
@@ -135,6 +179,10 @@ impl Study {
         let mut workspaces = Vec::new();
         let mut runs = Vec::new();
         for (i, c) in points.iter().enumerate() {
+            observe(Stage::Tracking {
+                done: i,
+                total: points.len(),
+            });
             workspaces.push(invertible_workspace(
                 arm,
                 &c.theta,
@@ -150,6 +198,13 @@ impl Study {
                 });
             }
         }
+        observe(Stage::Tracking {
+            done: points.len(),
+            total: points.len(),
+        });
+        observe(Stage::Map {
+            grid: options.map_grid,
+        });
         let map_options = MapOptions {
             grid: options.map_grid,
             ..MapOptions::default()

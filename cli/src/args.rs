@@ -1,0 +1,200 @@
+//! The command line.
+
+use std::path::PathBuf;
+
+use clap::{Parser, Subcommand};
+
+const EXAMPLES: &str = "\
+Examples:
+  nullspace codegen examples/paper.toml -o src/paper_arm.rs
+  nullspace analyze examples/paper.toml --target 2,0 --circle 1,3 --out out/cli
+  nullspace sweep examples/paper.toml --link 1=2.5:3.5:5 --link 3=1.5:2.5:5 --out sweep.csv
+
+Exit status: 0 success, 1 analysis failed, 2 or 64 usage, 65 invalid description,
+66 unreadable input, 73 output not writable, 70 internal error.";
+
+/// Closed-form solvers and the redundancy analysis of planar arms described in TOML.
+#[derive(Debug, Parser)]
+#[command(name = "nullspace", version, after_help = EXAMPLES)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Write the Rust that #[derive(PlanarArm)] generates for the arm.
+    #[command(after_help = "Example:\n  nullspace codegen examples/paper.toml -o src/paper_arm.rs")]
+    Codegen {
+        /// The arm description (TOML).
+        arm: PathBuf,
+        /// Output file (written atomically); standard output if absent.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
+    /// Run the paper's analysis: critical points, tracking, maps, figures and JSON.
+    #[command(
+        after_help = "Example:\n  nullspace analyze examples/paper.toml --target 2,0 --circle 1,3 --out out/cli\n\nWrites DIR/study.json and the figures (PNG and SVG); prints the tables."
+    )]
+    Analyze {
+        /// The arm description (TOML): 3 revolute joints, position task.
+        arm: PathBuf,
+        /// The target x0 whose self-motion manifold holds the starts.
+        #[arg(long, value_name = "X,Y", default_value = "2,0", value_parser = pair)]
+        target: (f64, f64),
+        /// The cyclic task: a circle of radius R centred at (C, 0) (Eq. 18).
+        #[arg(long, value_name = "R,C", default_value = "1,3", value_parser = circle)]
+        circle: (f64, f64),
+        /// Side of the θ2–θ3 map grid.
+        #[arg(long, default_value_t = 256, value_parser = clap::value_parser!(u32).range(8..=4096))]
+        grid: u32,
+        /// Output directory.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        /// No progress bars.
+        #[arg(short, long)]
+        quiet: bool,
+    },
+    /// Sweep link lengths: per design, the SFS fraction and whether the two-stage method completes the circle (CSV).
+    #[command(
+        after_help = "Example:\n  nullspace sweep examples/paper.toml --link 1=2.5:3.5:5 --link 3=1.5:2.5:5 --out sweep.csv\n\nLinks not swept keep their value from the description; designs run in parallel."
+    )]
+    Sweep {
+        /// The arm description (TOML): 3 revolute joints, position task.
+        arm: PathBuf,
+        /// A range for link K (1-based): COUNT evenly spaced lengths from LO to HI. Repeatable.
+        #[arg(long = "link", value_name = "K=LO:HI:COUNT", value_parser = link_range, required = true)]
+        links: Vec<LinkRange>,
+        /// The target x0 = x_d(0) of the two-stage method is the circle's start; the circle as in `analyze`.
+        #[arg(long, value_name = "R,C", default_value = "1,3", value_parser = circle)]
+        circle: (f64, f64),
+        /// Side of the θ2–θ3 grid for the SFS fraction.
+        #[arg(long, default_value_t = 64, value_parser = clap::value_parser!(u32).range(8..=1024))]
+        grid: u32,
+        /// Output CSV file (written atomically).
+        #[arg(long, value_name = "FILE")]
+        out: PathBuf,
+        /// No progress bar.
+        #[arg(short, long)]
+        quiet: bool,
+    },
+}
+
+/// `K=LO:HI:COUNT`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinkRange {
+    /// 1-based link index.
+    pub link: usize,
+    /// Smallest length.
+    pub lo: f64,
+    /// Largest length.
+    pub hi: f64,
+    /// Number of lengths.
+    pub count: usize,
+}
+
+impl LinkRange {
+    /// The lengths.
+    pub fn values(&self) -> Vec<f64> {
+        if self.count == 1 {
+            return vec![self.lo];
+        }
+        (0..self.count)
+            .map(|i| self.lo + (self.hi - self.lo) * i as f64 / (self.count - 1) as f64)
+            .collect()
+    }
+}
+
+fn finite(s: &str) -> Result<f64, String> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{s}` is not a number"))?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("`{s}` is not finite"))
+    }
+}
+
+fn pair(s: &str) -> Result<(f64, f64), String> {
+    let (a, b) = s
+        .split_once(',')
+        .ok_or_else(|| format!("expected two numbers as A,B, got `{s}`"))?;
+    Ok((finite(a)?, finite(b)?))
+}
+
+fn circle(s: &str) -> Result<(f64, f64), String> {
+    let (r, c) = pair(s)?;
+    if r <= 0.0 {
+        return Err(format!("the radius must be positive, got {r}"));
+    }
+    Ok((r, c))
+}
+
+fn link_range(s: &str) -> Result<LinkRange, String> {
+    let err = || format!("expected K=LO:HI:COUNT (e.g. 2=1.5:3.5:9), got `{s}`");
+    let (k, range) = s.split_once('=').ok_or_else(err)?;
+    let parts: Vec<&str> = range.split(':').collect();
+    let [lo, hi, count] = parts[..] else {
+        return Err(err());
+    };
+    let link: usize = k
+        .trim()
+        .parse()
+        .map_err(|_| format!("link index `{k}` is not a positive integer"))?;
+    let (lo, hi) = (finite(lo)?, finite(hi)?);
+    let count: usize = count
+        .trim()
+        .parse()
+        .map_err(|_| format!("count `{count}` is not a positive integer"))?;
+    if link == 0 {
+        return Err("links are numbered from 1 (base) to n (tip)".into());
+    }
+    if lo > hi {
+        return Err(format!("LO ({lo}) is above HI ({hi})"));
+    }
+    if count == 0 || count > 1000 {
+        return Err(format!("COUNT must be 1 to 1000, got {count}"));
+    }
+    if count == 1 && lo != hi {
+        return Err("COUNT = 1 needs LO = HI".into());
+    }
+    Ok(LinkRange {
+        link,
+        lo,
+        hi,
+        count,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn link_ranges_parse_and_reject() {
+        let r = link_range("2=1.5:3.5:5").unwrap();
+        assert_eq!(r.values(), vec![1.5, 2.0, 2.5, 3.0, 3.5]);
+        for bad in [
+            "0=1:2:3",
+            "1=2:1:3",
+            "1=1:2:0",
+            "1=1:2",
+            "x=1:2:3",
+            "1=1:nan:2",
+            "1=1:2:1",
+        ] {
+            assert!(link_range(bad).is_err(), "{bad}");
+        }
+        assert!(circle("-1,3").is_err() && circle("1,inf").is_err() && pair("1").is_err());
+    }
+
+    #[test]
+    fn the_command_line_is_consistent() {
+        use clap::CommandFactory;
+        Cli::command().debug_assert();
+    }
+}

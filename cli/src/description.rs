@@ -1,0 +1,310 @@
+//! An arm described in TOML, in the vocabulary of the derive's attributes, validated
+//! into the codegen's [`ArmSpec`]; every error carries its line and column.
+//!
+//! ```toml
+//! name = "PaperArm"      # the struct `codegen` writes (default "Arm")
+//! task = "position"      # or "pose"
+//!
+//! [[joint]]
+//! kind = "revolute"      # or "prismatic"
+//! a = 3.0                # link length: a number, or the name of a parameter
+//! theta = 0.0            # offset or fixed angle (default 0)
+//!
+//! [parameters]           # values of named parameters (fields of the struct)
+//! l2 = 2.5
+//! ```
+
+use std::collections::BTreeMap;
+use std::ops::Range;
+
+use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, MAX_JOINTS, Task, Value};
+use serde::Deserialize;
+use toml::Spanned;
+
+/// A description error: where, and what.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{file}:{line}:{column}: {message}")]
+pub struct DescriptionError {
+    /// The file, as given.
+    pub file: String,
+    /// 1-based line.
+    pub line: usize,
+    /// 1-based column.
+    pub column: usize,
+    /// What is wrong and how to fix it.
+    pub message: String,
+}
+
+/// A validated description.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Description {
+    /// The struct name for generated code.
+    pub name: String,
+    /// The spec the derive would build from the same attributes.
+    pub spec: ArmSpec,
+    /// The value of each parameter, in `spec.params` order; `None` if not given.
+    pub values: Vec<Option<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Raw {
+    name: Option<Spanned<String>>,
+    task: Option<Spanned<String>>,
+    #[serde(default)]
+    joint: Vec<Spanned<RawJoint>>,
+    #[serde(default)]
+    parameters: BTreeMap<Spanned<String>, Spanned<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawJoint {
+    kind: Spanned<String>,
+    a: Spanned<RawValue>,
+    theta: Option<Spanned<RawValue>>,
+}
+
+enum RawValue {
+    Number(f64),
+    Name(String),
+}
+
+impl<'de> Deserialize<'de> for RawValue {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visitor;
+        impl serde::de::Visitor<'_> for Visitor {
+            type Value = RawValue;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a number, or the name of a parameter as a string")
+            }
+            fn visit_f64<E>(self, v: f64) -> Result<RawValue, E> {
+                Ok(RawValue::Number(v))
+            }
+            fn visit_i64<E>(self, v: i64) -> Result<RawValue, E> {
+                Ok(RawValue::Number(v as f64))
+            }
+            fn visit_str<E>(self, v: &str) -> Result<RawValue, E> {
+                Ok(RawValue::Name(v.to_string()))
+            }
+        }
+        d.deserialize_any(Visitor)
+    }
+}
+
+/// Parses and validates `text` (the contents of `file`); reports the first error.
+///
+/// # Example
+/// ```
+/// let d = nullspace_cli::description::parse("arm.toml", r#"
+/// [[joint]]
+/// kind = "revolute"
+/// a = 3.0
+/// [[joint]]
+/// kind = "revolute"
+/// a = "l2"
+/// [[joint]]
+/// kind = "revolute"
+/// a = 2.0
+/// [parameters]
+/// l2 = 2.5
+/// "#).unwrap();
+/// assert_eq!((d.spec.n(), d.spec.params.clone(), d.values.clone()), (3, vec!["l2".to_string()], vec![Some(2.5)]));
+///
+/// let e = nullspace_cli::description::parse("arm.toml", "[[joint]]\nkind = \"revolut\"\na = 1.0\n").unwrap_err();
+/// assert_eq!((e.line, e.column), (2, 8));
+/// ```
+pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
+    let at = |span: Range<usize>, message: String| {
+        let (line, column) = line_column(text, span.start);
+        DescriptionError {
+            file: file.to_string(),
+            line,
+            column,
+            message,
+        }
+    };
+    let raw: Raw = toml::from_str(text).map_err(|e| {
+        let message = e.message().to_string();
+        at(e.span().unwrap_or(0..0), message)
+    })?;
+
+    let name = match &raw.name {
+        None => "Arm".to_string(),
+        Some(n) => {
+            if syn::parse_str::<syn::Ident>(n.get_ref()).is_err() {
+                return Err(at(
+                    n.span(),
+                    format!(
+                        "`{}` is not a Rust identifier: name the struct like `PaperArm`",
+                        n.get_ref()
+                    ),
+                ));
+            }
+            n.get_ref().clone()
+        }
+    };
+    let task = match raw.task.as_ref().map(|t| (t.get_ref().as_str(), t.span())) {
+        None | Some(("position", _)) => Task::Position,
+        Some(("pose", _)) => Task::Pose,
+        Some((other, span)) => {
+            return Err(at(
+                span,
+                format!(
+                    "unknown task `{other}`: expected \"position\" (x, y) or \"pose\" (x, y, φ)"
+                ),
+            ));
+        }
+    };
+    let task_span = raw.task.as_ref().map_or(0..0, |t| t.span());
+
+    let n = raw.joint.len();
+    let m = task.dim();
+    if n <= m {
+        return Err(at(
+            task_span,
+            format!(
+                "a {} task has {m} coordinates, so the arm needs at least {} joints to be redundant: found {n} [[joint]] table{}",
+                if task == Task::Position {
+                    "position"
+                } else {
+                    "pose"
+                },
+                m + 1,
+                if n == 1 { "" } else { "s" }
+            ),
+        ));
+    }
+    if n > MAX_JOINTS {
+        return Err(at(
+            raw.joint[MAX_JOINTS].span(),
+            format!(
+                "at most {MAX_JOINTS} joints are supported (found {n}): the generated code grows like n³"
+            ),
+        ));
+    }
+
+    let mut params: Vec<String> = Vec::new();
+    let mut value = |v: &Spanned<RawValue>, what: &str| -> Result<Value, DescriptionError> {
+        match v.get_ref() {
+            RawValue::Number(x) if !x.is_finite() => {
+                Err(at(v.span(), format!("{what} must be finite, not {x}")))
+            }
+            RawValue::Number(x) => Ok(Value::Const(*x)),
+            RawValue::Name(name) => {
+                if syn::parse_str::<syn::Ident>(name).is_err() {
+                    return Err(at(
+                        v.span(),
+                        format!(
+                            "parameter name `{name}` is not a Rust identifier (it becomes a struct field)"
+                        ),
+                    ));
+                }
+                let k = params.iter().position(|p| p == name).unwrap_or_else(|| {
+                    params.push(name.clone());
+                    params.len() - 1
+                });
+                Ok(Value::Param(k as u16))
+            }
+        }
+    };
+    let mut joints = Vec::new();
+    for j in &raw.joint {
+        let j = j.get_ref();
+        let kind = match j.kind.get_ref().as_str() {
+            "revolute" => JointKind::Revolute,
+            "prismatic" => JointKind::Prismatic,
+            other => {
+                return Err(at(
+                    j.kind.span(),
+                    format!("unknown joint kind `{other}`: expected \"revolute\" or \"prismatic\""),
+                ));
+            }
+        };
+        let a = value(&j.a, "link length `a`")?;
+        let theta = match &j.theta {
+            Some(t) => value(t, "angle `theta`")?,
+            None => Value::Const(0.0),
+        };
+        joints.push(JointSpec { kind, a, theta });
+    }
+    if task == Task::Pose && joints.iter().all(|j| j.kind == JointKind::Prismatic) {
+        return Err(at(
+            task_span,
+            "a pose task needs at least one revolute joint: with prismatic joints only, the orientation never changes".into(),
+        ));
+    }
+
+    let mut values = vec![None; params.len()];
+    for (key, v) in &raw.parameters {
+        let Some(k) = params.iter().position(|p| p == key.get_ref()) else {
+            return Err(at(
+                key.span(),
+                format!(
+                    "parameter `{}` is not used by any joint{}",
+                    key.get_ref(),
+                    if params.is_empty() {
+                        String::new()
+                    } else {
+                        format!(" (the joints use: {})", params.join(", "))
+                    }
+                ),
+            ));
+        };
+        if !v.get_ref().is_finite() {
+            return Err(at(
+                v.span(),
+                format!("parameter `{}` must be finite", key.get_ref()),
+            ));
+        }
+        values[k] = Some(*v.get_ref());
+    }
+    Ok(Description {
+        name,
+        spec: ArmSpec {
+            task,
+            joints,
+            params,
+        },
+        values,
+    })
+}
+
+/// 1-based line and column (in characters) of byte offset `at`.
+fn line_column(text: &str, at: usize) -> (usize, usize) {
+    let before = &text[..at.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    (line, column)
+}
+
+impl Description {
+    /// Every parameter's value, or the name of the first one without a value.
+    pub fn parameter_values(&self) -> Result<Vec<f64>, String> {
+        self.values
+            .iter()
+            .zip(&self.spec.params)
+            .map(|(v, name)| v.ok_or_else(|| name.clone()))
+            .collect()
+    }
+
+    /// The joints with every parameter replaced by its value (`values` in `spec.params` order).
+    pub fn joints_with(&self, values: &[f64]) -> Vec<nullspace_runtime::Joint> {
+        let v = |x: Value| match x {
+            Value::Const(c) => c,
+            Value::Param(k) => values[k as usize],
+        };
+        self.spec
+            .joints
+            .iter()
+            .map(|j| nullspace_runtime::Joint {
+                kind: match j.kind {
+                    JointKind::Revolute => nullspace_runtime::JointKind::Revolute,
+                    JointKind::Prismatic => nullspace_runtime::JointKind::Prismatic,
+                },
+                a: v(j.a),
+                theta: v(j.theta),
+            })
+            .collect()
+    }
+}

@@ -1,0 +1,64 @@
+//! What can go wrong, and the exit code each class of failure gets (sysexits.h).
+
+use std::path::PathBuf;
+
+use crate::description::DescriptionError;
+
+/// A failure of one command.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    /// The description could not be read.
+    #[error("cannot read {}: {source}", path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// The description is not valid.
+    #[error(transparent)]
+    Description(#[from] DescriptionError),
+    /// The description is valid but the command cannot take it.
+    #[error("{file}: {message}")]
+    Unsupported {
+        /// The file.
+        file: String,
+        /// Why, and what would work.
+        message: String,
+    },
+    /// An argument is out of range for this description.
+    #[error("{0}")]
+    Usage(String),
+    /// An output could not be written (nothing partial is left behind).
+    #[error("cannot write {}: {source}", path.display())]
+    Write {
+        /// The file or directory.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// Figures could not be written.
+    #[error("cannot write figures: {0}")]
+    Plot(#[from] nullspace_runtime::plot::PlotError),
+    /// The analysis stopped without a result.
+    #[error("analysis failed: {0}")]
+    Analysis(#[from] nullspace_runtime::analysis::AnalysisError),
+    /// The code generator rejected what the description accepted (a bug).
+    #[error("code generation failed: {0}")]
+    Codegen(String),
+}
+
+impl CliError {
+    /// The process exit code: 65 bad input data, 66 unreadable input, 64 usage,
+    /// 73 cannot create output, 70 internal error, 1 analysis failure.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CliError::Read { .. } => 66,
+            CliError::Description(_) | CliError::Unsupported { .. } => 65,
+            CliError::Usage(_) => 64,
+            CliError::Write { .. } | CliError::Plot(_) => 73,
+            CliError::Codegen(_) => 70,
+            CliError::Analysis(_) => 1,
+        }
+    }
+}

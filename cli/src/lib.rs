@@ -1,0 +1,118 @@
+//! The `nullspace` command: code generation and the paper's analysis for planar arms
+//! described in TOML, in the vocabulary of `#[derive(PlanarArm)]`.
+//!
+//! | file | job |
+//! |---|---|
+//! | `args.rs` | the command line (clap) |
+//! | `description.rs` | TOML → validated spec, errors with line and column |
+//! | `codegen.rs` | spec → the derive's Rust |
+//! | `interpreted.rs` | spec → a `PlanarArm` evaluating the symbolic model |
+//! | `analyze.rs` | the study, its JSON and figures |
+//! | `sweep.rs` | designs over link lengths → CSV |
+//! | `output.rs` | atomic writes |
+//! | `error.rs` | failures and exit codes |
+//!
+//! # Example
+//! ```
+//! use clap::Parser;
+//! let cli = nullspace_cli::args::Cli::try_parse_from(["nullspace", "codegen", "arm.toml"]).unwrap();
+//! assert!(matches!(cli.command, nullspace_cli::args::Command::Codegen { .. }));
+//! ```
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod analyze;
+pub mod args;
+pub mod codegen;
+pub mod description;
+pub mod error;
+pub mod interpreted;
+pub mod output;
+pub mod sweep;
+
+use std::io::Write as _;
+use std::path::Path;
+
+use args::{Cli, Command};
+use error::CliError;
+
+/// Reads and validates a description file.
+///
+/// # Errors
+/// [`CliError::Read`] or [`CliError::Description`].
+pub fn load(path: &Path) -> Result<description::Description, CliError> {
+    let text = std::fs::read_to_string(path).map_err(|source| CliError::Read {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    Ok(description::parse(&path.display().to_string(), &text)?)
+}
+
+/// Writes `text` to standard output; a closed pipe (`| head`) is not an error.
+fn report(text: &str) -> Result<(), CliError> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(CliError::Write {
+            path: "<stdout>".into(),
+            source: e,
+        }),
+        _ => Ok(()),
+    }
+}
+
+/// Runs one command, printing its report to standard output.
+///
+/// # Errors
+/// The command's [`CliError`]; nothing partial is left on disk.
+pub fn run(cli: Cli) -> Result<(), CliError> {
+    match cli.command {
+        Command::Codegen { arm, output } => {
+            let d = load(&arm)?;
+            let code = codegen::generate(&d, &arm.display().to_string())
+                .map_err(|e| CliError::Codegen(e.to_string()))?;
+            match output {
+                Some(path) => output::write_atomic(&path, code.as_bytes())?,
+                None => report(&code)?,
+            }
+        }
+        Command::Analyze {
+            arm,
+            target,
+            circle,
+            grid,
+            out,
+            quiet,
+        } => {
+            let d = load(&arm)?;
+            let file = arm.display().to_string();
+            let study = analyze::analyze(&d, &file, target, circle, grid as usize, &out, quiet)?;
+            report(&format!(
+                "{study}\nWrote {}/study.json and the figures (fig2_mcl, fig3_sfs, fig4_trajectories, task_space; PNG and SVG).\n",
+                out.display()
+            ))?;
+        }
+        Command::Sweep {
+            arm,
+            links,
+            circle,
+            grid,
+            out,
+            quiet,
+        } => {
+            let d = load(&arm)?;
+            let file = arm.display().to_string();
+            let rows = sweep::sweep(&d, &file, &links, circle, grid as usize, quiet)?;
+            output::write_atomic(&out, sweep::csv(&rows).as_bytes())?;
+            let completed = rows
+                .iter()
+                .filter(|r| r.outcome == Some("completed"))
+                .count();
+            report(&format!(
+                "{} designs: the two-stage method completed the circle for {completed}; CSV written to {}\n",
+                rows.len(),
+                out.display()
+            ))?;
+        }
+    }
+    Ok(())
+}

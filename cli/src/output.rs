@@ -1,0 +1,46 @@
+//! Outputs are written whole or not at all: to a temporary file beside the target,
+//! then renamed over it.
+
+use std::path::Path;
+
+use crate::error::CliError;
+
+/// Writes `bytes` to `path` atomically.
+///
+/// # Errors
+/// [`CliError::Write`]; the temporary file is removed and `path` is untouched.
+///
+/// # Example
+/// ```
+/// let dir = std::env::temp_dir().join(format!("nullspace-doc-{}", std::process::id()));
+/// std::fs::create_dir_all(&dir).unwrap();
+/// nullspace_cli::output::write_atomic(&dir.join("a.txt"), b"hello").unwrap();
+/// assert_eq!(std::fs::read(dir.join("a.txt")).unwrap(), b"hello");
+/// assert!(nullspace_cli::output::write_atomic(&dir.join("no/such/dir/a.txt"), b"x").is_err());
+/// # std::fs::remove_dir_all(&dir).unwrap();
+/// ```
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
+    let name = path
+        .file_name()
+        .map_or_else(|| "output".into(), |n| n.to_string_lossy().into_owned());
+    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
+    let result = std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path));
+    result.map_err(|source| {
+        let _ = std::fs::remove_file(&tmp);
+        CliError::Write {
+            path: path.to_path_buf(),
+            source,
+        }
+    })
+}
+
+/// Creates `dir` and its parents.
+///
+/// # Errors
+/// [`CliError::Write`] naming `dir`.
+pub fn create_dir(dir: &Path) -> Result<(), CliError> {
+    std::fs::create_dir_all(dir).map_err(|source| CliError::Write {
+        path: dir.to_path_buf(),
+        source,
+    })
+}

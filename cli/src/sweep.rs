@@ -1,0 +1,195 @@
+//! `nullspace sweep`: a grid of designs over link lengths; for each, the SFS
+//! fraction of the θ2–θ3 torus and the two-stage method on the circle, as CSV.
+
+use std::fmt::Write as _;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use nullspace_codegen::spec::Value;
+use nullspace_runtime::analysis::{
+    Circle, MapOptions, Slice, TorusMap, TrackOptions, outcome_name, two_stage,
+};
+use rayon::prelude::*;
+
+use crate::analyze::study_arm;
+use crate::args::LinkRange;
+use crate::description::Description;
+use crate::error::CliError;
+
+/// The most designs one sweep runs.
+pub const MAX_DESIGNS: usize = 100_000;
+
+/// One design's result.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Row {
+    /// Link lengths, base to tip.
+    pub lengths: Vec<f64>,
+    /// Share of the torus where ZᵀBZ < 0.
+    pub sfs_fraction: Option<f64>,
+    /// H at the two-stage start (the global maximum on the first manifold).
+    pub start_h: Option<f64>,
+    /// How the extended Jacobian run from there ended.
+    pub outcome: Option<&'static str>,
+    /// Task time reached.
+    pub t_end: Option<f64>,
+    /// Whether the joint path closed.
+    pub closed: Option<bool>,
+    /// Why the design has no result, if it has none.
+    pub error: Option<String>,
+}
+
+/// The designs: every combination of the swept lengths, others as described.
+///
+/// # Errors
+/// [`CliError::Usage`] for a link index past the tip, a link given twice or too many designs.
+pub fn designs(d: &Description, links: &[LinkRange]) -> Result<Vec<Description>, CliError> {
+    let n = d.spec.n();
+    let mut seen = vec![false; n];
+    let mut total = 1usize;
+    for l in links {
+        if l.link > n {
+            return Err(CliError::Usage(format!(
+                "--link {}: the arm has links 1 to {n}",
+                l.link
+            )));
+        }
+        if std::mem::replace(&mut seen[l.link - 1], true) {
+            return Err(CliError::Usage(format!("--link {} is given twice", l.link)));
+        }
+        total = total.saturating_mul(l.count);
+    }
+    if total > MAX_DESIGNS {
+        return Err(CliError::Usage(format!(
+            "{total} designs: at most {MAX_DESIGNS} per sweep"
+        )));
+    }
+    let mut out = vec![d.clone()];
+    for l in links {
+        out = out
+            .into_iter()
+            .flat_map(|base| {
+                l.values().into_iter().map(move |a| {
+                    let mut x = base.clone();
+                    x.spec.joints[l.link - 1].a = Value::Const(a);
+                    x
+                })
+            })
+            .collect();
+    }
+    Ok(out)
+}
+
+fn evaluate(d: &Description, file: &str, circle: &Circle, grid: usize) -> Row {
+    let values = d.parameter_values().unwrap_or_default();
+    let lengths = d.joints_with(&values).iter().map(|j| j.a).collect();
+    let mut row = Row {
+        lengths,
+        sfs_fraction: None,
+        start_h: None,
+        outcome: None,
+        t_end: None,
+        closed: None,
+        error: None,
+    };
+    let result = (|| -> Result<(), CliError> {
+        let arm = study_arm(d, file)?;
+        let opts = MapOptions {
+            grid,
+            ..MapOptions::default()
+        };
+        let map = TorusMap::compute(&arm, Slice::theta23()?, &opts)?;
+        row.sfs_fraction = Some(map.sfs_fraction());
+        let (start, run) = two_stage(&arm, circle, 10.0, &TrackOptions::default())?;
+        row.start_h = Some(start.h);
+        row.outcome = Some(outcome_name(run.outcome));
+        row.t_end = Some(run.t_end);
+        row.closed = run.closed;
+        Ok(())
+    })();
+    if let Err(e) = result {
+        row.error = Some(e.to_string());
+    }
+    row
+}
+
+/// Runs every design in parallel, in order of the grid.
+///
+/// # Errors
+/// As [`designs`]; a design that fails has its error in its row instead.
+pub fn sweep(
+    d: &Description,
+    file: &str,
+    links: &[LinkRange],
+    circle: (f64, f64),
+    grid: usize,
+    quiet: bool,
+) -> Result<Vec<Row>, CliError> {
+    // Fail early on an arm no design of which the study can take.
+    study_arm(d, file)?;
+    let all = designs(d, links)?;
+    let circle = Circle {
+        r: circle.0,
+        c: circle.1,
+    };
+    let bar = if quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new(all.len() as u64)
+    };
+    bar.set_style(
+        ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} designs, {eta} left")
+            .unwrap_or(ProgressStyle::default_bar()),
+    );
+    bar.set_message("sweeping");
+    let rows = all
+        .par_iter()
+        .map(|x| {
+            let row = evaluate(x, file, &circle, grid);
+            bar.inc(1);
+            row
+        })
+        .collect();
+    bar.finish_and_clear();
+    Ok(rows)
+}
+
+/// The CSV: a header, then one line per design.
+///
+/// # Example
+/// ```
+/// use nullspace_cli::sweep::{Row, csv};
+/// let row = Row { lengths: vec![3.0, 2.5, 2.0], sfs_fraction: Some(0.5), start_h: Some(8.6),
+///     outcome: Some("completed"), t_end: Some(1.0), closed: Some(true), error: None };
+/// let text = csv(&[row]);
+/// assert_eq!(text.lines().nth(1), Some("0,3,2.5,2,0.5,8.6,completed,1,true,"));
+/// ```
+pub fn csv(rows: &[Row]) -> String {
+    let n = rows.first().map_or(0, |r| r.lengths.len());
+    let mut s = String::from("design");
+    for k in 1..=n {
+        let _ = write!(s, ",a{k}");
+    }
+    s.push_str(",sfs_fraction,two_stage_start_h,two_stage_outcome,two_stage_t_end,closed,error\n");
+    let opt = |v: Option<f64>| v.map_or(String::new(), |x| x.to_string());
+    for (i, r) in rows.iter().enumerate() {
+        let _ = write!(s, "{i}");
+        for a in &r.lengths {
+            let _ = write!(s, ",{a}");
+        }
+        let error = r.error.as_deref().unwrap_or("").replace('"', "'");
+        let error = if error.contains(',') || error.contains('\n') {
+            format!("\"{error}\"")
+        } else {
+            error
+        };
+        let _ = writeln!(
+            s,
+            ",{},{},{},{},{},{error}",
+            opt(r.sfs_fraction),
+            opt(r.start_h),
+            r.outcome.unwrap_or(""),
+            opt(r.t_end),
+            r.closed.map_or(String::new(), |b| b.to_string()),
+        );
+    }
+    s
+}
