@@ -158,32 +158,6 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
     };
     let task_span = raw.task.as_ref().map_or(0..0, |t| t.span());
 
-    let n = raw.joint.len();
-    let m = task.dim();
-    if n <= m {
-        return Err(at(
-            task_span,
-            format!(
-                "a {} task has {m} coordinates, so the arm needs at least {} joints to be redundant: found {n} [[joint]] table{}",
-                if task == Task::Position {
-                    "position"
-                } else {
-                    "pose"
-                },
-                m + 1,
-                if n == 1 { "" } else { "s" }
-            ),
-        ));
-    }
-    if n > MAX_JOINTS {
-        return Err(at(
-            raw.joint[MAX_JOINTS].span(),
-            format!(
-                "at most {MAX_JOINTS} joints are supported (found {n}): the generated code grows like n³"
-            ),
-        ));
-    }
-
     let mut params: Vec<String> = Vec::new();
     let mut value = |v: &Spanned<RawValue>, what: &str| -> Result<Value, DescriptionError> {
         match v.get_ref() {
@@ -228,6 +202,32 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
         };
         joints.push(JointSpec { kind, a, theta });
     }
+    let n = raw.joint.len();
+    let m = task.dim();
+    if n <= m {
+        return Err(at(
+            task_span,
+            format!(
+                "a {} task has {m} coordinates, so the arm needs at least {} joints to be redundant: found {n} [[joint]] table{}",
+                if task == Task::Position {
+                    "position"
+                } else {
+                    "pose"
+                },
+                m + 1,
+                if n == 1 { "" } else { "s" }
+            ),
+        ));
+    }
+    if n > MAX_JOINTS {
+        return Err(at(
+            raw.joint[MAX_JOINTS].span(),
+            format!(
+                "at most {MAX_JOINTS} joints are supported (found {n}): the generated code grows like n³"
+            ),
+        ));
+    }
+
     if task == Task::Pose && joints.iter().all(|j| j.kind == JointKind::Prismatic) {
         return Err(at(
             task_span,

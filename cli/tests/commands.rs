@@ -1,0 +1,285 @@
+//! The `nullspace` binary end to end: outputs on good input; on bad input a message
+//! with the location, a non-zero exit and no output file, partial or whole.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_nullspace"))
+}
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+/// A fresh directory under the target dir for one test.
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn run(cmd: &mut Command) -> (i32, String, String) {
+    let Output {
+        status,
+        stdout,
+        stderr,
+    } = cmd.output().unwrap();
+    (
+        status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&stdout).into_owned(),
+        String::from_utf8_lossy(&stderr).into_owned(),
+    )
+}
+
+const THREE: &str = "[[joint]]\nkind = \"revolute\"\na = 1.0\n";
+
+/// Each bad description: its text, the exit code and what stderr must say.
+#[test]
+fn bad_descriptions_are_located_and_refused() {
+    let dir = scratch("bad");
+    let cases: &[(&str, String, i32, &str)] = &[
+        ("syntax", "[[joint]\nkind = 1\n".into(), 65, ":1:"),
+        (
+            "unknown-key",
+            format!("{THREE}lenght = 2\n"),
+            65,
+            "unknown field `lenght`",
+        ),
+        (
+            "unknown-top-key",
+            format!("tsk = \"pose\"\n{THREE}"),
+            65,
+            "unknown field `tsk`",
+        ),
+        (
+            "unknown-kind",
+            "[[joint]]\nkind = \"revolut\"\na = 1.0\n".repeat(3),
+            65,
+            ":2:8: unknown joint kind `revolut`",
+        ),
+        (
+            "nan",
+            format!("{THREE}{THREE}[[joint]]\nkind = \"revolute\"\na = nan\n"),
+            65,
+            ":9:5: link length `a` must be finite",
+        ),
+        (
+            "inf-theta",
+            format!("{THREE}{THREE}{THREE}theta = inf\n"),
+            65,
+            "angle `theta` must be finite",
+        ),
+        (
+            "bool",
+            format!("{THREE}{THREE}[[joint]]\nkind = \"revolute\"\na = true\n"),
+            65,
+            "expected a number, or the name of a parameter",
+        ),
+        (
+            "too-few",
+            format!("task = \"pose\"\n{THREE}{THREE}{THREE}"),
+            65,
+            ":1:8: a pose task has 3 coordinates",
+        ),
+        ("too-many", THREE.repeat(17), 65, "at most 16 joints"),
+        (
+            "bad-task",
+            format!("task = \"orientation\"\n{}", THREE.repeat(3)),
+            65,
+            ":1:8: unknown task",
+        ),
+        (
+            "bad-param-name",
+            format!(
+                "{}[[joint]]\nkind = \"revolute\"\na = \"2x\"\n",
+                THREE.repeat(2)
+            ),
+            65,
+            "not a Rust identifier",
+        ),
+        (
+            "unused-param",
+            format!("{}[parameters]\nl9 = 1.0\n", THREE.repeat(3)),
+            65,
+            "parameter `l9` is not used",
+        ),
+        (
+            "bad-name",
+            format!("name = \"my arm\"\n{}", THREE.repeat(3)),
+            65,
+            ":1:8: `my arm` is not a Rust identifier",
+        ),
+    ];
+    for (name, text, code, says) in cases {
+        let path = dir.join(format!("{name}.toml"));
+        std::fs::write(&path, text).unwrap();
+        let out = dir.join(format!("{name}.rs"));
+        let (rc, _, err) = run(bin().arg("codegen").arg(&path).arg("-o").arg(&out));
+        assert_eq!(rc, *code, "{name}: {err}");
+        assert!(
+            err.starts_with("error: ") && err.contains(says),
+            "{name}: {err}"
+        );
+        assert!(!err.contains("panicked"), "{name}: {err}");
+        assert!(!out.exists(), "{name}: output written");
+    }
+}
+
+#[test]
+fn unreadable_input_and_unwritable_output_are_refused() {
+    let dir = scratch("io");
+    let (rc, _, err) = run(bin().arg("codegen").arg(dir.join("missing.toml")));
+    assert_eq!(rc, 66, "{err}");
+    assert!(err.contains("cannot read"));
+
+    let paper = root().join("examples/paper.toml");
+    let out = dir.join("no/such/dir/arm.rs");
+    let (rc, _, err) = run(bin().arg("codegen").arg(&paper).arg("-o").arg(&out));
+    assert_eq!(rc, 73, "{err}");
+    assert!(err.contains("cannot write"));
+    assert!(
+        std::fs::read_dir(&dir).unwrap().count() == 0,
+        "nothing left behind"
+    );
+
+    // An output directory that is a file.
+    let file = dir.join("file");
+    std::fs::write(&file, "x").unwrap();
+    let (rc, _, err) = run(bin()
+        .args(["analyze", "-q", "--grid", "8"])
+        .arg(&paper)
+        .arg("--out")
+        .arg(&file));
+    assert_eq!(rc, 73, "{err}");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "x");
+}
+
+#[test]
+fn usage_errors_and_help() {
+    let paper = root().join("examples/paper.toml");
+    let (rc, out, _) = run(bin().arg("--help"));
+    assert_eq!(rc, 0);
+    assert!(out.contains("Examples:") && out.contains("nullspace analyze"));
+    for args in [
+        vec!["analyze", "--circle", "-1,3", "--out", "x"],
+        vec!["analyze", "--grid", "2", "--out", "x"],
+        vec!["analyze", "--target", "2", "--out", "x"],
+        vec!["sweep", "--link", "1=3:2:4", "--out", "x.csv"],
+        vec!["sweep", "--out", "x.csv"],
+        vec!["frobnicate"],
+    ] {
+        let (rc, _, err) = run(bin().args(&args[..1]).arg(&paper).args(&args[1..]));
+        assert_eq!(rc, 2, "{args:?}: {err}");
+        assert!(err.contains("error:"), "{args:?}: {err}");
+    }
+    let (rc, _, err) = run(bin()
+        .arg("sweep")
+        .arg(&paper)
+        .args(["--link", "4=1:2:2", "--out", "x.csv"]));
+    assert_eq!(rc, 64, "{err}");
+    assert!(err.contains("links 1 to 3"));
+}
+
+#[test]
+fn analyze_needs_a_three_joint_revolute_position_arm() {
+    let pose = root().join("cli/tests/data/pose_arm.toml");
+    let dir = scratch("unsupported");
+    let (rc, _, err) = run(bin()
+        .arg("analyze")
+        .arg(&pose)
+        .arg("--out")
+        .arg(dir.join("out")));
+    assert_eq!(rc, 65, "{err}");
+    assert!(
+        err.contains("3 revolute joints and a position task"),
+        "{err}"
+    );
+    assert!(!dir.join("out").exists());
+}
+
+#[test]
+fn analyze_writes_the_study_and_figures() {
+    let dir = scratch("analyze");
+    let paper = root().join("examples/paper.toml");
+    let (rc, out, err) = run(bin()
+        .args([
+            "analyze", "-q", "--target", "2,0", "--circle", "1,3", "--grid", "64",
+        ])
+        .arg(&paper)
+        .arg("--out")
+        .arg(&dir));
+    assert_eq!(rc, 0, "{err}");
+    assert!(
+        out.contains("global max") && out.contains("Two-stage choice: start #0"),
+        "{out}"
+    );
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("study.json")).unwrap()).unwrap();
+    let points = json["critical_points"].as_array().unwrap();
+    assert_eq!(points.len(), 12);
+    assert!((points[0]["h"].as_f64().unwrap() - 8.6625).abs() < 1e-4);
+    assert_eq!(json["tracking"].as_array().unwrap().len(), 24);
+    assert_eq!(json["meta"]["design"]["joints"][1]["a"], 2.5);
+    for f in ["fig2_mcl", "fig3_sfs", "fig4_trajectories", "task_space"] {
+        for ext in ["png", "svg"] {
+            let p = dir.join(format!("{f}.{ext}"));
+            assert!(
+                std::fs::metadata(&p).unwrap().len() > 1000,
+                "{}",
+                p.display()
+            );
+        }
+    }
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().contains("tmp"))
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+}
+
+#[test]
+fn sweep_writes_one_row_per_design() {
+    let dir = scratch("sweep");
+    let paper = root().join("examples/paper.toml");
+    let csv = dir.join("sweep.csv");
+    let (rc, out, err) = run(bin()
+        .args([
+            "sweep",
+            "-q",
+            "--link",
+            "1=2.5:3.0:2",
+            "--link",
+            "3=0.5:2.0:2",
+            "--grid",
+            "16",
+        ])
+        .arg(&paper)
+        .arg("--out")
+        .arg(&csv));
+    assert_eq!(rc, 0, "{err}");
+    assert!(out.starts_with("4 designs"), "{out}");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(
+        lines[0],
+        "design,a1,a2,a3,sfs_fraction,two_stage_start_h,two_stage_outcome,two_stage_t_end,closed,error"
+    );
+    assert_eq!(lines.len(), 5);
+    // The grid, in order: link 1 outer, link 3 inner; link 2 as described.
+    let lengths: Vec<&str> = lines[1..]
+        .iter()
+        .map(|l| l.split(',').nth(1).unwrap())
+        .collect();
+    assert_eq!(lengths, ["2.5", "2.5", "3", "3"]);
+    assert!(
+        lines[1..]
+            .iter()
+            .all(|l| l.split(',').nth(2) == Some("2.5"))
+    );
+    // The paper's design (3, 2.5, 2) completes the circle from the global maximum.
+    let paper_row = lines.iter().find(|l| l.starts_with("3,3,2.5,2,")).unwrap();
+    assert!(paper_row.contains(",completed,1,true,"), "{paper_row}");
+}
