@@ -20,7 +20,11 @@ fn no_dependency_needs_a_newer_rust_than_ours() {
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .expect("cargo runs");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let meta: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let ours = version(env!("CARGO_PKG_RUST_VERSION"));
     assert!(ours >= version("1.85"), "edition 2024 needs Rust 1.85");
@@ -33,5 +37,9 @@ fn no_dependency_needs_a_newer_rust_than_ours() {
             (version(rv) > ours).then(|| format!("{} {} needs {rv}", p["name"], p["version"]))
         })
         .collect();
-    assert!(newer.is_empty(), "MSRV {}: {newer:?}", env!("CARGO_PKG_RUST_VERSION"));
+    assert!(
+        newer.is_empty(),
+        "MSRV {}: {newer:?}",
+        env!("CARGO_PKG_RUST_VERSION")
+    );
 }
