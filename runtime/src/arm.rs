@@ -93,7 +93,7 @@ pub trait PlanarArm<const N: usize, const M: usize, const R: usize, T: Real = f6
     /// [`NullBasis::Adjugate`](crate::NullBasis) or [`NullBasis::Unit`](crate::NullBasis).
     fn null_basis(&self, q: &SVector<T, N>) -> SMatrix<T, N, R>;
 
-    /// det(J_m)·Z, the adjugate null basis ([`NullBasis::Adjugate`]): smooth, and for
+    /// det(J_m)·Z, the adjugate null basis ([`NullBasis::Adjugate`](crate::NullBasis::Adjugate)): smooth, and for
     /// R = 1 of length H. Defined everywhere.
     fn adjugate_null_basis(&self, q: &SVector<T, N>) -> SMatrix<T, N, R>;
 

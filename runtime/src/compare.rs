@@ -45,6 +45,13 @@ pub struct Discrepancy {
 
 impl Discrepancy {
     /// The largest of all.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, SVector, compare_with_reference};
+    /// let d = compare_with_reference(&DhArm::paper(), &SVector::from([0.1, 0.7, -0.4])).unwrap();
+    /// assert_eq!(d.worst(), 0.0); // the reference against itself
+    /// ```
     pub fn worst(&self) -> f64 {
         self.fields()
             .into_iter()
@@ -53,6 +60,13 @@ impl Discrepancy {
     }
 
     /// Every discrepancy with its name.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, SVector, compare_with_reference};
+    /// let d = compare_with_reference(&DhArm::paper(), &SVector::from([0.1, 0.7, -0.4])).unwrap();
+    /// assert_eq!(d.fields()[0].0, "position");
+    /// ```
     pub fn fields(&self) -> [(&'static str, f64); 13] {
         [
             ("position", self.position),
@@ -72,6 +86,14 @@ impl Discrepancy {
     }
 
     /// The largest value of each field over both.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::Discrepancy;
+    /// let a = Discrepancy { position: 1e-15, ..Discrepancy::default() };
+    /// let b = Discrepancy { jacobian: 1e-14, ..Discrepancy::default() };
+    /// assert_eq!(a.max(b).worst(), 1e-14);
+    /// ```
     pub fn max(self, other: Self) -> Self {
         let f = |a: f64, b: f64| a.max(b);
         Self {
@@ -116,6 +138,14 @@ fn rel_all<const A: usize, const B: usize>(
 ///
 /// # Errors
 /// The [`DhError`] of the description, if a field parameter is not finite.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, SVector, compare_with_reference};
+/// // Any `PlanarArm + ToDhArm`, e.g. a derived struct; here the reference itself.
+/// let d = compare_with_reference(&DhArm::paper(), &SVector::from([0.3, 1.2, -0.7])).unwrap();
+/// assert!(d.worst() < 1e-12);
+/// ```
 pub fn compare_with_reference<const N: usize, const M: usize, const R: usize, A>(
     arm: &A,
     q: &SVector<f64, N>,

@@ -11,6 +11,12 @@ use crate::Dims;
     derive(serde::Serialize),
     serde(rename_all = "snake_case")
 )]
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, JointKind, PlanarArm};
+/// assert_eq!(DhArm::paper().joint_kinds(), [JointKind::Revolute; 3]);
+/// ```
 pub enum JointKind {
     /// The joint variable adds to the link's angle; `theta` is a constant offset \[rad\].
     Revolute,
@@ -40,6 +46,13 @@ pub struct Joint {
 
 impl Joint {
     /// A revolute joint with link length `a` and no offset.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{Joint, JointKind};
+    /// let j = Joint::revolute(2.5);
+    /// assert_eq!((j.kind, j.a, j.theta), (JointKind::Revolute, 2.5, 0.0));
+    /// ```
     pub const fn revolute(a: f64) -> Self {
         Self {
             kind: JointKind::Revolute,
@@ -49,6 +62,12 @@ impl Joint {
     }
 
     /// A prismatic joint with length `a` at zero extension, along the previous link.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{Joint, JointKind};
+    /// assert_eq!(Joint::prismatic(0.5).kind, JointKind::Prismatic);
+    /// ```
     pub const fn prismatic(a: f64) -> Self {
         Self {
             kind: JointKind::Prismatic,
@@ -58,6 +77,12 @@ impl Joint {
     }
 
     /// The same joint with angle offset (revolute) or fixed angle (prismatic) `theta`.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::Joint;
+    /// assert_eq!(Joint::revolute(1.0).with_theta(0.3).theta, 0.3);
+    /// ```
     pub const fn with_theta(self, theta: f64) -> Self {
         Self { theta, ..self }
     }
@@ -70,6 +95,12 @@ impl Joint {
     derive(serde::Serialize),
     serde(rename_all = "snake_case")
 )]
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, Task};
+/// assert_eq!(DhArm::paper().task(), Task::Position);
+/// ```
 pub enum Task {
     /// Position (x, y): M = 2.
     Position,
@@ -79,6 +110,12 @@ pub enum Task {
 
 impl Task {
     /// The number of task coordinates M.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::Task;
+    /// assert_eq!((Task::Position.dim(), Task::Pose.dim()), (2, 3));
+    /// ```
     pub const fn dim(self) -> usize {
         match self {
             Task::Position => 2,
@@ -88,6 +125,13 @@ impl Task {
 }
 
 /// Why a [`DhArm`] description was rejected.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, DhError, Joint, Task};
+/// let e = DhArm::<3, 2, 1>::new(Task::Position, [Joint::revolute(f64::NAN), Joint::revolute(1.0), Joint::revolute(1.0)]);
+/// assert!(matches!(e, Err(DhError::NonFiniteLength { joint: 0, .. })));
+/// ```
 #[derive(Clone, Debug, PartialEq, Error)]
 #[non_exhaustive]
 pub enum DhError {
@@ -150,6 +194,18 @@ impl<const N: usize, const M: usize, const R: usize> DhArm<N, M, R> {
     /// # Errors
     /// [`DhError`]: non-finite lengths or angles, a task whose dimension is not `M`,
     /// or a pose task without a revolute joint.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, DhError, Joint, Task};
+    /// let arm = DhArm::<3, 2, 1>::new(Task::Position, [Joint::revolute(1.0); 3]).unwrap();
+    /// assert_eq!(arm.joints().len(), 3);
+    /// // A pose task on an M = 2 arm type is refused.
+    /// assert!(matches!(
+    ///     DhArm::<3, 2, 1>::new(Task::Pose, [Joint::revolute(1.0); 3]),
+    ///     Err(DhError::TaskDimension { .. })
+    /// ));
+    /// ```
     pub fn new(task: Task, joints: [Joint; N]) -> Result<Self, DhError> {
         let () = Dims::<N, M, R>::CHECK;
         if task.dim() != M {
@@ -180,11 +236,24 @@ impl<const N: usize, const M: usize, const R: usize> DhArm<N, M, R> {
     }
 
     /// The task.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, Task};
+    /// assert_eq!(DhArm::paper().task(), Task::Position);
+    /// ```
     pub fn task(&self) -> Task {
         self.task
     }
 
     /// The joints, base to tip.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::DhArm;
+    /// let a: Vec<f64> = DhArm::paper().joints().iter().map(|j| j.a).collect();
+    /// assert_eq!(a, [3.0, 2.5, 2.0]);
+    /// ```
     pub fn joints(&self) -> &[Joint; N] {
         &self.joints
     }

@@ -20,6 +20,12 @@ pub struct Dims<const N: usize, const M: usize, const R: usize>;
 
 impl<const N: usize, const M: usize, const R: usize> Dims<N, M, R> {
     /// Evaluates to `()` for a valid triple; a compile error otherwise.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::Dims;
+    /// let () = Dims::<4, 3, 1>::CHECK; // a pose arm with one redundant joint
+    /// ```
     pub const CHECK: () = {
         assert!(
             M == 2 || M == 3,

@@ -142,6 +142,14 @@ pub fn singular_values<const R: usize, const C: usize>(a: &SMatrix<f64, R, C>) -
 
 /// The minimum-norm solution of A x = b for a full-row-rank R×C matrix A (R ≤ C):
 /// x = Aᵀ (A Aᵀ)⁻¹ b. `None` where A Aᵀ is singular.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{SMatrix, SVector, linalg};
+/// let a = SMatrix::<f64, 1, 2>::new(1.0, 1.0);
+/// let x = linalg::min_norm_solve(&a, &SVector::from([2.0])).unwrap();
+/// assert!((x - SVector::from([1.0, 1.0])).norm() < 1e-12);
+/// ```
 pub fn min_norm_solve<const R: usize, const C: usize>(
     a: &SMatrix<f64, R, C>,
     b: &SVector<f64, R>,

@@ -69,6 +69,14 @@ fn for_each_subset<const M: usize, const N: usize>(mut visit: impl FnMut(&[usize
 ///
 /// A sum of squares: it cannot go negative and keeps its relative accuracy
 /// near singularities, where forming J Jᵀ first cancels catastrophically.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, PlanarArm, SVector, minors};
+/// let j = DhArm::paper().jacobian(&SVector::from([0.1, 0.7, -0.4]));
+/// let direct = (j * j.transpose()).determinant();
+/// assert!((minors::det_jjt(&j) - direct).abs() < 1e-10 * direct);
+/// ```
 pub fn det_jjt<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>) -> f64 {
     let mut d = 0.0;
     for_each_subset::<M, N>(|cols| {
@@ -90,6 +98,16 @@ fn block_columns<const M: usize>(k: usize) -> [usize; 4] {
 ///
 /// A polynomial in the entries of J, so smooth everywhere; for R = 1 it is the
 /// vector of signed m×m minors, of length exactly H, and nonzero wherever J has full rank.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, PlanarArm, SVector, minors};
+/// let arm = DhArm::paper();
+/// let q = SVector::from([0.1, 0.7, -0.4]);
+/// let (j, z) = (arm.jacobian(&q), minors::adjugate_null_basis::<3, 2, 1>(&arm.jacobian(&q)));
+/// assert!((j * z).norm() < 1e-12);
+/// assert!((z.norm() - arm.manipulability(&q)).abs() < 1e-12); // |Z_adj| = H for r = 1
+/// ```
 pub fn adjugate_null_basis<const N: usize, const M: usize, const R: usize>(
     j: &SMatrix<f64, M, N>,
 ) -> SMatrix<f64, N, R> {
@@ -97,6 +115,21 @@ pub fn adjugate_null_basis<const N: usize, const M: usize, const R: usize>(
 }
 
 /// ∂/∂θ_l of [`adjugate_null_basis`], one n×r matrix per joint l.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, PlanarArm, SVector, minors};
+/// let arm = DhArm::paper();
+/// let q = SVector::from([0.1, 0.7, -0.4]);
+/// let dz = minors::adjugate_null_basis_derivatives::<3, 2, 1>(&arm.jacobian(&q), &arm.task_hessians(&q));
+/// // ∂Z/∂θ_2 against a central difference.
+/// let h = 1e-6;
+/// let (mut qp, mut qm) = (q, q);
+/// qp[1] += h;
+/// qm[1] -= h;
+/// let fd = (arm.adjugate_null_basis(&qp) - arm.adjugate_null_basis(&qm)) / (2.0 * h);
+/// assert!((dz[1] - fd).norm() < 1e-6);
+/// ```
 pub fn adjugate_null_basis_derivatives<const N: usize, const M: usize, const R: usize>(
     j: &SMatrix<f64, M, N>,
     hessians: &[SMatrix<f64, N, N>; M],
@@ -141,6 +174,14 @@ fn complement<const M: usize>(s: &[usize; 4], i: usize) -> [usize; 3] {
 }
 
 /// det J_m, the determinant of the first m columns (the denominator of Eq. 11).
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, PlanarArm, SVector, minors};
+/// let j = DhArm::paper().jacobian(&SVector::from([0.1, 0.7, -0.4]));
+/// let jm = j.fixed_view::<2, 2>(0, 0).into_owned();
+/// assert!((minors::det_jm(&j) - jm.determinant()).abs() < 1e-12);
+/// ```
 pub fn det_jm<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>) -> f64 {
     let cols: [usize; 3] = [0, 1, 2];
     det_cols(j, &cols[..M])

@@ -38,6 +38,15 @@ pub enum NullBasis {
 }
 
 /// Z of Eq. 11 by solving J_m X = J_r (pivoted elimination); NaN entries where J_m is singular.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, PlanarArm, SVector, null_basis};
+/// let j = DhArm::paper().jacobian(&SVector::from([0.1, 0.7, -0.4]));
+/// let z = null_basis::eq11::<3, 2, 1>(&j);
+/// assert_eq!(z[2], -1.0); // the −I_r block
+/// assert!((j * z).norm() < 1e-12);
+/// ```
 pub fn eq11<const N: usize, const M: usize, const R: usize>(
     j: &SMatrix<f64, M, N>,
 ) -> SMatrix<f64, N, R> {
@@ -53,6 +62,14 @@ pub fn eq11<const N: usize, const M: usize, const R: usize>(
 }
 
 /// The null basis of the given kind at J.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, NullBasis, PlanarArm, SVector, null_basis};
+/// let j = DhArm::paper().jacobian(&SVector::from([0.1, 0.7, -0.4]));
+/// let z = null_basis::compute::<3, 2, 1>(NullBasis::Unit, &j);
+/// assert!((z.norm() - 1.0).abs() < 1e-12 && (j * z).norm() < 1e-12);
+/// ```
 pub fn compute<const N: usize, const M: usize, const R: usize>(
     kind: NullBasis,
     j: &SMatrix<f64, M, N>,
@@ -72,6 +89,17 @@ pub fn compute<const N: usize, const M: usize, const R: usize>(
 }
 
 /// ∂Z/∂θ_l for every joint l, from J and the task Hessians (∂J_{i,:}/∂θ_l = row l of ∇²F_i).
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, NullBasis, PlanarArm, SVector, null_basis};
+/// let arm = DhArm::paper();
+/// let q = SVector::from([0.1, 0.7, -0.4]);
+/// let dz = null_basis::derivatives::<3, 2, 1>(NullBasis::Unit, &arm.jacobian(&q), &arm.task_hessians(&q));
+/// // A unit basis stays unit: its derivatives are orthogonal to it.
+/// let z = null_basis::compute::<3, 2, 1>(NullBasis::Unit, &arm.jacobian(&q));
+/// assert!(dz.iter().all(|d| z.dot(d).abs() < 1e-12));
+/// ```
 pub fn derivatives<const N: usize, const M: usize, const R: usize>(
     kind: NullBasis,
     j: &SMatrix<f64, M, N>,

@@ -14,6 +14,12 @@ use crate::{Dims, Evaluation, NullBasis, null_basis};
     derive(serde::Serialize),
     serde(rename_all = "snake_case")
 )]
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{Extremum, SMatrix, classify};
+/// assert_eq!(classify(&SMatrix::<f64, 1, 1>::new(-2.0), 1e-9), Extremum::Maximum);
+/// ```
 pub enum Extremum {
     /// ZᵀBZ negative definite: H has a strict local maximum along the self-motion manifold.
     Maximum,
@@ -28,6 +34,16 @@ pub enum Extremum {
 /// λ = (J Jᵀ)⁻¹ J ∇H, the multiplier of Eqs. 8–9 (λᵀ = ∇Hᵀ J⁺).
 ///
 /// On the MCL ∇H = Jᵀλ exactly; elsewhere λ is the least-squares fit. NaN where J Jᵀ is singular.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, PlanarArm, SVector, multiplier};
+/// let arm = DhArm::paper();
+/// let e = arm.evaluate(&SVector::from([0.1, 0.7, -0.4]));
+/// let lambda = multiplier(&e);
+/// // Eq. 8 projected: J(∇H − Jᵀλ) = 0.
+/// assert!((e.jacobian * (e.manipulability_gradient - e.jacobian.transpose() * lambda)).norm() < 1e-10);
+/// ```
 pub fn multiplier<const N: usize, const M: usize, const R: usize>(
     e: &Evaluation<N, M, R>,
 ) -> SVector<f64, M> {
@@ -43,6 +59,14 @@ pub fn multiplier<const N: usize, const M: usize, const R: usize>(
 /// sign. The test `tests/curvature.rs` confirms it by measuring d²H/dl² along traced
 /// manifolds: with unit Z, d²H/dl² = ZᵀBZ holds with the minus sign, on and off the
 /// MCL, and the printed sign misses by the size of the λ term.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, PlanarArm, SVector, bordered_hessian, multiplier};
+/// let e = DhArm::paper().evaluate(&SVector::from([0.1, 0.7, -0.4]));
+/// let b = bordered_hessian(&e, &multiplier(&e));
+/// assert!((b - b.transpose()).norm() < 1e-10); // symmetric
+/// ```
 pub fn bordered_hessian<const N: usize, const M: usize, const R: usize>(
     e: &Evaluation<N, M, R>,
     lambda: &SVector<f64, M>,
@@ -109,6 +133,14 @@ pub struct Optimality<const N: usize, const M: usize, const R: usize> {
 impl<const N: usize, const M: usize, const R: usize> Optimality<N, M, R> {
     /// Computes every quantity from one evaluation. Entries are non-finite where
     /// D = 0, or where the chosen basis is undefined (see [`NullBasis`]).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, NullBasis, Optimality, PlanarArm, SVector};
+    /// let e = DhArm::paper().evaluate(&SVector::from([0.1, 0.7, -0.4]));
+    /// let o = Optimality::new(&e, NullBasis::Adjugate);
+    /// assert!((o.g[0] - o.z.column(0).dot(&e.manipulability_gradient)).abs() < 1e-12); // Eq. 7
+    /// ```
     pub fn new(e: &Evaluation<N, M, R>, basis: NullBasis) -> Self {
         let () = Dims::<N, M, R>::CHECK;
         let z = null_basis::compute::<N, M, R>(basis, &e.jacobian);
@@ -137,6 +169,16 @@ impl<const N: usize, const M: usize, const R: usize> Optimality<N, M, R> {
     }
 
     /// J_e = [J ; y], the n×n extended Jacobian of the optimality-constraint method.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, NullBasis, Optimality, PlanarArm, SVector};
+    /// let arm = DhArm::paper();
+    /// let q = SVector::from([0.1, 0.7, -0.4]);
+    /// let o = Optimality::new(&arm.evaluate(&q), NullBasis::Adjugate);
+    /// let je = o.extended_jacobian(&arm.jacobian(&q)); // [J ; y], 3×3
+    /// assert_eq!(je.row(2), o.y.row(0));
+    /// ```
     pub fn extended_jacobian(&self, jacobian: &SMatrix<f64, M, N>) -> SMatrix<f64, N, N> {
         let mut je = SMatrix::<f64, N, N>::zeros();
         je.fixed_view_mut::<M, N>(0, 0).copy_from(jacobian);
@@ -146,11 +188,27 @@ impl<const N: usize, const M: usize, const R: usize> Optimality<N, M, R> {
 
     /// Zᵀyᵀ (Eq. 14), r×r. With J of full rank, J_e is singular exactly when this
     /// is: an algorithmic singularity. On the MCL with unit Z and R = 1 it equals ZᵀBZ.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, NullBasis, Optimality, PlanarArm, SVector};
+    /// let e = DhArm::paper().evaluate(&SVector::from([0.1, 0.7, -0.4]));
+    /// let o = Optimality::new(&e, NullBasis::Unit);
+    /// // Zᵀyᵀ is the curvature along the manifold where g = 0; here it is finite.
+    /// assert!(o.eq14()[(0, 0)].is_finite());
+    /// ```
     pub fn eq14(&self) -> SMatrix<f64, R, R> {
         self.z.transpose() * self.y.transpose()
     }
 
     /// The classification of ZᵀBZ, with eigenvalues below `rel_tol`·‖B‖·max‖Z_k‖² called degenerate.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, Extremum, NullBasis, Optimality, PlanarArm, SVector};
+    /// let e = DhArm::paper().evaluate(&SVector::from([0.0, 1.2, 0.8]));
+    /// assert_eq!(Optimality::new(&e, NullBasis::Unit).extremum(1e-9), Extremum::Maximum);
+    /// ```
     pub fn extremum(&self, rel_tol: f64) -> Extremum {
         let zmax = self
             .z

@@ -3,6 +3,9 @@
 
 mod study;
 
+/// Colours of curves and markers.
+pub use plotters::style::RGBColor;
+
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
@@ -13,14 +16,22 @@ use thiserror::Error;
 use crate::analysis::Curve;
 
 /// Why a figure was not written.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::plot::{PlotError, write_task_paths};
+/// // A directory that cannot be created: a typed error, no panic.
+/// let e = write_task_paths(&[(0.0, 0.0)], &[], std::path::Path::new("/proc/no/such"), "x");
+/// assert!(matches!(e, Err(PlotError::Io { .. })));
+/// ```
 #[derive(Debug, Error)]
 #[non_exhaustive]
 pub enum PlotError {
-    /// No TrueType font was found for the labels (set `NULLSPACE_FONT` to a .ttf file).
-    #[error("no font for the labels: set NULLSPACE_FONT to a .ttf file (searched {searched})")]
+    /// The font named by `NULLSPACE_FONT` could not be read or is not a TrueType font.
+    #[error("no font for the labels: {reason}")]
     NoFont {
-        /// The paths tried.
-        searched: String,
+        /// Why.
+        reason: String,
     },
     /// Drawing failed.
     #[error("drawing failed: {0}")]
@@ -35,32 +46,26 @@ pub enum PlotError {
     },
 }
 
-const FONT_PATHS: [&str; 4] = [
-    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-    "/usr/share/fonts/TTF/DejaVuSans.ttf",
-    "/usr/share/fonts/dejavu/DejaVuSans.ttf",
-    "/System/Library/Fonts/Supplemental/Arial.ttf",
-];
-
-/// Registers a system font as "sans-serif" once (plotters' ab_glyph backend needs one).
+/// Registers the labels' font as "sans-serif" once (plotters' ab_glyph backend needs
+/// one): the file named by `NULLSPACE_FONT` if set, else the embedded DejaVu Sans, so
+/// figures look the same on every machine and need no system fonts.
 fn ensure_font() -> Result<(), PlotError> {
-    static FONT: OnceLock<bool> = OnceLock::new();
-    let ok = *FONT.get_or_init(|| {
-        let env = std::env::var("NULLSPACE_FONT").ok();
-        env.iter().map(String::as_str).chain(FONT_PATHS).any(|p| {
-            std::fs::read(p).ok().is_some_and(|bytes| {
-                let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
-                plotters::style::register_font("sans-serif", FontStyle::Normal, bytes).is_ok()
-            })
-        })
+    static FONT: OnceLock<Result<(), String>> = OnceLock::new();
+    let result = FONT.get_or_init(|| {
+        let bytes: &'static [u8] = match std::env::var_os("NULLSPACE_FONT") {
+            Some(path) => {
+                let bytes = std::fs::read(&path)
+                    .map_err(|e| format!("NULLSPACE_FONT={}: {e}", path.to_string_lossy()))?;
+                Box::leak(bytes.into_boxed_slice())
+            }
+            None => dejavu::sans::regular(),
+        };
+        plotters::style::register_font("sans-serif", FontStyle::Normal, bytes)
+            .map_err(|_| "not a TrueType font".to_string())
     });
-    if ok {
-        Ok(())
-    } else {
-        Err(PlotError::NoFont {
-            searched: FONT_PATHS.join(", "),
-        })
-    }
+    result
+        .clone()
+        .map_err(|reason| PlotError::NoFont { reason })
 }
 
 fn draw_err<E: std::fmt::Debug>(e: E) -> PlotError {
@@ -74,6 +79,13 @@ type DrawPng<'a> =
 type DrawSvg<'a> = &'a dyn for<'b> Fn(DrawingArea<SVGBackend<'b>, Shift>) -> Result<(), PlotError>;
 
 /// A path in task space: legend label, points, and whether the run ended at a singularity.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::plot::TaskPath;
+/// let p: TaskPath = ("start #0".into(), vec![(2.0, 0.0), (3.0, 1.0)], false);
+/// assert_eq!(p.1.len(), 2);
+/// ```
 pub type TaskPath = (String, Vec<(f64, f64)>, bool);
 
 /// Renders `draw` to `dir/stem.png` and `dir/stem.svg` (each to a temporary file, then renamed).
@@ -109,6 +121,15 @@ fn write_both(
 }
 
 /// A family of curves drawn in one style.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::Curve;
+/// use nullspace_runtime::plot::{CurveSet, RGBColor};
+/// let curves = vec![Curve { points: vec![(0.0, 0.0), (1.0, 1.0)] }];
+/// let set = CurveSet { curves: &curves, color: RGBColor(0, 0, 0), dotted: true, label: "MCL".into() };
+/// assert!(set.dotted);
+/// ```
 pub struct CurveSet<'a> {
     /// The polylines.
     pub curves: &'a [Curve],
@@ -121,6 +142,13 @@ pub struct CurveSet<'a> {
 }
 
 /// A labelled point.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::plot::{Marker, RGBColor};
+/// let m = Marker { at: (1.95, 1.35), label: "#0 global max".into(), color: RGBColor(44, 160, 44) };
+/// assert_eq!(m.at.0, 1.95);
+/// ```
 pub struct Marker {
     /// (θ_a, θ_b).
     pub at: (f64, f64),
@@ -131,6 +159,24 @@ pub struct Marker {
 }
 
 /// A map of the θ_a–θ_b torus: an optional shaded region, curves and labelled points.
+///
+/// # Example
+/// ```
+/// let dir = std::env::temp_dir().join(format!("nullspace-doc-{}", std::process::id()));
+/// use nullspace_runtime::analysis::Curve;
+/// use nullspace_runtime::plot::{CurveSet, RGBColor, TorusFigure};
+/// let curves = vec![Curve { points: vec![(-1.0, -1.0), (1.0, 1.0)] }];
+/// let fig = TorusFigure {
+///     title: "a diagonal".into(),
+///     axes: ("θ2".into(), "θ3".into()),
+///     shade: None,
+///     curves: vec![CurveSet { curves: &curves, color: RGBColor(0, 0, 255), dotted: false, label: "line".into() }],
+///     markers: vec![],
+/// };
+/// let files = fig.write(&dir, "diagonal").unwrap();
+/// assert_eq!(files.len(), 2); // PNG and SVG
+/// # std::fs::remove_dir_all(&dir).unwrap();
+/// ```
 pub struct TorusFigure<'a> {
     /// Title.
     pub title: String,
@@ -149,6 +195,15 @@ impl TorusFigure<'_> {
     ///
     /// # Errors
     /// [`PlotError`] if no font is found, drawing fails or the files cannot be written.
+    ///
+    /// # Example
+    /// ```
+    /// let dir = std::env::temp_dir().join(format!("nullspace-doc-{}", std::process::id()));
+    /// use nullspace_runtime::plot::TorusFigure;
+    /// let fig = TorusFigure { title: "empty".into(), axes: ("a".into(), "b".into()), shade: None, curves: vec![], markers: vec![] };
+    /// assert!(fig.write(&dir, "empty").unwrap().iter().all(|p| p.exists()));
+    /// # std::fs::remove_dir_all(&dir).unwrap();
+    /// ```
     pub fn write(&self, dir: &Path, stem: &str) -> Result<Vec<PathBuf>, PlotError> {
         ensure_font()?;
         write_both(dir, stem, (900, 900), &|root| self.draw(root), &|root| {
@@ -258,6 +313,13 @@ impl TorusFigure<'_> {
 }
 
 /// One panel of joint trajectories: θ_k(t) for every joint, with the stop marked.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::plot::TrajectoryPanel;
+/// let p = TrajectoryPanel { title: "start #0".into(), samples: vec![(0.0, vec![0.1, 0.2, 0.3])], singular_stop: false };
+/// assert_eq!(p.samples[0].1.len(), 3);
+/// ```
 pub struct TrajectoryPanel {
     /// Panel title (the start and how the run ended).
     pub title: String,
@@ -271,6 +333,16 @@ pub struct TrajectoryPanel {
 ///
 /// # Errors
 /// As [`TorusFigure::write`].
+///
+/// # Example
+/// ```
+/// let dir = std::env::temp_dir().join(format!("nullspace-doc-{}", std::process::id()));
+/// use nullspace_runtime::plot::{TrajectoryPanel, write_trajectories};
+/// let panel = TrajectoryPanel { title: "ramp".into(), samples: vec![(0.0, vec![0.0]), (1.0, vec![1.0])], singular_stop: false };
+/// let files = write_trajectories(&[panel], 1, &dir, "ramp").unwrap();
+/// assert!(files[0].extension().unwrap() == "png");
+/// # std::fs::remove_dir_all(&dir).unwrap();
+/// ```
 pub fn write_trajectories(
     panels: &[TrajectoryPanel],
     columns: usize,
@@ -376,6 +448,16 @@ where
 ///
 /// # Errors
 /// As [`TorusFigure::write`].
+///
+/// # Example
+/// ```
+/// let dir = std::env::temp_dir().join(format!("nullspace-doc-{}", std::process::id()));
+/// use nullspace_runtime::plot::write_task_paths;
+/// let desired = [(2.0, 0.0), (3.0, 1.0), (4.0, 0.0)];
+/// let run = ("run".to_string(), desired.to_vec(), false);
+/// assert_eq!(write_task_paths(&desired, &[run], &dir, "paths").unwrap().len(), 2);
+/// # std::fs::remove_dir_all(&dir).unwrap();
+/// ```
 pub fn write_task_paths(
     desired: &[(f64, f64)],
     runs: &[TaskPath],

@@ -23,6 +23,16 @@ use num_dual::{Dual2Vec, DualNum, DualVec};
 use crate::{DhArm, JointKind, PlanarArm, Task};
 
 /// A dual scalar over f64 that the reference can differentiate through.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, SVector};
+/// use num_dual::Dual64;
+/// // d x/dθ1 of the paper's arm at θ = 0 through the reference's generic forward kinematics.
+/// let q = SVector::from([Dual64::from(0.0).derivative(), Dual64::from(0.0), Dual64::from(0.0)]);
+/// let x = DhArm::paper().forward(&q);
+/// assert_eq!((x[0].re, x[1].eps), (7.5, 7.5));
+/// ```
 pub trait Scalar: DualNum<Primitive = f64> + Copy {}
 impl<T: DualNum<Primitive = f64> + Copy> Scalar for T {}
 

@@ -41,6 +41,14 @@ impl Default for Tolerances {
 }
 
 /// Why the safe layer refused to return a value.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, EvalError, SafeArm, SVector, Tolerances};
+/// // Stretched straight out, the paper's arm is singular.
+/// let e = DhArm::paper().try_evaluate(&SVector::zeros(), &Tolerances::default());
+/// assert!(matches!(e, Err(EvalError::KinematicSingularity { .. })));
+/// ```
 #[derive(Clone, Debug, PartialEq, Error)]
 #[non_exhaustive]
 pub enum EvalError {

@@ -8,6 +8,16 @@ use super::{AnalysisError, torus_distance, wrap};
 use crate::{Extremum, JointKind, NullBasis, Optimality, PlanarArm, SafeArm, Tolerances, linalg};
 
 /// One configuration of the MCL on a self-motion manifold.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, Extremum};
+/// use nullspace_runtime::analysis::{TraceOptions, components, critical_points, torus_seeds};
+/// let (arm, x) = (DhArm::paper(), [2.0, 0.0].into());
+/// let manifolds = components(&arm, &torus_seeds(&arm, &x, 48), &x, &TraceOptions::default()).unwrap();
+/// let best = &critical_points(&arm, &x, &manifolds, 1e-9).unwrap()[0];
+/// assert!(best.global_max && best.kind == Extremum::Maximum && best.curvature < 0.0);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct CriticalPoint<const N: usize> {
     /// θ, revolute coordinates wrapped to (−π, π].
@@ -65,6 +75,17 @@ fn refine<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
 /// # Errors
 /// [`AnalysisError::Eval`] if a manifold passes through a kinematic singularity
 /// where g is undefined.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{TraceOptions, components, critical_points, torus_seeds};
+/// let (arm, x) = (DhArm::paper(), [2.0, 0.0].into());
+/// let manifolds = components(&arm, &torus_seeds(&arm, &x, 48), &x, &TraceOptions::default()).unwrap();
+/// let points = critical_points(&arm, &x, &manifolds, 1e-9).unwrap();
+/// assert_eq!(points.len(), 12); // six mirror pairs on the manifold of (2, 0)
+/// assert!(points.windows(2).all(|p| p[0].h >= p[1].h));
+/// ```
 pub fn critical_points<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
     arm: &A,
     x: &SVector<f64, M>,

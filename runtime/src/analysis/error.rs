@@ -5,6 +5,15 @@ use thiserror::Error;
 use crate::EvalError;
 
 /// Why an analysis could not run or stopped without a result.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{AnalysisError, NewtonOptions, project};
+/// // (9, 0) is beyond the reach of 7.5.
+/// let e = project(&DhArm::paper(), &[0.0, 0.5, 0.5].into(), &[9.0, 0.0].into(), &NewtonOptions::default());
+/// assert!(matches!(e, Err(AnalysisError::Unreachable { .. })));
+/// ```
 #[derive(Clone, Debug, PartialEq, Error)]
 #[non_exhaustive]
 pub enum AnalysisError {

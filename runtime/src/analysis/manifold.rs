@@ -7,6 +7,15 @@ use super::{AnalysisError, torus_distance, wrap};
 use crate::{JointKind, NullBasis, PlanarArm, linalg, null_basis};
 
 /// Step control and limits of [`trace`].
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{TraceOptions, TraceStop, trace};
+/// let opts = TraceOptions { step: 0.05, ..TraceOptions::default() };
+/// let m = trace(&DhArm::paper(), &[-1.52148, 1.95101, 1.35324].into(), &[2.0, 0.0].into(), &opts).unwrap();
+/// assert_eq!(m.stop, TraceStop::Closed);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TraceOptions {
     /// First step length \[rad, m\].
@@ -40,6 +49,15 @@ impl Default for TraceOptions {
 }
 
 /// Why a trace ended.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{TraceOptions, TraceStop, trace};
+/// let opts = TraceOptions { max_steps: 10, ..TraceOptions::default() };
+/// let m = trace(&DhArm::paper(), &[-1.52148, 1.95101, 1.35324].into(), &[2.0, 0.0].into(), &opts).unwrap();
+/// assert_eq!((m.stop, m.points.len()), (TraceStop::MaxSteps, 11));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TraceStop {
     /// Back at the start: a closed loop on the torus.
@@ -54,6 +72,15 @@ pub enum TraceStop {
 }
 
 /// A traced self-motion manifold: points in order along the unit null vector.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{TraceOptions, trace};
+/// let m = trace(&DhArm::paper(), &[-1.52148, 1.95101, 1.35324].into(), &[2.0, 0.0].into(), &TraceOptions::default()).unwrap();
+/// assert_eq!(m.points.len(), m.arc.len());
+/// assert!((m.length - 16.6072).abs() < 1e-3); // the whole manifold of (2, 0): one loop
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Manifold<const N: usize> {
     /// Configurations on f(θ) = x, a step apart; the first is the projected seed.
@@ -223,6 +250,16 @@ pub fn trace<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
 /// # Errors
 /// As [`trace`]; seeds that cannot be projected are skipped, and if none can,
 /// the last [`AnalysisError::Unreachable`] is returned.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{TraceOptions, components, torus_seeds};
+/// let (arm, x) = (DhArm::paper(), [2.0, 0.0].into());
+/// let seeds = torus_seeds(&arm, &x, 48);
+/// let manifolds = components(&arm, &seeds, &x, &TraceOptions::default()).unwrap();
+/// assert_eq!(manifolds.len(), 1); // every seed lies on the one loop
+/// ```
 pub fn components<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
     arm: &A,
     seeds: &[SVector<f64, N>],
@@ -258,6 +295,16 @@ pub fn components<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
 /// Seeds for a 3-joint revolute position arm: points of the contours
 /// |f(0, θ2, θ3)| = |x| on a `grid`×`grid` θ2–θ3 torus, with θ1 turning f onto x.
 /// Every component of the manifold crosses these contours, so none is missed.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, PlanarArm};
+/// use nullspace_runtime::analysis::torus_seeds;
+/// let (arm, x) = (DhArm::paper(), [2.0, 0.0].into());
+/// let seeds = torus_seeds(&arm, &x, 48);
+/// assert!(!seeds.is_empty());
+/// assert!(seeds.iter().all(|q| (arm.position(q) - x).norm() < 0.2)); // near f = x; Newton refines
+/// ```
 pub fn torus_seeds<A: PlanarArm<3, 2, 1>>(
     arm: &A,
     x: &SVector<f64, 2>,

@@ -11,6 +11,13 @@ use super::{AnalysisError, wrap};
 use crate::{NullBasis, Optimality, PlanarArm, linalg, minors};
 
 /// Which two joints a map varies, and the values of the others.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::Slice;
+/// let s = Slice::<3>::theta23().unwrap();
+/// assert_eq!(s.at(0.5, -0.5), nullspace_runtime::SVector::from([0.0, 0.5, -0.5]));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Slice<const N: usize> {
     /// The configuration the other joints are held at.
@@ -24,6 +31,13 @@ impl<const N: usize> Slice<N> {
     ///
     /// # Errors
     /// [`AnalysisError::NeedsSlice`] unless N = 3.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::analysis::{AnalysisError, Slice};
+    /// assert_eq!(Slice::<3>::theta23().unwrap().axes, (1, 2));
+    /// assert_eq!(Slice::<4>::theta23(), Err(AnalysisError::NeedsSlice { n: 4 }));
+    /// ```
     pub fn theta23() -> Result<Self, AnalysisError> {
         if N != 3 {
             return Err(AnalysisError::NeedsSlice { n: N });
@@ -35,6 +49,13 @@ impl<const N: usize> Slice<N> {
     }
 
     /// The configuration at slice coordinates (a, b).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::analysis::Slice;
+    /// let s = Slice::<4> { base: [0.1, 0.0, 0.0, 0.2].into(), axes: (1, 2) };
+    /// assert_eq!(s.at(1.0, 2.0), nullspace_runtime::SVector::from([0.1, 1.0, 2.0, 0.2]));
+    /// ```
     pub fn at(&self, a: f64, b: f64) -> SVector<f64, N> {
         let mut q = self.base;
         q[self.axes.0] = a;
@@ -44,9 +65,24 @@ impl<const N: usize> Slice<N> {
 }
 
 /// The largest grid a map accepts: 2^14 cells a side, 2.7e8 cells (about a minute on two cores).
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{MAX_GRID, MapOptions, Slice, TorusMap};
+/// let opts = MapOptions { grid: MAX_GRID + 1, ..MapOptions::default() };
+/// assert!(TorusMap::compute(&DhArm::paper(), Slice::theta23().unwrap(), &opts).is_err());
+/// ```
 pub const MAX_GRID: usize = 16_384;
 
 /// Grid size and the scale-free kinematic threshold of a map.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::MapOptions;
+/// let o = MapOptions { grid: 64, ..MapOptions::default() };
+/// assert!(o.kinematic > 0.0);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MapOptions {
     /// Cells per axis; the cells' centres sit half a cell off the axes' zeros.
@@ -65,6 +101,15 @@ impl Default for MapOptions {
 }
 
 /// A polyline on the slice, in slice coordinates (radians), split where it crosses the seam.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{MapOptions, Slice, TorusMap};
+/// let map = TorusMap::compute(&DhArm::paper(), Slice::theta23().unwrap(), &MapOptions { grid: 48, ..MapOptions::default() }).unwrap();
+/// let curves = map.manifold(2.0);
+/// assert!(curves.iter().all(|c| c.points.len() >= 2));
+/// ```
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Curve {
     /// (θ_a, θ_b) vertices.
@@ -72,6 +117,14 @@ pub struct Curve {
 }
 
 /// Values on a grid of the slice, row-major with θ_a fastest.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{MapOptions, Slice, TorusMap};
+/// let map = TorusMap::compute(&DhArm::paper(), Slice::theta23().unwrap(), &MapOptions { grid: 32, ..MapOptions::default() }).unwrap();
+/// assert_eq!((map.det.len(), map.axis.len()), (32 * 32, 32));
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct TorusMap<const N: usize> {
     /// The slice mapped.
@@ -155,26 +208,71 @@ impl<const N: usize> TorusMap<N> {
     }
 
     /// The fraction of the slice inside the SFS (ZᵀBZ negative definite, Eq. 12).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::DhArm;
+    /// use nullspace_runtime::analysis::{MapOptions, Slice, TorusMap};
+    /// let map = TorusMap::compute(&DhArm::paper(), Slice::theta23().unwrap(), &MapOptions { grid: 64, ..MapOptions::default() }).unwrap();
+    /// assert!((map.sfs_fraction() - 0.575).abs() < 0.02); // 0.5749 at 256²
+    /// ```
     pub fn sfs_fraction(&self) -> f64 {
         self.curvature.iter().filter(|&&c| c < 0.0).count() as f64 / self.curvature.len() as f64
     }
 
     /// The MCL, g = 0 (Eq. 7).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::DhArm;
+    /// use nullspace_runtime::analysis::{MapOptions, Slice, TorusMap};
+    /// let map = TorusMap::compute(&DhArm::paper(), Slice::theta23().unwrap(), &MapOptions { grid: 48, ..MapOptions::default() }).unwrap();
+    /// assert!(!map.mcl().is_empty());
+    /// ```
     pub fn mcl(&self) -> Vec<Curve> {
         self.contour(&self.g, 0.0)
     }
 
     /// The inflection curves, ZᵀBZ = 0: the boundary of the SFS.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::DhArm;
+    /// use nullspace_runtime::analysis::{MapOptions, Slice, TorusMap};
+    /// let map = TorusMap::compute(&DhArm::paper(), Slice::theta23().unwrap(), &MapOptions { grid: 48, ..MapOptions::default() }).unwrap();
+    /// assert!(!map.inflection().is_empty()); // the SFS has a boundary
+    /// ```
     pub fn inflection(&self) -> Vec<Curve> {
         self.contour(&self.curvature, 0.0)
     }
 
     /// The level set |f| = ρ: for n = 3 position arms, the self-motion manifolds of every target at distance ρ.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::DhArm;
+    /// use nullspace_runtime::analysis::{MapOptions, Slice, TorusMap};
+    /// let map = TorusMap::compute(&DhArm::paper(), Slice::theta23().unwrap(), &MapOptions { grid: 48, ..MapOptions::default() }).unwrap();
+    /// assert!(map.manifold(8.0).is_empty()); // beyond the reach of 7.5
+    /// ```
     pub fn manifold(&self, rho: f64) -> Vec<Curve> {
         self.contour(&self.radius, rho)
     }
 
     /// Grid cells that are local minima of D with H/‖J‖^m small: the kinematic singular points, to grid accuracy.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::DhArm;
+    /// use nullspace_runtime::analysis::{MapOptions, Slice, TorusMap};
+    /// // An odd grid has a cell centred on θ2 = θ3 = 0, the stretched-out arm.
+    /// let map = TorusMap::compute(&DhArm::paper(), Slice::theta23().unwrap(), &MapOptions { grid: 63, ..MapOptions::default() }).unwrap();
+    /// let points = map.kinematic_singular_points();
+    /// assert!(points.contains(&(0.0, 0.0)));
+    /// // Every one is near θ2, θ3 ∈ {0, π} (the 3R arm's singular configurations).
+    /// let near = |v: f64| v.abs() < 0.1 || (v.abs() - std::f64::consts::PI).abs() < 0.1;
+    /// assert!(points.iter().all(|&(a, b)| near(a) && near(b)));
+    /// ```
     pub fn kinematic_singular_points(&self) -> Vec<(f64, f64)> {
         let n = self.grid;
         let at = |i: usize, j: usize| self.det[(j % n) * n + (i % n)];
@@ -247,6 +345,15 @@ fn mcl_and_inflection<const N: usize, const M: usize, const R: usize, A: PlanarA
 /// The algorithmic singular points of the slice (Eqs. 13–14): where the MCL meets an
 /// inflection curve. Seeds come from crossings of the two contours; each is refined by
 /// Newton on (g, ZᵀBZ) = 0 in slice coordinates, so the result is not read off the grid.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{MapOptions, Slice, TorusMap, algorithmic_singular_points};
+/// let arm = DhArm::paper();
+/// let map = TorusMap::compute(&arm, Slice::theta23().unwrap(), &MapOptions { grid: 128, ..MapOptions::default() }).unwrap();
+/// assert_eq!(algorithmic_singular_points(&arm, &map).len(), 10);
+/// ```
 pub fn algorithmic_singular_points<
     const N: usize,
     const M: usize,

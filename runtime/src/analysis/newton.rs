@@ -6,6 +6,17 @@ use super::AnalysisError;
 use crate::{PlanarArm, linalg};
 
 /// Limits and tolerance of a Newton iteration.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, PlanarArm};
+/// use nullspace_runtime::analysis::{NewtonOptions, project};
+/// let arm = DhArm::paper();
+/// let x = [2.0, 1.0].into();
+/// let opts = NewtonOptions { max_iterations: 20, ..NewtonOptions::default() };
+/// let q = project(&arm, &[0.3, 1.0, 1.0].into(), &x, &opts).unwrap();
+/// assert!((arm.position(&q) - x).norm() < 1e-10);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct NewtonOptions {
     /// Most iterations before giving up.

@@ -15,6 +15,13 @@ use super::{
 use crate::{Extremum, PlanarArm};
 
 /// What to study, and how finely.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::{Circle, StudyOptions};
+/// let o = StudyOptions { target: [3.0, 0.0], circle: Circle { r: 0.5, c: 3.5 }, ..StudyOptions::paper(7.5) };
+/// assert_eq!(o.map_grid, 256);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StudyOptions {
     /// The target whose self-motion manifold holds the starts (the paper: (2, 0)).
@@ -61,6 +68,13 @@ impl StudyOptions {
     }
 
     /// The two methods, named as in reports.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::analysis::{Method, StudyOptions};
+    /// let [(name, m), _] = StudyOptions::paper(7.5).methods();
+    /// assert_eq!((name, m), ("extended_jacobian", Method::ExtendedJacobian { gain: 10.0 }));
+    /// ```
     pub fn methods(&self) -> [(&'static str, Method); 2] {
         let (gain, k) = self.gradient_projection;
         [
@@ -79,6 +93,16 @@ impl StudyOptions {
 }
 
 /// One tracking run: from which start, with which method, and how it went.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
+/// assert_eq!(study.runs.len(), 2 * study.points.len());
+/// assert_eq!(study.runs[0].method, "extended_jacobian");
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct StudyRun {
     /// Index into [`Study::points`].
@@ -90,6 +114,13 @@ pub struct StudyRun {
 }
 
 /// How far [`Study::run_observed`] has got, for progress reports.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::Stage;
+/// let s = Stage::Tracking { done: 3, total: 12 };
+/// assert!(matches!(s, Stage::Tracking { done: 3, .. }));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Stage {
@@ -110,6 +141,16 @@ pub enum Stage {
 }
 
 /// Everything Section IV computes for one arm.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
+/// let table = study.to_string(); // the tables of Section IV
+/// assert!(table.contains("global max") && table.contains("SFS fraction"));
+/// ```
 #[derive(Clone, Debug)]
 pub struct Study {
     /// The options it ran with.
@@ -139,7 +180,10 @@ impl Study {
     /// ```
     /// use nullspace_runtime::DhArm;
     /// use nullspace_runtime::analysis::{Study, StudyOptions};
-    /// let opts = StudyOptions { map_grid: 32, ..StudyOptions::paper(7.5) };
+    /// use nullspace_runtime::analysis::TrackOptions;
+    /// // Coarser than the paper's settings, to keep the example quick.
+    /// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+    /// let opts = StudyOptions { map_grid: 32, track, ..StudyOptions::paper(7.5) };
     /// let study = Study::run(&DhArm::paper(), &opts).unwrap();
     /// assert_eq!(study.points.len(), 12);
     /// assert!(study.two_stage_start().is_some());
@@ -161,7 +205,9 @@ impl Study {
     /// use nullspace_runtime::DhArm;
     /// use nullspace_runtime::analysis::{Stage, Study, StudyOptions};
     /// let mut stages = Vec::new();
-    /// let opts = StudyOptions { map_grid: 16, ..StudyOptions::paper(7.5) };
+    /// use nullspace_runtime::analysis::TrackOptions;
+    /// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+    /// let opts = StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) };
     /// Study::run_observed(&DhArm::paper(), &opts, &mut |s| stages.push(s)).unwrap();
     /// assert_eq!(stages.first(), Some(&Stage::Manifold));
     /// assert_eq!(stages.last(), Some(&Stage::Map { grid: 16 }));
@@ -223,11 +269,30 @@ impl Study {
     }
 
     /// The two-stage method's start: the global maximum of H on the manifold.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::DhArm;
+    /// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+    /// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+    /// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
+    /// assert_eq!(study.two_stage_start(), Some(0)); // points come largest H first
+    /// ```
     pub fn two_stage_start(&self) -> Option<usize> {
         self.points.iter().position(|c| c.global_max)
     }
 
     /// The run from `start` with `method`.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::DhArm;
+    /// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+    /// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+    /// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
+    /// let run = study.run_of(0, "gradient_projection").unwrap();
+    /// assert_eq!(run.start, 0);
+    /// ```
     pub fn run_of(&self, start: usize, method: &str) -> Option<&StudyRun> {
         self.runs
             .iter()
@@ -236,6 +301,13 @@ impl Study {
 }
 
 /// The report's name for a class.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::Extremum;
+/// use nullspace_runtime::analysis::extremum_name;
+/// assert_eq!(extremum_name(Extremum::Maximum), "maximum");
+/// ```
 pub fn extremum_name(k: Extremum) -> &'static str {
     match k {
         Extremum::Maximum => "maximum",
@@ -246,6 +318,12 @@ pub fn extremum_name(k: Extremum) -> &'static str {
 }
 
 /// The report's name for an outcome.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::{Outcome, outcome_name};
+/// assert_eq!(outcome_name(Outcome::AlgorithmicSingularity), "algorithmic_singularity");
+/// ```
 pub fn outcome_name(o: Outcome) -> &'static str {
     match o {
         Outcome::Completed => "completed",
@@ -257,6 +335,13 @@ pub fn outcome_name(o: Outcome) -> &'static str {
 }
 
 /// θ with every coordinate wrapped to (−π, π] (the study's arms are revolute on the torus).
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::wrapped;
+/// let w = wrapped(&[7.0, -4.0, 0.5].into());
+/// assert!(w.iter().all(|a| a.abs() <= std::f64::consts::PI));
+/// ```
 pub fn wrapped(q: &SVector<f64, 3>) -> [f64; 3] {
     [wrap(q[0]), wrap(q[1]), wrap(q[2])]
 }

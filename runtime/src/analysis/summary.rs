@@ -6,6 +6,16 @@ use super::{MapOptions, Outcome};
 use crate::{Extremum, Joint, Task, Tolerances};
 
 /// One critical point.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
+/// let s = study.summary(None);
+/// assert_eq!(s.critical_points[0].kind, nullspace_runtime::Extremum::Maximum);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct PointSummary {
@@ -22,6 +32,17 @@ pub struct PointSummary {
 }
 
 /// One tracking run.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
+/// let s = study.summary(None);
+/// assert_eq!(s.tracking.len(), 24);
+/// assert_eq!(s.tracking[1].method, "gradient_projection");
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RunSummary {
@@ -40,6 +61,15 @@ pub struct RunSummary {
 }
 
 /// The arm the study ran on, when the caller knows it.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, Task};
+/// use nullspace_runtime::analysis::DesignSummary;
+/// let arm = DhArm::paper();
+/// let d = DesignSummary { task: arm.task(), joints: arm.joints().to_vec() };
+/// assert_eq!((d.task, d.joints[0].a), (Task::Position, 3.0));
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct DesignSummary {
@@ -50,6 +80,17 @@ pub struct DesignSummary {
 }
 
 /// Options and thresholds, so that a result can be traced and reproduced.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
+/// let s = study.summary(None);
+/// assert_eq!(s.meta.crate_version, env!("CARGO_PKG_VERSION"));
+/// assert!(s.meta.design.is_none());
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Meta {
@@ -66,6 +107,16 @@ pub struct Meta {
 }
 
 /// The cyclic task and the target.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
+/// let s = study.summary(None);
+/// assert_eq!(s.meta.task.x0, [2.0, 0.0]);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct TaskSummary {
@@ -76,6 +127,16 @@ pub struct TaskSummary {
 }
 
 /// Eq. 18's circle.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
+/// let s = study.summary(None);
+/// assert_eq!((s.meta.task.circle.r, s.meta.task.circle.c), (1.0, 3.0));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct CircleSummary {
@@ -86,6 +147,16 @@ pub struct CircleSummary {
 }
 
 /// What the study was run with.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
+/// let s = study.summary(None);
+/// assert_eq!(s.meta.options.map_grid, 16);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct OptionsSummary {
@@ -104,6 +175,16 @@ pub struct OptionsSummary {
 }
 
 /// Gradient projection's gains.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
+/// let s = study.summary(None);
+/// assert_eq!(s.meta.options.gradient_projection.k, 1.0);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct GainsSummary {
@@ -114,6 +195,16 @@ pub struct GainsSummary {
 }
 
 /// Error control of tracking.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
+/// let s = study.summary(None);
+/// assert_eq!(s.meta.options.track.rtol, 1e-6);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct TrackSummary {
@@ -128,6 +219,16 @@ pub struct TrackSummary {
 }
 
 /// Thresholds on singular-value ratios and of the safe layer.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
+/// let s = study.summary(None);
+/// assert_eq!(s.meta.thresholds.safe_layer, nullspace_runtime::Tolerances::default());
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ThresholdSummary {
@@ -142,6 +243,17 @@ pub struct ThresholdSummary {
 }
 
 /// A study as a record.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
+/// let s = study.summary(None);
+/// assert_eq!(s.critical_points.len(), 12);
+/// assert_eq!(s.algorithmic_singular_points.len(), study.algorithmic.len());
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StudySummary {
@@ -165,7 +277,9 @@ impl Study {
     /// use nullspace_runtime::DhArm;
     /// use nullspace_runtime::analysis::{Study, StudyOptions};
     /// let arm = DhArm::paper();
-    /// let study = Study::run(&arm, &StudyOptions { map_grid: 16, ..StudyOptions::paper(7.5) }).unwrap();
+    /// use nullspace_runtime::analysis::TrackOptions;
+    /// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+    /// let study = Study::run(&arm, &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
     /// let s = study.summary(Some((arm.task(), arm.joints().to_vec())));
     /// assert_eq!(s.critical_points.len(), 12);
     /// assert_eq!(s.meta.design.unwrap().joints.len(), 3);

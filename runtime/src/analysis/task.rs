@@ -3,6 +3,15 @@
 use nalgebra::SVector;
 
 /// A desired task trajectory x_d(t) on [0, `duration`].
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::{Circle, Task};
+/// let c = Circle { r: 1.0, c: 3.0 };
+/// let (x0, v0) = (c.position(0.0), c.velocity(0.0));
+/// assert!((x0 - nullspace_runtime::SVector::from([2.0, 0.0])).norm() < 1e-12);
+/// assert!(v0.norm() > 0.0);
+/// ```
 pub trait Task<const M: usize> {
     /// x_d(t).
     fn position(&self, t: f64) -> SVector<f64, M>;
@@ -45,6 +54,15 @@ impl Task<2> for Circle {
 }
 
 /// A straight line from `from` to `to` at constant speed over `duration`.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::SVector;
+/// use nullspace_runtime::analysis::{Line, Task};
+/// let l = Line { from: SVector::from([2.0, 0.0]), to: SVector::from([4.0, 0.0]), duration: 2.0 };
+/// assert_eq!(l.duration(), 2.0);
+/// assert_eq!(l.position(1.0), SVector::from([3.0, 0.0]));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Line<const M: usize> {
     /// Start.
@@ -68,6 +86,14 @@ impl<const M: usize> Task<M> for Line<M> {
 }
 
 /// Any closure x_d(t); the velocity comes from a central difference (step 1e-6·duration).
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::SVector;
+/// use nullspace_runtime::analysis::{FnTask, Task};
+/// let t = FnTask { f: |s: f64| SVector::from([2.0 + s, 0.0]), duration: 1.0 };
+/// assert_eq!(t.position(1.0), SVector::from([3.0, 0.0]));
+/// ```
 pub struct FnTask<F> {
     /// x_d(t).
     pub f: F,

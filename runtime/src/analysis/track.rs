@@ -9,6 +9,16 @@ use crate::step::extended_system;
 use crate::{JointKind, PlanarArm, linalg};
 
 /// The redundancy-resolution scheme.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Circle, Method, Outcome, TrackOptions, track};
+/// let opts = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let gp = Method::GradientProjection { gain: 10.0, k: 1.0 };
+/// let run = track(&DhArm::paper(), &Circle { r: 1.0, c: 3.0 }, &gp, &[-1.52148, 1.95101, 1.35324].into(), &opts).unwrap();
+/// assert_eq!(run.outcome, Outcome::Completed);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Method {
     /// J_e θ̇ = [ẋ_d + K e ; −K g] with J_e = [J ; y] (Eq. 13): stays on the MCL g = 0.
@@ -32,6 +42,17 @@ pub enum Method {
     derive(serde::Serialize),
     serde(rename_all = "snake_case")
 )]
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Circle, Method, Outcome, TrackOptions, track};
+/// let opts = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let ej = Method::ExtendedJacobian { gain: 10.0 };
+/// // From start #2 of Section IV the extended Jacobian method meets an algorithmic singularity.
+/// let run = track(&DhArm::paper(), &Circle { r: 1.0, c: 3.0 }, &ej, &[-1.45614, 3.13946, -1.43265].into(), &opts).unwrap();
+/// assert_eq!(run.outcome, Outcome::AlgorithmicSingularity);
+/// ```
 pub enum Outcome {
     /// The whole task was tracked.
     Completed,
@@ -46,6 +67,16 @@ pub enum Outcome {
 }
 
 /// Error control and stopping thresholds of [`track`].
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Circle, Method, Outcome, TrackOptions, track};
+/// let opts = TrackOptions { max_steps: 5, ..TrackOptions::default() };
+/// let ej = Method::ExtendedJacobian { gain: 10.0 };
+/// let run = track(&DhArm::paper(), &Circle { r: 1.0, c: 3.0 }, &ej, &[-1.52148, 1.95101, 1.35324].into(), &opts).unwrap();
+/// assert_eq!(run.outcome, Outcome::StepLimit);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TrackOptions {
     /// Relative tolerance of the local error.
@@ -79,6 +110,19 @@ impl Default for TrackOptions {
 }
 
 /// One accepted step of a run, with the margins to each kind of singularity.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Circle, Method, TrackOptions, track};
+/// let opts = TrackOptions { max_steps: 20, ..TrackOptions::default() };
+/// let ej = Method::ExtendedJacobian { gain: 10.0 };
+/// let run = track(&DhArm::paper(), &Circle { r: 1.0, c: 3.0 }, &ej, &[-1.52148, 1.95101, 1.35324].into(), &opts).unwrap();
+/// let s = &run.samples[0];
+/// assert_eq!(s.t, 0.0);
+/// assert!(s.sigma_j > 0.0 && s.sigma_je > 0.0 && (s.h - 8.6625).abs() < 1e-3);
+/// assert!(run.samples.windows(2).all(|w| w[0].t < w[1].t));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sample<const N: usize> {
     /// Time.

@@ -11,6 +11,13 @@ use super::track::{Method, Outcome, TrackOptions, Tracking, track};
 use crate::PlanarArm;
 
 /// Why a radial sweep of the MCL branch ended.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::{InvertibleWorkspace, RadialStop};
+/// let w = InvertibleWorkspace { inner: (1.5, RadialStop::Algorithmic), outer: (7.5, RadialStop::End) };
+/// assert_eq!(w.inner.1, RadialStop::Algorithmic);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum RadialStop {
     /// An algorithmic singularity (Eq. 14): the branch turns back in |x|.
@@ -26,6 +33,13 @@ pub enum RadialStop {
 /// The interval of |x| that the MCL branch through a start covers before a
 /// singularity, for a position task: by rotational symmetry of planar arms, the
 /// extended Jacobian method from that start tracks any path whose |x| stays inside.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::{InvertibleWorkspace, RadialStop};
+/// let w = InvertibleWorkspace { inner: (1.5, RadialStop::Kinematic), outer: (4.5, RadialStop::Algorithmic) };
+/// assert!(w.covers(2.0, 4.0)); // the circle of Eq. 18 stays in 2 ≤ |x| ≤ 4
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct InvertibleWorkspace {
     /// Smallest |x| reached moving inward, and why it stopped.
@@ -64,6 +78,17 @@ fn radial_stop(o: Outcome) -> RadialStop {
 ///
 /// # Errors
 /// [`AnalysisError::NonFinite`] or [`AnalysisError::InvalidOption`] for bad inputs.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{TrackOptions, invertible_workspace};
+/// // The global maximum of H on the manifold of (2, 0) (Section IV, start #0).
+/// let start = [-1.52148, 1.95101, 1.35324].into();
+/// let opts = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let w = invertible_workspace(&DhArm::paper(), &start, 7.5, &opts).unwrap();
+/// assert!(w.covers(2.0, 4.0));
+/// ```
 pub fn invertible_workspace<const N: usize, A: PlanarArm<N, 2, 1>>(
     arm: &A,
     start: &SVector<f64, N>,
@@ -117,6 +142,16 @@ pub fn invertible_workspace<const N: usize, A: PlanarArm<N, 2, 1>>(
 /// # Errors
 /// [`AnalysisError::Unreachable`] if x_d(0) is out of reach; [`AnalysisError::InvalidOption`]
 /// if the manifold has no maximum of H.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Circle, Outcome, TrackOptions, two_stage};
+/// let opts = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let (start, run) = two_stage(&DhArm::paper(), &Circle { r: 1.0, c: 3.0 }, 10.0, &opts).unwrap();
+/// assert!((start.h - 8.6625).abs() < 1e-4);
+/// assert_eq!(run.outcome, Outcome::Completed);
+/// ```
 pub fn two_stage<A: PlanarArm<3, 2, 1>>(
     arm: &A,
     task: &dyn Task<2>,

@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use plotters::style::RGBColor;
+use super::RGBColor;
 
 use super::{
     CurveSet, Marker, PlotError, TaskPath, TorusFigure, TrajectoryPanel, write_task_paths,
