@@ -17,6 +17,17 @@ use crate::output;
 ///
 /// # Errors
 /// [`CliError::Unsupported`] saying what the description lacks.
+///
+/// # Example
+/// ```
+/// let d = nullspace_cli::description::parse("arm.toml",
+///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
+/// let arm = nullspace_cli::analyze::study_arm(&d, "arm.toml").unwrap();
+/// let pose = nullspace_cli::description::parse("arm.toml",
+///     &format!("task = \"pose\"\n{}", "[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(4))).unwrap();
+/// assert!(nullspace_cli::analyze::study_arm(&pose, "arm.toml").is_err());
+/// # let _ = arm;
+/// ```
 pub fn study_arm(d: &Description, file: &str) -> Result<Interpreted<3, 2, 1>, CliError> {
     use nullspace_codegen::spec::{JointKind, Task};
     let unsupported = |message: String| CliError::Unsupported {
@@ -49,12 +60,25 @@ pub fn study_arm(d: &Description, file: &str) -> Result<Interpreted<3, 2, 1>, Cl
 }
 
 /// Σ|a_i|: the reach of a revolute arm.
+///
+/// # Example
+/// ```
+/// let d = nullspace_cli::description::parse("arm.toml",
+///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
+/// assert_eq!(nullspace_cli::analyze::reach(&d), 3.0);
+/// ```
 pub fn reach(d: &Description) -> f64 {
     let values = d.parameter_values().unwrap_or_default();
     d.joints_with(&values).iter().map(|j| j.a.abs()).sum()
 }
 
 /// A progress display on standard error (hidden when it is not a terminal, or `quiet`).
+///
+/// # Example
+/// ```
+/// let bar = nullspace_cli::analyze::progress(true);
+/// assert!(bar.is_hidden());
+/// ```
 pub fn progress(quiet: bool) -> ProgressBar {
     if quiet {
         ProgressBar::hidden()
@@ -67,6 +91,16 @@ pub fn progress(quiet: bool) -> ProgressBar {
 ///
 /// # Errors
 /// [`CliError`] for an unsupported arm, a failed analysis or an unwritable `out`.
+///
+/// # Example
+/// ```
+/// let d = nullspace_cli::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
+/// let out = std::env::temp_dir().join(format!("nullspace-doc-analyze-{}", std::process::id()));
+/// let study = nullspace_cli::analyze::analyze(&d, "paper.toml", (2.0, 0.0), (1.0, 3.0), 16, &out, true).unwrap();
+/// assert_eq!(study.points.len(), 12);
+/// assert!(out.join("study.json").exists() && out.join("fig3_sfs.png").exists());
+/// # std::fs::remove_dir_all(&out).unwrap();
+/// ```
 pub fn analyze(
     d: &Description,
     file: &str,

@@ -14,6 +14,13 @@ Exit status: 0 success, 1 analysis failed, 2 or 64 usage, 65 invalid description
 66 unreadable input, 73 output not writable, 70 internal error.";
 
 /// Closed-form solvers and the redundancy analysis of planar arms described in TOML.
+///
+/// # Example
+/// ```
+/// use clap::Parser;
+/// let cli = nullspace_cli::args::Cli::try_parse_from(["nullspace", "analyze", "arm.toml", "--out", "out"]).unwrap();
+/// assert!(matches!(cli.command, nullspace_cli::args::Command::Analyze { grid: 256, .. }));
+/// ```
 #[derive(Debug, Parser)]
 #[command(name = "nullspace", version, after_help = EXAMPLES)]
 pub struct Cli {
@@ -23,6 +30,15 @@ pub struct Cli {
 }
 
 /// The subcommands.
+///
+/// # Example
+/// ```
+/// use clap::Parser;
+/// use nullspace_cli::args::{Cli, Command};
+/// let cli = Cli::try_parse_from(["nullspace", "sweep", "arm.toml", "--link", "2=1:3:5", "--out", "s.csv"]).unwrap();
+/// let Command::Sweep { links, .. } = cli.command else { panic!() };
+/// assert_eq!((links[0].link, links[0].count), (2, 5));
+/// ```
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Write the Rust that #[derive(PlanarArm)] generates for the arm.
@@ -83,6 +99,13 @@ pub enum Command {
 }
 
 /// `K=LO:HI:COUNT`.
+///
+/// # Example
+/// ```
+/// use clap::Parser;
+/// let bad = nullspace_cli::args::Cli::try_parse_from(["nullspace", "sweep", "arm.toml", "--link", "2=3:1:5", "--out", "s.csv"]);
+/// assert!(bad.unwrap_err().to_string().contains("LO (3) is above HI (1)"));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LinkRange {
     /// 1-based link index.
@@ -97,6 +120,12 @@ pub struct LinkRange {
 
 impl LinkRange {
     /// The lengths.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_cli::args::LinkRange;
+    /// assert_eq!(LinkRange { link: 1, lo: 1.0, hi: 2.0, count: 3 }.values(), vec![1.0, 1.5, 2.0]);
+    /// ```
     pub fn values(&self) -> Vec<f64> {
         if self.count == 1 {
             return vec![self.lo];

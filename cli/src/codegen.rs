@@ -9,6 +9,15 @@ use quote::{format_ident, quote};
 use crate::description::Description;
 
 /// The struct, with its attributes, that `#[derive(PlanarArm)]` would be given.
+///
+/// # Example
+/// ```
+/// let d = nullspace_cli::description::parse("arm.toml",
+///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
+/// let input = nullspace_cli::codegen::derive_input(&d);
+/// assert_eq!(input.ident, "Arm");
+/// assert_eq!(input.attrs.len(), 4); // #[arm] and one #[dh] per joint
+/// ```
 pub fn derive_input(d: &Description) -> syn::DeriveInput {
     let name = format_ident!("{}", d.name);
     let value = |v: Value| match v {

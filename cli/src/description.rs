@@ -22,6 +22,12 @@ use serde::Deserialize;
 use toml::Spanned;
 
 /// A description error: where, and what.
+///
+/// # Example
+/// ```
+/// let e = nullspace_cli::description::parse("arm.toml", "task = \"pose\"\n").unwrap_err();
+/// assert_eq!(e.to_string(), format!("arm.toml:1:8: {}", e.message));
+/// ```
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{file}:{line}:{column}: {message}")]
 pub struct DescriptionError {
@@ -36,6 +42,13 @@ pub struct DescriptionError {
 }
 
 /// A validated description.
+///
+/// # Example
+/// ```
+/// let d = nullspace_cli::description::parse("arm.toml",
+///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
+/// assert_eq!((d.name.as_str(), d.spec.n()), ("Arm", 3));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Description {
     /// The struct name for generated code.
@@ -280,6 +293,13 @@ fn line_column(text: &str, at: usize) -> (usize, usize) {
 
 impl Description {
     /// Every parameter's value, or the name of the first one without a value.
+    ///
+    /// # Example
+    /// ```
+    /// let d = nullspace_cli::description::parse("arm.toml",
+    ///     &format!("{}[[joint]]\nkind = \"revolute\"\na = \"l3\"\n", "[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(2))).unwrap();
+    /// assert_eq!(d.parameter_values(), Err("l3".to_string())); // no [parameters] value
+    /// ```
     pub fn parameter_values(&self) -> Result<Vec<f64>, String> {
         self.values
             .iter()
@@ -289,6 +309,13 @@ impl Description {
     }
 
     /// The joints with every parameter replaced by its value (`values` in `spec.params` order).
+    ///
+    /// # Example
+    /// ```
+    /// let d = nullspace_cli::description::parse("arm.toml",
+    ///     &format!("{}[[joint]]\nkind = \"revolute\"\na = \"l3\"\n", "[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(2))).unwrap();
+    /// assert_eq!(d.joints_with(&[2.0])[2].a, 2.0);
+    /// ```
     pub fn joints_with(&self, values: &[f64]) -> Vec<nullspace_runtime::Joint> {
         let v = |x: Value| match x {
             Value::Const(c) => c,

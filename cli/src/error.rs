@@ -5,6 +5,13 @@ use std::path::PathBuf;
 use crate::description::DescriptionError;
 
 /// A failure of one command.
+///
+/// # Example
+/// ```
+/// use nullspace_cli::error::CliError;
+/// let e = CliError::Usage("--link 4: the arm has links 1 to 3".into());
+/// assert_eq!((e.to_string().as_str(), e.exit_code()), ("--link 4: the arm has links 1 to 3", 64));
+/// ```
 #[derive(Debug, thiserror::Error)]
 pub enum CliError {
     /// The description could not be read.
@@ -51,6 +58,12 @@ pub enum CliError {
 impl CliError {
     /// The process exit code: 65 bad input data, 66 unreadable input, 64 usage,
     /// 73 cannot create output, 70 internal error, 1 analysis failure.
+    ///
+    /// # Example
+    /// ```
+    /// let e = nullspace_cli::description::parse("a.toml", "[[joint]").unwrap_err();
+    /// assert_eq!(nullspace_cli::error::CliError::from(e).exit_code(), 65);
+    /// ```
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::Read { .. } => 66,

@@ -27,6 +27,15 @@ pub struct Interpreted<const N: usize, const M: usize, const R: usize> {
 impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
     /// The arm, if the spec has N joints and M task coordinates and `params` has a
     /// value per parameter.
+    ///
+    /// # Example
+    /// ```
+    /// let d = nullspace_cli::description::parse("arm.toml",
+    ///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
+    /// use nullspace_cli::interpreted::Interpreted;
+    /// assert!(Interpreted::<3, 2, 1>::new(&d.spec, vec![]).is_some());
+    /// assert!(Interpreted::<4, 3, 1>::new(&d.spec, vec![]).is_none()); // not a pose arm
+    /// ```
     pub fn new(spec: &ArmSpec, params: Vec<f64>) -> Option<Self> {
         if spec.n() != N || spec.m() != M || N != M + R || params.len() != spec.params.len() {
             return None;

@@ -40,6 +40,13 @@ use error::CliError;
 ///
 /// # Errors
 /// [`CliError::Read`] or [`CliError::Description`].
+///
+/// # Example
+/// ```
+/// let path = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"));
+/// assert_eq!(nullspace_cli::load(path).unwrap().name, "PaperArm");
+/// assert!(nullspace_cli::load(std::path::Path::new("no/such.toml")).is_err());
+/// ```
 pub fn load(path: &Path) -> Result<description::Description, CliError> {
     let text = std::fs::read_to_string(path).map_err(|source| CliError::Read {
         path: path.to_path_buf(),
@@ -64,6 +71,14 @@ fn report(text: &str) -> Result<(), CliError> {
 ///
 /// # Errors
 /// The command's [`CliError`]; nothing partial is left on disk.
+///
+/// # Example
+/// ```
+/// use clap::Parser;
+/// let cli = nullspace_cli::args::Cli::try_parse_from(["nullspace", "codegen", "no/such.toml"]).unwrap();
+/// let e = nullspace_cli::run(cli).unwrap_err();
+/// assert_eq!(e.exit_code(), 66);
+/// ```
 pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Codegen { arm, output } => {

@@ -38,6 +38,14 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
 ///
 /// # Errors
 /// [`CliError::Write`] naming `dir`.
+///
+/// # Example
+/// ```
+/// let dir = std::env::temp_dir().join(format!("nullspace-doc-dir-{}", std::process::id()));
+/// nullspace_cli::output::create_dir(&dir.join("a/b")).unwrap();
+/// assert!(dir.join("a/b").is_dir());
+/// # std::fs::remove_dir_all(&dir).unwrap();
+/// ```
 pub fn create_dir(dir: &Path) -> Result<(), CliError> {
     std::fs::create_dir_all(dir).map_err(|source| CliError::Write {
         path: dir.to_path_buf(),

@@ -16,9 +16,27 @@ use crate::description::Description;
 use crate::error::CliError;
 
 /// The most designs one sweep runs.
+///
+/// # Example
+/// ```
+/// let d = nullspace_cli::description::parse("arm.toml",
+///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
+/// use nullspace_cli::args::LinkRange;
+/// let wide = LinkRange { link: 1, lo: 1.0, hi: 2.0, count: 1000 };
+/// let too_many = [wide, LinkRange { link: 2, ..wide }];
+/// assert!(nullspace_cli::sweep::designs(&d, &too_many).is_err()); // 10⁶ > MAX_DESIGNS
+/// ```
 pub const MAX_DESIGNS: usize = 100_000;
 
 /// One design's result.
+///
+/// # Example
+/// ```
+/// use nullspace_cli::sweep::Row;
+/// let failed = Row { lengths: vec![2.5, 2.5, 2.0], sfs_fraction: Some(0.55), start_h: None,
+///     outcome: None, t_end: None, closed: None, error: Some("kinematic singularity".into()) };
+/// assert!(failed.outcome.is_none() && failed.error.is_some());
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Row {
     /// Link lengths, base to tip.
@@ -41,6 +59,16 @@ pub struct Row {
 ///
 /// # Errors
 /// [`CliError::Usage`] for a link index past the tip, a link given twice or too many designs.
+///
+/// # Example
+/// ```
+/// let d = nullspace_cli::description::parse("arm.toml",
+///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
+/// use nullspace_cli::args::LinkRange;
+/// let links = [LinkRange { link: 1, lo: 1.0, hi: 2.0, count: 3 }, LinkRange { link: 3, lo: 0.5, hi: 0.5, count: 1 }];
+/// let all = nullspace_cli::sweep::designs(&d, &links).unwrap();
+/// assert_eq!(all.len(), 3);
+/// ```
 pub fn designs(d: &Description, links: &[LinkRange]) -> Result<Vec<Description>, CliError> {
     let n = d.spec.n();
     let mut seen = vec![false; n];
@@ -115,6 +143,26 @@ fn evaluate(d: &Description, file: &str, circle: &Circle, grid: usize) -> Row {
 ///
 /// # Errors
 /// As [`designs`]; a design that fails has its error in its row instead.
+///
+/// # Example
+/// ```
+/// use nullspace_cli::args::LinkRange;
+/// let d = nullspace_cli::description::parse("arm.toml", "
+/// [[joint]]
+/// kind = \"revolute\"
+/// a = 3.0
+/// [[joint]]
+/// kind = \"revolute\"
+/// a = 2.5
+/// [[joint]]
+/// kind = \"revolute\"
+/// a = 2.0
+/// ").unwrap();
+/// let links = [LinkRange { link: 3, lo: 1.8, hi: 2.0, count: 2 }];
+/// let rows = nullspace_cli::sweep::sweep(&d, "arm.toml", &links, (1.0, 3.0), 16, true).unwrap();
+/// assert_eq!(rows.len(), 2);
+/// assert_eq!(rows[1].outcome, Some("completed")); // the paper's design
+/// ```
 pub fn sweep(
     d: &Description,
     file: &str,

@@ -9,6 +9,17 @@ use crate::sym::{Graph, Id, Node};
 
 /// Straight-line code that computes `roots` from `q` (joint vector) and `p0, p1, …`
 /// (parameters, bound by the caller): the statements, then one expression per root.
+///
+/// # Example
+/// ```
+/// use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
+/// let joint = |a| JointSpec { kind: JointKind::Revolute, a: Value::Const(a), theta: Value::Const(0.0) };
+/// let spec = ArmSpec { task: Task::Position, joints: vec![joint(3.0), joint(2.5), joint(2.0)], params: vec![] };
+/// let model = nullspace_codegen::model::Model::build(&spec);
+/// let b = nullspace_codegen::emit::block(&model.graph, &model.position, None);
+/// assert_eq!(b.outputs.len(), 2);
+/// assert!(b.lets > 0 && b.ops > 0 && b.params_used.is_empty());
+/// ```
 pub struct Block {
     /// `let` statements, children before parents.
     pub stmts: TokenStream,
@@ -44,6 +55,23 @@ fn use_counts(g: &Graph, roots: &[Id]) -> HashMap<Id, usize> {
 
 /// Emits the code for `roots`, computing in `f64` (`scalar` = `None`) or in the
 /// type parameter `scalar`: then constants become `Real::from_f64` calls.
+///
+/// # Example
+/// ```
+/// use nullspace_codegen::sym::Graph;
+/// let mut g = Graph::new();
+/// let x = g.var(0);
+/// let s = g.sin(x);
+/// let two = g.constant(2.0);
+/// let e = g.mul(s, two);
+/// let b = nullspace_codegen::emit::block(&g, &[e], None);
+/// let code = b.stmts.to_string();
+/// assert!(code.contains("Real :: sin"));
+/// // In a generic arm, constants are converted to its scalar T.
+/// let t = proc_macro2::Ident::new("T", proc_macro2::Span::call_site());
+/// let generic = nullspace_codegen::emit::block(&g, &[e], Some(&t));
+/// assert!(generic.stmts.to_string().contains("from_f64"));
+/// ```
 pub fn block(g: &Graph, roots: &[Id], scalar: Option<&Ident>) -> Block {
     let e = Emitter { g, scalar };
     e.block(roots)

@@ -11,6 +11,17 @@ use crate::spec::{JointKind, Task, Value};
 use crate::sym::Id;
 
 /// Counts of what was emitted, for reports and tests.
+///
+/// # Example
+/// ```
+/// let item: syn::DeriveInput = syn::parse_quote! {
+///     #[dh(revolute, a = 1.0)]
+///     #[dh(revolute, a = 1.0)]
+///     struct TooShort;
+/// };
+/// // Errors: nothing emitted, zero counts.
+/// assert_eq!(nullspace_codegen::expand_with_stats(&item).1, nullspace_codegen::Stats::default());
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Stats {
     /// `let` bindings in `evaluate`, the bundle.

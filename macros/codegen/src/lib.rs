@@ -66,6 +66,18 @@ pub fn try_expand(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
 }
 
 /// [`derive_planar_arm`] with the size of what was emitted (zero on errors).
+///
+/// # Example
+/// ```
+/// let item: syn::DeriveInput = syn::parse_quote! {
+///     #[dh(revolute, a = 3.0)]
+///     #[dh(revolute, a = 2.5)]
+///     #[dh(revolute, a = 2.0)]
+///     struct PaperArm;
+/// };
+/// let (_, stats) = nullspace_codegen::expand_with_stats(&item);
+/// assert!(stats.bundle_lets > 0 && stats.bundle_ops > stats.bundle_lets);
+/// ```
 pub fn expand_with_stats(input: &syn::DeriveInput) -> (TokenStream, Stats) {
     match ast::Input::from_syn(input) {
         Ok(valid) => expand::expand(&valid),

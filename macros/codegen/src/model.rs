@@ -16,6 +16,18 @@ use crate::spec::{ArmSpec, JointKind, Task, Value};
 use crate::sym::{Graph, Id};
 
 /// Every output of the model, as ids into `graph`. Matrices are row-major `Vec`s.
+///
+/// # Example
+/// ```
+/// use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
+/// let joint = |a| JointSpec { kind: JointKind::Revolute, a: Value::Const(a), theta: Value::Const(0.0) };
+/// let spec = ArmSpec { task: Task::Position, joints: vec![joint(3.0), joint(2.5), joint(2.0)], params: vec![] };
+/// let model = nullspace_codegen::model::Model::build(&spec);
+/// // Evaluate f at θ = 0 with the interpreter: the arm stretched along x.
+/// let v = model.graph.eval(&[0.0; 3], &[]);
+/// assert_eq!(v[model.position[0].0 as usize], 7.5);
+/// assert_eq!(model.jacobian.len(), 2);
+/// ```
 pub struct Model {
     /// The expression DAG.
     pub graph: Graph,
@@ -138,6 +150,16 @@ fn subsets(n: usize, k: usize) -> Vec<Vec<usize>> {
 
 impl Model {
     /// Builds every quantity for the spec.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
+    /// let joint = |a| JointSpec { kind: JointKind::Revolute, a: Value::Const(a), theta: Value::Const(0.0) };
+    /// let spec = ArmSpec { task: Task::Position, joints: vec![joint(3.0), joint(2.5), joint(2.0)], params: vec![] };
+    /// let model = nullspace_codegen::model::Model::build(&spec);
+    /// let v = model.graph.eval(&[0.3, 1.2, -0.7], &[]);
+    /// assert!(v[model.manipulability.0 as usize] > 0.0);
+    /// ```
     pub fn build(spec: &ArmSpec) -> Model {
         let (n, m) = (spec.n(), spec.m());
         let r = n - m;

@@ -2,6 +2,14 @@
 //! derive and other front ends (a TOML file, say) share it.
 
 /// How a joint moves.
+///
+/// # Example
+/// ```
+/// use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
+/// let joint = |a| JointSpec { kind: JointKind::Revolute, a: Value::Const(a), theta: Value::Const(0.0) };
+/// let spec = ArmSpec { task: Task::Position, joints: vec![joint(3.0), joint(2.5), joint(2.0)], params: vec![] };
+/// assert!(spec.joints.iter().all(|j| j.kind == JointKind::Revolute));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum JointKind {
     /// The joint variable adds to the angle.
@@ -11,6 +19,14 @@ pub enum JointKind {
 }
 
 /// What the end effector must do.
+///
+/// # Example
+/// ```
+/// use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
+/// let joint = |a| JointSpec { kind: JointKind::Revolute, a: Value::Const(a), theta: Value::Const(0.0) };
+/// let spec = ArmSpec { task: Task::Position, joints: vec![joint(3.0), joint(2.5), joint(2.0)], params: vec![] };
+/// assert_eq!(spec.task, Task::Position);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Task {
     /// (x, y): m = 2.
@@ -21,6 +37,12 @@ pub enum Task {
 
 impl Task {
     /// The number of task coordinates m.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::spec::Task;
+    /// assert_eq!(Task::Pose.dim(), 3);
+    /// ```
     pub fn dim(self) -> usize {
         match self {
             Task::Position => 2,
@@ -30,6 +52,13 @@ impl Task {
 }
 
 /// A link length or angle: folded into the code, or read at run time.
+///
+/// # Example
+/// ```
+/// use nullspace_codegen::spec::Value;
+/// let (a, b) = (Value::Const(2.5), Value::Param(0));
+/// assert_ne!(a, b);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Value {
     /// A literal, folded at compile time.
@@ -39,6 +68,13 @@ pub enum Value {
 }
 
 /// One joint of the spec.
+///
+/// # Example
+/// ```
+/// use nullspace_codegen::spec::{JointKind, JointSpec, Value};
+/// let j = JointSpec { kind: JointKind::Prismatic, a: Value::Param(0), theta: Value::Const(0.3) };
+/// assert_eq!(j.a, Value::Param(0));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct JointSpec {
     /// Revolute or prismatic.
@@ -50,6 +86,14 @@ pub struct JointSpec {
 }
 
 /// A validated description: n = `joints.len()` > m, every value finite.
+///
+/// # Example
+/// ```
+/// use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
+/// let joint = |a| JointSpec { kind: JointKind::Revolute, a: Value::Const(a), theta: Value::Const(0.0) };
+/// let spec = ArmSpec { task: Task::Position, joints: vec![joint(3.0), joint(2.5), joint(2.0)], params: vec![] };
+/// assert_eq!((spec.n(), spec.m(), spec.r()), (3, 2, 1));
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct ArmSpec {
     /// The task.
@@ -65,20 +109,49 @@ pub struct ArmSpec {
 /// The bundle's size grows like n³ (∇²H); at 16 joints the generated code has
 /// tens of thousands of operations, past which compile times stop being reasonable
 /// and joint dependency sets no longer fit the 64-bit masks with room to spare.
+///
+/// # Example
+/// ```
+/// assert_eq!(nullspace_codegen::spec::MAX_JOINTS, 16);
+/// ```
 pub const MAX_JOINTS: usize = 16;
 
 impl ArmSpec {
     /// n.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
+    /// let joint = |a| JointSpec { kind: JointKind::Revolute, a: Value::Const(a), theta: Value::Const(0.0) };
+    /// let spec = ArmSpec { task: Task::Position, joints: vec![joint(3.0), joint(2.5), joint(2.0)], params: vec![] };
+    /// assert_eq!(spec.n(), 3);
+    /// ```
     pub fn n(&self) -> usize {
         self.joints.len()
     }
 
     /// m.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
+    /// let joint = |a| JointSpec { kind: JointKind::Revolute, a: Value::Const(a), theta: Value::Const(0.0) };
+    /// let spec = ArmSpec { task: Task::Position, joints: vec![joint(3.0), joint(2.5), joint(2.0)], params: vec![] };
+    /// assert_eq!(spec.m(), 2);
+    /// ```
     pub fn m(&self) -> usize {
         self.task.dim()
     }
 
     /// r = n − m.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
+    /// let joint = |a| JointSpec { kind: JointKind::Revolute, a: Value::Const(a), theta: Value::Const(0.0) };
+    /// let spec = ArmSpec { task: Task::Position, joints: vec![joint(3.0), joint(2.5), joint(2.0)], params: vec![] };
+    /// assert_eq!(spec.r(), 1);
+    /// ```
     pub fn r(&self) -> usize {
         self.n() - self.m()
     }

@@ -142,6 +142,17 @@ pub struct Sample<const N: usize> {
 }
 
 /// The record of a run.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Circle, Method, Outcome, TrackOptions, track};
+/// let opts = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let ej = Method::ExtendedJacobian { gain: 10.0 };
+/// let run = track(&DhArm::paper(), &Circle { r: 1.0, c: 3.0 }, &ej, &[-1.52148, 1.95101, 1.35324].into(), &opts).unwrap();
+/// assert_eq!((run.outcome, run.t_end, run.closed), (Outcome::Completed, 1.0, Some(true)));
+/// assert_eq!(run.samples.last().unwrap().theta, run.theta_end);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Tracking<const N: usize> {
     /// How it ended.

@@ -7,6 +7,18 @@ impl Graph {
     ///
     /// Nodes that do not depend on θ_k differentiate to 0 at once (from the
     /// dependency bit sets), which keeps the work proportional to what changes.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let x = g.var(0);
+    /// let s = g.sin(x);
+    /// let e = g.mul(x, s); // x sin x
+    /// let d = g.diff(e, 0); // sin x + x cos x
+    /// let v = g.eval(&[1.0], &[]);
+    /// assert!((v[d.0 as usize] - (1f64.sin() + 1f64.cos())).abs() < 1e-15);
+    /// ```
     pub fn diff(&mut self, e: Id, k: u16) -> Id {
         if self.deps(e) & (1u64 << k) == 0 {
             return self.constant(0.0);

@@ -6,6 +6,32 @@ use std::ops::{Add, Div, Mul, Neg};
 use super::graph::{Graph, Node};
 
 /// The arithmetic the interpreter needs from a number type.
+///
+/// # Example
+/// ```
+/// use nullspace_codegen::sym::{Graph, Real};
+/// #[derive(Clone, Copy)]
+/// struct Interval(f64, f64); // a toy number type: bounds of a value
+/// impl std::ops::Add for Interval { type Output = Self; fn add(self, o: Self) -> Self { Interval(self.0 + o.0, self.1 + o.1) } }
+/// impl std::ops::Mul for Interval { type Output = Self; fn mul(self, o: Self) -> Self {
+///     let p = [self.0 * o.0, self.0 * o.1, self.1 * o.0, self.1 * o.1];
+///     Interval(p.iter().copied().fold(f64::MAX, f64::min), p.iter().copied().fold(f64::MIN, f64::max)) } }
+/// impl std::ops::Neg for Interval { type Output = Self; fn neg(self) -> Self { Interval(-self.1, -self.0) } }
+/// impl std::ops::Div for Interval { type Output = Self; fn div(self, o: Self) -> Self { self * Interval(1.0 / o.1, 1.0 / o.0) } }
+/// impl Real for Interval {
+///     fn from_f64(c: f64) -> Self { Interval(c, c) }
+///     fn powi(self, k: i32) -> Self { (1..k).fold(self, |a, _| a * self) }
+///     fn sin(self) -> Self { Interval(-1.0, 1.0) }
+///     fn cos(self) -> Self { Interval(-1.0, 1.0) }
+///     fn sqrt(self) -> Self { Interval(self.0.sqrt(), self.1.sqrt()) }
+/// }
+/// let mut g = Graph::new();
+/// let (x, two) = (g.var(0), g.constant(2.0));
+/// let e = g.mul(x, two);
+/// let v = g.eval_in(&[Interval(1.0, 2.0)], &[]);
+/// let r = v[e.0 as usize];
+/// assert_eq!((r.0, r.1), (2.0, 4.0));
+/// ```
 pub trait Real:
     Copy + Add<Output = Self> + Mul<Output = Self> + Neg<Output = Self> + Div<Output = Self>
 {
@@ -43,11 +69,30 @@ impl Graph {
     /// The value of every node for joint values `vars` and parameters `params`.
     ///
     /// One forward pass suffices because children precede parents.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let (x, p) = (g.var(0), g.param(0));
+    /// let e = g.mul(x, p);
+    /// assert_eq!(g.eval(&[3.0], &[0.5])[e.0 as usize], 1.5);
+    /// ```
     pub fn eval(&self, vars: &[f64], params: &[f64]) -> Vec<f64> {
         self.eval_in(vars, params)
     }
 
     /// [`Graph::eval`] in any [`Real`] number type.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let x = g.var(0);
+    /// let e = g.powi(x, 2);
+    /// // f32 is not a `Real` here; f64 is, and so is any type implementing the trait.
+    /// assert_eq!(g.eval_in::<f64>(&[3.0], &[])[e.0 as usize], 9.0);
+    /// ```
     pub fn eval_in<T: Real>(&self, vars: &[T], params: &[T]) -> Vec<T> {
         let mut v: Vec<T> = Vec::with_capacity(self.len());
         for i in 0..self.len() {

@@ -3,10 +3,29 @@
 use std::collections::HashMap;
 
 /// Index of a node in a [`Graph`].
+///
+/// # Example
+/// ```
+/// use nullspace_codegen::sym::{Graph, Node};
+/// let mut g = Graph::new();
+/// let x = g.var(0);
+/// assert_eq!(g.node(x), Node::Var(0));
+/// assert!(x.0 < g.len() as u32);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct Id(pub u32);
 
 /// One operation. Commutative operands are stored in increasing [`Id`] order.
+///
+/// # Example
+/// ```
+/// use nullspace_codegen::sym::{Graph, Node};
+/// let mut g = Graph::new();
+/// let (x, y) = (g.var(0), g.var(1));
+/// let s = g.add(y, x);
+/// // commutative operands are stored in increasing id order
+/// assert_eq!(g.node(s), Node::Add(x, y));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Node {
     /// A constant, as the bits of an f64 (−0 is stored as +0).
@@ -34,6 +53,15 @@ pub enum Node {
 }
 
 /// The expression DAG. Every constructor simplifies, then hash-conses.
+///
+/// # Example
+/// ```
+/// use nullspace_codegen::sym::{Graph, Node};
+/// let mut g = Graph::new();
+/// let x = g.var(0);
+/// let (a, b) = (g.sin(x), g.sin(x));
+/// assert_eq!(a, b); // hash-consed: one node for sin θ0
+/// ```
 #[derive(Default)]
 pub struct Graph {
     nodes: Vec<Node>,
@@ -45,31 +73,80 @@ pub struct Graph {
 
 impl Graph {
     /// An empty graph.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// assert!(Graph::new().is_empty());
+    /// ```
     pub fn new() -> Self {
         Self::default()
     }
 
     /// The node behind an id.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::{Graph, Node};
+    /// let mut g = Graph::new();
+    /// let c = g.constant(2.5);
+    /// assert_eq!(g.node(c), Node::Const(2.5f64.to_bits()));
+    /// ```
     pub fn node(&self, id: Id) -> Node {
         self.nodes[id.0 as usize]
     }
 
     /// Number of nodes.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let x = g.var(0);
+    /// g.mul(x, x);
+    /// assert!(g.len() >= 2);
+    /// ```
     pub fn len(&self) -> usize {
         self.nodes.len()
     }
 
     /// Whether the graph is empty.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// g.var(0);
+    /// assert!(!g.is_empty());
+    /// ```
     pub fn is_empty(&self) -> bool {
         self.nodes.is_empty()
     }
 
     /// The variables a node depends on, as a bit set.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let (x, z) = (g.var(0), g.var(2));
+    /// let e = g.mul(x, z);
+    /// assert_eq!(g.deps(e), 0b101);
+    /// ```
     pub fn deps(&self, id: Id) -> u64 {
         self.deps[id.0 as usize]
     }
 
     /// The value of a constant node.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let (a, b) = (g.constant(2.0), g.constant(3.0));
+    /// let p = g.mul(a, b); // folded
+    /// assert_eq!(g.as_const(p), Some(6.0));
+    /// ```
     pub fn as_const(&self, id: Id) -> Option<f64> {
         match self.node(id) {
             Node::Const(bits) => Some(f64::from_bits(bits)),
@@ -78,6 +155,16 @@ impl Graph {
     }
 
     /// The id of a node, if the graph has it.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::{Graph, Node};
+    /// let mut g = Graph::new();
+    /// let x = g.var(0);
+    /// let s = g.sin(x);
+    /// assert_eq!(g.lookup(Node::Sin(x)), Some(s));
+    /// assert_eq!(g.lookup(Node::Cos(x)), None);
+    /// ```
     pub fn lookup(&self, node: Node) -> Option<Id> {
         self.index.get(&node).copied()
     }
@@ -106,18 +193,41 @@ impl Graph {
     }
 
     /// A constant (NaN is kept as is; −0 becomes +0 so equal values share one node).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// assert_eq!(g.constant(-0.0), g.constant(0.0));
+    /// ```
     pub fn constant(&mut self, v: f64) -> Id {
         let v = if v == 0.0 { 0.0 } else { v };
         self.intern(Node::Const(v.to_bits()))
     }
 
     /// θ_k; k < 64.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let x = g.var(3);
+    /// assert_eq!(g.eval(&[0.0, 0.0, 0.0, 1.5], &[])[x.0 as usize], 1.5);
+    /// ```
     pub fn var(&mut self, k: u16) -> Id {
         assert!(k < 64, "at most 64 joint variables");
         self.intern(Node::Var(k))
     }
 
     /// Runtime parameter k.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let p = g.param(0);
+    /// assert_eq!(g.deps(p), 0); // parameters are not differentiated
+    /// ```
     pub fn param(&mut self, k: u16) -> Id {
         self.intern(Node::Param(k))
     }
@@ -137,6 +247,14 @@ impl Graph {
     }
 
     /// a + b.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let (x, zero) = (g.var(0), g.constant(0.0));
+    /// assert_eq!(g.add(x, zero), x); // x + 0 = x
+    /// ```
     pub fn add(&mut self, a: Id, b: Id) -> Id {
         match (self.node(a), self.node(b)) {
             // constant folding
@@ -175,12 +293,30 @@ impl Graph {
     }
 
     /// a − b.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let x = g.var(0);
+    /// let d = g.sub(x, x);
+    /// assert_eq!(g.as_const(d), Some(0.0));
+    /// ```
     pub fn sub(&mut self, a: Id, b: Id) -> Id {
         let nb = self.neg(b);
         self.add(a, nb)
     }
 
     /// −a.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let x = g.var(0);
+    /// let n = g.neg(x);
+    /// assert_eq!(g.neg(n), x); // −(−x) = x
+    /// ```
     pub fn neg(&mut self, a: Id) -> Id {
         match self.node(a) {
             // constant folding
@@ -195,6 +331,14 @@ impl Graph {
     }
 
     /// a · b.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let (x, one) = (g.var(0), g.constant(1.0));
+    /// assert_eq!(g.mul(x, one), x);
+    /// ```
     pub fn mul(&mut self, a: Id, b: Id) -> Id {
         let (a, b) = if a <= b { (a, b) } else { (b, a) };
         // constants first: a constant always has the smaller id once it is interned
@@ -252,6 +396,15 @@ impl Graph {
     }
 
     /// a / b.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let (x, y) = (g.var(0), g.var(1));
+    /// let q = g.div(x, y);
+    /// assert_eq!(g.eval(&[3.0, 2.0], &[])[q.0 as usize], 1.5);
+    /// ```
     pub fn div(&mut self, a: Id, b: Id) -> Id {
         match (self.node(a), self.node(b)) {
             // constant folding
@@ -282,6 +435,15 @@ impl Graph {
     }
 
     /// a^k.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let x = g.var(0);
+    /// let c = g.powi(x, 3);
+    /// assert_eq!(g.eval(&[2.0], &[])[c.0 as usize], 8.0);
+    /// ```
     pub fn powi(&mut self, a: Id, k: i32) -> Id {
         match (self.node(a), k) {
             (_, 0) => self.constant(1.0),
@@ -300,6 +462,15 @@ impl Graph {
     }
 
     /// sin a.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let zero = g.constant(0.0);
+    /// let s = g.sin(zero);
+    /// assert_eq!(g.as_const(s), Some(0.0)); // folded
+    /// ```
     pub fn sin(&mut self, a: Id) -> Id {
         match self.node(a) {
             Node::Const(_) => {
@@ -316,6 +487,15 @@ impl Graph {
     }
 
     /// cos a.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let x = g.var(0);
+    /// let c = g.cos(x);
+    /// assert_eq!(g.eval(&[0.0], &[])[c.0 as usize], 1.0);
+    /// ```
     pub fn cos(&mut self, a: Id) -> Id {
         match self.node(a) {
             Node::Const(_) => {
@@ -329,6 +509,15 @@ impl Graph {
     }
 
     /// sqrt a.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let x = g.var(0);
+    /// let r = g.sqrt(x);
+    /// assert_eq!(g.eval(&[9.0], &[])[r.0 as usize], 3.0);
+    /// ```
     pub fn sqrt(&mut self, a: Id) -> Id {
         match self.node(a) {
             Node::Const(_) => {
@@ -340,6 +529,15 @@ impl Graph {
     }
 
     /// Σ of the terms (0 for none).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let terms: Vec<_> = (0..3).map(|k| g.var(k)).collect();
+    /// let s = g.sum(terms);
+    /// assert_eq!(g.eval(&[1.0, 2.0, 3.0], &[])[s.0 as usize], 6.0);
+    /// ```
     pub fn sum(&mut self, terms: impl IntoIterator<Item = Id>) -> Id {
         let zero = self.constant(0.0);
         terms.into_iter().fold(zero, |acc, t| self.add(acc, t))
@@ -366,6 +564,15 @@ fn frexp(x: f64) -> (f64, i32) {
 }
 
 /// The children of a node.
+///
+/// # Example
+/// ```
+/// use nullspace_codegen::sym::{Graph, children};
+/// let mut g = Graph::new();
+/// let (x, y) = (g.var(0), g.var(1));
+/// let p = g.mul(x, y);
+/// assert_eq!(children(g.node(p)), vec![x, y]);
+/// ```
 pub fn children(node: Node) -> Vec<Id> {
     match node {
         Node::Const(_) | Node::Var(_) | Node::Param(_) => vec![],
