@@ -4,6 +4,33 @@
 use proc_macro::TokenStream;
 
 /// Generates closed-form kinematics for a planar arm described by `#[arm]` and `#[dh]` attributes.
+///
+/// - `#[arm(task = position)]` (default) or `#[arm(task = pose)]`: m = 2 or 3.
+/// - One `#[dh(revolute | prismatic, a = <value>, theta = <value>)]` per joint, base to
+///   tip; a value is a number (folded into the code) or a field name (read at run time).
+/// - No type parameter: the solvers compute in `f64` and fields are `f64`. One type
+///   parameter `T`: they compute in any `T: Real` (f32, num-dual duals) and fields are `T`.
+///
+/// Every misuse is a compile error spanned at the offending token.
+///
+/// # Example
+/// ```
+/// # #![allow(clippy::duplicated_attributes)]
+/// use nullspace::{PlanarArm, SVector};
+///
+/// #[derive(PlanarArm)]
+/// #[arm(task = position)]
+/// #[dh(revolute, a = 3.0)]
+/// #[dh(revolute, a = 2.5)]
+/// #[dh(revolute, a = l3)]
+/// struct PaperArm {
+///     l3: f64,
+/// }
+///
+/// let arm = PaperArm { l3: 2.0 };
+/// let x = arm.position(&SVector::zeros());
+/// assert_eq!((x[0], x[1]), (7.5, 0.0)); // stretched along x
+/// ```
 #[proc_macro_derive(PlanarArm, attributes(arm, dh))]
 pub fn derive_planar_arm(input: TokenStream) -> TokenStream {
     let input = syn::parse_macro_input!(input as syn::DeriveInput);
