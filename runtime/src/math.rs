@@ -43,12 +43,21 @@ pub fn cos(x: f64) -> f64 {
 /// xᵏ by repeated squaring (exact for small k; what `f64::powi` does for constant k).
 #[inline]
 pub fn powi(x: f64, k: i32) -> f64 {
-    let (mut base, mut e, mut acc) = (if k < 0 { 1.0 / x } else { x }, k.unsigned_abs(), 1.0);
+    repeated_squaring(x, k, 1.0)
+}
+
+/// xᵏ by repeated squaring in any field type with unit `one`, so f32 and f64 round alike.
+#[inline]
+pub(crate) fn repeated_squaring<T>(x: T, k: i32, one: T) -> T
+where
+    T: Copy + core::ops::Mul<Output = T> + core::ops::Div<Output = T>,
+{
+    let (mut base, mut e, mut acc) = (if k < 0 { one / x } else { x }, k.unsigned_abs(), one);
     while e > 0 {
         if e & 1 == 1 {
-            acc *= base;
+            acc = acc * base;
         }
-        base *= base;
+        base = base * base;
         e >>= 1;
     }
     acc

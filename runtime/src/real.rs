@@ -98,17 +98,7 @@ impl Real for f32 {
     }
     #[inline(always)]
     fn powi(self, k: i32) -> Self {
-        // Repeated squaring, as for f64, so both types round alike.
-        let (mut base, mut e, mut acc) =
-            (if k < 0 { 1.0 / self } else { self }, k.unsigned_abs(), 1.0);
-        while e > 0 {
-            if e & 1 == 1 {
-                acc *= base;
-            }
-            base *= base;
-            e >>= 1;
-        }
-        acc
+        crate::math::repeated_squaring(self, k, 1.0)
     }
 }
 
