@@ -30,6 +30,22 @@ pub fn control_step(
     extended_jacobian_velocity(arm, x_d, xdot_d, 10.0, q)
 }
 
+/// The same kind of arm in single precision, for FPUs without f64: generic over its
+/// scalar, used as `Arm3<f32>` (sin, cos and sqrt from libm's f32 functions).
+#[derive(PlanarArm)]
+#[dh(revolute, a = 1.0)]
+#[dh(revolute, a = l2)]
+#[dh(revolute, a = 0.5)]
+pub struct Arm3<T> {
+    /// Second link length \[m\].
+    pub l2: T,
+}
+
+/// H and g (Eq. 7, adjugate basis) in f32: is the arm near an optimum of H?
+pub fn f32_optimality(arm: &Arm3<f32>, q: &SVector<f32, 3>) -> (f32, f32) {
+    (arm.manipulability(q), arm.optimality_constraint(q).0[0])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -42,5 +58,14 @@ mod tests {
         let v = SVector::from([0.05, -0.02]);
         let dq = control_step(&arm, &q, &x, &v).unwrap();
         assert!((arm.jacobian(&q) * dq - v).norm() < 1e-9);
+    }
+
+    #[test]
+    fn f32_agrees_with_f64() {
+        let (h, g) = f32_optimality(&Arm3 { l2: 0.8 }, &SVector::from([0.1f32, 0.7, -0.4]));
+        let a64 = Arm3 { l2: 0.8f64 };
+        let q = SVector::from([0.1, 0.7, -0.4]);
+        assert!((f64::from(h) - a64.manipulability(&q)).abs() < 1e-5);
+        assert!((f64::from(g) - a64.optimality_constraint(&q).0[0]).abs() < 1e-5);
     }
 }
