@@ -325,10 +325,7 @@ impl Description {
             .joints
             .iter()
             .map(|j| nullspace_runtime::Joint {
-                kind: match j.kind {
-                    JointKind::Revolute => nullspace_runtime::JointKind::Revolute,
-                    JointKind::Prismatic => nullspace_runtime::JointKind::Prismatic,
-                },
+                kind: crate::interpreted::runtime_kind(j.kind),
                 a: v(j.a),
                 theta: v(j.theta),
             })

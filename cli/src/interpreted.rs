@@ -22,6 +22,56 @@ pub struct Interpreted<const N: usize, const M: usize, const R: usize> {
     model: Model,
     params: Vec<f64>,
     kinds: [JointKind; N],
+    plans: Plans,
+}
+
+/// For each method, the nodes its outputs depend on: a call evaluates only those
+/// (J alone needs a small part of a graph that also holds ∇²H and ZᵀBZ).
+struct Plans {
+    position: Vec<Id>,
+    jacobian: Vec<Id>,
+    task_hessians: Vec<Id>,
+    det_jjt: Vec<Id>,
+    manipulability: Vec<Id>,
+    gradient: Vec<Id>,
+    hessian: Vec<Id>,
+    null_basis: Vec<Id>,
+    adjugate: Vec<Id>,
+    constraint: Vec<Id>,
+    curvature: Vec<Id>,
+    evaluate: Vec<Id>,
+}
+
+impl Plans {
+    fn new(m: &Model) -> Self {
+        let flat = |x: &[Vec<Id>]| x.iter().flatten().copied().collect::<Vec<Id>>();
+        let hessians: Vec<Id> = m.task_hessians.iter().flat_map(|h| flat(h)).collect();
+        let plan = |roots: &[Id]| m.graph.plan(roots);
+        let bundle: Vec<Id> = [
+            m.position.clone(),
+            flat(&m.jacobian),
+            hessians.clone(),
+            vec![m.det_jjt, m.manipulability],
+            m.gradient.clone(),
+            flat(&m.hessian),
+            flat(&m.null_basis),
+        ]
+        .concat();
+        Self {
+            position: plan(&m.position),
+            jacobian: plan(&flat(&m.jacobian)),
+            task_hessians: plan(&hessians),
+            det_jjt: plan(&[m.det_jjt]),
+            manipulability: plan(&[m.manipulability]),
+            gradient: plan(&m.gradient),
+            hessian: plan(&flat(&m.hessian)),
+            null_basis: plan(&flat(&m.null_basis)),
+            adjugate: plan(&flat(&m.adjugate)),
+            constraint: plan(&[m.g.clone(), flat(&m.y)].concat()),
+            curvature: plan(&flat(&m.curvature)),
+            evaluate: plan(&bundle),
+        }
+    }
 }
 
 impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
@@ -40,19 +90,32 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
         if spec.n() != N || spec.m() != M || N != M + R || params.len() != spec.params.len() {
             return None;
         }
-        let kinds = core::array::from_fn(|k| match spec.joints[k].kind {
-            SpecKind::Revolute => JointKind::Revolute,
-            SpecKind::Prismatic => JointKind::Prismatic,
-        });
+        let kinds = core::array::from_fn(|k| runtime_kind(spec.joints[k].kind));
+        let model = Model::build(spec);
+        let plans = Plans::new(&model);
         Some(Self {
-            model: Model::build(spec),
+            model,
             params,
             kinds,
+            plans,
         })
     }
 
-    fn values(&self, q: &SVector<f64, N>) -> Vec<f64> {
-        self.model.graph.eval(q.as_slice(), &self.params)
+    /// Node values at q, computed for the nodes of `plan` only.
+    fn values(&self, plan: &[Id], q: &SVector<f64, N>) -> Vec<f64> {
+        let mut v = vec![f64::NAN; self.model.graph.len()];
+        self.model
+            .graph
+            .eval_plan(plan, q.as_slice(), &self.params, &mut v);
+        v
+    }
+}
+
+/// The runtime's name for a joint kind of the spec.
+pub(crate) fn runtime_kind(kind: SpecKind) -> JointKind {
+    match kind {
+        SpecKind::Revolute => JointKind::Revolute,
+        SpecKind::Prismatic => JointKind::Prismatic,
     }
 }
 
@@ -70,42 +133,48 @@ impl<const N: usize, const M: usize, const R: usize> PlanarArm<N, M, R> for Inte
         self.kinds
     }
     fn position(&self, q: &SVector<f64, N>) -> SVector<f64, M> {
-        vector(&self.values(q), &self.model.position)
+        vector(&self.values(&self.plans.position, q), &self.model.position)
     }
     fn jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, M, N> {
-        mat(&self.values(q), &self.model.jacobian)
+        mat(&self.values(&self.plans.jacobian, q), &self.model.jacobian)
     }
     fn task_hessians(&self, q: &SVector<f64, N>) -> [SMatrix<f64, N, N>; M] {
-        let v = self.values(q);
+        let v = self.values(&self.plans.task_hessians, q);
         core::array::from_fn(|i| mat(&v, &self.model.task_hessians[i]))
     }
     fn det_jjt(&self, q: &SVector<f64, N>) -> f64 {
-        self.values(q)[self.model.det_jjt.0 as usize]
+        self.values(&self.plans.det_jjt, q)[self.model.det_jjt.0 as usize]
     }
     fn manipulability(&self, q: &SVector<f64, N>) -> f64 {
-        self.values(q)[self.model.manipulability.0 as usize]
+        self.values(&self.plans.manipulability, q)[self.model.manipulability.0 as usize]
     }
     fn manipulability_gradient(&self, q: &SVector<f64, N>) -> SVector<f64, N> {
-        vector(&self.values(q), &self.model.gradient)
+        vector(&self.values(&self.plans.gradient, q), &self.model.gradient)
     }
     fn manipulability_hessian(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        mat(&self.values(q), &self.model.hessian)
+        mat(&self.values(&self.plans.hessian, q), &self.model.hessian)
     }
     fn null_basis(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, R> {
-        mat(&self.values(q), &self.model.null_basis)
+        mat(
+            &self.values(&self.plans.null_basis, q),
+            &self.model.null_basis,
+        )
     }
     fn adjugate_null_basis(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, R> {
-        mat(&self.values(q), &self.model.adjugate)
+        mat(&self.values(&self.plans.adjugate, q), &self.model.adjugate)
     }
     fn optimality_constraint(&self, q: &SVector<f64, N>) -> (SVector<f64, R>, SMatrix<f64, R, N>) {
-        let v = self.values(q);
+        let v = self.values(&self.plans.constraint, q);
         (vector(&v, &self.model.g), mat(&v, &self.model.y))
     }
     fn adjugate_curvature(&self, q: &SVector<f64, N>) -> SMatrix<f64, R, R> {
-        mat(&self.values(q), &self.model.curvature)
+        mat(
+            &self.values(&self.plans.curvature, q),
+            &self.model.curvature,
+        )
     }
     fn evaluate(&self, q: &SVector<f64, N>) -> Evaluation<N, M, R> {
-        let v = self.values(q);
+        let v = self.values(&self.plans.evaluate, q);
         let m = &self.model;
         Evaluation {
             position: vector(&v, &m.position),

@@ -27,8 +27,7 @@ mod compare;
 mod dh;
 mod dims;
 pub mod linalg;
-#[doc(hidden)]
-pub mod math;
+mod math;
 pub mod minors;
 pub mod null_basis;
 mod optimality;
@@ -60,6 +59,5 @@ pub use step::extended_jacobian_velocity;
 /// Re-exports for generated code; not a stable API.
 #[doc(hidden)]
 pub mod __private {
-    pub use crate::math;
     pub use nalgebra;
 }

@@ -1,6 +1,6 @@
 //! The few float functions that `core` lacks, from `std` when it is there and from
-//! `libm` (a pure-Rust port of musl's) otherwise. Generated code calls these too, so one
-//! derive serves both `std` and `no_std` users.
+//! `libm` (a pure-Rust port of musl's) otherwise. Generated code reaches them through
+//! [`Real`](crate::Real), so one derive serves both `std` and `no_std` users.
 
 /// √x.
 #[inline]
@@ -26,18 +26,6 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     {
         libm::sincos(x)
     }
-}
-
-/// sin x.
-#[inline]
-pub fn sin(x: f64) -> f64 {
-    sin_cos(x).0
-}
-
-/// cos x.
-#[inline]
-pub fn cos(x: f64) -> f64 {
-    sin_cos(x).1
 }
 
 /// xᵏ by repeated squaring (exact for small k; what `f64::powi` does for constant k).

@@ -24,8 +24,8 @@ pub use maps::{Curve, MAX_GRID, MapOptions, Slice, TorusMap, algorithmic_singula
 pub use newton::{NewtonOptions, project};
 pub use study::{Stage, Study, StudyOptions, StudyRun, extremum_name, outcome_name, wrapped};
 pub use summary::{
-    CircleSummary, DesignSummary, GainsSummary, Meta, OptionsSummary, PointSummary, RunSummary,
-    StudySummary, TaskSummary, ThresholdSummary, TrackSummary,
+    DesignSummary, GainsSummary, Meta, OptionsSummary, PointSummary, RunSummary, StudySummary,
+    TaskSummary, ThresholdSummary, TrackSummary,
 };
 pub use task::{Circle, FnTask, Line, Task};
 pub use track::{Method, Outcome, Sample, TrackOptions, Tracking, track};

@@ -2,7 +2,7 @@
 //! results database keeps (`Serialize` with the `serde` feature).
 
 use super::study::{Study, wrapped};
-use super::{MapOptions, Outcome};
+use super::{Circle, MapOptions, Outcome};
 use crate::{Extremum, Joint, Task, Tolerances};
 
 /// One critical point.
@@ -116,34 +116,15 @@ pub struct Meta {
 /// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
 /// let s = study.summary(None);
 /// assert_eq!(s.meta.task.x0, [2.0, 0.0]);
+/// assert_eq!((s.meta.task.circle.r, s.meta.task.circle.c), (1.0, 3.0));
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct TaskSummary {
     /// The circle: radius r and centre (c, 0).
-    pub circle: CircleSummary,
+    pub circle: Circle,
     /// The target of stage 1.
     pub x0: [f64; 2],
-}
-
-/// Eq. 18's circle.
-///
-/// # Example
-/// ```
-/// use nullspace_runtime::DhArm;
-/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
-/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
-/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
-/// let s = study.summary(None);
-/// assert_eq!((s.meta.task.circle.r, s.meta.task.circle.c), (1.0, 3.0));
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
-pub struct CircleSummary {
-    /// Radius.
-    pub r: f64,
-    /// Centre's x.
-    pub c: f64,
 }
 
 /// What the study was run with.
@@ -316,10 +297,7 @@ impl Study {
                 crate_version: env!("CARGO_PKG_VERSION"),
                 design: design.map(|(task, joints)| DesignSummary { task, joints }),
                 task: TaskSummary {
-                    circle: CircleSummary {
-                        r: o.circle.r,
-                        c: o.circle.c,
-                    },
+                    circle: o.circle,
                     x0: o.target,
                 },
                 options: OptionsSummary {

@@ -31,6 +31,7 @@ pub trait Task<const M: usize> {
 /// assert!((c.position(0.5)[0] - 4.0).abs() < 1e-12);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Circle {
     /// Radius r.
     pub r: f64,

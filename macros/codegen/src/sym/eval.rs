@@ -3,7 +3,7 @@
 
 use std::ops::{Add, Div, Mul, Neg};
 
-use super::graph::{Graph, Node};
+use super::graph::{Graph, Id, Node};
 
 /// The arithmetic the interpreter needs from a number type.
 ///
@@ -96,22 +96,72 @@ impl Graph {
     pub fn eval_in<T: Real>(&self, vars: &[T], params: &[T]) -> Vec<T> {
         let mut v: Vec<T> = Vec::with_capacity(self.len());
         for i in 0..self.len() {
-            let at = |id: super::Id| v[id.0 as usize];
-            let x = match self.node(super::Id(i as u32)) {
-                Node::Const(bits) => T::from_f64(f64::from_bits(bits)),
-                Node::Var(k) => vars[k as usize],
-                Node::Param(k) => params[k as usize],
-                Node::Add(a, b) => at(a) + at(b),
-                Node::Mul(a, b) => at(a) * at(b),
-                Node::Neg(a) => -at(a),
-                Node::Div(a, b) => at(a) / at(b),
-                Node::Powi(a, k) => at(a).powi(k),
-                Node::Sin(a) => at(a).sin(),
-                Node::Cos(a) => at(a).cos(),
-                Node::Sqrt(a) => at(a).sqrt(),
-            };
+            let x = self.value(Id(i as u32), &v, vars, params);
             v.push(x);
         }
         v
+    }
+
+    /// The nodes `roots` depend on, themselves included, in arena order (children
+    /// first): what [`Graph::eval_plan`] must compute for them.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let (x, y) = (g.var(0), g.var(1));
+    /// let s = g.sin(x);
+    /// let _unused = g.cos(y);
+    /// assert_eq!(g.plan(&[s]), vec![x, s]);
+    /// ```
+    pub fn plan(&self, roots: &[Id]) -> Vec<Id> {
+        let mut needed = vec![false; self.len()];
+        let mut stack = roots.to_vec();
+        while let Some(id) = stack.pop() {
+            if !std::mem::replace(&mut needed[id.0 as usize], true) {
+                stack.extend(super::children(self.node(id)));
+            }
+        }
+        (0..self.len() as u32)
+            .map(Id)
+            .filter(|id| needed[id.0 as usize])
+            .collect()
+    }
+
+    /// Evaluates the nodes of `plan` (from [`Graph::plan`]) into `values`, indexed by
+    /// id and as long as the graph; entries outside the plan are left as they are.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let x = g.var(0);
+    /// let e = g.powi(x, 2);
+    /// let mut values = vec![f64::NAN; g.len()];
+    /// g.eval_plan(&g.plan(&[e]), &[3.0], &[], &mut values);
+    /// assert_eq!(values[e.0 as usize], 9.0);
+    /// ```
+    pub fn eval_plan<T: Real>(&self, plan: &[Id], vars: &[T], params: &[T], values: &mut [T]) {
+        for &id in plan {
+            values[id.0 as usize] = self.value(id, values, vars, params);
+        }
+    }
+
+    /// One node's value from its children's in `v`.
+    fn value<T: Real>(&self, id: Id, v: &[T], vars: &[T], params: &[T]) -> T {
+        let at = |c: Id| v[c.0 as usize];
+        match self.node(id) {
+            Node::Const(bits) => T::from_f64(f64::from_bits(bits)),
+            Node::Var(k) => vars[k as usize],
+            Node::Param(k) => params[k as usize],
+            Node::Add(a, b) => at(a) + at(b),
+            Node::Mul(a, b) => at(a) * at(b),
+            Node::Neg(a) => -at(a),
+            Node::Div(a, b) => at(a) / at(b),
+            Node::Powi(a, k) => at(a).powi(k),
+            Node::Sin(a) => at(a).sin(),
+            Node::Cos(a) => at(a).cos(),
+            Node::Sqrt(a) => at(a).sqrt(),
+        }
     }
 }
