@@ -4,7 +4,7 @@
 #![allow(clippy::duplicated_attributes)] // repeated #[dh] (rust-clippy#13238)
 
 use nullspace::analysis::*;
-use nullspace::{Extremum, NullBasis, Optimality, PlanarArm, SVector};
+use nullspace::{Extremum, NullBasis, Optimality, PlanarArm, SVector, Tolerances};
 
 #[derive(PlanarArm)]
 #[dh(revolute, a = 3.0)]
@@ -16,7 +16,7 @@ fn paper_points() -> (Vec<Manifold<3>>, Vec<CriticalPoint<3>>) {
     let x0 = SVector::from([2.0, 0.0]);
     let seeds = torus_seeds(&Paper, &x0, 96);
     let manifolds = components(&Paper, &seeds, &x0, &TraceOptions::default()).unwrap();
-    let points = critical_points(&Paper, &x0, &manifolds, 1e-9).unwrap();
+    let points = critical_points(&Paper, &x0, &manifolds, 1e-9, &Tolerances::default()).unwrap();
     (manifolds, points)
 }
 
@@ -68,7 +68,13 @@ fn critical_points_are_on_the_manifold_and_the_mcl_and_classified_by_measured_cu
         };
         assert_eq!(c.kind, expected);
     }
-    assert_eq!(points.iter().filter(|c| c.global_max).count(), 1);
+    // Mirror images (θ → −θ) have equal H: the global maximum is a tied pair.
+    let global: Vec<_> = points.iter().filter(|c| c.global_max).collect();
+    assert_eq!(global.len(), 2);
+    assert!(
+        (global[0].theta + global[1].theta).norm() < 1e-8,
+        "a mirror pair"
+    );
     let best = points.iter().find(|c| c.global_max).unwrap();
     assert!(points.iter().all(|c| c.h <= best.h + 1e-12));
     // the manifold's own samples never beat the global maximum
@@ -212,7 +218,10 @@ fn every_iterative_routine_stops_at_its_limits_with_what_it_has() {
             ..NewtonOptions::default()
         },
     ) {
-        Err(AnalysisError::Unreachable { residual, .. }) => {
+        Err(AnalysisError::Unreachable {
+            residual: Some(residual),
+            ..
+        }) => {
             assert!(residual.is_finite() && residual > 0.0)
         }
         other => panic!("{other:?}"),

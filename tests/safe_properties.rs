@@ -117,22 +117,48 @@ fn check_safe<const N: usize, const M: usize, const R: usize>(
             all_finite(e.manipulability_hessian.iter()) && all_finite(e.null_basis.iter())
         );
     }
+    // Each error must be the one the inputs call for, judged independently of the safe
+    // layer: J Jᵀ's determinant by nalgebra's LU, not the Cauchy–Binet minors it uses.
+    let input_finite = all_finite(q.iter());
+    let (kinematic, minor) = if input_finite {
+        let j = arm.jacobian(q);
+        let ratio = |d: f64, m: nalgebra::DMatrix<f64>| d.abs().sqrt() / m.norm().powi(M as i32);
+        let jd = nalgebra::DMatrix::from_column_slice(M, N, j.as_slice());
+        let jm = jd.columns(0, M).into_owned();
+        (
+            ratio((&jd * jd.transpose()).determinant(), jd),
+            ratio(jm.determinant().powi(2), jm),
+        )
+    } else {
+        (f64::NAN, f64::NAN)
+    };
     for basis in [NullBasis::Eq11, NullBasis::Adjugate, NullBasis::Unit] {
         match arm.try_optimality(q, basis, &t) {
-            Ok(o) => prop_assert!(all_finite(
-                o.curvature
-                    .iter()
-                    .chain(o.y.iter())
-                    .chain(o.g.iter())
-                    .chain(o.lambda.iter())
-            )),
-            Err(
-                EvalError::NonFiniteInput { .. }
-                | EvalError::KinematicSingularity { .. }
-                | EvalError::SingularMinor { .. }
-                | EvalError::NonFiniteOutput { .. },
-            ) => {}
-            Err(e) => prop_assert!(false, "unexpected error {e}"),
+            Ok(o) => {
+                prop_assert!(input_finite);
+                prop_assert!(all_finite(
+                    o.curvature
+                        .iter()
+                        .chain(o.y.iter())
+                        .chain(o.g.iter())
+                        .chain(o.lambda.iter())
+                ));
+            }
+            Err(EvalError::NonFiniteInput { joint, .. }) => {
+                prop_assert!(!q[joint].is_finite(), "joint {joint} is finite: {q:?}")
+            }
+            // 4× margin: the two ratios round differently near the threshold
+            Err(EvalError::KinematicSingularity { .. }) => prop_assert!(
+                input_finite && (kinematic.is_nan() || kinematic <= 4.0 * t.kinematic),
+                "refused as singular at H/|J|^m = {kinematic:e}"
+            ),
+            Err(EvalError::SingularMinor { .. }) => prop_assert!(
+                (basis == NullBasis::Eq11 || R > 1) && (minor.is_nan() || minor <= 4.0 * t.minor),
+                "refused for det J_m at |det J_m|/|J_m|^m = {minor:e} with {basis:?}"
+            ),
+            // overflow of a huge but finite design
+            Err(EvalError::NonFiniteOutput { .. }) => prop_assert!(input_finite),
+            Err(e) => prop_assert!(false, "an error the safe layer does not document: {e}"),
         }
     }
     Ok(())
@@ -167,8 +193,18 @@ proptest! {
         let q = SVector::from(q);
         let _ = project(&arm, &q, &SVector::from(x), &NewtonOptions::default());
         let opts = TrackOptions { max_steps: 200, ..TrackOptions::default() };
-        if let Ok(run) = track(&arm, &Circle { r: 0.2, c: 1.5 }, &Method::ExtendedJacobian { gain: 5.0 }, &q, &opts) {
-            prop_assert!(run.samples.len() <= 201);
+        let circle = Circle { r: 0.2, c: 1.5 };
+        if let Ok(run) = track(&arm, &circle, &Method::ExtendedJacobian { gain: 5.0 }, &q, &opts) {
+            // whatever the start (off the path, the error feedback pulls it on), the
+            // samples are finite, in time order, and report the task error they have
+            use nullspace::analysis::Trajectory as _;
+            for s in &run.samples {
+                prop_assert!(s.theta.iter().all(|v| v.is_finite()));
+                let error = (arm.position(&s.theta) - circle.position(s.t)).norm();
+                prop_assert!((s.error - error).abs() <= 1e-9 * (1.0 + error), "reported {} vs {error} at t = {}", s.error, s.t);
+            }
+            prop_assert!(run.samples.windows(2).all(|w| w[0].t <= w[1].t));
+            prop_assert!(run.t_end >= 0.0 && run.t_end <= 1.0);
         }
     }
 }

@@ -56,7 +56,13 @@ pub fn study_arm(d: &Description, file: &str) -> Result<Interpreted<3, 2, 1>, Cl
             "parameter `{name}` has no value: add `{name} = ...` under [parameters]"
         ))
     })?;
-    Interpreted::new(&d.spec, values).ok_or_else(|| CliError::Codegen("dimensions".into()))
+    Interpreted::new(&d.spec, values).ok_or_else(|| CliError::Internal {
+        step: "building the interpreted arm",
+        detail: format!(
+            "a {}-joint spec does not fit PlanarArm<3, 2, 1>",
+            d.spec.n()
+        ),
+    })
 }
 
 /// Σ|a_i|: the reach of a revolute arm.
@@ -145,8 +151,12 @@ pub fn analyze(
     study.write_figures(&arm, out)?;
     let values = d.parameter_values().unwrap_or_default();
     let design = (nullspace_runtime::Task::Position, d.joints_with(&values));
-    let json = serde_json::to_string_pretty(&study.summary(Some(design)))
-        .map_err(|e| CliError::Codegen(e.to_string()))?;
+    let json = serde_json::to_string_pretty(&study.summary(Some(design))).map_err(|e| {
+        CliError::Internal {
+            step: "serialising study.json",
+            detail: e.to_string(),
+        }
+    })?;
     output::write_atomic(&out.join("study.json"), json.as_bytes())?;
     Ok(study)
 }

@@ -13,7 +13,10 @@ Examples:
 Exit status: 0 success, 1 analysis failed, 2 or 64 usage, 65 invalid description,
 66 unreadable input, 73 output not writable, 70 internal error.";
 
-/// Closed-form solvers and the redundancy analysis of planar arms described in TOML.
+const ABOUT: &str =
+    "Closed-form solvers and the redundancy analysis of planar arms described in TOML.";
+
+/// The command line: closed-form solvers and the redundancy analysis of planar arms described in TOML.
 ///
 /// # Example
 /// ```
@@ -22,7 +25,8 @@ Exit status: 0 success, 1 analysis failed, 2 or 64 usage, 65 invalid description
 /// assert!(matches!(cli.command, nullspace_cli::args::Command::Analyze { grid: 256, .. }));
 /// ```
 #[derive(Debug, Parser)]
-#[command(name = "nullspace", version, after_help = EXAMPLES)]
+// `about` is given so that clap does not print this doc comment (and its example) as help.
+#[command(name = "nullspace", version, about = ABOUT, long_about = None, after_help = EXAMPLES)]
 pub struct Cli {
     /// What to do.
     #[command(subcommand)]

@@ -53,6 +53,14 @@ pub enum CliError {
     /// The code generator rejected what the description accepted (a bug).
     #[error("code generation failed: {0}")]
     Codegen(String),
+    /// A step that cannot fail on valid input failed (a bug): which step, and why.
+    #[error("internal error while {step}: {detail}")]
+    Internal {
+        /// What was being done, e.g. "serialising study.json".
+        step: &'static str,
+        /// The underlying message.
+        detail: String,
+    },
 }
 
 impl CliError {
@@ -70,7 +78,7 @@ impl CliError {
             CliError::Description(_) | CliError::Unsupported { .. } => 65,
             CliError::Usage(_) => 64,
             CliError::Write { .. } | CliError::Plot(_) => 73,
-            CliError::Codegen(_) => 70,
+            CliError::Codegen(_) | CliError::Internal { .. } => 70,
             CliError::Analysis(_) => 1,
         }
     }

@@ -162,6 +162,9 @@ fn usage_errors_and_help() {
     let (rc, out, _) = run(bin().arg("--help"));
     assert_eq!(rc, 0);
     assert!(out.contains("Examples:") && out.contains("nullspace analyze"));
+    // the rustdoc of the argument struct is not help text
+    assert!(!out.contains("```") && !out.contains("use clap"), "{out}");
+    assert!(out.contains("Closed-form solvers"), "{out}");
     for args in [
         vec!["analyze", "--circle", "-1,3", "--out", "x"],
         vec!["analyze", "--grid", "2", "--out", "x"],
@@ -238,6 +241,58 @@ fn analyze_writes_the_study_and_figures() {
         .filter(|e| e.file_name().to_string_lossy().contains("tmp"))
         .collect();
     assert!(leftovers.is_empty(), "{leftovers:?}");
+}
+
+/// A target out of reach, and the base (reachable, but H is constant on its manifold):
+/// each a clear error and a non-zero exit, never an empty table.
+#[test]
+fn unreachable_and_degenerate_targets_are_errors() {
+    let paper = root().join("examples/paper.toml");
+    for (target, says) in [
+        ("100,0", "target (100, 0) is not reachable"),
+        ("7.6,0", "is not reachable"),
+        ("0,0", "target (0, 0) is degenerate"),
+    ] {
+        let dir = scratch(&format!("target-{target}"));
+        let (rc, out, err) = run(bin()
+            .args(["analyze", "-q", "--grid", "16", "--target", target])
+            .arg(&paper)
+            .arg("--out")
+            .arg(dir.join("out")));
+        assert_eq!(rc, 1, "{target}: {out}{err}");
+        assert!(err.contains(says), "{target}: {err}");
+        assert!(
+            !out.contains("component(s)"),
+            "{target}: printed a table: {out}"
+        );
+        assert!(!dir.join("out/study.json").exists());
+    }
+}
+
+/// Every label comes from what ran: another circle and target than the paper's.
+#[test]
+fn figure_labels_follow_the_options() {
+    let dir = scratch("labels");
+    let paper = root().join("examples/paper.toml");
+    let (rc, _, err) = run(bin()
+        .args([
+            "analyze", "-q", "--target", "3,0", "--circle", "0.5,3.5", "--grid", "32",
+        ])
+        .arg(&paper)
+        .arg("--out")
+        .arg(&dir));
+    assert_eq!(rc, 0, "{err}");
+    let svg = |name: &str| std::fs::read_to_string(dir.join(name)).unwrap();
+    let fig3 = svg("fig3_sfs.svg");
+    assert!(fig3.contains("r = 0.5, c = 3.5"), "title of Fig. 3");
+    assert!(!fig3.contains("r = 1, c = 3"));
+    assert!(fig3.contains("|x| = 3 (start)") && fig3.contains("|x| = 4 (farthest"));
+    assert!(svg("fig2_mcl.svg").contains("|x| = 1, 2, 3, 4, 5, 6, 7"));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("study.json")).unwrap()).unwrap();
+    assert_eq!(json["meta"]["task"]["circle"]["r"], 0.5);
+    assert_eq!(json["meta"]["task"]["x0"][0], 3.0);
+    assert_eq!(json["meta"]["options"]["map_grid"], 32);
 }
 
 #[test]

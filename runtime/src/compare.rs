@@ -44,7 +44,7 @@ pub struct Discrepancy {
 }
 
 impl Discrepancy {
-    /// The largest of all.
+    /// The largest of all; NaN if any is NaN (a NaN is the worst disagreement, never agreement).
     ///
     /// # Example
     /// ```
@@ -53,10 +53,7 @@ impl Discrepancy {
     /// assert_eq!(d.worst(), 0.0); // the reference against itself
     /// ```
     pub fn worst(&self) -> f64 {
-        self.fields()
-            .into_iter()
-            .map(|(_, v)| v)
-            .fold(0.0, f64::max)
+        self.fields().into_iter().map(|(_, v)| v).fold(0.0, worse)
     }
 
     /// Every discrepancy with its name.
@@ -95,7 +92,7 @@ impl Discrepancy {
     /// assert_eq!(a.max(b).worst(), 1e-14);
     /// ```
     pub fn max(self, other: Self) -> Self {
-        let f = |a: f64, b: f64| a.max(b);
+        let f = worse;
         Self {
             position: f(self.position, other.position),
             jacobian: f(self.jacobian, other.jacobian),
@@ -111,6 +108,15 @@ impl Discrepancy {
             curvature: f(self.curvature, other.curvature),
             bundle: f(self.bundle, other.bundle),
         }
+    }
+}
+
+/// The larger discrepancy, NaN counting as larger than any number (`f64::max` drops it).
+fn worse(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else {
+        a.max(b)
     }
 }
 
@@ -175,7 +181,7 @@ where
         rel(&e.null_basis, &arm.null_basis(q)),
     ]
     .into_iter()
-    .fold(0.0, f64::max);
+    .fold(0.0, worse);
     Ok(Discrepancy {
         position: rel(&e.position, &r.position),
         jacobian: rel(&e.jacobian, &r.jacobian),
@@ -194,4 +200,74 @@ where
         curvature: rel(&arm.adjugate_curvature(q), &reference.adjugate_curvature(q)),
         bundle,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{DhArm, JointKind};
+
+    /// The reference, but with a NaN in ∇H: what a defective generated body would return.
+    struct NanGradient(DhArm<3, 2, 1>);
+
+    impl PlanarArm<3, 2, 1> for NanGradient {
+        fn joint_kinds(&self) -> [JointKind; 3] {
+            self.0.joint_kinds()
+        }
+        fn position(&self, q: &SVector<f64, 3>) -> SVector<f64, 2> {
+            self.0.position(q)
+        }
+        fn jacobian(&self, q: &SVector<f64, 3>) -> SMatrix<f64, 2, 3> {
+            self.0.jacobian(q)
+        }
+        fn task_hessians(&self, q: &SVector<f64, 3>) -> [SMatrix<f64, 3, 3>; 2] {
+            self.0.task_hessians(q)
+        }
+        fn det_jjt(&self, q: &SVector<f64, 3>) -> f64 {
+            self.0.det_jjt(q)
+        }
+        fn manipulability(&self, q: &SVector<f64, 3>) -> f64 {
+            self.0.manipulability(q)
+        }
+        fn manipulability_gradient(&self, q: &SVector<f64, 3>) -> SVector<f64, 3> {
+            let mut g = self.0.manipulability_gradient(q);
+            g[1] = f64::NAN;
+            g
+        }
+        fn manipulability_hessian(&self, q: &SVector<f64, 3>) -> SMatrix<f64, 3, 3> {
+            self.0.manipulability_hessian(q)
+        }
+        fn null_basis(&self, q: &SVector<f64, 3>) -> SMatrix<f64, 3, 1> {
+            self.0.null_basis(q)
+        }
+        fn adjugate_null_basis(&self, q: &SVector<f64, 3>) -> SMatrix<f64, 3, 1> {
+            self.0.adjugate_null_basis(q)
+        }
+        fn optimality_constraint(
+            &self,
+            q: &SVector<f64, 3>,
+        ) -> (SVector<f64, 1>, SMatrix<f64, 1, 3>) {
+            self.0.optimality_constraint(q)
+        }
+        fn adjugate_curvature(&self, q: &SVector<f64, 3>) -> SMatrix<f64, 1, 1> {
+            self.0.adjugate_curvature(q)
+        }
+    }
+
+    impl ToDhArm<3, 2, 1> for NanGradient {
+        fn to_dh_arm(&self) -> Result<DhArm<3, 2, 1>, DhError> {
+            Ok(self.0.clone())
+        }
+    }
+
+    #[test]
+    fn nan_is_the_worst_discrepancy() {
+        let q = SVector::from([0.3, 1.2, -0.7]);
+        let d = compare_with_reference(&NanGradient(DhArm::paper()), &q).unwrap();
+        assert!(d.gradient.is_nan());
+        assert!(d.worst().is_nan(), "a NaN read as agreement: {d:?}");
+        let merged = Discrepancy::default().max(d);
+        assert!(merged.gradient.is_nan() && merged.worst().is_nan());
+        assert!(Discrepancy::default().max(Discrepancy::default()).worst() == 0.0);
+    }
 }

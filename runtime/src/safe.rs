@@ -266,12 +266,12 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
             check_minor(&e.jacobian, tol)?;
         }
         let o = Optimality::new(&e, basis);
-        finite("null basis", o.z)?;
+        finite("null_basis", o.z)?;
         finite("lambda", o.lambda)?;
-        finite("B", o.b)?;
-        finite("curvature", o.curvature)?;
-        finite("g", o.g)?;
-        finite("y", o.y)?;
+        finite("bordered_hessian", o.b)?;
+        finite("reduced_hessian", o.curvature)?;
+        finite("optimality_constraint", o.g)?;
+        finite("constraint_jacobian", o.y)?;
         Ok(o)
     }
 }
@@ -284,7 +284,8 @@ fn check_evaluation<const N: usize, const M: usize, const R: usize>(
     for h in &e.task_hessians {
         finite("task_hessians", h)?;
     }
-    finite("det_jjt", [e.det_jjt, e.manipulability])?;
+    finite("det_jjt", [e.det_jjt])?;
+    finite("manipulability", [e.manipulability])?;
     finite("manipulability_gradient", e.manipulability_gradient)?;
     finite("manipulability_hessian", e.manipulability_hessian)?;
     finite("null_basis", e.null_basis)

@@ -96,6 +96,11 @@ fn compare_along<const N: usize, const M: usize, const R: usize>(
         }
         let plus = (u.transpose() * b_plus * u)[(0, 0)];
         let fd = measured_curvature(arm, q);
+        // `f64::max` drops NaN: a NaN must fail here, not vanish from the worst case.
+        assert!(
+            minus.is_finite() && plus.is_finite() && fd.is_finite(),
+            "non-finite curvature at {q:?}: ZᵀBZ = {minus}, printed sign {plus}, measured {fd}"
+        );
         let scale = fd.abs().max(1e-3 * o.b.norm());
         cmp.worst_minus = cmp.worst_minus.max((minus - fd).abs() / scale);
         cmp.worst_plus = cmp.worst_plus.max((plus - fd).abs() / scale);

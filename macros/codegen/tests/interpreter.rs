@@ -3,6 +3,7 @@
 
 use nullspace_codegen::model::Model;
 use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
+use nullspace_codegen::sym::Id;
 use nullspace_runtime::{DhArm, Joint, NullBasis, Optimality, PlanarArm, SVector};
 use proptest::prelude::*;
 
@@ -173,8 +174,10 @@ suite! {
     pose_7: 7, 3, 4;
 }
 
+/// The model's graph keeps egg's invariants: every node exists once (hash-consing, so
+/// common subexpressions are shared by construction) and children precede parents.
 #[test]
-fn model_size_for_the_paper_arm() {
+fn model_graph_is_hash_consed_and_topological() {
     let spec = ArmSpec {
         task: Task::Position,
         joints: [3.0, 2.5, 2.0]
@@ -188,6 +191,16 @@ fn model_size_for_the_paper_arm() {
         params: vec![],
     };
     let model = Model::build(&spec);
-    println!("paper arm: {} nodes", model.graph.len());
-    assert!(model.graph.len() < 2000);
+    let g = &model.graph;
+    for k in 0..g.len() as u32 {
+        let node = g.node(Id(k));
+        assert_eq!(
+            g.lookup(node),
+            Some(Id(k)),
+            "node {k} ({node:?}) is stored twice"
+        );
+        for c in nullspace_codegen::sym::children(node) {
+            assert!(c.0 < k, "node {k} ({node:?}) uses a later node {}", c.0);
+        }
+    }
 }

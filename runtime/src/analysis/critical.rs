@@ -11,11 +11,11 @@ use crate::{Extremum, JointKind, NullBasis, Optimality, PlanarArm, SafeArm, Tole
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::{DhArm, Extremum};
+/// use nullspace_runtime::{DhArm, Extremum, Tolerances};
 /// use nullspace_runtime::analysis::{TraceOptions, components, critical_points, torus_seeds};
 /// let (arm, x) = (DhArm::paper(), [2.0, 0.0].into());
 /// let manifolds = components(&arm, &torus_seeds(&arm, &x, 48), &x, &TraceOptions::default()).unwrap();
-/// let best = &critical_points(&arm, &x, &manifolds, 1e-9).unwrap()[0];
+/// let best = &critical_points(&arm, &x, &manifolds, 1e-9, &Tolerances::default()).unwrap()[0];
 /// assert!(best.global_max && best.kind == Extremum::Maximum && best.curvature < 0.0);
 /// ```
 #[derive(Clone, Debug, PartialEq)]
@@ -28,7 +28,8 @@ pub struct CriticalPoint<const N: usize> {
     pub curvature: f64,
     /// What the curvature says.
     pub kind: Extremum,
-    /// The largest H of all the maxima found.
+    /// H is the largest of all the maxima found (to 1e-9 relative: mirror-image
+    /// maxima tie, and all of them are marked).
     pub global_max: bool,
 }
 
@@ -36,8 +37,9 @@ pub struct CriticalPoint<const N: usize> {
 fn constraint<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
     arm: &A,
     q: &SVector<f64, N>,
+    tol: &Tolerances,
 ) -> Result<Optimality<N, M, 1>, AnalysisError> {
-    Ok(arm.try_optimality(q, NullBasis::Unit, &Tolerances::default())?)
+    Ok(arm.try_optimality(q, NullBasis::Unit, tol)?)
 }
 
 /// Newton on [f(θ) − x ; g(θ)] = 0 with J_e = [J ; y] (the extended Jacobian).
@@ -45,10 +47,11 @@ fn refine<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
     arm: &A,
     x: &SVector<f64, M>,
     seed: &SVector<f64, N>,
+    tol: &Tolerances,
 ) -> Option<SVector<f64, N>> {
     let mut q = *seed;
     for _ in 0..30 {
-        let o = constraint(arm, &q).ok()?;
+        let o = constraint(arm, &q, tol).ok()?;
         let mut r = SVector::<f64, N>::zeros();
         r.fixed_view_mut::<M, 1>(0, 0)
             .copy_from(&(x - arm.position(&q)));
@@ -60,16 +63,32 @@ fn refine<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
             break;
         }
     }
-    let o = constraint(arm, &q).ok()?;
+    let o = constraint(arm, &q, tol).ok()?;
     let ok = (x - arm.position(&q)).norm() < 1e-11 * (1.0 + x.norm())
         && o.g[0].abs() < 1e-10 * (1.0 + o.b.norm());
     ok.then_some(q)
 }
 
+/// Marks every maximum whose H ties the largest maximum's to [`GLOBAL_TIE`] relative.
+fn mark_global_maxima<const N: usize>(points: &mut [CriticalPoint<N>]) {
+    let maxima = points.iter().filter(|c| c.kind == Extremum::Maximum);
+    let Some(best) = maxima.map(|c| c.h).reduce(f64::max) else {
+        return;
+    };
+    for c in points.iter_mut() {
+        c.global_max = c.kind == Extremum::Maximum && c.h >= best - GLOBAL_TIE * best.abs();
+    }
+}
+
+/// Relative difference in H under which two maxima count as equally global: the
+/// accuracy of H after Newton refinement (Eq. 16's mirror images differ by ~1e-15).
+pub const GLOBAL_TIE: f64 = 1e-9;
+
 /// Every point of the traced manifolds where g = Zᵀ∇H changes sign, refined by
 /// Newton on the extended system and classified; sorted by H, largest first.
 ///
-/// `rel_tol` decides degeneracy (see [`Optimality::extremum`]). Sign changes are
+/// `rel_tol` decides degeneracy (see [`Optimality::extremum`]); `tol` where g is
+/// undefined (the safe layer's thresholds). Sign changes are
 /// read with the unit null basis, which keeps its orientation along the manifold.
 ///
 /// # Errors
@@ -78,11 +97,11 @@ fn refine<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::{DhArm, Tolerances};
 /// use nullspace_runtime::analysis::{TraceOptions, components, critical_points, torus_seeds};
 /// let (arm, x) = (DhArm::paper(), [2.0, 0.0].into());
 /// let manifolds = components(&arm, &torus_seeds(&arm, &x, 48), &x, &TraceOptions::default()).unwrap();
-/// let points = critical_points(&arm, &x, &manifolds, 1e-9).unwrap();
+/// let points = critical_points(&arm, &x, &manifolds, 1e-9, &Tolerances::default()).unwrap();
 /// assert_eq!(points.len(), 12); // six mirror pairs on the manifold of (2, 0)
 /// assert!(points.windows(2).all(|p| p[0].h >= p[1].h));
 /// ```
@@ -91,6 +110,7 @@ pub fn critical_points<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
     x: &SVector<f64, M>,
     manifolds: &[Manifold<N>],
     rel_tol: f64,
+    tol: &Tolerances,
 ) -> Result<Vec<CriticalPoint<N>>, AnalysisError> {
     let revolute = arm.joint_kinds().map(|k| k == JointKind::Revolute);
     let mut found: Vec<CriticalPoint<N>> = Vec::new();
@@ -101,7 +121,7 @@ pub fn critical_points<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
         }
         let gs: Vec<f64> = pts
             .iter()
-            .map(|q| constraint(arm, q).map(|o| o.g[0]))
+            .map(|q| constraint(arm, q, tol).map(|o| o.g[0]))
             .collect::<Result<_, _>>()?;
         for k in 0..pts.len().saturating_sub(1) {
             if gs[k].signum() == gs[k + 1].signum() && gs[k] != 0.0 {
@@ -110,7 +130,7 @@ pub fn critical_points<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
             // secant guess between the two points, then Newton
             let s = gs[k] / (gs[k] - gs[k + 1]);
             let guess = pts[k] + (pts[k + 1] - pts[k]) * s;
-            let Some(q) = refine(arm, x, &guess) else {
+            let Some(q) = refine(arm, x, &guess, tol) else {
                 continue;
             };
             let q = SVector::<f64, N>::from_fn(|i, _| if revolute[i] { wrap(q[i]) } else { q[i] });
@@ -120,7 +140,7 @@ pub fn critical_points<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
             {
                 continue;
             }
-            let o = constraint(arm, &q)?;
+            let o = constraint(arm, &q, tol)?;
             found.push(CriticalPoint {
                 theta: q,
                 h: arm.manipulability(&q),
@@ -131,8 +151,41 @@ pub fn critical_points<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
         }
     }
     found.sort_by(|a, b| b.h.total_cmp(&a.h));
-    if let Some(best) = found.iter_mut().find(|c| c.kind == Extremum::Maximum) {
-        best.global_max = true;
-    }
+    mark_global_maxima(&mut found);
     Ok(found)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn point(h: f64, kind: Extremum) -> CriticalPoint<3> {
+        CriticalPoint {
+            theta: SVector::zeros(),
+            h,
+            curvature: 0.0,
+            kind,
+            global_max: false,
+        }
+    }
+
+    #[test]
+    fn tied_maxima_are_all_global() {
+        let mut p = [
+            point(9.0, Extremum::Minimum),
+            point(8.662536839903183, Extremum::Maximum),
+            point(8.662536839903172, Extremum::Maximum),
+            point(8.6, Extremum::Maximum),
+        ];
+        mark_global_maxima(&mut p);
+        let marked: Vec<bool> = p.iter().map(|c| c.global_max).collect();
+        assert_eq!(marked, [false, true, true, false]);
+    }
+
+    #[test]
+    fn no_maximum_no_global() {
+        let mut p = [point(1.0, Extremum::Minimum), point(2.0, Extremum::Saddle)];
+        mark_global_maxima(&mut p);
+        assert!(p.iter().all(|c| !c.global_max));
+    }
 }

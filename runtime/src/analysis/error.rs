@@ -17,15 +17,23 @@ use crate::EvalError;
 #[derive(Clone, Debug, PartialEq, Error)]
 #[non_exhaustive]
 pub enum AnalysisError {
-    /// The target is outside the arm's reach (or Newton found no configuration reaching it).
-    #[error("target ({x:.4}, {y:.4}) is not reachable: Newton's residual stayed at {residual:.3e}")]
+    /// The target is outside the arm's reach (or Newton found no configuration reaching
+    /// it): its self-motion manifold is empty.
+    #[error("target {} is not reachable{}", Coords(target), residual.map_or(String::new(), |r| format!(": Newton's residual stayed at {r:.3e}")))]
     Unreachable {
-        /// Target x.
-        x: f64,
-        /// Target y.
-        y: f64,
-        /// The smallest residual ‖f(θ) − x‖ reached.
-        residual: f64,
+        /// The target: (x, y) or (x, y, φ).
+        target: Vec<f64>,
+        /// The smallest residual ‖f(θ) − x‖ Newton reached, if Newton ran.
+        residual: Option<f64>,
+    },
+    /// The target is reachable but its self-motion manifold has no isolated critical
+    /// points to classify (H is constant along it).
+    #[error("target {} is degenerate: {reason}", Coords(target))]
+    DegenerateTarget {
+        /// The target: (x, y) or (x, y, φ).
+        target: Vec<f64>,
+        /// Why, in words.
+        reason: &'static str,
     },
     /// An input was NaN or infinite.
     #[error("{what} is not finite")]
@@ -53,4 +61,14 @@ pub enum AnalysisError {
     /// A quantity was undefined at a configuration the analysis needed.
     #[error(transparent)]
     Eval(#[from] EvalError),
+}
+
+/// A target as `(x, y)` or `(x, y, φ)`.
+struct Coords<'a>(&'a [f64]);
+
+impl core::fmt::Display for Coords<'_> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let parts: Vec<String> = self.0.iter().map(|v| format!("{v}")).collect();
+        write!(f, "({})", parts.join(", "))
+    }
 }

@@ -131,6 +131,8 @@ pub struct TorusMap<const N: usize> {
     pub slice: Slice<N>,
     /// Cells per axis.
     pub grid: usize,
+    /// The H/‖J‖^m threshold it was computed with ([`MapOptions::kinematic`]).
+    pub kinematic: f64,
     /// Cell centres along each axis.
     pub axis: Vec<f64>,
     /// D = det(J Jᵀ).
@@ -199,6 +201,7 @@ impl<const N: usize> TorusMap<N> {
         Ok(Self {
             slice,
             grid: n,
+            kinematic: opts.kinematic,
             det: col(0),
             g: col(1),
             curvature: col(2),

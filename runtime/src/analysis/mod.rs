@@ -12,8 +12,8 @@ mod maps;
 mod newton;
 mod study;
 mod summary;
-mod task;
 mod track;
+mod trajectory;
 mod workspace;
 
 pub use crate::step::extended_jacobian_velocity;
@@ -27,8 +27,8 @@ pub use summary::{
     DesignSummary, GainsSummary, Meta, OptionsSummary, PointSummary, RunSummary, StudySummary,
     TaskSummary, ThresholdSummary, TrackSummary,
 };
-pub use task::{Circle, FnTask, Line, Task};
 pub use track::{Method, Outcome, Sample, TrackOptions, Tracking, track};
+pub use trajectory::{Circle, FnTrajectory, Line, Trajectory};
 pub use workspace::{InvertibleWorkspace, RadialStop, invertible_workspace, two_stage};
 
 /// Wraps an angle to (−π, π].

@@ -77,8 +77,7 @@ pub fn project<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M
         q += if len > 0.5 { step * (0.5 / len) } else { step };
     }
     Err(AnalysisError::Unreachable {
-        x: x[0],
-        y: x[1],
-        residual: best,
+        target: x.iter().copied().collect(),
+        residual: Some(best),
     })
 }

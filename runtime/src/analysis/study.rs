@@ -12,7 +12,7 @@ use super::{
     Outcome, Slice, TorusMap, TraceOptions, TrackOptions, Tracking, algorithmic_singular_points,
     components, critical_points, invertible_workspace, torus_seeds, track, wrap,
 };
-use crate::{Extremum, PlanarArm};
+use crate::{Extremum, PlanarArm, Tolerances};
 
 /// What to study, and how finely.
 ///
@@ -34,6 +34,8 @@ pub struct StudyOptions {
     pub seed_grid: usize,
     /// Side of the θ2–θ3 map grid.
     pub map_grid: usize,
+    /// H/‖J‖^m below which a map cell counts as singular ([`MapOptions::kinematic`]).
+    pub map_kinematic: f64,
     /// Relative tolerance under which ZᵀBZ counts as zero when classifying.
     pub classification_rel_tol: f64,
     /// K of the extended Jacobian method.
@@ -42,6 +44,8 @@ pub struct StudyOptions {
     pub gradient_projection: (f64, f64),
     /// Error control and thresholds of every tracking run.
     pub track: TrackOptions,
+    /// Where g and ZᵀBZ count as undefined while finding critical points (the safe layer's).
+    pub tolerances: Tolerances,
 }
 
 impl StudyOptions {
@@ -60,10 +64,12 @@ impl StudyOptions {
             reach,
             seed_grid: 96,
             map_grid: 256,
+            map_kinematic: MapOptions::default().kinematic,
             classification_rel_tol: 1e-9,
             extended_jacobian_gain: 10.0,
             gradient_projection: (10.0, 1.0),
             track: TrackOptions::default(),
+            tolerances: Tolerances::default(),
         }
     }
 
@@ -219,9 +225,32 @@ impl Study {
     ) -> Result<Self, AnalysisError> {
         observe(Stage::Manifold);
         let x0 = SVector::from(options.target);
+        if x0.iter().any(|v| !v.is_finite()) {
+            return Err(AnalysisError::NonFinite { what: "target" });
+        }
+        if x0.norm() <= 1e-12 * options.reach.max(1.0)
+            && arm.joint_kinds()[0] == crate::JointKind::Revolute
+        {
+            return Err(AnalysisError::DegenerateTarget {
+                target: options.target.to_vec(),
+                reason: "the base: its self-motion manifold is a rotation about joint 1 with θ2, θ3 fixed, along which H is constant, so no critical point is isolated",
+            });
+        }
         let seeds = torus_seeds(arm, &x0, options.seed_grid);
+        if seeds.is_empty() {
+            return Err(AnalysisError::Unreachable {
+                target: options.target.to_vec(),
+                residual: None,
+            });
+        }
         let manifolds = components(arm, &seeds, &x0, &TraceOptions::default())?;
-        let points = critical_points(arm, &x0, &manifolds, options.classification_rel_tol)?;
+        let points = critical_points(
+            arm,
+            &x0,
+            &manifolds,
+            options.classification_rel_tol,
+            &options.tolerances,
+        )?;
         let mut workspaces = Vec::new();
         let mut runs = Vec::new();
         for (i, c) in points.iter().enumerate() {
@@ -253,7 +282,7 @@ impl Study {
         });
         let map_options = MapOptions {
             grid: options.map_grid,
-            ..MapOptions::default()
+            kinematic: options.map_kinematic,
         };
         let map = TorusMap::compute(arm, Slice::theta23()?, &map_options)?;
         let algorithmic = algorithmic_singular_points(arm, &map);

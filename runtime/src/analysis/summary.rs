@@ -2,7 +2,7 @@
 //! results database keeps (`Serialize` with the `serde` feature).
 
 use super::study::{Study, wrapped};
-use super::{Circle, MapOptions, Outcome};
+use super::{Circle, Outcome};
 use crate::{Extremum, Joint, Task, Tolerances};
 
 /// One critical point.
@@ -205,10 +205,14 @@ pub struct TrackSummary {
 /// ```
 /// use nullspace_runtime::DhArm;
 /// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+/// use nullspace_runtime::Tolerances;
 /// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
-/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
-/// let s = study.summary(None);
-/// assert_eq!(s.meta.thresholds.safe_layer, nullspace_runtime::Tolerances::default());
+/// let tolerances = Tolerances { kinematic: 1e-7, minor: 1e-9 };
+/// let options = StudyOptions { map_grid: 16, map_kinematic: 1e-8, track, tolerances, ..StudyOptions::paper(7.5) };
+/// let s = Study::run(&DhArm::paper(), &options).unwrap().summary(None);
+/// // What ran is recorded, not the defaults.
+/// assert_eq!(s.meta.thresholds.safe_layer, tolerances);
+/// assert_eq!(s.meta.thresholds.map_kinematic_ratio, 1e-8);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
@@ -319,8 +323,8 @@ impl Study {
                 thresholds: ThresholdSummary {
                     kinematic_sigma_ratio: o.track.kinematic,
                     algorithmic_sigma_ratio: o.track.algorithmic,
-                    map_kinematic_ratio: MapOptions::default().kinematic,
-                    safe_layer: Tolerances::default(),
+                    map_kinematic_ratio: self.map.kinematic,
+                    safe_layer: o.tolerances,
                 },
             },
         }

@@ -3,7 +3,7 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use super::task::Task;
+use super::trajectory::Trajectory;
 use super::{AnalysisError, wrap};
 use crate::step::extended_system;
 use crate::{JointKind, PlanarArm, linalg};
@@ -190,7 +190,7 @@ struct Rates<const N: usize> {
 
 fn rates<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
     arm: &A,
-    task: &dyn Task<M>,
+    task: &dyn Trajectory<M>,
     method: &Method,
     t: f64,
     q: &SVector<f64, N>,
@@ -294,7 +294,7 @@ const B4: [f64; 7] = [
 /// ```
 pub fn track<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
     arm: &A,
-    task: &dyn Task<M>,
+    task: &dyn Trajectory<M>,
     method: &Method,
     start: &SVector<f64, N>,
     opts: &TrackOptions,

@@ -6,8 +6,8 @@ use nalgebra::SVector;
 use super::AnalysisError;
 use super::critical::{CriticalPoint, critical_points};
 use super::manifold::{TraceOptions, components, torus_seeds};
-use super::task::{FnTask, Task};
 use super::track::{Method, Outcome, TrackOptions, Tracking, track};
+use super::trajectory::{FnTrajectory, Trajectory};
 use crate::PlanarArm;
 
 /// Why a radial sweep of the MCL branch ended.
@@ -110,7 +110,7 @@ pub fn invertible_workspace<const N: usize, A: PlanarArm<N, 2, 1>>(
     let dir = x0 / rho0;
     let method = Method::ExtendedJacobian { gain: 10.0 };
     let sweep = |to: f64| -> Result<(f64, RadialStop), AnalysisError> {
-        let task = FnTask {
+        let task = FnTrajectory {
             f: move |t: f64| dir * (rho0 + (to - rho0) * t),
             duration: 1.0,
         };
@@ -154,7 +154,7 @@ pub fn invertible_workspace<const N: usize, A: PlanarArm<N, 2, 1>>(
 /// ```
 pub fn two_stage<A: PlanarArm<3, 2, 1>>(
     arm: &A,
-    task: &dyn Task<2>,
+    task: &dyn Trajectory<2>,
     gain: f64,
     opts: &TrackOptions,
 ) -> Result<(CriticalPoint<3>, Tracking<3>), AnalysisError> {
@@ -162,13 +162,12 @@ pub fn two_stage<A: PlanarArm<3, 2, 1>>(
     let seeds = torus_seeds(arm, &x0, 96);
     if seeds.is_empty() {
         return Err(AnalysisError::Unreachable {
-            x: x0[0],
-            y: x0[1],
-            residual: f64::NAN,
+            target: x0.iter().copied().collect(),
+            residual: None,
         });
     }
     let manifolds = components(arm, &seeds, &x0, &TraceOptions::default())?;
-    let points = critical_points(arm, &x0, &manifolds, 1e-9)?;
+    let points = critical_points(arm, &x0, &manifolds, 1e-9, &crate::Tolerances::default())?;
     let best = points.into_iter().find(|c| c.global_max).ok_or_else(|| {
         AnalysisError::InvalidOption("the initial self-motion manifold has no maximum of H".into())
     })?;

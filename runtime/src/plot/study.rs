@@ -8,7 +8,9 @@ use super::{
     CurveSet, Marker, PlotError, TaskPath, TorusFigure, TrajectoryPanel, write_task_paths,
     write_trajectories,
 };
-use crate::analysis::{Curve, Outcome, Study, Task, Tracking, extremum_name, outcome_name, wrap};
+use crate::analysis::{
+    Curve, Outcome, Study, Tracking, Trajectory, extremum_name, outcome_name, wrap,
+};
 use crate::{Extremum, PlanarArm};
 
 impl Study {
@@ -50,10 +52,18 @@ impl Study {
         );
         let axes = ("θ2 [rad]".to_string(), "θ3 [rad]".to_string());
         let mcl = map.mcl();
-        let radii: Vec<(f64, Vec<Curve>)> = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]
-            .iter()
-            .map(|&r| (r, map.manifold(r)))
+        let radii: Vec<(f64, Vec<Curve>)> = manifold_radii(self.options.reach)
+            .into_iter()
+            .map(|r| (r, map.manifold(r)))
             .collect();
+        let radii_label = format!(
+            "self-motion manifolds |x| = {}",
+            radii
+                .iter()
+                .map(|(r, _)| format!("{r}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
         let mut files = Vec::new();
 
         // Fig. 2: the MCL (dotted) with self-motion manifolds (solid).
@@ -63,13 +73,13 @@ impl Study {
             dotted: true,
             label: "MCL: g = Zᵀ∇H = 0".into(),
         }];
-        for (r, c) in &radii {
+        for (k, (_, c)) in radii.iter().enumerate() {
             curves.push(CurveSet {
                 curves: c,
                 color: blue,
                 dotted: false,
-                label: if *r == 1.0 {
-                    "self-motion manifolds |x| = 1, 2, …, 7".into()
+                label: if k == 0 {
+                    radii_label.clone()
                 } else {
                     String::new()
                 },
@@ -84,8 +94,12 @@ impl Study {
         };
         files.extend(fig2.write(dir, "fig2_mcl")?);
 
-        // Fig. 3: the SFS (unshaded), inflection curves, manifolds |x| = 2 and 4, critical points.
+        // Fig. 3: the SFS (unshaded), inflection curves, the manifolds of the target and
+        // of the circle's farthest point (the paper: |x| = 2 and 4), critical points.
         let inflection = map.inflection();
+        let start_radius = self.options.target[0].hypot(self.options.target[1]);
+        let far_radius = task.c.abs() + task.r.abs();
+        let (start_curves, far_curves) = (map.manifold(start_radius), map.manifold(far_radius));
         let markers: Vec<Marker> = points
             .iter()
             .enumerate()
@@ -112,7 +126,10 @@ impl Study {
             }))
             .collect();
         let fig3 = TorusFigure {
-            title: "Fig. 3: singularity-free space (unshaded), r = 1, c = 3".into(),
+            title: format!(
+                "Fig. 3: singularity-free space (unshaded), r = {}, c = {}",
+                task.r, task.c
+            ),
             axes: axes.clone(),
             shade: Some((
                 &map.curvature,
@@ -133,16 +150,18 @@ impl Study {
                     label: "MCL".into(),
                 },
                 CurveSet {
-                    curves: &radii[1].1,
+                    curves: &start_curves,
                     color: blue,
                     dotted: true,
-                    label: "self-motion manifold |x| = 2".into(),
+                    label: format!("self-motion manifold |x| = {start_radius} (start)"),
                 },
                 CurveSet {
-                    curves: &radii[3].1,
+                    curves: &far_curves,
                     color: green,
                     dotted: true,
-                    label: "self-motion manifold |x| = 4".into(),
+                    label: format!(
+                        "self-motion manifold |x| = {far_radius} (farthest on the circle)"
+                    ),
                 },
             ],
             markers,
@@ -190,5 +209,29 @@ impl Study {
             .collect();
         files.extend(write_task_paths(&desired, &paths, dir, "task_space")?);
         Ok(files)
+    }
+}
+
+/// Radii of the self-motion manifolds Fig. 2 draws: the whole numbers below the
+/// reach (1, …, 7 for the paper's 7.5), or seven even steps for an arm shorter than 3.
+fn manifold_radii(reach: f64) -> Vec<f64> {
+    if reach >= 3.0 {
+        (1..).map(f64::from).take_while(|&r| r < reach).collect()
+    } else {
+        (1..=7).map(|k| reach * f64::from(k) / 8.0).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::manifold_radii;
+
+    #[test]
+    fn radii_follow_the_reach() {
+        assert_eq!(manifold_radii(7.5), [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]);
+        assert_eq!(manifold_radii(4.0), [1.0, 2.0, 3.0]);
+        let short = manifold_radii(2.0);
+        assert_eq!(short.len(), 7);
+        assert!(short.iter().all(|&r| r > 0.0 && r < 2.0));
     }
 }

@@ -6,13 +6,13 @@ use nalgebra::SVector;
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::analysis::{Circle, Task};
+/// use nullspace_runtime::analysis::{Circle, Trajectory};
 /// let c = Circle { r: 1.0, c: 3.0 };
 /// let (x0, v0) = (c.position(0.0), c.velocity(0.0));
 /// assert!((x0 - nullspace_runtime::SVector::from([2.0, 0.0])).norm() < 1e-12);
 /// assert!(v0.norm() > 0.0);
 /// ```
-pub trait Task<const M: usize> {
+pub trait Trajectory<const M: usize> {
     /// x_d(t).
     fn position(&self, t: f64) -> SVector<f64, M>;
     /// ẋ_d(t).
@@ -26,7 +26,7 @@ pub trait Task<const M: usize> {
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::analysis::{Circle, Task};
+/// use nullspace_runtime::analysis::{Circle, Trajectory};
 /// let c = Circle { r: 1.0, c: 3.0 };
 /// assert!((c.position(0.5)[0] - 4.0).abs() < 1e-12);
 /// ```
@@ -39,7 +39,7 @@ pub struct Circle {
     pub c: f64,
 }
 
-impl Task<2> for Circle {
+impl Trajectory<2> for Circle {
     fn position(&self, t: f64) -> SVector<f64, 2> {
         let (s, co) = (std::f64::consts::TAU * t).sin_cos();
         SVector::from([-self.r * co + self.c, -self.r * s])
@@ -59,7 +59,7 @@ impl Task<2> for Circle {
 /// # Example
 /// ```
 /// use nullspace_runtime::SVector;
-/// use nullspace_runtime::analysis::{Line, Task};
+/// use nullspace_runtime::analysis::{Line, Trajectory};
 /// let l = Line { from: SVector::from([2.0, 0.0]), to: SVector::from([4.0, 0.0]), duration: 2.0 };
 /// assert_eq!(l.duration(), 2.0);
 /// assert_eq!(l.position(1.0), SVector::from([3.0, 0.0]));
@@ -74,7 +74,7 @@ pub struct Line<const M: usize> {
     pub duration: f64,
 }
 
-impl<const M: usize> Task<M> for Line<M> {
+impl<const M: usize> Trajectory<M> for Line<M> {
     fn position(&self, t: f64) -> SVector<f64, M> {
         self.from + (self.to - self.from) * (t / self.duration)
     }
@@ -91,18 +91,18 @@ impl<const M: usize> Task<M> for Line<M> {
 /// # Example
 /// ```
 /// use nullspace_runtime::SVector;
-/// use nullspace_runtime::analysis::{FnTask, Task};
-/// let t = FnTask { f: |s: f64| SVector::from([2.0 + s, 0.0]), duration: 1.0 };
+/// use nullspace_runtime::analysis::{FnTrajectory, Trajectory};
+/// let t = FnTrajectory { f: |s: f64| SVector::from([2.0 + s, 0.0]), duration: 1.0 };
 /// assert_eq!(t.position(1.0), SVector::from([3.0, 0.0]));
 /// ```
-pub struct FnTask<F> {
+pub struct FnTrajectory<F> {
     /// x_d(t).
     pub f: F,
     /// The end time.
     pub duration: f64,
 }
 
-impl<const M: usize, F: Fn(f64) -> SVector<f64, M>> Task<M> for FnTask<F> {
+impl<const M: usize, F: Fn(f64) -> SVector<f64, M>> Trajectory<M> for FnTrajectory<F> {
     fn position(&self, t: f64) -> SVector<f64, M> {
         (self.f)(t)
     }
