@@ -120,7 +120,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             output::write_atomic(&out, sweep::csv(&rows).as_bytes())?;
             let completed = rows
                 .iter()
-                .filter(|r| r.outcome == Some("completed"))
+                .filter(|r| r.outcome == Some(nullspace_runtime::analysis::Outcome::Completed))
                 .count();
             report(&format!(
                 "{} designs: the two-stage method completed the circle for {completed}; CSV written to {}\n",

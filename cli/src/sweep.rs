@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use indicatif::{ProgressBar, ProgressStyle};
 use nullspace_codegen::spec::Value;
 use nullspace_runtime::analysis::{
-    Circle, MapOptions, Slice, TorusMap, TrackOptions, outcome_name, two_stage,
+    Circle, MapOptions, Outcome, Slice, TorusMap, TrackOptions, two_stage,
 };
 use rayon::prelude::*;
 
@@ -32,10 +32,11 @@ pub const MAX_DESIGNS: usize = 100_000;
 ///
 /// # Example
 /// ```
-/// use nullspace_cli::sweep::Row;
+/// use nullspace_cli::sweep::{Row, csv};
+/// // A design without a result keeps its columns, the error last and quoted if need be.
 /// let failed = Row { lengths: vec![2.5, 2.5, 2.0], sfs_fraction: Some(0.55), start_h: None,
-///     outcome: None, t_end: None, closed: None, error: Some("kinematic singularity".into()) };
-/// assert!(failed.outcome.is_none() && failed.error.is_some());
+///     outcome: None, t_end: None, closed: None, error: Some("unreachable, x = 9".into()) };
+/// assert_eq!(csv(&[failed]).lines().nth(1), Some("0,2.5,2.5,2,0.55,,,,,\"unreachable, x = 9\""));
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Row {
@@ -46,7 +47,7 @@ pub struct Row {
     /// H at the two-stage start (the global maximum on the first manifold).
     pub start_h: Option<f64>,
     /// How the extended Jacobian run from there ended.
-    pub outcome: Option<&'static str>,
+    pub outcome: Option<Outcome>,
     /// Task time reached.
     pub t_end: Option<f64>,
     /// Whether the joint path closed.
@@ -128,7 +129,7 @@ fn evaluate(d: &Description, file: &str, circle: &Circle, grid: usize) -> Row {
         row.sfs_fraction = Some(map.sfs_fraction());
         let (start, run) = two_stage(&arm, circle, 10.0, &TrackOptions::default())?;
         row.start_h = Some(start.h);
-        row.outcome = Some(outcome_name(run.outcome));
+        row.outcome = Some(run.outcome);
         row.t_end = Some(run.t_end);
         row.closed = run.closed;
         Ok(())
@@ -161,7 +162,7 @@ fn evaluate(d: &Description, file: &str, circle: &Circle, grid: usize) -> Row {
 /// let links = [LinkRange { link: 3, lo: 1.8, hi: 2.0, count: 2 }];
 /// let rows = nullspace_cli::sweep::sweep(&d, "arm.toml", &links, (1.0, 3.0), 16, true).unwrap();
 /// assert_eq!(rows.len(), 2);
-/// assert_eq!(rows[1].outcome, Some("completed")); // the paper's design
+/// assert_eq!(rows[1].outcome, Some(nullspace_runtime::analysis::Outcome::Completed)); // the paper's design
 /// ```
 pub fn sweep(
     d: &Description,
@@ -205,8 +206,9 @@ pub fn sweep(
 /// # Example
 /// ```
 /// use nullspace_cli::sweep::{Row, csv};
+/// use nullspace_runtime::analysis::Outcome;
 /// let row = Row { lengths: vec![3.0, 2.5, 2.0], sfs_fraction: Some(0.5), start_h: Some(8.6),
-///     outcome: Some("completed"), t_end: Some(1.0), closed: Some(true), error: None };
+///     outcome: Some(Outcome::Completed), t_end: Some(1.0), closed: Some(true), error: None };
 /// let text = csv(&[row]);
 /// assert_eq!(text.lines().nth(1), Some("0,3,2.5,2,0.5,8.6,completed,1,true,"));
 /// ```
@@ -234,7 +236,7 @@ pub fn csv(rows: &[Row]) -> String {
             ",{},{},{},{},{},{error}",
             opt(r.sfs_fraction),
             opt(r.start_h),
-            r.outcome.unwrap_or(""),
+            r.outcome.map_or(String::new(), |o| o.to_string()),
             opt(r.t_end),
             r.closed.map_or(String::new(), |b| b.to_string()),
         );

@@ -290,8 +290,8 @@ fn figure_labels_follow_the_options() {
     assert!(svg("fig2_mcl.svg").contains("|x| = 1, 2, 3, 4, 5, 6, 7"));
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("study.json")).unwrap()).unwrap();
-    assert_eq!(json["meta"]["task"]["circle"]["r"], 0.5);
-    assert_eq!(json["meta"]["task"]["x0"][0], 3.0);
+    assert_eq!(json["meta"]["options"]["circle"]["r"], 0.5);
+    assert_eq!(json["meta"]["options"]["target"][0], 3.0);
     assert_eq!(json["meta"]["options"]["map_grid"], 32);
 }
 

@@ -31,6 +31,26 @@ pub enum Extremum {
     Degenerate,
 }
 
+/// The report's name, as serde writes it: `maximum`, `minimum`, `saddle`, `degenerate`.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{Extremum, SMatrix, classify};
+/// let kind = classify(&SMatrix::<f64, 2, 2>::new(-1.0, 0.0, 0.0, 2.0), 1e-9);
+/// assert_eq!(kind.to_string(), "saddle");
+/// ```
+impl core::fmt::Display for Extremum {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        // `pad`, so that width and alignment in format strings apply
+        f.pad(match self {
+            Extremum::Maximum => "maximum",
+            Extremum::Minimum => "minimum",
+            Extremum::Saddle => "saddle",
+            Extremum::Degenerate => "degenerate",
+        })
+    }
+}
+
 /// λ = (J Jᵀ)⁻¹ J ∇H, the multiplier of Eqs. 8–9 (λᵀ = ∇Hᵀ J⁺).
 ///
 /// On the MCL ∇H = Jᵀλ exactly; elsewhere λ is the least-squares fit. NaN where J Jᵀ is singular.

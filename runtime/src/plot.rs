@@ -82,9 +82,13 @@ type DrawSvg<'a> = &'a dyn for<'b> Fn(DrawingArea<SVGBackend<'b>, Shift>) -> Res
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::plot::TaskPath;
+/// use nullspace_runtime::plot::{TaskPath, write_task_paths};
+/// let dir = std::env::temp_dir().join(format!("nullspace-doc-path-{}", std::process::id()));
 /// let p: TaskPath = ("start #0".into(), vec![(2.0, 0.0), (3.0, 1.0)], false);
-/// assert_eq!(p.1.len(), 2);
+/// let files = write_task_paths(&[(2.0, 0.0), (4.0, 0.0)], &[p], &dir, "paths").unwrap();
+/// // its label is in the legend
+/// assert!(std::fs::read_to_string(&files[1]).unwrap().contains("start #0"));
+/// # std::fs::remove_dir_all(&dir).unwrap();
 /// ```
 pub type TaskPath = (String, Vec<(f64, f64)>, bool);
 
@@ -125,10 +129,14 @@ fn write_both(
 /// # Example
 /// ```
 /// use nullspace_runtime::analysis::Curve;
-/// use nullspace_runtime::plot::{CurveSet, RGBColor};
+/// use nullspace_runtime::plot::{CurveSet, RGBColor, TorusFigure};
+/// let dir = std::env::temp_dir().join(format!("nullspace-doc-set-{}", std::process::id()));
 /// let curves = vec![Curve { points: vec![(0.0, 0.0), (1.0, 1.0)] }];
-/// let set = CurveSet { curves: &curves, color: RGBColor(0, 0, 0), dotted: true, label: "MCL".into() };
-/// assert!(set.dotted);
+/// let set = CurveSet { curves: &curves, color: RGBColor(0, 0, 0), dotted: true, label: "MCL: g = 0".into() };
+/// let fig = TorusFigure { title: "t".into(), axes: ("a".into(), "b".into()), shade: None, curves: vec![set], markers: vec![] };
+/// let files = fig.write(&dir, "set").unwrap();
+/// assert!(std::fs::read_to_string(&files[1]).unwrap().contains("MCL: g = 0")); // in the legend
+/// # std::fs::remove_dir_all(&dir).unwrap();
 /// ```
 pub struct CurveSet<'a> {
     /// The polylines.
@@ -145,9 +153,13 @@ pub struct CurveSet<'a> {
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::plot::{Marker, RGBColor};
+/// use nullspace_runtime::plot::{Marker, RGBColor, TorusFigure};
+/// let dir = std::env::temp_dir().join(format!("nullspace-doc-marker-{}", std::process::id()));
 /// let m = Marker { at: (1.95, 1.35), label: "#0 global max".into(), color: RGBColor(44, 160, 44) };
-/// assert_eq!(m.at.0, 1.95);
+/// let fig = TorusFigure { title: "t".into(), axes: ("a".into(), "b".into()), shade: None, curves: vec![], markers: vec![m] };
+/// let files = fig.write(&dir, "marker").unwrap();
+/// assert!(std::fs::read_to_string(&files[1]).unwrap().contains("#0 global max"));
+/// # std::fs::remove_dir_all(&dir).unwrap();
 /// ```
 pub struct Marker {
     /// (θ_a, θ_b).
@@ -316,9 +328,13 @@ impl TorusFigure<'_> {
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::plot::TrajectoryPanel;
-/// let p = TrajectoryPanel { title: "start #0".into(), samples: vec![(0.0, vec![0.1, 0.2, 0.3])], singular_stop: false };
-/// assert_eq!(p.samples[0].1.len(), 3);
+/// use nullspace_runtime::plot::{TrajectoryPanel, write_trajectories};
+/// let dir = std::env::temp_dir().join(format!("nullspace-doc-panel-{}", std::process::id()));
+/// let samples = vec![(0.0, vec![0.1, 0.2, 0.3]), (1.0, vec![0.2, 0.1, 0.0])];
+/// let p = TrajectoryPanel { title: "start #0: completed".into(), samples, singular_stop: false };
+/// let files = write_trajectories(&[p], 3, &dir, "panel").unwrap();
+/// assert!(std::fs::read_to_string(&files[1]).unwrap().contains("start #0: completed"));
+/// # std::fs::remove_dir_all(&dir).unwrap();
 /// ```
 pub struct TrajectoryPanel {
     /// Panel title (the start and how the run ended).

@@ -18,9 +18,13 @@ use crate::{Evaluation, NullBasis, Optimality, PlanarArm, minors};
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::Tolerances;
-/// let strict = Tolerances { kinematic: 1e-6, ..Tolerances::default() };
-/// assert!(strict.kinematic > Tolerances::default().kinematic);
+/// use nullspace_runtime::{DhArm, EvalError, SafeArm, Tolerances};
+/// // Nearly stretched out: H/‖J‖² is about 1e-5 here.
+/// let q = [0.0, 3e-5, 3e-5].into();
+/// let strict = Tolerances { kinematic: 1e-3, ..Tolerances::default() };
+/// let arm = DhArm::paper();
+/// assert!(arm.try_manipulability_gradient(&q, &Tolerances::default()).is_ok());
+/// assert!(matches!(arm.try_manipulability_gradient(&q, &strict), Err(EvalError::KinematicSingularity { .. })));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]

@@ -79,9 +79,15 @@ pub const MAX_GRID: usize = 16_384;
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::analysis::MapOptions;
-/// let o = MapOptions { grid: 64, ..MapOptions::default() };
-/// assert!(o.kinematic > 0.0);
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{MapOptions, Slice, TorusMap};
+/// // A coarser kinematic threshold leaves more cells undefined (NaN) around the singular curves.
+/// let undefined = |kinematic| {
+///     let o = MapOptions { grid: 32, kinematic };
+///     let map = TorusMap::compute(&DhArm::paper(), Slice::theta23().unwrap(), &o).unwrap();
+///     map.g.iter().filter(|g| g.is_nan()).count()
+/// };
+/// assert!(undefined(0.2) > undefined(MapOptions::default().kinematic));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MapOptions {

@@ -22,12 +22,9 @@ pub use error::AnalysisError;
 pub use manifold::{Manifold, TraceOptions, TraceStop, components, torus_seeds, trace};
 pub use maps::{Curve, MAX_GRID, MapOptions, Slice, TorusMap, algorithmic_singular_points};
 pub use newton::{NewtonOptions, project};
-pub use study::{Stage, Study, StudyOptions, StudyRun, extremum_name, outcome_name, wrapped};
-pub use summary::{
-    DesignSummary, GainsSummary, Meta, OptionsSummary, PointSummary, RunSummary, StudySummary,
-    TaskSummary, ThresholdSummary, TrackSummary,
-};
-pub use track::{Method, Outcome, Sample, TrackOptions, Tracking, track};
+pub use study::{Stage, Study, StudyOptions, StudyRun, wrapped};
+pub use summary::{DesignSummary, Meta, PointSummary, RunSummary, StudySummary};
+pub use track::{Method, MethodKind, Outcome, Sample, TrackOptions, Tracking, track};
 pub use trajectory::{Circle, FnTrajectory, Line, Trajectory};
 pub use workspace::{InvertibleWorkspace, RadialStop, invertible_workspace, two_stage};
 

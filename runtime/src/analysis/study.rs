@@ -9,20 +9,24 @@ use nalgebra::SVector;
 
 use super::{
     AnalysisError, Circle, CriticalPoint, InvertibleWorkspace, Manifold, MapOptions, Method,
-    Outcome, Slice, TorusMap, TraceOptions, TrackOptions, Tracking, algorithmic_singular_points,
+    MethodKind, Slice, TorusMap, TraceOptions, TrackOptions, Tracking, algorithmic_singular_points,
     components, critical_points, invertible_workspace, torus_seeds, track, wrap,
 };
-use crate::{Extremum, PlanarArm, Tolerances};
+use crate::{PlanarArm, Tolerances};
 
 /// What to study, and how finely.
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::analysis::{Circle, StudyOptions};
-/// let o = StudyOptions { target: [3.0, 0.0], circle: Circle { r: 0.5, c: 3.5 }, ..StudyOptions::paper(7.5) };
-/// assert_eq!(o.map_grid, 256);
+/// use nullspace_runtime::SVector;
+/// use nullspace_runtime::analysis::{Circle, StudyOptions, Trajectory};
+/// // Another cyclic task than the paper's; its start is the stage-1 target.
+/// let circle = Circle { r: 0.5, c: 3.5 };
+/// let o = StudyOptions { target: [3.0, 0.0], circle, ..StudyOptions::paper(7.5) };
+/// assert!((o.circle.position(0.0) - SVector::from(o.target)).norm() < 1e-12);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StudyOptions {
     /// The target whose self-motion manifold holds the starts (the paper: (2, 0)).
     pub target: [f64; 2],
@@ -53,9 +57,12 @@ impl StudyOptions {
     ///
     /// # Example
     /// ```
-    /// use nullspace_runtime::analysis::StudyOptions;
+    /// use nullspace_runtime::SVector;
+    /// use nullspace_runtime::analysis::{StudyOptions, Trajectory};
     /// let o = StudyOptions::paper(7.5);
-    /// assert_eq!((o.target, o.circle.r, o.circle.c), ([2.0, 0.0], 1.0, 3.0));
+    /// // Eq. 18 starts at the target (2, 0) and passes (4, 0) halfway.
+    /// assert!((o.circle.position(0.0) - SVector::from(o.target)).norm() < 1e-12);
+    /// assert!((o.circle.position(0.5) - SVector::from([4.0, 0.0])).norm() < 1e-12);
     /// ```
     pub fn paper(reach: f64) -> Self {
         Self {
@@ -73,27 +80,21 @@ impl StudyOptions {
         }
     }
 
-    /// The two methods, named as in reports.
+    /// The two methods with these options' gains, extended Jacobian first.
     ///
     /// # Example
     /// ```
     /// use nullspace_runtime::analysis::{Method, StudyOptions};
-    /// let [(name, m), _] = StudyOptions::paper(7.5).methods();
-    /// assert_eq!((name, m), ("extended_jacobian", Method::ExtendedJacobian { gain: 10.0 }));
+    /// let o = StudyOptions { extended_jacobian_gain: 4.0, ..StudyOptions::paper(7.5) };
+    /// assert_eq!(o.methods()[0], Method::ExtendedJacobian { gain: 4.0 });
     /// ```
-    pub fn methods(&self) -> [(&'static str, Method); 2] {
+    pub fn methods(&self) -> [Method; 2] {
         let (gain, k) = self.gradient_projection;
         [
-            (
-                "extended_jacobian",
-                Method::ExtendedJacobian {
-                    gain: self.extended_jacobian_gain,
-                },
-            ),
-            (
-                "gradient_projection",
-                Method::GradientProjection { gain, k },
-            ),
+            Method::ExtendedJacobian {
+                gain: self.extended_jacobian_gain,
+            },
+            Method::GradientProjection { gain, k },
         ]
     }
 }
@@ -103,18 +104,18 @@ impl StudyOptions {
 /// # Example
 /// ```
 /// use nullspace_runtime::DhArm;
-/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+/// use nullspace_runtime::analysis::{MethodKind, Study, StudyOptions, TrackOptions};
 /// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
 /// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
 /// assert_eq!(study.runs.len(), 2 * study.points.len());
-/// assert_eq!(study.runs[0].method, "extended_jacobian");
+/// assert_eq!(study.runs[0].method.kind(), MethodKind::ExtendedJacobian);
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct StudyRun {
     /// Index into [`Study::points`].
     pub start: usize,
-    /// `"extended_jacobian"` or `"gradient_projection"`.
-    pub method: &'static str,
+    /// The method, with its gains.
+    pub method: Method,
     /// The run.
     pub tracking: Tracking<3>,
 }
@@ -123,9 +124,14 @@ pub struct StudyRun {
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::analysis::Stage;
-/// let s = Stage::Tracking { done: 3, total: 12 };
-/// assert!(matches!(s, Stage::Tracking { done: 3, .. }));
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Stage, Study, StudyOptions, TrackOptions};
+/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let opts = StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) };
+/// let mut tracked = Vec::new();
+/// Study::run_observed(&DhArm::paper(), &opts, &mut |s| if let Stage::Tracking { done, total } = s { tracked.push((done, total)) }).unwrap();
+/// // one report per start, then the last: 0/12, 1/12, …, 12/12
+/// assert_eq!(tracked, (0..=12).map(|k| (k, 12)).collect::<Vec<_>>());
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
@@ -264,8 +270,8 @@ impl Study {
                 options.reach,
                 &options.track,
             )?);
-            for (method, m) in options.methods() {
-                let tracking = track(arm, &options.circle, &m, &c.theta, &options.track)?;
+            for method in options.methods() {
+                let tracking = track(arm, &options.circle, &method, &c.theta, &options.track)?;
                 runs.push(StudyRun {
                     start: i,
                     method,
@@ -316,50 +322,16 @@ impl Study {
     /// # Example
     /// ```
     /// use nullspace_runtime::DhArm;
-    /// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+    /// use nullspace_runtime::analysis::{MethodKind, Study, StudyOptions, TrackOptions};
     /// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
     /// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
-    /// let run = study.run_of(0, "gradient_projection").unwrap();
-    /// assert_eq!(run.start, 0);
+    /// let run = study.run_of(0, MethodKind::GradientProjection).unwrap();
+    /// assert_eq!((run.start, run.method.kind()), (0, MethodKind::GradientProjection));
     /// ```
-    pub fn run_of(&self, start: usize, method: &str) -> Option<&StudyRun> {
+    pub fn run_of(&self, start: usize, method: MethodKind) -> Option<&StudyRun> {
         self.runs
             .iter()
-            .find(|r| r.start == start && r.method == method)
-    }
-}
-
-/// The report's name for a class.
-///
-/// # Example
-/// ```
-/// use nullspace_runtime::Extremum;
-/// use nullspace_runtime::analysis::extremum_name;
-/// assert_eq!(extremum_name(Extremum::Maximum), "maximum");
-/// ```
-pub fn extremum_name(k: Extremum) -> &'static str {
-    match k {
-        Extremum::Maximum => "maximum",
-        Extremum::Minimum => "minimum",
-        Extremum::Saddle => "saddle",
-        Extremum::Degenerate => "degenerate",
-    }
-}
-
-/// The report's name for an outcome.
-///
-/// # Example
-/// ```
-/// use nullspace_runtime::analysis::{Outcome, outcome_name};
-/// assert_eq!(outcome_name(Outcome::AlgorithmicSingularity), "algorithmic_singularity");
-/// ```
-pub fn outcome_name(o: Outcome) -> &'static str {
-    match o {
-        Outcome::Completed => "completed",
-        Outcome::KinematicSingularity => "kinematic_singularity",
-        Outcome::AlgorithmicSingularity => "algorithmic_singularity",
-        Outcome::StepLimit => "step_limit",
-        Outcome::TimeLimit => "time_limit",
+            .find(|r| r.start == start && r.method.kind() == method)
     }
 }
 
@@ -405,7 +377,7 @@ impl fmt::Display for Study {
                 t[2],
                 c.h,
                 c.curvature,
-                extremum_name(c.kind),
+                c.kind,
                 if c.global_max { "global max" } else { "" }
             )?;
         }
@@ -423,7 +395,7 @@ impl fmt::Display for Study {
         for run in &self.runs {
             let t = &run.tracking;
             let closed = t.closed.map_or("-".to_string(), |b| b.to_string());
-            let range = if run.method == "extended_jacobian" {
+            let range = if run.method.kind() == MethodKind::ExtendedJacobian {
                 let w = &self.workspaces[run.start];
                 let covers = if w.covers(lo, hi) {
                     format!(" ⊇ [{lo}, {hi}]")
@@ -438,23 +410,20 @@ impl fmt::Display for Study {
                 f,
                 "{:>3}  {:<20} {:<24} {:>7.4} {:>7}  {range:>22}",
                 run.start,
-                run.method,
-                outcome_name(t.outcome),
+                run.method.kind().to_string(),
+                t.outcome.to_string(),
                 t.t_end,
                 closed
             )?;
         }
         if let Some(i) = self.two_stage_start()
-            && let Some(run) = self.run_of(i, "extended_jacobian")
+            && let Some(run) = self.run_of(i, MethodKind::ExtendedJacobian)
         {
             let t = &run.tracking;
             writeln!(
                 f,
                 "\nTwo-stage choice: start #{i} (H = {:.4}, the global maximum): {} at t = {:.4}, joint path closed: {:?}",
-                self.points[i].h,
-                outcome_name(t.outcome),
-                t.t_end,
-                t.closed
+                self.points[i].h, t.outcome, t.t_end, t.closed
             )?;
         }
         writeln!(

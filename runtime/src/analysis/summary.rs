@@ -2,8 +2,8 @@
 //! results database keeps (`Serialize` with the `serde` feature).
 
 use super::study::{Study, wrapped};
-use super::{Circle, Outcome};
-use crate::{Extremum, Joint, Task, Tolerances};
+use super::{MethodKind, Outcome, StudyOptions};
+use crate::{Extremum, Joint, Task};
 
 /// One critical point.
 ///
@@ -41,15 +41,15 @@ pub struct PointSummary {
 /// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
 /// let s = study.summary(None);
 /// assert_eq!(s.tracking.len(), 24);
-/// assert_eq!(s.tracking[1].method, "gradient_projection");
+/// assert_eq!(s.tracking[1].method, nullspace_runtime::analysis::MethodKind::GradientProjection);
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RunSummary {
     /// Index of the start.
     pub start: usize,
-    /// The method's name.
-    pub method: &'static str,
+    /// The method.
+    pub method: MethodKind,
     /// How it ended.
     pub outcome: Outcome,
     /// Task time reached.
@@ -79,15 +79,19 @@ pub struct DesignSummary {
     pub joints: Vec<Joint>,
 }
 
-/// Options and thresholds, so that a result can be traced and reproduced.
+/// What produced a record: the version, the design if known, and every option as it ran.
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::DhArm;
-/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+/// use nullspace_runtime::{DhArm, Tolerances};
+/// use nullspace_runtime::analysis::{Circle, Study, StudyOptions, TrackOptions};
 /// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
-/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
-/// let s = study.summary(None);
+/// let tolerances = Tolerances { kinematic: 1e-7, minor: 1e-9 };
+/// let circle = Circle { r: 0.5, c: 3.0 };
+/// let options = StudyOptions { map_grid: 16, map_kinematic: 1e-8, circle, track, tolerances, ..StudyOptions::paper(7.5) };
+/// let s = Study::run(&DhArm::paper(), &options).unwrap().summary(None);
+/// // What ran is recorded, not the defaults.
+/// assert_eq!(s.meta.options, options);
 /// assert_eq!(s.meta.crate_version, env!("CARGO_PKG_VERSION"));
 /// assert!(s.meta.design.is_none());
 /// ```
@@ -98,133 +102,8 @@ pub struct Meta {
     pub crate_version: &'static str,
     /// The design, if given.
     pub design: Option<DesignSummary>,
-    /// Circle (r, c) and target x0.
-    pub task: TaskSummary,
-    /// Grids, gains and error control.
-    pub options: OptionsSummary,
-    /// Singularity thresholds.
-    pub thresholds: ThresholdSummary,
-}
-
-/// The cyclic task and the target.
-///
-/// # Example
-/// ```
-/// use nullspace_runtime::DhArm;
-/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
-/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
-/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
-/// let s = study.summary(None);
-/// assert_eq!(s.meta.task.x0, [2.0, 0.0]);
-/// assert_eq!((s.meta.task.circle.r, s.meta.task.circle.c), (1.0, 3.0));
-/// ```
-#[derive(Clone, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
-pub struct TaskSummary {
-    /// The circle: radius r and centre (c, 0).
-    pub circle: Circle,
-    /// The target of stage 1.
-    pub x0: [f64; 2],
-}
-
-/// What the study was run with.
-///
-/// # Example
-/// ```
-/// use nullspace_runtime::DhArm;
-/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
-/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
-/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
-/// let s = study.summary(None);
-/// assert_eq!(s.meta.options.map_grid, 16);
-/// ```
-#[derive(Clone, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
-pub struct OptionsSummary {
-    /// Seed grid side.
-    pub torus_seed_grid: usize,
-    /// Map grid side.
-    pub map_grid: usize,
-    /// ZᵀBZ counts as zero below this, relatively.
-    pub classification_rel_tol: f64,
-    /// K of the extended Jacobian method.
-    pub extended_jacobian_gain: f64,
-    /// K and k of gradient projection.
-    pub gradient_projection: GainsSummary,
-    /// Error control of tracking.
-    pub track: TrackSummary,
-}
-
-/// Gradient projection's gains.
-///
-/// # Example
-/// ```
-/// use nullspace_runtime::DhArm;
-/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
-/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
-/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
-/// let s = study.summary(None);
-/// assert_eq!(s.meta.options.gradient_projection.k, 1.0);
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
-pub struct GainsSummary {
-    /// Task error gain K.
-    pub gain: f64,
-    /// Null-space gain k.
-    pub k: f64,
-}
-
-/// Error control of tracking.
-///
-/// # Example
-/// ```
-/// use nullspace_runtime::DhArm;
-/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
-/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
-/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
-/// let s = study.summary(None);
-/// assert_eq!(s.meta.options.track.rtol, 1e-6);
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
-pub struct TrackSummary {
-    /// Relative tolerance.
-    pub rtol: f64,
-    /// Absolute tolerance.
-    pub atol: f64,
-    /// Largest step.
-    pub max_step: f64,
-    /// Step limit.
-    pub max_steps: usize,
-}
-
-/// Thresholds on singular-value ratios and of the safe layer.
-///
-/// # Example
-/// ```
-/// use nullspace_runtime::DhArm;
-/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
-/// use nullspace_runtime::Tolerances;
-/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
-/// let tolerances = Tolerances { kinematic: 1e-7, minor: 1e-9 };
-/// let options = StudyOptions { map_grid: 16, map_kinematic: 1e-8, track, tolerances, ..StudyOptions::paper(7.5) };
-/// let s = Study::run(&DhArm::paper(), &options).unwrap().summary(None);
-/// // What ran is recorded, not the defaults.
-/// assert_eq!(s.meta.thresholds.safe_layer, tolerances);
-/// assert_eq!(s.meta.thresholds.map_kinematic_ratio, 1e-8);
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
-pub struct ThresholdSummary {
-    /// σ_min/σ_max(J) below which tracking stops at a kinematic singularity.
-    pub kinematic_sigma_ratio: f64,
-    /// σ_min/σ_max(J_e) below which tracking stops at an algorithmic singularity.
-    pub algorithmic_sigma_ratio: f64,
-    /// H/‖J‖^m below which a map cell counts as singular.
-    pub map_kinematic_ratio: f64,
-    /// The safe layer's tolerances.
-    pub safe_layer: Tolerances,
+    /// The options the study ran with: target, circle, grids, gains, error control and thresholds.
+    pub options: StudyOptions,
 }
 
 /// A study as a record.
@@ -270,7 +149,6 @@ impl Study {
     /// assert_eq!(s.meta.design.unwrap().joints.len(), 3);
     /// ```
     pub fn summary(&self, design: Option<(Task, Vec<Joint>)>) -> StudySummary {
-        let o = &self.options;
         StudySummary {
             critical_points: self
                 .points
@@ -288,7 +166,7 @@ impl Study {
                 .iter()
                 .map(|r| RunSummary {
                     start: r.start,
-                    method: r.method,
+                    method: r.method.kind(),
                     outcome: r.tracking.outcome,
                     t_end: r.tracking.t_end,
                     closed: r.tracking.closed,
@@ -300,32 +178,7 @@ impl Study {
             meta: Meta {
                 crate_version: env!("CARGO_PKG_VERSION"),
                 design: design.map(|(task, joints)| DesignSummary { task, joints }),
-                task: TaskSummary {
-                    circle: o.circle,
-                    x0: o.target,
-                },
-                options: OptionsSummary {
-                    torus_seed_grid: o.seed_grid,
-                    map_grid: self.map.grid,
-                    classification_rel_tol: o.classification_rel_tol,
-                    extended_jacobian_gain: o.extended_jacobian_gain,
-                    gradient_projection: GainsSummary {
-                        gain: o.gradient_projection.0,
-                        k: o.gradient_projection.1,
-                    },
-                    track: TrackSummary {
-                        rtol: o.track.rtol,
-                        atol: o.track.atol,
-                        max_step: o.track.max_step,
-                        max_steps: o.track.max_steps,
-                    },
-                },
-                thresholds: ThresholdSummary {
-                    kinematic_sigma_ratio: o.track.kinematic,
-                    algorithmic_sigma_ratio: o.track.algorithmic,
-                    map_kinematic_ratio: self.map.kinematic,
-                    safe_layer: o.tolerances,
-                },
+                options: self.options,
             },
         }
     }

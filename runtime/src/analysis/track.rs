@@ -66,6 +66,74 @@ pub enum Outcome {
     TimeLimit,
 }
 
+/// The report's name, as serde writes it (`completed`, `algorithmic_singularity`, …).
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Circle, Method, TrackOptions, track};
+/// let opts = TrackOptions { max_steps: 3, ..TrackOptions::default() };
+/// let run = track(&DhArm::paper(), &Circle { r: 1.0, c: 3.0 }, &Method::ExtendedJacobian { gain: 10.0 }, &[-1.52148, 1.95101, 1.35324].into(), &opts).unwrap();
+/// assert_eq!(run.outcome.to_string(), "step_limit");
+/// ```
+impl core::fmt::Display for Outcome {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.pad(match self {
+            Outcome::Completed => "completed",
+            Outcome::KinematicSingularity => "kinematic_singularity",
+            Outcome::AlgorithmicSingularity => "algorithmic_singularity",
+            Outcome::StepLimit => "step_limit",
+            Outcome::TimeLimit => "time_limit",
+        })
+    }
+}
+
+/// Which method a [`Method`] is, without its gains: what reports name.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::{Method, MethodKind};
+/// let m = Method::GradientProjection { gain: 10.0, k: 1.0 };
+/// assert_eq!((m.kind(), m.kind().to_string()), (MethodKind::GradientProjection, "gradient_projection".into()));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize),
+    serde(rename_all = "snake_case")
+)]
+pub enum MethodKind {
+    /// [`Method::ExtendedJacobian`].
+    ExtendedJacobian,
+    /// [`Method::GradientProjection`].
+    GradientProjection,
+}
+
+impl core::fmt::Display for MethodKind {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.pad(match self {
+            MethodKind::ExtendedJacobian => "extended_jacobian",
+            MethodKind::GradientProjection => "gradient_projection",
+        })
+    }
+}
+
+impl Method {
+    /// The method without its gains.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::analysis::{Method, MethodKind};
+    /// assert_eq!(Method::ExtendedJacobian { gain: 5.0 }.kind(), MethodKind::ExtendedJacobian);
+    /// ```
+    pub fn kind(&self) -> MethodKind {
+        match self {
+            Method::ExtendedJacobian { .. } => MethodKind::ExtendedJacobian,
+            Method::GradientProjection { .. } => MethodKind::GradientProjection,
+        }
+    }
+}
+
 /// Error control and stopping thresholds of [`track`].
 ///
 /// # Example
@@ -78,6 +146,7 @@ pub enum Outcome {
 /// assert_eq!(run.outcome, Outcome::StepLimit);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct TrackOptions {
     /// Relative tolerance of the local error.
     pub rtol: f64,

@@ -14,9 +14,12 @@ use crate::PlanarArm;
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::analysis::{InvertibleWorkspace, RadialStop};
-/// let w = InvertibleWorkspace { inner: (1.5, RadialStop::Algorithmic), outer: (7.5, RadialStop::End) };
-/// assert_eq!(w.inner.1, RadialStop::Algorithmic);
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{RadialStop, TrackOptions, invertible_workspace};
+/// let opts = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// // Start #2 of Section IV, a maximum whose extended-Jacobian run meets an algorithmic singularity.
+/// let w = invertible_workspace(&DhArm::paper(), &[-1.45614, 3.13946, -1.43265].into(), 7.5, &opts).unwrap();
+/// assert!(w.inner.1 == RadialStop::Algorithmic || w.outer.1 == RadialStop::Algorithmic);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum RadialStop {

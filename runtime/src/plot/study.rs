@@ -8,9 +8,7 @@ use super::{
     CurveSet, Marker, PlotError, TaskPath, TorusFigure, TrajectoryPanel, write_task_paths,
     write_trajectories,
 };
-use crate::analysis::{
-    Curve, Outcome, Study, Tracking, Trajectory, extremum_name, outcome_name, wrap,
-};
+use crate::analysis::{Curve, MethodKind, Outcome, Study, Tracking, Trajectory, wrap};
 use crate::{Extremum, PlanarArm};
 
 impl Study {
@@ -39,10 +37,10 @@ impl Study {
             &self.algorithmic,
             &self.options.circle,
         );
-        let runs: Vec<(usize, &str, &Tracking<3>)> = self
+        let runs: Vec<(usize, MethodKind, &Tracking<3>)> = self
             .runs
             .iter()
-            .map(|r| (r.start, r.method, &r.tracking))
+            .map(|r| (r.start, r.method.kind(), &r.tracking))
             .collect();
         let (blue, red, green, black): (RGBColor, RGBColor, RGBColor, RGBColor) = (
             RGBColor(31, 119, 180),
@@ -108,9 +106,9 @@ impl Study {
                 label: format!(
                     "#{i} {}",
                     if c.global_max {
-                        "global max"
+                        "global max".to_string()
                     } else {
-                        extremum_name(c.kind)
+                        c.kind.to_string()
                     }
                 ),
                 color: if c.kind == Extremum::Maximum {
@@ -169,16 +167,16 @@ impl Study {
         files.extend(fig3.write(dir, "fig3_sfs")?);
 
         // Fig. 4: joint trajectories of the extended Jacobian runs.
-        let ej: Vec<&(usize, &str, &Tracking<3>)> =
-            runs.iter().filter(|r| r.1 == "extended_jacobian").collect();
+        let ej: Vec<&(usize, MethodKind, &Tracking<3>)> = runs
+            .iter()
+            .filter(|r| r.1 == MethodKind::ExtendedJacobian)
+            .collect();
         let panels: Vec<TrajectoryPanel> = ej
             .iter()
             .map(|(i, _, r)| TrajectoryPanel {
                 title: format!(
                     "start #{i} ({}): {} at t = {:.3}",
-                    extremum_name(points[*i].kind),
-                    outcome_name(r.outcome),
-                    r.t_end
+                    points[*i].kind, r.outcome, r.t_end
                 ),
                 samples: r
                     .samples
