@@ -2,7 +2,6 @@
 //! grid) single-threaded and on every core, and extended-Jacobian tracking of Eq. 18.
 //!
 //! Run: `cargo bench --bench analysis`.
-#![allow(clippy::duplicated_attributes)] // repeated #[dh] (rust-clippy#13238)
 
 use std::hint::black_box;
 
@@ -13,9 +12,7 @@ use nullspace::analysis::{
 };
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 3.0)]
-#[dh(revolute, a = 2.5)]
-#[dh(revolute, a = 2.0)]
+#[joints(revolute { a: 3.0 }, revolute { a: 2.5 }, revolute { a: 2.0 })]
 struct Paper;
 
 fn maps(c: &mut Criterion) {

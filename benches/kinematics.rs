@@ -2,7 +2,6 @@
 //! the bundle (`evaluate`), single methods, and n `sin_cos` calls on black-boxed inputs.
 //!
 //! Run: `cargo bench --bench kinematics`; ratios: `python3 benches/report.py`.
-#![allow(clippy::duplicated_attributes)] // repeated #[dh] (rust-clippy#13238)
 
 use std::hint::black_box;
 
@@ -11,151 +10,173 @@ use nullspace::{DhArm, PlanarArm, SVector, ToDhArm};
 
 #[derive(PlanarArm)]
 #[arm(task = position)]
-#[dh(revolute, a = 3.00)]
-#[dh(revolute, a = 2.50)]
-#[dh(revolute, a = 2.00)]
+#[joints(revolute { a: 3.00 }, revolute { a: 2.50 }, revolute { a: 2.00 })]
 struct Position3;
 
 #[derive(PlanarArm)]
 #[arm(task = position)]
-#[dh(revolute, a = 1.00)]
-#[dh(revolute, a = 0.95)]
-#[dh(revolute, a = 0.90)]
-#[dh(revolute, a = 0.85)]
+#[joints(
+    revolute { a: 1.00 },
+    revolute { a: 0.95 },
+    revolute { a: 0.90 },
+    revolute { a: 0.85 },
+)]
 struct Position4;
 
 #[derive(PlanarArm)]
 #[arm(task = position)]
-#[dh(revolute, a = 1.00)]
-#[dh(revolute, a = 0.95)]
-#[dh(revolute, a = 0.90)]
-#[dh(revolute, a = 0.85)]
-#[dh(revolute, a = 0.80)]
-#[dh(revolute, a = 0.75)]
+#[joints(
+    revolute { a: 1.00 },
+    revolute { a: 0.95 },
+    revolute { a: 0.90 },
+    revolute { a: 0.85 },
+    revolute { a: 0.80 },
+    revolute { a: 0.75 },
+)]
 struct Position6;
 
 #[derive(PlanarArm)]
 #[arm(task = position)]
-#[dh(revolute, a = 1.00)]
-#[dh(revolute, a = 0.95)]
-#[dh(revolute, a = 0.90)]
-#[dh(revolute, a = 0.85)]
-#[dh(revolute, a = 0.80)]
-#[dh(revolute, a = 0.75)]
-#[dh(revolute, a = 0.70)]
+#[joints(
+    revolute { a: 1.00 },
+    revolute { a: 0.95 },
+    revolute { a: 0.90 },
+    revolute { a: 0.85 },
+    revolute { a: 0.80 },
+    revolute { a: 0.75 },
+    revolute { a: 0.70 },
+)]
 struct Position7;
 
 #[derive(PlanarArm)]
 #[arm(task = position)]
-#[dh(revolute, a = 1.00)]
-#[dh(revolute, a = 0.95)]
-#[dh(revolute, a = 0.90)]
-#[dh(revolute, a = 0.85)]
-#[dh(revolute, a = 0.80)]
-#[dh(revolute, a = 0.75)]
-#[dh(revolute, a = 0.70)]
-#[dh(revolute, a = 0.65)]
+#[joints(
+    revolute { a: 1.00 },
+    revolute { a: 0.95 },
+    revolute { a: 0.90 },
+    revolute { a: 0.85 },
+    revolute { a: 0.80 },
+    revolute { a: 0.75 },
+    revolute { a: 0.70 },
+    revolute { a: 0.65 },
+)]
 struct Position8;
 
 #[derive(PlanarArm)]
 #[arm(task = position)]
-#[dh(revolute, a = 1.00)]
-#[dh(revolute, a = 0.95)]
-#[dh(revolute, a = 0.90)]
-#[dh(revolute, a = 0.85)]
-#[dh(revolute, a = 0.80)]
-#[dh(revolute, a = 0.75)]
-#[dh(revolute, a = 0.70)]
-#[dh(revolute, a = 0.65)]
-#[dh(revolute, a = 0.60)]
-#[dh(revolute, a = 0.55)]
+#[joints(
+    revolute { a: 1.00 },
+    revolute { a: 0.95 },
+    revolute { a: 0.90 },
+    revolute { a: 0.85 },
+    revolute { a: 0.80 },
+    revolute { a: 0.75 },
+    revolute { a: 0.70 },
+    revolute { a: 0.65 },
+    revolute { a: 0.60 },
+    revolute { a: 0.55 },
+)]
 struct Position10;
 
 #[derive(PlanarArm)]
 #[arm(task = position)]
-#[dh(revolute, a = 1.00)]
-#[dh(revolute, a = 0.95)]
-#[dh(revolute, a = 0.90)]
-#[dh(revolute, a = 0.85)]
-#[dh(revolute, a = 0.80)]
-#[dh(revolute, a = 0.75)]
-#[dh(revolute, a = 0.70)]
-#[dh(revolute, a = 0.65)]
-#[dh(revolute, a = 0.60)]
-#[dh(revolute, a = 0.55)]
-#[dh(revolute, a = 0.50)]
-#[dh(revolute, a = 0.45)]
+#[joints(
+    revolute { a: 1.00 },
+    revolute { a: 0.95 },
+    revolute { a: 0.90 },
+    revolute { a: 0.85 },
+    revolute { a: 0.80 },
+    revolute { a: 0.75 },
+    revolute { a: 0.70 },
+    revolute { a: 0.65 },
+    revolute { a: 0.60 },
+    revolute { a: 0.55 },
+    revolute { a: 0.50 },
+    revolute { a: 0.45 },
+)]
 struct Position12;
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = 1.00)]
-#[dh(revolute, a = 0.95)]
-#[dh(revolute, a = 0.90)]
-#[dh(revolute, a = 0.85)]
+#[joints(
+    revolute { a: 1.00 },
+    revolute { a: 0.95 },
+    revolute { a: 0.90 },
+    revolute { a: 0.85 },
+)]
 struct Pose4;
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = 1.00)]
-#[dh(revolute, a = 0.95)]
-#[dh(revolute, a = 0.90)]
-#[dh(revolute, a = 0.85)]
-#[dh(revolute, a = 0.80)]
-#[dh(revolute, a = 0.75)]
+#[joints(
+    revolute { a: 1.00 },
+    revolute { a: 0.95 },
+    revolute { a: 0.90 },
+    revolute { a: 0.85 },
+    revolute { a: 0.80 },
+    revolute { a: 0.75 },
+)]
 struct Pose6;
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = 1.00)]
-#[dh(revolute, a = 0.95)]
-#[dh(revolute, a = 0.90)]
-#[dh(revolute, a = 0.85)]
-#[dh(revolute, a = 0.80)]
-#[dh(revolute, a = 0.75)]
-#[dh(revolute, a = 0.70)]
+#[joints(
+    revolute { a: 1.00 },
+    revolute { a: 0.95 },
+    revolute { a: 0.90 },
+    revolute { a: 0.85 },
+    revolute { a: 0.80 },
+    revolute { a: 0.75 },
+    revolute { a: 0.70 },
+)]
 struct Pose7;
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = 1.00)]
-#[dh(revolute, a = 0.95)]
-#[dh(revolute, a = 0.90)]
-#[dh(revolute, a = 0.85)]
-#[dh(revolute, a = 0.80)]
-#[dh(revolute, a = 0.75)]
-#[dh(revolute, a = 0.70)]
-#[dh(revolute, a = 0.65)]
+#[joints(
+    revolute { a: 1.00 },
+    revolute { a: 0.95 },
+    revolute { a: 0.90 },
+    revolute { a: 0.85 },
+    revolute { a: 0.80 },
+    revolute { a: 0.75 },
+    revolute { a: 0.70 },
+    revolute { a: 0.65 },
+)]
 struct Pose8;
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = 1.00)]
-#[dh(revolute, a = 0.95)]
-#[dh(revolute, a = 0.90)]
-#[dh(revolute, a = 0.85)]
-#[dh(revolute, a = 0.80)]
-#[dh(revolute, a = 0.75)]
-#[dh(revolute, a = 0.70)]
-#[dh(revolute, a = 0.65)]
-#[dh(revolute, a = 0.60)]
-#[dh(revolute, a = 0.55)]
+#[joints(
+    revolute { a: 1.00 },
+    revolute { a: 0.95 },
+    revolute { a: 0.90 },
+    revolute { a: 0.85 },
+    revolute { a: 0.80 },
+    revolute { a: 0.75 },
+    revolute { a: 0.70 },
+    revolute { a: 0.65 },
+    revolute { a: 0.60 },
+    revolute { a: 0.55 },
+)]
 struct Pose10;
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = 1.00)]
-#[dh(revolute, a = 0.95)]
-#[dh(revolute, a = 0.90)]
-#[dh(revolute, a = 0.85)]
-#[dh(revolute, a = 0.80)]
-#[dh(revolute, a = 0.75)]
-#[dh(revolute, a = 0.70)]
-#[dh(revolute, a = 0.65)]
-#[dh(revolute, a = 0.60)]
-#[dh(revolute, a = 0.55)]
-#[dh(revolute, a = 0.50)]
-#[dh(revolute, a = 0.45)]
+#[joints(
+    revolute { a: 1.00 },
+    revolute { a: 0.95 },
+    revolute { a: 0.90 },
+    revolute { a: 0.85 },
+    revolute { a: 0.80 },
+    revolute { a: 0.75 },
+    revolute { a: 0.70 },
+    revolute { a: 0.65 },
+    revolute { a: 0.60 },
+    revolute { a: 0.55 },
+    revolute { a: 0.50 },
+    revolute { a: 0.45 },
+)]
 struct Pose12;
 
 /// A configuration away from singularities.

@@ -2,16 +2,13 @@
 //! next to the num-dual reference's, at one configuration.
 //!
 //! Run: `cargo run --release --example derive`
-#![allow(clippy::duplicated_attributes)] // repeated #[dh] (rust-clippy#13238)
 
 use nullspace::{PlanarArm, SVector, ToDhArm, compare_with_reference};
 
 /// Section IV of the paper: a = (3, 2.5, l3), position task.
 #[derive(PlanarArm)]
 #[arm(task = position)]
-#[dh(revolute, a = 3.0)]
-#[dh(revolute, a = 2.5)]
-#[dh(revolute, a = l3)]
+#[joints(revolute { a: 3.0 }, revolute { a: 2.5 }, revolute { a: l3 })]
 struct PaperArm {
     l3: f64,
 }

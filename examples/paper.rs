@@ -6,7 +6,6 @@
 //! the θ2–θ3 maps (SFS, MCL, inflection curves, algorithmic singular points) and figures.
 //!
 //! Run: `cargo run --release --example paper [-- --json PATH] [--out DIR]`
-#![allow(clippy::duplicated_attributes)] // repeated #[dh] (rust-clippy#13238)
 
 use std::time::Instant;
 
@@ -16,9 +15,7 @@ use nullspace::{PlanarArm, ToDhArm};
 /// The arm of Section IV: l1 = 3, l2 = 2.5, l3 = 2, position task.
 #[derive(PlanarArm)]
 #[arm(task = position)]
-#[dh(revolute, a = 3.0)]
-#[dh(revolute, a = 2.5)]
-#[dh(revolute, a = 2.0)]
+#[joints(revolute { a: 3.0 }, revolute { a: 2.5 }, revolute { a: 2.0 })]
 struct PaperArm;
 
 fn main() {

@@ -3,7 +3,6 @@
 //! every quantity at 1,000 random configurations away from singular sets.
 
 // Repeated #[dh(revolute, ...)] trips a false positive of clippy (rust-clippy#13238).
-#![allow(clippy::duplicated_attributes)]
 
 use nullspace::{Discrepancy, PlanarArm, SVector, ToDhArm, compare_with_reference, minors};
 use proptest::prelude::*;
@@ -13,16 +12,16 @@ use proptest::test_runner::TestRunner;
 const CONFIGS: usize = 1000;
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 3.0)]
-#[dh(revolute, a = 2.5)]
-#[dh(revolute, a = 2.0)]
+#[joints(revolute { a: 3.0 }, revolute { a: 2.5 }, revolute { a: 2.0 })]
 struct Paper;
 
 #[derive(PlanarArm)]
 #[arm(task = position)]
-#[dh(revolute, a = l1)]
-#[dh(revolute, a = l2, theta = t2)]
-#[dh(revolute, a = l3, theta = -0.4)]
+#[joints(
+    revolute { a: l1 },
+    revolute { a: l2, theta: t2 },
+    revolute { a: l3, theta: -0.4 },
+)]
 struct PaperFields {
     l1: f64,
     l2: f64,
@@ -31,114 +30,136 @@ struct PaperFields {
 }
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1.0)]
-#[dh(prismatic, a = 0.8, theta = 0.5)]
-#[dh(revolute, a = 0.9)]
+#[joints(revolute { a: 1.0 }, prismatic { a: 0.8, theta: 0.5 }, revolute { a: 0.9 })]
 struct Rpr;
 
 #[derive(PlanarArm)]
-#[dh(prismatic, a = base, theta = 0.3)]
-#[dh(revolute, a = 1.5, theta = 0.2)]
-#[dh(revolute, a = 1)]
+#[joints(
+    prismatic { a: base, theta: 0.3 },
+    revolute { a: 1.5, theta: 0.2 },
+    revolute { a: 1 },
+)]
 struct Prr {
     base: f64,
 }
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 0.9)]
-#[dh(revolute, a = 0.7)]
-#[dh(revolute, a = 0.5)]
+#[joints(
+    revolute { a: 1.0 },
+    revolute { a: 0.9 },
+    revolute { a: 0.7 },
+    revolute { a: 0.5 },
+)]
 struct R4;
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = 1.2)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 0.8)]
-#[dh(revolute, a = 0.5)]
+#[joints(
+    revolute { a: 1.2 },
+    revolute { a: 1.0 },
+    revolute { a: 0.8 },
+    revolute { a: 0.5 },
+)]
 struct Pose4;
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 0.8, theta = -0.3)]
-#[dh(prismatic, a = ext, theta = 0.1)]
-#[dh(revolute, a = 0.6)]
+#[joints(
+    revolute { a: 1.0 },
+    revolute { a: 0.8, theta: -0.3 },
+    prismatic { a: ext, theta: 0.1 },
+    revolute { a: 0.6 },
+)]
 struct Rrpr {
     ext: f64,
 }
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = 1.0)]
-#[dh(prismatic, a = 0.5, theta = 0.3)]
-#[dh(revolute, a = 0.8)]
-#[dh(revolute, a = 0.4)]
+#[joints(
+    revolute { a: 1.0 },
+    prismatic { a: 0.5, theta: 0.3 },
+    revolute { a: 0.8 },
+    revolute { a: 0.4 },
+)]
 struct PosePrismatic4;
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
+#[joints(
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+)]
 struct R5;
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = 1.1)]
-#[dh(revolute, a = 0.9, theta = t)]
-#[dh(revolute, a = 0.8)]
-#[dh(revolute, a = 0.6)]
-#[dh(revolute, a = 0.3)]
+#[joints(
+    revolute { a: 1.1 },
+    revolute { a: 0.9, theta: t },
+    revolute { a: 0.8 },
+    revolute { a: 0.6 },
+    revolute { a: 0.3 },
+)]
 struct Pose5 {
     t: f64,
 }
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1.0)]
-#[dh(prismatic, a = 0.4, theta = 1.0)]
-#[dh(revolute, a = 0.7)]
-#[dh(prismatic, a = 0.3, theta = -0.5)]
-#[dh(revolute, a = 0.5)]
+#[joints(
+    revolute { a: 1.0 },
+    prismatic { a: 0.4, theta: 1.0 },
+    revolute { a: 0.7 },
+    prismatic { a: 0.3, theta: -0.5 },
+    revolute { a: 0.5 },
+)]
 struct Mixed5;
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 0.9)]
-#[dh(revolute, a = 0.8)]
-#[dh(revolute, a = 0.7)]
-#[dh(revolute, a = 0.6)]
-#[dh(revolute, a = 0.5)]
+#[joints(
+    revolute { a: 1.0 },
+    revolute { a: 0.9 },
+    revolute { a: 0.8 },
+    revolute { a: 0.7 },
+    revolute { a: 0.6 },
+    revolute { a: 0.5 },
+)]
 struct R6;
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 0.9)]
-#[dh(revolute, a = 0.8)]
-#[dh(revolute, a = 0.7)]
-#[dh(revolute, a = 0.6)]
-#[dh(revolute, a = 0.5)]
+#[joints(
+    revolute { a: 1.0 },
+    revolute { a: 0.9 },
+    revolute { a: 0.8 },
+    revolute { a: 0.7 },
+    revolute { a: 0.6 },
+    revolute { a: 0.5 },
+)]
 struct Pose6;
 
 #[derive(PlanarArm)]
-#[dh(prismatic, a = 0.5)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 0.9)]
-#[dh(revolute, a = 0.8)]
-#[dh(revolute, a = 0.7)]
-#[dh(revolute, a = 0.6)]
+#[joints(
+    prismatic { a: 0.5 },
+    revolute { a: 1.0 },
+    revolute { a: 0.9 },
+    revolute { a: 0.8 },
+    revolute { a: 0.7 },
+    revolute { a: 0.6 },
+)]
 struct Prrrrr;
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = a1)]
-#[dh(prismatic, a = a2, theta = 0.7)]
-#[dh(revolute, a = a3)]
-#[dh(revolute, a = 0.7, theta = t4)]
-#[dh(revolute, a = 0.6)]
-#[dh(revolute, a = 0.2)]
+#[joints(
+    revolute { a: a1 },
+    prismatic { a: a2, theta: 0.7 },
+    revolute { a: a3 },
+    revolute { a: 0.7, theta: t4 },
+    revolute { a: 0.6 },
+    revolute { a: 0.2 },
+)]
 struct PoseFields6 {
     a1: f64,
     a2: f64,
@@ -147,112 +168,130 @@ struct PoseFields6 {
 }
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1)]
-#[dh(revolute, a = 1)]
-#[dh(revolute, a = 1)]
-#[dh(revolute, a = 1)]
-#[dh(revolute, a = 1)]
-#[dh(revolute, a = 1)]
-#[dh(revolute, a = 1)]
+#[joints(
+    revolute { a: 1 },
+    revolute { a: 1 },
+    revolute { a: 1 },
+    revolute { a: 1 },
+    revolute { a: 1 },
+    revolute { a: 1 },
+    revolute { a: 1 },
+)]
 struct R7;
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 0.9)]
-#[dh(prismatic, a = 0.4, theta = -0.6)]
-#[dh(revolute, a = 0.8)]
-#[dh(revolute, a = 0.7)]
-#[dh(prismatic, a = 0.3, theta = 0.9)]
-#[dh(revolute, a = 0.5)]
+#[joints(
+    revolute { a: 1.0 },
+    revolute { a: 0.9 },
+    prismatic { a: 0.4, theta: -0.6 },
+    revolute { a: 0.8 },
+    revolute { a: 0.7 },
+    prismatic { a: 0.3, theta: 0.9 },
+    revolute { a: 0.5 },
+)]
 struct PoseMixed7;
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 0.95)]
-#[dh(revolute, a = 0.9)]
-#[dh(revolute, a = 0.85)]
-#[dh(revolute, a = 0.8)]
-#[dh(revolute, a = 0.75)]
-#[dh(revolute, a = 0.7)]
-#[dh(revolute, a = 0.65)]
+#[joints(
+    revolute { a: 1.0 },
+    revolute { a: 0.95 },
+    revolute { a: 0.9 },
+    revolute { a: 0.85 },
+    revolute { a: 0.8 },
+    revolute { a: 0.75 },
+    revolute { a: 0.7 },
+    revolute { a: 0.65 },
+)]
 struct R8;
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 0.95)]
-#[dh(revolute, a = 0.9)]
-#[dh(revolute, a = 0.85)]
-#[dh(revolute, a = 0.8)]
-#[dh(revolute, a = 0.75)]
-#[dh(revolute, a = 0.7)]
-#[dh(revolute, a = 0.65)]
+#[joints(
+    revolute { a: 1.0 },
+    revolute { a: 0.95 },
+    revolute { a: 0.9 },
+    revolute { a: 0.85 },
+    revolute { a: 0.8 },
+    revolute { a: 0.75 },
+    revolute { a: 0.7 },
+    revolute { a: 0.65 },
+)]
 struct Pose8;
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 0.9)]
-#[dh(revolute, a = 0.8)]
-#[dh(revolute, a = 0.7)]
-#[dh(revolute, a = 0.6)]
-#[dh(revolute, a = 0.5)]
-#[dh(revolute, a = 0.4)]
-#[dh(revolute, a = 0.3)]
-#[dh(revolute, a = 0.2)]
+#[joints(
+    revolute { a: 1.0 },
+    revolute { a: 0.9 },
+    revolute { a: 0.8 },
+    revolute { a: 0.7 },
+    revolute { a: 0.6 },
+    revolute { a: 0.5 },
+    revolute { a: 0.4 },
+    revolute { a: 0.3 },
+    revolute { a: 0.2 },
+)]
 struct R9;
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 0.9)]
-#[dh(revolute, a = 0.8)]
-#[dh(revolute, a = 0.7)]
-#[dh(revolute, a = 0.6)]
-#[dh(revolute, a = 0.5)]
-#[dh(revolute, a = 0.4)]
-#[dh(revolute, a = 0.3)]
-#[dh(revolute, a = 0.2)]
+#[joints(
+    revolute { a: 1.0 },
+    revolute { a: 0.9 },
+    revolute { a: 0.8 },
+    revolute { a: 0.7 },
+    revolute { a: 0.6 },
+    revolute { a: 0.5 },
+    revolute { a: 0.4 },
+    revolute { a: 0.3 },
+    revolute { a: 0.2 },
+)]
 struct Pose9;
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1)]
-#[dh(revolute, a = 1)]
-#[dh(revolute, a = 1)]
-#[dh(revolute, a = 1)]
-#[dh(revolute, a = 1)]
-#[dh(revolute, a = 1)]
-#[dh(revolute, a = 1)]
-#[dh(revolute, a = 1)]
-#[dh(revolute, a = 1)]
-#[dh(revolute, a = 1)]
+#[joints(
+    revolute { a: 1 },
+    revolute { a: 1 },
+    revolute { a: 1 },
+    revolute { a: 1 },
+    revolute { a: 1 },
+    revolute { a: 1 },
+    revolute { a: 1 },
+    revolute { a: 1 },
+    revolute { a: 1 },
+    revolute { a: 1 },
+)]
 struct R10;
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 0.9)]
-#[dh(revolute, a = 0.8)]
-#[dh(revolute, a = 0.7)]
-#[dh(revolute, a = 0.6)]
-#[dh(revolute, a = 0.5)]
-#[dh(revolute, a = 0.4)]
-#[dh(revolute, a = 0.3)]
-#[dh(revolute, a = 0.2)]
-#[dh(revolute, a = 0.1)]
+#[joints(
+    revolute { a: 1.0 },
+    revolute { a: 0.9 },
+    revolute { a: 0.8 },
+    revolute { a: 0.7 },
+    revolute { a: 0.6 },
+    revolute { a: 0.5 },
+    revolute { a: 0.4 },
+    revolute { a: 0.3 },
+    revolute { a: 0.2 },
+    revolute { a: 0.1 },
+)]
 struct Pose10;
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = a1)]
-#[dh(prismatic, a = 0.5, theta = 0.4)]
-#[dh(revolute, a = a3, theta = t3)]
-#[dh(revolute, a = 0.7)]
-#[dh(prismatic, a = 0.3, theta = -1.2)]
-#[dh(revolute, a = 0.6)]
-#[dh(revolute, a = a7)]
-#[dh(revolute, a = 0.4)]
-#[dh(prismatic, a = 0.2, theta = 0.8)]
-#[dh(revolute, a = 0.3)]
+#[joints(
+    revolute { a: a1 },
+    prismatic { a: 0.5, theta: 0.4 },
+    revolute { a: a3, theta: t3 },
+    revolute { a: 0.7 },
+    prismatic { a: 0.3, theta: -1.2 },
+    revolute { a: 0.6 },
+    revolute { a: a7 },
+    revolute { a: 0.4 },
+    prismatic { a: 0.2, theta: 0.8 },
+    revolute { a: 0.3 },
+)]
 struct Mixed10 {
     a1: f64,
     a3: f64,
@@ -262,10 +301,12 @@ struct Mixed10 {
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = 2.0)]
-#[dh(revolute, a = 1.0, theta = 1.5707963267948966)]
-#[dh(revolute, a = 0.5)]
-#[dh(revolute, a = 0.0)]
+#[joints(
+    revolute { a: 2.0 },
+    revolute { a: 1.0, theta: 1.5707963267948966 },
+    revolute { a: 0.5 },
+    revolute { a: 0.0 },
+)]
 struct PoseZeroLink;
 
 /// Random configurations away from singular sets: H/‖J‖^m and |det J_m|/‖J_m‖^m
@@ -303,7 +344,10 @@ where
         worst = worst.max(compare_with_reference(arm, &q).unwrap());
     }
     let ok = worst.fields().iter().all(|&(field, v)| {
-        let tol = if matches!(field, "manipulability_hessian" | "y" | "adjugate_curvature") {
+        let tol = if matches!(
+            field,
+            "manipulability_hessian" | "constraint_jacobian" | "adjugate_reduced_hessian"
+        ) {
             1e-9
         } else {
             1e-10

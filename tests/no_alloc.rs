@@ -1,6 +1,5 @@
 //! The generated bundle and one step of the extended Jacobian method allocate nothing:
 //! a global allocator counts every allocation made while they run.
-#![allow(clippy::duplicated_attributes)] // repeated #[dh] (rust-clippy#13238)
 
 use assert_no_alloc::{AllocDisabler, assert_no_alloc, reset_violation_count, violation_count};
 use nullspace::analysis::extended_jacobian_velocity;
@@ -11,11 +10,13 @@ static ALLOCATOR: AllocDisabler = AllocDisabler;
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = l2)]
-#[dh(prismatic, a = 0.5, theta = 0.3)]
-#[dh(revolute, a = 0.8)]
-#[dh(revolute, a = 0.4)]
+#[joints(
+    revolute { a: 1.0 },
+    revolute { a: l2 },
+    prismatic { a: 0.5, theta: 0.3 },
+    revolute { a: 0.8 },
+    revolute { a: 0.4 },
+)]
 struct Arm {
     l2: f64,
 }

@@ -1,15 +1,12 @@
 //! Section IV of the paper, checked by independent means: critical points against
 //! f(θ) = x and g = 0 and against d²H/dl² measured along the traced manifold; tracking
 //! against its own invariants; every outcome class; typed errors for bad inputs.
-#![allow(clippy::duplicated_attributes)] // repeated #[dh] (rust-clippy#13238)
 
 use nullspace::analysis::*;
 use nullspace::{Extremum, NullBasis, Optimality, PlanarArm, SVector, Tolerances};
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 3.0)]
-#[dh(revolute, a = 2.5)]
-#[dh(revolute, a = 2.0)]
+#[joints(revolute { a: 3.0 }, revolute { a: 2.5 }, revolute { a: 2.0 })]
 struct Paper;
 
 fn paper_points() -> (Vec<Manifold<3>>, Vec<CriticalPoint<3>>) {
@@ -257,9 +254,9 @@ fn maps_and_algorithmic_singular_points() {
         // on the MCL and on an inflection curve, to Newton accuracy: Eq. 14 holds there
         let o = Optimality::new(&Paper.evaluate(&slice.at(a, b)), NullBasis::Unit);
         assert!(
-            o.g[0].abs() < 1e-8 && o.curvature[(0, 0)].abs() < 1e-8,
+            o.g[0].abs() < 1e-8 && o.reduced_hessian[(0, 0)].abs() < 1e-8,
             "{:?}",
-            (o.g, o.curvature)
+            (o.g, o.reduced_hessian)
         );
         assert!(o.eq14()[(0, 0)].abs() < 1e-7);
     }

@@ -4,7 +4,6 @@
 //! typed error, and never panics.
 //!
 //! Cases: 3000 by default; set NULLSPACE_LONG_TESTS=1 for 100,000.
-#![allow(clippy::duplicated_attributes)] // repeated #[dh] (rust-clippy#13238)
 
 use std::f64::consts::PI;
 
@@ -13,10 +12,12 @@ use nullspace::{EvalError, NullBasis, PlanarArm, SVector, SafeArm, ToDhArm, Tole
 use proptest::prelude::*;
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = a1)]
-#[dh(revolute, a = a2, theta = t2)]
-#[dh(prismatic, a = a3, theta = t3)]
-#[dh(revolute, a = a4)]
+#[joints(
+    revolute { a: a1 },
+    revolute { a: a2, theta: t2 },
+    prismatic { a: a3, theta: t3 },
+    revolute { a: a4 },
+)]
 struct Rrpr {
     a1: f64,
     a2: f64,
@@ -28,10 +29,7 @@ struct Rrpr {
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = a1)]
-#[dh(revolute, a = a2)]
-#[dh(revolute, a = a3)]
-#[dh(revolute, a = a4)]
+#[joints(revolute { a: a1 }, revolute { a: a2 }, revolute { a: a3 }, revolute { a: a4 })]
 struct Pose4 {
     a1: f64,
     a2: f64,
@@ -40,9 +38,7 @@ struct Pose4 {
 }
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1.0)]
-#[dh(prismatic, a = 0.8, theta = 0.3)]
-#[dh(revolute, a = 0.6)]
+#[joints(revolute { a: 1.0 }, prismatic { a: 0.8, theta: 0.3 }, revolute { a: 0.6 })]
 struct Rpr;
 
 fn cases() -> u32 {
@@ -137,7 +133,7 @@ fn check_safe<const N: usize, const M: usize, const R: usize>(
             Ok(o) => {
                 prop_assert!(input_finite);
                 prop_assert!(all_finite(
-                    o.curvature
+                    o.reduced_hessian
                         .iter()
                         .chain(o.y.iter())
                         .chain(o.g.iter())

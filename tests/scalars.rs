@@ -4,7 +4,6 @@
 //! derivatives with respect to joint angles against the generated ∇H.
 
 // Repeated #[dh(revolute, ...)] trips a false positive of clippy (rust-clippy#13238).
-#![allow(clippy::duplicated_attributes)]
 
 use nullspace::nalgebra::{Const, U1};
 use nullspace::num_dual::{Dual64, DualSVec64};
@@ -13,9 +12,7 @@ use proptest::prelude::*;
 
 /// The paper's arm with its link lengths as parameters, in any scalar.
 #[derive(PlanarArm, Clone, Copy, Debug)]
-#[dh(revolute, a = l1)]
-#[dh(revolute, a = l2)]
-#[dh(revolute, a = l3)]
+#[joints(revolute { a: l1 }, revolute { a: l2 }, revolute { a: l3 })]
 struct Arm<T> {
     l1: T,
     l2: T,
@@ -25,11 +22,13 @@ struct Arm<T> {
 /// A pose arm with a prismatic joint and an angle parameter.
 #[derive(PlanarArm, Clone, Copy, Debug)]
 #[arm(task = pose)]
-#[dh(revolute, a = l1)]
-#[dh(prismatic, a = 0.6, theta = phi)]
-#[dh(revolute, a = 0.9)]
-#[dh(revolute, a = l4)]
-#[dh(revolute, a = 0.4)]
+#[joints(
+    revolute { a: l1 },
+    prismatic { a: 0.6, theta: phi },
+    revolute { a: 0.9 },
+    revolute { a: l4 },
+    revolute { a: 0.4 },
+)]
 struct PoseArm<T> {
     l1: T,
     phi: T,
@@ -54,7 +53,7 @@ fn design_outputs<T: Real>(arm: &Arm<T>, q: &SVector<T, 3>) -> [T; 6] {
     let h = arm.manipulability(q);
     let grad = arm.manipulability_gradient(q);
     let (g, _) = arm.optimality_constraint(q);
-    let c = arm.adjugate_curvature(q);
+    let c = arm.adjugate_reduced_hessian(q);
     [h, grad[0], grad[1], grad[2], g[0], c[(0, 0)]]
 }
 
@@ -156,7 +155,7 @@ fn pose_arm_parameter_derivatives_match_central_differences() {
     let q = SVector::from([0.4, 0.7, -0.9, 1.1, 0.6]);
     let outputs = |a: &PoseArm<Dual64>| {
         let qd = lift::<Dual64, 5>(&q);
-        let c = a.adjugate_curvature(&qd);
+        let c = a.adjugate_reduced_hessian(&qd);
         [a.manipulability(&qd), c.trace(), c.determinant()]
     };
     let base = [0.8, 0.3, 1.3];

@@ -17,7 +17,7 @@
 use std::collections::BTreeMap;
 use std::ops::Range;
 
-use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, MAX_JOINTS, Task, Value};
+use nullspace_codegen::spec::{ArmSpec, DhError, JointKind, JointSpec, MAX_JOINTS, Task, Value};
 use serde::Deserialize;
 use toml::Spanned;
 
@@ -172,11 +172,8 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
     let task_span = raw.task.as_ref().map_or(0..0, |t| t.span());
 
     let mut params: Vec<String> = Vec::new();
-    let mut value = |v: &Spanned<RawValue>, what: &str| -> Result<Value, DescriptionError> {
+    let mut value = |v: &Spanned<RawValue>| -> Result<Value, DescriptionError> {
         match v.get_ref() {
-            RawValue::Number(x) if !x.is_finite() => {
-                Err(at(v.span(), format!("{what} must be finite, not {x}")))
-            }
             RawValue::Number(x) => Ok(Value::Const(*x)),
             RawValue::Name(name) => {
                 if syn::parse_str::<syn::Ident>(name).is_err() {
@@ -208,44 +205,31 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
                 ));
             }
         };
-        let a = value(&j.a, "link length `a`")?;
+        let a = value(&j.a)?;
         let theta = match &j.theta {
-            Some(t) => value(t, "angle `theta`")?,
+            Some(t) => value(t)?,
             None => Value::Const(0.0),
         };
         joints.push(JointSpec { kind, a, theta });
     }
-    let n = raw.joint.len();
-    let m = task.dim();
-    if n <= m {
-        return Err(at(
-            task_span,
-            format!(
-                "a {} task has {m} coordinates, so the arm needs at least {} joints to be redundant: found {n} [[joint]] table{}",
-                if task == Task::Position {
-                    "position"
-                } else {
-                    "pose"
-                },
-                m + 1,
-                if n == 1 { "" } else { "s" }
-            ),
-        ));
-    }
-    if n > MAX_JOINTS {
-        return Err(at(
-            raw.joint[MAX_JOINTS].span(),
-            format!(
-                "at most {MAX_JOINTS} joints are supported (found {n}): the generated code grows like n³"
-            ),
-        ));
-    }
-
-    if task == Task::Pose && joints.iter().all(|j| j.kind == JointKind::Prismatic) {
-        return Err(at(
-            task_span,
-            "a pose task needs at least one revolute joint: with prismatic joints only, the orientation never changes".into(),
-        ));
+    // The shared rules (nullspace_core::check), each error placed on what it names.
+    if let Err(e) = nullspace_core::validate(task, &joints) {
+        let joint_span = |k: usize| raw.joint[k].span();
+        let span = match &e {
+            DhError::TooManyJoints { .. } => joint_span(MAX_JOINTS),
+            DhError::NonFiniteLength { joint, .. } => raw.joint[*joint].get_ref().a.span(),
+            DhError::NonFiniteAngle { joint, .. } => raw.joint[*joint]
+                .get_ref()
+                .theta
+                .as_ref()
+                .map_or(joint_span(*joint), |t| t.span()),
+            _ => task_span,
+        };
+        let hint = match e {
+            DhError::NoJoints | DhError::NotRedundant { .. } => " ([[joint]] tables, base to tip)",
+            _ => "",
+        };
+        return Err(at(span, format!("{e}{hint}")));
     }
 
     let mut values = vec![None; params.len()];
@@ -321,14 +305,6 @@ impl Description {
             Value::Const(c) => c,
             Value::Param(k) => values[k as usize],
         };
-        self.spec
-            .joints
-            .iter()
-            .map(|j| nullspace_runtime::Joint {
-                kind: crate::interpreted::runtime_kind(j.kind),
-                a: v(j.a),
-                theta: v(j.theta),
-            })
-            .collect()
+        self.spec.joints.iter().map(|j| j.map(v)).collect()
     }
 }

@@ -2,9 +2,9 @@
 //! model: the very expressions `#[derive(PlanarArm)]` emits, without compiling them.
 
 use nullspace_codegen::model::Model;
-use nullspace_codegen::spec::{ArmSpec, JointKind as SpecKind};
+use nullspace_codegen::spec::ArmSpec;
 use nullspace_codegen::sym::Id;
-use nullspace_runtime::{Evaluation, JointKind, PlanarArm, SMatrix, SVector};
+use nullspace_runtime::{Evaluation, JointKind, PlanarArm, Quantity, SMatrix, SVector};
 
 /// The model of a spec with its parameter values, as a [`PlanarArm`].
 ///
@@ -22,56 +22,13 @@ pub struct Interpreted<const N: usize, const M: usize, const R: usize> {
     model: Model,
     params: Vec<f64>,
     kinds: [JointKind; N],
-    plans: Plans,
-}
-
-/// For each method, the nodes its outputs depend on: a call evaluates only those
-/// (J alone needs a small part of a graph that also holds ∇²H and ZᵀBZ).
-struct Plans {
-    position: Vec<Id>,
-    jacobian: Vec<Id>,
-    task_hessians: Vec<Id>,
-    det_jjt: Vec<Id>,
-    manipulability: Vec<Id>,
-    gradient: Vec<Id>,
-    hessian: Vec<Id>,
-    null_basis: Vec<Id>,
-    adjugate: Vec<Id>,
-    constraint: Vec<Id>,
-    curvature: Vec<Id>,
-    evaluate: Vec<Id>,
-}
-
-impl Plans {
-    fn new(m: &Model) -> Self {
-        let flat = |x: &[Vec<Id>]| x.iter().flatten().copied().collect::<Vec<Id>>();
-        let hessians: Vec<Id> = m.task_hessians.iter().flat_map(|h| flat(h)).collect();
-        let plan = |roots: &[Id]| m.graph.plan(roots);
-        let bundle: Vec<Id> = [
-            m.position.clone(),
-            flat(&m.jacobian),
-            hessians.clone(),
-            vec![m.det_jjt, m.manipulability],
-            m.gradient.clone(),
-            flat(&m.hessian),
-            flat(&m.null_basis),
-        ]
-        .concat();
-        Self {
-            position: plan(&m.position),
-            jacobian: plan(&flat(&m.jacobian)),
-            task_hessians: plan(&hessians),
-            det_jjt: plan(&[m.det_jjt]),
-            manipulability: plan(&[m.manipulability]),
-            gradient: plan(&m.gradient),
-            hessian: plan(&flat(&m.hessian)),
-            null_basis: plan(&flat(&m.null_basis)),
-            adjugate: plan(&flat(&m.adjugate)),
-            constraint: plan(&[m.g.clone(), flat(&m.y)].concat()),
-            curvature: plan(&flat(&m.curvature)),
-            evaluate: plan(&bundle),
-        }
-    }
+    /// The expressions of each quantity, by [`Quantity::index`].
+    roots: Vec<Vec<Id>>,
+    /// For each quantity, the nodes its method's outputs depend on: a call evaluates
+    /// only those (J alone needs a small part of a graph that also holds ∇²H and ZᵀBZ).
+    plans: Vec<Vec<Id>>,
+    /// The same for `evaluate`.
+    bundle: Vec<Id>,
 }
 
 impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
@@ -90,14 +47,30 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
         if spec.n() != N || spec.m() != M || N != M + R || params.len() != spec.params.len() {
             return None;
         }
-        let kinds = core::array::from_fn(|k| runtime_kind(spec.joints[k].kind));
+        let kinds = core::array::from_fn(|k| spec.joints[k].kind);
         let model = Model::build(spec);
-        let plans = Plans::new(&model);
+        let roots: Vec<Vec<Id>> = Quantity::ALL.iter().map(|&q| model.roots(q)).collect();
+        let mut plans = vec![Vec::new(); Quantity::ALL.len()];
+        for qs in Quantity::methods() {
+            let all: Vec<Id> = qs.iter().flat_map(|q| roots[q.index()].clone()).collect();
+            let plan = model.graph.plan(&all);
+            for q in qs {
+                plans[q.index()] = plan.clone();
+            }
+        }
+        let in_bundle: Vec<Id> = Quantity::ALL
+            .iter()
+            .filter(|q| q.in_bundle())
+            .flat_map(|q| roots[q.index()].clone())
+            .collect();
+        let bundle = model.graph.plan(&in_bundle);
         Some(Self {
             model,
             params,
             kinds,
+            roots,
             plans,
+            bundle,
         })
     }
 
@@ -109,23 +82,30 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
             .eval_plan(plan, q.as_slice(), &self.params, &mut v);
         v
     }
-}
 
-/// The runtime's name for a joint kind of the spec.
-pub(crate) fn runtime_kind(kind: SpecKind) -> JointKind {
-    match kind {
-        SpecKind::Revolute => JointKind::Revolute,
-        SpecKind::Prismatic => JointKind::Prismatic,
+    /// The `A`×`B` matrix (row-major entries) of quantity `which` among node values `v`.
+    fn read<const A: usize, const B: usize>(
+        &self,
+        v: &[f64],
+        which: Quantity,
+    ) -> SMatrix<f64, A, B> {
+        let ids = &self.roots[which.index()];
+        SMatrix::from_fn(|i, j| v[ids[i * B + j].0 as usize])
     }
-}
 
-/// Reads the ids of a row-major matrix of the model.
-fn mat<const A: usize, const B: usize>(v: &[f64], ids: &[Vec<Id>]) -> SMatrix<f64, A, B> {
-    SMatrix::from_fn(|i, j| v[ids[i][j].0 as usize])
-}
+    /// One quantity at q, evaluating what its method needs.
+    fn get<const A: usize, const B: usize>(
+        &self,
+        which: Quantity,
+        q: &SVector<f64, N>,
+    ) -> SMatrix<f64, A, B> {
+        self.read(&self.values(&self.plans[which.index()], q), which)
+    }
 
-fn vector<const A: usize>(v: &[f64], ids: &[Id]) -> SVector<f64, A> {
-    SVector::from_fn(|i, _| v[ids[i].0 as usize])
+    fn hessians(&self, v: &[f64]) -> [SMatrix<f64, N, N>; M] {
+        let ids = &self.roots[Quantity::TaskHessians.index()];
+        core::array::from_fn(|k| SMatrix::from_fn(|i, j| v[ids[(k * N + i) * N + j].0 as usize]))
+    }
 }
 
 impl<const N: usize, const M: usize, const R: usize> PlanarArm<N, M, R> for Interpreted<N, M, R> {
@@ -133,58 +113,53 @@ impl<const N: usize, const M: usize, const R: usize> PlanarArm<N, M, R> for Inte
         self.kinds
     }
     fn position(&self, q: &SVector<f64, N>) -> SVector<f64, M> {
-        vector(&self.values(&self.plans.position, q), &self.model.position)
+        self.get(Quantity::Position, q)
     }
     fn jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, M, N> {
-        mat(&self.values(&self.plans.jacobian, q), &self.model.jacobian)
+        self.get(Quantity::Jacobian, q)
     }
     fn task_hessians(&self, q: &SVector<f64, N>) -> [SMatrix<f64, N, N>; M] {
-        let v = self.values(&self.plans.task_hessians, q);
-        core::array::from_fn(|i| mat(&v, &self.model.task_hessians[i]))
+        self.hessians(&self.values(&self.plans[Quantity::TaskHessians.index()], q))
     }
     fn det_jjt(&self, q: &SVector<f64, N>) -> f64 {
-        self.values(&self.plans.det_jjt, q)[self.model.det_jjt.0 as usize]
+        self.get::<1, 1>(Quantity::DetJjt, q)[0]
     }
     fn manipulability(&self, q: &SVector<f64, N>) -> f64 {
-        self.values(&self.plans.manipulability, q)[self.model.manipulability.0 as usize]
+        self.get::<1, 1>(Quantity::Manipulability, q)[0]
     }
     fn manipulability_gradient(&self, q: &SVector<f64, N>) -> SVector<f64, N> {
-        vector(&self.values(&self.plans.gradient, q), &self.model.gradient)
+        self.get(Quantity::ManipulabilityGradient, q)
     }
     fn manipulability_hessian(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        mat(&self.values(&self.plans.hessian, q), &self.model.hessian)
+        self.get(Quantity::ManipulabilityHessian, q)
     }
     fn null_basis(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, R> {
-        mat(
-            &self.values(&self.plans.null_basis, q),
-            &self.model.null_basis,
-        )
+        self.get(Quantity::NullBasis, q)
     }
     fn adjugate_null_basis(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, R> {
-        mat(&self.values(&self.plans.adjugate, q), &self.model.adjugate)
+        self.get(Quantity::AdjugateNullBasis, q)
     }
     fn optimality_constraint(&self, q: &SVector<f64, N>) -> (SVector<f64, R>, SMatrix<f64, R, N>) {
-        let v = self.values(&self.plans.constraint, q);
-        (vector(&v, &self.model.g), mat(&v, &self.model.y))
-    }
-    fn adjugate_curvature(&self, q: &SVector<f64, N>) -> SMatrix<f64, R, R> {
-        mat(
-            &self.values(&self.plans.curvature, q),
-            &self.model.curvature,
+        let v = self.values(&self.plans[Quantity::OptimalityConstraint.index()], q);
+        (
+            self.read(&v, Quantity::OptimalityConstraint),
+            self.read(&v, Quantity::ConstraintJacobian),
         )
     }
+    fn adjugate_reduced_hessian(&self, q: &SVector<f64, N>) -> SMatrix<f64, R, R> {
+        self.get(Quantity::AdjugateReducedHessian, q)
+    }
     fn evaluate(&self, q: &SVector<f64, N>) -> Evaluation<N, M, R> {
-        let v = self.values(&self.plans.evaluate, q);
-        let m = &self.model;
+        let v = self.values(&self.bundle, q);
         Evaluation {
-            position: vector(&v, &m.position),
-            jacobian: mat(&v, &m.jacobian),
-            task_hessians: core::array::from_fn(|i| mat(&v, &m.task_hessians[i])),
-            det_jjt: v[m.det_jjt.0 as usize],
-            manipulability: v[m.manipulability.0 as usize],
-            manipulability_gradient: vector(&v, &m.gradient),
-            manipulability_hessian: mat(&v, &m.hessian),
-            null_basis: mat(&v, &m.null_basis),
+            position: self.read(&v, Quantity::Position),
+            jacobian: self.read(&v, Quantity::Jacobian),
+            task_hessians: self.hessians(&v),
+            det_jjt: self.read::<1, 1>(&v, Quantity::DetJjt)[0],
+            manipulability: self.read::<1, 1>(&v, Quantity::Manipulability)[0],
+            manipulability_gradient: self.read(&v, Quantity::ManipulabilityGradient),
+            manipulability_hessian: self.read(&v, Quantity::ManipulabilityHessian),
+            null_basis: self.read(&v, Quantity::NullBasis),
         }
     }
 }

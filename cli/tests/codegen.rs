@@ -2,9 +2,6 @@
 //! which this test compiles and compares, quantity by quantity, with the derive
 //! on the same attributes.
 
-// Repeated #[dh(revolute, ...)] trips a false positive of clippy (rust-clippy#13238).
-#![allow(clippy::duplicated_attributes)]
-
 use std::path::Path;
 
 use nullspace::{PlanarArm, SVector};
@@ -17,18 +14,18 @@ mod generated {
 
 #[derive(PlanarArm)]
 #[arm(task = position)]
-#[dh(revolute, a = 3.0)]
-#[dh(revolute, a = 2.5)]
-#[dh(revolute, a = 2.0)]
+#[joints(revolute { a: 3.0 }, revolute { a: 2.5 }, revolute { a: 2.0 })]
 struct DerivedPaper;
 
 #[derive(PlanarArm)]
 #[arm(task = pose)]
-#[dh(revolute, a = l1)]
-#[dh(prismatic, a = 0.6, theta = phi)]
-#[dh(revolute, a = 0.9, theta = -0.25)]
-#[dh(revolute, a = 1.3)]
-#[dh(revolute, a = 0.4)]
+#[joints(
+    revolute { a: l1 },
+    prismatic { a: 0.6, theta: phi },
+    revolute { a: 0.9, theta: -0.25 },
+    revolute { a: 1.3 },
+    revolute { a: 0.4 },
+)]
 struct DerivedPose {
     l1: f64,
     phi: f64,
@@ -43,7 +40,7 @@ fn same<const N: usize, const M: usize, const R: usize>(
     let (ea, eb) = (a.evaluate(q), b.evaluate(q));
     prop_assert_eq!(&ea, &eb);
     prop_assert_eq!(a.optimality_constraint(q), b.optimality_constraint(q));
-    prop_assert_eq!(a.adjugate_curvature(q), b.adjugate_curvature(q));
+    prop_assert_eq!(a.adjugate_reduced_hessian(q), b.adjugate_reduced_hessian(q));
     prop_assert_eq!(a.adjugate_null_basis(q), b.adjugate_null_basis(q));
     prop_assert_eq!(a.det_jjt(q).to_bits(), b.det_jjt(q).to_bits());
     prop_assert_eq!(a.joint_kinds(), b.joint_kinds());

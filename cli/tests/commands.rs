@@ -63,13 +63,13 @@ fn bad_descriptions_are_located_and_refused() {
             "nan",
             format!("{THREE}{THREE}[[joint]]\nkind = \"revolute\"\na = nan\n"),
             65,
-            ":9:5: link length `a` must be finite",
+            ":9:5: joint 2: link length a = NaN is not finite",
         ),
         (
             "inf-theta",
             format!("{THREE}{THREE}{THREE}theta = inf\n"),
             65,
-            "angle `theta` must be finite",
+            "joint 2: theta = inf is not finite",
         ),
         (
             "bool",

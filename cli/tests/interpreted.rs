@@ -45,7 +45,10 @@ fn check<const N: usize, const M: usize, const R: usize>(
             b.manipulability_hessian.as_slice()
         ) < 1e-9
     );
-    let (c, d) = (arm.adjugate_curvature(&q), reference.adjugate_curvature(&q));
+    let (c, d) = (
+        arm.adjugate_reduced_hessian(&q),
+        reference.adjugate_reduced_hessian(&q),
+    );
     prop_assert!(rel(c.as_slice(), d.as_slice()) < 1e-9, "{c} vs {d}");
     let (g, y) = arm.optimality_constraint(&q);
     let (g2, y2) = reference.optimality_constraint(&q);

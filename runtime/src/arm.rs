@@ -2,7 +2,7 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use crate::{DhArm, DhError, JointKind, Real};
+use crate::{DhArm, DhError, JointKind, Quantity, Real};
 
 /// Every kinematic quantity at one configuration, as returned by [`PlanarArm::evaluate`].
 ///
@@ -35,6 +35,70 @@ pub struct Evaluation<const N: usize, const M: usize, const R: usize, T = f64> {
     pub manipulability_hessian: SMatrix<T, N, N>,
     /// Z of Eq. 11; not finite where det J_m = 0.
     pub null_basis: SMatrix<T, N, R>,
+}
+
+impl<const N: usize, const M: usize, const R: usize, T: Real> Evaluation<N, M, R, T> {
+    /// The entries of one quantity of the bundle, row-major as the [`Quantity`] table
+    /// flattens them; `None` for a quantity `evaluate` does not return.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, PlanarArm, Quantity};
+    /// let e = DhArm::paper().evaluate(&[0.3, 1.0, -0.5].into());
+    /// assert_eq!(e.values(Quantity::Manipulability), Some(vec![e.manipulability]));
+    /// assert_eq!(e.values(Quantity::AdjugateNullBasis), None); // not in the bundle
+    /// ```
+    #[cfg(feature = "std")]
+    pub fn values(&self, q: Quantity) -> Option<Vec<T>> {
+        fn rows<T: Real, const A: usize, const B: usize>(m: &SMatrix<T, A, B>) -> Vec<T> {
+            m.transpose().as_slice().to_vec()
+        }
+        Some(match q {
+            Quantity::Position => rows(&self.position),
+            Quantity::Jacobian => rows(&self.jacobian),
+            Quantity::TaskHessians => self.task_hessians.iter().flat_map(rows).collect(),
+            Quantity::DetJjt => vec![self.det_jjt],
+            Quantity::Manipulability => vec![self.manipulability],
+            Quantity::ManipulabilityGradient => rows(&self.manipulability_gradient),
+            Quantity::ManipulabilityHessian => rows(&self.manipulability_hessian),
+            Quantity::NullBasis => rows(&self.null_basis),
+            Quantity::AdjugateNullBasis
+            | Quantity::OptimalityConstraint
+            | Quantity::ConstraintJacobian
+            | Quantity::AdjugateReducedHessian => return None,
+        })
+    }
+}
+
+impl<const N: usize, const M: usize, const R: usize> Evaluation<N, M, R> {
+    /// The first quantity of the bundle, in the table's order, with an entry that is
+    /// not finite (what the safe layer reports).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, PlanarArm, Quantity};
+    /// let arm = DhArm::paper();
+    /// assert_eq!(arm.evaluate(&[0.3, 1.0, -0.5].into()).first_non_finite(), None);
+    /// // stretched out, H = 0 and ∇H = ∇D/(2H) is undefined
+    /// assert_eq!(arm.evaluate(&[0.0; 3].into()).first_non_finite(), Some(Quantity::ManipulabilityGradient));
+    /// ```
+    pub fn first_non_finite(&self) -> Option<Quantity> {
+        let finite = |s: &[f64]| s.iter().all(|v| v.is_finite());
+        Quantity::ALL.into_iter().find(|&q| !match q {
+            Quantity::Position => finite(self.position.as_slice()),
+            Quantity::Jacobian => finite(self.jacobian.as_slice()),
+            Quantity::TaskHessians => self.task_hessians.iter().all(|h| finite(h.as_slice())),
+            Quantity::DetJjt => self.det_jjt.is_finite(),
+            Quantity::Manipulability => self.manipulability.is_finite(),
+            Quantity::ManipulabilityGradient => finite(self.manipulability_gradient.as_slice()),
+            Quantity::ManipulabilityHessian => finite(self.manipulability_hessian.as_slice()),
+            Quantity::NullBasis => finite(self.null_basis.as_slice()),
+            Quantity::AdjugateNullBasis
+            | Quantity::OptimalityConstraint
+            | Quantity::ConstraintJacobian
+            | Quantity::AdjugateReducedHessian => true,
+        })
+    }
 }
 
 /// A kinematically redundant planar arm: N joints, M task coordinates, R = N − M,
@@ -104,7 +168,7 @@ pub trait PlanarArm<const N: usize, const M: usize, const R: usize, T: Real = f6
     /// Z_adjᵀ B Z_adj (r×r) with B = ∇²H − Σ λ_i ∇²F_i (Eq. 10, sign corrected) and
     /// the adjugate basis. Its definiteness is that of ZᵀBZ in any basis; for R = 1,
     /// dividing by D gives d²H/dl² (unit Z). Not finite where D = 0.
-    fn adjugate_curvature(&self, q: &SVector<T, N>) -> SMatrix<T, R, R>;
+    fn adjugate_reduced_hessian(&self, q: &SVector<T, N>) -> SMatrix<T, R, R>;
 
     /// All of the above at one configuration. Generated code shares every
     /// subexpression between the quantities; the default calls each method.

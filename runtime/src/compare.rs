@@ -2,111 +2,87 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use crate::{DhError, PlanarArm, ToDhArm};
+use crate::{DhError, PlanarArm, Quantity, ToDhArm};
 
 /// Relative discrepancies ‖a − b‖_F / ‖b‖_F (absolute where ‖b‖ = 0) between an
-/// arm's quantities and those of its [`DhArm`](crate::DhArm) reference, at one configuration.
+/// arm's quantities and those of its [`DhArm`](crate::DhArm) reference, at one
+/// configuration: one per entry of the [`Quantity`] table, and `bundle`, `evaluate`
+/// against the arm's own individual methods. A NaN anywhere stays NaN: it is the worst
+/// disagreement, never agreement.
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::{compare_with_reference, DhArm, SVector};
-/// let d = compare_with_reference(&DhArm::paper(), &SVector::from([0.1, 0.7, -0.3])).unwrap();
-/// assert_eq!(d.worst(), 0.0); // the reference agrees with itself
+/// use nullspace_runtime::{Discrepancy, Quantity};
+/// let mut d = Discrepancy::default();
+/// d.quantities[Quantity::ManipulabilityGradient.index()] = 3e-13;
+/// assert_eq!((d.get(Quantity::ManipulabilityGradient), d.worst()), (3e-13, 3e-13));
+/// d.bundle = f64::NAN; // a NaN is never agreement
+/// assert!(d.worst().is_nan());
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Discrepancy {
-    /// f.
-    pub position: f64,
-    /// J.
-    pub jacobian: f64,
-    /// ∇²F_i, all together.
-    pub task_hessians: f64,
-    /// D = det(J Jᵀ).
-    pub det_jjt: f64,
-    /// H.
-    pub manipulability: f64,
-    /// ∇H.
-    pub gradient: f64,
-    /// ∇²H.
-    pub hessian: f64,
-    /// Eq. 11's Z.
-    pub null_basis: f64,
-    /// The adjugate basis.
-    pub adjugate: f64,
-    /// g (adjugate basis).
-    pub g: f64,
-    /// y (adjugate basis).
-    pub y: f64,
-    /// Z_adjᵀ B Z_adj.
-    pub curvature: f64,
+    /// By [`Quantity::index`].
+    pub quantities: [f64; Quantity::ALL.len()],
     /// `evaluate` against the individual methods of the same arm.
     pub bundle: f64,
 }
 
 impl Discrepancy {
-    /// The largest of all; NaN if any is NaN (a NaN is the worst disagreement, never agreement).
+    /// The discrepancy of one quantity.
     ///
     /// # Example
     /// ```
-    /// use nullspace_runtime::{DhArm, SVector, compare_with_reference};
-    /// let d = compare_with_reference(&DhArm::paper(), &SVector::from([0.1, 0.7, -0.4])).unwrap();
-    /// assert_eq!(d.worst(), 0.0); // the reference against itself
+    /// use nullspace_runtime::{Discrepancy, Quantity};
+    /// assert_eq!(Discrepancy::default().get(Quantity::Jacobian), 0.0);
+    /// ```
+    pub fn get(&self, q: Quantity) -> f64 {
+        self.quantities[q.index()]
+    }
+
+    /// The largest of all; NaN if any is NaN.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{Discrepancy, Quantity};
+    /// let mut d = Discrepancy { bundle: 1e-15, ..Discrepancy::default() };
+    /// d.quantities[Quantity::NullBasis.index()] = 1e-12;
+    /// assert_eq!(d.worst(), 1e-12);
     /// ```
     pub fn worst(&self) -> f64 {
         self.fields().into_iter().map(|(_, v)| v).fold(0.0, worse)
     }
 
-    /// Every discrepancy with its name.
-    ///
-    /// # Example
-    /// ```
-    /// use nullspace_runtime::{DhArm, SVector, compare_with_reference};
-    /// let d = compare_with_reference(&DhArm::paper(), &SVector::from([0.1, 0.7, -0.4])).unwrap();
-    /// assert_eq!(d.fields()[0].0, "position");
-    /// ```
-    pub fn fields(&self) -> [(&'static str, f64); 13] {
-        [
-            ("position", self.position),
-            ("jacobian", self.jacobian),
-            ("task_hessians", self.task_hessians),
-            ("det_jjt", self.det_jjt),
-            ("manipulability", self.manipulability),
-            ("manipulability_gradient", self.gradient),
-            ("manipulability_hessian", self.hessian),
-            ("null_basis", self.null_basis),
-            ("adjugate_null_basis", self.adjugate),
-            ("g", self.g),
-            ("y", self.y),
-            ("adjugate_curvature", self.curvature),
-            ("evaluate vs methods", self.bundle),
-        ]
-    }
-
-    /// The largest value of each field over both.
+    /// Every discrepancy with its name: the table's names, then `"evaluate vs methods"`.
     ///
     /// # Example
     /// ```
     /// use nullspace_runtime::Discrepancy;
-    /// let a = Discrepancy { position: 1e-15, ..Discrepancy::default() };
-    /// let b = Discrepancy { jacobian: 1e-14, ..Discrepancy::default() };
-    /// assert_eq!(a.max(b).worst(), 1e-14);
+    /// let names: Vec<&str> = Discrepancy::default().fields().into_iter().map(|f| f.0).collect();
+    /// assert_eq!((names[0], names[names.len() - 1]), ("position", "evaluate vs methods"));
+    /// ```
+    pub fn fields(&self) -> Vec<(&'static str, f64)> {
+        Quantity::ALL
+            .iter()
+            .map(|q| (q.name(), self.get(*q)))
+            .chain([("evaluate vs methods", self.bundle)])
+            .collect()
+    }
+
+    /// The larger value of each field over both (NaN wins).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{Discrepancy, Quantity};
+    /// let mut a = Discrepancy::default();
+    /// a.quantities[Quantity::Position.index()] = 1e-15;
+    /// let b = Discrepancy { bundle: 1e-14, ..Discrepancy::default() };
+    /// let m = a.max(b);
+    /// assert_eq!((m.get(Quantity::Position), m.bundle), (1e-15, 1e-14));
     /// ```
     pub fn max(self, other: Self) -> Self {
-        let f = worse;
         Self {
-            position: f(self.position, other.position),
-            jacobian: f(self.jacobian, other.jacobian),
-            task_hessians: f(self.task_hessians, other.task_hessians),
-            det_jjt: f(self.det_jjt, other.det_jjt),
-            manipulability: f(self.manipulability, other.manipulability),
-            gradient: f(self.gradient, other.gradient),
-            hessian: f(self.hessian, other.hessian),
-            null_basis: f(self.null_basis, other.null_basis),
-            adjugate: f(self.adjugate, other.adjugate),
-            g: f(self.g, other.g),
-            y: f(self.y, other.y),
-            curvature: f(self.curvature, other.curvature),
-            bundle: f(self.bundle, other.bundle),
+            quantities: core::array::from_fn(|k| worse(self.quantities[k], other.quantities[k])),
+            bundle: worse(self.bundle, other.bundle),
         }
     }
 }
@@ -120,24 +96,54 @@ fn worse(a: f64, b: f64) -> f64 {
     }
 }
 
-fn rel<const A: usize, const B: usize>(a: &SMatrix<f64, A, B>, b: &SMatrix<f64, A, B>) -> f64 {
-    let d = (a - b).norm();
-    let nb = b.norm();
+/// ‖a − b‖ / ‖b‖ over flattened entries (absolute where ‖b‖ = 0); NaN propagates.
+fn rel(a: &[f64], b: &[f64]) -> f64 {
+    let d = a
+        .iter()
+        .zip(b)
+        .map(|(x, y)| (x - y) * (x - y))
+        .sum::<f64>()
+        .sqrt();
+    let nb = b.iter().map(|y| y * y).sum::<f64>().sqrt();
     if nb > 0.0 { d / nb } else { d }
 }
 
-fn rel_all<const A: usize, const B: usize>(
-    a: &[SMatrix<f64, A, B>],
-    b: &[SMatrix<f64, A, B>],
-) -> f64 {
-    let d: f64 = a
-        .iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).norm_squared())
-        .sum::<f64>()
-        .sqrt();
-    let nb: f64 = b.iter().map(|y| y.norm_squared()).sum::<f64>().sqrt();
-    if nb > 0.0 { d / nb } else { d }
+/// The entries of one quantity of `arm` at `q`, flattened as the table's shape says
+/// (row-major, matrix after matrix).
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, PlanarArm, Quantity, SVector, quantity_values};
+/// let (arm, q) = (DhArm::paper(), SVector::from([0.3, 1.2, -0.7]));
+/// let j = quantity_values(&arm, Quantity::Jacobian, &q);
+/// assert_eq!(j.len(), Quantity::Jacobian.shape().len(3, 2));
+/// assert_eq!(j[1], arm.jacobian(&q)[(0, 1)]); // row-major
+/// ```
+pub fn quantity_values<const N: usize, const M: usize, const R: usize, A>(
+    arm: &A,
+    which: Quantity,
+    q: &SVector<f64, N>,
+) -> Vec<f64>
+where
+    A: PlanarArm<N, M, R> + ?Sized,
+{
+    fn rows<const P: usize, const Q: usize>(m: &SMatrix<f64, P, Q>) -> Vec<f64> {
+        m.transpose().as_slice().to_vec()
+    }
+    match which {
+        Quantity::Position => rows(&arm.position(q)),
+        Quantity::Jacobian => rows(&arm.jacobian(q)),
+        Quantity::TaskHessians => arm.task_hessians(q).iter().flat_map(rows).collect(),
+        Quantity::DetJjt => vec![arm.det_jjt(q)],
+        Quantity::Manipulability => vec![arm.manipulability(q)],
+        Quantity::ManipulabilityGradient => rows(&arm.manipulability_gradient(q)),
+        Quantity::ManipulabilityHessian => rows(&arm.manipulability_hessian(q)),
+        Quantity::NullBasis => rows(&arm.null_basis(q)),
+        Quantity::AdjugateNullBasis => rows(&arm.adjugate_null_basis(q)),
+        Quantity::OptimalityConstraint => rows(&arm.optimality_constraint(q).0),
+        Quantity::ConstraintJacobian => rows(&arm.optimality_constraint(q).1),
+        Quantity::AdjugateReducedHessian => rows(&arm.adjugate_reduced_hessian(q)),
+    }
 }
 
 /// Every quantity of `arm` against its reference description at `q`.
@@ -147,10 +153,32 @@ fn rel_all<const A: usize, const B: usize>(
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::{DhArm, SVector, compare_with_reference};
-/// // Any `PlanarArm + ToDhArm`, e.g. a derived struct; here the reference itself.
-/// let d = compare_with_reference(&DhArm::paper(), &SVector::from([0.3, 1.2, -0.7])).unwrap();
-/// assert!(d.worst() < 1e-12);
+/// use nullspace_runtime::{DhArm, Joint, PlanarArm, Quantity, SVector, compare_with_reference};
+/// // An arm implemented another way than its description says: a wrong link length.
+/// struct Mislabelled(DhArm<3, 2, 1>);
+/// # impl PlanarArm<3, 2, 1> for Mislabelled {
+/// #     fn joint_kinds(&self) -> [nullspace_runtime::JointKind; 3] { self.0.joint_kinds() }
+/// #     fn position(&self, q: &SVector<f64, 3>) -> SVector<f64, 2> { self.0.position(q) }
+/// #     fn jacobian(&self, q: &SVector<f64, 3>) -> nullspace_runtime::SMatrix<f64, 2, 3> { self.0.jacobian(q) }
+/// #     fn task_hessians(&self, q: &SVector<f64, 3>) -> [nullspace_runtime::SMatrix<f64, 3, 3>; 2] { self.0.task_hessians(q) }
+/// #     fn det_jjt(&self, q: &SVector<f64, 3>) -> f64 { self.0.det_jjt(q) }
+/// #     fn manipulability(&self, q: &SVector<f64, 3>) -> f64 { self.0.manipulability(q) }
+/// #     fn manipulability_gradient(&self, q: &SVector<f64, 3>) -> SVector<f64, 3> { self.0.manipulability_gradient(q) }
+/// #     fn manipulability_hessian(&self, q: &SVector<f64, 3>) -> nullspace_runtime::SMatrix<f64, 3, 3> { self.0.manipulability_hessian(q) }
+/// #     fn null_basis(&self, q: &SVector<f64, 3>) -> nullspace_runtime::SMatrix<f64, 3, 1> { self.0.null_basis(q) }
+/// #     fn adjugate_null_basis(&self, q: &SVector<f64, 3>) -> nullspace_runtime::SMatrix<f64, 3, 1> { self.0.adjugate_null_basis(q) }
+/// #     fn optimality_constraint(&self, q: &SVector<f64, 3>) -> (SVector<f64, 1>, nullspace_runtime::SMatrix<f64, 1, 3>) { self.0.optimality_constraint(q) }
+/// #     fn adjugate_reduced_hessian(&self, q: &SVector<f64, 3>) -> nullspace_runtime::SMatrix<f64, 1, 1> { self.0.adjugate_reduced_hessian(q) }
+/// # }
+/// impl nullspace_runtime::ToDhArm<3, 2, 1> for Mislabelled {
+///     fn to_dh_arm(&self) -> Result<DhArm<3, 2, 1>, nullspace_runtime::DhError> {
+///         let j = [Joint::revolute(3.0), Joint::revolute(2.5), Joint::revolute(2.1)]; // not 2.0
+///         DhArm::new(nullspace_runtime::Task::Position, j)
+///     }
+/// }
+/// let d = compare_with_reference(&Mislabelled(DhArm::paper()), &SVector::from([0.3, 1.2, -0.7])).unwrap();
+/// assert!(d.get(Quantity::Position) > 1e-3 && d.worst() > 1e-3); // caught
+/// assert_eq!(d.bundle, 0.0); // evaluate agrees with its own methods
 /// ```
 pub fn compare_with_reference<const N: usize, const M: usize, const R: usize, A>(
     arm: &A,
@@ -160,46 +188,19 @@ where
     A: PlanarArm<N, M, R> + ToDhArm<N, M, R>,
 {
     let reference = arm.to_dh_arm()?;
-    let (e, r) = (arm.evaluate(q), reference.evaluate(q));
-    let (g, y) = arm.optimality_constraint(q);
-    let (rg, ry) = reference.optimality_constraint(q);
-    let one = |a: f64, b: f64| {
-        if b != 0.0 {
-            (a - b).abs() / b.abs()
-        } else {
-            (a - b).abs()
-        }
-    };
-    let bundle = [
-        rel(&e.position, &arm.position(q)),
-        rel(&e.jacobian, &arm.jacobian(q)),
-        rel_all(&e.task_hessians, &arm.task_hessians(q)),
-        (e.det_jjt - arm.det_jjt(q)).abs(),
-        (e.manipulability - arm.manipulability(q)).abs(),
-        rel(&e.manipulability_gradient, &arm.manipulability_gradient(q)),
-        rel(&e.manipulability_hessian, &arm.manipulability_hessian(q)),
-        rel(&e.null_basis, &arm.null_basis(q)),
-    ]
-    .into_iter()
-    .fold(0.0, worse);
-    Ok(Discrepancy {
-        position: rel(&e.position, &r.position),
-        jacobian: rel(&e.jacobian, &r.jacobian),
-        task_hessians: rel_all(&e.task_hessians, &r.task_hessians),
-        det_jjt: one(e.det_jjt, r.det_jjt),
-        manipulability: one(e.manipulability, r.manipulability),
-        gradient: rel(&e.manipulability_gradient, &r.manipulability_gradient),
-        hessian: rel(&e.manipulability_hessian, &r.manipulability_hessian),
-        null_basis: rel(&e.null_basis, &r.null_basis),
-        adjugate: rel(
-            &arm.adjugate_null_basis(q),
-            &reference.adjugate_null_basis(q),
-        ),
-        g: rel(&g, &rg),
-        y: rel(&y, &ry),
-        curvature: rel(&arm.adjugate_curvature(q), &reference.adjugate_curvature(q)),
-        bundle,
-    })
+    let quantities = Quantity::ALL.map(|k| {
+        rel(
+            &quantity_values(arm, k, q),
+            &quantity_values(&reference, k, q),
+        )
+    });
+    // The bundle against the methods, quantity by quantity.
+    let e = arm.evaluate(q);
+    let bundle = Quantity::ALL
+        .iter()
+        .filter_map(|&k| Some(rel(&e.values(k)?, &quantity_values(arm, k, q))))
+        .fold(0.0, worse);
+    Ok(Discrepancy { quantities, bundle })
 }
 
 #[cfg(test)]
@@ -249,8 +250,8 @@ mod tests {
         ) -> (SVector<f64, 1>, SMatrix<f64, 1, 3>) {
             self.0.optimality_constraint(q)
         }
-        fn adjugate_curvature(&self, q: &SVector<f64, 3>) -> SMatrix<f64, 1, 1> {
-            self.0.adjugate_curvature(q)
+        fn adjugate_reduced_hessian(&self, q: &SVector<f64, 3>) -> SMatrix<f64, 1, 1> {
+            self.0.adjugate_reduced_hessian(q)
         }
     }
 
@@ -264,10 +265,10 @@ mod tests {
     fn nan_is_the_worst_discrepancy() {
         let q = SVector::from([0.3, 1.2, -0.7]);
         let d = compare_with_reference(&NanGradient(DhArm::paper()), &q).unwrap();
-        assert!(d.gradient.is_nan());
+        assert!(d.get(Quantity::ManipulabilityGradient).is_nan());
         assert!(d.worst().is_nan(), "a NaN read as agreement: {d:?}");
         let merged = Discrepancy::default().max(d);
-        assert!(merged.gradient.is_nan() && merged.worst().is_nan());
+        assert!(merged.get(Quantity::ManipulabilityGradient).is_nan() && merged.worst().is_nan());
         assert!(Discrepancy::default().max(Discrepancy::default()).worst() == 0.0);
     }
 }

@@ -12,7 +12,7 @@
 //! let o = arm
 //!     .try_optimality(&[0.0, 1.2, 0.8].into(), NullBasis::Unit, &Tolerances::default())
 //!     .unwrap();
-//! assert!(o.curvature[(0, 0)].is_finite());
+//! assert!(o.reduced_hessian[(0, 0)].is_finite());
 //! # let _ = Extremum::Maximum;
 //! ```
 #![cfg_attr(not(feature = "std"), no_std)]
@@ -25,7 +25,6 @@ mod arm;
 #[cfg(feature = "std")]
 mod compare;
 mod dh;
-mod dims;
 pub mod linalg;
 mod math;
 pub mod minors;
@@ -41,13 +40,16 @@ mod step;
 
 pub use arm::{Evaluation, PlanarArm, ToDhArm};
 #[cfg(feature = "std")]
-pub use compare::{Discrepancy, compare_with_reference};
-pub use dh::{DhArm, DhError, Joint, JointKind, Task};
-pub use dims::Dims;
+pub use compare::{Discrepancy, compare_with_reference, quantity_values};
+pub use dh::DhArm;
 /// The linear-algebra crate of every signature here, re-exported so versions agree.
 pub use nalgebra;
 pub use nalgebra::{SMatrix, SVector};
 pub use null_basis::NullBasis;
+/// The shared vocabulary: joints, tasks, the validation rules and the quantity table.
+pub use nullspace_core::{
+    DhError, Dims, Joint, JointKind, MAX_JOINTS, Quantity, Task, Value, check, validate,
+};
 /// The dual numbers [`Real`] is implemented for, re-exported so versions agree.
 #[cfg(feature = "std")]
 pub use num_dual;

@@ -98,7 +98,7 @@ pub fn bordered_hessian<const N: usize, const M: usize, const R: usize>(
     b
 }
 
-/// Classifies a symmetric r×r curvature matrix ZᵀBZ; eigenvalues within `tol` of 0 are degenerate.
+/// Classifies a symmetric r×r reduced Hessian ZᵀBZ; eigenvalues within `tol` of 0 are degenerate.
 ///
 /// # Example
 /// ```
@@ -107,8 +107,8 @@ pub fn bordered_hessian<const N: usize, const M: usize, const R: usize>(
 /// assert_eq!(classify(&SMatrix::<f64, 1, 1>::new(-2.0), 1e-9), Extremum::Maximum);
 /// assert_eq!(classify(&SMatrix::<f64, 1, 1>::new(0.0), 1e-9), Extremum::Degenerate);
 /// ```
-pub fn classify<const R: usize>(curvature: &SMatrix<f64, R, R>, tol: f64) -> Extremum {
-    let eig = crate::linalg::symmetric_eigenvalues(curvature);
+pub fn classify<const R: usize>(reduced_hessian: &SMatrix<f64, R, R>, tol: f64) -> Extremum {
+    let eig = crate::linalg::symmetric_eigenvalues(reduced_hessian);
     if eig.iter().any(|v| v.abs() <= tol || !v.is_finite()) {
         Extremum::Degenerate
     } else if eig.iter().all(|&v| v < 0.0) {
@@ -143,7 +143,7 @@ pub struct Optimality<const N: usize, const M: usize, const R: usize> {
     /// B (Eq. 10, sign corrected; see [`bordered_hessian`]).
     pub b: SMatrix<f64, N, N>,
     /// ZᵀBZ, r×r (Eq. 10); with `NullBasis::Unit` and R = 1 it equals d²H/dl².
-    pub curvature: SMatrix<f64, R, R>,
+    pub reduced_hessian: SMatrix<f64, R, R>,
     /// g = Zᵀ∇H (Eq. 7); g = 0 is the measure constraint locus (MCL).
     pub g: SVector<f64, R>,
     /// y = ∂g/∂θ, r×n (Eq. 13): the rows the extended Jacobian adds to J.
@@ -167,7 +167,7 @@ impl<const N: usize, const M: usize, const R: usize> Optimality<N, M, R> {
         let dz = null_basis::derivatives::<N, M, R>(basis, &e.jacobian, &e.task_hessians);
         let lambda = multiplier(e);
         let b = bordered_hessian(e, &lambda);
-        let curvature = z.transpose() * b * z;
+        let reduced_hessian = z.transpose() * b * z;
         let g = z.transpose() * e.manipulability_gradient;
         // Eq. 13: y_{k,l} = ∂/∂θ_l (Z_kᵀ ∇H) = (∂Z_k/∂θ_l)ᵀ∇H + Z_kᵀ (∇²H)_{:,l}.
         let mut y = z.transpose() * e.manipulability_hessian;
@@ -182,7 +182,7 @@ impl<const N: usize, const M: usize, const R: usize> Optimality<N, M, R> {
             z,
             lambda,
             b,
-            curvature,
+            reduced_hessian,
             g,
             y,
         }
@@ -235,6 +235,6 @@ impl<const N: usize, const M: usize, const R: usize> Optimality<N, M, R> {
             .column_iter()
             .map(|c| c.norm_squared())
             .fold(0.0, f64::max);
-        classify(&self.curvature, rel_tol * self.b.norm() * zmax)
+        classify(&self.reduced_hessian, rel_tol * self.b.norm() * zmax)
     }
 }

@@ -161,7 +161,7 @@ impl<const N: usize, const M: usize, const R: usize> PlanarArm<N, M, R> for DhAr
         (o.g, o.y)
     }
 
-    fn adjugate_curvature(&self, q: &SVector<f64, N>) -> SMatrix<f64, R, R> {
-        crate::Optimality::new(&self.evaluate(q), crate::NullBasis::Adjugate).curvature
+    fn adjugate_reduced_hessian(&self, q: &SVector<f64, N>) -> SMatrix<f64, R, R> {
+        crate::Optimality::new(&self.evaluate(q), crate::NullBasis::Adjugate).reduced_hessian
     }
 }

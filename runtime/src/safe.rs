@@ -273,7 +273,7 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
         finite("null_basis", o.z)?;
         finite("lambda", o.lambda)?;
         finite("bordered_hessian", o.b)?;
-        finite("reduced_hessian", o.curvature)?;
+        finite("reduced_hessian", o.reduced_hessian)?;
         finite("optimality_constraint", o.g)?;
         finite("constraint_jacobian", o.y)?;
         Ok(o)
@@ -283,16 +283,10 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
 fn check_evaluation<const N: usize, const M: usize, const R: usize>(
     e: &Evaluation<N, M, R>,
 ) -> Result<(), EvalError> {
-    finite("position", e.position)?;
-    finite("jacobian", e.jacobian)?;
-    for h in &e.task_hessians {
-        finite("task_hessians", h)?;
+    match e.first_non_finite() {
+        Some(q) => Err(EvalError::NonFiniteOutput { quantity: q.name() }),
+        None => Ok(()),
     }
-    finite("det_jjt", [e.det_jjt])?;
-    finite("manipulability", [e.manipulability])?;
-    finite("manipulability_gradient", e.manipulability_gradient)?;
-    finite("manipulability_hessian", e.manipulability_hessian)?;
-    finite("null_basis", e.null_basis)
 }
 
 impl<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R> + ?Sized>

@@ -88,7 +88,7 @@ fn compare_along<const N: usize, const M: usize, const R: usize>(
         let e = arm.evaluate(q);
         let o = Optimality::new(&e, NullBasis::Unit);
         let u = o.z.column(0).into_owned();
-        let minus = o.curvature[(0, 0)];
+        let minus = o.reduced_hessian[(0, 0)];
         // The sign the paper prints: B = ∇²H + Σ λ_i ∇²F_i.
         let mut b_plus = e.manipulability_hessian;
         for (h, l) in e.task_hessians.iter().zip(o.lambda.iter()) {

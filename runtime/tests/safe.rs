@@ -192,7 +192,7 @@ proptest! {
         if let Ok(e) = arm.try_evaluate(&q, &t) { prop_assert!(e.manipulability_hessian.iter().all(|x| x.is_finite())); }
         for basis in [NullBasis::Eq11, NullBasis::Adjugate, NullBasis::Unit] {
             if let Ok(o) = arm.try_optimality(&q, basis, &t) {
-                prop_assert!(o.curvature.iter().chain(o.y.iter()).chain(o.g.iter()).all(|x| x.is_finite()));
+                prop_assert!(o.reduced_hessian.iter().chain(o.y.iter()).chain(o.g.iter()).all(|x| x.is_finite()));
             }
         }
     }

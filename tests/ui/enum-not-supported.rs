@@ -1,7 +1,7 @@
 use nullspace::PlanarArm;
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1.0)]
+#[joints(revolute { a: 1.0 })]
 enum Arm {
     A,
 }

@@ -1,10 +1,9 @@
 use nullspace::PlanarArm;
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
+#[joints(revolute { a: 1.0 }, revolute { a: 1.0 })]
 struct Arm {
-    #[dh(revolute, a = 1.0)]
+    #[joints(revolute { a: 1.0 })]
     l3: f64,
 }
 

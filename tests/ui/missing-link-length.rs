@@ -1,9 +1,7 @@
 use nullspace::PlanarArm;
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, theta = 0.5)]
-#[dh(revolute, a = 1.0)]
+#[joints(revolute { a: 1.0 }, revolute { theta: 0.5 }, revolute { a: 1.0 })]
 struct Arm;
 
 fn main() {}

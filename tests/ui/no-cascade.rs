@@ -1,9 +1,7 @@
 use nullspace::{PlanarArm, SVector};
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0, offset = 0.1)]
-#[dh(revolute, a = 1.0)]
+#[joints(revolute { a: 1.0 }, revolute { a: 1.0, offset: 0.1 }, revolute { a: 1.0 })]
 struct Arm;
 
 fn main() {

@@ -1,9 +1,7 @@
 use nullspace::PlanarArm;
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1e400)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
+#[joints(revolute { a: 1e400 }, revolute { a: 1.0 }, revolute { a: 1.0 })]
 struct Arm;
 
 fn main() {}

@@ -1,23 +1,25 @@
 use nullspace::PlanarArm;
 
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 1.0)]
+#[joints(
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+    revolute { a: 1.0 },
+)]
 struct Arm;
 
 fn main() {}

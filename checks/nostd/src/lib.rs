@@ -3,16 +3,17 @@
 //! `cargo build -p nullspace-nostd-check` builds it with `nullspace`'s `std` feature off.
 #![no_std]
 #![forbid(unsafe_code)]
-#![allow(clippy::duplicated_attributes)] // repeated #[dh] (rust-clippy#13238)
 
 use nullspace::{PlanarArm, SVector, extended_jacobian_velocity};
 
 /// A 4-link position arm whose last two link lengths are set at run time.
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = 0.8)]
-#[dh(revolute, a = l3)]
-#[dh(revolute, a = l4, theta = 0.1)]
+#[joints(
+    revolute { a: 1.0 },
+    revolute { a: 0.8 },
+    revolute { a: l3 },
+    revolute { a: l4, theta: 0.1 },
+)]
 pub struct Arm4 {
     /// Third link length \[m\].
     pub l3: f64,
@@ -33,9 +34,7 @@ pub fn control_step(
 /// The same kind of arm in single precision, for FPUs without f64: generic over its
 /// scalar, used as `Arm3<f32>` (sin, cos and sqrt from libm's f32 functions).
 #[derive(PlanarArm)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, a = l2)]
-#[dh(revolute, a = 0.5)]
+#[joints(revolute { a: 1.0 }, revolute { a: l2 }, revolute { a: 0.5 })]
 pub struct Arm3<T> {
     /// Second link length \[m\].
     pub l2: T,

@@ -12,7 +12,7 @@ fn expand(c: &mut Criterion) {
             if task == "pose" && n < 4 {
                 continue;
             }
-            let attrs = "#[dh(revolute, a = 1.0)]\n".repeat(n);
+            let attrs = format!("#[joints({})]\n", vec!["revolute { a: 1.0 }"; n].join(", "));
             let input: syn::DeriveInput =
                 syn::parse_str(&format!("#[arm(task = {task})]\n{attrs}struct Arm;")).unwrap();
             g.bench_function(BenchmarkId::new(task, n), |b| {

@@ -15,7 +15,7 @@ fn main() {
             .into_iter()
             .filter(|&n| task == "position" || n > 3)
         {
-            let attrs = "#[dh(revolute, a = 1.0)]\n".repeat(n);
+            let attrs = format!("#[joints({})]\n", vec!["revolute { a: 1.0 }"; n].join(", "));
             let src = format!("#[arm(task = {task})]\n{attrs}struct Arm;");
             let input: syn::DeriveInput = syn::parse_str(&src).unwrap();
             let mut times = Vec::new();

@@ -1,11 +1,12 @@
 //! The derive input as a typed model: the struct, its attributes and fields,
 //! validated into an [`ArmSpec`]. Every problem is reported, spanned, at once.
 
-use syn::{Data, DeriveInput, Fields, Ident, Type};
+use quote::ToTokens;
+use syn::{Attribute, Data, DeriveInput, Fields, Ident, Type};
 
-use crate::attr::{self, ArmAttr, DhAttr, ValueAttr};
+use crate::attr::{self, ArmAttr, JointAttr, ValueAttr};
 use crate::ctxt::Ctxt;
-use crate::spec::{ArmSpec, JointSpec, MAX_JOINTS, Task, Value};
+use crate::spec::{ArmSpec, DhError, JointKind, JointSpec, MAX_JOINTS, Task, Value, check};
 
 /// What emission needs beyond the spec: the struct and its parameter fields.
 pub struct Input<'a> {
@@ -20,23 +21,28 @@ pub struct Input<'a> {
 }
 
 /// What could be learnt from an input with errors, for the fallback impl.
-pub struct Shape {
-    /// n, if the `#[dh]` attributes could be counted.
+pub struct Shape<'a> {
+    /// n, the joints counted in `#[joints]`.
     pub n: usize,
     /// The task.
     pub task: Task,
+    /// The struct's scalar type parameter, if it has one.
+    pub scalar: Option<&'a Ident>,
 }
 
 impl<'a> Input<'a> {
     /// Parses and validates; on failure returns every error and, when the
     /// dimensions are known and valid, the shape of the arm for a fallback impl.
-    pub fn from_syn(input: &'a DeriveInput) -> Result<Self, (syn::Error, Option<Shape>)> {
+    pub fn from_syn(input: &'a DeriveInput) -> Result<Self, (syn::Error, Option<Shape<'a>>)> {
         let cx = Ctxt::default();
         let fields = struct_fields(&cx, input);
 
         let mut arm = ArmAttr::default();
         let mut arm_seen = false;
-        let mut dh = Vec::new();
+        let mut joints_attr: Option<&Attribute> = None;
+        let mut joint_attrs = Vec::new();
+        let mut readable_syntax = true;
+        let mut legacy = 0;
         for a in &input.attrs {
             if a.path().is_ident("arm") {
                 if arm_seen {
@@ -47,63 +53,92 @@ impl<'a> Input<'a> {
                 }
                 arm_seen = true;
                 attr::parse_arm(&cx, a, &mut arm);
+            } else if a.path().is_ident("joints") {
+                if joints_attr.is_some() {
+                    cx.error_spanned_by(a, "duplicate #[joints] attribute: list every joint in one #[joints(...)], base to tip");
+                } else {
+                    joints_attr = Some(a);
+                    match attr::parse_joints(&cx, a) {
+                        Some(j) => joint_attrs = j,
+                        None => readable_syntax = false,
+                    }
+                }
             } else if a.path().is_ident("dh") {
-                dh.push(attr::parse_dh(&cx, a));
+                legacy += 1;
+                cx.error_spanned_by(a, "#[dh] is no longer supported: list the joints in one attribute, base to tip, e.g. `#[joints(revolute { a: 3.0 }, revolute { a: 2.5, theta: 0.1 })]` (one #[dh] per joint tripped clippy's `duplicated_attributes`)");
             }
         }
         for f in fields.iter().flat_map(|f| f.iter()) {
             for a in &f.attrs {
-                if a.path().is_ident("dh") || a.path().is_ident("arm") {
-                    cx.error_spanned_by(a, "#[dh] and #[arm] go on the struct, not on a field: one #[dh(...)] per joint, base to tip, above the struct");
+                if ["joints", "arm", "dh"].iter().any(|n| a.path().is_ident(n)) {
+                    cx.error_spanned_by(a, "#[joints] and #[arm] go on the struct, not on a field");
                 }
             }
         }
         let scalar = scalar_param(&cx, &input.generics);
 
         let task = arm.task.map_or(Task::Position, |(t, _)| t);
-        let task_span = arm.task.map_or_else(|| input.ident.span(), |(_, s)| s);
-        let n = dh.len();
-        let m = task.dim();
-        if fields.is_none() {
-            // an enum or union: already reported, and counting joints would only add noise
-        } else if n == 0 {
-            cx.error_spanned_by(&input.ident, "#[derive(PlanarArm)] needs one #[dh(revolute | prismatic, a = ...)] attribute per joint, base to tip");
-        } else if n <= m {
-            let task_name = if task == Task::Position {
-                "position"
-            } else {
-                "pose"
-            };
-            cx.push(syn::Error::new(
-                task_span,
-                format!("a {task_name} task has {m} coordinates, so the arm needs at least {} joints to be redundant: found {n} #[dh] attribute{}", m + 1, if n == 1 { "" } else { "s" }),
-            ));
-        } else if n > MAX_JOINTS {
-            cx.error_spanned_by(
-                dh[MAX_JOINTS].original,
-                format!("at most {MAX_JOINTS} joints are supported (found {n}): the generated code grows like n³ and its compile time with it"),
-            );
-        }
-
         let mut params: Vec<(&'a Ident, &'a Type)> = Vec::new();
-        let mut joints = Vec::new();
-        for d in &dh {
-            joints.push(joint(&cx, d, fields, scalar, &mut params));
-        }
-        if task == Task::Pose
-            && !dh.is_empty()
-            && dh
+        let joints: Vec<Option<JointSpec>> = joint_attrs
+            .iter()
+            .map(|j| joint(&cx, j, fields, scalar, &mut params))
+            .collect();
+
+        // The shared rules, on what could be read (an unreadable kind counts as revolute,
+        // an unreadable value as a parameter, so that nothing is reported twice).
+        if fields.is_some() && readable_syntax && (joints_attr.is_some() || cx.len() == 0) {
+            let readable: Vec<JointSpec> = joint_attrs
                 .iter()
-                .all(|d| matches!(d.kind, Some((crate::spec::JointKind::Prismatic, _))))
-        {
-            cx.push(syn::Error::new(task_span, "a pose task needs at least one revolute joint: with prismatic joints only, the orientation never changes"));
+                .zip(&joints)
+                .map(|(attr, j)| {
+                    j.unwrap_or(JointSpec {
+                        kind: attr.kind.unwrap_or(JointKind::Revolute),
+                        a: Value::Param(0),
+                        theta: Value::Param(0),
+                    })
+                })
+                .collect();
+            // Where each error points: the task, the joint or value it names, else the
+            // whole #[joints] attribute (or the struct's name when there is none).
+            let whole = || {
+                joints_attr.map_or_else(|| input.ident.to_token_stream(), ToTokens::to_token_stream)
+            };
+            check(task, &readable, |e| {
+                let span = match &e {
+                    DhError::NoJoints => {
+                        cx.error_spanned_by(whole(), "#[derive(PlanarArm)] needs the joints, base to tip: `#[joints(revolute { a: 1.0 }, revolute { a: 1.0 }, revolute { a: 1.0 })]`");
+                        return;
+                    }
+                    DhError::NotRedundant { .. } | DhError::OrientationUncontrolled => {
+                        arm.task.map(|(_, s)| s)
+                    }
+                    DhError::TooManyJoints { .. } => Some(joint_attrs[MAX_JOINTS].span),
+                    DhError::NonFiniteLength { joint, .. } => {
+                        joint_attrs[*joint].a.as_ref().map(|v| v.1)
+                    }
+                    DhError::NonFiniteAngle { joint, .. } => {
+                        joint_attrs[*joint].theta.as_ref().map(|v| v.1)
+                    }
+                    _ => None,
+                };
+                match span {
+                    Some(span) => cx.push(syn::Error::new(span, e)),
+                    None => cx.error_spanned_by(whole(), e),
+                }
+            });
         }
 
-        // A fallback impl needs valid dimensions, and a struct it can name without generics.
-        let shape_ok =
-            n > m && n <= MAX_JOINTS && fields.is_some() && input.generics.params.is_empty();
+        // A fallback impl needs valid dimensions.
+        // (old-style #[dh] attributes still say how many joints were meant)
+        let n = if joints_attr.is_none() {
+            legacy
+        } else {
+            joints.len()
+        };
+        let m = task.dim();
+        let shape_ok = n > m && n <= MAX_JOINTS && fields.is_some() && scalar_ok(&input.generics);
         if let Err(e) = cx.check() {
-            return Err((e, shape_ok.then_some(Shape { n, task })));
+            return Err((e, shape_ok.then_some(Shape { n, task, scalar })));
         }
         let spec = ArmSpec {
             task,
@@ -117,6 +152,16 @@ impl<'a> Input<'a> {
             scalar,
         })
     }
+}
+
+/// Whether the generics are none or one plain type parameter (what [`scalar_param`] accepts).
+fn scalar_ok(generics: &syn::Generics) -> bool {
+    generics.where_clause.is_none()
+        && generics.params.len() <= 1
+        && generics
+            .params
+            .iter()
+            .all(|p| matches!(p, syn::GenericParam::Type(t) if t.bounds.is_empty()))
 }
 
 /// The scalar type parameter: none, or exactly one type parameter without a where
@@ -159,39 +204,28 @@ fn struct_fields<'a>(cx: &Ctxt, input: &'a DeriveInput) -> Option<&'a Fields> {
 /// One joint: its kind, and `a` and `theta` resolved to constants or parameters.
 fn joint<'a>(
     cx: &Ctxt,
-    d: &DhAttr,
+    d: &JointAttr,
     fields: Option<&'a Fields>,
     scalar: Option<&Ident>,
     params: &mut Vec<(&'a Ident, &'a Type)>,
 ) -> Option<JointSpec> {
-    let kind = match d.kind {
-        Some((k, _)) => Some(k),
-        None if d.reported => None,
-        None => {
-            cx.error_spanned_by(
-                d.original,
-                "missing joint kind in #[dh]: start with `revolute` or `prismatic`",
-            );
-            None
-        }
-    };
     let a = match &d.a {
-        Some(v) => resolve(cx, v, fields, scalar, params),
+        Some((v, _)) => resolve(cx, v, fields, scalar, params),
         None if d.reported => None,
         None => {
-            cx.error_spanned_by(
-                d.original,
-                "missing link length in #[dh]: add `a = <number or f64 field>`",
-            );
+            cx.push(syn::Error::new(
+                d.span,
+                "missing link length: add `a: <number or field>` to this joint",
+            ));
             None
         }
     };
     let theta = match &d.theta {
-        Some(v) => resolve(cx, v, fields, scalar, params),
+        Some((v, _)) => resolve(cx, v, fields, scalar, params),
         None => Some(Value::Const(0.0)),
     };
     Some(JointSpec {
-        kind: kind?,
+        kind: d.kind?,
         a: a?,
         theta: theta?,
     })
@@ -209,7 +243,7 @@ fn resolve<'a>(
         ValueAttr::Field(name) => {
             let field = fields?.iter().find(|f| f.ident.as_ref() == Some(name));
             let Some(field) = field else {
-                cx.error_spanned_by(name, format!("no field `{name}` in this struct: a field named in #[dh] must exist and have type f64"));
+                cx.error_spanned_by(name, format!("no field `{name}` in this struct: a value named in #[joints] is read from a field of the scalar type (f64, or `T` for `Arm<T>`)"));
                 return None;
             };
             let ident = field.ident.as_ref().unwrap();
@@ -217,11 +251,11 @@ fn resolve<'a>(
                 let is_scalar =
                     matches!(&field.ty, Type::Path(p) if p.qself.is_none() && p.path.is_ident(t));
                 if !is_scalar {
-                    cx.error_spanned_by(&field.ty, format!("field `{name}` is a link length or angle in #[dh] of an arm generic over `{t}`, so its type must be `{t}`"));
+                    cx.error_spanned_by(&field.ty, format!("field `{name}` is a link length or angle in #[joints] of an arm generic over `{t}`, so its type must be `{t}`"));
                     return None;
                 }
             } else if let Some(found) = wrong_primitive(&field.ty) {
-                cx.error_spanned_by(&field.ty, format!("field `{name}` is a link length or angle in #[dh], so it must be `f64`, not `{found}`"));
+                cx.error_spanned_by(&field.ty, format!("field `{name}` is a link length or angle in #[joints], so it must be `f64`, not `{found}` (or make the arm generic: `struct Arm<T>` with `{name}: T`)"));
                 return None;
             }
             let index = match params.iter().position(|(i, _)| *i == ident) {

@@ -1,8 +1,19 @@
-//! The attribute grammar: `#[arm(task = position | pose)]` and
-//! `#[dh(revolute | prismatic, a = <number | field>, theta = <number | field>)]`.
+//! The attribute grammar:
+//!
+//! ```text
+//! #[arm(task = position | pose)]
+//! #[joints(revolute { a: <value>, theta: <value> }, prismatic { a: <value> }, ...)]
+//! ```
+//!
+//! with `<value>` a number or a field name. All joints sit in one attribute with
+//! struct-like entries: clippy's `duplicated_attributes` flags repeated helper
+//! attributes (rust-clippy#13238), so one attribute per joint would make every user
+//! crate that denies warnings write an `allow`.
 
 use proc_macro2::Span;
-use syn::{Attribute, Expr, ExprLit, ExprUnary, Ident, Lit, UnOp};
+use syn::parse::ParseStream;
+use syn::spanned::Spanned;
+use syn::{Attribute, Expr, ExprLit, ExprUnary, Ident, Lit, Token, UnOp, token};
 
 use crate::ctxt::Ctxt;
 use crate::spec::{JointKind, Task};
@@ -16,17 +27,17 @@ pub enum ValueAttr {
     Field(Ident),
 }
 
-/// One parsed `#[dh(...)]`.
-pub struct DhAttr<'a> {
-    /// The attribute, for spans.
-    pub original: &'a Attribute,
-    /// The joint kind and where it was written.
-    pub kind: Option<(JointKind, Span)>,
-    /// `a = ...`.
-    pub a: Option<ValueAttr>,
-    /// `theta = ...`.
-    pub theta: Option<ValueAttr>,
-    /// Whether parsing it already reported an error (then nothing is "missing").
+/// One joint of `#[joints(...)]`, as far as it could be read.
+pub struct JointAttr {
+    /// The whole entry, for errors about the joint.
+    pub span: Span,
+    /// The joint kind.
+    pub kind: Option<JointKind>,
+    /// `a: ...`, with the span of its value.
+    pub a: Option<(ValueAttr, Span)>,
+    /// `theta: ...`, with the span of its value.
+    pub theta: Option<(ValueAttr, Span)>,
+    /// Whether reading it already reported an error (then nothing is "missing").
     pub reported: bool,
 }
 
@@ -67,63 +78,121 @@ pub fn parse_arm(cx: &Ctxt, attr: &Attribute, out: &mut ArmAttr) {
     }
 }
 
-/// Parses one `#[dh(...)]`, recording errors in `cx`.
-pub fn parse_dh<'a>(cx: &Ctxt, attr: &'a Attribute) -> DhAttr<'a> {
-    let mut out = DhAttr {
-        original: attr,
-        kind: None,
+/// One entry as written: `kind { key: value, ... }`.
+struct RawJoint {
+    kind: Ident,
+    fields: Vec<(Ident, Expr)>,
+}
+
+/// Parses `#[joints(...)]`, recording errors in `cx`; `None` after a syntax error.
+pub fn parse_joints(cx: &Ctxt, attr: &Attribute) -> Option<Vec<JointAttr>> {
+    let raw = match attr.parse_args_with(|input: ParseStream| {
+        let mut out = Vec::new();
+        while !input.is_empty() {
+            out.push(raw_joint(input)?);
+            if input.is_empty() {
+                break;
+            }
+            input.parse::<Token![,]>()?;
+        }
+        Ok(out)
+    }) {
+        Ok(raw) => raw,
+        Err(e) => {
+            cx.push(e);
+            return None;
+        }
+    };
+    Some(raw.into_iter().map(|r| joint(cx, r)).collect())
+}
+
+fn raw_joint(input: ParseStream) -> syn::Result<RawJoint> {
+    let kind: Ident = input.parse().map_err(|e| {
+        syn::Error::new(
+            e.span(),
+            "expected a joint: `revolute { a: 1.0 }` or `prismatic { a: 1.0, theta: 0.3 }`",
+        )
+    })?;
+    if input.peek(token::Paren) || input.peek(Token![,]) || input.is_empty() {
+        return Err(syn::Error::new(
+            kind.span(),
+            format!("write the joint's values in braces: `{kind} {{ a: 1.0 }}`"),
+        ));
+    }
+    let content;
+    syn::braced!(content in input);
+    let mut fields = Vec::new();
+    while !content.is_empty() {
+        let key: Ident = content.parse()?;
+        if content.peek(Token![=]) {
+            return Err(syn::Error::new(
+                content.span(),
+                format!("write `{key}: ...` with a colon, as in a struct literal"),
+            ));
+        }
+        content.parse::<Token![:]>()?;
+        fields.push((key, content.parse::<Expr>()?));
+        if content.is_empty() {
+            break;
+        }
+        content.parse::<Token![,]>()?;
+    }
+    Ok(RawJoint { kind, fields })
+}
+
+/// The kind and values of one entry, every problem reported.
+fn joint(cx: &Ctxt, raw: RawJoint) -> JointAttr {
+    let before = cx.len();
+    let name = raw.kind.to_string();
+    let kind = match name.as_str() {
+        "revolute" => Some(JointKind::Revolute),
+        "prismatic" => Some(JointKind::Prismatic),
+        _ => {
+            let hint = match name.as_str() {
+                "spherical" | "fixed" | "helical" | "cylindrical" => {
+                    " (planar arms have revolute and prismatic joints)"
+                }
+                "rotary" | "hinge" | "r" | "R" => " (a rotating joint is `revolute`)",
+                "linear" | "slider" | "p" | "P" => " (a sliding joint is `prismatic`)",
+                _ => "",
+            };
+            cx.error_spanned_by(&raw.kind, format!("unknown joint kind `{name}` in #[joints]: expected `revolute` or `prismatic`{hint}"));
+            None
+        }
+    };
+    let mut out = JointAttr {
+        span: raw.kind.span(),
+        kind,
         a: None,
         theta: None,
         reported: false,
     };
-    let before = cx.len();
-    let result = attr.parse_nested_meta(|meta| {
-        let Some(ident) = meta.path.get_ident().cloned() else {
-            cx.error_spanned_by(&meta.path, "expected `revolute`, `prismatic`, `a = ...` or `theta = ...` in #[dh]");
-            return skip_value(&meta);
-        };
-        let name = ident.to_string();
-        match name.as_str() {
-            "revolute" | "prismatic" => {
-                let kind = if name == "revolute" { JointKind::Revolute } else { JointKind::Prismatic };
-                match out.kind {
-                    Some((k, _)) if k == kind => cx.error_spanned_by(&ident, format!("duplicate joint kind `{name}` in #[dh]")),
-                    Some(_) => cx.error_spanned_by(&ident, "conflicting joint kinds in #[dh]: a joint is either `revolute` or `prismatic`"),
-                    None => out.kind = Some((kind, ident.span())),
-                }
-                if meta.input.peek(syn::Token![=]) {
-                    cx.error_spanned_by(&ident, format!("`{name}` takes no value: write `#[dh({name}, a = ...)]`"));
-                    skip_value(&meta)?;
-                }
-            }
-            "a" | "theta" => {
-                let expr: Expr = meta.value()?.parse()?;
-                let slot = if name == "a" { &mut out.a } else { &mut out.theta };
-                if slot.is_some() {
-                    cx.error_spanned_by(&ident, format!("duplicate key `{name}` in #[dh]: give it once"));
-                } else if let Some(v) = parse_value(cx, &name, &expr) {
-                    *slot = Some(v);
-                }
-            }
+    for (key, expr) in &raw.fields {
+        let key_name = key.to_string();
+        let slot = match key_name.as_str() {
+            "a" => &mut out.a,
+            "theta" => &mut out.theta,
             _ => {
-                let hint = match name.as_str() {
+                let hint = match key_name.as_str() {
                     "length" | "l" | "len" | "link" => " (the link length is `a`)",
-                    "angle" | "offset" | "q" => " (the angle offset is `theta`)",
-                    "spherical" | "fixed" | "helical" | "cylindrical" => " (planar arms have `revolute` and `prismatic` joints)",
+                    "angle" | "offset" | "q" | "phi" => " (the angle offset is `theta`)",
                     _ => "",
                 };
-                if meta.input.peek(syn::Token![=]) || !meta.input.is_empty() && !meta.input.peek(syn::Token![,]) {
-                    cx.error_spanned_by(&ident, format!("unknown key `{name}` in #[dh]: expected `a` or `theta`{hint}"));
-                    skip_value(&meta)?;
-                } else {
-                    cx.error_spanned_by(&ident, format!("unknown joint kind `{name}` in #[dh]: expected `revolute` or `prismatic`{hint}"));
-                }
+                cx.error_spanned_by(
+                    key,
+                    format!("unknown key `{key_name}` in #[joints]: expected `a` or `theta`{hint}"),
+                );
+                continue;
             }
+        };
+        if slot.is_some() {
+            cx.error_spanned_by(
+                key,
+                format!("duplicate key `{key_name}` in this joint: give it once"),
+            );
+        } else if let Some(v) = parse_value(cx, &key_name, expr) {
+            *slot = Some((v, expr.span()));
         }
-        Ok(())
-    });
-    if let Err(e) = result {
-        cx.push(e);
     }
     out.reported = cx.len() > before;
     out
@@ -131,9 +200,9 @@ pub fn parse_dh<'a>(cx: &Ctxt, attr: &'a Attribute) -> DhAttr<'a> {
 
 /// Consumes `= value` after an unknown key so parsing can go on to the next one.
 fn skip_value(meta: &syn::meta::ParseNestedMeta) -> syn::Result<()> {
-    if meta.input.peek(syn::Token![=]) {
+    if meta.input.peek(Token![=]) {
         let _: Expr = meta.value()?.parse()?;
-    } else if !meta.input.is_empty() && !meta.input.peek(syn::Token![,]) {
+    } else if !meta.input.is_empty() && !meta.input.peek(Token![,]) {
         // e.g. `key(...)`: take the group.
         let _: proc_macro2::TokenTree = meta.input.parse()?;
     }
@@ -182,7 +251,7 @@ fn bad_value(cx: &Ctxt, key: &str, expr: &Expr) -> Option<ValueAttr> {
     cx.error_spanned_by(
         expr,
         format!(
-            "`{key}` expects a number (`{key} = 2.5`) or the name of an f64 field (`{key} = l3`)"
+            "`{key}` expects a number (`{key}: 2.5`) or the name of a field of the scalar type (`{key}: l3`)"
         ),
     );
     None

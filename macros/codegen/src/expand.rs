@@ -4,9 +4,13 @@ use proc_macro2::TokenStream;
 use quote::{quote, quote_spanned};
 use syn::spanned::Spanned;
 
+use nullspace_core::Quantity;
+use quote::format_ident;
+
 use crate::ast::Input;
 use crate::emit::{self, Block};
 use crate::model::Model;
+use crate::signature::{self, Sig};
 use crate::spec::{JointKind, Task, Value};
 use crate::sym::Id;
 
@@ -15,8 +19,7 @@ use crate::sym::Id;
 /// # Example
 /// ```
 /// let item: syn::DeriveInput = syn::parse_quote! {
-///     #[dh(revolute, a = 1.0)]
-///     #[dh(revolute, a = 1.0)]
+///     #[joints(revolute { a: 1.0 }, revolute { a: 1.0 })]
 ///     struct TooShort;
 /// };
 /// // Errors: nothing emitted, zero counts.
@@ -32,7 +35,8 @@ pub struct Stats {
     pub nodes: usize,
 }
 
-/// The expansion and its statistics.
+/// The expansion and its statistics: one method per entry of the quantity table, then
+/// the bundle (`evaluate`), each a straight-line block over the model's graph.
 pub fn expand(input: &Input) -> (TokenStream, Stats) {
     let model = Model::build(&input.spec);
     let ident = input.ident;
@@ -43,12 +47,15 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
         Some(t) => quote!(#t),
         None => quote!(f64),
     };
+    let sig = Sig {
+        sc: sc.clone(),
+        n,
+        m,
+    };
     let vec_n = quote!(#na::SVector<#sc, #n>);
-    let vector = |len: usize| vector(&sc, len);
-    let matrix = |rows: usize, cols: usize| matrix(&sc, rows, cols);
 
     // Parameters are read from fields; the type ascription sits at the field's
-    // type, so a non-f64 field is reported there.
+    // type, so a field of the wrong type is reported there.
     let bind_params = |b: &Block| -> TokenStream {
         b.params_used
             .iter()
@@ -66,7 +73,7 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
             })
             .collect()
     };
-    let method = |name: TokenStream,
+    let method = |name: &str,
                   ret: TokenStream,
                   roots: &[Id],
                   build: &dyn Fn(&[TokenStream]) -> TokenStream| {
@@ -74,6 +81,7 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
         let params = bind_params(&b);
         let stmts = &b.stmts;
         let value = build(&b.outputs);
+        let name = format_ident!("{name}");
         (
             quote! {
                 #[inline]
@@ -86,132 +94,27 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
             (b.lets, b.ops),
         )
     };
-    let flat = |mat: &[Vec<Id>]| mat.iter().flatten().copied().collect::<Vec<Id>>();
-
-    let hess_roots: Vec<Id> = model.task_hessians.iter().flat_map(|h| flat(h)).collect();
-    let hessians = |o: &[TokenStream]| {
-        let mats = o.chunks(n * n).map(|c| matrix(n, n)(c));
-        quote!([#(#mats),*])
+    let roots = |qs: &mut dyn Iterator<Item = Quantity>| -> Vec<Id> {
+        qs.flat_map(|q| model.roots(q)).collect()
     };
 
-    let (position, _) = method(
-        quote!(position),
-        quote!(#na::SVector<#sc, #m>),
-        &model.position,
-        &vector(m),
-    );
-    let (jacobian, _) = method(
-        quote!(jacobian),
-        quote!(#na::SMatrix<#sc, #m, #n>),
-        &flat(&model.jacobian),
-        &matrix(m, n),
-    );
-    let (task_hessians, _) = method(
-        quote!(task_hessians),
-        quote!([#na::SMatrix<#sc, #n, #n>; #m]),
-        &hess_roots,
-        &hessians,
-    );
-    let (det_jjt, _) = method(quote!(det_jjt), quote!(#sc), &[model.det_jjt], &|o| {
-        o[0].clone()
-    });
-    let (manipulability, _) = method(
-        quote!(manipulability),
-        quote!(#sc),
-        &[model.manipulability],
-        &|o| o[0].clone(),
-    );
-    let (gradient, _) = method(
-        quote!(manipulability_gradient),
-        quote!(#vec_n),
-        &model.gradient,
-        &vector(n),
-    );
-    let (hessian, _) = method(
-        quote!(manipulability_hessian),
-        quote!(#na::SMatrix<#sc, #n, #n>),
-        &flat(&model.hessian),
-        &matrix(n, n),
-    );
-    let (null_basis, _) = method(
-        quote!(null_basis),
-        quote!(#na::SMatrix<#sc, #n, #r>),
-        &flat(&model.null_basis),
-        &matrix(n, r),
-    );
-    let (adjugate, _) = method(
-        quote!(adjugate_null_basis),
-        quote!(#na::SMatrix<#sc, #n, #r>),
-        &flat(&model.adjugate),
-        &matrix(n, r),
-    );
-    let (curvature, _) = method(
-        quote!(adjugate_curvature),
-        quote!(#na::SMatrix<#sc, #r, #r>),
-        &flat(&model.curvature),
-        &matrix(r, r),
-    );
-    let constraint_roots: Vec<Id> = model.g.iter().copied().chain(flat(&model.y)).collect();
-    let (constraint, _) = method(
-        quote!(optimality_constraint),
-        quote!((#na::SVector<#sc, #r>, #na::SMatrix<#sc, #r, #n>)),
-        &constraint_roots,
-        &|o| {
-            let g = vector(r)(&o[..r]);
-            let y = matrix(r, n)(&o[r..]);
-            quote!((#g, #y))
-        },
-    );
-
-    // The bundle: every quantity from one block, all subexpressions shared.
-    let sizes = [m, m * n, m * n * n, 1, 1, n, n * n, n * r];
-    let bundle_roots: Vec<Id> = model
-        .position
-        .iter()
-        .copied()
-        .chain(flat(&model.jacobian))
-        .chain(hess_roots.iter().copied())
-        .chain([model.det_jjt, model.manipulability])
-        .chain(model.gradient.iter().copied())
-        .chain(flat(&model.hessian))
-        .chain(flat(&model.null_basis))
+    let methods: Vec<TokenStream> = Quantity::methods()
+        .map(|qs| {
+            let ret = sig.method_ty(qs);
+            let roots = roots(&mut qs.iter().copied());
+            method(qs[0].method(), ret, &roots, &|o| sig.method_value(qs, o)).0
+        })
         .collect();
+    // The bundle: every quantity of `Evaluation` from one block, all subexpressions shared.
     let (evaluate, (bundle_lets, bundle_ops)) = method(
-        quote!(evaluate),
+        "evaluate",
         quote!(::nullspace::Evaluation<#n, #m, #r, #sc>),
-        &bundle_roots,
-        &|o| {
-            let mut parts = Vec::new();
-            let mut at = 0;
-            for s in sizes {
-                parts.push(&o[at..at + s]);
-                at += s;
-            }
-            let position = vector(m)(parts[0]);
-            let jac = matrix(m, n)(parts[1]);
-            let hs = hessians(parts[2]);
-            let (d, h) = (&parts[3][0], &parts[4][0]);
-            let grad = vector(n)(parts[5]);
-            let hess = matrix(n, n)(parts[6]);
-            let z = matrix(n, r)(parts[7]);
-            quote!(::nullspace::Evaluation {
-                position: #position,
-                jacobian: #jac,
-                task_hessians: #hs,
-                det_jjt: #d,
-                manipulability: #h,
-                manipulability_gradient: #grad,
-                manipulability_hessian: #hess,
-                null_basis: #z,
-            })
-        },
+        &roots(&mut signature::bundle()),
+        &|o| sig.evaluation(o),
     );
 
     let to_dh = to_dh_arm(input);
-    let kinds = input.spec.joints.iter().map(|j| match j.kind {
-        JointKind::Revolute => quote!(::nullspace::JointKind::Revolute),
-        JointKind::Prismatic => quote!(::nullspace::JointKind::Prismatic),
-    });
+    let kinds = input.spec.joints.iter().map(|j| joint_kind(j.kind));
     let (impl_generics, ty_generics) = match input.scalar {
         Some(t) => (quote!(<#t: ::nullspace::Real>), quote!(<#t>)),
         None => (quote!(), quote!()),
@@ -224,17 +127,7 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
             fn joint_kinds(&self) -> [::nullspace::JointKind; #n] {
                 [#(#kinds),*]
             }
-            #position
-            #jacobian
-            #task_hessians
-            #det_jjt
-            #manipulability
-            #gradient
-            #hessian
-            #null_basis
-            #adjugate
-            #constraint
-            #curvature
+            #(#methods)*
             #evaluate
         }
         #to_dh
@@ -249,14 +142,12 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
     )
 }
 
-/// `SVector::<sc, len>` from the outputs.
-fn vector(sc: &TokenStream, len: usize) -> impl Fn(&[TokenStream]) -> TokenStream {
-    move |o| quote!(::nullspace::__private::nalgebra::SVector::<#sc, #len>::from_column_slice(&[#(#o),*]))
-}
-
-/// `SMatrix::<sc, rows, cols>` from the outputs, row-major.
-fn matrix(sc: &TokenStream, rows: usize, cols: usize) -> impl Fn(&[TokenStream]) -> TokenStream {
-    move |o| quote!(::nullspace::__private::nalgebra::SMatrix::<#sc, #rows, #cols>::from_row_slice(&[#(#o),*]))
+/// The path of a joint kind in generated code.
+fn joint_kind(kind: JointKind) -> TokenStream {
+    match kind {
+        JointKind::Revolute => quote!(::nullspace::JointKind::Revolute),
+        JointKind::Prismatic => quote!(::nullspace::JointKind::Prismatic),
+    }
 }
 
 /// `ToDhArm`: the same description as a runtime `DhArm`, fields read at call time
@@ -274,10 +165,7 @@ fn to_dh_arm(input: &Input) -> TokenStream {
         }
     };
     let joints = spec.joints.iter().map(|j| {
-        let kind = match j.kind {
-            JointKind::Revolute => quote!(::nullspace::JointKind::Revolute),
-            JointKind::Prismatic => quote!(::nullspace::JointKind::Prismatic),
-        };
+        let kind = joint_kind(j.kind);
         let (a, theta) = (value(j.a), value(j.theta));
         quote!(::nullspace::Joint { kind: #kind, a: #a, theta: #theta })
     });

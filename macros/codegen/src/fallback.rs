@@ -1,36 +1,45 @@
 //! What is emitted beside the errors: an impl with unreachable bodies, so the
 //! user sees the real error and not a cascade of "trait not implemented".
 
+use nullspace_core::Quantity;
 use proc_macro2::TokenStream;
-use quote::quote;
+use quote::{format_ident, quote};
 use syn::DeriveInput;
 
 use crate::ast::Shape;
+use crate::signature::Sig;
 
-/// The fallback impl for a struct whose dimensions are known.
+/// The fallback impl for a struct whose dimensions are known (generic or not).
 pub fn fallback(input: &DeriveInput, shape: &Shape) -> TokenStream {
     let ident = &input.ident;
     let (n, m) = (shape.n, shape.task.dim());
     let r = n - m;
+    let sc = match shape.scalar {
+        Some(t) => quote!(#t),
+        None => quote!(f64),
+    };
+    let (impl_generics, ty_generics) = match shape.scalar {
+        Some(t) => (quote!(<#t: ::nullspace::Real>), quote!(<#t>)),
+        None => (quote!(), quote!()),
+    };
+    let sig = Sig {
+        sc: sc.clone(),
+        n,
+        m,
+    };
     let na = quote!(::nullspace::__private::nalgebra);
-    let q = quote!(_q: &#na::SVector<f64, #n>);
     let body = quote!({ ::core::unreachable!("#[derive(PlanarArm)] failed") });
+    let methods = Quantity::methods().map(|qs| {
+        let name = format_ident!("{}", qs[0].method());
+        let ret = sig.method_ty(qs);
+        quote!(fn #name(&self, _q: &#na::SVector<#sc, #n>) -> #ret #body)
+    });
     quote! {
         #[automatically_derived]
         #[allow(unused)]
-        impl ::nullspace::PlanarArm<#n, #m, #r> for #ident {
+        impl #impl_generics ::nullspace::PlanarArm<#n, #m, #r, #sc> for #ident #ty_generics {
             fn joint_kinds(&self) -> [::nullspace::JointKind; #n] #body
-            fn position(&self, #q) -> #na::SVector<f64, #m> #body
-            fn jacobian(&self, #q) -> #na::SMatrix<f64, #m, #n> #body
-            fn task_hessians(&self, #q) -> [#na::SMatrix<f64, #n, #n>; #m] #body
-            fn manipulability(&self, #q) -> f64 #body
-            fn manipulability_gradient(&self, #q) -> #na::SVector<f64, #n> #body
-            fn manipulability_hessian(&self, #q) -> #na::SMatrix<f64, #n, #n> #body
-            fn null_basis(&self, #q) -> #na::SMatrix<f64, #n, #r> #body
-            fn det_jjt(&self, #q) -> f64 #body
-            fn adjugate_null_basis(&self, #q) -> #na::SMatrix<f64, #n, #r> #body
-            fn optimality_constraint(&self, #q) -> (#na::SVector<f64, #r>, #na::SMatrix<f64, #r, #n>) #body
-            fn adjugate_curvature(&self, #q) -> #na::SMatrix<f64, #r, #r> #body
+            #(#methods)*
         }
     }
 }

@@ -10,6 +10,7 @@
 //! | `model.rs` | the kinematic quantities as expressions |
 //! | `emit.rs` | expressions → straight-line Rust |
 //! | `expand.rs` | the trait impls |
+//! | `signature.rs` | types and constructors of the quantity table's shapes |
 //! | `fallback.rs` | the impl emitted beside errors |
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
@@ -23,6 +24,7 @@ pub mod emit;
 mod expand;
 mod fallback;
 pub mod model;
+mod signature;
 pub mod spec;
 pub mod sym;
 
@@ -35,9 +37,7 @@ use proc_macro2::TokenStream;
 /// # Example
 /// ```
 /// let item: syn::DeriveInput = syn::parse_quote! {
-///     #[dh(revolute, a = 3.0)]
-///     #[dh(revolute, a = 2.5)]
-///     #[dh(revolute, a = 2.0)]
+///     #[joints(revolute { a: 3.0 }, revolute { a: 2.5 }, revolute { a: 2.0 })]
 ///     struct PaperArm;
 /// };
 /// let tokens = nullspace_codegen::derive_planar_arm(&item);
@@ -53,8 +53,7 @@ pub fn derive_planar_arm(input: &syn::DeriveInput) -> TokenStream {
 /// # Example
 /// ```
 /// let item: syn::DeriveInput = syn::parse_quote! {
-///     #[dh(revolute, a = 1.0)]
-///     #[dh(revolute, a = 1.0)]
+///     #[joints(revolute { a: 1.0 }, revolute { a: 1.0 })]
 ///     struct TooShort;
 /// };
 /// let e = nullspace_codegen::try_expand(&item).unwrap_err();
@@ -65,14 +64,49 @@ pub fn try_expand(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
     Ok(expand::expand(&valid).0)
 }
 
+/// The impls for a spec that another front end (a TOML file, say) validated, for a
+/// struct named `ident` whose fields, named by `spec.params`, are `f64`: exactly
+/// what the derive emits for the same description.
+///
+/// # Errors
+/// The [`DhError`](spec::DhError) of a spec that breaks a rule of
+/// [`check`](nullspace_core::check), or a parameter name that is not an identifier.
+///
+/// # Example
+/// ```
+/// use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
+/// let joint = |a| JointSpec { kind: JointKind::Revolute, a, theta: Value::Const(0.0) };
+/// let spec = ArmSpec {
+///     task: Task::Position,
+///     joints: vec![joint(Value::Const(3.0)), joint(Value::Param(0)), joint(Value::Const(2.0))],
+///     params: vec!["l2".into()],
+/// };
+/// let tokens = nullspace_codegen::expand_spec(&syn::parse_quote!(Arm), &spec).unwrap();
+/// assert!(tokens.to_string().contains("self . l2"));
+/// ```
+pub fn expand_spec(ident: &syn::Ident, spec: &spec::ArmSpec) -> Result<TokenStream, String> {
+    spec::validate(spec).map_err(|e| e.to_string())?;
+    let names = spec
+        .params
+        .iter()
+        .map(|p| syn::parse_str::<syn::Ident>(p).map_err(|_| format!("`{p}` is not an identifier")))
+        .collect::<Result<Vec<_>, _>>()?;
+    let f64_type: syn::Type = syn::parse_quote!(f64);
+    let input = ast::Input {
+        ident,
+        spec: spec.clone(),
+        param_fields: names.iter().map(|n| (n, &f64_type)).collect(),
+        scalar: None,
+    };
+    Ok(expand::expand(&input).0)
+}
+
 /// [`derive_planar_arm`] with the size of what was emitted (zero on errors).
 ///
 /// # Example
 /// ```
 /// let item: syn::DeriveInput = syn::parse_quote! {
-///     #[dh(revolute, a = 3.0)]
-///     #[dh(revolute, a = 2.5)]
-///     #[dh(revolute, a = 2.0)]
+///     #[joints(revolute { a: 3.0 }, revolute { a: 2.5 }, revolute { a: 2.0 })]
 ///     struct PaperArm;
 /// };
 /// let (_, stats) = nullspace_codegen::expand_with_stats(&item);

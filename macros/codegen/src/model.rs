@@ -12,6 +12,8 @@
 //! - ∇H = ∇D/(2H) and ∇²H = (∇²D − 2∇H∇Hᵀ)/(2H), instead of differentiating sqrt twice.
 //! - y = ∂(Z_adjᵀ∇H)/∂θ is assembled from ∂Z_adj/∂θ and ∇²H (Eq. 13).
 
+use nullspace_core::Quantity;
+
 use crate::spec::{ArmSpec, JointKind, Task, Value};
 use crate::sym::{Graph, Id};
 
@@ -61,8 +63,8 @@ pub struct Model {
     pub y: Vec<Vec<Id>>,
     /// λ = (J Jᵀ)⁻¹ J ∇H (Eq. 9), through adj(J Jᵀ)/D.
     pub lambda: Vec<Id>,
-    /// Z_adjᵀ B Z_adj (r × r) with B = ∇²H − Σ λ_i ∇²F_i (Eq. 10, sign corrected).
-    pub curvature: Vec<Vec<Id>>,
+    /// Z_adjᵀ B Z_adj (r × r), the reduced Hessian, with B = ∇²H − Σ λ_i ∇²F_i (Eq. 10, sign corrected).
+    pub reduced_hessian: Vec<Vec<Id>>,
 }
 
 fn value(g: &mut Graph, v: Value) -> Id {
@@ -336,7 +338,7 @@ impl Model {
                     .collect()
             })
             .collect();
-        let curvature: Vec<Vec<Id>> = (0..r)
+        let reduced_hessian: Vec<Vec<Id>> = (0..r)
             .map(|k| {
                 (0..r)
                     .map(|l| {
@@ -350,7 +352,7 @@ impl Model {
 
         Model {
             lambda,
-            curvature,
+            reduced_hessian,
             graph: g,
             n,
             m,
@@ -366,6 +368,40 @@ impl Model {
             adjugate,
             g: gvec,
             y,
+        }
+    }
+}
+
+impl Model {
+    /// The expressions of one quantity of the table, flattened as its shape says
+    /// (row-major, matrix after matrix).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
+    /// use nullspace_core::Quantity;
+    /// let joint = |a| JointSpec { kind: JointKind::Revolute, a: Value::Const(a), theta: Value::Const(0.0) };
+    /// let spec = ArmSpec { task: Task::Position, joints: vec![joint(3.0), joint(2.5), joint(2.0)], params: vec![] };
+    /// let model = nullspace_codegen::model::Model::build(&spec);
+    /// for q in Quantity::ALL {
+    ///     assert_eq!(model.roots(q).len(), q.shape().len(3, 2), "{}", q.name());
+    /// }
+    /// ```
+    pub fn roots(&self, q: Quantity) -> Vec<Id> {
+        let flat = |m: &[Vec<Id>]| m.iter().flatten().copied().collect::<Vec<Id>>();
+        match q {
+            Quantity::Position => self.position.clone(),
+            Quantity::Jacobian => flat(&self.jacobian),
+            Quantity::TaskHessians => self.task_hessians.iter().flat_map(|h| flat(h)).collect(),
+            Quantity::DetJjt => vec![self.det_jjt],
+            Quantity::Manipulability => vec![self.manipulability],
+            Quantity::ManipulabilityGradient => self.gradient.clone(),
+            Quantity::ManipulabilityHessian => flat(&self.hessian),
+            Quantity::NullBasis => flat(&self.null_basis),
+            Quantity::AdjugateNullBasis => flat(&self.adjugate),
+            Quantity::OptimalityConstraint => self.g.clone(),
+            Quantity::ConstraintJacobian => flat(&self.y),
+            Quantity::AdjugateReducedHessian => flat(&self.reduced_hessian),
         }
     }
 }

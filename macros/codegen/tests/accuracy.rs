@@ -126,7 +126,7 @@ fn table(name: &str, model: &Model, path: &dyn Fn(f64) -> Vec<f64>) -> f64 {
         let (d, dr) = pick(&[model.det_jjt]);
         let (h, hr) = pick(&[model.manipulability]);
         let (gr, grr) = pick(&model.gradient);
-        let c: Vec<Id> = model.curvature.iter().flatten().copied().collect();
+        let c: Vec<Id> = model.reduced_hessian.iter().flatten().copied().collect();
         let (cf, cr) = pick(&c);
         let jnorm = jf.iter().map(|v| v * v).sum::<f64>().sqrt();
         let ratio = h[0] / jnorm.powi(m as i32);

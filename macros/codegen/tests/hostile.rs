@@ -24,6 +24,10 @@ fn fragment() -> impl Strategy<Value = String> {
         Just("'c'".to_string()),
         Just("true".to_string()),
         Just("(a = 1)".to_string()),
+        Just(":".to_string()),
+        Just("{ a: 1.0 }".to_string()),
+        Just("revolute { a: 1.0 }".to_string()),
+        Just("prismatic { theta: }".to_string()),
         Just("[x]".to_string()),
         Just("{}".to_string()),
         Just("l3".to_string()),
@@ -40,7 +44,13 @@ fn fragment() -> impl Strategy<Value = String> {
 
 fn attribute() -> impl Strategy<Value = String> {
     (
-        prop_oneof![Just("dh"), Just("arm"), Just("doc"), Just("dh2")],
+        prop_oneof![
+            Just("joints"),
+            Just("arm"),
+            Just("doc"),
+            Just("dh"),
+            Just("joints2")
+        ],
         prop::collection::vec(fragment(), 0..8),
     )
         .prop_map(|(name, parts)| format!("#[{name}({})]", parts.join(" ")))
@@ -86,25 +96,30 @@ proptest! {
     /// Attributes that are valid but for one random fragment.
     #[test]
     fn nearly_valid_inputs_never_panic(extra in fragment(), at in 0usize..3, n in 3usize..8) {
-        let mut attrs: Vec<String> = (0..n).map(|_| "#[dh(revolute, a = 1.0)]".to_string()).collect();
-        attrs[at] = format!("#[dh(revolute, a = 1.0, {extra})]");
-        expand(&format!("{}\nstruct Arm {{ l3: f64 }}", attrs.join("\n")))?;
+        let mut joints: Vec<String> = (0..n).map(|_| "revolute { a: 1.0 }".to_string()).collect();
+        joints[at] = format!("revolute {{ a: 1.0, {extra} }}");
+        expand(&format!("#[joints({})]\nstruct Arm {{ l3: f64 }}", joints.join(", ")))?;
     }
 }
 
 #[test]
 fn truncated_and_nested_garbage_never_panics() {
     let cases = [
-        "#[dh(]\nstruct Arm;",
-        "#[dh(revolute, a = )]\n#[dh(revolute, a = 1.0)]\n#[dh(revolute, a = 1.0)]\nstruct Arm;",
-        "#[dh(revolute, a = ((((1.0)))))]\nstruct Arm;",
-        "#[dh(revolute(prismatic(a = 1)))]\nstruct Arm;",
-        "#[dh]\n#[dh]\n#[dh]\nstruct Arm;",
-        "#[dh = 3]\nstruct Arm;",
+        "#[joints(]\nstruct Arm;",
+        "#[joints(revolute { a: }, revolute { a: 1.0 }, revolute { a: 1.0 })]\nstruct Arm;",
+        "#[joints(revolute { a: ((((1.0)))) })]\nstruct Arm;",
+        "#[joints(revolute { prismatic { a: 1 } })]\nstruct Arm;",
+        "#[joints(revolute(a = 1.0))]\nstruct Arm;",
+        "#[joints]\n#[joints]\n#[joints()]\nstruct Arm;",
+        "#[joints = 3]\nstruct Arm;",
+        "#[joints(revolute { a: 1.0 },,)]\nstruct Arm;",
+        "#[joints(revolute { a = 1.0 })]\nstruct Arm;",
+        "#[dh(revolute, a = 1.0)]\n#[dh]\nstruct Arm;",
         "#[arm]\n#[arm(task)]\n#[arm(task = )]\nstruct Arm;",
-        "#[dh(revolute, a = -l3)]\n#[dh(revolute, a = 1.0)]\n#[dh(revolute, a = 1.0)]\nstruct Arm { l3: f64 }",
-        "#[dh(revolute, a = 1.0, theta = --1.0)]\n#[dh(revolute, a = 1.0)]\n#[dh(revolute, a = 1.0)]\nstruct Arm;",
-        "#[dh(revolute, a = 0, theta = 0)]\n#[dh(revolute, a = 0)]\n#[dh(revolute, a = 0)]\nstruct Arm;",
+        "#[joints(revolute { a: -l3 }, revolute { a: 1.0 }, revolute { a: 1.0 })]\nstruct Arm { l3: f64 }",
+        "#[joints(revolute { a: 1.0, theta: --1.0 }, revolute { a: 1.0 }, revolute { a: 1.0 })]\nstruct Arm;",
+        "#[joints(revolute { a: 0, theta: 0 }, revolute { a: 0 }, revolute { a: 0 })]\nstruct Arm;",
+        "#[joints(revolute { a: 1.0 }, revolute { a: 1.0 }, revolute { a: 1.0 })]\nstruct Arm<T> { x: T, #[joints] y: T }",
     ];
     for src in cases {
         let r = std::panic::catch_unwind(|| expand(src));
@@ -114,7 +129,8 @@ fn truncated_and_nested_garbage_never_panics() {
 
 #[test]
 fn the_largest_supported_arm_expands() {
-    let attrs = "#[dh(revolute, a = 1.0)]\n".repeat(nullspace_codegen::spec::MAX_JOINTS);
+    let joints = vec!["revolute { a: 1.0 }"; nullspace_codegen::spec::MAX_JOINTS];
+    let attrs = format!("#[joints({})]\n", joints.join(", "));
     let input: syn::DeriveInput =
         syn::parse_str(&format!("#[arm(task = pose)]\n{attrs}struct Arm;")).unwrap();
     let (tokens, stats) = nullspace_codegen::expand_with_stats(&input);

@@ -131,8 +131,8 @@ fn check<const N: usize, const M: usize, const R: usize>(
         );
         prop_assert!(
             rel(
-                &flat(&model.curvature),
-                &tr(o.curvature.transpose().as_slice())
+                &flat(&model.reduced_hessian),
+                &tr(o.reduced_hessian.transpose().as_slice())
             ) < 1e-9
         );
     }

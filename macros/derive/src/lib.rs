@@ -3,11 +3,13 @@
 
 use proc_macro::TokenStream;
 
-/// Generates closed-form kinematics for a planar arm described by `#[arm]` and `#[dh]` attributes.
+/// Generates closed-form kinematics for a planar arm described by `#[arm]` and `#[joints]` attributes.
 ///
 /// - `#[arm(task = position)]` (default) or `#[arm(task = pose)]`: m = 2 or 3.
-/// - One `#[dh(revolute | prismatic, a = <value>, theta = <value>)]` per joint, base to
-///   tip; a value is a number (folded into the code) or a field name (read at run time).
+/// - `#[joints(revolute { a: <value>, theta: <value> }, prismatic { a: <value> }, ...)]`:
+///   every joint, base to tip, in one attribute (so clippy's `duplicated_attributes` has
+///   nothing to flag); `theta` defaults to 0. A value is a number (folded into the code)
+///   or a field name (read at run time).
 /// - No type parameter: the solvers compute in `f64` and fields are `f64`. One type
 ///   parameter `T`: they compute in any `T: Real` (f32, num-dual duals) and fields are `T`.
 ///
@@ -15,14 +17,11 @@ use proc_macro::TokenStream;
 ///
 /// # Example
 /// ```
-/// # #![allow(clippy::duplicated_attributes)]
 /// use nullspace::{PlanarArm, SVector};
 ///
 /// #[derive(PlanarArm)]
 /// #[arm(task = position)]
-/// #[dh(revolute, a = 3.0)]
-/// #[dh(revolute, a = 2.5)]
-/// #[dh(revolute, a = l3)]
+/// #[joints(revolute { a: 3.0 }, revolute { a: 2.5 }, revolute { a: l3 })]
 /// struct PaperArm {
 ///     l3: f64,
 /// }
@@ -31,7 +30,8 @@ use proc_macro::TokenStream;
 /// let x = arm.position(&SVector::zeros());
 /// assert_eq!((x[0], x[1]), (7.5, 0.0)); // stretched along x
 /// ```
-#[proc_macro_derive(PlanarArm, attributes(arm, dh))]
+// `dh` stays registered so that the old syntax gets a migration message, not "unknown attribute".
+#[proc_macro_derive(PlanarArm, attributes(arm, joints, dh))]
 pub fn derive_planar_arm(input: TokenStream) -> TokenStream {
     let input = syn::parse_macro_input!(input as syn::DeriveInput);
     nullspace_codegen::derive_planar_arm(&input).into()

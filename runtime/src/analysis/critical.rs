@@ -144,7 +144,7 @@ pub fn critical_points<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
             found.push(CriticalPoint {
                 theta: q,
                 h: arm.manipulability(&q),
-                curvature: o.curvature[(0, 0)],
+                curvature: o.reduced_hessian[(0, 0)],
                 kind: o.extremum(rel_tol),
                 global_max: false,
             });

@@ -146,7 +146,7 @@ pub struct TorusMap<const N: usize> {
     /// g with unit Z (NaN at kinematic singularities).
     pub g: Vec<f64>,
     /// The largest eigenvalue of ZᵀBZ (unit Z): negative inside the SFS (NaN at singularities).
-    pub curvature: Vec<f64>,
+    pub max_eigenvalue: Vec<f64>,
     /// |f(θ)|: its level sets are the self-motion manifolds of position tasks (n = 3).
     pub radius: Vec<f64>,
 }
@@ -195,10 +195,16 @@ impl<const N: usize> TorusMap<N> {
                     // the adjugate null vector has length H: unit-Z values by scaling,
                     // from the generated g and Z_adjᵀBZ_adj
                     let (g, _) = arm.optimality_constraint(&q);
-                    (g[0] / d.sqrt(), arm.adjugate_curvature(&q)[(0, 0)] / d)
+                    (
+                        g[0] / d.sqrt(),
+                        arm.adjugate_reduced_hessian(&q)[(0, 0)] / d,
+                    )
                 } else {
                     let o = Optimality::new(&arm.evaluate(&q), NullBasis::Unit);
-                    (o.g[0], linalg::symmetric_eigenvalues(&o.curvature)[R - 1])
+                    (
+                        o.g[0],
+                        linalg::symmetric_eigenvalues(&o.reduced_hessian)[R - 1],
+                    )
                 };
                 [d, g, c, arm.position(&q).fixed_view::<2, 1>(0, 0).norm()]
             })
@@ -210,7 +216,7 @@ impl<const N: usize> TorusMap<N> {
             kinematic: opts.kinematic,
             det: col(0),
             g: col(1),
-            curvature: col(2),
+            max_eigenvalue: col(2),
             radius: col(3),
             axis,
         })
@@ -226,7 +232,8 @@ impl<const N: usize> TorusMap<N> {
     /// assert!((map.sfs_fraction() - 0.575).abs() < 0.02); // 0.5749 at 256²
     /// ```
     pub fn sfs_fraction(&self) -> f64 {
-        self.curvature.iter().filter(|&&c| c < 0.0).count() as f64 / self.curvature.len() as f64
+        self.max_eigenvalue.iter().filter(|&&c| c < 0.0).count() as f64
+            / self.max_eigenvalue.len() as f64
     }
 
     /// The MCL, g = 0 (Eq. 7).
@@ -252,7 +259,7 @@ impl<const N: usize> TorusMap<N> {
     /// assert!(!map.inflection().is_empty()); // the SFS has a boundary
     /// ```
     pub fn inflection(&self) -> Vec<Curve> {
-        self.contour(&self.curvature, 0.0)
+        self.contour(&self.max_eigenvalue, 0.0)
     }
 
     /// The level set |f| = ρ: for n = 3 position arms, the self-motion manifolds of every target at distance ρ.
@@ -348,7 +355,10 @@ fn mcl_and_inflection<const N: usize, const M: usize, const R: usize, A: PlanarA
     b: f64,
 ) -> SVector<f64, 2> {
     let o = Optimality::new(&arm.evaluate(&slice.at(a, b)), NullBasis::Unit);
-    SVector::from([o.g[0], linalg::symmetric_eigenvalues(&o.curvature)[R - 1]])
+    SVector::from([
+        o.g[0],
+        linalg::symmetric_eigenvalues(&o.reduced_hessian)[R - 1],
+    ])
 }
 
 /// The algorithmic singular points of the slice (Eqs. 13–14): where the MCL meets an

@@ -130,7 +130,7 @@ impl Study {
             ),
             axes: axes.clone(),
             shade: Some((
-                &map.curvature,
+                &map.max_eigenvalue,
                 map.grid,
                 "ZᵀBZ ≥ 0 (outside the SFS)".into(),
             )),

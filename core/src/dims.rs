@@ -9,11 +9,11 @@
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::Dims;
+/// use nullspace_core::Dims;
 /// let () = Dims::<3, 2, 1>::CHECK; // three joints, planar position task
 /// ```
 /// ```compile_fail
-/// use nullspace_runtime::Dims;
+/// use nullspace_core::Dims;
 /// let () = Dims::<3, 2, 2>::CHECK; // R ≠ N − M: rejected by the compiler
 /// ```
 pub struct Dims<const N: usize, const M: usize, const R: usize>;
@@ -23,7 +23,7 @@ impl<const N: usize, const M: usize, const R: usize> Dims<N, M, R> {
     ///
     /// # Example
     /// ```
-    /// use nullspace_runtime::Dims;
+    /// use nullspace_core::Dims;
     /// let () = Dims::<4, 3, 1>::CHECK; // a pose arm with one redundant joint
     /// ```
     pub const CHECK: () = {
@@ -35,3 +35,18 @@ impl<const N: usize, const M: usize, const R: usize> Dims<N, M, R> {
         assert!(N == M + R, "N must equal M + R");
     };
 }
+
+/// The largest number of joints an arm may have.
+///
+/// The bundle's size grows like n³ (∇²H); at 16 joints the generated code has
+/// tens of thousands of operations, past which compile times stop being reasonable
+/// and joint dependency sets no longer fit the 64-bit masks with room to spare.
+///
+/// # Example
+/// ```
+/// use nullspace_core::{DhError, Joint, MAX_JOINTS, Task, validate};
+/// let arm = [Joint::revolute(1.0); MAX_JOINTS + 1];
+/// assert_eq!(validate(Task::Position, &arm), Err(DhError::TooManyJoints { joints: 17 }));
+/// assert_eq!(validate(Task::Position, &arm[..MAX_JOINTS]), Ok(()));
+/// ```
+pub const MAX_JOINTS: usize = 16;

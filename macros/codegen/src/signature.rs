@@ -1,0 +1,109 @@
+//! Rust types and constructors of the quantity table's shapes: what both the impl
+//! and the fallback impl write for each `PlanarArm` method.
+
+use nullspace_core::{Dim, Quantity, Shape};
+use proc_macro2::TokenStream;
+use quote::{format_ident, quote};
+
+/// The arm's dimensions and scalar, for turning shapes into types.
+pub struct Sig {
+    /// The scalar: `f64` or the struct's type parameter.
+    pub sc: TokenStream,
+    /// Joints.
+    pub n: usize,
+    /// Task coordinates.
+    pub m: usize,
+}
+
+fn na() -> TokenStream {
+    quote!(::nullspace::__private::nalgebra)
+}
+
+impl Sig {
+    fn dim(&self, d: Dim) -> usize {
+        d.of(self.n, self.m)
+    }
+
+    /// The type of one quantity.
+    pub fn ty(&self, q: Quantity) -> TokenStream {
+        let (na, sc) = (na(), &self.sc);
+        let Shape { count, rows, cols } = q.shape();
+        let (r, c) = (self.dim(rows), self.dim(cols));
+        match (count, rows, cols) {
+            (Dim::One, Dim::One, Dim::One) => quote!(#sc),
+            (Dim::One, _, Dim::One) => quote!(#na::SVector<#sc, #r>),
+            (Dim::One, _, _) => quote!(#na::SMatrix<#sc, #r, #c>),
+            (k, _, _) => {
+                let k = self.dim(k);
+                quote!([#na::SMatrix<#sc, #r, #c>; #k])
+            }
+        }
+    }
+
+    /// The return type of a method: one quantity, or a tuple of several.
+    pub fn method_ty(&self, qs: &[Quantity]) -> TokenStream {
+        match qs {
+            [q] => self.ty(*q),
+            _ => {
+                let tys = qs.iter().map(|q| self.ty(*q));
+                quote!((#(#tys),*))
+            }
+        }
+    }
+
+    /// The value of one quantity from its entries, row-major.
+    pub fn value(&self, q: Quantity, o: &[TokenStream]) -> TokenStream {
+        let (na, sc) = (na(), &self.sc);
+        let Shape { count, rows, cols } = q.shape();
+        let (r, c) = (self.dim(rows), self.dim(cols));
+        match (count, rows, cols) {
+            (Dim::One, Dim::One, Dim::One) => o[0].clone(),
+            (Dim::One, _, Dim::One) => {
+                quote!(#na::SVector::<#sc, #r>::from_column_slice(&[#(#o),*]))
+            }
+            (Dim::One, _, _) => quote!(#na::SMatrix::<#sc, #r, #c>::from_row_slice(&[#(#o),*])),
+            _ => {
+                let mats = o
+                    .chunks(r * c)
+                    .map(|m| quote!(#na::SMatrix::<#sc, #r, #c>::from_row_slice(&[#(#m),*])));
+                quote!([#(#mats),*])
+            }
+        }
+    }
+
+    /// The value a method returns, from the entries of its quantities in order.
+    pub fn method_value(&self, qs: &[Quantity], o: &[TokenStream]) -> TokenStream {
+        let mut at = 0;
+        let parts: Vec<TokenStream> = qs
+            .iter()
+            .map(|&q| {
+                let len = q.shape().len(self.n, self.m);
+                at += len;
+                self.value(q, &o[at - len..at])
+            })
+            .collect();
+        match &parts[..] {
+            [one] => one.clone(),
+            _ => quote!((#(#parts),*)),
+        }
+    }
+
+    /// `Evaluation { field: value, ... }` from the entries of the bundle's quantities in order.
+    pub fn evaluation(&self, o: &[TokenStream]) -> TokenStream {
+        let mut at = 0;
+        let fields = bundle().map(|q| {
+            let len = q.shape().len(self.n, self.m);
+            at += len;
+            let name = format_ident!("{}", q.name());
+            let value = self.value(q, &o[at - len..at]);
+            quote!(#name: #value)
+        });
+        let fields: Vec<TokenStream> = fields.collect();
+        quote!(::nullspace::Evaluation { #(#fields),* })
+    }
+}
+
+/// The quantities `evaluate` returns, in order.
+pub fn bundle() -> impl Iterator<Item = Quantity> {
+    Quantity::ALL.into_iter().filter(|q| q.in_bundle())
+}

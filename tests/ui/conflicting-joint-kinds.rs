@@ -1,9 +1,0 @@
-use nullspace::PlanarArm;
-
-#[derive(PlanarArm)]
-#[dh(revolute, a = 1.0)]
-#[dh(revolute, prismatic, a = 1.0)]
-#[dh(revolute, a = 1.0)]
-struct Arm;
-
-fn main() {}

@@ -1,0 +1,8 @@
+use nullspace::PlanarArm;
+
+#[derive(PlanarArm)]
+#[joints(revolute { a: 1.0 }, revolute { a: 1.0 })]
+#[joints(revolute { a: 1.0 })]
+struct Arm;
+
+fn main() {}
