@@ -52,9 +52,8 @@ fn main() {
     if let Some(path) = json_path {
         let dh = arm.to_dh_arm().expect("literal design");
         let summary = study.summary(Some((dh.task(), dh.joints().to_vec())));
-        let tmp = format!("{path}.tmp");
-        std::fs::write(&tmp, serde_json::to_string_pretty(&summary).unwrap())
-            .and_then(|()| std::fs::rename(&tmp, &path))
+        let json = serde_json::to_string_pretty(&summary).expect("a study serialises");
+        nullspace::io::write_atomic(std::path::Path::new(&path), json.as_bytes())
             .expect("writable JSON path");
         println!("JSON written to {path}");
     }

@@ -1,5 +1,5 @@
-//! Outputs are written whole or not at all: to a temporary file beside the target,
-//! then renamed over it.
+//! Outputs are written whole or not at all ([`nullspace_runtime::io`]), errors naming
+//! the file.
 
 use std::path::Path;
 
@@ -20,17 +20,9 @@ use crate::error::CliError;
 /// # std::fs::remove_dir_all(&dir).unwrap();
 /// ```
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
-    let name = path
-        .file_name()
-        .map_or_else(|| "output".into(), |n| n.to_string_lossy().into_owned());
-    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
-    let result = std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path));
-    result.map_err(|source| {
-        let _ = std::fs::remove_file(&tmp);
-        CliError::Write {
-            path: path.to_path_buf(),
-            source,
-        }
+    nullspace_runtime::io::write_atomic(path, bytes).map_err(|source| CliError::Write {
+        path: path.to_path_buf(),
+        source,
     })
 }
 

@@ -25,6 +25,8 @@ mod arm;
 #[cfg(feature = "std")]
 mod compare;
 mod dh;
+#[cfg(feature = "std")]
+pub mod io;
 pub mod linalg;
 mod math;
 pub mod minors;
@@ -53,7 +55,9 @@ pub use nullspace_core::{
 /// The dual numbers [`Real`] is implemented for, re-exported so versions agree.
 #[cfg(feature = "std")]
 pub use num_dual;
-pub use optimality::{Extremum, Optimality, bordered_hessian, classify, multiplier};
+pub use optimality::{
+    Extremum, Optimality, bordered_hessian, classify, extended_jacobian, multiplier,
+};
 pub use real::Real;
 pub use safe::{EvalError, SafeArm, Tolerances};
 pub use step::extended_jacobian_velocity;

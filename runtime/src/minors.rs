@@ -196,6 +196,26 @@ pub(crate) fn det_jm_gradient<const M: usize, const N: usize>(
     SVector::from_fn(|l, _| det_cols_derivative(j, hessians, &cols[..M], l))
 }
 
+/// H/‖J‖_F^m, about σ_min/σ_max of J and free of the arm's scale: how far from a
+/// kinematic singularity J is (0 for J = 0). The safe layer and the maps compare it
+/// with their thresholds.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{SMatrix, minors::kinematic_ratio};
+/// let j = SMatrix::<f64, 2, 3>::new(2.0, 0.0, 0.0, 0.0, 2.0, 0.0);
+/// assert!((kinematic_ratio(&j) - 0.5).abs() < 1e-15); // H = 4, ‖J‖² = 8
+/// assert_eq!(kinematic_ratio(&SMatrix::<f64, 2, 3>::zeros()), 0.0);
+/// ```
+pub fn kinematic_ratio<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>) -> f64 {
+    let scale = crate::math::powi(j.norm(), M as i32);
+    if scale > 0.0 {
+        crate::math::sqrt(det_jjt(j)) / scale
+    } else {
+        0.0
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -51,6 +51,27 @@ impl core::fmt::Display for Extremum {
     }
 }
 
+/// J_e = [J ; y] (Eq. 13): the m rows of J over r more rows, n×n. With y = ∂g/∂θ it is
+/// the extended Jacobian; tracing uses it with a tangent row to step along a manifold.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{SMatrix, extended_jacobian};
+/// let j = SMatrix::<f64, 2, 3>::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+/// let y = SMatrix::<f64, 1, 3>::new(0.0, 0.0, 1.0);
+/// assert_eq!(extended_jacobian(&j, &y), SMatrix::<f64, 3, 3>::identity());
+/// ```
+pub fn extended_jacobian<const N: usize, const M: usize, const R: usize>(
+    j: &SMatrix<f64, M, N>,
+    y: &SMatrix<f64, R, N>,
+) -> SMatrix<f64, N, N> {
+    let () = crate::Dims::<N, M, R>::CHECK;
+    let mut je = SMatrix::<f64, N, N>::zeros();
+    je.fixed_view_mut::<M, N>(0, 0).copy_from(j);
+    je.fixed_view_mut::<R, N>(M, 0).copy_from(y);
+    je
+}
+
 /// λ = (J Jᵀ)⁻¹ J ∇H, the multiplier of Eqs. 8–9 (λᵀ = ∇Hᵀ J⁺).
 ///
 /// On the MCL ∇H = Jᵀλ exactly; elsewhere λ is the least-squares fit. NaN where J Jᵀ is singular.
@@ -200,10 +221,7 @@ impl<const N: usize, const M: usize, const R: usize> Optimality<N, M, R> {
     /// assert_eq!(je.row(2), o.y.row(0));
     /// ```
     pub fn extended_jacobian(&self, jacobian: &SMatrix<f64, M, N>) -> SMatrix<f64, N, N> {
-        let mut je = SMatrix::<f64, N, N>::zeros();
-        je.fixed_view_mut::<M, N>(0, 0).copy_from(jacobian);
-        je.fixed_view_mut::<R, N>(M, 0).copy_from(&self.y);
-        je
+        extended_jacobian(jacobian, &self.y)
     }
 
     /// Zᵀyᵀ (Eq. 14), r×r. With J of full rank, J_e is singular exactly when this

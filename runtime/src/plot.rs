@@ -107,18 +107,21 @@ fn write_both(
     let mut out = Vec::new();
     for ext in ["png", "svg"] {
         let path = dir.join(format!("{stem}.{ext}"));
-        let tmp = dir.join(format!(".{stem}.tmp.{ext}"));
-        if ext == "png" {
-            let root = BitMapBackend::new(&tmp, size).into_drawing_area();
-            png(root)?;
-        } else {
-            let root = SVGBackend::new(&tmp, size).into_drawing_area();
-            svg(root)?;
-        }
-        std::fs::rename(&tmp, &path).map_err(|source| PlotError::Io {
+        let io_error = |source| PlotError::Io {
             path: path.display().to_string(),
             source,
-        })?;
+        };
+        crate::io::write_atomic_with(
+            &path,
+            |tmp| {
+                if ext == "png" {
+                    png(BitMapBackend::new(tmp, size).into_drawing_area())
+                } else {
+                    svg(SVGBackend::new(tmp, size).into_drawing_area())
+                }
+            },
+            io_error,
+        )?;
         out.push(path);
     }
     Ok(out)

@@ -108,21 +108,11 @@ fn finite<T: AsRef<[f64]>>(quantity: &'static str, values: T) -> Result<(), Eval
     }
 }
 
-/// H/‖J‖_F^m; 0 for J = 0.
-fn kinematic_ratio<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>) -> f64 {
-    let scale = crate::math::powi(j.norm(), M as i32);
-    if scale > 0.0 {
-        crate::math::sqrt(minors::det_jjt(j)) / scale
-    } else {
-        0.0
-    }
-}
-
 fn check_kinematic<const M: usize, const N: usize>(
     j: &SMatrix<f64, M, N>,
     tol: &Tolerances,
 ) -> Result<(), EvalError> {
-    let ratio = kinematic_ratio(j);
+    let ratio = minors::kinematic_ratio(j);
     if ratio >= tol.kinematic {
         Ok(())
     } else {

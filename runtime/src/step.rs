@@ -20,9 +20,7 @@ pub(crate) fn extended_system<
     q: &SVector<f64, N>,
 ) -> (SMatrix<f64, N, N>, SVector<f64, N>) {
     let (g, y) = arm.optimality_constraint(q);
-    let mut je = SMatrix::<f64, N, N>::zeros();
-    je.fixed_view_mut::<M, N>(0, 0).copy_from(j);
-    je.fixed_view_mut::<R, N>(M, 0).copy_from(&y);
+    let je = crate::extended_jacobian(j, &y);
     let mut rhs = SVector::<f64, N>::zeros();
     rhs.fixed_view_mut::<M, 1>(0, 0)
         .copy_from(&(xdot_d + (x_d - arm.position(q)) * gain));

@@ -36,18 +36,12 @@ pub struct Block {
 /// How often each reachable node is used by its parents within the block.
 fn use_counts(g: &Graph, roots: &[Id]) -> HashMap<Id, usize> {
     let mut count: HashMap<Id, usize> = HashMap::new();
-    let mut stack: Vec<Id> = roots.to_vec();
     for &r in roots {
         *count.entry(r).or_default() += 1;
     }
-    let mut seen = std::collections::HashSet::new();
-    while let Some(id) = stack.pop() {
-        if !seen.insert(id) {
-            continue;
-        }
+    for id in g.plan(roots) {
         for c in crate::sym::children(g.node(id)) {
             *count.entry(c).or_default() += 1;
-            stack.push(c);
         }
     }
     count

@@ -1,6 +1,6 @@
 //! Self-motion manifolds {θ : f(θ) = x} for R = 1, by predictor–corrector continuation.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::SVector;
 
 use super::newton::{NewtonOptions, project};
 use super::{AnalysisError, torus_distance, wrap};
@@ -118,9 +118,7 @@ pub(crate) fn correct<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
         if r.norm() <= opts.tolerance * scale && it > 0 {
             return Some((q, it));
         }
-        let mut a = SMatrix::<f64, N, N>::zeros();
-        a.fixed_view_mut::<M, N>(0, 0).copy_from(&arm.jacobian(&q));
-        a.fixed_view_mut::<1, N>(M, 0).copy_from(&u.transpose());
+        let a = crate::extended_jacobian(&arm.jacobian(&q), &u.transpose());
         let mut rhs = SVector::<f64, N>::zeros();
         rhs.fixed_view_mut::<M, 1>(0, 0).copy_from(&r);
         rhs[M] = -u.dot(&(q - p));
