@@ -9,7 +9,10 @@ use std::path::{Path, PathBuf};
 fn temporary(path: &Path) -> PathBuf {
     let lossy = |s: &std::ffi::OsStr| s.to_string_lossy().into_owned();
     let stem = path.file_stem().map_or_else(|| "output".into(), lossy);
-    let ext = path.extension().map(lossy).map_or(String::new(), |e| format!(".{e}"));
+    let ext = path
+        .extension()
+        .map(lossy)
+        .map_or(String::new(), |e| format!(".{e}"));
     path.with_file_name(format!(".{stem}.tmp-{}{ext}", std::process::id()))
 }
 

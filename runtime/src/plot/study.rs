@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use super::RGBColor;
 
 use super::{
-    CurveSet, Marker, PlotError, TaskPath, TorusFigure, TrajectoryPanel, write_task_paths,
+    CurveSet, Figure, Marker, PlotError, TaskPath, TorusFigure, TrajectoryPanel, write_task_paths,
     write_trajectories,
 };
 use crate::analysis::{Curve, MethodKind, Outcome, Study, Tracking, Trajectory, wrap};
