@@ -164,206 +164,28 @@ impl Model {
     /// ```
     pub fn build(spec: &ArmSpec) -> Model {
         let (n, m) = (spec.n(), spec.m());
-        let r = n - m;
         let mut g = Graph::new();
-
-        // Forward kinematics (Eq. 16): absolute angles φ_k and link vectors ℓ_k.
-        let mut phi = g.constant(0.0);
-        let mut links = Vec::with_capacity(n);
-        for (k, joint) in spec.joints.iter().enumerate() {
-            let theta = value(&mut g, joint.theta);
-            let a = value(&mut g, joint.a);
-            let q = g.var(k as u16);
-            let length = match joint.kind {
-                JointKind::Revolute => {
-                    let t = g.add(q, theta);
-                    phi = g.add(phi, t);
-                    a
-                }
-                JointKind::Prismatic => {
-                    phi = g.add(phi, theta);
-                    g.add(a, q)
-                }
-            };
-            let (c, s) = (g.cos(phi), g.sin(phi));
-            links.push((g.mul(length, c), g.mul(length, s)));
-        }
-        // p_j = ℓ_j + p_{j+1}, tip to base.
-        let (mut px, mut py) = (g.constant(0.0), g.constant(0.0));
-        for &(lx, ly) in links.iter().rev() {
-            px = g.add(lx, px);
-            py = g.add(ly, py);
-        }
-        let mut position = vec![px, py];
-        if spec.task == Task::Pose {
-            position.push(phi);
-        }
-
-        let jacobian: Vec<Vec<Id>> = position
-            .iter()
-            .map(|&f| (0..n).map(|k| g.diff(f, k as u16)).collect())
-            .collect();
-        let task_hessians: Vec<Vec<Vec<Id>>> = jacobian
-            .iter()
-            .map(|row| symmetric(n, |k, l| g.diff(row[k], l as u16)))
-            .collect();
-
-        // D by Cauchy–Binet.
-        let squares: Vec<Id> = subsets(n, m)
-            .iter()
-            .map(|cols| {
-                let d = minor(&mut g, &jacobian, cols);
-                g.powi(d, 2)
-            })
-            .collect();
-        let det_jjt = g.sum(squares);
-        let manipulability = g.sqrt(det_jjt);
-
-        // ∇D and ∇²D from det(J Jᵀ).
-        let gram: Vec<Vec<Id>> = (0..m)
-            .map(|a| {
-                (0..m)
-                    .map(|b| {
-                        let terms: Vec<Id> = (0..n)
-                            .map(|c| g.mul(jacobian[a][c], jacobian[b][c]))
-                            .collect();
-                        g.sum(terms)
-                    })
-                    .collect()
-            })
-            .collect();
-        let det_gram = det(&mut g, &gram);
-        let grad_d: Vec<Id> = (0..n).map(|k| g.diff(det_gram, k as u16)).collect();
-        let hess_d = symmetric(n, |k, l| g.diff(grad_d[k], l as u16));
-
-        // one division, shared: 1/(2H)
-        let two = g.constant(2.0);
-        let one = g.constant(1.0);
-        let two_h = g.mul(two, manipulability);
-        let inv = g.div(one, two_h);
-        let gradient: Vec<Id> = grad_d.iter().map(|&d| g.mul(d, inv)).collect();
-        let hessian = symmetric(n, |k, l| {
-            let gg = g.mul(gradient[k], gradient[l]);
-            let two_gg = g.mul(two, gg);
-            let num = g.sub(hess_d[k][l], two_gg);
-            g.mul(num, inv)
-        });
-
-        // Null bases: the adjugate columns, then Eq. 11 = adjugate / det J_m.
-        let mut adjugate = vec![vec![g.constant(0.0); r]; n];
-        for k in 0..r {
-            let mut s: Vec<usize> = (0..m).collect();
-            s.push(m + k);
-            for i in 0..=m {
-                let rest: Vec<usize> = s
-                    .iter()
-                    .enumerate()
-                    .filter(|&(p, _)| p != i)
-                    .map(|(_, &c)| c)
-                    .collect();
-                let v = minor(&mut g, &jacobian, &rest);
-                adjugate[s[i]][k] = if (i + m + 1) % 2 == 0 { v } else { g.neg(v) };
-            }
-        }
-        let cols: Vec<usize> = (0..m).collect();
-        let det_jm = minor(&mut g, &jacobian, &cols);
-        let null_basis: Vec<Vec<Id>> = (0..n)
-            .map(|i| {
-                (0..r)
-                    .map(|k| match i {
-                        _ if i < m => g.div(adjugate[i][k], det_jm),
-                        _ if i == m + k => g.constant(-1.0),
-                        _ => g.constant(0.0),
-                    })
-                    .collect()
-            })
-            .collect();
-
-        // g = Z_adjᵀ∇H (Eq. 7) and y = ∂g/∂θ (Eq. 13).
-        let gvec: Vec<Id> = (0..r)
-            .map(|k| {
-                let terms: Vec<Id> = (0..n).map(|i| g.mul(adjugate[i][k], gradient[i])).collect();
-                g.sum(terms)
-            })
-            .collect();
-        let y: Vec<Vec<Id>> = (0..r)
-            .map(|k| {
-                (0..n)
-                    .map(|l| {
-                        let mut terms = Vec::with_capacity(2 * n);
-                        for i in 0..n {
-                            let dz = g.diff(adjugate[i][k], l as u16);
-                            terms.push(g.mul(dz, gradient[i]));
-                            terms.push(g.mul(adjugate[i][k], hessian[i][l]));
-                        }
-                        g.sum(terms)
-                    })
-                    .collect()
-            })
-            .collect();
-
-        // λ = adj(G) J∇H / D (Eq. 9) and Z_adjᵀ B Z_adj (Eq. 10).
-        let jgrad: Vec<Id> = (0..m)
-            .map(|a| {
-                let terms: Vec<Id> = (0..n).map(|c| g.mul(jacobian[a][c], gradient[c])).collect();
-                g.sum(terms)
-            })
-            .collect();
-        let adj_gram = adjugate_matrix(&mut g, &gram);
-        let lambda: Vec<Id> = (0..m)
-            .map(|a| {
-                let terms: Vec<Id> = (0..m).map(|b| g.mul(adj_gram[a][b], jgrad[b])).collect();
-                let num = g.sum(terms);
-                g.div(num, det_jjt)
-            })
-            .collect();
-        let b = symmetric(n, |k, l| {
-            let terms: Vec<Id> = (0..m)
-                .map(|i| {
-                    let t = g.mul(lambda[i], task_hessians[i][k][l]);
-                    g.neg(t)
-                })
-                .collect();
-            let s = g.sum(terms);
-            g.add(hessian[k][l], s)
-        });
-        let bz: Vec<Vec<Id>> = (0..n)
-            .map(|i| {
-                (0..r)
-                    .map(|k| {
-                        let terms: Vec<Id> =
-                            (0..n).map(|j| g.mul(b[i][j], adjugate[j][k])).collect();
-                        g.sum(terms)
-                    })
-                    .collect()
-            })
-            .collect();
-        let reduced_hessian: Vec<Vec<Id>> = (0..r)
-            .map(|k| {
-                (0..r)
-                    .map(|l| {
-                        let terms: Vec<Id> =
-                            (0..n).map(|i| g.mul(adjugate[i][k], bz[i][l])).collect();
-                        g.sum(terms)
-                    })
-                    .collect()
-            })
-            .collect();
-
+        let position = forward_kinematics(&mut g, spec);
+        let (jacobian, task_hessians) = derivatives(&mut g, &position, n);
+        let h = manipulability(&mut g, &jacobian, n);
+        let (adjugate, null_basis) = null_bases(&mut g, &jacobian, n);
+        let (gvec, y) = optimality_constraint(&mut g, &adjugate, &h);
+        let (lambda, reduced_hessian) =
+            second_order(&mut g, &jacobian, &task_hessians, &adjugate, &h);
         Model {
             lambda,
             reduced_hessian,
             graph: g,
             n,
             m,
-            r,
+            r: n - m,
             position,
             jacobian,
             task_hessians,
-            det_jjt,
-            manipulability,
-            gradient,
-            hessian,
+            det_jjt: h.det_jjt,
+            manipulability: h.value,
+            gradient: h.gradient,
+            hessian: h.hessian,
             null_basis,
             adjugate,
             g: gvec,
@@ -404,6 +226,260 @@ impl Model {
             Quantity::AdjugateReducedHessian => flat(&self.reduced_hessian),
         }
     }
+}
+
+/// f (Eq. 16) from suffix sums of the link vectors: absolute angles φ_k, link vectors
+/// ℓ_k, and p_j = ℓ_j + p_{j+1} tip to base, so that the derivatives of f hash-cons onto
+/// the same few vectors (∂f/∂θ_j = R90 p_j, ∂²f/∂θ_i∂θ_j = −p_{max(i,j)}).
+fn forward_kinematics(g: &mut Graph, spec: &ArmSpec) -> Vec<Id> {
+    let n = spec.n();
+    let mut phi = g.constant(0.0);
+    let mut links = Vec::with_capacity(n);
+    for (k, joint) in spec.joints.iter().enumerate() {
+        let theta = value(g, joint.theta);
+        let a = value(g, joint.a);
+        let q = g.var(k as u16);
+        let length = match joint.kind {
+            JointKind::Revolute => {
+                let t = g.add(q, theta);
+                phi = g.add(phi, t);
+                a
+            }
+            JointKind::Prismatic => {
+                phi = g.add(phi, theta);
+                g.add(a, q)
+            }
+        };
+        let (c, s) = (g.cos(phi), g.sin(phi));
+        links.push((g.mul(length, c), g.mul(length, s)));
+    }
+    // p_j = ℓ_j + p_{j+1}, tip to base.
+    let (mut px, mut py) = (g.constant(0.0), g.constant(0.0));
+    for &(lx, ly) in links.iter().rev() {
+        px = g.add(lx, px);
+        py = g.add(ly, py);
+    }
+    let mut position = vec![px, py];
+    if spec.task == Task::Pose {
+        position.push(phi);
+    }
+
+    position
+}
+
+/// J (Eqs. 3, 17) and the task Hessians ∇²F_i (Eq. 4), by differentiating f.
+fn derivatives(g: &mut Graph, position: &[Id], n: usize) -> (Vec<Vec<Id>>, Vec<Vec<Vec<Id>>>) {
+    let jacobian: Vec<Vec<Id>> = position
+        .iter()
+        .map(|&f| (0..n).map(|k| g.diff(f, k as u16)).collect())
+        .collect();
+    let task_hessians: Vec<Vec<Vec<Id>>> = jacobian
+        .iter()
+        .map(|row| symmetric(n, |k, l| g.diff(row[k], l as u16)))
+        .collect();
+
+    (jacobian, task_hessians)
+}
+
+/// D, H and their derivatives, with the Gram matrix they come from.
+struct Manipulability {
+    /// J Jᵀ (m × m).
+    gram: Vec<Vec<Id>>,
+    /// D = det(J Jᵀ), by Cauchy–Binet.
+    det_jjt: Id,
+    /// H = sqrt(D) (Eq. 15).
+    value: Id,
+    /// ∇H.
+    gradient: Vec<Id>,
+    /// ∇²H.
+    hessian: Vec<Vec<Id>>,
+}
+
+/// D by Cauchy–Binet (a sum of squares, accurate near singularities); ∇D and ∇²D by
+/// differentiating det(J Jᵀ) of the m×m Gram matrix (O(n²) and O(n³) terms where
+/// Cauchy–Binet would be O(n^(m+1))); ∇H = ∇D/(2H), ∇²H = (∇²D − 2∇H∇Hᵀ)/(2H) (Eqs. 6–10).
+fn manipulability(g: &mut Graph, jacobian: &[Vec<Id>], n: usize) -> Manipulability {
+    let m = jacobian.len();
+    let squares: Vec<Id> = subsets(n, m)
+        .iter()
+        .map(|cols| {
+            let d = minor(g, jacobian, cols);
+            g.powi(d, 2)
+        })
+        .collect();
+    let det_jjt = g.sum(squares);
+    let manipulability = g.sqrt(det_jjt);
+
+    // ∇D and ∇²D from det(J Jᵀ).
+    let gram: Vec<Vec<Id>> = (0..m)
+        .map(|a| {
+            (0..m)
+                .map(|b| {
+                    let terms: Vec<Id> = (0..n)
+                        .map(|c| g.mul(jacobian[a][c], jacobian[b][c]))
+                        .collect();
+                    g.sum(terms)
+                })
+                .collect()
+        })
+        .collect();
+    let det_gram = det(g, &gram);
+    let grad_d: Vec<Id> = (0..n).map(|k| g.diff(det_gram, k as u16)).collect();
+    let hess_d = symmetric(n, |k, l| g.diff(grad_d[k], l as u16));
+
+    // one division, shared: 1/(2H)
+    let two = g.constant(2.0);
+    let one = g.constant(1.0);
+    let two_h = g.mul(two, manipulability);
+    let inv = g.div(one, two_h);
+    let gradient: Vec<Id> = grad_d.iter().map(|&d| g.mul(d, inv)).collect();
+    let hessian = symmetric(n, |k, l| {
+        let gg = g.mul(gradient[k], gradient[l]);
+        let two_gg = g.mul(two, gg);
+        let num = g.sub(hess_d[k][l], two_gg);
+        g.mul(num, inv)
+    });
+
+    Manipulability {
+        gram,
+        det_jjt,
+        value: manipulability,
+        gradient,
+        hessian,
+    }
+}
+
+/// The adjugate null basis Z_adj = det(J_m)·Z (signed m×m minors of J, smooth) and
+/// Eq. 11's Z = Z_adj / det J_m.
+fn null_bases(g: &mut Graph, jacobian: &[Vec<Id>], n: usize) -> (Vec<Vec<Id>>, Vec<Vec<Id>>) {
+    let m = jacobian.len();
+    let r = n - m;
+    let mut adjugate = vec![vec![g.constant(0.0); r]; n];
+    for k in 0..r {
+        let mut s: Vec<usize> = (0..m).collect();
+        s.push(m + k);
+        for i in 0..=m {
+            let rest: Vec<usize> = s
+                .iter()
+                .enumerate()
+                .filter(|&(p, _)| p != i)
+                .map(|(_, &c)| c)
+                .collect();
+            let v = minor(g, jacobian, &rest);
+            adjugate[s[i]][k] = if (i + m + 1).is_multiple_of(2) {
+                v
+            } else {
+                g.neg(v)
+            };
+        }
+    }
+    let cols: Vec<usize> = (0..m).collect();
+    let det_jm = minor(g, jacobian, &cols);
+    let null_basis: Vec<Vec<Id>> = (0..n)
+        .map(|i| {
+            (0..r)
+                .map(|k| match i {
+                    _ if i < m => g.div(adjugate[i][k], det_jm),
+                    _ if i == m + k => g.constant(-1.0),
+                    _ => g.constant(0.0),
+                })
+                .collect()
+        })
+        .collect();
+
+    (adjugate, null_basis)
+}
+
+/// g = Z_adjᵀ∇H (Eq. 7) and y = ∂g/∂θ = (∂Z_adj/∂θ)ᵀ∇H + Z_adjᵀ∇²H (Eq. 13).
+fn optimality_constraint(
+    g: &mut Graph,
+    adjugate: &[Vec<Id>],
+    h: &Manipulability,
+) -> (Vec<Id>, Vec<Vec<Id>>) {
+    let (n, r) = (adjugate.len(), adjugate[0].len());
+    let (gradient, hessian) = (&h.gradient, &h.hessian);
+    let gvec: Vec<Id> = (0..r)
+        .map(|k| {
+            let terms: Vec<Id> = (0..n).map(|i| g.mul(adjugate[i][k], gradient[i])).collect();
+            g.sum(terms)
+        })
+        .collect();
+    let y: Vec<Vec<Id>> = (0..r)
+        .map(|k| {
+            (0..n)
+                .map(|l| {
+                    let mut terms = Vec::with_capacity(2 * n);
+                    for i in 0..n {
+                        let dz = g.diff(adjugate[i][k], l as u16);
+                        terms.push(g.mul(dz, gradient[i]));
+                        terms.push(g.mul(adjugate[i][k], hessian[i][l]));
+                    }
+                    g.sum(terms)
+                })
+                .collect()
+        })
+        .collect();
+
+    (gvec, y)
+}
+
+/// λ = adj(G) J∇H / D (Eq. 9) and the reduced Hessian Z_adjᵀ B Z_adj with
+/// B = ∇²H − Σ λ_i ∇²F_i (Eq. 10, sign corrected).
+fn second_order(
+    g: &mut Graph,
+    jacobian: &[Vec<Id>],
+    task_hessians: &[Vec<Vec<Id>>],
+    adjugate: &[Vec<Id>],
+    h: &Manipulability,
+) -> (Vec<Id>, Vec<Vec<Id>>) {
+    let (n, m, r) = (adjugate.len(), jacobian.len(), adjugate[0].len());
+    let (gradient, hessian, det_jjt) = (&h.gradient, &h.hessian, h.det_jjt);
+    let jgrad: Vec<Id> = (0..m)
+        .map(|a| {
+            let terms: Vec<Id> = (0..n).map(|c| g.mul(jacobian[a][c], gradient[c])).collect();
+            g.sum(terms)
+        })
+        .collect();
+    let adj_gram = adjugate_matrix(g, &h.gram);
+    let lambda: Vec<Id> = (0..m)
+        .map(|a| {
+            let terms: Vec<Id> = (0..m).map(|b| g.mul(adj_gram[a][b], jgrad[b])).collect();
+            let num = g.sum(terms);
+            g.div(num, det_jjt)
+        })
+        .collect();
+    let b = symmetric(n, |k, l| {
+        let terms: Vec<Id> = (0..m)
+            .map(|i| {
+                let t = g.mul(lambda[i], task_hessians[i][k][l]);
+                g.neg(t)
+            })
+            .collect();
+        let s = g.sum(terms);
+        g.add(hessian[k][l], s)
+    });
+    let bz: Vec<Vec<Id>> = (0..n)
+        .map(|i| {
+            (0..r)
+                .map(|k| {
+                    let terms: Vec<Id> = (0..n).map(|j| g.mul(b[i][j], adjugate[j][k])).collect();
+                    g.sum(terms)
+                })
+                .collect()
+        })
+        .collect();
+    let reduced_hessian: Vec<Vec<Id>> = (0..r)
+        .map(|k| {
+            (0..r)
+                .map(|l| {
+                    let terms: Vec<Id> = (0..n).map(|i| g.mul(adjugate[i][k], bz[i][l])).collect();
+                    g.sum(terms)
+                })
+                .collect()
+        })
+        .collect();
+
+    (lambda, reduced_hessian)
 }
 
 /// An n×n symmetric matrix from its upper triangle, `entry(k, l)` for k ≤ l.

@@ -6,10 +6,12 @@
 //! generated solvers and on the reference alike.
 
 mod critical;
+mod dopri;
 mod error;
 mod manifold;
 mod maps;
 mod newton;
+mod report;
 mod study;
 mod summary;
 mod track;

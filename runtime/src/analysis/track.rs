@@ -3,6 +3,7 @@
 
 use nalgebra::{SMatrix, SVector};
 
+use super::dopri;
 use super::trajectory::Trajectory;
 use super::{AnalysisError, wrap};
 use crate::step::extended_system;
@@ -294,57 +295,6 @@ fn rates<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
     }
 }
 
-// Dormand–Prince 5(4) tableau.
-const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
-const A: [[f64; 6]; 7] = [
-    [0.0; 6],
-    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
-    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
-    [
-        19372.0 / 6561.0,
-        -25360.0 / 2187.0,
-        64448.0 / 6561.0,
-        -212.0 / 729.0,
-        0.0,
-        0.0,
-    ],
-    [
-        9017.0 / 3168.0,
-        -355.0 / 33.0,
-        46732.0 / 5247.0,
-        49.0 / 176.0,
-        -5103.0 / 18656.0,
-        0.0,
-    ],
-    [
-        35.0 / 384.0,
-        0.0,
-        500.0 / 1113.0,
-        125.0 / 192.0,
-        -2187.0 / 6784.0,
-        11.0 / 84.0,
-    ],
-];
-const B5: [f64; 7] = [
-    35.0 / 384.0,
-    0.0,
-    500.0 / 1113.0,
-    125.0 / 192.0,
-    -2187.0 / 6784.0,
-    11.0 / 84.0,
-    0.0,
-];
-const B4: [f64; 7] = [
-    5179.0 / 57600.0,
-    0.0,
-    7571.0 / 16695.0,
-    393.0 / 640.0,
-    -92097.0 / 339200.0,
-    187.0 / 2100.0,
-    1.0 / 40.0,
-];
-
 /// Tracks `task` from `start` with `method`: integrates θ̇ by Dormand–Prince 5(4)
 /// with local error control, and stops at the end, at a kinematic or algorithmic
 /// singularity (by the thresholds in `opts`), or at the step limit.
@@ -359,7 +309,10 @@ const B4: [f64; 7] = [
 /// let arm = DhArm::paper();
 /// let run = track(&arm, &Circle { r: 0.2, c: 5.0 }, &Method::GradientProjection { gain: 10.0, k: 0.0 },
 ///                 &SVector::from([-0.5, 0.6, 0.6]), &TrackOptions::default()).unwrap();
-/// # let _ = run;
+/// // the start is off the path: the error feedback pulls the tip onto it
+/// let (first, last) = (run.samples[0].error, run.samples.last().unwrap().error);
+/// assert_eq!(run.outcome, Outcome::Completed);
+/// assert!(first > 0.1 && last < 1e-3 * first);
 /// ```
 pub fn track<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
     arm: &A,
@@ -436,41 +389,17 @@ pub fn track<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
             return finish(Outcome::TimeLimit, t, q, samples);
         }
         h = h.min(opts.max_step).min(t_end - t);
-        let mut k = [k1.dq; 7];
-        let mut failed = false;
-        for s in 1..7 {
-            let mut qs = q;
-            for (p, kp) in k.iter().enumerate().take(s) {
-                qs += kp * (A[s][p] * h);
-            }
-            match rates(arm, task, method, t + C[s] * h, &qs) {
-                Some(r) if r.dq.iter().all(|v| v.is_finite()) => k[s] = r.dq,
-                _ => {
-                    failed = true;
-                    break;
-                }
-            }
-        }
-        let (q5, err) = if failed {
-            (q, f64::INFINITY)
-        } else {
-            let q5 = q
-                + (0..7).fold(SVector::<f64, N>::zeros(), |acc, s| {
-                    acc + k[s] * (B5[s] * h)
-                });
-            let q4 = q
-                + (0..7).fold(SVector::<f64, N>::zeros(), |acc, s| {
-                    acc + k[s] * (B4[s] * h)
-                });
-            let err = (0..N)
-                .map(|i| {
-                    ((q5[i] - q4[i]) / (opts.atol + opts.rtol * q5[i].abs().max(q[i].abs())))
-                        .powi(2)
-                })
-                .sum::<f64>()
-                / N as f64;
-            (q5, err.sqrt())
-        };
+        let (q5, err) = dopri::step(
+            |ts, qs| {
+                rates(arm, task, method, ts, qs)
+                    .map(|r| r.dq)
+                    .filter(|dq| dq.iter().all(|v| v.is_finite()))
+            },
+            (t, &q),
+            &k1.dq,
+            h,
+            (opts.atol, opts.rtol),
+        );
         if err <= 1.0 {
             t += h;
             q = q5;
