@@ -206,3 +206,27 @@ impl<const N: usize, const M: usize, const R: usize> ToDhArm<N, M, R> for DhArm<
         Ok(self.clone())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The safe layer names the quantity that is not finite, each by its own name.
+    #[test]
+    fn non_finite_quantities_are_named_by_the_table() {
+        let e = DhArm::paper().evaluate(&SVector::from([0.3, 1.0, -0.5]));
+        assert_eq!(e.first_non_finite(), None);
+        let mut h = e.clone();
+        h.manipulability = f64::NAN;
+        assert_eq!(
+            h.first_non_finite().map(Quantity::name),
+            Some("manipulability")
+        );
+        let mut z = e.clone();
+        z.null_basis[1] = f64::INFINITY;
+        assert_eq!(z.first_non_finite().map(Quantity::name), Some("null_basis"));
+        let mut f = e;
+        f.task_hessians[1][(2, 0)] = f64::NAN;
+        assert_eq!(f.first_non_finite(), Some(Quantity::TaskHessians));
+    }
+}

@@ -61,8 +61,8 @@ impl Trajectory<2> for Circle {
 /// use nullspace_runtime::SVector;
 /// use nullspace_runtime::analysis::{Line, Trajectory};
 /// let l = Line { from: SVector::from([2.0, 0.0]), to: SVector::from([4.0, 0.0]), duration: 2.0 };
-/// assert_eq!(l.duration(), 2.0);
-/// assert_eq!(l.position(1.0), SVector::from([3.0, 0.0]));
+/// assert_eq!(l.position(1.0), SVector::from([3.0, 0.0])); // halfway at half the time
+/// assert_eq!(l.velocity(0.3), SVector::from([1.0, 0.0]));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Line<const M: usize> {
@@ -92,8 +92,9 @@ impl<const M: usize> Trajectory<M> for Line<M> {
 /// ```
 /// use nullspace_runtime::SVector;
 /// use nullspace_runtime::analysis::{FnTrajectory, Trajectory};
-/// let t = FnTrajectory { f: |s: f64| SVector::from([2.0 + s, 0.0]), duration: 1.0 };
-/// assert_eq!(t.position(1.0), SVector::from([3.0, 0.0]));
+/// let t = FnTrajectory { f: |s: f64| SVector::from([2.0 + s * s, 0.0]), duration: 1.0 };
+/// // the velocity by central differences: d(s²)/ds = 2s
+/// assert!((t.velocity(0.5) - SVector::from([1.0, 0.0])).norm() < 1e-8);
 /// ```
 pub struct FnTrajectory<F> {
     /// x_d(t).
