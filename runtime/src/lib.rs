@@ -60,7 +60,7 @@ pub use optimality::{
 };
 pub use real::Real;
 pub use safe::{EvalError, SafeArm, Tolerances};
-pub use step::extended_jacobian_velocity;
+pub use step::{extended_jacobian_velocity, task_error};
 
 /// Re-exports for generated code; not a stable API.
 #[doc(hidden)]

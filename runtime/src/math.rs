@@ -28,6 +28,19 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     }
 }
 
+/// The nearest integer (halves away from zero).
+#[inline]
+pub fn round(x: f64) -> f64 {
+    #[cfg(feature = "std")]
+    {
+        x.round()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        libm::round(x)
+    }
+}
+
 /// xᵏ by repeated squaring (exact for small k; what `f64::powi` does for constant k).
 #[inline]
 pub fn powi(x: f64, k: i32) -> f64 {

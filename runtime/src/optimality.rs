@@ -255,4 +255,32 @@ impl<const N: usize, const M: usize, const R: usize> Optimality<N, M, R> {
             .fold(0.0, f64::max);
         classify(&self.reduced_hessian, rel_tol * self.b.norm() * zmax)
     }
+
+    /// The eigenvalues of ZᵀBZ for an orthonormal basis of the null space, ascending.
+    /// Where g = 0 they are the principal curvatures of H on the self-motion manifold
+    /// (for r = 1, d²H/dl² in arc length); their signs give a critical point's class and
+    /// Morse index in any basis. With G = ZᵀZ = LLᵀ they are those of L⁻¹(ZᵀBZ)L⁻ᵀ,
+    /// whatever basis Z this was computed with. NaN where Z is rank-deficient.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, Joint, NullBasis, Optimality, PlanarArm, SVector, Task};
+    /// let arm = DhArm::<4, 2, 2>::new(Task::Position, [Joint::revolute(1.0); 4]).unwrap();
+    /// let e = arm.evaluate(&SVector::from([0.1, 0.9, -0.6, 1.3]));
+    /// // the same curvatures from the smooth and the Eq. 11 basis
+    /// let (a, b) = (Optimality::new(&e, NullBasis::Adjugate), Optimality::new(&e, NullBasis::Eq11));
+    /// let (ea, eb) = (a.principal_curvatures(), b.principal_curvatures());
+    /// assert!((ea - eb).norm() < 1e-9 * (1.0 + ea.norm()));
+    /// ```
+    pub fn principal_curvatures(&self) -> SVector<f64, R> {
+        let gram = self.z.transpose() * self.z;
+        let Some(chol) = nalgebra::Cholesky::new(gram) else {
+            return SVector::from_element(f64::NAN);
+        };
+        let l_inv = chol
+            .l()
+            .try_inverse()
+            .unwrap_or_else(|| SMatrix::from_element(f64::NAN));
+        crate::linalg::symmetric_eigenvalues(&(l_inv * self.reduced_hessian * l_inv.transpose()))
+    }
 }

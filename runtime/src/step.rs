@@ -23,9 +23,30 @@ pub(crate) fn extended_system<
     let je = crate::extended_jacobian(j, &y);
     let mut rhs = SVector::<f64, N>::zeros();
     rhs.fixed_view_mut::<M, 1>(0, 0)
-        .copy_from(&(xdot_d + (x_d - arm.position(q)) * gain));
+        .copy_from(&(xdot_d + task_error(x_d, &arm.position(q)) * gain));
     rhs.fixed_view_mut::<R, 1>(M, 0).copy_from(&(-g * gain));
     (je, rhs)
+}
+
+/// x_d − f(θ), the task error, with the orientation of a pose task (its third
+/// coordinate) taken to [−π, π]: turning by 2π reaches the same pose, so a
+/// configuration whose angles were wrapped is still on the path.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{SVector, task_error};
+/// let e = task_error(&SVector::from([1.0, 0.0, 0.1]), &SVector::from([1.0, 0.0, 0.1 + std::f64::consts::TAU]));
+/// assert!(e.norm() < 1e-15);
+/// // a position task's coordinates are plain lengths
+/// assert_eq!(task_error(&SVector::from([7.0, 0.0]), &SVector::from([0.7, 0.0]))[0], 6.3);
+/// ```
+pub fn task_error<const M: usize>(x_d: &SVector<f64, M>, f: &SVector<f64, M>) -> SVector<f64, M> {
+    let mut e = x_d - f;
+    if M == 3 {
+        let tau = core::f64::consts::TAU;
+        e[2] -= tau * crate::math::round(e[2] / tau);
+    }
+    e
 }
 
 /// One evaluation of the extended Jacobian method: θ̇ solving

@@ -5,7 +5,9 @@ use nalgebra::SVector;
 
 use super::manifold::Manifold;
 use super::{AnalysisError, torus_distance, wrap};
-use crate::{Extremum, JointKind, NullBasis, Optimality, PlanarArm, SafeArm, Tolerances, linalg};
+use crate::{
+    Extremum, JointKind, NullBasis, Optimality, PlanarArm, SafeArm, Tolerances, linalg, task_error,
+};
 
 /// One configuration of the MCL on a self-motion manifold.
 ///
@@ -24,8 +26,13 @@ pub struct CriticalPoint<const N: usize> {
     pub theta: SVector<f64, N>,
     /// H there.
     pub h: f64,
-    /// ZᵀBZ with unit Z: d²H/dl² along the manifold.
+    /// For r = 1, ZᵀBZ with unit Z: d²H/dl² along the manifold; for r > 1 the largest
+    /// principal curvature.
     pub curvature: f64,
+    /// The principal curvatures: eigenvalues of ZᵀBZ with an orthonormal Z, ascending.
+    pub eigenvalues: Vec<f64>,
+    /// The Morse index: how many principal curvatures are negative (r for a maximum).
+    pub index: usize,
     /// What the curvature says.
     pub kind: Extremum,
     /// H is the largest of all the maxima found (to 1e-9 relative: mirror-image
@@ -34,39 +41,140 @@ pub struct CriticalPoint<const N: usize> {
 }
 
 /// g and the extended Jacobian with the unit basis at q.
-fn constraint<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
+fn constraint<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     q: &SVector<f64, N>,
     tol: &Tolerances,
-) -> Result<Optimality<N, M, 1>, AnalysisError> {
+) -> Result<Optimality<N, M, R>, AnalysisError> {
     Ok(arm.try_optimality(q, NullBasis::Unit, tol)?)
 }
 
-/// Newton on [f(θ) − x ; g(θ)] = 0 with J_e = [J ; y] (the extended Jacobian).
-fn refine<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
+/// Newton on [f(θ) − x ; g(θ)] = 0 with J_e = [J ; y] (the extended Jacobian, Eq. 13):
+/// n equations in n unknowns for any r. `None` where it does not converge to
+/// ‖f − x‖ ≤ 1e-11 and ‖g‖ ≤ 1e-10 (relative).
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, Joint, PlanarArm, SVector, Task, Tolerances};
+/// use nullspace_runtime::analysis::refine_critical_point;
+/// // A 4R position arm (r = 2): from near a configuration reaching (2, 0.5).
+/// let arm = DhArm::<4, 2, 2>::new(Task::Position, [Joint::revolute(1.0); 4]).unwrap();
+/// let x = SVector::from([2.0, 0.5]);
+/// let q = refine_critical_point(&arm, &x, &SVector::from([0.2, 0.6, 0.6, 0.6]), &Tolerances::default()).unwrap();
+/// assert!(nullspace_runtime::task_error(&x, &arm.position(&q)).norm() < 1e-10);
+/// assert!(arm.optimality_constraint(&q).0.norm() < 1e-9); // g = 0
+/// ```
+pub fn refine_critical_point<const N: usize, const M: usize, const R: usize, A>(
     arm: &A,
     x: &SVector<f64, M>,
     seed: &SVector<f64, N>,
     tol: &Tolerances,
-) -> Option<SVector<f64, N>> {
+) -> Option<SVector<f64, N>>
+where
+    A: PlanarArm<N, M, R>,
+{
     let mut q = *seed;
-    for _ in 0..30 {
+    for _ in 0..40 {
         let o = constraint(arm, &q, tol).ok()?;
         let mut r = SVector::<f64, N>::zeros();
         r.fixed_view_mut::<M, 1>(0, 0)
-            .copy_from(&(x - arm.position(&q)));
-        r[M] = -o.g[0];
+            .copy_from(&task_error(x, &arm.position(&q)));
+        r.fixed_view_mut::<R, 1>(M, 0).copy_from(&-o.g);
         let je = o.extended_jacobian(&arm.jacobian(&q));
-        let dq = linalg::solve(&je, &r)?;
+        let mut dq = linalg::solve(&je, &r)?;
+        // damp long steps: far from a root Newton can jump between branches
+        let len = dq.norm();
+        if len > 0.5 {
+            dq *= 0.5 / len;
+        }
         q += dq;
-        if dq.norm() < 1e-14 * (1.0 + q.norm()) {
+        if len < 1e-14 * (1.0 + q.norm()) {
             break;
         }
     }
     let o = constraint(arm, &q, tol).ok()?;
-    let ok = (x - arm.position(&q)).norm() < 1e-11 * (1.0 + x.norm())
-        && o.g[0].abs() < 1e-10 * (1.0 + o.b.norm());
+    let ok = task_error(x, &arm.position(&q)).norm() < 1e-11 * (1.0 + x.norm())
+        && o.g.norm() < 1e-10 * (1.0 + o.b.norm());
     ok.then_some(q)
+}
+
+/// The class of a critical point q (g = 0): from ZᵀBZ with the unit basis (Eq. 10).
+fn classify_at<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    arm: &A,
+    q: &SVector<f64, N>,
+    rel_tol: f64,
+    tol: &Tolerances,
+) -> Result<CriticalPoint<N>, AnalysisError> {
+    let o = constraint(arm, q, tol)?;
+    let eig = o.principal_curvatures();
+    Ok(CriticalPoint {
+        theta: *q,
+        h: arm.manipulability(q),
+        curvature: if R == 1 {
+            o.reduced_hessian[(0, 0)]
+        } else {
+            eig[R - 1]
+        },
+        eigenvalues: eig.iter().copied().collect(),
+        index: eig.iter().filter(|&&v| v < 0.0).count(),
+        kind: o.extremum(rel_tol),
+        global_max: false,
+    })
+}
+
+/// Critical points of H on the self-motion manifold of `x`, for any redundancy r: each
+/// seed refined by Newton on [f − x ; g] = 0 ([`refine_critical_point`]), the results
+/// deduplicated (revolute coordinates modulo 2π) and classified by the principal
+/// curvatures; sorted by H, largest first, global maxima (ties included) marked.
+///
+/// Seeds near the manifold ([`manifold_samples`](super::manifold_samples)) find the
+/// critical points near them; which ones a sparse set of seeds misses is for a
+/// completeness check to say.
+///
+/// # Errors
+/// [`AnalysisError::Eval`] if a refined point is a kinematic singularity.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, Extremum, Joint, SVector, Task, Tolerances};
+/// use nullspace_runtime::analysis::{critical_points_from, manifold_samples};
+/// // A 4R position arm, r = 2: the self-motion manifold of (2, 0.5) is a surface.
+/// let arm = DhArm::<4, 2, 2>::new(Task::Position, [Joint::revolute(1.0); 4]).unwrap();
+/// let x = SVector::from([2.0, 0.5]);
+/// let seeds = manifold_samples(&arm, &x, 64, 1.0);
+/// let points = critical_points_from(&arm, &x, &seeds, 1e-9, &Tolerances::default()).unwrap();
+/// let best = &points[0];
+/// assert!(best.global_max && best.kind == Extremum::Maximum && best.index == 2);
+/// assert!(best.eigenvalues.iter().all(|&k| k < 0.0));
+/// ```
+pub fn critical_points_from<const N: usize, const M: usize, const R: usize, A>(
+    arm: &A,
+    x: &SVector<f64, M>,
+    seeds: &[SVector<f64, N>],
+    rel_tol: f64,
+    tol: &Tolerances,
+) -> Result<Vec<CriticalPoint<N>>, AnalysisError>
+where
+    A: PlanarArm<N, M, R>,
+{
+    let revolute = arm.joint_kinds().map(|k| k == JointKind::Revolute);
+    let mut found: Vec<CriticalPoint<N>> = Vec::new();
+    for seed in seeds {
+        let Some(q) = refine_critical_point(arm, x, seed, tol) else {
+            continue;
+        };
+        let q = SVector::<f64, N>::from_fn(|i, _| if revolute[i] { wrap(q[i]) } else { q[i] });
+        if found
+            .iter()
+            .any(|c| torus_distance(&revolute, &c.theta, &q) < 1e-7)
+        {
+            continue;
+        }
+        found.push(classify_at(arm, &q, rel_tol, tol)?);
+    }
+    found.sort_by(|a, b| b.h.total_cmp(&a.h));
+    mark_global_maxima(&mut found);
+    Ok(found)
 }
 
 /// Marks every maximum whose H ties the largest maximum's to [`GLOBAL_TIE`] relative.
@@ -130,7 +238,7 @@ pub fn critical_points<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
             // secant guess between the two points, then Newton
             let s = gs[k] / (gs[k] - gs[k + 1]);
             let guess = pts[k] + (pts[k + 1] - pts[k]) * s;
-            let Some(q) = refine(arm, x, &guess, tol) else {
+            let Some(q) = refine_critical_point(arm, x, &guess, tol) else {
                 continue;
             };
             let q = SVector::<f64, N>::from_fn(|i, _| if revolute[i] { wrap(q[i]) } else { q[i] });
@@ -140,14 +248,7 @@ pub fn critical_points<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
             {
                 continue;
             }
-            let o = constraint(arm, &q, tol)?;
-            found.push(CriticalPoint {
-                theta: q,
-                h: arm.manipulability(&q),
-                curvature: o.reduced_hessian[(0, 0)],
-                kind: o.extremum(rel_tol),
-                global_max: false,
-            });
+            found.push(classify_at(arm, &q, rel_tol, tol)?);
         }
     }
     found.sort_by(|a, b| b.h.total_cmp(&a.h));
@@ -164,6 +265,8 @@ mod tests {
             theta: SVector::zeros(),
             h,
             curvature: 0.0,
+            eigenvalues: vec![0.0],
+            index: 0,
             kind,
             global_max: false,
         }

@@ -4,7 +4,7 @@ use nalgebra::SVector;
 
 use super::newton::{NewtonOptions, project};
 use super::{AnalysisError, torus_distance, wrap};
-use crate::{JointKind, NullBasis, PlanarArm, linalg, null_basis};
+use crate::{JointKind, NullBasis, PlanarArm, linalg, null_basis, task_error};
 
 /// Step control and limits of [`trace`].
 ///
@@ -114,7 +114,7 @@ pub(crate) fn correct<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
     let scale = 1.0 + x.norm();
     let mut q = *p;
     for it in 0..opts.max_iterations {
-        let r = x - arm.position(&q);
+        let r = task_error(x, &arm.position(&q));
         if r.norm() <= opts.tolerance * scale && it > 0 {
             return Some((q, it));
         }
@@ -124,7 +124,7 @@ pub(crate) fn correct<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
         rhs[M] = -u.dot(&(q - p));
         q += linalg::solve(&a, &rhs)?;
     }
-    let ok = (x - arm.position(&q)).norm() <= opts.tolerance * scale;
+    let ok = task_error(x, &arm.position(&q)).norm() <= opts.tolerance * scale;
     ok.then_some((q, opts.max_iterations))
 }
 

@@ -3,7 +3,7 @@
 use nalgebra::SVector;
 
 use super::AnalysisError;
-use crate::{PlanarArm, linalg};
+use crate::{PlanarArm, linalg, task_error};
 
 /// Limits and tolerance of a Newton iteration.
 ///
@@ -63,7 +63,7 @@ pub fn project<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M
     let mut q = *seed;
     let mut best = f64::INFINITY;
     for _ in 0..opts.max_iterations {
-        let r = x - arm.position(&q);
+        let r = task_error(x, &arm.position(&q));
         let res = r.norm();
         best = best.min(res);
         if res <= opts.tolerance * scale {

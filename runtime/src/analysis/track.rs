@@ -7,7 +7,7 @@ use super::dopri;
 use super::trajectory::Trajectory;
 use super::{AnalysisError, wrap};
 use crate::step::extended_system;
-use crate::{JointKind, PlanarArm, linalg};
+use crate::{JointKind, PlanarArm, linalg, task_error};
 
 /// The redundancy-resolution scheme.
 ///
@@ -207,7 +207,7 @@ pub struct Sample<const N: usize> {
     pub h: f64,
     /// ‖f(θ) − x_d(t)‖.
     pub error: f64,
-    /// g with the adjugate basis (0 on the MCL).
+    /// ‖g‖ with the adjugate basis, r rows (0 on the MCL).
     pub g: f64,
 }
 
@@ -258,7 +258,7 @@ struct Rates<const N: usize> {
     sigma_je: f64,
 }
 
-fn rates<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
+fn rates<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     task: &dyn Trajectory<M>,
     method: &Method,
@@ -268,7 +268,7 @@ fn rates<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
     let j = arm.jacobian(q);
     let sv = linalg::singular_values(&j);
     let sigma_j = if sv[0] > 0.0 { sv[M - 1] / sv[0] } else { 0.0 };
-    let e = task.position(t) - arm.position(q);
+    let e = task_error(&task.position(t), &arm.position(q));
     match *method {
         Method::ExtendedJacobian { gain } => {
             let (je, rhs) = extended_system(arm, &j, &task.position(t), &task.velocity(t), gain, q);
@@ -314,7 +314,7 @@ fn rates<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
 /// assert_eq!(run.outcome, Outcome::Completed);
 /// assert!(first > 0.1 && last < 1e-3 * first);
 /// ```
-pub fn track<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
+pub fn track<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     task: &dyn Trajectory<M>,
     method: &Method,
@@ -343,8 +343,8 @@ pub fn track<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
             sigma_j: r.sigma_j,
             sigma_je: r.sigma_je,
             h: arm.manipulability(q),
-            error: (task.position(t) - arm.position(q)).norm(),
-            g: arm.optimality_constraint(q).0[0],
+            error: task_error(&task.position(t), &arm.position(q)).norm(),
+            g: arm.optimality_constraint(q).0.norm(),
         });
     };
     let stop = |r: &Rates<N>| -> Option<Outcome> {

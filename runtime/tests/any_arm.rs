@@ -1,0 +1,219 @@
+//! The analysis on arms that are not the paper's: r = 2 (4R position), r = 1 pose
+//! (4R), r = 2 pose with a prismatic joint. Critical points are checked by independent
+//! means (second differences of H along the manifold), tracking by its tolerances.
+
+use nalgebra::{SMatrix, SVector};
+use nullspace_runtime::analysis::{
+    CriticalPoint, FnTrajectory, Method, Outcome, TrackOptions, Trajectory, critical_points_from,
+    manifold_samples, track,
+};
+use nullspace_runtime::{
+    DhArm, Extremum, Joint, NullBasis, Optimality, PlanarArm, Task, Tolerances, task_error,
+};
+
+fn four_r() -> DhArm<4, 2, 2> {
+    DhArm::new(
+        Task::Position,
+        [
+            Joint::revolute(1.2),
+            Joint::revolute(1.0),
+            Joint::revolute(0.8),
+            Joint::revolute(0.6),
+        ],
+    )
+    .unwrap()
+}
+
+fn pose_rprr() -> DhArm<5, 3, 2> {
+    DhArm::new(
+        Task::Pose,
+        [
+            Joint::revolute(1.0),
+            Joint::prismatic(0.5).with_theta(0.3),
+            Joint::revolute(0.9),
+            Joint::revolute(0.7),
+            Joint::revolute(0.4),
+        ],
+    )
+    .unwrap()
+}
+
+/// An orthonormal basis of null(J), by Gram–Schmidt on the adjugate columns.
+fn orthonormal_null<const N: usize, const M: usize, const R: usize>(
+    arm: &impl PlanarArm<N, M, R>,
+    q: &SVector<f64, N>,
+) -> SMatrix<f64, N, R> {
+    let mut z = arm.adjugate_null_basis(q);
+    for k in 0..R {
+        for l in 0..k {
+            let proj = z.column(l).dot(&z.column(k));
+            let zl = z.column(l).into_owned();
+            z.column_mut(k).axpy(-proj, &zl, 1.0);
+        }
+        let n = z.column(k).norm();
+        z.column_mut(k).scale_mut(1.0 / n);
+    }
+    z
+}
+
+/// Moves from q along the null direction u by arc length s, then back onto f = x
+/// (minimum-norm Newton): a point of the manifold at distance ≈ s.
+fn along<const N: usize, const M: usize, const R: usize>(
+    arm: &impl PlanarArm<N, M, R>,
+    x: &SVector<f64, M>,
+    q: &SVector<f64, N>,
+    u: &SVector<f64, N>,
+    s: f64,
+) -> SVector<f64, N> {
+    let mut p = q + u * s;
+    for _ in 0..20 {
+        let e = task_error(x, &arm.position(&p));
+        let j = arm.jacobian(&p);
+        p += j.transpose() * (j * j.transpose()).try_inverse().unwrap() * e;
+    }
+    p
+}
+
+/// The class of every critical point agrees with second differences of H along the
+/// manifold in the principal directions: each principal curvature κ_k against
+/// (H(+s) − 2H + H(−s))/s², and the Morse index with the count of negative ones.
+fn check_by_differences<const N: usize, const M: usize, const R: usize>(
+    arm: &impl PlanarArm<N, M, R>,
+    x: &SVector<f64, M>,
+    points: &[CriticalPoint<N>],
+) {
+    assert!(!points.is_empty());
+    let kinds: Vec<String> = points
+        .iter()
+        .map(|c| format!("{}(H={:.3})", c.kind, c.h))
+        .collect();
+    println!("{} critical points: {}", points.len(), kinds.join(", "));
+    for c in points {
+        let q = c.theta;
+        assert!(task_error(x, &arm.position(&q)).norm() < 1e-10, "on f = x");
+        assert!(arm.optimality_constraint(&q).0.norm() < 1e-9, "g = 0");
+        // principal directions: eigenvectors of ZᵀBZ in an orthonormal Z
+        let z = orthonormal_null(arm, &q);
+        let e = arm.evaluate(&q);
+        let b = Optimality::new(&e, NullBasis::Adjugate).b;
+        let zbz = z.transpose() * b * z;
+        let eig = nalgebra::DMatrix::from_column_slice(R, R, zbz.as_slice()).symmetric_eigen();
+        let mut measured: Vec<f64> = (0..R)
+            .map(|k| {
+                let u =
+                    z * SVector::<f64, R>::from_column_slice(eig.eigenvectors.column(k).as_slice());
+                let s = 1e-3;
+                let (hp, hm) = (
+                    arm.manipulability(&along(arm, x, &q, &u, s)),
+                    arm.manipulability(&along(arm, x, &q, &u, -s)),
+                );
+                (hp - 2.0 * c.h + hm) / (s * s)
+            })
+            .collect();
+        measured.sort_by(f64::total_cmp);
+        for (k, (&kappa, &fd)) in c.eigenvalues.iter().zip(&measured).enumerate() {
+            assert!(
+                (kappa - fd).abs() < 1e-3 * (1.0 + fd.abs()),
+                "κ_{k} = {kappa}, second difference {fd} at {q:?}"
+            );
+        }
+        let negative = measured.iter().filter(|&&v| v < 0.0).count();
+        assert_eq!(c.index, negative);
+        let expected = match negative {
+            n if n == R => Extremum::Maximum,
+            0 => Extremum::Minimum,
+            _ => Extremum::Saddle,
+        };
+        assert_eq!(c.kind, expected, "{c:?}");
+    }
+}
+
+#[test]
+fn critical_points_of_a_4r_position_arm() {
+    let arm = four_r();
+    let x = SVector::from([1.6, 0.9]);
+    let seeds = manifold_samples(&arm, &x, 256, 1.0);
+    let points = critical_points_from(&arm, &x, &seeds, 1e-9, &Tolerances::default()).unwrap();
+    check_by_differences(&arm, &x, &points);
+    // a surface with maxima and saddles both
+    assert!(
+        points
+            .iter()
+            .any(|c| c.kind == Extremum::Maximum && c.global_max)
+    );
+    assert!(
+        points
+            .iter()
+            .any(|c| c.kind == Extremum::Saddle && c.index == 1)
+    );
+}
+
+#[test]
+fn critical_points_of_a_pose_arm_with_a_prismatic_joint() {
+    let arm = pose_rprr();
+    let x = SVector::from([1.4, 0.8, 0.6]);
+    let seeds = manifold_samples(&arm, &x, 256, 1.0);
+    let points = critical_points_from(&arm, &x, &seeds, 1e-9, &Tolerances::default()).unwrap();
+    check_by_differences(&arm, &x, &points);
+}
+
+/// The extended Jacobian method for r = 2: from a maximum of H on the manifold of the
+/// path's start, every accepted step stays on the path and on the MCL (‖g‖ ≤ 1e-6).
+fn tracks_within_tolerances<const N: usize, const M: usize, const R: usize>(
+    arm: &impl PlanarArm<N, M, R>,
+    path: &dyn Trajectory<M>,
+) -> Outcome {
+    let x0 = path.position(0.0);
+    let seeds = manifold_samples(arm, &x0, 256, 1.0);
+    let points = critical_points_from(arm, &x0, &seeds, 1e-9, &Tolerances::default()).unwrap();
+    let start = points.iter().find(|c| c.global_max).expect("a maximum");
+    let opts = TrackOptions {
+        rtol: 1e-8,
+        atol: 1e-10,
+        max_step: 0.01,
+        ..TrackOptions::default()
+    };
+    let run = track(
+        arm,
+        path,
+        &Method::ExtendedJacobian { gain: 10.0 },
+        &start.theta,
+        &opts,
+    )
+    .unwrap();
+    assert!(run.samples.len() > 10);
+    println!(
+        "{}: t_end = {:.3}, {} samples",
+        run.outcome,
+        run.t_end,
+        run.samples.len()
+    );
+    for s in &run.samples {
+        assert!(s.error <= 1e-6, "‖f − x_d‖ = {:e} at t = {}", s.error, s.t);
+        assert!(s.g <= 1e-6, "‖g‖ = {:e} at t = {}", s.g, s.t);
+    }
+    run.outcome
+}
+
+#[test]
+fn tracking_for_r_2_position_and_pose() {
+    let arm = four_r();
+    let circle = FnTrajectory {
+        f: |t: f64| {
+            let a = std::f64::consts::TAU * t;
+            SVector::from([1.6 + 0.3 * (a.cos() - 1.0), 0.9 + 0.3 * a.sin()])
+        },
+        duration: 1.0,
+    };
+    let outcome = tracks_within_tolerances(&arm, &circle);
+    assert!(matches!(
+        outcome,
+        Outcome::Completed | Outcome::AlgorithmicSingularity | Outcome::KinematicSingularity
+    ));
+    // a pose path: a line with a turning end effector
+    let line = FnTrajectory {
+        f: |t: f64| SVector::from([1.4 - 0.3 * t, 0.8 + 0.2 * t, 0.6 + 0.4 * t]),
+        duration: 1.0,
+    };
+    tracks_within_tolerances(&pose_rprr(), &line);
+}
