@@ -22,7 +22,8 @@ const ABOUT: &str =
 /// ```
 /// use clap::Parser;
 /// let cli = nullspace_cli::args::Cli::try_parse_from(["nullspace", "analyze", "arm.toml", "--out", "out"]).unwrap();
-/// assert!(matches!(cli.command, nullspace_cli::args::Command::Analyze { grid: 256, .. }));
+/// let nullspace_cli::args::Command::Analyze { grid, target, line, .. } = cli.command else { panic!() };
+/// assert_eq!((grid, target, line), (256, None, None));
 /// ```
 #[derive(Debug, Parser)]
 // `about` is given so that clap does not print this doc comment (and its example) as help.
@@ -59,14 +60,18 @@ pub enum Command {
         after_help = "Example:\n  nullspace analyze examples/paper.toml --target 2,0 --circle 1,3 --out out/cli\n\nWrites DIR/study.json and the figures (PNG and SVG); prints the tables."
     )]
     Analyze {
-        /// The arm description (TOML): 3 revolute joints, position task.
+        /// The arm description (TOML): any arm the derive takes (n ≤ 7 here).
         arm: PathBuf,
-        /// The target x0 whose self-motion manifold holds the starts.
-        #[arg(long, value_name = "X,Y", default_value = "2,0", value_parser = pair)]
-        target: (f64, f64),
-        /// The cyclic task: a circle of radius R centred at (C, 0) (Eq. 18).
-        #[arg(long, value_name = "R,C", default_value = "1,3", value_parser = circle)]
+        /// The target x0 whose self-motion manifold holds the starts (default: the path's
+        /// start); a pose task takes X,Y,PHI (PHI in radians, held along the path; default 0).
+        #[arg(long, value_name = "X,Y[,PHI]", value_parser = target)]
+        target: Option<Target>,
+        /// The task: a circle of radius R centred at (C, 0) (Eq. 18).
+        #[arg(long, value_name = "R,C", default_value = "1,3", value_parser = circle, conflicts_with = "line")]
         circle: (f64, f64),
+        /// The task: a straight line from (X0, Y0) to (X1, Y1) instead of the circle.
+        #[arg(long, value_name = "X0,Y0,X1,Y1", value_parser = line)]
+        line: Option<[f64; 4]>,
         /// Side of the θ2–θ3 map grid.
         #[arg(long, default_value_t = 256, value_parser = clap::value_parser!(u32).range(8..=4096))]
         grid: u32,
@@ -157,6 +162,44 @@ fn pair(s: &str) -> Result<(f64, f64), String> {
         .split_once(',')
         .ok_or_else(|| format!("expected two numbers as A,B, got `{s}`"))?;
     Ok((finite(a)?, finite(b)?))
+}
+
+/// Comma-separated finite numbers.
+fn numbers(s: &str) -> Result<Vec<f64>, String> {
+    s.split(',').map(finite).collect()
+}
+
+/// A target: (x, y), or (x, y, φ) for a pose task.
+///
+/// # Example
+/// ```
+/// use clap::Parser;
+/// use nullspace_cli::args::{Cli, Command};
+/// let cli = Cli::try_parse_from(["nullspace", "analyze", "arm.toml", "--target", "1,2,0.5", "--out", "o"]).unwrap();
+/// let Command::Analyze { target, .. } = cli.command else { panic!() };
+/// assert_eq!(target.unwrap().0, [1.0, 2.0, 0.5]);
+/// assert!(Cli::try_parse_from(["nullspace", "analyze", "arm.toml", "--target", "1", "--out", "o"]).is_err());
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Target(pub Vec<f64>);
+
+fn target(s: &str) -> Result<Target, String> {
+    let v = numbers(s)?;
+    if !(2..=3).contains(&v.len()) {
+        return Err(format!("expected X,Y or X,Y,PHI, got `{s}`"));
+    }
+    Ok(Target(v))
+}
+
+fn line(s: &str) -> Result<[f64; 4], String> {
+    let v = numbers(s)?;
+    let [x0, y0, x1, y1] = v[..] else {
+        return Err(format!("expected X0,Y0,X1,Y1, got `{s}`"));
+    };
+    if (x0, y0) == (x1, y1) {
+        return Err("the line's ends coincide".into());
+    }
+    Ok([x0, y0, x1, y1])
 }
 
 fn circle(s: &str) -> Result<(f64, f64), String> {

@@ -35,6 +35,7 @@ use std::path::Path;
 
 use args::{Cli, Command};
 use error::CliError;
+use nullspace_runtime::analysis::{Circle, StudyPath};
 
 /// Reads and validates a description file.
 ///
@@ -94,16 +95,35 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             arm,
             target,
             circle,
+            line,
             grid,
             out,
             quiet,
         } => {
             let d = load(&arm)?;
             let file = arm.display().to_string();
-            let study = analyze::analyze(&d, &file, target, circle, grid as usize, &out, quiet)?;
+            let path = match line {
+                Some([x0, y0, x1, y1]) => StudyPath::Line {
+                    from: [x0, y0],
+                    to: [x1, y1],
+                },
+                None => StudyPath::Circle(Circle {
+                    r: circle.0,
+                    c: circle.1,
+                }),
+            };
+            // The stage-1 target is where the path starts unless given.
+            // (+ 0.0 turns the −0 of −r sin 0 into 0 for the report)
+            let target = target.map_or_else(
+                || path.point(0.0).iter().map(|v| v + 0.0).collect(),
+                |t| t.0,
+            );
+            let done = analyze::analyze(&d, &file, &target, path, grid as usize, &out, quiet)?;
             report(&format!(
-                "{study}\nWrote {}/study.json and the figures (fig2_mcl, fig3_sfs, fig4_trajectories, task_space; PNG and SVG).\n",
-                out.display()
+                "{}\nWrote {}/study.json and the figures ({}; PNG and SVG).\n",
+                done.report,
+                out.display(),
+                done.figures.join(", ")
             ))?;
         }
         Command::Sweep {

@@ -4,7 +4,7 @@
 use std::fmt::Write as _;
 
 use indicatif::{ProgressBar, ProgressStyle};
-use nullspace_codegen::spec::Value;
+use nullspace_codegen::spec::{JointKind, Task, Value};
 use nullspace_runtime::analysis::{
     Circle, MapOptions, Outcome, Slice, TorusMap, TrackOptions, two_stage,
 };
@@ -14,6 +14,7 @@ use crate::analyze::study_arm;
 use crate::args::LinkRange;
 use crate::description::Description;
 use crate::error::CliError;
+use crate::interpreted::Interpreted;
 
 /// The most designs one sweep runs.
 ///
@@ -107,6 +108,23 @@ pub fn designs(d: &Description, links: &[LinkRange]) -> Result<Vec<Description>,
     Ok(out)
 }
 
+/// The arm of a design the sweep can take: 3 revolute joints, a position task (the
+/// SFS fraction is that of its θ2–θ3 torus), every parameter given.
+fn sweep_arm(d: &Description, file: &str) -> Result<Interpreted<3, 2, 1>, CliError> {
+    let revolute = d.spec.joints.iter().all(|j| j.kind == JointKind::Revolute);
+    if d.spec.n() != 3 || d.spec.task != Task::Position || !revolute {
+        return Err(CliError::Unsupported {
+            file: file.to_string(),
+            message: format!(
+                "`sweep` needs 3 revolute joints and a position task (the SFS fraction of the θ2–θ3 torus); this arm has {} joint(s), a {} task. `nullspace analyze` takes any arm.",
+                d.spec.n(),
+                d.spec.task
+            ),
+        });
+    }
+    study_arm(d, file)
+}
+
 fn evaluate(d: &Description, file: &str, circle: &Circle, grid: usize) -> Row {
     let values = d.parameter_values().unwrap_or_default();
     let lengths = d.joints_with(&values).iter().map(|j| j.a).collect();
@@ -120,7 +138,7 @@ fn evaluate(d: &Description, file: &str, circle: &Circle, grid: usize) -> Row {
         error: None,
     };
     let result = (|| -> Result<(), CliError> {
-        let arm = study_arm(d, file)?;
+        let arm = sweep_arm(d, file)?;
         let opts = MapOptions {
             grid,
             ..MapOptions::default()
@@ -172,8 +190,8 @@ pub fn sweep(
     grid: usize,
     quiet: bool,
 ) -> Result<Vec<Row>, CliError> {
-    // Fail early on an arm no design of which the study can take.
-    study_arm(d, file)?;
+    // Fail early on an arm no design of which the sweep can take.
+    sweep_arm(d, file)?;
     let all = designs(d, links)?;
     let circle = Circle {
         r: circle.0,

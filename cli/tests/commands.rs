@@ -185,21 +185,157 @@ fn usage_errors_and_help() {
     assert!(err.contains("links 1 to 3"));
 }
 
+/// An arm description, joint by joint: (kind, a, theta).
+fn arm_toml(task: &str, joints: &[(&str, f64, f64)]) -> String {
+    let mut s = format!("task = \"{task}\"\n");
+    for (kind, a, theta) in joints {
+        s += &format!("[[joint]]\nkind = \"{kind}\"\na = {a}\ntheta = {theta}\n");
+    }
+    s
+}
+
+fn study_json(dir: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("study.json")).unwrap()).unwrap()
+}
+
+/// Arms that are not the paper's: r = 2 (a 4R position arm), r = 1 with a prismatic
+/// joint, r = 2 pose with a prismatic joint and parameters; each writes the study of
+/// its own shape.
 #[test]
-fn analyze_needs_a_three_joint_revolute_position_arm() {
+fn analyze_takes_any_arm() {
+    let dir = scratch("any-arm");
+    let four_r = dir.join("four_r.toml");
+    let r = ("revolute", 0.0);
+    std::fs::write(
+        &four_r,
+        arm_toml(
+            "position",
+            &[
+                (r.0, 1.2, 0.0),
+                (r.0, 1.0, 0.0),
+                (r.0, 0.8, 0.0),
+                (r.0, 0.6, 0.0),
+            ],
+        ),
+    )
+    .unwrap();
+    let (rc, out, err) = run(bin()
+        .args(["analyze", "-q", "--circle", "0.3,1.9", "--grid", "16"])
+        .arg(&four_r)
+        .arg("--out")
+        .arg(dir.join("four_r")));
+    assert_eq!(rc, 0, "{err}");
+    assert!(out.contains("θ4") && out.contains("saddle"), "{out}");
+    let json = study_json(&dir.join("four_r"));
+    assert_eq!(json["arm"], serde_json::json!({"n": 4, "m": 2, "r": 2}));
+    let points = json["critical_points"].as_array().unwrap();
+    assert!(points.len() > 4);
+    for p in points {
+        assert_eq!(p["theta"].as_array().unwrap().len(), 4);
+        assert_eq!(p["curvature_eigenvalues"].as_array().unwrap().len(), 2);
+        assert!(p.get("curvature").is_none(), "curvature is for r = 1");
+    }
+    assert!(json["sfs_fraction"].is_null());
+    // every outcome class occurs for this r = 2 arm on this circle
+    let outcomes: Vec<&str> = json["tracking"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t["outcome"].as_str().unwrap())
+        .collect();
+    for o in [
+        "completed",
+        "algorithmic_singularity",
+        "kinematic_singularity",
+    ] {
+        assert!(outcomes.contains(&o), "{o} missing: {outcomes:?}");
+    }
+    assert!(
+        !dir.join("four_r/fig3_sfs.png").exists(),
+        "no θ2–θ3 map for n = 4"
+    );
+    assert!(dir.join("four_r/fig4_trajectories.png").exists());
+
+    // r = 1 with a prismatic joint: traced loops, each passing the Morse check
+    let rpr = dir.join("rpr.toml");
+    std::fs::write(
+        &rpr,
+        arm_toml(
+            "position",
+            &[
+                ("revolute", 1.0, 0.0),
+                ("prismatic", 0.8, 0.3),
+                ("revolute", 0.6, 0.0),
+            ],
+        ),
+    )
+    .unwrap();
+    let (rc, _, err) = run(bin()
+        .args(["analyze", "-q", "--circle", "0.3,1.8", "--grid", "16"])
+        .arg(&rpr)
+        .arg("--out")
+        .arg(dir.join("rpr")));
+    assert_eq!(rc, 0, "{err}");
+    let json = study_json(&dir.join("rpr"));
+    let components = json["components"].as_array().unwrap();
+    assert!(!components.is_empty());
+    for c in components {
+        assert_eq!(c["dimension"], 1);
+        assert_eq!(c["morse_sum"], c["euler_characteristic"], "{c}");
+    }
+
+    // a pose arm (r = 2) with a prismatic joint and parameters, on a line
     let pose = root().join("cli/tests/data/pose_arm.toml");
+    let (rc, out, err) = run(bin()
+        .args([
+            "analyze",
+            "-q",
+            "--target",
+            "1.4,0.9,0.6",
+            "--line",
+            "1.4,0.9,1.1,1.2",
+        ])
+        .arg(&pose)
+        .arg("--out")
+        .arg(dir.join("pose")));
+    assert_eq!(rc, 0, "{err}");
+    assert!(out.contains("x = (1.4, 0.9, 0.6)"), "{out}");
+    let json = study_json(&dir.join("pose"));
+    assert_eq!(json["arm"]["r"], 2);
+    assert_eq!(json["meta"]["options"]["phi"], 0.6);
+}
+
+/// What the study cannot take is refused up front, with the file named.
+#[test]
+fn analyze_and_sweep_refuse_what_they_cannot_take() {
     let dir = scratch("unsupported");
+    let eight = dir.join("eight.toml");
+    std::fs::write(&eight, THREE.repeat(8)).unwrap();
+    let (rc, _, err) = run(bin()
+        .arg("analyze")
+        .arg(&eight)
+        .arg("--out")
+        .arg(dir.join("out")));
+    assert_eq!(rc, 65, "{err}");
+    assert!(err.contains("up to 7 joints"), "{err}");
+    assert!(!dir.join("out").exists());
+    let pose = root().join("cli/tests/data/pose_arm.toml");
     let (rc, _, err) = run(bin()
         .arg("analyze")
         .arg(&pose)
-        .arg("--out")
+        .args(["--target", "1,2,3,4", "--out"])
         .arg(dir.join("out")));
+    assert_eq!(rc, 2, "{err}");
+    let (rc, _, err) = run(bin()
+        .arg("sweep")
+        .arg(&pose)
+        .args(["--link", "1=0.5:1:2", "--out"])
+        .arg(dir.join("s.csv")));
     assert_eq!(rc, 65, "{err}");
     assert!(
         err.contains("3 revolute joints and a position task"),
         "{err}"
     );
-    assert!(!dir.join("out").exists());
 }
 
 #[test]
@@ -290,7 +426,7 @@ fn figure_labels_follow_the_options() {
     assert!(svg("fig2_mcl.svg").contains("|x| = 1, 2, 3, 4, 5, 6, 7"));
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("study.json")).unwrap()).unwrap();
-    assert_eq!(json["meta"]["options"]["circle"]["r"], 0.5);
+    assert_eq!(json["meta"]["options"]["path"]["circle"]["r"], 0.5);
     assert_eq!(json["meta"]["options"]["target"][0], 3.0);
     assert_eq!(json["meta"]["options"]["map_grid"], 32);
 }

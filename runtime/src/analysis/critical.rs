@@ -33,6 +33,8 @@ pub struct CriticalPoint<const N: usize> {
     pub eigenvalues: Vec<f64>,
     /// The Morse index: how many principal curvatures are negative (r for a maximum).
     pub index: usize,
+    /// The traced component ([`Manifold`]) it lies on, by index; `None` when found from samples.
+    pub component: Option<usize>,
     /// What the curvature says.
     pub kind: Extremum,
     /// H is the largest of all the maxima found (to 1e-9 relative: mirror-image
@@ -104,6 +106,7 @@ fn classify_at<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M
     q: &SVector<f64, N>,
     rel_tol: f64,
     tol: &Tolerances,
+    component: Option<usize>,
 ) -> Result<CriticalPoint<N>, AnalysisError> {
     let o = constraint(arm, q, tol)?;
     let eig = o.principal_curvatures();
@@ -117,6 +120,7 @@ fn classify_at<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M
         },
         eigenvalues: eig.iter().copied().collect(),
         index: eig.iter().filter(|&&v| v < 0.0).count(),
+        component,
         kind: o.extremum(rel_tol),
         global_max: false,
     })
@@ -170,7 +174,7 @@ where
         {
             continue;
         }
-        found.push(classify_at(arm, &q, rel_tol, tol)?);
+        found.push(classify_at(arm, &q, rel_tol, tol, None)?);
     }
     found.sort_by(|a, b| b.h.total_cmp(&a.h));
     mark_global_maxima(&mut found);
@@ -213,16 +217,19 @@ pub const GLOBAL_TIE: f64 = 1e-9;
 /// assert_eq!(points.len(), 12); // six mirror pairs on the manifold of (2, 0)
 /// assert!(points.windows(2).all(|p| p[0].h >= p[1].h));
 /// ```
-pub fn critical_points<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
+pub fn critical_points<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     x: &SVector<f64, M>,
     manifolds: &[Manifold<N>],
     rel_tol: f64,
     tol: &Tolerances,
 ) -> Result<Vec<CriticalPoint<N>>, AnalysisError> {
+    if R != 1 {
+        return Err(AnalysisError::NeedsLoop { r: R });
+    }
     let revolute = arm.joint_kinds().map(|k| k == JointKind::Revolute);
     let mut found: Vec<CriticalPoint<N>> = Vec::new();
-    for m in manifolds {
+    for (component, m) in manifolds.iter().enumerate() {
         let mut pts = m.points.clone();
         if m.stop == super::TraceStop::Closed {
             pts.push(m.points[0]);
@@ -248,7 +255,7 @@ pub fn critical_points<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
             {
                 continue;
             }
-            found.push(classify_at(arm, &q, rel_tol, tol)?);
+            found.push(classify_at(arm, &q, rel_tol, tol, Some(component))?);
         }
     }
     found.sort_by(|a, b| b.h.total_cmp(&a.h));
@@ -267,6 +274,7 @@ mod tests {
             curvature: 0.0,
             eigenvalues: vec![0.0],
             index: 0,
+            component: None,
             kind,
             global_max: false,
         }

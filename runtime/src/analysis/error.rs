@@ -58,6 +58,14 @@ pub enum AnalysisError {
         /// The arm's task dimension.
         m: usize,
     },
+    /// Tracing follows a curve: the self-motion manifold is one only for r = 1.
+    #[error(
+        "tracing needs a 1-dimensional self-motion manifold (r = 1); this arm has r = {r}: sample it with manifold_samples"
+    )]
+    NeedsLoop {
+        /// The arm's redundancy.
+        r: usize,
+    },
     /// A quantity was undefined at a configuration the analysis needed.
     #[error(transparent)]
     Eval(#[from] EvalError),

@@ -1,6 +1,6 @@
 //! Self-motion manifolds {θ : f(θ) = x} for R = 1, by predictor–corrector continuation.
 
-use nalgebra::SVector;
+use nalgebra::{SMatrix, SVector};
 
 use super::newton::{NewtonOptions, project};
 use super::{AnalysisError, torus_distance, wrap};
@@ -94,17 +94,17 @@ pub struct Manifold<const N: usize> {
 }
 
 /// The unit null vector at q (orientation from the adjugate form, so it never flips).
-pub(crate) fn tangent<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
+pub(crate) fn tangent<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     q: &SVector<f64, N>,
 ) -> SVector<f64, N> {
-    null_basis::compute::<N, M, 1>(NullBasis::Unit, &arm.jacobian(q))
+    null_basis::compute::<N, M, R>(NullBasis::Unit, &arm.jacobian(q))
         .column(0)
         .into_owned()
 }
 
 /// Newton on [f(θ) − x ; u·(θ − p)] = 0: the manifold point in the hyperplane through p normal to u.
-pub(crate) fn correct<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
+pub(crate) fn correct<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     x: &SVector<f64, M>,
     p: &SVector<f64, N>,
@@ -118,7 +118,10 @@ pub(crate) fn correct<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
         if r.norm() <= opts.tolerance * scale && it > 0 {
             return Some((q, it));
         }
-        let a = crate::extended_jacobian(&arm.jacobian(&q), &u.transpose());
+        // [J ; uᵀ], square for r = 1 (the only r tracing runs for)
+        let mut a = SMatrix::<f64, N, N>::zeros();
+        a.fixed_view_mut::<M, N>(0, 0).copy_from(&arm.jacobian(&q));
+        a.set_row(M, &u.transpose());
         let mut rhs = SVector::<f64, N>::zeros();
         rhs.fixed_view_mut::<M, 1>(0, 0).copy_from(&r);
         rhs[M] = -u.dot(&(q - p));
@@ -145,12 +148,15 @@ pub(crate) fn correct<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
 /// assert_eq!(m.stop, TraceStop::Closed);
 /// assert!(m.length > 1.0);
 /// ```
-pub fn trace<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
+pub fn trace<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     seed: &SVector<f64, N>,
     x: &SVector<f64, M>,
     opts: &TraceOptions,
 ) -> Result<Manifold<N>, AnalysisError> {
+    if R != 1 {
+        return Err(AnalysisError::NeedsLoop { r: R });
+    }
     if !(opts.step > 0.0
         && opts.min_step > 0.0
         && opts.max_step >= opts.step
@@ -258,7 +264,7 @@ pub fn trace<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
 /// let manifolds = components(&arm, &seeds, &x, &TraceOptions::default()).unwrap();
 /// assert_eq!(manifolds.len(), 1); // every seed lies on the one loop
 /// ```
-pub fn components<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
+pub fn components<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     seeds: &[SVector<f64, N>],
     x: &SVector<f64, M>,
@@ -290,9 +296,10 @@ pub fn components<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
     }
 }
 
-/// Seeds for a 3-joint revolute position arm: points of the contours
+/// Seeds for a 3-joint position arm with a revolute base: points of the contours
 /// |f(0, θ2, θ3)| = |x| on a `grid`×`grid` θ2–θ3 torus, with θ1 turning f onto x.
-/// Every component of the manifold crosses these contours, so none is missed.
+/// Every component of the manifold crosses these contours, so none is missed. Empty
+/// for other shapes (use [`manifold_samples`](super::manifold_samples)).
 ///
 /// # Example
 /// ```
@@ -303,15 +310,19 @@ pub fn components<const N: usize, const M: usize, A: PlanarArm<N, M, 1>>(
 /// assert!(!seeds.is_empty());
 /// assert!(seeds.iter().all(|q| (arm.position(q) - x).norm() < 0.2)); // near f = x; Newton refines
 /// ```
-pub fn torus_seeds<A: PlanarArm<3, 2, 1>>(
+pub fn torus_seeds<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
-    x: &SVector<f64, 2>,
+    x: &SVector<f64, M>,
     grid: usize,
-) -> Vec<SVector<f64, 3>> {
+) -> Vec<SVector<f64, N>> {
+    if N != 3 || M != 2 {
+        return Vec::new();
+    }
+    let at3 = |t: [f64; 3]| SVector::<f64, N>::from_fn(|i, _| t[i]);
     let rho = x.norm();
     let step = std::f64::consts::TAU / grid as f64;
     let at = |i: usize| -std::f64::consts::PI + step * i as f64;
-    let radius = |t2: f64, t3: f64| arm.position(&SVector::from([0.0, t2, t3])).norm() - rho;
+    let radius = |t2: f64, t3: f64| arm.position(&at3([0.0, t2, t3])).norm() - rho;
     let mut seeds = Vec::new();
     for i in 0..grid {
         for j in 0..grid {
@@ -321,9 +332,9 @@ pub fn torus_seeds<A: PlanarArm<3, 2, 1>>(
                 // linear interpolation along θ3, then θ1 from the angles of x and f
                 let s = a / (a - b);
                 let t3s = t3 + s * step;
-                let f = arm.position(&SVector::from([0.0, t2, t3s]));
+                let f = arm.position(&at3([0.0, t2, t3s]));
                 let t1 = wrap(x[1].atan2(x[0]) - f[1].atan2(f[0]));
-                seeds.push(SVector::from([t1, t2, t3s]));
+                seeds.push(at3([t1, t2, t3s]));
             }
         }
     }

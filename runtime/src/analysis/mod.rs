@@ -26,8 +26,10 @@ pub use manifold::{Manifold, TraceOptions, TraceStop, components, torus_seeds, t
 pub use maps::{Curve, MAX_GRID, MapOptions, Slice, TorusMap, algorithmic_singular_points};
 pub use newton::{NewtonOptions, project};
 pub use samples::manifold_samples;
-pub use study::{Stage, Study, StudyOptions, StudyRun, wrapped};
-pub use summary::{DesignSummary, Meta, PointSummary, RunSummary, StudySummary};
+pub use study::{Stage, Study, StudyOptions, StudyPath, StudyRun, wrapped};
+pub use summary::{
+    ArmDims, ComponentSummary, DesignSummary, Meta, PointSummary, RunSummary, StudySummary,
+};
 pub use track::{Method, MethodKind, Outcome, Sample, TrackOptions, Tracking, track};
 pub use trajectory::{Circle, FnTrajectory, Line, Trajectory};
 pub use workspace::{InvertibleWorkspace, RadialStop, invertible_workspace, two_stage};

@@ -4,66 +4,109 @@
 use core::fmt;
 
 use super::study::wrapped;
-use super::{MethodKind, Study};
+use super::{MethodKind, Study, StudyPath};
 
-/// The tables of the paper's Section IV.
-impl fmt::Display for Study {
+/// The tables of the paper's Section IV, for any arm: a θ column per joint, the
+/// invertible workspace where there is one, the map where there is one, and a warning
+/// for every component whose Morse count does not match its Euler characteristic.
+impl<const N: usize> fmt::Display for Study<N> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let o = &self.options;
+        let (_, m, r) = self.dims;
         let [x, y] = o.target;
-        writeln!(
-            f,
-            "Self-motion manifold of x = ({x}, {y}): {} component(s), length {:.4} rad",
-            self.manifolds.len(),
-            self.manifolds.iter().map(|m| m.length).sum::<f64>()
-        )?;
+        let target = if m == 3 {
+            format!("({x}, {y}, {})", o.phi)
+        } else {
+            format!("({x}, {y})")
+        };
+        if r == 1 {
+            writeln!(
+                f,
+                "Self-motion manifold of x = {target}: {} component(s), length {:.4} rad",
+                self.manifolds.len(),
+                self.manifolds.iter().map(|m| m.length).sum::<f64>()
+            )?;
+        } else {
+            writeln!(
+                f,
+                "Self-motion manifold of x = {target}: dimension {r}, sampled by {} projected configurations",
+                o.samples
+            )?;
+        }
         writeln!(
             f,
             "\nCritical points of H (g = Zᵀ∇H = 0), refined on [f − x ; g] = 0:"
         )?;
+        let thetas: String = (1..=N)
+            .map(|k| format!(" {:>9}", format!("θ{k}")))
+            .collect();
+        let curvature = if r == 1 { "ZᵀBZ" } else { "max κ" };
         writeln!(
             f,
-            "{:>3}  {:>9} {:>9} {:>9}  {:>8} {:>10}  {:<10}",
-            "#", "θ1", "θ2", "θ3", "H", "ZᵀBZ", "kind"
+            "{:>3} {thetas}  {:>8} {:>10}  {:<10}",
+            "#", "H", curvature, "kind"
         )?;
         for (i, c) in self.points.iter().enumerate() {
-            let t = wrapped(&c.theta);
+            let t: String = wrapped(&c.theta, &self.joint_kinds)
+                .iter()
+                .map(|v| format!(" {v:>9.5}"))
+                .collect();
             writeln!(
                 f,
-                "{i:>3}  {:>9.5} {:>9.5} {:>9.5}  {:>8.4} {:>10.4}  {:<10} {}",
-                t[0],
-                t[1],
-                t[2],
+                "{i:>3} {t}  {:>8.4} {:>10.4}  {:<10} {}",
                 c.h,
                 c.curvature,
                 c.kind,
                 if c.global_max { "global max" } else { "" }
             )?;
         }
-        let (r, c) = (o.circle.r, o.circle.c);
-        writeln!(
-            f,
-            "\nTracking the circle of Eq. 18 (r = {r}, c = {c}) from each start:"
-        )?;
+        for (k, c) in self.components().iter().enumerate() {
+            if c.complete() == Some(false) {
+                writeln!(
+                    f,
+                    "warning: component {k}: the Morse count Σ(−1)^index = {} differs from χ = {}: a critical point was missed",
+                    c.morse_sum,
+                    c.euler_characteristic.unwrap_or_default()
+                )?;
+            }
+        }
+        let (lo, hi) = match o.path {
+            StudyPath::Circle(c) => {
+                writeln!(
+                    f,
+                    "\nTracking the circle of Eq. 18 (r = {}, c = {}) from each start:",
+                    c.r, c.c
+                )?;
+                ((c.c - c.r).abs(), c.c + c.r)
+            }
+            StudyPath::Line { from, to } => {
+                writeln!(
+                    f,
+                    "\nTracking the line from ({}, {}) to ({}, {}) from each start:",
+                    from[0], from[1], to[0], to[1]
+                )?;
+                let (a, b) = (from[0].hypot(from[1]), to[0].hypot(to[1]));
+                (a.min(b), a.max(b))
+            }
+        };
         writeln!(
             f,
             "{:>3}  {:<20} {:<24} {:>7} {:>7}  {:>22}",
             "#", "method", "outcome", "t_end", "closed", "invertible |x| range"
         )?;
-        let (lo, hi) = ((c - r).abs(), c + r);
         for run in &self.runs {
             let t = &run.tracking;
             let closed = t.closed.map_or("-".to_string(), |b| b.to_string());
-            let range = if run.method.kind() == MethodKind::ExtendedJacobian {
-                let w = &self.workspaces[run.start];
-                let covers = if w.covers(lo, hi) {
-                    format!(" ⊇ [{lo}, {hi}]")
-                } else {
-                    String::new()
-                };
-                format!("[{:.3}, {:.3}]{covers}", w.inner.0, w.outer.0)
-            } else {
-                String::new()
+            let range = match self.workspaces.get(run.start) {
+                Some(w) if run.method.kind() == MethodKind::ExtendedJacobian => {
+                    let covers = if w.covers(lo, hi) {
+                        format!(" ⊇ [{lo}, {hi}]")
+                    } else {
+                        String::new()
+                    };
+                    format!("[{:.3}, {:.3}]{covers}", w.inner.0, w.outer.0)
+                }
+                _ => String::new(),
             };
             writeln!(
                 f,
@@ -85,16 +128,18 @@ impl fmt::Display for Study {
                 self.points[i].h, t.outcome, t.t_end, t.closed
             )?;
         }
-        writeln!(
-            f,
-            "\nθ2–θ3 torus ({}×{} grid): SFS fraction {:.4}; {} algorithmic singular points (MCL ∩ ZᵀBZ = 0, Newton-refined):",
-            self.map.grid,
-            self.map.grid,
-            self.map.sfs_fraction(),
-            self.algorithmic.len()
-        )?;
-        for (a, b) in &self.algorithmic {
-            writeln!(f, "    (θ2, θ3) = ({a:>8.5}, {b:>8.5})")?;
+        if let Some(map) = &self.map {
+            writeln!(
+                f,
+                "\nθ2–θ3 torus ({}×{} grid): SFS fraction {:.4}; {} algorithmic singular points (MCL ∩ ZᵀBZ = 0, Newton-refined):",
+                map.grid,
+                map.grid,
+                map.sfs_fraction(),
+                self.algorithmic.len()
+            )?;
+            for (a, b) in &self.algorithmic {
+                writeln!(f, "    (θ2, θ3) = ({a:>8.5}, {b:>8.5})")?;
+            }
         }
         Ok(())
     }

@@ -1,39 +1,127 @@
-//! Section IV end to end for a 3-joint position arm: critical points of H on the
-//! self-motion manifold of a target, tracking of a circle (Eq. 18) from each with
-//! both methods, invertible workspaces, the two-stage choice and the θ2–θ3 maps.
-//! The example `paper` and the `nullspace analyze` command are this, printed.
+//! Section IV end to end for any arm: critical points of H on the self-motion manifold
+//! of a target, tracking of a path (the circle of Eq. 18, or a line) from each with both
+//! methods, invertible workspaces (position tasks), the two-stage choice and, for three
+//! joints and a position task, the θ2–θ3 maps. The example `paper` and the
+//! `nullspace analyze` command are this, printed.
 
 use nalgebra::SVector;
 
 use super::{
     AnalysisError, Circle, CriticalPoint, InvertibleWorkspace, Manifold, MapOptions, Method,
-    MethodKind, Slice, TorusMap, TraceOptions, TrackOptions, Tracking, algorithmic_singular_points,
-    components, critical_points, invertible_workspace, torus_seeds, track, wrap,
+    MethodKind, Slice, TorusMap, TraceOptions, TrackOptions, Tracking, Trajectory,
+    algorithmic_singular_points, components, critical_points, critical_points_from,
+    invertible_workspace, manifold_samples, torus_seeds, track, wrap,
 };
-use crate::{PlanarArm, Tolerances};
+use crate::{JointKind, PlanarArm, Tolerances};
+
+/// The path a study tracks in the plane. A pose task holds the orientation
+/// [`StudyOptions::phi`] along it.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::{Circle, StudyPath};
+/// let line = StudyPath::Line { from: [2.0, 0.0], to: [3.0, 1.0] };
+/// assert_eq!((line.point(0.5), line.is_closed()), ([2.5, 0.5], false));
+/// assert!(StudyPath::Circle(Circle { r: 1.0, c: 3.0 }).is_closed());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize),
+    serde(rename_all = "snake_case")
+)]
+pub enum StudyPath {
+    /// The circle of Eq. 18, t ∈ [0, 1].
+    Circle(Circle),
+    /// A straight line from `from` to `to`, t ∈ [0, 1].
+    Line {
+        /// Start (x, y).
+        from: [f64; 2],
+        /// End (x, y).
+        to: [f64; 2],
+    },
+}
+
+impl StudyPath {
+    /// The point at t ∈ [0, 1].
+    pub fn point(&self, t: f64) -> [f64; 2] {
+        match self {
+            StudyPath::Circle(c) => {
+                let p = c.position(t);
+                [p[0], p[1]]
+            }
+            StudyPath::Line { from, to } => [
+                from[0] + (to[0] - from[0]) * t,
+                from[1] + (to[1] - from[1]) * t,
+            ],
+        }
+    }
+
+    /// Whether it ends where it starts (a cyclic task, whose joint path may close).
+    pub fn is_closed(&self) -> bool {
+        matches!(self, StudyPath::Circle(_))
+    }
+
+    /// The largest |x| on it, for figures.
+    pub fn farthest(&self) -> f64 {
+        match self {
+            StudyPath::Circle(c) => c.c.abs() + c.r.abs(),
+            StudyPath::Line { from, to } => from[0].hypot(from[1]).max(to[0].hypot(to[1])),
+        }
+    }
+}
+
+/// A [`StudyPath`] as a task of M coordinates: (x, y), or (x, y, φ) with φ held.
+struct PathTask {
+    path: StudyPath,
+    phi: f64,
+}
+
+impl<const M: usize> Trajectory<M> for PathTask {
+    fn position(&self, t: f64) -> SVector<f64, M> {
+        let p = self.path.point(t);
+        SVector::from_fn(|i, _| [p[0], p[1], self.phi][i])
+    }
+    fn velocity(&self, t: f64) -> SVector<f64, M> {
+        let v = match self.path {
+            StudyPath::Circle(c) => {
+                let v = Trajectory::<2>::velocity(&c, t);
+                [v[0], v[1]]
+            }
+            StudyPath::Line { from, to } => [to[0] - from[0], to[1] - from[1]],
+        };
+        SVector::from_fn(|i, _| [v[0], v[1], 0.0][i])
+    }
+    fn duration(&self) -> f64 {
+        1.0
+    }
+}
 
 /// What to study, and how finely.
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::SVector;
-/// use nullspace_runtime::analysis::{Circle, StudyOptions, Trajectory};
+/// use nullspace_runtime::analysis::{Circle, StudyOptions, StudyPath};
 /// // Another cyclic task than the paper's; its start is the stage-1 target.
-/// let circle = Circle { r: 0.5, c: 3.5 };
-/// let o = StudyOptions { target: [3.0, 0.0], circle, ..StudyOptions::paper(7.5) };
-/// assert!((o.circle.position(0.0) - SVector::from(o.target)).norm() < 1e-12);
+/// let path = StudyPath::Circle(Circle { r: 0.5, c: 3.5 });
+/// let o = StudyOptions { target: [3.0, 0.0], path, ..StudyOptions::paper(7.5) };
+/// assert_eq!(o.path.point(0.0), o.target);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StudyOptions {
-    /// The target whose self-motion manifold holds the starts (the paper: (2, 0)).
+    /// The target (x, y) whose self-motion manifold holds the starts (the paper: (2, 0)).
     pub target: [f64; 2],
-    /// The cyclic task (the paper: r = 1, c = 3).
-    pub circle: Circle,
+    /// For pose tasks, the orientation φ of the target and along the path \[rad\].
+    pub phi: f64,
+    /// The task tracked from each start (the paper: the circle r = 1, c = 3).
+    pub path: StudyPath,
     /// The reach, the largest |x| swept by the invertible workspace (Σ|a_i| for revolute arms).
     pub reach: f64,
-    /// Grid of the |f(0, θ2, θ3)| contours that seed the manifold's components.
+    /// Grid of the |f(0, θ2, θ3)| contours that seed the manifold's components (3R position arms).
     pub seed_grid: usize,
+    /// Configurations projected onto the manifold to seed it for every other arm.
+    pub samples: usize,
     /// Side of the θ2–θ3 map grid.
     pub map_grid: usize,
     /// H/‖J‖^m below which a map cell counts as singular ([`MapOptions::kinematic`]).
@@ -55,19 +143,20 @@ impl StudyOptions {
     ///
     /// # Example
     /// ```
-    /// use nullspace_runtime::SVector;
-    /// use nullspace_runtime::analysis::{StudyOptions, Trajectory};
+    /// use nullspace_runtime::analysis::StudyOptions;
     /// let o = StudyOptions::paper(7.5);
     /// // Eq. 18 starts at the target (2, 0) and passes (4, 0) halfway.
-    /// assert!((o.circle.position(0.0) - SVector::from(o.target)).norm() < 1e-12);
-    /// assert!((o.circle.position(0.5) - SVector::from([4.0, 0.0])).norm() < 1e-12);
+    /// assert_eq!(o.path.point(0.0), o.target);
+    /// assert!((o.path.point(0.5)[0] - 4.0).abs() < 1e-12 && o.path.point(0.5)[1].abs() < 1e-12);
     /// ```
     pub fn paper(reach: f64) -> Self {
         Self {
             target: [2.0, 0.0],
-            circle: Circle { r: 1.0, c: 3.0 },
+            phi: 0.0,
+            path: StudyPath::Circle(Circle { r: 1.0, c: 3.0 }),
             reach,
             seed_grid: 96,
+            samples: 512,
             map_grid: 256,
             map_kinematic: MapOptions::default().kinematic,
             classification_rel_tol: 1e-9,
@@ -109,13 +198,13 @@ impl StudyOptions {
 /// assert_eq!(study.runs[0].method.kind(), MethodKind::ExtendedJacobian);
 /// ```
 #[derive(Clone, Debug, PartialEq)]
-pub struct StudyRun {
+pub struct StudyRun<const N: usize> {
     /// Index into [`Study::points`].
     pub start: usize,
     /// The method, with its gains.
     pub method: Method,
     /// The run.
-    pub tracking: Tracking<3>,
+    pub tracking: Tracking<N>,
 }
 
 /// How far [`Study::run_observed`] has got, for progress reports.
@@ -162,24 +251,30 @@ pub enum Stage {
 /// assert!(table.contains("global max") && table.contains("SFS fraction"));
 /// ```
 #[derive(Clone, Debug)]
-pub struct Study {
+pub struct Study<const N: usize> {
     /// The options it ran with.
     pub options: StudyOptions,
-    /// Components of the self-motion manifold of the target.
-    pub manifolds: Vec<Manifold<3>>,
-    /// Critical points of H on them, largest H first.
-    pub points: Vec<CriticalPoint<3>>,
-    /// The invertible workspace of each start, by index.
+    /// The arm's (n, m, r).
+    pub dims: (usize, usize, usize),
+    /// The kind of every joint.
+    pub joint_kinds: [JointKind; N],
+    /// Components of the self-motion manifold of the target, traced (r = 1; empty for
+    /// r > 1, whose manifolds are sampled).
+    pub manifolds: Vec<Manifold<N>>,
+    /// Critical points of H on the manifold, largest H first.
+    pub points: Vec<CriticalPoint<N>>,
+    /// The invertible workspace of each start, by index (position tasks with a revolute
+    /// base; empty otherwise).
     pub workspaces: Vec<InvertibleWorkspace>,
     /// Two runs per start.
-    pub runs: Vec<StudyRun>,
-    /// The θ2–θ3 maps.
-    pub map: TorusMap<3>,
-    /// MCL ∩ {ZᵀBZ = 0}, Newton-refined.
+    pub runs: Vec<StudyRun<N>>,
+    /// The θ2–θ3 maps (three revolute joints, position task; `None` otherwise).
+    pub map: Option<TorusMap<N>>,
+    /// MCL ∩ {ZᵀBZ = 0} on the map, Newton-refined.
     pub algorithmic: Vec<(f64, f64)>,
 }
 
-impl Study {
+impl<const N: usize> Study<N> {
     /// Runs the study.
     ///
     /// # Errors
@@ -198,7 +293,7 @@ impl Study {
     /// assert_eq!(study.points.len(), 12);
     /// assert!(study.two_stage_start().is_some());
     /// ```
-    pub fn run<A: PlanarArm<3, 2, 1> + Sync>(
+    pub fn run<const M: usize, const R: usize, A: PlanarArm<N, M, R> + Sync>(
         arm: &A,
         options: &StudyOptions,
     ) -> Result<Self, AnalysisError> {
@@ -222,39 +317,71 @@ impl Study {
     /// assert_eq!(stages.first(), Some(&Stage::Manifold));
     /// assert_eq!(stages.last(), Some(&Stage::Map { grid: 16 }));
     /// ```
-    pub fn run_observed<A: PlanarArm<3, 2, 1> + Sync>(
+    pub fn run_observed<const M: usize, const R: usize, A: PlanarArm<N, M, R> + Sync>(
         arm: &A,
         options: &StudyOptions,
         observe: &mut dyn FnMut(Stage),
     ) -> Result<Self, AnalysisError> {
         observe(Stage::Manifold);
-        let x0 = SVector::from(options.target);
+        let kinds = arm.joint_kinds();
+        let revolute_base = kinds[0] == JointKind::Revolute;
+        let target: Vec<f64> = options
+            .target
+            .iter()
+            .copied()
+            .chain([options.phi])
+            .take(M)
+            .collect();
+        let x0 = SVector::<f64, M>::from_column_slice(&target);
         if x0.iter().any(|v| !v.is_finite()) {
             return Err(AnalysisError::NonFinite { what: "target" });
         }
-        if x0.norm() <= 1e-12 * options.reach.max(1.0)
-            && arm.joint_kinds()[0] == crate::JointKind::Revolute
-        {
+        let planar = x0.fixed_view::<2, 1>(0, 0).norm();
+        if M == 2 && planar <= 1e-12 * options.reach.max(1.0) && revolute_base {
             return Err(AnalysisError::DegenerateTarget {
-                target: options.target.to_vec(),
-                reason: "the base: its self-motion manifold is a rotation about joint 1 with θ2, θ3 fixed, along which H is constant, so no critical point is isolated",
+                target,
+                reason: "the base: its self-motion manifold is a rotation about joint 1 with the other joints fixed, along which H is constant, so no critical point is isolated",
             });
         }
-        let seeds = torus_seeds(arm, &x0, options.seed_grid);
+        // Seeds: the θ2–θ3 contours for the paper's kind of arm, samples for any other.
+        let all_revolute = kinds.iter().all(|&k| k == JointKind::Revolute);
+        let seeds = if N == 3 && M == 2 && all_revolute {
+            torus_seeds(arm, &x0, options.seed_grid)
+        } else {
+            manifold_samples(arm, &x0, options.samples, options.reach.max(1.0))
+        };
         if seeds.is_empty() {
             return Err(AnalysisError::Unreachable {
-                target: options.target.to_vec(),
+                target,
                 residual: None,
             });
         }
-        let manifolds = components(arm, &seeds, &x0, &TraceOptions::default())?;
-        let points = critical_points(
-            arm,
-            &x0,
-            &manifolds,
-            options.classification_rel_tol,
-            &options.tolerances,
-        )?;
+        // r = 1: trace every loop and find the sign changes of g along it; r > 1:
+        // Newton on [f − x ; g] = 0 from every sample.
+        let (manifolds, points) = if R == 1 {
+            let manifolds = components(arm, &seeds, &x0, &TraceOptions::default())?;
+            let points = critical_points(
+                arm,
+                &x0,
+                &manifolds,
+                options.classification_rel_tol,
+                &options.tolerances,
+            )?;
+            (manifolds, points)
+        } else {
+            let points = critical_points_from(
+                arm,
+                &x0,
+                &seeds,
+                options.classification_rel_tol,
+                &options.tolerances,
+            )?;
+            (Vec::new(), points)
+        };
+        let path = PathTask {
+            path: options.path,
+            phi: options.phi,
+        };
         let mut workspaces = Vec::new();
         let mut runs = Vec::new();
         for (i, c) in points.iter().enumerate() {
@@ -262,14 +389,16 @@ impl Study {
                 done: i,
                 total: points.len(),
             });
-            workspaces.push(invertible_workspace(
-                arm,
-                &c.theta,
-                options.reach,
-                &options.track,
-            )?);
+            if M == 2 && revolute_base {
+                workspaces.push(invertible_workspace(
+                    arm,
+                    &c.theta,
+                    options.reach,
+                    &options.track,
+                )?);
+            }
             for method in options.methods() {
-                let tracking = track(arm, &options.circle, &method, &c.theta, &options.track)?;
+                let tracking = track(arm, &path, &method, &c.theta, &options.track)?;
                 runs.push(StudyRun {
                     start: i,
                     method,
@@ -281,17 +410,24 @@ impl Study {
             done: points.len(),
             total: points.len(),
         });
-        observe(Stage::Map {
-            grid: options.map_grid,
-        });
-        let map_options = MapOptions {
-            grid: options.map_grid,
-            kinematic: options.map_kinematic,
+        let (map, algorithmic) = if N == 3 && M == 2 && all_revolute {
+            observe(Stage::Map {
+                grid: options.map_grid,
+            });
+            let map_options = MapOptions {
+                grid: options.map_grid,
+                kinematic: options.map_kinematic,
+            };
+            let map = TorusMap::compute(arm, Slice::theta23()?, &map_options)?;
+            let algorithmic = algorithmic_singular_points(arm, &map);
+            (Some(map), algorithmic)
+        } else {
+            (None, Vec::new())
         };
-        let map = TorusMap::compute(arm, Slice::theta23()?, &map_options)?;
-        let algorithmic = algorithmic_singular_points(arm, &map);
         Ok(Self {
             options: *options,
+            dims: (N, M, R),
+            joint_kinds: kinds,
             manifolds,
             points,
             workspaces,
@@ -326,21 +462,26 @@ impl Study {
     /// let run = study.run_of(0, MethodKind::GradientProjection).unwrap();
     /// assert_eq!((run.start, run.method.kind()), (0, MethodKind::GradientProjection));
     /// ```
-    pub fn run_of(&self, start: usize, method: MethodKind) -> Option<&StudyRun> {
+    pub fn run_of(&self, start: usize, method: MethodKind) -> Option<&StudyRun<N>> {
         self.runs
             .iter()
             .find(|r| r.start == start && r.method.kind() == method)
     }
 }
 
-/// θ with every coordinate wrapped to (−π, π] (the study's arms are revolute on the torus).
+/// θ with its revolute coordinates wrapped to (−π, π] (prismatic ones as they are).
 ///
 /// # Example
 /// ```
+/// use nullspace_runtime::JointKind::{Prismatic, Revolute};
 /// use nullspace_runtime::analysis::wrapped;
-/// let w = wrapped(&[7.0, -4.0, 0.5].into());
-/// assert!(w.iter().all(|a| a.abs() <= std::f64::consts::PI));
+/// let w = wrapped(&[7.0, -4.0, 0.5].into(), &[Revolute, Prismatic, Revolute]);
+/// assert_eq!((w[1], w[2]), (-4.0, 0.5));
+/// assert!((w[0] - (7.0 - std::f64::consts::TAU)).abs() < 1e-15);
 /// ```
-pub fn wrapped(q: &SVector<f64, 3>) -> [f64; 3] {
-    [wrap(q[0]), wrap(q[1]), wrap(q[2])]
+pub fn wrapped<const N: usize>(q: &SVector<f64, N>, kinds: &[JointKind; N]) -> Vec<f64> {
+    q.iter()
+        .zip(kinds)
+        .map(|(&v, &k)| if k == JointKind::Revolute { wrap(v) } else { v })
+        .collect()
 }

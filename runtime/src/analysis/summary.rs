@@ -19,15 +19,22 @@ use crate::{Extremum, Joint, Task};
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct PointSummary {
-    /// θ, wrapped to (−π, π].
-    pub theta: [f64; 3],
+    /// θ, revolute coordinates wrapped to (−π, π].
+    pub theta: Vec<f64>,
     /// H.
     pub h: f64,
-    /// ZᵀBZ with unit Z.
-    pub curvature: f64,
+    /// ZᵀBZ with unit Z: d²H/dl² (r = 1 only).
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
+    pub curvature: Option<f64>,
+    /// The principal curvatures, ascending (r values).
+    pub curvature_eigenvalues: Vec<f64>,
     /// Its class.
     pub kind: Extremum,
-    /// Whether it is the global maximum.
+    /// The Morse index: negative principal curvatures.
+    pub index: usize,
+    /// The traced component it lies on (r = 1).
+    pub component: Option<usize>,
+    /// Whether it is a global maximum (ties included).
     pub global_max: bool,
 }
 
@@ -56,8 +63,8 @@ pub struct RunSummary {
     pub t_end: f64,
     /// Whether the joint path closed (completed runs only).
     pub closed: Option<bool>,
-    /// θ at the end, wrapped.
-    pub theta_end: [f64; 3],
+    /// θ at the end, revolute coordinates wrapped.
+    pub theta_end: Vec<f64>,
 }
 
 /// The arm the study ran on, when the caller knows it.
@@ -84,11 +91,11 @@ pub struct DesignSummary {
 /// # Example
 /// ```
 /// use nullspace_runtime::{DhArm, Tolerances};
-/// use nullspace_runtime::analysis::{Circle, Study, StudyOptions, TrackOptions};
+/// use nullspace_runtime::analysis::{Circle, Study, StudyOptions, StudyPath, TrackOptions};
 /// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
 /// let tolerances = Tolerances { kinematic: 1e-7, minor: 1e-9 };
-/// let circle = Circle { r: 0.5, c: 3.0 };
-/// let options = StudyOptions { map_grid: 16, map_kinematic: 1e-8, circle, track, tolerances, ..StudyOptions::paper(7.5) };
+/// let path = StudyPath::Circle(Circle { r: 0.5, c: 3.0 });
+/// let options = StudyOptions { map_grid: 16, map_kinematic: 1e-8, path, track, tolerances, ..StudyOptions::paper(7.5) };
 /// let s = Study::run(&DhArm::paper(), &options).unwrap().summary(None);
 /// // What ran is recorded, not the defaults.
 /// assert_eq!(s.meta.options, options);
@@ -106,6 +113,58 @@ pub struct Meta {
     pub options: StudyOptions,
 }
 
+/// The arm's dimensions.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::ArmDims;
+/// let d = ArmDims { n: 4, m: 2, r: 2 };
+/// assert_eq!(d.n, d.m + d.r);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct ArmDims {
+    /// Joints.
+    pub n: usize,
+    /// Task coordinates.
+    pub m: usize,
+    /// Redundancy n − m, the manifold's dimension.
+    pub r: usize,
+}
+
+/// One component of the self-motion manifold and the Morse check of its critical
+/// points: Σ (−1)^index over them equals the component's Euler characteristic χ when
+/// none is missed (a closed loop: χ = 0, as many maxima as minima).
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::ComponentSummary;
+/// let loop_ = ComponentSummary { dimension: 1, critical_points: vec![0, 3], morse_sum: 0, euler_characteristic: Some(0) };
+/// assert_eq!(loop_.complete(), Some(true));
+/// let sampled = ComponentSummary { dimension: 2, critical_points: vec![1], morse_sum: -1, euler_characteristic: None };
+/// assert_eq!(sampled.complete(), None); // nothing to check against
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct ComponentSummary {
+    /// Its dimension r.
+    pub dimension: usize,
+    /// Indices into the critical points on it.
+    pub critical_points: Vec<usize>,
+    /// Σ (−1)^index over them.
+    pub morse_sum: i64,
+    /// χ, computed independently of the critical points (a closed loop: 0); `None`
+    /// where it is not known (an open trace, or a sampled manifold of r ≥ 2).
+    pub euler_characteristic: Option<i64>,
+}
+
+impl ComponentSummary {
+    /// Whether the Morse count matches χ; `None` where χ is unknown.
+    pub fn complete(&self) -> Option<bool> {
+        self.euler_characteristic.map(|chi| chi == self.morse_sum)
+    }
+}
+
 /// A study as a record.
 ///
 /// # Example
@@ -121,19 +180,59 @@ pub struct Meta {
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StudySummary {
+    /// n, m and r.
+    pub arm: ArmDims,
     /// Critical points, largest H first.
     pub critical_points: Vec<PointSummary>,
+    /// The components of the manifold and the completeness check on each.
+    pub components: Vec<ComponentSummary>,
     /// Every tracking run.
     pub tracking: Vec<RunSummary>,
-    /// Share of the θ2–θ3 torus where ZᵀBZ < 0.
-    pub sfs_fraction: f64,
+    /// Share of the θ2–θ3 torus where ZᵀBZ < 0 (three joints, position task).
+    pub sfs_fraction: Option<f64>,
     /// (θ2, θ3) of the algorithmic singular points.
     pub algorithmic_singular_points: Vec<[f64; 2]>,
     /// What produced it.
     pub meta: Meta,
 }
 
-impl Study {
+impl<const N: usize> Study<N> {
+    /// The components of the manifold with their Morse checks: each traced loop (r = 1),
+    /// or for r > 1 the sampled manifold as one entry whose χ is not known.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::DhArm;
+    /// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+    /// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+    /// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
+    /// let c = study.components();
+    /// // one closed loop; its maxima and minima alternate, so they are as many
+    /// assert_eq!((c.len(), c[0].complete()), (1, Some(true)));
+    /// ```
+    pub fn components(&self) -> Vec<ComponentSummary> {
+        let sign = |k: usize| if k.is_multiple_of(2) { 1 } else { -1 };
+        let entry = |points: Vec<usize>, dimension, chi| ComponentSummary {
+            dimension,
+            morse_sum: points.iter().map(|&i| sign(self.points[i].index)).sum(),
+            critical_points: points,
+            euler_characteristic: chi,
+        };
+        if self.manifolds.is_empty() {
+            return vec![entry((0..self.points.len()).collect(), self.dims.2, None)];
+        }
+        self.manifolds
+            .iter()
+            .enumerate()
+            .map(|(k, m)| {
+                let on: Vec<usize> = (0..self.points.len())
+                    .filter(|&i| self.points[i].component == Some(k))
+                    .collect();
+                entry(on, 1, (m.stop == super::TraceStop::Closed).then_some(0))
+            })
+            .collect()
+    }
+
     /// The study as a record, with the design if the caller knows it.
     ///
     /// # Example
@@ -154,10 +253,13 @@ impl Study {
                 .points
                 .iter()
                 .map(|c| PointSummary {
-                    theta: wrapped(&c.theta),
+                    theta: wrapped(&c.theta, &self.joint_kinds),
                     h: c.h,
-                    curvature: c.curvature,
+                    curvature: (self.dims.2 == 1).then_some(c.curvature),
+                    curvature_eigenvalues: c.eigenvalues.clone(),
                     kind: c.kind,
+                    index: c.index,
+                    component: c.component,
                     global_max: c.global_max,
                 })
                 .collect(),
@@ -170,10 +272,16 @@ impl Study {
                     outcome: r.tracking.outcome,
                     t_end: r.tracking.t_end,
                     closed: r.tracking.closed,
-                    theta_end: wrapped(&r.tracking.theta_end),
+                    theta_end: wrapped(&r.tracking.theta_end, &self.joint_kinds),
                 })
                 .collect(),
-            sfs_fraction: self.map.sfs_fraction(),
+            arm: ArmDims {
+                n: self.dims.0,
+                m: self.dims.1,
+                r: self.dims.2,
+            },
+            components: self.components(),
+            sfs_fraction: self.map.as_ref().map(super::TorusMap::sfs_fraction),
             algorithmic_singular_points: self.algorithmic.iter().map(|&(a, b)| [a, b]).collect(),
             meta: Meta {
                 crate_version: env!("CARGO_PKG_VERSION"),

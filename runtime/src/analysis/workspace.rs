@@ -92,12 +92,18 @@ fn radial_stop(o: Outcome) -> RadialStop {
 /// let w = invertible_workspace(&DhArm::paper(), &start, 7.5, &opts).unwrap();
 /// assert!(w.covers(2.0, 4.0));
 /// ```
-pub fn invertible_workspace<const N: usize, A: PlanarArm<N, 2, 1>>(
+pub fn invertible_workspace<const N: usize, const M: usize, const R: usize, A>(
     arm: &A,
     start: &SVector<f64, N>,
     reach: f64,
     opts: &TrackOptions,
-) -> Result<InvertibleWorkspace, AnalysisError> {
+) -> Result<InvertibleWorkspace, AnalysisError>
+where
+    A: PlanarArm<N, M, R>,
+{
+    if M != 2 {
+        return Err(AnalysisError::NeedsPositionTask { m: M });
+    }
     if !reach.is_finite() || reach <= 0.0 {
         return Err(AnalysisError::InvalidOption(format!(
             "reach must be positive and finite, not {reach}"

@@ -8,11 +8,12 @@ use super::{
     CurveSet, Figure, Marker, PlotError, TaskPath, TorusFigure, TrajectoryPanel, write_task_paths,
     write_trajectories,
 };
-use crate::analysis::{Curve, MethodKind, Outcome, Study, Tracking, Trajectory, wrap};
+use crate::analysis::{Curve, MethodKind, Outcome, Study, StudyPath, TorusMap, Tracking, wrap};
 use crate::{Extremum, PlanarArm};
 
-impl Study {
-    /// Writes Figs. 2–4 and the task-space paths (PNG and SVG each) to `dir`; returns the files.
+impl<const N: usize> Study<N> {
+    /// Writes Figs. 2–4 and the task-space paths (PNG and SVG each) to `dir`; returns the
+    /// files. Figs. 2–3 (the θ2–θ3 maps) exist for three joints and a position task only.
     ///
     /// # Errors
     /// [`PlotError`] if `dir` cannot be created or written.
@@ -26,22 +27,68 @@ impl Study {
     /// let files = study.write_figures(&arm, std::path::Path::new("out/paper")).unwrap();
     /// assert_eq!(files.len(), 8);
     /// ```
-    pub fn write_figures<A: PlanarArm<3, 2, 1>>(
+    pub fn write_figures<const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
         &self,
         arm: &A,
         dir: &Path,
     ) -> Result<Vec<PathBuf>, PlotError> {
-        let (map, points, alg, task) = (
-            &self.map,
-            &self.points,
-            &self.algorithmic,
-            &self.options.circle,
-        );
-        let runs: Vec<(usize, MethodKind, &Tracking<3>)> = self
+        let points = &self.points;
+        let mut files = Vec::new();
+        if let Some(map) = &self.map {
+            files.extend(self.torus_figures(map, dir)?);
+        }
+        let runs: Vec<(usize, MethodKind, &Tracking<N>)> = self
             .runs
             .iter()
             .map(|r| (r.start, r.method.kind(), &r.tracking))
             .collect();
+        // Fig. 4: joint trajectories of the extended Jacobian runs.
+        let ej: Vec<&(usize, MethodKind, &Tracking<N>)> = runs
+            .iter()
+            .filter(|r| r.1 == MethodKind::ExtendedJacobian)
+            .collect();
+        let panels: Vec<TrajectoryPanel> = ej
+            .iter()
+            .map(|(i, _, r)| TrajectoryPanel {
+                title: format!(
+                    "start #{i} ({}): {} at t = {:.3}",
+                    points[*i].kind, r.outcome, r.t_end
+                ),
+                samples: r
+                    .samples
+                    .iter()
+                    .map(|s| (s.t, s.theta.iter().copied().collect()))
+                    .collect(),
+                singular_stop: r.outcome != Outcome::Completed,
+            })
+            .collect();
+        files.extend(write_trajectories(&panels, 3, dir, "fig4_trajectories")?);
+
+        // Task space.
+        let desired: Vec<(f64, f64)> = (0..=200)
+            .map(|k| self.options.path.point(f64::from(k) / 200.0))
+            .map(|x| (x[0], x[1]))
+            .collect();
+        let paths: Vec<TaskPath> = ej
+            .iter()
+            .map(|(i, _, r)| {
+                let path = r
+                    .samples
+                    .iter()
+                    .map(|s| arm.position(&s.theta))
+                    .map(|x| (x[0], x[1]))
+                    .collect();
+                (format!("start #{i}"), path, r.outcome != Outcome::Completed)
+            })
+            .collect();
+        files.extend(write_task_paths(&desired, &paths, dir, "task_space")?);
+        Ok(files)
+    }
+
+    /// Figs. 2–3: the MCL with self-motion manifolds, and the SFS with the critical points.
+    fn torus_figures(&self, map: &TorusMap<N>, dir: &Path) -> Result<Vec<PathBuf>, PlotError> {
+        let (points, alg) = (&self.points, &self.algorithmic);
+        let mut files = Vec::new();
         let (blue, red, green, black): (RGBColor, RGBColor, RGBColor, RGBColor) = (
             RGBColor(31, 119, 180),
             RGBColor(214, 39, 40),
@@ -62,7 +109,6 @@ impl Study {
                 .collect::<Vec<_>>()
                 .join(", ")
         );
-        let mut files = Vec::new();
 
         // Fig. 2: the MCL (dotted) with self-motion manifolds (solid).
         let mut curves = vec![CurveSet {
@@ -96,7 +142,7 @@ impl Study {
         // of the circle's farthest point (the paper: |x| = 2 and 4), critical points.
         let inflection = map.inflection();
         let start_radius = self.options.target[0].hypot(self.options.target[1]);
-        let far_radius = task.c.abs() + task.r.abs();
+        let far_radius = self.options.path.farthest();
         let (start_curves, far_curves) = (map.manifold(start_radius), map.manifold(far_radius));
         let markers: Vec<Marker> = points
             .iter()
@@ -125,8 +171,12 @@ impl Study {
             .collect();
         let fig3 = TorusFigure {
             title: format!(
-                "Fig. 3: singularity-free space (unshaded), r = {}, c = {}",
-                task.r, task.c
+                "Fig. 3: singularity-free space (unshaded), {}",
+                match self.options.path {
+                    StudyPath::Circle(c) => format!("r = {}, c = {}", c.r, c.c),
+                    StudyPath::Line { from, to } =>
+                        format!("line ({}, {}) → ({}, {})", from[0], from[1], to[0], to[1]),
+                }
             ),
             axes: axes.clone(),
             shade: Some((
@@ -166,46 +216,6 @@ impl Study {
         };
         files.extend(fig3.write(dir, "fig3_sfs")?);
 
-        // Fig. 4: joint trajectories of the extended Jacobian runs.
-        let ej: Vec<&(usize, MethodKind, &Tracking<3>)> = runs
-            .iter()
-            .filter(|r| r.1 == MethodKind::ExtendedJacobian)
-            .collect();
-        let panels: Vec<TrajectoryPanel> = ej
-            .iter()
-            .map(|(i, _, r)| TrajectoryPanel {
-                title: format!(
-                    "start #{i} ({}): {} at t = {:.3}",
-                    points[*i].kind, r.outcome, r.t_end
-                ),
-                samples: r
-                    .samples
-                    .iter()
-                    .map(|s| (s.t, s.theta.iter().copied().collect()))
-                    .collect(),
-                singular_stop: r.outcome != Outcome::Completed,
-            })
-            .collect();
-        files.extend(write_trajectories(&panels, 3, dir, "fig4_trajectories")?);
-
-        // Task space.
-        let desired: Vec<(f64, f64)> = (0..=200)
-            .map(|k| task.position(k as f64 / 200.0))
-            .map(|x| (x[0], x[1]))
-            .collect();
-        let paths: Vec<TaskPath> = ej
-            .iter()
-            .map(|(i, _, r)| {
-                let path = r
-                    .samples
-                    .iter()
-                    .map(|s| arm.position(&s.theta))
-                    .map(|x| (x[0], x[1]))
-                    .collect();
-                (format!("start #{i}"), path, r.outcome != Outcome::Completed)
-            })
-            .collect();
-        files.extend(write_task_paths(&desired, &paths, dir, "task_space")?);
         Ok(files)
     }
 }
