@@ -190,6 +190,12 @@ where
             bar.set_style(ProgressStyle::default_spinner());
             bar.set_message(format!("θ2–θ3 maps on a {grid}×{grid} torus"));
         }
+        Stage::Quotient { samples } => {
+            bar.set_style(ProgressStyle::default_spinner());
+            bar.set_message(format!(
+                "the θ1-quotient torus: {samples} samples, algorithmic singular points"
+            ));
+        }
         _ => {}
     });
     bar.finish_and_clear();

@@ -235,7 +235,19 @@ fn analyze_takes_any_arm() {
         assert_eq!(p["curvature_eigenvalues"].as_array().unwrap().len(), 2);
         assert!(p.get("curvature").is_none(), "curvature is for r = 1");
     }
-    assert!(json["sfs_fraction"].is_null());
+    // no map for n = 4: the SFS fraction of the whole quotient torus, with its interval
+    let (p, hw) = (
+        json["sfs_fraction"].as_f64().unwrap(),
+        json["sfs_half_width"].as_f64().unwrap(),
+    );
+    assert!(p > 0.0 && p < 1.0 && hw > 0.0 && hw < 0.05, "{p} ± {hw}");
+    let alg = json["algorithmic_singular_points"].as_array().unwrap();
+    assert!(
+        !alg.is_empty()
+            && alg
+                .iter()
+                .all(|a| a["theta"].as_array().unwrap().len() == 3)
+    );
     // every outcome class occurs for this r = 2 arm on this circle
     let outcomes: Vec<&str> = json["tracking"]
         .as_array()

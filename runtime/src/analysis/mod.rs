@@ -11,6 +11,7 @@ mod error;
 mod manifold;
 mod maps;
 mod newton;
+mod quotient;
 mod report;
 mod samples;
 mod study;
@@ -25,6 +26,7 @@ pub use error::AnalysisError;
 pub use manifold::{Manifold, TraceOptions, TraceStop, components, torus_seeds, trace};
 pub use maps::{Curve, MAX_GRID, MapOptions, Slice, TorusMap, algorithmic_singular_points};
 pub use newton::{NewtonOptions, project};
+pub use quotient::{AlgorithmicPoint, SfsEstimate, algorithmic_points, sfs_fraction};
 pub use samples::manifold_samples;
 pub use study::{Stage, Study, StudyOptions, StudyPath, StudyRun, wrapped};
 pub use summary::{

@@ -137,8 +137,34 @@ impl<const N: usize> fmt::Display for Study<N> {
                 map.sfs_fraction(),
                 self.algorithmic.len()
             )?;
-            for (a, b) in &self.algorithmic {
+            for p in &self.algorithmic {
+                let (a, b) = (p.theta[0], p.theta[1]);
                 writeln!(f, "    (θ2, θ3) = ({a:>8.5}, {b:>8.5})")?;
+            }
+        } else if let Some(e) = &self.sfs {
+            writeln!(
+                f,
+                "\nθ1-quotient torus T^{} ({} Halton points): SFS fraction {:.4} ± {:.4} (95 %)",
+                N - 1,
+                e.samples,
+                e.fraction,
+                e.half_width
+            )?;
+            if m == 2 {
+                writeln!(
+                    f,
+                    "{} algorithmic singular points (g = 0, det ZᵀBZ = 0, Newton-refined), by |x|:",
+                    self.algorithmic.len()
+                )?;
+                for p in &self.algorithmic {
+                    let t: Vec<String> = p.theta.iter().map(|v| format!("{v:>8.5}")).collect();
+                    writeln!(
+                        f,
+                        "    |x| = {:.5} at (θ2, …) = ({})",
+                        p.radius,
+                        t.join(", ")
+                    )?;
+                }
             }
         }
         Ok(())

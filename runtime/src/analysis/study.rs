@@ -7,10 +7,11 @@
 use nalgebra::SVector;
 
 use super::{
-    AnalysisError, Circle, CriticalPoint, InvertibleWorkspace, Manifold, MapOptions, Method,
-    MethodKind, Slice, TorusMap, TraceOptions, TrackOptions, Tracking, Trajectory,
-    algorithmic_singular_points, components, critical_points, critical_points_from,
-    invertible_workspace, manifold_samples, torus_seeds, track, wrap,
+    AlgorithmicPoint, AnalysisError, Circle, CriticalPoint, InvertibleWorkspace, Manifold,
+    MapOptions, Method, MethodKind, SfsEstimate, Slice, TorusMap, TraceOptions, TrackOptions,
+    Tracking, Trajectory, algorithmic_points, algorithmic_singular_points, components,
+    critical_points, critical_points_from, invertible_workspace, manifold_samples, sfs_fraction,
+    torus_seeds, track, wrap,
 };
 use crate::{JointKind, PlanarArm, Tolerances};
 
@@ -237,6 +238,11 @@ pub enum Stage {
         /// Side of the grid.
         grid: usize,
     },
+    /// Sampling the θ1-quotient torus (SFS fraction, algorithmic singular points).
+    Quotient {
+        /// Halton points for the SFS fraction.
+        samples: usize,
+    },
 }
 
 /// Everything Section IV computes for one arm.
@@ -270,8 +276,12 @@ pub struct Study<const N: usize> {
     pub runs: Vec<StudyRun<N>>,
     /// The θ2–θ3 maps (three revolute joints, position task; `None` otherwise).
     pub map: Option<TorusMap<N>>,
-    /// MCL ∩ {ZᵀBZ = 0} on the map, Newton-refined.
-    pub algorithmic: Vec<(f64, f64)>,
+    /// The SFS fraction of the whole θ1-quotient by quasi-Monte Carlo, for arms with a
+    /// revolute base and no map.
+    pub sfs: Option<SfsEstimate>,
+    /// The algorithmic singular points (MCL ∩ {det ZᵀBZ = 0}), Newton-refined: on the map
+    /// for 3R arms, on the whole quotient for other position arms with a revolute base.
+    pub algorithmic: Vec<AlgorithmicPoint>,
 }
 
 impl<const N: usize> Study<N> {
@@ -419,10 +429,36 @@ impl<const N: usize> Study<N> {
                 kinematic: options.map_kinematic,
             };
             let map = TorusMap::compute(arm, Slice::theta23()?, &map_options)?;
-            let algorithmic = algorithmic_singular_points(arm, &map);
+            let algorithmic = algorithmic_singular_points(arm, &map)
+                .into_iter()
+                .map(|(a, b)| AlgorithmicPoint {
+                    theta: vec![a, b],
+                    radius: arm.position(&map.slice.at(a, b)).norm(),
+                })
+                .collect();
             (Some(map), algorithmic)
+        } else if revolute_base {
+            observe(Stage::Quotient {
+                samples: 8 * options.samples,
+            });
+            let algorithmic = if M == 2 {
+                algorithmic_points(arm, 4 * options.samples, options.reach.max(1.0))?
+            } else {
+                Vec::new()
+            };
+            (None, algorithmic)
         } else {
             (None, Vec::new())
+        };
+        let sfs = if map.is_none() && revolute_base {
+            Some(sfs_fraction(
+                arm,
+                8 * options.samples,
+                options.map_kinematic,
+                options.reach.max(1.0),
+            )?)
+        } else {
+            None
         };
         Ok(Self {
             options: *options,
@@ -433,6 +469,7 @@ impl<const N: usize> Study<N> {
             workspaces,
             runs,
             map,
+            sfs,
             algorithmic,
         })
     }

@@ -2,7 +2,7 @@
 //! results database keeps (`Serialize` with the `serde` feature).
 
 use super::study::{Study, wrapped};
-use super::{MethodKind, Outcome, StudyOptions};
+use super::{AlgorithmicPoint, MethodKind, Outcome, StudyOptions};
 use crate::{Extremum, Joint, Task};
 
 /// One critical point.
@@ -190,8 +190,12 @@ pub struct StudySummary {
     pub tracking: Vec<RunSummary>,
     /// Share of the θ2–θ3 torus where ZᵀBZ < 0 (three joints, position task).
     pub sfs_fraction: Option<f64>,
-    /// (θ2, θ3) of the algorithmic singular points.
-    pub algorithmic_singular_points: Vec<[f64; 2]>,
+    /// Half the 95 % interval of `sfs_fraction` where it is a quasi-Monte Carlo estimate
+    /// over the whole θ1-quotient (arms without a map).
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
+    pub sfs_half_width: Option<f64>,
+    /// The algorithmic singular points: θ2, …, θn (θ1 = 0) and |f(θ)|.
+    pub algorithmic_singular_points: Vec<AlgorithmicPoint>,
     /// What produced it.
     pub meta: Meta,
 }
@@ -281,8 +285,13 @@ impl<const N: usize> Study<N> {
                 r: self.dims.2,
             },
             components: self.components(),
-            sfs_fraction: self.map.as_ref().map(super::TorusMap::sfs_fraction),
-            algorithmic_singular_points: self.algorithmic.iter().map(|&(a, b)| [a, b]).collect(),
+            sfs_fraction: self
+                .map
+                .as_ref()
+                .map(super::TorusMap::sfs_fraction)
+                .or(self.sfs.map(|e| e.fraction)),
+            sfs_half_width: self.sfs.map(|e| e.half_width),
+            algorithmic_singular_points: self.algorithmic.clone(),
             meta: Meta {
                 crate_version: env!("CARGO_PKG_VERSION"),
                 design: design.map(|(task, joints)| DesignSummary { task, joints }),

@@ -87,7 +87,12 @@ impl<const N: usize> Study<N> {
 
     /// Figs. 2–3: the MCL with self-motion manifolds, and the SFS with the critical points.
     fn torus_figures(&self, map: &TorusMap<N>, dir: &Path) -> Result<Vec<PathBuf>, PlotError> {
-        let (points, alg) = (&self.points, &self.algorithmic);
+        let points = &self.points;
+        let alg: Vec<(f64, f64)> = self
+            .algorithmic
+            .iter()
+            .map(|p| (p.theta[0], p.theta[1]))
+            .collect();
         let mut files = Vec::new();
         let (blue, red, green, black): (RGBColor, RGBColor, RGBColor, RGBColor) = (
             RGBColor(31, 119, 180),

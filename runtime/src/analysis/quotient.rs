@@ -1,0 +1,306 @@
+//! Analyses on the θ1-quotient T^(n−1) of an arm with a revolute base, for any n: a
+//! base rotation leaves H, Z, B, g, y and ZᵀBZ unchanged, so θ1 = 0 loses nothing.
+//! The SFS fraction by quasi-Monte Carlo, and for position tasks the algorithmic
+//! singular points, a finite set for every n (r + 1 = n − 1 equations in n − 1 unknowns).
+
+use nalgebra::{DMatrix, DVector, SVector};
+use rayon::prelude::*;
+
+use super::{AnalysisError, wrap};
+use crate::{JointKind, NullBasis, Optimality, PlanarArm, linalg, minors};
+
+/// The first primes, a Halton base per coordinate.
+const PRIMES: [u32; 16] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53];
+
+fn radical_inverse(mut k: u32, b: u32) -> f64 {
+    let (mut inv, mut f) = (0.0, 1.0 / f64::from(b));
+    while k > 0 {
+        inv += f64::from(k % b) * f;
+        k /= b;
+        f /= f64::from(b);
+    }
+    inv
+}
+
+/// The k-th point of a Halton sequence on the quotient: θ1 = 0, revolute joints over
+/// (−π, π], prismatic ones over [−`span`, `span`].
+fn quotient_point<const N: usize>(k: u32, kinds: &[JointKind; N], span: f64) -> SVector<f64, N> {
+    SVector::from_fn(|i, _| {
+        if i == 0 {
+            return 0.0;
+        }
+        let u = radical_inverse(k, PRIMES[(i - 1) % PRIMES.len()]);
+        match kinds[i] {
+            JointKind::Revolute => std::f64::consts::PI * (2.0 * u - 1.0),
+            JointKind::Prismatic => span * (2.0 * u - 1.0),
+        }
+    })
+}
+
+fn revolute_base<const N: usize>(kinds: &[JointKind; N]) -> Result<(), AnalysisError> {
+    if kinds[0] == JointKind::Revolute {
+        Ok(())
+    } else {
+        Err(AnalysisError::InvalidOption(
+            "the quotient by θ1 needs a revolute base".into(),
+        ))
+    }
+}
+
+/// An estimate of the share of the quotient torus inside the SFS (ZᵀBZ negative
+/// definite, Eq. 12), with its 95 % interval.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::SfsEstimate;
+/// let e = SfsEstimate { fraction: 0.5, half_width: 0.01, samples: 10_000 };
+/// assert!(e.contains(0.505) && !e.contains(0.52));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct SfsEstimate {
+    /// The fraction of samples in the SFS (kinematic singularities count as outside).
+    pub fraction: f64,
+    /// Half the width of the 95 % interval, 1.96·sqrt(p(1 − p)/N) (conservative for a
+    /// Halton sequence, whose error shrinks faster than a random sample's).
+    pub half_width: f64,
+    /// N.
+    pub samples: usize,
+}
+
+impl SfsEstimate {
+    /// Whether `p` lies in the interval.
+    pub fn contains(&self, p: f64) -> bool {
+        (p - self.fraction).abs() <= self.half_width
+    }
+}
+
+/// The SFS fraction of the whole quotient torus T^(n−1) from `samples` Halton points
+/// (in parallel); a point with H/‖J‖^m ≤ `kinematic` is a kinematic singularity.
+/// Prismatic coordinates range over ±`span`.
+///
+/// # Errors
+/// [`AnalysisError::InvalidOption`] without a revolute base or for no samples.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{MapOptions, Slice, TorusMap, sfs_fraction};
+/// // On the paper's arm, against the 256² map's fraction.
+/// let arm = DhArm::paper();
+/// let e = sfs_fraction(&arm, 4096, 1e-9, 1.0).unwrap();
+/// let map = TorusMap::compute(&arm, Slice::theta23().unwrap(), &MapOptions::default()).unwrap();
+/// assert!(e.contains(map.sfs_fraction()), "{e:?} vs {}", map.sfs_fraction());
+/// ```
+pub fn sfs_fraction<const N: usize, const M: usize, const R: usize, A>(
+    arm: &A,
+    samples: usize,
+    kinematic: f64,
+    span: f64,
+) -> Result<SfsEstimate, AnalysisError>
+where
+    A: PlanarArm<N, M, R> + Sync,
+{
+    let kinds = arm.joint_kinds();
+    revolute_base(&kinds)?;
+    if samples == 0 {
+        return Err(AnalysisError::InvalidOption("no samples".into()));
+    }
+    let inside = (1..=samples as u32)
+        .into_par_iter()
+        .filter(|&k| {
+            let q = quotient_point(k, &kinds, span);
+            if minors::kinematic_ratio(&arm.jacobian(&q)) <= kinematic {
+                return false;
+            }
+            let o = Optimality::new(&arm.evaluate(&q), NullBasis::Adjugate);
+            linalg::symmetric_eigenvalues(&o.reduced_hessian)[R - 1] < 0.0
+        })
+        .count();
+    let p = inside as f64 / samples as f64;
+    Ok(SfsEstimate {
+        fraction: p,
+        half_width: 1.96 * (p * (1.0 - p) / samples as f64).sqrt(),
+        samples,
+    })
+}
+
+/// An algorithmic singular point of a position task: g = 0 and det ZᵀBZ = 0 (Eqs. 13–14).
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct AlgorithmicPoint {
+    /// θ2, …, θn (θ1 = 0), revolute coordinates wrapped.
+    pub theta: Vec<f64>,
+    /// |f(θ)|: the radius of the targets whose MCL branch turns back there.
+    pub radius: f64,
+}
+
+/// [g ; det(Z_adjᵀ B Z_adj)] at θ = (0, θ').
+fn residual<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    arm: &A,
+    q: &SVector<f64, N>,
+) -> DVector<f64> {
+    let (g, _) = arm.optimality_constraint(q);
+    let det: f64 = linalg::symmetric_eigenvalues(&arm.adjugate_reduced_hessian(q))
+        .iter()
+        .product();
+    DVector::from_iterator(R + 1, g.iter().copied().chain([det]))
+}
+
+/// Every algorithmic singular point of a position task on the quotient torus: Newton on
+/// the square system [g ; det(Z_adjᵀBZ_adj)] = 0 in θ2, …, θn from `seeds` Halton
+/// points, converged ones deduplicated (modulo 2π), sorted by radius. ∂g/∂θ is the
+/// generated y; the determinant's row comes from central differences.
+///
+/// # Errors
+/// [`AnalysisError::NeedsPositionTask`] for a pose task (its set is a family of curves),
+/// [`AnalysisError::InvalidOption`] without a revolute base.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{MapOptions, Slice, TorusMap, algorithmic_points, algorithmic_singular_points};
+/// // On the paper's arm, the same points as the θ2–θ3 map's contour crossings.
+/// let arm = DhArm::paper();
+/// let points = algorithmic_points(&arm, 2000, 1.0).unwrap();
+/// let map = TorusMap::compute(&arm, Slice::theta23().unwrap(), &MapOptions { grid: 128, ..MapOptions::default() }).unwrap();
+/// let from_map = algorithmic_singular_points(&arm, &map);
+/// assert_eq!(points.len(), from_map.len());
+/// for (a, b) in from_map {
+///     assert!(points.iter().any(|p| (p.theta[0] - a).abs() < 1e-6 && (p.theta[1] - b).abs() < 1e-6));
+/// }
+/// ```
+pub fn algorithmic_points<const N: usize, const M: usize, const R: usize, A>(
+    arm: &A,
+    seeds: usize,
+    span: f64,
+) -> Result<Vec<AlgorithmicPoint>, AnalysisError>
+where
+    A: PlanarArm<N, M, R> + Sync,
+{
+    if M != 2 {
+        return Err(AnalysisError::NeedsPositionTask { m: M });
+    }
+    let kinds = arm.joint_kinds();
+    revolute_base(&kinds)?;
+    let wrapped = |q: SVector<f64, N>| {
+        SVector::<f64, N>::from_fn(|i, _| match kinds[i] {
+            JointKind::Revolute => wrap(q[i]),
+            JointKind::Prismatic => q[i],
+        })
+    };
+    let found: Vec<SVector<f64, N>> = (1..=seeds as u32)
+        .into_par_iter()
+        .filter_map(|k| newton(arm, quotient_point(k, &kinds, span)).map(wrapped))
+        .filter(|q| genuine(arm, q))
+        .collect();
+    let mut out: Vec<SVector<f64, N>> = Vec::new();
+    for q in found {
+        let same = |p: &SVector<f64, N>| {
+            (1..N).all(|i| {
+                let d = p[i] - q[i];
+                let d = if kinds[i] == JointKind::Revolute {
+                    wrap(d)
+                } else {
+                    d
+                };
+                d.abs() < 1e-7
+            })
+        };
+        if !out.iter().any(same) {
+            out.push(q);
+        }
+    }
+    let mut points: Vec<AlgorithmicPoint> = out
+        .iter()
+        .map(|q| AlgorithmicPoint {
+            theta: q.iter().skip(1).copied().collect(),
+            radius: arm.position(q).norm(),
+        })
+        .collect();
+    points.sort_by(|a, b| {
+        a.radius.total_cmp(&b.radius).then(
+            a.theta
+                .partial_cmp(&b.theta)
+                .unwrap_or(core::cmp::Ordering::Equal),
+        )
+    });
+    Ok(points)
+}
+
+/// Whether q is an algorithmic singular point in an orthonormal null basis too: for
+/// r > 1 the adjugate columns lose rank where det J_m = 0, where det(Z_adjᵀBZ_adj) and
+/// part of g vanish without ZᵀBZ being singular. Z here spans the eigenvalue-1 space of
+/// the projector I − J⁺J.
+fn genuine<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    arm: &A,
+    q: &SVector<f64, N>,
+) -> bool {
+    let e = arm.evaluate(q);
+    let j = DMatrix::from_column_slice(M, N, e.jacobian.as_slice());
+    let Some(jjt_inv) = (&j * j.transpose()).try_inverse() else {
+        return false;
+    };
+    let projector = DMatrix::<f64>::identity(N, N) - j.transpose() * jjt_inv * &j;
+    let eig = projector.symmetric_eigen();
+    let mut order: Vec<usize> = (0..N).collect();
+    order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]));
+    let z = DMatrix::from_columns(
+        &order[..R]
+            .iter()
+            .map(|&k| eig.eigenvectors.column(k).into_owned())
+            .collect::<Vec<_>>(),
+    );
+    let b = Optimality::new(&e, NullBasis::Adjugate).b;
+    let b = DMatrix::from_column_slice(N, N, b.as_slice());
+    let grad = DVector::from_column_slice(e.manipulability_gradient.as_slice());
+    let g = z.transpose() * grad;
+    let zbz = z.transpose() * &b * &z;
+    let curvatures = zbz.clone().symmetric_eigen().eigenvalues;
+    let smallest = curvatures
+        .iter()
+        .map(|v| v.abs())
+        .fold(f64::INFINITY, f64::min);
+    let scale = b.norm().max(f64::MIN_POSITIVE);
+    g.norm() <= 1e-7 * (1.0 + e.manipulability_gradient.norm()) && smallest <= 1e-6 * scale
+}
+
+/// Newton on [g ; det] = 0 in θ2, …, θn from `q` (θ1 = 0); `None` where it does not
+/// converge to a regular point of J.
+fn newton<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    arm: &A,
+    mut q: SVector<f64, N>,
+) -> Option<SVector<f64, N>> {
+    let k = N - 1;
+    for _ in 0..40 {
+        if minors::kinematic_ratio(&arm.jacobian(&q)) < 1e-6 {
+            return None;
+        }
+        let r = residual(arm, &q);
+        let (_, y) = arm.optimality_constraint(&q);
+        let mut jac = DMatrix::<f64>::zeros(k, k);
+        for i in 0..R {
+            for j in 0..k {
+                jac[(i, j)] = y[(i, j + 1)];
+            }
+        }
+        let h = 1e-6;
+        for j in 0..k {
+            let (mut qp, mut qm) = (q, q);
+            qp[j + 1] += h;
+            qm[j + 1] -= h;
+            jac[(R, j)] = (residual(arm, &qp)[R] - residual(arm, &qm)[R]) / (2.0 * h);
+        }
+        let dq = jac.clone().lu().solve(&(-&r))?;
+        let len = dq.norm();
+        let scale = if len > 0.5 { 0.5 / len } else { 1.0 };
+        for j in 0..k {
+            q[j + 1] += dq[j] * scale;
+        }
+        if len < 1e-13 {
+            let ok = r.norm() <= 1e-8 * (1.0 + jac.norm());
+            return ok.then_some(q);
+        }
+    }
+    None
+}
