@@ -111,7 +111,7 @@ where
             BLACK.stroke_width(4),
         ))
         .map_err(draw_err)?
-        .label("desired (Eq. 18)")
+        .label("desired path")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(4)));
     for (k, (label, path, singular)) in runs.iter().enumerate() {
         let color = JOINT_COLORS[k % JOINT_COLORS.len()];
