@@ -274,3 +274,44 @@ fn algorithmic_points_of_a_4r_arm() {
     }
     assert!(checked > 0);
 }
+
+/// The two-stage method on arms that are not the paper's: from the global maximum of H
+/// on the first manifold, the extended Jacobian method runs on the path.
+#[test]
+fn two_stage_for_any_arm() {
+    use nullspace_runtime::analysis::two_stage;
+    let opts = TrackOptions {
+        rtol: 1e-8,
+        atol: 1e-10,
+        max_step: 0.01,
+        ..TrackOptions::default()
+    };
+    let circle = FnTrajectory {
+        f: |t: f64| {
+            let a = std::f64::consts::TAU * t;
+            SVector::from([1.9 - 0.3 * a.cos(), -0.3 * a.sin()])
+        },
+        duration: 1.0,
+    };
+    let (start, run) = two_stage(&four_r(), &circle, 10.0, &opts).unwrap();
+    assert!(start.global_max && start.kind == Extremum::Maximum && start.index == 2);
+    assert_eq!((run.outcome, run.closed), (Outcome::Completed, Some(true)));
+    let pose = DhArm::<4, 3, 1>::new(
+        Task::Pose,
+        [
+            Joint::revolute(1.0),
+            Joint::revolute(1.0),
+            Joint::revolute(0.7),
+            Joint::revolute(0.4),
+        ],
+    )
+    .unwrap();
+    let line = FnTrajectory {
+        f: |t: f64| SVector::from([1.5 - 0.3 * t, 0.5 + 0.4 * t, 0.3]),
+        duration: 1.0,
+    };
+    let (start, run) = two_stage(&pose, &line, 10.0, &opts).unwrap();
+    assert!(start.global_max);
+    assert_eq!(run.outcome, Outcome::Completed);
+    assert!(run.samples.iter().all(|s| s.error <= 1e-6 && s.g <= 1e-6));
+}

@@ -28,7 +28,9 @@ pub use maps::{Curve, MAX_GRID, MapOptions, Slice, TorusMap, algorithmic_singula
 pub use newton::{NewtonOptions, project};
 pub use quotient::{AlgorithmicPoint, SfsEstimate, algorithmic_points, sfs_fraction};
 pub use samples::manifold_samples;
-pub use study::{Stage, Study, StudyOptions, StudyPath, StudyRun, wrapped};
+pub use study::{
+    Stage, Study, StudyOptions, StudyPath, StudyRun, manifold_critical_points, wrapped,
+};
 pub use summary::{
     ArmDims, ComponentSummary, DesignSummary, Meta, PointSummary, RunSummary, StudySummary,
 };

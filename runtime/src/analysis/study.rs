@@ -353,41 +353,8 @@ impl<const N: usize> Study<N> {
                 reason: "the base: its self-motion manifold is a rotation about joint 1 with the other joints fixed, along which H is constant, so no critical point is isolated",
             });
         }
-        // Seeds: the θ2–θ3 contours for the paper's kind of arm, samples for any other.
+        let (manifolds, points) = manifold_critical_points(arm, &x0, options)?;
         let all_revolute = kinds.iter().all(|&k| k == JointKind::Revolute);
-        let seeds = if N == 3 && M == 2 && all_revolute {
-            torus_seeds(arm, &x0, options.seed_grid)
-        } else {
-            manifold_samples(arm, &x0, options.samples, options.reach.max(1.0))
-        };
-        if seeds.is_empty() {
-            return Err(AnalysisError::Unreachable {
-                target,
-                residual: None,
-            });
-        }
-        // r = 1: trace every loop and find the sign changes of g along it; r > 1:
-        // Newton on [f − x ; g] = 0 from every sample.
-        let (manifolds, points) = if R == 1 {
-            let manifolds = components(arm, &seeds, &x0, &TraceOptions::default())?;
-            let points = critical_points(
-                arm,
-                &x0,
-                &manifolds,
-                options.classification_rel_tol,
-                &options.tolerances,
-            )?;
-            (manifolds, points)
-        } else {
-            let points = critical_points_from(
-                arm,
-                &x0,
-                &seeds,
-                options.classification_rel_tol,
-                &options.tolerances,
-            )?;
-            (Vec::new(), points)
-        };
         let path = PathTask {
             path: options.path,
             phi: options.phi,
@@ -503,6 +470,69 @@ impl<const N: usize> Study<N> {
         self.runs
             .iter()
             .find(|r| r.start == start && r.method.kind() == method)
+    }
+}
+
+/// The self-motion manifold of `x0` and the critical points of H on it, for any arm:
+/// seeded on the θ2–θ3 contours for three revolute joints and a position task, by
+/// projected samples otherwise; for r = 1 its loops are traced and g's sign changes
+/// refined, for r > 1 Newton on [f − x ; g] = 0 runs from every sample. What
+/// [`Study::run`] and [`two_stage`](super::two_stage) start from.
+///
+/// # Errors
+/// [`AnalysisError::Unreachable`] when no seed reaches `x0`; [`AnalysisError::Eval`] if
+/// a manifold passes through a kinematic singularity.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, Joint, SVector, Task};
+/// use nullspace_runtime::analysis::{StudyOptions, manifold_critical_points};
+/// // a pose arm, r = 1: traced loops, each with as many maxima as minima
+/// let arm = DhArm::<4, 3, 1>::new(Task::Pose, [Joint::revolute(1.0); 4]).unwrap();
+/// let options = StudyOptions { samples: 64, ..StudyOptions::paper(4.0) };
+/// let (loops, points) = manifold_critical_points(&arm, &SVector::from([1.5, 0.5, 0.3]), &options).unwrap();
+/// assert!(!loops.is_empty() && !points.is_empty());
+/// ```
+pub fn manifold_critical_points<const N: usize, const M: usize, const R: usize, A>(
+    arm: &A,
+    x0: &SVector<f64, M>,
+    options: &StudyOptions,
+) -> Result<(Vec<Manifold<N>>, Vec<CriticalPoint<N>>), AnalysisError>
+where
+    A: PlanarArm<N, M, R>,
+{
+    let kinds = arm.joint_kinds();
+    let all_revolute = kinds.iter().all(|&k| k == JointKind::Revolute);
+    let seeds = if N == 3 && M == 2 && all_revolute {
+        torus_seeds(arm, x0, options.seed_grid)
+    } else {
+        manifold_samples(arm, x0, options.samples, options.reach.max(1.0))
+    };
+    if seeds.is_empty() {
+        return Err(AnalysisError::Unreachable {
+            target: x0.iter().copied().collect(),
+            residual: None,
+        });
+    }
+    if R == 1 {
+        let manifolds = components(arm, &seeds, x0, &TraceOptions::default())?;
+        let points = critical_points(
+            arm,
+            x0,
+            &manifolds,
+            options.classification_rel_tol,
+            &options.tolerances,
+        )?;
+        Ok((manifolds, points))
+    } else {
+        let points = critical_points_from(
+            arm,
+            x0,
+            &seeds,
+            options.classification_rel_tol,
+            &options.tolerances,
+        )?;
+        Ok((Vec::new(), points))
     }
 }
 

@@ -4,8 +4,7 @@
 use nalgebra::SVector;
 
 use super::AnalysisError;
-use super::critical::{CriticalPoint, critical_points};
-use super::manifold::{TraceOptions, components, torus_seeds};
+use super::critical::CriticalPoint;
 use super::track::{Method, Outcome, TrackOptions, Tracking, track};
 use super::trajectory::{FnTrajectory, Trajectory};
 use crate::PlanarArm;
@@ -144,8 +143,9 @@ where
     })
 }
 
-/// The two-stage method for a 3-joint position arm: the critical points of H on the
-/// self-motion manifold of x_d(0), then a run of the extended Jacobian method from the
+/// The two-stage method for any arm: the critical points of H on the self-motion
+/// manifold of x_d(0) ([`manifold_critical_points`](super::manifold_critical_points)
+/// with the paper's settings), then a run of the extended Jacobian method from the
 /// global maximum.
 ///
 /// # Errors
@@ -161,22 +161,17 @@ where
 /// assert!((start.h - 8.6625).abs() < 1e-4);
 /// assert_eq!(run.outcome, Outcome::Completed);
 /// ```
-pub fn two_stage<A: PlanarArm<3, 2, 1>>(
+pub fn two_stage<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
-    task: &dyn Trajectory<2>,
+    task: &dyn Trajectory<M>,
     gain: f64,
     opts: &TrackOptions,
-) -> Result<(CriticalPoint<3>, Tracking<3>), AnalysisError> {
+) -> Result<(CriticalPoint<N>, Tracking<N>), AnalysisError> {
     let x0 = task.position(0.0);
-    let seeds = torus_seeds(arm, &x0, 96);
-    if seeds.is_empty() {
-        return Err(AnalysisError::Unreachable {
-            target: x0.iter().copied().collect(),
-            residual: None,
-        });
-    }
-    let manifolds = components(arm, &seeds, &x0, &TraceOptions::default())?;
-    let points = critical_points(arm, &x0, &manifolds, 1e-9, &crate::Tolerances::default())?;
+    // the reach bounds the samples' prismatic extensions
+    let reach: f64 = 1.0 + x0.norm();
+    let (_, points) =
+        super::manifold_critical_points(arm, &x0, &super::StudyOptions::paper(reach))?;
     let best = points.into_iter().find(|c| c.global_max).ok_or_else(|| {
         AnalysisError::InvalidOption("the initial self-motion manifold has no maximum of H".into())
     })?;
