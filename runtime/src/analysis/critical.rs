@@ -100,6 +100,23 @@ where
     ok.then_some(q)
 }
 
+/// The critical point Newton reaches from `seed`, wrapped, unless it is one of `found`.
+fn new_point<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    arm: &A,
+    x: &SVector<f64, M>,
+    seed: &SVector<f64, N>,
+    tol: &Tolerances,
+    revolute: &[bool; N],
+    found: &[CriticalPoint<N>],
+) -> Option<SVector<f64, N>> {
+    let q = refine_critical_point(arm, x, seed, tol)?;
+    let q = SVector::<f64, N>::from_fn(|i, _| if revolute[i] { wrap(q[i]) } else { q[i] });
+    let known = found
+        .iter()
+        .any(|c| torus_distance(revolute, &c.theta, &q) < 1e-7);
+    (!known).then_some(q)
+}
+
 /// The class of a critical point q (g = 0): from ZᵀBZ with the unit basis (Eq. 10).
 fn classify_at<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
@@ -164,17 +181,9 @@ where
     let revolute = arm.joint_kinds().map(|k| k == JointKind::Revolute);
     let mut found: Vec<CriticalPoint<N>> = Vec::new();
     for seed in seeds {
-        let Some(q) = refine_critical_point(arm, x, seed, tol) else {
-            continue;
-        };
-        let q = SVector::<f64, N>::from_fn(|i, _| if revolute[i] { wrap(q[i]) } else { q[i] });
-        if found
-            .iter()
-            .any(|c| torus_distance(&revolute, &c.theta, &q) < 1e-7)
-        {
-            continue;
+        if let Some(q) = new_point(arm, x, seed, tol, &revolute, &found) {
+            found.push(classify_at(arm, &q, rel_tol, tol, None)?);
         }
-        found.push(classify_at(arm, &q, rel_tol, tol, None)?);
     }
     found.sort_by(|a, b| b.h.total_cmp(&a.h));
     mark_global_maxima(&mut found);
@@ -245,17 +254,9 @@ pub fn critical_points<const N: usize, const M: usize, const R: usize, A: Planar
             // secant guess between the two points, then Newton
             let s = gs[k] / (gs[k] - gs[k + 1]);
             let guess = pts[k] + (pts[k + 1] - pts[k]) * s;
-            let Some(q) = refine_critical_point(arm, x, &guess, tol) else {
-                continue;
-            };
-            let q = SVector::<f64, N>::from_fn(|i, _| if revolute[i] { wrap(q[i]) } else { q[i] });
-            if found
-                .iter()
-                .any(|c| torus_distance(&revolute, &c.theta, &q) < 1e-7)
-            {
-                continue;
+            if let Some(q) = new_point(arm, x, &guess, tol, &revolute, &found) {
+                found.push(classify_at(arm, &q, rel_tol, tol, Some(component))?);
             }
-            found.push(classify_at(arm, &q, rel_tol, tol, Some(component))?);
         }
     }
     found.sort_by(|a, b| b.h.total_cmp(&a.h));

@@ -6,21 +6,9 @@
 use nalgebra::{DMatrix, DVector, SVector};
 use rayon::prelude::*;
 
+use super::samples::halton;
 use super::{AnalysisError, wrap};
 use crate::{JointKind, NullBasis, Optimality, PlanarArm, linalg, minors};
-
-/// The first primes, a Halton base per coordinate.
-const PRIMES: [u32; 16] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53];
-
-fn radical_inverse(mut k: u32, b: u32) -> f64 {
-    let (mut inv, mut f) = (0.0, 1.0 / f64::from(b));
-    while k > 0 {
-        inv += f64::from(k % b) * f;
-        k /= b;
-        f /= f64::from(b);
-    }
-    inv
-}
 
 /// The k-th point of a Halton sequence on the quotient: θ1 = 0, revolute joints over
 /// (−π, π], prismatic ones over [−`span`, `span`].
@@ -29,7 +17,7 @@ fn quotient_point<const N: usize>(k: u32, kinds: &[JointKind; N], span: f64) -> 
         if i == 0 {
             return 0.0;
         }
-        let u = radical_inverse(k, PRIMES[(i - 1) % PRIMES.len()]);
+        let u = halton(k, i - 1);
         match kinds[i] {
             JointKind::Revolute => std::f64::consts::PI * (2.0 * u - 1.0),
             JointKind::Prismatic => span * (2.0 * u - 1.0),

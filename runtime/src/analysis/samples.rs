@@ -10,6 +10,11 @@ use crate::{JointKind, PlanarArm};
 /// The first primes, one Halton base per joint (up to [`MAX_JOINTS`](crate::MAX_JOINTS)).
 const PRIMES: [u32; 16] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53];
 
+/// Coordinate `dim` of the k-th point of the Halton sequence, in [0, 1).
+pub(crate) fn halton(k: u32, dim: usize) -> f64 {
+    radical_inverse(k, PRIMES[dim % PRIMES.len()])
+}
+
 /// The k-th element of the van der Corput sequence in base b, in [0, 1).
 fn radical_inverse(mut k: u32, b: u32) -> f64 {
     let (mut inv, mut f) = (0.0, 1.0 / f64::from(b));
@@ -54,7 +59,7 @@ where
     (1..=count as u32)
         .filter_map(|k| {
             let seed = SVector::<f64, N>::from_fn(|i, _| {
-                let u = radical_inverse(k, PRIMES[i % PRIMES.len()]);
+                let u = halton(k, i);
                 match kinds[i] {
                     JointKind::Revolute => std::f64::consts::PI * (2.0 * u - 1.0),
                     JointKind::Prismatic => prismatic_span * (2.0 * u - 1.0),
