@@ -7,7 +7,6 @@ use std::path::Path;
 use std::time::Duration;
 
 use indicatif::{ProgressBar, ProgressStyle};
-use nullspace_runtime::PlanarArm;
 use nullspace_runtime::analysis::{Stage, Study, StudyOptions, StudyPath};
 
 use crate::description::Description;
@@ -166,10 +165,7 @@ fn run<const N: usize, const M: usize, const R: usize>(
     options: &StudyOptions,
     out: &Path,
     quiet: bool,
-) -> Result<Analysis, CliError>
-where
-    Interpreted<N, M, R>: PlanarArm<N, M, R> + Sync,
-{
+) -> Result<Analysis, CliError> {
     output::create_dir(out)?;
     let bar = progress(quiet);
     bar.enable_steady_tick(Duration::from_millis(120));

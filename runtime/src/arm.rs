@@ -37,6 +37,12 @@ pub struct Evaluation<const N: usize, const M: usize, const R: usize, T = f64> {
     pub null_basis: SMatrix<T, N, R>,
 }
 
+/// A matrix's entries row by row, as the [`Quantity`] table flattens them.
+#[cfg(feature = "std")]
+pub(crate) fn row_major<T: Real, const A: usize, const B: usize>(m: &SMatrix<T, A, B>) -> Vec<T> {
+    m.transpose().as_slice().to_vec()
+}
+
 impl<const N: usize, const M: usize, const R: usize, T: Real> Evaluation<N, M, R, T> {
     /// The entries of one quantity of the bundle, row-major as the [`Quantity`] table
     /// flattens them; `None` for a quantity `evaluate` does not return.
@@ -50,18 +56,15 @@ impl<const N: usize, const M: usize, const R: usize, T: Real> Evaluation<N, M, R
     /// ```
     #[cfg(feature = "std")]
     pub fn values(&self, q: Quantity) -> Option<Vec<T>> {
-        fn rows<T: Real, const A: usize, const B: usize>(m: &SMatrix<T, A, B>) -> Vec<T> {
-            m.transpose().as_slice().to_vec()
-        }
         Some(match q {
-            Quantity::Position => rows(&self.position),
-            Quantity::Jacobian => rows(&self.jacobian),
-            Quantity::TaskHessians => self.task_hessians.iter().flat_map(rows).collect(),
+            Quantity::Position => row_major(&self.position),
+            Quantity::Jacobian => row_major(&self.jacobian),
+            Quantity::TaskHessians => self.task_hessians.iter().flat_map(row_major).collect(),
             Quantity::DetJjt => vec![self.det_jjt],
             Quantity::Manipulability => vec![self.manipulability],
-            Quantity::ManipulabilityGradient => rows(&self.manipulability_gradient),
-            Quantity::ManipulabilityHessian => rows(&self.manipulability_hessian),
-            Quantity::NullBasis => rows(&self.null_basis),
+            Quantity::ManipulabilityGradient => row_major(&self.manipulability_gradient),
+            Quantity::ManipulabilityHessian => row_major(&self.manipulability_hessian),
+            Quantity::NullBasis => row_major(&self.null_basis),
             Quantity::AdjugateNullBasis
             | Quantity::OptimalityConstraint
             | Quantity::ConstraintJacobian

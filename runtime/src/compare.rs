@@ -1,6 +1,6 @@
 //! Checking any arm against its num-dual reference in one call.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::SVector;
 
 use crate::{DhError, PlanarArm, Quantity, ToDhArm};
 
@@ -127,9 +127,7 @@ pub fn quantity_values<const N: usize, const M: usize, const R: usize, A>(
 where
     A: PlanarArm<N, M, R> + ?Sized,
 {
-    fn rows<const P: usize, const Q: usize>(m: &SMatrix<f64, P, Q>) -> Vec<f64> {
-        m.transpose().as_slice().to_vec()
-    }
+    use crate::arm::row_major as rows;
     match which {
         Quantity::Position => rows(&arm.position(q)),
         Quantity::Jacobian => rows(&arm.jacobian(q)),
@@ -207,6 +205,7 @@ where
 mod tests {
     use super::*;
     use crate::{DhArm, JointKind};
+    use nalgebra::SMatrix;
 
     /// The reference, but with a NaN in ∇H: what a defective generated body would return.
     struct NanGradient(DhArm<3, 2, 1>);

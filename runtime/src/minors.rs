@@ -208,9 +208,17 @@ pub(crate) fn det_jm_gradient<const M: usize, const N: usize>(
 /// assert_eq!(kinematic_ratio(&SMatrix::<f64, 2, 3>::zeros()), 0.0);
 /// ```
 pub fn kinematic_ratio<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>) -> f64 {
+    kinematic_ratio_of(det_jjt(j), j)
+}
+
+/// [`kinematic_ratio`] for a caller that already has D = det(J Jᵀ) (a map cell).
+pub(crate) fn kinematic_ratio_of<const M: usize, const N: usize>(
+    d: f64,
+    j: &SMatrix<f64, M, N>,
+) -> f64 {
     let scale = crate::math::powi(j.norm(), M as i32);
     if scale > 0.0 {
-        crate::math::sqrt(det_jjt(j)) / scale
+        crate::math::sqrt(d) / scale
     } else {
         0.0
     }

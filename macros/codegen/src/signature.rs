@@ -71,17 +71,22 @@ impl Sig {
         }
     }
 
+    /// Each quantity's value from its run of `o`, the entries of `qs` one after another.
+    fn values<'a>(
+        &'a self,
+        qs: impl Iterator<Item = Quantity> + 'a,
+        o: &'a [TokenStream],
+    ) -> impl Iterator<Item = (Quantity, TokenStream)> + 'a {
+        qs.scan(0, move |at, q| {
+            let len = q.shape().len(self.n, self.m);
+            *at += len;
+            Some((q, self.value(q, &o[*at - len..*at])))
+        })
+    }
+
     /// The value a method returns, from the entries of its quantities in order.
     pub fn method_value(&self, qs: &[Quantity], o: &[TokenStream]) -> TokenStream {
-        let mut at = 0;
-        let parts: Vec<TokenStream> = qs
-            .iter()
-            .map(|&q| {
-                let len = q.shape().len(self.n, self.m);
-                at += len;
-                self.value(q, &o[at - len..at])
-            })
-            .collect();
+        let parts: Vec<TokenStream> = self.values(qs.iter().copied(), o).map(|(_, v)| v).collect();
         match &parts[..] {
             [one] => one.clone(),
             _ => quote!((#(#parts),*)),
@@ -90,15 +95,13 @@ impl Sig {
 
     /// `Evaluation { field: value, ... }` from the entries of the bundle's quantities in order.
     pub fn evaluation(&self, o: &[TokenStream]) -> TokenStream {
-        let mut at = 0;
-        let fields = bundle().map(|q| {
-            let len = q.shape().len(self.n, self.m);
-            at += len;
-            let name = format_ident!("{}", q.name());
-            let value = self.value(q, &o[at - len..at]);
-            quote!(#name: #value)
-        });
-        let fields: Vec<TokenStream> = fields.collect();
+        let fields: Vec<TokenStream> = self
+            .values(bundle(), o)
+            .map(|(q, value)| {
+                let name = format_ident!("{}", q.name());
+                quote!(#name: #value)
+            })
+            .collect();
         quote!(::nullspace::Evaluation { #(#fields),* })
     }
 }

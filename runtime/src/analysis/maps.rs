@@ -188,7 +188,7 @@ impl<const N: usize> TorusMap<N> {
                 let q = slice.at(axis[k % n], axis[k / n]);
                 let j = arm.jacobian(&q);
                 let d = minors::det_jjt(&j);
-                let ratio = minors::kinematic_ratio(&j);
+                let ratio = minors::kinematic_ratio_of(d, &j);
                 let (g, c) = if ratio <= opts.kinematic {
                     (f64::NAN, f64::NAN)
                 } else if R == 1 {
