@@ -144,7 +144,7 @@ impl<const N: usize> Study<N> {
         files.extend(fig2.write(dir, "fig2_mcl")?);
 
         // Fig. 3: the SFS (unshaded), inflection curves, the manifolds of the target and
-        // of the circle's farthest point (the paper: |x| = 2 and 4), critical points.
+        // of the path's farthest point (the paper: |x| = 2 and 4), critical points.
         let inflection = map.inflection();
         let start_radius = self.options.target[0].hypot(self.options.target[1]);
         let far_radius = self.options.path.farthest();
@@ -213,7 +213,12 @@ impl<const N: usize> Study<N> {
                     color: green,
                     dotted: true,
                     label: format!(
-                        "self-motion manifold |x| = {far_radius} (farthest on the circle)"
+                        "self-motion manifold |x| = {far_radius} (farthest on the {})",
+                        if self.options.path.is_closed() {
+                            "circle"
+                        } else {
+                            "line"
+                        }
                     ),
                 },
             ],
