@@ -220,7 +220,7 @@ fn analyze_takes_any_arm() {
     )
     .unwrap();
     let (rc, out, err) = run(bin()
-        .args(["analyze", "-q", "--circle", "0.3,1.9", "--grid", "16"])
+        .args(["analyze", "-q", "--circle", "0.3,2.0", "--grid", "16"])
         .arg(&four_r)
         .arg("--out")
         .arg(dir.join("four_r")));
@@ -234,6 +234,12 @@ fn analyze_takes_any_arm() {
         assert_eq!(p["theta"].as_array().unwrap().len(), 4);
         assert_eq!(p["curvature_eigenvalues"].as_array().unwrap().len(), 2);
         assert!(p.get("curvature").is_none(), "curvature is for r = 1");
+    }
+    // the surface is meshed, and the Morse count of its critical points matches χ
+    for c in json["components"].as_array().unwrap() {
+        assert_eq!(c["dimension"], 2);
+        assert!(c["mesh"]["closed"].as_bool().unwrap(), "{c}");
+        assert_eq!(c["euler_characteristic"], c["morse_sum"], "{c}");
     }
     // no map for n = 4: the SFS fraction of the whole quotient torus, with its interval
     let (p, hw) = (

@@ -289,7 +289,7 @@ fn two_stage_for_any_arm() {
     let circle = FnTrajectory {
         f: |t: f64| {
             let a = std::f64::consts::TAU * t;
-            SVector::from([1.9 - 0.3 * a.cos(), -0.3 * a.sin()])
+            SVector::from([2.0 - 0.3 * a.cos(), -0.3 * a.sin()])
         },
         duration: 1.0,
     };
@@ -314,4 +314,71 @@ fn two_stage_for_any_arm() {
     assert!(start.global_max);
     assert_eq!(run.outcome, Outcome::Completed);
     assert!(run.samples.iter().all(|s| s.error <= 1e-6 && s.g <= 1e-6));
+}
+
+/// Morse theory, checked: on every closed component of an r = 2 manifold, Σ(−1)^index over
+/// the critical points found equals χ = V − E + F of the component's mesh, computed from
+/// the level set alone. Position and pose tasks, revolute and prismatic joints, targets
+/// whose manifolds have different topologies (χ = 2, −2, −4, −6).
+#[test]
+fn morse_counts_match_the_mesh_on_r_2_manifolds() {
+    use nullspace_runtime::analysis::{StudyOptions, self_motion};
+    fn check<const N: usize, const M: usize, const R: usize>(
+        arm: &(impl PlanarArm<N, M, R> + Sync),
+        x: SVector<f64, M>,
+        chis: &mut Vec<i64>,
+    ) {
+        let options = StudyOptions {
+            samples: 256,
+            ..StudyOptions::paper(4.0)
+        };
+        let s = self_motion(arm, &x, &options).unwrap();
+        let mesh = s.mesh.expect("r = 2 with a revolute base is meshed");
+        assert!(mesh.resolved, "{x:?}: the mesh changes under refinement");
+        for (k, c) in mesh.components.iter().enumerate() {
+            assert!(c.closed, "{x:?}: component {k} reaches the box");
+            let morse: i64 = s
+                .points
+                .iter()
+                .filter(|p| p.component == Some(k))
+                .map(|p| if p.index % 2 == 0 { 1 } else { -1 })
+                .sum();
+            assert_eq!(morse, c.euler_characteristic(), "{x:?}: component {k}");
+            chis.push(morse);
+        }
+        assert!(s.points.iter().all(|p| p.component.is_some()), "{x:?}");
+    }
+    let mut chis = Vec::new();
+    for x in [[1.7, 0.0], [1.0, 0.3], [3.0, 0.2]] {
+        check(&four_r(), SVector::from(x), &mut chis);
+    }
+    let rprr = DhArm::<4, 2, 2>::new(
+        Task::Position,
+        [
+            Joint::revolute(1.0),
+            Joint::prismatic(0.8).with_theta(0.3),
+            Joint::revolute(0.8),
+            Joint::revolute(0.6),
+        ],
+    )
+    .unwrap();
+    check(&rprr, SVector::from([0.5, 0.2]), &mut chis);
+    let five_r = DhArm::<5, 3, 2>::new(
+        Task::Pose,
+        [
+            Joint::revolute(1.0),
+            Joint::revolute(0.9),
+            Joint::revolute(0.8),
+            Joint::revolute(0.6),
+            Joint::revolute(0.3),
+        ],
+    )
+    .unwrap();
+    for x in [[1.5, 0.5, 0.3], [0.5, 0.2, 1.0]] {
+        check(&five_r, SVector::from(x), &mut chis);
+    }
+    check(&pose_rprr(), SVector::from([1.4, 0.8, 0.6]), &mut chis);
+    chis.sort_unstable();
+    chis.dedup();
+    assert!(chis.len() >= 3, "topologies seen: {chis:?}");
 }

@@ -10,12 +10,15 @@ mod dopri;
 mod error;
 mod manifold;
 mod maps;
+mod mesh;
 mod newton;
 mod quotient;
 mod report;
 mod samples;
+mod self_motion;
 mod study;
 mod summary;
+mod surface;
 mod track;
 mod trajectory;
 mod workspace;
@@ -25,15 +28,16 @@ pub use critical::{CriticalPoint, critical_points, critical_points_from, refine_
 pub use error::AnalysisError;
 pub use manifold::{Manifold, TraceOptions, TraceStop, components, torus_seeds, trace};
 pub use maps::{Curve, MAX_GRID, MapOptions, Slice, TorusMap, algorithmic_singular_points};
+pub use mesh::{MeshAxis, MeshComponent, SurfaceMesh};
 pub use newton::{NewtonOptions, project};
 pub use quotient::{AlgorithmicPoint, SfsEstimate, algorithmic_points, sfs_fraction};
 pub use samples::manifold_samples;
-pub use study::{
-    Stage, Study, StudyOptions, StudyPath, StudyRun, manifold_critical_points, wrapped,
-};
+pub use self_motion::{SelfMotion, self_motion};
+pub use study::{Stage, Study, StudyOptions, StudyPath, StudyRun, wrapped};
 pub use summary::{
     ArmDims, ComponentSummary, DesignSummary, Meta, PointSummary, RunSummary, StudySummary,
 };
+pub use surface::{ManifoldMesh, manifold_mesh};
 pub use track::{Method, MethodKind, Outcome, Sample, TrackOptions, Tracking, track};
 pub use trajectory::{Circle, FnTrajectory, Line, Trajectory};
 pub use workspace::{InvertibleWorkspace, RadialStop, invertible_workspace, two_stage};

@@ -26,6 +26,18 @@ impl<const N: usize> fmt::Display for Study<N> {
                 self.manifolds.len(),
                 self.manifolds.iter().map(|m| m.length).sum::<f64>()
             )?;
+        } else if let Some(mesh) = &self.mesh {
+            writeln!(
+                f,
+                "Self-motion manifold of x = {target}: a surface, meshed in (θ2, θ3, θ4) on a {g}³ grid: {} component(s){}",
+                mesh.components.len(),
+                if mesh.resolved {
+                    ""
+                } else {
+                    " (the mesh changes under refinement: χ not trusted)"
+                },
+                g = o.mesh_grid,
+            )?;
         } else {
             writeln!(
                 f,
@@ -61,10 +73,27 @@ impl<const N: usize> fmt::Display for Study<N> {
             )?;
         }
         for (k, c) in self.components().iter().enumerate() {
+            if let Some(mesh) = c.mesh {
+                writeln!(
+                    f,
+                    "component {k}: mesh V − E + F = {} − {} + {} = {}{}; Σ(−1)^index over its {} critical points = {}",
+                    mesh.vertices,
+                    mesh.edges,
+                    mesh.faces,
+                    mesh.euler_characteristic(),
+                    if mesh.closed {
+                        ""
+                    } else {
+                        " (open: it reaches the box)"
+                    },
+                    c.critical_points.len(),
+                    c.morse_sum
+                )?;
+            }
             if c.complete() == Some(false) {
                 writeln!(
                     f,
-                    "warning: component {k}: the Morse count Σ(−1)^index = {} differs from χ = {}: a critical point was missed",
+                    "warning: component {k}: the Morse count Σ(−1)^index = {} differs from χ = {}: a critical point was missed, or the manifold is not smooth (the target lies on a kinematic singularity's image)",
                     c.morse_sum,
                     c.euler_characteristic.unwrap_or_default()
                 )?;

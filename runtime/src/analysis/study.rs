@@ -8,10 +8,9 @@ use nalgebra::SVector;
 
 use super::{
     AlgorithmicPoint, AnalysisError, Circle, CriticalPoint, InvertibleWorkspace, Manifold,
-    MapOptions, Method, MethodKind, SfsEstimate, Slice, TorusMap, TraceOptions, TrackOptions,
-    Tracking, Trajectory, algorithmic_points, algorithmic_singular_points, components,
-    critical_points, critical_points_from, invertible_workspace, manifold_samples, sfs_fraction,
-    torus_seeds, track, wrap,
+    ManifoldMesh, MapOptions, Method, MethodKind, SelfMotion, SfsEstimate, Slice, TorusMap,
+    TrackOptions, Tracking, Trajectory, algorithmic_points, algorithmic_singular_points,
+    invertible_workspace, self_motion, sfs_fraction, track, wrap,
 };
 use crate::{JointKind, PlanarArm, Tolerances};
 
@@ -123,6 +122,9 @@ pub struct StudyOptions {
     pub seed_grid: usize,
     /// Configurations projected onto the manifold to seed it for every other arm.
     pub samples: usize,
+    /// Cells per axis of the mesh of an r = 2 manifold in (θ2, θ3, θ4), whose χ checks
+    /// the critical points (checked against a mesh 1.5 times finer).
+    pub mesh_grid: usize,
     /// Side of the θ2–θ3 map grid.
     pub map_grid: usize,
     /// H/‖J‖^m below which a map cell counts as singular ([`MapOptions::kinematic`]).
@@ -158,6 +160,7 @@ impl StudyOptions {
             reach,
             seed_grid: 96,
             samples: 512,
+            mesh_grid: 48,
             map_grid: 256,
             map_kinematic: MapOptions::default().kinematic,
             classification_rel_tol: 1e-9,
@@ -267,6 +270,8 @@ pub struct Study<const N: usize> {
     /// Components of the self-motion manifold of the target, traced (r = 1; empty for
     /// r > 1, whose manifolds are sampled).
     pub manifolds: Vec<Manifold<N>>,
+    /// The manifold meshed in (θ2, θ3, θ4) (r = 2, see [`manifold_mesh`](super::manifold_mesh)).
+    pub mesh: Option<ManifoldMesh<N>>,
     /// Critical points of H on the manifold, largest H first.
     pub points: Vec<CriticalPoint<N>>,
     /// The invertible workspace of each start, by index (position tasks with a revolute
@@ -353,7 +358,11 @@ impl<const N: usize> Study<N> {
                 reason: "the base: its self-motion manifold is a rotation about joint 1 with the other joints fixed, along which H is constant, so no critical point is isolated",
             });
         }
-        let (manifolds, points) = manifold_critical_points(arm, &x0, options)?;
+        let SelfMotion {
+            manifolds,
+            mesh,
+            points,
+        } = self_motion(arm, &x0, options)?;
         let all_revolute = kinds.iter().all(|&k| k == JointKind::Revolute);
         let path = PathTask {
             path: options.path,
@@ -432,6 +441,7 @@ impl<const N: usize> Study<N> {
             dims: (N, M, R),
             joint_kinds: kinds,
             manifolds,
+            mesh,
             points,
             workspaces,
             runs,
@@ -470,69 +480,6 @@ impl<const N: usize> Study<N> {
         self.runs
             .iter()
             .find(|r| r.start == start && r.method.kind() == method)
-    }
-}
-
-/// The self-motion manifold of `x0` and the critical points of H on it, for any arm:
-/// seeded on the θ2–θ3 contours for three revolute joints and a position task, by
-/// projected samples otherwise; for r = 1 its loops are traced and g's sign changes
-/// refined, for r > 1 Newton on [f − x ; g] = 0 runs from every sample. What
-/// [`Study::run`] and [`two_stage`](super::two_stage) start from.
-///
-/// # Errors
-/// [`AnalysisError::Unreachable`] when no seed reaches `x0`; [`AnalysisError::Eval`] if
-/// a manifold passes through a kinematic singularity.
-///
-/// # Example
-/// ```
-/// use nullspace_runtime::{DhArm, Joint, SVector, Task};
-/// use nullspace_runtime::analysis::{StudyOptions, manifold_critical_points};
-/// // a pose arm, r = 1: traced loops, each with as many maxima as minima
-/// let arm = DhArm::<4, 3, 1>::new(Task::Pose, [Joint::revolute(1.0); 4]).unwrap();
-/// let options = StudyOptions { samples: 64, ..StudyOptions::paper(4.0) };
-/// let (loops, points) = manifold_critical_points(&arm, &SVector::from([1.5, 0.5, 0.3]), &options).unwrap();
-/// assert!(!loops.is_empty() && !points.is_empty());
-/// ```
-pub fn manifold_critical_points<const N: usize, const M: usize, const R: usize, A>(
-    arm: &A,
-    x0: &SVector<f64, M>,
-    options: &StudyOptions,
-) -> Result<(Vec<Manifold<N>>, Vec<CriticalPoint<N>>), AnalysisError>
-where
-    A: PlanarArm<N, M, R>,
-{
-    let kinds = arm.joint_kinds();
-    let all_revolute = kinds.iter().all(|&k| k == JointKind::Revolute);
-    let seeds = if N == 3 && M == 2 && all_revolute {
-        torus_seeds(arm, x0, options.seed_grid)
-    } else {
-        manifold_samples(arm, x0, options.samples, options.reach.max(1.0))
-    };
-    if seeds.is_empty() {
-        return Err(AnalysisError::Unreachable {
-            target: x0.iter().copied().collect(),
-            residual: None,
-        });
-    }
-    if R == 1 {
-        let manifolds = components(arm, &seeds, x0, &TraceOptions::default())?;
-        let points = critical_points(
-            arm,
-            x0,
-            &manifolds,
-            options.classification_rel_tol,
-            &options.tolerances,
-        )?;
-        Ok((manifolds, points))
-    } else {
-        let points = critical_points_from(
-            arm,
-            x0,
-            &seeds,
-            options.classification_rel_tol,
-            &options.tolerances,
-        )?;
-        Ok((Vec::new(), points))
     }
 }
 

@@ -2,7 +2,7 @@
 //! results database keeps (`Serialize` with the `serde` feature).
 
 use super::study::{Study, wrapped};
-use super::{AlgorithmicPoint, MethodKind, Outcome, StudyOptions};
+use super::{AlgorithmicPoint, MeshComponent, MethodKind, Outcome, StudyOptions};
 use crate::{Extremum, Joint, Task};
 
 /// One critical point.
@@ -139,9 +139,9 @@ pub struct ArmDims {
 /// # Example
 /// ```
 /// use nullspace_runtime::analysis::ComponentSummary;
-/// let loop_ = ComponentSummary { dimension: 1, critical_points: vec![0, 3], morse_sum: 0, euler_characteristic: Some(0) };
+/// let loop_ = ComponentSummary { dimension: 1, critical_points: vec![0, 3], morse_sum: 0, euler_characteristic: Some(0), mesh: None };
 /// assert_eq!(loop_.complete(), Some(true));
-/// let sampled = ComponentSummary { dimension: 2, critical_points: vec![1], morse_sum: -1, euler_characteristic: None };
+/// let sampled = ComponentSummary { dimension: 2, critical_points: vec![1], morse_sum: -1, euler_characteristic: None, mesh: None };
 /// assert_eq!(sampled.complete(), None); // nothing to check against
 /// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -153,9 +153,13 @@ pub struct ComponentSummary {
     pub critical_points: Vec<usize>,
     /// Σ (−1)^index over them.
     pub morse_sum: i64,
-    /// χ, computed independently of the critical points (a closed loop: 0); `None`
-    /// where it is not known (an open trace, or a sampled manifold of r ≥ 2).
+    /// χ, computed independently of the critical points (a closed loop: 0; a surface:
+    /// V − E + F of its mesh); `None` where it is not known (an open trace, a mesh that
+    /// reaches the box's bounds or changes under refinement, a manifold of r ≥ 3).
     pub euler_characteristic: Option<i64>,
+    /// The counts of the component's mesh (r = 2).
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
+    pub mesh: Option<MeshComponent>,
 }
 
 impl ComponentSummary {
@@ -202,7 +206,9 @@ pub struct StudySummary {
 
 impl<const N: usize> Study<N> {
     /// The components of the manifold with their Morse checks: each traced loop (r = 1),
-    /// or for r > 1 the sampled manifold as one entry whose χ is not known.
+    /// each component of the mesh (r = 2; points off every meshed component follow as one
+    /// entry whose χ is unknown), or for r > 2 the sampled manifold as one entry whose χ
+    /// is not known.
     ///
     /// # Example
     /// ```
@@ -216,23 +222,50 @@ impl<const N: usize> Study<N> {
     /// ```
     pub fn components(&self) -> Vec<ComponentSummary> {
         let sign = |k: usize| if k.is_multiple_of(2) { 1 } else { -1 };
-        let entry = |points: Vec<usize>, dimension, chi| ComponentSummary {
+        let entry = |points: Vec<usize>, dimension, chi, mesh| ComponentSummary {
             dimension,
             morse_sum: points.iter().map(|&i| sign(self.points[i].index)).sum(),
             critical_points: points,
             euler_characteristic: chi,
+            mesh,
         };
+        let on = |k: usize| -> Vec<usize> {
+            (0..self.points.len())
+                .filter(|&i| self.points[i].component == Some(k))
+                .collect()
+        };
+        if let Some(m) = &self.mesh {
+            let mut out: Vec<ComponentSummary> = m
+                .components
+                .iter()
+                .enumerate()
+                .map(|(k, c)| {
+                    let chi = (c.closed && m.resolved).then(|| c.euler_characteristic());
+                    entry(on(k), 2, chi, Some(*c))
+                })
+                .collect();
+            let off: Vec<usize> = (0..self.points.len())
+                .filter(|&i| self.points[i].component.is_none())
+                .collect();
+            if !off.is_empty() {
+                out.push(entry(off, 2, None, None));
+            }
+            return out;
+        }
         if self.manifolds.is_empty() {
-            return vec![entry((0..self.points.len()).collect(), self.dims.2, None)];
+            return vec![entry(
+                (0..self.points.len()).collect(),
+                self.dims.2,
+                None,
+                None,
+            )];
         }
         self.manifolds
             .iter()
             .enumerate()
             .map(|(k, m)| {
-                let on: Vec<usize> = (0..self.points.len())
-                    .filter(|&i| self.points[i].component == Some(k))
-                    .collect();
-                entry(on, 1, (m.stop == super::TraceStop::Closed).then_some(0))
+                let closed = m.stop == super::TraceStop::Closed;
+                entry(on(k), 1, closed.then_some(0), None)
             })
             .collect()
     }

@@ -144,7 +144,7 @@ where
 }
 
 /// The two-stage method for any arm: the critical points of H on the self-motion
-/// manifold of x_d(0) ([`manifold_critical_points`](super::manifold_critical_points)
+/// manifold of x_d(0) ([`self_motion`](super::self_motion)
 /// with the paper's settings), then a run of the extended Jacobian method from the
 /// global maximum.
 ///
@@ -161,7 +161,7 @@ where
 /// assert!((start.h - 8.6625).abs() < 1e-4);
 /// assert_eq!(run.outcome, Outcome::Completed);
 /// ```
-pub fn two_stage<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+pub fn two_stage<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R> + Sync>(
     arm: &A,
     task: &dyn Trajectory<M>,
     gain: f64,
@@ -170,8 +170,7 @@ pub fn two_stage<const N: usize, const M: usize, const R: usize, A: PlanarArm<N,
     let x0 = task.position(0.0);
     // the reach bounds the samples' prismatic extensions
     let reach: f64 = 1.0 + x0.norm();
-    let (_, points) =
-        super::manifold_critical_points(arm, &x0, &super::StudyOptions::paper(reach))?;
+    let points = super::self_motion(arm, &x0, &super::StudyOptions::paper(reach))?.points;
     let best = points.into_iter().find(|c| c.global_max).ok_or_else(|| {
         AnalysisError::InvalidOption("the initial self-motion manifold has no maximum of H".into())
     })?;
