@@ -85,10 +85,33 @@ pub struct Analysis {
     pub critical_points: usize,
 }
 
-/// Runs the study and writes `study.json` and the figures to `out`.
+/// What to analyse: the target, the path, the map's grid and, for n > 3, its slice.
 ///
-/// `target` is (x, y) or, for a pose task, (x, y, φ); φ defaults to 0 and is held along
-/// the path.
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::{Circle, StudyPath};
+/// let r = nullspace_cli::analyze::Request {
+///     target: vec![2.0, 0.0],
+///     path: StudyPath::Circle(Circle { r: 1.0, c: 3.0 }),
+///     grid: 64,
+///     slice: None,
+/// };
+/// assert_eq!(r.path.point(0.0), [2.0, 0.0]);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Request {
+    /// (x, y) or, for a pose task, (x, y, φ); φ defaults to 0 and is held along the path.
+    pub target: Vec<f64>,
+    /// The path tracked from each start.
+    pub path: StudyPath,
+    /// Side of the map grid.
+    pub grid: usize,
+    /// The two joints of the map's slice for n > 3, 0-based (`None`: the first two
+    /// revolute joints after the base).
+    pub slice: Option<[usize; 2]>,
+}
+
+/// Runs the study and writes `study.json` and the figures to `out`.
 ///
 /// # Errors
 /// [`CliError`] for an arm or target the analysis cannot take, a failed analysis or an
@@ -97,10 +120,12 @@ pub struct Analysis {
 /// # Example
 /// ```
 /// use nullspace_runtime::analysis::{Circle, StudyPath};
+/// use nullspace_cli::analyze::{Request, analyze};
 /// let d = nullspace_cli::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
 /// let out = std::env::temp_dir().join(format!("nullspace-doc-analyze-{}", std::process::id()));
-/// let circle = StudyPath::Circle(Circle { r: 1.0, c: 3.0 });
-/// let done = nullspace_cli::analyze::analyze(&d, "paper.toml", &[2.0, 0.0], circle, 16, &out, true).unwrap();
+/// let path = StudyPath::Circle(Circle { r: 1.0, c: 3.0 });
+/// let request = Request { target: vec![2.0, 0.0], path, grid: 16, slice: None };
+/// let done = analyze(&d, "paper.toml", &request, &out, true).unwrap();
 /// assert_eq!(done.critical_points, 12);
 /// assert!(out.join("study.json").exists() && out.join("fig3_sfs.png").exists());
 /// # std::fs::remove_dir_all(&out).unwrap();
@@ -108,14 +133,13 @@ pub struct Analysis {
 pub fn analyze(
     d: &Description,
     file: &str,
-    target: &[f64],
-    path: StudyPath,
-    grid: usize,
+    request: &Request,
     out: &Path,
     quiet: bool,
 ) -> Result<Analysis, CliError> {
     let (n, m) = (d.spec.n(), d.spec.m());
     let usage = |message: String| CliError::Usage(message);
+    let target = &request.target;
     if target.len() > m {
         return Err(usage(format!(
             "--target has {} coordinates but a {} task has {m}: give X,Y{}",
@@ -124,21 +148,97 @@ pub fn analyze(
             if m == 3 { ",PHI" } else { "" }
         )));
     }
+    if let Some(s) = request.slice
+        && n == 3
+    {
+        return Err(usage(format!(
+            "--slice {},{}: a 3-joint arm's map is the whole θ2–θ3 torus already",
+            s[0] + 1,
+            s[1] + 1
+        )));
+    }
+    if let Some(s) = request.slice {
+        let revolute = |k: usize| {
+            d.spec
+                .joints
+                .get(k)
+                .is_some_and(|j| j.kind == nullspace_codegen::spec::JointKind::Revolute)
+        };
+        if !(revolute(s[0]) && revolute(s[1])) {
+            return Err(usage(format!(
+                "--slice {},{}: the map's slice needs two distinct revolute joints among 2..={n}",
+                s[0] + 1,
+                s[1] + 1
+            )));
+        }
+    }
     let options = StudyOptions {
         target: [target[0], target[1]],
         phi: target.get(2).copied().unwrap_or(0.0),
-        path,
-        map_grid: grid,
+        path: request.path,
+        map_grid: request.grid,
+        slice: request.slice,
         ..StudyOptions::paper(reach(d))
     };
+    with_arm(
+        d,
+        file,
+        Run {
+            d,
+            options: &options,
+            out,
+            quiet,
+        },
+    )
+}
+
+/// Work on an arm whose dimensions are type parameters: what [`with_arm`] runs once the
+/// description's (n, m) picks the instantiation.
+pub trait ArmWork {
+    /// What the work returns.
+    type Output;
+    /// Does the work on the arm.
+    ///
+    /// # Errors
+    /// [`CliError`] as the work decides.
+    fn on<const N: usize, const M: usize, const R: usize>(
+        self,
+        arm: &Interpreted<N, M, R>,
+    ) -> Result<Self::Output, CliError>;
+}
+
+/// Builds the arm of a description with its dimensions as type parameters (one
+/// instantiation per supported (n, m)) and runs `work` on it.
+///
+/// # Errors
+/// [`CliError::Unsupported`] for more than [`MAX_ANALYZED_JOINTS`] joints or a parameter
+/// without a value; whatever `work` returns.
+///
+/// # Example
+/// ```
+/// use nullspace_cli::analyze::{ArmWork, with_arm};
+/// use nullspace_cli::{error::CliError, interpreted::Interpreted};
+/// struct Joints;
+/// impl ArmWork for Joints {
+///     type Output = usize;
+///     fn on<const N: usize, const M: usize, const R: usize>(self, _: &Interpreted<N, M, R>) -> Result<usize, CliError> {
+///         Ok(N)
+///     }
+/// }
+/// let d = nullspace_cli::description::parse("arm.toml",
+///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(5)).unwrap();
+/// assert_eq!(with_arm(&d, "arm.toml", Joints).unwrap(), 5);
+/// ```
+pub fn with_arm<W: ArmWork>(d: &Description, file: &str, work: W) -> Result<W::Output, CliError> {
+    let (n, m) = (d.spec.n(), d.spec.m());
     macro_rules! dispatch {
         ($(($n:literal, $m:literal, $r:literal)),*) => {
             match (n, m) {
-                $(($n, $m) => run(&study_arm::<$n, $m, $r>(d, file)?, d, &options, out, quiet),)*
+                $(($n, $m) => work.on(&study_arm::<$n, $m, $r>(d, file)?),)*
                 _ => Err(CliError::Unsupported {
                     file: file.to_string(),
                     message: format!(
-                        "`analyze` takes arms of up to {MAX_ANALYZED_JOINTS} joints; this one has {n}. `nullspace codegen` takes up to {} joints.",
+                        "`analyze` and `sweep` take arms of up to {MAX_ANALYZED_JOINTS} joints; this one has {n}. `nullspace codegen` takes up to {} joints.",
                         nullspace_runtime::MAX_JOINTS
                     ),
                 }),
@@ -156,6 +256,24 @@ pub fn analyze(
         (6, 3, 3),
         (7, 3, 4)
     )
+}
+
+/// `analyze`'s work: the study, its JSON and its figures.
+struct Run<'a> {
+    d: &'a Description,
+    options: &'a StudyOptions,
+    out: &'a Path,
+    quiet: bool,
+}
+
+impl ArmWork for Run<'_> {
+    type Output = Analysis;
+    fn on<const N: usize, const M: usize, const R: usize>(
+        self,
+        arm: &Interpreted<N, M, R>,
+    ) -> Result<Analysis, CliError> {
+        run(arm, self.d, self.options, self.out, self.quiet)
+    }
 }
 
 /// The study of one arm type, its JSON and its figures.

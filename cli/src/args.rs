@@ -75,6 +75,10 @@ pub enum Command {
         /// Side of the θ2–θ3 map grid.
         #[arg(long, default_value_t = 256, value_parser = clap::value_parser!(u32).range(8..=4096))]
         grid: u32,
+        /// For n > 3, the two revolute joints J,K (numbered from 1, base excluded) of the
+        /// map's slice through the global maximum (default: the first two after the base).
+        #[arg(long, value_name = "J,K", value_parser = slice)]
+        slice: Option<[usize; 2]>,
         /// Output directory.
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
@@ -87,7 +91,7 @@ pub enum Command {
         after_help = "Example:\n  nullspace sweep examples/paper.toml --link 1=2.5:3.5:5 --link 3=1.5:2.5:5 --out sweep.csv\n\nLinks not swept keep their value from the description; designs run in parallel."
     )]
     Sweep {
-        /// The arm description (TOML): 3 revolute joints, position task.
+        /// The arm description (TOML): any arm `analyze` takes.
         arm: PathBuf,
         /// A range for link K (1-based): COUNT evenly spaced lengths from LO to HI. Repeatable.
         #[arg(long = "link", value_name = "K=LO:HI:COUNT", value_parser = link_range, required = true)]
@@ -95,7 +99,11 @@ pub enum Command {
         /// The target x0 = x_d(0) of the two-stage method is the circle's start; the circle as in `analyze`.
         #[arg(long, value_name = "R,C", default_value = "1,3", value_parser = circle)]
         circle: (f64, f64),
-        /// Side of the θ2–θ3 grid for the SFS fraction.
+        /// For a pose task, the orientation held along the circle [rad].
+        #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+        phi: f64,
+        /// Side of the θ2–θ3 grid for the SFS fraction (three revolute joints, position
+        /// task); otherwise GRID² quasi-Monte Carlo samples of the θ1-quotient.
         #[arg(long, default_value_t = 64, value_parser = clap::value_parser!(u32).range(8..=1024))]
         grid: u32,
         /// Output CSV file (written atomically).
@@ -200,6 +208,23 @@ fn line(s: &str) -> Result<[f64; 4], String> {
         return Err("the line's ends coincide".into());
     }
     Ok([x0, y0, x1, y1])
+}
+
+fn slice(s: &str) -> Result<[usize; 2], String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    let [Ok(j), Ok(k)] = parts[..]
+        .iter()
+        .map(|p| p.trim().parse::<usize>())
+        .collect::<Vec<_>>()[..]
+    else {
+        return Err(format!("expected two joint numbers J,K, got `{s}`"));
+    };
+    if j < 2 || k < 2 || j == k {
+        return Err(format!(
+            "the slice needs two different joints after the base (numbered from 1), got {j},{k}"
+        ));
+    }
+    Ok([j, k])
 }
 
 fn circle(s: &str) -> Result<(f64, f64), String> {

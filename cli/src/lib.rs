@@ -97,6 +97,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             circle,
             line,
             grid,
+            slice,
             out,
             quiet,
         } => {
@@ -118,7 +119,13 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 || path.point(0.0).iter().map(|v| v + 0.0).collect(),
                 |t| t.0,
             );
-            let done = analyze::analyze(&d, &file, &target, path, grid as usize, &out, quiet)?;
+            let request = analyze::Request {
+                target,
+                path,
+                grid: grid as usize,
+                slice: slice.map(|[a, b]| [a - 1, b - 1]),
+            };
+            let done = analyze::analyze(&d, &file, &request, &out, quiet)?;
             report(&format!(
                 "{}\nWrote {}/study.json and the figures ({}; PNG and SVG).\n",
                 done.report,
@@ -130,13 +137,17 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             arm,
             links,
             circle,
+            phi,
             grid,
             out,
             quiet,
         } => {
             let d = load(&arm)?;
             let file = arm.display().to_string();
-            let rows = sweep::sweep(&d, &file, &links, circle, grid as usize, quiet)?;
+            if !phi.is_finite() {
+                return Err(CliError::Usage(format!("--phi {phi} is not finite")));
+            }
+            let rows = sweep::sweep(&d, &file, &links, circle, phi, grid as usize, quiet)?;
             output::write_atomic(&out, sweep::csv(&rows).as_bytes())?;
             let completed = rows
                 .iter()

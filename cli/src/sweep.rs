@@ -1,20 +1,22 @@
-//! `nullspace sweep`: a grid of designs over link lengths; for each, the SFS
-//! fraction of the θ2–θ3 torus and the two-stage method on the circle, as CSV.
+//! `nullspace sweep`: a grid of designs over link lengths, for any arm `analyze` takes;
+//! for each, the SFS fraction (of the θ2–θ3 torus for three revolute joints and a
+//! position task, of the whole θ1-quotient by quasi-Monte Carlo otherwise) and the
+//! two-stage method on the circle, as CSV.
 
 use std::fmt::Write as _;
 
 use indicatif::{ProgressBar, ProgressStyle};
-use nullspace_codegen::spec::{JointKind, Task, Value};
+use nullspace_codegen::spec::Value;
 use nullspace_runtime::analysis::{
-    Circle, MapOptions, Outcome, Slice, TorusMap, TrackOptions, two_stage,
+    Circle, HeldPath, MapOptions, Outcome, Slice, StudyPath, TorusMap, TrackOptions, sfs_fraction,
+    two_stage,
 };
 use rayon::prelude::*;
 
-use crate::analyze::study_arm;
+use crate::analyze::{ArmWork, reach, with_arm};
 use crate::args::LinkRange;
 use crate::description::Description;
 use crate::error::CliError;
-use crate::interpreted::Interpreted;
 
 /// The most designs one sweep runs.
 ///
@@ -35,9 +37,9 @@ pub const MAX_DESIGNS: usize = 100_000;
 /// ```
 /// use nullspace_cli::sweep::{Row, csv};
 /// // A design without a result keeps its columns, the error last and quoted if need be.
-/// let failed = Row { lengths: vec![2.5, 2.5, 2.0], sfs_fraction: Some(0.55), start_h: None,
-///     outcome: None, t_end: None, closed: None, error: Some("unreachable, x = 9".into()) };
-/// assert_eq!(csv(&[failed]).lines().nth(1), Some("0,2.5,2.5,2,0.55,,,,,\"unreachable, x = 9\""));
+/// let failed = Row { lengths: vec![2.5, 2.5, 2.0], sfs_fraction: Some(0.55), sfs_half_width: None,
+///     start_h: None, outcome: None, t_end: None, closed: None, error: Some("unreachable, x = 9".into()) };
+/// assert_eq!(csv(&[failed]).lines().nth(1), Some("0,2.5,2.5,2,0.55,,,,,,\"unreachable, x = 9\""));
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Row {
@@ -45,6 +47,8 @@ pub struct Row {
     pub lengths: Vec<f64>,
     /// Share of the torus where ZᵀBZ < 0.
     pub sfs_fraction: Option<f64>,
+    /// Half the 95 % interval of a quasi-Monte Carlo `sfs_fraction` (`None` for a map's).
+    pub sfs_half_width: Option<f64>,
     /// H at the two-stage start (the global maximum on the first manifold).
     pub start_h: Option<f64>,
     /// How the extended Jacobian run from there ended.
@@ -108,51 +112,77 @@ pub fn designs(d: &Description, links: &[LinkRange]) -> Result<Vec<Description>,
     Ok(out)
 }
 
-/// The arm of a design the sweep can take: 3 revolute joints, a position task (the
-/// SFS fraction is that of its θ2–θ3 torus), every parameter given.
-fn sweep_arm(d: &Description, file: &str) -> Result<Interpreted<3, 2, 1>, CliError> {
-    let revolute = d.spec.joints.iter().all(|j| j.kind == JointKind::Revolute);
-    if d.spec.n() != 3 || d.spec.task != Task::Position || !revolute {
-        return Err(CliError::Unsupported {
-            file: file.to_string(),
-            message: format!(
-                "`sweep` needs 3 revolute joints and a position task (the SFS fraction of the θ2–θ3 torus); this arm has {} joint(s), a {} task. `nullspace analyze` takes any arm.",
-                d.spec.n(),
-                d.spec.task
-            ),
-        });
-    }
-    study_arm(d, file)
+/// One design's SFS fraction and two-stage run, on its arm type.
+struct Design<'a> {
+    circle: &'a Circle,
+    phi: f64,
+    grid: usize,
+    span: f64,
+    row: &'a mut Row,
 }
 
-fn evaluate(d: &Description, file: &str, circle: &Circle, grid: usize) -> Row {
+impl ArmWork for Design<'_> {
+    type Output = ();
+    fn on<const N: usize, const M: usize, const R: usize>(
+        self,
+        arm: &crate::interpreted::Interpreted<N, M, R>,
+    ) -> Result<(), CliError> {
+        let kinds = nullspace_runtime::PlanarArm::joint_kinds(arm);
+        let revolute = kinds
+            .iter()
+            .all(|&k| k == nullspace_runtime::JointKind::Revolute);
+        if N == 3 && M == 2 && revolute {
+            let opts = MapOptions {
+                grid: self.grid,
+                ..MapOptions::default()
+            };
+            let map = TorusMap::compute(arm, Slice::theta23()?, &opts)?;
+            self.row.sfs_fraction = Some(map.sfs_fraction());
+        } else if kinds[0] == nullspace_runtime::JointKind::Revolute {
+            // as many samples as the map has cells
+            let e = sfs_fraction(
+                arm,
+                self.grid * self.grid,
+                MapOptions::default().kinematic,
+                self.span,
+            )?;
+            self.row.sfs_fraction = Some(e.fraction);
+            self.row.sfs_half_width = Some(e.half_width);
+        }
+        let path = HeldPath {
+            path: StudyPath::Circle(*self.circle),
+            phi: self.phi,
+        };
+        let (start, run) = two_stage(arm, &path, 10.0, &TrackOptions::default())?;
+        self.row.start_h = Some(start.h);
+        self.row.outcome = Some(run.outcome);
+        self.row.t_end = Some(run.t_end);
+        self.row.closed = run.closed;
+        Ok(())
+    }
+}
+
+fn evaluate(d: &Description, file: &str, circle: &Circle, phi: f64, grid: usize) -> Row {
     let values = d.parameter_values().unwrap_or_default();
     let lengths = d.joints_with(&values).iter().map(|j| j.a).collect();
     let mut row = Row {
         lengths,
         sfs_fraction: None,
+        sfs_half_width: None,
         start_h: None,
         outcome: None,
         t_end: None,
         closed: None,
         error: None,
     };
-    let result = (|| -> Result<(), CliError> {
-        let arm = sweep_arm(d, file)?;
-        let opts = MapOptions {
-            grid,
-            ..MapOptions::default()
-        };
-        let map = TorusMap::compute(&arm, Slice::theta23()?, &opts)?;
-        row.sfs_fraction = Some(map.sfs_fraction());
-        let (start, run) = two_stage(&arm, circle, 10.0, &TrackOptions::default())?;
-        row.start_h = Some(start.h);
-        row.outcome = Some(run.outcome);
-        row.t_end = Some(run.t_end);
-        row.closed = run.closed;
-        Ok(())
-    })();
-    if let Err(e) = result {
+    let work = Design {
+        circle,
+        phi,
+        grid,
+        span: reach(d).max(1.0),
+        row: &mut row,
+    };
+    if let Err(e) = with_arm(d, file, work) {
         row.error = Some(e.to_string());
     }
     row
@@ -178,7 +208,7 @@ fn evaluate(d: &Description, file: &str, circle: &Circle, grid: usize) -> Row {
 /// a = 2.0
 /// ").unwrap();
 /// let links = [LinkRange { link: 3, lo: 1.8, hi: 2.0, count: 2 }];
-/// let rows = nullspace_cli::sweep::sweep(&d, "arm.toml", &links, (1.0, 3.0), 16, true).unwrap();
+/// let rows = nullspace_cli::sweep::sweep(&d, "arm.toml", &links, (1.0, 3.0), 0.0, 16, true).unwrap();
 /// assert_eq!(rows.len(), 2);
 /// assert_eq!(rows[1].outcome, Some(nullspace_runtime::analysis::Outcome::Completed)); // the paper's design
 /// ```
@@ -187,11 +217,22 @@ pub fn sweep(
     file: &str,
     links: &[LinkRange],
     circle: (f64, f64),
+    phi: f64,
     grid: usize,
     quiet: bool,
 ) -> Result<Vec<Row>, CliError> {
     // Fail early on an arm no design of which the sweep can take.
-    sweep_arm(d, file)?;
+    struct Check;
+    impl ArmWork for Check {
+        type Output = ();
+        fn on<const N: usize, const M: usize, const R: usize>(
+            self,
+            _: &crate::interpreted::Interpreted<N, M, R>,
+        ) -> Result<(), CliError> {
+            Ok(())
+        }
+    }
+    with_arm(d, file, Check)?;
     let all = designs(d, links)?;
     let circle = Circle {
         r: circle.0,
@@ -210,7 +251,7 @@ pub fn sweep(
     let rows = all
         .par_iter()
         .map(|x| {
-            let row = evaluate(x, file, &circle, grid);
+            let row = evaluate(x, file, &circle, phi, grid);
             bar.inc(1);
             row
         })
@@ -225,10 +266,10 @@ pub fn sweep(
 /// ```
 /// use nullspace_cli::sweep::{Row, csv};
 /// use nullspace_runtime::analysis::Outcome;
-/// let row = Row { lengths: vec![3.0, 2.5, 2.0], sfs_fraction: Some(0.5), start_h: Some(8.6),
-///     outcome: Some(Outcome::Completed), t_end: Some(1.0), closed: Some(true), error: None };
+/// let row = Row { lengths: vec![3.0, 2.5, 2.0], sfs_fraction: Some(0.5), sfs_half_width: None,
+///     start_h: Some(8.6), outcome: Some(Outcome::Completed), t_end: Some(1.0), closed: Some(true), error: None };
 /// let text = csv(&[row]);
-/// assert_eq!(text.lines().nth(1), Some("0,3,2.5,2,0.5,8.6,completed,1,true,"));
+/// assert_eq!(text.lines().nth(1), Some("0,3,2.5,2,0.5,,8.6,completed,1,true,"));
 /// ```
 pub fn csv(rows: &[Row]) -> String {
     let n = rows.first().map_or(0, |r| r.lengths.len());
@@ -236,7 +277,7 @@ pub fn csv(rows: &[Row]) -> String {
     for k in 1..=n {
         let _ = write!(s, ",a{k}");
     }
-    s.push_str(",sfs_fraction,two_stage_start_h,two_stage_outcome,two_stage_t_end,closed,error\n");
+    s.push_str(",sfs_fraction,sfs_half_width,two_stage_start_h,two_stage_outcome,two_stage_t_end,closed,error\n");
     let opt = |v: Option<f64>| v.map_or(String::new(), |x| x.to_string());
     for (i, r) in rows.iter().enumerate() {
         let _ = write!(s, "{i}");
@@ -251,8 +292,9 @@ pub fn csv(rows: &[Row]) -> String {
         };
         let _ = writeln!(
             s,
-            ",{},{},{},{},{},{error}",
+            ",{},{},{},{},{},{},{error}",
             opt(r.sfs_fraction),
+            opt(r.sfs_half_width),
             opt(r.start_h),
             r.outcome.map_or(String::new(), |o| o.to_string()),
             opt(r.t_end),

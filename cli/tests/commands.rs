@@ -268,11 +268,11 @@ fn analyze_takes_any_arm() {
     ] {
         assert!(outcomes.contains(&o), "{o} missing: {outcomes:?}");
     }
-    assert!(
-        !dir.join("four_r/fig3_sfs.png").exists(),
-        "no θ2–θ3 map for n = 4"
-    );
-    assert!(dir.join("four_r/fig4_trajectories.png").exists());
+    // a θ2–θ3 slice through the global maximum, and the surface coloured by H
+    for f in ["fig3_sfs", "manifold", "fig4_trajectories"] {
+        assert!(dir.join(format!("four_r/{f}.png")).exists(), "{f}");
+    }
+    assert!(out.contains("θ2–θ3 slice through start #0"), "{out}");
 
     // r = 1 with a prismatic joint: traced loops, each passing the Morse check
     let rpr = dir.join("rpr.toml");
@@ -346,14 +346,96 @@ fn analyze_and_sweep_refuse_what_they_cannot_take() {
     assert_eq!(rc, 2, "{err}");
     let (rc, _, err) = run(bin()
         .arg("sweep")
-        .arg(&pose)
+        .arg(&eight)
         .args(["--link", "1=0.5:1:2", "--out"])
         .arg(dir.join("s.csv")));
     assert_eq!(rc, 65, "{err}");
+    assert!(err.contains("up to 7 joints"), "{err}");
+    assert!(!dir.join("s.csv").exists());
+    let four = dir.join("four.toml");
+    std::fs::write(&four, THREE.repeat(4)).unwrap();
+    let (rc, _, err) = run(bin()
+        .arg("analyze")
+        .arg(&four)
+        .args(["--slice", "2,5", "--out"])
+        .arg(dir.join("out")));
+    assert_eq!(rc, 64, "{err}");
     assert!(
-        err.contains("3 revolute joints and a position task"),
+        err.contains("slice needs two distinct revolute joints"),
         "{err}"
     );
+    let (rc, _, err) = run(bin()
+        .arg("analyze")
+        .arg(&four)
+        .args(["--slice", "1,2", "--out"])
+        .arg(dir.join("out")));
+    assert_eq!(rc, 2, "{err}");
+    assert!(err.contains("after the base"), "{err}");
+}
+
+/// `sweep` takes arms that are not the paper's: a 4R position arm (r = 2) and a 4R pose
+/// arm, whose SFS fractions are quasi-Monte Carlo estimates with their intervals.
+#[test]
+fn sweep_takes_any_arm() {
+    let dir = scratch("sweep-any");
+    let r = ("revolute", 0.0);
+    for (name, task, joints, circle, extra) in [
+        (
+            "four_r",
+            "position",
+            [
+                (r.0, 1.2, 0.0),
+                (r.0, 1.0, 0.0),
+                (r.0, 0.8, 0.0),
+                (r.0, 0.6, 0.0),
+            ],
+            "0.3,2.0",
+            vec![],
+        ),
+        (
+            "pose",
+            "pose",
+            [
+                (r.0, 1.0, 0.0),
+                (r.0, 1.0, 0.0),
+                (r.0, 0.7, 0.0),
+                (r.0, 0.4, 0.0),
+            ],
+            "0.3,1.8",
+            vec!["--phi", "0.3"],
+        ),
+    ] {
+        let arm = dir.join(format!("{name}.toml"));
+        std::fs::write(&arm, arm_toml(task, &joints)).unwrap();
+        let csv = dir.join(format!("{name}.csv"));
+        let (rc, out, err) = run(bin()
+            .args([
+                "sweep",
+                "-q",
+                "--link",
+                "2=0.8:1.0:2",
+                "--grid",
+                "32",
+                "--circle",
+                circle,
+            ])
+            .args(&extra)
+            .arg(&arm)
+            .arg("--out")
+            .arg(&csv));
+        assert_eq!(rc, 0, "{err}");
+        assert!(out.starts_with("2 designs"), "{out}");
+        let text = std::fs::read_to_string(&csv).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines.len(), 3, "{text}");
+        assert!(lines[0].starts_with("design,a1,a2,a3,a4,sfs_fraction,sfs_half_width,"));
+        for l in &lines[1..] {
+            let cols: Vec<&str> = l.split(',').collect();
+            let (p, hw): (f64, f64) = (cols[5].parse().unwrap(), cols[6].parse().unwrap());
+            assert!(p > 0.0 && p < 1.0 && hw > 0.0 && hw < 0.05, "{l}");
+            assert_eq!(cols[8], "completed", "{l}");
+        }
+    }
 }
 
 #[test]
@@ -474,7 +556,7 @@ fn sweep_writes_one_row_per_design() {
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(
         lines[0],
-        "design,a1,a2,a3,sfs_fraction,two_stage_start_h,two_stage_outcome,two_stage_t_end,closed,error"
+        "design,a1,a2,a3,sfs_fraction,sfs_half_width,two_stage_start_h,two_stage_outcome,two_stage_t_end,closed,error"
     );
     assert_eq!(lines.len(), 5);
     // The grid, in order: link 1 outer, link 3 inner; link 2 as described.

@@ -382,3 +382,51 @@ fn morse_counts_match_the_mesh_on_r_2_manifolds() {
     chis.dedup();
     assert!(chis.len() >= 3, "topologies seen: {chis:?}");
 }
+
+/// The algorithmic set of a pose task is a family of curves: each sample has g = 0 and a
+/// singular J_e = [J ; y] (the y Z = ZᵀBZ argument, checked through J_e's singular values
+/// rather than the determinant Newton solved for) with J regular, samples are spread along
+/// the curves (at least the spacing apart) and carry their heading φ − arg x.
+#[test]
+fn algorithmic_curves_of_a_pose_arm_are_sampled() {
+    use nullspace_runtime::analysis::algorithmic_points;
+    let arm = DhArm::<4, 3, 1>::new(
+        Task::Pose,
+        [
+            Joint::revolute(1.0),
+            Joint::revolute(1.0),
+            Joint::revolute(0.7),
+            Joint::revolute(0.4),
+        ],
+    )
+    .unwrap();
+    let points = algorithmic_points(&arm, 400, 1.0).unwrap();
+    assert!(points.len() > 20, "{}", points.len());
+    let q_of = |p: &nullspace_runtime::analysis::AlgorithmicPoint| {
+        SVector::<f64, 4>::from_fn(|i, _| if i == 0 { 0.0 } else { p.theta[i - 1] })
+    };
+    for p in &points {
+        let q = q_of(p);
+        let e = arm.evaluate(&q);
+        let o = Optimality::new(&e, NullBasis::Unit);
+        assert!(o.g.norm() < 1e-7 * (1.0 + e.manipulability_gradient.norm()));
+        let sv = nullspace_runtime::linalg::singular_values(&o.extended_jacobian(&e.jacobian));
+        assert!(sv[3] < 1e-6 * sv[0], "σ(J_e) = {sv}");
+        let sj = nullspace_runtime::linalg::singular_values(&e.jacobian);
+        assert!(sj[2] > 1e-4 * sj[0], "J is regular there: {sj}");
+        let x = arm.position(&q);
+        assert!((p.radius - x[0].hypot(x[1])).abs() < 1e-12);
+        assert!(p.heading.is_some());
+    }
+    for (i, a) in points.iter().enumerate() {
+        for b in &points[i + 1..] {
+            let d: f64 = a
+                .theta
+                .iter()
+                .zip(&b.theta)
+                .map(|(u, v)| nullspace_runtime::analysis::wrap(u - v).powi(2))
+                .sum();
+            assert!(d.sqrt() >= 0.05 - 1e-12);
+        }
+    }
+}

@@ -147,8 +147,12 @@ pub struct TorusMap<const N: usize> {
     pub g: Vec<f64>,
     /// The largest eigenvalue of ZᵀBZ (unit Z): negative inside the SFS (NaN at singularities).
     pub max_eigenvalue: Vec<f64>,
-    /// |f(θ)|: its level sets are the self-motion manifolds of position tasks (n = 3).
+    /// |f(θ)| (of the position rows): its level sets are the self-motion manifolds of
+    /// position tasks for n = 3, their traces on the slice for n > 3.
     pub radius: Vec<f64>,
+    /// The arm's redundancy r: g = 0 is a curve on a slice only for r = 1 (r rows vanish
+    /// on a set of dimension 2 − r), so [`TorusMap::mcl`] is empty for r > 1.
+    pub redundancy: usize,
 }
 
 impl<const N: usize> TorusMap<N> {
@@ -218,6 +222,7 @@ impl<const N: usize> TorusMap<N> {
             g: col(1),
             max_eigenvalue: col(2),
             radius: col(3),
+            redundancy: R,
             axis,
         })
     }
@@ -246,6 +251,9 @@ impl<const N: usize> TorusMap<N> {
     /// assert!(!map.mcl().is_empty());
     /// ```
     pub fn mcl(&self) -> Vec<Curve> {
+        if self.redundancy > 1 {
+            return Vec::new();
+        }
         self.contour(&self.g, 0.0)
     }
 

@@ -119,8 +119,13 @@ where
 pub struct AlgorithmicPoint {
     /// θ2, …, θn (θ1 = 0), revolute coordinates wrapped.
     pub theta: Vec<f64>,
-    /// |f(θ)|: the radius of the targets whose MCL branch turns back there.
+    /// |x| of f(θ) (its position rows): the radius of the targets whose MCL branch turns
+    /// back there.
     pub radius: f64,
+    /// For a pose task, φ − arg x at θ: with the radius, the pose target up to a base
+    /// rotation. `None` for position tasks.
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
+    pub heading: Option<f64>,
 }
 
 /// [g ; det(Z_adjᵀ B Z_adj)] at θ = (0, θ').
@@ -135,18 +140,20 @@ fn residual<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R
     DVector::from_iterator(R + 1, g.iter().copied().chain([det]))
 }
 
-/// Every algorithmic singular point of a position task on the quotient torus: Newton on
-/// the square system [g ; det(Z_adjᵀBZ_adj)] = 0 in θ2, …, θn from `seeds` Halton
-/// points, converged ones deduplicated (modulo 2π), sorted by radius. ∂g/∂θ is the
+/// The algorithmic singular set (g = 0, det ZᵀBZ = 0) on the quotient torus, θ1 = 0.
+/// For a position task it is a finite set of points: Newton on the square system
+/// [g ; det(Z_adjᵀBZ_adj)] = 0 in θ2, …, θn from `seeds` Halton points, converged ones
+/// deduplicated (modulo 2π). For a pose task the set is a family of curves (r + 1
+/// equations in r + 2 unknowns): minimum-norm Newton steps carry each seed onto it, and the
+/// points kept, at least 0.05 rad apart, sample it. Sorted by radius. ∂g/∂θ is the
 /// generated y; the determinant's row comes from central differences.
 ///
 /// # Errors
-/// [`AnalysisError::NeedsPositionTask`] for a pose task (its set is a family of curves),
 /// [`AnalysisError::InvalidOption`] without a revolute base.
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::{DhArm, Joint, Task};
 /// use nullspace_runtime::analysis::{MapOptions, Slice, TorusMap, algorithmic_points, algorithmic_singular_points};
 /// // On the paper's arm, the same points as the θ2–θ3 map's contour crossings.
 /// let arm = DhArm::paper();
@@ -157,6 +164,10 @@ fn residual<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R
 /// for (a, b) in from_map {
 ///     assert!(points.iter().any(|p| (p.theta[0] - a).abs() < 1e-6 && (p.theta[1] - b).abs() < 1e-6));
 /// }
+/// // A 4R pose arm: samples of curves, each with its heading φ − arg x.
+/// let pose = DhArm::<4, 3, 1>::new(Task::Pose, [Joint::revolute(1.0); 4]).unwrap();
+/// let curve = algorithmic_points(&pose, 500, 1.0).unwrap();
+/// assert!(curve.len() > 20 && curve.iter().all(|p| p.heading.is_some()));
 /// ```
 pub fn algorithmic_points<const N: usize, const M: usize, const R: usize, A>(
     arm: &A,
@@ -166,9 +177,6 @@ pub fn algorithmic_points<const N: usize, const M: usize, const R: usize, A>(
 where
     A: PlanarArm<N, M, R> + Sync,
 {
-    if M != 2 {
-        return Err(AnalysisError::NeedsPositionTask { m: M });
-    }
     let kinds = arm.joint_kinds();
     revolute_base(&kinds)?;
     let wrapped = |q: SVector<f64, N>| {
@@ -195,15 +203,34 @@ where
                 d.abs() < 1e-7
             })
         };
+        let near = |p: &SVector<f64, N>| {
+            let d: f64 = (1..N)
+                .map(|i| {
+                    let d = p[i] - q[i];
+                    if kinds[i] == JointKind::Revolute {
+                        wrap(d)
+                    } else {
+                        d
+                    }
+                })
+                .map(|d| d * d)
+                .sum();
+            d.sqrt() < CURVE_SPACING
+        };
+        let same = |p: &SVector<f64, N>| if M == 2 { same(p) } else { near(p) };
         if !out.iter().any(same) {
             out.push(q);
         }
     }
     let mut points: Vec<AlgorithmicPoint> = out
         .iter()
-        .map(|q| AlgorithmicPoint {
-            theta: q.iter().skip(1).copied().collect(),
-            radius: arm.position(q).norm(),
+        .map(|q| {
+            let x = arm.position(q);
+            AlgorithmicPoint {
+                theta: q.iter().skip(1).copied().collect(),
+                radius: x[0].hypot(x[1]),
+                heading: (M == 3).then(|| wrap(x[2] - x[1].atan2(x[0]))),
+            }
         })
         .collect();
     points.sort_by(|a, b| {
@@ -253,6 +280,9 @@ fn genuine<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>
     g.norm() <= 1e-7 * (1.0 + e.manipulability_gradient.norm()) && smallest <= 1e-6 * scale
 }
 
+/// How far apart the kept samples of a pose task's algorithmic curves are, in radians.
+const CURVE_SPACING: f64 = 0.05;
+
 /// Newton on [g ; det] = 0 in θ2, …, θn from `q` (θ1 = 0); `None` where it does not
 /// converge to a regular point of J.
 fn newton<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
@@ -266,7 +296,7 @@ fn newton<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>
         }
         let r = residual(arm, &q);
         let (_, y) = arm.optimality_constraint(&q);
-        let mut jac = DMatrix::<f64>::zeros(k, k);
+        let mut jac = DMatrix::<f64>::zeros(R + 1, k);
         for i in 0..R {
             for j in 0..k {
                 jac[(i, j)] = y[(i, j + 1)];
@@ -279,7 +309,14 @@ fn newton<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>
             qm[j + 1] -= h;
             jac[(R, j)] = (residual(arm, &qp)[R] - residual(arm, &qm)[R]) / (2.0 * h);
         }
-        let dq = jac.clone().lu().solve(&(-&r))?;
+        // square for a position task; for a pose task one unknown more than equations,
+        // and the minimum-norm step moves straight onto the curve
+        let dq = if M == 2 {
+            jac.clone().lu().solve(&(-&r))?
+        } else {
+            let jjt = &jac * jac.transpose();
+            jac.transpose() * jjt.lu().solve(&(-&r))?
+        };
         let len = dq.norm();
         let scale = if len > 0.5 { 0.5 / len } else { 1.0 };
         for j in 0..k {

@@ -157,7 +157,21 @@ impl<const N: usize> fmt::Display for Study<N> {
                 self.points[i].h, t.outcome, t.t_end, t.closed
             )?;
         }
-        if let Some(map) = &self.map {
+        let slice = self.map.as_ref().filter(|_| N > 3);
+        if let Some(map) = slice {
+            let (a, b) = map.slice.axes;
+            writeln!(
+                f,
+                "\nθ{}–θ{} slice through start #{} (θ1 = 0, the other joints held there; {}×{} grid): SFS fraction of the slice {:.4}",
+                a + 1,
+                b + 1,
+                self.two_stage_start().unwrap_or_default(),
+                map.grid,
+                map.grid,
+                map.sfs_fraction()
+            )?;
+        }
+        if let Some(map) = self.map.as_ref().filter(|_| N == 3) {
             writeln!(
                 f,
                 "\nθ2–θ3 torus ({}×{} grid): SFS fraction {:.4}; {} algorithmic singular points (MCL ∩ ZᵀBZ = 0, Newton-refined):",
@@ -170,7 +184,8 @@ impl<const N: usize> fmt::Display for Study<N> {
                 let (a, b) = (p.theta[0], p.theta[1]);
                 writeln!(f, "    (θ2, θ3) = ({a:>8.5}, {b:>8.5})")?;
             }
-        } else if let Some(e) = &self.sfs {
+        }
+        if let Some(e) = &self.sfs {
             writeln!(
                 f,
                 "\nθ1-quotient torus T^{} ({} Halton points): SFS fraction {:.4} ± {:.4} (95 %)",
@@ -194,6 +209,15 @@ impl<const N: usize> fmt::Display for Study<N> {
                         t.join(", ")
                     )?;
                 }
+            } else if let (Some(lo), Some(hi)) = (
+                self.algorithmic.first().map(|p| p.radius),
+                self.algorithmic.last().map(|p| p.radius),
+            ) {
+                writeln!(
+                    f,
+                    "algorithmic singular curves (g = 0, det ZᵀBZ = 0; curves for a pose task): {} samples 0.05 rad apart, |x| from {lo:.4} to {hi:.4} (all in study.json)",
+                    self.algorithmic.len()
+                )?;
             }
         }
         Ok(())

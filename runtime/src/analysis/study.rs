@@ -72,12 +72,25 @@ impl StudyPath {
 }
 
 /// A [`StudyPath`] as a task of M coordinates: (x, y), or (x, y, φ) with φ held.
-struct PathTask {
-    path: StudyPath,
-    phi: f64,
+/// A [`StudyPath`] as a trajectory of any task: the path in the plane and, for a pose
+/// task (M = 3), the orientation held at `phi`; one unit of time end to end.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::{Circle, HeldPath, StudyPath, Trajectory};
+/// let p = HeldPath { path: StudyPath::Circle(Circle { r: 1.0, c: 3.0 }), phi: 0.4 };
+/// let x: nullspace_runtime::SVector<f64, 3> = p.position(0.5);
+/// assert!((x[0] - 4.0).abs() < 1e-12 && x[2] == 0.4);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HeldPath {
+    /// The path.
+    pub path: StudyPath,
+    /// The orientation held along it (pose tasks).
+    pub phi: f64,
 }
 
-impl<const M: usize> Trajectory<M> for PathTask {
+impl<const M: usize> Trajectory<M> for HeldPath {
     fn position(&self, t: f64) -> SVector<f64, M> {
         let p = self.path.point(t);
         SVector::from_fn(|i, _| [p[0], p[1], self.phi][i])
@@ -127,6 +140,10 @@ pub struct StudyOptions {
     pub mesh_grid: usize,
     /// Side of the θ2–θ3 map grid.
     pub map_grid: usize,
+    /// The two joints (0-based, revolute) of the map for n > 3: a slice through the
+    /// global maximum with the other joints held there (θ1 = 0); `None` takes the first
+    /// two revolute joints after the base. n = 3 maps (1, 2), the whole θ1-quotient.
+    pub slice: Option<[usize; 2]>,
     /// H/‖J‖^m below which a map cell counts as singular ([`MapOptions::kinematic`]).
     pub map_kinematic: f64,
     /// Relative tolerance under which ZᵀBZ counts as zero when classifying.
@@ -162,6 +179,7 @@ impl StudyOptions {
             samples: 512,
             mesh_grid: 48,
             map_grid: 256,
+            slice: None,
             map_kinematic: MapOptions::default().kinematic,
             classification_rel_tol: 1e-9,
             extended_jacobian_gain: 10.0,
@@ -279,13 +297,16 @@ pub struct Study<const N: usize> {
     pub workspaces: Vec<InvertibleWorkspace>,
     /// Two runs per start.
     pub runs: Vec<StudyRun<N>>,
-    /// The θ2–θ3 maps (three revolute joints, position task; `None` otherwise).
+    /// The θ2–θ3 maps: of the whole θ1-quotient for three revolute joints and a position
+    /// task, of a slice through the global maximum ([`StudyOptions::slice`]) for n > 3
+    /// with a revolute base and revolute slice joints; `None` otherwise.
     pub map: Option<TorusMap<N>>,
     /// The SFS fraction of the whole θ1-quotient by quasi-Monte Carlo, for arms with a
-    /// revolute base and no map.
+    /// revolute base whose map (if any) is a slice.
     pub sfs: Option<SfsEstimate>,
     /// The algorithmic singular points (MCL ∩ {det ZᵀBZ = 0}), Newton-refined: on the map
-    /// for 3R arms, on the whole quotient for other position arms with a revolute base.
+    /// for 3R arms, on the whole quotient for other position arms with a revolute base;
+    /// for pose arms, samples of the algorithmic curves ([`algorithmic_points`]).
     pub algorithmic: Vec<AlgorithmicPoint>,
 }
 
@@ -364,7 +385,7 @@ impl<const N: usize> Study<N> {
             points,
         } = self_motion(arm, &x0, options)?;
         let all_revolute = kinds.iter().all(|&k| k == JointKind::Revolute);
-        let path = PathTask {
+        let path = HeldPath {
             path: options.path,
             phi: options.phi,
         };
@@ -396,20 +417,22 @@ impl<const N: usize> Study<N> {
             done: points.len(),
             total: points.len(),
         });
-        let (map, algorithmic) = if N == 3 && M == 2 && all_revolute {
+        let whole = N == 3 && M == 2 && all_revolute;
+        let map_options = MapOptions {
+            grid: options.map_grid,
+            kinematic: options.map_kinematic,
+        };
+        let (map, algorithmic) = if whole {
             observe(Stage::Map {
                 grid: options.map_grid,
             });
-            let map_options = MapOptions {
-                grid: options.map_grid,
-                kinematic: options.map_kinematic,
-            };
             let map = TorusMap::compute(arm, Slice::theta23()?, &map_options)?;
             let algorithmic = algorithmic_singular_points(arm, &map)
                 .into_iter()
                 .map(|(a, b)| AlgorithmicPoint {
                     theta: vec![a, b],
                     radius: arm.position(&map.slice.at(a, b)).norm(),
+                    heading: None,
                 })
                 .collect();
             (Some(map), algorithmic)
@@ -417,16 +440,42 @@ impl<const N: usize> Study<N> {
             observe(Stage::Quotient {
                 samples: 8 * options.samples,
             });
-            let algorithmic = if M == 2 {
-                algorithmic_points(arm, 4 * options.samples, options.reach.max(1.0))?
+            let algorithmic = algorithmic_points(arm, 4 * options.samples, options.reach.max(1.0))?;
+            let revolute = |k: usize| k > 0 && k < N && kinds[k] == JointKind::Revolute;
+            let mut free = (1..N).filter(|&k| revolute(k));
+            let [a, b] = options
+                .slice
+                .unwrap_or([free.next().unwrap_or(0), free.next().unwrap_or(0)]);
+            let slice_ok = N > 3 && revolute(a) && revolute(b) && a != b;
+            if N > 3 && options.slice.is_some() && !slice_ok {
+                return Err(AnalysisError::InvalidOption(format!(
+                    "the map's slice needs two distinct revolute joints among 2..={N}, not {} and {}",
+                    a + 1,
+                    b + 1
+                )));
+            }
+            let map = if slice_ok {
+                observe(Stage::Map {
+                    grid: options.map_grid,
+                });
+                let mut base = points
+                    .iter()
+                    .find(|c| c.global_max)
+                    .map_or_else(SVector::zeros, |c| c.theta);
+                base[0] = 0.0;
+                Some(TorusMap::compute(
+                    arm,
+                    Slice { base, axes: (a, b) },
+                    &map_options,
+                )?)
             } else {
-                Vec::new()
+                None
             };
-            (None, algorithmic)
+            (map, algorithmic)
         } else {
             (None, Vec::new())
         };
-        let sfs = if map.is_none() && revolute_base {
+        let sfs = if !whole && revolute_base {
             Some(sfs_fraction(
                 arm,
                 8 * options.samples,

@@ -319,10 +319,9 @@ impl<const N: usize> Study<N> {
             },
             components: self.components(),
             sfs_fraction: self
-                .map
-                .as_ref()
-                .map(super::TorusMap::sfs_fraction)
-                .or(self.sfs.map(|e| e.fraction)),
+                .sfs
+                .map(|e| e.fraction)
+                .or(self.map.as_ref().map(super::TorusMap::sfs_fraction)),
             sfs_half_width: self.sfs.map(|e| e.half_width),
             algorithmic_singular_points: self.algorithmic.clone(),
             meta: Meta {

@@ -6,15 +6,18 @@
 //! | `torus.rs` | [`TorusFigure`]: a map of two joints (Figs. 2–3) |
 //! | `trajectories.rs` | [`TrajectoryFigure`]: joint trajectories, a panel per run (Fig. 4) |
 //! | `task_space.rs` | [`TaskSpaceFigure`]: the desired path and the tip's paths |
+//! | `surface.rs` | [`SurfaceFigure`]: an r = 2 manifold in two coordinates, coloured by H |
 //! | `study.rs` | all of them for a [`Study`](crate::analysis::Study) |
 
 mod study;
+mod surface;
 mod task_space;
 mod torus;
 mod trajectories;
 
 /// Colours of curves and markers.
 pub use plotters::style::RGBColor;
+pub use surface::SurfaceFigure;
 pub use task_space::{TaskPath, TaskSpaceFigure, write_task_paths};
 pub use torus::{CurveSet, Marker, TorusFigure};
 pub use trajectories::{TrajectoryFigure, TrajectoryPanel, write_trajectories};
@@ -92,6 +95,25 @@ pub(crate) const JOINT_COLORS: [RGBColor; 6] = [
     RGBColor(148, 103, 189),
     RGBColor(140, 86, 75),
 ];
+
+/// The colour of a critical point's class, the same in every figure: maxima green,
+/// saddles orange, minima red, degenerate points grey.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::Extremum;
+/// use nullspace_runtime::plot::{RGBColor, class_color};
+/// assert_eq!(class_color(Extremum::Maximum), RGBColor(44, 160, 44));
+/// assert_ne!(class_color(Extremum::Saddle), class_color(Extremum::Minimum));
+/// ```
+pub fn class_color(kind: crate::Extremum) -> RGBColor {
+    match kind {
+        crate::Extremum::Maximum => RGBColor(44, 160, 44),
+        crate::Extremum::Saddle => RGBColor(255, 127, 14),
+        crate::Extremum::Minimum => RGBColor(214, 39, 40),
+        _ => RGBColor(127, 127, 127),
+    }
+}
 
 /// A figure: its size and how it draws itself on any plotters backend, so that one
 /// description gives both the PNG and the SVG.

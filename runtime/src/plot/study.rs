@@ -5,8 +5,8 @@ use std::path::{Path, PathBuf};
 use super::RGBColor;
 
 use super::{
-    CurveSet, Figure, Marker, PlotError, TaskPath, TorusFigure, TrajectoryPanel, write_task_paths,
-    write_trajectories,
+    CurveSet, Figure, Marker, PlotError, SurfaceFigure, TaskPath, TorusFigure, TrajectoryPanel,
+    class_color, write_task_paths, write_trajectories,
 };
 use crate::analysis::{Curve, MethodKind, Outcome, Study, StudyPath, TorusMap, Tracking, wrap};
 use crate::{Extremum, PlanarArm};
@@ -36,6 +36,45 @@ impl<const N: usize> Study<N> {
         let mut files = Vec::new();
         if let Some(map) = &self.map {
             files.extend(self.torus_figures(map, dir)?);
+        }
+        if let Some(mesh) = &self.mesh {
+            // (θ2, θ3) of each vertex, H there; the critical points by class
+            let verts: Vec<(f64, f64, f64)> = mesh
+                .mesh
+                .vertices
+                .iter()
+                .zip(&mesh.h)
+                .map(|(v, &h)| (v[0], v[1], h))
+                .collect();
+            let markers = points
+                .iter()
+                .enumerate()
+                .map(|(i, c)| Marker {
+                    at: (wrap(c.theta[1]), wrap(c.theta[2])),
+                    label: format!("#{i}"),
+                    color: class_color(c.kind),
+                })
+                .collect();
+            let [x, y] = self.options.target;
+            let phi = if self.dims.1 == 3 {
+                format!(", {}", self.options.phi)
+            } else {
+                String::new()
+            };
+            let legend = [Extremum::Maximum, Extremum::Saddle, Extremum::Minimum]
+                .into_iter()
+                .filter(|&k| points.iter().any(|c| c.kind == k))
+                .map(|k| (k.to_string(), class_color(k)))
+                .collect();
+            let fig = SurfaceFigure {
+                title: format!("Self-motion manifold of ({x}, {y}{phi}): H, largest over θ4"),
+                axes: ("θ2 [rad]".into(), "θ3 [rad]".into()),
+                points: &verts,
+                triangles: &mesh.mesh.triangles,
+                markers,
+                legend,
+            };
+            files.extend(fig.write(dir, "manifold")?);
         }
         let runs: Vec<(usize, MethodKind, &Tracking<N>)> = self
             .runs
@@ -100,14 +139,29 @@ impl<const N: usize> Study<N> {
             RGBColor(44, 160, 44),
             RGBColor(0, 0, 0),
         );
-        let axes = ("θ2 [rad]".to_string(), "θ3 [rad]".to_string());
+        let (ja, jb) = map.slice.axes;
+        let axes = (format!("θ{} [rad]", ja + 1), format!("θ{} [rad]", jb + 1));
+        // n > 3: a slice through the global maximum, on which |x| = ρ traces the
+        // manifolds and only the slice's base is a critical point for sure
+        let sliced = N > 3;
+        let position = self.dims.1 == 2;
+        let base = self.two_stage_start().unwrap_or_default();
         let mcl = map.mcl();
-        let radii: Vec<(f64, Vec<Curve>)> = manifold_radii(self.options.reach)
-            .into_iter()
-            .map(|r| (r, map.manifold(r)))
-            .collect();
+        let radii: Vec<(f64, Vec<Curve>)> = if position {
+            manifold_radii(self.options.reach)
+                .into_iter()
+                .map(|r| (r, map.manifold(r)))
+                .collect()
+        } else {
+            Vec::new()
+        };
         let radii_label = format!(
-            "self-motion manifolds |x| = {}",
+            "{} |x| = {}",
+            if sliced {
+                "traces of self-motion manifolds"
+            } else {
+                "self-motion manifolds"
+            },
             radii
                 .iter()
                 .map(|(r, _)| format!("{r}"))
@@ -120,7 +174,11 @@ impl<const N: usize> Study<N> {
             curves: &mcl,
             color: red,
             dotted: true,
-            label: "MCL: g = Zᵀ∇H = 0".into(),
+            label: if self.dims.2 == 1 {
+                "MCL: g = Zᵀ∇H = 0".into()
+            } else {
+                String::new()
+            },
         }];
         for (k, (_, c)) in radii.iter().enumerate() {
             curves.push(CurveSet {
@@ -134,8 +192,25 @@ impl<const N: usize> Study<N> {
                 },
             });
         }
+        let where_ = if sliced {
+            format!(" on the θ{}–θ{} slice through #{base}", ja + 1, jb + 1)
+        } else {
+            String::new()
+        };
+        let manifold_word = if sliced {
+            "trace of manifold"
+        } else {
+            "self-motion manifold"
+        };
         let fig2 = TorusFigure {
-            title: "Fig. 2: MCL with self-motion manifolds".into(),
+            title: if self.dims.2 == 1 {
+                format!("Fig. 2: MCL with self-motion manifolds{where_}")
+            } else {
+                format!(
+                    "Fig. 2: self-motion manifolds{where_} (r = {})",
+                    self.dims.2
+                )
+            },
             axes: axes.clone(),
             shade: None,
             curves,
@@ -148,12 +223,17 @@ impl<const N: usize> Study<N> {
         let inflection = map.inflection();
         let start_radius = self.options.target[0].hypot(self.options.target[1]);
         let far_radius = self.options.path.farthest();
-        let (start_curves, far_curves) = (map.manifold(start_radius), map.manifold(far_radius));
+        let (start_curves, far_curves) = if position {
+            (map.manifold(start_radius), map.manifold(far_radius))
+        } else {
+            (Vec::new(), Vec::new())
+        };
         let markers: Vec<Marker> = points
             .iter()
             .enumerate()
+            .filter(|&(i, _)| !sliced || i == base)
             .map(|(i, c)| Marker {
-                at: (wrap(c.theta[1]), wrap(c.theta[2])),
+                at: (wrap(c.theta[ja]), wrap(c.theta[jb])),
                 label: format!(
                     "#{i} {}",
                     if c.global_max {
@@ -162,13 +242,9 @@ impl<const N: usize> Study<N> {
                         c.kind.to_string()
                     }
                 ),
-                color: if c.kind == Extremum::Maximum {
-                    green
-                } else {
-                    red
-                },
+                color: class_color(c.kind),
             })
-            .chain(alg.iter().map(|&at| Marker {
+            .chain(alg.iter().filter(|_| !sliced).map(|&at| Marker {
                 at,
                 label: "alg.".into(),
                 color: black,
@@ -176,7 +252,12 @@ impl<const N: usize> Study<N> {
             .collect();
         let fig3 = TorusFigure {
             title: format!(
-                "Fig. 3: singularity-free space (unshaded), {}",
+                "Fig. 3: {}{where_}, {}",
+                if sliced {
+                    "SFS (unshaded)"
+                } else {
+                    "singularity-free space (unshaded)"
+                },
                 match self.options.path {
                     StudyPath::Circle(c) => format!("r = {}, c = {}", c.r, c.c),
                     StudyPath::Line { from, to } =>
@@ -200,20 +281,24 @@ impl<const N: usize> Study<N> {
                     curves: &mcl,
                     color: red,
                     dotted: true,
-                    label: "MCL".into(),
+                    label: if mcl.is_empty() {
+                        String::new()
+                    } else {
+                        "MCL".into()
+                    },
                 },
                 CurveSet {
                     curves: &start_curves,
                     color: blue,
                     dotted: true,
-                    label: format!("self-motion manifold |x| = {start_radius} (start)"),
+                    label: format!("{manifold_word} |x| = {start_radius} (start)"),
                 },
                 CurveSet {
                     curves: &far_curves,
                     color: green,
                     dotted: true,
                     label: format!(
-                        "self-motion manifold |x| = {far_radius} (farthest on the {})",
+                        "{manifold_word} |x| = {far_radius} (farthest on the {})",
                         if self.options.path.is_closed() {
                             "circle"
                         } else {
