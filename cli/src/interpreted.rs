@@ -2,9 +2,11 @@
 //! model: the very expressions `#[derive(PlanarArm)]` emits, without compiling them.
 
 use nullspace_codegen::model::Model;
-use nullspace_codegen::spec::ArmSpec;
+use nullspace_codegen::spec::{ArmSpec, Value};
 use nullspace_codegen::sym::Id;
-use nullspace_runtime::{Evaluation, JointKind, PlanarArm, Quantity, SMatrix, SVector};
+use nullspace_runtime::{
+    DhArm, DhError, Evaluation, Joint, JointKind, PlanarArm, Quantity, SMatrix, SVector, ToDhArm,
+};
 
 /// The model of a spec with its parameter values, as a [`PlanarArm`].
 ///
@@ -29,6 +31,8 @@ pub struct Interpreted<const N: usize, const M: usize, const R: usize> {
     plans: Vec<Vec<Id>>,
     /// The same for `evaluate`.
     bundle: Vec<Id>,
+    /// The description with its parameters' values, as the runtime's reference takes it.
+    design: Result<DhArm<N, M, R>, DhError>,
 }
 
 impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
@@ -64,7 +68,14 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
             .flat_map(|q| roots[q.index()].clone())
             .collect();
         let bundle = model.graph.plan(&in_bundle);
+        let value = |v: Value| match v {
+            Value::Const(c) => c,
+            Value::Param(k) => params[usize::from(k)],
+        };
+        let joints: [Joint; N] = core::array::from_fn(|k| spec.joints[k].map(value));
+        let design = DhArm::new(spec.task, joints);
         Some(Self {
+            design,
             model,
             params,
             kinds,
@@ -105,6 +116,13 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
     fn hessians(&self, v: &[f64]) -> [SMatrix<f64, N, N>; M] {
         let ids = &self.roots[Quantity::TaskHessians.index()];
         core::array::from_fn(|k| SMatrix::from_fn(|i, j| v[ids[(k * N + i) * N + j].0 as usize]))
+    }
+}
+
+/// The same description as the runtime's reference: what figures draw the arm from.
+impl<const N: usize, const M: usize, const R: usize> ToDhArm<N, M, R> for Interpreted<N, M, R> {
+    fn to_dh_arm(&self) -> Result<DhArm<N, M, R>, DhError> {
+        self.design.clone()
     }
 }
 

@@ -75,6 +75,39 @@ impl<const N: usize, const M: usize, const R: usize> DhArm<N, M, R> {
         out
     }
 
+    /// The base, the end of every link and so the tip, in the plane: the arm drawn at q.
+    /// The same recursion as [`DhArm::forward`], keeping each partial sum.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::DhArm;
+    /// let f = DhArm::paper().frames(&[0.0, std::f64::consts::FRAC_PI_2, 0.0].into());
+    /// assert_eq!(f.len(), 4);
+    /// assert_eq!(f[1], [3.0, 0.0]);
+    /// assert!((f[3][0] - 3.0).abs() < 1e-12 && (f[3][1] - 4.5).abs() < 1e-12);
+    /// ```
+    pub fn frames(&self, q: &SVector<f64, N>) -> Vec<[f64; 2]> {
+        let (mut phi, mut x, mut y) = (0.0, 0.0, 0.0);
+        let mut out = vec![[0.0, 0.0]];
+        for (joint, &qk) in self.joints().iter().zip(q.iter()) {
+            let length = match joint.kind {
+                JointKind::Revolute => {
+                    phi += qk + joint.theta;
+                    joint.a
+                }
+                JointKind::Prismatic => {
+                    phi += joint.theta;
+                    qk + joint.a
+                }
+            };
+            let (s, c) = phi.sin_cos();
+            x += length * c;
+            y += length * s;
+            out.push([x, y]);
+        }
+        out
+    }
+
     /// J(θ) by forward-mode AD, still generic so that outer duals can differentiate it.
     fn jacobian_generic<D: Scalar>(&self, q: &SVector<D, N>) -> SMatrix<D, M, N> {
         let (_, j) = num_dual::jacobian(|x: SVector<DualVec<D, Const<N>>, N>| self.forward(&x), q);

@@ -7,18 +7,21 @@
 //! | `trajectories.rs` | [`TrajectoryFigure`]: joint trajectories, a panel per run (Fig. 4) |
 //! | `task_space.rs` | [`TaskSpaceFigure`]: the desired path and the tip's paths |
 //! | `surface.rs` | [`SurfaceFigure`]: an r = 2 manifold in two coordinates, coloured by H |
+//! | `arms.rs` | [`ArmsFigure`]: the arm at each critical point, small multiples |
 //! | `study.rs` | all of them for a [`Study`](crate::analysis::Study) |
 
+mod arms;
 mod study;
 mod surface;
 mod task_space;
 mod torus;
 mod trajectories;
 
+pub use arms::{ArmPanel, ArmsFigure};
 /// Colours of curves and markers.
 pub use plotters::style::RGBColor;
 pub use surface::SurfaceFigure;
-pub use task_space::{TaskPath, TaskSpaceFigure, write_task_paths};
+pub use task_space::{ArmDrawing, TaskPath, TaskSpaceFigure, write_task_paths};
 pub use torus::{CurveSet, Marker, TorusFigure};
 pub use trajectories::{TrajectoryFigure, TrajectoryPanel, write_trajectories};
 

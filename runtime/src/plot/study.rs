@@ -5,15 +5,18 @@ use std::path::{Path, PathBuf};
 use super::RGBColor;
 
 use super::{
-    CurveSet, Figure, Marker, PlotError, SurfaceFigure, TaskPath, TorusFigure, TrajectoryPanel,
-    class_color, write_task_paths, write_trajectories,
+    ArmDrawing, ArmPanel, ArmsFigure, CurveSet, Figure, JOINT_COLORS, Marker, PlotError,
+    SurfaceFigure, TaskPath, TaskSpaceFigure, TorusFigure, TrajectoryPanel, class_color,
+    write_trajectories,
 };
 use crate::analysis::{Curve, MethodKind, Outcome, Study, StudyPath, TorusMap, Tracking, wrap};
-use crate::{Extremum, PlanarArm};
+use crate::{Extremum, PlanarArm, ToDhArm};
 
 impl<const N: usize> Study<N> {
-    /// Writes Figs. 2–4 and the task-space paths (PNG and SVG each) to `dir`; returns the
-    /// files. Figs. 2–3 (the θ2–θ3 maps) exist for three joints and a position task only.
+    /// Writes Figs. 2–4, the task-space paths, the arm at each critical point (`arms`) and,
+    /// for r = 2, the manifold coloured by H (`manifold`), PNG and SVG each, to `dir`;
+    /// returns the files. Figs. 2–3 exist where the study has a map (n = 3: the whole
+    /// θ2–θ3 torus; n > 3: a slice). The arm's geometry comes from [`ToDhArm`].
     ///
     /// # Errors
     /// [`PlotError`] if `dir` cannot be created or written.
@@ -25,13 +28,16 @@ impl<const N: usize> Study<N> {
     /// let arm = DhArm::paper();
     /// let study = Study::run(&arm, &StudyOptions::paper(7.5)).unwrap();
     /// let files = study.write_figures(&arm, std::path::Path::new("out/paper")).unwrap();
-    /// assert_eq!(files.len(), 8);
+    /// assert_eq!(files.len(), 10);
     /// ```
-    pub fn write_figures<const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    pub fn write_figures<const M: usize, const R: usize, A>(
         &self,
         arm: &A,
         dir: &Path,
-    ) -> Result<Vec<PathBuf>, PlotError> {
+    ) -> Result<Vec<PathBuf>, PlotError>
+    where
+        A: PlanarArm<N, M, R> + ToDhArm<N, M, R>,
+    {
         let points = &self.points;
         let mut files = Vec::new();
         if let Some(map) = &self.map {
@@ -120,7 +126,74 @@ impl<const N: usize> Study<N> {
                 (format!("start #{i}"), path, r.outcome != Outcome::Completed)
             })
             .collect();
-        files.extend(write_task_paths(&desired, &paths, dir, "task_space")?);
+        // the arm at each start, in its class colour, and where its run stopped early
+        let design = arm.to_dh_arm().ok();
+        let drawing = |q: &nalgebra::SVector<f64, N>, color, faded| {
+            design.as_ref().map(|d| ArmDrawing {
+                frames: d.frames(q),
+                kinds: self.joint_kinds.to_vec(),
+                color,
+                faded,
+            })
+        };
+        let panels: Vec<ArmPanel> = ej
+            .iter()
+            .filter_map(|(i, _, r)| {
+                let c = &points[*i];
+                let color = class_color(c.kind);
+                let start = drawing(&c.theta, color, false)?;
+                let stop = (r.outcome != Outcome::Completed)
+                    .then(|| drawing(&r.theta_end, color, true))
+                    .flatten();
+                Some(ArmPanel {
+                    title: format!(
+                        "#{i} {}, H = {:.3}",
+                        if c.global_max {
+                            "global max".to_string()
+                        } else {
+                            c.kind.to_string()
+                        },
+                        c.h
+                    ),
+                    note: format!("{} at t = {:.3}", r.outcome, r.t_end),
+                    arms: std::iter::once(start).chain(stop).collect(),
+                    tip: r
+                        .samples
+                        .iter()
+                        .map(|s| arm.position(&s.theta))
+                        .map(|x| (x[0], x[1]))
+                        .collect(),
+                })
+            })
+            .collect();
+        if !panels.is_empty() {
+            let fig = ArmsFigure {
+                title: "The arm at each critical point and the run of the extended Jacobian method from it (faded: where it stopped)".into(),
+                desired: &desired,
+                panels: &panels,
+                columns: panels.len().min(6),
+            };
+            files.extend(fig.write(dir, "arms")?);
+        }
+        // the task-space figure keeps to the two-stage starts, so the paths stay readable
+        let arms: Vec<ArmDrawing> = ej
+            .iter()
+            .enumerate()
+            .filter(|(_, (i, _, _))| points[*i].global_max)
+            .filter_map(|(k, (i, _, _))| {
+                drawing(
+                    &points[*i].theta,
+                    JOINT_COLORS[k % JOINT_COLORS.len()],
+                    false,
+                )
+            })
+            .collect();
+        let figure = TaskSpaceFigure {
+            desired: &desired,
+            runs: &paths,
+            arms: &arms,
+        };
+        files.extend(figure.write(dir, "task_space")?);
         Ok(files)
     }
 

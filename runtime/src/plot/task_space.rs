@@ -1,11 +1,13 @@
-//! The task space: the desired path and where the tip went.
+//! The task space: the desired path, where the tip went, and the arm drawn at each start
+//! and where a run stopped early.
 
 use std::path::{Path, PathBuf};
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{Figure, JOINT_COLORS, PlotError, draw_err};
+use super::{Figure, JOINT_COLORS, PlotError, RGBColor, draw_err};
+use crate::JointKind;
 
 /// A path in task space: legend label, points, and whether the run ended at a singularity.
 ///
@@ -21,19 +23,44 @@ use super::{Figure, JOINT_COLORS, PlotError, draw_err};
 /// ```
 pub type TaskPath = (String, Vec<(f64, f64)>, bool);
 
-/// Task space: the desired path and the end-effector path of each run.
+/// The arm at one configuration: links as segments, revolute joints as circles,
+/// prismatic joints as slides (a sleeve on their link), the base a square, the tip a dot.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, JointKind};
+/// use nullspace_runtime::plot::{ArmDrawing, RGBColor};
+/// let frames = DhArm::paper().frames(&[0.1, 0.5, 0.5].into());
+/// let arm = ArmDrawing { frames, kinds: vec![JointKind::Revolute; 3], color: RGBColor(31, 119, 180), faded: false };
+/// assert_eq!(arm.frames.len(), arm.kinds.len() + 1);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArmDrawing {
+    /// Base, the end of each link, the tip ([`DhArm::frames`](crate::DhArm::frames)).
+    pub frames: Vec<[f64; 2]>,
+    /// Joint kinds, base to tip.
+    pub kinds: Vec<JointKind>,
+    /// Colour of the links.
+    pub color: RGBColor,
+    /// Drawn lighter (where a run stopped rather than where it began).
+    pub faded: bool,
+}
+
+/// Task space: the desired path, the end-effector path of each run, and arms.
 ///
 /// # Example
 /// ```
 /// use nullspace_runtime::plot::{Figure, TaskSpaceFigure};
 /// let desired = [(2.0, 0.0), (3.0, 1.0), (4.0, 0.0)];
-/// assert_eq!(TaskSpaceFigure { desired: &desired, runs: &[] }.size(), (800, 800));
+/// assert_eq!(TaskSpaceFigure { desired: &desired, runs: &[], arms: &[] }.size(), (800, 800));
 /// ```
 pub struct TaskSpaceFigure<'a> {
     /// The desired path.
     pub desired: &'a [(f64, f64)],
     /// Each run's path of the tip.
     pub runs: &'a [TaskPath],
+    /// Arms to draw under the paths.
+    pub arms: &'a [ArmDrawing],
 }
 
 impl Figure for TaskSpaceFigure<'_> {
@@ -45,7 +72,7 @@ impl Figure for TaskSpaceFigure<'_> {
     where
         DB::ErrorType: 'static,
     {
-        draw_paths(root, self.desired, self.runs)
+        draw_paths(root, self.desired, self.runs, self.arms)
     }
 }
 
@@ -69,28 +96,42 @@ pub fn write_task_paths(
     dir: &Path,
     stem: &str,
 ) -> Result<Vec<PathBuf>, PlotError> {
-    TaskSpaceFigure { desired, runs }.write(dir, stem)
+    TaskSpaceFigure {
+        desired,
+        runs,
+        arms: &[],
+    }
+    .write(dir, stem)
 }
 
 fn draw_paths<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     desired: &[(f64, f64)],
     runs: &[TaskPath],
+    arms: &[ArmDrawing],
 ) -> Result<(), PlotError>
 where
     DB::ErrorType: 'static,
 {
     root.fill(&WHITE).map_err(draw_err)?;
-    let all = desired.iter().chain(runs.iter().flat_map(|r| r.1.iter()));
+    let joints = arms
+        .iter()
+        .flat_map(|a| a.frames.iter().map(|p| (p[0], p[1])));
+    let all: Vec<(f64, f64)> = desired
+        .iter()
+        .copied()
+        .chain(runs.iter().flat_map(|r| r.1.iter().copied()))
+        .chain(joints)
+        .collect();
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for &(x, y) in all {
+    for &(x, y) in &all {
         lo = lo.min(x).min(y);
         hi = hi.max(x).max(y);
     }
     let pad = 0.1 * (hi - lo).max(1.0);
     let mut chart = ChartBuilder::on(&root)
         .caption(
-            "Task space: desired path and end-effector paths",
+            "Task space: desired path, end-effector paths, the arm at the two-stage start",
             ("sans-serif", 20),
         )
         .margin(15)
@@ -105,6 +146,9 @@ where
         .label_style(("sans-serif", 14))
         .draw()
         .map_err(draw_err)?;
+    for arm in arms {
+        draw_arm(&mut chart, arm)?;
+    }
     chart
         .draw_series(LineSeries::new(
             desired.iter().copied(),
@@ -139,4 +183,67 @@ where
         .draw()
         .map_err(draw_err)?;
     root.present().map_err(draw_err)
+}
+
+/// One arm on the chart, links first, then joints on top.
+pub(crate) fn draw_arm<DB: DrawingBackend>(
+    chart: &mut ChartContext<
+        '_,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    arm: &ArmDrawing,
+) -> Result<(), PlotError>
+where
+    DB::ErrorType: 'static,
+{
+    let alpha = if arm.faded { 0.35 } else { 0.9 };
+    let link = arm.color.mix(alpha).stroke_width(4);
+    let edge = BLACK.mix(alpha).stroke_width(2);
+    let p: Vec<(f64, f64)> = arm.frames.iter().map(|f| (f[0], f[1])).collect();
+    chart
+        .draw_series(
+            p.windows(2)
+                .map(|w| PathElement::new(vec![w[0], w[1]], link)),
+        )
+        .map_err(draw_err)?;
+    for (k, kind) in arm.kinds.iter().enumerate() {
+        let (a, b) = (p[k], p[k + 1]);
+        match kind {
+            JointKind::Revolute => {
+                chart
+                    .draw_series(std::iter::once(Circle::new(a, 5, WHITE.filled())))
+                    .map_err(draw_err)?;
+                chart
+                    .draw_series(std::iter::once(Circle::new(a, 5, edge)))
+                    .map_err(draw_err)?;
+            }
+            JointKind::Prismatic => {
+                // a sleeve over the first 40 % of the link: the joint slides the rest
+                let s = (a.0 + 0.4 * (b.0 - a.0), a.1 + 0.4 * (b.1 - a.1));
+                chart
+                    .draw_series(std::iter::once(PathElement::new(
+                        vec![a, s],
+                        BLACK.mix(alpha).stroke_width(9),
+                    )))
+                    .map_err(draw_err)?;
+            }
+        }
+    }
+    if let (Some(&base), Some(&tip)) = (p.first(), p.last()) {
+        chart
+            .draw_series(std::iter::once(
+                EmptyElement::at(base)
+                    + Rectangle::new([(-7, -7), (7, 7)], BLACK.mix(alpha).filled()),
+            ))
+            .map_err(draw_err)?;
+        chart
+            .draw_series(std::iter::once(Circle::new(
+                tip,
+                4,
+                arm.color.mix(alpha).filled(),
+            )))
+            .map_err(draw_err)?;
+    }
+    Ok(())
 }
