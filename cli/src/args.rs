@@ -55,6 +55,20 @@ pub enum Command {
         #[arg(short, long)]
         output: Option<PathBuf>,
     },
+    /// Print every quantity at one configuration: f, J, σ(J), D, H, ∇H, ∇²H, Z, λ, g, ZᵀBZ.
+    #[command(
+        after_help = "Example:\n  nullspace eval examples/paper.toml --q 0,1,-0.5\n  nullspace eval examples/four_r.toml --q 0.1,0.5,0.5,0.5 --json"
+    )]
+    Eval {
+        /// The arm description (TOML): any arm `analyze` takes.
+        arm: PathBuf,
+        /// The configuration θ, one value per joint (radians; a prismatic joint's extension).
+        #[arg(long, value_name = "Q1,Q2,...", value_parser = configuration, allow_negative_numbers = true)]
+        q: Configuration,
+        /// JSON instead of a table (undefined quantities are null, named under "undefined").
+        #[arg(long)]
+        json: bool,
+    },
     /// Run the paper's analysis: critical points, tracking, maps, figures and JSON.
     #[command(
         after_help = "Example:\n  nullspace analyze examples/paper.toml --target 2,0 --circle 1,3 --out out/cli\n\nWrites DIR/study.json and the figures (PNG and SVG); prints the tables."
@@ -175,6 +189,24 @@ fn pair(s: &str) -> Result<(f64, f64), String> {
 /// Comma-separated finite numbers.
 fn numbers(s: &str) -> Result<Vec<f64>, String> {
     s.split(',').map(finite).collect()
+}
+
+/// A configuration θ: one number per joint.
+///
+/// # Example
+/// ```
+/// use clap::Parser;
+/// use nullspace_cli::args::{Cli, Command};
+/// let cli = Cli::try_parse_from(["nullspace", "eval", "arm.toml", "--q", "0,-1.5,2"]).unwrap();
+/// let Command::Eval { q, .. } = cli.command else { panic!() };
+/// assert_eq!(q.0, [0.0, -1.5, 2.0]);
+/// assert!(Cli::try_parse_from(["nullspace", "eval", "arm.toml", "--q", "0,x"]).is_err());
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Configuration(pub Vec<f64>);
+
+fn configuration(s: &str) -> Result<Configuration, String> {
+    numbers(s).map(Configuration)
 }
 
 /// A target: (x, y), or (x, y, φ) for a pose task.

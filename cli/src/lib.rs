@@ -7,6 +7,7 @@
 //! | `description.rs` | TOML → validated spec, errors with line and column |
 //! | `codegen.rs` | spec → the derive's Rust |
 //! | `interpreted.rs` | spec → a `PlanarArm` evaluating the symbolic model |
+//! | `eval.rs` | every quantity at one configuration |
 //! | `analyze.rs` | the study, its JSON and figures |
 //! | `sweep.rs` | designs over link lengths → CSV |
 //! | `output.rs` | atomic writes |
@@ -26,6 +27,7 @@ pub mod args;
 pub mod codegen;
 pub mod description;
 pub mod error;
+pub mod eval;
 pub mod interpreted;
 pub mod output;
 pub mod sweep;
@@ -90,6 +92,10 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 Some(path) => output::write_atomic(&path, code.as_bytes())?,
                 None => report(&code)?,
             }
+        }
+        Command::Eval { arm, q, json } => {
+            let d = load(&arm)?;
+            report(&eval::eval(&d, &arm.display().to_string(), &q.0, json)?)?;
         }
         Command::Analyze {
             arm,

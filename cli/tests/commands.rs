@@ -574,3 +574,60 @@ fn sweep_writes_one_row_per_design() {
     let paper_row = lines.iter().find(|l| l.starts_with("3,3,2.5,2,")).unwrap();
     assert!(paper_row.contains(",completed,1,true,"), "{paper_row}");
 }
+
+/// `eval` on an arm that is not the paper's: the JSON's Z is an orthonormal null basis of
+/// its J (J·Z = 0, ZᵀZ = I), g = Zᵀ∇H, and bad input is refused with a usage error.
+#[test]
+fn eval_prints_every_quantity() {
+    let dir = scratch("eval");
+    let arm = dir.join("rprr.toml");
+    std::fs::write(
+        &arm,
+        arm_toml(
+            "position",
+            &[
+                ("revolute", 1.0, 0.0),
+                ("prismatic", 0.8, 0.3),
+                ("revolute", 0.8, 0.0),
+                ("revolute", 0.6, 0.0),
+            ],
+        ),
+    )
+    .unwrap();
+    let (rc, out, err) = run(bin()
+        .args(["eval", "--q", "0.1,0.2,0.5,-0.5", "--json"])
+        .arg(&arm));
+    assert_eq!(rc, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let m = |k: &str| -> Vec<Vec<f64>> { serde_json::from_value(v[k].clone()).unwrap() };
+    let (j, z, grad, g) = (m("jacobian"), m("null_basis"), m("gradient"), m("g"));
+    assert_eq!((j.len(), j[0].len(), z.len(), z[0].len()), (2, 4, 4, 2));
+    for r in 0..2 {
+        for c in 0..2 {
+            let jz: f64 = (0..4).map(|k| j[r][k] * z[k][c]).sum();
+            let ztz: f64 = (0..4).map(|k| z[k][r] * z[k][c]).sum();
+            assert!(jz.abs() < 1e-12, "J·Z = {jz}");
+            assert!(
+                (ztz - f64::from(u8::from(r == c))).abs() < 1e-12,
+                "ZᵀZ = {ztz}"
+            );
+        }
+        let ztg: f64 = (0..4).map(|k| z[k][r] * grad[0][k]).sum();
+        assert!((ztg - g[0][r]).abs() < 1e-12);
+    }
+    assert_eq!(v["undefined"], serde_json::json!([]));
+    // stretched out, a 4R arm is singular: what divides by H is undefined, and said so
+    let four_r = dir.join("four_r.toml");
+    std::fs::write(&four_r, THREE.repeat(4)).unwrap();
+    let (rc, out, _) = run(bin().args(["eval", "--q", "0,0,0,0"]).arg(&four_r));
+    assert_eq!(rc, 0);
+    assert!(
+        out.contains("∇H: undefined") && out.contains("kinematic singularity"),
+        "{out}"
+    );
+    let (rc, _, err) = run(bin().args(["eval", "--q", "0,0"]).arg(&arm));
+    assert_eq!(rc, 64, "{err}");
+    assert!(err.contains("4 joints"), "{err}");
+    let (rc, _, _) = run(bin().args(["eval", "--q", "0,inf,0,0"]).arg(&arm));
+    assert_eq!(rc, 2);
+}
