@@ -65,7 +65,7 @@ impl ArmWork for Eval<'_> {
         let q = SVector::<f64, N>::from_column_slice(self.q);
         let e = arm.evaluate(&q);
         let ratio = minors::kinematic_ratio(&e.jacobian);
-        let singular = !(ratio > KINEMATIC);
+        let singular = ratio.is_nan() || ratio <= KINEMATIC;
         let defined = |v: Vec<Vec<f64>>| (!singular).then_some(v);
         let mut out = vec![
             Entry {
