@@ -95,6 +95,7 @@ pub struct Analysis {
 ///     path: StudyPath::Circle(Circle { r: 1.0, c: 3.0 }),
 ///     grid: 64,
 ///     slice: None,
+///     command: "nullspace analyze arm.toml --out out".into(),
 /// };
 /// assert_eq!(r.path.point(0.0), [2.0, 0.0]);
 /// ```
@@ -109,6 +110,8 @@ pub struct Request {
     /// The two joints of the map's slice for n > 3, 0-based (`None`: the first two
     /// revolute joints after the base).
     pub slice: Option<[usize; 2]>,
+    /// The command line, as the report quotes it.
+    pub command: String,
 }
 
 /// Runs the study and writes `study.json` and the figures to `out`.
@@ -124,7 +127,7 @@ pub struct Request {
 /// let d = nullspace_cli::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
 /// let out = std::env::temp_dir().join(format!("nullspace-doc-analyze-{}", std::process::id()));
 /// let path = StudyPath::Circle(Circle { r: 1.0, c: 3.0 });
-/// let request = Request { target: vec![2.0, 0.0], path, grid: 16, slice: None };
+/// let request = Request { target: vec![2.0, 0.0], path, grid: 16, slice: None, command: "doc".into() };
 /// let done = analyze(&d, "paper.toml", &request, &out, true).unwrap();
 /// assert_eq!(done.critical_points, 12);
 /// assert!(out.join("study.json").exists() && out.join("fig3_sfs.png").exists());
@@ -186,6 +189,7 @@ pub fn analyze(
         Run {
             d,
             options: &options,
+            command: &request.command,
             out,
             quiet,
         },
@@ -262,6 +266,7 @@ pub fn with_arm<W: ArmWork>(d: &Description, file: &str, work: W) -> Result<W::O
 struct Run<'a> {
     d: &'a Description,
     options: &'a StudyOptions,
+    command: &'a str,
     out: &'a Path,
     quiet: bool,
 }
@@ -272,7 +277,14 @@ impl ArmWork for Run<'_> {
         self,
         arm: &Interpreted<N, M, R>,
     ) -> Result<Analysis, CliError> {
-        run(arm, self.d, self.options, self.out, self.quiet)
+        run(
+            arm,
+            self.d,
+            self.options,
+            self.command,
+            self.out,
+            self.quiet,
+        )
     }
 }
 
@@ -281,6 +293,7 @@ fn run<const N: usize, const M: usize, const R: usize>(
     arm: &Interpreted<N, M, R>,
     d: &Description,
     options: &StudyOptions,
+    command: &str,
     out: &Path,
     quiet: bool,
 ) -> Result<Analysis, CliError> {
@@ -317,11 +330,10 @@ fn run<const N: usize, const M: usize, const R: usize>(
     let files = study.write_figures(arm, out)?;
     let values = d.parameter_values().unwrap_or_default();
     let design = (d.spec.task, d.joints_with(&values));
-    let json = serde_json::to_string_pretty(&study.summary(Some(design))).map_err(|e| {
-        CliError::Internal {
-            step: "serialising study.json",
-            detail: e.to_string(),
-        }
+    let summary = study.summary(Some(design));
+    let json = serde_json::to_string_pretty(&summary).map_err(|e| CliError::Internal {
+        step: "serialising study.json",
+        detail: e.to_string(),
     })?;
     output::write_atomic(&out.join("study.json"), json.as_bytes())?;
     let mut figures: Vec<String> = files
@@ -329,8 +341,11 @@ fn run<const N: usize, const M: usize, const R: usize>(
         .filter_map(|f| f.file_stem().map(|s| s.to_string_lossy().into_owned()))
         .collect();
     figures.dedup();
+    let tables = study.to_string();
+    let page = crate::report::html(&summary, &tables, out, &figures, command)?;
+    output::write_atomic(&out.join("report.html"), page.as_bytes())?;
     Ok(Analysis {
-        report: study.to_string(),
+        report: tables,
         figures,
         critical_points: study.points.len(),
     })

@@ -10,6 +10,7 @@
 //! | `eval.rs` | every quantity at one configuration |
 //! | `analyze.rs` | the study, its JSON and figures |
 //! | `sweep.rs` | designs over link lengths → CSV |
+//! | `report.rs` | the study as one self-contained HTML page |
 //! | `output.rs` | atomic writes |
 //! | `error.rs` | failures and exit codes |
 //!
@@ -30,6 +31,7 @@ pub mod error;
 pub mod eval;
 pub mod interpreted;
 pub mod output;
+pub mod report;
 pub mod sweep;
 
 use std::io::Write as _;
@@ -38,6 +40,29 @@ use std::path::Path;
 use args::{Cli, Command};
 use error::CliError;
 use nullspace_runtime::analysis::{Circle, StudyPath};
+
+/// This process's command line, arguments with spaces or quotes single-quoted.
+fn command_line() -> String {
+    let quote = |a: String| {
+        if a.is_empty() || a.contains([' ', '"', '\'', '\\']) {
+            format!("'{}'", a.replace('\'', "'\\''"))
+        } else {
+            a
+        }
+    };
+    let mut args = std::env::args();
+    let first = args.next().map(|p| {
+        Path::new(&p)
+            .file_name()
+            .map_or(p.clone(), |n| n.to_string_lossy().into_owned())
+    });
+    first
+        .into_iter()
+        .chain(args)
+        .map(quote)
+        .collect::<Vec<_>>()
+        .join(" ")
+}
 
 /// Reads and validates a description file.
 ///
@@ -130,6 +155,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 path,
                 grid: grid as usize,
                 slice: slice.map(|[a, b]| [a - 1, b - 1]),
+                command: command_line(),
             };
             let done = analyze::analyze(&d, &file, &request, &out, quiet)?;
             report(&format!(
