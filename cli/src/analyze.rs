@@ -96,6 +96,7 @@ pub struct Analysis {
 ///     grid: 64,
 ///     slice: None,
 ///     command: "nullspace analyze arm.toml --out out".into(),
+///     animations: false,
 /// };
 /// assert_eq!(r.path.point(0.0), [2.0, 0.0]);
 /// ```
@@ -112,6 +113,8 @@ pub struct Request {
     pub slice: Option<[usize; 2]>,
     /// The command line, as the report quotes it.
     pub command: String,
+    /// Whether to write the runs' animations (GIF) too.
+    pub animations: bool,
 }
 
 /// Runs the study and writes `study.json` and the figures to `out`.
@@ -127,7 +130,7 @@ pub struct Request {
 /// let d = nullspace_cli::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
 /// let out = std::env::temp_dir().join(format!("nullspace-doc-analyze-{}", std::process::id()));
 /// let path = StudyPath::Circle(Circle { r: 1.0, c: 3.0 });
-/// let request = Request { target: vec![2.0, 0.0], path, grid: 16, slice: None, command: "doc".into() };
+/// let request = Request { target: vec![2.0, 0.0], path, grid: 16, slice: None, command: "doc".into(), animations: false };
 /// let done = analyze(&d, "paper.toml", &request, &out, true).unwrap();
 /// assert_eq!(done.critical_points, 12);
 /// assert!(out.join("study.json").exists() && out.join("fig3_sfs.png").exists());
@@ -190,6 +193,7 @@ pub fn analyze(
             d,
             options: &options,
             command: &request.command,
+            animations: request.animations,
             out,
             quiet,
         },
@@ -267,6 +271,7 @@ struct Run<'a> {
     d: &'a Description,
     options: &'a StudyOptions,
     command: &'a str,
+    animations: bool,
     out: &'a Path,
     quiet: bool,
 }
@@ -277,14 +282,7 @@ impl ArmWork for Run<'_> {
         self,
         arm: &Interpreted<N, M, R>,
     ) -> Result<Analysis, CliError> {
-        run(
-            arm,
-            self.d,
-            self.options,
-            self.command,
-            self.out,
-            self.quiet,
-        )
+        run(arm, self.d, &self, self.out, self.quiet)
     }
 }
 
@@ -292,11 +290,11 @@ impl ArmWork for Run<'_> {
 fn run<const N: usize, const M: usize, const R: usize>(
     arm: &Interpreted<N, M, R>,
     d: &Description,
-    options: &StudyOptions,
-    command: &str,
+    work: &Run<'_>,
     out: &Path,
     quiet: bool,
 ) -> Result<Analysis, CliError> {
+    let options = work.options;
     output::create_dir(out)?;
     let bar = progress(quiet);
     bar.enable_steady_tick(Duration::from_millis(120));
@@ -341,8 +339,19 @@ fn run<const N: usize, const M: usize, const R: usize>(
         .filter_map(|f| f.file_stem().map(|s| s.to_string_lossy().into_owned()))
         .collect();
     figures.dedup();
+    let animations: Vec<String> = if work.animations {
+        bar.set_message("animating the runs");
+        study
+            .write_animations(arm, out, 48)?
+            .iter()
+            .filter(|f| f.extension().is_some_and(|e| e == "gif"))
+            .filter_map(|f| f.file_name().map(|s| s.to_string_lossy().into_owned()))
+            .collect()
+    } else {
+        Vec::new()
+    };
     let tables = study.to_string();
-    let page = crate::report::html(&summary, &tables, out, &figures, command)?;
+    let page = crate::report::html(&summary, &tables, out, &figures, &animations, work.command)?;
     output::write_atomic(&out.join("report.html"), page.as_bytes())?;
     Ok(Analysis {
         report: tables,

@@ -96,6 +96,9 @@ pub enum Command {
         /// Output directory.
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
+        /// Skip the runs' animations (GIF).
+        #[arg(long)]
+        no_animations: bool,
         /// No progress bars.
         #[arg(short, long)]
         quiet: bool,
@@ -113,7 +116,7 @@ pub enum Command {
         /// The target x0 = x_d(0) of the two-stage method is the circle's start; the circle as in `analyze`.
         #[arg(long, value_name = "R,C", default_value = "1,3", value_parser = circle)]
         circle: (f64, f64),
-        /// For a pose task, the orientation held along the circle [rad].
+        /// For a pose task, the orientation held along the circle \[rad\].
         #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
         phi: f64,
         /// Side of the θ2–θ3 grid for the SFS fraction (three revolute joints, position

@@ -130,6 +130,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             grid,
             slice,
             out,
+            no_animations,
             quiet,
         } => {
             let d = load(&arm)?;
@@ -156,6 +157,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 grid: grid as usize,
                 slice: slice.map(|[a, b]| [a - 1, b - 1]),
                 command: command_line(),
+                animations: !no_animations,
             };
             let done = analyze::analyze(&d, &file, &request, &out, quiet)?;
             report(&format!(

@@ -80,21 +80,27 @@ fn head(cells: &[&str]) -> String {
 }
 
 /// The page for a study whose figures are in `dir` (`figures`: their stems, each with a
-/// PNG), produced by `command`.
+/// PNG; `animations`: GIF file names), produced by `command`.
 ///
 /// # Errors
 /// [`CliError::Read`] if a figure cannot be read.
 ///
 /// # Example
-/// ```no_run
-/// // `nullspace analyze` writes it beside study.json:
-/// // nullspace analyze examples/paper.toml --out out/cli  →  out/cli/report.html
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
+/// let page = nullspace_cli::report::html(&study.summary(None), &study.to_string(), std::path::Path::new("."), &[], &[], "nullspace analyze paper.toml").unwrap();
+/// assert!(page.starts_with("<!DOCTYPE html>") && page.contains("id=\"critical-points\""));
+/// assert_eq!(page.matches("<td><span class=\"maximum\">").count(), 6);
 /// ```
 pub fn html(
     summary: &StudySummary,
     tables: &str,
     dir: &Path,
     figures: &[String],
+    animations: &[String],
     command: &str,
 ) -> Result<String, CliError> {
     let mut s = String::new();
@@ -280,6 +286,22 @@ pub fn html(
             "<figure id=\"fig-{stem}\"><img alt=\"{stem}\" src=\"data:image/png;base64,{}\"><figcaption>{stem}.png (SVG beside it)</figcaption></figure>",
             base64(&bytes)
         );
+    }
+
+    if !animations.is_empty() {
+        let _ = write!(s, "<h2>The runs animated</h2>");
+        for name in animations {
+            let path = dir.join(name);
+            let bytes = std::fs::read(&path).map_err(|source| CliError::Read {
+                path: path.clone(),
+                source,
+            })?;
+            let _ = write!(
+                s,
+                "<figure id=\"anim-{name}\"><img alt=\"{name}\" src=\"data:image/gif;base64,{}\"><figcaption>{name}</figcaption></figure>",
+                base64(&bytes)
+            );
+        }
     }
 
     // what ran

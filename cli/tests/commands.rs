@@ -148,7 +148,7 @@ fn unreadable_input_and_unwritable_output_are_refused() {
     let file = dir.join("file");
     std::fs::write(&file, "x").unwrap();
     let (rc, _, err) = run(bin()
-        .args(["analyze", "-q", "--grid", "8"])
+        .args(["analyze", "-q", "--no-animations", "--grid", "8"])
         .arg(&paper)
         .arg("--out")
         .arg(&file));
@@ -220,7 +220,15 @@ fn analyze_takes_any_arm() {
     )
     .unwrap();
     let (rc, out, err) = run(bin()
-        .args(["analyze", "-q", "--circle", "0.3,2.0", "--grid", "16"])
+        .args([
+            "analyze",
+            "-q",
+            "--no-animations",
+            "--circle",
+            "0.3,2.0",
+            "--grid",
+            "16",
+        ])
         .arg(&four_r)
         .arg("--out")
         .arg(dir.join("four_r")));
@@ -289,7 +297,15 @@ fn analyze_takes_any_arm() {
     )
     .unwrap();
     let (rc, _, err) = run(bin()
-        .args(["analyze", "-q", "--circle", "0.3,1.8", "--grid", "16"])
+        .args([
+            "analyze",
+            "-q",
+            "--no-animations",
+            "--circle",
+            "0.3,1.8",
+            "--grid",
+            "16",
+        ])
         .arg(&rpr)
         .arg("--out")
         .arg(dir.join("rpr")));
@@ -308,6 +324,7 @@ fn analyze_takes_any_arm() {
         .args([
             "analyze",
             "-q",
+            "--no-animations",
             "--target",
             "1.4,0.9,0.6",
             "--line",
@@ -461,6 +478,13 @@ fn analyze_writes_the_study_and_figures() {
     assert!((points[0]["h"].as_f64().unwrap() - 8.6625).abs() < 1e-4);
     assert_eq!(json["tracking"].as_array().unwrap().len(), 24);
     assert_eq!(json["meta"]["design"]["joints"][1]["a"], 2.5);
+    // the runs animated, one GIF per method, and inline in the report
+    for m in ["extended_jacobian", "gradient_projection"] {
+        let gif = std::fs::read(dir.join(format!("motion_{m}.gif"))).unwrap();
+        assert!(gif.starts_with(b"GIF89a") && gif.len() > 10_000, "{m}");
+    }
+    let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
+    assert_eq!(html.matches("data:image/gif;base64,").count(), 2);
     for f in ["fig2_mcl", "fig3_sfs", "fig4_trajectories", "task_space"] {
         for ext in ["png", "svg"] {
             let p = dir.join(format!("{f}.{ext}"));
@@ -491,7 +515,15 @@ fn unreachable_and_degenerate_targets_are_errors() {
     ] {
         let dir = scratch(&format!("target-{target}"));
         let (rc, out, err) = run(bin()
-            .args(["analyze", "-q", "--grid", "16", "--target", target])
+            .args([
+                "analyze",
+                "-q",
+                "--no-animations",
+                "--grid",
+                "16",
+                "--target",
+                target,
+            ])
             .arg(&paper)
             .arg("--out")
             .arg(dir.join("out")));
@@ -512,7 +544,15 @@ fn figure_labels_follow_the_options() {
     let paper = root().join("examples/paper.toml");
     let (rc, _, err) = run(bin()
         .args([
-            "analyze", "-q", "--target", "3,0", "--circle", "0.5,3.5", "--grid", "32",
+            "analyze",
+            "-q",
+            "--no-animations",
+            "--target",
+            "3,0",
+            "--circle",
+            "0.5,3.5",
+            "--grid",
+            "32",
         ])
         .arg(&paper)
         .arg("--out")

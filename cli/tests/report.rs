@@ -143,7 +143,7 @@ fn check_in_browser(browser: &str, dir: &Path, page: &Path, points: usize) {
     assert_eq!(table.matches("<tr>").count(), points + 1);
     assert_eq!(
         dom.matches("<img").count(),
-        dom.matches("data:image/png;base64,").count()
+        dom.matches("src=\"data:image/").count()
     );
 }
 
@@ -165,7 +165,7 @@ fn the_report_renders_in_a_browser() {
         ),
         (
             four_r,
-            vec!["--circle", "0.3,2.0", "--grid", "64"],
+            vec!["--circle", "0.3,2.0", "--grid", "64", "--no-animations"],
             "four_r",
         ),
     ];

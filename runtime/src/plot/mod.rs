@@ -8,9 +8,11 @@
 //! | `task_space.rs` | [`TaskSpaceFigure`]: the desired path and the tip's paths |
 //! | `surface.rs` | [`SurfaceFigure`]: an r = 2 manifold in two coordinates, coloured by H |
 //! | `arms.rs` | [`ArmsFigure`]: the arm at each critical point, small multiples |
+//! | `motion.rs` | [`Motion`]: the runs animated (GIF), a panel each |
 //! | `study.rs` | all of them for a [`Study`](crate::analysis::Study) |
 
 mod arms;
+mod motion;
 mod study;
 mod surface;
 mod task_space;
@@ -18,6 +20,7 @@ mod torus;
 mod trajectories;
 
 pub use arms::{ArmPanel, ArmsFigure};
+pub use motion::{Motion, MotionRun};
 /// Colours of curves and markers.
 pub use plotters::style::RGBColor;
 pub use surface::SurfaceFigure;
@@ -66,7 +69,7 @@ pub enum PlotError {
 /// Registers the labels' font as "sans-serif" once (plotters' ab_glyph backend needs
 /// one): the file named by `NULLSPACE_FONT` if set, else the embedded DejaVu Sans, so
 /// figures look the same on every machine and need no system fonts.
-fn ensure_font() -> Result<(), PlotError> {
+pub(crate) fn ensure_font() -> Result<(), PlotError> {
     static FONT: OnceLock<Result<(), String>> = OnceLock::new();
     let result = FONT.get_or_init(|| {
         let bytes: &'static [u8] = match std::env::var_os("NULLSPACE_FONT") {

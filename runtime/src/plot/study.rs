@@ -5,8 +5,8 @@ use std::path::{Path, PathBuf};
 use super::RGBColor;
 
 use super::{
-    ArmDrawing, ArmPanel, ArmsFigure, CurveSet, Figure, JOINT_COLORS, Marker, PlotError,
-    SurfaceFigure, TaskPath, TaskSpaceFigure, TorusFigure, TrajectoryPanel, class_color,
+    ArmDrawing, ArmPanel, ArmsFigure, CurveSet, Figure, JOINT_COLORS, Marker, Motion, MotionRun,
+    PlotError, SurfaceFigure, TaskPath, TaskSpaceFigure, TorusFigure, TrajectoryPanel, class_color,
     write_trajectories,
 };
 use crate::analysis::{Curve, MethodKind, Outcome, Study, StudyPath, TorusMap, Tracking, wrap};
@@ -194,6 +194,99 @@ impl<const N: usize> Study<N> {
             arms: &arms,
         };
         files.extend(figure.write(dir, "task_space")?);
+        Ok(files)
+    }
+
+    /// The runs animated: one GIF per method (`motion_extended_jacobian.gif`,
+    /// `motion_gradient_projection.gif`), a panel per run with the arm following the path,
+    /// the tip's trace, one clock, and each early stop marked with its outcome; and a
+    /// still of each at t = 0.5 (`motion_…_still.png`).
+    ///
+    /// # Errors
+    /// [`PlotError`] if the arm's geometry is not available (a non-finite parameter) or
+    /// a file cannot be written.
+    ///
+    /// # Example
+    /// ```no_run
+    /// use nullspace_runtime::DhArm;
+    /// use nullspace_runtime::analysis::{Study, StudyOptions};
+    /// let arm = DhArm::paper();
+    /// let study = Study::run(&arm, &StudyOptions::paper(7.5)).unwrap();
+    /// let files = study.write_animations(&arm, std::path::Path::new("out/paper"), 48).unwrap();
+    /// assert_eq!(files.len(), 4);
+    /// ```
+    pub fn write_animations<const M: usize, const R: usize, A>(
+        &self,
+        arm: &A,
+        dir: &Path,
+        frames: usize,
+    ) -> Result<Vec<PathBuf>, PlotError>
+    where
+        A: PlanarArm<N, M, R> + ToDhArm<N, M, R>,
+    {
+        let design = arm
+            .to_dh_arm()
+            .map_err(|e| PlotError::Draw(format!("the arm's geometry: {e}")))?;
+        let desired: Vec<(f64, f64)> = (0..=200)
+            .map(|k| self.options.path.point(f64::from(k) / 200.0))
+            .map(|x| (x[0], x[1]))
+            .collect();
+        let mut files = Vec::new();
+        for method in [MethodKind::ExtendedJacobian, MethodKind::GradientProjection] {
+            let all = self.runs.iter().filter(|r| r.method.kind() == method);
+            let total = all.clone().count();
+            let runs: Vec<MotionRun> = all
+                .take(MAX_ANIMATED)
+                .map(|r| {
+                    let c = &self.points[r.start];
+                    let s = &r.tracking.samples;
+                    // at most ~4 samples a frame are worth keeping
+                    let stride = (s.len() / (4 * frames.max(1))).max(1);
+                    let mut samples: Vec<(f64, Vec<[f64; 2]>)> = s
+                        .iter()
+                        .step_by(stride)
+                        .map(|x| (x.t, design.frames(&x.theta)))
+                        .collect();
+                    if let Some(last) = s.last()
+                        && samples.last().is_none_or(|p| p.0 < last.t)
+                    {
+                        samples.push((last.t, design.frames(&last.theta)));
+                    }
+                    MotionRun {
+                        title: format!("#{} {}", r.start, c.kind),
+                        samples,
+                        kinds: self.joint_kinds.to_vec(),
+                        color: class_color(c.kind),
+                        stop: (r.tracking.outcome != Outcome::Completed)
+                            .then(|| r.tracking.outcome.to_string()),
+                    }
+                })
+                .collect();
+            if runs.is_empty() {
+                continue;
+            }
+            let motion = Motion {
+                title: if total > MAX_ANIMATED {
+                    format!(
+                        "{method} from the {MAX_ANIMATED} critical points of largest H (of {total})"
+                    )
+                } else {
+                    format!("{method} from each critical point")
+                },
+                desired: &desired,
+                runs: &runs,
+                columns: runs.len().min(6),
+                frames,
+                duration: 1.0,
+            };
+            let path = dir.join(format!("motion_{method}.gif"));
+            motion.write_gif(&path)?;
+            files.push(path);
+            // a still halfway, for pages and prints that do not animate
+            let still = dir.join(format!("motion_{method}_still.png"));
+            motion.write_still(&still, 0.5)?;
+            files.push(still);
+        }
         Ok(files)
     }
 
@@ -387,6 +480,9 @@ impl<const N: usize> Study<N> {
         Ok(files)
     }
 }
+
+/// The most runs one animation shows (its panels): the starts of largest H.
+const MAX_ANIMATED: usize = 24;
 
 /// Radii of the self-motion manifolds Fig. 2 draws: the whole numbers below the
 /// reach (1, …, 7 for the paper's 7.5), or seven even steps for an arm shorter than 3.
