@@ -12,6 +12,7 @@
 //! | `study.rs` | all of them for a [`Study`](crate::analysis::Study) |
 
 mod arms;
+mod labels;
 mod motion;
 mod study;
 mod surface;
@@ -20,12 +21,13 @@ mod torus;
 mod trajectories;
 
 pub use arms::{ArmPanel, ArmsFigure};
+pub use labels::{PixelBox, Placed, emptiest_corner, place_labels};
 pub use motion::{Motion, MotionRun};
 /// Colours of curves and markers.
 pub use plotters::style::RGBColor;
 pub use surface::SurfaceFigure;
 pub use task_space::{ArmDrawing, TaskPath, TaskSpaceFigure, write_task_paths};
-pub use torus::{CurveSet, Marker, TorusFigure};
+pub use torus::{CurveSet, Marker, TextLayout, TorusFigure};
 pub use trajectories::{TrajectoryFigure, TrajectoryPanel, write_trajectories};
 
 use std::path::{Path, PathBuf};

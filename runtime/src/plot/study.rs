@@ -6,8 +6,8 @@ use super::RGBColor;
 
 use super::{
     ArmDrawing, ArmPanel, ArmsFigure, CurveSet, Figure, JOINT_COLORS, Marker, Motion, MotionRun,
-    PlotError, SurfaceFigure, TaskPath, TaskSpaceFigure, TorusFigure, TrajectoryPanel, class_color,
-    write_trajectories,
+    PlotError, SurfaceFigure, TaskPath, TaskSpaceFigure, TextLayout, TorusFigure, TrajectoryPanel,
+    class_color, write_trajectories,
 };
 use crate::analysis::{Curve, MethodKind, Outcome, Study, StudyPath, TorusMap, Tracking, wrap};
 use crate::{Extremum, PlanarArm, ToDhArm};
@@ -41,7 +41,10 @@ impl<const N: usize> Study<N> {
         let points = &self.points;
         let mut files = Vec::new();
         if let Some(map) = &self.map {
-            files.extend(self.torus_figures(map, dir)?);
+            self.torus_figures(map, &mut |fig, stem| {
+                files.extend(fig.write(dir, stem)?);
+                Ok(())
+            })?;
         }
         if let Some(mesh) = &self.mesh {
             // (θ2, θ3) of each vertex, H there; the critical points by class
@@ -291,14 +294,45 @@ impl<const N: usize> Study<N> {
     }
 
     /// Figs. 2–3: the MCL with self-motion manifolds, and the SFS with the critical points.
-    fn torus_figures(&self, map: &TorusMap<N>, dir: &Path) -> Result<Vec<PathBuf>, PlotError> {
+    /// Where Figs. 2–3 put their text (see [`TorusFigure::text_layout`]), by file stem;
+    /// empty without a map. What the label tests check.
+    ///
+    /// # Errors
+    /// [`PlotError`] if no font is found.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::DhArm;
+    /// use nullspace_runtime::analysis::{Study, StudyOptions, TrackOptions};
+    /// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+    /// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 32, track, ..StudyOptions::paper(7.5) }).unwrap();
+    /// let layouts = study.text_layouts().unwrap();
+    /// assert_eq!(layouts.iter().map(|(s, _)| s.as_str()).collect::<Vec<_>>(), ["fig2_mcl", "fig3_sfs"]);
+    /// assert_eq!(layouts[1].1.labels.len(), 12 + 10); // the critical and the algorithmic points
+    /// ```
+    pub fn text_layouts(&self) -> Result<Vec<(String, TextLayout)>, PlotError> {
+        let mut out = Vec::new();
+        if let Some(map) = &self.map {
+            self.torus_figures(map, &mut |fig, stem| {
+                out.push((stem.to_string(), fig.text_layout()?));
+                Ok(())
+            })?;
+        }
+        Ok(out)
+    }
+
+    /// Figs. 2–3, each handed to `emit` with its file stem.
+    fn torus_figures(
+        &self,
+        map: &TorusMap<N>,
+        emit: &mut dyn FnMut(&TorusFigure<'_>, &str) -> Result<(), PlotError>,
+    ) -> Result<(), PlotError> {
         let points = &self.points;
         let alg: Vec<(f64, f64)> = self
             .algorithmic
             .iter()
             .map(|p| (p.theta[0], p.theta[1]))
             .collect();
-        let mut files = Vec::new();
         let (blue, red, green, black): (RGBColor, RGBColor, RGBColor, RGBColor) = (
             RGBColor(31, 119, 180),
             RGBColor(214, 39, 40),
@@ -382,7 +416,7 @@ impl<const N: usize> Study<N> {
             curves,
             markers: vec![],
         };
-        files.extend(fig2.write(dir, "fig2_mcl")?);
+        emit(&fig2, "fig2_mcl")?;
 
         // Fig. 3: the SFS (unshaded), inflection curves, the manifolds of the target and
         // of the path's farthest point (the paper: |x| = 2 and 4), critical points.
@@ -475,9 +509,8 @@ impl<const N: usize> Study<N> {
             ],
             markers,
         };
-        files.extend(fig3.write(dir, "fig3_sfs")?);
-
-        Ok(files)
+        emit(&fig3, "fig3_sfs")?;
+        Ok(())
     }
 }
 

@@ -3,6 +3,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::labels::{PixelBox, Placed, emptiest_corner, place_labels};
 use super::{Figure, PlotError, RGBColor, draw_err};
 use crate::analysis::Curve;
 
@@ -84,19 +85,84 @@ pub struct TorusFigure<'a> {
     pub markers: Vec<Marker>,
 }
 
-impl Figure for TorusFigure<'_> {
-    fn size(&self) -> (u32, u32) {
-        (900, 900)
+/// Where a figure put its text: the plotting area, each marker's label, the legend.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TextLayout {
+    /// The whole drawing.
+    pub figure: PixelBox,
+    /// The plotting area (inside the axes).
+    pub area: PixelBox,
+    /// The title's box.
+    pub title: PixelBox,
+    /// Each marker's label, in the markers' order.
+    pub labels: Vec<Placed>,
+    /// The legend's box, if there is one.
+    pub legend: Option<PixelBox>,
+}
+
+/// Font sizes.
+const TITLE: u32 = 24;
+const LABEL: u32 = 15;
+const LEGEND: u32 = 15;
+
+impl TorusFigure<'_> {
+    /// The title's font size: 24 px, less if the title would not fit the width.
+    fn title_size<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> u32 {
+        let width = root.dim_in_pixel().0.saturating_sub(30);
+        (12..=TITLE)
+            .rev()
+            .find(|&px| {
+                root.estimate_text_size(&self.title, &("sans-serif", px).into_text_style(root))
+                    .is_ok_and(|(w, _)| w <= width)
+            })
+            .unwrap_or(12)
     }
 
-    fn draw<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>) -> Result<(), PlotError>
+    /// Where the text of this figure goes, as [`Figure::draw`] places it (drawn into a
+    /// throwaway buffer): what a test checks for clipping and overlaps.
+    ///
+    /// # Errors
+    /// [`PlotError`] if no font is found or the layout cannot be computed.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::plot::{Marker, RGBColor, TorusFigure};
+    /// let markers = (0..6).map(|k| Marker { at: (3.1, -0.1 + 0.02 * k as f64), label: format!("#{k} maximum"), color: RGBColor(0, 0, 0) }).collect();
+    /// let fig = TorusFigure { title: "crowded at the edge".into(), axes: ("a".into(), "b".into()), shade: None, curves: vec![], markers };
+    /// let l = fig.text_layout().unwrap();
+    /// assert!(l.labels.iter().all(|p| p.bounds.inside(&l.figure)));
+    /// for (i, a) in l.labels.iter().enumerate() {
+    ///     assert!(l.labels[i + 1..].iter().all(|b| !a.bounds.overlaps(&b.bounds)));
+    /// }
+    /// ```
+    pub fn text_layout(&self) -> Result<TextLayout, PlotError> {
+        super::ensure_font()?;
+        let (w, h) = self.size();
+        let mut buffer = vec![0u8; (w * h * 3) as usize];
+        let root = BitMapBackend::with_buffer(&mut buffer, (w, h)).into_drawing_area();
+        self.render(root)
+    }
+
+    /// Draws the figure and returns where its text went.
+    fn render<DB: DrawingBackend>(
+        &self,
+        root: DrawingArea<DB, Shift>,
+    ) -> Result<TextLayout, PlotError>
     where
         DB::ErrorType: 'static,
     {
         use std::f64::consts::PI;
         root.fill(&WHITE).map_err(draw_err)?;
+        let title_px = self.title_size(&root);
+        let (fw, fh) = root.dim_in_pixel();
+        let (tw, th) = root
+            .estimate_text_size(
+                &self.title,
+                &("sans-serif", title_px).into_text_style(&root),
+            )
+            .map_err(draw_err)?;
         let mut chart = ChartBuilder::on(&root)
-            .caption(&self.title, ("sans-serif", 24))
+            .caption(&self.title, ("sans-serif", title_px))
             .margin(15)
             .x_label_area_size(45)
             .y_label_area_size(55)
@@ -111,6 +177,14 @@ impl Figure for TorusFigure<'_> {
             .light_line_style(WHITE.mix(0.0))
             .draw()
             .map_err(draw_err)?;
+        let (xr, yr) = chart.plotting_area().get_pixel_range();
+        let area = PixelBox {
+            left: xr.start,
+            top: yr.start,
+            right: xr.end,
+            bottom: yr.end,
+        };
+        let mut legend_entries: Vec<String> = Vec::new();
         if let Some((values, n, label)) = &self.shade {
             let step = 2.0 * PI / *n as f64;
             let shaded = |i: usize, j: usize| {
@@ -148,11 +222,15 @@ impl Figure for TorusFigure<'_> {
                         RGBColor(200, 200, 200).filled(),
                     )
                 });
+            legend_entries.push(label.clone());
         }
+        // the data in pixels: where a legend would hide something
+        let mut data: Vec<(i32, i32)> = Vec::new();
         for set in &self.curves {
             let style = ShapeStyle::from(&set.color).stroke_width(2);
             let mut first = true;
             for c in set.curves {
+                data.extend(c.points.iter().map(|p| chart.backend_coord(p)));
                 let pts = c.points.clone();
                 let series = if set.dotted {
                     chart.draw_series(DashedLineSeries::new(pts, 2, 5, style))
@@ -165,27 +243,125 @@ impl Figure for TorusFigure<'_> {
                     series.label(set.label.as_str()).legend(move |(x, y)| {
                         PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
                     });
+                    legend_entries.push(set.label.clone());
                     first = false;
                 }
             }
         }
-        for m in &self.markers {
-            let color = m.color;
-            chart
-                .draw_series(std::iter::once(
-                    EmptyElement::at(m.at)
-                        + Circle::new((0, 0), 5, color.filled())
-                        + Text::new(m.label.clone(), (8, -8), ("sans-serif", 15)),
+        let points: Vec<(i32, i32)> = self
+            .markers
+            .iter()
+            .map(|m| chart.backend_coord(&m.at))
+            .collect();
+        data.extend(&points);
+        // the legend where it covers the fewest data points
+        let legend_font = ("sans-serif", LEGEND).into_text_style(&root);
+        let legend = (!legend_entries.is_empty()).then(|| {
+            let widest = legend_entries
+                .iter()
+                .filter_map(|e| root.estimate_text_size(e, &legend_font).ok())
+                .map(|(w, _)| w)
+                .max()
+                .unwrap_or(0);
+            let size = (widest + 45, 22 * legend_entries.len() as u32 + 12);
+            let inner = PixelBox {
+                left: area.left + 10,
+                top: area.top + 10,
+                right: area.right - 10,
+                bottom: area.bottom - 10,
+            };
+            let corner = emptiest_corner(&data, size, &inner);
+            let (w, h) = (size.0 as i32, size.1 as i32);
+            let (left, top) = [
+                (inner.left, inner.top),
+                (inner.right - w, inner.top),
+                (inner.left, inner.bottom - h),
+                (inner.right - w, inner.bottom - h),
+            ][corner];
+            (
+                corner,
+                PixelBox {
+                    left,
+                    top,
+                    right: left + w,
+                    bottom: top + h,
+                },
+            )
+        });
+        let font = ("sans-serif", LABEL).into_text_style(&root);
+        let sizes: Vec<(u32, u32)> = self
+            .markers
+            .iter()
+            .map(|m| root.estimate_text_size(&m.label, &font).unwrap_or((0, 0)))
+            .collect();
+        let obstacles: Vec<PixelBox> = legend.iter().map(|l| l.1).collect();
+        let labels = place_labels(&points, &sizes, 5, &area, &obstacles);
+        for ((m, p), l) in self.markers.iter().zip(&points).zip(&labels) {
+            if l.leader {
+                let b = l.bounds;
+                let to = (
+                    p.0.clamp(b.left, b.right - 1),
+                    p.1.clamp(b.top, b.bottom - 1),
+                );
+                root.draw(&PathElement::new(
+                    vec![*p, to],
+                    m.color.mix(0.8).stroke_width(1),
                 ))
                 .map_err(draw_err)?;
+            }
+            root.draw(&Circle::new(*p, 5, m.color.filled()))
+                .map_err(draw_err)?;
+            root.draw(&Text::new(m.label.clone(), l.at, font.clone()))
+                .map_err(draw_err)?;
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 15))
-            .draw()
-            .map_err(draw_err)?;
-        root.present().map_err(draw_err)
+        if let Some((corner, _)) = legend {
+            let position = match corner {
+                0 => SeriesLabelPosition::UpperLeft,
+                1 => SeriesLabelPosition::UpperRight,
+                2 => SeriesLabelPosition::LowerLeft,
+                _ => SeriesLabelPosition::LowerRight,
+            };
+            chart
+                .configure_series_labels()
+                .position(position)
+                .margin(10)
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .label_font(("sans-serif", LEGEND))
+                .draw()
+                .map_err(draw_err)?;
+        }
+        root.present().map_err(draw_err)?;
+        let left = (fw as i32 - tw as i32) / 2;
+        Ok(TextLayout {
+            figure: PixelBox {
+                left: 0,
+                top: 0,
+                right: fw as i32,
+                bottom: fh as i32,
+            },
+            area,
+            title: PixelBox {
+                left,
+                top: 15,
+                right: left + tw as i32,
+                bottom: 15 + th as i32,
+            },
+            labels,
+            legend: legend.map(|l| l.1),
+        })
+    }
+}
+
+impl Figure for TorusFigure<'_> {
+    fn size(&self) -> (u32, u32) {
+        (900, 900)
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>) -> Result<(), PlotError>
+    where
+        DB::ErrorType: 'static,
+    {
+        self.render(root).map(|_| ())
     }
 }
