@@ -1,5 +1,5 @@
-//! Text in the figures reads at a glance: in the maps (Figs. 2–3) of the paper's arm and
-//! of a 4R arm's slice, every label's box — computed from the embedded font's metrics, as
+//! Text in the figures reads at a glance: in the maps (Figs. 2–3) of the paper's arm, of
+//! a 4R arm's slice and in the 4R arm's manifold figure, every label's box — computed from the embedded font's metrics, as
 //! the figure placed it — lies inside the plotting area, overlaps no other label and not
 //! the legend, the legend lies inside the plotting area and the title inside the figure.
 #![cfg(feature = "plot")]
@@ -92,8 +92,9 @@ fn labels_are_neither_clipped_nor_overlapping() {
             checked += layout.labels.len();
         }
     }
-    // Fig. 3 of the paper labels 12 critical and 10 algorithmic points
-    assert!(checked >= 22, "{checked} labels");
+    // Fig. 3 of the paper labels 12 critical and 10 algorithmic points, the 4R manifold 26
+    assert!(checked >= 22 + 26, "{checked} labels");
+    assert!(sliced.text_layouts().unwrap().iter().any(|(s, _)| s == "manifold"));
 }
 
 /// The check above fails on a layout that clips or overlaps.

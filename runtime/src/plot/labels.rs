@@ -2,6 +2,11 @@
 //! leaving the plotting area, legends in the emptiest corner, titles shrunk to fit. All in
 //! pixels, from the embedded font's metrics, so a test can check the layout a figure drew.
 
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::{Marker, PlotError, draw_err};
+
 /// A box in pixels: left, top, right, bottom (right and bottom exclusive).
 ///
 /// # Example
@@ -185,4 +190,51 @@ pub fn emptiest_corner(points: &[(i32, i32)], size: (u32, u32), area: &PixelBox)
                 .count()
         })
         .unwrap_or(0)
+}
+
+/// Draws `markers` at `points` (pixels) with their labels placed by [`place_labels`]
+/// (leader lines where a label moved away, a black ring round each marker if `ring`);
+/// returns the placements.
+pub(crate) fn draw_markers<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    markers: &[Marker],
+    points: &[(i32, i32)],
+    area: &PixelBox,
+    obstacles: &[PixelBox],
+    font_px: u32,
+    ring: bool,
+) -> Result<Vec<Placed>, PlotError>
+where
+    DB::ErrorType: 'static,
+{
+    let font = ("sans-serif", font_px).into_text_style(root);
+    let sizes: Vec<(u32, u32)> = markers
+        .iter()
+        .map(|m| root.estimate_text_size(&m.label, &font).unwrap_or((0, 0)))
+        .collect();
+    let radius = if ring { 6 } else { 5 };
+    let labels = place_labels(points, &sizes, radius, area, obstacles);
+    for ((m, p), l) in markers.iter().zip(points).zip(&labels) {
+        if l.leader {
+            let b = l.bounds;
+            let to = (
+                p.0.clamp(b.left, b.right - 1),
+                p.1.clamp(b.top, b.bottom - 1),
+            );
+            root.draw(&PathElement::new(
+                vec![*p, to],
+                m.color.mix(0.8).stroke_width(1),
+            ))
+            .map_err(draw_err)?;
+        }
+        root.draw(&Circle::new(*p, radius, m.color.filled()))
+            .map_err(draw_err)?;
+        if ring {
+            root.draw(&Circle::new(*p, radius, BLACK.stroke_width(1)))
+                .map_err(draw_err)?;
+        }
+        root.draw(&Text::new(m.label.clone(), l.at, font.clone()))
+            .map_err(draw_err)?;
+    }
+    Ok(labels)
 }

@@ -46,45 +46,10 @@ impl<const N: usize> Study<N> {
                 Ok(())
             })?;
         }
-        if let Some(mesh) = &self.mesh {
-            // (θ2, θ3) of each vertex, H there; the critical points by class
-            let verts: Vec<(f64, f64, f64)> = mesh
-                .mesh
-                .vertices
-                .iter()
-                .zip(&mesh.h)
-                .map(|(v, &h)| (v[0], v[1], h))
-                .collect();
-            let markers = points
-                .iter()
-                .enumerate()
-                .map(|(i, c)| Marker {
-                    at: (wrap(c.theta[1]), wrap(c.theta[2])),
-                    label: format!("#{i}"),
-                    color: class_color(c.kind),
-                })
-                .collect();
-            let [x, y] = self.options.target;
-            let phi = if self.dims.1 == 3 {
-                format!(", {}", self.options.phi)
-            } else {
-                String::new()
-            };
-            let legend = [Extremum::Maximum, Extremum::Saddle, Extremum::Minimum]
-                .into_iter()
-                .filter(|&k| points.iter().any(|c| c.kind == k))
-                .map(|k| (k.to_string(), class_color(k)))
-                .collect();
-            let fig = SurfaceFigure {
-                title: format!("Self-motion manifold of ({x}, {y}{phi}): H, largest over θ4"),
-                axes: ("θ2 [rad]".into(), "θ3 [rad]".into()),
-                points: &verts,
-                triangles: &mesh.mesh.triangles,
-                markers,
-                legend,
-            };
-            files.extend(fig.write(dir, "manifold")?);
-        }
+        self.surface_figure(&mut |fig, stem| {
+            files.extend(fig.write(dir, stem)?);
+            Ok(())
+        })?;
         let runs: Vec<(usize, MethodKind, &Tracking<N>)> = self
             .runs
             .iter()
@@ -294,8 +259,8 @@ impl<const N: usize> Study<N> {
     }
 
     /// Figs. 2–3: the MCL with self-motion manifolds, and the SFS with the critical points.
-    /// Where Figs. 2–3 put their text (see [`TorusFigure::text_layout`]), by file stem;
-    /// empty without a map. What the label tests check.
+    /// Where Figs. 2–3 and the r = 2 manifold figure put their text (see
+    /// [`TorusFigure::text_layout`]), by file stem. What the label tests check.
     ///
     /// # Errors
     /// [`PlotError`] if no font is found.
@@ -318,7 +283,60 @@ impl<const N: usize> Study<N> {
                 Ok(())
             })?;
         }
+        self.surface_figure(&mut |fig, stem| {
+            out.push((stem.to_string(), fig.text_layout()?));
+            Ok(())
+        })?;
         Ok(out)
+    }
+
+    /// The r = 2 manifold coloured by H, handed to `emit` with its file stem (no mesh, no
+    /// figure).
+    fn surface_figure(
+        &self,
+        emit: &mut dyn FnMut(&SurfaceFigure<'_>, &str) -> Result<(), PlotError>,
+    ) -> Result<(), PlotError> {
+        let Some(mesh) = &self.mesh else {
+            return Ok(());
+        };
+        let points = &self.points;
+        // (θ2, θ3) of each vertex, H there; the critical points by class
+        let verts: Vec<(f64, f64, f64)> = mesh
+            .mesh
+            .vertices
+            .iter()
+            .zip(&mesh.h)
+            .map(|(v, &h)| (v[0], v[1], h))
+            .collect();
+        let markers = points
+            .iter()
+            .enumerate()
+            .map(|(i, c)| Marker {
+                at: (wrap(c.theta[1]), wrap(c.theta[2])),
+                label: format!("#{i}"),
+                color: class_color(c.kind),
+            })
+            .collect();
+        let [x, y] = self.options.target;
+        let phi = if self.dims.1 == 3 {
+            format!(", {}", self.options.phi)
+        } else {
+            String::new()
+        };
+        let legend = [Extremum::Maximum, Extremum::Saddle, Extremum::Minimum]
+            .into_iter()
+            .filter(|&k| points.iter().any(|c| c.kind == k))
+            .map(|k| (k.to_string(), class_color(k)))
+            .collect();
+        let fig = SurfaceFigure {
+            title: format!("Self-motion manifold of ({x}, {y}{phi}): H, largest over θ4"),
+            axes: ("θ2 [rad]".into(), "θ3 [rad]".into()),
+            points: &verts,
+            triangles: &mesh.mesh.triangles,
+            markers,
+            legend,
+        };
+        emit(&fig, "manifold")
     }
 
     /// Figs. 2–3, each handed to `emit` with its file stem.

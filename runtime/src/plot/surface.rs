@@ -5,7 +5,8 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{Figure, Marker, PlotError, RGBColor, draw_err};
+use super::labels::{PixelBox, draw_markers};
+use super::{Figure, Marker, PlotError, RGBColor, TextLayout, draw_err};
 
 /// Cells per axis of the binned surface.
 const BINS: usize = 160;
@@ -67,6 +68,30 @@ impl Figure for SurfaceFigure<'_> {
     }
 
     fn draw<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>) -> Result<(), PlotError>
+    where
+        DB::ErrorType: 'static,
+    {
+        self.render(root).map(|_| ())
+    }
+}
+
+impl SurfaceFigure<'_> {
+    /// Where the text goes, as drawn (into a throwaway buffer): see
+    /// [`TorusFigure::text_layout`](super::TorusFigure::text_layout).
+    ///
+    /// # Errors
+    /// [`PlotError`] if no font is found or drawing fails.
+    pub fn text_layout(&self) -> Result<TextLayout, PlotError> {
+        super::ensure_font()?;
+        let (w, h) = self.size();
+        let mut buffer = vec![0u8; (w * h * 3) as usize];
+        self.render(BitMapBackend::with_buffer(&mut buffer, (w, h)).into_drawing_area())
+    }
+
+    fn render<DB: DrawingBackend>(
+        &self,
+        root: DrawingArea<DB, Shift>,
+    ) -> Result<TextLayout, PlotError>
     where
         DB::ErrorType: 'static,
     {
@@ -139,16 +164,36 @@ impl Figure for SurfaceFigure<'_> {
                 )
             });
         chart.draw_series(rects).map_err(draw_err)?;
-        for m in &self.markers {
-            chart
-                .draw_series(std::iter::once(
-                    EmptyElement::at(m.at)
-                        + Circle::new((0, 0), 6, m.color.filled())
-                        + Circle::new((0, 0), 6, BLACK.stroke_width(1))
-                        + Text::new(m.label.clone(), (8, -8), ("sans-serif", 14)),
-                ))
-                .map_err(draw_err)?;
-        }
+        let (xr, yr) = chart.plotting_area().get_pixel_range();
+        let area = PixelBox {
+            left: xr.start,
+            top: yr.start,
+            right: xr.end,
+            bottom: yr.end,
+        };
+        // the legend sits in the lower left corner; labels keep clear of it
+        let font = ("sans-serif", 15).into_text_style(&main);
+        let widest = self
+            .legend
+            .iter()
+            .filter_map(|(n, _)| main.estimate_text_size(n, &font).ok())
+            .map(|(w, _)| w as i32)
+            .max()
+            .unwrap_or(0);
+        let h = 22 * self.legend.len() as i32 + 12;
+        let legend = (!self.legend.is_empty()).then_some(PixelBox {
+            left: area.left + 10,
+            top: area.bottom - 10 - h,
+            right: area.left + 10 + widest + 45,
+            bottom: area.bottom - 10,
+        });
+        let points: Vec<(i32, i32)> = self
+            .markers
+            .iter()
+            .map(|m| chart.backend_coord(&m.at))
+            .collect();
+        let obstacles: Vec<PixelBox> = legend.into_iter().collect();
+        let labels = draw_markers(&main, &self.markers, &points, &area, &obstacles, 14, true)?;
         for (name, color) in &self.legend {
             let color = *color;
             chart
@@ -161,6 +206,7 @@ impl Figure for SurfaceFigure<'_> {
             chart
                 .configure_series_labels()
                 .position(SeriesLabelPosition::LowerLeft)
+                .margin(10)
                 .background_style(WHITE.mix(0.85))
                 .border_style(BLACK)
                 .label_font(("sans-serif", 15))
@@ -196,7 +242,29 @@ impl Figure for SurfaceFigure<'_> {
                 )
             }))
             .map_err(draw_err)?;
-        root.present().map_err(draw_err)
+        root.present().map_err(draw_err)?;
+        let (fw, fh) = root.dim_in_pixel();
+        let (tw, th) = root
+            .estimate_text_size(&self.title, &("sans-serif", 22).into_text_style(&root))
+            .map_err(draw_err)?;
+        let left = (900 - tw as i32) / 2;
+        Ok(TextLayout {
+            figure: PixelBox {
+                left: 0,
+                top: 0,
+                right: fw as i32,
+                bottom: fh as i32,
+            },
+            area,
+            title: PixelBox {
+                left,
+                top: 15,
+                right: left + tw as i32,
+                bottom: 15 + th as i32,
+            },
+            labels,
+            legend,
+        })
     }
 }
 

@@ -3,7 +3,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::labels::{PixelBox, Placed, emptiest_corner, place_labels};
+use super::labels::{PixelBox, Placed, draw_markers, emptiest_corner};
 use super::{Figure, PlotError, RGBColor, draw_err};
 use crate::analysis::Curve;
 
@@ -288,32 +288,16 @@ impl TorusFigure<'_> {
                 },
             )
         });
-        let font = ("sans-serif", LABEL).into_text_style(&root);
-        let sizes: Vec<(u32, u32)> = self
-            .markers
-            .iter()
-            .map(|m| root.estimate_text_size(&m.label, &font).unwrap_or((0, 0)))
-            .collect();
         let obstacles: Vec<PixelBox> = legend.iter().map(|l| l.1).collect();
-        let labels = place_labels(&points, &sizes, 5, &area, &obstacles);
-        for ((m, p), l) in self.markers.iter().zip(&points).zip(&labels) {
-            if l.leader {
-                let b = l.bounds;
-                let to = (
-                    p.0.clamp(b.left, b.right - 1),
-                    p.1.clamp(b.top, b.bottom - 1),
-                );
-                root.draw(&PathElement::new(
-                    vec![*p, to],
-                    m.color.mix(0.8).stroke_width(1),
-                ))
-                .map_err(draw_err)?;
-            }
-            root.draw(&Circle::new(*p, 5, m.color.filled()))
-                .map_err(draw_err)?;
-            root.draw(&Text::new(m.label.clone(), l.at, font.clone()))
-                .map_err(draw_err)?;
-        }
+        let labels = draw_markers(
+            &root,
+            &self.markers,
+            &points,
+            &area,
+            &obstacles,
+            LABEL,
+            false,
+        )?;
         if let Some((corner, _)) = legend {
             let position = match corner {
                 0 => SeriesLabelPosition::UpperLeft,
