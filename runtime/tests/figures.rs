@@ -94,7 +94,13 @@ fn labels_are_neither_clipped_nor_overlapping() {
     }
     // Fig. 3 of the paper labels 12 critical and 10 algorithmic points, the 4R manifold 26
     assert!(checked >= 22 + 26, "{checked} labels");
-    assert!(sliced.text_layouts().unwrap().iter().any(|(s, _)| s == "manifold"));
+    assert!(
+        sliced
+            .text_layouts()
+            .unwrap()
+            .iter()
+            .any(|(s, _)| s == "manifold")
+    );
 }
 
 /// The check above fails on a layout that clips or overlaps.

@@ -52,7 +52,7 @@ pub struct ArmDrawing {
 /// ```
 /// use nullspace_runtime::plot::{Figure, TaskSpaceFigure};
 /// let desired = [(2.0, 0.0), (3.0, 1.0), (4.0, 0.0)];
-/// assert_eq!(TaskSpaceFigure { desired: &desired, runs: &[], arms: &[] }.size(), (800, 800));
+/// assert_eq!(TaskSpaceFigure { desired: &desired, runs: &[], arms: &[] }.size(), (1050, 800));
 /// ```
 pub struct TaskSpaceFigure<'a> {
     /// The desired path.
@@ -65,7 +65,7 @@ pub struct TaskSpaceFigure<'a> {
 
 impl Figure for TaskSpaceFigure<'_> {
     fn size(&self) -> (u32, u32) {
-        (800, 800)
+        (1050, 800)
     }
 
     fn draw<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>) -> Result<(), PlotError>
@@ -114,6 +114,8 @@ where
     DB::ErrorType: 'static,
 {
     root.fill(&WHITE).map_err(draw_err)?;
+    // the legend beside the chart, not over the data
+    let (root, side) = root.split_horizontally(800);
     let joints = arms
         .iter()
         .flat_map(|a| a.frames.iter().map(|p| (p[0], p[1])));
@@ -154,18 +156,12 @@ where
             desired.iter().copied(),
             BLACK.stroke_width(4),
         ))
-        .map_err(draw_err)?
-        .label("desired path")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(4)));
-    for (k, (label, path, singular)) in runs.iter().enumerate() {
+        .map_err(draw_err)?;
+    for (k, (_, path, singular)) in runs.iter().enumerate() {
         let color = JOINT_COLORS[k % JOINT_COLORS.len()];
         chart
             .draw_series(LineSeries::new(path.iter().copied(), color.stroke_width(2)))
-            .map_err(draw_err)?
-            .label(label.as_str())
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-            });
+            .map_err(draw_err)?;
         if *singular && let Some(&end) = path.last() {
             chart
                 .draw_series(std::iter::once(Cross::new(end, 8, color.stroke_width(3))))
@@ -175,13 +171,34 @@ where
     chart
         .draw_series(std::iter::once(Circle::new((0.0, 0.0), 5, BLACK.filled())))
         .map_err(draw_err)?;
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 13))
-        .draw()
+    let mut entries: Vec<(String, RGBColor, u32)> =
+        vec![("desired path".into(), RGBColor(0, 0, 0), 4)];
+    entries.extend(
+        runs.iter()
+            .enumerate()
+            .map(|(k, r)| (r.0.clone(), JOINT_COLORS[k % JOINT_COLORS.len()], 2)),
+    );
+    let rows = ((side.dim_in_pixel().1 as usize).saturating_sub(80)) / 20;
+    let shown = entries.len().min(rows.max(1));
+    for (k, (label, color, width)) in entries.iter().take(shown).enumerate() {
+        let y = 60 + 20 * k as i32;
+        side.draw(&PathElement::new(
+            vec![(10, y), (34, y)],
+            color.stroke_width(*width),
+        ))
         .map_err(draw_err)?;
+        side.draw(&Text::new(label.clone(), (42, y - 8), ("sans-serif", 14)))
+            .map_err(draw_err)?;
+    }
+    if entries.len() > shown {
+        side.draw(&Text::new(
+            format!("… and {} more", entries.len() - shown),
+            (42, 60 + 20 * shown as i32 - 8),
+            ("sans-serif", 14),
+        ))
+        .map_err(draw_err)?;
+    }
+    side.present().map_err(draw_err)?;
     root.present().map_err(draw_err)
 }
 
