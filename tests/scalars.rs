@@ -194,8 +194,8 @@ fn pose_arm_parameter_derivatives_match_central_differences() {
 fn unseeded_parameters_have_no_derivative() {
     let dual = arm::<Dual64>([3.0, 2.5, 2.0]);
     let out = design_outputs(&dual, &lift(&SVector::from([0.1, 1.2, -0.7])));
-    assert!(
-        out.iter()
-            .all(|o| o.eps == 0.0 && o.re.is_finite() && o.re != 0.0)
-    );
+    assert!(out.iter().all(|o| o.eps == 0.0 && o.re.is_finite()));
+    // ∂H/∂θ1 is exactly zero (H does not depend on the base angle), the rest are not
+    assert_eq!(out[1].re, 0.0);
+    assert!(out.iter().enumerate().all(|(i, o)| i == 1 || o.re != 0.0));
 }

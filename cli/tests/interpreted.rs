@@ -55,6 +55,44 @@ fn check<const N: usize, const M: usize, const R: usize>(
     prop_assert!(
         rel(g.as_slice(), g2.as_slice()) < 1e-10 && rel(y.as_slice(), y2.as_slice()) < 1e-9
     );
+    if arm.joint_kinds()[0] == nullspace_runtime::JointKind::Revolute {
+        invariant_under_base_rotation(&arm, &q)?;
+    }
+    Ok(())
+}
+
+/// A base rotation changes nothing the analysis uses, to the last bit: those quantities
+/// come from the arm seen from its first link, so θ1 does not enter them at all, and
+/// their θ1 derivatives are exactly zero.
+fn invariant_under_base_rotation<const N: usize, const M: usize, const R: usize>(
+    arm: &Interpreted<N, M, R>,
+    q: &SVector<f64, N>,
+) -> Result<(), TestCaseError> {
+    let mut turned = *q;
+    turned[0] += 1.234;
+    let (a, b) = (arm.evaluate(q), arm.evaluate(&turned));
+    prop_assert_eq!(a.det_jjt.to_bits(), b.det_jjt.to_bits());
+    prop_assert_eq!(a.manipulability_gradient, b.manipulability_gradient);
+    prop_assert_eq!(a.manipulability_hessian, b.manipulability_hessian);
+    prop_assert_eq!(
+        arm.optimality_constraint(q),
+        arm.optimality_constraint(&turned)
+    );
+    prop_assert_eq!(
+        arm.adjugate_reduced_hessian(q),
+        arm.adjugate_reduced_hessian(&turned)
+    );
+    prop_assert_eq!(a.manipulability_gradient[0], 0.0);
+    prop_assert!(a.manipulability_hessian.row(0).iter().all(|&v| v == 0.0));
+    prop_assert!(
+        arm.optimality_constraint(q)
+            .1
+            .column(0)
+            .iter()
+            .all(|&v| v == 0.0)
+    );
+    // while the task coordinates do turn
+    prop_assert!(a.position != b.position);
     Ok(())
 }
 

@@ -23,19 +23,20 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> ::nullspace::__private::nalgebra::SVector<f64, 2usize> {
         let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t9 = q0 + q1;
-        let (s11, c10) = ::nullspace::Real::sin_cos(t9);
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
-        let t16 = t9 + q2;
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
-        let t23 = (3f64 * c3) + ((2.5f64 * c10) + (2f64 * c17));
-        let t24 = (3f64 * s4) + ((2.5f64 * s11) + (2f64 * s18));
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t19 = 3f64 + ((2.5f64 * c6) + (2f64 * c13));
+        let (s21, c20) = ::nullspace::Real::sin_cos(q0);
+        let t27 = (t19 * c20) - (t18 * s21);
+        let t28 = (t19 * s21) + (t18 * c20);
         ::nullspace::__private::nalgebra::SVector::<
             f64,
             2usize,
-        >::from_column_slice(&[t23, t24])
+        >::from_column_slice(&[t27, t28])
     }
     #[inline]
     fn jacobian(
@@ -43,26 +44,28 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 2usize, 3usize> {
         let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t9 = q0 + q1;
-        let (s11, c10) = ::nullspace::Real::sin_cos(t9);
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
-        let t16 = t9 + q2;
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
-        let t19 = 2f64 * c17;
-        let t20 = 2f64 * s18;
-        let t21 = (2.5f64 * c10) + t19;
-        let t22 = (2.5f64 * s11) + t20;
-        let t23 = (3f64 * c3) + t21;
-        let t31 = -t20;
-        let t32 = -t22;
-        let t33 = -((3f64 * s4) + t22);
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t17 = (2.5f64 * c6) + (2f64 * c13);
+        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t19 = 3f64 + t17;
+        let (s21, c20) = ::nullspace::Real::sin_cos(q0);
+        let t25 = t18 * c20;
+        let t26 = -(t18 * s21);
+        let t27 = (t19 * c20) + t26;
+        let t32 = -((t19 * s21) + t25);
+        let t41 = -(t25 + (t17 * s21));
+        let t50 = -(2f64 * ((s14 * c20) + (c13 * s21)));
+        let t52 = t26 + (t17 * c20);
+        let t58 = (2f64 * (c13 * c20)) - (2f64 * (s14 * s21));
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             2usize,
             3usize,
-        >::from_row_slice(&[t33, t32, t31, t23, t21, t19])
+        >::from_row_slice(&[t32, t41, t50, t27, t52, t58])
     }
     #[inline]
     fn task_hessians(
@@ -70,34 +73,37 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> [::nullspace::__private::nalgebra::SMatrix<f64, 3usize, 3usize>; 2usize] {
         let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t9 = q0 + q1;
-        let (s11, c10) = ::nullspace::Real::sin_cos(t9);
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
-        let t16 = t9 + q2;
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
-        let t19 = 2f64 * c17;
-        let t20 = 2f64 * s18;
-        let t21 = (2.5f64 * c10) + t19;
-        let t22 = (2.5f64 * s11) + t20;
-        let t31 = -t20;
-        let t32 = -t22;
-        let t33 = -((3f64 * s4) + t22);
-        let t34 = -((3f64 * c3) + t21);
-        let t35 = -t21;
-        let t36 = -t19;
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t17 = (2.5f64 * c6) + (2f64 * c13);
+        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t19 = 3f64 + t17;
+        let (s21, c20) = ::nullspace::Real::sin_cos(q0);
+        let t25 = t18 * c20;
+        let t26 = -(t18 * s21);
+        let t32 = -((t19 * s21) + t25);
+        let t41 = -(t25 + (t17 * s21));
+        let t50 = -(2f64 * ((s14 * c20) + (c13 * s21)));
+        let t53 = s14 * s21;
+        let t56 = c13 * c20;
+        let t59 = -((t19 * c20) + t26);
+        let t60 = -(t26 + (t17 * c20));
+        let t61 = -((2f64 * t56) - (2f64 * t53));
+        let t65 = -(2f64 * (t56 - t53));
         [
             ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
                 3usize,
-            >::from_row_slice(&[t34, t35, t36, t35, t35, t36, t36, t36, t36]),
+            >::from_row_slice(&[t59, t60, t61, t60, t60, t61, t61, t61, t65]),
             ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
                 3usize,
-            >::from_row_slice(&[t33, t32, t31, t32, t32, t31, t31, t31, t31]),
+            >::from_row_slice(&[t32, t41, t50, t41, t41, t50, t50, t50, t50]),
         ]
     }
     #[inline]
@@ -105,303 +111,236 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> f64 {
-        let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t9 = q0 + q1;
-        let (s11, c10) = ::nullspace::Real::sin_cos(t9);
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
-        let t16 = t9 + q2;
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
-        let t21 = (2.5f64 * c10) + (2f64 * c17);
-        let t22 = (2.5f64 * s11) + (2f64 * s18);
-        let t23 = (3f64 * c3) + t21;
-        let t24 = (3f64 * s4) + t22;
-        let t60 = (::nullspace::Real::powi(
-            ((2f64 * (s18 * t21)) - (2f64 * (c17 * t22))),
-            2i32,
-        ))
-            + ((::nullspace::Real::powi(((t22 * t23) - (t21 * t24)), 2i32))
-                + (::nullspace::Real::powi(
-                    ((2f64 * (s18 * t23)) - (2f64 * (c17 * t24))),
-                    2i32,
-                )));
-        t60
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t17 = (2.5f64 * c6) + (2f64 * c13);
+        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t19 = 3f64 + t17;
+        let t78 = -(2f64 * (c13 * t18));
+        let t90 = (::nullspace::Real::powi((t78 + (2f64 * (s14 * t17))), 2i32))
+            + ((::nullspace::Real::powi(((t18 * t19) - (t17 * t18)), 2i32))
+                + (::nullspace::Real::powi((t78 + (2f64 * (s14 * t19))), 2i32)));
+        t90
     }
     #[inline]
     fn manipulability(
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> f64 {
-        let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t9 = q0 + q1;
-        let (s11, c10) = ::nullspace::Real::sin_cos(t9);
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
-        let t16 = t9 + q2;
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
-        let t21 = (2.5f64 * c10) + (2f64 * c17);
-        let t22 = (2.5f64 * s11) + (2f64 * s18);
-        let t23 = (3f64 * c3) + t21;
-        let t24 = (3f64 * s4) + t22;
-        let t61 = ::nullspace::Real::sqrt(
-            ((::nullspace::Real::powi(
-                ((2f64 * (s18 * t21)) - (2f64 * (c17 * t22))),
-                2i32,
-            ))
-                + ((::nullspace::Real::powi(((t22 * t23) - (t21 * t24)), 2i32))
-                    + (::nullspace::Real::powi(
-                        ((2f64 * (s18 * t23)) - (2f64 * (c17 * t24))),
-                        2i32,
-                    )))),
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t17 = (2.5f64 * c6) + (2f64 * c13);
+        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t19 = 3f64 + t17;
+        let t78 = -(2f64 * (c13 * t18));
+        let t91 = ::nullspace::Real::sqrt(
+            ((::nullspace::Real::powi((t78 + (2f64 * (s14 * t17))), 2i32))
+                + ((::nullspace::Real::powi(((t18 * t19) - (t17 * t18)), 2i32))
+                    + (::nullspace::Real::powi((t78 + (2f64 * (s14 * t19))), 2i32)))),
         );
-        t61
+        t91
     }
     #[inline]
     fn manipulability_gradient(
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> ::nullspace::__private::nalgebra::SVector<f64, 3usize> {
-        let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t9 = q0 + q1;
-        let (s11, c10) = ::nullspace::Real::sin_cos(t9);
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
-        let t16 = t9 + q2;
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
-        let t21 = (2.5f64 * c10) + (2f64 * c17);
-        let t22 = (2.5f64 * s11) + (2f64 * s18);
-        let t23 = (3f64 * c3) + t21;
-        let t24 = (3f64 * s4) + t22;
-        let t37 = t21 * t24;
-        let t39 = t22 * t23;
-        let t43 = c17 * t24;
-        let t46 = s18 * t23;
-        let t51 = c17 * t22;
-        let t54 = s18 * t21;
-        let t61 = ::nullspace::Real::sqrt(
-            ((::nullspace::Real::powi(((2f64 * t54) - (2f64 * t51)), 2i32))
-                + ((::nullspace::Real::powi((t39 - t37), 2i32))
-                    + (::nullspace::Real::powi(((2f64 * t46) - (2f64 * t43)), 2i32)))),
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t17 = (2.5f64 * c6) + (2f64 * c13);
+        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t19 = 3f64 + t17;
+        let t70 = t17 * t18;
+        let t72 = t18 * t19;
+        let t76 = c13 * t18;
+        let t78 = -(2f64 * t76);
+        let t79 = s14 * t19;
+        let t84 = s14 * t17;
+        let t91 = ::nullspace::Real::sqrt(
+            ((::nullspace::Real::powi((t78 + (2f64 * t84)), 2i32))
+                + ((::nullspace::Real::powi((t72 - t70), 2i32))
+                    + (::nullspace::Real::powi((t78 + (2f64 * t79)), 2i32)))),
         );
-        let t62 = t24 * t24;
-        let t64 = t22 * t22;
-        let t66 = s18 * s18;
-        let t72 = (4f64 * t66) + (t62 + t64);
-        let t75 = t21 * t22;
-        let t77 = c17 * s18;
-        let t81 = (t23 * t24) + t75;
-        let t83 = (4f64 * t77) + t81;
-        let t85 = t23 * t23;
-        let t86 = t21 * t21;
-        let t87 = c17 * c17;
-        let t91 = (4f64 * t87) + (t85 + t86);
-        let t97 = 8f64 * t77;
-        let t103 = t97 + (2f64 * t81);
-        let t118 = 4f64 * (t87 - t66);
-        let t120 = t86 - t64;
-        let t397 = 1f64 / (2f64 * t61);
-        let t398 = (((t91 * t103) - (t72 * t103))
-            - (2f64 * (t83 * (t118 + ((t85 - t62) + t120))))) * t397;
-        let t399 = (((t91 * (t97 + (2f64 * (t37 + t75))))
-            - (t72 * (t97 + (2f64 * (t39 + t75)))))
-            - (2f64 * (t83 * (t118 + (t120 + ((t21 * t23) - (t22 * t24))))))) * t397;
-        let t400 = (((t91 * (t97 + (4f64 * (t43 + t51))))
-            - (t72 * (t97 + (4f64 * (t46 + t54)))))
+        let t92 = t18 * t18;
+        let t93 = -t92;
+        let t94 = s14 * s14;
+        let t100 = (4f64 * t94) + (2f64 * t92);
+        let t101 = c13 * s14;
+        let t105 = t70 + t72;
+        let t107 = (4f64 * t101) + t105;
+        let t110 = t17 * t17;
+        let t111 = c13 * c13;
+        let t115 = (4f64 * t111) + ((t19 * t19) + t110);
+        let t121 = 8f64 * t101;
+        let t143 = 4f64 * (t111 - t94);
+        let t174 = -(2f64 * (s14 * t18));
+        let t301 = 1f64 / (2f64 * t91);
+        let t302 = (((t115 * (t121 + (4f64 * t70))) - (t100 * (t121 + (2f64 * t105))))
+            - (2f64 * (t107 * (t143 + ((t93 + t110) + (t93 + (t17 * t19))))))) * t301;
+        let t303 = (((8f64 * (t115 * (t76 + t101)))
+            - (t100 * (t121 + (4f64 * (t79 + t84)))))
             - (2f64
-                * (t83
-                    * (t118
-                        + (((2f64 * (c17 * t23)) - (2f64 * (s18 * t24)))
-                            + ((2f64 * (c17 * t21)) - (2f64 * (s18 * t22)))))))) * t397;
+                * (t107
+                    * (t143
+                        + ((t174 + (2f64 * (c13 * t17)))
+                            + (t174 + (2f64 * (c13 * t19)))))))) * t301;
         ::nullspace::__private::nalgebra::SVector::<
             f64,
             3usize,
-        >::from_column_slice(&[t398, t399, t400])
+        >::from_column_slice(&[0f64, t302, t303])
     }
     #[inline]
     fn manipulability_hessian(
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 3usize, 3usize> {
-        let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t9 = q0 + q1;
-        let (s11, c10) = ::nullspace::Real::sin_cos(t9);
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
-        let t16 = t9 + q2;
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
-        let t21 = (2.5f64 * c10) + (2f64 * c17);
-        let t22 = (2.5f64 * s11) + (2f64 * s18);
-        let t23 = (3f64 * c3) + t21;
-        let t24 = (3f64 * s4) + t22;
-        let t37 = t21 * t24;
-        let t39 = t22 * t23;
-        let t43 = c17 * t24;
-        let t46 = s18 * t23;
-        let t51 = c17 * t22;
-        let t54 = s18 * t21;
-        let t61 = ::nullspace::Real::sqrt(
-            ((::nullspace::Real::powi(((2f64 * t54) - (2f64 * t51)), 2i32))
-                + ((::nullspace::Real::powi((t39 - t37), 2i32))
-                    + (::nullspace::Real::powi(((2f64 * t46) - (2f64 * t43)), 2i32)))),
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t17 = (2.5f64 * c6) + (2f64 * c13);
+        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t19 = 3f64 + t17;
+        let t70 = t17 * t18;
+        let t72 = t18 * t19;
+        let t76 = c13 * t18;
+        let t78 = -(2f64 * t76);
+        let t79 = s14 * t19;
+        let t84 = s14 * t17;
+        let t91 = ::nullspace::Real::sqrt(
+            ((::nullspace::Real::powi((t78 + (2f64 * t84)), 2i32))
+                + ((::nullspace::Real::powi((t72 - t70), 2i32))
+                    + (::nullspace::Real::powi((t78 + (2f64 * t79)), 2i32)))),
         );
-        let t62 = t24 * t24;
-        let t64 = t22 * t22;
-        let t65 = -t64;
-        let t66 = s18 * s18;
-        let t72 = (4f64 * t66) + (t62 + t64);
-        let t75 = t21 * t22;
-        let t77 = c17 * s18;
-        let t78 = 2f64 * t77;
-        let t81 = (t23 * t24) + t75;
-        let t83 = (4f64 * t77) + t81;
-        let t85 = t23 * t23;
-        let t86 = t21 * t21;
-        let t87 = c17 * c17;
-        let t88 = 2f64 * t87;
-        let t91 = (4f64 * t87) + (t85 + t86);
-        let t97 = 8f64 * t77;
-        let t103 = t97 + (2f64 * t81);
-        let t117 = t87 - t66;
-        let t118 = 4f64 * t117;
-        let t120 = t65 + t86;
-        let t121 = (t85 - t62) + t120;
-        let t122 = t118 + t121;
-        let t129 = t37 + t75;
-        let t131 = t97 + (2f64 * t129);
-        let t134 = t39 + t75;
-        let t137 = t97 + (2f64 * t134);
-        let t144 = -(t22 * t24);
-        let t145 = t21 * t23;
-        let t147 = t120 + (t144 + t145);
-        let t148 = t118 + t147;
-        let t155 = t43 + t51;
-        let t157 = t97 + (4f64 * t155);
-        let t162 = t46 + t54;
-        let t165 = t97 + (4f64 * t162);
-        let t171 = s18 * t24;
-        let t173 = -(2f64 * t171);
-        let t174 = c17 * t23;
-        let t175 = 2f64 * t174;
-        let t177 = s18 * t22;
-        let t179 = -(2f64 * t177);
-        let t180 = c17 * t21;
-        let t181 = 2f64 * t180;
-        let t182 = t179 + t181;
-        let t183 = (t173 + t175) + t182;
-        let t184 = t118 + t183;
-        let t189 = 8f64 * t117;
-        let t191 = t189 + (2f64 * t121);
-        let t192 = t103 * t103;
-        let t201 = 16f64 * t77;
-        let t205 = 4f64 * t75;
-        let t219 = t189 + (2f64 * t147);
-        let t245 = t189 + (2f64 * t183);
-        let t260 = t51 + t54;
-        let t279 = t131 * t137;
-        let t348 = t157 * t165;
-        let t352 = -(2f64 * t66);
-        let t397 = 1f64 / (2f64 * t61);
-        let t398 = (((t91 * t103) - (t72 * t103)) - (2f64 * (t83 * t122))) * t397;
-        let t399 = (((t91 * t131) - (t72 * t137)) - (2f64 * (t83 * t148))) * t397;
-        let t400 = (((t91 * t157) - (t72 * t165)) - (2f64 * (t83 * t184))) * t397;
-        let t405 = t397
-            * (((((t91 * t191) - t192) - (t192 + (t72 * t191)))
-                - (2f64 * ((t122 * t122) - (t83 * (t201 + (4f64 * t81))))))
-                - (2f64 * (t398 * t398)));
-        let t410 = t397
-            * (((((t91 * t219) - (t103 * t137)) - ((t103 * t131) + (t72 * t219)))
+        let t92 = t18 * t18;
+        let t93 = -t92;
+        let t94 = s14 * s14;
+        let t100 = (4f64 * t94) + (2f64 * t92);
+        let t101 = c13 * s14;
+        let t102 = 2f64 * t101;
+        let t105 = t70 + t72;
+        let t107 = (4f64 * t101) + t105;
+        let t110 = t17 * t17;
+        let t111 = c13 * c13;
+        let t115 = (4f64 * t111) + ((t19 * t19) + t110);
+        let t121 = 8f64 * t101;
+        let t124 = 4f64 * t70;
+        let t125 = t121 + t124;
+        let t135 = t121 + (2f64 * t105);
+        let t142 = t111 - t94;
+        let t143 = 4f64 * t142;
+        let t144 = t93 + t110;
+        let t147 = t144 + (t93 + (t17 * t19));
+        let t148 = t143 + t147;
+        let t156 = t76 + t101;
+        let t162 = t79 + t84;
+        let t165 = t121 + (4f64 * t162);
+        let t172 = s14 * t18;
+        let t174 = -(2f64 * t172);
+        let t175 = c13 * t17;
+        let t177 = t174 + (2f64 * t175);
+        let t178 = c13 * t19;
+        let t181 = t177 + (t174 + (2f64 * t178));
+        let t182 = t143 + t181;
+        let t187 = 8f64 * t142;
+        let t190 = t125 * t135;
+        let t201 = 16f64 * t101;
+        let t253 = t156 * t165;
+        let t258 = -(2f64 * t94);
+        let t269 = t76 + t102;
+        let t301 = 1f64 / (2f64 * t91);
+        let t302 = (((t115 * t125) - (t100 * t135)) - (2f64 * (t107 * t148))) * t301;
+        let t303 = (((8f64 * (t115 * t156)) - (t100 * t165)) - (2f64 * (t107 * t182)))
+            * t301;
+        let t308 = t301
+            * (((((t115 * (t187 + (4f64 * t144))) - t190)
+                - (t190 + (t100 * (t187 + (2f64 * t147)))))
                 - (2f64
-                    * ((t122 * t148) - (t83 * (t201 + (t205 + (2f64 * (t37 + t39))))))))
-                - (2f64 * (t398 * t399)));
-        let t415 = t397
-            * (((((t91 * t245) - (t103 * t165)) - ((t103 * t157) + (t72 * t245)))
+                    * ((t148 * t148)
+                        - (t107 * (t201 + (t124 + (t105 + (2f64 * t70))))))))
+                - (2f64 * (t302 * t302)));
+        let t313 = t301
+            * (((((t115 * (t187 + (4f64 * t177))) - (t125 * t165))
+                - ((8f64 * (t135 * t156)) + (t100 * (t187 + (2f64 * t181)))))
                 - (2f64
-                    * ((t122 * t184) - (t83 * (t201 + (4f64 * ((t43 + t46) + t260)))))))
-                - (2f64 * (t398 * t400)));
-        let t420 = t397
-            * (((((t91 * (t189 + (2f64 * (t120 + (t86 + t144))))) - t279)
-                - (t279 + (t72 * (t189 + (2f64 * (t120 + (t65 + t145)))))))
-                - (2f64 * ((t148 * t148) - (t83 * (t201 + (t205 + (t129 + t134)))))))
-                - (2f64 * (t399 * t399)));
-        let t425 = t397
-            * (((((t91 * (t189 + (2f64 * (t182 + (t173 + t181))))) - (t131 * t165))
-                - ((t137 * t157) + (t72 * (t189 + (2f64 * (t182 + (t175 + t179)))))))
+                    * ((t148 * t182)
+                        - (t107
+                            * (t201
+                                + ((4f64 * (t76 + t84))
+                                    + ((4f64 * t76) + (2f64 * t162))))))))
+                - (2f64 * (t302 * t303)));
+        let t318 = t301
+            * ((((8f64 * ((t115 * (t142 + ((2f64 * t111) - t172))) - t253))
+                - ((8f64 * t253)
+                    + (t100 * (t187 + (4f64 * ((t178 + t258) + (t175 + t258)))))))
                 - (2f64
-                    * ((t148 * t184)
-                        - (t83 * (t201 + ((4f64 * t260) + (2f64 * (t155 + t162))))))))
-                - (2f64 * (t399 * t400)));
-        let t430 = t397
-            * (((((t91 * (t189 + (4f64 * ((t88 - t171) + (t88 - t177))))) - t348)
-                - (t348 + (t72 * (t189 + (4f64 * ((t174 + t352) + (t180 + t352)))))))
-                - (2f64
-                    * ((t184 * t184)
-                        - (t83
+                    * ((t182 * t182)
+                        - (t107
                             * (t201
                                 + (2f64
-                                    * (((t43 + t78) + (t46 + t78))
-                                        + ((t51 + t78) + (t54 + t78)))))))))
-                - (2f64 * (t400 * t400)));
+                                    * ((t269 + (t84 + t102)) + (t269 + (t79 + t102)))))))))
+                - (2f64 * (t303 * t303)));
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             3usize,
             3usize,
-        >::from_row_slice(&[t405, t410, t415, t410, t420, t425, t415, t425, t430])
+        >::from_row_slice(&[0f64, 0f64, 0f64, 0f64, t308, t313, 0f64, t313, t318])
     }
     #[inline]
     fn null_basis(
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 3usize, 1usize> {
-        let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t9 = q0 + q1;
-        let (s11, c10) = ::nullspace::Real::sin_cos(t9);
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
-        let t16 = t9 + q2;
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
-        let t21 = (2.5f64 * c10) + (2f64 * c17);
-        let t22 = (2.5f64 * s11) + (2f64 * s18);
-        let t23 = (3f64 * c3) + t21;
-        let t24 = (3f64 * s4) + t22;
-        let t41 = (t22 * t23) - (t21 * t24);
-        let t434 = -(((2f64 * (s18 * t21)) - (2f64 * (c17 * t22))) / t41);
-        let t435 = ((2f64 * (s18 * t23)) - (2f64 * (c17 * t24))) / t41;
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t17 = (2.5f64 * c6) + (2f64 * c13);
+        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t19 = 3f64 + t17;
+        let t74 = (t18 * t19) - (t17 * t18);
+        let t78 = -(2f64 * (c13 * t18));
+        let t322 = -((t78 + (2f64 * (s14 * t17))) / t74);
+        let t323 = (t78 + (2f64 * (s14 * t19))) / t74;
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             3usize,
             1usize,
-        >::from_row_slice(&[t434, t435, (-1f64)])
+        >::from_row_slice(&[t322, t323, (-1f64)])
     }
     #[inline]
     fn adjugate_null_basis(
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 3usize, 1usize> {
-        let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t9 = q0 + q1;
-        let (s11, c10) = ::nullspace::Real::sin_cos(t9);
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
-        let t16 = t9 + q2;
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
-        let t21 = (2.5f64 * c10) + (2f64 * c17);
-        let t22 = (2.5f64 * s11) + (2f64 * s18);
-        let t23 = (3f64 * c3) + t21;
-        let t24 = (3f64 * s4) + t22;
-        let t49 = (2f64 * (s18 * t23)) - (2f64 * (c17 * t24));
-        let t431 = -((2f64 * (s18 * t21)) - (2f64 * (c17 * t22)));
-        let t432 = -((t22 * t23) - (t21 * t24));
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t17 = (2.5f64 * c6) + (2f64 * c13);
+        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t19 = 3f64 + t17;
+        let t78 = -(2f64 * (c13 * t18));
+        let t82 = t78 + (2f64 * (s14 * t19));
+        let t319 = -(t78 + (2f64 * (s14 * t17)));
+        let t320 = -((t18 * t19) - (t17 * t18));
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             3usize,
             1usize,
-        >::from_row_slice(&[t431, t49, t432])
+        >::from_row_slice(&[t319, t82, t320])
     }
     #[inline]
     fn optimality_constraint(
@@ -411,156 +350,116 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         ::nullspace::__private::nalgebra::SVector<f64, 1usize>,
         ::nullspace::__private::nalgebra::SMatrix<f64, 1usize, 3usize>,
     ) {
-        let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t9 = q0 + q1;
-        let (s11, c10) = ::nullspace::Real::sin_cos(t9);
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
-        let t16 = t9 + q2;
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
-        let t21 = (2.5f64 * c10) + (2f64 * c17);
-        let t22 = (2.5f64 * s11) + (2f64 * s18);
-        let t23 = (3f64 * c3) + t21;
-        let t24 = (3f64 * s4) + t22;
-        let t37 = t21 * t24;
-        let t39 = t22 * t23;
-        let t41 = t39 - t37;
-        let t43 = c17 * t24;
-        let t46 = s18 * t23;
-        let t49 = (2f64 * t46) - (2f64 * t43);
-        let t51 = c17 * t22;
-        let t54 = s18 * t21;
-        let t57 = (2f64 * t54) - (2f64 * t51);
-        let t61 = ::nullspace::Real::sqrt(((t57 * t57) + ((t41 * t41) + (t49 * t49))));
-        let t62 = t24 * t24;
-        let t64 = t22 * t22;
-        let t65 = -t64;
-        let t66 = s18 * s18;
-        let t72 = (4f64 * t66) + (t62 + t64);
-        let t75 = t21 * t22;
-        let t77 = c17 * s18;
-        let t78 = 2f64 * t77;
-        let t81 = (t23 * t24) + t75;
-        let t83 = (4f64 * t77) + t81;
-        let t85 = t23 * t23;
-        let t86 = t21 * t21;
-        let t87 = c17 * c17;
-        let t88 = 2f64 * t87;
-        let t91 = (4f64 * t87) + (t85 + t86);
-        let t97 = 8f64 * t77;
-        let t103 = t97 + (2f64 * t81);
-        let t117 = t87 - t66;
-        let t118 = 4f64 * t117;
-        let t120 = t65 + t86;
-        let t121 = (t85 - t62) + t120;
-        let t122 = t118 + t121;
-        let t129 = t37 + t75;
-        let t131 = t97 + (2f64 * t129);
-        let t134 = t39 + t75;
-        let t137 = t97 + (2f64 * t134);
-        let t144 = -(t22 * t24);
-        let t145 = t21 * t23;
-        let t147 = t120 + (t144 + t145);
-        let t148 = t118 + t147;
-        let t155 = t43 + t51;
-        let t157 = t97 + (4f64 * t155);
-        let t162 = t46 + t54;
-        let t165 = t97 + (4f64 * t162);
-        let t171 = s18 * t24;
-        let t173 = -(2f64 * t171);
-        let t174 = c17 * t23;
-        let t175 = 2f64 * t174;
-        let t177 = s18 * t22;
-        let t179 = -(2f64 * t177);
-        let t180 = c17 * t21;
-        let t181 = 2f64 * t180;
-        let t182 = t179 + t181;
-        let t183 = (t173 + t175) + t182;
-        let t184 = t118 + t183;
-        let t189 = 8f64 * t117;
-        let t191 = t189 + (2f64 * t121);
-        let t192 = t103 * t103;
-        let t201 = 16f64 * t77;
-        let t205 = 4f64 * t75;
-        let t219 = t189 + (2f64 * t147);
-        let t245 = t189 + (2f64 * t183);
-        let t260 = t51 + t54;
-        let t275 = t86 + t144;
-        let t279 = t131 * t137;
-        let t283 = t65 + t145;
-        let t306 = t173 + t181;
-        let t314 = t175 + t179;
-        let t341 = -t171;
-        let t342 = t88 + t341;
-        let t343 = -t177;
-        let t344 = t88 + t343;
-        let t348 = t157 * t165;
-        let t352 = -(2f64 * t66);
-        let t353 = t174 + t352;
-        let t354 = t180 + t352;
-        let t397 = 1f64 / (2f64 * t61);
-        let t398 = (((t91 * t103) - (t72 * t103)) - (2f64 * (t83 * t122))) * t397;
-        let t399 = (((t91 * t131) - (t72 * t137)) - (2f64 * (t83 * t148))) * t397;
-        let t400 = (((t91 * t157) - (t72 * t165)) - (2f64 * (t83 * t184))) * t397;
-        let t410 = t397
-            * (((((t91 * t219) - (t103 * t137)) - ((t103 * t131) + (t72 * t219)))
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t17 = (2.5f64 * c6) + (2f64 * c13);
+        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t19 = 3f64 + t17;
+        let t70 = t17 * t18;
+        let t72 = t18 * t19;
+        let t74 = t72 - t70;
+        let t76 = c13 * t18;
+        let t78 = -(2f64 * t76);
+        let t79 = s14 * t19;
+        let t82 = t78 + (2f64 * t79);
+        let t84 = s14 * t17;
+        let t91 = ::nullspace::Real::sqrt(
+            ((::nullspace::Real::powi((t78 + (2f64 * t84)), 2i32))
+                + ((t74 * t74) + (t82 * t82))),
+        );
+        let t92 = t18 * t18;
+        let t93 = -t92;
+        let t94 = s14 * s14;
+        let t100 = (4f64 * t94) + (2f64 * t92);
+        let t101 = c13 * s14;
+        let t102 = 2f64 * t101;
+        let t105 = t70 + t72;
+        let t107 = (4f64 * t101) + t105;
+        let t110 = t17 * t17;
+        let t111 = c13 * c13;
+        let t115 = (4f64 * t111) + ((t19 * t19) + t110);
+        let t121 = 8f64 * t101;
+        let t124 = 4f64 * t70;
+        let t125 = t121 + t124;
+        let t135 = t121 + (2f64 * t105);
+        let t142 = t111 - t94;
+        let t143 = 4f64 * t142;
+        let t144 = t93 + t110;
+        let t146 = t93 + (t17 * t19);
+        let t147 = t144 + t146;
+        let t148 = t143 + t147;
+        let t156 = t76 + t101;
+        let t162 = t79 + t84;
+        let t165 = t121 + (4f64 * t162);
+        let t172 = s14 * t18;
+        let t174 = -(2f64 * t172);
+        let t175 = c13 * t17;
+        let t177 = t174 + (2f64 * t175);
+        let t178 = c13 * t19;
+        let t180 = t174 + (2f64 * t178);
+        let t181 = t177 + t180;
+        let t182 = t143 + t181;
+        let t187 = 8f64 * t142;
+        let t190 = t125 * t135;
+        let t201 = 16f64 * t101;
+        let t250 = -t172;
+        let t251 = (2f64 * t111) + t250;
+        let t253 = t156 * t165;
+        let t258 = -(2f64 * t94);
+        let t259 = t178 + t258;
+        let t269 = t76 + t102;
+        let t301 = 1f64 / (2f64 * t91);
+        let t302 = (((t115 * t125) - (t100 * t135)) - (2f64 * (t107 * t148))) * t301;
+        let t303 = (((8f64 * (t115 * t156)) - (t100 * t165)) - (2f64 * (t107 * t182)))
+            * t301;
+        let t313 = t301
+            * (((((t115 * (t187 + (4f64 * t177))) - (t125 * t165))
+                - ((8f64 * (t135 * t156)) + (t100 * (t187 + (2f64 * t181)))))
                 - (2f64
-                    * ((t122 * t148) - (t83 * (t201 + (t205 + (2f64 * (t37 + t39))))))))
-                - (2f64 * (t398 * t399)));
-        let t415 = t397
-            * (((((t91 * t245) - (t103 * t165)) - ((t103 * t157) + (t72 * t245)))
-                - (2f64
-                    * ((t122 * t184) - (t83 * (t201 + (4f64 * ((t43 + t46) + t260)))))))
-                - (2f64 * (t398 * t400)));
-        let t425 = t397
-            * (((((t91 * (t189 + (2f64 * (t182 + t306)))) - (t131 * t165))
-                - ((t137 * t157) + (t72 * (t189 + (2f64 * (t182 + t314))))))
-                - (2f64
-                    * ((t148 * t184)
-                        - (t83 * (t201 + ((4f64 * t260) + (2f64 * (t155 + t162))))))))
-                - (2f64 * (t399 * t400)));
-        let t443 = ((t49 * t399) - (t57 * t398)) - (t41 * t400);
-        let t457 = ((t49 * t410)
-            - (t57
-                * (t397
-                    * (((((t91 * t191) - t192) - (t192 + (t72 * t191)))
-                        - (2f64 * ((t122 * t122) - (t83 * (t201 + (4f64 * t81))))))
-                        - (2f64 * (t398 * t398)))))) - (t41 * t415);
-        let t478 = (((t49
-            * (t397
-                * (((((t91 * (t189 + (2f64 * (t120 + t275)))) - t279)
-                    - (t279 + (t72 * (t189 + (2f64 * (t120 + t283))))))
-                    - (2f64 * ((t148 * t148) - (t83 * (t201 + (t205 + (t129 + t134)))))))
-                    - (2f64 * (t399 * t399)))))
-            + ((t399 * ((2f64 * (t174 + t343)) - (2f64 * (t180 + t341))))
-                - (t57 * t410))) - (t400 * (t283 - t275))) - (t41 * t425);
-        let t506 = (((t49 * t425)
-            + ((t399 * ((2f64 * t353) - (2f64 * t342)))
-                - ((t398 * ((2f64 * t354) - (2f64 * t344))) + (t57 * t415))))
-            - (t400 * (t314 - t306)))
-            - (t41
-                * (t397
-                    * (((((t91 * (t189 + (4f64 * (t342 + t344)))) - t348)
-                        - (t348 + (t72 * (t189 + (4f64 * (t353 + t354))))))
+                    * ((t148 * t182)
+                        - (t107
+                            * (t201
+                                + ((4f64 * (t76 + t84))
+                                    + ((4f64 * t76) + (2f64 * t162))))))))
+                - (2f64 * (t302 * t303)));
+        let t328 = (t82 * t302) - (t74 * t303);
+        let t346 = (((t302 * ((2f64 * (t178 + t250)) - (2f64 * (t175 + t250))))
+            + (t82
+                * (t301
+                    * (((((t115 * (t187 + (4f64 * t144))) - t190)
+                        - (t190 + (t100 * (t187 + (2f64 * t147)))))
                         - (2f64
-                            * ((t184 * t184)
-                                - (t83
+                            * ((t148 * t148)
+                                - (t107 * (t201 + (t124 + (t105 + (2f64 * t70))))))))
+                        - (2f64 * (t302 * t302)))))) - (t303 * (t146 - t144)))
+            - (t74 * t313);
+        let t365 = (((t302 * ((2f64 * t259) - (2f64 * t251))) + (t82 * t313))
+            - (t303 * (t180 - t177)))
+            - (t74
+                * (t301
+                    * ((((8f64 * ((t115 * (t142 + t251)) - t253))
+                        - ((8f64 * t253)
+                            + (t100 * (t187 + (4f64 * (t259 + (t175 + t258)))))))
+                        - (2f64
+                            * ((t182 * t182)
+                                - (t107
                                     * (t201
                                         + (2f64
-                                            * (((t43 + t78) + (t46 + t78))
-                                                + ((t51 + t78) + (t54 + t78)))))))))
-                        - (2f64 * (t400 * t400)))));
+                                            * ((t269 + (t84 + t102)) + (t269 + (t79 + t102)))))))))
+                        - (2f64 * (t303 * t303)))));
         (
             ::nullspace::__private::nalgebra::SVector::<
                 f64,
                 1usize,
-            >::from_column_slice(&[t443]),
+            >::from_column_slice(&[t328]),
             ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 1usize,
                 3usize,
-            >::from_row_slice(&[t457, t478, t506]),
+            >::from_row_slice(&[0f64, t346, t365]),
         )
     }
     #[inline]
@@ -568,151 +467,117 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 1usize, 1usize> {
-        let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t9 = q0 + q1;
-        let (s11, c10) = ::nullspace::Real::sin_cos(t9);
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
-        let t16 = t9 + q2;
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
-        let t21 = (2.5f64 * c10) + (2f64 * c17);
-        let t22 = (2.5f64 * s11) + (2f64 * s18);
-        let t23 = (3f64 * c3) + t21;
-        let t24 = (3f64 * s4) + t22;
-        let t37 = t21 * t24;
-        let t39 = t22 * t23;
-        let t41 = t39 - t37;
-        let t43 = c17 * t24;
-        let t46 = s18 * t23;
-        let t49 = (2f64 * t46) - (2f64 * t43);
-        let t51 = c17 * t22;
-        let t54 = s18 * t21;
-        let t57 = (2f64 * t54) - (2f64 * t51);
-        let t60 = (t57 * t57) + ((t41 * t41) + (t49 * t49));
-        let t61 = ::nullspace::Real::sqrt(t60);
-        let t62 = t24 * t24;
-        let t64 = t22 * t22;
-        let t65 = -t64;
-        let t66 = s18 * s18;
-        let t72 = (4f64 * t66) + (t62 + t64);
-        let t75 = t21 * t22;
-        let t77 = c17 * s18;
-        let t78 = 2f64 * t77;
-        let t81 = (t23 * t24) + t75;
-        let t83 = (4f64 * t77) + t81;
-        let t85 = t23 * t23;
-        let t86 = t21 * t21;
-        let t87 = c17 * c17;
-        let t88 = 2f64 * t87;
-        let t91 = (4f64 * t87) + (t85 + t86);
-        let t97 = 8f64 * t77;
-        let t103 = t97 + (2f64 * t81);
-        let t117 = t87 - t66;
-        let t118 = 4f64 * t117;
-        let t120 = t65 + t86;
-        let t121 = (t85 - t62) + t120;
-        let t122 = t118 + t121;
-        let t129 = t37 + t75;
-        let t131 = t97 + (2f64 * t129);
-        let t134 = t39 + t75;
-        let t137 = t97 + (2f64 * t134);
-        let t144 = -(t22 * t24);
-        let t145 = t21 * t23;
-        let t147 = t120 + (t144 + t145);
-        let t148 = t118 + t147;
-        let t155 = t43 + t51;
-        let t157 = t97 + (4f64 * t155);
-        let t162 = t46 + t54;
-        let t165 = t97 + (4f64 * t162);
-        let t171 = s18 * t24;
-        let t173 = -(2f64 * t171);
-        let t174 = c17 * t23;
-        let t175 = 2f64 * t174;
-        let t177 = s18 * t22;
-        let t179 = -(2f64 * t177);
-        let t180 = c17 * t21;
-        let t181 = 2f64 * t180;
-        let t182 = t179 + t181;
-        let t183 = (t173 + t175) + t182;
-        let t184 = t118 + t183;
-        let t189 = 8f64 * t117;
-        let t191 = t189 + (2f64 * t121);
-        let t192 = t103 * t103;
-        let t201 = 16f64 * t77;
-        let t205 = 4f64 * t75;
-        let t219 = t189 + (2f64 * t147);
-        let t245 = t189 + (2f64 * t183);
-        let t260 = t51 + t54;
-        let t279 = t131 * t137;
-        let t348 = t157 * t165;
-        let t352 = -(2f64 * t66);
-        let t397 = 1f64 / (2f64 * t61);
-        let t398 = (((t91 * t103) - (t72 * t103)) - (2f64 * (t83 * t122))) * t397;
-        let t399 = (((t91 * t131) - (t72 * t137)) - (2f64 * (t83 * t148))) * t397;
-        let t400 = (((t91 * t157) - (t72 * t165)) - (2f64 * (t83 * t184))) * t397;
-        let t516 = (2f64 * (s18 * t400)) + ((t24 * t398) + (t22 * t399));
-        let t523 = (2f64 * (c17 * t400)) + ((t23 * t398) + (t21 * t399));
-        let t528 = ((t83 * t523) - (t91 * t516)) / t60;
-        let t533 = ((t72 * t523) - (t83 * t516)) / t60;
-        let t544 = (t21 * t528) + (t22 * t533);
-        let t545 = (t397
-            * (((((t91 * t219) - (t103 * t137)) - ((t103 * t131) + (t72 * t219)))
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t17 = (2.5f64 * c6) + (2f64 * c13);
+        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t19 = 3f64 + t17;
+        let t70 = t17 * t18;
+        let t72 = t18 * t19;
+        let t74 = t72 - t70;
+        let t76 = c13 * t18;
+        let t78 = -(2f64 * t76);
+        let t79 = s14 * t19;
+        let t82 = t78 + (2f64 * t79);
+        let t84 = s14 * t17;
+        let t87 = t78 + (2f64 * t84);
+        let t90 = (t87 * t87) + ((t74 * t74) + (t82 * t82));
+        let t91 = ::nullspace::Real::sqrt(t90);
+        let t92 = t18 * t18;
+        let t93 = -t92;
+        let t94 = s14 * s14;
+        let t100 = (4f64 * t94) + (2f64 * t92);
+        let t101 = c13 * s14;
+        let t102 = 2f64 * t101;
+        let t105 = t70 + t72;
+        let t107 = (4f64 * t101) + t105;
+        let t110 = t17 * t17;
+        let t111 = c13 * c13;
+        let t115 = (4f64 * t111) + ((t19 * t19) + t110);
+        let t121 = 8f64 * t101;
+        let t124 = 4f64 * t70;
+        let t125 = t121 + t124;
+        let t135 = t121 + (2f64 * t105);
+        let t142 = t111 - t94;
+        let t143 = 4f64 * t142;
+        let t144 = t93 + t110;
+        let t147 = t144 + (t93 + (t17 * t19));
+        let t148 = t143 + t147;
+        let t156 = t76 + t101;
+        let t162 = t79 + t84;
+        let t165 = t121 + (4f64 * t162);
+        let t172 = s14 * t18;
+        let t174 = -(2f64 * t172);
+        let t175 = c13 * t17;
+        let t177 = t174 + (2f64 * t175);
+        let t178 = c13 * t19;
+        let t181 = t177 + (t174 + (2f64 * t178));
+        let t182 = t143 + t181;
+        let t187 = 8f64 * t142;
+        let t190 = t125 * t135;
+        let t201 = 16f64 * t101;
+        let t253 = t156 * t165;
+        let t258 = -(2f64 * t94);
+        let t269 = t76 + t102;
+        let t301 = 1f64 / (2f64 * t91);
+        let t302 = (((t115 * t125) - (t100 * t135)) - (2f64 * (t107 * t148))) * t301;
+        let t303 = (((8f64 * (t115 * t156)) - (t100 * t165)) - (2f64 * (t107 * t182)))
+            * t301;
+        let t371 = (t18 * t302) + (2f64 * (s14 * t303));
+        let t376 = (t17 * t302) + (2f64 * (c13 * t303));
+        let t381 = ((t107 * t376) - (t115 * t371)) / t90;
+        let t386 = ((t100 * t376) - (t107 * t371)) / t90;
+        let t389 = t18 * t386;
+        let t394 = t389 + (t17 * t381);
+        let t401 = (c13 * t381) + (s14 * t386);
+        let t402 = 2f64 * t401;
+        let t404 = (t301
+            * (((((t115 * (t187 + (4f64 * t177))) - (t125 * t165))
+                - ((8f64 * (t135 * t156)) + (t100 * (t187 + (2f64 * t181)))))
                 - (2f64
-                    * ((t122 * t148) - (t83 * (t201 + (t205 + (2f64 * (t37 + t39))))))))
-                - (2f64 * (t398 * t399)))) + t544;
-        let t553 = 2f64 * ((c17 * t528) + (s18 * t533));
-        let t554 = (t397
-            * (((((t91 * t245) - (t103 * t165)) - ((t103 * t157) + (t72 * t245)))
-                - (2f64
-                    * ((t122 * t184) - (t83 * (t201 + (4f64 * ((t43 + t46) + t260)))))))
-                - (2f64 * (t398 * t400)))) + t553;
-        let t556 = (t397
-            * (((((t91 * (t189 + (2f64 * (t182 + (t173 + t181))))) - (t131 * t165))
-                - ((t137 * t157) + (t72 * (t189 + (2f64 * (t182 + (t175 + t179)))))))
-                - (2f64
-                    * ((t148 * t184)
-                        - (t83 * (t201 + ((4f64 * t260) + (2f64 * (t155 + t162))))))))
-                - (2f64 * (t399 * t400)))) + t553;
-        let t585 = ((t49
-            * (((t49
-                * ((t397
-                    * (((((t91 * (t189 + (2f64 * (t120 + (t86 + t144))))) - t279)
-                        - (t279 + (t72 * (t189 + (2f64 * (t120 + (t65 + t145)))))))
+                    * ((t148 * t182)
+                        - (t107
+                            * (t201
+                                + ((4f64 * (t76 + t84))
+                                    + ((4f64 * t76) + (2f64 * t162))))))))
+                - (2f64 * (t302 * t303)))) + t402;
+        let t435 = ((t82
+            * (((t82
+                * ((t301
+                    * (((((t115 * (t187 + (4f64 * t144))) - t190)
+                        - (t190 + (t100 * (t187 + (2f64 * t147)))))
                         - (2f64
-                            * ((t148 * t148) - (t83 * (t201 + (t205 + (t129 + t134)))))))
-                        - (2f64 * (t399 * t399)))) + t544)) - (t57 * t545))
-                - (t41 * t556)))
-            - (t57
-                * (((t49 * t545)
-                    - (t57
-                        * ((t397
-                            * (((((t91 * t191) - t192) - (t192 + (t72 * t191)))
-                                - (2f64 * ((t122 * t122) - (t83 * (t201 + (4f64 * t81))))))
-                                - (2f64 * (t398 * t398))))
-                            + ((t23 * t528) + (t24 * t533))))) - (t41 * t554))))
-            - (t41
-                * (((t49 * t556) - (t57 * t554))
-                    - (t41
-                        * ((t397
-                            * (((((t91 * (t189 + (4f64 * ((t88 - t171) + (t88 - t177)))))
-                                - t348)
-                                - (t348
-                                    + (t72
-                                        * (t189 + (4f64 * ((t174 + t352) + (t180 + t352)))))))
+                            * ((t148 * t148)
+                                - (t107 * (t201 + (t124 + (t105 + (2f64 * t70))))))))
+                        - (2f64 * (t302 * t302)))) + t394)) - (t87 * t394))
+                - (t74 * t404)))
+            - (t87
+                * (((t82 * t394) - (t87 * ((t19 * t381) + t389)))
+                    - (2f64 * (t74 * t401)))))
+            - (t74
+                * (((t82 * t404) - (2f64 * (t87 * t401)))
+                    - (t74
+                        * ((t301
+                            * ((((8f64
+                                * ((t115 * (t142 + ((2f64 * t111) - t172))) - t253))
+                                - ((8f64 * t253)
+                                    + (t100
+                                        * (t187 + (4f64 * ((t178 + t258) + (t175 + t258)))))))
                                 - (2f64
-                                    * ((t184 * t184)
-                                        - (t83
+                                    * ((t182 * t182)
+                                        - (t107
                                             * (t201
                                                 + (2f64
-                                                    * (((t43 + t78) + (t46 + t78))
-                                                        + ((t51 + t78) + (t54 + t78)))))))))
-                                - (2f64 * (t400 * t400)))) + t553))));
+                                                    * ((t269 + (t84 + t102)) + (t269 + (t79 + t102)))))))))
+                                - (2f64 * (t303 * t303)))) + t402))));
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             1usize,
             1usize,
-        >::from_row_slice(&[t585])
+        >::from_row_slice(&[t435])
     }
     #[inline]
     fn evaluate(
@@ -720,173 +585,149 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> ::nullspace::Evaluation<3usize, 2usize, 1usize, f64> {
         let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t9 = q0 + q1;
-        let (s11, c10) = ::nullspace::Real::sin_cos(t9);
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
-        let t16 = t9 + q2;
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
-        let t19 = 2f64 * c17;
-        let t20 = 2f64 * s18;
-        let t21 = (2.5f64 * c10) + t19;
-        let t22 = (2.5f64 * s11) + t20;
-        let t23 = (3f64 * c3) + t21;
-        let t24 = (3f64 * s4) + t22;
-        let t31 = -t20;
-        let t32 = -t22;
-        let t33 = -t24;
-        let t34 = -t23;
-        let t35 = -t21;
-        let t36 = -t19;
-        let t37 = t21 * t24;
-        let t39 = t22 * t23;
-        let t41 = t39 - t37;
-        let t43 = c17 * t24;
-        let t46 = s18 * t23;
-        let t49 = (2f64 * t46) - (2f64 * t43);
-        let t51 = c17 * t22;
-        let t54 = s18 * t21;
-        let t57 = (2f64 * t54) - (2f64 * t51);
-        let t60 = (t57 * t57) + ((t41 * t41) + (t49 * t49));
-        let t61 = ::nullspace::Real::sqrt(t60);
-        let t62 = t24 * t24;
-        let t64 = t22 * t22;
-        let t65 = -t64;
-        let t66 = s18 * s18;
-        let t72 = (4f64 * t66) + (t62 + t64);
-        let t75 = t21 * t22;
-        let t77 = c17 * s18;
-        let t78 = 2f64 * t77;
-        let t81 = (t23 * t24) + t75;
-        let t83 = (4f64 * t77) + t81;
-        let t85 = t23 * t23;
-        let t86 = t21 * t21;
-        let t87 = c17 * c17;
-        let t88 = 2f64 * t87;
-        let t91 = (4f64 * t87) + (t85 + t86);
-        let t97 = 8f64 * t77;
-        let t103 = t97 + (2f64 * t81);
-        let t117 = t87 - t66;
-        let t118 = 4f64 * t117;
-        let t120 = t65 + t86;
-        let t121 = (t85 - t62) + t120;
-        let t122 = t118 + t121;
-        let t129 = t37 + t75;
-        let t131 = t97 + (2f64 * t129);
-        let t134 = t39 + t75;
-        let t137 = t97 + (2f64 * t134);
-        let t144 = -(t22 * t24);
-        let t145 = t21 * t23;
-        let t147 = t120 + (t144 + t145);
-        let t148 = t118 + t147;
-        let t155 = t43 + t51;
-        let t157 = t97 + (4f64 * t155);
-        let t162 = t46 + t54;
-        let t165 = t97 + (4f64 * t162);
-        let t171 = s18 * t24;
-        let t173 = -(2f64 * t171);
-        let t174 = c17 * t23;
-        let t175 = 2f64 * t174;
-        let t177 = s18 * t22;
-        let t179 = -(2f64 * t177);
-        let t180 = c17 * t21;
-        let t181 = 2f64 * t180;
-        let t182 = t179 + t181;
-        let t183 = (t173 + t175) + t182;
-        let t184 = t118 + t183;
-        let t189 = 8f64 * t117;
-        let t191 = t189 + (2f64 * t121);
-        let t192 = t103 * t103;
-        let t201 = 16f64 * t77;
-        let t205 = 4f64 * t75;
-        let t219 = t189 + (2f64 * t147);
-        let t245 = t189 + (2f64 * t183);
-        let t260 = t51 + t54;
-        let t279 = t131 * t137;
-        let t348 = t157 * t165;
-        let t352 = -(2f64 * t66);
-        let t397 = 1f64 / (2f64 * t61);
-        let t398 = (((t91 * t103) - (t72 * t103)) - (2f64 * (t83 * t122))) * t397;
-        let t399 = (((t91 * t131) - (t72 * t137)) - (2f64 * (t83 * t148))) * t397;
-        let t400 = (((t91 * t157) - (t72 * t165)) - (2f64 * (t83 * t184))) * t397;
-        let t405 = t397
-            * (((((t91 * t191) - t192) - (t192 + (t72 * t191)))
-                - (2f64 * ((t122 * t122) - (t83 * (t201 + (4f64 * t81))))))
-                - (2f64 * (t398 * t398)));
-        let t410 = t397
-            * (((((t91 * t219) - (t103 * t137)) - ((t103 * t131) + (t72 * t219)))
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t17 = (2.5f64 * c6) + (2f64 * c13);
+        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t19 = 3f64 + t17;
+        let (s21, c20) = ::nullspace::Real::sin_cos(q0);
+        let t25 = t18 * c20;
+        let t26 = -(t18 * s21);
+        let t27 = (t19 * c20) + t26;
+        let t28 = (t19 * s21) + t25;
+        let t32 = -t28;
+        let t41 = -(t25 + (t17 * s21));
+        let t50 = -(2f64 * ((s14 * c20) + (c13 * s21)));
+        let t52 = t26 + (t17 * c20);
+        let t53 = s14 * s21;
+        let t56 = c13 * c20;
+        let t58 = (2f64 * t56) - (2f64 * t53);
+        let t59 = -t27;
+        let t60 = -t52;
+        let t61 = -t58;
+        let t65 = -(2f64 * (t56 - t53));
+        let t70 = t17 * t18;
+        let t72 = t18 * t19;
+        let t74 = t72 - t70;
+        let t76 = c13 * t18;
+        let t78 = -(2f64 * t76);
+        let t79 = s14 * t19;
+        let t82 = t78 + (2f64 * t79);
+        let t84 = s14 * t17;
+        let t87 = t78 + (2f64 * t84);
+        let t90 = (t87 * t87) + ((t74 * t74) + (t82 * t82));
+        let t91 = ::nullspace::Real::sqrt(t90);
+        let t92 = t18 * t18;
+        let t93 = -t92;
+        let t94 = s14 * s14;
+        let t100 = (4f64 * t94) + (2f64 * t92);
+        let t101 = c13 * s14;
+        let t102 = 2f64 * t101;
+        let t105 = t70 + t72;
+        let t107 = (4f64 * t101) + t105;
+        let t110 = t17 * t17;
+        let t111 = c13 * c13;
+        let t115 = (4f64 * t111) + ((t19 * t19) + t110);
+        let t121 = 8f64 * t101;
+        let t124 = 4f64 * t70;
+        let t125 = t121 + t124;
+        let t135 = t121 + (2f64 * t105);
+        let t142 = t111 - t94;
+        let t143 = 4f64 * t142;
+        let t144 = t93 + t110;
+        let t147 = t144 + (t93 + (t17 * t19));
+        let t148 = t143 + t147;
+        let t156 = t76 + t101;
+        let t162 = t79 + t84;
+        let t165 = t121 + (4f64 * t162);
+        let t172 = s14 * t18;
+        let t174 = -(2f64 * t172);
+        let t175 = c13 * t17;
+        let t177 = t174 + (2f64 * t175);
+        let t178 = c13 * t19;
+        let t181 = t177 + (t174 + (2f64 * t178));
+        let t182 = t143 + t181;
+        let t187 = 8f64 * t142;
+        let t190 = t125 * t135;
+        let t201 = 16f64 * t101;
+        let t253 = t156 * t165;
+        let t258 = -(2f64 * t94);
+        let t269 = t76 + t102;
+        let t301 = 1f64 / (2f64 * t91);
+        let t302 = (((t115 * t125) - (t100 * t135)) - (2f64 * (t107 * t148))) * t301;
+        let t303 = (((8f64 * (t115 * t156)) - (t100 * t165)) - (2f64 * (t107 * t182)))
+            * t301;
+        let t308 = t301
+            * (((((t115 * (t187 + (4f64 * t144))) - t190)
+                - (t190 + (t100 * (t187 + (2f64 * t147)))))
                 - (2f64
-                    * ((t122 * t148) - (t83 * (t201 + (t205 + (2f64 * (t37 + t39))))))))
-                - (2f64 * (t398 * t399)));
-        let t415 = t397
-            * (((((t91 * t245) - (t103 * t165)) - ((t103 * t157) + (t72 * t245)))
+                    * ((t148 * t148)
+                        - (t107 * (t201 + (t124 + (t105 + (2f64 * t70))))))))
+                - (2f64 * (t302 * t302)));
+        let t313 = t301
+            * (((((t115 * (t187 + (4f64 * t177))) - (t125 * t165))
+                - ((8f64 * (t135 * t156)) + (t100 * (t187 + (2f64 * t181)))))
                 - (2f64
-                    * ((t122 * t184) - (t83 * (t201 + (4f64 * ((t43 + t46) + t260)))))))
-                - (2f64 * (t398 * t400)));
-        let t420 = t397
-            * (((((t91 * (t189 + (2f64 * (t120 + (t86 + t144))))) - t279)
-                - (t279 + (t72 * (t189 + (2f64 * (t120 + (t65 + t145)))))))
-                - (2f64 * ((t148 * t148) - (t83 * (t201 + (t205 + (t129 + t134)))))))
-                - (2f64 * (t399 * t399)));
-        let t425 = t397
-            * (((((t91 * (t189 + (2f64 * (t182 + (t173 + t181))))) - (t131 * t165))
-                - ((t137 * t157) + (t72 * (t189 + (2f64 * (t182 + (t175 + t179)))))))
+                    * ((t148 * t182)
+                        - (t107
+                            * (t201
+                                + ((4f64 * (t76 + t84))
+                                    + ((4f64 * t76) + (2f64 * t162))))))))
+                - (2f64 * (t302 * t303)));
+        let t318 = t301
+            * ((((8f64 * ((t115 * (t142 + ((2f64 * t111) - t172))) - t253))
+                - ((8f64 * t253)
+                    + (t100 * (t187 + (4f64 * ((t178 + t258) + (t175 + t258)))))))
                 - (2f64
-                    * ((t148 * t184)
-                        - (t83 * (t201 + ((4f64 * t260) + (2f64 * (t155 + t162))))))))
-                - (2f64 * (t399 * t400)));
-        let t430 = t397
-            * (((((t91 * (t189 + (4f64 * ((t88 - t171) + (t88 - t177))))) - t348)
-                - (t348 + (t72 * (t189 + (4f64 * ((t174 + t352) + (t180 + t352)))))))
-                - (2f64
-                    * ((t184 * t184)
-                        - (t83
+                    * ((t182 * t182)
+                        - (t107
                             * (t201
                                 + (2f64
-                                    * (((t43 + t78) + (t46 + t78))
-                                        + ((t51 + t78) + (t54 + t78)))))))))
-                - (2f64 * (t400 * t400)));
-        let t434 = -(t57 / t41);
-        let t435 = t49 / t41;
+                                    * ((t269 + (t84 + t102)) + (t269 + (t79 + t102)))))))))
+                - (2f64 * (t303 * t303)));
+        let t322 = -(t87 / t74);
+        let t323 = t82 / t74;
         ::nullspace::Evaluation {
             position: ::nullspace::__private::nalgebra::SVector::<
                 f64,
                 2usize,
-            >::from_column_slice(&[t23, t24]),
+            >::from_column_slice(&[t27, t28]),
             jacobian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 2usize,
                 3usize,
-            >::from_row_slice(&[t33, t32, t31, t23, t21, t19]),
+            >::from_row_slice(&[t32, t41, t50, t27, t52, t58]),
             task_hessians: [
                 ::nullspace::__private::nalgebra::SMatrix::<
                     f64,
                     3usize,
                     3usize,
-                >::from_row_slice(&[t34, t35, t36, t35, t35, t36, t36, t36, t36]),
+                >::from_row_slice(&[t59, t60, t61, t60, t60, t61, t61, t61, t65]),
                 ::nullspace::__private::nalgebra::SMatrix::<
                     f64,
                     3usize,
                     3usize,
-                >::from_row_slice(&[t33, t32, t31, t32, t32, t31, t31, t31, t31]),
+                >::from_row_slice(&[t32, t41, t50, t41, t41, t50, t50, t50, t50]),
             ],
-            det_jjt: t60,
-            manipulability: t61,
+            det_jjt: t90,
+            manipulability: t91,
             manipulability_gradient: ::nullspace::__private::nalgebra::SVector::<
                 f64,
                 3usize,
-            >::from_column_slice(&[t398, t399, t400]),
+            >::from_column_slice(&[0f64, t302, t303]),
             manipulability_hessian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
                 3usize,
-            >::from_row_slice(&[t405, t410, t415, t410, t420, t425, t415, t425, t430]),
+            >::from_row_slice(&[0f64, 0f64, 0f64, 0f64, t308, t313, 0f64, t313, t318]),
             null_basis: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
                 1usize,
-            >::from_row_slice(&[t434, t435, (-1f64)]),
+            >::from_row_slice(&[t322, t323, (-1f64)]),
         }
     }
 }

@@ -30,28 +30,29 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let p0: f64 = self.l1;
         let p1: f64 = self.phi;
         let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t10 = q0 + p1;
-        let t11 = 0.6f64 + q1;
-        let (s13, c12) = ::nullspace::Real::sin_cos(t10);
+        let t7 = 0.6f64 + q1;
+        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
-        let t20 = t10 + ((-0.25f64) + q2);
-        let (s22, c21) = ::nullspace::Real::sin_cos(t20);
+        let t16 = p1 + ((-0.25f64) + q2);
+        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
-        let t27 = t20 + q3;
-        let (s29, c28) = ::nullspace::Real::sin_cos(t27);
+        let t23 = t16 + q3;
+        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
-        let t34 = t27 + q4;
-        let (s36, c35) = ::nullspace::Real::sin_cos(t34);
-        let t45 = (p0 * c3)
-            + ((t11 * c12) + ((0.9f64 * c21) + ((1.3f64 * c28) + (0.4f64 * c35))));
-        let t46 = (p0 * s4)
-            + ((t11 * s13) + ((0.9f64 * s22) + ((1.3f64 * s29) + (0.4f64 * s36))));
+        let t30 = t23 + q4;
+        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let t40 = (t7 * s9) + ((0.9f64 * s18) + ((1.3f64 * s25) + (0.4f64 * s32)));
+        let t41 = p0
+            + ((t7 * c8) + ((0.9f64 * c17) + ((1.3f64 * c24) + (0.4f64 * c31))));
+        let (s43, c42) = ::nullspace::Real::sin_cos(q0);
+        let t49 = (t41 * c42) - (t40 * s43);
+        let t50 = (t41 * s43) + (t40 * c42);
+        let t51 = q0 + t30;
         ::nullspace::__private::nalgebra::SVector::<
             f64,
             3usize,
-        >::from_column_slice(&[t45, t46, t34])
+        >::from_column_slice(&[t49, t50, t51])
     }
     #[inline]
     fn jacobian(
@@ -61,47 +62,51 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let p0: f64 = self.l1;
         let p1: f64 = self.phi;
         let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t10 = q0 + p1;
-        let t11 = 0.6f64 + q1;
-        let (s13, c12) = ::nullspace::Real::sin_cos(t10);
+        let t7 = 0.6f64 + q1;
+        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
-        let t20 = t10 + ((-0.25f64) + q2);
-        let (s22, c21) = ::nullspace::Real::sin_cos(t20);
+        let t16 = p1 + ((-0.25f64) + q2);
+        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
-        let t27 = t20 + q3;
-        let (s29, c28) = ::nullspace::Real::sin_cos(t27);
+        let t23 = t16 + q3;
+        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
-        let t34 = t27 + q4;
-        let (s36, c35) = ::nullspace::Real::sin_cos(t34);
-        let t37 = 0.4f64 * c35;
-        let t38 = 0.4f64 * s36;
-        let t39 = (1.3f64 * c28) + t37;
-        let t40 = (1.3f64 * s29) + t38;
-        let t41 = (0.9f64 * c21) + t39;
-        let t42 = (0.9f64 * s22) + t40;
-        let t45 = (p0 * c3) + ((t11 * c12) + t41);
-        let t57 = -t38;
-        let t58 = -t40;
-        let t59 = -t42;
-        let t61 = -((p0 * s4) + ((t11 * s13) + t42));
+        let t30 = t23 + q4;
+        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let t35 = (1.3f64 * c24) + (0.4f64 * c31);
+        let t36 = (1.3f64 * s25) + (0.4f64 * s32);
+        let t37 = (0.9f64 * c17) + t35;
+        let t38 = (0.9f64 * s18) + t36;
+        let t40 = (t7 * s9) + t38;
+        let t41 = p0 + ((t7 * c8) + t37);
+        let (s43, c42) = ::nullspace::Real::sin_cos(q0);
+        let t49 = (t41 * c42) - (t40 * s43);
+        let t55 = -((t41 * s43) + (t40 * c42));
+        let t59 = (c8 * c42) - (s9 * s43);
+        let t73 = -((t38 * c42) + (t37 * s43));
+        let t79 = -((t36 * c42) + (t35 * s43));
+        let t88 = -(0.4f64 * ((s32 * c42) + (c31 * s43)));
+        let t91 = (c8 * s43) + (s9 * c42);
+        let t95 = (t37 * c42) - (t38 * s43);
+        let t99 = (t35 * c42) - (t36 * s43);
+        let t105 = (0.4f64 * (c31 * c42)) - (0.4f64 * (s32 * s43));
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             3usize,
             5usize,
         >::from_row_slice(
             &[
-                t61,
-                c12,
+                t55,
                 t59,
-                t58,
-                t57,
-                t45,
-                s13,
-                t41,
-                t39,
-                t37,
+                t73,
+                t79,
+                t88,
+                t49,
+                t91,
+                t95,
+                t99,
+                t105,
                 1f64,
                 0f64,
                 1f64,
@@ -118,35 +123,38 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let p0: f64 = self.l1;
         let p1: f64 = self.phi;
         let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t10 = q0 + p1;
-        let t11 = 0.6f64 + q1;
-        let (s13, c12) = ::nullspace::Real::sin_cos(t10);
+        let t7 = 0.6f64 + q1;
+        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
-        let t20 = t10 + ((-0.25f64) + q2);
-        let (s22, c21) = ::nullspace::Real::sin_cos(t20);
+        let t16 = p1 + ((-0.25f64) + q2);
+        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
-        let t27 = t20 + q3;
-        let (s29, c28) = ::nullspace::Real::sin_cos(t27);
+        let t23 = t16 + q3;
+        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
-        let t34 = t27 + q4;
-        let (s36, c35) = ::nullspace::Real::sin_cos(t34);
-        let t37 = 0.4f64 * c35;
-        let t38 = 0.4f64 * s36;
-        let t39 = (1.3f64 * c28) + t37;
-        let t40 = (1.3f64 * s29) + t38;
-        let t41 = (0.9f64 * c21) + t39;
-        let t42 = (0.9f64 * s22) + t40;
-        let t50 = -s13;
-        let t57 = -t38;
-        let t58 = -t40;
-        let t59 = -t42;
-        let t61 = -((p0 * s4) + ((t11 * s13) + t42));
-        let t62 = -((p0 * c3) + ((t11 * c12) + t41));
-        let t63 = -t41;
-        let t64 = -t39;
-        let t65 = -t37;
+        let t30 = t23 + q4;
+        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let t35 = (1.3f64 * c24) + (0.4f64 * c31);
+        let t36 = (1.3f64 * s25) + (0.4f64 * s32);
+        let t37 = (0.9f64 * c17) + t35;
+        let t38 = (0.9f64 * s18) + t36;
+        let t40 = (t7 * s9) + t38;
+        let t41 = p0 + ((t7 * c8) + t37);
+        let (s43, c42) = ::nullspace::Real::sin_cos(q0);
+        let t55 = -((t41 * s43) + (t40 * c42));
+        let t59 = (c8 * c42) - (s9 * s43);
+        let t73 = -((t38 * c42) + (t37 * s43));
+        let t79 = -((t36 * c42) + (t35 * s43));
+        let t88 = -(0.4f64 * ((s32 * c42) + (c31 * s43)));
+        let t100 = s32 * s43;
+        let t103 = c31 * c42;
+        let t106 = -((t41 * c42) - (t40 * s43));
+        let t107 = -((c8 * s43) + (s9 * c42));
+        let t108 = -((t37 * c42) - (t38 * s43));
+        let t109 = -((t35 * c42) - (t36 * s43));
+        let t110 = -((0.4f64 * t103) - (0.4f64 * t100));
+        let t114 = -(0.4f64 * (t103 - t100));
         [
             ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
@@ -154,31 +162,31 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                 5usize,
             >::from_row_slice(
                 &[
-                    t62,
-                    t50,
-                    t63,
-                    t64,
-                    t65,
-                    t50,
+                    t106,
+                    t107,
+                    t108,
+                    t109,
+                    t110,
+                    t107,
                     0f64,
                     0f64,
                     0f64,
                     0f64,
-                    t63,
+                    t108,
                     0f64,
-                    t63,
-                    t64,
-                    t65,
-                    t64,
+                    t108,
+                    t109,
+                    t110,
+                    t109,
                     0f64,
-                    t64,
-                    t64,
-                    t65,
-                    t65,
+                    t109,
+                    t109,
+                    t110,
+                    t110,
                     0f64,
-                    t65,
-                    t65,
-                    t65,
+                    t110,
+                    t110,
+                    t114,
                 ],
             ),
             ::nullspace::__private::nalgebra::SMatrix::<
@@ -187,31 +195,31 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                 5usize,
             >::from_row_slice(
                 &[
-                    t61,
-                    c12,
+                    t55,
                     t59,
-                    t58,
-                    t57,
-                    c12,
-                    0f64,
-                    0f64,
-                    0f64,
-                    0f64,
+                    t73,
+                    t79,
+                    t88,
                     t59,
                     0f64,
-                    t59,
-                    t58,
-                    t57,
-                    t58,
                     0f64,
-                    t58,
-                    t58,
-                    t57,
-                    t57,
                     0f64,
-                    t57,
-                    t57,
-                    t57,
+                    0f64,
+                    t73,
+                    0f64,
+                    t73,
+                    t79,
+                    t88,
+                    t79,
+                    0f64,
+                    t79,
+                    t79,
+                    t88,
+                    t88,
+                    0f64,
+                    t88,
+                    t88,
+                    t88,
                 ],
             ),
             ::nullspace::__private::nalgebra::SMatrix::<
@@ -234,49 +242,46 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
     ) -> f64 {
         let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t10 = q0 + p1;
-        let t11 = 0.6f64 + q1;
-        let (s13, c12) = ::nullspace::Real::sin_cos(t10);
+        let t7 = 0.6f64 + q1;
+        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
-        let t20 = t10 + ((-0.25f64) + q2);
-        let (s22, c21) = ::nullspace::Real::sin_cos(t20);
+        let t16 = p1 + ((-0.25f64) + q2);
+        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
-        let t27 = t20 + q3;
-        let (s29, c28) = ::nullspace::Real::sin_cos(t27);
+        let t23 = t16 + q3;
+        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
-        let t34 = t27 + q4;
-        let (s36, c35) = ::nullspace::Real::sin_cos(t34);
-        let t39 = (1.3f64 * c28) + (0.4f64 * c35);
-        let t40 = (1.3f64 * s29) + (0.4f64 * s36);
-        let t41 = (0.9f64 * c21) + t39;
-        let t42 = (0.9f64 * s22) + t40;
-        let t45 = (p0 * c3) + ((t11 * c12) + t41);
-        let t46 = (p0 * s4) + ((t11 * s13) + t42);
-        let t69 = (c12 * t41) + (s13 * t42);
-        let t74 = (t42 * t45) - (t41 * t46);
-        let t80 = -((s13 * t46) + (c12 * t45));
-        let t86 = (c12 * t39) + (s13 * t40);
-        let t91 = (t40 * t45) - (t39 * t46);
-        let t100 = 0.4f64 * ((c12 * c35) + (s13 * s36));
-        let t114 = (t40 * t41) - (t39 * t42);
-        let t125 = (0.4f64 * (s36 * t41)) - (0.4f64 * (c35 * t42));
-        let t126 = -((0.4f64 * (s36 * t45)) - (0.4f64 * (c35 * t46)));
-        let t136 = (0.4f64 * (s36 * t39)) - (0.4f64 * (c35 * t40));
-        let t143 = -t100;
-        let t160 = (::nullspace::Real::powi((t114 + (t136 - t125)), 2i32))
-            + ((::nullspace::Real::powi((t86 + t143), 2i32))
-                + ((::nullspace::Real::powi((t69 + t143), 2i32))
-                    + ((::nullspace::Real::powi((t69 - t86), 2i32))
-                        + ((::nullspace::Real::powi((t91 + (t126 + t136)), 2i32))
-                            + ((::nullspace::Real::powi((t74 + (t125 + t126)), 2i32))
-                                + ((::nullspace::Real::powi((t74 + (t114 - t91)), 2i32))
-                                    + ((::nullspace::Real::powi((t80 + t100), 2i32))
-                                        + ((::nullspace::Real::powi((t69 + t80), 2i32))
-                                            + (::nullspace::Real::powi((t80 + t86), 2i32))))))))));
-        t160
+        let t30 = t23 + q4;
+        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let t35 = (1.3f64 * c24) + (0.4f64 * c31);
+        let t36 = (1.3f64 * s25) + (0.4f64 * s32);
+        let t37 = (0.9f64 * c17) + t35;
+        let t38 = (0.9f64 * s18) + t36;
+        let t40 = (t7 * s9) + t38;
+        let t41 = p0 + ((t7 * c8) + t37);
+        let t125 = (c8 * t37) + (s9 * t38);
+        let t130 = (t38 * t41) - (t37 * t40);
+        let t136 = -((s9 * t40) + (c8 * t41));
+        let t142 = (c8 * t35) + (s9 * t36);
+        let t147 = (t36 * t41) - (t35 * t40);
+        let t156 = 0.4f64 * ((c8 * c31) + (s9 * s32));
+        let t170 = (t36 * t37) - (t35 * t38);
+        let t181 = (0.4f64 * (s32 * t37)) - (0.4f64 * (c31 * t38));
+        let t182 = -((0.4f64 * (s32 * t41)) - (0.4f64 * (c31 * t40)));
+        let t192 = (0.4f64 * (s32 * t35)) - (0.4f64 * (c31 * t36));
+        let t199 = -t156;
+        let t216 = (::nullspace::Real::powi((t170 + (t192 - t181)), 2i32))
+            + ((::nullspace::Real::powi((t142 + t199), 2i32))
+                + ((::nullspace::Real::powi((t125 + t199), 2i32))
+                    + ((::nullspace::Real::powi((t125 - t142), 2i32))
+                        + ((::nullspace::Real::powi((t147 + (t182 + t192)), 2i32))
+                            + ((::nullspace::Real::powi((t130 + (t181 + t182)), 2i32))
+                                + ((::nullspace::Real::powi((t130 + (t170 - t147)), 2i32))
+                                    + ((::nullspace::Real::powi((t136 + t156), 2i32))
+                                        + ((::nullspace::Real::powi((t125 + t136), 2i32))
+                                            + (::nullspace::Real::powi((t136 + t142), 2i32))))))))));
+        t216
     }
     #[inline]
     fn manipulability(
@@ -285,51 +290,48 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
     ) -> f64 {
         let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t10 = q0 + p1;
-        let t11 = 0.6f64 + q1;
-        let (s13, c12) = ::nullspace::Real::sin_cos(t10);
+        let t7 = 0.6f64 + q1;
+        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
-        let t20 = t10 + ((-0.25f64) + q2);
-        let (s22, c21) = ::nullspace::Real::sin_cos(t20);
+        let t16 = p1 + ((-0.25f64) + q2);
+        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
-        let t27 = t20 + q3;
-        let (s29, c28) = ::nullspace::Real::sin_cos(t27);
+        let t23 = t16 + q3;
+        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
-        let t34 = t27 + q4;
-        let (s36, c35) = ::nullspace::Real::sin_cos(t34);
-        let t39 = (1.3f64 * c28) + (0.4f64 * c35);
-        let t40 = (1.3f64 * s29) + (0.4f64 * s36);
-        let t41 = (0.9f64 * c21) + t39;
-        let t42 = (0.9f64 * s22) + t40;
-        let t45 = (p0 * c3) + ((t11 * c12) + t41);
-        let t46 = (p0 * s4) + ((t11 * s13) + t42);
-        let t69 = (c12 * t41) + (s13 * t42);
-        let t74 = (t42 * t45) - (t41 * t46);
-        let t80 = -((s13 * t46) + (c12 * t45));
-        let t86 = (c12 * t39) + (s13 * t40);
-        let t91 = (t40 * t45) - (t39 * t46);
-        let t100 = 0.4f64 * ((c12 * c35) + (s13 * s36));
-        let t114 = (t40 * t41) - (t39 * t42);
-        let t125 = (0.4f64 * (s36 * t41)) - (0.4f64 * (c35 * t42));
-        let t126 = -((0.4f64 * (s36 * t45)) - (0.4f64 * (c35 * t46)));
-        let t136 = (0.4f64 * (s36 * t39)) - (0.4f64 * (c35 * t40));
-        let t143 = -t100;
-        let t161 = ::nullspace::Real::sqrt(
-            ((::nullspace::Real::powi((t114 + (t136 - t125)), 2i32))
-                + ((::nullspace::Real::powi((t86 + t143), 2i32))
-                    + ((::nullspace::Real::powi((t69 + t143), 2i32))
-                        + ((::nullspace::Real::powi((t69 - t86), 2i32))
-                            + ((::nullspace::Real::powi((t91 + (t126 + t136)), 2i32))
-                                + ((::nullspace::Real::powi((t74 + (t125 + t126)), 2i32))
-                                    + ((::nullspace::Real::powi((t74 + (t114 - t91)), 2i32))
-                                        + ((::nullspace::Real::powi((t80 + t100), 2i32))
-                                            + ((::nullspace::Real::powi((t69 + t80), 2i32))
-                                                + (::nullspace::Real::powi((t80 + t86), 2i32))))))))))),
+        let t30 = t23 + q4;
+        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let t35 = (1.3f64 * c24) + (0.4f64 * c31);
+        let t36 = (1.3f64 * s25) + (0.4f64 * s32);
+        let t37 = (0.9f64 * c17) + t35;
+        let t38 = (0.9f64 * s18) + t36;
+        let t40 = (t7 * s9) + t38;
+        let t41 = p0 + ((t7 * c8) + t37);
+        let t125 = (c8 * t37) + (s9 * t38);
+        let t130 = (t38 * t41) - (t37 * t40);
+        let t136 = -((s9 * t40) + (c8 * t41));
+        let t142 = (c8 * t35) + (s9 * t36);
+        let t147 = (t36 * t41) - (t35 * t40);
+        let t156 = 0.4f64 * ((c8 * c31) + (s9 * s32));
+        let t170 = (t36 * t37) - (t35 * t38);
+        let t181 = (0.4f64 * (s32 * t37)) - (0.4f64 * (c31 * t38));
+        let t182 = -((0.4f64 * (s32 * t41)) - (0.4f64 * (c31 * t40)));
+        let t192 = (0.4f64 * (s32 * t35)) - (0.4f64 * (c31 * t36));
+        let t199 = -t156;
+        let t217 = ::nullspace::Real::sqrt(
+            ((::nullspace::Real::powi((t170 + (t192 - t181)), 2i32))
+                + ((::nullspace::Real::powi((t142 + t199), 2i32))
+                    + ((::nullspace::Real::powi((t125 + t199), 2i32))
+                        + ((::nullspace::Real::powi((t125 - t142), 2i32))
+                            + ((::nullspace::Real::powi((t147 + (t182 + t192)), 2i32))
+                                + ((::nullspace::Real::powi((t130 + (t181 + t182)), 2i32))
+                                    + ((::nullspace::Real::powi((t130 + (t170 - t147)), 2i32))
+                                        + ((::nullspace::Real::powi((t136 + t156), 2i32))
+                                            + ((::nullspace::Real::powi((t125 + t136), 2i32))
+                                                + (::nullspace::Real::powi((t136 + t142), 2i32))))))))))),
         );
-        t161
+        t217
     }
     #[inline]
     fn manipulability_gradient(
@@ -338,163 +340,142 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
     ) -> ::nullspace::__private::nalgebra::SVector<f64, 5usize> {
         let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t10 = q0 + p1;
-        let t11 = 0.6f64 + q1;
-        let (s13, c12) = ::nullspace::Real::sin_cos(t10);
+        let t7 = 0.6f64 + q1;
+        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
-        let t20 = t10 + ((-0.25f64) + q2);
-        let (s22, c21) = ::nullspace::Real::sin_cos(t20);
+        let t16 = p1 + ((-0.25f64) + q2);
+        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
-        let t27 = t20 + q3;
-        let (s29, c28) = ::nullspace::Real::sin_cos(t27);
+        let t23 = t16 + q3;
+        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
-        let t34 = t27 + q4;
-        let (s36, c35) = ::nullspace::Real::sin_cos(t34);
-        let t37 = 0.4f64 * c35;
-        let t38 = 0.4f64 * s36;
-        let t39 = (1.3f64 * c28) + t37;
-        let t40 = (1.3f64 * s29) + t38;
-        let t41 = (0.9f64 * c21) + t39;
-        let t42 = (0.9f64 * s22) + t40;
-        let t45 = (p0 * c3) + ((t11 * c12) + t41);
-        let t46 = (p0 * s4) + ((t11 * s13) + t42);
-        let t69 = (c12 * t41) + (s13 * t42);
-        let t70 = t41 * t46;
-        let t72 = t42 * t45;
-        let t74 = t72 - t70;
-        let t75 = s13 * t46;
-        let t77 = c12 * t45;
-        let t80 = -(t75 + t77);
-        let t86 = (c12 * t39) + (s13 * t40);
-        let t87 = t39 * t46;
-        let t89 = t40 * t45;
-        let t91 = t89 - t87;
-        let t100 = 0.4f64 * ((c12 * c35) + (s13 * s36));
-        let t101 = c35 * t46;
-        let t104 = s36 * t45;
-        let t110 = t39 * t42;
-        let t112 = t40 * t41;
-        let t114 = t112 - t110;
-        let t119 = c35 * t42;
-        let t122 = s36 * t41;
-        let t125 = (0.4f64 * t122) - (0.4f64 * t119);
-        let t126 = -((0.4f64 * t104) - (0.4f64 * t101));
-        let t130 = c35 * t40;
-        let t133 = s36 * t39;
-        let t136 = (0.4f64 * t133) - (0.4f64 * t130);
-        let t143 = -t100;
-        let t161 = ::nullspace::Real::sqrt(
-            ((::nullspace::Real::powi((t114 + (t136 - t125)), 2i32))
-                + ((::nullspace::Real::powi((t86 + t143), 2i32))
-                    + ((::nullspace::Real::powi((t69 + t143), 2i32))
-                        + ((::nullspace::Real::powi((t69 - t86), 2i32))
-                            + ((::nullspace::Real::powi((t91 + (t126 + t136)), 2i32))
-                                + ((::nullspace::Real::powi((t74 + (t125 + t126)), 2i32))
-                                    + ((::nullspace::Real::powi((t74 + (t114 - t91)), 2i32))
-                                        + ((::nullspace::Real::powi((t80 + t100), 2i32))
-                                            + ((::nullspace::Real::powi((t69 + t80), 2i32))
-                                                + (::nullspace::Real::powi((t80 + t86), 2i32))))))))))),
+        let t30 = t23 + q4;
+        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let t33 = 0.4f64 * c31;
+        let t34 = 0.4f64 * s32;
+        let t35 = (1.3f64 * c24) + t33;
+        let t36 = (1.3f64 * s25) + t34;
+        let t37 = (0.9f64 * c17) + t35;
+        let t38 = (0.9f64 * s18) + t36;
+        let t40 = (t7 * s9) + t38;
+        let t41 = p0 + ((t7 * c8) + t37);
+        let t125 = (c8 * t37) + (s9 * t38);
+        let t126 = t37 * t40;
+        let t128 = t38 * t41;
+        let t130 = t128 - t126;
+        let t131 = s9 * t40;
+        let t133 = c8 * t41;
+        let t136 = -(t131 + t133);
+        let t142 = (c8 * t35) + (s9 * t36);
+        let t143 = t35 * t40;
+        let t145 = t36 * t41;
+        let t147 = t145 - t143;
+        let t156 = 0.4f64 * ((c8 * c31) + (s9 * s32));
+        let t157 = c31 * t40;
+        let t160 = s32 * t41;
+        let t166 = t35 * t38;
+        let t168 = t36 * t37;
+        let t170 = t168 - t166;
+        let t175 = c31 * t38;
+        let t178 = s32 * t37;
+        let t181 = (0.4f64 * t178) - (0.4f64 * t175);
+        let t182 = -((0.4f64 * t160) - (0.4f64 * t157));
+        let t186 = c31 * t36;
+        let t189 = s32 * t35;
+        let t192 = (0.4f64 * t189) - (0.4f64 * t186);
+        let t199 = -t156;
+        let t217 = ::nullspace::Real::sqrt(
+            ((::nullspace::Real::powi((t170 + (t192 - t181)), 2i32))
+                + ((::nullspace::Real::powi((t142 + t199), 2i32))
+                    + ((::nullspace::Real::powi((t125 + t199), 2i32))
+                        + ((::nullspace::Real::powi((t125 - t142), 2i32))
+                            + ((::nullspace::Real::powi((t147 + (t182 + t192)), 2i32))
+                                + ((::nullspace::Real::powi((t130 + (t181 + t182)), 2i32))
+                                    + ((::nullspace::Real::powi((t130 + (t170 - t147)), 2i32))
+                                        + ((::nullspace::Real::powi((t136 + t156), 2i32))
+                                            + ((::nullspace::Real::powi((t125 + t136), 2i32))
+                                                + (::nullspace::Real::powi((t136 + t142), 2i32))))))))))),
         );
-        let t162 = t46 * t46;
-        let t164 = c12 * c12;
-        let t165 = t42 * t42;
-        let t167 = t40 * t40;
-        let t169 = s36 * s36;
-        let t177 = (0.16000000000000003f64 * t169) + (t167 + (t165 + (t162 + t164)));
-        let t178 = t45 * t46;
-        let t180 = c12 * s13;
-        let t181 = t41 * t42;
-        let t183 = t39 * t40;
-        let t185 = c35 * s36;
-        let t192 = (((t180 - t178) - t181) - t183) - (0.16000000000000003f64 * t185);
-        let t197 = t38 + (t40 + (t42 + t46));
-        let t199 = t45 * t45;
-        let t200 = s13 * s13;
-        let t201 = t41 * t41;
-        let t202 = t39 * t39;
-        let t203 = c35 * c35;
-        let t209 = (0.16000000000000003f64 * t203) + (t202 + (t201 + (t199 + t200)));
-        let t212 = t37 + (t39 + (t41 + t45));
-        let t216 = t192 * t212;
-        let t219 = t216 + (t197 * t209);
-        let t223 = t192 * t197;
-        let t225 = (t177 * t212) + t223;
-        let t239 = 0.32000000000000006f64 * t185;
-        let t241 = 2f64 * t183;
-        let t243 = 2f64 * t181;
-        let t245 = 2f64 * t178;
-        let t247 = 2f64 * t180;
-        let t252 = t239 + (t241 + (t243 + (t245 - t247)));
-        let t266 = (((t247 - t245) - t243) - t241) - t239;
-        let t272 = 0.16000000000000003f64 * (t203 - t169);
-        let t274 = t202 - t167;
-        let t276 = t201 - t165;
-        let t285 = ((((t164 - t200) - (t199 - t162)) - t276) - t274) - t272;
-        let t325 = (c12 * t46) + (s13 * t45);
-        let t366 = t239 + (2f64 * (t183 + (t70 + t181)));
-        let t375 = t239 + (2f64 * (t183 + (t72 + t181)));
-        let t390 = t272 + (t274 + (t276 + ((t41 * t45) - (t42 * t46))));
-        let t398 = t37 + (t39 + (2f64 * t41));
-        let t402 = t38 + (t40 + (2f64 * t42));
-        let t440 = t239 + (2f64 * (t183 + (t87 + t110)));
-        let t451 = t239 + (2f64 * (t183 + (t89 + t112)));
-        let t471 = t272
-            + (t274 + (((t39 * t41) - (t40 * t42)) + ((t39 * t45) - (t40 * t46))));
-        let t479 = t37 + (3f64 * t39);
-        let t483 = t38 + (3f64 * t40);
-        let t526 = t239 + (0.8f64 * (t130 + (t101 + t119)));
-        let t542 = t239 + (0.8f64 * (t133 + (t104 + t122)));
-        let t573 = t272
-            + (((0.4f64 * (c35 * t39)) - (0.4f64 * (s36 * t40)))
-                + (((0.4f64 * (c35 * t41)) - (0.4f64 * (s36 * t42)))
-                    + ((0.4f64 * (c35 * t45)) - (0.4f64 * (s36 * t46)))));
-        let t2019 = 1f64 / (2f64 * t161);
-        let t2020 = ((4f64 * (((t209 * t252) + (t177 * t266)) - (2f64 * (t192 * t285))))
-            - (((t212 * t219)
-                + (t197 * (((t212 * t285) - t223) + ((t209 * t212) + (t197 * t266)))))
-                + ((t212 * (((t212 * t252) - (t177 * t197)) + (t216 + (t197 * t285))))
-                    - (t197 * t225)))) * t2019;
-        let t2021 = ((8f64 * (((t75 * t209) + (t77 * t177)) + (t192 * t325)))
-            - (((s13 * t219)
-                + (t197
-                    * (((c12 * t192) - (t212 * t325))
-                        + ((s13 * t209) + (2f64 * (t77 * t197))))))
-                + ((c12 * t225)
-                    + (t212
-                        * (((2f64 * (t75 * t212)) + (c12 * t177))
-                            + ((s13 * t192) - (t197 * t325))))))) * t2019;
-        let t2022 = ((4f64 * (((t209 * t366) - (t177 * t375)) + (2f64 * (t192 * t390))))
-            - (((t219 * t398)
-                + (t197
-                    * (((t209 * t398) - (t197 * t375))
-                        - ((t212 * t390) + (t192 * t402)))))
-                + ((t212
-                    * (((t212 * t366) - (t177 * t402))
-                        + ((t192 * t398) - (t197 * t390)))) - (t225 * t402)))) * t2019;
-        let t2023 = ((4f64 * (((t209 * t440) - (t177 * t451)) + (2f64 * (t192 * t471))))
-            - (((t219 * t479)
-                + (t197
-                    * (((t209 * t479) - (t197 * t451))
-                        - ((t212 * t471) + (t192 * t483)))))
-                + ((t212
-                    * (((t212 * t440) - (t177 * t483))
-                        + ((t192 * t479) - (t197 * t471)))) - (t225 * t483)))) * t2019;
-        let t2024 = ((4f64 * (((t209 * t526) - (t177 * t542)) + (2f64 * (t192 * t573))))
-            - (((1.6f64 * (c35 * t219))
-                + (t197
-                    * (((1.6f64 * (c35 * t209)) - (t197 * t542))
-                        - ((t212 * t573) + (1.6f64 * (s36 * t192))))))
-                + ((t212
-                    * (((t212 * t526) - (1.6f64 * (s36 * t177)))
-                        + ((1.6f64 * (c35 * t192)) - (t197 * t573))))
-                    - (1.6f64 * (s36 * t225))))) * t2019;
+        let t221 = t38 * t38;
+        let t223 = t36 * t36;
+        let t225 = s32 * s32;
+        let t233 = (0.16000000000000003f64 * t225)
+            + (t223 + (t221 + ((t40 * t40) + (c8 * c8))));
+        let t237 = t37 * t38;
+        let t239 = t35 * t36;
+        let t241 = c31 * s32;
+        let t248 = ((((c8 * s9) - (t40 * t41)) - t237) - t239)
+            - (0.16000000000000003f64 * t241);
+        let t253 = t34 + (t36 + (t38 + t40));
+        let t257 = t37 * t37;
+        let t258 = t35 * t35;
+        let t259 = c31 * c31;
+        let t265 = (0.16000000000000003f64 * t259)
+            + (t258 + (t257 + ((t41 * t41) + (s9 * s9))));
+        let t268 = t33 + (t35 + (t37 + t41));
+        let t275 = (t248 * t268) + (t253 * t265);
+        let t281 = (t233 * t268) + (t248 * t253);
+        let t304 = (s9 * t41) + (c8 * t40);
+        let t344 = 0.32000000000000006f64 * t241;
+        let t354 = t344 + (2f64 * (t239 + (t126 + t237)));
+        let t370 = t344 + (2f64 * (t239 + (t128 + t237)));
+        let t378 = 0.16000000000000003f64 * (t259 - t225);
+        let t380 = t258 - t223;
+        let t393 = t378 + (t380 + ((t257 - t221) + ((t37 * t41) - (t38 * t40))));
+        let t401 = t33 + (t35 + (2f64 * t37));
+        let t405 = t34 + (t36 + (2f64 * t38));
+        let t443 = t344 + (2f64 * (t239 + (t143 + t166)));
+        let t454 = t344 + (2f64 * (t239 + (t145 + t168)));
+        let t474 = t378
+            + (t380 + (((t35 * t37) - (t36 * t38)) + ((t35 * t41) - (t36 * t40))));
+        let t482 = t33 + (3f64 * t35);
+        let t486 = t34 + (3f64 * t36);
+        let t529 = t344 + (0.8f64 * (t186 + (t157 + t175)));
+        let t545 = t344 + (0.8f64 * (t189 + (t160 + t178)));
+        let t576 = t378
+            + (((0.4f64 * (c31 * t35)) - (0.4f64 * (s32 * t36)))
+                + (((0.4f64 * (c31 * t37)) - (0.4f64 * (s32 * t38)))
+                    + ((0.4f64 * (c31 * t41)) - (0.4f64 * (s32 * t40)))));
+        let t1622 = 1f64 / (2f64 * t217);
+        let t1623 = ((8f64 * (((t131 * t265) + (t133 * t233)) + (t248 * t304)))
+            - (((s9 * t275)
+                + (t253
+                    * (((c8 * t248) - (t268 * t304))
+                        + ((s9 * t265) + (2f64 * (t133 * t253))))))
+                + ((c8 * t281)
+                    + (t268
+                        * (((2f64 * (t131 * t268)) + (c8 * t233))
+                            + ((s9 * t248) - (t253 * t304))))))) * t1622;
+        let t1624 = ((4f64 * (((t265 * t354) - (t233 * t370)) + (2f64 * (t248 * t393))))
+            - (((t275 * t401)
+                + (t253
+                    * (((t265 * t401) - (t253 * t370))
+                        - ((t268 * t393) + (t248 * t405)))))
+                + ((t268
+                    * (((t268 * t354) - (t233 * t405))
+                        + ((t248 * t401) - (t253 * t393)))) - (t281 * t405)))) * t1622;
+        let t1625 = ((4f64 * (((t265 * t443) - (t233 * t454)) + (2f64 * (t248 * t474))))
+            - (((t275 * t482)
+                + (t253
+                    * (((t265 * t482) - (t253 * t454))
+                        - ((t268 * t474) + (t248 * t486)))))
+                + ((t268
+                    * (((t268 * t443) - (t233 * t486))
+                        + ((t248 * t482) - (t253 * t474)))) - (t281 * t486)))) * t1622;
+        let t1626 = ((4f64 * (((t265 * t529) - (t233 * t545)) + (2f64 * (t248 * t576))))
+            - (((1.6f64 * (c31 * t275))
+                + (t253
+                    * (((1.6f64 * (c31 * t265)) - (t253 * t545))
+                        - ((t268 * t576) + (1.6f64 * (s32 * t248))))))
+                + ((t268
+                    * (((t268 * t529) - (1.6f64 * (s32 * t233)))
+                        + ((1.6f64 * (c31 * t248)) - (t253 * t576))))
+                    - (1.6f64 * (s32 * t281))))) * t1622;
         ::nullspace::__private::nalgebra::SVector::<
             f64,
             5usize,
-        >::from_column_slice(&[t2020, t2021, t2022, t2023, t2024])
+        >::from_column_slice(&[0f64, t1623, t1624, t1625, t1626])
     }
     #[inline]
     fn manipulability_hessian(
@@ -503,578 +484,443 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 5usize, 5usize> {
         let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t10 = q0 + p1;
-        let t11 = 0.6f64 + q1;
-        let (s13, c12) = ::nullspace::Real::sin_cos(t10);
+        let t7 = 0.6f64 + q1;
+        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
-        let t20 = t10 + ((-0.25f64) + q2);
-        let (s22, c21) = ::nullspace::Real::sin_cos(t20);
+        let t16 = p1 + ((-0.25f64) + q2);
+        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
-        let t27 = t20 + q3;
-        let (s29, c28) = ::nullspace::Real::sin_cos(t27);
+        let t23 = t16 + q3;
+        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
-        let t34 = t27 + q4;
-        let (s36, c35) = ::nullspace::Real::sin_cos(t34);
-        let t37 = 0.4f64 * c35;
-        let t38 = 0.4f64 * s36;
-        let t39 = (1.3f64 * c28) + t37;
-        let t40 = (1.3f64 * s29) + t38;
-        let t41 = (0.9f64 * c21) + t39;
-        let t42 = (0.9f64 * s22) + t40;
-        let t45 = (p0 * c3) + ((t11 * c12) + t41);
-        let t46 = (p0 * s4) + ((t11 * s13) + t42);
-        let t66 = c12 * t41;
-        let t67 = s13 * t42;
-        let t69 = t66 + t67;
-        let t70 = t41 * t46;
-        let t72 = t42 * t45;
-        let t74 = t72 - t70;
-        let t75 = s13 * t46;
-        let t77 = c12 * t45;
-        let t80 = -(t75 + t77);
-        let t83 = c12 * t39;
-        let t84 = s13 * t40;
-        let t86 = t83 + t84;
-        let t87 = t39 * t46;
-        let t89 = t40 * t45;
-        let t91 = t89 - t87;
-        let t94 = c12 * c35;
-        let t96 = s13 * s36;
-        let t100 = 0.4f64 * (t94 + t96);
-        let t101 = c35 * t46;
-        let t104 = s36 * t45;
-        let t110 = t39 * t42;
-        let t112 = t40 * t41;
-        let t114 = t112 - t110;
-        let t119 = c35 * t42;
-        let t122 = s36 * t41;
-        let t125 = (0.4f64 * t122) - (0.4f64 * t119);
-        let t126 = -((0.4f64 * t104) - (0.4f64 * t101));
-        let t130 = c35 * t40;
-        let t133 = s36 * t39;
-        let t136 = (0.4f64 * t133) - (0.4f64 * t130);
-        let t143 = -t100;
-        let t161 = ::nullspace::Real::sqrt(
-            ((::nullspace::Real::powi((t114 + (t136 - t125)), 2i32))
-                + ((::nullspace::Real::powi((t86 + t143), 2i32))
-                    + ((::nullspace::Real::powi((t69 + t143), 2i32))
-                        + ((::nullspace::Real::powi((t69 - t86), 2i32))
-                            + ((::nullspace::Real::powi((t91 + (t126 + t136)), 2i32))
-                                + ((::nullspace::Real::powi((t74 + (t125 + t126)), 2i32))
-                                    + ((::nullspace::Real::powi((t74 + (t114 - t91)), 2i32))
-                                        + ((::nullspace::Real::powi((t80 + t100), 2i32))
-                                            + ((::nullspace::Real::powi((t69 + t80), 2i32))
-                                                + (::nullspace::Real::powi((t80 + t86), 2i32))))))))))),
+        let t30 = t23 + q4;
+        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let t33 = 0.4f64 * c31;
+        let t34 = 0.4f64 * s32;
+        let t35 = (1.3f64 * c24) + t33;
+        let t36 = (1.3f64 * s25) + t34;
+        let t37 = (0.9f64 * c17) + t35;
+        let t38 = (0.9f64 * s18) + t36;
+        let t40 = (t7 * s9) + t38;
+        let t41 = p0 + ((t7 * c8) + t37);
+        let t122 = c8 * t37;
+        let t123 = s9 * t38;
+        let t125 = t122 + t123;
+        let t126 = t37 * t40;
+        let t128 = t38 * t41;
+        let t130 = t128 - t126;
+        let t131 = s9 * t40;
+        let t133 = c8 * t41;
+        let t136 = -(t131 + t133);
+        let t139 = c8 * t35;
+        let t140 = s9 * t36;
+        let t142 = t139 + t140;
+        let t143 = t35 * t40;
+        let t145 = t36 * t41;
+        let t147 = t145 - t143;
+        let t150 = c8 * c31;
+        let t152 = s9 * s32;
+        let t156 = 0.4f64 * (t150 + t152);
+        let t157 = c31 * t40;
+        let t160 = s32 * t41;
+        let t166 = t35 * t38;
+        let t168 = t36 * t37;
+        let t170 = t168 - t166;
+        let t175 = c31 * t38;
+        let t178 = s32 * t37;
+        let t181 = (0.4f64 * t178) - (0.4f64 * t175);
+        let t182 = -((0.4f64 * t160) - (0.4f64 * t157));
+        let t186 = c31 * t36;
+        let t189 = s32 * t35;
+        let t192 = (0.4f64 * t189) - (0.4f64 * t186);
+        let t199 = -t156;
+        let t217 = ::nullspace::Real::sqrt(
+            ((::nullspace::Real::powi((t170 + (t192 - t181)), 2i32))
+                + ((::nullspace::Real::powi((t142 + t199), 2i32))
+                    + ((::nullspace::Real::powi((t125 + t199), 2i32))
+                        + ((::nullspace::Real::powi((t125 - t142), 2i32))
+                            + ((::nullspace::Real::powi((t147 + (t182 + t192)), 2i32))
+                                + ((::nullspace::Real::powi((t130 + (t181 + t182)), 2i32))
+                                    + ((::nullspace::Real::powi((t130 + (t170 - t147)), 2i32))
+                                        + ((::nullspace::Real::powi((t136 + t156), 2i32))
+                                            + ((::nullspace::Real::powi((t125 + t136), 2i32))
+                                                + (::nullspace::Real::powi((t136 + t142), 2i32))))))))))),
         );
-        let t162 = t46 * t46;
-        let t164 = c12 * c12;
-        let t165 = t42 * t42;
-        let t166 = -t165;
-        let t167 = t40 * t40;
-        let t168 = -t167;
-        let t169 = s36 * s36;
-        let t177 = (0.16000000000000003f64 * t169) + (t167 + (t165 + (t162 + t164)));
-        let t178 = t45 * t46;
-        let t180 = c12 * s13;
-        let t181 = t41 * t42;
-        let t183 = t39 * t40;
-        let t185 = c35 * s36;
-        let t186 = 0.4f64 * t185;
-        let t192 = (((t180 - t178) - t181) - t183) - (0.16000000000000003f64 * t185);
-        let t197 = t38 + (t40 + (t42 + t46));
-        let t199 = t45 * t45;
-        let t200 = s13 * s13;
-        let t201 = t41 * t41;
-        let t202 = t39 * t39;
-        let t203 = c35 * c35;
-        let t204 = 0.4f64 * t203;
-        let t209 = (0.16000000000000003f64 * t203) + (t202 + (t201 + (t199 + t200)));
-        let t212 = t37 + (t39 + (t41 + t45));
-        let t216 = t192 * t212;
-        let t217 = t197 * t209;
-        let t219 = t216 + t217;
-        let t222 = t177 * t212;
-        let t223 = t192 * t197;
-        let t225 = t222 + t223;
-        let t239 = 0.32000000000000006f64 * t185;
-        let t241 = 2f64 * t183;
-        let t243 = 2f64 * t181;
-        let t245 = 2f64 * t178;
-        let t247 = 2f64 * t180;
-        let t252 = t239 + (t241 + (t243 + (t245 - t247)));
-        let t266 = (((t247 - t245) - t243) - t241) - t239;
-        let t271 = t203 - t169;
-        let t272 = 0.16000000000000003f64 * t271;
-        let t274 = t168 + t202;
-        let t276 = t166 + t201;
-        let t278 = t199 - t162;
-        let t281 = t164 - t200;
-        let t285 = (((t281 - t278) - t276) - t274) - t272;
-        let t292 = t212 * t285;
-        let t293 = t292 - t223;
-        let t297 = t293 + ((t209 * t212) + (t197 * t266));
-        let t305 = t197 * t285;
-        let t306 = t216 + t305;
-        let t307 = ((t212 * t252) - (t177 * t197)) + t306;
-        let t325 = (c12 * t46) + (s13 * t45);
-        let t334 = t212 * t325;
-        let t337 = (c12 * t192) - t334;
-        let t342 = t337 + ((s13 * t209) + (2f64 * (t77 * t197)));
-        let t350 = t197 * t325;
-        let t353 = (s13 * t192) - t350;
-        let t354 = ((2f64 * (t75 * t212)) + (c12 * t177)) + t353;
-        let t362 = t70 + t181;
-        let t366 = t239 + (2f64 * (t183 + t362));
-        let t369 = t72 + t181;
-        let t375 = t239 + (2f64 * (t183 + t369));
-        let t382 = -(t42 * t46);
-        let t383 = t41 * t45;
-        let t388 = t274 + (t276 + (t382 + t383));
-        let t390 = t272 + t388;
-        let t398 = t37 + (t39 + (2f64 * t41));
-        let t402 = t38 + (t40 + (2f64 * t42));
-        let t406 = t192 * t402;
-        let t409 = -((t212 * t390) + t406);
-        let t414 = t409 + ((t209 * t398) - (t197 * t375));
-        let t424 = t192 * t398;
-        let t425 = t424 - (t197 * t390);
-        let t426 = ((t212 * t366) - (t177 * t402)) + t425;
-        let t436 = t87 + t110;
-        let t440 = t239 + (2f64 * (t183 + t436));
-        let t445 = t89 + t112;
-        let t451 = t239 + (2f64 * (t183 + t445));
-        let t458 = -(t40 * t42);
-        let t459 = t39 * t41;
-        let t460 = t458 + t459;
-        let t463 = -(t40 * t46);
-        let t464 = t39 * t45;
-        let t469 = t274 + (t460 + (t463 + t464));
-        let t471 = t272 + t469;
-        let t479 = t37 + (3f64 * t39);
-        let t483 = t38 + (3f64 * t40);
-        let t487 = t192 * t483;
-        let t490 = -((t212 * t471) + t487);
-        let t495 = t490 + ((t209 * t479) - (t197 * t451));
-        let t505 = t192 * t479;
-        let t506 = t505 - (t197 * t471);
-        let t507 = ((t212 * t440) - (t177 * t483)) + t506;
-        let t522 = t101 + t119;
-        let t526 = t239 + (0.8f64 * (t130 + t522));
-        let t536 = t104 + t122;
-        let t542 = t239 + (0.8f64 * (t133 + t536));
-        let t548 = s36 * t40;
-        let t550 = -(0.4f64 * t548);
-        let t551 = c35 * t39;
-        let t552 = 0.4f64 * t551;
-        let t553 = t550 + t552;
-        let t555 = s36 * t42;
-        let t557 = -(0.4f64 * t555);
-        let t558 = c35 * t41;
-        let t559 = 0.4f64 * t558;
-        let t560 = t557 + t559;
-        let t562 = s36 * t46;
-        let t564 = -(0.4f64 * t562);
-        let t565 = c35 * t45;
+        let t220 = c8 * c8;
+        let t221 = t38 * t38;
+        let t222 = -t221;
+        let t223 = t36 * t36;
+        let t224 = -t223;
+        let t225 = s32 * s32;
+        let t233 = (0.16000000000000003f64 * t225)
+            + (t223 + (t221 + ((t40 * t40) + t220)));
+        let t236 = c8 * s9;
+        let t237 = t37 * t38;
+        let t239 = t35 * t36;
+        let t241 = c31 * s32;
+        let t242 = 0.4f64 * t241;
+        let t248 = (((t236 - (t40 * t41)) - t237) - t239)
+            - (0.16000000000000003f64 * t241);
+        let t253 = t34 + (t36 + (t38 + t40));
+        let t256 = s9 * s9;
+        let t257 = t37 * t37;
+        let t258 = t35 * t35;
+        let t259 = c31 * c31;
+        let t260 = 0.4f64 * t259;
+        let t265 = (0.16000000000000003f64 * t259)
+            + (t258 + (t257 + ((t41 * t41) + t256)));
+        let t268 = t33 + (t35 + (t37 + t41));
+        let t275 = (t248 * t268) + (t253 * t265);
+        let t281 = (t233 * t268) + (t248 * t253);
+        let t304 = (s9 * t41) + (c8 * t40);
+        let t322 = ((c8 * t248) - (t268 * t304))
+            + ((s9 * t265) + (2f64 * (t133 * t253)));
+        let t334 = ((2f64 * (t131 * t268)) + (c8 * t233))
+            + ((s9 * t248) - (t253 * t304));
+        let t344 = 0.32000000000000006f64 * t241;
+        let t350 = t126 + t237;
+        let t354 = t344 + (2f64 * (t239 + t350));
+        let t364 = t128 + t237;
+        let t370 = t344 + (2f64 * (t239 + t364));
+        let t377 = t259 - t225;
+        let t378 = 0.16000000000000003f64 * t377;
+        let t380 = t224 + t258;
+        let t382 = t222 + t257;
+        let t384 = t37 * t41;
+        let t386 = -(t38 * t40);
+        let t393 = t378 + (t380 + (t382 + (t384 + t386)));
+        let t401 = t33 + (t35 + (2f64 * t37));
+        let t405 = t34 + (t36 + (2f64 * t38));
+        let t409 = t248 * t405;
+        let t417 = ((t265 * t401) - (t253 * t370)) - ((t268 * t393) + t409);
+        let t427 = t248 * t401;
+        let t429 = ((t268 * t354) - (t233 * t405)) + (t427 - (t253 * t393));
+        let t439 = t143 + t166;
+        let t443 = t344 + (2f64 * (t239 + t439));
+        let t448 = t145 + t168;
+        let t454 = t344 + (2f64 * (t239 + t448));
+        let t461 = -(t36 * t38);
+        let t462 = t35 * t37;
+        let t463 = t461 + t462;
+        let t465 = t35 * t41;
+        let t467 = -(t36 * t40);
+        let t474 = t378 + (t380 + (t463 + (t465 + t467)));
+        let t482 = t33 + (3f64 * t35);
+        let t486 = t34 + (3f64 * t36);
+        let t490 = t248 * t486;
+        let t498 = ((t265 * t482) - (t253 * t454)) - ((t268 * t474) + t490);
+        let t508 = t248 * t482;
+        let t510 = ((t268 * t443) - (t233 * t486)) + (t508 - (t253 * t474));
+        let t525 = t157 + t175;
+        let t529 = t344 + (0.8f64 * (t186 + t525));
+        let t539 = t160 + t178;
+        let t545 = t344 + (0.8f64 * (t189 + t539));
+        let t551 = s32 * t36;
+        let t553 = -(0.4f64 * t551);
+        let t554 = c31 * t35;
+        let t555 = 0.4f64 * t554;
+        let t556 = t553 + t555;
+        let t558 = s32 * t38;
+        let t560 = -(0.4f64 * t558);
+        let t561 = c31 * t37;
+        let t562 = 0.4f64 * t561;
+        let t563 = t560 + t562;
+        let t565 = c31 * t41;
         let t566 = 0.4f64 * t565;
-        let t571 = t553 + (t560 + (t564 + t566));
-        let t573 = t272 + t571;
-        let t593 = s36 * t192;
-        let t594 = 1.6f64 * t593;
-        let t597 = -((t212 * t573) + t594);
-        let t603 = t597 + ((1.6f64 * (c35 * t209)) - (t197 * t542));
-        let t615 = c35 * t192;
-        let t616 = 1.6f64 * t615;
-        let t617 = t616 - (t197 * t573);
-        let t618 = ((t212 * t526) - (1.6f64 * (s36 * t177))) + t617;
-        let t627 = 0.32000000000000006f64 * t271;
-        let t628 = 2f64 * t274;
-        let t629 = 2f64 * t276;
-        let t630 = 2f64 * t278;
-        let t631 = 2f64 * t281;
-        let t636 = t627 + (t628 + (t629 + (t630 - t631)));
-        let t637 = t252 * t266;
-        let t647 = (((t631 - t630) - t629) - t628) - t627;
-        let t654 = 0.6400000000000001f64 * t185;
-        let t656 = 4f64 * t183;
-        let t658 = 4f64 * t181;
-        let t667 = t654 + (t656 + (t658 + ((4f64 * t178) - (4f64 * t180))));
-        let t675 = t212 * t297;
-        let t682 = t212 * t266;
-        let t691 = t197 * t307;
-        let t694 = t197 * t252;
-        let t728 = (2f64 * t77) - (2f64 * t75);
-        let t792 = t627 + (2f64 * t388);
-        let t812 = t654 + (t656 + (t658 + (2f64 * (t70 + t72))));
-        let t822 = -(t219 * t402);
-        let t833 = t209 * t402;
-        let t847 = t225 * t398;
-        let t856 = t177 * t398;
-        let t877 = t627 + (2f64 * t469);
-        let t893 = t110 + t112;
-        let t903 = t654 + (t656 + (2f64 * (t893 + (t87 + t89))));
-        let t913 = -(t219 * t483);
-        let t924 = t209 * t483;
-        let t938 = t225 * t479;
-        let t947 = t177 * t479;
-        let t969 = t627 + (2f64 * t571);
-        let t986 = t130 + t133;
-        let t987 = 0.8f64 * t986;
-        let t990 = t119 + t122;
-        let t1001 = t654 + (0.8f64 * (t986 + (t990 + (t101 + t104))));
-        let t1010 = s36 * t219;
-        let t1012 = -(1.6f64 * t1010);
-        let t1024 = s36 * t209;
-        let t1025 = 1.6f64 * t1024;
-        let t1041 = c35 * t225;
-        let t1042 = 1.6f64 * t1041;
-        let t1052 = c35 * t177;
-        let t1053 = 1.6f64 * t1052;
-        let t1074 = 2f64 * (t75 * t77);
-        let t1086 = s13 * t342;
-        let t1087 = c12 * t325;
-        let t1095 = s13 * t77;
-        let t1106 = c12 * t354;
-        let t1108 = c12 * t75;
-        let t1114 = s13 * t325;
-        let t1129 = s13 * t41;
-        let t1134 = c12 * t42;
-        let t1141 = t66 - t67;
-        let t1196 = s13 * t39;
-        let t1201 = c12 * t40;
-        let t1208 = t83 - t84;
-        let t1263 = s13 * c35;
-        let t1270 = c12 * s36;
-        let t1279 = (0.4f64 * t94) - (0.4f64 * t96);
-        let t1346 = t627 + (2f64 * (t274 + (t276 + (t201 + t382))));
-        let t1347 = t366 * t375;
-        let t1355 = t627 + (2f64 * (t274 + (t276 + (t166 + t383))));
-        let t1368 = t654 + (t656 + (t658 + (t362 + t369)));
-        let t1380 = t398 * t414;
-        let t1382 = t390 * t402;
-        let t1391 = t375 * t398;
-        let t1406 = t402 * t426;
-        let t1409 = t366 * t402;
-        let t1416 = t390 * t398;
-        let t1438 = t627 + (2f64 * (t274 + (t460 + (t459 + t463))));
-        let t1447 = t627 + (2f64 * (t274 + (t460 + (t458 + t464))));
-        let t1461 = t654 + (t656 + ((2f64 * t893) + (t436 + t445)));
-        let t1538 = t627 + (2f64 * (t553 + (t560 + (t559 + t564))));
-        let t1547 = t627 + (2f64 * (t553 + (t560 + (t557 + t566))));
-        let t1564 = t654 + (t987 + ((0.8f64 * t990) + (0.4f64 * (t522 + t536))));
-        let t1648 = t627 + (2f64 * (t274 + ((t202 + t463) + (t202 + t458))));
-        let t1649 = t440 * t451;
-        let t1658 = t627 + (2f64 * (t274 + ((t168 + t464) + (t168 + t459))));
-        let t1679 = t654
-            + (t656 + (((t110 + t183) + (t112 + t183)) + ((t87 + t183) + (t89 + t183))));
-        let t1691 = t479 * t495;
-        let t1693 = t471 * t483;
-        let t1702 = t451 * t479;
-        let t1717 = t483 * t507;
-        let t1720 = t440 * t483;
-        let t1727 = t471 * t479;
-        let t1750 = t627 + (2f64 * (t553 + ((t552 + t564) + (t552 + t557))));
-        let t1760 = t627 + (2f64 * (t553 + ((t550 + t566) + (t550 + t559))));
-        let t1789 = t654
-            + (t987
+        let t567 = s32 * t40;
+        let t569 = -(0.4f64 * t567);
+        let t576 = t378 + (t556 + (t563 + (t566 + t569)));
+        let t596 = s32 * t248;
+        let t597 = 1.6f64 * t596;
+        let t606 = ((1.6f64 * (c31 * t265)) - (t253 * t545)) - ((t268 * t576) + t597);
+        let t618 = c31 * t248;
+        let t619 = 1.6f64 * t618;
+        let t621 = ((t268 * t529) - (1.6f64 * (s32 * t233))) + (t619 - (t253 * t576));
+        let t632 = 2f64 * (t131 * t133);
+        let t645 = s9 * t322;
+        let t646 = c8 * t304;
+        let t654 = s9 * t133;
+        let t665 = c8 * t334;
+        let t667 = c8 * t131;
+        let t673 = s9 * t304;
+        let t688 = s9 * t37;
+        let t693 = c8 * t38;
+        let t700 = t122 - t123;
+        let t755 = s9 * t35;
+        let t760 = c8 * t36;
+        let t767 = t139 - t140;
+        let t822 = s9 * c31;
+        let t829 = c8 * s32;
+        let t838 = (0.4f64 * t150) - (0.4f64 * t152);
+        let t901 = 0.32000000000000006f64 * t377;
+        let t906 = t901 + (2f64 * (t380 + (t382 + (t257 + t386))));
+        let t907 = t354 * t370;
+        let t915 = t901 + (2f64 * (t380 + (t382 + (t222 + t384))));
+        let t923 = 0.6400000000000001f64 * t241;
+        let t925 = 4f64 * t239;
+        let t937 = t923 + (t925 + ((4f64 * t237) + (t350 + t364)));
+        let t949 = t401 * t417;
+        let t953 = t393 * t405;
+        let t962 = t370 * t401;
+        let t979 = t405 * t429;
+        let t983 = t354 * t405;
+        let t991 = t393 * t401;
+        let t1013 = t901 + (2f64 * (t380 + (t463 + (t462 + t467))));
+        let t1022 = t901 + (2f64 * (t380 + (t463 + (t461 + t465))));
+        let t1040 = t923 + (t925 + ((2f64 * (t166 + t168)) + (t439 + t448)));
+        let t1054 = -(t275 * t486);
+        let t1069 = t265 * t486;
+        let t1087 = t281 * t482;
+        let t1095 = t233 * t482;
+        let t1123 = t901 + (2f64 * (t556 + (t563 + (t562 + t569))));
+        let t1132 = t901 + (2f64 * (t556 + (t563 + (t560 + t566))));
+        let t1140 = 0.8f64 * (t186 + t189);
+        let t1157 = t923
+            + (t1140 + ((0.8f64 * (t175 + t178)) + (0.4f64 * (t525 + t539))));
+        let t1170 = s32 * t275;
+        let t1172 = -(1.6f64 * t1170);
+        let t1188 = s32 * t265;
+        let t1189 = 1.6f64 * t1188;
+        let t1209 = c31 * t281;
+        let t1210 = 1.6f64 * t1209;
+        let t1219 = c31 * t233;
+        let t1220 = 1.6f64 * t1219;
+        let t1251 = t901 + (2f64 * (t380 + ((t258 + t467) + (t258 + t461))));
+        let t1252 = t443 * t454;
+        let t1261 = t901 + (2f64 * (t380 + ((t224 + t465) + (t224 + t462))));
+        let t1282 = t923
+            + (t925
+                + (((t166 + t239) + (t168 + t239)) + ((t145 + t239) + (t143 + t239))));
+        let t1294 = t482 * t498;
+        let t1296 = t474 * t486;
+        let t1305 = t454 * t482;
+        let t1320 = t486 * t510;
+        let t1323 = t443 * t486;
+        let t1330 = t474 * t482;
+        let t1353 = t901 + (2f64 * (t556 + ((t555 + t569) + (t555 + t560))));
+        let t1363 = t901 + (2f64 * (t556 + ((t553 + t566) + (t553 + t562))));
+        let t1392 = t923
+            + (t1140
                 + (0.4f64
-                    * (((t119 + t130) + (t122 + t133))
-                        + ((t101 + t130) + (t104 + t133)))));
-        let t1877 = t627 + (0.8f64 * ((t204 - t548) + ((t204 - t562) + (t204 - t555))));
-        let t1878 = t526 * t542;
-        let t1882 = -(0.4f64 * t169);
-        let t1889 = t627
-            + (0.8f64 * ((t551 + t1882) + ((t565 + t1882) + (t558 + t1882))));
-        let t1934 = t654
+                    * (((t175 + t186) + (t178 + t189))
+                        + ((t160 + t189) + (t157 + t186)))));
+        let t1480 = t901 + (0.8f64 * ((t260 - t551) + ((t260 - t567) + (t260 - t558))));
+        let t1481 = t529 * t545;
+        let t1485 = -(0.4f64 * t225);
+        let t1492 = t901
+            + (0.8f64 * ((t554 + t1485) + ((t565 + t1485) + (t561 + t1485))));
+        let t1537 = t923
             + (0.4f64
-                * (((t130 + t186) + (t133 + t186))
-                    + (((t119 + t186) + (t122 + t186))
-                        + ((t101 + t186) + (t104 + t186)))));
-        let t1947 = c35 * t603;
-        let t1950 = s36 * t573;
-        let t1963 = c35 * t542;
-        let t1982 = s36 * t618;
-        let t1986 = s36 * t526;
-        let t1995 = c35 * t573;
-        let t2019 = 1f64 / (2f64 * t161);
-        let t2020 = ((4f64 * (((t209 * t252) + (t177 * t266)) - (2f64 * (t192 * t285))))
-            - (((t212 * t219) + (t197 * t297)) + ((t212 * t307) - (t197 * t225))))
-            * t2019;
-        let t2021 = ((8f64 * (((t75 * t209) + (t77 * t177)) + (t192 * t325)))
-            - (((s13 * t219) + (t197 * t342)) + ((c12 * t225) + (t212 * t354)))) * t2019;
-        let t2022 = ((4f64 * (((t209 * t366) - (t177 * t375)) + (2f64 * (t192 * t390))))
-            - (((t219 * t398) + (t197 * t414)) + ((t212 * t426) - (t225 * t402))))
-            * t2019;
-        let t2023 = ((4f64 * (((t209 * t440) - (t177 * t451)) + (2f64 * (t192 * t471))))
-            - (((t219 * t479) + (t197 * t495)) + ((t212 * t507) - (t225 * t483))))
-            * t2019;
-        let t2024 = ((4f64 * (((t209 * t526) - (t177 * t542)) + (2f64 * (t192 * t573))))
-            - (((1.6f64 * (c35 * t219)) + (t197 * t603))
-                + ((t212 * t618) - (1.6f64 * (s36 * t225))))) * t2019;
-        let t2029 = t2019
-            * (((4f64
-                * (((t637 + (t209 * t636)) + (t637 + (t177 * t647)))
-                    - (2f64 * ((t285 * t285) + (t192 * t667)))))
-                - (((t675 - (t197 * t219))
-                    + (t675
-                        + (t197
-                            * ((((t212 * t667) - t305) - t306)
-                                + ((t682 - t217) + (t682 + (t197 * t647)))))))
-                    + (((t212
-                        * ((((t212 * t636) - t694) - (t222 + t694))
-                            + (t293 + (t292 + (t197 * t667))))) - t691)
-                        - ((t212 * t225) + t691)))) - (2f64 * (t2020 * t2020)));
-        let t2034 = t2019
-            * (((4f64
-                * (((2f64 * ((t77 * t252) + (t209 * t325)))
-                    + ((2f64 * (t75 * t266)) - (2f64 * (t177 * t325))))
-                    + (2f64 * ((t285 * t325) + (t192 * t728)))))
-                - ((((c12 * t219) + (t212 * t342))
-                    + ((s13 * t297)
-                        + (t197
-                            * ((((c12 * t285) - (t212 * t728)) - t353)
-                                + (((2f64 * (t77 * t212)) + (c12 * t209))
-                                    + ((s13 * t266) - (2f64 * t350)))))))
-                    + (((c12 * t307)
-                        + (t212
-                            * ((((c12 * t252) + (2f64 * t334))
-                                - ((2f64 * (t75 * t197)) + (s13 * t177)))
-                                + (t337 + ((s13 * t285) - (t197 * t728))))))
-                        - ((s13 * t225) + (t197 * t354))))) - (2f64 * (t2020 * t2021)));
-        let t2039 = t2019
-            * (((4f64
-                * ((((t209 * t792) - (t252 * t375)) + ((t266 * t366) - (t177 * t792)))
-                    - (2f64 * ((t192 * t812) - (t285 * t390)))))
-                - (((t822 + (t212 * t414))
-                    + ((t297 * t398)
-                        + (t197
-                            * ((((t212 * t812) - (t285 * t402)) - t425)
-                                + (((t266 * t398) - (t197 * t792))
-                                    - ((t212 * t375) + t833))))))
-                    + (((t212
-                        * ((((t212 * t792) - (t252 * t402)) - ((t197 * t366) + t856))
-                            + (t409 + ((t285 * t398) + (t197 * t812))))) - (t307 * t402))
-                        - (t847 + (t197 * t426))))) - (2f64 * (t2020 * t2022)));
-        let t2044 = t2019
-            * (((4f64
-                * ((((t209 * t877) - (t252 * t451)) + ((t266 * t440) - (t177 * t877)))
-                    - (2f64 * ((t192 * t903) - (t285 * t471)))))
-                - (((t913 + (t212 * t495))
-                    + ((t297 * t479)
-                        + (t197
-                            * ((((t212 * t903) - (t285 * t483)) - t506)
-                                + (((t266 * t479) - (t197 * t877))
-                                    - ((t212 * t451) + t924))))))
-                    + (((t212
-                        * ((((t212 * t877) - (t252 * t483)) - ((t197 * t440) + t947))
-                            + (t490 + ((t285 * t479) + (t197 * t903))))) - (t307 * t483))
-                        - (t938 + (t197 * t507))))) - (2f64 * (t2020 * t2023)));
-        let t2049 = t2019
-            * (((4f64
-                * ((((t209 * t969) - (t252 * t542)) + ((t266 * t526) - (t177 * t969)))
-                    - (2f64 * ((t192 * t1001) - (t285 * t573)))))
-                - (((t1012 + (t212 * t603))
-                    + ((1.6f64 * (c35 * t297))
-                        + (t197
-                            * ((((t212 * t1001) - (1.6f64 * (s36 * t285))) - t617)
-                                + (((1.6f64 * (c35 * t266)) - (t197 * t969))
-                                    - ((t212 * t542) + t1025))))))
-                    + (((t212
-                        * ((((t212 * t969) - (1.6f64 * (s36 * t252)))
-                            - ((t197 * t526) + t1053))
-                            + (t597 + ((1.6f64 * (c35 * t285)) + (t197 * t1001)))))
-                        - (1.6f64 * (s36 * t307))) - (t1042 + (t197 * t618)))))
-                - (2f64 * (t2020 * t2024)));
-        let t2054 = t2019
+                * (((t186 + t242) + (t189 + t242))
+                    + (((t175 + t242) + (t178 + t242))
+                        + ((t160 + t242) + (t157 + t242)))));
+        let t1550 = c31 * t606;
+        let t1553 = s32 * t576;
+        let t1566 = c31 * t545;
+        let t1585 = s32 * t621;
+        let t1589 = s32 * t529;
+        let t1598 = c31 * t576;
+        let t1622 = 1f64 / (2f64 * t217);
+        let t1623 = ((8f64 * (((t131 * t265) + (t133 * t233)) + (t248 * t304)))
+            - (((s9 * t275) + (t253 * t322)) + ((c8 * t281) + (t268 * t334)))) * t1622;
+        let t1624 = ((4f64 * (((t265 * t354) - (t233 * t370)) + (2f64 * (t248 * t393))))
+            - (((t275 * t401) + (t253 * t417)) + ((t268 * t429) - (t281 * t405))))
+            * t1622;
+        let t1625 = ((4f64 * (((t265 * t443) - (t233 * t454)) + (2f64 * (t248 * t474))))
+            - (((t275 * t482) + (t253 * t498)) + ((t268 * t510) - (t281 * t486))))
+            * t1622;
+        let t1626 = ((4f64 * (((t265 * t529) - (t233 * t545)) + (2f64 * (t248 * t576))))
+            - (((1.6f64 * (c31 * t275)) + (t253 * t606))
+                + ((t268 * t621) - (1.6f64 * (s32 * t281))))) * t1622;
+        let t1631 = t1622
             * (((8f64
-                * ((((t200 * t209) + t1074) + (t1074 + (t164 * t177)))
-                    + ((2f64 * (t180 * t192)) - (t325 * t325))))
-                - ((t1086
-                    + (t1086
-                        + (t197
-                            * ((2f64 * (t1095 + (t1095 + (t164 * t197))))
-                                - (t1087 + (t1087 + (2f64 * (t180 * t212))))))))
-                    + (t1106
-                        + (t1106
-                            + (t212
-                                * ((2f64 * (t1108 + ((t200 * t212) + t1108)))
-                                    - (t1114 + (t1114 + (2f64 * (t180 * t197))))))))))
-                - (2f64 * (t2021 * t2021)));
-        let t2059 = t2019
+                * ((((t256 * t265) + t632) + (t632 + (t220 * t233)))
+                    + ((2f64 * (t236 * t248)) - (t304 * t304))))
+                - ((t645
+                    + (t645
+                        + (t253
+                            * ((2f64 * (t654 + (t654 + (t220 * t253))))
+                                - (t646 + (t646 + (2f64 * (t236 * t268))))))))
+                    + (t665
+                        + (t665
+                            + (t268
+                                * ((2f64 * (t667 + ((t256 * t268) + t667)))
+                                    - (t673 + (t673 + (2f64 * (t236 * t253))))))))))
+                - (2f64 * (t1623 * t1623)));
+        let t1636 = t1622
             * (((8f64
-                * ((((t209 * t1129) - (t75 * t375)) + ((t77 * t366) - (t177 * t1134)))
-                    + ((t192 * t1141) - (t325 * t390))))
-                - (((s13 * t414)
-                    + ((t342 * t398)
-                        + (t197
-                            * (((2f64 * ((t77 * t398) - (t197 * t1134))) - (s13 * t375))
-                                - (((t212 * t1141) - (t325 * t402)) + (c12 * t390))))))
-                    + ((c12 * t426)
-                        + ((t212
-                            * (((2f64 * ((t212 * t1129) - (t75 * t402))) + (c12 * t366))
-                                - (((t325 * t398) + (t197 * t1141)) + (s13 * t390))))
-                            - (t354 * t402))))) - (2f64 * (t2021 * t2022)));
-        let t2064 = t2019
+                * ((((t265 * t688) - (t131 * t370)) + ((t133 * t354) - (t233 * t693)))
+                    + ((t248 * t700) - (t304 * t393))))
+                - (((s9 * t417)
+                    + ((t322 * t401)
+                        + (t253
+                            * (((2f64 * ((t133 * t401) - (t253 * t693))) - (s9 * t370))
+                                - (((t268 * t700) - (t304 * t405)) + (c8 * t393))))))
+                    + ((c8 * t429)
+                        + ((t268
+                            * (((2f64 * ((t268 * t688) - (t131 * t405))) + (c8 * t354))
+                                - (((t304 * t401) + (t253 * t700)) + (s9 * t393))))
+                            - (t334 * t405))))) - (2f64 * (t1623 * t1624)));
+        let t1641 = t1622
             * (((8f64
-                * ((((t209 * t1196) - (t75 * t451)) + ((t77 * t440) - (t177 * t1201)))
-                    + ((t192 * t1208) - (t325 * t471))))
-                - (((s13 * t495)
-                    + ((t342 * t479)
-                        + (t197
-                            * (((2f64 * ((t77 * t479) - (t197 * t1201))) - (s13 * t451))
-                                - (((t212 * t1208) - (t325 * t483)) + (c12 * t471))))))
-                    + ((c12 * t507)
-                        + ((t212
-                            * (((2f64 * ((t212 * t1196) - (t75 * t483))) + (c12 * t440))
-                                - (((t325 * t479) + (t197 * t1208)) + (s13 * t471))))
-                            - (t354 * t483))))) - (2f64 * (t2021 * t2023)));
-        let t2069 = t2019
+                * ((((t265 * t755) - (t131 * t454)) + ((t133 * t443) - (t233 * t760)))
+                    + ((t248 * t767) - (t304 * t474))))
+                - (((s9 * t498)
+                    + ((t322 * t482)
+                        + (t253
+                            * (((2f64 * ((t133 * t482) - (t253 * t760))) - (s9 * t454))
+                                - (((t268 * t767) - (t304 * t486)) + (c8 * t474))))))
+                    + ((c8 * t510)
+                        + ((t268
+                            * (((2f64 * ((t268 * t755) - (t131 * t486))) + (c8 * t443))
+                                - (((t304 * t482) + (t253 * t767)) + (s9 * t474))))
+                            - (t334 * t486))))) - (2f64 * (t1623 * t1625)));
+        let t1646 = t1622
             * (((8f64
-                * ((((0.4f64 * (t209 * t1263)) - (t75 * t542))
-                    + ((t77 * t526) - (0.4f64 * (t177 * t1270))))
-                    + ((t192 * t1279) - (t325 * t573))))
-                - (((s13 * t603)
-                    + ((1.6f64 * (c35 * t342))
-                        + (t197
+                * ((((0.4f64 * (t265 * t822)) - (t131 * t545))
+                    + ((t133 * t529) - (0.4f64 * (t233 * t829))))
+                    + ((t248 * t838) - (t304 * t576))))
+                - (((s9 * t606)
+                    + ((1.6f64 * (c31 * t322))
+                        + (t253
                             * (((2f64
-                                * ((1.6f64 * (c35 * t77)) - (0.4f64 * (t197 * t1270))))
-                                - (s13 * t542))
-                                - (((t212 * t1279) - (1.6f64 * (s36 * t325)))
-                                    + (c12 * t573))))))
-                    + ((c12 * t618)
-                        + ((t212
+                                * ((1.6f64 * (c31 * t133)) - (0.4f64 * (t253 * t829))))
+                                - (s9 * t545))
+                                - (((t268 * t838) - (1.6f64 * (s32 * t304)))
+                                    + (c8 * t576))))))
+                    + ((c8 * t621)
+                        + ((t268
                             * (((2f64
-                                * ((0.4f64 * (t212 * t1263)) - (1.6f64 * (s36 * t75))))
-                                + (c12 * t526))
-                                - (((1.6f64 * (c35 * t325)) + (t197 * t1279))
-                                    + (s13 * t573)))) - (1.6f64 * (s36 * t354))))))
-                - (2f64 * (t2021 * t2024)));
-        let t2074 = t2019
+                                * ((0.4f64 * (t268 * t822)) - (1.6f64 * (s32 * t131))))
+                                + (c8 * t529))
+                                - (((1.6f64 * (c31 * t304)) + (t253 * t838))
+                                    + (s9 * t576)))) - (1.6f64 * (s32 * t334))))))
+                - (2f64 * (t1623 * t1626)));
+        let t1651 = t1622
             * (((4f64
-                * ((((t209 * t1346) - t1347) - (t1347 + (t177 * t1355)))
-                    - (2f64 * ((t390 * t390) + (t192 * t1368)))))
-                - (((t822 + t1380)
-                    + (t1380
-                        - (t197
-                            * (((t424 - t1382) - (t1382 + (t212 * t1368)))
-                                + ((t833 + t1391) + (t1391 + (t197 * t1355)))))))
-                    + (((t212
-                        * ((((t212 * t1346) - t1409) - (t856 + t1409))
-                            - ((t1416 - (t197 * t1368)) + (t406 + t1416)))) - t1406)
-                        - (t847 + t1406)))) - (2f64 * (t2022 * t2022)));
-        let t2079 = t2019
+                * ((((t265 * t906) - t907) - (t907 + (t233 * t915)))
+                    - (2f64 * ((t393 * t393) + (t248 * t937)))))
+                - (((t949 - (t275 * t405))
+                    + (t949
+                        - (t253
+                            * (((t427 - t953) - (t953 + (t268 * t937)))
+                                + ((t962 + (t265 * t405)) + (t962 + (t253 * t915)))))))
+                    + (((t268
+                        * ((((t268 * t906) - t983) - (t983 + (t233 * t401)))
+                            - ((t991 - (t253 * t937)) + (t409 + t991)))) - t979)
+                        - (t979 + (t281 * t401))))) - (2f64 * (t1624 * t1624)));
+        let t1656 = t1622
             * (((4f64
-                * ((((t209 * t1438) - (t366 * t451)) - ((t375 * t440) + (t177 * t1447)))
-                    - (2f64 * ((t390 * t471) + (t192 * t1461)))))
-                - (((t913 + (t398 * t495))
-                    + ((t414 * t479)
-                        - (t197
-                            * (((t505 - (t402 * t471))
-                                - ((t390 * t483) + (t212 * t1461)))
-                                + ((t924 + (t398 * t451))
-                                    + ((t375 * t479) + (t197 * t1447)))))))
-                    + (((t212
-                        * ((((t212 * t1438) - (t366 * t483)) - (t947 + (t402 * t440)))
-                            - (((t390 * t479) - (t197 * t1461))
-                                + (t487 + (t398 * t471))))) - (t426 * t483))
-                        - (t938 + (t402 * t507))))) - (2f64 * (t2022 * t2023)));
-        let t2084 = t2019
+                * ((((t265 * t1013) - (t354 * t454)) - ((t370 * t443) + (t233 * t1022)))
+                    - (2f64 * ((t393 * t474) + (t248 * t1040)))))
+                - ((((t401 * t498) + t1054)
+                    + ((t417 * t482)
+                        - (t253
+                            * (((t508 - (t405 * t474))
+                                - ((t393 * t486) + (t268 * t1040)))
+                                + (((t401 * t454) + t1069)
+                                    + ((t370 * t482) + (t253 * t1022)))))))
+                    + (((t268
+                        * ((((t268 * t1013) - (t354 * t486)) - ((t405 * t443) + t1095))
+                            - (((t393 * t482) - (t253 * t1040))
+                                + (t490 + (t401 * t474))))) - (t429 * t486))
+                        - ((t405 * t510) + t1087)))) - (2f64 * (t1624 * t1625)));
+        let t1661 = t1622
             * (((4f64
-                * ((((t209 * t1538) - (t366 * t542)) - ((t375 * t526) + (t177 * t1547)))
-                    - (2f64 * ((t390 * t573) + (t192 * t1564)))))
-                - (((t1012 + (t398 * t603))
-                    + ((1.6f64 * (c35 * t414))
-                        - (t197
-                            * (((t616 - (t402 * t573))
-                                - ((1.6f64 * (s36 * t390)) + (t212 * t1564)))
-                                + ((t1025 + (t398 * t542))
-                                    + ((1.6f64 * (c35 * t375)) + (t197 * t1547)))))))
-                    + (((t212
-                        * ((((t212 * t1538) - (1.6f64 * (s36 * t366)))
-                            - (t1053 + (t402 * t526)))
-                            - (((1.6f64 * (c35 * t390)) - (t197 * t1564))
-                                + (t594 + (t398 * t573))))) - (1.6f64 * (s36 * t426)))
-                        - (t1042 + (t402 * t618))))) - (2f64 * (t2022 * t2024)));
-        let t2089 = t2019
+                * ((((t265 * t1123) - (t354 * t545)) - ((t370 * t529) + (t233 * t1132)))
+                    - (2f64 * ((t393 * t576) + (t248 * t1157)))))
+                - ((((t401 * t606) + t1172)
+                    + ((1.6f64 * (c31 * t417))
+                        - (t253
+                            * (((t619 - (t405 * t576))
+                                - ((1.6f64 * (s32 * t393)) + (t268 * t1157)))
+                                + (((t401 * t545) + t1189)
+                                    + ((1.6f64 * (c31 * t370)) + (t253 * t1132)))))))
+                    + (((t268
+                        * ((((t268 * t1123) - (1.6f64 * (s32 * t354)))
+                            - ((t405 * t529) + t1220))
+                            - (((1.6f64 * (c31 * t393)) - (t253 * t1157))
+                                + (t597 + (t401 * t576))))) - (1.6f64 * (s32 * t429)))
+                        - ((t405 * t621) + t1210)))) - (2f64 * (t1624 * t1626)));
+        let t1666 = t1622
             * (((4f64
-                * ((((t209 * t1648) - t1649) - (t1649 + (t177 * t1658)))
-                    - (2f64 * ((t471 * t471) + (t192 * t1679)))))
-                - (((t913 + t1691)
-                    + (t1691
-                        - (t197
-                            * (((t505 - t1693) - (t1693 + (t212 * t1679)))
-                                + ((t924 + t1702) + (t1702 + (t197 * t1658)))))))
-                    + (((t212
-                        * ((((t212 * t1648) - t1720) - (t947 + t1720))
-                            - ((t1727 - (t197 * t1679)) + (t487 + t1727)))) - t1717)
-                        - (t938 + t1717)))) - (2f64 * (t2023 * t2023)));
-        let t2094 = t2019
+                * ((((t265 * t1251) - t1252) - (t1252 + (t233 * t1261)))
+                    - (2f64 * ((t474 * t474) + (t248 * t1282)))))
+                - (((t1054 + t1294)
+                    + (t1294
+                        - (t253
+                            * (((t508 - t1296) - (t1296 + (t268 * t1282)))
+                                + ((t1069 + t1305) + (t1305 + (t253 * t1261)))))))
+                    + (((t268
+                        * ((((t268 * t1251) - t1323) - (t1095 + t1323))
+                            - ((t1330 - (t253 * t1282)) + (t490 + t1330)))) - t1320)
+                        - (t1087 + t1320)))) - (2f64 * (t1625 * t1625)));
+        let t1671 = t1622
             * (((4f64
-                * ((((t209 * t1750) - (t440 * t542)) - ((t451 * t526) + (t177 * t1760)))
-                    - (2f64 * ((t471 * t573) + (t192 * t1789)))))
-                - (((t1012 + (t479 * t603))
-                    + ((1.6f64 * (c35 * t495))
-                        - (t197
-                            * (((t616 - (t483 * t573))
-                                - ((1.6f64 * (s36 * t471)) + (t212 * t1789)))
-                                + ((t1025 + (t479 * t542))
-                                    + ((1.6f64 * (c35 * t451)) + (t197 * t1760)))))))
-                    + (((t212
-                        * ((((t212 * t1750) - (1.6f64 * (s36 * t440)))
-                            - (t1053 + (t483 * t526)))
-                            - (((1.6f64 * (c35 * t471)) - (t197 * t1789))
-                                + (t594 + (t479 * t573))))) - (1.6f64 * (s36 * t507)))
-                        - (t1042 + (t483 * t618))))) - (2f64 * (t2023 * t2024)));
-        let t2099 = t2019
+                * ((((t265 * t1353) - (t443 * t545)) - ((t454 * t529) + (t233 * t1363)))
+                    - (2f64 * ((t474 * t576) + (t248 * t1392)))))
+                - (((t1172 + (t482 * t606))
+                    + ((1.6f64 * (c31 * t498))
+                        - (t253
+                            * (((t619 - (t486 * t576))
+                                - ((1.6f64 * (s32 * t474)) + (t268 * t1392)))
+                                + ((t1189 + (t482 * t545))
+                                    + ((1.6f64 * (c31 * t454)) + (t253 * t1363)))))))
+                    + (((t268
+                        * ((((t268 * t1353) - (1.6f64 * (s32 * t443)))
+                            - (t1220 + (t486 * t529)))
+                            - (((1.6f64 * (c31 * t474)) - (t253 * t1392))
+                                + (t597 + (t482 * t576))))) - (1.6f64 * (s32 * t510)))
+                        - (t1210 + (t486 * t621))))) - (2f64 * (t1625 * t1626)));
+        let t1676 = t1622
             * (((4f64
-                * ((((t209 * t1877) - t1878) - (t1878 + (t177 * t1889)))
-                    - (2f64 * ((t573 * t573) + (t192 * t1934)))))
-                - (((1.6f64 * (t1947 - t1010))
-                    + ((1.6f64 * t1947)
-                        - (t197
-                            * (((1.6f64 * (t615 - t1950))
-                                - ((1.6f64 * t1950) + (t212 * t1934)))
-                                + ((1.6f64 * (t1024 + t1963))
-                                    + ((1.6f64 * t1963) + (t197 * t1889)))))))
-                    + (((t212
-                        * ((((t212 * t1877) - (1.6f64 * t1986))
-                            - (1.6f64 * (t1052 + t1986)))
-                            - (((1.6f64 * t1995) - (t197 * t1934))
-                                + (1.6f64 * (t593 + t1995))))) - (1.6f64 * t1982))
-                        - (1.6f64 * (t1041 + t1982))))) - (2f64 * (t2024 * t2024)));
+                * ((((t265 * t1480) - t1481) - (t1481 + (t233 * t1492)))
+                    - (2f64 * ((t576 * t576) + (t248 * t1537)))))
+                - (((1.6f64 * (t1550 - t1170))
+                    + ((1.6f64 * t1550)
+                        - (t253
+                            * (((1.6f64 * (t618 - t1553))
+                                - ((1.6f64 * t1553) + (t268 * t1537)))
+                                + ((1.6f64 * (t1188 + t1566))
+                                    + ((1.6f64 * t1566) + (t253 * t1492)))))))
+                    + (((t268
+                        * ((((t268 * t1480) - (1.6f64 * t1589))
+                            - (1.6f64 * (t1219 + t1589)))
+                            - (((1.6f64 * t1598) - (t253 * t1537))
+                                + (1.6f64 * (t596 + t1598))))) - (1.6f64 * t1585))
+                        - (1.6f64 * (t1209 + t1585))))) - (2f64 * (t1626 * t1626)));
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             5usize,
             5usize,
         >::from_row_slice(
             &[
-                t2029,
-                t2034,
-                t2039,
-                t2044,
-                t2049,
-                t2034,
-                t2054,
-                t2059,
-                t2064,
-                t2069,
-                t2039,
-                t2059,
-                t2074,
-                t2079,
-                t2084,
-                t2044,
-                t2064,
-                t2079,
-                t2089,
-                t2094,
-                t2049,
-                t2069,
-                t2084,
-                t2094,
-                t2099,
+                0f64,
+                0f64,
+                0f64,
+                0f64,
+                0f64,
+                0f64,
+                t1631,
+                t1636,
+                t1641,
+                t1646,
+                0f64,
+                t1636,
+                t1651,
+                t1656,
+                t1661,
+                0f64,
+                t1641,
+                t1656,
+                t1666,
+                t1671,
+                0f64,
+                t1646,
+                t1661,
+                t1671,
+                t1676,
             ],
         )
     }
@@ -1085,48 +931,45 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 5usize, 2usize> {
         let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t10 = q0 + p1;
-        let t11 = 0.6f64 + q1;
-        let (s13, c12) = ::nullspace::Real::sin_cos(t10);
+        let t7 = 0.6f64 + q1;
+        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
-        let t20 = t10 + ((-0.25f64) + q2);
-        let (s22, c21) = ::nullspace::Real::sin_cos(t20);
+        let t16 = p1 + ((-0.25f64) + q2);
+        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
-        let t27 = t20 + q3;
-        let (s29, c28) = ::nullspace::Real::sin_cos(t27);
+        let t23 = t16 + q3;
+        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
-        let t34 = t27 + q4;
-        let (s36, c35) = ::nullspace::Real::sin_cos(t34);
-        let t39 = (1.3f64 * c28) + (0.4f64 * c35);
-        let t40 = (1.3f64 * s29) + (0.4f64 * s36);
-        let t41 = (0.9f64 * c21) + t39;
-        let t42 = (0.9f64 * s22) + t40;
-        let t45 = (p0 * c3) + ((t11 * c12) + t41);
-        let t46 = (p0 * s4) + ((t11 * s13) + t42);
-        let t69 = (c12 * t41) + (s13 * t42);
-        let t74 = (t42 * t45) - (t41 * t46);
-        let t80 = -((s13 * t46) + (c12 * t45));
-        let t81 = t69 + t80;
-        let t86 = (c12 * t39) + (s13 * t40);
-        let t100 = 0.4f64 * ((c12 * c35) + (s13 * s36));
-        let t2103 = (t69 - t86) / t81;
-        let t2104 = (t69 - t100) / t81;
-        let t2106 = -((t74 + (((t40 * t41) - (t39 * t42)) - ((t40 * t45) - (t39 * t46))))
-            / t81);
-        let t2108 = -((t74
-            + (((0.4f64 * (s36 * t41)) - (0.4f64 * (c35 * t42)))
-                - ((0.4f64 * (s36 * t45)) - (0.4f64 * (c35 * t46))))) / t81);
-        let t2109 = (t80 + t86) / t81;
-        let t2110 = (t80 + t100) / t81;
+        let t30 = t23 + q4;
+        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let t35 = (1.3f64 * c24) + (0.4f64 * c31);
+        let t36 = (1.3f64 * s25) + (0.4f64 * s32);
+        let t37 = (0.9f64 * c17) + t35;
+        let t38 = (0.9f64 * s18) + t36;
+        let t40 = (t7 * s9) + t38;
+        let t41 = p0 + ((t7 * c8) + t37);
+        let t125 = (c8 * t37) + (s9 * t38);
+        let t130 = (t38 * t41) - (t37 * t40);
+        let t136 = -((s9 * t40) + (c8 * t41));
+        let t137 = t125 + t136;
+        let t142 = (c8 * t35) + (s9 * t36);
+        let t156 = 0.4f64 * ((c8 * c31) + (s9 * s32));
+        let t1680 = (t125 - t142) / t137;
+        let t1681 = (t125 - t156) / t137;
+        let t1683 = -((t130
+            + (((t36 * t37) - (t35 * t38)) - ((t36 * t41) - (t35 * t40)))) / t137);
+        let t1685 = -((t130
+            + (((0.4f64 * (s32 * t37)) - (0.4f64 * (c31 * t38)))
+                - ((0.4f64 * (s32 * t41)) - (0.4f64 * (c31 * t40))))) / t137);
+        let t1686 = (t136 + t142) / t137;
+        let t1687 = (t136 + t156) / t137;
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             5usize,
             2usize,
         >::from_row_slice(
-            &[t2103, t2104, t2106, t2108, t2109, t2110, (-1f64), 0f64, 0f64, (-1f64)],
+            &[t1680, t1681, t1683, t1685, t1686, t1687, (-1f64), 0f64, 0f64, (-1f64)],
         )
     }
     #[inline]
@@ -1136,47 +979,45 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 5usize, 2usize> {
         let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t10 = q0 + p1;
-        let t11 = 0.6f64 + q1;
-        let (s13, c12) = ::nullspace::Real::sin_cos(t10);
+        let t7 = 0.6f64 + q1;
+        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
-        let t20 = t10 + ((-0.25f64) + q2);
-        let (s22, c21) = ::nullspace::Real::sin_cos(t20);
+        let t16 = p1 + ((-0.25f64) + q2);
+        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
-        let t27 = t20 + q3;
-        let (s29, c28) = ::nullspace::Real::sin_cos(t27);
+        let t23 = t16 + q3;
+        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
-        let t34 = t27 + q4;
-        let (s36, c35) = ::nullspace::Real::sin_cos(t34);
-        let t39 = (1.3f64 * c28) + (0.4f64 * c35);
-        let t40 = (1.3f64 * s29) + (0.4f64 * s36);
-        let t41 = (0.9f64 * c21) + t39;
-        let t42 = (0.9f64 * s22) + t40;
-        let t45 = (p0 * c3) + ((t11 * c12) + t41);
-        let t46 = (p0 * s4) + ((t11 * s13) + t42);
-        let t69 = (c12 * t41) + (s13 * t42);
-        let t74 = (t42 * t45) - (t41 * t46);
-        let t80 = -((s13 * t46) + (c12 * t45));
-        let t86 = (c12 * t39) + (s13 * t40);
-        let t92 = t80 + t86;
-        let t100 = 0.4f64 * ((c12 * c35) + (s13 * s36));
-        let t108 = t80 + t100;
-        let t141 = t69 - t86;
-        let t144 = t69 - t100;
-        let t2100 = -(t74 + (((t40 * t41) - (t39 * t42)) - ((t40 * t45) - (t39 * t46))));
-        let t2101 = -(t69 + t80);
-        let t2102 = -(t74
-            + (((0.4f64 * (s36 * t41)) - (0.4f64 * (c35 * t42)))
-                - ((0.4f64 * (s36 * t45)) - (0.4f64 * (c35 * t46)))));
+        let t30 = t23 + q4;
+        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let t35 = (1.3f64 * c24) + (0.4f64 * c31);
+        let t36 = (1.3f64 * s25) + (0.4f64 * s32);
+        let t37 = (0.9f64 * c17) + t35;
+        let t38 = (0.9f64 * s18) + t36;
+        let t40 = (t7 * s9) + t38;
+        let t41 = p0 + ((t7 * c8) + t37);
+        let t125 = (c8 * t37) + (s9 * t38);
+        let t130 = (t38 * t41) - (t37 * t40);
+        let t136 = -((s9 * t40) + (c8 * t41));
+        let t142 = (c8 * t35) + (s9 * t36);
+        let t148 = t136 + t142;
+        let t156 = 0.4f64 * ((c8 * c31) + (s9 * s32));
+        let t164 = t136 + t156;
+        let t197 = t125 - t142;
+        let t200 = t125 - t156;
+        let t1677 = -(t130
+            + (((t36 * t37) - (t35 * t38)) - ((t36 * t41) - (t35 * t40))));
+        let t1678 = -(t125 + t136);
+        let t1679 = -(t130
+            + (((0.4f64 * (s32 * t37)) - (0.4f64 * (c31 * t38)))
+                - ((0.4f64 * (s32 * t41)) - (0.4f64 * (c31 * t40)))));
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             5usize,
             2usize,
         >::from_row_slice(
-            &[t141, t144, t2100, t2102, t92, t108, t2101, 0f64, 0f64, t2101],
+            &[t197, t200, t1677, t1679, t148, t164, t1678, 0f64, 0f64, t1678],
         )
     }
     #[inline]
@@ -1189,653 +1030,501 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
     ) {
         let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t10 = q0 + p1;
-        let t11 = 0.6f64 + q1;
-        let (s13, c12) = ::nullspace::Real::sin_cos(t10);
+        let t7 = 0.6f64 + q1;
+        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
-        let t20 = t10 + ((-0.25f64) + q2);
-        let (s22, c21) = ::nullspace::Real::sin_cos(t20);
+        let t16 = p1 + ((-0.25f64) + q2);
+        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
-        let t27 = t20 + q3;
-        let (s29, c28) = ::nullspace::Real::sin_cos(t27);
+        let t23 = t16 + q3;
+        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
-        let t34 = t27 + q4;
-        let (s36, c35) = ::nullspace::Real::sin_cos(t34);
-        let t37 = 0.4f64 * c35;
-        let t38 = 0.4f64 * s36;
-        let t39 = (1.3f64 * c28) + t37;
-        let t40 = (1.3f64 * s29) + t38;
-        let t41 = (0.9f64 * c21) + t39;
-        let t42 = (0.9f64 * s22) + t40;
-        let t45 = (p0 * c3) + ((t11 * c12) + t41);
-        let t46 = (p0 * s4) + ((t11 * s13) + t42);
-        let t66 = c12 * t41;
-        let t67 = s13 * t42;
-        let t69 = t66 + t67;
-        let t70 = t41 * t46;
-        let t72 = t42 * t45;
-        let t74 = t72 - t70;
-        let t75 = s13 * t46;
-        let t77 = c12 * t45;
-        let t80 = -(t75 + t77);
-        let t81 = t69 + t80;
-        let t83 = c12 * t39;
-        let t84 = s13 * t40;
-        let t86 = t83 + t84;
-        let t87 = t39 * t46;
-        let t89 = t40 * t45;
-        let t91 = t89 - t87;
-        let t92 = t80 + t86;
-        let t94 = c12 * c35;
-        let t96 = s13 * s36;
-        let t100 = 0.4f64 * (t94 + t96);
-        let t101 = c35 * t46;
-        let t104 = s36 * t45;
-        let t108 = t80 + t100;
-        let t110 = t39 * t42;
-        let t112 = t40 * t41;
-        let t114 = t112 - t110;
-        let t117 = t74 + (t114 - t91);
-        let t119 = c35 * t42;
-        let t122 = s36 * t41;
-        let t125 = (0.4f64 * t122) - (0.4f64 * t119);
-        let t126 = -((0.4f64 * t104) - (0.4f64 * t101));
-        let t128 = t74 + (t125 + t126);
-        let t130 = c35 * t40;
-        let t133 = s36 * t39;
-        let t136 = (0.4f64 * t133) - (0.4f64 * t130);
-        let t141 = t69 - t86;
-        let t143 = -t100;
-        let t144 = t69 + t143;
-        let t161 = ::nullspace::Real::sqrt(
-            ((::nullspace::Real::powi((t114 + (t136 - t125)), 2i32))
-                + ((::nullspace::Real::powi((t86 + t143), 2i32))
-                    + ((t144 * t144)
-                        + ((t141 * t141)
-                            + ((::nullspace::Real::powi((t91 + (t126 + t136)), 2i32))
-                                + ((t128 * t128)
-                                    + ((t117 * t117)
-                                        + ((t108 * t108) + ((t81 * t81) + (t92 * t92)))))))))),
+        let t30 = t23 + q4;
+        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let t33 = 0.4f64 * c31;
+        let t34 = 0.4f64 * s32;
+        let t35 = (1.3f64 * c24) + t33;
+        let t36 = (1.3f64 * s25) + t34;
+        let t37 = (0.9f64 * c17) + t35;
+        let t38 = (0.9f64 * s18) + t36;
+        let t40 = (t7 * s9) + t38;
+        let t41 = p0 + ((t7 * c8) + t37);
+        let t122 = c8 * t37;
+        let t123 = s9 * t38;
+        let t125 = t122 + t123;
+        let t126 = t37 * t40;
+        let t128 = t38 * t41;
+        let t130 = t128 - t126;
+        let t131 = s9 * t40;
+        let t133 = c8 * t41;
+        let t136 = -(t131 + t133);
+        let t137 = t125 + t136;
+        let t139 = c8 * t35;
+        let t140 = s9 * t36;
+        let t142 = t139 + t140;
+        let t143 = t35 * t40;
+        let t145 = t36 * t41;
+        let t147 = t145 - t143;
+        let t148 = t136 + t142;
+        let t150 = c8 * c31;
+        let t152 = s9 * s32;
+        let t156 = 0.4f64 * (t150 + t152);
+        let t157 = c31 * t40;
+        let t160 = s32 * t41;
+        let t164 = t136 + t156;
+        let t166 = t35 * t38;
+        let t168 = t36 * t37;
+        let t170 = t168 - t166;
+        let t173 = t130 + (t170 - t147);
+        let t175 = c31 * t38;
+        let t178 = s32 * t37;
+        let t181 = (0.4f64 * t178) - (0.4f64 * t175);
+        let t182 = -((0.4f64 * t160) - (0.4f64 * t157));
+        let t184 = t130 + (t181 + t182);
+        let t186 = c31 * t36;
+        let t189 = s32 * t35;
+        let t192 = (0.4f64 * t189) - (0.4f64 * t186);
+        let t199 = -t156;
+        let t217 = ::nullspace::Real::sqrt(
+            ((::nullspace::Real::powi((t170 + (t192 - t181)), 2i32))
+                + ((::nullspace::Real::powi((t142 + t199), 2i32))
+                    + ((::nullspace::Real::powi((t125 + t199), 2i32))
+                        + ((::nullspace::Real::powi((t125 - t142), 2i32))
+                            + ((::nullspace::Real::powi((t147 + (t182 + t192)), 2i32))
+                                + ((t184 * t184)
+                                    + ((t173 * t173)
+                                        + ((t164 * t164) + ((t137 * t137) + (t148 * t148)))))))))),
         );
-        let t162 = t46 * t46;
-        let t164 = c12 * c12;
-        let t165 = t42 * t42;
-        let t166 = -t165;
-        let t167 = t40 * t40;
-        let t168 = -t167;
-        let t169 = s36 * s36;
-        let t177 = (0.16000000000000003f64 * t169) + (t167 + (t165 + (t162 + t164)));
-        let t178 = t45 * t46;
-        let t180 = c12 * s13;
-        let t181 = t41 * t42;
-        let t183 = t39 * t40;
-        let t185 = c35 * s36;
-        let t186 = 0.4f64 * t185;
-        let t192 = (((t180 - t178) - t181) - t183) - (0.16000000000000003f64 * t185);
-        let t197 = t38 + (t40 + (t42 + t46));
-        let t199 = t45 * t45;
-        let t200 = s13 * s13;
-        let t201 = t41 * t41;
-        let t202 = t39 * t39;
-        let t203 = c35 * c35;
-        let t204 = 0.4f64 * t203;
-        let t209 = (0.16000000000000003f64 * t203) + (t202 + (t201 + (t199 + t200)));
-        let t212 = t37 + (t39 + (t41 + t45));
-        let t216 = t192 * t212;
-        let t217 = t197 * t209;
-        let t219 = t216 + t217;
-        let t222 = t177 * t212;
-        let t223 = t192 * t197;
-        let t225 = t222 + t223;
-        let t239 = 0.32000000000000006f64 * t185;
-        let t241 = 2f64 * t183;
-        let t243 = 2f64 * t181;
-        let t245 = 2f64 * t178;
-        let t247 = 2f64 * t180;
-        let t252 = t239 + (t241 + (t243 + (t245 - t247)));
-        let t266 = (((t247 - t245) - t243) - t241) - t239;
-        let t271 = t203 - t169;
-        let t272 = 0.16000000000000003f64 * t271;
-        let t274 = t168 + t202;
-        let t276 = t166 + t201;
-        let t278 = t199 - t162;
-        let t281 = t164 - t200;
-        let t285 = (((t281 - t278) - t276) - t274) - t272;
-        let t292 = t212 * t285;
-        let t293 = t292 - t223;
-        let t297 = t293 + ((t209 * t212) + (t197 * t266));
-        let t305 = t197 * t285;
-        let t306 = t216 + t305;
-        let t307 = ((t212 * t252) - (t177 * t197)) + t306;
-        let t325 = (c12 * t46) + (s13 * t45);
-        let t334 = t212 * t325;
-        let t337 = (c12 * t192) - t334;
-        let t342 = t337 + ((s13 * t209) + (2f64 * (t77 * t197)));
-        let t350 = t197 * t325;
-        let t353 = (s13 * t192) - t350;
-        let t354 = ((2f64 * (t75 * t212)) + (c12 * t177)) + t353;
-        let t362 = t70 + t181;
-        let t366 = t239 + (2f64 * (t183 + t362));
-        let t369 = t72 + t181;
-        let t375 = t239 + (2f64 * (t183 + t369));
-        let t382 = -(t42 * t46);
-        let t383 = t41 * t45;
-        let t388 = t274 + (t276 + (t382 + t383));
-        let t390 = t272 + t388;
-        let t398 = t37 + (t39 + (2f64 * t41));
-        let t402 = t38 + (t40 + (2f64 * t42));
-        let t406 = t192 * t402;
-        let t409 = -((t212 * t390) + t406);
-        let t414 = t409 + ((t209 * t398) - (t197 * t375));
-        let t424 = t192 * t398;
-        let t425 = t424 - (t197 * t390);
-        let t426 = ((t212 * t366) - (t177 * t402)) + t425;
-        let t436 = t87 + t110;
-        let t440 = t239 + (2f64 * (t183 + t436));
-        let t445 = t89 + t112;
-        let t451 = t239 + (2f64 * (t183 + t445));
-        let t458 = -(t40 * t42);
-        let t459 = t39 * t41;
-        let t460 = t458 + t459;
-        let t463 = -(t40 * t46);
-        let t464 = t39 * t45;
-        let t469 = t274 + (t460 + (t463 + t464));
-        let t471 = t272 + t469;
-        let t479 = t37 + (3f64 * t39);
-        let t483 = t38 + (3f64 * t40);
-        let t487 = t192 * t483;
-        let t490 = -((t212 * t471) + t487);
-        let t495 = t490 + ((t209 * t479) - (t197 * t451));
-        let t505 = t192 * t479;
-        let t506 = t505 - (t197 * t471);
-        let t507 = ((t212 * t440) - (t177 * t483)) + t506;
-        let t522 = t101 + t119;
-        let t526 = t239 + (0.8f64 * (t130 + t522));
-        let t536 = t104 + t122;
-        let t542 = t239 + (0.8f64 * (t133 + t536));
-        let t548 = s36 * t40;
-        let t550 = -(0.4f64 * t548);
-        let t551 = c35 * t39;
-        let t552 = 0.4f64 * t551;
-        let t553 = t550 + t552;
-        let t555 = s36 * t42;
-        let t557 = -(0.4f64 * t555);
-        let t558 = c35 * t41;
-        let t559 = 0.4f64 * t558;
-        let t560 = t557 + t559;
-        let t562 = s36 * t46;
-        let t564 = -(0.4f64 * t562);
-        let t565 = c35 * t45;
+        let t220 = c8 * c8;
+        let t221 = t38 * t38;
+        let t222 = -t221;
+        let t223 = t36 * t36;
+        let t224 = -t223;
+        let t225 = s32 * s32;
+        let t233 = (0.16000000000000003f64 * t225)
+            + (t223 + (t221 + ((t40 * t40) + t220)));
+        let t236 = c8 * s9;
+        let t237 = t37 * t38;
+        let t239 = t35 * t36;
+        let t241 = c31 * s32;
+        let t242 = 0.4f64 * t241;
+        let t248 = (((t236 - (t40 * t41)) - t237) - t239)
+            - (0.16000000000000003f64 * t241);
+        let t253 = t34 + (t36 + (t38 + t40));
+        let t256 = s9 * s9;
+        let t257 = t37 * t37;
+        let t258 = t35 * t35;
+        let t259 = c31 * c31;
+        let t260 = 0.4f64 * t259;
+        let t265 = (0.16000000000000003f64 * t259)
+            + (t258 + (t257 + ((t41 * t41) + t256)));
+        let t268 = t33 + (t35 + (t37 + t41));
+        let t275 = (t248 * t268) + (t253 * t265);
+        let t281 = (t233 * t268) + (t248 * t253);
+        let t304 = (s9 * t41) + (c8 * t40);
+        let t322 = ((c8 * t248) - (t268 * t304))
+            + ((s9 * t265) + (2f64 * (t133 * t253)));
+        let t334 = ((2f64 * (t131 * t268)) + (c8 * t233))
+            + ((s9 * t248) - (t253 * t304));
+        let t344 = 0.32000000000000006f64 * t241;
+        let t350 = t126 + t237;
+        let t354 = t344 + (2f64 * (t239 + t350));
+        let t364 = t128 + t237;
+        let t370 = t344 + (2f64 * (t239 + t364));
+        let t377 = t259 - t225;
+        let t378 = 0.16000000000000003f64 * t377;
+        let t380 = t224 + t258;
+        let t382 = t222 + t257;
+        let t384 = t37 * t41;
+        let t386 = -(t38 * t40);
+        let t393 = t378 + (t380 + (t382 + (t384 + t386)));
+        let t401 = t33 + (t35 + (2f64 * t37));
+        let t405 = t34 + (t36 + (2f64 * t38));
+        let t409 = t248 * t405;
+        let t417 = ((t265 * t401) - (t253 * t370)) - ((t268 * t393) + t409);
+        let t427 = t248 * t401;
+        let t429 = ((t268 * t354) - (t233 * t405)) + (t427 - (t253 * t393));
+        let t439 = t143 + t166;
+        let t443 = t344 + (2f64 * (t239 + t439));
+        let t448 = t145 + t168;
+        let t454 = t344 + (2f64 * (t239 + t448));
+        let t461 = -(t36 * t38);
+        let t462 = t35 * t37;
+        let t463 = t461 + t462;
+        let t465 = t35 * t41;
+        let t467 = -(t36 * t40);
+        let t474 = t378 + (t380 + (t463 + (t465 + t467)));
+        let t482 = t33 + (3f64 * t35);
+        let t486 = t34 + (3f64 * t36);
+        let t490 = t248 * t486;
+        let t498 = ((t265 * t482) - (t253 * t454)) - ((t268 * t474) + t490);
+        let t508 = t248 * t482;
+        let t510 = ((t268 * t443) - (t233 * t486)) + (t508 - (t253 * t474));
+        let t525 = t157 + t175;
+        let t529 = t344 + (0.8f64 * (t186 + t525));
+        let t539 = t160 + t178;
+        let t545 = t344 + (0.8f64 * (t189 + t539));
+        let t551 = s32 * t36;
+        let t553 = -(0.4f64 * t551);
+        let t554 = c31 * t35;
+        let t555 = 0.4f64 * t554;
+        let t556 = t553 + t555;
+        let t558 = s32 * t38;
+        let t560 = -(0.4f64 * t558);
+        let t561 = c31 * t37;
+        let t562 = 0.4f64 * t561;
+        let t563 = t560 + t562;
+        let t565 = c31 * t41;
         let t566 = 0.4f64 * t565;
-        let t571 = t553 + (t560 + (t564 + t566));
-        let t573 = t272 + t571;
-        let t593 = s36 * t192;
-        let t594 = 1.6f64 * t593;
-        let t597 = -((t212 * t573) + t594);
-        let t603 = t597 + ((1.6f64 * (c35 * t209)) - (t197 * t542));
-        let t615 = c35 * t192;
-        let t616 = 1.6f64 * t615;
-        let t617 = t616 - (t197 * t573);
-        let t618 = ((t212 * t526) - (1.6f64 * (s36 * t177))) + t617;
-        let t627 = 0.32000000000000006f64 * t271;
-        let t628 = 2f64 * t274;
-        let t629 = 2f64 * t276;
-        let t630 = 2f64 * t278;
-        let t631 = 2f64 * t281;
-        let t636 = t627 + (t628 + (t629 + (t630 - t631)));
-        let t637 = t252 * t266;
-        let t647 = (((t631 - t630) - t629) - t628) - t627;
-        let t654 = 0.6400000000000001f64 * t185;
-        let t656 = 4f64 * t183;
-        let t658 = 4f64 * t181;
-        let t667 = t654 + (t656 + (t658 + ((4f64 * t178) - (4f64 * t180))));
-        let t675 = t212 * t297;
-        let t682 = t212 * t266;
-        let t691 = t197 * t307;
-        let t694 = t197 * t252;
-        let t728 = (2f64 * t77) - (2f64 * t75);
-        let t792 = t627 + (2f64 * t388);
-        let t812 = t654 + (t656 + (t658 + (2f64 * (t70 + t72))));
-        let t822 = -(t219 * t402);
-        let t833 = t209 * t402;
-        let t847 = t225 * t398;
-        let t856 = t177 * t398;
-        let t877 = t627 + (2f64 * t469);
-        let t893 = t110 + t112;
-        let t903 = t654 + (t656 + (2f64 * (t893 + (t87 + t89))));
-        let t913 = -(t219 * t483);
-        let t924 = t209 * t483;
-        let t938 = t225 * t479;
-        let t947 = t177 * t479;
-        let t969 = t627 + (2f64 * t571);
-        let t986 = t130 + t133;
-        let t987 = 0.8f64 * t986;
-        let t990 = t119 + t122;
-        let t1001 = t654 + (0.8f64 * (t986 + (t990 + (t101 + t104))));
-        let t1010 = s36 * t219;
-        let t1012 = -(1.6f64 * t1010);
-        let t1024 = s36 * t209;
-        let t1025 = 1.6f64 * t1024;
-        let t1041 = c35 * t225;
-        let t1042 = 1.6f64 * t1041;
-        let t1052 = c35 * t177;
-        let t1053 = 1.6f64 * t1052;
-        let t1074 = 2f64 * (t75 * t77);
-        let t1086 = s13 * t342;
-        let t1087 = c12 * t325;
-        let t1095 = s13 * t77;
-        let t1106 = c12 * t354;
-        let t1108 = c12 * t75;
-        let t1114 = s13 * t325;
-        let t1129 = s13 * t41;
-        let t1134 = c12 * t42;
-        let t1141 = t66 - t67;
-        let t1196 = s13 * t39;
-        let t1201 = c12 * t40;
-        let t1208 = t83 - t84;
-        let t1263 = s13 * c35;
-        let t1264 = 0.4f64 * t1263;
-        let t1270 = c12 * s36;
-        let t1271 = 0.4f64 * t1270;
-        let t1279 = (0.4f64 * t94) - (0.4f64 * t96);
-        let t1342 = t201 + t382;
-        let t1346 = t627 + (2f64 * (t274 + (t276 + t1342)));
-        let t1347 = t366 * t375;
-        let t1351 = t166 + t383;
-        let t1355 = t627 + (2f64 * (t274 + (t276 + t1351)));
-        let t1368 = t654 + (t656 + (t658 + (t362 + t369)));
-        let t1380 = t398 * t414;
-        let t1382 = t390 * t402;
-        let t1391 = t375 * t398;
-        let t1406 = t402 * t426;
-        let t1409 = t366 * t402;
-        let t1416 = t390 * t398;
-        let t1434 = t459 + t463;
-        let t1438 = t627 + (2f64 * (t274 + (t460 + t1434)));
-        let t1443 = t458 + t464;
-        let t1447 = t627 + (2f64 * (t274 + (t460 + t1443)));
-        let t1461 = t654 + (t656 + ((2f64 * t893) + (t436 + t445)));
-        let t1534 = t559 + t564;
-        let t1538 = t627 + (2f64 * (t553 + (t560 + t1534)));
-        let t1543 = t557 + t566;
-        let t1547 = t627 + (2f64 * (t553 + (t560 + t1543)));
-        let t1564 = t654 + (t987 + ((0.8f64 * t990) + (0.4f64 * (t522 + t536))));
-        let t1643 = t202 + t463;
-        let t1644 = t202 + t458;
-        let t1648 = t627 + (2f64 * (t274 + (t1643 + t1644)));
-        let t1649 = t440 * t451;
-        let t1653 = t168 + t464;
-        let t1654 = t168 + t459;
-        let t1658 = t627 + (2f64 * (t274 + (t1653 + t1654)));
-        let t1679 = t654
-            + (t656 + (((t110 + t183) + (t112 + t183)) + ((t87 + t183) + (t89 + t183))));
-        let t1691 = t479 * t495;
-        let t1693 = t471 * t483;
-        let t1702 = t451 * t479;
-        let t1717 = t483 * t507;
-        let t1720 = t440 * t483;
-        let t1727 = t471 * t479;
-        let t1745 = t552 + t564;
-        let t1746 = t552 + t557;
-        let t1750 = t627 + (2f64 * (t553 + (t1745 + t1746)));
-        let t1755 = t550 + t566;
-        let t1756 = t550 + t559;
-        let t1760 = t627 + (2f64 * (t553 + (t1755 + t1756)));
-        let t1789 = t654
-            + (t987
+        let t567 = s32 * t40;
+        let t569 = -(0.4f64 * t567);
+        let t576 = t378 + (t556 + (t563 + (t566 + t569)));
+        let t596 = s32 * t248;
+        let t597 = 1.6f64 * t596;
+        let t606 = ((1.6f64 * (c31 * t265)) - (t253 * t545)) - ((t268 * t576) + t597);
+        let t618 = c31 * t248;
+        let t619 = 1.6f64 * t618;
+        let t621 = ((t268 * t529) - (1.6f64 * (s32 * t233))) + (t619 - (t253 * t576));
+        let t632 = 2f64 * (t131 * t133);
+        let t645 = s9 * t322;
+        let t646 = c8 * t304;
+        let t654 = s9 * t133;
+        let t665 = c8 * t334;
+        let t667 = c8 * t131;
+        let t673 = s9 * t304;
+        let t688 = s9 * t37;
+        let t693 = c8 * t38;
+        let t700 = t122 - t123;
+        let t755 = s9 * t35;
+        let t760 = c8 * t36;
+        let t767 = t139 - t140;
+        let t822 = s9 * c31;
+        let t823 = 0.4f64 * t822;
+        let t829 = c8 * s32;
+        let t830 = 0.4f64 * t829;
+        let t838 = (0.4f64 * t150) - (0.4f64 * t152);
+        let t901 = 0.32000000000000006f64 * t377;
+        let t902 = t257 + t386;
+        let t906 = t901 + (2f64 * (t380 + (t382 + t902)));
+        let t907 = t354 * t370;
+        let t911 = t222 + t384;
+        let t915 = t901 + (2f64 * (t380 + (t382 + t911)));
+        let t923 = 0.6400000000000001f64 * t241;
+        let t925 = 4f64 * t239;
+        let t937 = t923 + (t925 + ((4f64 * t237) + (t350 + t364)));
+        let t949 = t401 * t417;
+        let t953 = t393 * t405;
+        let t962 = t370 * t401;
+        let t979 = t405 * t429;
+        let t983 = t354 * t405;
+        let t991 = t393 * t401;
+        let t1009 = t462 + t467;
+        let t1013 = t901 + (2f64 * (t380 + (t463 + t1009)));
+        let t1018 = t461 + t465;
+        let t1022 = t901 + (2f64 * (t380 + (t463 + t1018)));
+        let t1040 = t923 + (t925 + ((2f64 * (t166 + t168)) + (t439 + t448)));
+        let t1054 = -(t275 * t486);
+        let t1069 = t265 * t486;
+        let t1087 = t281 * t482;
+        let t1095 = t233 * t482;
+        let t1119 = t562 + t569;
+        let t1123 = t901 + (2f64 * (t556 + (t563 + t1119)));
+        let t1128 = t560 + t566;
+        let t1132 = t901 + (2f64 * (t556 + (t563 + t1128)));
+        let t1140 = 0.8f64 * (t186 + t189);
+        let t1157 = t923
+            + (t1140 + ((0.8f64 * (t175 + t178)) + (0.4f64 * (t525 + t539))));
+        let t1170 = s32 * t275;
+        let t1172 = -(1.6f64 * t1170);
+        let t1188 = s32 * t265;
+        let t1189 = 1.6f64 * t1188;
+        let t1209 = c31 * t281;
+        let t1210 = 1.6f64 * t1209;
+        let t1219 = c31 * t233;
+        let t1220 = 1.6f64 * t1219;
+        let t1246 = t258 + t467;
+        let t1247 = t258 + t461;
+        let t1251 = t901 + (2f64 * (t380 + (t1246 + t1247)));
+        let t1252 = t443 * t454;
+        let t1256 = t224 + t465;
+        let t1257 = t224 + t462;
+        let t1261 = t901 + (2f64 * (t380 + (t1256 + t1257)));
+        let t1282 = t923
+            + (t925
+                + (((t166 + t239) + (t168 + t239)) + ((t145 + t239) + (t143 + t239))));
+        let t1294 = t482 * t498;
+        let t1296 = t474 * t486;
+        let t1305 = t454 * t482;
+        let t1320 = t486 * t510;
+        let t1323 = t443 * t486;
+        let t1330 = t474 * t482;
+        let t1348 = t555 + t569;
+        let t1349 = t555 + t560;
+        let t1353 = t901 + (2f64 * (t556 + (t1348 + t1349)));
+        let t1358 = t553 + t566;
+        let t1359 = t553 + t562;
+        let t1363 = t901 + (2f64 * (t556 + (t1358 + t1359)));
+        let t1392 = t923
+            + (t1140
                 + (0.4f64
-                    * (((t119 + t130) + (t122 + t133))
-                        + ((t101 + t130) + (t104 + t133)))));
-        let t1868 = -t548;
-        let t1870 = -t562;
-        let t1871 = t204 + t1870;
-        let t1872 = -t555;
-        let t1873 = t204 + t1872;
-        let t1877 = t627 + (0.8f64 * ((t204 + t1868) + (t1871 + t1873)));
-        let t1878 = t526 * t542;
-        let t1882 = -(0.4f64 * t169);
-        let t1884 = t565 + t1882;
-        let t1885 = t558 + t1882;
-        let t1889 = t627 + (0.8f64 * ((t551 + t1882) + (t1884 + t1885)));
-        let t1934 = t654
+                    * (((t175 + t186) + (t178 + t189))
+                        + ((t160 + t189) + (t157 + t186)))));
+        let t1471 = -t551;
+        let t1473 = -t567;
+        let t1474 = t260 + t1473;
+        let t1475 = -t558;
+        let t1476 = t260 + t1475;
+        let t1480 = t901 + (0.8f64 * ((t260 + t1471) + (t1474 + t1476)));
+        let t1481 = t529 * t545;
+        let t1485 = -(0.4f64 * t225);
+        let t1487 = t565 + t1485;
+        let t1488 = t561 + t1485;
+        let t1492 = t901 + (0.8f64 * ((t554 + t1485) + (t1487 + t1488)));
+        let t1537 = t923
             + (0.4f64
-                * (((t130 + t186) + (t133 + t186))
-                    + (((t119 + t186) + (t122 + t186))
-                        + ((t101 + t186) + (t104 + t186)))));
-        let t1947 = c35 * t603;
-        let t1950 = s36 * t573;
-        let t1963 = c35 * t542;
-        let t1982 = s36 * t618;
-        let t1986 = s36 * t526;
-        let t1995 = c35 * t573;
-        let t2019 = 1f64 / (2f64 * t161);
-        let t2020 = ((4f64 * (((t209 * t252) + (t177 * t266)) - (2f64 * (t192 * t285))))
-            - (((t212 * t219) + (t197 * t297)) + ((t212 * t307) - (t197 * t225))))
-            * t2019;
-        let t2021 = ((8f64 * (((t75 * t209) + (t77 * t177)) + (t192 * t325)))
-            - (((s13 * t219) + (t197 * t342)) + ((c12 * t225) + (t212 * t354)))) * t2019;
-        let t2022 = ((4f64 * (((t209 * t366) - (t177 * t375)) + (2f64 * (t192 * t390))))
-            - (((t219 * t398) + (t197 * t414)) + ((t212 * t426) - (t225 * t402))))
-            * t2019;
-        let t2023 = ((4f64 * (((t209 * t440) - (t177 * t451)) + (2f64 * (t192 * t471))))
-            - (((t219 * t479) + (t197 * t495)) + ((t212 * t507) - (t225 * t483))))
-            * t2019;
-        let t2024 = ((4f64 * (((t209 * t526) - (t177 * t542)) + (2f64 * (t192 * t573))))
-            - (((1.6f64 * (c35 * t219)) + (t197 * t603))
-                + ((t212 * t618) - (1.6f64 * (s36 * t225))))) * t2019;
-        let t2029 = t2019
-            * (((4f64
-                * (((t637 + (t209 * t636)) + (t637 + (t177 * t647)))
-                    - (2f64 * ((t285 * t285) + (t192 * t667)))))
-                - (((t675 - (t197 * t219))
-                    + (t675
-                        + (t197
-                            * ((((t212 * t667) - t305) - t306)
-                                + ((t682 - t217) + (t682 + (t197 * t647)))))))
-                    + (((t212
-                        * ((((t212 * t636) - t694) - (t222 + t694))
-                            + (t293 + (t292 + (t197 * t667))))) - t691)
-                        - ((t212 * t225) + t691)))) - (2f64 * (t2020 * t2020)));
-        let t2034 = t2019
-            * (((4f64
-                * (((2f64 * ((t77 * t252) + (t209 * t325)))
-                    + ((2f64 * (t75 * t266)) - (2f64 * (t177 * t325))))
-                    + (2f64 * ((t285 * t325) + (t192 * t728)))))
-                - ((((c12 * t219) + (t212 * t342))
-                    + ((s13 * t297)
-                        + (t197
-                            * ((((c12 * t285) - (t212 * t728)) - t353)
-                                + (((2f64 * (t77 * t212)) + (c12 * t209))
-                                    + ((s13 * t266) - (2f64 * t350)))))))
-                    + (((c12 * t307)
-                        + (t212
-                            * ((((c12 * t252) + (2f64 * t334))
-                                - ((2f64 * (t75 * t197)) + (s13 * t177)))
-                                + (t337 + ((s13 * t285) - (t197 * t728))))))
-                        - ((s13 * t225) + (t197 * t354))))) - (2f64 * (t2020 * t2021)));
-        let t2039 = t2019
-            * (((4f64
-                * ((((t209 * t792) - (t252 * t375)) + ((t266 * t366) - (t177 * t792)))
-                    - (2f64 * ((t192 * t812) - (t285 * t390)))))
-                - (((t822 + (t212 * t414))
-                    + ((t297 * t398)
-                        + (t197
-                            * ((((t212 * t812) - (t285 * t402)) - t425)
-                                + (((t266 * t398) - (t197 * t792))
-                                    - ((t212 * t375) + t833))))))
-                    + (((t212
-                        * ((((t212 * t792) - (t252 * t402)) - ((t197 * t366) + t856))
-                            + (t409 + ((t285 * t398) + (t197 * t812))))) - (t307 * t402))
-                        - (t847 + (t197 * t426))))) - (2f64 * (t2020 * t2022)));
-        let t2044 = t2019
-            * (((4f64
-                * ((((t209 * t877) - (t252 * t451)) + ((t266 * t440) - (t177 * t877)))
-                    - (2f64 * ((t192 * t903) - (t285 * t471)))))
-                - (((t913 + (t212 * t495))
-                    + ((t297 * t479)
-                        + (t197
-                            * ((((t212 * t903) - (t285 * t483)) - t506)
-                                + (((t266 * t479) - (t197 * t877))
-                                    - ((t212 * t451) + t924))))))
-                    + (((t212
-                        * ((((t212 * t877) - (t252 * t483)) - ((t197 * t440) + t947))
-                            + (t490 + ((t285 * t479) + (t197 * t903))))) - (t307 * t483))
-                        - (t938 + (t197 * t507))))) - (2f64 * (t2020 * t2023)));
-        let t2049 = t2019
-            * (((4f64
-                * ((((t209 * t969) - (t252 * t542)) + ((t266 * t526) - (t177 * t969)))
-                    - (2f64 * ((t192 * t1001) - (t285 * t573)))))
-                - (((t1012 + (t212 * t603))
-                    + ((1.6f64 * (c35 * t297))
-                        + (t197
-                            * ((((t212 * t1001) - (1.6f64 * (s36 * t285))) - t617)
-                                + (((1.6f64 * (c35 * t266)) - (t197 * t969))
-                                    - ((t212 * t542) + t1025))))))
-                    + (((t212
-                        * ((((t212 * t969) - (1.6f64 * (s36 * t252)))
-                            - ((t197 * t526) + t1053))
-                            + (t597 + ((1.6f64 * (c35 * t285)) + (t197 * t1001)))))
-                        - (1.6f64 * (s36 * t307))) - (t1042 + (t197 * t618)))))
-                - (2f64 * (t2020 * t2024)));
-        let t2054 = t2019
+                * (((t186 + t242) + (t189 + t242))
+                    + (((t175 + t242) + (t178 + t242))
+                        + ((t160 + t242) + (t157 + t242)))));
+        let t1550 = c31 * t606;
+        let t1553 = s32 * t576;
+        let t1566 = c31 * t545;
+        let t1585 = s32 * t621;
+        let t1589 = s32 * t529;
+        let t1598 = c31 * t576;
+        let t1622 = 1f64 / (2f64 * t217);
+        let t1623 = ((8f64 * (((t131 * t265) + (t133 * t233)) + (t248 * t304)))
+            - (((s9 * t275) + (t253 * t322)) + ((c8 * t281) + (t268 * t334)))) * t1622;
+        let t1624 = ((4f64 * (((t265 * t354) - (t233 * t370)) + (2f64 * (t248 * t393))))
+            - (((t275 * t401) + (t253 * t417)) + ((t268 * t429) - (t281 * t405))))
+            * t1622;
+        let t1625 = ((4f64 * (((t265 * t443) - (t233 * t454)) + (2f64 * (t248 * t474))))
+            - (((t275 * t482) + (t253 * t498)) + ((t268 * t510) - (t281 * t486))))
+            * t1622;
+        let t1626 = ((4f64 * (((t265 * t529) - (t233 * t545)) + (2f64 * (t248 * t576))))
+            - (((1.6f64 * (c31 * t275)) + (t253 * t606))
+                + ((t268 * t621) - (1.6f64 * (s32 * t281))))) * t1622;
+        let t1631 = t1622
             * (((8f64
-                * ((((t200 * t209) + t1074) + (t1074 + (t164 * t177)))
-                    + ((2f64 * (t180 * t192)) - (t325 * t325))))
-                - ((t1086
-                    + (t1086
-                        + (t197
-                            * ((2f64 * (t1095 + (t1095 + (t164 * t197))))
-                                - (t1087 + (t1087 + (2f64 * (t180 * t212))))))))
-                    + (t1106
-                        + (t1106
-                            + (t212
-                                * ((2f64 * (t1108 + ((t200 * t212) + t1108)))
-                                    - (t1114 + (t1114 + (2f64 * (t180 * t197))))))))))
-                - (2f64 * (t2021 * t2021)));
-        let t2059 = t2019
+                * ((((t256 * t265) + t632) + (t632 + (t220 * t233)))
+                    + ((2f64 * (t236 * t248)) - (t304 * t304))))
+                - ((t645
+                    + (t645
+                        + (t253
+                            * ((2f64 * (t654 + (t654 + (t220 * t253))))
+                                - (t646 + (t646 + (2f64 * (t236 * t268))))))))
+                    + (t665
+                        + (t665
+                            + (t268
+                                * ((2f64 * (t667 + ((t256 * t268) + t667)))
+                                    - (t673 + (t673 + (2f64 * (t236 * t253))))))))))
+                - (2f64 * (t1623 * t1623)));
+        let t1636 = t1622
             * (((8f64
-                * ((((t209 * t1129) - (t75 * t375)) + ((t77 * t366) - (t177 * t1134)))
-                    + ((t192 * t1141) - (t325 * t390))))
-                - (((s13 * t414)
-                    + ((t342 * t398)
-                        + (t197
-                            * (((2f64 * ((t77 * t398) - (t197 * t1134))) - (s13 * t375))
-                                - (((t212 * t1141) - (t325 * t402)) + (c12 * t390))))))
-                    + ((c12 * t426)
-                        + ((t212
-                            * (((2f64 * ((t212 * t1129) - (t75 * t402))) + (c12 * t366))
-                                - (((t325 * t398) + (t197 * t1141)) + (s13 * t390))))
-                            - (t354 * t402))))) - (2f64 * (t2021 * t2022)));
-        let t2064 = t2019
+                * ((((t265 * t688) - (t131 * t370)) + ((t133 * t354) - (t233 * t693)))
+                    + ((t248 * t700) - (t304 * t393))))
+                - (((s9 * t417)
+                    + ((t322 * t401)
+                        + (t253
+                            * (((2f64 * ((t133 * t401) - (t253 * t693))) - (s9 * t370))
+                                - (((t268 * t700) - (t304 * t405)) + (c8 * t393))))))
+                    + ((c8 * t429)
+                        + ((t268
+                            * (((2f64 * ((t268 * t688) - (t131 * t405))) + (c8 * t354))
+                                - (((t304 * t401) + (t253 * t700)) + (s9 * t393))))
+                            - (t334 * t405))))) - (2f64 * (t1623 * t1624)));
+        let t1641 = t1622
             * (((8f64
-                * ((((t209 * t1196) - (t75 * t451)) + ((t77 * t440) - (t177 * t1201)))
-                    + ((t192 * t1208) - (t325 * t471))))
-                - (((s13 * t495)
-                    + ((t342 * t479)
-                        + (t197
-                            * (((2f64 * ((t77 * t479) - (t197 * t1201))) - (s13 * t451))
-                                - (((t212 * t1208) - (t325 * t483)) + (c12 * t471))))))
-                    + ((c12 * t507)
-                        + ((t212
-                            * (((2f64 * ((t212 * t1196) - (t75 * t483))) + (c12 * t440))
-                                - (((t325 * t479) + (t197 * t1208)) + (s13 * t471))))
-                            - (t354 * t483))))) - (2f64 * (t2021 * t2023)));
-        let t2069 = t2019
+                * ((((t265 * t755) - (t131 * t454)) + ((t133 * t443) - (t233 * t760)))
+                    + ((t248 * t767) - (t304 * t474))))
+                - (((s9 * t498)
+                    + ((t322 * t482)
+                        + (t253
+                            * (((2f64 * ((t133 * t482) - (t253 * t760))) - (s9 * t454))
+                                - (((t268 * t767) - (t304 * t486)) + (c8 * t474))))))
+                    + ((c8 * t510)
+                        + ((t268
+                            * (((2f64 * ((t268 * t755) - (t131 * t486))) + (c8 * t443))
+                                - (((t304 * t482) + (t253 * t767)) + (s9 * t474))))
+                            - (t334 * t486))))) - (2f64 * (t1623 * t1625)));
+        let t1646 = t1622
             * (((8f64
-                * ((((0.4f64 * (t209 * t1263)) - (t75 * t542))
-                    + ((t77 * t526) - (0.4f64 * (t177 * t1270))))
-                    + ((t192 * t1279) - (t325 * t573))))
-                - (((s13 * t603)
-                    + ((1.6f64 * (c35 * t342))
-                        + (t197
+                * ((((0.4f64 * (t265 * t822)) - (t131 * t545))
+                    + ((t133 * t529) - (0.4f64 * (t233 * t829))))
+                    + ((t248 * t838) - (t304 * t576))))
+                - (((s9 * t606)
+                    + ((1.6f64 * (c31 * t322))
+                        + (t253
                             * (((2f64
-                                * ((1.6f64 * (c35 * t77)) - (0.4f64 * (t197 * t1270))))
-                                - (s13 * t542))
-                                - (((t212 * t1279) - (1.6f64 * (s36 * t325)))
-                                    + (c12 * t573))))))
-                    + ((c12 * t618)
-                        + ((t212
+                                * ((1.6f64 * (c31 * t133)) - (0.4f64 * (t253 * t829))))
+                                - (s9 * t545))
+                                - (((t268 * t838) - (1.6f64 * (s32 * t304)))
+                                    + (c8 * t576))))))
+                    + ((c8 * t621)
+                        + ((t268
                             * (((2f64
-                                * ((0.4f64 * (t212 * t1263)) - (1.6f64 * (s36 * t75))))
-                                + (c12 * t526))
-                                - (((1.6f64 * (c35 * t325)) + (t197 * t1279))
-                                    + (s13 * t573)))) - (1.6f64 * (s36 * t354))))))
-                - (2f64 * (t2021 * t2024)));
-        let t2074 = t2019
+                                * ((0.4f64 * (t268 * t822)) - (1.6f64 * (s32 * t131))))
+                                + (c8 * t529))
+                                - (((1.6f64 * (c31 * t304)) + (t253 * t838))
+                                    + (s9 * t576)))) - (1.6f64 * (s32 * t334))))))
+                - (2f64 * (t1623 * t1626)));
+        let t1651 = t1622
             * (((4f64
-                * ((((t209 * t1346) - t1347) - (t1347 + (t177 * t1355)))
-                    - (2f64 * ((t390 * t390) + (t192 * t1368)))))
-                - (((t822 + t1380)
-                    + (t1380
-                        - (t197
-                            * (((t424 - t1382) - (t1382 + (t212 * t1368)))
-                                + ((t833 + t1391) + (t1391 + (t197 * t1355)))))))
-                    + (((t212
-                        * ((((t212 * t1346) - t1409) - (t856 + t1409))
-                            - ((t1416 - (t197 * t1368)) + (t406 + t1416)))) - t1406)
-                        - (t847 + t1406)))) - (2f64 * (t2022 * t2022)));
-        let t2079 = t2019
+                * ((((t265 * t906) - t907) - (t907 + (t233 * t915)))
+                    - (2f64 * ((t393 * t393) + (t248 * t937)))))
+                - (((t949 - (t275 * t405))
+                    + (t949
+                        - (t253
+                            * (((t427 - t953) - (t953 + (t268 * t937)))
+                                + ((t962 + (t265 * t405)) + (t962 + (t253 * t915)))))))
+                    + (((t268
+                        * ((((t268 * t906) - t983) - (t983 + (t233 * t401)))
+                            - ((t991 - (t253 * t937)) + (t409 + t991)))) - t979)
+                        - (t979 + (t281 * t401))))) - (2f64 * (t1624 * t1624)));
+        let t1656 = t1622
             * (((4f64
-                * ((((t209 * t1438) - (t366 * t451)) - ((t375 * t440) + (t177 * t1447)))
-                    - (2f64 * ((t390 * t471) + (t192 * t1461)))))
-                - (((t913 + (t398 * t495))
-                    + ((t414 * t479)
-                        - (t197
-                            * (((t505 - (t402 * t471))
-                                - ((t390 * t483) + (t212 * t1461)))
-                                + ((t924 + (t398 * t451))
-                                    + ((t375 * t479) + (t197 * t1447)))))))
-                    + (((t212
-                        * ((((t212 * t1438) - (t366 * t483)) - (t947 + (t402 * t440)))
-                            - (((t390 * t479) - (t197 * t1461))
-                                + (t487 + (t398 * t471))))) - (t426 * t483))
-                        - (t938 + (t402 * t507))))) - (2f64 * (t2022 * t2023)));
-        let t2084 = t2019
+                * ((((t265 * t1013) - (t354 * t454)) - ((t370 * t443) + (t233 * t1022)))
+                    - (2f64 * ((t393 * t474) + (t248 * t1040)))))
+                - ((((t401 * t498) + t1054)
+                    + ((t417 * t482)
+                        - (t253
+                            * (((t508 - (t405 * t474))
+                                - ((t393 * t486) + (t268 * t1040)))
+                                + (((t401 * t454) + t1069)
+                                    + ((t370 * t482) + (t253 * t1022)))))))
+                    + (((t268
+                        * ((((t268 * t1013) - (t354 * t486)) - ((t405 * t443) + t1095))
+                            - (((t393 * t482) - (t253 * t1040))
+                                + (t490 + (t401 * t474))))) - (t429 * t486))
+                        - ((t405 * t510) + t1087)))) - (2f64 * (t1624 * t1625)));
+        let t1661 = t1622
             * (((4f64
-                * ((((t209 * t1538) - (t366 * t542)) - ((t375 * t526) + (t177 * t1547)))
-                    - (2f64 * ((t390 * t573) + (t192 * t1564)))))
-                - (((t1012 + (t398 * t603))
-                    + ((1.6f64 * (c35 * t414))
-                        - (t197
-                            * (((t616 - (t402 * t573))
-                                - ((1.6f64 * (s36 * t390)) + (t212 * t1564)))
-                                + ((t1025 + (t398 * t542))
-                                    + ((1.6f64 * (c35 * t375)) + (t197 * t1547)))))))
-                    + (((t212
-                        * ((((t212 * t1538) - (1.6f64 * (s36 * t366)))
-                            - (t1053 + (t402 * t526)))
-                            - (((1.6f64 * (c35 * t390)) - (t197 * t1564))
-                                + (t594 + (t398 * t573))))) - (1.6f64 * (s36 * t426)))
-                        - (t1042 + (t402 * t618))))) - (2f64 * (t2022 * t2024)));
-        let t2120 = ((t92 * t2022) + ((t141 * t2020) - (t117 * t2021))) - (t81 * t2023);
-        let t2129 = ((t108 * t2022) + ((t144 * t2020) - (t128 * t2021))) - (t81 * t2024);
-        let t2146 = ((t92 * t2039) + ((t141 * t2029) - (t117 * t2034))) - (t81 * t2044);
-        let t2148 = t1134 - t1129;
-        let t2157 = t164 + t200;
-        let t2160 = -(t2022 * t2157);
-        let t2170 = ((t2023 * t2157)
-            + ((t92 * t2059)
-                + (t2160
-                    + (((t141 * t2034) - (t2021 * (t2148 - (t1201 - t1196))))
-                        - (t117 * t2054))))) - (t81 * t2064);
-        let t2171 = t1129 - t1134;
-        let t2172 = t1196 - t1201;
-        let t2173 = -t2172;
-        let t2178 = t1351 - t1342;
-        let t2180 = t1443 - t1434;
-        let t2188 = -t2171;
-        let t2199 = ((t92 * t2074)
-            + ((t2022 * (t2172 + t2188))
-                + ((((t2020 * (t2171 + t2173)) + (t141 * t2039))
-                    - (t2021 * (t2178 - t2180))) - (t117 * t2059)))) - (t81 * t2079);
-        let t2219 = ((t92 * t2079)
-            + (((t141 * t2044) - (t2021 * (t2180 + ((t1654 - t1644) - (t1653 - t1643)))))
-                - (t117 * t2064)))
-            - (t81
-                * (t2019
+                * ((((t265 * t1123) - (t354 * t545)) - ((t370 * t529) + (t233 * t1132)))
+                    - (2f64 * ((t393 * t576) + (t248 * t1157)))))
+                - ((((t401 * t606) + t1172)
+                    + ((1.6f64 * (c31 * t417))
+                        - (t253
+                            * (((t619 - (t405 * t576))
+                                - ((1.6f64 * (s32 * t393)) + (t268 * t1157)))
+                                + (((t401 * t545) + t1189)
+                                    + ((1.6f64 * (c31 * t370)) + (t253 * t1132)))))))
+                    + (((t268
+                        * ((((t268 * t1123) - (1.6f64 * (s32 * t354)))
+                            - ((t405 * t529) + t1220))
+                            - (((1.6f64 * (c31 * t393)) - (t253 * t1157))
+                                + (t597 + (t401 * t576))))) - (1.6f64 * (s32 * t429)))
+                        - ((t405 * t621) + t1210)))) - (2f64 * (t1624 * t1626)));
+        let t1695 = ((t148 * t1624) - (t173 * t1623)) - (t137 * t1625);
+        let t1702 = ((t164 * t1624) - (t184 * t1623)) - (t137 * t1626);
+        let t1704 = t693 - t688;
+        let t1714 = t220 + t256;
+        let t1716 = t1624 * t1714;
+        let t1728 = ((t1625 * t1714)
+            + ((t148 * t1636)
+                - (t1716 + ((t1623 * (t1704 - (t760 - t755))) + (t173 * t1631)))))
+            - (t137 * t1641);
+        let t1730 = t755 - t760;
+        let t1734 = t911 - t902;
+        let t1736 = t1018 - t1009;
+        let t1744 = -(t688 - t693);
+        let t1754 = ((t148 * t1651)
+            + ((t1624 * (t1730 + t1744)) - ((t1623 * (t1734 - t1736)) + (t173 * t1636))))
+            - (t137 * t1656);
+        let t1773 = ((t148 * t1656)
+            - ((t1623 * (t1736 + ((t1257 - t1247) - (t1256 - t1246)))) + (t173 * t1641)))
+            - (t137
+                * (t1622
                     * (((4f64
-                        * ((((t209 * t1648) - t1649) - (t1649 + (t177 * t1658)))
-                            - (2f64 * ((t471 * t471) + (t192 * t1679)))))
-                        - (((t913 + t1691)
-                            + (t1691
-                                - (t197
-                                    * (((t505 - t1693) - (t1693 + (t212 * t1679)))
-                                        + ((t924 + t1702) + (t1702 + (t197 * t1658)))))))
-                            + (((t212
-                                * ((((t212 * t1648) - t1720) - (t947 + t1720))
-                                    - ((t1727 - (t197 * t1679)) + (t487 + t1727)))) - t1717)
-                                - (t938 + t1717)))) - (2f64 * (t2023 * t2023)))));
-        let t2220 = t1264 - t1271;
-        let t2224 = t1543 - t1534;
-        let t2239 = -(t81
-            * (t2019
+                        * ((((t265 * t1251) - t1252) - (t1252 + (t233 * t1261)))
+                            - (2f64 * ((t474 * t474) + (t248 * t1282)))))
+                        - (((t1054 + t1294)
+                            + (t1294
+                                - (t253
+                                    * (((t508 - t1296) - (t1296 + (t268 * t1282)))
+                                        + ((t1069 + t1305) + (t1305 + (t253 * t1261)))))))
+                            + (((t268
+                                * ((((t268 * t1251) - t1323) - (t1095 + t1323))
+                                    - ((t1330 - (t253 * t1282)) + (t490 + t1330)))) - t1320)
+                                - (t1087 + t1320)))) - (2f64 * (t1625 * t1625)))));
+        let t1777 = t1128 - t1119;
+        let t1792 = -(t137
+            * (t1622
                 * (((4f64
-                    * ((((t209 * t1750) - (t440 * t542))
-                        - ((t451 * t526) + (t177 * t1760)))
-                        - (2f64 * ((t471 * t573) + (t192 * t1789)))))
-                    - (((t1012 + (t479 * t603))
-                        + ((1.6f64 * (c35 * t495))
-                            - (t197
-                                * (((t616 - (t483 * t573))
-                                    - ((1.6f64 * (s36 * t471)) + (t212 * t1789)))
-                                    + ((t1025 + (t479 * t542))
-                                        + ((1.6f64 * (c35 * t451)) + (t197 * t1760)))))))
-                        + (((t212
-                            * ((((t212 * t1750) - (1.6f64 * (s36 * t440)))
-                                - (t1053 + (t483 * t526)))
-                                - (((1.6f64 * (c35 * t471)) - (t197 * t1789))
-                                    + (t594 + (t479 * t573))))) - (1.6f64 * (s36 * t507)))
-                            - (t1042 + (t483 * t618))))) - (2f64 * (t2023 * t2024)))));
-        let t2243 = t2239
-            + ((t92 * t2084)
-                + (((t141 * t2049)
-                    - (t2021 * (t2224 + ((t1756 - t1746) - (t1755 - t1745)))))
-                    - (t117 * t2069)));
-        let t2262 = ((t108 * t2039) + ((t144 * t2029) - (t128 * t2034))) - (t81 * t2049);
-        let t2282 = ((t2024 * t2157)
-            + ((t108 * t2059)
-                + (t2160
-                    + (((t144 * t2034) - (t2021 * (t2148 - (t1271 - t1264))))
-                        - (t128 * t2054))))) - (t81 * t2069);
-        let t2284 = 0.4f64 * (t1263 - t1270);
-        let t2285 = -t2284;
-        let t2312 = ((t108 * t2074)
-            + ((t2022 * (t2188 + t2284))
-                + ((((t2020 * (t2171 + t2285)) + (t144 * t2039))
-                    - (t2021
-                        * (t2178
-                            - ((0.4f64 * (t565 + t1872)) - (0.4f64 * (t558 + t1870))))))
-                    - (t128 * t2059)))) - (t81 * t2084);
-        let t2344 = t2239
-            + ((t108 * t2079)
-                + ((t2022 * (t2173 + t2284))
-                    + ((((t2020 * (t2172 + t2285)) + (t144 * t2044))
-                        - (t2021
-                            * (t2180
-                                + (((0.4f64 * (t558 + t1868)) - (0.4f64 * (t551 + t1872)))
-                                    - ((0.4f64 * (t565 + t1868))
-                                        - (0.4f64 * (t551 + t1870))))))) - (t128 * t2064))));
-        let t2374 = ((t108 * t2084)
-            + ((t2022 * (t2284 - t2220))
-                + ((((t2020 * (t2220 + t2285)) + (t144 * t2049))
-                    - (t2021
-                        * (t2224
-                            + (((0.4f64 * t1885) - (0.4f64 * t1873))
-                                - ((0.4f64 * t1884) - (0.4f64 * t1871))))))
-                    - (t128 * t2069))))
-            - (t81
-                * (t2019
+                    * ((((t265 * t1353) - (t443 * t545))
+                        - ((t454 * t529) + (t233 * t1363)))
+                        - (2f64 * ((t474 * t576) + (t248 * t1392)))))
+                    - (((t1172 + (t482 * t606))
+                        + ((1.6f64 * (c31 * t498))
+                            - (t253
+                                * (((t619 - (t486 * t576))
+                                    - ((1.6f64 * (s32 * t474)) + (t268 * t1392)))
+                                    + ((t1189 + (t482 * t545))
+                                        + ((1.6f64 * (c31 * t454)) + (t253 * t1363)))))))
+                        + (((t268
+                            * ((((t268 * t1353) - (1.6f64 * (s32 * t443)))
+                                - (t1220 + (t486 * t529)))
+                                - (((1.6f64 * (c31 * t474)) - (t253 * t1392))
+                                    + (t597 + (t482 * t576))))) - (1.6f64 * (s32 * t510)))
+                            - (t1210 + (t486 * t621))))) - (2f64 * (t1625 * t1626)))));
+        let t1796 = t1792
+            + ((t148 * t1661)
+                - ((t1623 * (t1777 + ((t1359 - t1349) - (t1358 - t1348))))
+                    + (t173 * t1646)));
+        let t1816 = ((t1626 * t1714)
+            + ((t164 * t1636)
+                - (t1716 + ((t1623 * (t1704 - (t830 - t823))) + (t184 * t1631)))))
+            - (t137 * t1646);
+        let t1819 = 0.4f64 * (t822 - t829);
+        let t1847 = ((t164 * t1651)
+            + ((t1624 * (t1744 + t1819))
+                - ((t1623
+                    * (t1734 - ((0.4f64 * (t565 + t1475)) - (0.4f64 * (t561 + t1473)))))
+                    + (t184 * t1636)))) - (t137 * t1661);
+        let t1876 = t1792
+            + ((t164 * t1656)
+                + ((t1624 * (t1819 - t1730))
+                    - ((t1623
+                        * (t1736
+                            + (((0.4f64 * (t561 + t1471)) - (0.4f64 * (t554 + t1475)))
+                                - ((0.4f64 * (t565 + t1471)) - (0.4f64 * (t554 + t1473))))))
+                        + (t184 * t1641))));
+        let t1903 = ((t164 * t1661)
+            + ((t1624 * (t1819 - (t823 - t830)))
+                - ((t1623
+                    * (t1777
+                        + (((0.4f64 * t1488) - (0.4f64 * t1476))
+                            - ((0.4f64 * t1487) - (0.4f64 * t1474)))))
+                    + (t184 * t1646))))
+            - (t137
+                * (t1622
                     * (((4f64
-                        * ((((t209 * t1877) - t1878) - (t1878 + (t177 * t1889)))
-                            - (2f64 * ((t573 * t573) + (t192 * t1934)))))
-                        - (((1.6f64 * (t1947 - t1010))
-                            + ((1.6f64 * t1947)
-                                - (t197
-                                    * (((1.6f64 * (t615 - t1950))
-                                        - ((1.6f64 * t1950) + (t212 * t1934)))
-                                        + ((1.6f64 * (t1024 + t1963))
-                                            + ((1.6f64 * t1963) + (t197 * t1889)))))))
-                            + (((t212
-                                * ((((t212 * t1877) - (1.6f64 * t1986))
-                                    - (1.6f64 * (t1052 + t1986)))
-                                    - (((1.6f64 * t1995) - (t197 * t1934))
-                                        + (1.6f64 * (t593 + t1995))))) - (1.6f64 * t1982))
-                                - (1.6f64 * (t1041 + t1982)))))
-                        - (2f64 * (t2024 * t2024)))));
+                        * ((((t265 * t1480) - t1481) - (t1481 + (t233 * t1492)))
+                            - (2f64 * ((t576 * t576) + (t248 * t1537)))))
+                        - (((1.6f64 * (t1550 - t1170))
+                            + ((1.6f64 * t1550)
+                                - (t253
+                                    * (((1.6f64 * (t618 - t1553))
+                                        - ((1.6f64 * t1553) + (t268 * t1537)))
+                                        + ((1.6f64 * (t1188 + t1566))
+                                            + ((1.6f64 * t1566) + (t253 * t1492)))))))
+                            + (((t268
+                                * ((((t268 * t1480) - (1.6f64 * t1589))
+                                    - (1.6f64 * (t1219 + t1589)))
+                                    - (((1.6f64 * t1598) - (t253 * t1537))
+                                        + (1.6f64 * (t596 + t1598))))) - (1.6f64 * t1585))
+                                - (1.6f64 * (t1209 + t1585)))))
+                        - (2f64 * (t1626 * t1626)))));
         (
             ::nullspace::__private::nalgebra::SVector::<
                 f64,
                 2usize,
-            >::from_column_slice(&[t2120, t2129]),
+            >::from_column_slice(&[t1695, t1702]),
             ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 2usize,
                 5usize,
             >::from_row_slice(
-                &[t2146, t2170, t2199, t2219, t2243, t2262, t2282, t2312, t2344, t2374],
+                &[0f64, t1728, t1754, t1773, t1796, 0f64, t1816, t1847, t1876, t1903],
             ),
         )
     }
@@ -1846,595 +1535,470 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 2usize, 2usize> {
         let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t10 = q0 + p1;
-        let t11 = 0.6f64 + q1;
-        let (s13, c12) = ::nullspace::Real::sin_cos(t10);
+        let t7 = 0.6f64 + q1;
+        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
-        let t20 = t10 + ((-0.25f64) + q2);
-        let (s22, c21) = ::nullspace::Real::sin_cos(t20);
+        let t16 = p1 + ((-0.25f64) + q2);
+        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
-        let t27 = t20 + q3;
-        let (s29, c28) = ::nullspace::Real::sin_cos(t27);
+        let t23 = t16 + q3;
+        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
-        let t34 = t27 + q4;
-        let (s36, c35) = ::nullspace::Real::sin_cos(t34);
-        let t37 = 0.4f64 * c35;
-        let t38 = 0.4f64 * s36;
-        let t39 = (1.3f64 * c28) + t37;
-        let t40 = (1.3f64 * s29) + t38;
-        let t41 = (0.9f64 * c21) + t39;
-        let t42 = (0.9f64 * s22) + t40;
-        let t45 = (p0 * c3) + ((t11 * c12) + t41);
-        let t46 = (p0 * s4) + ((t11 * s13) + t42);
-        let t66 = c12 * t41;
-        let t67 = s13 * t42;
-        let t69 = t66 + t67;
-        let t70 = t41 * t46;
-        let t72 = t42 * t45;
-        let t74 = t72 - t70;
-        let t75 = s13 * t46;
-        let t77 = c12 * t45;
-        let t80 = -(t75 + t77);
-        let t81 = t69 + t80;
-        let t83 = c12 * t39;
-        let t84 = s13 * t40;
-        let t86 = t83 + t84;
-        let t87 = t39 * t46;
-        let t89 = t40 * t45;
-        let t91 = t89 - t87;
-        let t92 = t80 + t86;
-        let t94 = c12 * c35;
-        let t96 = s13 * s36;
-        let t100 = 0.4f64 * (t94 + t96);
-        let t101 = c35 * t46;
-        let t104 = s36 * t45;
-        let t108 = t80 + t100;
-        let t110 = t39 * t42;
-        let t112 = t40 * t41;
-        let t114 = t112 - t110;
-        let t117 = t74 + (t114 - t91);
-        let t119 = c35 * t42;
-        let t122 = s36 * t41;
-        let t125 = (0.4f64 * t122) - (0.4f64 * t119);
-        let t126 = -((0.4f64 * t104) - (0.4f64 * t101));
-        let t128 = t74 + (t125 + t126);
-        let t130 = c35 * t40;
-        let t133 = s36 * t39;
-        let t136 = (0.4f64 * t133) - (0.4f64 * t130);
-        let t141 = t69 - t86;
-        let t143 = -t100;
-        let t144 = t69 + t143;
-        let t160 = (::nullspace::Real::powi((t114 + (t136 - t125)), 2i32))
-            + ((::nullspace::Real::powi((t86 + t143), 2i32))
-                + ((t144 * t144)
-                    + ((t141 * t141)
-                        + ((::nullspace::Real::powi((t91 + (t126 + t136)), 2i32))
-                            + ((t128 * t128)
-                                + ((t117 * t117)
-                                    + ((t108 * t108) + ((t81 * t81) + (t92 * t92)))))))));
-        let t161 = ::nullspace::Real::sqrt(t160);
-        let t162 = t46 * t46;
-        let t164 = c12 * c12;
-        let t165 = t42 * t42;
-        let t166 = -t165;
-        let t167 = t40 * t40;
-        let t168 = -t167;
-        let t169 = s36 * s36;
-        let t177 = (0.16000000000000003f64 * t169) + (t167 + (t165 + (t162 + t164)));
-        let t178 = t45 * t46;
-        let t180 = c12 * s13;
-        let t181 = t41 * t42;
-        let t183 = t39 * t40;
-        let t185 = c35 * s36;
-        let t186 = 0.4f64 * t185;
-        let t192 = (((t180 - t178) - t181) - t183) - (0.16000000000000003f64 * t185);
-        let t197 = t38 + (t40 + (t42 + t46));
-        let t199 = t45 * t45;
-        let t200 = s13 * s13;
-        let t201 = t41 * t41;
-        let t202 = t39 * t39;
-        let t203 = c35 * c35;
-        let t204 = 0.4f64 * t203;
-        let t209 = (0.16000000000000003f64 * t203) + (t202 + (t201 + (t199 + t200)));
-        let t212 = t37 + (t39 + (t41 + t45));
-        let t216 = t192 * t212;
-        let t217 = t197 * t209;
-        let t219 = t216 + t217;
-        let t222 = t177 * t212;
-        let t223 = t192 * t197;
-        let t225 = t222 + t223;
-        let t239 = 0.32000000000000006f64 * t185;
-        let t241 = 2f64 * t183;
-        let t243 = 2f64 * t181;
-        let t245 = 2f64 * t178;
-        let t247 = 2f64 * t180;
-        let t252 = t239 + (t241 + (t243 + (t245 - t247)));
-        let t266 = (((t247 - t245) - t243) - t241) - t239;
-        let t271 = t203 - t169;
-        let t272 = 0.16000000000000003f64 * t271;
-        let t274 = t168 + t202;
-        let t276 = t166 + t201;
-        let t278 = t199 - t162;
-        let t281 = t164 - t200;
-        let t285 = (((t281 - t278) - t276) - t274) - t272;
-        let t292 = t212 * t285;
-        let t293 = t292 - t223;
-        let t297 = t293 + ((t209 * t212) + (t197 * t266));
-        let t305 = t197 * t285;
-        let t306 = t216 + t305;
-        let t307 = ((t212 * t252) - (t177 * t197)) + t306;
-        let t325 = (c12 * t46) + (s13 * t45);
-        let t334 = t212 * t325;
-        let t337 = (c12 * t192) - t334;
-        let t342 = t337 + ((s13 * t209) + (2f64 * (t77 * t197)));
-        let t350 = t197 * t325;
-        let t353 = (s13 * t192) - t350;
-        let t354 = ((2f64 * (t75 * t212)) + (c12 * t177)) + t353;
-        let t362 = t70 + t181;
-        let t366 = t239 + (2f64 * (t183 + t362));
-        let t369 = t72 + t181;
-        let t375 = t239 + (2f64 * (t183 + t369));
-        let t382 = -(t42 * t46);
-        let t383 = t41 * t45;
-        let t388 = t274 + (t276 + (t382 + t383));
-        let t390 = t272 + t388;
-        let t398 = t37 + (t39 + (2f64 * t41));
-        let t402 = t38 + (t40 + (2f64 * t42));
-        let t406 = t192 * t402;
-        let t409 = -((t212 * t390) + t406);
-        let t414 = t409 + ((t209 * t398) - (t197 * t375));
-        let t424 = t192 * t398;
-        let t425 = t424 - (t197 * t390);
-        let t426 = ((t212 * t366) - (t177 * t402)) + t425;
-        let t436 = t87 + t110;
-        let t440 = t239 + (2f64 * (t183 + t436));
-        let t445 = t89 + t112;
-        let t451 = t239 + (2f64 * (t183 + t445));
-        let t458 = -(t40 * t42);
-        let t459 = t39 * t41;
-        let t460 = t458 + t459;
-        let t463 = -(t40 * t46);
-        let t464 = t39 * t45;
-        let t469 = t274 + (t460 + (t463 + t464));
-        let t471 = t272 + t469;
-        let t479 = t37 + (3f64 * t39);
-        let t483 = t38 + (3f64 * t40);
-        let t487 = t192 * t483;
-        let t490 = -((t212 * t471) + t487);
-        let t495 = t490 + ((t209 * t479) - (t197 * t451));
-        let t505 = t192 * t479;
-        let t506 = t505 - (t197 * t471);
-        let t507 = ((t212 * t440) - (t177 * t483)) + t506;
-        let t522 = t101 + t119;
-        let t526 = t239 + (0.8f64 * (t130 + t522));
-        let t536 = t104 + t122;
-        let t542 = t239 + (0.8f64 * (t133 + t536));
-        let t548 = s36 * t40;
-        let t550 = -(0.4f64 * t548);
-        let t551 = c35 * t39;
-        let t552 = 0.4f64 * t551;
-        let t553 = t550 + t552;
-        let t555 = s36 * t42;
-        let t557 = -(0.4f64 * t555);
-        let t558 = c35 * t41;
-        let t559 = 0.4f64 * t558;
-        let t560 = t557 + t559;
-        let t562 = s36 * t46;
-        let t564 = -(0.4f64 * t562);
-        let t565 = c35 * t45;
+        let t30 = t23 + q4;
+        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let t33 = 0.4f64 * c31;
+        let t34 = 0.4f64 * s32;
+        let t35 = (1.3f64 * c24) + t33;
+        let t36 = (1.3f64 * s25) + t34;
+        let t37 = (0.9f64 * c17) + t35;
+        let t38 = (0.9f64 * s18) + t36;
+        let t40 = (t7 * s9) + t38;
+        let t41 = p0 + ((t7 * c8) + t37);
+        let t122 = c8 * t37;
+        let t123 = s9 * t38;
+        let t125 = t122 + t123;
+        let t126 = t37 * t40;
+        let t128 = t38 * t41;
+        let t130 = t128 - t126;
+        let t131 = s9 * t40;
+        let t133 = c8 * t41;
+        let t136 = -(t131 + t133);
+        let t137 = t125 + t136;
+        let t139 = c8 * t35;
+        let t140 = s9 * t36;
+        let t142 = t139 + t140;
+        let t143 = t35 * t40;
+        let t145 = t36 * t41;
+        let t147 = t145 - t143;
+        let t148 = t136 + t142;
+        let t150 = c8 * c31;
+        let t152 = s9 * s32;
+        let t156 = 0.4f64 * (t150 + t152);
+        let t157 = c31 * t40;
+        let t160 = s32 * t41;
+        let t164 = t136 + t156;
+        let t166 = t35 * t38;
+        let t168 = t36 * t37;
+        let t170 = t168 - t166;
+        let t173 = t130 + (t170 - t147);
+        let t175 = c31 * t38;
+        let t178 = s32 * t37;
+        let t181 = (0.4f64 * t178) - (0.4f64 * t175);
+        let t182 = -((0.4f64 * t160) - (0.4f64 * t157));
+        let t184 = t130 + (t181 + t182);
+        let t186 = c31 * t36;
+        let t189 = s32 * t35;
+        let t192 = (0.4f64 * t189) - (0.4f64 * t186);
+        let t197 = t125 - t142;
+        let t199 = -t156;
+        let t200 = t125 + t199;
+        let t216 = (::nullspace::Real::powi((t170 + (t192 - t181)), 2i32))
+            + ((::nullspace::Real::powi((t142 + t199), 2i32))
+                + ((t200 * t200)
+                    + ((t197 * t197)
+                        + ((::nullspace::Real::powi((t147 + (t182 + t192)), 2i32))
+                            + ((t184 * t184)
+                                + ((t173 * t173)
+                                    + ((t164 * t164) + ((t137 * t137) + (t148 * t148)))))))));
+        let t217 = ::nullspace::Real::sqrt(t216);
+        let t220 = c8 * c8;
+        let t221 = t38 * t38;
+        let t222 = -t221;
+        let t223 = t36 * t36;
+        let t224 = -t223;
+        let t225 = s32 * s32;
+        let t233 = (0.16000000000000003f64 * t225)
+            + (t223 + (t221 + ((t40 * t40) + t220)));
+        let t236 = c8 * s9;
+        let t237 = t37 * t38;
+        let t239 = t35 * t36;
+        let t241 = c31 * s32;
+        let t242 = 0.4f64 * t241;
+        let t248 = (((t236 - (t40 * t41)) - t237) - t239)
+            - (0.16000000000000003f64 * t241);
+        let t253 = t34 + (t36 + (t38 + t40));
+        let t256 = s9 * s9;
+        let t257 = t37 * t37;
+        let t258 = t35 * t35;
+        let t259 = c31 * c31;
+        let t260 = 0.4f64 * t259;
+        let t265 = (0.16000000000000003f64 * t259)
+            + (t258 + (t257 + ((t41 * t41) + t256)));
+        let t268 = t33 + (t35 + (t37 + t41));
+        let t275 = (t248 * t268) + (t253 * t265);
+        let t281 = (t233 * t268) + (t248 * t253);
+        let t304 = (s9 * t41) + (c8 * t40);
+        let t322 = ((c8 * t248) - (t268 * t304))
+            + ((s9 * t265) + (2f64 * (t133 * t253)));
+        let t334 = ((2f64 * (t131 * t268)) + (c8 * t233))
+            + ((s9 * t248) - (t253 * t304));
+        let t344 = 0.32000000000000006f64 * t241;
+        let t350 = t126 + t237;
+        let t354 = t344 + (2f64 * (t239 + t350));
+        let t364 = t128 + t237;
+        let t370 = t344 + (2f64 * (t239 + t364));
+        let t377 = t259 - t225;
+        let t378 = 0.16000000000000003f64 * t377;
+        let t380 = t224 + t258;
+        let t382 = t222 + t257;
+        let t384 = t37 * t41;
+        let t386 = -(t38 * t40);
+        let t393 = t378 + (t380 + (t382 + (t384 + t386)));
+        let t401 = t33 + (t35 + (2f64 * t37));
+        let t405 = t34 + (t36 + (2f64 * t38));
+        let t409 = t248 * t405;
+        let t417 = ((t265 * t401) - (t253 * t370)) - ((t268 * t393) + t409);
+        let t427 = t248 * t401;
+        let t429 = ((t268 * t354) - (t233 * t405)) + (t427 - (t253 * t393));
+        let t439 = t143 + t166;
+        let t443 = t344 + (2f64 * (t239 + t439));
+        let t448 = t145 + t168;
+        let t454 = t344 + (2f64 * (t239 + t448));
+        let t461 = -(t36 * t38);
+        let t462 = t35 * t37;
+        let t463 = t461 + t462;
+        let t465 = t35 * t41;
+        let t467 = -(t36 * t40);
+        let t474 = t378 + (t380 + (t463 + (t465 + t467)));
+        let t482 = t33 + (3f64 * t35);
+        let t486 = t34 + (3f64 * t36);
+        let t490 = t248 * t486;
+        let t498 = ((t265 * t482) - (t253 * t454)) - ((t268 * t474) + t490);
+        let t508 = t248 * t482;
+        let t510 = ((t268 * t443) - (t233 * t486)) + (t508 - (t253 * t474));
+        let t525 = t157 + t175;
+        let t529 = t344 + (0.8f64 * (t186 + t525));
+        let t539 = t160 + t178;
+        let t545 = t344 + (0.8f64 * (t189 + t539));
+        let t551 = s32 * t36;
+        let t553 = -(0.4f64 * t551);
+        let t554 = c31 * t35;
+        let t555 = 0.4f64 * t554;
+        let t556 = t553 + t555;
+        let t558 = s32 * t38;
+        let t560 = -(0.4f64 * t558);
+        let t561 = c31 * t37;
+        let t562 = 0.4f64 * t561;
+        let t563 = t560 + t562;
+        let t565 = c31 * t41;
         let t566 = 0.4f64 * t565;
-        let t571 = t553 + (t560 + (t564 + t566));
-        let t573 = t272 + t571;
-        let t593 = s36 * t192;
-        let t594 = 1.6f64 * t593;
-        let t597 = -((t212 * t573) + t594);
-        let t603 = t597 + ((1.6f64 * (c35 * t209)) - (t197 * t542));
-        let t615 = c35 * t192;
-        let t616 = 1.6f64 * t615;
-        let t617 = t616 - (t197 * t573);
-        let t618 = ((t212 * t526) - (1.6f64 * (s36 * t177))) + t617;
-        let t627 = 0.32000000000000006f64 * t271;
-        let t628 = 2f64 * t274;
-        let t629 = 2f64 * t276;
-        let t630 = 2f64 * t278;
-        let t631 = 2f64 * t281;
-        let t636 = t627 + (t628 + (t629 + (t630 - t631)));
-        let t637 = t252 * t266;
-        let t647 = (((t631 - t630) - t629) - t628) - t627;
-        let t654 = 0.6400000000000001f64 * t185;
-        let t656 = 4f64 * t183;
-        let t658 = 4f64 * t181;
-        let t667 = t654 + (t656 + (t658 + ((4f64 * t178) - (4f64 * t180))));
-        let t675 = t212 * t297;
-        let t682 = t212 * t266;
-        let t691 = t197 * t307;
-        let t694 = t197 * t252;
-        let t728 = (2f64 * t77) - (2f64 * t75);
-        let t792 = t627 + (2f64 * t388);
-        let t812 = t654 + (t656 + (t658 + (2f64 * (t70 + t72))));
-        let t822 = -(t219 * t402);
-        let t833 = t209 * t402;
-        let t847 = t225 * t398;
-        let t856 = t177 * t398;
-        let t877 = t627 + (2f64 * t469);
-        let t893 = t110 + t112;
-        let t903 = t654 + (t656 + (2f64 * (t893 + (t87 + t89))));
-        let t913 = -(t219 * t483);
-        let t924 = t209 * t483;
-        let t938 = t225 * t479;
-        let t947 = t177 * t479;
-        let t969 = t627 + (2f64 * t571);
-        let t986 = t130 + t133;
-        let t987 = 0.8f64 * t986;
-        let t990 = t119 + t122;
-        let t1001 = t654 + (0.8f64 * (t986 + (t990 + (t101 + t104))));
-        let t1010 = s36 * t219;
-        let t1012 = -(1.6f64 * t1010);
-        let t1024 = s36 * t209;
-        let t1025 = 1.6f64 * t1024;
-        let t1041 = c35 * t225;
-        let t1042 = 1.6f64 * t1041;
-        let t1052 = c35 * t177;
-        let t1053 = 1.6f64 * t1052;
-        let t1074 = 2f64 * (t75 * t77);
-        let t1086 = s13 * t342;
-        let t1087 = c12 * t325;
-        let t1095 = s13 * t77;
-        let t1106 = c12 * t354;
-        let t1108 = c12 * t75;
-        let t1114 = s13 * t325;
-        let t1129 = s13 * t41;
-        let t1134 = c12 * t42;
-        let t1141 = t66 - t67;
-        let t1196 = s13 * t39;
-        let t1201 = c12 * t40;
-        let t1208 = t83 - t84;
-        let t1263 = s13 * c35;
-        let t1270 = c12 * s36;
-        let t1279 = (0.4f64 * t94) - (0.4f64 * t96);
-        let t1346 = t627 + (2f64 * (t274 + (t276 + (t201 + t382))));
-        let t1347 = t366 * t375;
-        let t1355 = t627 + (2f64 * (t274 + (t276 + (t166 + t383))));
-        let t1368 = t654 + (t656 + (t658 + (t362 + t369)));
-        let t1380 = t398 * t414;
-        let t1382 = t390 * t402;
-        let t1391 = t375 * t398;
-        let t1406 = t402 * t426;
-        let t1409 = t366 * t402;
-        let t1416 = t390 * t398;
-        let t1438 = t627 + (2f64 * (t274 + (t460 + (t459 + t463))));
-        let t1447 = t627 + (2f64 * (t274 + (t460 + (t458 + t464))));
-        let t1461 = t654 + (t656 + ((2f64 * t893) + (t436 + t445)));
-        let t1538 = t627 + (2f64 * (t553 + (t560 + (t559 + t564))));
-        let t1547 = t627 + (2f64 * (t553 + (t560 + (t557 + t566))));
-        let t1564 = t654 + (t987 + ((0.8f64 * t990) + (0.4f64 * (t522 + t536))));
-        let t1648 = t627 + (2f64 * (t274 + ((t202 + t463) + (t202 + t458))));
-        let t1649 = t440 * t451;
-        let t1658 = t627 + (2f64 * (t274 + ((t168 + t464) + (t168 + t459))));
-        let t1679 = t654
-            + (t656 + (((t110 + t183) + (t112 + t183)) + ((t87 + t183) + (t89 + t183))));
-        let t1691 = t479 * t495;
-        let t1693 = t471 * t483;
-        let t1702 = t451 * t479;
-        let t1717 = t483 * t507;
-        let t1720 = t440 * t483;
-        let t1727 = t471 * t479;
-        let t1750 = t627 + (2f64 * (t553 + ((t552 + t564) + (t552 + t557))));
-        let t1760 = t627 + (2f64 * (t553 + ((t550 + t566) + (t550 + t559))));
-        let t1789 = t654
-            + (t987
+        let t567 = s32 * t40;
+        let t569 = -(0.4f64 * t567);
+        let t576 = t378 + (t556 + (t563 + (t566 + t569)));
+        let t596 = s32 * t248;
+        let t597 = 1.6f64 * t596;
+        let t606 = ((1.6f64 * (c31 * t265)) - (t253 * t545)) - ((t268 * t576) + t597);
+        let t618 = c31 * t248;
+        let t619 = 1.6f64 * t618;
+        let t621 = ((t268 * t529) - (1.6f64 * (s32 * t233))) + (t619 - (t253 * t576));
+        let t632 = 2f64 * (t131 * t133);
+        let t645 = s9 * t322;
+        let t646 = c8 * t304;
+        let t654 = s9 * t133;
+        let t665 = c8 * t334;
+        let t667 = c8 * t131;
+        let t673 = s9 * t304;
+        let t688 = s9 * t37;
+        let t693 = c8 * t38;
+        let t700 = t122 - t123;
+        let t755 = s9 * t35;
+        let t760 = c8 * t36;
+        let t767 = t139 - t140;
+        let t822 = s9 * c31;
+        let t829 = c8 * s32;
+        let t838 = (0.4f64 * t150) - (0.4f64 * t152);
+        let t901 = 0.32000000000000006f64 * t377;
+        let t906 = t901 + (2f64 * (t380 + (t382 + (t257 + t386))));
+        let t907 = t354 * t370;
+        let t915 = t901 + (2f64 * (t380 + (t382 + (t222 + t384))));
+        let t923 = 0.6400000000000001f64 * t241;
+        let t925 = 4f64 * t239;
+        let t937 = t923 + (t925 + ((4f64 * t237) + (t350 + t364)));
+        let t949 = t401 * t417;
+        let t953 = t393 * t405;
+        let t962 = t370 * t401;
+        let t979 = t405 * t429;
+        let t983 = t354 * t405;
+        let t991 = t393 * t401;
+        let t1013 = t901 + (2f64 * (t380 + (t463 + (t462 + t467))));
+        let t1022 = t901 + (2f64 * (t380 + (t463 + (t461 + t465))));
+        let t1040 = t923 + (t925 + ((2f64 * (t166 + t168)) + (t439 + t448)));
+        let t1054 = -(t275 * t486);
+        let t1069 = t265 * t486;
+        let t1087 = t281 * t482;
+        let t1095 = t233 * t482;
+        let t1123 = t901 + (2f64 * (t556 + (t563 + (t562 + t569))));
+        let t1132 = t901 + (2f64 * (t556 + (t563 + (t560 + t566))));
+        let t1140 = 0.8f64 * (t186 + t189);
+        let t1157 = t923
+            + (t1140 + ((0.8f64 * (t175 + t178)) + (0.4f64 * (t525 + t539))));
+        let t1170 = s32 * t275;
+        let t1172 = -(1.6f64 * t1170);
+        let t1188 = s32 * t265;
+        let t1189 = 1.6f64 * t1188;
+        let t1209 = c31 * t281;
+        let t1210 = 1.6f64 * t1209;
+        let t1219 = c31 * t233;
+        let t1220 = 1.6f64 * t1219;
+        let t1251 = t901 + (2f64 * (t380 + ((t258 + t467) + (t258 + t461))));
+        let t1252 = t443 * t454;
+        let t1261 = t901 + (2f64 * (t380 + ((t224 + t465) + (t224 + t462))));
+        let t1282 = t923
+            + (t925
+                + (((t166 + t239) + (t168 + t239)) + ((t145 + t239) + (t143 + t239))));
+        let t1294 = t482 * t498;
+        let t1296 = t474 * t486;
+        let t1305 = t454 * t482;
+        let t1320 = t486 * t510;
+        let t1323 = t443 * t486;
+        let t1330 = t474 * t482;
+        let t1353 = t901 + (2f64 * (t556 + ((t555 + t569) + (t555 + t560))));
+        let t1363 = t901 + (2f64 * (t556 + ((t553 + t566) + (t553 + t562))));
+        let t1392 = t923
+            + (t1140
                 + (0.4f64
-                    * (((t119 + t130) + (t122 + t133))
-                        + ((t101 + t130) + (t104 + t133)))));
-        let t1877 = t627 + (0.8f64 * ((t204 - t548) + ((t204 - t562) + (t204 - t555))));
-        let t1878 = t526 * t542;
-        let t1882 = -(0.4f64 * t169);
-        let t1889 = t627
-            + (0.8f64 * ((t551 + t1882) + ((t565 + t1882) + (t558 + t1882))));
-        let t1934 = t654
+                    * (((t175 + t186) + (t178 + t189))
+                        + ((t160 + t189) + (t157 + t186)))));
+        let t1480 = t901 + (0.8f64 * ((t260 - t551) + ((t260 - t567) + (t260 - t558))));
+        let t1481 = t529 * t545;
+        let t1485 = -(0.4f64 * t225);
+        let t1492 = t901
+            + (0.8f64 * ((t554 + t1485) + ((t565 + t1485) + (t561 + t1485))));
+        let t1537 = t923
             + (0.4f64
-                * (((t130 + t186) + (t133 + t186))
-                    + (((t119 + t186) + (t122 + t186))
-                        + ((t101 + t186) + (t104 + t186)))));
-        let t1947 = c35 * t603;
-        let t1950 = s36 * t573;
-        let t1963 = c35 * t542;
-        let t1982 = s36 * t618;
-        let t1986 = s36 * t526;
-        let t1995 = c35 * t573;
-        let t2019 = 1f64 / (2f64 * t161);
-        let t2020 = ((4f64 * (((t209 * t252) + (t177 * t266)) - (2f64 * (t192 * t285))))
-            - (((t212 * t219) + (t197 * t297)) + ((t212 * t307) - (t197 * t225))))
-            * t2019;
-        let t2021 = ((8f64 * (((t75 * t209) + (t77 * t177)) + (t192 * t325)))
-            - (((s13 * t219) + (t197 * t342)) + ((c12 * t225) + (t212 * t354)))) * t2019;
-        let t2022 = ((4f64 * (((t209 * t366) - (t177 * t375)) + (2f64 * (t192 * t390))))
-            - (((t219 * t398) + (t197 * t414)) + ((t212 * t426) - (t225 * t402))))
-            * t2019;
-        let t2023 = ((4f64 * (((t209 * t440) - (t177 * t451)) + (2f64 * (t192 * t471))))
-            - (((t219 * t479) + (t197 * t495)) + ((t212 * t507) - (t225 * t483))))
-            * t2019;
-        let t2024 = ((4f64 * (((t209 * t526) - (t177 * t542)) + (2f64 * (t192 * t573))))
-            - (((1.6f64 * (c35 * t219)) + (t197 * t603))
-                + ((t212 * t618) - (1.6f64 * (s36 * t225))))) * t2019;
-        let t2054 = t2019
+                * (((t186 + t242) + (t189 + t242))
+                    + (((t175 + t242) + (t178 + t242))
+                        + ((t160 + t242) + (t157 + t242)))));
+        let t1550 = c31 * t606;
+        let t1553 = s32 * t576;
+        let t1566 = c31 * t545;
+        let t1585 = s32 * t621;
+        let t1589 = s32 * t529;
+        let t1598 = c31 * t576;
+        let t1622 = 1f64 / (2f64 * t217);
+        let t1623 = ((8f64 * (((t131 * t265) + (t133 * t233)) + (t248 * t304)))
+            - (((s9 * t275) + (t253 * t322)) + ((c8 * t281) + (t268 * t334)))) * t1622;
+        let t1624 = ((4f64 * (((t265 * t354) - (t233 * t370)) + (2f64 * (t248 * t393))))
+            - (((t275 * t401) + (t253 * t417)) + ((t268 * t429) - (t281 * t405))))
+            * t1622;
+        let t1625 = ((4f64 * (((t265 * t443) - (t233 * t454)) + (2f64 * (t248 * t474))))
+            - (((t275 * t482) + (t253 * t498)) + ((t268 * t510) - (t281 * t486))))
+            * t1622;
+        let t1626 = ((4f64 * (((t265 * t529) - (t233 * t545)) + (2f64 * (t248 * t576))))
+            - (((1.6f64 * (c31 * t275)) + (t253 * t606))
+                + ((t268 * t621) - (1.6f64 * (s32 * t281))))) * t1622;
+        let t1631 = t1622
             * (((8f64
-                * ((((t200 * t209) + t1074) + (t1074 + (t164 * t177)))
-                    + ((2f64 * (t180 * t192)) - (t325 * t325))))
-                - ((t1086
-                    + (t1086
-                        + (t197
-                            * ((2f64 * (t1095 + (t1095 + (t164 * t197))))
-                                - (t1087 + (t1087 + (2f64 * (t180 * t212))))))))
-                    + (t1106
-                        + (t1106
-                            + (t212
-                                * ((2f64 * (t1108 + ((t200 * t212) + t1108)))
-                                    - (t1114 + (t1114 + (2f64 * (t180 * t197))))))))))
-                - (2f64 * (t2021 * t2021)));
-        let t2059 = t2019
+                * ((((t256 * t265) + t632) + (t632 + (t220 * t233)))
+                    + ((2f64 * (t236 * t248)) - (t304 * t304))))
+                - ((t645
+                    + (t645
+                        + (t253
+                            * ((2f64 * (t654 + (t654 + (t220 * t253))))
+                                - (t646 + (t646 + (2f64 * (t236 * t268))))))))
+                    + (t665
+                        + (t665
+                            + (t268
+                                * ((2f64 * (t667 + ((t256 * t268) + t667)))
+                                    - (t673 + (t673 + (2f64 * (t236 * t253))))))))))
+                - (2f64 * (t1623 * t1623)));
+        let t1636 = t1622
             * (((8f64
-                * ((((t209 * t1129) - (t75 * t375)) + ((t77 * t366) - (t177 * t1134)))
-                    + ((t192 * t1141) - (t325 * t390))))
-                - (((s13 * t414)
-                    + ((t342 * t398)
-                        + (t197
-                            * (((2f64 * ((t77 * t398) - (t197 * t1134))) - (s13 * t375))
-                                - (((t212 * t1141) - (t325 * t402)) + (c12 * t390))))))
-                    + ((c12 * t426)
-                        + ((t212
-                            * (((2f64 * ((t212 * t1129) - (t75 * t402))) + (c12 * t366))
-                                - (((t325 * t398) + (t197 * t1141)) + (s13 * t390))))
-                            - (t354 * t402))))) - (2f64 * (t2021 * t2022)));
-        let t2064 = t2019
+                * ((((t265 * t688) - (t131 * t370)) + ((t133 * t354) - (t233 * t693)))
+                    + ((t248 * t700) - (t304 * t393))))
+                - (((s9 * t417)
+                    + ((t322 * t401)
+                        + (t253
+                            * (((2f64 * ((t133 * t401) - (t253 * t693))) - (s9 * t370))
+                                - (((t268 * t700) - (t304 * t405)) + (c8 * t393))))))
+                    + ((c8 * t429)
+                        + ((t268
+                            * (((2f64 * ((t268 * t688) - (t131 * t405))) + (c8 * t354))
+                                - (((t304 * t401) + (t253 * t700)) + (s9 * t393))))
+                            - (t334 * t405))))) - (2f64 * (t1623 * t1624)));
+        let t1641 = t1622
             * (((8f64
-                * ((((t209 * t1196) - (t75 * t451)) + ((t77 * t440) - (t177 * t1201)))
-                    + ((t192 * t1208) - (t325 * t471))))
-                - (((s13 * t495)
-                    + ((t342 * t479)
-                        + (t197
-                            * (((2f64 * ((t77 * t479) - (t197 * t1201))) - (s13 * t451))
-                                - (((t212 * t1208) - (t325 * t483)) + (c12 * t471))))))
-                    + ((c12 * t507)
-                        + ((t212
-                            * (((2f64 * ((t212 * t1196) - (t75 * t483))) + (c12 * t440))
-                                - (((t325 * t479) + (t197 * t1208)) + (s13 * t471))))
-                            - (t354 * t483))))) - (2f64 * (t2021 * t2023)));
-        let t2069 = t2019
+                * ((((t265 * t755) - (t131 * t454)) + ((t133 * t443) - (t233 * t760)))
+                    + ((t248 * t767) - (t304 * t474))))
+                - (((s9 * t498)
+                    + ((t322 * t482)
+                        + (t253
+                            * (((2f64 * ((t133 * t482) - (t253 * t760))) - (s9 * t454))
+                                - (((t268 * t767) - (t304 * t486)) + (c8 * t474))))))
+                    + ((c8 * t510)
+                        + ((t268
+                            * (((2f64 * ((t268 * t755) - (t131 * t486))) + (c8 * t443))
+                                - (((t304 * t482) + (t253 * t767)) + (s9 * t474))))
+                            - (t334 * t486))))) - (2f64 * (t1623 * t1625)));
+        let t1646 = t1622
             * (((8f64
-                * ((((0.4f64 * (t209 * t1263)) - (t75 * t542))
-                    + ((t77 * t526) - (0.4f64 * (t177 * t1270))))
-                    + ((t192 * t1279) - (t325 * t573))))
-                - (((s13 * t603)
-                    + ((1.6f64 * (c35 * t342))
-                        + (t197
+                * ((((0.4f64 * (t265 * t822)) - (t131 * t545))
+                    + ((t133 * t529) - (0.4f64 * (t233 * t829))))
+                    + ((t248 * t838) - (t304 * t576))))
+                - (((s9 * t606)
+                    + ((1.6f64 * (c31 * t322))
+                        + (t253
                             * (((2f64
-                                * ((1.6f64 * (c35 * t77)) - (0.4f64 * (t197 * t1270))))
-                                - (s13 * t542))
-                                - (((t212 * t1279) - (1.6f64 * (s36 * t325)))
-                                    + (c12 * t573))))))
-                    + ((c12 * t618)
-                        + ((t212
+                                * ((1.6f64 * (c31 * t133)) - (0.4f64 * (t253 * t829))))
+                                - (s9 * t545))
+                                - (((t268 * t838) - (1.6f64 * (s32 * t304)))
+                                    + (c8 * t576))))))
+                    + ((c8 * t621)
+                        + ((t268
                             * (((2f64
-                                * ((0.4f64 * (t212 * t1263)) - (1.6f64 * (s36 * t75))))
-                                + (c12 * t526))
-                                - (((1.6f64 * (c35 * t325)) + (t197 * t1279))
-                                    + (s13 * t573)))) - (1.6f64 * (s36 * t354))))))
-                - (2f64 * (t2021 * t2024)));
-        let t2388 = ((((c12 * t2021) - (t46 * t2020)) - (t42 * t2022)) - (t40 * t2023))
-            - (0.4f64 * (s36 * t2024));
-        let t2398 = (0.4f64 * (c35 * t2024))
-            + ((t39 * t2023) + ((t41 * t2022) + ((t45 * t2020) + (s13 * t2021))));
-        let t2401 = t2024 + (t2023 + (t2020 + t2022));
-        let t2409 = (4f64 * t192) + (t197 * t212);
-        let t2422 = ((t219 * t2401)
-            + ((t2388 * ((4f64 * t209) - (t212 * t212))) - (t2398 * t2409))) / t160;
-        let t2430 = (((t2398 * ((4f64 * t177) - (t197 * t197))) - (t2388 * t2409))
-            - (t225 * t2401)) / t160;
-        let t2443 = (t2019
+                                * ((0.4f64 * (t268 * t822)) - (1.6f64 * (s32 * t131))))
+                                + (c8 * t529))
+                                - (((1.6f64 * (c31 * t304)) + (t253 * t838))
+                                    + (s9 * t576)))) - (1.6f64 * (s32 * t334))))))
+                - (2f64 * (t1623 * t1626)));
+        let t1914 = (((c8 * t1623) - (t38 * t1624)) - (t36 * t1625))
+            - (0.4f64 * (s32 * t1626));
+        let t1922 = (0.4f64 * (c31 * t1626))
+            + ((t35 * t1625) + ((s9 * t1623) + (t37 * t1624)));
+        let t1924 = t1626 + (t1624 + t1625);
+        let t1932 = (4f64 * t248) + (t253 * t268);
+        let t1945 = ((t275 * t1924)
+            + ((t1914 * ((4f64 * t265) - (t268 * t268))) - (t1922 * t1932))) / t216;
+        let t1953 = (((t1922 * ((4f64 * t233) - (t253 * t253))) - (t1914 * t1932))
+            - (t281 * t1924)) / t216;
+        let t1965 = (t41 * t1945) + (t40 * t1953);
+        let t1970 = (s9 * t1945) - (c8 * t1953);
+        let t1975 = (t37 * t1945) + (t38 * t1953);
+        let t1980 = (t35 * t1945) + (t36 * t1953);
+        let t1987 = (c31 * t1945) + (s32 * t1953);
+        let t1988 = 0.4f64 * t1987;
+        let t1989 = (t1622
             * (((4f64
-                * (((t637 + (t209 * t636)) + (t637 + (t177 * t647)))
-                    - (2f64 * ((t285 * t285) + (t192 * t667)))))
-                - (((t675 - (t197 * t219))
-                    + (t675
-                        + (t197
-                            * ((((t212 * t667) - t305) - t306)
-                                + ((t682 - t217) + (t682 + (t197 * t647)))))))
-                    + (((t212
-                        * ((((t212 * t636) - t694) - (t222 + t694))
-                            + (t293 + (t292 + (t197 * t667))))) - t691)
-                        - ((t212 * t225) + t691)))) - (2f64 * (t2020 * t2020))))
-            + ((t45 * t2422) + (t46 * t2430));
-        let t2449 = (t2019
+                * ((((t265 * t906) - t907) - (t907 + (t233 * t915)))
+                    - (2f64 * ((t393 * t393) + (t248 * t937)))))
+                - (((t949 - (t275 * t405))
+                    + (t949
+                        - (t253
+                            * (((t427 - t953) - (t953 + (t268 * t937)))
+                                + ((t962 + (t265 * t405)) + (t962 + (t253 * t915)))))))
+                    + (((t268
+                        * ((((t268 * t906) - t983) - (t983 + (t233 * t401)))
+                            - ((t991 - (t253 * t937)) + (t409 + t991)))) - t979)
+                        - (t979 + (t281 * t401))))) - (2f64 * (t1624 * t1624)))) + t1975;
+        let t1990 = (t1622
             * (((4f64
-                * (((2f64 * ((t77 * t252) + (t209 * t325)))
-                    + ((2f64 * (t75 * t266)) - (2f64 * (t177 * t325))))
-                    + (2f64 * ((t285 * t325) + (t192 * t728)))))
-                - ((((c12 * t219) + (t212 * t342))
-                    + ((s13 * t297)
-                        + (t197
-                            * ((((c12 * t285) - (t212 * t728)) - t353)
-                                + (((2f64 * (t77 * t212)) + (c12 * t209))
-                                    + ((s13 * t266) - (2f64 * t350)))))))
-                    + (((c12 * t307)
-                        + (t212
-                            * ((((c12 * t252) + (2f64 * t334))
-                                - ((2f64 * (t75 * t197)) + (s13 * t177)))
-                                + (t337 + ((s13 * t285) - (t197 * t728))))))
-                        - ((s13 * t225) + (t197 * t354))))) - (2f64 * (t2020 * t2021))))
-            + ((s13 * t2422) - (c12 * t2430));
-        let t2454 = (t41 * t2422) + (t42 * t2430);
-        let t2455 = (t2019
+                * ((((t265 * t1013) - (t354 * t454)) - ((t370 * t443) + (t233 * t1022)))
+                    - (2f64 * ((t393 * t474) + (t248 * t1040)))))
+                - ((((t401 * t498) + t1054)
+                    + ((t417 * t482)
+                        - (t253
+                            * (((t508 - (t405 * t474))
+                                - ((t393 * t486) + (t268 * t1040)))
+                                + (((t401 * t454) + t1069)
+                                    + ((t370 * t482) + (t253 * t1022)))))))
+                    + (((t268
+                        * ((((t268 * t1013) - (t354 * t486)) - ((t405 * t443) + t1095))
+                            - (((t393 * t482) - (t253 * t1040))
+                                + (t490 + (t401 * t474))))) - (t429 * t486))
+                        - ((t405 * t510) + t1087)))) - (2f64 * (t1624 * t1625))))
+            + t1980;
+        let t1991 = (t1622
             * (((4f64
-                * ((((t209 * t792) - (t252 * t375)) + ((t266 * t366) - (t177 * t792)))
-                    - (2f64 * ((t192 * t812) - (t285 * t390)))))
-                - (((t822 + (t212 * t414))
-                    + ((t297 * t398)
-                        + (t197
-                            * ((((t212 * t812) - (t285 * t402)) - t425)
-                                + (((t266 * t398) - (t197 * t792))
-                                    - ((t212 * t375) + t833))))))
-                    + (((t212
-                        * ((((t212 * t792) - (t252 * t402)) - ((t197 * t366) + t856))
-                            + (t409 + ((t285 * t398) + (t197 * t812))))) - (t307 * t402))
-                        - (t847 + (t197 * t426))))) - (2f64 * (t2020 * t2022)))) + t2454;
-        let t2460 = (t39 * t2422) + (t40 * t2430);
-        let t2461 = (t2019
-            * (((4f64
-                * ((((t209 * t877) - (t252 * t451)) + ((t266 * t440) - (t177 * t877)))
-                    - (2f64 * ((t192 * t903) - (t285 * t471)))))
-                - (((t913 + (t212 * t495))
-                    + ((t297 * t479)
-                        + (t197
-                            * ((((t212 * t903) - (t285 * t483)) - t506)
-                                + (((t266 * t479) - (t197 * t877))
-                                    - ((t212 * t451) + t924))))))
-                    + (((t212
-                        * ((((t212 * t877) - (t252 * t483)) - ((t197 * t440) + t947))
-                            + (t490 + ((t285 * t479) + (t197 * t903))))) - (t307 * t483))
-                        - (t938 + (t197 * t507))))) - (2f64 * (t2020 * t2023)))) + t2460;
-        let t2469 = 0.4f64 * ((c35 * t2422) + (s36 * t2430));
-        let t2470 = (t2019
-            * (((4f64
-                * ((((t209 * t969) - (t252 * t542)) + ((t266 * t526) - (t177 * t969)))
-                    - (2f64 * ((t192 * t1001) - (t285 * t573)))))
-                - (((t1012 + (t212 * t603))
-                    + ((1.6f64 * (c35 * t297))
-                        + (t197
-                            * ((((t212 * t1001) - (1.6f64 * (s36 * t285))) - t617)
-                                + (((1.6f64 * (c35 * t266)) - (t197 * t969))
-                                    - ((t212 * t542) + t1025))))))
-                    + (((t212
-                        * ((((t212 * t969) - (1.6f64 * (s36 * t252)))
-                            - ((t197 * t526) + t1053))
-                            + (t597 + ((1.6f64 * (c35 * t285)) + (t197 * t1001)))))
-                        - (1.6f64 * (s36 * t307))) - (t1042 + (t197 * t618)))))
-                - (2f64 * (t2020 * t2024)))) + t2469;
-        let t2471 = (t2019
-            * (((4f64
-                * ((((t209 * t1346) - t1347) - (t1347 + (t177 * t1355)))
-                    - (2f64 * ((t390 * t390) + (t192 * t1368)))))
-                - (((t822 + t1380)
-                    + (t1380
-                        - (t197
-                            * (((t424 - t1382) - (t1382 + (t212 * t1368)))
-                                + ((t833 + t1391) + (t1391 + (t197 * t1355)))))))
-                    + (((t212
-                        * ((((t212 * t1346) - t1409) - (t856 + t1409))
-                            - ((t1416 - (t197 * t1368)) + (t406 + t1416)))) - t1406)
-                        - (t847 + t1406)))) - (2f64 * (t2022 * t2022)))) + t2454;
-        let t2472 = (t2019
-            * (((4f64
-                * ((((t209 * t1438) - (t366 * t451)) - ((t375 * t440) + (t177 * t1447)))
-                    - (2f64 * ((t390 * t471) + (t192 * t1461)))))
-                - (((t913 + (t398 * t495))
-                    + ((t414 * t479)
-                        - (t197
-                            * (((t505 - (t402 * t471))
-                                - ((t390 * t483) + (t212 * t1461)))
-                                + ((t924 + (t398 * t451))
-                                    + ((t375 * t479) + (t197 * t1447)))))))
-                    + (((t212
-                        * ((((t212 * t1438) - (t366 * t483)) - (t947 + (t402 * t440)))
-                            - (((t390 * t479) - (t197 * t1461))
-                                + (t487 + (t398 * t471))))) - (t426 * t483))
-                        - (t938 + (t402 * t507))))) - (2f64 * (t2022 * t2023)))) + t2460;
-        let t2473 = (t2019
-            * (((4f64
-                * ((((t209 * t1538) - (t366 * t542)) - ((t375 * t526) + (t177 * t1547)))
-                    - (2f64 * ((t390 * t573) + (t192 * t1564)))))
-                - (((t1012 + (t398 * t603))
-                    + ((1.6f64 * (c35 * t414))
-                        - (t197
-                            * (((t616 - (t402 * t573))
-                                - ((1.6f64 * (s36 * t390)) + (t212 * t1564)))
-                                + ((t1025 + (t398 * t542))
-                                    + ((1.6f64 * (c35 * t375)) + (t197 * t1547)))))))
-                    + (((t212
-                        * ((((t212 * t1538) - (1.6f64 * (s36 * t366)))
-                            - (t1053 + (t402 * t526)))
-                            - (((1.6f64 * (c35 * t390)) - (t197 * t1564))
-                                + (t594 + (t398 * t573))))) - (1.6f64 * (s36 * t426)))
-                        - (t1042 + (t402 * t618))))) - (2f64 * (t2022 * t2024))))
-            + t2469;
-        let t2485 = ((t92 * t2455) + ((t141 * t2443) - (t117 * t2449))) - (t81 * t2461);
-        let t2494 = ((t108 * t2455) + ((t144 * t2443) - (t128 * t2449))) - (t81 * t2470);
-        let t2498 = ((t92 * t2059) + ((t141 * t2449) - (t117 * t2054))) - (t81 * t2064);
-        let t2502 = ((t108 * t2059) + ((t144 * t2449) - (t128 * t2054))) - (t81 * t2069);
-        let t2509 = ((t92 * t2471) + ((t141 * t2455) - (t117 * t2059))) - (t81 * t2472);
-        let t2516 = ((t108 * t2471) + ((t144 * t2455) - (t128 * t2059))) - (t81 * t2473);
-        let t2527 = -(t81
-            * ((t2019
+                * ((((t265 * t1123) - (t354 * t545)) - ((t370 * t529) + (t233 * t1132)))
+                    - (2f64 * ((t393 * t576) + (t248 * t1157)))))
+                - ((((t401 * t606) + t1172)
+                    + ((1.6f64 * (c31 * t417))
+                        - (t253
+                            * (((t619 - (t405 * t576))
+                                - ((1.6f64 * (s32 * t393)) + (t268 * t1157)))
+                                + (((t401 * t545) + t1189)
+                                    + ((1.6f64 * (c31 * t370)) + (t253 * t1132)))))))
+                    + (((t268
+                        * ((((t268 * t1123) - (1.6f64 * (s32 * t354)))
+                            - ((t405 * t529) + t1220))
+                            - (((1.6f64 * (c31 * t393)) - (t253 * t1157))
+                                + (t597 + (t401 * t576))))) - (1.6f64 * (s32 * t429)))
+                        - ((t405 * t621) + t1210)))) - (2f64 * (t1624 * t1626))))
+            + t1988;
+        let t2003 = ((t148 * t1975) + ((t197 * t1965) - (t173 * t1970)))
+            - (t137 * t1980);
+        let t2013 = ((t164 * t1975) + ((t200 * t1965) - (t184 * t1970)))
+            - (0.4f64 * (t137 * t1987));
+        let t2017 = ((t148 * t1636) + ((t197 * t1970) - (t173 * t1631)))
+            - (t137 * t1641);
+        let t2021 = ((t164 * t1636) + ((t200 * t1970) - (t184 * t1631)))
+            - (t137 * t1646);
+        let t2028 = ((t148 * t1989) + ((t197 * t1975) - (t173 * t1636)))
+            - (t137 * t1990);
+        let t2035 = ((t164 * t1989) + ((t200 * t1975) - (t184 * t1636)))
+            - (t137 * t1991);
+        let t2046 = -(t137
+            * ((t1622
                 * (((4f64
-                    * ((((t209 * t1750) - (t440 * t542))
-                        - ((t451 * t526) + (t177 * t1760)))
-                        - (2f64 * ((t471 * t573) + (t192 * t1789)))))
-                    - (((t1012 + (t479 * t603))
-                        + ((1.6f64 * (c35 * t495))
-                            - (t197
-                                * (((t616 - (t483 * t573))
-                                    - ((1.6f64 * (s36 * t471)) + (t212 * t1789)))
-                                    + ((t1025 + (t479 * t542))
-                                        + ((1.6f64 * (c35 * t451)) + (t197 * t1760)))))))
-                        + (((t212
-                            * ((((t212 * t1750) - (1.6f64 * (s36 * t440)))
-                                - (t1053 + (t483 * t526)))
-                                - (((1.6f64 * (c35 * t471)) - (t197 * t1789))
-                                    + (t594 + (t479 * t573))))) - (1.6f64 * (s36 * t507)))
-                            - (t1042 + (t483 * t618))))) - (2f64 * (t2023 * t2024))))
-                + t2469));
-        let t2551 = ((t92 * t2509) + ((t141 * t2485) - (t117 * t2498)))
-            - (t81
-                * (((t92 * t2472) + ((t141 * t2461) - (t117 * t2064)))
-                    - (t81
-                        * ((t2019
+                    * ((((t265 * t1353) - (t443 * t545))
+                        - ((t454 * t529) + (t233 * t1363)))
+                        - (2f64 * ((t474 * t576) + (t248 * t1392)))))
+                    - (((t1172 + (t482 * t606))
+                        + ((1.6f64 * (c31 * t498))
+                            - (t253
+                                * (((t619 - (t486 * t576))
+                                    - ((1.6f64 * (s32 * t474)) + (t268 * t1392)))
+                                    + ((t1189 + (t482 * t545))
+                                        + ((1.6f64 * (c31 * t454)) + (t253 * t1363)))))))
+                        + (((t268
+                            * ((((t268 * t1353) - (1.6f64 * (s32 * t443)))
+                                - (t1220 + (t486 * t529)))
+                                - (((1.6f64 * (c31 * t474)) - (t253 * t1392))
+                                    + (t597 + (t482 * t576))))) - (1.6f64 * (s32 * t510)))
+                            - (t1210 + (t486 * t621))))) - (2f64 * (t1625 * t1626))))
+                + t1988));
+        let t2072 = ((t148 * t2028) + ((t197 * t2003) - (t173 * t2017)))
+            - (t137
+                * (((t148 * t1990) + ((t197 * t1980) - (t173 * t1641)))
+                    - (t137
+                        * ((t1622
                             * (((4f64
-                                * ((((t209 * t1648) - t1649) - (t1649 + (t177 * t1658)))
-                                    - (2f64 * ((t471 * t471) + (t192 * t1679)))))
-                                - (((t913 + t1691)
-                                    + (t1691
-                                        - (t197
-                                            * (((t505 - t1693) - (t1693 + (t212 * t1679)))
-                                                + ((t924 + t1702) + (t1702 + (t197 * t1658)))))))
-                                    + (((t212
-                                        * ((((t212 * t1648) - t1720) - (t947 + t1720))
-                                            - ((t1727 - (t197 * t1679)) + (t487 + t1727)))) - t1717)
-                                        - (t938 + t1717)))) - (2f64 * (t2023 * t2023))))
-                            + t2460))));
-        let t2560 = ((t92 * t2516) + ((t141 * t2494) - (t117 * t2502)))
-            - (t81 * (t2527 + ((t108 * t2472) + ((t144 * t2461) - (t128 * t2064)))));
-        let t2569 = ((t108 * t2509) + ((t144 * t2485) - (t128 * t2498)))
-            - (t81 * (t2527 + ((t92 * t2473) + ((t141 * t2470) - (t117 * t2069)))));
-        let t2578 = ((t108 * t2516) + ((t144 * t2494) - (t128 * t2502)))
-            - (t81
-                * (((t108 * t2473) + ((t144 * t2470) - (t128 * t2069)))
-                    - (t81
-                        * ((t2019
+                                * ((((t265 * t1251) - t1252) - (t1252 + (t233 * t1261)))
+                                    - (2f64 * ((t474 * t474) + (t248 * t1282)))))
+                                - (((t1054 + t1294)
+                                    + (t1294
+                                        - (t253
+                                            * (((t508 - t1296) - (t1296 + (t268 * t1282)))
+                                                + ((t1069 + t1305) + (t1305 + (t253 * t1261)))))))
+                                    + (((t268
+                                        * ((((t268 * t1251) - t1323) - (t1095 + t1323))
+                                            - ((t1330 - (t253 * t1282)) + (t490 + t1330)))) - t1320)
+                                        - (t1087 + t1320)))) - (2f64 * (t1625 * t1625))))
+                            + t1980))));
+        let t2081 = ((t148 * t2035) + ((t197 * t2013) - (t173 * t2021)))
+            - (t137 * (t2046 + ((t164 * t1990) + ((t200 * t1980) - (t184 * t1641)))));
+        let t2090 = ((t164 * t2028) + ((t200 * t2003) - (t184 * t2017)))
+            - (t137
+                * (t2046
+                    + ((t148 * t1991) + ((0.4f64 * (t197 * t1987)) - (t173 * t1646)))));
+        let t2099 = ((t164 * t2035) + ((t200 * t2013) - (t184 * t2021)))
+            - (t137
+                * (((t164 * t1991) + ((0.4f64 * (t200 * t1987)) - (t184 * t1646)))
+                    - (t137
+                        * ((t1622
                             * (((4f64
-                                * ((((t209 * t1877) - t1878) - (t1878 + (t177 * t1889)))
-                                    - (2f64 * ((t573 * t573) + (t192 * t1934)))))
-                                - (((1.6f64 * (t1947 - t1010))
-                                    + ((1.6f64 * t1947)
-                                        - (t197
-                                            * (((1.6f64 * (t615 - t1950))
-                                                - ((1.6f64 * t1950) + (t212 * t1934)))
-                                                + ((1.6f64 * (t1024 + t1963))
-                                                    + ((1.6f64 * t1963) + (t197 * t1889)))))))
-                                    + (((t212
-                                        * ((((t212 * t1877) - (1.6f64 * t1986))
-                                            - (1.6f64 * (t1052 + t1986)))
-                                            - (((1.6f64 * t1995) - (t197 * t1934))
-                                                + (1.6f64 * (t593 + t1995))))) - (1.6f64 * t1982))
-                                        - (1.6f64 * (t1041 + t1982))))) - (2f64 * (t2024 * t2024))))
-                            + t2469))));
+                                * ((((t265 * t1480) - t1481) - (t1481 + (t233 * t1492)))
+                                    - (2f64 * ((t576 * t576) + (t248 * t1537)))))
+                                - (((1.6f64 * (t1550 - t1170))
+                                    + ((1.6f64 * t1550)
+                                        - (t253
+                                            * (((1.6f64 * (t618 - t1553))
+                                                - ((1.6f64 * t1553) + (t268 * t1537)))
+                                                + ((1.6f64 * (t1188 + t1566))
+                                                    + ((1.6f64 * t1566) + (t253 * t1492)))))))
+                                    + (((t268
+                                        * ((((t268 * t1480) - (1.6f64 * t1589))
+                                            - (1.6f64 * (t1219 + t1589)))
+                                            - (((1.6f64 * t1598) - (t253 * t1537))
+                                                + (1.6f64 * (t596 + t1598))))) - (1.6f64 * t1585))
+                                        - (1.6f64 * (t1209 + t1585))))) - (2f64 * (t1626 * t1626))))
+                            + t1988))));
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             2usize,
             2usize,
-        >::from_row_slice(&[t2551, t2560, t2569, t2578])
+        >::from_row_slice(&[t2072, t2081, t2090, t2099])
     }
     #[inline]
     fn evaluate(
@@ -2444,586 +2008,464 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let p0: f64 = self.l1;
         let p1: f64 = self.phi;
         let q0 = q[0usize];
-        let (s4, c3) = ::nullspace::Real::sin_cos(q0);
         let q1 = q[1usize];
-        let t10 = q0 + p1;
-        let t11 = 0.6f64 + q1;
-        let (s13, c12) = ::nullspace::Real::sin_cos(t10);
+        let t7 = 0.6f64 + q1;
+        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
-        let t20 = t10 + ((-0.25f64) + q2);
-        let (s22, c21) = ::nullspace::Real::sin_cos(t20);
+        let t16 = p1 + ((-0.25f64) + q2);
+        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
-        let t27 = t20 + q3;
-        let (s29, c28) = ::nullspace::Real::sin_cos(t27);
+        let t23 = t16 + q3;
+        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
-        let t34 = t27 + q4;
-        let (s36, c35) = ::nullspace::Real::sin_cos(t34);
-        let t37 = 0.4f64 * c35;
-        let t38 = 0.4f64 * s36;
-        let t39 = (1.3f64 * c28) + t37;
-        let t40 = (1.3f64 * s29) + t38;
-        let t41 = (0.9f64 * c21) + t39;
-        let t42 = (0.9f64 * s22) + t40;
-        let t45 = (p0 * c3) + ((t11 * c12) + t41);
-        let t46 = (p0 * s4) + ((t11 * s13) + t42);
-        let t50 = -s13;
-        let t57 = -t38;
-        let t58 = -t40;
-        let t59 = -t42;
-        let t61 = -t46;
-        let t62 = -t45;
-        let t63 = -t41;
-        let t64 = -t39;
-        let t65 = -t37;
-        let t66 = c12 * t41;
-        let t67 = s13 * t42;
-        let t69 = t66 + t67;
-        let t70 = t41 * t46;
-        let t72 = t42 * t45;
-        let t74 = t72 - t70;
-        let t75 = s13 * t46;
-        let t77 = c12 * t45;
-        let t80 = -(t75 + t77);
-        let t81 = t69 + t80;
-        let t83 = c12 * t39;
-        let t84 = s13 * t40;
-        let t86 = t83 + t84;
-        let t87 = t39 * t46;
-        let t89 = t40 * t45;
-        let t91 = t89 - t87;
-        let t92 = t80 + t86;
-        let t94 = c12 * c35;
-        let t96 = s13 * s36;
-        let t100 = 0.4f64 * (t94 + t96);
-        let t101 = c35 * t46;
-        let t104 = s36 * t45;
-        let t108 = t80 + t100;
-        let t110 = t39 * t42;
-        let t112 = t40 * t41;
-        let t114 = t112 - t110;
-        let t117 = t74 + (t114 - t91);
-        let t119 = c35 * t42;
-        let t122 = s36 * t41;
-        let t125 = (0.4f64 * t122) - (0.4f64 * t119);
-        let t126 = -((0.4f64 * t104) - (0.4f64 * t101));
-        let t128 = t74 + (t125 + t126);
-        let t130 = c35 * t40;
-        let t133 = s36 * t39;
-        let t136 = (0.4f64 * t133) - (0.4f64 * t130);
-        let t141 = t69 - t86;
-        let t143 = -t100;
-        let t144 = t69 + t143;
-        let t160 = (::nullspace::Real::powi((t114 + (t136 - t125)), 2i32))
-            + ((::nullspace::Real::powi((t86 + t143), 2i32))
-                + ((t144 * t144)
-                    + ((t141 * t141)
-                        + ((::nullspace::Real::powi((t91 + (t126 + t136)), 2i32))
-                            + ((t128 * t128)
-                                + ((t117 * t117)
-                                    + ((t108 * t108) + ((t81 * t81) + (t92 * t92)))))))));
-        let t161 = ::nullspace::Real::sqrt(t160);
-        let t162 = t46 * t46;
-        let t164 = c12 * c12;
-        let t165 = t42 * t42;
-        let t166 = -t165;
-        let t167 = t40 * t40;
-        let t168 = -t167;
-        let t169 = s36 * s36;
-        let t177 = (0.16000000000000003f64 * t169) + (t167 + (t165 + (t162 + t164)));
-        let t178 = t45 * t46;
-        let t180 = c12 * s13;
-        let t181 = t41 * t42;
-        let t183 = t39 * t40;
-        let t185 = c35 * s36;
-        let t186 = 0.4f64 * t185;
-        let t192 = (((t180 - t178) - t181) - t183) - (0.16000000000000003f64 * t185);
-        let t197 = t38 + (t40 + (t42 + t46));
-        let t199 = t45 * t45;
-        let t200 = s13 * s13;
-        let t201 = t41 * t41;
-        let t202 = t39 * t39;
-        let t203 = c35 * c35;
-        let t204 = 0.4f64 * t203;
-        let t209 = (0.16000000000000003f64 * t203) + (t202 + (t201 + (t199 + t200)));
-        let t212 = t37 + (t39 + (t41 + t45));
-        let t216 = t192 * t212;
-        let t217 = t197 * t209;
-        let t219 = t216 + t217;
-        let t222 = t177 * t212;
-        let t223 = t192 * t197;
-        let t225 = t222 + t223;
-        let t239 = 0.32000000000000006f64 * t185;
-        let t241 = 2f64 * t183;
-        let t243 = 2f64 * t181;
-        let t245 = 2f64 * t178;
-        let t247 = 2f64 * t180;
-        let t252 = t239 + (t241 + (t243 + (t245 - t247)));
-        let t266 = (((t247 - t245) - t243) - t241) - t239;
-        let t271 = t203 - t169;
-        let t272 = 0.16000000000000003f64 * t271;
-        let t274 = t168 + t202;
-        let t276 = t166 + t201;
-        let t278 = t199 - t162;
-        let t281 = t164 - t200;
-        let t285 = (((t281 - t278) - t276) - t274) - t272;
-        let t292 = t212 * t285;
-        let t293 = t292 - t223;
-        let t297 = t293 + ((t209 * t212) + (t197 * t266));
-        let t305 = t197 * t285;
-        let t306 = t216 + t305;
-        let t307 = ((t212 * t252) - (t177 * t197)) + t306;
-        let t325 = (c12 * t46) + (s13 * t45);
-        let t334 = t212 * t325;
-        let t337 = (c12 * t192) - t334;
-        let t342 = t337 + ((s13 * t209) + (2f64 * (t77 * t197)));
-        let t350 = t197 * t325;
-        let t353 = (s13 * t192) - t350;
-        let t354 = ((2f64 * (t75 * t212)) + (c12 * t177)) + t353;
-        let t362 = t70 + t181;
-        let t366 = t239 + (2f64 * (t183 + t362));
-        let t369 = t72 + t181;
-        let t375 = t239 + (2f64 * (t183 + t369));
-        let t382 = -(t42 * t46);
-        let t383 = t41 * t45;
-        let t388 = t274 + (t276 + (t382 + t383));
-        let t390 = t272 + t388;
-        let t398 = t37 + (t39 + (2f64 * t41));
-        let t402 = t38 + (t40 + (2f64 * t42));
-        let t406 = t192 * t402;
-        let t409 = -((t212 * t390) + t406);
-        let t414 = t409 + ((t209 * t398) - (t197 * t375));
-        let t424 = t192 * t398;
-        let t425 = t424 - (t197 * t390);
-        let t426 = ((t212 * t366) - (t177 * t402)) + t425;
-        let t436 = t87 + t110;
-        let t440 = t239 + (2f64 * (t183 + t436));
-        let t445 = t89 + t112;
-        let t451 = t239 + (2f64 * (t183 + t445));
-        let t458 = -(t40 * t42);
-        let t459 = t39 * t41;
-        let t460 = t458 + t459;
-        let t463 = -(t40 * t46);
-        let t464 = t39 * t45;
-        let t469 = t274 + (t460 + (t463 + t464));
-        let t471 = t272 + t469;
-        let t479 = t37 + (3f64 * t39);
-        let t483 = t38 + (3f64 * t40);
-        let t487 = t192 * t483;
-        let t490 = -((t212 * t471) + t487);
-        let t495 = t490 + ((t209 * t479) - (t197 * t451));
-        let t505 = t192 * t479;
-        let t506 = t505 - (t197 * t471);
-        let t507 = ((t212 * t440) - (t177 * t483)) + t506;
-        let t522 = t101 + t119;
-        let t526 = t239 + (0.8f64 * (t130 + t522));
-        let t536 = t104 + t122;
-        let t542 = t239 + (0.8f64 * (t133 + t536));
-        let t548 = s36 * t40;
-        let t550 = -(0.4f64 * t548);
-        let t551 = c35 * t39;
-        let t552 = 0.4f64 * t551;
-        let t553 = t550 + t552;
-        let t555 = s36 * t42;
-        let t557 = -(0.4f64 * t555);
-        let t558 = c35 * t41;
-        let t559 = 0.4f64 * t558;
-        let t560 = t557 + t559;
-        let t562 = s36 * t46;
-        let t564 = -(0.4f64 * t562);
-        let t565 = c35 * t45;
+        let t30 = t23 + q4;
+        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let t33 = 0.4f64 * c31;
+        let t34 = 0.4f64 * s32;
+        let t35 = (1.3f64 * c24) + t33;
+        let t36 = (1.3f64 * s25) + t34;
+        let t37 = (0.9f64 * c17) + t35;
+        let t38 = (0.9f64 * s18) + t36;
+        let t40 = (t7 * s9) + t38;
+        let t41 = p0 + ((t7 * c8) + t37);
+        let (s43, c42) = ::nullspace::Real::sin_cos(q0);
+        let t49 = (t41 * c42) - (t40 * s43);
+        let t50 = (t41 * s43) + (t40 * c42);
+        let t51 = q0 + t30;
+        let t55 = -t50;
+        let t59 = (c8 * c42) - (s9 * s43);
+        let t73 = -((t38 * c42) + (t37 * s43));
+        let t79 = -((t36 * c42) + (t35 * s43));
+        let t88 = -(0.4f64 * ((s32 * c42) + (c31 * s43)));
+        let t91 = (c8 * s43) + (s9 * c42);
+        let t95 = (t37 * c42) - (t38 * s43);
+        let t99 = (t35 * c42) - (t36 * s43);
+        let t100 = s32 * s43;
+        let t103 = c31 * c42;
+        let t105 = (0.4f64 * t103) - (0.4f64 * t100);
+        let t106 = -t49;
+        let t107 = -t91;
+        let t108 = -t95;
+        let t109 = -t99;
+        let t110 = -t105;
+        let t114 = -(0.4f64 * (t103 - t100));
+        let t122 = c8 * t37;
+        let t123 = s9 * t38;
+        let t125 = t122 + t123;
+        let t126 = t37 * t40;
+        let t128 = t38 * t41;
+        let t130 = t128 - t126;
+        let t131 = s9 * t40;
+        let t133 = c8 * t41;
+        let t136 = -(t131 + t133);
+        let t137 = t125 + t136;
+        let t139 = c8 * t35;
+        let t140 = s9 * t36;
+        let t142 = t139 + t140;
+        let t143 = t35 * t40;
+        let t145 = t36 * t41;
+        let t147 = t145 - t143;
+        let t148 = t136 + t142;
+        let t150 = c8 * c31;
+        let t152 = s9 * s32;
+        let t156 = 0.4f64 * (t150 + t152);
+        let t157 = c31 * t40;
+        let t160 = s32 * t41;
+        let t164 = t136 + t156;
+        let t166 = t35 * t38;
+        let t168 = t36 * t37;
+        let t170 = t168 - t166;
+        let t173 = t130 + (t170 - t147);
+        let t175 = c31 * t38;
+        let t178 = s32 * t37;
+        let t181 = (0.4f64 * t178) - (0.4f64 * t175);
+        let t182 = -((0.4f64 * t160) - (0.4f64 * t157));
+        let t184 = t130 + (t181 + t182);
+        let t186 = c31 * t36;
+        let t189 = s32 * t35;
+        let t192 = (0.4f64 * t189) - (0.4f64 * t186);
+        let t197 = t125 - t142;
+        let t199 = -t156;
+        let t200 = t125 + t199;
+        let t216 = (::nullspace::Real::powi((t170 + (t192 - t181)), 2i32))
+            + ((::nullspace::Real::powi((t142 + t199), 2i32))
+                + ((t200 * t200)
+                    + ((t197 * t197)
+                        + ((::nullspace::Real::powi((t147 + (t182 + t192)), 2i32))
+                            + ((t184 * t184)
+                                + ((t173 * t173)
+                                    + ((t164 * t164) + ((t137 * t137) + (t148 * t148)))))))));
+        let t217 = ::nullspace::Real::sqrt(t216);
+        let t220 = c8 * c8;
+        let t221 = t38 * t38;
+        let t222 = -t221;
+        let t223 = t36 * t36;
+        let t224 = -t223;
+        let t225 = s32 * s32;
+        let t233 = (0.16000000000000003f64 * t225)
+            + (t223 + (t221 + ((t40 * t40) + t220)));
+        let t236 = c8 * s9;
+        let t237 = t37 * t38;
+        let t239 = t35 * t36;
+        let t241 = c31 * s32;
+        let t242 = 0.4f64 * t241;
+        let t248 = (((t236 - (t40 * t41)) - t237) - t239)
+            - (0.16000000000000003f64 * t241);
+        let t253 = t34 + (t36 + (t38 + t40));
+        let t256 = s9 * s9;
+        let t257 = t37 * t37;
+        let t258 = t35 * t35;
+        let t259 = c31 * c31;
+        let t260 = 0.4f64 * t259;
+        let t265 = (0.16000000000000003f64 * t259)
+            + (t258 + (t257 + ((t41 * t41) + t256)));
+        let t268 = t33 + (t35 + (t37 + t41));
+        let t275 = (t248 * t268) + (t253 * t265);
+        let t281 = (t233 * t268) + (t248 * t253);
+        let t304 = (s9 * t41) + (c8 * t40);
+        let t322 = ((c8 * t248) - (t268 * t304))
+            + ((s9 * t265) + (2f64 * (t133 * t253)));
+        let t334 = ((2f64 * (t131 * t268)) + (c8 * t233))
+            + ((s9 * t248) - (t253 * t304));
+        let t344 = 0.32000000000000006f64 * t241;
+        let t350 = t126 + t237;
+        let t354 = t344 + (2f64 * (t239 + t350));
+        let t364 = t128 + t237;
+        let t370 = t344 + (2f64 * (t239 + t364));
+        let t377 = t259 - t225;
+        let t378 = 0.16000000000000003f64 * t377;
+        let t380 = t224 + t258;
+        let t382 = t222 + t257;
+        let t384 = t37 * t41;
+        let t386 = -(t38 * t40);
+        let t393 = t378 + (t380 + (t382 + (t384 + t386)));
+        let t401 = t33 + (t35 + (2f64 * t37));
+        let t405 = t34 + (t36 + (2f64 * t38));
+        let t409 = t248 * t405;
+        let t417 = ((t265 * t401) - (t253 * t370)) - ((t268 * t393) + t409);
+        let t427 = t248 * t401;
+        let t429 = ((t268 * t354) - (t233 * t405)) + (t427 - (t253 * t393));
+        let t439 = t143 + t166;
+        let t443 = t344 + (2f64 * (t239 + t439));
+        let t448 = t145 + t168;
+        let t454 = t344 + (2f64 * (t239 + t448));
+        let t461 = -(t36 * t38);
+        let t462 = t35 * t37;
+        let t463 = t461 + t462;
+        let t465 = t35 * t41;
+        let t467 = -(t36 * t40);
+        let t474 = t378 + (t380 + (t463 + (t465 + t467)));
+        let t482 = t33 + (3f64 * t35);
+        let t486 = t34 + (3f64 * t36);
+        let t490 = t248 * t486;
+        let t498 = ((t265 * t482) - (t253 * t454)) - ((t268 * t474) + t490);
+        let t508 = t248 * t482;
+        let t510 = ((t268 * t443) - (t233 * t486)) + (t508 - (t253 * t474));
+        let t525 = t157 + t175;
+        let t529 = t344 + (0.8f64 * (t186 + t525));
+        let t539 = t160 + t178;
+        let t545 = t344 + (0.8f64 * (t189 + t539));
+        let t551 = s32 * t36;
+        let t553 = -(0.4f64 * t551);
+        let t554 = c31 * t35;
+        let t555 = 0.4f64 * t554;
+        let t556 = t553 + t555;
+        let t558 = s32 * t38;
+        let t560 = -(0.4f64 * t558);
+        let t561 = c31 * t37;
+        let t562 = 0.4f64 * t561;
+        let t563 = t560 + t562;
+        let t565 = c31 * t41;
         let t566 = 0.4f64 * t565;
-        let t571 = t553 + (t560 + (t564 + t566));
-        let t573 = t272 + t571;
-        let t593 = s36 * t192;
-        let t594 = 1.6f64 * t593;
-        let t597 = -((t212 * t573) + t594);
-        let t603 = t597 + ((1.6f64 * (c35 * t209)) - (t197 * t542));
-        let t615 = c35 * t192;
-        let t616 = 1.6f64 * t615;
-        let t617 = t616 - (t197 * t573);
-        let t618 = ((t212 * t526) - (1.6f64 * (s36 * t177))) + t617;
-        let t627 = 0.32000000000000006f64 * t271;
-        let t628 = 2f64 * t274;
-        let t629 = 2f64 * t276;
-        let t630 = 2f64 * t278;
-        let t631 = 2f64 * t281;
-        let t636 = t627 + (t628 + (t629 + (t630 - t631)));
-        let t637 = t252 * t266;
-        let t647 = (((t631 - t630) - t629) - t628) - t627;
-        let t654 = 0.6400000000000001f64 * t185;
-        let t656 = 4f64 * t183;
-        let t658 = 4f64 * t181;
-        let t667 = t654 + (t656 + (t658 + ((4f64 * t178) - (4f64 * t180))));
-        let t675 = t212 * t297;
-        let t682 = t212 * t266;
-        let t691 = t197 * t307;
-        let t694 = t197 * t252;
-        let t728 = (2f64 * t77) - (2f64 * t75);
-        let t792 = t627 + (2f64 * t388);
-        let t812 = t654 + (t656 + (t658 + (2f64 * (t70 + t72))));
-        let t822 = -(t219 * t402);
-        let t833 = t209 * t402;
-        let t847 = t225 * t398;
-        let t856 = t177 * t398;
-        let t877 = t627 + (2f64 * t469);
-        let t893 = t110 + t112;
-        let t903 = t654 + (t656 + (2f64 * (t893 + (t87 + t89))));
-        let t913 = -(t219 * t483);
-        let t924 = t209 * t483;
-        let t938 = t225 * t479;
-        let t947 = t177 * t479;
-        let t969 = t627 + (2f64 * t571);
-        let t986 = t130 + t133;
-        let t987 = 0.8f64 * t986;
-        let t990 = t119 + t122;
-        let t1001 = t654 + (0.8f64 * (t986 + (t990 + (t101 + t104))));
-        let t1010 = s36 * t219;
-        let t1012 = -(1.6f64 * t1010);
-        let t1024 = s36 * t209;
-        let t1025 = 1.6f64 * t1024;
-        let t1041 = c35 * t225;
-        let t1042 = 1.6f64 * t1041;
-        let t1052 = c35 * t177;
-        let t1053 = 1.6f64 * t1052;
-        let t1074 = 2f64 * (t75 * t77);
-        let t1086 = s13 * t342;
-        let t1087 = c12 * t325;
-        let t1095 = s13 * t77;
-        let t1106 = c12 * t354;
-        let t1108 = c12 * t75;
-        let t1114 = s13 * t325;
-        let t1129 = s13 * t41;
-        let t1134 = c12 * t42;
-        let t1141 = t66 - t67;
-        let t1196 = s13 * t39;
-        let t1201 = c12 * t40;
-        let t1208 = t83 - t84;
-        let t1263 = s13 * c35;
-        let t1270 = c12 * s36;
-        let t1279 = (0.4f64 * t94) - (0.4f64 * t96);
-        let t1346 = t627 + (2f64 * (t274 + (t276 + (t201 + t382))));
-        let t1347 = t366 * t375;
-        let t1355 = t627 + (2f64 * (t274 + (t276 + (t166 + t383))));
-        let t1368 = t654 + (t656 + (t658 + (t362 + t369)));
-        let t1380 = t398 * t414;
-        let t1382 = t390 * t402;
-        let t1391 = t375 * t398;
-        let t1406 = t402 * t426;
-        let t1409 = t366 * t402;
-        let t1416 = t390 * t398;
-        let t1438 = t627 + (2f64 * (t274 + (t460 + (t459 + t463))));
-        let t1447 = t627 + (2f64 * (t274 + (t460 + (t458 + t464))));
-        let t1461 = t654 + (t656 + ((2f64 * t893) + (t436 + t445)));
-        let t1538 = t627 + (2f64 * (t553 + (t560 + (t559 + t564))));
-        let t1547 = t627 + (2f64 * (t553 + (t560 + (t557 + t566))));
-        let t1564 = t654 + (t987 + ((0.8f64 * t990) + (0.4f64 * (t522 + t536))));
-        let t1648 = t627 + (2f64 * (t274 + ((t202 + t463) + (t202 + t458))));
-        let t1649 = t440 * t451;
-        let t1658 = t627 + (2f64 * (t274 + ((t168 + t464) + (t168 + t459))));
-        let t1679 = t654
-            + (t656 + (((t110 + t183) + (t112 + t183)) + ((t87 + t183) + (t89 + t183))));
-        let t1691 = t479 * t495;
-        let t1693 = t471 * t483;
-        let t1702 = t451 * t479;
-        let t1717 = t483 * t507;
-        let t1720 = t440 * t483;
-        let t1727 = t471 * t479;
-        let t1750 = t627 + (2f64 * (t553 + ((t552 + t564) + (t552 + t557))));
-        let t1760 = t627 + (2f64 * (t553 + ((t550 + t566) + (t550 + t559))));
-        let t1789 = t654
-            + (t987
+        let t567 = s32 * t40;
+        let t569 = -(0.4f64 * t567);
+        let t576 = t378 + (t556 + (t563 + (t566 + t569)));
+        let t596 = s32 * t248;
+        let t597 = 1.6f64 * t596;
+        let t606 = ((1.6f64 * (c31 * t265)) - (t253 * t545)) - ((t268 * t576) + t597);
+        let t618 = c31 * t248;
+        let t619 = 1.6f64 * t618;
+        let t621 = ((t268 * t529) - (1.6f64 * (s32 * t233))) + (t619 - (t253 * t576));
+        let t632 = 2f64 * (t131 * t133);
+        let t645 = s9 * t322;
+        let t646 = c8 * t304;
+        let t654 = s9 * t133;
+        let t665 = c8 * t334;
+        let t667 = c8 * t131;
+        let t673 = s9 * t304;
+        let t688 = s9 * t37;
+        let t693 = c8 * t38;
+        let t700 = t122 - t123;
+        let t755 = s9 * t35;
+        let t760 = c8 * t36;
+        let t767 = t139 - t140;
+        let t822 = s9 * c31;
+        let t829 = c8 * s32;
+        let t838 = (0.4f64 * t150) - (0.4f64 * t152);
+        let t901 = 0.32000000000000006f64 * t377;
+        let t906 = t901 + (2f64 * (t380 + (t382 + (t257 + t386))));
+        let t907 = t354 * t370;
+        let t915 = t901 + (2f64 * (t380 + (t382 + (t222 + t384))));
+        let t923 = 0.6400000000000001f64 * t241;
+        let t925 = 4f64 * t239;
+        let t937 = t923 + (t925 + ((4f64 * t237) + (t350 + t364)));
+        let t949 = t401 * t417;
+        let t953 = t393 * t405;
+        let t962 = t370 * t401;
+        let t979 = t405 * t429;
+        let t983 = t354 * t405;
+        let t991 = t393 * t401;
+        let t1013 = t901 + (2f64 * (t380 + (t463 + (t462 + t467))));
+        let t1022 = t901 + (2f64 * (t380 + (t463 + (t461 + t465))));
+        let t1040 = t923 + (t925 + ((2f64 * (t166 + t168)) + (t439 + t448)));
+        let t1054 = -(t275 * t486);
+        let t1069 = t265 * t486;
+        let t1087 = t281 * t482;
+        let t1095 = t233 * t482;
+        let t1123 = t901 + (2f64 * (t556 + (t563 + (t562 + t569))));
+        let t1132 = t901 + (2f64 * (t556 + (t563 + (t560 + t566))));
+        let t1140 = 0.8f64 * (t186 + t189);
+        let t1157 = t923
+            + (t1140 + ((0.8f64 * (t175 + t178)) + (0.4f64 * (t525 + t539))));
+        let t1170 = s32 * t275;
+        let t1172 = -(1.6f64 * t1170);
+        let t1188 = s32 * t265;
+        let t1189 = 1.6f64 * t1188;
+        let t1209 = c31 * t281;
+        let t1210 = 1.6f64 * t1209;
+        let t1219 = c31 * t233;
+        let t1220 = 1.6f64 * t1219;
+        let t1251 = t901 + (2f64 * (t380 + ((t258 + t467) + (t258 + t461))));
+        let t1252 = t443 * t454;
+        let t1261 = t901 + (2f64 * (t380 + ((t224 + t465) + (t224 + t462))));
+        let t1282 = t923
+            + (t925
+                + (((t166 + t239) + (t168 + t239)) + ((t145 + t239) + (t143 + t239))));
+        let t1294 = t482 * t498;
+        let t1296 = t474 * t486;
+        let t1305 = t454 * t482;
+        let t1320 = t486 * t510;
+        let t1323 = t443 * t486;
+        let t1330 = t474 * t482;
+        let t1353 = t901 + (2f64 * (t556 + ((t555 + t569) + (t555 + t560))));
+        let t1363 = t901 + (2f64 * (t556 + ((t553 + t566) + (t553 + t562))));
+        let t1392 = t923
+            + (t1140
                 + (0.4f64
-                    * (((t119 + t130) + (t122 + t133))
-                        + ((t101 + t130) + (t104 + t133)))));
-        let t1877 = t627 + (0.8f64 * ((t204 - t548) + ((t204 - t562) + (t204 - t555))));
-        let t1878 = t526 * t542;
-        let t1882 = -(0.4f64 * t169);
-        let t1889 = t627
-            + (0.8f64 * ((t551 + t1882) + ((t565 + t1882) + (t558 + t1882))));
-        let t1934 = t654
+                    * (((t175 + t186) + (t178 + t189))
+                        + ((t160 + t189) + (t157 + t186)))));
+        let t1480 = t901 + (0.8f64 * ((t260 - t551) + ((t260 - t567) + (t260 - t558))));
+        let t1481 = t529 * t545;
+        let t1485 = -(0.4f64 * t225);
+        let t1492 = t901
+            + (0.8f64 * ((t554 + t1485) + ((t565 + t1485) + (t561 + t1485))));
+        let t1537 = t923
             + (0.4f64
-                * (((t130 + t186) + (t133 + t186))
-                    + (((t119 + t186) + (t122 + t186))
-                        + ((t101 + t186) + (t104 + t186)))));
-        let t1947 = c35 * t603;
-        let t1950 = s36 * t573;
-        let t1963 = c35 * t542;
-        let t1982 = s36 * t618;
-        let t1986 = s36 * t526;
-        let t1995 = c35 * t573;
-        let t2019 = 1f64 / (2f64 * t161);
-        let t2020 = ((4f64 * (((t209 * t252) + (t177 * t266)) - (2f64 * (t192 * t285))))
-            - (((t212 * t219) + (t197 * t297)) + ((t212 * t307) - (t197 * t225))))
-            * t2019;
-        let t2021 = ((8f64 * (((t75 * t209) + (t77 * t177)) + (t192 * t325)))
-            - (((s13 * t219) + (t197 * t342)) + ((c12 * t225) + (t212 * t354)))) * t2019;
-        let t2022 = ((4f64 * (((t209 * t366) - (t177 * t375)) + (2f64 * (t192 * t390))))
-            - (((t219 * t398) + (t197 * t414)) + ((t212 * t426) - (t225 * t402))))
-            * t2019;
-        let t2023 = ((4f64 * (((t209 * t440) - (t177 * t451)) + (2f64 * (t192 * t471))))
-            - (((t219 * t479) + (t197 * t495)) + ((t212 * t507) - (t225 * t483))))
-            * t2019;
-        let t2024 = ((4f64 * (((t209 * t526) - (t177 * t542)) + (2f64 * (t192 * t573))))
-            - (((1.6f64 * (c35 * t219)) + (t197 * t603))
-                + ((t212 * t618) - (1.6f64 * (s36 * t225))))) * t2019;
-        let t2029 = t2019
-            * (((4f64
-                * (((t637 + (t209 * t636)) + (t637 + (t177 * t647)))
-                    - (2f64 * ((t285 * t285) + (t192 * t667)))))
-                - (((t675 - (t197 * t219))
-                    + (t675
-                        + (t197
-                            * ((((t212 * t667) - t305) - t306)
-                                + ((t682 - t217) + (t682 + (t197 * t647)))))))
-                    + (((t212
-                        * ((((t212 * t636) - t694) - (t222 + t694))
-                            + (t293 + (t292 + (t197 * t667))))) - t691)
-                        - ((t212 * t225) + t691)))) - (2f64 * (t2020 * t2020)));
-        let t2034 = t2019
-            * (((4f64
-                * (((2f64 * ((t77 * t252) + (t209 * t325)))
-                    + ((2f64 * (t75 * t266)) - (2f64 * (t177 * t325))))
-                    + (2f64 * ((t285 * t325) + (t192 * t728)))))
-                - ((((c12 * t219) + (t212 * t342))
-                    + ((s13 * t297)
-                        + (t197
-                            * ((((c12 * t285) - (t212 * t728)) - t353)
-                                + (((2f64 * (t77 * t212)) + (c12 * t209))
-                                    + ((s13 * t266) - (2f64 * t350)))))))
-                    + (((c12 * t307)
-                        + (t212
-                            * ((((c12 * t252) + (2f64 * t334))
-                                - ((2f64 * (t75 * t197)) + (s13 * t177)))
-                                + (t337 + ((s13 * t285) - (t197 * t728))))))
-                        - ((s13 * t225) + (t197 * t354))))) - (2f64 * (t2020 * t2021)));
-        let t2039 = t2019
-            * (((4f64
-                * ((((t209 * t792) - (t252 * t375)) + ((t266 * t366) - (t177 * t792)))
-                    - (2f64 * ((t192 * t812) - (t285 * t390)))))
-                - (((t822 + (t212 * t414))
-                    + ((t297 * t398)
-                        + (t197
-                            * ((((t212 * t812) - (t285 * t402)) - t425)
-                                + (((t266 * t398) - (t197 * t792))
-                                    - ((t212 * t375) + t833))))))
-                    + (((t212
-                        * ((((t212 * t792) - (t252 * t402)) - ((t197 * t366) + t856))
-                            + (t409 + ((t285 * t398) + (t197 * t812))))) - (t307 * t402))
-                        - (t847 + (t197 * t426))))) - (2f64 * (t2020 * t2022)));
-        let t2044 = t2019
-            * (((4f64
-                * ((((t209 * t877) - (t252 * t451)) + ((t266 * t440) - (t177 * t877)))
-                    - (2f64 * ((t192 * t903) - (t285 * t471)))))
-                - (((t913 + (t212 * t495))
-                    + ((t297 * t479)
-                        + (t197
-                            * ((((t212 * t903) - (t285 * t483)) - t506)
-                                + (((t266 * t479) - (t197 * t877))
-                                    - ((t212 * t451) + t924))))))
-                    + (((t212
-                        * ((((t212 * t877) - (t252 * t483)) - ((t197 * t440) + t947))
-                            + (t490 + ((t285 * t479) + (t197 * t903))))) - (t307 * t483))
-                        - (t938 + (t197 * t507))))) - (2f64 * (t2020 * t2023)));
-        let t2049 = t2019
-            * (((4f64
-                * ((((t209 * t969) - (t252 * t542)) + ((t266 * t526) - (t177 * t969)))
-                    - (2f64 * ((t192 * t1001) - (t285 * t573)))))
-                - (((t1012 + (t212 * t603))
-                    + ((1.6f64 * (c35 * t297))
-                        + (t197
-                            * ((((t212 * t1001) - (1.6f64 * (s36 * t285))) - t617)
-                                + (((1.6f64 * (c35 * t266)) - (t197 * t969))
-                                    - ((t212 * t542) + t1025))))))
-                    + (((t212
-                        * ((((t212 * t969) - (1.6f64 * (s36 * t252)))
-                            - ((t197 * t526) + t1053))
-                            + (t597 + ((1.6f64 * (c35 * t285)) + (t197 * t1001)))))
-                        - (1.6f64 * (s36 * t307))) - (t1042 + (t197 * t618)))))
-                - (2f64 * (t2020 * t2024)));
-        let t2054 = t2019
+                * (((t186 + t242) + (t189 + t242))
+                    + (((t175 + t242) + (t178 + t242))
+                        + ((t160 + t242) + (t157 + t242)))));
+        let t1550 = c31 * t606;
+        let t1553 = s32 * t576;
+        let t1566 = c31 * t545;
+        let t1585 = s32 * t621;
+        let t1589 = s32 * t529;
+        let t1598 = c31 * t576;
+        let t1622 = 1f64 / (2f64 * t217);
+        let t1623 = ((8f64 * (((t131 * t265) + (t133 * t233)) + (t248 * t304)))
+            - (((s9 * t275) + (t253 * t322)) + ((c8 * t281) + (t268 * t334)))) * t1622;
+        let t1624 = ((4f64 * (((t265 * t354) - (t233 * t370)) + (2f64 * (t248 * t393))))
+            - (((t275 * t401) + (t253 * t417)) + ((t268 * t429) - (t281 * t405))))
+            * t1622;
+        let t1625 = ((4f64 * (((t265 * t443) - (t233 * t454)) + (2f64 * (t248 * t474))))
+            - (((t275 * t482) + (t253 * t498)) + ((t268 * t510) - (t281 * t486))))
+            * t1622;
+        let t1626 = ((4f64 * (((t265 * t529) - (t233 * t545)) + (2f64 * (t248 * t576))))
+            - (((1.6f64 * (c31 * t275)) + (t253 * t606))
+                + ((t268 * t621) - (1.6f64 * (s32 * t281))))) * t1622;
+        let t1631 = t1622
             * (((8f64
-                * ((((t200 * t209) + t1074) + (t1074 + (t164 * t177)))
-                    + ((2f64 * (t180 * t192)) - (t325 * t325))))
-                - ((t1086
-                    + (t1086
-                        + (t197
-                            * ((2f64 * (t1095 + (t1095 + (t164 * t197))))
-                                - (t1087 + (t1087 + (2f64 * (t180 * t212))))))))
-                    + (t1106
-                        + (t1106
-                            + (t212
-                                * ((2f64 * (t1108 + ((t200 * t212) + t1108)))
-                                    - (t1114 + (t1114 + (2f64 * (t180 * t197))))))))))
-                - (2f64 * (t2021 * t2021)));
-        let t2059 = t2019
+                * ((((t256 * t265) + t632) + (t632 + (t220 * t233)))
+                    + ((2f64 * (t236 * t248)) - (t304 * t304))))
+                - ((t645
+                    + (t645
+                        + (t253
+                            * ((2f64 * (t654 + (t654 + (t220 * t253))))
+                                - (t646 + (t646 + (2f64 * (t236 * t268))))))))
+                    + (t665
+                        + (t665
+                            + (t268
+                                * ((2f64 * (t667 + ((t256 * t268) + t667)))
+                                    - (t673 + (t673 + (2f64 * (t236 * t253))))))))))
+                - (2f64 * (t1623 * t1623)));
+        let t1636 = t1622
             * (((8f64
-                * ((((t209 * t1129) - (t75 * t375)) + ((t77 * t366) - (t177 * t1134)))
-                    + ((t192 * t1141) - (t325 * t390))))
-                - (((s13 * t414)
-                    + ((t342 * t398)
-                        + (t197
-                            * (((2f64 * ((t77 * t398) - (t197 * t1134))) - (s13 * t375))
-                                - (((t212 * t1141) - (t325 * t402)) + (c12 * t390))))))
-                    + ((c12 * t426)
-                        + ((t212
-                            * (((2f64 * ((t212 * t1129) - (t75 * t402))) + (c12 * t366))
-                                - (((t325 * t398) + (t197 * t1141)) + (s13 * t390))))
-                            - (t354 * t402))))) - (2f64 * (t2021 * t2022)));
-        let t2064 = t2019
+                * ((((t265 * t688) - (t131 * t370)) + ((t133 * t354) - (t233 * t693)))
+                    + ((t248 * t700) - (t304 * t393))))
+                - (((s9 * t417)
+                    + ((t322 * t401)
+                        + (t253
+                            * (((2f64 * ((t133 * t401) - (t253 * t693))) - (s9 * t370))
+                                - (((t268 * t700) - (t304 * t405)) + (c8 * t393))))))
+                    + ((c8 * t429)
+                        + ((t268
+                            * (((2f64 * ((t268 * t688) - (t131 * t405))) + (c8 * t354))
+                                - (((t304 * t401) + (t253 * t700)) + (s9 * t393))))
+                            - (t334 * t405))))) - (2f64 * (t1623 * t1624)));
+        let t1641 = t1622
             * (((8f64
-                * ((((t209 * t1196) - (t75 * t451)) + ((t77 * t440) - (t177 * t1201)))
-                    + ((t192 * t1208) - (t325 * t471))))
-                - (((s13 * t495)
-                    + ((t342 * t479)
-                        + (t197
-                            * (((2f64 * ((t77 * t479) - (t197 * t1201))) - (s13 * t451))
-                                - (((t212 * t1208) - (t325 * t483)) + (c12 * t471))))))
-                    + ((c12 * t507)
-                        + ((t212
-                            * (((2f64 * ((t212 * t1196) - (t75 * t483))) + (c12 * t440))
-                                - (((t325 * t479) + (t197 * t1208)) + (s13 * t471))))
-                            - (t354 * t483))))) - (2f64 * (t2021 * t2023)));
-        let t2069 = t2019
+                * ((((t265 * t755) - (t131 * t454)) + ((t133 * t443) - (t233 * t760)))
+                    + ((t248 * t767) - (t304 * t474))))
+                - (((s9 * t498)
+                    + ((t322 * t482)
+                        + (t253
+                            * (((2f64 * ((t133 * t482) - (t253 * t760))) - (s9 * t454))
+                                - (((t268 * t767) - (t304 * t486)) + (c8 * t474))))))
+                    + ((c8 * t510)
+                        + ((t268
+                            * (((2f64 * ((t268 * t755) - (t131 * t486))) + (c8 * t443))
+                                - (((t304 * t482) + (t253 * t767)) + (s9 * t474))))
+                            - (t334 * t486))))) - (2f64 * (t1623 * t1625)));
+        let t1646 = t1622
             * (((8f64
-                * ((((0.4f64 * (t209 * t1263)) - (t75 * t542))
-                    + ((t77 * t526) - (0.4f64 * (t177 * t1270))))
-                    + ((t192 * t1279) - (t325 * t573))))
-                - (((s13 * t603)
-                    + ((1.6f64 * (c35 * t342))
-                        + (t197
+                * ((((0.4f64 * (t265 * t822)) - (t131 * t545))
+                    + ((t133 * t529) - (0.4f64 * (t233 * t829))))
+                    + ((t248 * t838) - (t304 * t576))))
+                - (((s9 * t606)
+                    + ((1.6f64 * (c31 * t322))
+                        + (t253
                             * (((2f64
-                                * ((1.6f64 * (c35 * t77)) - (0.4f64 * (t197 * t1270))))
-                                - (s13 * t542))
-                                - (((t212 * t1279) - (1.6f64 * (s36 * t325)))
-                                    + (c12 * t573))))))
-                    + ((c12 * t618)
-                        + ((t212
+                                * ((1.6f64 * (c31 * t133)) - (0.4f64 * (t253 * t829))))
+                                - (s9 * t545))
+                                - (((t268 * t838) - (1.6f64 * (s32 * t304)))
+                                    + (c8 * t576))))))
+                    + ((c8 * t621)
+                        + ((t268
                             * (((2f64
-                                * ((0.4f64 * (t212 * t1263)) - (1.6f64 * (s36 * t75))))
-                                + (c12 * t526))
-                                - (((1.6f64 * (c35 * t325)) + (t197 * t1279))
-                                    + (s13 * t573)))) - (1.6f64 * (s36 * t354))))))
-                - (2f64 * (t2021 * t2024)));
-        let t2074 = t2019
+                                * ((0.4f64 * (t268 * t822)) - (1.6f64 * (s32 * t131))))
+                                + (c8 * t529))
+                                - (((1.6f64 * (c31 * t304)) + (t253 * t838))
+                                    + (s9 * t576)))) - (1.6f64 * (s32 * t334))))))
+                - (2f64 * (t1623 * t1626)));
+        let t1651 = t1622
             * (((4f64
-                * ((((t209 * t1346) - t1347) - (t1347 + (t177 * t1355)))
-                    - (2f64 * ((t390 * t390) + (t192 * t1368)))))
-                - (((t822 + t1380)
-                    + (t1380
-                        - (t197
-                            * (((t424 - t1382) - (t1382 + (t212 * t1368)))
-                                + ((t833 + t1391) + (t1391 + (t197 * t1355)))))))
-                    + (((t212
-                        * ((((t212 * t1346) - t1409) - (t856 + t1409))
-                            - ((t1416 - (t197 * t1368)) + (t406 + t1416)))) - t1406)
-                        - (t847 + t1406)))) - (2f64 * (t2022 * t2022)));
-        let t2079 = t2019
+                * ((((t265 * t906) - t907) - (t907 + (t233 * t915)))
+                    - (2f64 * ((t393 * t393) + (t248 * t937)))))
+                - (((t949 - (t275 * t405))
+                    + (t949
+                        - (t253
+                            * (((t427 - t953) - (t953 + (t268 * t937)))
+                                + ((t962 + (t265 * t405)) + (t962 + (t253 * t915)))))))
+                    + (((t268
+                        * ((((t268 * t906) - t983) - (t983 + (t233 * t401)))
+                            - ((t991 - (t253 * t937)) + (t409 + t991)))) - t979)
+                        - (t979 + (t281 * t401))))) - (2f64 * (t1624 * t1624)));
+        let t1656 = t1622
             * (((4f64
-                * ((((t209 * t1438) - (t366 * t451)) - ((t375 * t440) + (t177 * t1447)))
-                    - (2f64 * ((t390 * t471) + (t192 * t1461)))))
-                - (((t913 + (t398 * t495))
-                    + ((t414 * t479)
-                        - (t197
-                            * (((t505 - (t402 * t471))
-                                - ((t390 * t483) + (t212 * t1461)))
-                                + ((t924 + (t398 * t451))
-                                    + ((t375 * t479) + (t197 * t1447)))))))
-                    + (((t212
-                        * ((((t212 * t1438) - (t366 * t483)) - (t947 + (t402 * t440)))
-                            - (((t390 * t479) - (t197 * t1461))
-                                + (t487 + (t398 * t471))))) - (t426 * t483))
-                        - (t938 + (t402 * t507))))) - (2f64 * (t2022 * t2023)));
-        let t2084 = t2019
+                * ((((t265 * t1013) - (t354 * t454)) - ((t370 * t443) + (t233 * t1022)))
+                    - (2f64 * ((t393 * t474) + (t248 * t1040)))))
+                - ((((t401 * t498) + t1054)
+                    + ((t417 * t482)
+                        - (t253
+                            * (((t508 - (t405 * t474))
+                                - ((t393 * t486) + (t268 * t1040)))
+                                + (((t401 * t454) + t1069)
+                                    + ((t370 * t482) + (t253 * t1022)))))))
+                    + (((t268
+                        * ((((t268 * t1013) - (t354 * t486)) - ((t405 * t443) + t1095))
+                            - (((t393 * t482) - (t253 * t1040))
+                                + (t490 + (t401 * t474))))) - (t429 * t486))
+                        - ((t405 * t510) + t1087)))) - (2f64 * (t1624 * t1625)));
+        let t1661 = t1622
             * (((4f64
-                * ((((t209 * t1538) - (t366 * t542)) - ((t375 * t526) + (t177 * t1547)))
-                    - (2f64 * ((t390 * t573) + (t192 * t1564)))))
-                - (((t1012 + (t398 * t603))
-                    + ((1.6f64 * (c35 * t414))
-                        - (t197
-                            * (((t616 - (t402 * t573))
-                                - ((1.6f64 * (s36 * t390)) + (t212 * t1564)))
-                                + ((t1025 + (t398 * t542))
-                                    + ((1.6f64 * (c35 * t375)) + (t197 * t1547)))))))
-                    + (((t212
-                        * ((((t212 * t1538) - (1.6f64 * (s36 * t366)))
-                            - (t1053 + (t402 * t526)))
-                            - (((1.6f64 * (c35 * t390)) - (t197 * t1564))
-                                + (t594 + (t398 * t573))))) - (1.6f64 * (s36 * t426)))
-                        - (t1042 + (t402 * t618))))) - (2f64 * (t2022 * t2024)));
-        let t2089 = t2019
+                * ((((t265 * t1123) - (t354 * t545)) - ((t370 * t529) + (t233 * t1132)))
+                    - (2f64 * ((t393 * t576) + (t248 * t1157)))))
+                - ((((t401 * t606) + t1172)
+                    + ((1.6f64 * (c31 * t417))
+                        - (t253
+                            * (((t619 - (t405 * t576))
+                                - ((1.6f64 * (s32 * t393)) + (t268 * t1157)))
+                                + (((t401 * t545) + t1189)
+                                    + ((1.6f64 * (c31 * t370)) + (t253 * t1132)))))))
+                    + (((t268
+                        * ((((t268 * t1123) - (1.6f64 * (s32 * t354)))
+                            - ((t405 * t529) + t1220))
+                            - (((1.6f64 * (c31 * t393)) - (t253 * t1157))
+                                + (t597 + (t401 * t576))))) - (1.6f64 * (s32 * t429)))
+                        - ((t405 * t621) + t1210)))) - (2f64 * (t1624 * t1626)));
+        let t1666 = t1622
             * (((4f64
-                * ((((t209 * t1648) - t1649) - (t1649 + (t177 * t1658)))
-                    - (2f64 * ((t471 * t471) + (t192 * t1679)))))
-                - (((t913 + t1691)
-                    + (t1691
-                        - (t197
-                            * (((t505 - t1693) - (t1693 + (t212 * t1679)))
-                                + ((t924 + t1702) + (t1702 + (t197 * t1658)))))))
-                    + (((t212
-                        * ((((t212 * t1648) - t1720) - (t947 + t1720))
-                            - ((t1727 - (t197 * t1679)) + (t487 + t1727)))) - t1717)
-                        - (t938 + t1717)))) - (2f64 * (t2023 * t2023)));
-        let t2094 = t2019
+                * ((((t265 * t1251) - t1252) - (t1252 + (t233 * t1261)))
+                    - (2f64 * ((t474 * t474) + (t248 * t1282)))))
+                - (((t1054 + t1294)
+                    + (t1294
+                        - (t253
+                            * (((t508 - t1296) - (t1296 + (t268 * t1282)))
+                                + ((t1069 + t1305) + (t1305 + (t253 * t1261)))))))
+                    + (((t268
+                        * ((((t268 * t1251) - t1323) - (t1095 + t1323))
+                            - ((t1330 - (t253 * t1282)) + (t490 + t1330)))) - t1320)
+                        - (t1087 + t1320)))) - (2f64 * (t1625 * t1625)));
+        let t1671 = t1622
             * (((4f64
-                * ((((t209 * t1750) - (t440 * t542)) - ((t451 * t526) + (t177 * t1760)))
-                    - (2f64 * ((t471 * t573) + (t192 * t1789)))))
-                - (((t1012 + (t479 * t603))
-                    + ((1.6f64 * (c35 * t495))
-                        - (t197
-                            * (((t616 - (t483 * t573))
-                                - ((1.6f64 * (s36 * t471)) + (t212 * t1789)))
-                                + ((t1025 + (t479 * t542))
-                                    + ((1.6f64 * (c35 * t451)) + (t197 * t1760)))))))
-                    + (((t212
-                        * ((((t212 * t1750) - (1.6f64 * (s36 * t440)))
-                            - (t1053 + (t483 * t526)))
-                            - (((1.6f64 * (c35 * t471)) - (t197 * t1789))
-                                + (t594 + (t479 * t573))))) - (1.6f64 * (s36 * t507)))
-                        - (t1042 + (t483 * t618))))) - (2f64 * (t2023 * t2024)));
-        let t2099 = t2019
+                * ((((t265 * t1353) - (t443 * t545)) - ((t454 * t529) + (t233 * t1363)))
+                    - (2f64 * ((t474 * t576) + (t248 * t1392)))))
+                - (((t1172 + (t482 * t606))
+                    + ((1.6f64 * (c31 * t498))
+                        - (t253
+                            * (((t619 - (t486 * t576))
+                                - ((1.6f64 * (s32 * t474)) + (t268 * t1392)))
+                                + ((t1189 + (t482 * t545))
+                                    + ((1.6f64 * (c31 * t454)) + (t253 * t1363)))))))
+                    + (((t268
+                        * ((((t268 * t1353) - (1.6f64 * (s32 * t443)))
+                            - (t1220 + (t486 * t529)))
+                            - (((1.6f64 * (c31 * t474)) - (t253 * t1392))
+                                + (t597 + (t482 * t576))))) - (1.6f64 * (s32 * t510)))
+                        - (t1210 + (t486 * t621))))) - (2f64 * (t1625 * t1626)));
+        let t1676 = t1622
             * (((4f64
-                * ((((t209 * t1877) - t1878) - (t1878 + (t177 * t1889)))
-                    - (2f64 * ((t573 * t573) + (t192 * t1934)))))
-                - (((1.6f64 * (t1947 - t1010))
-                    + ((1.6f64 * t1947)
-                        - (t197
-                            * (((1.6f64 * (t615 - t1950))
-                                - ((1.6f64 * t1950) + (t212 * t1934)))
-                                + ((1.6f64 * (t1024 + t1963))
-                                    + ((1.6f64 * t1963) + (t197 * t1889)))))))
-                    + (((t212
-                        * ((((t212 * t1877) - (1.6f64 * t1986))
-                            - (1.6f64 * (t1052 + t1986)))
-                            - (((1.6f64 * t1995) - (t197 * t1934))
-                                + (1.6f64 * (t593 + t1995))))) - (1.6f64 * t1982))
-                        - (1.6f64 * (t1041 + t1982))))) - (2f64 * (t2024 * t2024)));
-        let t2103 = t141 / t81;
-        let t2104 = t144 / t81;
-        let t2106 = -(t117 / t81);
-        let t2108 = -(t128 / t81);
-        let t2109 = t92 / t81;
-        let t2110 = t108 / t81;
+                * ((((t265 * t1480) - t1481) - (t1481 + (t233 * t1492)))
+                    - (2f64 * ((t576 * t576) + (t248 * t1537)))))
+                - (((1.6f64 * (t1550 - t1170))
+                    + ((1.6f64 * t1550)
+                        - (t253
+                            * (((1.6f64 * (t618 - t1553))
+                                - ((1.6f64 * t1553) + (t268 * t1537)))
+                                + ((1.6f64 * (t1188 + t1566))
+                                    + ((1.6f64 * t1566) + (t253 * t1492)))))))
+                    + (((t268
+                        * ((((t268 * t1480) - (1.6f64 * t1589))
+                            - (1.6f64 * (t1219 + t1589)))
+                            - (((1.6f64 * t1598) - (t253 * t1537))
+                                + (1.6f64 * (t596 + t1598))))) - (1.6f64 * t1585))
+                        - (1.6f64 * (t1209 + t1585))))) - (2f64 * (t1626 * t1626)));
+        let t1680 = t197 / t137;
+        let t1681 = t200 / t137;
+        let t1683 = -(t173 / t137);
+        let t1685 = -(t184 / t137);
+        let t1686 = t148 / t137;
+        let t1687 = t164 / t137;
         ::nullspace::Evaluation {
             position: ::nullspace::__private::nalgebra::SVector::<
                 f64,
                 3usize,
-            >::from_column_slice(&[t45, t46, t34]),
+            >::from_column_slice(&[t49, t50, t51]),
             jacobian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
                 5usize,
             >::from_row_slice(
                 &[
-                    t61,
-                    c12,
+                    t55,
                     t59,
-                    t58,
-                    t57,
-                    t45,
-                    s13,
-                    t41,
-                    t39,
-                    t37,
+                    t73,
+                    t79,
+                    t88,
+                    t49,
+                    t91,
+                    t95,
+                    t99,
+                    t105,
                     1f64,
                     0f64,
                     1f64,
@@ -3038,31 +2480,31 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                     5usize,
                 >::from_row_slice(
                     &[
-                        t62,
-                        t50,
-                        t63,
-                        t64,
-                        t65,
-                        t50,
+                        t106,
+                        t107,
+                        t108,
+                        t109,
+                        t110,
+                        t107,
                         0f64,
                         0f64,
                         0f64,
                         0f64,
-                        t63,
+                        t108,
                         0f64,
-                        t63,
-                        t64,
-                        t65,
-                        t64,
+                        t108,
+                        t109,
+                        t110,
+                        t109,
                         0f64,
-                        t64,
-                        t64,
-                        t65,
-                        t65,
+                        t109,
+                        t109,
+                        t110,
+                        t110,
                         0f64,
-                        t65,
-                        t65,
-                        t65,
+                        t110,
+                        t110,
+                        t114,
                     ],
                 ),
                 ::nullspace::__private::nalgebra::SMatrix::<
@@ -3071,31 +2513,31 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                     5usize,
                 >::from_row_slice(
                     &[
-                        t61,
-                        c12,
+                        t55,
                         t59,
-                        t58,
-                        t57,
-                        c12,
-                        0f64,
-                        0f64,
-                        0f64,
-                        0f64,
+                        t73,
+                        t79,
+                        t88,
                         t59,
                         0f64,
-                        t59,
-                        t58,
-                        t57,
-                        t58,
                         0f64,
-                        t58,
-                        t58,
-                        t57,
-                        t57,
                         0f64,
-                        t57,
-                        t57,
-                        t57,
+                        0f64,
+                        t73,
+                        0f64,
+                        t73,
+                        t79,
+                        t88,
+                        t79,
+                        0f64,
+                        t79,
+                        t79,
+                        t88,
+                        t88,
+                        0f64,
+                        t88,
+                        t88,
+                        t88,
                     ],
                 ),
                 ::nullspace::__private::nalgebra::SMatrix::<
@@ -3110,43 +2552,43 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                     ],
                 ),
             ],
-            det_jjt: t160,
-            manipulability: t161,
+            det_jjt: t216,
+            manipulability: t217,
             manipulability_gradient: ::nullspace::__private::nalgebra::SVector::<
                 f64,
                 5usize,
-            >::from_column_slice(&[t2020, t2021, t2022, t2023, t2024]),
+            >::from_column_slice(&[0f64, t1623, t1624, t1625, t1626]),
             manipulability_hessian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 5usize,
                 5usize,
             >::from_row_slice(
                 &[
-                    t2029,
-                    t2034,
-                    t2039,
-                    t2044,
-                    t2049,
-                    t2034,
-                    t2054,
-                    t2059,
-                    t2064,
-                    t2069,
-                    t2039,
-                    t2059,
-                    t2074,
-                    t2079,
-                    t2084,
-                    t2044,
-                    t2064,
-                    t2079,
-                    t2089,
-                    t2094,
-                    t2049,
-                    t2069,
-                    t2084,
-                    t2094,
-                    t2099,
+                    0f64,
+                    0f64,
+                    0f64,
+                    0f64,
+                    0f64,
+                    0f64,
+                    t1631,
+                    t1636,
+                    t1641,
+                    t1646,
+                    0f64,
+                    t1636,
+                    t1651,
+                    t1656,
+                    t1661,
+                    0f64,
+                    t1641,
+                    t1656,
+                    t1666,
+                    t1671,
+                    0f64,
+                    t1646,
+                    t1661,
+                    t1671,
+                    t1676,
                 ],
             ),
             null_basis: ::nullspace::__private::nalgebra::SMatrix::<
@@ -3154,7 +2596,7 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                 5usize,
                 2usize,
             >::from_row_slice(
-                &[t2103, t2104, t2106, t2108, t2109, t2110, (-1f64), 0f64, 0f64, (-1f64)],
+                &[t1680, t1681, t1683, t1685, t1686, t1687, (-1f64), 0f64, 0f64, (-1f64)],
             ),
         }
     }

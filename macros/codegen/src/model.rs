@@ -165,13 +165,26 @@ impl Model {
     pub fn build(spec: &ArmSpec) -> Model {
         let (n, m) = (spec.n(), spec.m());
         let mut g = Graph::new();
-        let position = forward_kinematics(&mut g, spec);
+        let (position, relative, turn) = forward_kinematics(&mut g, spec);
         let (jacobian, task_hessians) = derivatives(&mut g, &position, n);
-        let h = manipulability(&mut g, &jacobian, n);
-        let (adjugate, null_basis) = null_bases(&mut g, &jacobian, n);
+        // what a base rotation leaves unchanged comes from the arm seen from its first link
+        let (jacobian_rel, task_hessians_rel) = if spec.joints[0].kind == JointKind::Revolute {
+            base_frame_derivatives(&mut g, &relative, n)
+        } else {
+            (jacobian.clone(), task_hessians.clone())
+        };
+        let h = manipulability(&mut g, &jacobian_rel, n);
+        let (adjugate, null_basis) = null_bases(&mut g, &jacobian_rel, n);
         let (gvec, y) = optimality_constraint(&mut g, &adjugate, &h);
-        let (lambda, reduced_hessian) =
-            second_order(&mut g, &jacobian, &task_hessians, &adjugate, &h);
+        let (mut lambda, reduced_hessian) =
+            second_order(&mut g, &jacobian_rel, &task_hessians_rel, &adjugate, &h);
+        // λ in the world frame: λ = R(β) λ′ on the position rows
+        if let Some((c, s)) = turn {
+            let (cx, sy) = (g.mul(c, lambda[0]), g.mul(s, lambda[1]));
+            let (sx, cy) = (g.mul(s, lambda[0]), g.mul(c, lambda[1]));
+            lambda[0] = g.sub(cx, sy);
+            lambda[1] = g.add(sx, cy);
+        }
         Model {
             lambda,
             reduced_hessian,
@@ -231,10 +244,19 @@ impl Model {
 /// f (Eq. 16) from suffix sums of the link vectors: absolute angles φ_k, link vectors
 /// ℓ_k, and p_j = ℓ_j + p_{j+1} tip to base, so that the derivatives of f hash-cons onto
 /// the same few vectors (∂f/∂θ_j = R90 p_j, ∂²f/∂θ_i∂θ_j = −p_{max(i,j)}).
-fn forward_kinematics(g: &mut Graph, spec: &ArmSpec) -> Vec<Id> {
+///
+/// Returns f, f′ and (cos β, sin β) for a revolute base; f′ is the same arm seen from its first link: with a revolute base, f′ is f
+/// with the base angle β = θ1 + offset left out, and f = R(β) f′ (φ = β + φ′). Rotating
+/// the whole arm turns J's position rows and leaves every minor of J unchanged, so D, H,
+/// Z_adj, g, y and ZᵀBZ are functions of f′ alone: they need n − 1 sines and cosines, not
+/// n, and their θ1 derivatives are exactly zero rather than rounding noise. A prismatic
+/// base has no such symmetry, and f′ = f.
+fn forward_kinematics(g: &mut Graph, spec: &ArmSpec) -> (Vec<Id>, Vec<Id>, Option<(Id, Id)>) {
     let n = spec.n();
+    let revolute_base = spec.joints[0].kind == JointKind::Revolute;
     let mut phi = g.constant(0.0);
     let mut links = Vec::with_capacity(n);
+    let mut base = None;
     for (k, joint) in spec.joints.iter().enumerate() {
         let theta = value(g, joint.theta);
         let a = value(g, joint.a);
@@ -242,7 +264,12 @@ fn forward_kinematics(g: &mut Graph, spec: &ArmSpec) -> Vec<Id> {
         let length = match joint.kind {
             JointKind::Revolute => {
                 let t = g.add(q, theta);
-                phi = g.add(phi, t);
+                if k == 0 {
+                    // the base angle β turns everything: it is applied once, at the end
+                    base = Some(t);
+                } else {
+                    phi = g.add(phi, t);
+                }
                 a
             }
             JointKind::Prismatic => {
@@ -253,18 +280,27 @@ fn forward_kinematics(g: &mut Graph, spec: &ArmSpec) -> Vec<Id> {
         let (c, s) = (g.cos(phi), g.sin(phi));
         links.push((g.mul(length, c), g.mul(length, s)));
     }
-    // p_j = ℓ_j + p_{j+1}, tip to base.
+    debug_assert_eq!(base.is_some(), revolute_base);
+    // p′_j = ℓ′_j + p′_{j+1}, tip to base.
     let (mut px, mut py) = (g.constant(0.0), g.constant(0.0));
     for &(lx, ly) in links.iter().rev() {
         px = g.add(lx, px);
         py = g.add(ly, py);
     }
-    let mut position = vec![px, py];
+    let mut relative = vec![px, py];
     if spec.task == Task::Pose {
-        position.push(phi);
+        relative.push(phi);
     }
-
-    position
+    let Some(beta) = base else {
+        return (relative.clone(), relative, None);
+    };
+    let (c, s) = (g.cos(beta), g.sin(beta));
+    let (cx, sy, sx, cy) = (g.mul(c, px), g.mul(s, py), g.mul(s, px), g.mul(c, py));
+    let mut position = vec![g.sub(cx, sy), g.add(sx, cy)];
+    if spec.task == Task::Pose {
+        position.push(g.add(beta, phi));
+    }
+    (position, relative, Some((c, s)))
 }
 
 /// J (Eqs. 3, 17) and the task Hessians ∇²F_i (Eq. 4), by differentiating f.
@@ -278,6 +314,44 @@ fn derivatives(g: &mut Graph, position: &[Id], n: usize) -> (Vec<Vec<Id>>, Vec<V
         .map(|row| symmetric(n, |k, l| g.diff(row[k], l as u16)))
         .collect();
 
+    (jacobian, task_hessians)
+}
+
+/// J′ = R(−β) J and ∇²F′_i = Σ_j R(−β)_ij ∇²F_j for a revolute base (β its angle): the
+/// Jacobian and task Hessians turned into the first link's frame, from f′ alone. Columns
+/// k ≥ 2 differentiate f′; the base's column is ∂f/∂θ1 turned back, R90 p′ (and 1 for φ),
+/// and its second derivative −p′ (0 for φ). Every entry is free of θ1.
+fn base_frame_derivatives(
+    g: &mut Graph,
+    relative: &[Id],
+    n: usize,
+) -> (Vec<Vec<Id>>, Vec<Vec<Vec<Id>>>) {
+    let (px, py) = (relative[0], relative[1]);
+    let jacobian: Vec<Vec<Id>> = relative
+        .iter()
+        .enumerate()
+        .map(|(i, &f)| {
+            let base = match i {
+                0 => g.neg(py),
+                1 => px,
+                _ => g.constant(1.0),
+            };
+            std::iter::once(base)
+                .chain((1..n).map(|k| g.diff(f, k as u16)))
+                .collect()
+        })
+        .collect();
+    let task_hessians: Vec<Vec<Vec<Id>>> = jacobian
+        .iter()
+        .enumerate()
+        .map(|(i, row)| {
+            symmetric(n, |k, l| match (k, l) {
+                (0, 0) if i < 2 => g.neg(relative[i]),
+                (0, 0) => g.constant(0.0),
+                _ => g.diff(row[k], l as u16),
+            })
+        })
+        .collect();
     (jacobian, task_hessians)
 }
 

@@ -169,9 +169,10 @@ pub fn place_labels(
 /// ```
 /// use nullspace_runtime::plot::{PixelBox, emptiest_corner};
 /// let area = PixelBox { left: 0, top: 0, right: 100, bottom: 100 };
-/// // data crowd the upper left: the legend goes lower right
-/// let pts: Vec<(i32, i32)> = (0..20).map(|k| (k, k)).collect();
-/// assert_eq!(emptiest_corner(&pts, (40, 30), &area), 3);
+/// // data crowd the top: the legend goes lower left (corners: 0 upper left, 1 upper
+/// // right, 2 lower left, 3 lower right; the first of equals)
+/// let pts: Vec<(i32, i32)> = (0..30).flat_map(|k| [(k, k), (99 - k, k)]).collect();
+/// assert_eq!(emptiest_corner(&pts, (40, 30), &area), 2);
 /// ```
 pub fn emptiest_corner(points: &[(i32, i32)], size: (u32, u32), area: &PixelBox) -> usize {
     let (w, h) = (size.0 as i32, size.1 as i32);
