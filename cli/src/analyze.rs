@@ -83,6 +83,8 @@ pub struct Analysis {
     pub figures: Vec<String>,
     /// The number of critical points found.
     pub critical_points: usize,
+    /// The animation files written (GIF), none with `--no-animations`.
+    pub animations: usize,
 }
 
 /// What to analyse: the target, the path, the map's grid and, for n > 3, its slice.
@@ -339,12 +341,21 @@ fn run<const N: usize, const M: usize, const R: usize>(
         .filter_map(|f| f.file_stem().map(|s| s.to_string_lossy().into_owned()))
         .collect();
     figures.dedup();
-    let animations: Vec<String> = if work.animations {
+    let written = if work.animations {
         bar.set_message("animating the runs");
-        study
-            .write_animations(arm, out, 48)?
+        study.write_animations(arm, out, 48)?
+    } else {
+        Vec::new()
+    };
+    let gifs = written
+        .iter()
+        .filter(|f| f.extension().is_some_and(|e| e == "gif"))
+        .count();
+    let animations: Vec<String> = if work.animations {
+        written
             .iter()
-            .filter(|f| f.extension().is_some_and(|e| e == "gif"))
+            // the grids go in the report; the single runs stay beside it in motion/
+            .filter(|f| f.extension().is_some_and(|e| e == "gif") && f.parent() == Some(out))
             .filter_map(|f| f.file_name().map(|s| s.to_string_lossy().into_owned()))
             .collect()
     } else {
@@ -357,5 +368,6 @@ fn run<const N: usize, const M: usize, const R: usize>(
         report: tables,
         figures,
         critical_points: study.points.len(),
+        animations: gifs,
     })
 }

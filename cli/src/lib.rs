@@ -161,10 +161,15 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             };
             let done = analyze::analyze(&d, &file, &request, &out, quiet)?;
             report(&format!(
-                "{}\nWrote {}/study.json and the figures ({}; PNG and SVG).\n",
+                "{}\nWrote {}/study.json, report.html and the figures ({}; PNG and SVG){}.\n",
                 done.report,
                 out.display(),
-                done.figures.join(", ")
+                done.figures.join(", "),
+                if done.animations > 0 {
+                    format!("; {} animations (motion_*.gif, motion/)", done.animations)
+                } else {
+                    String::new()
+                }
             ))?;
         }
         Command::Sweep {

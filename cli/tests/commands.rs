@@ -485,6 +485,12 @@ fn analyze_writes_the_study_and_figures() {
     }
     let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
     assert_eq!(html.matches("data:image/gif;base64,").count(), 2);
+    // and one animation per run
+    for r in json["tracking"].as_array().unwrap() {
+        let name = format!("{}_{}.gif", r["method"].as_str().unwrap(), r["start"]);
+        let gif = std::fs::read(dir.join("motion").join(&name)).unwrap();
+        assert!(gif.starts_with(b"GIF89a"), "{name}");
+    }
     for f in ["fig2_mcl", "fig3_sfs", "fig4_trajectories", "task_space"] {
         for ext in ["png", "svg"] {
             let p = dir.join(format!("{f}.{ext}"));

@@ -167,8 +167,8 @@ impl<const N: usize> Study<N> {
 
     /// The runs animated: one GIF per method (`motion_extended_jacobian.gif`,
     /// `motion_gradient_projection.gif`), a panel per run with the arm following the path,
-    /// the tip's trace, one clock, and each early stop marked with its outcome; and a
-    /// still of each at t = 0.5 (`motion_…_still.png`).
+    /// the tip's trace, one clock, and each early stop marked with its outcome; a still of
+    /// each at t = 0.5 (`motion_…_still.png`); and one GIF per run, `motion/METHOD_START.gif`.
     ///
     /// # Errors
     /// [`PlotError`] if the arm's geometry is not available (a non-finite parameter) or
@@ -181,7 +181,7 @@ impl<const N: usize> Study<N> {
     /// let arm = DhArm::paper();
     /// let study = Study::run(&arm, &StudyOptions::paper(7.5)).unwrap();
     /// let files = study.write_animations(&arm, std::path::Path::new("out/paper"), 48).unwrap();
-    /// assert_eq!(files.len(), 4);
+    /// assert_eq!(files.len(), 2 * (2 + 12)); // per method: the grid, its still, 12 runs
     /// ```
     pub fn write_animations<const M: usize, const R: usize, A>(
         &self,
@@ -254,6 +254,23 @@ impl<const N: usize> Study<N> {
             let still = dir.join(format!("motion_{method}_still.png"));
             motion.write_still(&still, 0.5)?;
             files.push(still);
+            // and each run on its own, to share or embed alone
+            for (run, start) in runs
+                .iter()
+                .zip(self.runs.iter().filter(|r| r.method.kind() == method))
+            {
+                let single = Motion {
+                    title: format!("{method}, start #{}", start.start),
+                    runs: std::slice::from_ref(run),
+                    columns: 1,
+                    ..motion
+                };
+                let path = dir
+                    .join("motion")
+                    .join(format!("{method}_{}.gif", start.start));
+                single.write_gif(&path)?;
+                files.push(path);
+            }
         }
         Ok(files)
     }
