@@ -37,7 +37,7 @@ pub struct TrajectoryPanel {
 /// let panel = TrajectoryPanel { title: "a".into(), samples: vec![(0.0, vec![0.0])], singular_stop: true };
 /// let panels = vec![panel; 4];
 /// // four panels, three a row: two rows
-/// assert_eq!(TrajectoryFigure { panels: &panels, columns: 3 }.size(), (1260, 640));
+/// assert_eq!(TrajectoryFigure { panels: &panels, columns: 3 }.size(), (1260, 670));
 /// ```
 pub struct TrajectoryFigure<'a> {
     /// The panels, row by row.
@@ -49,7 +49,10 @@ pub struct TrajectoryFigure<'a> {
 impl Figure for TrajectoryFigure<'_> {
     fn size(&self) -> (u32, u32) {
         let rows = self.panels.len().div_ceil(self.columns.max(1));
-        (420 * self.columns.max(1) as u32, 320 * rows.max(1) as u32)
+        (
+            420 * self.columns.max(1) as u32,
+            LEGEND_STRIP + 320 * rows.max(1) as u32,
+        )
     }
 
     fn draw<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>) -> Result<(), PlotError>
@@ -83,6 +86,9 @@ pub fn write_trajectories(
     TrajectoryFigure { panels, columns }.write(dir, stem)
 }
 
+/// Height of the legend strip above the panels.
+const LEGEND_STRIP: u32 = 30;
+
 fn draw_trajectories<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     panels: &[TrajectoryPanel],
@@ -93,6 +99,29 @@ where
 {
     root.fill(&WHITE).map_err(draw_err)?;
     let rows = panels.len().div_ceil(columns.max(1));
+    // one legend for every panel, in a strip above them, so none covers a curve
+    let (strip, root) = root.split_vertically(LEGEND_STRIP);
+    let joints = panels
+        .first()
+        .and_then(|p| p.samples.first())
+        .map_or(0, |s| s.1.len());
+    for k in 0..joints {
+        let color = JOINT_COLORS[k % JOINT_COLORS.len()];
+        let x = 20 + 90 * k as i32;
+        strip
+            .draw(&PathElement::new(
+                vec![(x, 15), (x + 24, 15)],
+                color.stroke_width(3),
+            ))
+            .map_err(draw_err)?;
+        strip
+            .draw(&Text::new(
+                format!("θ{}", k + 1),
+                (x + 30, 7),
+                ("sans-serif", 15),
+            ))
+            .map_err(draw_err)?;
+    }
     let areas = root.split_evenly((rows.max(1), columns.max(1)));
     for (panel, area) in panels.iter().zip(areas) {
         let lo = panel
@@ -129,11 +158,7 @@ where
                     panel.samples.iter().map(|s| (s.0, s.1[k])),
                     color.stroke_width(2),
                 ))
-                .map_err(draw_err)?
-                .label(format!("θ{}", k + 1))
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 15, y)], color.stroke_width(2))
-                });
+                .map_err(draw_err)?;
             if panel.singular_stop
                 && let Some(last) = panel.samples.last()
             {
@@ -146,13 +171,6 @@ where
                     .map_err(draw_err)?;
             }
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 11))
-            .draw()
-            .map_err(draw_err)?;
     }
     root.present().map_err(draw_err)
 }
