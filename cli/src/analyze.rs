@@ -3,7 +3,7 @@
 //! to [`MAX_ANALYZED_JOINTS`] joints: the arm's dimensions are type parameters of the
 //! analysis, so each supported (n, m) is one instantiation.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use indicatif::{ProgressBar, ProgressStyle};
@@ -347,20 +347,17 @@ fn run<const N: usize, const M: usize, const R: usize>(
     } else {
         Vec::new()
     };
-    let gifs = written
+    let gifs: Vec<&Path> = written
         .iter()
+        .map(PathBuf::as_path)
         .filter(|f| f.extension().is_some_and(|e| e == "gif"))
-        .count();
-    let animations: Vec<String> = if work.animations {
-        written
-            .iter()
-            // the grids go in the report; the single runs stay beside it in motion/
-            .filter(|f| f.extension().is_some_and(|e| e == "gif") && f.parent() == Some(out))
-            .filter_map(|f| f.file_name().map(|s| s.to_string_lossy().into_owned()))
-            .collect()
-    } else {
-        Vec::new()
-    };
+        .collect();
+    // the grids go in the report; the single runs stay beside it in motion/
+    let animations: Vec<String> = gifs
+        .iter()
+        .filter(|f| f.parent() == Some(out))
+        .filter_map(|f| f.file_name().map(|s| s.to_string_lossy().into_owned()))
+        .collect();
     let tables = study.to_string();
     let page = crate::report::html(&summary, &tables, out, &figures, &animations, work.command)?;
     output::write_atomic(&out.join("report.html"), page.as_bytes())?;
@@ -368,6 +365,6 @@ fn run<const N: usize, const M: usize, const R: usize>(
         report: tables,
         figures,
         critical_points: study.points.len(),
-        animations: gifs,
+        animations: gifs.len(),
     })
 }

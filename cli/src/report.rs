@@ -79,6 +79,21 @@ fn head(cells: &[&str]) -> String {
     s + "</tr>"
 }
 
+/// `dir/file` as an inline image with its caption.
+fn embed(dir: &Path, file: &str, mime: &str, id: &str, caption: &str) -> Result<String, CliError> {
+    let path = dir.join(file);
+    let bytes = std::fs::read(&path).map_err(|source| CliError::Read {
+        path: path.clone(),
+        source,
+    })?;
+    let (id, alt) = (escape(id), escape(file.trim_end_matches(".png")));
+    Ok(format!(
+        "<figure id=\"{id}\"><img alt=\"{alt}\" src=\"data:image/{mime};base64,{}\"><figcaption>{}</figcaption></figure>",
+        base64(&bytes),
+        escape(caption)
+    ))
+}
+
 /// The page for a study whose figures are in `dir` (`figures`: their stems, each with a
 /// PNG; `animations`: GIF file names), produced by `command`.
 ///
@@ -276,31 +291,19 @@ pub fn html(
     // figures
     let _ = write!(s, "<h2>Figures</h2>");
     for stem in figures {
-        let path = dir.join(format!("{stem}.png"));
-        let bytes = std::fs::read(&path).map_err(|source| CliError::Read {
-            path: path.clone(),
-            source,
-        })?;
-        let _ = write!(
-            s,
-            "<figure id=\"fig-{stem}\"><img alt=\"{stem}\" src=\"data:image/png;base64,{}\"><figcaption>{stem}.png (SVG beside it)</figcaption></figure>",
-            base64(&bytes)
-        );
+        let file = format!("{stem}.png");
+        s += &embed(
+            dir,
+            &file,
+            "png",
+            &format!("fig-{stem}"),
+            &format!("{file} (SVG beside it)"),
+        )?;
     }
-
     if !animations.is_empty() {
         let _ = write!(s, "<h2>The runs animated</h2>");
         for name in animations {
-            let path = dir.join(name);
-            let bytes = std::fs::read(&path).map_err(|source| CliError::Read {
-                path: path.clone(),
-                source,
-            })?;
-            let _ = write!(
-                s,
-                "<figure id=\"anim-{name}\"><img alt=\"{name}\" src=\"data:image/gif;base64,{}\"><figcaption>{name}</figcaption></figure>",
-                base64(&bytes)
-            );
+            s += &embed(dir, name, "gif", &format!("anim-{name}"), name)?;
         }
     }
 

@@ -56,8 +56,25 @@ const HEADER: u32 = 70;
 
 impl ArmsFigure<'_> {
     fn rows(&self) -> usize {
-        self.panels.len().div_ceil(self.columns.max(1)).max(1)
+        grid_rows(self.panels.len(), self.columns)
     }
+}
+
+/// Rows of a grid of `count` panels, `columns` to a row (at least one).
+pub(crate) fn grid_rows(count: usize, columns: usize) -> usize {
+    count.div_ceil(columns.max(1)).max(1)
+}
+
+/// The square window (centre, half its side) that holds every point with a 10 % margin:
+/// one scale for every panel of a grid, so postures compare at a glance.
+pub(crate) fn square_window(points: impl Iterator<Item = (f64, f64)>) -> ([f64; 2], f64) {
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for (x, y) in points {
+        lo = [lo[0].min(x), lo[1].min(y)];
+        hi = [hi[0].max(x), hi[1].max(y)];
+    }
+    let half = 0.55 * (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-9);
+    ([(lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0], half)
 }
 
 impl Figure for ArmsFigure<'_> {
@@ -87,13 +104,7 @@ impl Figure for ArmsFigure<'_> {
                         .flat_map(|a| a.frames.iter().map(|f| (f[0], f[1]))),
                 )
             }));
-        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-        for (x, y) in points {
-            lo = [lo[0].min(x), lo[1].min(y)];
-            hi = [hi[0].max(x), hi[1].max(y)];
-        }
-        let half = 0.55 * (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-9);
-        let centre = [(lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0];
+        let (centre, half) = square_window(points);
         let cells = body.split_evenly((self.rows(), self.columns.max(1)));
         for (panel, area) in self.panels.iter().zip(cells) {
             let mut chart = ChartBuilder::on(&area)

@@ -5,7 +5,73 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{Marker, PlotError, draw_err};
+use super::{Marker, PlotError, draw_err, ensure_font};
+
+/// Where a figure put its text: the plotting area, each marker's label, the legend.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TextLayout {
+    /// The whole drawing.
+    pub figure: PixelBox,
+    /// The plotting area (inside the axes).
+    pub area: PixelBox,
+    /// The title's box.
+    pub title: PixelBox,
+    /// Each marker's label, in the markers' order.
+    pub labels: Vec<Placed>,
+    /// The legend's box, if there is one.
+    pub legend: Option<PixelBox>,
+}
+
+impl TextLayout {
+    /// The layout of a figure drawn on `root` whose title (text, font size) is a chart
+    /// caption centred over the `caption` pixels at its left, 15 px from the top (the
+    /// charts' margin).
+    pub(crate) fn of<DB: DrawingBackend>(
+        root: &DrawingArea<DB, Shift>,
+        caption: u32,
+        (title, px): (&str, u32),
+        area: PixelBox,
+        labels: Vec<Placed>,
+        legend: Option<PixelBox>,
+    ) -> Result<Self, PlotError>
+    where
+        DB::ErrorType: 'static,
+    {
+        let (w, h) = root.dim_in_pixel();
+        let (tw, th) = root
+            .estimate_text_size(title, &("sans-serif", px).into_text_style(root))
+            .map_err(draw_err)?;
+        let left = (caption as i32 - tw as i32) / 2;
+        Ok(Self {
+            figure: PixelBox {
+                left: 0,
+                top: 0,
+                right: w as i32,
+                bottom: h as i32,
+            },
+            area,
+            title: PixelBox {
+                left,
+                top: 15,
+                right: left + tw as i32,
+                bottom: 15 + th as i32,
+            },
+            labels,
+            legend,
+        })
+    }
+}
+
+/// Draws into a throwaway bitmap of `size` and returns what `draw` says: how a figure
+/// reports its layout without writing a file.
+pub(crate) fn in_memory<T>(
+    size: (u32, u32),
+    draw: impl FnOnce(DrawingArea<BitMapBackend<'_>, Shift>) -> Result<T, PlotError>,
+) -> Result<T, PlotError> {
+    ensure_font()?;
+    let mut buffer = vec![0u8; (size.0 * size.1 * 3) as usize];
+    draw(BitMapBackend::with_buffer(&mut buffer, size).into_drawing_area())
+}
 
 /// A box in pixels: left, top, right, bottom (right and bottom exclusive).
 ///

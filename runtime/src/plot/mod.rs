@@ -21,13 +21,13 @@ mod torus;
 mod trajectories;
 
 pub use arms::{ArmPanel, ArmsFigure};
-pub use labels::{PixelBox, Placed, emptiest_corner, place_labels};
+pub use labels::{PixelBox, Placed, TextLayout, emptiest_corner, place_labels};
 pub use motion::{Motion, MotionRun};
 /// Colours of curves and markers.
 pub use plotters::style::RGBColor;
 pub use surface::SurfaceFigure;
 pub use task_space::{ArmDrawing, TaskPath, TaskSpaceFigure, write_task_paths};
-pub use torus::{CurveSet, Marker, TextLayout, TorusFigure};
+pub use torus::{CurveSet, Marker, TorusFigure};
 pub use trajectories::{TrajectoryFigure, TrajectoryPanel, write_trajectories};
 
 use std::path::{Path, PathBuf};

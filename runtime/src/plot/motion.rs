@@ -7,6 +7,7 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::arms::{grid_rows, square_window};
 use super::task_space::draw_arm;
 use super::{ArmDrawing, PlotError, RGBColor, draw_err, ensure_font};
 use crate::JointKind;
@@ -78,7 +79,7 @@ const HEADER: u32 = 40;
 
 impl Motion<'_> {
     fn rows(&self) -> usize {
-        self.runs.len().div_ceil(self.columns.max(1)).max(1)
+        grid_rows(self.runs.len(), self.columns)
     }
 
     /// Width and height in pixels.
@@ -109,10 +110,10 @@ impl Motion<'_> {
                 let root = BitMapBackend::gif(tmp, self.size(), 80)
                     .map_err(draw_err)?
                     .into_drawing_area();
-                let frames = self.frames.max(2);
+                let (frames, window) = (self.frames.max(2), self.window());
                 for k in 0..=frames + 1 {
                     let t = self.duration * (k.min(frames) as f64) / frames as f64;
-                    self.draw_frame(&root, t)?;
+                    self.draw_frame(&root, t, window)?;
                 }
                 Ok(())
             },
@@ -132,34 +133,29 @@ impl Motion<'_> {
         };
         crate::io::write_atomic_with(
             path,
-            |tmp| self.draw_frame(&BitMapBackend::new(tmp, self.size()).into_drawing_area(), t),
+            |tmp| {
+                let root = BitMapBackend::new(tmp, self.size()).into_drawing_area();
+                self.draw_frame(&root, t, self.window())
+            },
             io_error,
         )
     }
 
-    fn bounds(&self) -> ([f64; 2], f64) {
-        let points = self
-            .desired
-            .iter()
-            .copied()
-            .chain(self.runs.iter().flat_map(|r| {
-                r.samples
-                    .iter()
-                    .flat_map(|s| s.1.iter().map(|f| (f[0], f[1])))
-            }));
-        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-        for (x, y) in points {
-            lo = [lo[0].min(x), lo[1].min(y)];
-            hi = [hi[0].max(x), hi[1].max(y)];
-        }
-        let half = 0.55 * (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-9);
-        ([(lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0], half)
+    /// One window for every frame and panel, from every recorded posture.
+    fn window(&self) -> ([f64; 2], f64) {
+        let postures = self.runs.iter().flat_map(|r| {
+            r.samples
+                .iter()
+                .flat_map(|s| s.1.iter().map(|f| (f[0], f[1])))
+        });
+        square_window(self.desired.iter().copied().chain(postures))
     }
 
     fn draw_frame<DB: DrawingBackend>(
         &self,
         root: &DrawingArea<DB, Shift>,
         t: f64,
+        window: ([f64; 2], f64),
     ) -> Result<(), PlotError>
     where
         DB::ErrorType: 'static,
@@ -169,7 +165,7 @@ impl Motion<'_> {
         header
             .titled(&format!("{}   t = {t:.2}", self.title), ("sans-serif", 18))
             .map_err(draw_err)?;
-        let (c, half) = self.bounds();
+        let (c, half) = window;
         let cells = body.split_evenly((self.rows(), self.columns.max(1)));
         for (run, area) in self.runs.iter().zip(cells) {
             let mut chart = ChartBuilder::on(&area)

@@ -9,7 +9,9 @@ use super::{
     PlotError, SurfaceFigure, TaskPath, TaskSpaceFigure, TextLayout, TorusFigure, TrajectoryPanel,
     class_color, write_trajectories,
 };
-use crate::analysis::{Curve, MethodKind, Outcome, Study, StudyPath, TorusMap, Tracking, wrap};
+use crate::analysis::{
+    CriticalPoint, Curve, MethodKind, Outcome, Study, StudyPath, TorusMap, Tracking, wrap,
+};
 use crate::{Extremum, PlanarArm, ToDhArm};
 
 impl<const N: usize> Study<N> {
@@ -78,10 +80,7 @@ impl<const N: usize> Study<N> {
         files.extend(write_trajectories(&panels, 3, dir, "fig4_trajectories")?);
 
         // Task space.
-        let desired: Vec<(f64, f64)> = (0..=200)
-            .map(|k| self.options.path.point(f64::from(k) / 200.0))
-            .map(|x| (x[0], x[1]))
-            .collect();
+        let desired = self.desired_path();
         let paths: Vec<TaskPath> = ej
             .iter()
             .map(|(i, _, r)| {
@@ -114,15 +113,7 @@ impl<const N: usize> Study<N> {
                     .then(|| drawing(&r.theta_end, color, true))
                     .flatten();
                 Some(ArmPanel {
-                    title: format!(
-                        "#{i} {}, H = {:.3}",
-                        if c.global_max {
-                            "global max".to_string()
-                        } else {
-                            c.kind.to_string()
-                        },
-                        c.h
-                    ),
+                    title: format!("#{i} {}, H = {:.3}", point_name(c), c.h),
                     note: format!("{} at t = {:.3}", r.outcome, r.t_end),
                     arms: std::iter::once(start).chain(stop).collect(),
                     tip: r
@@ -195,10 +186,7 @@ impl<const N: usize> Study<N> {
         let design = arm
             .to_dh_arm()
             .map_err(|e| PlotError::Draw(format!("the arm's geometry: {e}")))?;
-        let desired: Vec<(f64, f64)> = (0..=200)
-            .map(|k| self.options.path.point(f64::from(k) / 200.0))
-            .map(|x| (x[0], x[1]))
-            .collect();
+        let desired = self.desired_path();
         let mut files = Vec::new();
         for method in [MethodKind::ExtendedJacobian, MethodKind::GradientProjection] {
             let all = self.runs.iter().filter(|r| r.method.kind() == method);
@@ -276,6 +264,14 @@ impl<const N: usize> Study<N> {
     }
 
     /// Figs. 2–3: the MCL with self-motion manifolds, and the SFS with the critical points.
+    /// The desired path in the plane, 201 points along it.
+    fn desired_path(&self) -> Vec<(f64, f64)> {
+        (0..=200)
+            .map(|k| self.options.path.point(f64::from(k) / 200.0))
+            .map(|x| (x[0], x[1]))
+            .collect()
+    }
+
     /// Where Figs. 2–3 and the r = 2 manifold figure put their text (see
     /// [`TorusFigure::text_layout`]), by file stem. What the label tests check.
     ///
@@ -469,14 +465,7 @@ impl<const N: usize> Study<N> {
             .filter(|&(i, _)| !sliced || i == base)
             .map(|(i, c)| Marker {
                 at: (wrap(c.theta[ja]), wrap(c.theta[jb])),
-                label: format!(
-                    "#{i} {}",
-                    if c.global_max {
-                        "global max".to_string()
-                    } else {
-                        c.kind.to_string()
-                    }
-                ),
+                label: format!("#{i} {}", point_name(c)),
                 color: class_color(c.kind),
             })
             .chain(alg.iter().filter(|_| !sliced).map(|&at| Marker {
@@ -546,6 +535,15 @@ impl<const N: usize> Study<N> {
         };
         emit(&fig3, "fig3_sfs")?;
         Ok(())
+    }
+}
+
+/// What a figure calls a critical point: "global max" or its class.
+fn point_name<const N: usize>(c: &CriticalPoint<N>) -> String {
+    if c.global_max {
+        "global max".to_string()
+    } else {
+        c.kind.to_string()
     }
 }
 

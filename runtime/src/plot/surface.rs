@@ -5,8 +5,12 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::labels::{PixelBox, draw_markers};
-use super::{Figure, Marker, PlotError, RGBColor, TextLayout, draw_err};
+use super::labels::{PixelBox, TextLayout, draw_markers, in_memory};
+use super::torus::torus_chart;
+use super::{Figure, Marker, PlotError, RGBColor, draw_err};
+
+/// Width of the chart, left of the colour bar.
+const MAIN: u32 = 900;
 
 /// Cells per axis of the binned surface.
 const BINS: usize = 160;
@@ -82,10 +86,7 @@ impl SurfaceFigure<'_> {
     /// # Errors
     /// [`PlotError`] if no font is found or drawing fails.
     pub fn text_layout(&self) -> Result<TextLayout, PlotError> {
-        super::ensure_font()?;
-        let (w, h) = self.size();
-        let mut buffer = vec![0u8; (w * h * 3) as usize];
-        self.render(BitMapBackend::with_buffer(&mut buffer, (w, h)).into_drawing_area())
+        in_memory(self.size(), |root| self.render(root))
     }
 
     fn render<DB: DrawingBackend>(
@@ -97,7 +98,7 @@ impl SurfaceFigure<'_> {
     {
         use std::f64::consts::PI;
         root.fill(&WHITE).map_err(draw_err)?;
-        let (main, bar) = root.split_horizontally(900);
+        let (main, bar) = root.split_horizontally(MAIN);
         let finite = self.points.iter().map(|p| p.2).filter(|h| h.is_finite());
         let lo = finite.clone().fold(f64::INFINITY, f64::min);
         let hi = finite.fold(f64::NEG_INFINITY, f64::max);
@@ -106,22 +107,7 @@ impl SurfaceFigure<'_> {
         } else {
             (lo - 1.0, lo + 1.0)
         };
-        let mut chart = ChartBuilder::on(&main)
-            .caption(&self.title, ("sans-serif", 22))
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(55)
-            .build_cartesian_2d(-PI..PI, -PI..PI)
-            .map_err(draw_err)?;
-        chart
-            .configure_mesh()
-            .x_desc(&self.axes.0)
-            .y_desc(&self.axes.1)
-            .label_style(("sans-serif", 16))
-            .axis_desc_style(("sans-serif", 18))
-            .light_line_style(WHITE.mix(0.0))
-            .draw()
-            .map_err(draw_err)?;
+        let (mut chart, area) = torus_chart(&main, (&self.title, 22), &self.axes)?;
         let step = 2.0 * PI / BINS as f64;
         let cell = |v: f64| (((v + PI) / step).floor().max(0.0) as usize).min(BINS - 1);
         let mut top = vec![f64::NEG_INFINITY; BINS * BINS];
@@ -164,13 +150,6 @@ impl SurfaceFigure<'_> {
                 )
             });
         chart.draw_series(rects).map_err(draw_err)?;
-        let (xr, yr) = chart.plotting_area().get_pixel_range();
-        let area = PixelBox {
-            left: xr.start,
-            top: yr.start,
-            right: xr.end,
-            bottom: yr.end,
-        };
         // the legend sits in the lower left corner; labels keep clear of it
         let font = ("sans-serif", 15).into_text_style(&main);
         let widest = self
@@ -243,28 +222,8 @@ impl SurfaceFigure<'_> {
             }))
             .map_err(draw_err)?;
         root.present().map_err(draw_err)?;
-        let (fw, fh) = root.dim_in_pixel();
-        let (tw, th) = root
-            .estimate_text_size(&self.title, &("sans-serif", 22).into_text_style(&root))
-            .map_err(draw_err)?;
-        let left = (900 - tw as i32) / 2;
-        Ok(TextLayout {
-            figure: PixelBox {
-                left: 0,
-                top: 0,
-                right: fw as i32,
-                bottom: fh as i32,
-            },
-            area,
-            title: PixelBox {
-                left,
-                top: 15,
-                right: left + tw as i32,
-                bottom: 15 + th as i32,
-            },
-            labels,
-            legend,
-        })
+        // the title is centred over the chart, left of the colour bar
+        TextLayout::of(&root, MAIN, (&self.title, 22), area, labels, legend)
     }
 }
 

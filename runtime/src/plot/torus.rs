@@ -1,9 +1,10 @@
 //! A map of the θ_a–θ_b torus (Figs. 2–3): shaded cells, curves and labelled points.
 
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
-use super::labels::{PixelBox, Placed, draw_markers, emptiest_corner};
+use super::labels::{PixelBox, TextLayout, draw_markers, emptiest_corner, in_memory};
 use super::{Figure, PlotError, RGBColor, draw_err};
 use crate::analysis::Curve;
 
@@ -85,21 +86,6 @@ pub struct TorusFigure<'a> {
     pub markers: Vec<Marker>,
 }
 
-/// Where a figure put its text: the plotting area, each marker's label, the legend.
-#[derive(Clone, Debug, PartialEq)]
-pub struct TextLayout {
-    /// The whole drawing.
-    pub figure: PixelBox,
-    /// The plotting area (inside the axes).
-    pub area: PixelBox,
-    /// The title's box.
-    pub title: PixelBox,
-    /// Each marker's label, in the markers' order.
-    pub labels: Vec<Placed>,
-    /// The legend's box, if there is one.
-    pub legend: Option<PixelBox>,
-}
-
 /// Font sizes.
 const TITLE: u32 = 24;
 const LABEL: u32 = 15;
@@ -136,11 +122,7 @@ impl TorusFigure<'_> {
     /// }
     /// ```
     pub fn text_layout(&self) -> Result<TextLayout, PlotError> {
-        super::ensure_font()?;
-        let (w, h) = self.size();
-        let mut buffer = vec![0u8; (w * h * 3) as usize];
-        let root = BitMapBackend::with_buffer(&mut buffer, (w, h)).into_drawing_area();
-        self.render(root)
+        in_memory(self.size(), |root| self.render(root))
     }
 
     /// Draws the figure and returns where its text went.
@@ -154,36 +136,7 @@ impl TorusFigure<'_> {
         use std::f64::consts::PI;
         root.fill(&WHITE).map_err(draw_err)?;
         let title_px = self.title_size(&root);
-        let (fw, fh) = root.dim_in_pixel();
-        let (tw, th) = root
-            .estimate_text_size(
-                &self.title,
-                &("sans-serif", title_px).into_text_style(&root),
-            )
-            .map_err(draw_err)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(&self.title, ("sans-serif", title_px))
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(55)
-            .build_cartesian_2d(-PI..PI, -PI..PI)
-            .map_err(draw_err)?;
-        chart
-            .configure_mesh()
-            .x_desc(&self.axes.0)
-            .y_desc(&self.axes.1)
-            .label_style(("sans-serif", 16))
-            .axis_desc_style(("sans-serif", 18))
-            .light_line_style(WHITE.mix(0.0))
-            .draw()
-            .map_err(draw_err)?;
-        let (xr, yr) = chart.plotting_area().get_pixel_range();
-        let area = PixelBox {
-            left: xr.start,
-            top: yr.start,
-            right: xr.end,
-            bottom: yr.end,
-        };
+        let (mut chart, area) = torus_chart(&root, (&self.title, title_px), &self.axes)?;
         let mut legend_entries: Vec<String> = Vec::new();
         if let Some((values, n, label)) = &self.shade {
             let step = 2.0 * PI / *n as f64;
@@ -316,25 +269,57 @@ impl TorusFigure<'_> {
                 .map_err(draw_err)?;
         }
         root.present().map_err(draw_err)?;
-        let left = (fw as i32 - tw as i32) / 2;
-        Ok(TextLayout {
-            figure: PixelBox {
-                left: 0,
-                top: 0,
-                right: fw as i32,
-                bottom: fh as i32,
-            },
+        let caption = root.dim_in_pixel().0;
+        TextLayout::of(
+            &root,
+            caption,
+            (&self.title, title_px),
             area,
-            title: PixelBox {
-                left,
-                top: 15,
-                right: left + tw as i32,
-                bottom: 15 + th as i32,
-            },
             labels,
-            legend: legend.map(|l| l.1),
-        })
+            legend.map(|l| l.1),
+        )
     }
+}
+
+/// A chart of the θ_a–θ_b torus.
+pub(crate) type TorusChart<'a, DB> =
+    ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// The chart every torus figure draws on: (−π, π]² with its title (text, font size) and
+/// axis names, and its plotting area in pixels.
+pub(crate) fn torus_chart<'a, DB: DrawingBackend>(
+    root: &'a DrawingArea<DB, Shift>,
+    (title, px): (&str, u32),
+    axes: &(String, String),
+) -> Result<(TorusChart<'a, DB>, PixelBox), PlotError>
+where
+    DB::ErrorType: 'static,
+{
+    use std::f64::consts::PI;
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", px))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(55)
+        .build_cartesian_2d(-PI..PI, -PI..PI)
+        .map_err(draw_err)?;
+    chart
+        .configure_mesh()
+        .x_desc(&axes.0)
+        .y_desc(&axes.1)
+        .label_style(("sans-serif", 16))
+        .axis_desc_style(("sans-serif", 18))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(draw_err)?;
+    let (xr, yr) = chart.plotting_area().get_pixel_range();
+    let area = PixelBox {
+        left: xr.start,
+        top: yr.start,
+        right: xr.end,
+        bottom: yr.end,
+    };
+    Ok((chart, area))
 }
 
 impl Figure for TorusFigure<'_> {
