@@ -49,8 +49,10 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let q2 = q[2usize];
         let t12 = q1 + q2;
         let (s14, c13) = ::nullspace::Real::sin_cos(t12);
-        let t17 = (2.5f64 * c6) + (2f64 * c13);
-        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t15 = 2f64 * c13;
+        let t16 = 2f64 * s14;
+        let t17 = (2.5f64 * c6) + t15;
+        let t18 = (2.5f64 * s7) + t16;
         let t19 = 3f64 + t17;
         let (s21, c20) = ::nullspace::Real::sin_cos(q0);
         let t25 = t18 * c20;
@@ -58,14 +60,14 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let t27 = (t19 * c20) + t26;
         let t32 = -((t19 * s21) + t25);
         let t41 = -(t25 + (t17 * s21));
-        let t50 = -(2f64 * ((s14 * c20) + (c13 * s21)));
-        let t52 = t26 + (t17 * c20);
-        let t58 = (2f64 * (c13 * c20)) - (2f64 * (s14 * s21));
+        let t47 = -((t16 * c20) + (t15 * s21));
+        let t49 = t26 + (t17 * c20);
+        let t53 = (t15 * c20) - (t16 * s21);
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             2usize,
             3usize,
-        >::from_row_slice(&[t32, t41, t50, t27, t52, t58])
+        >::from_row_slice(&[t32, t41, t47, t27, t49, t53])
     }
     #[inline]
     fn task_hessians(
@@ -78,32 +80,31 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let q2 = q[2usize];
         let t12 = q1 + q2;
         let (s14, c13) = ::nullspace::Real::sin_cos(t12);
-        let t17 = (2.5f64 * c6) + (2f64 * c13);
-        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t15 = 2f64 * c13;
+        let t16 = 2f64 * s14;
+        let t17 = (2.5f64 * c6) + t15;
+        let t18 = (2.5f64 * s7) + t16;
         let t19 = 3f64 + t17;
         let (s21, c20) = ::nullspace::Real::sin_cos(q0);
         let t25 = t18 * c20;
         let t26 = -(t18 * s21);
         let t32 = -((t19 * s21) + t25);
         let t41 = -(t25 + (t17 * s21));
-        let t50 = -(2f64 * ((s14 * c20) + (c13 * s21)));
-        let t53 = s14 * s21;
-        let t56 = c13 * c20;
-        let t59 = -((t19 * c20) + t26);
-        let t60 = -(t26 + (t17 * c20));
-        let t61 = -((2f64 * t56) - (2f64 * t53));
-        let t65 = -(2f64 * (t56 - t53));
+        let t47 = -((t16 * c20) + (t15 * s21));
+        let t54 = -((t19 * c20) + t26);
+        let t55 = -(t26 + (t17 * c20));
+        let t56 = -((t15 * c20) - (t16 * s21));
         [
             ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
                 3usize,
-            >::from_row_slice(&[t59, t60, t61, t60, t60, t61, t61, t61, t65]),
+            >::from_row_slice(&[t54, t55, t56, t55, t55, t56, t56, t56, t56]),
             ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
                 3usize,
-            >::from_row_slice(&[t32, t41, t50, t41, t41, t50, t50, t50, t50]),
+            >::from_row_slice(&[t32, t41, t47, t41, t41, t47, t47, t47, t47]),
         ]
     }
     #[inline]
@@ -116,14 +117,16 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let q2 = q[2usize];
         let t12 = q1 + q2;
         let (s14, c13) = ::nullspace::Real::sin_cos(t12);
-        let t17 = (2.5f64 * c6) + (2f64 * c13);
-        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t15 = 2f64 * c13;
+        let t16 = 2f64 * s14;
+        let t17 = (2.5f64 * c6) + t15;
+        let t18 = (2.5f64 * s7) + t16;
         let t19 = 3f64 + t17;
-        let t78 = -(2f64 * (c13 * t18));
-        let t90 = (::nullspace::Real::powi((t78 + (2f64 * (s14 * t17))), 2i32))
+        let t67 = -(t15 * t18);
+        let t77 = (::nullspace::Real::powi((t67 + (t16 * t17)), 2i32))
             + ((::nullspace::Real::powi(((t18 * t19) - (t17 * t18)), 2i32))
-                + (::nullspace::Real::powi((t78 + (2f64 * (s14 * t19))), 2i32)));
-        t90
+                + (::nullspace::Real::powi((t67 + (t16 * t19)), 2i32)));
+        t77
     }
     #[inline]
     fn manipulability(
@@ -135,16 +138,18 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let q2 = q[2usize];
         let t12 = q1 + q2;
         let (s14, c13) = ::nullspace::Real::sin_cos(t12);
-        let t17 = (2.5f64 * c6) + (2f64 * c13);
-        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t15 = 2f64 * c13;
+        let t16 = 2f64 * s14;
+        let t17 = (2.5f64 * c6) + t15;
+        let t18 = (2.5f64 * s7) + t16;
         let t19 = 3f64 + t17;
-        let t78 = -(2f64 * (c13 * t18));
-        let t91 = ::nullspace::Real::sqrt(
-            ((::nullspace::Real::powi((t78 + (2f64 * (s14 * t17))), 2i32))
+        let t67 = -(t15 * t18);
+        let t78 = ::nullspace::Real::sqrt(
+            ((::nullspace::Real::powi((t67 + (t16 * t17)), 2i32))
                 + ((::nullspace::Real::powi(((t18 * t19) - (t17 * t18)), 2i32))
-                    + (::nullspace::Real::powi((t78 + (2f64 * (s14 * t19))), 2i32)))),
+                    + (::nullspace::Real::powi((t67 + (t16 * t19)), 2i32)))),
         );
-        t91
+        t78
     }
     #[inline]
     fn manipulability_gradient(
@@ -156,47 +161,40 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let q2 = q[2usize];
         let t12 = q1 + q2;
         let (s14, c13) = ::nullspace::Real::sin_cos(t12);
-        let t17 = (2.5f64 * c6) + (2f64 * c13);
-        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t15 = 2f64 * c13;
+        let t16 = 2f64 * s14;
+        let t17 = (2.5f64 * c6) + t15;
+        let t18 = (2.5f64 * s7) + t16;
         let t19 = 3f64 + t17;
-        let t70 = t17 * t18;
-        let t72 = t18 * t19;
-        let t76 = c13 * t18;
-        let t78 = -(2f64 * t76);
-        let t79 = s14 * t19;
-        let t84 = s14 * t17;
-        let t91 = ::nullspace::Real::sqrt(
-            ((::nullspace::Real::powi((t78 + (2f64 * t84)), 2i32))
-                + ((::nullspace::Real::powi((t72 - t70), 2i32))
-                    + (::nullspace::Real::powi((t78 + (2f64 * t79)), 2i32)))),
+        let t60 = t17 * t18;
+        let t62 = t18 * t19;
+        let t67 = -(t15 * t18);
+        let t78 = ::nullspace::Real::sqrt(
+            ((::nullspace::Real::powi((t67 + (t16 * t17)), 2i32))
+                + ((::nullspace::Real::powi((t62 - t60), 2i32))
+                    + (::nullspace::Real::powi((t67 + (t16 * t19)), 2i32)))),
         );
-        let t92 = t18 * t18;
-        let t93 = -t92;
-        let t94 = s14 * s14;
-        let t100 = (4f64 * t94) + (2f64 * t92);
-        let t101 = c13 * s14;
-        let t105 = t70 + t72;
-        let t107 = (4f64 * t101) + t105;
-        let t110 = t17 * t17;
-        let t111 = c13 * c13;
-        let t115 = (4f64 * t111) + ((t19 * t19) + t110);
-        let t121 = 8f64 * t101;
-        let t143 = 4f64 * (t111 - t94);
-        let t174 = -(2f64 * (s14 * t18));
-        let t301 = 1f64 / (2f64 * t91);
-        let t302 = (((t115 * (t121 + (4f64 * t70))) - (t100 * (t121 + (2f64 * t105))))
-            - (2f64 * (t107 * (t143 + ((t93 + t110) + (t93 + (t17 * t19))))))) * t301;
-        let t303 = (((8f64 * (t115 * (t76 + t101)))
-            - (t100 * (t121 + (4f64 * (t79 + t84)))))
-            - (2f64
-                * (t107
-                    * (t143
-                        + ((t174 + (2f64 * (c13 * t17)))
-                            + (t174 + (2f64 * (c13 * t19)))))))) * t301;
+        let t81 = t16 * t16;
+        let t84 = t81 + (2f64 * (t18 * t18));
+        let t85 = t15 * t16;
+        let t93 = t15 * t15;
+        let t95 = t93 + ((t19 * t19) + (t17 * t17));
+        let t118 = t17 + t19;
+        let t119 = 2f64 * t18;
+        let t123 = t15 + t118;
+        let t125 = 2f64 * (s14 + t18);
+        let t200 = 2f64 * (t85 + (t60 + t62));
+        let t307 = 1f64 / (2f64 * t78);
+        let t308 = (((t95 * (2f64 * (t85 + (t17 * t119))))
+            + (((t81 + (t18 * t119)) - (t93 + (t17 * t118))) * t200))
+            - (t84 * (2f64 * (t85 + (t18 * t118))))) * t307;
+        let t309 = (((t95 * (2f64 * (t15 * t125)))
+            + (((t16 * t125) - (t15 * t123)) * t200)) - (t84 * (2f64 * (t16 * t123))))
+            * t307;
         ::nullspace::__private::nalgebra::SVector::<
             f64,
             3usize,
-        >::from_column_slice(&[0f64, t302, t303])
+        >::from_column_slice(&[0f64, t308, t309])
     }
     #[inline]
     fn manipulability_hessian(
@@ -208,93 +206,77 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let q2 = q[2usize];
         let t12 = q1 + q2;
         let (s14, c13) = ::nullspace::Real::sin_cos(t12);
-        let t17 = (2.5f64 * c6) + (2f64 * c13);
-        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t15 = 2f64 * c13;
+        let t16 = 2f64 * s14;
+        let t17 = (2.5f64 * c6) + t15;
+        let t18 = (2.5f64 * s7) + t16;
         let t19 = 3f64 + t17;
-        let t70 = t17 * t18;
-        let t72 = t18 * t19;
-        let t76 = c13 * t18;
-        let t78 = -(2f64 * t76);
-        let t79 = s14 * t19;
-        let t84 = s14 * t17;
-        let t91 = ::nullspace::Real::sqrt(
-            ((::nullspace::Real::powi((t78 + (2f64 * t84)), 2i32))
-                + ((::nullspace::Real::powi((t72 - t70), 2i32))
-                    + (::nullspace::Real::powi((t78 + (2f64 * t79)), 2i32)))),
+        let t60 = t17 * t18;
+        let t62 = t18 * t19;
+        let t67 = -(t15 * t18);
+        let t78 = ::nullspace::Real::sqrt(
+            ((::nullspace::Real::powi((t67 + (t16 * t17)), 2i32))
+                + ((::nullspace::Real::powi((t62 - t60), 2i32))
+                    + (::nullspace::Real::powi((t67 + (t16 * t19)), 2i32)))),
         );
-        let t92 = t18 * t18;
-        let t93 = -t92;
-        let t94 = s14 * s14;
-        let t100 = (4f64 * t94) + (2f64 * t92);
-        let t101 = c13 * s14;
-        let t102 = 2f64 * t101;
-        let t105 = t70 + t72;
-        let t107 = (4f64 * t101) + t105;
-        let t110 = t17 * t17;
-        let t111 = c13 * c13;
-        let t115 = (4f64 * t111) + ((t19 * t19) + t110);
-        let t121 = 8f64 * t101;
-        let t124 = 4f64 * t70;
-        let t125 = t121 + t124;
-        let t135 = t121 + (2f64 * t105);
-        let t142 = t111 - t94;
-        let t143 = 4f64 * t142;
-        let t144 = t93 + t110;
-        let t147 = t144 + (t93 + (t17 * t19));
-        let t148 = t143 + t147;
-        let t156 = t76 + t101;
-        let t162 = t79 + t84;
-        let t165 = t121 + (4f64 * t162);
-        let t172 = s14 * t18;
-        let t174 = -(2f64 * t172);
-        let t175 = c13 * t17;
-        let t177 = t174 + (2f64 * t175);
-        let t178 = c13 * t19;
-        let t181 = t177 + (t174 + (2f64 * t178));
-        let t182 = t143 + t181;
-        let t187 = 8f64 * t142;
-        let t190 = t125 * t135;
-        let t201 = 16f64 * t101;
-        let t253 = t156 * t165;
-        let t258 = -(2f64 * t94);
-        let t269 = t76 + t102;
-        let t301 = 1f64 / (2f64 * t91);
-        let t302 = (((t115 * t125) - (t100 * t135)) - (2f64 * (t107 * t148))) * t301;
-        let t303 = (((8f64 * (t115 * t156)) - (t100 * t165)) - (2f64 * (t107 * t182)))
-            * t301;
-        let t308 = t301
-            * (((((t115 * (t187 + (4f64 * t144))) - t190)
-                - (t190 + (t100 * (t187 + (2f64 * t147)))))
-                - (2f64
-                    * ((t148 * t148)
-                        - (t107 * (t201 + (t124 + (t105 + (2f64 * t70))))))))
-                - (2f64 * (t302 * t302)));
-        let t313 = t301
-            * (((((t115 * (t187 + (4f64 * t177))) - (t125 * t165))
-                - ((8f64 * (t135 * t156)) + (t100 * (t187 + (2f64 * t181)))))
-                - (2f64
-                    * ((t148 * t182)
-                        - (t107
-                            * (t201
-                                + ((4f64 * (t76 + t84))
-                                    + ((4f64 * t76) + (2f64 * t162))))))))
-                - (2f64 * (t302 * t303)));
-        let t318 = t301
-            * ((((8f64 * ((t115 * (t142 + ((2f64 * t111) - t172))) - t253))
-                - ((8f64 * t253)
-                    + (t100 * (t187 + (4f64 * ((t178 + t258) + (t175 + t258)))))))
-                - (2f64
-                    * ((t182 * t182)
-                        - (t107
-                            * (t201
-                                + (2f64
-                                    * ((t269 + (t84 + t102)) + (t269 + (t79 + t102)))))))))
-                - (2f64 * (t303 * t303)));
+        let t81 = t16 * t16;
+        let t84 = t81 + (2f64 * (t18 * t18));
+        let t85 = t15 * t16;
+        let t89 = t85 + (t60 + t62);
+        let t93 = t15 * t15;
+        let t95 = t93 + ((t19 * t19) + (t17 * t17));
+        let t97 = -(t18 * t95);
+        let t100 = t18 * t89;
+        let t101 = -t100;
+        let t104 = t17 * t89;
+        let t110 = t15 * t89;
+        let t111 = t110 - (t16 * t95);
+        let t112 = t16 * t89;
+        let t115 = (t15 * t84) - t112;
+        let t116 = (t97 + (t19 * t89)) + (t97 + t104);
+        let t117 = (t101 + (t19 * t84)) + (t101 + (t17 * t84));
+        let t118 = t17 + t19;
+        let t119 = 2f64 * t18;
+        let t123 = t15 + t118;
+        let t125 = 2f64 * (s14 + t18);
+        let t128 = t112 + (t15 * t95);
+        let t130 = t110 + (t16 * t84);
+        let t142 = t100 + (t17 * t95);
+        let t184 = 2f64 * (t85 + (t17 * t119));
+        let t185 = (t81 + (t18 * t119)) - (t93 + (t17 * t118));
+        let t186 = 2f64 * (t85 + (t18 * t118));
+        let t196 = 2f64 * (t15 * t125);
+        let t197 = (t16 * t125) - (t15 * t123);
+        let t198 = 2f64 * (t16 * t123);
+        let t200 = 2f64 * t89;
+        let t220 = 2f64 * t197;
+        let t228 = 2f64 * ((2f64 * t17) - t118);
+        let t268 = 2f64
+            * (((t123 * t128) + (t125 * t130))
+                - ((t15 * (t115 + t117)) - (t16 * (t111 + t116))));
+        let t269 = t184 * t186;
+        let t293 = t196 * t198;
+        let t307 = 1f64 / (2f64 * t78);
+        let t308 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t307;
+        let t309 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t307;
+        let t310 = 2f64 * t307;
+        let t312 = t309 * t310;
+        let t316 = ((((2f64
+            * ((((t15 * t128) + (t16 * t130)) - ((t15 * t115) - (t16 * t111)))
+                + (((t118 * t142) + (t119 * (t104 + (t18 * t84))))
+                    - ((t17 * t117) - (t18 * t116))))) + (t142 * t228))
+            - (t269 + (t269 + (t185 * (2f64 * t185))))) * t307) - (t308 * (t308 * t310));
+        let t320 = (((t268 + (t128 * t228))
+            - ((t186 * t196) + ((t184 * t198) + (t185 * t220)))) * t307) - (t308 * t312);
+        let t324 = (((t268
+            + ((t128 * (2f64 * ((6f64 * c13) - t123)))
+                + (t130 * (2f64 * ((6f64 * s14) - t125)))))
+            - (t293 + (t293 + (t197 * t220)))) * t307) - (t309 * t312);
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             3usize,
             3usize,
-        >::from_row_slice(&[0f64, 0f64, 0f64, 0f64, t308, t313, 0f64, t313, t318])
+        >::from_row_slice(&[0f64, 0f64, 0f64, 0f64, t316, t320, 0f64, t320, t324])
     }
     #[inline]
     fn null_basis(
@@ -306,18 +288,20 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let q2 = q[2usize];
         let t12 = q1 + q2;
         let (s14, c13) = ::nullspace::Real::sin_cos(t12);
-        let t17 = (2.5f64 * c6) + (2f64 * c13);
-        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t15 = 2f64 * c13;
+        let t16 = 2f64 * s14;
+        let t17 = (2.5f64 * c6) + t15;
+        let t18 = (2.5f64 * s7) + t16;
         let t19 = 3f64 + t17;
-        let t74 = (t18 * t19) - (t17 * t18);
-        let t78 = -(2f64 * (c13 * t18));
-        let t322 = -((t78 + (2f64 * (s14 * t17))) / t74);
-        let t323 = (t78 + (2f64 * (s14 * t19))) / t74;
+        let t64 = (t18 * t19) - (t17 * t18);
+        let t67 = -(t15 * t18);
+        let t328 = -((t67 + (t16 * t17)) / t64);
+        let t329 = (t67 + (t16 * t19)) / t64;
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             3usize,
             1usize,
-        >::from_row_slice(&[t322, t323, (-1f64)])
+        >::from_row_slice(&[t328, t329, (-1f64)])
     }
     #[inline]
     fn adjugate_null_basis(
@@ -329,18 +313,20 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let q2 = q[2usize];
         let t12 = q1 + q2;
         let (s14, c13) = ::nullspace::Real::sin_cos(t12);
-        let t17 = (2.5f64 * c6) + (2f64 * c13);
-        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t15 = 2f64 * c13;
+        let t16 = 2f64 * s14;
+        let t17 = (2.5f64 * c6) + t15;
+        let t18 = (2.5f64 * s7) + t16;
         let t19 = 3f64 + t17;
-        let t78 = -(2f64 * (c13 * t18));
-        let t82 = t78 + (2f64 * (s14 * t19));
-        let t319 = -(t78 + (2f64 * (s14 * t17)));
-        let t320 = -((t18 * t19) - (t17 * t18));
+        let t67 = -(t15 * t18);
+        let t70 = t67 + (t16 * t19);
+        let t325 = -(t67 + (t16 * t17));
+        let t326 = -((t18 * t19) - (t17 * t18));
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             3usize,
             1usize,
-        >::from_row_slice(&[t319, t82, t320])
+        >::from_row_slice(&[t325, t70, t326])
     }
     #[inline]
     fn optimality_constraint(
@@ -355,111 +341,97 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let q2 = q[2usize];
         let t12 = q1 + q2;
         let (s14, c13) = ::nullspace::Real::sin_cos(t12);
-        let t17 = (2.5f64 * c6) + (2f64 * c13);
-        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t15 = 2f64 * c13;
+        let t16 = 2f64 * s14;
+        let t17 = (2.5f64 * c6) + t15;
+        let t18 = (2.5f64 * s7) + t16;
         let t19 = 3f64 + t17;
-        let t70 = t17 * t18;
-        let t72 = t18 * t19;
-        let t74 = t72 - t70;
-        let t76 = c13 * t18;
-        let t78 = -(2f64 * t76);
-        let t79 = s14 * t19;
-        let t82 = t78 + (2f64 * t79);
-        let t84 = s14 * t17;
-        let t91 = ::nullspace::Real::sqrt(
-            ((::nullspace::Real::powi((t78 + (2f64 * t84)), 2i32))
-                + ((t74 * t74) + (t82 * t82))),
+        let t60 = t17 * t18;
+        let t62 = t18 * t19;
+        let t64 = t62 - t60;
+        let t67 = -(t15 * t18);
+        let t70 = t67 + (t16 * t19);
+        let t78 = ::nullspace::Real::sqrt(
+            ((::nullspace::Real::powi((t67 + (t16 * t17)), 2i32))
+                + ((t64 * t64) + (t70 * t70))),
         );
-        let t92 = t18 * t18;
-        let t93 = -t92;
-        let t94 = s14 * s14;
-        let t100 = (4f64 * t94) + (2f64 * t92);
-        let t101 = c13 * s14;
-        let t102 = 2f64 * t101;
-        let t105 = t70 + t72;
-        let t107 = (4f64 * t101) + t105;
-        let t110 = t17 * t17;
-        let t111 = c13 * c13;
-        let t115 = (4f64 * t111) + ((t19 * t19) + t110);
-        let t121 = 8f64 * t101;
-        let t124 = 4f64 * t70;
-        let t125 = t121 + t124;
-        let t135 = t121 + (2f64 * t105);
-        let t142 = t111 - t94;
-        let t143 = 4f64 * t142;
-        let t144 = t93 + t110;
-        let t146 = t93 + (t17 * t19);
-        let t147 = t144 + t146;
-        let t148 = t143 + t147;
-        let t156 = t76 + t101;
-        let t162 = t79 + t84;
-        let t165 = t121 + (4f64 * t162);
-        let t172 = s14 * t18;
-        let t174 = -(2f64 * t172);
-        let t175 = c13 * t17;
-        let t177 = t174 + (2f64 * t175);
-        let t178 = c13 * t19;
-        let t180 = t174 + (2f64 * t178);
-        let t181 = t177 + t180;
-        let t182 = t143 + t181;
-        let t187 = 8f64 * t142;
-        let t190 = t125 * t135;
-        let t201 = 16f64 * t101;
-        let t250 = -t172;
-        let t251 = (2f64 * t111) + t250;
-        let t253 = t156 * t165;
-        let t258 = -(2f64 * t94);
-        let t259 = t178 + t258;
-        let t269 = t76 + t102;
-        let t301 = 1f64 / (2f64 * t91);
-        let t302 = (((t115 * t125) - (t100 * t135)) - (2f64 * (t107 * t148))) * t301;
-        let t303 = (((8f64 * (t115 * t156)) - (t100 * t165)) - (2f64 * (t107 * t182)))
-            * t301;
-        let t313 = t301
-            * (((((t115 * (t187 + (4f64 * t177))) - (t125 * t165))
-                - ((8f64 * (t135 * t156)) + (t100 * (t187 + (2f64 * t181)))))
-                - (2f64
-                    * ((t148 * t182)
-                        - (t107
-                            * (t201
-                                + ((4f64 * (t76 + t84))
-                                    + ((4f64 * t76) + (2f64 * t162))))))))
-                - (2f64 * (t302 * t303)));
-        let t328 = (t82 * t302) - (t74 * t303);
-        let t346 = (((t302 * ((2f64 * (t178 + t250)) - (2f64 * (t175 + t250))))
-            + (t82
-                * (t301
-                    * (((((t115 * (t187 + (4f64 * t144))) - t190)
-                        - (t190 + (t100 * (t187 + (2f64 * t147)))))
-                        - (2f64
-                            * ((t148 * t148)
-                                - (t107 * (t201 + (t124 + (t105 + (2f64 * t70))))))))
-                        - (2f64 * (t302 * t302)))))) - (t303 * (t146 - t144)))
-            - (t74 * t313);
-        let t365 = (((t302 * ((2f64 * t259) - (2f64 * t251))) + (t82 * t313))
-            - (t303 * (t180 - t177)))
-            - (t74
-                * (t301
-                    * ((((8f64 * ((t115 * (t142 + t251)) - t253))
-                        - ((8f64 * t253)
-                            + (t100 * (t187 + (4f64 * (t259 + (t175 + t258)))))))
-                        - (2f64
-                            * ((t182 * t182)
-                                - (t107
-                                    * (t201
-                                        + (2f64
-                                            * ((t269 + (t84 + t102)) + (t269 + (t79 + t102)))))))))
-                        - (2f64 * (t303 * t303)))));
+        let t79 = t18 * t18;
+        let t80 = -t79;
+        let t81 = t16 * t16;
+        let t84 = t81 + (2f64 * t79);
+        let t85 = t15 * t16;
+        let t89 = t85 + (t60 + t62);
+        let t92 = t17 * t17;
+        let t93 = t15 * t15;
+        let t95 = t93 + ((t19 * t19) + t92);
+        let t97 = -(t18 * t95);
+        let t100 = t18 * t89;
+        let t101 = -t100;
+        let t104 = t17 * t89;
+        let t110 = t15 * t89;
+        let t111 = t110 - (t16 * t95);
+        let t112 = t16 * t89;
+        let t115 = (t15 * t84) - t112;
+        let t116 = (t97 + (t19 * t89)) + (t97 + t104);
+        let t117 = (t101 + (t19 * t84)) + (t101 + (t17 * t84));
+        let t118 = t17 + t19;
+        let t119 = 2f64 * t18;
+        let t123 = t15 + t118;
+        let t125 = 2f64 * (s14 + t18);
+        let t128 = t112 + (t15 * t95);
+        let t130 = t110 + (t16 * t84);
+        let t142 = t100 + (t17 * t95);
+        let t184 = 2f64 * (t85 + (t17 * t119));
+        let t185 = (t81 + (t18 * t119)) - (t93 + (t17 * t118));
+        let t186 = 2f64 * (t85 + (t18 * t118));
+        let t196 = 2f64 * (t15 * t125);
+        let t197 = (t16 * t125) - (t15 * t123);
+        let t198 = 2f64 * (t16 * t123);
+        let t200 = 2f64 * t89;
+        let t220 = 2f64 * t197;
+        let t228 = 2f64 * ((2f64 * t17) - t118);
+        let t268 = 2f64
+            * (((t123 * t128) + (t125 * t130))
+                - ((t15 * (t115 + t117)) - (t16 * (t111 + t116))));
+        let t269 = t184 * t186;
+        let t293 = t196 * t198;
+        let t307 = 1f64 / (2f64 * t78);
+        let t308 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t307;
+        let t309 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t307;
+        let t310 = 2f64 * t307;
+        let t312 = t309 * t310;
+        let t320 = (((t268 + (t128 * t228))
+            - ((t186 * t196) + ((t184 * t198) + (t185 * t220)))) * t307) - (t308 * t312);
+        let t334 = (t70 * t308) - (t64 * t309);
+        let t336 = -(t16 * t18);
+        let t340 = t15 * t19;
+        let t342 = (t336 + t340) - (t336 + (t15 * t17));
+        let t357 = (((t308 * t342)
+            + (t70
+                * (((((2f64
+                    * ((((t15 * t128) + (t16 * t130)) - ((t15 * t115) - (t16 * t111)))
+                        + (((t118 * t142) + (t119 * (t104 + (t18 * t84))))
+                            - ((t17 * t117) - (t18 * t116))))) + (t142 * t228))
+                    - (t269 + (t269 + (t185 * (2f64 * t185))))) * t307)
+                    - (t308 * (t308 * t310)))))
+            - (t309 * ((t80 + (t17 * t19)) - (t80 + t92)))) - (t64 * t320);
+        let t374 = (((t308 * ((t340 - t81) - (t93 + t336))) + (t70 * t320))
+            - (t309 * t342))
+            - (t64
+                * ((((t268
+                    + ((t128 * (2f64 * ((6f64 * c13) - t123)))
+                        + (t130 * (2f64 * ((6f64 * s14) - t125)))))
+                    - (t293 + (t293 + (t197 * t220)))) * t307) - (t309 * t312)));
         (
             ::nullspace::__private::nalgebra::SVector::<
                 f64,
                 1usize,
-            >::from_column_slice(&[t328]),
+            >::from_column_slice(&[t334]),
             ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 1usize,
                 3usize,
-            >::from_row_slice(&[0f64, t346, t365]),
+            >::from_row_slice(&[0f64, t357, t374]),
         )
     }
     #[inline]
@@ -472,112 +444,93 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let q2 = q[2usize];
         let t12 = q1 + q2;
         let (s14, c13) = ::nullspace::Real::sin_cos(t12);
-        let t17 = (2.5f64 * c6) + (2f64 * c13);
-        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t15 = 2f64 * c13;
+        let t16 = 2f64 * s14;
+        let t17 = (2.5f64 * c6) + t15;
+        let t18 = (2.5f64 * s7) + t16;
         let t19 = 3f64 + t17;
-        let t70 = t17 * t18;
-        let t72 = t18 * t19;
-        let t74 = t72 - t70;
-        let t76 = c13 * t18;
-        let t78 = -(2f64 * t76);
-        let t79 = s14 * t19;
-        let t82 = t78 + (2f64 * t79);
-        let t84 = s14 * t17;
-        let t87 = t78 + (2f64 * t84);
-        let t90 = (t87 * t87) + ((t74 * t74) + (t82 * t82));
-        let t91 = ::nullspace::Real::sqrt(t90);
-        let t92 = t18 * t18;
-        let t93 = -t92;
-        let t94 = s14 * s14;
-        let t100 = (4f64 * t94) + (2f64 * t92);
-        let t101 = c13 * s14;
-        let t102 = 2f64 * t101;
-        let t105 = t70 + t72;
-        let t107 = (4f64 * t101) + t105;
-        let t110 = t17 * t17;
-        let t111 = c13 * c13;
-        let t115 = (4f64 * t111) + ((t19 * t19) + t110);
-        let t121 = 8f64 * t101;
-        let t124 = 4f64 * t70;
-        let t125 = t121 + t124;
-        let t135 = t121 + (2f64 * t105);
-        let t142 = t111 - t94;
-        let t143 = 4f64 * t142;
-        let t144 = t93 + t110;
-        let t147 = t144 + (t93 + (t17 * t19));
-        let t148 = t143 + t147;
-        let t156 = t76 + t101;
-        let t162 = t79 + t84;
-        let t165 = t121 + (4f64 * t162);
-        let t172 = s14 * t18;
-        let t174 = -(2f64 * t172);
-        let t175 = c13 * t17;
-        let t177 = t174 + (2f64 * t175);
-        let t178 = c13 * t19;
-        let t181 = t177 + (t174 + (2f64 * t178));
-        let t182 = t143 + t181;
-        let t187 = 8f64 * t142;
-        let t190 = t125 * t135;
-        let t201 = 16f64 * t101;
-        let t253 = t156 * t165;
-        let t258 = -(2f64 * t94);
-        let t269 = t76 + t102;
-        let t301 = 1f64 / (2f64 * t91);
-        let t302 = (((t115 * t125) - (t100 * t135)) - (2f64 * (t107 * t148))) * t301;
-        let t303 = (((8f64 * (t115 * t156)) - (t100 * t165)) - (2f64 * (t107 * t182)))
-            * t301;
-        let t371 = (t18 * t302) + (2f64 * (s14 * t303));
-        let t376 = (t17 * t302) + (2f64 * (c13 * t303));
-        let t381 = ((t107 * t376) - (t115 * t371)) / t90;
-        let t386 = ((t100 * t376) - (t107 * t371)) / t90;
-        let t389 = t18 * t386;
-        let t394 = t389 + (t17 * t381);
-        let t401 = (c13 * t381) + (s14 * t386);
-        let t402 = 2f64 * t401;
-        let t404 = (t301
-            * (((((t115 * (t187 + (4f64 * t177))) - (t125 * t165))
-                - ((8f64 * (t135 * t156)) + (t100 * (t187 + (2f64 * t181)))))
-                - (2f64
-                    * ((t148 * t182)
-                        - (t107
-                            * (t201
-                                + ((4f64 * (t76 + t84))
-                                    + ((4f64 * t76) + (2f64 * t162))))))))
-                - (2f64 * (t302 * t303)))) + t402;
-        let t435 = ((t82
-            * (((t82
-                * ((t301
-                    * (((((t115 * (t187 + (4f64 * t144))) - t190)
-                        - (t190 + (t100 * (t187 + (2f64 * t147)))))
-                        - (2f64
-                            * ((t148 * t148)
-                                - (t107 * (t201 + (t124 + (t105 + (2f64 * t70))))))))
-                        - (2f64 * (t302 * t302)))) + t394)) - (t87 * t394))
-                - (t74 * t404)))
-            - (t87
-                * (((t82 * t394) - (t87 * ((t19 * t381) + t389)))
-                    - (2f64 * (t74 * t401)))))
-            - (t74
-                * (((t82 * t404) - (2f64 * (t87 * t401)))
-                    - (t74
-                        * ((t301
-                            * ((((8f64
-                                * ((t115 * (t142 + ((2f64 * t111) - t172))) - t253))
-                                - ((8f64 * t253)
-                                    + (t100
-                                        * (t187 + (4f64 * ((t178 + t258) + (t175 + t258)))))))
-                                - (2f64
-                                    * ((t182 * t182)
-                                        - (t107
-                                            * (t201
-                                                + (2f64
-                                                    * ((t269 + (t84 + t102)) + (t269 + (t79 + t102)))))))))
-                                - (2f64 * (t303 * t303)))) + t402))));
+        let t60 = t17 * t18;
+        let t62 = t18 * t19;
+        let t64 = t62 - t60;
+        let t67 = -(t15 * t18);
+        let t70 = t67 + (t16 * t19);
+        let t74 = t67 + (t16 * t17);
+        let t77 = (t74 * t74) + ((t64 * t64) + (t70 * t70));
+        let t78 = ::nullspace::Real::sqrt(t77);
+        let t81 = t16 * t16;
+        let t84 = t81 + (2f64 * (t18 * t18));
+        let t85 = t15 * t16;
+        let t89 = t85 + (t60 + t62);
+        let t93 = t15 * t15;
+        let t95 = t93 + ((t19 * t19) + (t17 * t17));
+        let t97 = -(t18 * t95);
+        let t100 = t18 * t89;
+        let t101 = -t100;
+        let t104 = t17 * t89;
+        let t110 = t15 * t89;
+        let t111 = t110 - (t16 * t95);
+        let t112 = t16 * t89;
+        let t115 = (t15 * t84) - t112;
+        let t116 = (t97 + (t19 * t89)) + (t97 + t104);
+        let t117 = (t101 + (t19 * t84)) + (t101 + (t17 * t84));
+        let t118 = t17 + t19;
+        let t119 = 2f64 * t18;
+        let t123 = t15 + t118;
+        let t125 = 2f64 * (s14 + t18);
+        let t128 = t112 + (t15 * t95);
+        let t130 = t110 + (t16 * t84);
+        let t142 = t100 + (t17 * t95);
+        let t184 = 2f64 * (t85 + (t17 * t119));
+        let t185 = (t81 + (t18 * t119)) - (t93 + (t17 * t118));
+        let t186 = 2f64 * (t85 + (t18 * t118));
+        let t196 = 2f64 * (t15 * t125);
+        let t197 = (t16 * t125) - (t15 * t123);
+        let t198 = 2f64 * (t16 * t123);
+        let t200 = 2f64 * t89;
+        let t220 = 2f64 * t197;
+        let t228 = 2f64 * ((2f64 * t17) - t118);
+        let t268 = 2f64
+            * (((t123 * t128) + (t125 * t130))
+                - ((t15 * (t115 + t117)) - (t16 * (t111 + t116))));
+        let t269 = t184 * t186;
+        let t293 = t196 * t198;
+        let t307 = 1f64 / (2f64 * t78);
+        let t308 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t307;
+        let t309 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t307;
+        let t310 = 2f64 * t307;
+        let t312 = t309 * t310;
+        let t379 = (t18 * t308) + (t16 * t309);
+        let t383 = (t17 * t308) + (t15 * t309);
+        let t388 = ((t89 * t383) - (t95 * t379)) / t77;
+        let t393 = ((t84 * t383) - (t89 * t379)) / t77;
+        let t396 = t18 * t393;
+        let t401 = t396 + (t17 * t388);
+        let t406 = (t15 * t388) + (t16 * t393);
+        let t408 = ((((t268 + (t128 * t228))
+            - ((t186 * t196) + ((t184 * t198) + (t185 * t220)))) * t307) - (t308 * t312))
+            + t406;
+        let t437 = ((t70
+            * (((t70
+                * ((((((2f64
+                    * ((((t15 * t128) + (t16 * t130)) - ((t15 * t115) - (t16 * t111)))
+                        + (((t118 * t142) + (t119 * (t104 + (t18 * t84))))
+                            - ((t17 * t117) - (t18 * t116))))) + (t142 * t228))
+                    - (t269 + (t269 + (t185 * (2f64 * t185))))) * t307)
+                    - (t308 * (t308 * t310))) + t401)) - (t74 * t401)) - (t64 * t408)))
+            - (t74 * (((t70 * t401) - (t74 * ((t19 * t388) + t396))) - (t64 * t406))))
+            - (t64
+                * (((t70 * t408) - (t74 * t406))
+                    - (t64
+                        * (((((t268
+                            + ((t128 * (2f64 * ((6f64 * c13) - t123)))
+                                + (t130 * (2f64 * ((6f64 * s14) - t125)))))
+                            - (t293 + (t293 + (t197 * t220)))) * t307) - (t309 * t312))
+                            + t406))));
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             1usize,
             1usize,
-        >::from_row_slice(&[t435])
+        >::from_row_slice(&[t437])
     }
     #[inline]
     fn evaluate(
@@ -590,8 +543,10 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let q2 = q[2usize];
         let t12 = q1 + q2;
         let (s14, c13) = ::nullspace::Real::sin_cos(t12);
-        let t17 = (2.5f64 * c6) + (2f64 * c13);
-        let t18 = (2.5f64 * s7) + (2f64 * s14);
+        let t15 = 2f64 * c13;
+        let t16 = 2f64 * s14;
+        let t17 = (2.5f64 * c6) + t15;
+        let t18 = (2.5f64 * s7) + t16;
         let t19 = 3f64 + t17;
         let (s21, c20) = ::nullspace::Real::sin_cos(q0);
         let t25 = t18 * c20;
@@ -600,96 +555,75 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let t28 = (t19 * s21) + t25;
         let t32 = -t28;
         let t41 = -(t25 + (t17 * s21));
-        let t50 = -(2f64 * ((s14 * c20) + (c13 * s21)));
-        let t52 = t26 + (t17 * c20);
-        let t53 = s14 * s21;
-        let t56 = c13 * c20;
-        let t58 = (2f64 * t56) - (2f64 * t53);
-        let t59 = -t27;
-        let t60 = -t52;
-        let t61 = -t58;
-        let t65 = -(2f64 * (t56 - t53));
-        let t70 = t17 * t18;
-        let t72 = t18 * t19;
-        let t74 = t72 - t70;
-        let t76 = c13 * t18;
-        let t78 = -(2f64 * t76);
-        let t79 = s14 * t19;
-        let t82 = t78 + (2f64 * t79);
-        let t84 = s14 * t17;
-        let t87 = t78 + (2f64 * t84);
-        let t90 = (t87 * t87) + ((t74 * t74) + (t82 * t82));
-        let t91 = ::nullspace::Real::sqrt(t90);
-        let t92 = t18 * t18;
-        let t93 = -t92;
-        let t94 = s14 * s14;
-        let t100 = (4f64 * t94) + (2f64 * t92);
-        let t101 = c13 * s14;
-        let t102 = 2f64 * t101;
-        let t105 = t70 + t72;
-        let t107 = (4f64 * t101) + t105;
-        let t110 = t17 * t17;
-        let t111 = c13 * c13;
-        let t115 = (4f64 * t111) + ((t19 * t19) + t110);
-        let t121 = 8f64 * t101;
-        let t124 = 4f64 * t70;
-        let t125 = t121 + t124;
-        let t135 = t121 + (2f64 * t105);
-        let t142 = t111 - t94;
-        let t143 = 4f64 * t142;
-        let t144 = t93 + t110;
-        let t147 = t144 + (t93 + (t17 * t19));
-        let t148 = t143 + t147;
-        let t156 = t76 + t101;
-        let t162 = t79 + t84;
-        let t165 = t121 + (4f64 * t162);
-        let t172 = s14 * t18;
-        let t174 = -(2f64 * t172);
-        let t175 = c13 * t17;
-        let t177 = t174 + (2f64 * t175);
-        let t178 = c13 * t19;
-        let t181 = t177 + (t174 + (2f64 * t178));
-        let t182 = t143 + t181;
-        let t187 = 8f64 * t142;
-        let t190 = t125 * t135;
-        let t201 = 16f64 * t101;
-        let t253 = t156 * t165;
-        let t258 = -(2f64 * t94);
-        let t269 = t76 + t102;
-        let t301 = 1f64 / (2f64 * t91);
-        let t302 = (((t115 * t125) - (t100 * t135)) - (2f64 * (t107 * t148))) * t301;
-        let t303 = (((8f64 * (t115 * t156)) - (t100 * t165)) - (2f64 * (t107 * t182)))
-            * t301;
-        let t308 = t301
-            * (((((t115 * (t187 + (4f64 * t144))) - t190)
-                - (t190 + (t100 * (t187 + (2f64 * t147)))))
-                - (2f64
-                    * ((t148 * t148)
-                        - (t107 * (t201 + (t124 + (t105 + (2f64 * t70))))))))
-                - (2f64 * (t302 * t302)));
-        let t313 = t301
-            * (((((t115 * (t187 + (4f64 * t177))) - (t125 * t165))
-                - ((8f64 * (t135 * t156)) + (t100 * (t187 + (2f64 * t181)))))
-                - (2f64
-                    * ((t148 * t182)
-                        - (t107
-                            * (t201
-                                + ((4f64 * (t76 + t84))
-                                    + ((4f64 * t76) + (2f64 * t162))))))))
-                - (2f64 * (t302 * t303)));
-        let t318 = t301
-            * ((((8f64 * ((t115 * (t142 + ((2f64 * t111) - t172))) - t253))
-                - ((8f64 * t253)
-                    + (t100 * (t187 + (4f64 * ((t178 + t258) + (t175 + t258)))))))
-                - (2f64
-                    * ((t182 * t182)
-                        - (t107
-                            * (t201
-                                + (2f64
-                                    * ((t269 + (t84 + t102)) + (t269 + (t79 + t102)))))))))
-                - (2f64 * (t303 * t303)));
-        let t322 = -(t87 / t74);
-        let t323 = t82 / t74;
+        let t47 = -((t16 * c20) + (t15 * s21));
+        let t49 = t26 + (t17 * c20);
+        let t53 = (t15 * c20) - (t16 * s21);
+        let t54 = -t27;
+        let t55 = -t49;
+        let t56 = -t53;
+        let t60 = t17 * t18;
+        let t62 = t18 * t19;
+        let t64 = t62 - t60;
+        let t67 = -(t15 * t18);
+        let t70 = t67 + (t16 * t19);
+        let t74 = t67 + (t16 * t17);
+        let t77 = (t74 * t74) + ((t64 * t64) + (t70 * t70));
+        let t78 = ::nullspace::Real::sqrt(t77);
+        let t81 = t16 * t16;
+        let t84 = t81 + (2f64 * (t18 * t18));
+        let t85 = t15 * t16;
+        let t89 = t85 + (t60 + t62);
+        let t93 = t15 * t15;
+        let t95 = t93 + ((t19 * t19) + (t17 * t17));
+        let t97 = -(t18 * t95);
+        let t100 = t18 * t89;
+        let t101 = -t100;
+        let t104 = t17 * t89;
+        let t110 = t15 * t89;
+        let t111 = t110 - (t16 * t95);
+        let t112 = t16 * t89;
+        let t115 = (t15 * t84) - t112;
+        let t116 = (t97 + (t19 * t89)) + (t97 + t104);
+        let t117 = (t101 + (t19 * t84)) + (t101 + (t17 * t84));
+        let t118 = t17 + t19;
+        let t119 = 2f64 * t18;
+        let t123 = t15 + t118;
+        let t125 = 2f64 * (s14 + t18);
+        let t128 = t112 + (t15 * t95);
+        let t130 = t110 + (t16 * t84);
+        let t142 = t100 + (t17 * t95);
+        let t184 = 2f64 * (t85 + (t17 * t119));
+        let t185 = (t81 + (t18 * t119)) - (t93 + (t17 * t118));
+        let t186 = 2f64 * (t85 + (t18 * t118));
+        let t196 = 2f64 * (t15 * t125);
+        let t197 = (t16 * t125) - (t15 * t123);
+        let t198 = 2f64 * (t16 * t123);
+        let t200 = 2f64 * t89;
+        let t220 = 2f64 * t197;
+        let t228 = 2f64 * ((2f64 * t17) - t118);
+        let t268 = 2f64
+            * (((t123 * t128) + (t125 * t130))
+                - ((t15 * (t115 + t117)) - (t16 * (t111 + t116))));
+        let t269 = t184 * t186;
+        let t293 = t196 * t198;
+        let t307 = 1f64 / (2f64 * t78);
+        let t308 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t307;
+        let t309 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t307;
+        let t310 = 2f64 * t307;
+        let t312 = t309 * t310;
+        let t316 = ((((2f64
+            * ((((t15 * t128) + (t16 * t130)) - ((t15 * t115) - (t16 * t111)))
+                + (((t118 * t142) + (t119 * (t104 + (t18 * t84))))
+                    - ((t17 * t117) - (t18 * t116))))) + (t142 * t228))
+            - (t269 + (t269 + (t185 * (2f64 * t185))))) * t307) - (t308 * (t308 * t310));
+        let t320 = (((t268 + (t128 * t228))
+            - ((t186 * t196) + ((t184 * t198) + (t185 * t220)))) * t307) - (t308 * t312);
+        let t324 = (((t268
+            + ((t128 * (2f64 * ((6f64 * c13) - t123)))
+                + (t130 * (2f64 * ((6f64 * s14) - t125)))))
+            - (t293 + (t293 + (t197 * t220)))) * t307) - (t309 * t312);
+        let t328 = -(t74 / t64);
+        let t329 = t70 / t64;
         ::nullspace::Evaluation {
             position: ::nullspace::__private::nalgebra::SVector::<
                 f64,
@@ -699,35 +633,35 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
                 f64,
                 2usize,
                 3usize,
-            >::from_row_slice(&[t32, t41, t50, t27, t52, t58]),
+            >::from_row_slice(&[t32, t41, t47, t27, t49, t53]),
             task_hessians: [
                 ::nullspace::__private::nalgebra::SMatrix::<
                     f64,
                     3usize,
                     3usize,
-                >::from_row_slice(&[t59, t60, t61, t60, t60, t61, t61, t61, t65]),
+                >::from_row_slice(&[t54, t55, t56, t55, t55, t56, t56, t56, t56]),
                 ::nullspace::__private::nalgebra::SMatrix::<
                     f64,
                     3usize,
                     3usize,
-                >::from_row_slice(&[t32, t41, t50, t41, t41, t50, t50, t50, t50]),
+                >::from_row_slice(&[t32, t41, t47, t41, t41, t47, t47, t47, t47]),
             ],
-            det_jjt: t90,
-            manipulability: t91,
+            det_jjt: t77,
+            manipulability: t78,
             manipulability_gradient: ::nullspace::__private::nalgebra::SVector::<
                 f64,
                 3usize,
-            >::from_column_slice(&[0f64, t302, t303]),
+            >::from_column_slice(&[0f64, t308, t309]),
             manipulability_hessian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
                 3usize,
-            >::from_row_slice(&[0f64, 0f64, 0f64, 0f64, t308, t313, 0f64, t313, t318]),
+            >::from_row_slice(&[0f64, 0f64, 0f64, 0f64, t316, t320, 0f64, t320, t324]),
             null_basis: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
                 1usize,
-            >::from_row_slice(&[t322, t323, (-1f64)]),
+            >::from_row_slice(&[t328, t329, (-1f64)]),
         }
     }
 }

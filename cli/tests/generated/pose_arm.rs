@@ -74,8 +74,10 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let q4 = q[4usize];
         let t30 = t23 + q4;
         let (s32, c31) = ::nullspace::Real::sin_cos(t30);
-        let t35 = (1.3f64 * c24) + (0.4f64 * c31);
-        let t36 = (1.3f64 * s25) + (0.4f64 * s32);
+        let t33 = 0.4f64 * c31;
+        let t34 = 0.4f64 * s32;
+        let t35 = (1.3f64 * c24) + t33;
+        let t36 = (1.3f64 * s25) + t34;
         let t37 = (0.9f64 * c17) + t35;
         let t38 = (0.9f64 * s18) + t36;
         let t40 = (t7 * s9) + t38;
@@ -86,11 +88,11 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let t59 = (c8 * c42) - (s9 * s43);
         let t73 = -((t38 * c42) + (t37 * s43));
         let t79 = -((t36 * c42) + (t35 * s43));
-        let t88 = -(0.4f64 * ((s32 * c42) + (c31 * s43)));
-        let t91 = (c8 * s43) + (s9 * c42);
-        let t95 = (t37 * c42) - (t38 * s43);
-        let t99 = (t35 * c42) - (t36 * s43);
-        let t105 = (0.4f64 * (c31 * c42)) - (0.4f64 * (s32 * s43));
+        let t85 = -((t34 * c42) + (t33 * s43));
+        let t88 = (c8 * s43) + (s9 * c42);
+        let t92 = (t37 * c42) - (t38 * s43);
+        let t96 = (t35 * c42) - (t36 * s43);
+        let t100 = (t33 * c42) - (t34 * s43);
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             3usize,
@@ -101,12 +103,12 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                 t59,
                 t73,
                 t79,
-                t88,
+                t85,
                 t49,
-                t91,
-                t95,
-                t99,
-                t105,
+                t88,
+                t92,
+                t96,
+                t100,
                 1f64,
                 0f64,
                 1f64,
@@ -135,8 +137,10 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let q4 = q[4usize];
         let t30 = t23 + q4;
         let (s32, c31) = ::nullspace::Real::sin_cos(t30);
-        let t35 = (1.3f64 * c24) + (0.4f64 * c31);
-        let t36 = (1.3f64 * s25) + (0.4f64 * s32);
+        let t33 = 0.4f64 * c31;
+        let t34 = 0.4f64 * s32;
+        let t35 = (1.3f64 * c24) + t33;
+        let t36 = (1.3f64 * s25) + t34;
         let t37 = (0.9f64 * c17) + t35;
         let t38 = (0.9f64 * s18) + t36;
         let t40 = (t7 * s9) + t38;
@@ -146,15 +150,12 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let t59 = (c8 * c42) - (s9 * s43);
         let t73 = -((t38 * c42) + (t37 * s43));
         let t79 = -((t36 * c42) + (t35 * s43));
-        let t88 = -(0.4f64 * ((s32 * c42) + (c31 * s43)));
-        let t100 = s32 * s43;
-        let t103 = c31 * c42;
-        let t106 = -((t41 * c42) - (t40 * s43));
-        let t107 = -((c8 * s43) + (s9 * c42));
-        let t108 = -((t37 * c42) - (t38 * s43));
-        let t109 = -((t35 * c42) - (t36 * s43));
-        let t110 = -((0.4f64 * t103) - (0.4f64 * t100));
-        let t114 = -(0.4f64 * (t103 - t100));
+        let t85 = -((t34 * c42) + (t33 * s43));
+        let t101 = -((t41 * c42) - (t40 * s43));
+        let t102 = -((c8 * s43) + (s9 * c42));
+        let t103 = -((t37 * c42) - (t38 * s43));
+        let t104 = -((t35 * c42) - (t36 * s43));
+        let t105 = -((t33 * c42) - (t34 * s43));
         [
             ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
@@ -162,31 +163,31 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                 5usize,
             >::from_row_slice(
                 &[
-                    t106,
-                    t107,
-                    t108,
-                    t109,
-                    t110,
-                    t107,
+                    t101,
+                    t102,
+                    t103,
+                    t104,
+                    t105,
+                    t102,
                     0f64,
                     0f64,
                     0f64,
                     0f64,
-                    t108,
+                    t103,
                     0f64,
-                    t108,
-                    t109,
-                    t110,
-                    t109,
+                    t103,
+                    t104,
+                    t105,
+                    t104,
                     0f64,
-                    t109,
-                    t109,
-                    t110,
-                    t110,
+                    t104,
+                    t104,
+                    t105,
+                    t105,
                     0f64,
-                    t110,
-                    t110,
-                    t114,
+                    t105,
+                    t105,
+                    t105,
                 ],
             ),
             ::nullspace::__private::nalgebra::SMatrix::<
@@ -199,7 +200,7 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                     t59,
                     t73,
                     t79,
-                    t88,
+                    t85,
                     t59,
                     0f64,
                     0f64,
@@ -209,17 +210,17 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                     0f64,
                     t73,
                     t79,
-                    t88,
+                    t85,
                     t79,
                     0f64,
                     t79,
                     t79,
-                    t88,
-                    t88,
+                    t85,
+                    t85,
                     0f64,
-                    t88,
-                    t88,
-                    t88,
+                    t85,
+                    t85,
+                    t85,
                 ],
             ),
             ::nullspace::__private::nalgebra::SMatrix::<
@@ -254,34 +255,54 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let q4 = q[4usize];
         let t30 = t23 + q4;
         let (s32, c31) = ::nullspace::Real::sin_cos(t30);
-        let t35 = (1.3f64 * c24) + (0.4f64 * c31);
-        let t36 = (1.3f64 * s25) + (0.4f64 * s32);
+        let t33 = 0.4f64 * c31;
+        let t34 = 0.4f64 * s32;
+        let t35 = (1.3f64 * c24) + t33;
+        let t36 = (1.3f64 * s25) + t34;
         let t37 = (0.9f64 * c17) + t35;
         let t38 = (0.9f64 * s18) + t36;
         let t40 = (t7 * s9) + t38;
         let t41 = p0 + ((t7 * c8) + t37);
-        let t125 = (c8 * t37) + (s9 * t38);
-        let t130 = (t38 * t41) - (t37 * t40);
-        let t136 = -((s9 * t40) + (c8 * t41));
-        let t142 = (c8 * t35) + (s9 * t36);
-        let t147 = (t36 * t41) - (t35 * t40);
-        let t156 = 0.4f64 * ((c8 * c31) + (s9 * s32));
-        let t170 = (t36 * t37) - (t35 * t38);
-        let t181 = (0.4f64 * (s32 * t37)) - (0.4f64 * (c31 * t38));
-        let t182 = -((0.4f64 * (s32 * t41)) - (0.4f64 * (c31 * t40)));
-        let t192 = (0.4f64 * (s32 * t35)) - (0.4f64 * (c31 * t36));
-        let t199 = -t156;
-        let t216 = (::nullspace::Real::powi((t170 + (t192 - t181)), 2i32))
-            + ((::nullspace::Real::powi((t142 + t199), 2i32))
-                + ((::nullspace::Real::powi((t125 + t199), 2i32))
-                    + ((::nullspace::Real::powi((t125 - t142), 2i32))
-                        + ((::nullspace::Real::powi((t147 + (t182 + t192)), 2i32))
-                            + ((::nullspace::Real::powi((t130 + (t181 + t182)), 2i32))
-                                + ((::nullspace::Real::powi((t130 + (t170 - t147)), 2i32))
-                                    + ((::nullspace::Real::powi((t136 + t156), 2i32))
-                                        + ((::nullspace::Real::powi((t125 + t136), 2i32))
-                                            + (::nullspace::Real::powi((t136 + t142), 2i32))))))))));
-        t216
+        let t119 = 0.25f64 * (t34 + (t36 + (t38 + t40)));
+        let t121 = t119 - t40;
+        let t122 = t119 - t38;
+        let t123 = t119 - t36;
+        let t124 = t119 - t34;
+        let t129 = -(0.25f64 * (t33 + (t35 + (t37 + t41))));
+        let t130 = t41 + t129;
+        let t131 = t37 + t129;
+        let t132 = t35 + t129;
+        let t133 = t33 + t129;
+        let t194 = 4f64
+            * ((::nullspace::Real::powi(((t123 * t133) - (t124 * t132)), 2i32))
+                + ((::nullspace::Real::powi(((t122 * t133) - (t124 * t131)), 2i32))
+                    + ((::nullspace::Real::powi(((t122 * t132) - (t123 * t131)), 2i32))
+                        + ((::nullspace::Real::powi(((c8 * t133) - (s9 * t124)), 2i32))
+                            + ((::nullspace::Real::powi(
+                                ((c8 * t132) - (s9 * t123)),
+                                2i32,
+                            ))
+                                + ((::nullspace::Real::powi(
+                                    ((c8 * t131) - (s9 * t122)),
+                                    2i32,
+                                ))
+                                    + ((::nullspace::Real::powi(
+                                        ((t121 * t133) - (t124 * t130)),
+                                        2i32,
+                                    ))
+                                        + ((::nullspace::Real::powi(
+                                            ((t121 * t132) - (t123 * t130)),
+                                            2i32,
+                                        ))
+                                            + ((::nullspace::Real::powi(
+                                                ((s9 * t121) - (c8 * t130)),
+                                                2i32,
+                                            ))
+                                                + (::nullspace::Real::powi(
+                                                    ((t121 * t131) - (t122 * t130)),
+                                                    2i32,
+                                                )))))))))));
+        t194
     }
     #[inline]
     fn manipulability(
@@ -302,36 +323,62 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let q4 = q[4usize];
         let t30 = t23 + q4;
         let (s32, c31) = ::nullspace::Real::sin_cos(t30);
-        let t35 = (1.3f64 * c24) + (0.4f64 * c31);
-        let t36 = (1.3f64 * s25) + (0.4f64 * s32);
+        let t33 = 0.4f64 * c31;
+        let t34 = 0.4f64 * s32;
+        let t35 = (1.3f64 * c24) + t33;
+        let t36 = (1.3f64 * s25) + t34;
         let t37 = (0.9f64 * c17) + t35;
         let t38 = (0.9f64 * s18) + t36;
         let t40 = (t7 * s9) + t38;
         let t41 = p0 + ((t7 * c8) + t37);
-        let t125 = (c8 * t37) + (s9 * t38);
-        let t130 = (t38 * t41) - (t37 * t40);
-        let t136 = -((s9 * t40) + (c8 * t41));
-        let t142 = (c8 * t35) + (s9 * t36);
-        let t147 = (t36 * t41) - (t35 * t40);
-        let t156 = 0.4f64 * ((c8 * c31) + (s9 * s32));
-        let t170 = (t36 * t37) - (t35 * t38);
-        let t181 = (0.4f64 * (s32 * t37)) - (0.4f64 * (c31 * t38));
-        let t182 = -((0.4f64 * (s32 * t41)) - (0.4f64 * (c31 * t40)));
-        let t192 = (0.4f64 * (s32 * t35)) - (0.4f64 * (c31 * t36));
-        let t199 = -t156;
-        let t217 = ::nullspace::Real::sqrt(
-            ((::nullspace::Real::powi((t170 + (t192 - t181)), 2i32))
-                + ((::nullspace::Real::powi((t142 + t199), 2i32))
-                    + ((::nullspace::Real::powi((t125 + t199), 2i32))
-                        + ((::nullspace::Real::powi((t125 - t142), 2i32))
-                            + ((::nullspace::Real::powi((t147 + (t182 + t192)), 2i32))
-                                + ((::nullspace::Real::powi((t130 + (t181 + t182)), 2i32))
-                                    + ((::nullspace::Real::powi((t130 + (t170 - t147)), 2i32))
-                                        + ((::nullspace::Real::powi((t136 + t156), 2i32))
-                                            + ((::nullspace::Real::powi((t125 + t136), 2i32))
-                                                + (::nullspace::Real::powi((t136 + t142), 2i32))))))))))),
+        let t119 = 0.25f64 * (t34 + (t36 + (t38 + t40)));
+        let t121 = t119 - t40;
+        let t122 = t119 - t38;
+        let t123 = t119 - t36;
+        let t124 = t119 - t34;
+        let t129 = -(0.25f64 * (t33 + (t35 + (t37 + t41))));
+        let t130 = t41 + t129;
+        let t131 = t37 + t129;
+        let t132 = t35 + t129;
+        let t133 = t33 + t129;
+        let t195 = ::nullspace::Real::sqrt(
+            (4f64
+                * ((::nullspace::Real::powi(((t123 * t133) - (t124 * t132)), 2i32))
+                    + ((::nullspace::Real::powi(((t122 * t133) - (t124 * t131)), 2i32))
+                        + ((::nullspace::Real::powi(
+                            ((t122 * t132) - (t123 * t131)),
+                            2i32,
+                        ))
+                            + ((::nullspace::Real::powi(
+                                ((c8 * t133) - (s9 * t124)),
+                                2i32,
+                            ))
+                                + ((::nullspace::Real::powi(
+                                    ((c8 * t132) - (s9 * t123)),
+                                    2i32,
+                                ))
+                                    + ((::nullspace::Real::powi(
+                                        ((c8 * t131) - (s9 * t122)),
+                                        2i32,
+                                    ))
+                                        + ((::nullspace::Real::powi(
+                                            ((t121 * t133) - (t124 * t130)),
+                                            2i32,
+                                        ))
+                                            + ((::nullspace::Real::powi(
+                                                ((t121 * t132) - (t123 * t130)),
+                                                2i32,
+                                            ))
+                                                + ((::nullspace::Real::powi(
+                                                    ((s9 * t121) - (c8 * t130)),
+                                                    2i32,
+                                                ))
+                                                    + (::nullspace::Real::powi(
+                                                        ((t121 * t131) - (t122 * t130)),
+                                                        2i32,
+                                                    )))))))))))),
         );
-        t217
+        t195
     }
     #[inline]
     fn manipulability_gradient(
@@ -360,122 +407,95 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let t38 = (0.9f64 * s18) + t36;
         let t40 = (t7 * s9) + t38;
         let t41 = p0 + ((t7 * c8) + t37);
-        let t125 = (c8 * t37) + (s9 * t38);
-        let t126 = t37 * t40;
-        let t128 = t38 * t41;
-        let t130 = t128 - t126;
-        let t131 = s9 * t40;
-        let t133 = c8 * t41;
-        let t136 = -(t131 + t133);
-        let t142 = (c8 * t35) + (s9 * t36);
-        let t143 = t35 * t40;
-        let t145 = t36 * t41;
-        let t147 = t145 - t143;
-        let t156 = 0.4f64 * ((c8 * c31) + (s9 * s32));
-        let t157 = c31 * t40;
-        let t160 = s32 * t41;
-        let t166 = t35 * t38;
-        let t168 = t36 * t37;
-        let t170 = t168 - t166;
-        let t175 = c31 * t38;
-        let t178 = s32 * t37;
-        let t181 = (0.4f64 * t178) - (0.4f64 * t175);
-        let t182 = -((0.4f64 * t160) - (0.4f64 * t157));
-        let t186 = c31 * t36;
-        let t189 = s32 * t35;
-        let t192 = (0.4f64 * t189) - (0.4f64 * t186);
-        let t199 = -t156;
-        let t217 = ::nullspace::Real::sqrt(
-            ((::nullspace::Real::powi((t170 + (t192 - t181)), 2i32))
-                + ((::nullspace::Real::powi((t142 + t199), 2i32))
-                    + ((::nullspace::Real::powi((t125 + t199), 2i32))
-                        + ((::nullspace::Real::powi((t125 - t142), 2i32))
-                            + ((::nullspace::Real::powi((t147 + (t182 + t192)), 2i32))
-                                + ((::nullspace::Real::powi((t130 + (t181 + t182)), 2i32))
-                                    + ((::nullspace::Real::powi((t130 + (t170 - t147)), 2i32))
-                                        + ((::nullspace::Real::powi((t136 + t156), 2i32))
-                                            + ((::nullspace::Real::powi((t125 + t136), 2i32))
-                                                + (::nullspace::Real::powi((t136 + t142), 2i32))))))))))),
+        let t113 = t38 + t40;
+        let t115 = t36 + t113;
+        let t117 = t34 + t115;
+        let t119 = 0.25f64 * t117;
+        let t121 = t119 - t40;
+        let t122 = t119 - t38;
+        let t123 = t119 - t36;
+        let t124 = t119 - t34;
+        let t125 = t37 + t41;
+        let t126 = t35 + t125;
+        let t127 = t33 + t126;
+        let t129 = -(0.25f64 * t127);
+        let t130 = t41 + t129;
+        let t131 = t37 + t129;
+        let t132 = t35 + t129;
+        let t133 = t33 + t129;
+        let t195 = ::nullspace::Real::sqrt(
+            (4f64
+                * ((::nullspace::Real::powi(((t123 * t133) - (t124 * t132)), 2i32))
+                    + ((::nullspace::Real::powi(((t122 * t133) - (t124 * t131)), 2i32))
+                        + ((::nullspace::Real::powi(
+                            ((t122 * t132) - (t123 * t131)),
+                            2i32,
+                        ))
+                            + ((::nullspace::Real::powi(
+                                ((c8 * t133) - (s9 * t124)),
+                                2i32,
+                            ))
+                                + ((::nullspace::Real::powi(
+                                    ((c8 * t132) - (s9 * t123)),
+                                    2i32,
+                                ))
+                                    + ((::nullspace::Real::powi(
+                                        ((c8 * t131) - (s9 * t122)),
+                                        2i32,
+                                    ))
+                                        + ((::nullspace::Real::powi(
+                                            ((t121 * t133) - (t124 * t130)),
+                                            2i32,
+                                        ))
+                                            + ((::nullspace::Real::powi(
+                                                ((t121 * t132) - (t123 * t130)),
+                                                2i32,
+                                            ))
+                                                + ((::nullspace::Real::powi(
+                                                    ((s9 * t121) - (c8 * t130)),
+                                                    2i32,
+                                                ))
+                                                    + (::nullspace::Real::powi(
+                                                        ((t121 * t131) - (t122 * t130)),
+                                                        2i32,
+                                                    )))))))))))),
         );
-        let t221 = t38 * t38;
-        let t223 = t36 * t36;
-        let t225 = s32 * s32;
-        let t233 = (0.16000000000000003f64 * t225)
-            + (t223 + (t221 + ((t40 * t40) + (c8 * c8))));
-        let t237 = t37 * t38;
-        let t239 = t35 * t36;
-        let t241 = c31 * s32;
-        let t248 = ((((c8 * s9) - (t40 * t41)) - t237) - t239)
-            - (0.16000000000000003f64 * t241);
-        let t253 = t34 + (t36 + (t38 + t40));
-        let t257 = t37 * t37;
-        let t258 = t35 * t35;
-        let t259 = c31 * c31;
-        let t265 = (0.16000000000000003f64 * t259)
-            + (t258 + (t257 + ((t41 * t41) + (s9 * s9))));
-        let t268 = t33 + (t35 + (t37 + t41));
-        let t275 = (t248 * t268) + (t253 * t265);
-        let t281 = (t233 * t268) + (t248 * t253);
-        let t304 = (s9 * t41) + (c8 * t40);
-        let t344 = 0.32000000000000006f64 * t241;
-        let t354 = t344 + (2f64 * (t239 + (t126 + t237)));
-        let t370 = t344 + (2f64 * (t239 + (t128 + t237)));
-        let t378 = 0.16000000000000003f64 * (t259 - t225);
-        let t380 = t258 - t223;
-        let t393 = t378 + (t380 + ((t257 - t221) + ((t37 * t41) - (t38 * t40))));
-        let t401 = t33 + (t35 + (2f64 * t37));
-        let t405 = t34 + (t36 + (2f64 * t38));
-        let t443 = t344 + (2f64 * (t239 + (t143 + t166)));
-        let t454 = t344 + (2f64 * (t239 + (t145 + t168)));
-        let t474 = t378
-            + (t380 + (((t35 * t37) - (t36 * t38)) + ((t35 * t41) - (t36 * t40))));
-        let t482 = t33 + (3f64 * t35);
-        let t486 = t34 + (3f64 * t36);
-        let t529 = t344 + (0.8f64 * (t186 + (t157 + t175)));
-        let t545 = t344 + (0.8f64 * (t189 + (t160 + t178)));
-        let t576 = t378
-            + (((0.4f64 * (c31 * t35)) - (0.4f64 * (s32 * t36)))
-                + (((0.4f64 * (c31 * t37)) - (0.4f64 * (s32 * t38)))
-                    + ((0.4f64 * (c31 * t41)) - (0.4f64 * (s32 * t40)))));
-        let t1622 = 1f64 / (2f64 * t217);
-        let t1623 = ((8f64 * (((t131 * t265) + (t133 * t233)) + (t248 * t304)))
-            - (((s9 * t275)
-                + (t253
-                    * (((c8 * t248) - (t268 * t304))
-                        + ((s9 * t265) + (2f64 * (t133 * t253))))))
-                + ((c8 * t281)
-                    + (t268
-                        * (((2f64 * (t131 * t268)) + (c8 * t233))
-                            + ((s9 * t248) - (t253 * t304))))))) * t1622;
-        let t1624 = ((4f64 * (((t265 * t354) - (t233 * t370)) + (2f64 * (t248 * t393))))
-            - (((t275 * t401)
-                + (t253
-                    * (((t265 * t401) - (t253 * t370))
-                        - ((t268 * t393) + (t248 * t405)))))
-                + ((t268
-                    * (((t268 * t354) - (t233 * t405))
-                        + ((t248 * t401) - (t253 * t393)))) - (t281 * t405)))) * t1622;
-        let t1625 = ((4f64 * (((t265 * t443) - (t233 * t454)) + (2f64 * (t248 * t474))))
-            - (((t275 * t482)
-                + (t253
-                    * (((t265 * t482) - (t253 * t454))
-                        - ((t268 * t474) + (t248 * t486)))))
-                + ((t268
-                    * (((t268 * t443) - (t233 * t486))
-                        + ((t248 * t482) - (t253 * t474)))) - (t281 * t486)))) * t1622;
-        let t1626 = ((4f64 * (((t265 * t529) - (t233 * t545)) + (2f64 * (t248 * t576))))
-            - (((1.6f64 * (c31 * t275))
-                + (t253
-                    * (((1.6f64 * (c31 * t265)) - (t253 * t545))
-                        - ((t268 * t576) + (1.6f64 * (s32 * t248))))))
-                + ((t268
-                    * (((t268 * t529) - (1.6f64 * (s32 * t233)))
-                        + ((1.6f64 * (c31 * t248)) - (t253 * t576))))
-                    - (1.6f64 * (s32 * t281))))) * t1622;
+        let t201 = t36 * t36;
+        let t203 = t34 * t34;
+        let t208 = t203 + (t201 + ((t38 * t38) + ((t40 * t40) + (c8 * c8))));
+        let t214 = t35 * t36;
+        let t216 = t33 * t34;
+        let t221 = ((((c8 * s9) - (t40 * t41)) - (t37 * t38)) - t214) - t216;
+        let t225 = t35 * t35;
+        let t226 = t33 * t33;
+        let t230 = t226 + (t225 + ((t37 * t37) + ((t41 * t41) + (s9 * s9))));
+        let t236 = (4f64 * t230) - (t127 * t127);
+        let t249 = (4f64 * t208) - (t117 * t117);
+        let t381 = t214 + t216;
+        let t531 = 2f64 * ((4f64 * t221) + (t117 * t127));
+        let t533 = 2f64 * ((t127 * t221) + (t117 * t230));
+        let t534 = 2f64 * ((t127 * t208) + (t117 * t221));
+        let t1131 = 1f64 / (2f64 * t195);
+        let t1132 = (((t249 * (2f64 * (c8 * t41)))
+            + (((t236 * (2f64 * (s9 * t40))) + (((s9 * t41) + (c8 * t40)) * t531))
+                - (s9 * t533))) - (c8 * t534)) * t1131;
+        let t1133 = ((((t34 + t36) + (2f64 * t38)) * t534)
+            + ((((t236 * (2f64 * (t381 + (t37 * t113))))
+                - ((((t201 + t203) + (t38 * t113)) - ((t225 + t226) + (t37 * t125)))
+                    * t531)) - (((t33 + t35) + (2f64 * t37)) * t533))
+                - (t249 * (2f64 * (t381 + (t38 * t125)))))) * t1131;
+        let t1134 = (((t34 + (3f64 * t36)) * t534)
+            + ((((t236 * (2f64 * (t216 + (t35 * t115))))
+                - (((t203 + (t36 * t115)) - (t226 + (t35 * t126))) * t531))
+                - ((t33 + (3f64 * t35)) * t533))
+                - (t249 * (2f64 * (t216 + (t36 * t126)))))) * t1131;
+        let t1135 = (((1.6f64 * s32) * t534)
+            + ((((t236 * (2f64 * (t33 * t117))) - (((t34 * t117) - (t33 * t127)) * t531))
+                - ((1.6f64 * c31) * t533)) - (t249 * (2f64 * (t34 * t127))))) * t1131;
         ::nullspace::__private::nalgebra::SVector::<
             f64,
             5usize,
-        >::from_column_slice(&[0f64, t1623, t1624, t1625, t1626])
+        >::from_column_slice(&[0f64, t1132, t1133, t1134, t1135])
     }
     #[inline]
     fn manipulability_hessian(
@@ -504,392 +524,223 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let t38 = (0.9f64 * s18) + t36;
         let t40 = (t7 * s9) + t38;
         let t41 = p0 + ((t7 * c8) + t37);
-        let t122 = c8 * t37;
-        let t123 = s9 * t38;
-        let t125 = t122 + t123;
-        let t126 = t37 * t40;
-        let t128 = t38 * t41;
-        let t130 = t128 - t126;
-        let t131 = s9 * t40;
-        let t133 = c8 * t41;
-        let t136 = -(t131 + t133);
-        let t139 = c8 * t35;
-        let t140 = s9 * t36;
-        let t142 = t139 + t140;
-        let t143 = t35 * t40;
-        let t145 = t36 * t41;
-        let t147 = t145 - t143;
-        let t150 = c8 * c31;
-        let t152 = s9 * s32;
-        let t156 = 0.4f64 * (t150 + t152);
-        let t157 = c31 * t40;
-        let t160 = s32 * t41;
-        let t166 = t35 * t38;
-        let t168 = t36 * t37;
-        let t170 = t168 - t166;
-        let t175 = c31 * t38;
-        let t178 = s32 * t37;
-        let t181 = (0.4f64 * t178) - (0.4f64 * t175);
-        let t182 = -((0.4f64 * t160) - (0.4f64 * t157));
-        let t186 = c31 * t36;
-        let t189 = s32 * t35;
-        let t192 = (0.4f64 * t189) - (0.4f64 * t186);
-        let t199 = -t156;
-        let t217 = ::nullspace::Real::sqrt(
-            ((::nullspace::Real::powi((t170 + (t192 - t181)), 2i32))
-                + ((::nullspace::Real::powi((t142 + t199), 2i32))
-                    + ((::nullspace::Real::powi((t125 + t199), 2i32))
-                        + ((::nullspace::Real::powi((t125 - t142), 2i32))
-                            + ((::nullspace::Real::powi((t147 + (t182 + t192)), 2i32))
-                                + ((::nullspace::Real::powi((t130 + (t181 + t182)), 2i32))
-                                    + ((::nullspace::Real::powi((t130 + (t170 - t147)), 2i32))
-                                        + ((::nullspace::Real::powi((t136 + t156), 2i32))
-                                            + ((::nullspace::Real::powi((t125 + t136), 2i32))
-                                                + (::nullspace::Real::powi((t136 + t142), 2i32))))))))))),
+        let t113 = t38 + t40;
+        let t115 = t36 + t113;
+        let t117 = t34 + t115;
+        let t119 = 0.25f64 * t117;
+        let t121 = t119 - t40;
+        let t122 = t119 - t38;
+        let t123 = t119 - t36;
+        let t124 = t119 - t34;
+        let t125 = t37 + t41;
+        let t126 = t35 + t125;
+        let t127 = t33 + t126;
+        let t129 = -(0.25f64 * t127);
+        let t130 = t41 + t129;
+        let t131 = t37 + t129;
+        let t132 = t35 + t129;
+        let t133 = t33 + t129;
+        let t195 = ::nullspace::Real::sqrt(
+            (4f64
+                * ((::nullspace::Real::powi(((t123 * t133) - (t124 * t132)), 2i32))
+                    + ((::nullspace::Real::powi(((t122 * t133) - (t124 * t131)), 2i32))
+                        + ((::nullspace::Real::powi(
+                            ((t122 * t132) - (t123 * t131)),
+                            2i32,
+                        ))
+                            + ((::nullspace::Real::powi(
+                                ((c8 * t133) - (s9 * t124)),
+                                2i32,
+                            ))
+                                + ((::nullspace::Real::powi(
+                                    ((c8 * t132) - (s9 * t123)),
+                                    2i32,
+                                ))
+                                    + ((::nullspace::Real::powi(
+                                        ((c8 * t131) - (s9 * t122)),
+                                        2i32,
+                                    ))
+                                        + ((::nullspace::Real::powi(
+                                            ((t121 * t133) - (t124 * t130)),
+                                            2i32,
+                                        ))
+                                            + ((::nullspace::Real::powi(
+                                                ((t121 * t132) - (t123 * t130)),
+                                                2i32,
+                                            ))
+                                                + ((::nullspace::Real::powi(
+                                                    ((s9 * t121) - (c8 * t130)),
+                                                    2i32,
+                                                ))
+                                                    + (::nullspace::Real::powi(
+                                                        ((t121 * t131) - (t122 * t130)),
+                                                        2i32,
+                                                    )))))))))))),
         );
-        let t220 = c8 * c8;
-        let t221 = t38 * t38;
-        let t222 = -t221;
-        let t223 = t36 * t36;
-        let t224 = -t223;
-        let t225 = s32 * s32;
-        let t233 = (0.16000000000000003f64 * t225)
-            + (t223 + (t221 + ((t40 * t40) + t220)));
-        let t236 = c8 * s9;
-        let t237 = t37 * t38;
-        let t239 = t35 * t36;
-        let t241 = c31 * s32;
-        let t242 = 0.4f64 * t241;
-        let t248 = (((t236 - (t40 * t41)) - t237) - t239)
-            - (0.16000000000000003f64 * t241);
-        let t253 = t34 + (t36 + (t38 + t40));
-        let t256 = s9 * s9;
-        let t257 = t37 * t37;
-        let t258 = t35 * t35;
-        let t259 = c31 * c31;
-        let t260 = 0.4f64 * t259;
-        let t265 = (0.16000000000000003f64 * t259)
-            + (t258 + (t257 + ((t41 * t41) + t256)));
-        let t268 = t33 + (t35 + (t37 + t41));
-        let t275 = (t248 * t268) + (t253 * t265);
-        let t281 = (t233 * t268) + (t248 * t253);
-        let t304 = (s9 * t41) + (c8 * t40);
-        let t322 = ((c8 * t248) - (t268 * t304))
-            + ((s9 * t265) + (2f64 * (t133 * t253)));
-        let t334 = ((2f64 * (t131 * t268)) + (c8 * t233))
-            + ((s9 * t248) - (t253 * t304));
-        let t344 = 0.32000000000000006f64 * t241;
-        let t350 = t126 + t237;
-        let t354 = t344 + (2f64 * (t239 + t350));
-        let t364 = t128 + t237;
-        let t370 = t344 + (2f64 * (t239 + t364));
-        let t377 = t259 - t225;
-        let t378 = 0.16000000000000003f64 * t377;
-        let t380 = t224 + t258;
-        let t382 = t222 + t257;
-        let t384 = t37 * t41;
-        let t386 = -(t38 * t40);
-        let t393 = t378 + (t380 + (t382 + (t384 + t386)));
-        let t401 = t33 + (t35 + (2f64 * t37));
-        let t405 = t34 + (t36 + (2f64 * t38));
-        let t409 = t248 * t405;
-        let t417 = ((t265 * t401) - (t253 * t370)) - ((t268 * t393) + t409);
-        let t427 = t248 * t401;
-        let t429 = ((t268 * t354) - (t233 * t405)) + (t427 - (t253 * t393));
-        let t439 = t143 + t166;
-        let t443 = t344 + (2f64 * (t239 + t439));
-        let t448 = t145 + t168;
-        let t454 = t344 + (2f64 * (t239 + t448));
-        let t461 = -(t36 * t38);
-        let t462 = t35 * t37;
-        let t463 = t461 + t462;
-        let t465 = t35 * t41;
-        let t467 = -(t36 * t40);
-        let t474 = t378 + (t380 + (t463 + (t465 + t467)));
-        let t482 = t33 + (3f64 * t35);
-        let t486 = t34 + (3f64 * t36);
-        let t490 = t248 * t486;
-        let t498 = ((t265 * t482) - (t253 * t454)) - ((t268 * t474) + t490);
-        let t508 = t248 * t482;
-        let t510 = ((t268 * t443) - (t233 * t486)) + (t508 - (t253 * t474));
-        let t525 = t157 + t175;
-        let t529 = t344 + (0.8f64 * (t186 + t525));
-        let t539 = t160 + t178;
-        let t545 = t344 + (0.8f64 * (t189 + t539));
-        let t551 = s32 * t36;
-        let t553 = -(0.4f64 * t551);
-        let t554 = c31 * t35;
-        let t555 = 0.4f64 * t554;
-        let t556 = t553 + t555;
-        let t558 = s32 * t38;
-        let t560 = -(0.4f64 * t558);
-        let t561 = c31 * t37;
-        let t562 = 0.4f64 * t561;
-        let t563 = t560 + t562;
-        let t565 = c31 * t41;
-        let t566 = 0.4f64 * t565;
-        let t567 = s32 * t40;
-        let t569 = -(0.4f64 * t567);
-        let t576 = t378 + (t556 + (t563 + (t566 + t569)));
-        let t596 = s32 * t248;
-        let t597 = 1.6f64 * t596;
-        let t606 = ((1.6f64 * (c31 * t265)) - (t253 * t545)) - ((t268 * t576) + t597);
-        let t618 = c31 * t248;
-        let t619 = 1.6f64 * t618;
-        let t621 = ((t268 * t529) - (1.6f64 * (s32 * t233))) + (t619 - (t253 * t576));
-        let t632 = 2f64 * (t131 * t133);
-        let t645 = s9 * t322;
-        let t646 = c8 * t304;
-        let t654 = s9 * t133;
-        let t665 = c8 * t334;
-        let t667 = c8 * t131;
-        let t673 = s9 * t304;
-        let t688 = s9 * t37;
-        let t693 = c8 * t38;
-        let t700 = t122 - t123;
-        let t755 = s9 * t35;
-        let t760 = c8 * t36;
-        let t767 = t139 - t140;
-        let t822 = s9 * c31;
-        let t829 = c8 * s32;
-        let t838 = (0.4f64 * t150) - (0.4f64 * t152);
-        let t901 = 0.32000000000000006f64 * t377;
-        let t906 = t901 + (2f64 * (t380 + (t382 + (t257 + t386))));
-        let t907 = t354 * t370;
-        let t915 = t901 + (2f64 * (t380 + (t382 + (t222 + t384))));
-        let t923 = 0.6400000000000001f64 * t241;
-        let t925 = 4f64 * t239;
-        let t937 = t923 + (t925 + ((4f64 * t237) + (t350 + t364)));
-        let t949 = t401 * t417;
-        let t953 = t393 * t405;
-        let t962 = t370 * t401;
-        let t979 = t405 * t429;
-        let t983 = t354 * t405;
-        let t991 = t393 * t401;
-        let t1013 = t901 + (2f64 * (t380 + (t463 + (t462 + t467))));
-        let t1022 = t901 + (2f64 * (t380 + (t463 + (t461 + t465))));
-        let t1040 = t923 + (t925 + ((2f64 * (t166 + t168)) + (t439 + t448)));
-        let t1054 = -(t275 * t486);
-        let t1069 = t265 * t486;
-        let t1087 = t281 * t482;
-        let t1095 = t233 * t482;
-        let t1123 = t901 + (2f64 * (t556 + (t563 + (t562 + t569))));
-        let t1132 = t901 + (2f64 * (t556 + (t563 + (t560 + t566))));
-        let t1140 = 0.8f64 * (t186 + t189);
-        let t1157 = t923
-            + (t1140 + ((0.8f64 * (t175 + t178)) + (0.4f64 * (t525 + t539))));
-        let t1170 = s32 * t275;
-        let t1172 = -(1.6f64 * t1170);
-        let t1188 = s32 * t265;
-        let t1189 = 1.6f64 * t1188;
-        let t1209 = c31 * t281;
-        let t1210 = 1.6f64 * t1209;
-        let t1219 = c31 * t233;
-        let t1220 = 1.6f64 * t1219;
-        let t1251 = t901 + (2f64 * (t380 + ((t258 + t467) + (t258 + t461))));
-        let t1252 = t443 * t454;
-        let t1261 = t901 + (2f64 * (t380 + ((t224 + t465) + (t224 + t462))));
-        let t1282 = t923
-            + (t925
-                + (((t166 + t239) + (t168 + t239)) + ((t145 + t239) + (t143 + t239))));
-        let t1294 = t482 * t498;
-        let t1296 = t474 * t486;
-        let t1305 = t454 * t482;
-        let t1320 = t486 * t510;
-        let t1323 = t443 * t486;
-        let t1330 = t474 * t482;
-        let t1353 = t901 + (2f64 * (t556 + ((t555 + t569) + (t555 + t560))));
-        let t1363 = t901 + (2f64 * (t556 + ((t553 + t566) + (t553 + t562))));
-        let t1392 = t923
-            + (t1140
-                + (0.4f64
-                    * (((t175 + t186) + (t178 + t189))
-                        + ((t160 + t189) + (t157 + t186)))));
-        let t1480 = t901 + (0.8f64 * ((t260 - t551) + ((t260 - t567) + (t260 - t558))));
-        let t1481 = t529 * t545;
-        let t1485 = -(0.4f64 * t225);
-        let t1492 = t901
-            + (0.8f64 * ((t554 + t1485) + ((t565 + t1485) + (t561 + t1485))));
-        let t1537 = t923
-            + (0.4f64
-                * (((t186 + t242) + (t189 + t242))
-                    + (((t175 + t242) + (t178 + t242))
-                        + ((t160 + t242) + (t157 + t242)))));
-        let t1550 = c31 * t606;
-        let t1553 = s32 * t576;
-        let t1566 = c31 * t545;
-        let t1585 = s32 * t621;
-        let t1589 = s32 * t529;
-        let t1598 = c31 * t576;
-        let t1622 = 1f64 / (2f64 * t217);
-        let t1623 = ((8f64 * (((t131 * t265) + (t133 * t233)) + (t248 * t304)))
-            - (((s9 * t275) + (t253 * t322)) + ((c8 * t281) + (t268 * t334)))) * t1622;
-        let t1624 = ((4f64 * (((t265 * t354) - (t233 * t370)) + (2f64 * (t248 * t393))))
-            - (((t275 * t401) + (t253 * t417)) + ((t268 * t429) - (t281 * t405))))
-            * t1622;
-        let t1625 = ((4f64 * (((t265 * t443) - (t233 * t454)) + (2f64 * (t248 * t474))))
-            - (((t275 * t482) + (t253 * t498)) + ((t268 * t510) - (t281 * t486))))
-            * t1622;
-        let t1626 = ((4f64 * (((t265 * t529) - (t233 * t545)) + (2f64 * (t248 * t576))))
-            - (((1.6f64 * (c31 * t275)) + (t253 * t606))
-                + ((t268 * t621) - (1.6f64 * (s32 * t281))))) * t1622;
-        let t1631 = t1622
-            * (((8f64
-                * ((((t256 * t265) + t632) + (t632 + (t220 * t233)))
-                    + ((2f64 * (t236 * t248)) - (t304 * t304))))
-                - ((t645
-                    + (t645
-                        + (t253
-                            * ((2f64 * (t654 + (t654 + (t220 * t253))))
-                                - (t646 + (t646 + (2f64 * (t236 * t268))))))))
-                    + (t665
-                        + (t665
-                            + (t268
-                                * ((2f64 * (t667 + ((t256 * t268) + t667)))
-                                    - (t673 + (t673 + (2f64 * (t236 * t253))))))))))
-                - (2f64 * (t1623 * t1623)));
-        let t1636 = t1622
-            * (((8f64
-                * ((((t265 * t688) - (t131 * t370)) + ((t133 * t354) - (t233 * t693)))
-                    + ((t248 * t700) - (t304 * t393))))
-                - (((s9 * t417)
-                    + ((t322 * t401)
-                        + (t253
-                            * (((2f64 * ((t133 * t401) - (t253 * t693))) - (s9 * t370))
-                                - (((t268 * t700) - (t304 * t405)) + (c8 * t393))))))
-                    + ((c8 * t429)
-                        + ((t268
-                            * (((2f64 * ((t268 * t688) - (t131 * t405))) + (c8 * t354))
-                                - (((t304 * t401) + (t253 * t700)) + (s9 * t393))))
-                            - (t334 * t405))))) - (2f64 * (t1623 * t1624)));
-        let t1641 = t1622
-            * (((8f64
-                * ((((t265 * t755) - (t131 * t454)) + ((t133 * t443) - (t233 * t760)))
-                    + ((t248 * t767) - (t304 * t474))))
-                - (((s9 * t498)
-                    + ((t322 * t482)
-                        + (t253
-                            * (((2f64 * ((t133 * t482) - (t253 * t760))) - (s9 * t454))
-                                - (((t268 * t767) - (t304 * t486)) + (c8 * t474))))))
-                    + ((c8 * t510)
-                        + ((t268
-                            * (((2f64 * ((t268 * t755) - (t131 * t486))) + (c8 * t443))
-                                - (((t304 * t482) + (t253 * t767)) + (s9 * t474))))
-                            - (t334 * t486))))) - (2f64 * (t1623 * t1625)));
-        let t1646 = t1622
-            * (((8f64
-                * ((((0.4f64 * (t265 * t822)) - (t131 * t545))
-                    + ((t133 * t529) - (0.4f64 * (t233 * t829))))
-                    + ((t248 * t838) - (t304 * t576))))
-                - (((s9 * t606)
-                    + ((1.6f64 * (c31 * t322))
-                        + (t253
-                            * (((2f64
-                                * ((1.6f64 * (c31 * t133)) - (0.4f64 * (t253 * t829))))
-                                - (s9 * t545))
-                                - (((t268 * t838) - (1.6f64 * (s32 * t304)))
-                                    + (c8 * t576))))))
-                    + ((c8 * t621)
-                        + ((t268
-                            * (((2f64
-                                * ((0.4f64 * (t268 * t822)) - (1.6f64 * (s32 * t131))))
-                                + (c8 * t529))
-                                - (((1.6f64 * (c31 * t304)) + (t253 * t838))
-                                    + (s9 * t576)))) - (1.6f64 * (s32 * t334))))))
-                - (2f64 * (t1623 * t1626)));
-        let t1651 = t1622
-            * (((4f64
-                * ((((t265 * t906) - t907) - (t907 + (t233 * t915)))
-                    - (2f64 * ((t393 * t393) + (t248 * t937)))))
-                - (((t949 - (t275 * t405))
-                    + (t949
-                        - (t253
-                            * (((t427 - t953) - (t953 + (t268 * t937)))
-                                + ((t962 + (t265 * t405)) + (t962 + (t253 * t915)))))))
-                    + (((t268
-                        * ((((t268 * t906) - t983) - (t983 + (t233 * t401)))
-                            - ((t991 - (t253 * t937)) + (t409 + t991)))) - t979)
-                        - (t979 + (t281 * t401))))) - (2f64 * (t1624 * t1624)));
-        let t1656 = t1622
-            * (((4f64
-                * ((((t265 * t1013) - (t354 * t454)) - ((t370 * t443) + (t233 * t1022)))
-                    - (2f64 * ((t393 * t474) + (t248 * t1040)))))
-                - ((((t401 * t498) + t1054)
-                    + ((t417 * t482)
-                        - (t253
-                            * (((t508 - (t405 * t474))
-                                - ((t393 * t486) + (t268 * t1040)))
-                                + (((t401 * t454) + t1069)
-                                    + ((t370 * t482) + (t253 * t1022)))))))
-                    + (((t268
-                        * ((((t268 * t1013) - (t354 * t486)) - ((t405 * t443) + t1095))
-                            - (((t393 * t482) - (t253 * t1040))
-                                + (t490 + (t401 * t474))))) - (t429 * t486))
-                        - ((t405 * t510) + t1087)))) - (2f64 * (t1624 * t1625)));
-        let t1661 = t1622
-            * (((4f64
-                * ((((t265 * t1123) - (t354 * t545)) - ((t370 * t529) + (t233 * t1132)))
-                    - (2f64 * ((t393 * t576) + (t248 * t1157)))))
-                - ((((t401 * t606) + t1172)
-                    + ((1.6f64 * (c31 * t417))
-                        - (t253
-                            * (((t619 - (t405 * t576))
-                                - ((1.6f64 * (s32 * t393)) + (t268 * t1157)))
-                                + (((t401 * t545) + t1189)
-                                    + ((1.6f64 * (c31 * t370)) + (t253 * t1132)))))))
-                    + (((t268
-                        * ((((t268 * t1123) - (1.6f64 * (s32 * t354)))
-                            - ((t405 * t529) + t1220))
-                            - (((1.6f64 * (c31 * t393)) - (t253 * t1157))
-                                + (t597 + (t401 * t576))))) - (1.6f64 * (s32 * t429)))
-                        - ((t405 * t621) + t1210)))) - (2f64 * (t1624 * t1626)));
-        let t1666 = t1622
-            * (((4f64
-                * ((((t265 * t1251) - t1252) - (t1252 + (t233 * t1261)))
-                    - (2f64 * ((t474 * t474) + (t248 * t1282)))))
-                - (((t1054 + t1294)
-                    + (t1294
-                        - (t253
-                            * (((t508 - t1296) - (t1296 + (t268 * t1282)))
-                                + ((t1069 + t1305) + (t1305 + (t253 * t1261)))))))
-                    + (((t268
-                        * ((((t268 * t1251) - t1323) - (t1095 + t1323))
-                            - ((t1330 - (t253 * t1282)) + (t490 + t1330)))) - t1320)
-                        - (t1087 + t1320)))) - (2f64 * (t1625 * t1625)));
-        let t1671 = t1622
-            * (((4f64
-                * ((((t265 * t1353) - (t443 * t545)) - ((t454 * t529) + (t233 * t1363)))
-                    - (2f64 * ((t474 * t576) + (t248 * t1392)))))
-                - (((t1172 + (t482 * t606))
-                    + ((1.6f64 * (c31 * t498))
-                        - (t253
-                            * (((t619 - (t486 * t576))
-                                - ((1.6f64 * (s32 * t474)) + (t268 * t1392)))
-                                + ((t1189 + (t482 * t545))
-                                    + ((1.6f64 * (c31 * t454)) + (t253 * t1363)))))))
-                    + (((t268
-                        * ((((t268 * t1353) - (1.6f64 * (s32 * t443)))
-                            - (t1220 + (t486 * t529)))
-                            - (((1.6f64 * (c31 * t474)) - (t253 * t1392))
-                                + (t597 + (t482 * t576))))) - (1.6f64 * (s32 * t510)))
-                        - (t1210 + (t486 * t621))))) - (2f64 * (t1625 * t1626)));
-        let t1676 = t1622
-            * (((4f64
-                * ((((t265 * t1480) - t1481) - (t1481 + (t233 * t1492)))
-                    - (2f64 * ((t576 * t576) + (t248 * t1537)))))
-                - (((1.6f64 * (t1550 - t1170))
-                    + ((1.6f64 * t1550)
-                        - (t253
-                            * (((1.6f64 * (t618 - t1553))
-                                - ((1.6f64 * t1553) + (t268 * t1537)))
-                                + ((1.6f64 * (t1188 + t1566))
-                                    + ((1.6f64 * t1566) + (t253 * t1492)))))))
-                    + (((t268
-                        * ((((t268 * t1480) - (1.6f64 * t1589))
-                            - (1.6f64 * (t1219 + t1589)))
-                            - (((1.6f64 * t1598) - (t253 * t1537))
-                                + (1.6f64 * (t596 + t1598))))) - (1.6f64 * t1585))
-                        - (1.6f64 * (t1209 + t1585))))) - (2f64 * (t1626 * t1626)));
+        let t201 = t36 * t36;
+        let t203 = t34 * t34;
+        let t208 = t203 + (t201 + ((t38 * t38) + ((t40 * t40) + (c8 * c8))));
+        let t214 = t35 * t36;
+        let t216 = t33 * t34;
+        let t221 = ((((c8 * s9) - (t40 * t41)) - (t37 * t38)) - t214) - t216;
+        let t225 = t35 * t35;
+        let t226 = t33 * t33;
+        let t230 = t226 + (t225 + ((t37 * t37) + ((t41 * t41) + (s9 * s9))));
+        let t236 = (4f64 * t230) - (t127 * t127);
+        let t240 = (4f64 * t221) + (t117 * t127);
+        let t245 = (t127 * t221) + (t117 * t230);
+        let t249 = (4f64 * t208) - (t117 * t117);
+        let t253 = (t127 * t208) + (t117 * t221);
+        let t254 = -t253;
+        let t292 = t37 * t240;
+        let t297 = t38 * t240;
+        let t311 = t35 * t240;
+        let t315 = t245 - ((t36 * t236) + t311);
+        let t316 = t36 * t240;
+        let t320 = t254 + (t316 + (t35 * t249));
+        let t330 = t33 * t240;
+        let t334 = t245 - ((t34 * t236) + t330);
+        let t335 = t34 * t240;
+        let t339 = t254 + (t335 + (t33 * t249));
+        let t347 = (t245 - ((t40 * t236) + (t41 * t240)))
+            + (t245 - ((t38 * t236) + t292));
+        let t348 = (t254 + ((t40 * t240) + (t41 * t249)))
+            + (t254 + (t297 + (t37 * t249)));
+        let t349 = t315 + t347;
+        let t350 = t320 + t348;
+        let t354 = (t33 * t236) - t335;
+        let t356 = (t34 * t249) - t330;
+        let t365 = ((t33 * t354) + (t34 * t356)) - ((t33 * t339) - (t34 * t334));
+        let t368 = (t35 * t236) - t316;
+        let t370 = (t36 * t249) - t311;
+        let t381 = t214 + t216;
+        let t392 = (t37 * t236) - t297;
+        let t394 = (t38 * t249) - t292;
+        let t417 = (c8 * t240) + (s9 * t236);
+        let t420 = (s9 * t240) + (c8 * t249);
+        let t451 = s9 * t40;
+        let t457 = c8 * t41;
+        let t458 = 2f64 * t451;
+        let t459 = (s9 * t41) + (c8 * t40);
+        let t461 = 2f64 * t457;
+        let t464 = t381 + (t37 * t113);
+        let t469 = 2f64 * t37;
+        let t471 = (t33 + t35) + t469;
+        let t478 = t381 + (t38 * t125);
+        let t480 = 2f64 * t38;
+        let t482 = (t34 + t36) + t480;
+        let t484 = 2f64 * t464;
+        let t485 = ((t201 + t203) + (t38 * t113)) - ((t225 + t226) + (t37 * t125));
+        let t486 = 2f64 * t478;
+        let t490 = t216 + (t35 * t115);
+        let t495 = 3f64 * t35;
+        let t497 = t33 + t495;
+        let t504 = t216 + (t36 * t126);
+        let t506 = 3f64 * t36;
+        let t508 = t34 + t506;
+        let t510 = 2f64 * t490;
+        let t511 = (t203 + (t36 * t115)) - (t226 + (t35 * t126));
+        let t512 = 2f64 * t504;
+        let t514 = t33 * t117;
+        let t519 = 1.6f64 * c31;
+        let t523 = t34 * t127;
+        let t525 = 1.6f64 * s32;
+        let t527 = 2f64 * t514;
+        let t528 = (t34 * t117) - (t33 * t127);
+        let t529 = 2f64 * t523;
+        let t531 = 2f64 * t240;
+        let t533 = 2f64 * t245;
+        let t534 = 2f64 * t253;
+        let t706 = (2f64 * (t127 * t482)) - (8f64 * t478);
+        let t732 = (8f64 * t464) - (2f64 * (t117 * t471));
+        let t753 = 2f64 * ((4f64 * t485) - ((t117 * t482) - (t127 * t471)));
+        let t755 = 2f64
+            * (((t127 * t485) - (t221 * t482)) - ((t117 * t486) - (t230 * t471)));
+        let t756 = 2f64
+            * (((t127 * t484) - (t208 * t482)) + ((t221 * t471) + (t117 * t485)));
+        let t764 = (2f64 * (t127 * t508)) - (8f64 * t504);
+        let t790 = (8f64 * t490) - (2f64 * (t117 * t497));
+        let t811 = 2f64 * ((4f64 * t511) - ((t117 * t508) - (t127 * t497)));
+        let t813 = 2f64
+            * (((t127 * t511) - (t221 * t508)) - ((t117 * t512) - (t230 * t497)));
+        let t814 = 2f64
+            * (((t127 * t510) - (t208 * t508)) + ((t221 * t497) + (t117 * t511)));
+        let t822 = (2f64 * (t127 * t525)) - (8f64 * t523);
+        let t848 = (8f64 * t514) - (2f64 * (t117 * t519));
+        let t869 = 2f64 * ((4f64 * t528) - ((t117 * t525) - (t127 * t519)));
+        let t871 = 2f64
+            * (((t127 * t528) - (t221 * t525)) - ((t117 * t529) - (t230 * t519)));
+        let t872 = 2f64
+            * (((t127 * t527) - (t208 * t525)) + ((t221 * t519) + (t117 * t528)));
+        let t885 = 2f64 * (t469 - t125);
+        let t886 = 2f64 * (t480 - t113);
+        let t890 = 2f64 * (t495 - t126);
+        let t891 = 2f64 * (t506 - t115);
+        let t939 = 2f64
+            * (t365 + (((t126 * t368) + (t115 * t370)) - ((t35 * t350) - (t36 * t349))));
+        let t949 = 2f64
+            * (((t127 * t354) + (t117 * t356))
+                - ((t33 * (t339 + t350)) - (t34 * (t334 + t349))));
+        let t1131 = 1f64 / (2f64 * t195);
+        let t1132 = (((t249 * t461) + (((t236 * t458) + (t459 * t531)) - (s9 * t533)))
+            - (c8 * t534)) * t1131;
+        let t1133 = ((t482 * t534)
+            + ((((t236 * t484) - (t485 * t531)) - (t471 * t533)) - (t249 * t486)))
+            * t1131;
+        let t1134 = ((t508 * t534)
+            + ((((t236 * t510) - (t511 * t531)) - (t497 * t533)) - (t249 * t512)))
+            * t1131;
+        let t1135 = ((t525 * t534)
+            + ((((t236 * t527) - (t528 * t531)) - (t519 * t533)) - (t249 * t529)))
+            * t1131;
+        let t1136 = 2f64 * t1131;
+        let t1138 = t1133 * t1136;
+        let t1139 = t1134 * t1136;
+        let t1140 = t1135 * t1136;
+        let t1144 = (((((t461 * ((8f64 * t451) - (2f64 * (s9 * t117))))
+            + (((t458 * ((8f64 * t457) - (2f64 * (c8 * t127))))
+                + (t459 * (2f64 * (((s9 * t127) + (c8 * t117)) - (4f64 * t459)))))
+                - (s9
+                    * (2f64
+                        * (((c8 * t221) - (t127 * t459))
+                            + ((s9 * t230) + (t117 * t461)))))))
+            - (c8
+                * (2f64
+                    * (((t127 * t458) + (c8 * t208)) - ((t117 * t459) - (s9 * t221))))))
+            + (2f64 * ((s9 * t417) + (c8 * t420)))) * t1131) - (t1132 * (t1132 * t1136));
+        let t1148 = (((((t461 * t732) + (((t458 * t706) + (t459 * t753)) - (s9 * t755)))
+            - (c8 * t756)) - (2f64 * ((t38 * t420) - (t37 * t417)))) * t1131)
+            - (t1132 * t1138);
+        let t1152 = (((((t461 * t790) + (((t458 * t764) + (t459 * t811)) - (s9 * t813)))
+            - (c8 * t814)) - (2f64 * ((t36 * t420) - (t35 * t417)))) * t1131)
+            - (t1132 * t1139);
+        let t1156 = (((((t461 * t848) + (((t458 * t822) + (t459 * t869)) - (s9 * t871)))
+            - (c8 * t872)) - (2f64 * ((t34 * t420) - (t33 * t417)))) * t1131)
+            - (t1132 * t1140);
+        let t1160 = ((((t482 * t756)
+            + ((((t484 * t706) - (t485 * t753)) - (t471 * t755)) - (t486 * t732)))
+            + ((2f64
+                * ((t365
+                    + (((t35 * t368) + (t36 * t370)) - ((t35 * t320) - (t36 * t315))))
+                    + (((t125 * t392) + (t113 * t394)) - ((t37 * t348) - (t38 * t347)))))
+                + ((t392 * t885) + (t394 * t886)))) * t1131) - (t1133 * t1138);
+        let t1164 = ((((t482 * t814)
+            + ((((t484 * t764) - (t485 * t811)) - (t471 * t813)) - (t486 * t790)))
+            + (t939 + ((t368 * t885) + (t370 * t886)))) * t1131) - (t1133 * t1139);
+        let t1168 = ((((t482 * t872)
+            + ((((t484 * t822) - (t485 * t869)) - (t471 * t871)) - (t486 * t848)))
+            + (t949 + ((t354 * t885) + (t356 * t886)))) * t1131) - (t1133 * t1140);
+        let t1172 = ((((t508 * t814)
+            + ((((t510 * t764) - (t511 * t811)) - (t497 * t813)) - (t512 * t790)))
+            + (t939 + ((t368 * t890) + (t370 * t891)))) * t1131) - (t1134 * t1139);
+        let t1176 = ((((t508 * t872)
+            + ((((t510 * t822) - (t511 * t869)) - (t497 * t871)) - (t512 * t848)))
+            + (t949 + ((t354 * t890) + (t356 * t891)))) * t1131) - (t1134 * t1140);
+        let t1180 = ((((t525 * t872)
+            + ((((t527 * t822) - (t528 * t869)) - (t519 * t871)) - (t529 * t848)))
+            + (t949
+                + ((t354 * (2f64 * (t519 - t127))) + (t356 * (2f64 * (t525 - t117))))))
+            * t1131) - (t1135 * t1140);
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             5usize,
@@ -902,25 +753,25 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                 0f64,
                 0f64,
                 0f64,
-                t1631,
-                t1636,
-                t1641,
-                t1646,
+                t1144,
+                t1148,
+                t1152,
+                t1156,
                 0f64,
-                t1636,
-                t1651,
-                t1656,
-                t1661,
+                t1148,
+                t1160,
+                t1164,
+                t1168,
                 0f64,
-                t1641,
-                t1656,
-                t1666,
-                t1671,
+                t1152,
+                t1164,
+                t1172,
+                t1176,
                 0f64,
-                t1646,
-                t1661,
-                t1671,
-                t1676,
+                t1156,
+                t1168,
+                t1176,
+                t1180,
             ],
         )
     }
@@ -943,33 +794,34 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let q4 = q[4usize];
         let t30 = t23 + q4;
         let (s32, c31) = ::nullspace::Real::sin_cos(t30);
-        let t35 = (1.3f64 * c24) + (0.4f64 * c31);
-        let t36 = (1.3f64 * s25) + (0.4f64 * s32);
+        let t33 = 0.4f64 * c31;
+        let t34 = 0.4f64 * s32;
+        let t35 = (1.3f64 * c24) + t33;
+        let t36 = (1.3f64 * s25) + t34;
         let t37 = (0.9f64 * c17) + t35;
         let t38 = (0.9f64 * s18) + t36;
         let t40 = (t7 * s9) + t38;
         let t41 = p0 + ((t7 * c8) + t37);
-        let t125 = (c8 * t37) + (s9 * t38);
-        let t130 = (t38 * t41) - (t37 * t40);
-        let t136 = -((s9 * t40) + (c8 * t41));
-        let t137 = t125 + t136;
-        let t142 = (c8 * t35) + (s9 * t36);
-        let t156 = 0.4f64 * ((c8 * c31) + (s9 * s32));
-        let t1680 = (t125 - t142) / t137;
-        let t1681 = (t125 - t156) / t137;
-        let t1683 = -((t130
-            + (((t36 * t37) - (t35 * t38)) - ((t36 * t41) - (t35 * t40)))) / t137);
-        let t1685 = -((t130
-            + (((0.4f64 * (s32 * t37)) - (0.4f64 * (c31 * t38)))
-                - ((0.4f64 * (s32 * t41)) - (0.4f64 * (c31 * t40))))) / t137);
-        let t1686 = (t136 + t142) / t137;
-        let t1687 = (t136 + t156) / t137;
+        let t1189 = (c8 * t35) + (s9 * t36);
+        let t1194 = (c8 * t37) + (s9 * t38);
+        let t1206 = (t38 * t41) - (t37 * t40);
+        let t1212 = -((s9 * t40) + (c8 * t41));
+        let t1214 = t1194 + t1212;
+        let t1224 = (c8 * t33) + (s9 * t34);
+        let t1237 = (t1194 - t1189) / t1214;
+        let t1238 = (t1194 - t1224) / t1214;
+        let t1240 = -((t1206
+            + (((t36 * t37) - (t35 * t38)) - ((t36 * t41) - (t35 * t40)))) / t1214);
+        let t1242 = -((t1206
+            + (((t34 * t37) - (t33 * t38)) - ((t34 * t41) - (t33 * t40)))) / t1214);
+        let t1243 = (t1189 + t1212) / t1214;
+        let t1244 = (t1212 + t1224) / t1214;
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             5usize,
             2usize,
         >::from_row_slice(
-            &[t1680, t1681, t1683, t1685, t1686, t1687, (-1f64), 0f64, 0f64, (-1f64)],
+            &[t1237, t1238, t1240, t1242, t1243, t1244, (-1f64), 0f64, 0f64, (-1f64)],
         )
     }
     #[inline]
@@ -991,33 +843,34 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let q4 = q[4usize];
         let t30 = t23 + q4;
         let (s32, c31) = ::nullspace::Real::sin_cos(t30);
-        let t35 = (1.3f64 * c24) + (0.4f64 * c31);
-        let t36 = (1.3f64 * s25) + (0.4f64 * s32);
+        let t33 = 0.4f64 * c31;
+        let t34 = 0.4f64 * s32;
+        let t35 = (1.3f64 * c24) + t33;
+        let t36 = (1.3f64 * s25) + t34;
         let t37 = (0.9f64 * c17) + t35;
         let t38 = (0.9f64 * s18) + t36;
         let t40 = (t7 * s9) + t38;
         let t41 = p0 + ((t7 * c8) + t37);
-        let t125 = (c8 * t37) + (s9 * t38);
-        let t130 = (t38 * t41) - (t37 * t40);
-        let t136 = -((s9 * t40) + (c8 * t41));
-        let t142 = (c8 * t35) + (s9 * t36);
-        let t148 = t136 + t142;
-        let t156 = 0.4f64 * ((c8 * c31) + (s9 * s32));
-        let t164 = t136 + t156;
-        let t197 = t125 - t142;
-        let t200 = t125 - t156;
-        let t1677 = -(t130
+        let t1189 = (c8 * t35) + (s9 * t36);
+        let t1194 = (c8 * t37) + (s9 * t38);
+        let t1195 = t1194 - t1189;
+        let t1206 = (t38 * t41) - (t37 * t40);
+        let t1209 = -(t1206
             + (((t36 * t37) - (t35 * t38)) - ((t36 * t41) - (t35 * t40))));
-        let t1678 = -(t125 + t136);
-        let t1679 = -(t130
-            + (((0.4f64 * (s32 * t37)) - (0.4f64 * (c31 * t38)))
-                - ((0.4f64 * (s32 * t41)) - (0.4f64 * (c31 * t40)))));
+        let t1212 = -((s9 * t40) + (c8 * t41));
+        let t1213 = t1189 + t1212;
+        let t1215 = -(t1194 + t1212);
+        let t1224 = (c8 * t33) + (s9 * t34);
+        let t1226 = t1194 - t1224;
+        let t1235 = -(t1206
+            + (((t34 * t37) - (t33 * t38)) - ((t34 * t41) - (t33 * t40))));
+        let t1236 = t1212 + t1224;
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             5usize,
             2usize,
         >::from_row_slice(
-            &[t197, t200, t1677, t1679, t148, t164, t1678, 0f64, 0f64, t1678],
+            &[t1195, t1226, t1209, t1235, t1213, t1236, t1215, 0f64, 0f64, t1215],
         )
     }
     #[inline]
@@ -1050,481 +903,309 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let t38 = (0.9f64 * s18) + t36;
         let t40 = (t7 * s9) + t38;
         let t41 = p0 + ((t7 * c8) + t37);
-        let t122 = c8 * t37;
-        let t123 = s9 * t38;
-        let t125 = t122 + t123;
-        let t126 = t37 * t40;
-        let t128 = t38 * t41;
-        let t130 = t128 - t126;
-        let t131 = s9 * t40;
-        let t133 = c8 * t41;
-        let t136 = -(t131 + t133);
-        let t137 = t125 + t136;
-        let t139 = c8 * t35;
-        let t140 = s9 * t36;
-        let t142 = t139 + t140;
-        let t143 = t35 * t40;
-        let t145 = t36 * t41;
-        let t147 = t145 - t143;
-        let t148 = t136 + t142;
-        let t150 = c8 * c31;
-        let t152 = s9 * s32;
-        let t156 = 0.4f64 * (t150 + t152);
-        let t157 = c31 * t40;
-        let t160 = s32 * t41;
-        let t164 = t136 + t156;
-        let t166 = t35 * t38;
-        let t168 = t36 * t37;
-        let t170 = t168 - t166;
-        let t173 = t130 + (t170 - t147);
-        let t175 = c31 * t38;
-        let t178 = s32 * t37;
-        let t181 = (0.4f64 * t178) - (0.4f64 * t175);
-        let t182 = -((0.4f64 * t160) - (0.4f64 * t157));
-        let t184 = t130 + (t181 + t182);
-        let t186 = c31 * t36;
-        let t189 = s32 * t35;
-        let t192 = (0.4f64 * t189) - (0.4f64 * t186);
-        let t199 = -t156;
-        let t217 = ::nullspace::Real::sqrt(
-            ((::nullspace::Real::powi((t170 + (t192 - t181)), 2i32))
-                + ((::nullspace::Real::powi((t142 + t199), 2i32))
-                    + ((::nullspace::Real::powi((t125 + t199), 2i32))
-                        + ((::nullspace::Real::powi((t125 - t142), 2i32))
-                            + ((::nullspace::Real::powi((t147 + (t182 + t192)), 2i32))
-                                + ((t184 * t184)
-                                    + ((t173 * t173)
-                                        + ((t164 * t164) + ((t137 * t137) + (t148 * t148)))))))))),
+        let t113 = t38 + t40;
+        let t115 = t36 + t113;
+        let t117 = t34 + t115;
+        let t119 = 0.25f64 * t117;
+        let t121 = t119 - t40;
+        let t122 = t119 - t38;
+        let t123 = t119 - t36;
+        let t124 = t119 - t34;
+        let t125 = t37 + t41;
+        let t126 = t35 + t125;
+        let t127 = t33 + t126;
+        let t129 = -(0.25f64 * t127);
+        let t130 = t41 + t129;
+        let t131 = t37 + t129;
+        let t132 = t35 + t129;
+        let t133 = t33 + t129;
+        let t195 = ::nullspace::Real::sqrt(
+            (4f64
+                * ((::nullspace::Real::powi(((t123 * t133) - (t124 * t132)), 2i32))
+                    + ((::nullspace::Real::powi(((t122 * t133) - (t124 * t131)), 2i32))
+                        + ((::nullspace::Real::powi(
+                            ((t122 * t132) - (t123 * t131)),
+                            2i32,
+                        ))
+                            + ((::nullspace::Real::powi(
+                                ((c8 * t133) - (s9 * t124)),
+                                2i32,
+                            ))
+                                + ((::nullspace::Real::powi(
+                                    ((c8 * t132) - (s9 * t123)),
+                                    2i32,
+                                ))
+                                    + ((::nullspace::Real::powi(
+                                        ((c8 * t131) - (s9 * t122)),
+                                        2i32,
+                                    ))
+                                        + ((::nullspace::Real::powi(
+                                            ((t121 * t133) - (t124 * t130)),
+                                            2i32,
+                                        ))
+                                            + ((::nullspace::Real::powi(
+                                                ((t121 * t132) - (t123 * t130)),
+                                                2i32,
+                                            ))
+                                                + ((::nullspace::Real::powi(
+                                                    ((s9 * t121) - (c8 * t130)),
+                                                    2i32,
+                                                ))
+                                                    + (::nullspace::Real::powi(
+                                                        ((t121 * t131) - (t122 * t130)),
+                                                        2i32,
+                                                    )))))))))))),
         );
-        let t220 = c8 * c8;
-        let t221 = t38 * t38;
-        let t222 = -t221;
-        let t223 = t36 * t36;
-        let t224 = -t223;
-        let t225 = s32 * s32;
-        let t233 = (0.16000000000000003f64 * t225)
-            + (t223 + (t221 + ((t40 * t40) + t220)));
-        let t236 = c8 * s9;
-        let t237 = t37 * t38;
-        let t239 = t35 * t36;
-        let t241 = c31 * s32;
-        let t242 = 0.4f64 * t241;
-        let t248 = (((t236 - (t40 * t41)) - t237) - t239)
-            - (0.16000000000000003f64 * t241);
-        let t253 = t34 + (t36 + (t38 + t40));
-        let t256 = s9 * s9;
-        let t257 = t37 * t37;
-        let t258 = t35 * t35;
-        let t259 = c31 * c31;
-        let t260 = 0.4f64 * t259;
-        let t265 = (0.16000000000000003f64 * t259)
-            + (t258 + (t257 + ((t41 * t41) + t256)));
-        let t268 = t33 + (t35 + (t37 + t41));
-        let t275 = (t248 * t268) + (t253 * t265);
-        let t281 = (t233 * t268) + (t248 * t253);
-        let t304 = (s9 * t41) + (c8 * t40);
-        let t322 = ((c8 * t248) - (t268 * t304))
-            + ((s9 * t265) + (2f64 * (t133 * t253)));
-        let t334 = ((2f64 * (t131 * t268)) + (c8 * t233))
-            + ((s9 * t248) - (t253 * t304));
-        let t344 = 0.32000000000000006f64 * t241;
-        let t350 = t126 + t237;
-        let t354 = t344 + (2f64 * (t239 + t350));
-        let t364 = t128 + t237;
-        let t370 = t344 + (2f64 * (t239 + t364));
-        let t377 = t259 - t225;
-        let t378 = 0.16000000000000003f64 * t377;
-        let t380 = t224 + t258;
-        let t382 = t222 + t257;
-        let t384 = t37 * t41;
-        let t386 = -(t38 * t40);
-        let t393 = t378 + (t380 + (t382 + (t384 + t386)));
-        let t401 = t33 + (t35 + (2f64 * t37));
-        let t405 = t34 + (t36 + (2f64 * t38));
-        let t409 = t248 * t405;
-        let t417 = ((t265 * t401) - (t253 * t370)) - ((t268 * t393) + t409);
-        let t427 = t248 * t401;
-        let t429 = ((t268 * t354) - (t233 * t405)) + (t427 - (t253 * t393));
-        let t439 = t143 + t166;
-        let t443 = t344 + (2f64 * (t239 + t439));
-        let t448 = t145 + t168;
-        let t454 = t344 + (2f64 * (t239 + t448));
-        let t461 = -(t36 * t38);
-        let t462 = t35 * t37;
-        let t463 = t461 + t462;
-        let t465 = t35 * t41;
-        let t467 = -(t36 * t40);
-        let t474 = t378 + (t380 + (t463 + (t465 + t467)));
-        let t482 = t33 + (3f64 * t35);
-        let t486 = t34 + (3f64 * t36);
-        let t490 = t248 * t486;
-        let t498 = ((t265 * t482) - (t253 * t454)) - ((t268 * t474) + t490);
-        let t508 = t248 * t482;
-        let t510 = ((t268 * t443) - (t233 * t486)) + (t508 - (t253 * t474));
-        let t525 = t157 + t175;
-        let t529 = t344 + (0.8f64 * (t186 + t525));
-        let t539 = t160 + t178;
-        let t545 = t344 + (0.8f64 * (t189 + t539));
-        let t551 = s32 * t36;
-        let t553 = -(0.4f64 * t551);
-        let t554 = c31 * t35;
-        let t555 = 0.4f64 * t554;
-        let t556 = t553 + t555;
-        let t558 = s32 * t38;
-        let t560 = -(0.4f64 * t558);
-        let t561 = c31 * t37;
-        let t562 = 0.4f64 * t561;
-        let t563 = t560 + t562;
-        let t565 = c31 * t41;
-        let t566 = 0.4f64 * t565;
-        let t567 = s32 * t40;
-        let t569 = -(0.4f64 * t567);
-        let t576 = t378 + (t556 + (t563 + (t566 + t569)));
-        let t596 = s32 * t248;
-        let t597 = 1.6f64 * t596;
-        let t606 = ((1.6f64 * (c31 * t265)) - (t253 * t545)) - ((t268 * t576) + t597);
-        let t618 = c31 * t248;
-        let t619 = 1.6f64 * t618;
-        let t621 = ((t268 * t529) - (1.6f64 * (s32 * t233))) + (t619 - (t253 * t576));
-        let t632 = 2f64 * (t131 * t133);
-        let t645 = s9 * t322;
-        let t646 = c8 * t304;
-        let t654 = s9 * t133;
-        let t665 = c8 * t334;
-        let t667 = c8 * t131;
-        let t673 = s9 * t304;
-        let t688 = s9 * t37;
-        let t693 = c8 * t38;
-        let t700 = t122 - t123;
-        let t755 = s9 * t35;
-        let t760 = c8 * t36;
-        let t767 = t139 - t140;
-        let t822 = s9 * c31;
-        let t823 = 0.4f64 * t822;
-        let t829 = c8 * s32;
-        let t830 = 0.4f64 * t829;
-        let t838 = (0.4f64 * t150) - (0.4f64 * t152);
-        let t901 = 0.32000000000000006f64 * t377;
-        let t902 = t257 + t386;
-        let t906 = t901 + (2f64 * (t380 + (t382 + t902)));
-        let t907 = t354 * t370;
-        let t911 = t222 + t384;
-        let t915 = t901 + (2f64 * (t380 + (t382 + t911)));
-        let t923 = 0.6400000000000001f64 * t241;
-        let t925 = 4f64 * t239;
-        let t937 = t923 + (t925 + ((4f64 * t237) + (t350 + t364)));
-        let t949 = t401 * t417;
-        let t953 = t393 * t405;
-        let t962 = t370 * t401;
-        let t979 = t405 * t429;
-        let t983 = t354 * t405;
-        let t991 = t393 * t401;
-        let t1009 = t462 + t467;
-        let t1013 = t901 + (2f64 * (t380 + (t463 + t1009)));
-        let t1018 = t461 + t465;
-        let t1022 = t901 + (2f64 * (t380 + (t463 + t1018)));
-        let t1040 = t923 + (t925 + ((2f64 * (t166 + t168)) + (t439 + t448)));
-        let t1054 = -(t275 * t486);
-        let t1069 = t265 * t486;
-        let t1087 = t281 * t482;
-        let t1095 = t233 * t482;
-        let t1119 = t562 + t569;
-        let t1123 = t901 + (2f64 * (t556 + (t563 + t1119)));
-        let t1128 = t560 + t566;
-        let t1132 = t901 + (2f64 * (t556 + (t563 + t1128)));
-        let t1140 = 0.8f64 * (t186 + t189);
-        let t1157 = t923
-            + (t1140 + ((0.8f64 * (t175 + t178)) + (0.4f64 * (t525 + t539))));
-        let t1170 = s32 * t275;
-        let t1172 = -(1.6f64 * t1170);
-        let t1188 = s32 * t265;
-        let t1189 = 1.6f64 * t1188;
-        let t1209 = c31 * t281;
-        let t1210 = 1.6f64 * t1209;
-        let t1219 = c31 * t233;
-        let t1220 = 1.6f64 * t1219;
-        let t1246 = t258 + t467;
-        let t1247 = t258 + t461;
-        let t1251 = t901 + (2f64 * (t380 + (t1246 + t1247)));
-        let t1252 = t443 * t454;
-        let t1256 = t224 + t465;
-        let t1257 = t224 + t462;
-        let t1261 = t901 + (2f64 * (t380 + (t1256 + t1257)));
-        let t1282 = t923
-            + (t925
-                + (((t166 + t239) + (t168 + t239)) + ((t145 + t239) + (t143 + t239))));
-        let t1294 = t482 * t498;
-        let t1296 = t474 * t486;
-        let t1305 = t454 * t482;
-        let t1320 = t486 * t510;
-        let t1323 = t443 * t486;
-        let t1330 = t474 * t482;
-        let t1348 = t555 + t569;
-        let t1349 = t555 + t560;
-        let t1353 = t901 + (2f64 * (t556 + (t1348 + t1349)));
-        let t1358 = t553 + t566;
-        let t1359 = t553 + t562;
-        let t1363 = t901 + (2f64 * (t556 + (t1358 + t1359)));
-        let t1392 = t923
-            + (t1140
-                + (0.4f64
-                    * (((t175 + t186) + (t178 + t189))
-                        + ((t160 + t189) + (t157 + t186)))));
-        let t1471 = -t551;
-        let t1473 = -t567;
-        let t1474 = t260 + t1473;
-        let t1475 = -t558;
-        let t1476 = t260 + t1475;
-        let t1480 = t901 + (0.8f64 * ((t260 + t1471) + (t1474 + t1476)));
-        let t1481 = t529 * t545;
-        let t1485 = -(0.4f64 * t225);
-        let t1487 = t565 + t1485;
-        let t1488 = t561 + t1485;
-        let t1492 = t901 + (0.8f64 * ((t554 + t1485) + (t1487 + t1488)));
-        let t1537 = t923
-            + (0.4f64
-                * (((t186 + t242) + (t189 + t242))
-                    + (((t175 + t242) + (t178 + t242))
-                        + ((t160 + t242) + (t157 + t242)))));
-        let t1550 = c31 * t606;
-        let t1553 = s32 * t576;
-        let t1566 = c31 * t545;
-        let t1585 = s32 * t621;
-        let t1589 = s32 * t529;
-        let t1598 = c31 * t576;
-        let t1622 = 1f64 / (2f64 * t217);
-        let t1623 = ((8f64 * (((t131 * t265) + (t133 * t233)) + (t248 * t304)))
-            - (((s9 * t275) + (t253 * t322)) + ((c8 * t281) + (t268 * t334)))) * t1622;
-        let t1624 = ((4f64 * (((t265 * t354) - (t233 * t370)) + (2f64 * (t248 * t393))))
-            - (((t275 * t401) + (t253 * t417)) + ((t268 * t429) - (t281 * t405))))
-            * t1622;
-        let t1625 = ((4f64 * (((t265 * t443) - (t233 * t454)) + (2f64 * (t248 * t474))))
-            - (((t275 * t482) + (t253 * t498)) + ((t268 * t510) - (t281 * t486))))
-            * t1622;
-        let t1626 = ((4f64 * (((t265 * t529) - (t233 * t545)) + (2f64 * (t248 * t576))))
-            - (((1.6f64 * (c31 * t275)) + (t253 * t606))
-                + ((t268 * t621) - (1.6f64 * (s32 * t281))))) * t1622;
-        let t1631 = t1622
-            * (((8f64
-                * ((((t256 * t265) + t632) + (t632 + (t220 * t233)))
-                    + ((2f64 * (t236 * t248)) - (t304 * t304))))
-                - ((t645
-                    + (t645
-                        + (t253
-                            * ((2f64 * (t654 + (t654 + (t220 * t253))))
-                                - (t646 + (t646 + (2f64 * (t236 * t268))))))))
-                    + (t665
-                        + (t665
-                            + (t268
-                                * ((2f64 * (t667 + ((t256 * t268) + t667)))
-                                    - (t673 + (t673 + (2f64 * (t236 * t253))))))))))
-                - (2f64 * (t1623 * t1623)));
-        let t1636 = t1622
-            * (((8f64
-                * ((((t265 * t688) - (t131 * t370)) + ((t133 * t354) - (t233 * t693)))
-                    + ((t248 * t700) - (t304 * t393))))
-                - (((s9 * t417)
-                    + ((t322 * t401)
-                        + (t253
-                            * (((2f64 * ((t133 * t401) - (t253 * t693))) - (s9 * t370))
-                                - (((t268 * t700) - (t304 * t405)) + (c8 * t393))))))
-                    + ((c8 * t429)
-                        + ((t268
-                            * (((2f64 * ((t268 * t688) - (t131 * t405))) + (c8 * t354))
-                                - (((t304 * t401) + (t253 * t700)) + (s9 * t393))))
-                            - (t334 * t405))))) - (2f64 * (t1623 * t1624)));
-        let t1641 = t1622
-            * (((8f64
-                * ((((t265 * t755) - (t131 * t454)) + ((t133 * t443) - (t233 * t760)))
-                    + ((t248 * t767) - (t304 * t474))))
-                - (((s9 * t498)
-                    + ((t322 * t482)
-                        + (t253
-                            * (((2f64 * ((t133 * t482) - (t253 * t760))) - (s9 * t454))
-                                - (((t268 * t767) - (t304 * t486)) + (c8 * t474))))))
-                    + ((c8 * t510)
-                        + ((t268
-                            * (((2f64 * ((t268 * t755) - (t131 * t486))) + (c8 * t443))
-                                - (((t304 * t482) + (t253 * t767)) + (s9 * t474))))
-                            - (t334 * t486))))) - (2f64 * (t1623 * t1625)));
-        let t1646 = t1622
-            * (((8f64
-                * ((((0.4f64 * (t265 * t822)) - (t131 * t545))
-                    + ((t133 * t529) - (0.4f64 * (t233 * t829))))
-                    + ((t248 * t838) - (t304 * t576))))
-                - (((s9 * t606)
-                    + ((1.6f64 * (c31 * t322))
-                        + (t253
-                            * (((2f64
-                                * ((1.6f64 * (c31 * t133)) - (0.4f64 * (t253 * t829))))
-                                - (s9 * t545))
-                                - (((t268 * t838) - (1.6f64 * (s32 * t304)))
-                                    + (c8 * t576))))))
-                    + ((c8 * t621)
-                        + ((t268
-                            * (((2f64
-                                * ((0.4f64 * (t268 * t822)) - (1.6f64 * (s32 * t131))))
-                                + (c8 * t529))
-                                - (((1.6f64 * (c31 * t304)) + (t253 * t838))
-                                    + (s9 * t576)))) - (1.6f64 * (s32 * t334))))))
-                - (2f64 * (t1623 * t1626)));
-        let t1651 = t1622
-            * (((4f64
-                * ((((t265 * t906) - t907) - (t907 + (t233 * t915)))
-                    - (2f64 * ((t393 * t393) + (t248 * t937)))))
-                - (((t949 - (t275 * t405))
-                    + (t949
-                        - (t253
-                            * (((t427 - t953) - (t953 + (t268 * t937)))
-                                + ((t962 + (t265 * t405)) + (t962 + (t253 * t915)))))))
-                    + (((t268
-                        * ((((t268 * t906) - t983) - (t983 + (t233 * t401)))
-                            - ((t991 - (t253 * t937)) + (t409 + t991)))) - t979)
-                        - (t979 + (t281 * t401))))) - (2f64 * (t1624 * t1624)));
-        let t1656 = t1622
-            * (((4f64
-                * ((((t265 * t1013) - (t354 * t454)) - ((t370 * t443) + (t233 * t1022)))
-                    - (2f64 * ((t393 * t474) + (t248 * t1040)))))
-                - ((((t401 * t498) + t1054)
-                    + ((t417 * t482)
-                        - (t253
-                            * (((t508 - (t405 * t474))
-                                - ((t393 * t486) + (t268 * t1040)))
-                                + (((t401 * t454) + t1069)
-                                    + ((t370 * t482) + (t253 * t1022)))))))
-                    + (((t268
-                        * ((((t268 * t1013) - (t354 * t486)) - ((t405 * t443) + t1095))
-                            - (((t393 * t482) - (t253 * t1040))
-                                + (t490 + (t401 * t474))))) - (t429 * t486))
-                        - ((t405 * t510) + t1087)))) - (2f64 * (t1624 * t1625)));
-        let t1661 = t1622
-            * (((4f64
-                * ((((t265 * t1123) - (t354 * t545)) - ((t370 * t529) + (t233 * t1132)))
-                    - (2f64 * ((t393 * t576) + (t248 * t1157)))))
-                - ((((t401 * t606) + t1172)
-                    + ((1.6f64 * (c31 * t417))
-                        - (t253
-                            * (((t619 - (t405 * t576))
-                                - ((1.6f64 * (s32 * t393)) + (t268 * t1157)))
-                                + (((t401 * t545) + t1189)
-                                    + ((1.6f64 * (c31 * t370)) + (t253 * t1132)))))))
-                    + (((t268
-                        * ((((t268 * t1123) - (1.6f64 * (s32 * t354)))
-                            - ((t405 * t529) + t1220))
-                            - (((1.6f64 * (c31 * t393)) - (t253 * t1157))
-                                + (t597 + (t401 * t576))))) - (1.6f64 * (s32 * t429)))
-                        - ((t405 * t621) + t1210)))) - (2f64 * (t1624 * t1626)));
-        let t1695 = ((t148 * t1624) - (t173 * t1623)) - (t137 * t1625);
-        let t1702 = ((t164 * t1624) - (t184 * t1623)) - (t137 * t1626);
-        let t1704 = t693 - t688;
-        let t1714 = t220 + t256;
-        let t1716 = t1624 * t1714;
-        let t1728 = ((t1625 * t1714)
-            + ((t148 * t1636)
-                - (t1716 + ((t1623 * (t1704 - (t760 - t755))) + (t173 * t1631)))))
-            - (t137 * t1641);
-        let t1730 = t755 - t760;
-        let t1734 = t911 - t902;
-        let t1736 = t1018 - t1009;
-        let t1744 = -(t688 - t693);
-        let t1754 = ((t148 * t1651)
-            + ((t1624 * (t1730 + t1744)) - ((t1623 * (t1734 - t1736)) + (t173 * t1636))))
-            - (t137 * t1656);
-        let t1773 = ((t148 * t1656)
-            - ((t1623 * (t1736 + ((t1257 - t1247) - (t1256 - t1246)))) + (t173 * t1641)))
-            - (t137
-                * (t1622
-                    * (((4f64
-                        * ((((t265 * t1251) - t1252) - (t1252 + (t233 * t1261)))
-                            - (2f64 * ((t474 * t474) + (t248 * t1282)))))
-                        - (((t1054 + t1294)
-                            + (t1294
-                                - (t253
-                                    * (((t508 - t1296) - (t1296 + (t268 * t1282)))
-                                        + ((t1069 + t1305) + (t1305 + (t253 * t1261)))))))
-                            + (((t268
-                                * ((((t268 * t1251) - t1323) - (t1095 + t1323))
-                                    - ((t1330 - (t253 * t1282)) + (t490 + t1330)))) - t1320)
-                                - (t1087 + t1320)))) - (2f64 * (t1625 * t1625)))));
-        let t1777 = t1128 - t1119;
-        let t1792 = -(t137
-            * (t1622
-                * (((4f64
-                    * ((((t265 * t1353) - (t443 * t545))
-                        - ((t454 * t529) + (t233 * t1363)))
-                        - (2f64 * ((t474 * t576) + (t248 * t1392)))))
-                    - (((t1172 + (t482 * t606))
-                        + ((1.6f64 * (c31 * t498))
-                            - (t253
-                                * (((t619 - (t486 * t576))
-                                    - ((1.6f64 * (s32 * t474)) + (t268 * t1392)))
-                                    + ((t1189 + (t482 * t545))
-                                        + ((1.6f64 * (c31 * t454)) + (t253 * t1363)))))))
-                        + (((t268
-                            * ((((t268 * t1353) - (1.6f64 * (s32 * t443)))
-                                - (t1220 + (t486 * t529)))
-                                - (((1.6f64 * (c31 * t474)) - (t253 * t1392))
-                                    + (t597 + (t482 * t576))))) - (1.6f64 * (s32 * t510)))
-                            - (t1210 + (t486 * t621))))) - (2f64 * (t1625 * t1626)))));
-        let t1796 = t1792
-            + ((t148 * t1661)
-                - ((t1623 * (t1777 + ((t1359 - t1349) - (t1358 - t1348))))
-                    + (t173 * t1646)));
-        let t1816 = ((t1626 * t1714)
-            + ((t164 * t1636)
-                - (t1716 + ((t1623 * (t1704 - (t830 - t823))) + (t184 * t1631)))))
-            - (t137 * t1646);
-        let t1819 = 0.4f64 * (t822 - t829);
-        let t1847 = ((t164 * t1651)
-            + ((t1624 * (t1744 + t1819))
-                - ((t1623
-                    * (t1734 - ((0.4f64 * (t565 + t1475)) - (0.4f64 * (t561 + t1473)))))
-                    + (t184 * t1636)))) - (t137 * t1661);
-        let t1876 = t1792
-            + ((t164 * t1656)
-                + ((t1624 * (t1819 - t1730))
-                    - ((t1623
-                        * (t1736
-                            + (((0.4f64 * (t561 + t1471)) - (0.4f64 * (t554 + t1475)))
-                                - ((0.4f64 * (t565 + t1471)) - (0.4f64 * (t554 + t1473))))))
-                        + (t184 * t1641))));
-        let t1903 = ((t164 * t1661)
-            + ((t1624 * (t1819 - (t823 - t830)))
-                - ((t1623
-                    * (t1777
-                        + (((0.4f64 * t1488) - (0.4f64 * t1476))
-                            - ((0.4f64 * t1487) - (0.4f64 * t1474)))))
-                    + (t184 * t1646))))
-            - (t137
-                * (t1622
-                    * (((4f64
-                        * ((((t265 * t1480) - t1481) - (t1481 + (t233 * t1492)))
-                            - (2f64 * ((t576 * t576) + (t248 * t1537)))))
-                        - (((1.6f64 * (t1550 - t1170))
-                            + ((1.6f64 * t1550)
-                                - (t253
-                                    * (((1.6f64 * (t618 - t1553))
-                                        - ((1.6f64 * t1553) + (t268 * t1537)))
-                                        + ((1.6f64 * (t1188 + t1566))
-                                            + ((1.6f64 * t1566) + (t253 * t1492)))))))
-                            + (((t268
-                                * ((((t268 * t1480) - (1.6f64 * t1589))
-                                    - (1.6f64 * (t1219 + t1589)))
-                                    - (((1.6f64 * t1598) - (t253 * t1537))
-                                        + (1.6f64 * (t596 + t1598))))) - (1.6f64 * t1585))
-                                - (1.6f64 * (t1209 + t1585)))))
-                        - (2f64 * (t1626 * t1626)))));
+        let t198 = c8 * c8;
+        let t199 = t38 * t38;
+        let t201 = t36 * t36;
+        let t202 = -t201;
+        let t203 = t34 * t34;
+        let t204 = -t203;
+        let t208 = t203 + (t201 + (t199 + ((t40 * t40) + t198)));
+        let t214 = t35 * t36;
+        let t216 = t33 * t34;
+        let t221 = ((((c8 * s9) - (t40 * t41)) - (t37 * t38)) - t214) - t216;
+        let t223 = s9 * s9;
+        let t224 = t37 * t37;
+        let t225 = t35 * t35;
+        let t226 = t33 * t33;
+        let t230 = t226 + (t225 + (t224 + ((t41 * t41) + t223)));
+        let t236 = (4f64 * t230) - (t127 * t127);
+        let t240 = (4f64 * t221) + (t117 * t127);
+        let t245 = (t127 * t221) + (t117 * t230);
+        let t249 = (4f64 * t208) - (t117 * t117);
+        let t253 = (t127 * t208) + (t117 * t221);
+        let t254 = -t253;
+        let t292 = t37 * t240;
+        let t297 = t38 * t240;
+        let t311 = t35 * t240;
+        let t315 = t245 - ((t36 * t236) + t311);
+        let t316 = t36 * t240;
+        let t320 = t254 + (t316 + (t35 * t249));
+        let t330 = t33 * t240;
+        let t334 = t245 - ((t34 * t236) + t330);
+        let t335 = t34 * t240;
+        let t339 = t254 + (t335 + (t33 * t249));
+        let t347 = (t245 - ((t40 * t236) + (t41 * t240)))
+            + (t245 - ((t38 * t236) + t292));
+        let t348 = (t254 + ((t40 * t240) + (t41 * t249)))
+            + (t254 + (t297 + (t37 * t249)));
+        let t349 = t315 + t347;
+        let t350 = t320 + t348;
+        let t354 = (t33 * t236) - t335;
+        let t356 = (t34 * t249) - t330;
+        let t365 = ((t33 * t354) + (t34 * t356)) - ((t33 * t339) - (t34 * t334));
+        let t368 = (t35 * t236) - t316;
+        let t370 = (t36 * t249) - t311;
+        let t381 = t214 + t216;
+        let t392 = (t37 * t236) - t297;
+        let t394 = (t38 * t249) - t292;
+        let t417 = (c8 * t240) + (s9 * t236);
+        let t420 = (s9 * t240) + (c8 * t249);
+        let t451 = s9 * t40;
+        let t457 = c8 * t41;
+        let t458 = 2f64 * t451;
+        let t459 = (s9 * t41) + (c8 * t40);
+        let t461 = 2f64 * t457;
+        let t464 = t381 + (t37 * t113);
+        let t469 = 2f64 * t37;
+        let t471 = (t33 + t35) + t469;
+        let t478 = t381 + (t38 * t125);
+        let t480 = 2f64 * t38;
+        let t482 = (t34 + t36) + t480;
+        let t484 = 2f64 * t464;
+        let t485 = ((t201 + t203) + (t38 * t113)) - ((t225 + t226) + (t37 * t125));
+        let t486 = 2f64 * t478;
+        let t490 = t216 + (t35 * t115);
+        let t495 = 3f64 * t35;
+        let t497 = t33 + t495;
+        let t504 = t216 + (t36 * t126);
+        let t506 = 3f64 * t36;
+        let t508 = t34 + t506;
+        let t510 = 2f64 * t490;
+        let t511 = (t203 + (t36 * t115)) - (t226 + (t35 * t126));
+        let t512 = 2f64 * t504;
+        let t514 = t33 * t117;
+        let t519 = 1.6f64 * c31;
+        let t523 = t34 * t127;
+        let t525 = 1.6f64 * s32;
+        let t527 = 2f64 * t514;
+        let t528 = (t34 * t117) - (t33 * t127);
+        let t529 = 2f64 * t523;
+        let t531 = 2f64 * t240;
+        let t533 = 2f64 * t245;
+        let t534 = 2f64 * t253;
+        let t706 = (2f64 * (t127 * t482)) - (8f64 * t478);
+        let t732 = (8f64 * t464) - (2f64 * (t117 * t471));
+        let t753 = 2f64 * ((4f64 * t485) - ((t117 * t482) - (t127 * t471)));
+        let t755 = 2f64
+            * (((t127 * t485) - (t221 * t482)) - ((t117 * t486) - (t230 * t471)));
+        let t756 = 2f64
+            * (((t127 * t484) - (t208 * t482)) + ((t221 * t471) + (t117 * t485)));
+        let t764 = (2f64 * (t127 * t508)) - (8f64 * t504);
+        let t790 = (8f64 * t490) - (2f64 * (t117 * t497));
+        let t811 = 2f64 * ((4f64 * t511) - ((t117 * t508) - (t127 * t497)));
+        let t813 = 2f64
+            * (((t127 * t511) - (t221 * t508)) - ((t117 * t512) - (t230 * t497)));
+        let t814 = 2f64
+            * (((t127 * t510) - (t208 * t508)) + ((t221 * t497) + (t117 * t511)));
+        let t822 = (2f64 * (t127 * t525)) - (8f64 * t523);
+        let t848 = (8f64 * t514) - (2f64 * (t117 * t519));
+        let t869 = 2f64 * ((4f64 * t528) - ((t117 * t525) - (t127 * t519)));
+        let t871 = 2f64
+            * (((t127 * t528) - (t221 * t525)) - ((t117 * t529) - (t230 * t519)));
+        let t872 = 2f64
+            * (((t127 * t527) - (t208 * t525)) + ((t221 * t519) + (t117 * t528)));
+        let t885 = 2f64 * (t469 - t125);
+        let t886 = 2f64 * (t480 - t113);
+        let t890 = 2f64 * (t495 - t126);
+        let t891 = 2f64 * (t506 - t115);
+        let t939 = 2f64
+            * (t365 + (((t126 * t368) + (t115 * t370)) - ((t35 * t350) - (t36 * t349))));
+        let t949 = 2f64
+            * (((t127 * t354) + (t117 * t356))
+                - ((t33 * (t339 + t350)) - (t34 * (t334 + t349))));
+        let t1131 = 1f64 / (2f64 * t195);
+        let t1132 = (((t249 * t461) + (((t236 * t458) + (t459 * t531)) - (s9 * t533)))
+            - (c8 * t534)) * t1131;
+        let t1133 = ((t482 * t534)
+            + ((((t236 * t484) - (t485 * t531)) - (t471 * t533)) - (t249 * t486)))
+            * t1131;
+        let t1134 = ((t508 * t534)
+            + ((((t236 * t510) - (t511 * t531)) - (t497 * t533)) - (t249 * t512)))
+            * t1131;
+        let t1135 = ((t525 * t534)
+            + ((((t236 * t527) - (t528 * t531)) - (t519 * t533)) - (t249 * t529)))
+            * t1131;
+        let t1136 = 2f64 * t1131;
+        let t1138 = t1133 * t1136;
+        let t1139 = t1134 * t1136;
+        let t1140 = t1135 * t1136;
+        let t1144 = (((((t461 * ((8f64 * t451) - (2f64 * (s9 * t117))))
+            + (((t458 * ((8f64 * t457) - (2f64 * (c8 * t127))))
+                + (t459 * (2f64 * (((s9 * t127) + (c8 * t117)) - (4f64 * t459)))))
+                - (s9
+                    * (2f64
+                        * (((c8 * t221) - (t127 * t459))
+                            + ((s9 * t230) + (t117 * t461)))))))
+            - (c8
+                * (2f64
+                    * (((t127 * t458) + (c8 * t208)) - ((t117 * t459) - (s9 * t221))))))
+            + (2f64 * ((s9 * t417) + (c8 * t420)))) * t1131) - (t1132 * (t1132 * t1136));
+        let t1148 = (((((t461 * t732) + (((t458 * t706) + (t459 * t753)) - (s9 * t755)))
+            - (c8 * t756)) - (2f64 * ((t38 * t420) - (t37 * t417)))) * t1131)
+            - (t1132 * t1138);
+        let t1152 = (((((t461 * t790) + (((t458 * t764) + (t459 * t811)) - (s9 * t813)))
+            - (c8 * t814)) - (2f64 * ((t36 * t420) - (t35 * t417)))) * t1131)
+            - (t1132 * t1139);
+        let t1156 = (((((t461 * t848) + (((t458 * t822) + (t459 * t869)) - (s9 * t871)))
+            - (c8 * t872)) - (2f64 * ((t34 * t420) - (t33 * t417)))) * t1131)
+            - (t1132 * t1140);
+        let t1160 = ((((t482 * t756)
+            + ((((t484 * t706) - (t485 * t753)) - (t471 * t755)) - (t486 * t732)))
+            + ((2f64
+                * ((t365
+                    + (((t35 * t368) + (t36 * t370)) - ((t35 * t320) - (t36 * t315))))
+                    + (((t125 * t392) + (t113 * t394)) - ((t37 * t348) - (t38 * t347)))))
+                + ((t392 * t885) + (t394 * t886)))) * t1131) - (t1133 * t1138);
+        let t1164 = ((((t482 * t814)
+            + ((((t484 * t764) - (t485 * t811)) - (t471 * t813)) - (t486 * t790)))
+            + (t939 + ((t368 * t885) + (t370 * t886)))) * t1131) - (t1133 * t1139);
+        let t1168 = ((((t482 * t872)
+            + ((((t484 * t822) - (t485 * t869)) - (t471 * t871)) - (t486 * t848)))
+            + (t949 + ((t354 * t885) + (t356 * t886)))) * t1131) - (t1133 * t1140);
+        let t1206 = (t38 * t41) - (t37 * t40);
+        let t1208 = t1206 + (((t36 * t37) - (t35 * t38)) - ((t36 * t41) - (t35 * t40)));
+        let t1212 = -(t451 + t457);
+        let t1213 = ((c8 * t35) + (s9 * t36)) + t1212;
+        let t1214 = ((c8 * t37) + (s9 * t38)) + t1212;
+        let t1234 = t1206 + (((t34 * t37) - (t33 * t38)) - ((t34 * t41) - (t33 * t40)));
+        let t1236 = t1212 + ((c8 * t33) + (s9 * t34));
+        let t1252 = ((t1133 * t1213) - (t1132 * t1208)) - (t1134 * t1214);
+        let t1259 = ((t1133 * t1236) - (t1132 * t1234)) - (t1135 * t1214);
+        let t1260 = s9 * t37;
+        let t1262 = c8 * t38;
+        let t1263 = t1262 - t1260;
+        let t1264 = s9 * t35;
+        let t1266 = c8 * t36;
+        let t1275 = t198 + t223;
+        let t1277 = t1133 * t1275;
+        let t1289 = ((t1134 * t1275)
+            + ((t1148 * t1213)
+                - (t1277 + ((t1132 * (t1263 - (t1266 - t1264))) + (t1144 * t1208)))))
+            - (t1152 * t1214);
+        let t1291 = t1264 - t1266;
+        let t1302 = ((t37 * t41) - t199) - (t224 - (t38 * t40));
+        let t1304 = -(t36 * t38);
+        let t1305 = t35 * t37;
+        let t1309 = -(t36 * t40);
+        let t1312 = t35 * t41;
+        let t1314 = (t1304 + t1312) - (t1305 + t1309);
+        let t1322 = -(t1260 - t1262);
+        let t1332 = ((t1160 * t1213)
+            + ((t1133 * (t1291 + t1322))
+                - ((t1132 * (t1302 - t1314)) + (t1148 * t1208)))) - (t1164 * t1214);
+        let t1355 = ((t1164 * t1213)
+            - ((t1132
+                * (t1314
+                    + (((t202 + t1305) - (t225 + t1304))
+                        - ((t202 + t1312) - (t225 + t1309))))) + (t1152 * t1208)))
+            - ((((((t508 * t814)
+                + ((((t510 * t764) - (t511 * t811)) - (t497 * t813)) - (t512 * t790)))
+                + (t939 + ((t368 * t890) + (t370 * t891)))) * t1131) - (t1134 * t1139))
+                * t1214);
+        let t1356 = c8 * t34;
+        let t1358 = s9 * t33;
+        let t1359 = t1358 - t1356;
+        let t1362 = -(t34 * t40);
+        let t1363 = t33 * t37;
+        let t1366 = t33 * t41;
+        let t1368 = -(t34 * t38);
+        let t1370 = (t1366 + t1368) - (t1362 + t1363);
+        let t1371 = t33 * t35;
+        let t1375 = -(t34 * t36);
+        let t1383 = ((t1363 + t1375) - (t1368 + t1371))
+            - ((t1366 + t1375) - (t1362 + t1371));
+        let t1392 = -((((((t508 * t872)
+            + ((((t510 * t822) - (t511 * t869)) - (t497 * t871)) - (t512 * t848)))
+            + (t949 + ((t354 * t890) + (t356 * t891)))) * t1131) - (t1134 * t1140))
+            * t1214);
+        let t1396 = t1392
+            + ((t1168 * t1213) - ((t1132 * (t1370 + t1383)) + (t1156 * t1208)));
+        let t1416 = ((t1135 * t1275)
+            + ((t1148 * t1236)
+                - (t1277 + ((t1132 * (t1263 - (t1356 - t1358))) + (t1144 * t1234)))))
+            - (t1156 * t1214);
+        let t1436 = ((t1160 * t1236)
+            + ((t1133 * (t1322 + t1359))
+                - ((t1132 * (t1302 - t1370)) + (t1148 * t1234)))) - (t1168 * t1214);
+        let t1451 = t1392
+            + ((t1164 * t1236)
+                + ((t1133 * (t1359 - t1291))
+                    - ((t1132 * (t1314 + t1383)) + (t1152 * t1234))));
+        let t1474 = ((t1168 * t1236)
+            - ((t1132
+                * (t1370
+                    + (((t204 + t1363) - (t226 + t1368))
+                        - ((t204 + t1366) - (t226 + t1362))))) + (t1156 * t1234)))
+            - ((((((t525 * t872)
+                + ((((t527 * t822) - (t528 * t869)) - (t519 * t871)) - (t529 * t848)))
+                + (t949
+                    + ((t354 * (2f64 * (t519 - t127)))
+                        + (t356 * (2f64 * (t525 - t117)))))) * t1131) - (t1135 * t1140))
+                * t1214);
         (
             ::nullspace::__private::nalgebra::SVector::<
                 f64,
                 2usize,
-            >::from_column_slice(&[t1695, t1702]),
+            >::from_column_slice(&[t1252, t1259]),
             ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 2usize,
                 5usize,
             >::from_row_slice(
-                &[0f64, t1728, t1754, t1773, t1796, 0f64, t1816, t1847, t1876, t1903],
+                &[0f64, t1289, t1332, t1355, t1396, 0f64, t1416, t1436, t1451, t1474],
             ),
         )
     }
@@ -1555,450 +1236,277 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let t38 = (0.9f64 * s18) + t36;
         let t40 = (t7 * s9) + t38;
         let t41 = p0 + ((t7 * c8) + t37);
-        let t122 = c8 * t37;
-        let t123 = s9 * t38;
-        let t125 = t122 + t123;
-        let t126 = t37 * t40;
-        let t128 = t38 * t41;
-        let t130 = t128 - t126;
-        let t131 = s9 * t40;
-        let t133 = c8 * t41;
-        let t136 = -(t131 + t133);
-        let t137 = t125 + t136;
-        let t139 = c8 * t35;
-        let t140 = s9 * t36;
-        let t142 = t139 + t140;
-        let t143 = t35 * t40;
-        let t145 = t36 * t41;
-        let t147 = t145 - t143;
-        let t148 = t136 + t142;
-        let t150 = c8 * c31;
-        let t152 = s9 * s32;
-        let t156 = 0.4f64 * (t150 + t152);
-        let t157 = c31 * t40;
-        let t160 = s32 * t41;
-        let t164 = t136 + t156;
-        let t166 = t35 * t38;
-        let t168 = t36 * t37;
-        let t170 = t168 - t166;
-        let t173 = t130 + (t170 - t147);
-        let t175 = c31 * t38;
-        let t178 = s32 * t37;
-        let t181 = (0.4f64 * t178) - (0.4f64 * t175);
-        let t182 = -((0.4f64 * t160) - (0.4f64 * t157));
-        let t184 = t130 + (t181 + t182);
-        let t186 = c31 * t36;
-        let t189 = s32 * t35;
-        let t192 = (0.4f64 * t189) - (0.4f64 * t186);
-        let t197 = t125 - t142;
-        let t199 = -t156;
-        let t200 = t125 + t199;
-        let t216 = (::nullspace::Real::powi((t170 + (t192 - t181)), 2i32))
-            + ((::nullspace::Real::powi((t142 + t199), 2i32))
-                + ((t200 * t200)
-                    + ((t197 * t197)
-                        + ((::nullspace::Real::powi((t147 + (t182 + t192)), 2i32))
-                            + ((t184 * t184)
-                                + ((t173 * t173)
-                                    + ((t164 * t164) + ((t137 * t137) + (t148 * t148)))))))));
-        let t217 = ::nullspace::Real::sqrt(t216);
-        let t220 = c8 * c8;
-        let t221 = t38 * t38;
-        let t222 = -t221;
-        let t223 = t36 * t36;
-        let t224 = -t223;
-        let t225 = s32 * s32;
-        let t233 = (0.16000000000000003f64 * t225)
-            + (t223 + (t221 + ((t40 * t40) + t220)));
-        let t236 = c8 * s9;
-        let t237 = t37 * t38;
-        let t239 = t35 * t36;
-        let t241 = c31 * s32;
-        let t242 = 0.4f64 * t241;
-        let t248 = (((t236 - (t40 * t41)) - t237) - t239)
-            - (0.16000000000000003f64 * t241);
-        let t253 = t34 + (t36 + (t38 + t40));
-        let t256 = s9 * s9;
-        let t257 = t37 * t37;
-        let t258 = t35 * t35;
-        let t259 = c31 * c31;
-        let t260 = 0.4f64 * t259;
-        let t265 = (0.16000000000000003f64 * t259)
-            + (t258 + (t257 + ((t41 * t41) + t256)));
-        let t268 = t33 + (t35 + (t37 + t41));
-        let t275 = (t248 * t268) + (t253 * t265);
-        let t281 = (t233 * t268) + (t248 * t253);
-        let t304 = (s9 * t41) + (c8 * t40);
-        let t322 = ((c8 * t248) - (t268 * t304))
-            + ((s9 * t265) + (2f64 * (t133 * t253)));
-        let t334 = ((2f64 * (t131 * t268)) + (c8 * t233))
-            + ((s9 * t248) - (t253 * t304));
-        let t344 = 0.32000000000000006f64 * t241;
-        let t350 = t126 + t237;
-        let t354 = t344 + (2f64 * (t239 + t350));
-        let t364 = t128 + t237;
-        let t370 = t344 + (2f64 * (t239 + t364));
-        let t377 = t259 - t225;
-        let t378 = 0.16000000000000003f64 * t377;
-        let t380 = t224 + t258;
-        let t382 = t222 + t257;
-        let t384 = t37 * t41;
-        let t386 = -(t38 * t40);
-        let t393 = t378 + (t380 + (t382 + (t384 + t386)));
-        let t401 = t33 + (t35 + (2f64 * t37));
-        let t405 = t34 + (t36 + (2f64 * t38));
-        let t409 = t248 * t405;
-        let t417 = ((t265 * t401) - (t253 * t370)) - ((t268 * t393) + t409);
-        let t427 = t248 * t401;
-        let t429 = ((t268 * t354) - (t233 * t405)) + (t427 - (t253 * t393));
-        let t439 = t143 + t166;
-        let t443 = t344 + (2f64 * (t239 + t439));
-        let t448 = t145 + t168;
-        let t454 = t344 + (2f64 * (t239 + t448));
-        let t461 = -(t36 * t38);
-        let t462 = t35 * t37;
-        let t463 = t461 + t462;
-        let t465 = t35 * t41;
-        let t467 = -(t36 * t40);
-        let t474 = t378 + (t380 + (t463 + (t465 + t467)));
-        let t482 = t33 + (3f64 * t35);
-        let t486 = t34 + (3f64 * t36);
-        let t490 = t248 * t486;
-        let t498 = ((t265 * t482) - (t253 * t454)) - ((t268 * t474) + t490);
-        let t508 = t248 * t482;
-        let t510 = ((t268 * t443) - (t233 * t486)) + (t508 - (t253 * t474));
-        let t525 = t157 + t175;
-        let t529 = t344 + (0.8f64 * (t186 + t525));
-        let t539 = t160 + t178;
-        let t545 = t344 + (0.8f64 * (t189 + t539));
-        let t551 = s32 * t36;
-        let t553 = -(0.4f64 * t551);
-        let t554 = c31 * t35;
-        let t555 = 0.4f64 * t554;
-        let t556 = t553 + t555;
-        let t558 = s32 * t38;
-        let t560 = -(0.4f64 * t558);
-        let t561 = c31 * t37;
-        let t562 = 0.4f64 * t561;
-        let t563 = t560 + t562;
-        let t565 = c31 * t41;
-        let t566 = 0.4f64 * t565;
-        let t567 = s32 * t40;
-        let t569 = -(0.4f64 * t567);
-        let t576 = t378 + (t556 + (t563 + (t566 + t569)));
-        let t596 = s32 * t248;
-        let t597 = 1.6f64 * t596;
-        let t606 = ((1.6f64 * (c31 * t265)) - (t253 * t545)) - ((t268 * t576) + t597);
-        let t618 = c31 * t248;
-        let t619 = 1.6f64 * t618;
-        let t621 = ((t268 * t529) - (1.6f64 * (s32 * t233))) + (t619 - (t253 * t576));
-        let t632 = 2f64 * (t131 * t133);
-        let t645 = s9 * t322;
-        let t646 = c8 * t304;
-        let t654 = s9 * t133;
-        let t665 = c8 * t334;
-        let t667 = c8 * t131;
-        let t673 = s9 * t304;
-        let t688 = s9 * t37;
-        let t693 = c8 * t38;
-        let t700 = t122 - t123;
-        let t755 = s9 * t35;
-        let t760 = c8 * t36;
-        let t767 = t139 - t140;
-        let t822 = s9 * c31;
-        let t829 = c8 * s32;
-        let t838 = (0.4f64 * t150) - (0.4f64 * t152);
-        let t901 = 0.32000000000000006f64 * t377;
-        let t906 = t901 + (2f64 * (t380 + (t382 + (t257 + t386))));
-        let t907 = t354 * t370;
-        let t915 = t901 + (2f64 * (t380 + (t382 + (t222 + t384))));
-        let t923 = 0.6400000000000001f64 * t241;
-        let t925 = 4f64 * t239;
-        let t937 = t923 + (t925 + ((4f64 * t237) + (t350 + t364)));
-        let t949 = t401 * t417;
-        let t953 = t393 * t405;
-        let t962 = t370 * t401;
-        let t979 = t405 * t429;
-        let t983 = t354 * t405;
-        let t991 = t393 * t401;
-        let t1013 = t901 + (2f64 * (t380 + (t463 + (t462 + t467))));
-        let t1022 = t901 + (2f64 * (t380 + (t463 + (t461 + t465))));
-        let t1040 = t923 + (t925 + ((2f64 * (t166 + t168)) + (t439 + t448)));
-        let t1054 = -(t275 * t486);
-        let t1069 = t265 * t486;
-        let t1087 = t281 * t482;
-        let t1095 = t233 * t482;
-        let t1123 = t901 + (2f64 * (t556 + (t563 + (t562 + t569))));
-        let t1132 = t901 + (2f64 * (t556 + (t563 + (t560 + t566))));
-        let t1140 = 0.8f64 * (t186 + t189);
-        let t1157 = t923
-            + (t1140 + ((0.8f64 * (t175 + t178)) + (0.4f64 * (t525 + t539))));
-        let t1170 = s32 * t275;
-        let t1172 = -(1.6f64 * t1170);
-        let t1188 = s32 * t265;
-        let t1189 = 1.6f64 * t1188;
-        let t1209 = c31 * t281;
-        let t1210 = 1.6f64 * t1209;
-        let t1219 = c31 * t233;
-        let t1220 = 1.6f64 * t1219;
-        let t1251 = t901 + (2f64 * (t380 + ((t258 + t467) + (t258 + t461))));
-        let t1252 = t443 * t454;
-        let t1261 = t901 + (2f64 * (t380 + ((t224 + t465) + (t224 + t462))));
-        let t1282 = t923
-            + (t925
-                + (((t166 + t239) + (t168 + t239)) + ((t145 + t239) + (t143 + t239))));
-        let t1294 = t482 * t498;
-        let t1296 = t474 * t486;
-        let t1305 = t454 * t482;
-        let t1320 = t486 * t510;
-        let t1323 = t443 * t486;
-        let t1330 = t474 * t482;
-        let t1353 = t901 + (2f64 * (t556 + ((t555 + t569) + (t555 + t560))));
-        let t1363 = t901 + (2f64 * (t556 + ((t553 + t566) + (t553 + t562))));
-        let t1392 = t923
-            + (t1140
-                + (0.4f64
-                    * (((t175 + t186) + (t178 + t189))
-                        + ((t160 + t189) + (t157 + t186)))));
-        let t1480 = t901 + (0.8f64 * ((t260 - t551) + ((t260 - t567) + (t260 - t558))));
-        let t1481 = t529 * t545;
-        let t1485 = -(0.4f64 * t225);
-        let t1492 = t901
-            + (0.8f64 * ((t554 + t1485) + ((t565 + t1485) + (t561 + t1485))));
-        let t1537 = t923
-            + (0.4f64
-                * (((t186 + t242) + (t189 + t242))
-                    + (((t175 + t242) + (t178 + t242))
-                        + ((t160 + t242) + (t157 + t242)))));
-        let t1550 = c31 * t606;
-        let t1553 = s32 * t576;
-        let t1566 = c31 * t545;
-        let t1585 = s32 * t621;
-        let t1589 = s32 * t529;
-        let t1598 = c31 * t576;
-        let t1622 = 1f64 / (2f64 * t217);
-        let t1623 = ((8f64 * (((t131 * t265) + (t133 * t233)) + (t248 * t304)))
-            - (((s9 * t275) + (t253 * t322)) + ((c8 * t281) + (t268 * t334)))) * t1622;
-        let t1624 = ((4f64 * (((t265 * t354) - (t233 * t370)) + (2f64 * (t248 * t393))))
-            - (((t275 * t401) + (t253 * t417)) + ((t268 * t429) - (t281 * t405))))
-            * t1622;
-        let t1625 = ((4f64 * (((t265 * t443) - (t233 * t454)) + (2f64 * (t248 * t474))))
-            - (((t275 * t482) + (t253 * t498)) + ((t268 * t510) - (t281 * t486))))
-            * t1622;
-        let t1626 = ((4f64 * (((t265 * t529) - (t233 * t545)) + (2f64 * (t248 * t576))))
-            - (((1.6f64 * (c31 * t275)) + (t253 * t606))
-                + ((t268 * t621) - (1.6f64 * (s32 * t281))))) * t1622;
-        let t1631 = t1622
-            * (((8f64
-                * ((((t256 * t265) + t632) + (t632 + (t220 * t233)))
-                    + ((2f64 * (t236 * t248)) - (t304 * t304))))
-                - ((t645
-                    + (t645
-                        + (t253
-                            * ((2f64 * (t654 + (t654 + (t220 * t253))))
-                                - (t646 + (t646 + (2f64 * (t236 * t268))))))))
-                    + (t665
-                        + (t665
-                            + (t268
-                                * ((2f64 * (t667 + ((t256 * t268) + t667)))
-                                    - (t673 + (t673 + (2f64 * (t236 * t253))))))))))
-                - (2f64 * (t1623 * t1623)));
-        let t1636 = t1622
-            * (((8f64
-                * ((((t265 * t688) - (t131 * t370)) + ((t133 * t354) - (t233 * t693)))
-                    + ((t248 * t700) - (t304 * t393))))
-                - (((s9 * t417)
-                    + ((t322 * t401)
-                        + (t253
-                            * (((2f64 * ((t133 * t401) - (t253 * t693))) - (s9 * t370))
-                                - (((t268 * t700) - (t304 * t405)) + (c8 * t393))))))
-                    + ((c8 * t429)
-                        + ((t268
-                            * (((2f64 * ((t268 * t688) - (t131 * t405))) + (c8 * t354))
-                                - (((t304 * t401) + (t253 * t700)) + (s9 * t393))))
-                            - (t334 * t405))))) - (2f64 * (t1623 * t1624)));
-        let t1641 = t1622
-            * (((8f64
-                * ((((t265 * t755) - (t131 * t454)) + ((t133 * t443) - (t233 * t760)))
-                    + ((t248 * t767) - (t304 * t474))))
-                - (((s9 * t498)
-                    + ((t322 * t482)
-                        + (t253
-                            * (((2f64 * ((t133 * t482) - (t253 * t760))) - (s9 * t454))
-                                - (((t268 * t767) - (t304 * t486)) + (c8 * t474))))))
-                    + ((c8 * t510)
-                        + ((t268
-                            * (((2f64 * ((t268 * t755) - (t131 * t486))) + (c8 * t443))
-                                - (((t304 * t482) + (t253 * t767)) + (s9 * t474))))
-                            - (t334 * t486))))) - (2f64 * (t1623 * t1625)));
-        let t1646 = t1622
-            * (((8f64
-                * ((((0.4f64 * (t265 * t822)) - (t131 * t545))
-                    + ((t133 * t529) - (0.4f64 * (t233 * t829))))
-                    + ((t248 * t838) - (t304 * t576))))
-                - (((s9 * t606)
-                    + ((1.6f64 * (c31 * t322))
-                        + (t253
-                            * (((2f64
-                                * ((1.6f64 * (c31 * t133)) - (0.4f64 * (t253 * t829))))
-                                - (s9 * t545))
-                                - (((t268 * t838) - (1.6f64 * (s32 * t304)))
-                                    + (c8 * t576))))))
-                    + ((c8 * t621)
-                        + ((t268
-                            * (((2f64
-                                * ((0.4f64 * (t268 * t822)) - (1.6f64 * (s32 * t131))))
-                                + (c8 * t529))
-                                - (((1.6f64 * (c31 * t304)) + (t253 * t838))
-                                    + (s9 * t576)))) - (1.6f64 * (s32 * t334))))))
-                - (2f64 * (t1623 * t1626)));
-        let t1914 = (((c8 * t1623) - (t38 * t1624)) - (t36 * t1625))
-            - (0.4f64 * (s32 * t1626));
-        let t1922 = (0.4f64 * (c31 * t1626))
-            + ((t35 * t1625) + ((s9 * t1623) + (t37 * t1624)));
-        let t1924 = t1626 + (t1624 + t1625);
-        let t1932 = (4f64 * t248) + (t253 * t268);
-        let t1945 = ((t275 * t1924)
-            + ((t1914 * ((4f64 * t265) - (t268 * t268))) - (t1922 * t1932))) / t216;
-        let t1953 = (((t1922 * ((4f64 * t233) - (t253 * t253))) - (t1914 * t1932))
-            - (t281 * t1924)) / t216;
-        let t1965 = (t41 * t1945) + (t40 * t1953);
-        let t1970 = (s9 * t1945) - (c8 * t1953);
-        let t1975 = (t37 * t1945) + (t38 * t1953);
-        let t1980 = (t35 * t1945) + (t36 * t1953);
-        let t1987 = (c31 * t1945) + (s32 * t1953);
-        let t1988 = 0.4f64 * t1987;
-        let t1989 = (t1622
-            * (((4f64
-                * ((((t265 * t906) - t907) - (t907 + (t233 * t915)))
-                    - (2f64 * ((t393 * t393) + (t248 * t937)))))
-                - (((t949 - (t275 * t405))
-                    + (t949
-                        - (t253
-                            * (((t427 - t953) - (t953 + (t268 * t937)))
-                                + ((t962 + (t265 * t405)) + (t962 + (t253 * t915)))))))
-                    + (((t268
-                        * ((((t268 * t906) - t983) - (t983 + (t233 * t401)))
-                            - ((t991 - (t253 * t937)) + (t409 + t991)))) - t979)
-                        - (t979 + (t281 * t401))))) - (2f64 * (t1624 * t1624)))) + t1975;
-        let t1990 = (t1622
-            * (((4f64
-                * ((((t265 * t1013) - (t354 * t454)) - ((t370 * t443) + (t233 * t1022)))
-                    - (2f64 * ((t393 * t474) + (t248 * t1040)))))
-                - ((((t401 * t498) + t1054)
-                    + ((t417 * t482)
-                        - (t253
-                            * (((t508 - (t405 * t474))
-                                - ((t393 * t486) + (t268 * t1040)))
-                                + (((t401 * t454) + t1069)
-                                    + ((t370 * t482) + (t253 * t1022)))))))
-                    + (((t268
-                        * ((((t268 * t1013) - (t354 * t486)) - ((t405 * t443) + t1095))
-                            - (((t393 * t482) - (t253 * t1040))
-                                + (t490 + (t401 * t474))))) - (t429 * t486))
-                        - ((t405 * t510) + t1087)))) - (2f64 * (t1624 * t1625))))
-            + t1980;
-        let t1991 = (t1622
-            * (((4f64
-                * ((((t265 * t1123) - (t354 * t545)) - ((t370 * t529) + (t233 * t1132)))
-                    - (2f64 * ((t393 * t576) + (t248 * t1157)))))
-                - ((((t401 * t606) + t1172)
-                    + ((1.6f64 * (c31 * t417))
-                        - (t253
-                            * (((t619 - (t405 * t576))
-                                - ((1.6f64 * (s32 * t393)) + (t268 * t1157)))
-                                + (((t401 * t545) + t1189)
-                                    + ((1.6f64 * (c31 * t370)) + (t253 * t1132)))))))
-                    + (((t268
-                        * ((((t268 * t1123) - (1.6f64 * (s32 * t354)))
-                            - ((t405 * t529) + t1220))
-                            - (((1.6f64 * (c31 * t393)) - (t253 * t1157))
-                                + (t597 + (t401 * t576))))) - (1.6f64 * (s32 * t429)))
-                        - ((t405 * t621) + t1210)))) - (2f64 * (t1624 * t1626))))
-            + t1988;
-        let t2003 = ((t148 * t1975) + ((t197 * t1965) - (t173 * t1970)))
-            - (t137 * t1980);
-        let t2013 = ((t164 * t1975) + ((t200 * t1965) - (t184 * t1970)))
-            - (0.4f64 * (t137 * t1987));
-        let t2017 = ((t148 * t1636) + ((t197 * t1970) - (t173 * t1631)))
-            - (t137 * t1641);
-        let t2021 = ((t164 * t1636) + ((t200 * t1970) - (t184 * t1631)))
-            - (t137 * t1646);
-        let t2028 = ((t148 * t1989) + ((t197 * t1975) - (t173 * t1636)))
-            - (t137 * t1990);
-        let t2035 = ((t164 * t1989) + ((t200 * t1975) - (t184 * t1636)))
-            - (t137 * t1991);
-        let t2046 = -(t137
-            * ((t1622
-                * (((4f64
-                    * ((((t265 * t1353) - (t443 * t545))
-                        - ((t454 * t529) + (t233 * t1363)))
-                        - (2f64 * ((t474 * t576) + (t248 * t1392)))))
-                    - (((t1172 + (t482 * t606))
-                        + ((1.6f64 * (c31 * t498))
-                            - (t253
-                                * (((t619 - (t486 * t576))
-                                    - ((1.6f64 * (s32 * t474)) + (t268 * t1392)))
-                                    + ((t1189 + (t482 * t545))
-                                        + ((1.6f64 * (c31 * t454)) + (t253 * t1363)))))))
-                        + (((t268
-                            * ((((t268 * t1353) - (1.6f64 * (s32 * t443)))
-                                - (t1220 + (t486 * t529)))
-                                - (((1.6f64 * (c31 * t474)) - (t253 * t1392))
-                                    + (t597 + (t482 * t576))))) - (1.6f64 * (s32 * t510)))
-                            - (t1210 + (t486 * t621))))) - (2f64 * (t1625 * t1626))))
-                + t1988));
-        let t2072 = ((t148 * t2028) + ((t197 * t2003) - (t173 * t2017)))
-            - (t137
-                * (((t148 * t1990) + ((t197 * t1980) - (t173 * t1641)))
-                    - (t137
-                        * ((t1622
-                            * (((4f64
-                                * ((((t265 * t1251) - t1252) - (t1252 + (t233 * t1261)))
-                                    - (2f64 * ((t474 * t474) + (t248 * t1282)))))
-                                - (((t1054 + t1294)
-                                    + (t1294
-                                        - (t253
-                                            * (((t508 - t1296) - (t1296 + (t268 * t1282)))
-                                                + ((t1069 + t1305) + (t1305 + (t253 * t1261)))))))
-                                    + (((t268
-                                        * ((((t268 * t1251) - t1323) - (t1095 + t1323))
-                                            - ((t1330 - (t253 * t1282)) + (t490 + t1330)))) - t1320)
-                                        - (t1087 + t1320)))) - (2f64 * (t1625 * t1625))))
-                            + t1980))));
-        let t2081 = ((t148 * t2035) + ((t197 * t2013) - (t173 * t2021)))
-            - (t137 * (t2046 + ((t164 * t1990) + ((t200 * t1980) - (t184 * t1641)))));
-        let t2090 = ((t164 * t2028) + ((t200 * t2003) - (t184 * t2017)))
-            - (t137
-                * (t2046
-                    + ((t148 * t1991) + ((0.4f64 * (t197 * t1987)) - (t173 * t1646)))));
-        let t2099 = ((t164 * t2035) + ((t200 * t2013) - (t184 * t2021)))
-            - (t137
-                * (((t164 * t1991) + ((0.4f64 * (t200 * t1987)) - (t184 * t1646)))
-                    - (t137
-                        * ((t1622
-                            * (((4f64
-                                * ((((t265 * t1480) - t1481) - (t1481 + (t233 * t1492)))
-                                    - (2f64 * ((t576 * t576) + (t248 * t1537)))))
-                                - (((1.6f64 * (t1550 - t1170))
-                                    + ((1.6f64 * t1550)
-                                        - (t253
-                                            * (((1.6f64 * (t618 - t1553))
-                                                - ((1.6f64 * t1553) + (t268 * t1537)))
-                                                + ((1.6f64 * (t1188 + t1566))
-                                                    + ((1.6f64 * t1566) + (t253 * t1492)))))))
-                                    + (((t268
-                                        * ((((t268 * t1480) - (1.6f64 * t1589))
-                                            - (1.6f64 * (t1219 + t1589)))
-                                            - (((1.6f64 * t1598) - (t253 * t1537))
-                                                + (1.6f64 * (t596 + t1598))))) - (1.6f64 * t1585))
-                                        - (1.6f64 * (t1209 + t1585))))) - (2f64 * (t1626 * t1626))))
-                            + t1988))));
+        let t113 = t38 + t40;
+        let t115 = t36 + t113;
+        let t117 = t34 + t115;
+        let t119 = 0.25f64 * t117;
+        let t121 = t119 - t40;
+        let t122 = t119 - t38;
+        let t123 = t119 - t36;
+        let t124 = t119 - t34;
+        let t125 = t37 + t41;
+        let t126 = t35 + t125;
+        let t127 = t33 + t126;
+        let t129 = -(0.25f64 * t127);
+        let t130 = t41 + t129;
+        let t131 = t37 + t129;
+        let t132 = t35 + t129;
+        let t133 = t33 + t129;
+        let t194 = 4f64
+            * ((::nullspace::Real::powi(((t123 * t133) - (t124 * t132)), 2i32))
+                + ((::nullspace::Real::powi(((t122 * t133) - (t124 * t131)), 2i32))
+                    + ((::nullspace::Real::powi(((t122 * t132) - (t123 * t131)), 2i32))
+                        + ((::nullspace::Real::powi(((c8 * t133) - (s9 * t124)), 2i32))
+                            + ((::nullspace::Real::powi(
+                                ((c8 * t132) - (s9 * t123)),
+                                2i32,
+                            ))
+                                + ((::nullspace::Real::powi(
+                                    ((c8 * t131) - (s9 * t122)),
+                                    2i32,
+                                ))
+                                    + ((::nullspace::Real::powi(
+                                        ((t121 * t133) - (t124 * t130)),
+                                        2i32,
+                                    ))
+                                        + ((::nullspace::Real::powi(
+                                            ((t121 * t132) - (t123 * t130)),
+                                            2i32,
+                                        ))
+                                            + ((::nullspace::Real::powi(
+                                                ((s9 * t121) - (c8 * t130)),
+                                                2i32,
+                                            ))
+                                                + (::nullspace::Real::powi(
+                                                    ((t121 * t131) - (t122 * t130)),
+                                                    2i32,
+                                                )))))))))));
+        let t195 = ::nullspace::Real::sqrt(t194);
+        let t201 = t36 * t36;
+        let t203 = t34 * t34;
+        let t208 = t203 + (t201 + ((t38 * t38) + ((t40 * t40) + (c8 * c8))));
+        let t214 = t35 * t36;
+        let t216 = t33 * t34;
+        let t221 = ((((c8 * s9) - (t40 * t41)) - (t37 * t38)) - t214) - t216;
+        let t225 = t35 * t35;
+        let t226 = t33 * t33;
+        let t230 = t226 + (t225 + ((t37 * t37) + ((t41 * t41) + (s9 * s9))));
+        let t236 = (4f64 * t230) - (t127 * t127);
+        let t240 = (4f64 * t221) + (t117 * t127);
+        let t245 = (t127 * t221) + (t117 * t230);
+        let t249 = (4f64 * t208) - (t117 * t117);
+        let t253 = (t127 * t208) + (t117 * t221);
+        let t254 = -t253;
+        let t292 = t37 * t240;
+        let t297 = t38 * t240;
+        let t311 = t35 * t240;
+        let t315 = t245 - ((t36 * t236) + t311);
+        let t316 = t36 * t240;
+        let t320 = t254 + (t316 + (t35 * t249));
+        let t330 = t33 * t240;
+        let t334 = t245 - ((t34 * t236) + t330);
+        let t335 = t34 * t240;
+        let t339 = t254 + (t335 + (t33 * t249));
+        let t347 = (t245 - ((t40 * t236) + (t41 * t240)))
+            + (t245 - ((t38 * t236) + t292));
+        let t348 = (t254 + ((t40 * t240) + (t41 * t249)))
+            + (t254 + (t297 + (t37 * t249)));
+        let t349 = t315 + t347;
+        let t350 = t320 + t348;
+        let t354 = (t33 * t236) - t335;
+        let t356 = (t34 * t249) - t330;
+        let t365 = ((t33 * t354) + (t34 * t356)) - ((t33 * t339) - (t34 * t334));
+        let t368 = (t35 * t236) - t316;
+        let t370 = (t36 * t249) - t311;
+        let t381 = t214 + t216;
+        let t392 = (t37 * t236) - t297;
+        let t394 = (t38 * t249) - t292;
+        let t417 = (c8 * t240) + (s9 * t236);
+        let t420 = (s9 * t240) + (c8 * t249);
+        let t451 = s9 * t40;
+        let t457 = c8 * t41;
+        let t458 = 2f64 * t451;
+        let t459 = (s9 * t41) + (c8 * t40);
+        let t461 = 2f64 * t457;
+        let t464 = t381 + (t37 * t113);
+        let t469 = 2f64 * t37;
+        let t471 = (t33 + t35) + t469;
+        let t478 = t381 + (t38 * t125);
+        let t480 = 2f64 * t38;
+        let t482 = (t34 + t36) + t480;
+        let t484 = 2f64 * t464;
+        let t485 = ((t201 + t203) + (t38 * t113)) - ((t225 + t226) + (t37 * t125));
+        let t486 = 2f64 * t478;
+        let t490 = t216 + (t35 * t115);
+        let t495 = 3f64 * t35;
+        let t497 = t33 + t495;
+        let t504 = t216 + (t36 * t126);
+        let t506 = 3f64 * t36;
+        let t508 = t34 + t506;
+        let t510 = 2f64 * t490;
+        let t511 = (t203 + (t36 * t115)) - (t226 + (t35 * t126));
+        let t512 = 2f64 * t504;
+        let t514 = t33 * t117;
+        let t519 = 1.6f64 * c31;
+        let t523 = t34 * t127;
+        let t525 = 1.6f64 * s32;
+        let t527 = 2f64 * t514;
+        let t528 = (t34 * t117) - (t33 * t127);
+        let t529 = 2f64 * t523;
+        let t531 = 2f64 * t240;
+        let t533 = 2f64 * t245;
+        let t534 = 2f64 * t253;
+        let t706 = (2f64 * (t127 * t482)) - (8f64 * t478);
+        let t732 = (8f64 * t464) - (2f64 * (t117 * t471));
+        let t753 = 2f64 * ((4f64 * t485) - ((t117 * t482) - (t127 * t471)));
+        let t755 = 2f64
+            * (((t127 * t485) - (t221 * t482)) - ((t117 * t486) - (t230 * t471)));
+        let t756 = 2f64
+            * (((t127 * t484) - (t208 * t482)) + ((t221 * t471) + (t117 * t485)));
+        let t764 = (2f64 * (t127 * t508)) - (8f64 * t504);
+        let t790 = (8f64 * t490) - (2f64 * (t117 * t497));
+        let t811 = 2f64 * ((4f64 * t511) - ((t117 * t508) - (t127 * t497)));
+        let t813 = 2f64
+            * (((t127 * t511) - (t221 * t508)) - ((t117 * t512) - (t230 * t497)));
+        let t814 = 2f64
+            * (((t127 * t510) - (t208 * t508)) + ((t221 * t497) + (t117 * t511)));
+        let t822 = (2f64 * (t127 * t525)) - (8f64 * t523);
+        let t848 = (8f64 * t514) - (2f64 * (t117 * t519));
+        let t869 = 2f64 * ((4f64 * t528) - ((t117 * t525) - (t127 * t519)));
+        let t871 = 2f64
+            * (((t127 * t528) - (t221 * t525)) - ((t117 * t529) - (t230 * t519)));
+        let t872 = 2f64
+            * (((t127 * t527) - (t208 * t525)) + ((t221 * t519) + (t117 * t528)));
+        let t885 = 2f64 * (t469 - t125);
+        let t886 = 2f64 * (t480 - t113);
+        let t890 = 2f64 * (t495 - t126);
+        let t891 = 2f64 * (t506 - t115);
+        let t939 = 2f64
+            * (t365 + (((t126 * t368) + (t115 * t370)) - ((t35 * t350) - (t36 * t349))));
+        let t949 = 2f64
+            * (((t127 * t354) + (t117 * t356))
+                - ((t33 * (t339 + t350)) - (t34 * (t334 + t349))));
+        let t1131 = 1f64 / (2f64 * t195);
+        let t1132 = (((t249 * t461) + (((t236 * t458) + (t459 * t531)) - (s9 * t533)))
+            - (c8 * t534)) * t1131;
+        let t1133 = ((t482 * t534)
+            + ((((t236 * t484) - (t485 * t531)) - (t471 * t533)) - (t249 * t486)))
+            * t1131;
+        let t1134 = ((t508 * t534)
+            + ((((t236 * t510) - (t511 * t531)) - (t497 * t533)) - (t249 * t512)))
+            * t1131;
+        let t1135 = ((t525 * t534)
+            + ((((t236 * t527) - (t528 * t531)) - (t519 * t533)) - (t249 * t529)))
+            * t1131;
+        let t1136 = 2f64 * t1131;
+        let t1138 = t1133 * t1136;
+        let t1139 = t1134 * t1136;
+        let t1140 = t1135 * t1136;
+        let t1144 = (((((t461 * ((8f64 * t451) - (2f64 * (s9 * t117))))
+            + (((t458 * ((8f64 * t457) - (2f64 * (c8 * t127))))
+                + (t459 * (2f64 * (((s9 * t127) + (c8 * t117)) - (4f64 * t459)))))
+                - (s9
+                    * (2f64
+                        * (((c8 * t221) - (t127 * t459))
+                            + ((s9 * t230) + (t117 * t461)))))))
+            - (c8
+                * (2f64
+                    * (((t127 * t458) + (c8 * t208)) - ((t117 * t459) - (s9 * t221))))))
+            + (2f64 * ((s9 * t417) + (c8 * t420)))) * t1131) - (t1132 * (t1132 * t1136));
+        let t1148 = (((((t461 * t732) + (((t458 * t706) + (t459 * t753)) - (s9 * t755)))
+            - (c8 * t756)) - (2f64 * ((t38 * t420) - (t37 * t417)))) * t1131)
+            - (t1132 * t1138);
+        let t1152 = (((((t461 * t790) + (((t458 * t764) + (t459 * t811)) - (s9 * t813)))
+            - (c8 * t814)) - (2f64 * ((t36 * t420) - (t35 * t417)))) * t1131)
+            - (t1132 * t1139);
+        let t1156 = (((((t461 * t848) + (((t458 * t822) + (t459 * t869)) - (s9 * t871)))
+            - (c8 * t872)) - (2f64 * ((t34 * t420) - (t33 * t417)))) * t1131)
+            - (t1132 * t1140);
+        let t1189 = (c8 * t35) + (s9 * t36);
+        let t1194 = (c8 * t37) + (s9 * t38);
+        let t1195 = t1194 - t1189;
+        let t1206 = (t38 * t41) - (t37 * t40);
+        let t1208 = t1206 + (((t36 * t37) - (t35 * t38)) - ((t36 * t41) - (t35 * t40)));
+        let t1212 = -(t451 + t457);
+        let t1213 = t1189 + t1212;
+        let t1214 = t1194 + t1212;
+        let t1224 = (c8 * t33) + (s9 * t34);
+        let t1226 = t1194 - t1224;
+        let t1234 = t1206 + (((t34 * t37) - (t33 * t38)) - ((t34 * t41) - (t33 * t40)));
+        let t1236 = t1212 + t1224;
+        let t1484 = (((c8 * t1132) - (t38 * t1133)) - (t36 * t1134)) - (t34 * t1135);
+        let t1491 = (t33 * t1135) + ((t35 * t1134) + ((s9 * t1132) + (t37 * t1133)));
+        let t1493 = t1135 + (t1133 + t1134);
+        let t1500 = ((t245 * t1493) + ((t236 * t1484) - (t240 * t1491))) / t194;
+        let t1508 = (((t249 * t1491) - (t240 * t1484)) - (t253 * t1493)) / t194;
+        let t1520 = (t41 * t1500) + (t40 * t1508);
+        let t1525 = (s9 * t1500) - (c8 * t1508);
+        let t1530 = (t37 * t1500) + (t38 * t1508);
+        let t1535 = (t35 * t1500) + (t36 * t1508);
+        let t1540 = (t33 * t1500) + (t34 * t1508);
+        let t1541 = (((((t482 * t756)
+            + ((((t484 * t706) - (t485 * t753)) - (t471 * t755)) - (t486 * t732)))
+            + ((2f64
+                * ((t365
+                    + (((t35 * t368) + (t36 * t370)) - ((t35 * t320) - (t36 * t315))))
+                    + (((t125 * t392) + (t113 * t394)) - ((t37 * t348) - (t38 * t347)))))
+                + ((t392 * t885) + (t394 * t886)))) * t1131) - (t1133 * t1138)) + t1530;
+        let t1542 = (((((t482 * t814)
+            + ((((t484 * t764) - (t485 * t811)) - (t471 * t813)) - (t486 * t790)))
+            + (t939 + ((t368 * t885) + (t370 * t886)))) * t1131) - (t1133 * t1139))
+            + t1535;
+        let t1543 = (((((t482 * t872)
+            + ((((t484 * t822) - (t485 * t869)) - (t471 * t871)) - (t486 * t848)))
+            + (t949 + ((t354 * t885) + (t356 * t886)))) * t1131) - (t1133 * t1140))
+            + t1540;
+        let t1555 = ((t1213 * t1530) + ((t1195 * t1520) - (t1208 * t1525)))
+            - (t1214 * t1535);
+        let t1564 = ((t1236 * t1530) + ((t1226 * t1520) - (t1234 * t1525)))
+            - (t1214 * t1540);
+        let t1568 = ((t1148 * t1213) + ((t1195 * t1525) - (t1144 * t1208)))
+            - (t1152 * t1214);
+        let t1572 = ((t1148 * t1236) + ((t1226 * t1525) - (t1144 * t1234)))
+            - (t1156 * t1214);
+        let t1579 = ((t1213 * t1541) + ((t1195 * t1530) - (t1148 * t1208)))
+            - (t1214 * t1542);
+        let t1586 = ((t1236 * t1541) + ((t1226 * t1530) - (t1148 * t1234)))
+            - (t1214 * t1543);
+        let t1597 = -(t1214
+            * ((((((t508 * t872)
+                + ((((t510 * t822) - (t511 * t869)) - (t497 * t871)) - (t512 * t848)))
+                + (t949 + ((t354 * t890) + (t356 * t891)))) * t1131) - (t1134 * t1140))
+                + t1540));
+        let t1621 = ((t1213 * t1579) + ((t1195 * t1555) - (t1208 * t1568)))
+            - (t1214
+                * (((t1213 * t1542) + ((t1195 * t1535) - (t1152 * t1208)))
+                    - (t1214
+                        * ((((((t508 * t814)
+                            + ((((t510 * t764) - (t511 * t811)) - (t497 * t813))
+                                - (t512 * t790)))
+                            + (t939 + ((t368 * t890) + (t370 * t891)))) * t1131)
+                            - (t1134 * t1139)) + t1535))));
+        let t1630 = ((t1213 * t1586) + ((t1195 * t1564) - (t1208 * t1572)))
+            - (t1214
+                * (t1597 + ((t1236 * t1542) + ((t1226 * t1535) - (t1152 * t1234)))));
+        let t1639 = ((t1236 * t1579) + ((t1226 * t1555) - (t1234 * t1568)))
+            - (t1214
+                * (t1597 + ((t1213 * t1543) + ((t1195 * t1540) - (t1156 * t1208)))));
+        let t1648 = ((t1236 * t1586) + ((t1226 * t1564) - (t1234 * t1572)))
+            - (t1214
+                * (((t1236 * t1543) + ((t1226 * t1540) - (t1156 * t1234)))
+                    - (t1214
+                        * ((((((t525 * t872)
+                            + ((((t527 * t822) - (t528 * t869)) - (t519 * t871))
+                                - (t529 * t848)))
+                            + (t949
+                                + ((t354 * (2f64 * (t519 - t127)))
+                                    + (t356 * (2f64 * (t525 - t117)))))) * t1131)
+                            - (t1135 * t1140)) + t1540))));
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             2usize,
             2usize,
-        >::from_row_slice(&[t2072, t2081, t2090, t2099])
+        >::from_row_slice(&[t1621, t1630, t1639, t1648])
     }
     #[inline]
     fn evaluate(
@@ -2036,415 +1544,240 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let t59 = (c8 * c42) - (s9 * s43);
         let t73 = -((t38 * c42) + (t37 * s43));
         let t79 = -((t36 * c42) + (t35 * s43));
-        let t88 = -(0.4f64 * ((s32 * c42) + (c31 * s43)));
-        let t91 = (c8 * s43) + (s9 * c42);
-        let t95 = (t37 * c42) - (t38 * s43);
-        let t99 = (t35 * c42) - (t36 * s43);
-        let t100 = s32 * s43;
-        let t103 = c31 * c42;
-        let t105 = (0.4f64 * t103) - (0.4f64 * t100);
-        let t106 = -t49;
-        let t107 = -t91;
-        let t108 = -t95;
-        let t109 = -t99;
-        let t110 = -t105;
-        let t114 = -(0.4f64 * (t103 - t100));
-        let t122 = c8 * t37;
-        let t123 = s9 * t38;
-        let t125 = t122 + t123;
-        let t126 = t37 * t40;
-        let t128 = t38 * t41;
-        let t130 = t128 - t126;
-        let t131 = s9 * t40;
-        let t133 = c8 * t41;
-        let t136 = -(t131 + t133);
-        let t137 = t125 + t136;
-        let t139 = c8 * t35;
-        let t140 = s9 * t36;
-        let t142 = t139 + t140;
-        let t143 = t35 * t40;
-        let t145 = t36 * t41;
-        let t147 = t145 - t143;
-        let t148 = t136 + t142;
-        let t150 = c8 * c31;
-        let t152 = s9 * s32;
-        let t156 = 0.4f64 * (t150 + t152);
-        let t157 = c31 * t40;
-        let t160 = s32 * t41;
-        let t164 = t136 + t156;
-        let t166 = t35 * t38;
-        let t168 = t36 * t37;
-        let t170 = t168 - t166;
-        let t173 = t130 + (t170 - t147);
-        let t175 = c31 * t38;
-        let t178 = s32 * t37;
-        let t181 = (0.4f64 * t178) - (0.4f64 * t175);
-        let t182 = -((0.4f64 * t160) - (0.4f64 * t157));
-        let t184 = t130 + (t181 + t182);
-        let t186 = c31 * t36;
-        let t189 = s32 * t35;
-        let t192 = (0.4f64 * t189) - (0.4f64 * t186);
-        let t197 = t125 - t142;
-        let t199 = -t156;
-        let t200 = t125 + t199;
-        let t216 = (::nullspace::Real::powi((t170 + (t192 - t181)), 2i32))
-            + ((::nullspace::Real::powi((t142 + t199), 2i32))
-                + ((t200 * t200)
-                    + ((t197 * t197)
-                        + ((::nullspace::Real::powi((t147 + (t182 + t192)), 2i32))
-                            + ((t184 * t184)
-                                + ((t173 * t173)
-                                    + ((t164 * t164) + ((t137 * t137) + (t148 * t148)))))))));
-        let t217 = ::nullspace::Real::sqrt(t216);
-        let t220 = c8 * c8;
-        let t221 = t38 * t38;
-        let t222 = -t221;
-        let t223 = t36 * t36;
-        let t224 = -t223;
-        let t225 = s32 * s32;
-        let t233 = (0.16000000000000003f64 * t225)
-            + (t223 + (t221 + ((t40 * t40) + t220)));
-        let t236 = c8 * s9;
-        let t237 = t37 * t38;
-        let t239 = t35 * t36;
-        let t241 = c31 * s32;
-        let t242 = 0.4f64 * t241;
-        let t248 = (((t236 - (t40 * t41)) - t237) - t239)
-            - (0.16000000000000003f64 * t241);
-        let t253 = t34 + (t36 + (t38 + t40));
-        let t256 = s9 * s9;
-        let t257 = t37 * t37;
-        let t258 = t35 * t35;
-        let t259 = c31 * c31;
-        let t260 = 0.4f64 * t259;
-        let t265 = (0.16000000000000003f64 * t259)
-            + (t258 + (t257 + ((t41 * t41) + t256)));
-        let t268 = t33 + (t35 + (t37 + t41));
-        let t275 = (t248 * t268) + (t253 * t265);
-        let t281 = (t233 * t268) + (t248 * t253);
-        let t304 = (s9 * t41) + (c8 * t40);
-        let t322 = ((c8 * t248) - (t268 * t304))
-            + ((s9 * t265) + (2f64 * (t133 * t253)));
-        let t334 = ((2f64 * (t131 * t268)) + (c8 * t233))
-            + ((s9 * t248) - (t253 * t304));
-        let t344 = 0.32000000000000006f64 * t241;
-        let t350 = t126 + t237;
-        let t354 = t344 + (2f64 * (t239 + t350));
-        let t364 = t128 + t237;
-        let t370 = t344 + (2f64 * (t239 + t364));
-        let t377 = t259 - t225;
-        let t378 = 0.16000000000000003f64 * t377;
-        let t380 = t224 + t258;
-        let t382 = t222 + t257;
-        let t384 = t37 * t41;
-        let t386 = -(t38 * t40);
-        let t393 = t378 + (t380 + (t382 + (t384 + t386)));
-        let t401 = t33 + (t35 + (2f64 * t37));
-        let t405 = t34 + (t36 + (2f64 * t38));
-        let t409 = t248 * t405;
-        let t417 = ((t265 * t401) - (t253 * t370)) - ((t268 * t393) + t409);
-        let t427 = t248 * t401;
-        let t429 = ((t268 * t354) - (t233 * t405)) + (t427 - (t253 * t393));
-        let t439 = t143 + t166;
-        let t443 = t344 + (2f64 * (t239 + t439));
-        let t448 = t145 + t168;
-        let t454 = t344 + (2f64 * (t239 + t448));
-        let t461 = -(t36 * t38);
-        let t462 = t35 * t37;
-        let t463 = t461 + t462;
-        let t465 = t35 * t41;
-        let t467 = -(t36 * t40);
-        let t474 = t378 + (t380 + (t463 + (t465 + t467)));
-        let t482 = t33 + (3f64 * t35);
-        let t486 = t34 + (3f64 * t36);
-        let t490 = t248 * t486;
-        let t498 = ((t265 * t482) - (t253 * t454)) - ((t268 * t474) + t490);
-        let t508 = t248 * t482;
-        let t510 = ((t268 * t443) - (t233 * t486)) + (t508 - (t253 * t474));
-        let t525 = t157 + t175;
-        let t529 = t344 + (0.8f64 * (t186 + t525));
-        let t539 = t160 + t178;
-        let t545 = t344 + (0.8f64 * (t189 + t539));
-        let t551 = s32 * t36;
-        let t553 = -(0.4f64 * t551);
-        let t554 = c31 * t35;
-        let t555 = 0.4f64 * t554;
-        let t556 = t553 + t555;
-        let t558 = s32 * t38;
-        let t560 = -(0.4f64 * t558);
-        let t561 = c31 * t37;
-        let t562 = 0.4f64 * t561;
-        let t563 = t560 + t562;
-        let t565 = c31 * t41;
-        let t566 = 0.4f64 * t565;
-        let t567 = s32 * t40;
-        let t569 = -(0.4f64 * t567);
-        let t576 = t378 + (t556 + (t563 + (t566 + t569)));
-        let t596 = s32 * t248;
-        let t597 = 1.6f64 * t596;
-        let t606 = ((1.6f64 * (c31 * t265)) - (t253 * t545)) - ((t268 * t576) + t597);
-        let t618 = c31 * t248;
-        let t619 = 1.6f64 * t618;
-        let t621 = ((t268 * t529) - (1.6f64 * (s32 * t233))) + (t619 - (t253 * t576));
-        let t632 = 2f64 * (t131 * t133);
-        let t645 = s9 * t322;
-        let t646 = c8 * t304;
-        let t654 = s9 * t133;
-        let t665 = c8 * t334;
-        let t667 = c8 * t131;
-        let t673 = s9 * t304;
-        let t688 = s9 * t37;
-        let t693 = c8 * t38;
-        let t700 = t122 - t123;
-        let t755 = s9 * t35;
-        let t760 = c8 * t36;
-        let t767 = t139 - t140;
-        let t822 = s9 * c31;
-        let t829 = c8 * s32;
-        let t838 = (0.4f64 * t150) - (0.4f64 * t152);
-        let t901 = 0.32000000000000006f64 * t377;
-        let t906 = t901 + (2f64 * (t380 + (t382 + (t257 + t386))));
-        let t907 = t354 * t370;
-        let t915 = t901 + (2f64 * (t380 + (t382 + (t222 + t384))));
-        let t923 = 0.6400000000000001f64 * t241;
-        let t925 = 4f64 * t239;
-        let t937 = t923 + (t925 + ((4f64 * t237) + (t350 + t364)));
-        let t949 = t401 * t417;
-        let t953 = t393 * t405;
-        let t962 = t370 * t401;
-        let t979 = t405 * t429;
-        let t983 = t354 * t405;
-        let t991 = t393 * t401;
-        let t1013 = t901 + (2f64 * (t380 + (t463 + (t462 + t467))));
-        let t1022 = t901 + (2f64 * (t380 + (t463 + (t461 + t465))));
-        let t1040 = t923 + (t925 + ((2f64 * (t166 + t168)) + (t439 + t448)));
-        let t1054 = -(t275 * t486);
-        let t1069 = t265 * t486;
-        let t1087 = t281 * t482;
-        let t1095 = t233 * t482;
-        let t1123 = t901 + (2f64 * (t556 + (t563 + (t562 + t569))));
-        let t1132 = t901 + (2f64 * (t556 + (t563 + (t560 + t566))));
-        let t1140 = 0.8f64 * (t186 + t189);
-        let t1157 = t923
-            + (t1140 + ((0.8f64 * (t175 + t178)) + (0.4f64 * (t525 + t539))));
-        let t1170 = s32 * t275;
-        let t1172 = -(1.6f64 * t1170);
-        let t1188 = s32 * t265;
-        let t1189 = 1.6f64 * t1188;
-        let t1209 = c31 * t281;
-        let t1210 = 1.6f64 * t1209;
-        let t1219 = c31 * t233;
-        let t1220 = 1.6f64 * t1219;
-        let t1251 = t901 + (2f64 * (t380 + ((t258 + t467) + (t258 + t461))));
-        let t1252 = t443 * t454;
-        let t1261 = t901 + (2f64 * (t380 + ((t224 + t465) + (t224 + t462))));
-        let t1282 = t923
-            + (t925
-                + (((t166 + t239) + (t168 + t239)) + ((t145 + t239) + (t143 + t239))));
-        let t1294 = t482 * t498;
-        let t1296 = t474 * t486;
-        let t1305 = t454 * t482;
-        let t1320 = t486 * t510;
-        let t1323 = t443 * t486;
-        let t1330 = t474 * t482;
-        let t1353 = t901 + (2f64 * (t556 + ((t555 + t569) + (t555 + t560))));
-        let t1363 = t901 + (2f64 * (t556 + ((t553 + t566) + (t553 + t562))));
-        let t1392 = t923
-            + (t1140
-                + (0.4f64
-                    * (((t175 + t186) + (t178 + t189))
-                        + ((t160 + t189) + (t157 + t186)))));
-        let t1480 = t901 + (0.8f64 * ((t260 - t551) + ((t260 - t567) + (t260 - t558))));
-        let t1481 = t529 * t545;
-        let t1485 = -(0.4f64 * t225);
-        let t1492 = t901
-            + (0.8f64 * ((t554 + t1485) + ((t565 + t1485) + (t561 + t1485))));
-        let t1537 = t923
-            + (0.4f64
-                * (((t186 + t242) + (t189 + t242))
-                    + (((t175 + t242) + (t178 + t242))
-                        + ((t160 + t242) + (t157 + t242)))));
-        let t1550 = c31 * t606;
-        let t1553 = s32 * t576;
-        let t1566 = c31 * t545;
-        let t1585 = s32 * t621;
-        let t1589 = s32 * t529;
-        let t1598 = c31 * t576;
-        let t1622 = 1f64 / (2f64 * t217);
-        let t1623 = ((8f64 * (((t131 * t265) + (t133 * t233)) + (t248 * t304)))
-            - (((s9 * t275) + (t253 * t322)) + ((c8 * t281) + (t268 * t334)))) * t1622;
-        let t1624 = ((4f64 * (((t265 * t354) - (t233 * t370)) + (2f64 * (t248 * t393))))
-            - (((t275 * t401) + (t253 * t417)) + ((t268 * t429) - (t281 * t405))))
-            * t1622;
-        let t1625 = ((4f64 * (((t265 * t443) - (t233 * t454)) + (2f64 * (t248 * t474))))
-            - (((t275 * t482) + (t253 * t498)) + ((t268 * t510) - (t281 * t486))))
-            * t1622;
-        let t1626 = ((4f64 * (((t265 * t529) - (t233 * t545)) + (2f64 * (t248 * t576))))
-            - (((1.6f64 * (c31 * t275)) + (t253 * t606))
-                + ((t268 * t621) - (1.6f64 * (s32 * t281))))) * t1622;
-        let t1631 = t1622
-            * (((8f64
-                * ((((t256 * t265) + t632) + (t632 + (t220 * t233)))
-                    + ((2f64 * (t236 * t248)) - (t304 * t304))))
-                - ((t645
-                    + (t645
-                        + (t253
-                            * ((2f64 * (t654 + (t654 + (t220 * t253))))
-                                - (t646 + (t646 + (2f64 * (t236 * t268))))))))
-                    + (t665
-                        + (t665
-                            + (t268
-                                * ((2f64 * (t667 + ((t256 * t268) + t667)))
-                                    - (t673 + (t673 + (2f64 * (t236 * t253))))))))))
-                - (2f64 * (t1623 * t1623)));
-        let t1636 = t1622
-            * (((8f64
-                * ((((t265 * t688) - (t131 * t370)) + ((t133 * t354) - (t233 * t693)))
-                    + ((t248 * t700) - (t304 * t393))))
-                - (((s9 * t417)
-                    + ((t322 * t401)
-                        + (t253
-                            * (((2f64 * ((t133 * t401) - (t253 * t693))) - (s9 * t370))
-                                - (((t268 * t700) - (t304 * t405)) + (c8 * t393))))))
-                    + ((c8 * t429)
-                        + ((t268
-                            * (((2f64 * ((t268 * t688) - (t131 * t405))) + (c8 * t354))
-                                - (((t304 * t401) + (t253 * t700)) + (s9 * t393))))
-                            - (t334 * t405))))) - (2f64 * (t1623 * t1624)));
-        let t1641 = t1622
-            * (((8f64
-                * ((((t265 * t755) - (t131 * t454)) + ((t133 * t443) - (t233 * t760)))
-                    + ((t248 * t767) - (t304 * t474))))
-                - (((s9 * t498)
-                    + ((t322 * t482)
-                        + (t253
-                            * (((2f64 * ((t133 * t482) - (t253 * t760))) - (s9 * t454))
-                                - (((t268 * t767) - (t304 * t486)) + (c8 * t474))))))
-                    + ((c8 * t510)
-                        + ((t268
-                            * (((2f64 * ((t268 * t755) - (t131 * t486))) + (c8 * t443))
-                                - (((t304 * t482) + (t253 * t767)) + (s9 * t474))))
-                            - (t334 * t486))))) - (2f64 * (t1623 * t1625)));
-        let t1646 = t1622
-            * (((8f64
-                * ((((0.4f64 * (t265 * t822)) - (t131 * t545))
-                    + ((t133 * t529) - (0.4f64 * (t233 * t829))))
-                    + ((t248 * t838) - (t304 * t576))))
-                - (((s9 * t606)
-                    + ((1.6f64 * (c31 * t322))
-                        + (t253
-                            * (((2f64
-                                * ((1.6f64 * (c31 * t133)) - (0.4f64 * (t253 * t829))))
-                                - (s9 * t545))
-                                - (((t268 * t838) - (1.6f64 * (s32 * t304)))
-                                    + (c8 * t576))))))
-                    + ((c8 * t621)
-                        + ((t268
-                            * (((2f64
-                                * ((0.4f64 * (t268 * t822)) - (1.6f64 * (s32 * t131))))
-                                + (c8 * t529))
-                                - (((1.6f64 * (c31 * t304)) + (t253 * t838))
-                                    + (s9 * t576)))) - (1.6f64 * (s32 * t334))))))
-                - (2f64 * (t1623 * t1626)));
-        let t1651 = t1622
-            * (((4f64
-                * ((((t265 * t906) - t907) - (t907 + (t233 * t915)))
-                    - (2f64 * ((t393 * t393) + (t248 * t937)))))
-                - (((t949 - (t275 * t405))
-                    + (t949
-                        - (t253
-                            * (((t427 - t953) - (t953 + (t268 * t937)))
-                                + ((t962 + (t265 * t405)) + (t962 + (t253 * t915)))))))
-                    + (((t268
-                        * ((((t268 * t906) - t983) - (t983 + (t233 * t401)))
-                            - ((t991 - (t253 * t937)) + (t409 + t991)))) - t979)
-                        - (t979 + (t281 * t401))))) - (2f64 * (t1624 * t1624)));
-        let t1656 = t1622
-            * (((4f64
-                * ((((t265 * t1013) - (t354 * t454)) - ((t370 * t443) + (t233 * t1022)))
-                    - (2f64 * ((t393 * t474) + (t248 * t1040)))))
-                - ((((t401 * t498) + t1054)
-                    + ((t417 * t482)
-                        - (t253
-                            * (((t508 - (t405 * t474))
-                                - ((t393 * t486) + (t268 * t1040)))
-                                + (((t401 * t454) + t1069)
-                                    + ((t370 * t482) + (t253 * t1022)))))))
-                    + (((t268
-                        * ((((t268 * t1013) - (t354 * t486)) - ((t405 * t443) + t1095))
-                            - (((t393 * t482) - (t253 * t1040))
-                                + (t490 + (t401 * t474))))) - (t429 * t486))
-                        - ((t405 * t510) + t1087)))) - (2f64 * (t1624 * t1625)));
-        let t1661 = t1622
-            * (((4f64
-                * ((((t265 * t1123) - (t354 * t545)) - ((t370 * t529) + (t233 * t1132)))
-                    - (2f64 * ((t393 * t576) + (t248 * t1157)))))
-                - ((((t401 * t606) + t1172)
-                    + ((1.6f64 * (c31 * t417))
-                        - (t253
-                            * (((t619 - (t405 * t576))
-                                - ((1.6f64 * (s32 * t393)) + (t268 * t1157)))
-                                + (((t401 * t545) + t1189)
-                                    + ((1.6f64 * (c31 * t370)) + (t253 * t1132)))))))
-                    + (((t268
-                        * ((((t268 * t1123) - (1.6f64 * (s32 * t354)))
-                            - ((t405 * t529) + t1220))
-                            - (((1.6f64 * (c31 * t393)) - (t253 * t1157))
-                                + (t597 + (t401 * t576))))) - (1.6f64 * (s32 * t429)))
-                        - ((t405 * t621) + t1210)))) - (2f64 * (t1624 * t1626)));
-        let t1666 = t1622
-            * (((4f64
-                * ((((t265 * t1251) - t1252) - (t1252 + (t233 * t1261)))
-                    - (2f64 * ((t474 * t474) + (t248 * t1282)))))
-                - (((t1054 + t1294)
-                    + (t1294
-                        - (t253
-                            * (((t508 - t1296) - (t1296 + (t268 * t1282)))
-                                + ((t1069 + t1305) + (t1305 + (t253 * t1261)))))))
-                    + (((t268
-                        * ((((t268 * t1251) - t1323) - (t1095 + t1323))
-                            - ((t1330 - (t253 * t1282)) + (t490 + t1330)))) - t1320)
-                        - (t1087 + t1320)))) - (2f64 * (t1625 * t1625)));
-        let t1671 = t1622
-            * (((4f64
-                * ((((t265 * t1353) - (t443 * t545)) - ((t454 * t529) + (t233 * t1363)))
-                    - (2f64 * ((t474 * t576) + (t248 * t1392)))))
-                - (((t1172 + (t482 * t606))
-                    + ((1.6f64 * (c31 * t498))
-                        - (t253
-                            * (((t619 - (t486 * t576))
-                                - ((1.6f64 * (s32 * t474)) + (t268 * t1392)))
-                                + ((t1189 + (t482 * t545))
-                                    + ((1.6f64 * (c31 * t454)) + (t253 * t1363)))))))
-                    + (((t268
-                        * ((((t268 * t1353) - (1.6f64 * (s32 * t443)))
-                            - (t1220 + (t486 * t529)))
-                            - (((1.6f64 * (c31 * t474)) - (t253 * t1392))
-                                + (t597 + (t482 * t576))))) - (1.6f64 * (s32 * t510)))
-                        - (t1210 + (t486 * t621))))) - (2f64 * (t1625 * t1626)));
-        let t1676 = t1622
-            * (((4f64
-                * ((((t265 * t1480) - t1481) - (t1481 + (t233 * t1492)))
-                    - (2f64 * ((t576 * t576) + (t248 * t1537)))))
-                - (((1.6f64 * (t1550 - t1170))
-                    + ((1.6f64 * t1550)
-                        - (t253
-                            * (((1.6f64 * (t618 - t1553))
-                                - ((1.6f64 * t1553) + (t268 * t1537)))
-                                + ((1.6f64 * (t1188 + t1566))
-                                    + ((1.6f64 * t1566) + (t253 * t1492)))))))
-                    + (((t268
-                        * ((((t268 * t1480) - (1.6f64 * t1589))
-                            - (1.6f64 * (t1219 + t1589)))
-                            - (((1.6f64 * t1598) - (t253 * t1537))
-                                + (1.6f64 * (t596 + t1598))))) - (1.6f64 * t1585))
-                        - (1.6f64 * (t1209 + t1585))))) - (2f64 * (t1626 * t1626)));
-        let t1680 = t197 / t137;
-        let t1681 = t200 / t137;
-        let t1683 = -(t173 / t137);
-        let t1685 = -(t184 / t137);
-        let t1686 = t148 / t137;
-        let t1687 = t164 / t137;
+        let t85 = -((t34 * c42) + (t33 * s43));
+        let t88 = (c8 * s43) + (s9 * c42);
+        let t92 = (t37 * c42) - (t38 * s43);
+        let t96 = (t35 * c42) - (t36 * s43);
+        let t100 = (t33 * c42) - (t34 * s43);
+        let t101 = -t49;
+        let t102 = -t88;
+        let t103 = -t92;
+        let t104 = -t96;
+        let t105 = -t100;
+        let t113 = t38 + t40;
+        let t115 = t36 + t113;
+        let t117 = t34 + t115;
+        let t119 = 0.25f64 * t117;
+        let t121 = t119 - t40;
+        let t122 = t119 - t38;
+        let t123 = t119 - t36;
+        let t124 = t119 - t34;
+        let t125 = t37 + t41;
+        let t126 = t35 + t125;
+        let t127 = t33 + t126;
+        let t129 = -(0.25f64 * t127);
+        let t130 = t41 + t129;
+        let t131 = t37 + t129;
+        let t132 = t35 + t129;
+        let t133 = t33 + t129;
+        let t194 = 4f64
+            * ((::nullspace::Real::powi(((t123 * t133) - (t124 * t132)), 2i32))
+                + ((::nullspace::Real::powi(((t122 * t133) - (t124 * t131)), 2i32))
+                    + ((::nullspace::Real::powi(((t122 * t132) - (t123 * t131)), 2i32))
+                        + ((::nullspace::Real::powi(((c8 * t133) - (s9 * t124)), 2i32))
+                            + ((::nullspace::Real::powi(
+                                ((c8 * t132) - (s9 * t123)),
+                                2i32,
+                            ))
+                                + ((::nullspace::Real::powi(
+                                    ((c8 * t131) - (s9 * t122)),
+                                    2i32,
+                                ))
+                                    + ((::nullspace::Real::powi(
+                                        ((t121 * t133) - (t124 * t130)),
+                                        2i32,
+                                    ))
+                                        + ((::nullspace::Real::powi(
+                                            ((t121 * t132) - (t123 * t130)),
+                                            2i32,
+                                        ))
+                                            + ((::nullspace::Real::powi(
+                                                ((s9 * t121) - (c8 * t130)),
+                                                2i32,
+                                            ))
+                                                + (::nullspace::Real::powi(
+                                                    ((t121 * t131) - (t122 * t130)),
+                                                    2i32,
+                                                )))))))))));
+        let t195 = ::nullspace::Real::sqrt(t194);
+        let t201 = t36 * t36;
+        let t203 = t34 * t34;
+        let t208 = t203 + (t201 + ((t38 * t38) + ((t40 * t40) + (c8 * c8))));
+        let t214 = t35 * t36;
+        let t216 = t33 * t34;
+        let t221 = ((((c8 * s9) - (t40 * t41)) - (t37 * t38)) - t214) - t216;
+        let t225 = t35 * t35;
+        let t226 = t33 * t33;
+        let t230 = t226 + (t225 + ((t37 * t37) + ((t41 * t41) + (s9 * s9))));
+        let t236 = (4f64 * t230) - (t127 * t127);
+        let t240 = (4f64 * t221) + (t117 * t127);
+        let t245 = (t127 * t221) + (t117 * t230);
+        let t249 = (4f64 * t208) - (t117 * t117);
+        let t253 = (t127 * t208) + (t117 * t221);
+        let t254 = -t253;
+        let t292 = t37 * t240;
+        let t297 = t38 * t240;
+        let t311 = t35 * t240;
+        let t315 = t245 - ((t36 * t236) + t311);
+        let t316 = t36 * t240;
+        let t320 = t254 + (t316 + (t35 * t249));
+        let t330 = t33 * t240;
+        let t334 = t245 - ((t34 * t236) + t330);
+        let t335 = t34 * t240;
+        let t339 = t254 + (t335 + (t33 * t249));
+        let t347 = (t245 - ((t40 * t236) + (t41 * t240)))
+            + (t245 - ((t38 * t236) + t292));
+        let t348 = (t254 + ((t40 * t240) + (t41 * t249)))
+            + (t254 + (t297 + (t37 * t249)));
+        let t349 = t315 + t347;
+        let t350 = t320 + t348;
+        let t354 = (t33 * t236) - t335;
+        let t356 = (t34 * t249) - t330;
+        let t365 = ((t33 * t354) + (t34 * t356)) - ((t33 * t339) - (t34 * t334));
+        let t368 = (t35 * t236) - t316;
+        let t370 = (t36 * t249) - t311;
+        let t381 = t214 + t216;
+        let t392 = (t37 * t236) - t297;
+        let t394 = (t38 * t249) - t292;
+        let t417 = (c8 * t240) + (s9 * t236);
+        let t420 = (s9 * t240) + (c8 * t249);
+        let t451 = s9 * t40;
+        let t457 = c8 * t41;
+        let t458 = 2f64 * t451;
+        let t459 = (s9 * t41) + (c8 * t40);
+        let t461 = 2f64 * t457;
+        let t464 = t381 + (t37 * t113);
+        let t469 = 2f64 * t37;
+        let t471 = (t33 + t35) + t469;
+        let t478 = t381 + (t38 * t125);
+        let t480 = 2f64 * t38;
+        let t482 = (t34 + t36) + t480;
+        let t484 = 2f64 * t464;
+        let t485 = ((t201 + t203) + (t38 * t113)) - ((t225 + t226) + (t37 * t125));
+        let t486 = 2f64 * t478;
+        let t490 = t216 + (t35 * t115);
+        let t495 = 3f64 * t35;
+        let t497 = t33 + t495;
+        let t504 = t216 + (t36 * t126);
+        let t506 = 3f64 * t36;
+        let t508 = t34 + t506;
+        let t510 = 2f64 * t490;
+        let t511 = (t203 + (t36 * t115)) - (t226 + (t35 * t126));
+        let t512 = 2f64 * t504;
+        let t514 = t33 * t117;
+        let t519 = 1.6f64 * c31;
+        let t523 = t34 * t127;
+        let t525 = 1.6f64 * s32;
+        let t527 = 2f64 * t514;
+        let t528 = (t34 * t117) - (t33 * t127);
+        let t529 = 2f64 * t523;
+        let t531 = 2f64 * t240;
+        let t533 = 2f64 * t245;
+        let t534 = 2f64 * t253;
+        let t706 = (2f64 * (t127 * t482)) - (8f64 * t478);
+        let t732 = (8f64 * t464) - (2f64 * (t117 * t471));
+        let t753 = 2f64 * ((4f64 * t485) - ((t117 * t482) - (t127 * t471)));
+        let t755 = 2f64
+            * (((t127 * t485) - (t221 * t482)) - ((t117 * t486) - (t230 * t471)));
+        let t756 = 2f64
+            * (((t127 * t484) - (t208 * t482)) + ((t221 * t471) + (t117 * t485)));
+        let t764 = (2f64 * (t127 * t508)) - (8f64 * t504);
+        let t790 = (8f64 * t490) - (2f64 * (t117 * t497));
+        let t811 = 2f64 * ((4f64 * t511) - ((t117 * t508) - (t127 * t497)));
+        let t813 = 2f64
+            * (((t127 * t511) - (t221 * t508)) - ((t117 * t512) - (t230 * t497)));
+        let t814 = 2f64
+            * (((t127 * t510) - (t208 * t508)) + ((t221 * t497) + (t117 * t511)));
+        let t822 = (2f64 * (t127 * t525)) - (8f64 * t523);
+        let t848 = (8f64 * t514) - (2f64 * (t117 * t519));
+        let t869 = 2f64 * ((4f64 * t528) - ((t117 * t525) - (t127 * t519)));
+        let t871 = 2f64
+            * (((t127 * t528) - (t221 * t525)) - ((t117 * t529) - (t230 * t519)));
+        let t872 = 2f64
+            * (((t127 * t527) - (t208 * t525)) + ((t221 * t519) + (t117 * t528)));
+        let t885 = 2f64 * (t469 - t125);
+        let t886 = 2f64 * (t480 - t113);
+        let t890 = 2f64 * (t495 - t126);
+        let t891 = 2f64 * (t506 - t115);
+        let t939 = 2f64
+            * (t365 + (((t126 * t368) + (t115 * t370)) - ((t35 * t350) - (t36 * t349))));
+        let t949 = 2f64
+            * (((t127 * t354) + (t117 * t356))
+                - ((t33 * (t339 + t350)) - (t34 * (t334 + t349))));
+        let t1131 = 1f64 / (2f64 * t195);
+        let t1132 = (((t249 * t461) + (((t236 * t458) + (t459 * t531)) - (s9 * t533)))
+            - (c8 * t534)) * t1131;
+        let t1133 = ((t482 * t534)
+            + ((((t236 * t484) - (t485 * t531)) - (t471 * t533)) - (t249 * t486)))
+            * t1131;
+        let t1134 = ((t508 * t534)
+            + ((((t236 * t510) - (t511 * t531)) - (t497 * t533)) - (t249 * t512)))
+            * t1131;
+        let t1135 = ((t525 * t534)
+            + ((((t236 * t527) - (t528 * t531)) - (t519 * t533)) - (t249 * t529)))
+            * t1131;
+        let t1136 = 2f64 * t1131;
+        let t1138 = t1133 * t1136;
+        let t1139 = t1134 * t1136;
+        let t1140 = t1135 * t1136;
+        let t1144 = (((((t461 * ((8f64 * t451) - (2f64 * (s9 * t117))))
+            + (((t458 * ((8f64 * t457) - (2f64 * (c8 * t127))))
+                + (t459 * (2f64 * (((s9 * t127) + (c8 * t117)) - (4f64 * t459)))))
+                - (s9
+                    * (2f64
+                        * (((c8 * t221) - (t127 * t459))
+                            + ((s9 * t230) + (t117 * t461)))))))
+            - (c8
+                * (2f64
+                    * (((t127 * t458) + (c8 * t208)) - ((t117 * t459) - (s9 * t221))))))
+            + (2f64 * ((s9 * t417) + (c8 * t420)))) * t1131) - (t1132 * (t1132 * t1136));
+        let t1148 = (((((t461 * t732) + (((t458 * t706) + (t459 * t753)) - (s9 * t755)))
+            - (c8 * t756)) - (2f64 * ((t38 * t420) - (t37 * t417)))) * t1131)
+            - (t1132 * t1138);
+        let t1152 = (((((t461 * t790) + (((t458 * t764) + (t459 * t811)) - (s9 * t813)))
+            - (c8 * t814)) - (2f64 * ((t36 * t420) - (t35 * t417)))) * t1131)
+            - (t1132 * t1139);
+        let t1156 = (((((t461 * t848) + (((t458 * t822) + (t459 * t869)) - (s9 * t871)))
+            - (c8 * t872)) - (2f64 * ((t34 * t420) - (t33 * t417)))) * t1131)
+            - (t1132 * t1140);
+        let t1160 = ((((t482 * t756)
+            + ((((t484 * t706) - (t485 * t753)) - (t471 * t755)) - (t486 * t732)))
+            + ((2f64
+                * ((t365
+                    + (((t35 * t368) + (t36 * t370)) - ((t35 * t320) - (t36 * t315))))
+                    + (((t125 * t392) + (t113 * t394)) - ((t37 * t348) - (t38 * t347)))))
+                + ((t392 * t885) + (t394 * t886)))) * t1131) - (t1133 * t1138);
+        let t1164 = ((((t482 * t814)
+            + ((((t484 * t764) - (t485 * t811)) - (t471 * t813)) - (t486 * t790)))
+            + (t939 + ((t368 * t885) + (t370 * t886)))) * t1131) - (t1133 * t1139);
+        let t1168 = ((((t482 * t872)
+            + ((((t484 * t822) - (t485 * t869)) - (t471 * t871)) - (t486 * t848)))
+            + (t949 + ((t354 * t885) + (t356 * t886)))) * t1131) - (t1133 * t1140);
+        let t1172 = ((((t508 * t814)
+            + ((((t510 * t764) - (t511 * t811)) - (t497 * t813)) - (t512 * t790)))
+            + (t939 + ((t368 * t890) + (t370 * t891)))) * t1131) - (t1134 * t1139);
+        let t1176 = ((((t508 * t872)
+            + ((((t510 * t822) - (t511 * t869)) - (t497 * t871)) - (t512 * t848)))
+            + (t949 + ((t354 * t890) + (t356 * t891)))) * t1131) - (t1134 * t1140);
+        let t1180 = ((((t525 * t872)
+            + ((((t527 * t822) - (t528 * t869)) - (t519 * t871)) - (t529 * t848)))
+            + (t949
+                + ((t354 * (2f64 * (t519 - t127))) + (t356 * (2f64 * (t525 - t117))))))
+            * t1131) - (t1135 * t1140);
+        let t1189 = (c8 * t35) + (s9 * t36);
+        let t1194 = (c8 * t37) + (s9 * t38);
+        let t1206 = (t38 * t41) - (t37 * t40);
+        let t1212 = -(t451 + t457);
+        let t1214 = t1194 + t1212;
+        let t1224 = (c8 * t33) + (s9 * t34);
+        let t1237 = (t1194 - t1189) / t1214;
+        let t1238 = (t1194 - t1224) / t1214;
+        let t1240 = -((t1206
+            + (((t36 * t37) - (t35 * t38)) - ((t36 * t41) - (t35 * t40)))) / t1214);
+        let t1242 = -((t1206
+            + (((t34 * t37) - (t33 * t38)) - ((t34 * t41) - (t33 * t40)))) / t1214);
+        let t1243 = (t1189 + t1212) / t1214;
+        let t1244 = (t1212 + t1224) / t1214;
         ::nullspace::Evaluation {
             position: ::nullspace::__private::nalgebra::SVector::<
                 f64,
@@ -2460,12 +1793,12 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                     t59,
                     t73,
                     t79,
-                    t88,
+                    t85,
                     t49,
-                    t91,
-                    t95,
-                    t99,
-                    t105,
+                    t88,
+                    t92,
+                    t96,
+                    t100,
                     1f64,
                     0f64,
                     1f64,
@@ -2480,31 +1813,31 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                     5usize,
                 >::from_row_slice(
                     &[
-                        t106,
-                        t107,
-                        t108,
-                        t109,
-                        t110,
-                        t107,
+                        t101,
+                        t102,
+                        t103,
+                        t104,
+                        t105,
+                        t102,
                         0f64,
                         0f64,
                         0f64,
                         0f64,
-                        t108,
+                        t103,
                         0f64,
-                        t108,
-                        t109,
-                        t110,
-                        t109,
+                        t103,
+                        t104,
+                        t105,
+                        t104,
                         0f64,
-                        t109,
-                        t109,
-                        t110,
-                        t110,
+                        t104,
+                        t104,
+                        t105,
+                        t105,
                         0f64,
-                        t110,
-                        t110,
-                        t114,
+                        t105,
+                        t105,
+                        t105,
                     ],
                 ),
                 ::nullspace::__private::nalgebra::SMatrix::<
@@ -2517,7 +1850,7 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                         t59,
                         t73,
                         t79,
-                        t88,
+                        t85,
                         t59,
                         0f64,
                         0f64,
@@ -2527,17 +1860,17 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                         0f64,
                         t73,
                         t79,
-                        t88,
+                        t85,
                         t79,
                         0f64,
                         t79,
                         t79,
-                        t88,
-                        t88,
+                        t85,
+                        t85,
                         0f64,
-                        t88,
-                        t88,
-                        t88,
+                        t85,
+                        t85,
+                        t85,
                     ],
                 ),
                 ::nullspace::__private::nalgebra::SMatrix::<
@@ -2552,12 +1885,12 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                     ],
                 ),
             ],
-            det_jjt: t216,
-            manipulability: t217,
+            det_jjt: t194,
+            manipulability: t195,
             manipulability_gradient: ::nullspace::__private::nalgebra::SVector::<
                 f64,
                 5usize,
-            >::from_column_slice(&[0f64, t1623, t1624, t1625, t1626]),
+            >::from_column_slice(&[0f64, t1132, t1133, t1134, t1135]),
             manipulability_hessian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 5usize,
@@ -2570,25 +1903,25 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                     0f64,
                     0f64,
                     0f64,
-                    t1631,
-                    t1636,
-                    t1641,
-                    t1646,
+                    t1144,
+                    t1148,
+                    t1152,
+                    t1156,
                     0f64,
-                    t1636,
-                    t1651,
-                    t1656,
-                    t1661,
+                    t1148,
+                    t1160,
+                    t1164,
+                    t1168,
                     0f64,
-                    t1641,
-                    t1656,
-                    t1666,
-                    t1671,
+                    t1152,
+                    t1164,
+                    t1172,
+                    t1176,
                     0f64,
-                    t1646,
-                    t1661,
-                    t1671,
-                    t1676,
+                    t1156,
+                    t1168,
+                    t1176,
+                    t1180,
                 ],
             ),
             null_basis: ::nullspace::__private::nalgebra::SMatrix::<
@@ -2596,7 +1929,7 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                 5usize,
                 2usize,
             >::from_row_slice(
-                &[t1680, t1681, t1683, t1685, t1686, t1687, (-1f64), 0f64, 0f64, (-1f64)],
+                &[t1237, t1238, t1240, t1242, t1243, t1244, (-1f64), 0f64, 0f64, (-1f64)],
             ),
         }
     }

@@ -11,7 +11,8 @@ fn main() {
         "n", "task", "nodes", "ops", "lets", "expand [ms]"
     );
     for task in ["position", "pose"] {
-        for n in [3, 4, 6, 7, 8, 10, 12]
+        let mut points = Vec::new();
+        for n in [3, 4, 5, 6, 7, 8, 10, 12, 14, 16]
             .into_iter()
             .filter(|&n| task == "position" || n > 3)
         {
@@ -33,6 +34,24 @@ fn main() {
                 "{n:>3} {task:>5} {:>8} {:>8} {:>8} {:>12.2}",
                 s.nodes, s.bundle_ops, s.bundle_lets, times[2]
             );
+            if n >= 4 {
+                points.push(((n as f64).ln(), (s.bundle_ops as f64).ln()));
+            }
         }
+        println!(
+            "{task}: operations grow like n^{:.2} (least squares on log-log, n = 4..16)",
+            slope(&points)
+        );
     }
+}
+
+/// The least-squares slope of y on x.
+fn slope(points: &[(f64, f64)]) -> f64 {
+    let k = points.len() as f64;
+    let (mx, my) = points
+        .iter()
+        .fold((0.0, 0.0), |(a, b), (x, y)| (a + x / k, b + y / k));
+    let sxy: f64 = points.iter().map(|(x, y)| (x - mx) * (y - my)).sum();
+    let sxx: f64 = points.iter().map(|(x, _)| (x - mx).powi(2)).sum();
+    sxy / sxx
 }

@@ -8,6 +8,8 @@
 //! | `ast.rs` | the derive input, validated into a [`spec::ArmSpec`] (errors collected by `ctxt.rs`) |
 //! | `sym/` | the symbolic engine: hash-consed DAG, simplification, differentiation, interpreter |
 //! | `model.rs` | the kinematic quantities as expressions |
+//! | `chain.rs` | ∇D and ∇²D from prefix and suffix sums along the chain |
+//! | `matrix.rs` | determinants, minors and adjugates of small blocks of ids |
 //! | `emit.rs` | expressions → straight-line Rust |
 //! | `expand.rs` | the trait impls |
 //! | `signature.rs` | types and constructors of the quantity table's shapes |
@@ -19,10 +21,12 @@
 
 mod ast;
 mod attr;
+mod chain;
 mod ctxt;
 pub mod emit;
 mod expand;
 mod fallback;
+mod matrix;
 pub mod model;
 mod signature;
 pub mod spec;

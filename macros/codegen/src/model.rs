@@ -7,13 +7,16 @@
 //!   onto the same few vectors: ∂f/∂θ_j = R90 p_j, ∂²f/∂θ_i∂θ_j = −p_{max(i,j)}.
 //! - D, the value, is the Cauchy–Binet sum of squared m×m minors of J: a sum of
 //!   squares that keeps its relative accuracy as D → 0.
-//! - ∇D and ∇²D are derivatives of det(J Jᵀ) (the same function), whose m×m Gram
-//!   matrix keeps them O(n²) and O(n³) where Cauchy–Binet would be O(n^(m+1)).
+//! - ∇D and ∇²D are derivatives of det(J Jᵀ) (the same function) assembled from
+//!   prefix and suffix sums along the chain (`chain.rs`): O(n²) operations, where
+//!   differentiating det(J Jᵀ) generically is O(n³).
 //! - ∇H = ∇D/(2H) and ∇²H = (∇²D − 2∇H∇Hᵀ)/(2H), instead of differentiating sqrt twice.
 //! - y = ∂(Z_adjᵀ∇H)/∂θ is assembled from ∂Z_adj/∂θ and ∇²H (Eq. 13).
 
 use nullspace_core::Quantity;
 
+use crate::chain::det_derivatives;
+use crate::matrix::{adjugate_matrix, minor, subsets, symmetric};
 use crate::spec::{ArmSpec, JointKind, Task, Value};
 use crate::sym::{Graph, Id};
 
@@ -74,82 +77,6 @@ fn value(g: &mut Graph, v: Value) -> Id {
     }
 }
 
-/// det of the square matrix `a` (size 1..=3) of ids, by cofactors along its last row.
-fn det(g: &mut Graph, a: &[Vec<Id>]) -> Id {
-    match a.len() {
-        1 => a[0][0],
-        2 => {
-            let p = g.mul(a[0][0], a[1][1]);
-            let q = g.mul(a[0][1], a[1][0]);
-            g.sub(p, q)
-        }
-        3 => {
-            // Along the last row, so 2×2 minors of the first two (position) rows are shared.
-            let mut terms = Vec::new();
-            for c in 0..3 {
-                let cols: Vec<usize> = (0..3).filter(|&k| k != c).collect();
-                let sub: Vec<Vec<Id>> = (0..2)
-                    .map(|r| cols.iter().map(|&k| a[r][k]).collect())
-                    .collect();
-                let minor = det(g, &sub);
-                let t = g.mul(a[2][c], minor);
-                terms.push(if c == 1 { g.neg(t) } else { t });
-            }
-            g.sum(terms)
-        }
-        _ => unreachable!("m is 2 or 3"),
-    }
-}
-
-/// det J[:, cols].
-fn minor(g: &mut Graph, j: &[Vec<Id>], cols: &[usize]) -> Id {
-    let sub: Vec<Vec<Id>> = j
-        .iter()
-        .map(|row| cols.iter().map(|&c| row[c]).collect())
-        .collect();
-    det(g, &sub)
-}
-
-/// The adjugate (transposed cofactors) of a 2×2 or 3×3 matrix of ids.
-fn adjugate_matrix(g: &mut Graph, a: &[Vec<Id>]) -> Vec<Vec<Id>> {
-    let k = a.len();
-    (0..k)
-        .map(|i| {
-            (0..k)
-                .map(|j| {
-                    // cofactor (j, i)
-                    let sub: Vec<Vec<Id>> = (0..k)
-                        .filter(|&r| r != j)
-                        .map(|r| (0..k).filter(|&c| c != i).map(|c| a[r][c]).collect())
-                        .collect();
-                    let d = det(g, &sub);
-                    if (i + j).is_multiple_of(2) {
-                        d
-                    } else {
-                        g.neg(d)
-                    }
-                })
-                .collect()
-        })
-        .collect()
-}
-
-/// All increasing k-subsets of 0..n, in lexicographic order.
-fn subsets(n: usize, k: usize) -> Vec<Vec<usize>> {
-    if k == 0 {
-        return vec![vec![]];
-    }
-    let mut out = Vec::new();
-    for first in 0..n {
-        for rest in subsets(n, k - 1) {
-            if rest.first().is_none_or(|&r| r > first) {
-                out.push([vec![first], rest].concat());
-            }
-        }
-    }
-    out
-}
-
 impl Model {
     /// Builds every quantity for the spec.
     ///
@@ -173,7 +100,8 @@ impl Model {
         } else {
             (jacobian.clone(), task_hessians.clone())
         };
-        let h = manipulability(&mut g, &jacobian_rel, n);
+        let kinds: Vec<JointKind> = spec.joints.iter().map(|j| j.kind).collect();
+        let h = manipulability(&mut g, &jacobian_rel, &kinds, turn.is_some());
         let (adjugate, null_basis) = null_bases(&mut g, &jacobian_rel, n);
         let (gvec, y) = optimality_constraint(&mut g, &adjugate, &h);
         let (mut lambda, reduced_hessian) =
@@ -369,22 +297,19 @@ struct Manipulability {
     hessian: Vec<Vec<Id>>,
 }
 
-/// D by Cauchy–Binet (a sum of squares, accurate near singularities); ∇D and ∇²D by
-/// differentiating det(J Jᵀ) of the m×m Gram matrix (O(n²) and O(n³) terms where
-/// Cauchy–Binet would be O(n^(m+1))); ∇H = ∇D/(2H), ∇²H = (∇²D − 2∇H∇Hᵀ)/(2H) (Eqs. 6–10).
-fn manipulability(g: &mut Graph, jacobian: &[Vec<Id>], n: usize) -> Manipulability {
-    let m = jacobian.len();
-    let squares: Vec<Id> = subsets(n, m)
-        .iter()
-        .map(|cols| {
-            let d = minor(g, jacobian, cols);
-            g.powi(d, 2)
-        })
-        .collect();
-    let det_jjt = g.sum(squares);
+/// D by Cauchy–Binet (a sum of squares, accurate near singularities); ∇D and ∇²D in
+/// O(n²) from prefix and suffix sums along the chain (`chain.rs`); ∇H = ∇D/(2H),
+/// ∇²H = (∇²D − 2∇H∇Hᵀ)/(2H) (Eqs. 6–10).
+fn manipulability(
+    g: &mut Graph,
+    jacobian: &[Vec<Id>],
+    kinds: &[JointKind],
+    invariant_base: bool,
+) -> Manipulability {
+    let (m, n) = (jacobian.len(), kinds.len());
+    let det_jjt = cauchy_binet(g, jacobian, kinds);
     let manipulability = g.sqrt(det_jjt);
 
-    // ∇D and ∇²D from det(J Jᵀ).
     let gram: Vec<Vec<Id>> = (0..m)
         .map(|a| {
             (0..m)
@@ -397,9 +322,7 @@ fn manipulability(g: &mut Graph, jacobian: &[Vec<Id>], n: usize) -> Manipulabili
                 .collect()
         })
         .collect();
-    let det_gram = det(g, &gram);
-    let grad_d: Vec<Id> = (0..n).map(|k| g.diff(det_gram, k as u16)).collect();
-    let hess_d = symmetric(n, |k, l| g.diff(grad_d[k], l as u16));
+    let (grad_d, hess_d) = det_derivatives(g, jacobian, kinds, &gram, invariant_base);
 
     // one division, shared: 1/(2H)
     let two = g.constant(2.0);
@@ -407,11 +330,13 @@ fn manipulability(g: &mut Graph, jacobian: &[Vec<Id>], n: usize) -> Manipulabili
     let two_h = g.mul(two, manipulability);
     let inv = g.div(one, two_h);
     let gradient: Vec<Id> = grad_d.iter().map(|&d| g.mul(d, inv)).collect();
+    // ∇²H_kl = ∇²D_kl/(2H) − ∇H_k (∇H_l/H)
+    let two_inv = g.mul(two, inv);
+    let scaled: Vec<Id> = gradient.iter().map(|&d| g.mul(d, two_inv)).collect();
     let hessian = symmetric(n, |k, l| {
-        let gg = g.mul(gradient[k], gradient[l]);
-        let two_gg = g.mul(two, gg);
-        let num = g.sub(hess_d[k][l], two_gg);
-        g.mul(num, inv)
+        let dd = g.mul(hess_d[k][l], inv);
+        let gg = g.mul(gradient[k], scaled[l]);
+        g.sub(dd, gg)
     });
 
     Manipulability {
@@ -421,6 +346,53 @@ fn manipulability(g: &mut Graph, jacobian: &[Vec<Id>], n: usize) -> Manipulabili
         gradient,
         hessian,
     }
+}
+
+/// D = det(J Jᵀ) as a sum of squared minors (Cauchy–Binet), which keeps its relative
+/// accuracy as D → 0. For a pose task the orientation row e (1 on revolute joints, 0 on
+/// prismatic ones) is eliminated first: with N = eᵀe and P = I − e eᵀ/N,
+/// det(J Jᵀ) = N · det((J_xy P)(J_xy P)ᵀ) (the Schur complement of eᵀe), so D is a sum
+/// of C(n, 2) squared 2×2 minors of J_xy P rather than C(n, 3) squared 3×3 minors of J.
+fn cauchy_binet(g: &mut Graph, jacobian: &[Vec<Id>], kinds: &[JointKind]) -> Id {
+    let n = kinds.len();
+    let squares = |g: &mut Graph, rows: &[Vec<Id>]| {
+        let terms: Vec<Id> = subsets(n, 2)
+            .iter()
+            .map(|cols| {
+                let d = minor(g, rows, cols);
+                g.powi(d, 2)
+            })
+            .collect();
+        g.sum(terms)
+    };
+    if jacobian.len() == 2 {
+        return squares(g, jacobian);
+    }
+    let revolute = kinds.iter().filter(|&&k| k == JointKind::Revolute).count();
+    if revolute == 0 {
+        return g.constant(0.0);
+    }
+    let inv_n = g.constant(1.0 / revolute as f64);
+    let projected: Vec<Vec<Id>> = jacobian[..2]
+        .iter()
+        .map(|row| {
+            let picked: Vec<Id> = (0..n)
+                .filter(|&c| kinds[c] == JointKind::Revolute)
+                .map(|c| row[c])
+                .collect();
+            let total = g.sum(picked);
+            let mean = g.mul(total, inv_n);
+            (0..n)
+                .map(|c| match kinds[c] {
+                    JointKind::Revolute => g.sub(row[c], mean),
+                    JointKind::Prismatic => row[c],
+                })
+                .collect()
+        })
+        .collect();
+    let s = squares(g, &projected);
+    let count = g.constant(revolute as f64);
+    g.mul(count, s)
 }
 
 /// The adjugate null basis Z_adj = det(J_m)·Z (signed m×m minors of J, smooth) and
@@ -554,38 +526,4 @@ fn second_order(
         .collect();
 
     (lambda, reduced_hessian)
-}
-
-/// An n×n symmetric matrix from its upper triangle, `entry(k, l)` for k ≤ l.
-fn symmetric(n: usize, mut entry: impl FnMut(usize, usize) -> Id) -> Vec<Vec<Id>> {
-    let mut out = vec![vec![Id(0); n]; n];
-    for k in 0..n {
-        for l in k..n {
-            let e = entry(k, l);
-            out[k][l] = e;
-            out[l][k] = e;
-        }
-    }
-    out
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn subsets_are_lexicographic() {
-        assert_eq!(
-            subsets(4, 2),
-            vec![
-                vec![0, 1],
-                vec![0, 2],
-                vec![0, 3],
-                vec![1, 2],
-                vec![1, 3],
-                vec![2, 3]
-            ]
-        );
-        assert_eq!(subsets(5, 3).len(), 10);
-    }
 }

@@ -150,13 +150,13 @@ fn joint() -> impl Strategy<Value = Joint> {
 }
 
 macro_rules! suite {
-    ($($name:ident: $n:literal, $m:literal, $r:literal;)*) => {$(
+    ($($name:ident: $n:literal, $m:literal, $r:literal, $base:ident;)*) => {$(
         proptest! {
             #![proptest_config(ProptestConfig { cases: 12, failure_persistence: None, ..ProptestConfig::default() })]
             #[test]
             fn $name(mut joints in prop::array::uniform::<_, $n>(joint()), raws in prop::array::uniform::<_, 8>(prop::array::uniform::<_, $n>(-3.1f64..3.1))) {
                 let task = if $m == 2 { nullspace_runtime::Task::Position } else { nullspace_runtime::Task::Pose };
-                joints[0] = Joint::revolute(joints[0].a).with_theta(joints[0].theta);
+                joints[0] = Joint::$base(joints[0].a).with_theta(joints[0].theta);
                 let arm = DhArm::<$n, $m, $r>::new(task, joints).unwrap();
                 check(&arm, &raws)?;
             }
@@ -164,14 +164,17 @@ macro_rules! suite {
     )*};
 }
 
+// A revolute base takes the base-frame path (θ1 left out); a prismatic one the world frame.
 suite! {
-    position_3: 3, 2, 1;
-    position_4: 4, 2, 2;
-    position_6: 6, 2, 4;
-    position_9: 9, 2, 7;
-    pose_4: 4, 3, 1;
-    pose_5: 5, 3, 2;
-    pose_7: 7, 3, 4;
+    position_3: 3, 2, 1, revolute;
+    position_4: 4, 2, 2, revolute;
+    position_6: 6, 2, 4, revolute;
+    position_9: 9, 2, 7, revolute;
+    pose_4: 4, 3, 1, revolute;
+    pose_5: 5, 3, 2, revolute;
+    pose_7: 7, 3, 4, revolute;
+    position_4_prismatic_base: 4, 2, 2, prismatic;
+    pose_6_prismatic_base: 6, 3, 3, prismatic;
 }
 
 /// The model's graph keeps egg's invariants: every node exists once (hash-consing, so

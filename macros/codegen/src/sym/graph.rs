@@ -380,15 +380,6 @@ impl Graph {
                 let p = self.mul(a, y);
                 self.neg(p)
             }
-            // (c·x)·y = c·(x·y): constants outermost, where they fold together
-            (Node::Mul(c, x), _) if self.as_const(c).is_some() && self.as_const(b).is_none() => {
-                let p = self.mul(x, b);
-                self.mul(c, p)
-            }
-            (_, Node::Mul(c, y)) if self.as_const(c).is_some() && self.as_const(a).is_none() => {
-                let p = self.mul(a, y);
-                self.mul(c, p)
-            }
             // x·x = x²
             _ if a == b => self.powi(a, 2),
             _ => self.intern(Node::Mul(a, b)),
