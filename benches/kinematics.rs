@@ -1,12 +1,21 @@
 //! Generated solvers against the num-dual reference and the trig floor, per n:
 //! the bundle (`evaluate`), single methods, and n `sin_cos` calls on black-boxed inputs.
 //!
-//! Run: `cargo bench --bench kinematics`; ratios: `python3 benches/report.py`.
+//! With the CasADi peer (benches/casadi_peer.py, then compiled here with `cc`), each
+//! group also times CasADi's C for the same bundle, after checking that it computes the
+//! same numbers.
+//!
+//! Run: `python3 benches/casadi_peer.py` (optional), `cargo bench --bench kinematics`;
+//! ratios: `python3 benches/report.py`. Both sides on the native target:
+//! `RUSTFLAGS="-C target-cpu=native" cargo bench --bench kinematics`.
 
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use nullspace::{DhArm, PlanarArm, SVector, ToDhArm};
+use nullspace::{DhArm, Evaluation, PlanarArm, SVector, ToDhArm};
+
+#[path = "peer/casadi.rs"]
+mod casadi;
 
 #[derive(PlanarArm)]
 #[arm(task = position)]
@@ -184,10 +193,28 @@ fn config<const N: usize>() -> SVector<f64, N> {
     SVector::from_fn(|k, _| 0.3 + 0.45 * k as f64)
 }
 
+/// The bundle in benches/casadi_peer.py's layout: f, J, ∇²F_i, D, H, ∇H, ∇²H, Z, with
+/// matrices row by row.
+fn flatten<const N: usize, const M: usize, const R: usize>(
+    e: &Evaluation<N, M, R, f64>,
+) -> Vec<f64> {
+    let mut v: Vec<f64> = e.position.iter().copied().collect();
+    v.extend(e.jacobian.transpose().iter());
+    for h in &e.task_hessians {
+        v.extend(h.transpose().iter());
+    }
+    v.extend([e.det_jjt, e.manipulability]);
+    v.extend(e.manipulability_gradient.iter());
+    v.extend(e.manipulability_hessian.transpose().iter());
+    v.extend(e.null_basis.transpose().iter());
+    v
+}
+
 fn bench_arm<const N: usize, const M: usize, const R: usize, A>(
     c: &mut Criterion,
     name: &str,
     arm: &A,
+    peer: Option<&casadi::Casadi>,
 ) where
     A: PlanarArm<N, M, R> + ToDhArm<N, M, R>,
 {
@@ -197,6 +224,26 @@ fn bench_arm<const N: usize, const M: usize, const R: usize, A>(
     g.bench_function(BenchmarkId::new("generated_bundle", N), |b| {
         b.iter(|| black_box(arm).evaluate(black_box(&q)))
     });
+    let ours = flatten(&arm.evaluate(&q));
+    if let Some(mut bundle) = peer.and_then(|p| p.bundle(name, ours.len())) {
+        // the same numbers first: a peer that computes something else is not timed
+        let theirs = bundle.call(q.as_slice()).to_vec();
+        let worst = ours
+            .iter()
+            .zip(&theirs)
+            .map(|(a, b)| (a - b).abs() / b.abs().max(1.0))
+            .fold(
+                0.0f64,
+                |w, e| if e.is_nan() { f64::INFINITY } else { w.max(e) },
+            );
+        assert!(
+            worst <= 1e-9,
+            "{name}: CasADi's bundle differs from ours by {worst:e}"
+        );
+        g.bench_function(BenchmarkId::new("casadi_bundle", N), |b| {
+            b.iter(|| black_box(bundle.call(black_box(q.as_slice()))[0]))
+        });
+    }
     g.bench_function(BenchmarkId::new("generated_jacobian", N), |b| {
         b.iter(|| black_box(arm).jacobian(black_box(&q)))
     });
@@ -226,19 +273,30 @@ fn bench_arm<const N: usize, const M: usize, const R: usize, A>(
 }
 
 fn kinematics(c: &mut Criterion) {
-    bench_arm::<3, 2, 1, _>(c, "position_3", &Position3);
-    bench_arm::<4, 2, 2, _>(c, "position_4", &Position4);
-    bench_arm::<6, 2, 4, _>(c, "position_6", &Position6);
-    bench_arm::<7, 2, 5, _>(c, "position_7", &Position7);
-    bench_arm::<8, 2, 6, _>(c, "position_8", &Position8);
-    bench_arm::<10, 2, 8, _>(c, "position_10", &Position10);
-    bench_arm::<12, 2, 10, _>(c, "position_12", &Position12);
-    bench_arm::<4, 3, 1, _>(c, "pose_4", &Pose4);
-    bench_arm::<6, 3, 3, _>(c, "pose_6", &Pose6);
-    bench_arm::<7, 3, 4, _>(c, "pose_7", &Pose7);
-    bench_arm::<8, 3, 5, _>(c, "pose_8", &Pose8);
-    bench_arm::<10, 3, 7, _>(c, "pose_10", &Pose10);
-    bench_arm::<12, 3, 9, _>(c, "pose_12", &Pose12);
+    let peer = match casadi::Casadi::load() {
+        Ok(p) => {
+            eprintln!("CasADi peer: cc {}", p.cflags);
+            Some(p)
+        }
+        Err(why) => {
+            eprintln!("CasADi peer skipped: {why}");
+            None
+        }
+    };
+    let peer = peer.as_ref();
+    bench_arm::<3, 2, 1, _>(c, "position_3", &Position3, peer);
+    bench_arm::<4, 2, 2, _>(c, "position_4", &Position4, peer);
+    bench_arm::<6, 2, 4, _>(c, "position_6", &Position6, peer);
+    bench_arm::<7, 2, 5, _>(c, "position_7", &Position7, peer);
+    bench_arm::<8, 2, 6, _>(c, "position_8", &Position8, peer);
+    bench_arm::<10, 2, 8, _>(c, "position_10", &Position10, peer);
+    bench_arm::<12, 2, 10, _>(c, "position_12", &Position12, peer);
+    bench_arm::<4, 3, 1, _>(c, "pose_4", &Pose4, peer);
+    bench_arm::<6, 3, 3, _>(c, "pose_6", &Pose6, peer);
+    bench_arm::<7, 3, 4, _>(c, "pose_7", &Pose7, peer);
+    bench_arm::<8, 3, 5, _>(c, "pose_8", &Pose8, peer);
+    bench_arm::<10, 3, 7, _>(c, "pose_10", &Pose10, peer);
+    bench_arm::<12, 3, 9, _>(c, "pose_12", &Pose12, peer);
 }
 
 criterion_group! {
