@@ -1,4 +1,4 @@
-//! The generated bundle and one step of the extended Jacobian method allocate nothing:
+//! The generated bundle, the map kernel and one step of the extended Jacobian method allocate nothing:
 //! a global allocator counts every allocation made while they run.
 
 use assert_no_alloc::{AllocDisabler, assert_no_alloc, reset_violation_count, violation_count};
@@ -22,7 +22,7 @@ struct Arm {
 }
 
 #[test]
-fn the_bundle_and_a_tracking_step_do_not_allocate() {
+fn the_bundle_the_map_kernel_and_a_tracking_step_do_not_allocate() {
     let arm = Arm { l2: 0.9 };
     let q = SVector::from([0.2, 0.7, 0.3, -0.4, 0.9]);
     let x = arm.position(&q);
@@ -39,6 +39,8 @@ fn the_bundle_and_a_tracking_step_do_not_allocate() {
     let (e, dq) = assert_no_alloc(|| {
         let e = arm.evaluate(&q);
         let (g, y) = arm.optimality_constraint(&q);
+        let cell = arm.map_cell(&q);
+        std::hint::black_box(cell);
         let dq = extended_jacobian_velocity(&arm, &x, &SVector::from([0.1, 0.0, 0.0]), 10.0, &q);
         std::hint::black_box((g, y));
         (e, dq)
@@ -46,7 +48,7 @@ fn the_bundle_and_a_tracking_step_do_not_allocate() {
     assert_eq!(
         violation_count(),
         0,
-        "no allocation in evaluate, optimality_constraint or a step"
+        "no allocation in evaluate, optimality_constraint, map_cell or a step"
     );
     assert!(e.manipulability > 0.0 && dq.is_some());
 }

@@ -104,6 +104,29 @@ impl<const N: usize, const M: usize, const R: usize> Evaluation<N, M, R> {
     }
 }
 
+/// What [`PlanarArm::map_cell`] returns: the quantities a cell of a map needs
+/// (the SFS and kinematic-singularity maps, Fig. 3), named as in the quantity table.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, PlanarArm};
+/// let cell = DhArm::paper().map_cell(&[0.0, 0.5, 0.5].into());
+/// assert!(cell.det_jjt > 0.0 && cell.position.norm() > 0.0);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MapCell<const N: usize, const M: usize, const R: usize, T: Real = f64> {
+    /// f(θ).
+    pub position: SVector<T, M>,
+    /// J.
+    pub jacobian: SMatrix<T, M, N>,
+    /// D = det(J Jᵀ).
+    pub det_jjt: T,
+    /// g = Z_adjᵀ∇H (Eq. 7).
+    pub optimality_constraint: SVector<T, R>,
+    /// Z_adjᵀ B Z_adj (Eq. 10).
+    pub adjugate_reduced_hessian: SMatrix<T, R, R>,
+}
+
 /// A kinematically redundant planar arm: N joints, M task coordinates, R = N − M,
 /// computing in the scalar type `T` (`f64` unless the struct is generic, see [`Real`]).
 ///
@@ -172,6 +195,45 @@ pub trait PlanarArm<const N: usize, const M: usize, const R: usize, T: Real = f6
     /// the adjugate basis. Its definiteness is that of ZᵀBZ in any basis; for R = 1,
     /// dividing by D gives d²H/dl² (unit Z). Not finite where D = 0.
     fn adjugate_reduced_hessian(&self, q: &SVector<T, N>) -> SMatrix<T, R, R>;
+
+    /// What one cell of a map over configurations needs (f, J, D, g and
+    /// Z_adjᵀBZ_adj), from one block. Generated code shares every subexpression
+    /// between them; the default calls each method.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, PlanarArm};
+    /// let arm = DhArm::paper();
+    /// let q = [0.3, 1.2, -0.7].into();
+    /// let cell = arm.map_cell(&q);
+    /// assert_eq!(cell.det_jjt, arm.det_jjt(&q));
+    /// assert_eq!(cell.optimality_constraint, arm.optimality_constraint(&q).0);
+    /// ```
+    fn map_cell(&self, q: &SVector<T, N>) -> MapCell<N, M, R, T> {
+        MapCell {
+            position: self.position(q),
+            jacobian: self.jacobian(q),
+            det_jjt: self.det_jjt(q),
+            optimality_constraint: self.optimality_constraint(q).0,
+            adjugate_reduced_hessian: self.adjugate_reduced_hessian(q),
+        }
+    }
+
+    /// [`PlanarArm::map_cell`] at four configurations. Derived `f64` arms evaluate the
+    /// four in the lanes of one block ([`lanes`](crate::lanes)); the default calls
+    /// `map_cell` four times.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, PlanarArm, SVector};
+    /// let arm = DhArm::paper();
+    /// let qs: [SVector<f64, 3>; 4] = [[0.1, 0.5, 0.5].into(), [0.2, 1.0, -1.0].into(), [0.0; 3].into(), [1.0, 2.0, 3.0].into()];
+    /// let cells = arm.map_cells4(&qs);
+    /// assert_eq!(cells[1], arm.map_cell(&qs[1]));
+    /// ```
+    fn map_cells4(&self, qs: &[SVector<T, N>; 4]) -> [MapCell<N, M, R, T>; 4] {
+        qs.each_ref().map(|q| self.map_cell(q))
+    }
 
     /// All of the above at one configuration. Generated code shares every
     /// subexpression between the quantities; the default calls each method.

@@ -27,6 +27,7 @@ mod compare;
 mod dh;
 #[cfg(feature = "std")]
 pub mod io;
+pub mod lanes;
 pub mod linalg;
 mod math;
 pub mod minors;
@@ -40,7 +41,7 @@ pub mod reference;
 mod safe;
 mod step;
 
-pub use arm::{Evaluation, PlanarArm, ToDhArm};
+pub use arm::{Evaluation, MapCell, PlanarArm, ToDhArm};
 #[cfg(feature = "std")]
 pub use compare::{Discrepancy, compare_with_reference, quantity_values};
 pub use dh::DhArm;

@@ -197,4 +197,17 @@ impl<const N: usize, const M: usize, const R: usize> PlanarArm<N, M, R> for DhAr
     fn adjugate_reduced_hessian(&self, q: &SVector<f64, N>) -> SMatrix<f64, R, R> {
         crate::Optimality::new(&self.evaluate(q), crate::NullBasis::Adjugate).reduced_hessian
     }
+
+    // one evaluation for the cell, not one per quantity
+    fn map_cell(&self, q: &SVector<f64, N>) -> crate::MapCell<N, M, R> {
+        let e = self.evaluate(q);
+        let o = crate::Optimality::new(&e, crate::NullBasis::Adjugate);
+        crate::MapCell {
+            position: e.position,
+            jacobian: e.jacobian,
+            det_jjt: e.det_jjt,
+            optimality_constraint: o.g,
+            adjugate_reduced_hessian: o.reduced_hessian,
+        }
+    }
 }

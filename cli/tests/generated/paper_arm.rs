@@ -533,6 +533,276 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         >::from_row_slice(&[t437])
     }
     #[inline]
+    fn map_cell(
+        &self,
+        q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
+    ) -> ::nullspace::MapCell<3usize, 2usize, 1usize, f64> {
+        let q0 = q[0usize];
+        let q1 = q[1usize];
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
+        let q2 = q[2usize];
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t15 = 2f64 * c13;
+        let t16 = 2f64 * s14;
+        let t17 = (2.5f64 * c6) + t15;
+        let t18 = (2.5f64 * s7) + t16;
+        let t19 = 3f64 + t17;
+        let (s21, c20) = ::nullspace::Real::sin_cos(q0);
+        let t25 = t18 * c20;
+        let t26 = -(t18 * s21);
+        let t27 = (t19 * c20) + t26;
+        let t28 = (t19 * s21) + t25;
+        let t32 = -t28;
+        let t41 = -(t25 + (t17 * s21));
+        let t47 = -((t16 * c20) + (t15 * s21));
+        let t49 = t26 + (t17 * c20);
+        let t53 = (t15 * c20) - (t16 * s21);
+        let t60 = t17 * t18;
+        let t62 = t18 * t19;
+        let t64 = t62 - t60;
+        let t67 = -(t15 * t18);
+        let t70 = t67 + (t16 * t19);
+        let t74 = t67 + (t16 * t17);
+        let t77 = (t74 * t74) + ((t64 * t64) + (t70 * t70));
+        let t78 = ::nullspace::Real::sqrt(t77);
+        let t81 = t16 * t16;
+        let t84 = t81 + (2f64 * (t18 * t18));
+        let t85 = t15 * t16;
+        let t89 = t85 + (t60 + t62);
+        let t93 = t15 * t15;
+        let t95 = t93 + ((t19 * t19) + (t17 * t17));
+        let t97 = -(t18 * t95);
+        let t100 = t18 * t89;
+        let t101 = -t100;
+        let t104 = t17 * t89;
+        let t110 = t15 * t89;
+        let t111 = t110 - (t16 * t95);
+        let t112 = t16 * t89;
+        let t115 = (t15 * t84) - t112;
+        let t116 = (t97 + (t19 * t89)) + (t97 + t104);
+        let t117 = (t101 + (t19 * t84)) + (t101 + (t17 * t84));
+        let t118 = t17 + t19;
+        let t119 = 2f64 * t18;
+        let t123 = t15 + t118;
+        let t125 = 2f64 * (s14 + t18);
+        let t128 = t112 + (t15 * t95);
+        let t130 = t110 + (t16 * t84);
+        let t142 = t100 + (t17 * t95);
+        let t184 = 2f64 * (t85 + (t17 * t119));
+        let t185 = (t81 + (t18 * t119)) - (t93 + (t17 * t118));
+        let t186 = 2f64 * (t85 + (t18 * t118));
+        let t196 = 2f64 * (t15 * t125);
+        let t197 = (t16 * t125) - (t15 * t123);
+        let t198 = 2f64 * (t16 * t123);
+        let t200 = 2f64 * t89;
+        let t220 = 2f64 * t197;
+        let t228 = 2f64 * ((2f64 * t17) - t118);
+        let t268 = 2f64
+            * (((t123 * t128) + (t125 * t130))
+                - ((t15 * (t115 + t117)) - (t16 * (t111 + t116))));
+        let t269 = t184 * t186;
+        let t293 = t196 * t198;
+        let t307 = 1f64 / (2f64 * t78);
+        let t308 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t307;
+        let t309 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t307;
+        let t310 = 2f64 * t307;
+        let t312 = t309 * t310;
+        let t334 = (t70 * t308) - (t64 * t309);
+        let t379 = (t18 * t308) + (t16 * t309);
+        let t383 = (t17 * t308) + (t15 * t309);
+        let t388 = ((t89 * t383) - (t95 * t379)) / t77;
+        let t393 = ((t84 * t383) - (t89 * t379)) / t77;
+        let t396 = t18 * t393;
+        let t401 = t396 + (t17 * t388);
+        let t406 = (t15 * t388) + (t16 * t393);
+        let t408 = ((((t268 + (t128 * t228))
+            - ((t186 * t196) + ((t184 * t198) + (t185 * t220)))) * t307) - (t308 * t312))
+            + t406;
+        let t437 = ((t70
+            * (((t70
+                * ((((((2f64
+                    * ((((t15 * t128) + (t16 * t130)) - ((t15 * t115) - (t16 * t111)))
+                        + (((t118 * t142) + (t119 * (t104 + (t18 * t84))))
+                            - ((t17 * t117) - (t18 * t116))))) + (t142 * t228))
+                    - (t269 + (t269 + (t185 * (2f64 * t185))))) * t307)
+                    - (t308 * (t308 * t310))) + t401)) - (t74 * t401)) - (t64 * t408)))
+            - (t74 * (((t70 * t401) - (t74 * ((t19 * t388) + t396))) - (t64 * t406))))
+            - (t64
+                * (((t70 * t408) - (t74 * t406))
+                    - (t64
+                        * (((((t268
+                            + ((t128 * (2f64 * ((6f64 * c13) - t123)))
+                                + (t130 * (2f64 * ((6f64 * s14) - t125)))))
+                            - (t293 + (t293 + (t197 * t220)))) * t307) - (t309 * t312))
+                            + t406))));
+        ::nullspace::MapCell {
+            position: ::nullspace::__private::nalgebra::SVector::<
+                f64,
+                2usize,
+            >::from_column_slice(&[t27, t28]),
+            jacobian: ::nullspace::__private::nalgebra::SMatrix::<
+                f64,
+                2usize,
+                3usize,
+            >::from_row_slice(&[t32, t41, t47, t27, t49, t53]),
+            det_jjt: t77,
+            optimality_constraint: ::nullspace::__private::nalgebra::SVector::<
+                f64,
+                1usize,
+            >::from_column_slice(&[t334]),
+            adjugate_reduced_hessian: ::nullspace::__private::nalgebra::SMatrix::<
+                f64,
+                1usize,
+                1usize,
+            >::from_row_slice(&[t437]),
+        }
+    }
+    #[inline]
+    fn map_cells4(
+        &self,
+        qs: &[::nullspace::__private::nalgebra::SVector<f64, 3usize>; 4],
+    ) -> [::nullspace::MapCell<3usize, 2usize, 1usize>; 4] {
+        type __Lanes = ::nullspace::lanes::F64x4;
+        let q: ::nullspace::__private::nalgebra::SVector<__Lanes, 3usize> = ::nullspace::__private::nalgebra::SVector::from_fn(|
+            k,
+            _|
+        { ::nullspace::lanes::pack([qs[0][k], qs[1][k], qs[2][k], qs[3][k]]) });
+        let q0 = q[0usize];
+        let q1 = q[1usize];
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
+        let q2 = q[2usize];
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t15 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * c13;
+        let t16 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * s14;
+        let t17 = (<__Lanes as ::nullspace::Real>::from_f64(2.5f64) * c6) + t15;
+        let t18 = (<__Lanes as ::nullspace::Real>::from_f64(2.5f64) * s7) + t16;
+        let t19 = <__Lanes as ::nullspace::Real>::from_f64(3f64) + t17;
+        let (s21, c20) = ::nullspace::Real::sin_cos(q0);
+        let t25 = t18 * c20;
+        let t26 = -(t18 * s21);
+        let t27 = (t19 * c20) + t26;
+        let t28 = (t19 * s21) + t25;
+        let t32 = -t28;
+        let t41 = -(t25 + (t17 * s21));
+        let t47 = -((t16 * c20) + (t15 * s21));
+        let t49 = t26 + (t17 * c20);
+        let t53 = (t15 * c20) - (t16 * s21);
+        let t60 = t17 * t18;
+        let t62 = t18 * t19;
+        let t64 = t62 - t60;
+        let t67 = -(t15 * t18);
+        let t70 = t67 + (t16 * t19);
+        let t74 = t67 + (t16 * t17);
+        let t77 = (t74 * t74) + ((t64 * t64) + (t70 * t70));
+        let t78 = ::nullspace::Real::sqrt(t77);
+        let t81 = t16 * t16;
+        let t84 = t81 + (<__Lanes as ::nullspace::Real>::from_f64(2f64) * (t18 * t18));
+        let t85 = t15 * t16;
+        let t89 = t85 + (t60 + t62);
+        let t93 = t15 * t15;
+        let t95 = t93 + ((t19 * t19) + (t17 * t17));
+        let t97 = -(t18 * t95);
+        let t100 = t18 * t89;
+        let t101 = -t100;
+        let t104 = t17 * t89;
+        let t110 = t15 * t89;
+        let t111 = t110 - (t16 * t95);
+        let t112 = t16 * t89;
+        let t115 = (t15 * t84) - t112;
+        let t116 = (t97 + (t19 * t89)) + (t97 + t104);
+        let t117 = (t101 + (t19 * t84)) + (t101 + (t17 * t84));
+        let t118 = t17 + t19;
+        let t119 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * t18;
+        let t123 = t15 + t118;
+        let t125 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * (s14 + t18);
+        let t128 = t112 + (t15 * t95);
+        let t130 = t110 + (t16 * t84);
+        let t142 = t100 + (t17 * t95);
+        let t184 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * (t85 + (t17 * t119));
+        let t185 = (t81 + (t18 * t119)) - (t93 + (t17 * t118));
+        let t186 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * (t85 + (t18 * t118));
+        let t196 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * (t15 * t125);
+        let t197 = (t16 * t125) - (t15 * t123);
+        let t198 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * (t16 * t123);
+        let t200 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * t89;
+        let t220 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * t197;
+        let t228 = <__Lanes as ::nullspace::Real>::from_f64(2f64)
+            * ((<__Lanes as ::nullspace::Real>::from_f64(2f64) * t17) - t118);
+        let t268 = <__Lanes as ::nullspace::Real>::from_f64(2f64)
+            * (((t123 * t128) + (t125 * t130))
+                - ((t15 * (t115 + t117)) - (t16 * (t111 + t116))));
+        let t269 = t184 * t186;
+        let t293 = t196 * t198;
+        let t307 = <__Lanes as ::nullspace::Real>::from_f64(1f64)
+            / (<__Lanes as ::nullspace::Real>::from_f64(2f64) * t78);
+        let t308 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t307;
+        let t309 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t307;
+        let t310 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * t307;
+        let t312 = t309 * t310;
+        let t334 = (t70 * t308) - (t64 * t309);
+        let t379 = (t18 * t308) + (t16 * t309);
+        let t383 = (t17 * t308) + (t15 * t309);
+        let t388 = ((t89 * t383) - (t95 * t379)) / t77;
+        let t393 = ((t84 * t383) - (t89 * t379)) / t77;
+        let t396 = t18 * t393;
+        let t401 = t396 + (t17 * t388);
+        let t406 = (t15 * t388) + (t16 * t393);
+        let t408 = ((((t268 + (t128 * t228))
+            - ((t186 * t196) + ((t184 * t198) + (t185 * t220)))) * t307) - (t308 * t312))
+            + t406;
+        let t437 = ((t70
+            * (((t70
+                * ((((((<__Lanes as ::nullspace::Real>::from_f64(2f64)
+                    * ((((t15 * t128) + (t16 * t130)) - ((t15 * t115) - (t16 * t111)))
+                        + (((t118 * t142) + (t119 * (t104 + (t18 * t84))))
+                            - ((t17 * t117) - (t18 * t116))))) + (t142 * t228))
+                    - (t269
+                        + (t269
+                            + (t185
+                                * (<__Lanes as ::nullspace::Real>::from_f64(2f64)
+                                    * t185))))) * t307) - (t308 * (t308 * t310))) + t401))
+                - (t74 * t401)) - (t64 * t408)))
+            - (t74 * (((t70 * t401) - (t74 * ((t19 * t388) + t396))) - (t64 * t406))))
+            - (t64
+                * (((t70 * t408) - (t74 * t406))
+                    - (t64
+                        * (((((t268
+                            + ((t128
+                                * (<__Lanes as ::nullspace::Real>::from_f64(2f64)
+                                    * ((<__Lanes as ::nullspace::Real>::from_f64(6f64) * c13)
+                                        - t123)))
+                                + (t130
+                                    * (<__Lanes as ::nullspace::Real>::from_f64(2f64)
+                                        * ((<__Lanes as ::nullspace::Real>::from_f64(6f64) * s14)
+                                            - t125))))) - (t293 + (t293 + (t197 * t220)))) * t307)
+                            - (t309 * t312)) + t406))));
+        ::nullspace::lanes::unpack_cell(
+            &::nullspace::MapCell {
+                position: ::nullspace::__private::nalgebra::SVector::<
+                    __Lanes,
+                    2usize,
+                >::from_column_slice(&[t27, t28]),
+                jacobian: ::nullspace::__private::nalgebra::SMatrix::<
+                    __Lanes,
+                    2usize,
+                    3usize,
+                >::from_row_slice(&[t32, t41, t47, t27, t49, t53]),
+                det_jjt: t77,
+                optimality_constraint: ::nullspace::__private::nalgebra::SVector::<
+                    __Lanes,
+                    1usize,
+                >::from_column_slice(&[t334]),
+                adjugate_reduced_hessian: ::nullspace::__private::nalgebra::SMatrix::<
+                    __Lanes,
+                    1usize,
+                    1usize,
+                >::from_row_slice(&[t437]),
+            },
+        )
+    }
+    #[inline]
     fn evaluate(
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,

@@ -113,6 +113,20 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
         &|o| sig.evaluation(o),
     );
 
+    // A map cell's quantities from one block.
+    let (map_cell, _) = method(
+        "map_cell",
+        quote!(::nullspace::MapCell<#n, #m, #r, #sc>),
+        &roots(&mut signature::MAP_CELL.into_iter()),
+        &|o| sig.map_cell(o),
+    );
+
+    // For f64 arms, four cells in the lanes of one block.
+    let map_cells4 = match input.scalar {
+        Some(_) => quote!(),
+        None => map_cells4(input, &model, &roots(&mut signature::MAP_CELL.into_iter())),
+    };
+
     let to_dh = to_dh_arm(input);
     let kinds = input.spec.joints.iter().map(|j| joint_kind(j.kind));
     let (impl_generics, ty_generics) = match input.scalar {
@@ -128,6 +142,8 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
                 [#(#kinds),*]
             }
             #(#methods)*
+            #map_cell
+            #map_cells4
             #evaluate
         }
         #to_dh
@@ -140,6 +156,38 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
             nodes: model.graph.len(),
         },
     )
+}
+
+/// `map_cells4` of an `f64` arm: the map cell's block emitted in `F64x4` lanes
+/// (constants and fields splatted), one configuration per lane.
+fn map_cells4(input: &Input, model: &Model, roots: &[Id]) -> TokenStream {
+    let na = quote!(::nullspace::__private::nalgebra);
+    let (n, m, r) = (model.n, model.m, model.r);
+    let lanes = syn::Ident::new("__Lanes", proc_macro2::Span::call_site());
+    let b = emit::block(&model.graph, roots, Some(&lanes));
+    let params = b.params_used.iter().map(|&k| {
+        let (field, ty) = input.param_fields[k as usize];
+        let name = format_ident!("p{}", k);
+        quote_spanned!(ty.span()=> let #name = <#lanes as ::nullspace::Real>::from_f64({ let v: f64 = self.#field; v });)
+    });
+    let sig = Sig {
+        sc: quote!(#lanes),
+        n,
+        m,
+    };
+    let (stmts, value) = (&b.stmts, sig.map_cell(&b.outputs));
+    quote! {
+        #[inline]
+        fn map_cells4(&self, qs: &[#na::SVector<f64, #n>; 4]) -> [::nullspace::MapCell<#n, #m, #r>; 4] {
+            type #lanes = ::nullspace::lanes::F64x4;
+            let q: #na::SVector<#lanes, #n> = #na::SVector::from_fn(|k, _| {
+                ::nullspace::lanes::pack([qs[0][k], qs[1][k], qs[2][k], qs[3][k]])
+            });
+            #(#params)*
+            #stmts
+            ::nullspace::lanes::unpack_cell(&#value)
+        }
+    }
 }
 
 /// The path of a joint kind in generated code.

@@ -93,6 +93,15 @@ impl Sig {
         }
     }
 
+    /// `MapCell { field: value, ... }` from the entries of [`MAP_CELL`] in order.
+    pub fn map_cell(&self, o: &[TokenStream]) -> TokenStream {
+        let fields = self.values(MAP_CELL.into_iter(), o).map(|(q, value)| {
+            let name = format_ident!("{}", q.name());
+            quote!(#name: #value)
+        });
+        quote!(::nullspace::MapCell { #(#fields),* })
+    }
+
     /// `Evaluation { field: value, ... }` from the entries of the bundle's quantities in order.
     pub fn evaluation(&self, o: &[TokenStream]) -> TokenStream {
         let fields: Vec<TokenStream> = self
@@ -105,6 +114,15 @@ impl Sig {
         quote!(::nullspace::Evaluation { #(#fields),* })
     }
 }
+
+/// The quantities `map_cell` returns, in order.
+pub const MAP_CELL: [Quantity; 5] = [
+    Quantity::Position,
+    Quantity::Jacobian,
+    Quantity::DetJjt,
+    Quantity::OptimalityConstraint,
+    Quantity::AdjugateReducedHessian,
+];
 
 /// The quantities `evaluate` returns, in order.
 pub fn bundle() -> impl Iterator<Item = Quantity> {

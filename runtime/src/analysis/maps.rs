@@ -2,6 +2,7 @@
 //! Eq. 12, the MCL (g = 0), inflection curves (ZᵀBZ = 0), kinematic singularities
 //! and self-motion manifolds, with contours from the `contour` crate (marching squares).
 
+use crate::MapCell;
 use std::f64::consts::{PI, TAU};
 
 use nalgebra::{SMatrix, SVector};
@@ -186,31 +187,15 @@ impl<const N: usize> TorusMap<N> {
         let n = opts.grid;
         let step = TAU / n as f64;
         let axis: Vec<f64> = (0..n).map(|i| -PI + step * (i as f64 + 0.5)).collect();
-        let cells: Vec<[f64; 4]> = (0..n * n)
+        // four cells per generated call (the lanes of one block), the last group padded
+        let cells: Vec<[f64; 4]> = (0..(n * n).div_ceil(4))
             .into_par_iter()
-            .map(|k| {
-                let q = slice.at(axis[k % n], axis[k / n]);
-                let j = arm.jacobian(&q);
-                let d = minors::det_jjt(&j);
-                let ratio = minors::kinematic_ratio_of(d, &j);
-                let (g, c) = if ratio <= opts.kinematic {
-                    (f64::NAN, f64::NAN)
-                } else if R == 1 {
-                    // the adjugate null vector has length H: unit-Z values by scaling,
-                    // from the generated g and Z_adjᵀBZ_adj
-                    let (g, _) = arm.optimality_constraint(&q);
-                    (
-                        g[0] / d.sqrt(),
-                        arm.adjugate_reduced_hessian(&q)[(0, 0)] / d,
-                    )
-                } else {
-                    let o = Optimality::new(&arm.evaluate(&q), NullBasis::Unit);
-                    (
-                        o.g[0],
-                        linalg::symmetric_eigenvalues(&o.reduced_hessian)[R - 1],
-                    )
-                };
-                [d, g, c, arm.position(&q).fixed_view::<2, 1>(0, 0).norm()]
+            .flat_map_iter(|group| {
+                let ks: [usize; 4] = core::array::from_fn(|i| (4 * group + i).min(n * n - 1));
+                let qs = ks.map(|k| slice.at(axis[k % n], axis[k / n]));
+                let cells = arm.map_cells4(&qs);
+                let take = (n * n - 4 * group).min(4);
+                (0..take).map(move |i| map_values(arm, &qs[i], &cells[i], opts.kinematic))
             })
             .collect();
         let col = |i: usize| cells.iter().map(|c| c[i]).collect::<Vec<f64>>();
@@ -356,6 +341,33 @@ impl<const N: usize> TorusMap<N> {
 }
 
 /// (g, largest eigenvalue of ZᵀBZ) at slice point (a, b).
+/// D, g and the largest eigenvalue of ZᵀBZ for the unit basis, and |f|, of one cell
+/// (NaN for g and the eigenvalue inside the kinematic band).
+fn map_values<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    arm: &A,
+    q: &SVector<f64, N>,
+    cell: &MapCell<N, M, R>,
+    kinematic: f64,
+) -> [f64; 4] {
+    let d = cell.det_jjt;
+    let (g, c) = if minors::kinematic_ratio_of(d, &cell.jacobian) <= kinematic {
+        (f64::NAN, f64::NAN)
+    } else if R == 1 {
+        // the adjugate null vector has length H: unit-Z values by scaling
+        (
+            cell.optimality_constraint[0] / d.sqrt(),
+            cell.adjugate_reduced_hessian[(0, 0)] / d,
+        )
+    } else {
+        let o = Optimality::new(&arm.evaluate(q), NullBasis::Unit);
+        (
+            o.g[0],
+            linalg::symmetric_eigenvalues(&o.reduced_hessian)[R - 1],
+        )
+    };
+    [d, g, c, cell.position.fixed_view::<2, 1>(0, 0).norm()]
+}
+
 fn mcl_and_inflection<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     slice: &Slice<N>,
