@@ -41,6 +41,7 @@ fn the_bundle_the_map_kernel_and_a_tracking_step_do_not_allocate() {
         let (g, y) = arm.optimality_constraint(&q);
         let cell = arm.map_cell(&q);
         std::hint::black_box(cell);
+        std::hint::black_box(arm.bias_acceleration(&q, &q));
         let dq = extended_jacobian_velocity(&arm, &x, &SVector::from([0.1, 0.0, 0.0]), 10.0, &q);
         std::hint::black_box((g, y));
         (e, dq)
@@ -48,7 +49,7 @@ fn the_bundle_the_map_kernel_and_a_tracking_step_do_not_allocate() {
     assert_eq!(
         violation_count(),
         0,
-        "no allocation in evaluate, optimality_constraint, map_cell or a step"
+        "no allocation in evaluate, optimality_constraint, map_cell, bias_acceleration or a step"
     );
     assert!(e.manipulability > 0.0 && dq.is_some());
 }

@@ -196,6 +196,44 @@ pub trait PlanarArm<const N: usize, const M: usize, const R: usize, T: Real = f6
     /// dividing by D gives d²H/dl² (unit Z). Not finite where D = 0.
     fn adjugate_reduced_hessian(&self, q: &SVector<T, N>) -> SMatrix<T, R, R>;
 
+    /// J̇ = Σ_k ∂J/∂θ_k θ̇_k: how J changes along a motion with joint velocities `qd`,
+    /// from the task Hessians (Eq. 4). Defined everywhere. Generated code contracts the
+    /// closed-form Hessians with θ̇ symbolically; the default contracts
+    /// [`PlanarArm::task_hessians`].
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, PlanarArm, SVector};
+    /// let arm = DhArm::paper();
+    /// let (q, qd) = (SVector::from([0.3, 1.2, -0.7]), SVector::from([0.5, -0.2, 0.1]));
+    /// // along q(t) = q + t·qd, J̇ is the derivative of J
+    /// let h = 1e-6;
+    /// let fd = (arm.jacobian(&(q + qd * h)) - arm.jacobian(&(q - qd * h))) / (2.0 * h);
+    /// assert!((arm.jacobian_dot(&q, &qd) - fd).norm() < 1e-8);
+    /// ```
+    fn jacobian_dot(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SMatrix<T, M, N> {
+        let h = self.task_hessians(q);
+        SMatrix::from_fn(|i, c| (0..N).fold(T::from_f64(0.0), |acc, k| acc + h[i][(c, k)] * qd[k]))
+    }
+
+    /// The bias acceleration J̇θ̇: the task acceleration f̈ = J θ̈ + J̇θ̇ at θ̈ = 0, what a
+    /// second-order controller subtracts. Defined everywhere.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, PlanarArm, SVector};
+    /// let arm = DhArm::paper();
+    /// let (q, qd) = (SVector::from([0.3, 1.2, -0.7]), SVector::from([0.5, -0.2, 0.1]));
+    /// // f̈ along q(t) = q + t·qd (θ̈ = 0), by a central second difference
+    /// let h = 1e-4;
+    /// let fdd = (arm.position(&(q + qd * h)) - arm.position(&q) * 2.0 + arm.position(&(q - qd * h))) / (h * h);
+    /// assert!((arm.bias_acceleration(&q, &qd) - fdd).norm() < 1e-6);
+    /// ```
+    fn bias_acceleration(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SVector<T, M> {
+        let jd = self.jacobian_dot(q, qd);
+        SVector::from_fn(|i, _| (0..N).fold(T::from_f64(0.0), |acc, c| acc + jd[(i, c)] * qd[c]))
+    }
+
     /// What one cell of a map over configurations needs (f, J, D, g and
     /// Z_adjᵀBZ_adj), from one block. Generated code shares every subexpression
     /// between them; the default calls each method.

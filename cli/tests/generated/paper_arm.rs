@@ -533,6 +533,91 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         >::from_row_slice(&[t437])
     }
     #[inline]
+    fn jacobian_dot(
+        &self,
+        q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
+        qd: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
+    ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 2usize, 3usize> {
+        let q0 = q[0usize];
+        let q1 = q[1usize];
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
+        let q2 = q[2usize];
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t15 = 2f64 * c13;
+        let t16 = 2f64 * s14;
+        let t17 = (2.5f64 * c6) + t15;
+        let t18 = (2.5f64 * s7) + t16;
+        let t19 = 3f64 + t17;
+        let (s21, c20) = ::nullspace::Real::sin_cos(q0);
+        let t25 = t18 * c20;
+        let t26 = -(t18 * s21);
+        let t40 = t25 + (t17 * s21);
+        let t46 = (t16 * c20) + (t15 * s21);
+        let t49 = t26 + (t17 * c20);
+        let t53 = (t15 * c20) - (t16 * s21);
+        let qd0 = qd[0usize];
+        let qd1 = qd[1usize];
+        let qd2 = qd[2usize];
+        let t450 = t49 * qd1;
+        let t452 = t53 * qd2;
+        let t457 = -(t452 + ((((t19 * c20) + t26) * qd0) + t450));
+        let t463 = -(t452 + (t450 + (t49 * qd0)));
+        let t471 = -(t452 + ((t53 * qd0) + (t53 * qd1)));
+        let t474 = t40 * qd1;
+        let t476 = t46 * qd2;
+        let t481 = -(t476 + ((((t19 * s21) + t25) * qd0) + t474));
+        let t487 = -(t476 + (t474 + (t40 * qd0)));
+        let t495 = -(t476 + ((t46 * qd0) + (t46 * qd1)));
+        ::nullspace::__private::nalgebra::SMatrix::<
+            f64,
+            2usize,
+            3usize,
+        >::from_row_slice(&[t457, t463, t471, t481, t487, t495])
+    }
+    #[inline]
+    fn bias_acceleration(
+        &self,
+        q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
+        qd: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
+    ) -> ::nullspace::__private::nalgebra::SVector<f64, 2usize> {
+        let q0 = q[0usize];
+        let q1 = q[1usize];
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
+        let q2 = q[2usize];
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t15 = 2f64 * c13;
+        let t16 = 2f64 * s14;
+        let t17 = (2.5f64 * c6) + t15;
+        let t18 = (2.5f64 * s7) + t16;
+        let t19 = 3f64 + t17;
+        let (s21, c20) = ::nullspace::Real::sin_cos(q0);
+        let t25 = t18 * c20;
+        let t26 = -(t18 * s21);
+        let t40 = t25 + (t17 * s21);
+        let t46 = (t16 * c20) + (t15 * s21);
+        let t49 = t26 + (t17 * c20);
+        let t53 = (t15 * c20) - (t16 * s21);
+        let qd0 = qd[0usize];
+        let qd1 = qd[1usize];
+        let qd2 = qd[2usize];
+        let t450 = t49 * qd1;
+        let t452 = t53 * qd2;
+        let t474 = t40 * qd1;
+        let t476 = t46 * qd2;
+        let t505 = -((qd2 * (t452 + ((t53 * qd0) + (t53 * qd1))))
+            + ((qd0 * (t452 + ((((t19 * c20) + t26) * qd0) + t450)))
+                + (qd1 * (t452 + (t450 + (t49 * qd0))))));
+        let t515 = -((qd2 * (t476 + ((t46 * qd0) + (t46 * qd1))))
+            + ((qd0 * (t476 + ((((t19 * s21) + t25) * qd0) + t474)))
+                + (qd1 * (t476 + (t474 + (t40 * qd0))))));
+        ::nullspace::__private::nalgebra::SVector::<
+            f64,
+            2usize,
+        >::from_column_slice(&[t505, t515])
+    }
+    #[inline]
     fn map_cell(
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,

@@ -1509,6 +1509,160 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         >::from_row_slice(&[t1621, t1630, t1639, t1648])
     }
     #[inline]
+    fn jacobian_dot(
+        &self,
+        q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
+        qd: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
+    ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 3usize, 5usize> {
+        let p0: f64 = self.l1;
+        let p1: f64 = self.phi;
+        let q0 = q[0usize];
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
+        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
+        let q2 = q[2usize];
+        let t16 = p1 + ((-0.25f64) + q2);
+        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
+        let q3 = q[3usize];
+        let t23 = t16 + q3;
+        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
+        let q4 = q[4usize];
+        let t30 = t23 + q4;
+        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let t33 = 0.4f64 * c31;
+        let t34 = 0.4f64 * s32;
+        let t35 = (1.3f64 * c24) + t33;
+        let t36 = (1.3f64 * s25) + t34;
+        let t37 = (0.9f64 * c17) + t35;
+        let t38 = (0.9f64 * s18) + t36;
+        let t40 = (t7 * s9) + t38;
+        let t41 = p0 + ((t7 * c8) + t37);
+        let (s43, c42) = ::nullspace::Real::sin_cos(q0);
+        let t59 = (c8 * c42) - (s9 * s43);
+        let t72 = (t38 * c42) + (t37 * s43);
+        let t78 = (t36 * c42) + (t35 * s43);
+        let t84 = (t34 * c42) + (t33 * s43);
+        let t88 = (c8 * s43) + (s9 * c42);
+        let t92 = (t37 * c42) - (t38 * s43);
+        let t96 = (t35 * c42) - (t36 * s43);
+        let t100 = (t33 * c42) - (t34 * s43);
+        let qd0 = qd[0usize];
+        let qd1 = qd[1usize];
+        let qd2 = qd[2usize];
+        let qd3 = qd[3usize];
+        let qd4 = qd[4usize];
+        let t1665 = t92 * qd2;
+        let t1667 = t96 * qd3;
+        let t1669 = t100 * qd4;
+        let t1678 = -(t1669
+            + (t1667 + (t1665 + ((((t41 * c42) - (t40 * s43)) * qd0) + (t88 * qd1)))));
+        let t1680 = -(t88 * qd0);
+        let t1688 = -(t1669 + (t1667 + (t1665 + (t92 * qd0))));
+        let t1698 = -(t1669 + (t1667 + ((t96 * qd0) + (t96 * qd2))));
+        let t1710 = -(t1669 + ((t100 * qd3) + ((t100 * qd0) + (t100 * qd2))));
+        let t1714 = t72 * qd2;
+        let t1716 = t78 * qd3;
+        let t1718 = t84 * qd4;
+        let t1723 = ((((t59 * qd1) - (((t41 * s43) + (t40 * c42)) * qd0)) - t1714)
+            - t1716) - t1718;
+        let t1724 = t59 * qd0;
+        let t1732 = -(t1718 + (t1716 + (t1714 + (t72 * qd0))));
+        let t1742 = -(t1718 + (t1716 + ((t78 * qd0) + (t78 * qd2))));
+        let t1754 = -(t1718 + ((t84 * qd3) + ((t84 * qd0) + (t84 * qd2))));
+        ::nullspace::__private::nalgebra::SMatrix::<
+            f64,
+            3usize,
+            5usize,
+        >::from_row_slice(
+            &[
+                t1678,
+                t1680,
+                t1688,
+                t1698,
+                t1710,
+                t1723,
+                t1724,
+                t1732,
+                t1742,
+                t1754,
+                0f64,
+                0f64,
+                0f64,
+                0f64,
+                0f64,
+            ],
+        )
+    }
+    #[inline]
+    fn bias_acceleration(
+        &self,
+        q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
+        qd: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
+    ) -> ::nullspace::__private::nalgebra::SVector<f64, 3usize> {
+        let p0: f64 = self.l1;
+        let p1: f64 = self.phi;
+        let q0 = q[0usize];
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
+        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
+        let q2 = q[2usize];
+        let t16 = p1 + ((-0.25f64) + q2);
+        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
+        let q3 = q[3usize];
+        let t23 = t16 + q3;
+        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
+        let q4 = q[4usize];
+        let t30 = t23 + q4;
+        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let t33 = 0.4f64 * c31;
+        let t34 = 0.4f64 * s32;
+        let t35 = (1.3f64 * c24) + t33;
+        let t36 = (1.3f64 * s25) + t34;
+        let t37 = (0.9f64 * c17) + t35;
+        let t38 = (0.9f64 * s18) + t36;
+        let t40 = (t7 * s9) + t38;
+        let t41 = p0 + ((t7 * c8) + t37);
+        let (s43, c42) = ::nullspace::Real::sin_cos(q0);
+        let t59 = (c8 * c42) - (s9 * s43);
+        let t72 = (t38 * c42) + (t37 * s43);
+        let t78 = (t36 * c42) + (t35 * s43);
+        let t84 = (t34 * c42) + (t33 * s43);
+        let t88 = (c8 * s43) + (s9 * c42);
+        let t92 = (t37 * c42) - (t38 * s43);
+        let t96 = (t35 * c42) - (t36 * s43);
+        let t100 = (t33 * c42) - (t34 * s43);
+        let qd0 = qd[0usize];
+        let qd1 = qd[1usize];
+        let qd2 = qd[2usize];
+        let qd3 = qd[3usize];
+        let qd4 = qd[4usize];
+        let t1665 = t92 * qd2;
+        let t1667 = t96 * qd3;
+        let t1669 = t100 * qd4;
+        let t1714 = t72 * qd2;
+        let t1716 = t78 * qd3;
+        let t1718 = t84 * qd4;
+        let t1772 = -((qd4 * (t1669 + ((t100 * qd3) + ((t100 * qd0) + (t100 * qd2)))))
+            + ((qd3 * (t1669 + (t1667 + ((t96 * qd0) + (t96 * qd2)))))
+                + ((qd2 * (t1669 + (t1667 + (t1665 + (t92 * qd0)))))
+                    + ((qd0
+                        * (t1669
+                            + (t1667
+                                + (t1665
+                                    + ((((t41 * c42) - (t40 * s43)) * qd0) + (t88 * qd1))))))
+                        + (qd1 * (t88 * qd0))))));
+        let t1784 = ((((qd0
+            * (((((t59 * qd1) - (((t41 * s43) + (t40 * c42)) * qd0)) - t1714) - t1716)
+                - t1718)) + (qd1 * (t59 * qd0)))
+            - (qd2 * (t1718 + (t1716 + (t1714 + (t72 * qd0))))))
+            - (qd3 * (t1718 + (t1716 + ((t78 * qd0) + (t78 * qd2))))))
+            - (qd4 * (t1718 + ((t84 * qd3) + ((t84 * qd0) + (t84 * qd2)))));
+        ::nullspace::__private::nalgebra::SVector::<
+            f64,
+            3usize,
+        >::from_column_slice(&[t1772, t1784, 0f64])
+    }
+    #[inline]
     fn map_cell(
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,

@@ -99,6 +99,12 @@ impl Emitter<'_> {
         let mut params_used = Vec::new();
         for &id in &reachable {
             match g.node(id) {
+                Node::Var(k) if k >= crate::sym::VELOCITY => {
+                    let k = (k - crate::sym::VELOCITY) as usize;
+                    let name = format_ident!("qd{}", k);
+                    stmts.extend(quote!(let #name = qd[#k];));
+                    names.insert(id, quote!(#name));
+                }
                 Node::Var(k) => {
                     let k = k as usize;
                     let name = format_ident!("q{}", k);

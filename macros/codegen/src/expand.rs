@@ -121,6 +121,36 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
         &|o| sig.map_cell(o),
     );
 
+    // J̇ and J̇θ̇: blocks over q and the velocity variables qd.
+    let velocity = |name: &str,
+                    ret: TokenStream,
+                    roots: Vec<Id>,
+                    value: &dyn Fn(&[TokenStream]) -> TokenStream| {
+        let b = emit::block(&model.graph, &roots, input.scalar);
+        let (params, stmts, value) = (bind_params(&b), &b.stmts, value(&b.outputs));
+        let name = format_ident!("{name}");
+        quote! {
+            #[inline]
+            fn #name(&self, q: &#vec_n, qd: &#vec_n) -> #ret {
+                #params
+                #stmts
+                #value
+            }
+        }
+    };
+    let jacobian_dot = velocity(
+        "jacobian_dot",
+        sig.ty(Quantity::Jacobian),
+        model.jacobian_dot.iter().flatten().copied().collect(),
+        &|o| sig.value(Quantity::Jacobian, o),
+    );
+    let bias_acceleration = velocity(
+        "bias_acceleration",
+        sig.ty(Quantity::Position),
+        model.bias_acceleration.clone(),
+        &|o| sig.value(Quantity::Position, o),
+    );
+
     // For f64 arms, four cells in the lanes of one block.
     let map_cells4 = match input.scalar {
         Some(_) => quote!(),
@@ -142,6 +172,8 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
                 [#(#kinds),*]
             }
             #(#methods)*
+            #jacobian_dot
+            #bias_acceleration
             #map_cell
             #map_cells4
             #evaluate

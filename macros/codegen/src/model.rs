@@ -66,6 +66,10 @@ pub struct Model {
     pub y: Vec<Vec<Id>>,
     /// λ = (J Jᵀ)⁻¹ J ∇H (Eq. 9), through adj(J Jᵀ)/D.
     pub lambda: Vec<Id>,
+    /// J̇ = Σ_k ∂J/∂θ_k θ̇_k (m × n), over the velocity variables θ̇ ([`Graph::velocity`]).
+    pub jacobian_dot: Vec<Vec<Id>>,
+    /// The bias acceleration J̇θ̇ (m): the task acceleration at zero joint acceleration.
+    pub bias_acceleration: Vec<Id>,
     /// Z_adjᵀ B Z_adj (r × r), the reduced Hessian, with B = ∇²H − Σ λ_i ∇²F_i (Eq. 10, sign corrected).
     pub reduced_hessian: Vec<Vec<Id>>,
 }
@@ -113,7 +117,10 @@ impl Model {
             lambda[0] = g.sub(cx, sy);
             lambda[1] = g.add(sx, cy);
         }
+        let (jacobian_dot, bias_acceleration) = velocity_terms(&mut g, &task_hessians);
         Model {
+            jacobian_dot,
+            bias_acceleration,
             lambda,
             reduced_hessian,
             graph: g,
@@ -281,6 +288,32 @@ fn base_frame_derivatives(
         })
         .collect();
     (jacobian, task_hessians)
+}
+
+/// J̇ (row i, column c: Σ_k ∇²F_i[c][k] θ̇_k, the task Hessians of Eq. 4 contracted with
+/// θ̇) and the bias acceleration J̇θ̇ = θ̇ᵀ∇²F_i θ̇.
+fn velocity_terms(g: &mut Graph, task_hessians: &[Vec<Vec<Id>>]) -> (Vec<Vec<Id>>, Vec<Id>) {
+    let n = task_hessians[0].len();
+    let qd: Vec<Id> = (0..n).map(|k| g.velocity(k as u16)).collect();
+    let jacobian_dot: Vec<Vec<Id>> = task_hessians
+        .iter()
+        .map(|h| {
+            (0..n)
+                .map(|c| {
+                    let terms: Vec<Id> = (0..n).map(|k| g.mul(h[c][k], qd[k])).collect();
+                    g.sum(terms)
+                })
+                .collect()
+        })
+        .collect();
+    let bias = jacobian_dot
+        .iter()
+        .map(|row| {
+            let terms: Vec<Id> = (0..n).map(|c| g.mul(row[c], qd[c])).collect();
+            g.sum(terms)
+        })
+        .collect();
+    (jacobian_dot, bias)
 }
 
 /// D, H and their derivatives, with the Gram matrix they come from.

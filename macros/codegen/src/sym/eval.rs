@@ -152,7 +152,12 @@ impl Graph {
         let at = |c: Id| v[c.0 as usize];
         match self.node(id) {
             Node::Const(bits) => T::from_f64(f64::from_bits(bits)),
-            Node::Var(k) => vars[k as usize],
+            // a variable past `vars` (the velocities θ̇, unless given) is NaN, so that
+            // what depends on it cannot pass for a value
+            Node::Var(k) => vars
+                .get(k as usize)
+                .copied()
+                .unwrap_or(T::from_f64(f64::NAN)),
             Node::Param(k) => params[k as usize],
             Node::Add(a, b) => at(a) + at(b),
             Node::Mul(a, b) => at(a) * at(b),

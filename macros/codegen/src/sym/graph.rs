@@ -2,6 +2,9 @@
 
 use std::collections::HashMap;
 
+/// The first variable index of the joint velocities θ̇ (joint angles are below it).
+pub const VELOCITY: u16 = 32;
+
 /// Index of a node in a [`Graph`].
 ///
 /// # Example
@@ -217,6 +220,20 @@ impl Graph {
     pub fn var(&mut self, k: u16) -> Id {
         assert!(k < 64, "at most 64 joint variables");
         self.intern(Node::Var(k))
+    }
+
+    /// θ̇_k, the joint velocities of `jacobian_dot`: variable [`VELOCITY`] + k, which
+    /// emission reads from `qd` (and the interpreter from `vars[VELOCITY + k]`).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::{Graph, Node, VELOCITY};
+    /// let mut g = Graph::new();
+    /// let v = g.velocity(2);
+    /// assert_eq!(g.node(v), Node::Var(VELOCITY + 2));
+    /// ```
+    pub fn velocity(&mut self, k: u16) -> Id {
+        self.var(VELOCITY + k)
     }
 
     /// Runtime parameter k.

@@ -10,4 +10,4 @@ mod eval;
 mod graph;
 
 pub use eval::Real;
-pub use graph::{Graph, Id, Node, children};
+pub use graph::{Graph, Id, Node, VELOCITY, children};
