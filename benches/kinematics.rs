@@ -255,6 +255,19 @@ fn bench_arm<const N: usize, const M: usize, const R: usize, A>(
         BenchmarkId::new("generated_optimality_constraint", N),
         |b| b.iter(|| black_box(arm).optimality_constraint(black_box(&q))),
     );
+    g.bench_function(BenchmarkId::new("generated_map_cell", N), |b| {
+        b.iter(|| black_box(arm).map_cell(black_box(&q)))
+    });
+    // four configurations per call: the time per call, four cells
+    let qs = [
+        q,
+        q.map(|x| x + 0.1),
+        q.map(|x| x - 0.2),
+        q.map(|x| 0.5 * x),
+    ];
+    g.bench_function(BenchmarkId::new("generated_map_cells4", N), |b| {
+        b.iter(|| black_box(arm).map_cells4(black_box(&qs)))
+    });
     g.bench_function(BenchmarkId::new("reference_bundle", N), |b| {
         b.iter(|| black_box(&reference).evaluate(black_box(&q)))
     });

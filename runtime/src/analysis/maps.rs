@@ -9,7 +9,7 @@ use nalgebra::{SMatrix, SVector};
 use rayon::prelude::*;
 
 use super::{AnalysisError, wrap};
-use crate::{NullBasis, Optimality, PlanarArm, linalg, minors};
+use crate::{NullBasis, Optimality, PlanarArm, linalg};
 
 /// Which two joints a map varies, and the values of the others.
 ///
@@ -187,26 +187,36 @@ impl<const N: usize> TorusMap<N> {
         let n = opts.grid;
         let step = TAU / n as f64;
         let axis: Vec<f64> = (0..n).map(|i| -PI + step * (i as f64 + 0.5)).collect();
-        // four cells per generated call (the lanes of one block), the last group padded
-        let cells: Vec<[f64; 4]> = (0..(n * n).div_ceil(4))
-            .into_par_iter()
-            .flat_map_iter(|group| {
-                let ks: [usize; 4] = core::array::from_fn(|i| (4 * group + i).min(n * n - 1));
+        // four cells per generated call (the lanes of one block), the last group padded,
+        // written in place into the four columns
+        let cells = n * n;
+        let (mut det, mut g, mut max_eigenvalue, mut radius) = (
+            vec![0.0; cells],
+            vec![0.0; cells],
+            vec![0.0; cells],
+            vec![0.0; cells],
+        );
+        det.par_chunks_mut(4)
+            .zip(g.par_chunks_mut(4))
+            .zip(max_eigenvalue.par_chunks_mut(4))
+            .zip(radius.par_chunks_mut(4))
+            .enumerate()
+            .for_each(|(group, (((d, g), c), r))| {
+                let ks: [usize; 4] = core::array::from_fn(|i| (4 * group + i).min(cells - 1));
                 let qs = ks.map(|k| slice.at(axis[k % n], axis[k / n]));
-                let cells = arm.map_cells4(&qs);
-                let take = (n * n - 4 * group).min(4);
-                (0..take).map(move |i| map_values(arm, &qs[i], &cells[i], opts.kinematic))
-            })
-            .collect();
-        let col = |i: usize| cells.iter().map(|c| c[i]).collect::<Vec<f64>>();
+                let lanes = arm.map_cells4(&qs);
+                for i in 0..d.len() {
+                    [d[i], g[i], c[i], r[i]] = map_values(arm, &qs[i], &lanes[i], opts.kinematic);
+                }
+            });
         Ok(Self {
             slice,
             grid: n,
             kinematic: opts.kinematic,
-            det: col(0),
-            g: col(1),
-            max_eigenvalue: col(2),
-            radius: col(3),
+            det,
+            g,
+            max_eigenvalue,
+            radius,
             redundancy: R,
             axis,
         })
@@ -350,12 +360,16 @@ fn map_values<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M,
     kinematic: f64,
 ) -> [f64; 4] {
     let d = cell.det_jjt;
-    let (g, c) = if minors::kinematic_ratio_of(d, &cell.jacobian) <= kinematic {
+    let h = d.sqrt();
+    // the kinematic ratio H/‖J‖^M ≤ kinematic, without its division and, for M = 2, a root
+    let norm2 = cell.jacobian.norm_squared();
+    let scale = if M == 2 { norm2 } else { norm2 * norm2.sqrt() };
+    let (g, c) = if h <= kinematic * scale {
         (f64::NAN, f64::NAN)
     } else if R == 1 {
         // the adjugate null vector has length H: unit-Z values by scaling
         (
-            cell.optimality_constraint[0] / d.sqrt(),
+            cell.optimality_constraint[0] / h,
             cell.adjugate_reduced_hessian[(0, 0)] / d,
         )
     } else {
