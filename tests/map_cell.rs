@@ -5,22 +5,8 @@
 use nullspace::{MapCell, PlanarArm, SVector, ToDhArm};
 use proptest::prelude::*;
 
-#[derive(PlanarArm)]
-#[arm(task = pose)]
-#[joints(
-    revolute { a: 1.0 },
-    prismatic { a: 0.6, theta: 0.4 },
-    revolute { a: 0.9 },
-    revolute { a: l4 },
-    revolute { a: 0.4 },
-)]
-struct PoseArm {
-    l4: f64,
-}
-
-#[derive(PlanarArm)]
-#[joints(revolute { a: 1.2 }, revolute { a: 1.0 }, revolute { a: 0.8 }, revolute { a: 0.6 })]
-struct FourR;
+mod arms;
+use arms::{FourR, PoseArm};
 
 fn separate<const N: usize, const M: usize, const R: usize>(
     arm: &impl PlanarArm<N, M, R>,
