@@ -73,7 +73,10 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
             })
             .collect()
     };
+    // One straight-line method over the arguments `args` (the joint vector q, and for
+    // J̇ the velocities qd).
     let method = |name: &str,
+                  args: TokenStream,
                   ret: TokenStream,
                   roots: &[Id],
                   build: &dyn Fn(&[TokenStream]) -> TokenStream| {
@@ -85,7 +88,7 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
         (
             quote! {
                 #[inline]
-                fn #name(&self, q: &#vec_n) -> #ret {
+                fn #name(&self, #args) -> #ret {
                     #params
                     #stmts
                     #value
@@ -94,6 +97,7 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
             (b.lets, b.ops),
         )
     };
+    let q_arg = quote!(q: &#vec_n);
     let roots = |qs: &mut dyn Iterator<Item = Quantity>| -> Vec<Id> {
         qs.flat_map(|q| model.roots(q)).collect()
     };
@@ -102,12 +106,14 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
         .map(|qs| {
             let ret = sig.method_ty(qs);
             let roots = roots(&mut qs.iter().copied());
-            method(qs[0].method(), ret, &roots, &|o| sig.method_value(qs, o)).0
+            let value = |o: &[TokenStream]| sig.method_value(qs, o);
+            method(qs[0].method(), q_arg.clone(), ret, &roots, &value).0
         })
         .collect();
     // The bundle: every quantity of `Evaluation` from one block, all subexpressions shared.
     let (evaluate, (bundle_lets, bundle_ops)) = method(
         "evaluate",
+        q_arg.clone(),
         quote!(::nullspace::Evaluation<#n, #m, #r, #sc>),
         &roots(&mut signature::bundle()),
         &|o| sig.evaluation(o),
@@ -116,38 +122,27 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
     // A map cell's quantities from one block.
     let (map_cell, _) = method(
         "map_cell",
+        q_arg.clone(),
         quote!(::nullspace::MapCell<#n, #m, #r, #sc>),
         &roots(&mut signature::MAP_CELL.into_iter()),
         &|o| sig.map_cell(o),
     );
 
     // J̇ and J̇θ̇: blocks over q and the velocity variables qd.
-    let velocity = |name: &str,
-                    ret: TokenStream,
-                    roots: Vec<Id>,
-                    value: &dyn Fn(&[TokenStream]) -> TokenStream| {
-        let b = emit::block(&model.graph, &roots, input.scalar);
-        let (params, stmts, value) = (bind_params(&b), &b.stmts, value(&b.outputs));
-        let name = format_ident!("{name}");
-        quote! {
-            #[inline]
-            fn #name(&self, q: &#vec_n, qd: &#vec_n) -> #ret {
-                #params
-                #stmts
-                #value
-            }
-        }
-    };
-    let jacobian_dot = velocity(
+    let qd_args = quote!(q: &#vec_n, qd: &#vec_n);
+    let jacobian_dot: Vec<Id> = model.jacobian_dot.iter().flatten().copied().collect();
+    let (jacobian_dot, _) = method(
         "jacobian_dot",
+        qd_args.clone(),
         sig.ty(Quantity::Jacobian),
-        model.jacobian_dot.iter().flatten().copied().collect(),
+        &jacobian_dot,
         &|o| sig.value(Quantity::Jacobian, o),
     );
-    let bias_acceleration = velocity(
+    let (bias_acceleration, _) = method(
         "bias_acceleration",
+        qd_args,
         sig.ty(Quantity::Position),
-        model.bias_acceleration.clone(),
+        &model.bias_acceleration,
         &|o| sig.value(Quantity::Position, o),
     );
 

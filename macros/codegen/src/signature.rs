@@ -95,23 +95,26 @@ impl Sig {
 
     /// `MapCell { field: value, ... }` from the entries of [`MAP_CELL`] in order.
     pub fn map_cell(&self, o: &[TokenStream]) -> TokenStream {
-        let fields = self.values(MAP_CELL.into_iter(), o).map(|(q, value)| {
-            let name = format_ident!("{}", q.name());
-            quote!(#name: #value)
-        });
-        quote!(::nullspace::MapCell { #(#fields),* })
+        self.fields(quote!(::nullspace::MapCell), MAP_CELL.into_iter(), o)
     }
 
     /// `Evaluation { field: value, ... }` from the entries of the bundle's quantities in order.
     pub fn evaluation(&self, o: &[TokenStream]) -> TokenStream {
-        let fields: Vec<TokenStream> = self
-            .values(bundle(), o)
-            .map(|(q, value)| {
-                let name = format_ident!("{}", q.name());
-                quote!(#name: #value)
-            })
-            .collect();
-        quote!(::nullspace::Evaluation { #(#fields),* })
+        self.fields(quote!(::nullspace::Evaluation), bundle(), o)
+    }
+
+    /// `path { name: value, ... }`, one field per quantity, named as in the table.
+    fn fields(
+        &self,
+        path: TokenStream,
+        qs: impl Iterator<Item = Quantity>,
+        o: &[TokenStream],
+    ) -> TokenStream {
+        let fields = self.values(qs, o).map(|(q, value)| {
+            let name = format_ident!("{}", q.name());
+            quote!(#name: #value)
+        });
+        quote!(#path { #(#fields),* })
     }
 }
 
