@@ -208,20 +208,28 @@ pub(crate) fn det_jm_gradient<const M: usize, const N: usize>(
 /// assert_eq!(kinematic_ratio(&SMatrix::<f64, 2, 3>::zeros()), 0.0);
 /// ```
 pub fn kinematic_ratio<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>) -> f64 {
-    kinematic_ratio_of(det_jjt(j), j)
-}
-
-/// [`kinematic_ratio`] for a caller that already has D = det(J Jᵀ) (a map cell).
-pub(crate) fn kinematic_ratio_of<const M: usize, const N: usize>(
-    d: f64,
-    j: &SMatrix<f64, M, N>,
-) -> f64 {
     let scale = crate::math::powi(j.norm(), M as i32);
     if scale > 0.0 {
-        crate::math::sqrt(d) / scale
+        crate::math::sqrt(det_jjt(j)) / scale
     } else {
         0.0
     }
+}
+
+/// Whether [`kinematic_ratio`] ≤ `threshold`, for a caller that already has D = det(J Jᵀ)
+/// (a map cell): H ≤ threshold·‖J‖^m, without the ratio's division and, for m = 2, a root.
+pub(crate) fn in_kinematic_band<const M: usize, const N: usize>(
+    d: f64,
+    j: &SMatrix<f64, M, N>,
+    threshold: f64,
+) -> bool {
+    let norm2 = j.norm_squared();
+    let scale = if M == 2 {
+        norm2
+    } else {
+        norm2 * crate::math::sqrt(norm2)
+    };
+    crate::math::sqrt(d) <= threshold * scale
 }
 
 #[cfg(test)]

@@ -20,16 +20,7 @@ fn main() {
         };
         let model = nullspace_codegen::model::Model::build(&spec);
         let mut acc = Vec::new();
-        for q in [
-            Quantity::Position,
-            Quantity::Jacobian,
-            Quantity::TaskHessians,
-            Quantity::DetJjt,
-            Quantity::Manipulability,
-            Quantity::ManipulabilityGradient,
-            Quantity::ManipulabilityHessian,
-            Quantity::NullBasis,
-        ] {
+        for q in Quantity::ALL.into_iter().filter(|q| q.in_bundle()) {
             acc.extend(model.roots(q));
             let b = nullspace_codegen::emit::block(&model.graph, &acc, None);
             println!("{task:?} +{:<28} cumulative ops {}", q.name(), b.ops);

@@ -2,14 +2,13 @@
 //! Eq. 12, the MCL (g = 0), inflection curves (ZᵀBZ = 0), kinematic singularities
 //! and self-motion manifolds, with contours from the `contour` crate (marching squares).
 
-use crate::MapCell;
 use std::f64::consts::{PI, TAU};
 
 use nalgebra::{SMatrix, SVector};
 use rayon::prelude::*;
 
 use super::{AnalysisError, wrap};
-use crate::{NullBasis, Optimality, PlanarArm, linalg};
+use crate::{NullBasis, Optimality, PlanarArm, linalg, minors};
 
 /// Which two joints a map varies, and the values of the others.
 ///
@@ -204,9 +203,32 @@ impl<const N: usize> TorusMap<N> {
             .for_each(|(group, (((d, g), c), r))| {
                 let ks: [usize; 4] = core::array::from_fn(|i| (4 * group + i).min(cells - 1));
                 let qs = ks.map(|k| slice.at(axis[k % n], axis[k / n]));
-                let lanes = arm.map_cells4(&qs);
+                let values: [[f64; 4]; 4] = if R == 1 {
+                    arm.map_cells4(&qs).map(|cell| {
+                        let (dj, h) = (cell.det_jjt, cell.det_jjt.sqrt());
+                        // the adjugate null vector has length H: unit-Z values by scaling
+                        map_values(dj, &cell.jacobian, &cell.position, opts.kinematic, || {
+                            (
+                                cell.optimality_constraint[0] / h,
+                                cell.adjugate_reduced_hessian[(0, 0)] / dj,
+                            )
+                        })
+                    })
+                } else {
+                    // the unit basis needs the whole evaluation, which has D, J and f too
+                    qs.map(|q| {
+                        let e = arm.evaluate(&q);
+                        map_values(e.det_jjt, &e.jacobian, &e.position, opts.kinematic, || {
+                            let o = Optimality::new(&e, NullBasis::Unit);
+                            (
+                                o.g[0],
+                                linalg::symmetric_eigenvalues(&o.reduced_hessian)[R - 1],
+                            )
+                        })
+                    })
+                };
                 for i in 0..d.len() {
-                    [d[i], g[i], c[i], r[i]] = map_values(arm, &qs[i], &lanes[i], opts.kinematic);
+                    [d[i], g[i], c[i], r[i]] = values[i];
                 }
             });
         Ok(Self {
@@ -351,35 +373,21 @@ impl<const N: usize> TorusMap<N> {
 }
 
 /// (g, largest eigenvalue of ZᵀBZ) at slice point (a, b).
-/// D, g and the largest eigenvalue of ZᵀBZ for the unit basis, and |f|, of one cell
-/// (NaN for g and the eigenvalue inside the kinematic band).
-fn map_values<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
-    arm: &A,
-    q: &SVector<f64, N>,
-    cell: &MapCell<N, M, R>,
+/// D, g and the largest eigenvalue of ZᵀBZ for the unit basis (from `unit`, NaN inside
+/// the kinematic band), and |f| of the position rows, of one cell.
+fn map_values<const N: usize, const M: usize>(
+    d: f64,
+    jacobian: &SMatrix<f64, M, N>,
+    position: &SVector<f64, M>,
     kinematic: f64,
+    unit: impl FnOnce() -> (f64, f64),
 ) -> [f64; 4] {
-    let d = cell.det_jjt;
-    let h = d.sqrt();
-    // the kinematic ratio H/‖J‖^M ≤ kinematic, without its division and, for M = 2, a root
-    let norm2 = cell.jacobian.norm_squared();
-    let scale = if M == 2 { norm2 } else { norm2 * norm2.sqrt() };
-    let (g, c) = if h <= kinematic * scale {
+    let (g, c) = if minors::in_kinematic_band(d, jacobian, kinematic) {
         (f64::NAN, f64::NAN)
-    } else if R == 1 {
-        // the adjugate null vector has length H: unit-Z values by scaling
-        (
-            cell.optimality_constraint[0] / h,
-            cell.adjugate_reduced_hessian[(0, 0)] / d,
-        )
     } else {
-        let o = Optimality::new(&arm.evaluate(q), NullBasis::Unit);
-        (
-            o.g[0],
-            linalg::symmetric_eigenvalues(&o.reduced_hessian)[R - 1],
-        )
+        unit()
     };
-    [d, g, c, cell.position.fixed_view::<2, 1>(0, 0).norm()]
+    [d, g, c, position.fixed_view::<2, 1>(0, 0).norm()]
 }
 
 fn mcl_and_inflection<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
