@@ -10,9 +10,14 @@
 //! a = 3.0                # link length: a number, or the name of a parameter
 //! theta = 0.0            # offset or fixed angle (default 0)
 //!
+//! limits = [-2.0, 2.0]  # joint limits (lo, hi), read by the joint-limit criteria
+//!
 //! [parameters]           # values of named parameters (fields of the struct)
 //! l2 = 2.5
 //! ```
+//!
+//! A top-level `criterion = "inverse_condition"` (any expression the derive's
+//! `#[arm(criterion = ...)]` takes, as a string) chooses what is maximised.
 
 use std::collections::BTreeMap;
 use std::ops::Range;
@@ -68,6 +73,7 @@ struct Raw {
     joint: Vec<Spanned<RawJoint>>,
     #[serde(default)]
     parameters: BTreeMap<Spanned<String>, Spanned<f64>>,
+    criterion: Option<Spanned<String>>,
 }
 
 #[derive(Deserialize)]
@@ -76,6 +82,7 @@ struct RawJoint {
     kind: Spanned<String>,
     a: Spanned<RawValue>,
     theta: Option<Spanned<RawValue>>,
+    limits: Option<Spanned<Vec<f64>>>,
 }
 
 enum RawValue {
@@ -193,6 +200,7 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
         }
     };
     let mut joints = Vec::new();
+    let mut limits = Vec::new();
     for j in &raw.joint {
         let j = j.get_ref();
         let kind = match j.kind.get_ref().as_str() {
@@ -211,6 +219,21 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
             None => Value::Const(0.0),
         };
         joints.push(JointSpec { kind, a, theta });
+        limits.push(match &j.limits {
+            None => None,
+            Some(l) => match l.get_ref().as_slice() {
+                &[lo, hi] if lo.is_finite() && hi.is_finite() && lo < hi => Some((lo, hi)),
+                _ => {
+                    return Err(at(
+                        l.span(),
+                        "`limits` takes two finite numbers, lower then upper: `limits = [-1.5, 2.0]`".into(),
+                    ));
+                }
+            },
+        });
+    }
+    if limits.iter().all(Option::is_none) {
+        limits.clear();
     }
     // The shared rules (nullspace_core::check), each error placed on what it names.
     if let Err(e) = nullspace_core::validate(task, &joints) {
@@ -256,15 +279,43 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
         }
         values[k] = Some(*v.get_ref());
     }
+    let criterion = match &raw.criterion {
+        None => Default::default(),
+        Some(c) => criterion(c, &joints, &limits, &params).map_err(|m| at(c.span(), m))?,
+    };
     Ok(Description {
         name,
         spec: ArmSpec {
             task,
             joints,
             params,
+            criterion,
+            limits,
         },
         values,
     })
+}
+
+/// The `criterion` string read as the derive reads `#[arm(criterion = ...)]`; names
+/// other than measures are the description's parameters.
+fn criterion(
+    c: &Spanned<String>,
+    joints: &[JointSpec],
+    limits: &[Option<(f64, f64)>],
+    params: &[String],
+) -> Result<nullspace_codegen::spec::Criterion, String> {
+    let expr: syn::Expr = syn::parse_str(c.get_ref())
+        .map_err(|e| format!("criterion `{}` is not an expression: {e}", c.get_ref()))?;
+    let mut field = |id: &syn::Ident| params.iter().position(|p| id == p);
+    let parsed = nullspace_codegen::criterion::parse(&expr, joints.len(), &mut field, params)
+        .map_err(|errors| {
+            let all: Vec<String> = errors.iter().map(ToString::to_string).collect();
+            format!("criterion `{}`: {}", c.get_ref(), all.join("; "))
+        })?;
+    parsed
+        .check(joints.len(), limits, params.len())
+        .map_err(|e| format!("criterion `{}`: {e}", c.get_ref()))?;
+    Ok(parsed)
 }
 
 /// 1-based line and column (in characters) of byte offset `at`.

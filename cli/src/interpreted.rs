@@ -33,6 +33,8 @@ pub struct Interpreted<const N: usize, const M: usize, const R: usize> {
     bundle: Vec<Id>,
     /// The description with its parameters' values, as the runtime's reference takes it.
     design: Result<DhArm<N, M, R>, DhError>,
+    /// Each joint's limits.
+    limits: [Option<(f64, f64)>; N],
 }
 
 impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
@@ -73,9 +75,13 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
             Value::Param(k) => params[usize::from(k)],
         };
         let joints: [Joint; N] = core::array::from_fn(|k| spec.joints[k].map(value));
-        let design = DhArm::new(spec.task, joints);
+        let limits: [Option<(f64, f64)>; N] = core::array::from_fn(|k| spec.limit(k));
+        let design = DhArm::new(spec.task, joints)
+            .and_then(|a| a.with_limits(limits))
+            .and_then(|a| a.with_criterion(spec.criterion.bind(&params)));
         Some(Self {
             design,
+            limits,
             model,
             params,
             kinds,
@@ -151,6 +157,18 @@ impl<const N: usize, const M: usize, const R: usize> PlanarArm<N, M, R> for Inte
     fn manipulability_hessian(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
         self.get(Quantity::ManipulabilityHessian, q)
     }
+    fn criterion(&self, q: &SVector<f64, N>) -> f64 {
+        self.get::<1, 1>(Quantity::Criterion, q)[0]
+    }
+    fn criterion_gradient(&self, q: &SVector<f64, N>) -> SVector<f64, N> {
+        self.get(Quantity::CriterionGradient, q)
+    }
+    fn criterion_hessian(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
+        self.get(Quantity::CriterionHessian, q)
+    }
+    fn joint_limits(&self) -> [Option<(f64, f64)>; N] {
+        self.limits
+    }
     fn null_basis(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, R> {
         self.get(Quantity::NullBasis, q)
     }
@@ -177,6 +195,9 @@ impl<const N: usize, const M: usize, const R: usize> PlanarArm<N, M, R> for Inte
             manipulability: self.read::<1, 1>(&v, Quantity::Manipulability)[0],
             manipulability_gradient: self.read(&v, Quantity::ManipulabilityGradient),
             manipulability_hessian: self.read(&v, Quantity::ManipulabilityHessian),
+            criterion: self.read::<1, 1>(&v, Quantity::Criterion)[0],
+            criterion_gradient: self.read(&v, Quantity::CriterionGradient),
+            criterion_hessian: self.read(&v, Quantity::CriterionHessian),
             null_basis: self.read(&v, Quantity::NullBasis),
         }
     }

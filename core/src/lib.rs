@@ -8,6 +8,7 @@
 //! | [`check`], [`validate`], [`DhError`] | the one set of rules a description must satisfy |
 //! | [`Dims`], [`MAX_JOINTS`] | the dimensions a redundant planar arm can have |
 //! | [`Quantity`] | the table of what generated code computes, which every consumer iterates |
+//! | [`Criterion`], [`Measure`] | the criterion H(θ) to maximise (with the `alloc` feature) |
 //!
 //! # Example
 //! ```
@@ -23,12 +24,21 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+#[cfg(feature = "alloc")]
+extern crate alloc;
+
+#[cfg(feature = "alloc")]
+mod criterion;
 mod dims;
 mod joint;
+mod measure;
 mod quantity;
 mod validate;
 
+#[cfg(feature = "alloc")]
+pub use criterion::Criterion;
 pub use dims::{Dims, MAX_JOINTS};
 pub use joint::{Joint, JointKind, Task, Value};
+pub use measure::{BinOp, Function, Measure, Op};
 pub use quantity::{Dim, Quantity, Shape};
-pub use validate::{DhError, Literal, check, validate};
+pub use validate::{DhError, Literal, check, check_limits, validate};

@@ -115,12 +115,18 @@ pub enum Quantity {
     TaskHessians,
     /// D = det(J Jᵀ).
     DetJjt,
-    /// H = sqrt(D).
+    /// Yoshikawa's w = sqrt(D) (the paper's H).
     Manipulability,
-    /// ∇H.
+    /// ∇w.
     ManipulabilityGradient,
-    /// ∇²H.
+    /// ∇²w.
     ManipulabilityHessian,
+    /// The criterion H(θ) being maximised (Eq. 5): manipulability unless chosen.
+    Criterion,
+    /// Its gradient (Eq. 6).
+    CriterionGradient,
+    /// Its Hessian (Eq. 10).
+    CriterionHessian,
     /// Z of Eq. 11.
     NullBasis,
     /// det(J_m)·Z, smooth.
@@ -176,7 +182,7 @@ impl Quantity {
     /// use nullspace_core::Quantity;
     /// assert!(Quantity::ALL.windows(2).all(|w| w[0] < w[1]));
     /// ```
-    pub const ALL: [Quantity; 12] = [
+    pub const ALL: [Quantity; 15] = [
         Quantity::Position,
         Quantity::Jacobian,
         Quantity::TaskHessians,
@@ -184,6 +190,9 @@ impl Quantity {
         Quantity::Manipulability,
         Quantity::ManipulabilityGradient,
         Quantity::ManipulabilityHessian,
+        Quantity::Criterion,
+        Quantity::CriterionGradient,
+        Quantity::CriterionHessian,
         Quantity::NullBasis,
         Quantity::AdjugateNullBasis,
         Quantity::OptimalityConstraint,
@@ -215,7 +224,7 @@ impl Quantity {
             Quantity::Manipulability => info(
                 "manipulability",
                 "manipulability",
-                "H",
+                "w = √D",
                 Some(15),
                 mat(One, One),
                 true,
@@ -223,7 +232,7 @@ impl Quantity {
             Quantity::ManipulabilityGradient => info(
                 "manipulability_gradient",
                 "manipulability_gradient",
-                "∇H",
+                "∇w",
                 Some(6),
                 mat(N, One),
                 true,
@@ -231,6 +240,25 @@ impl Quantity {
             Quantity::ManipulabilityHessian => info(
                 "manipulability_hessian",
                 "manipulability_hessian",
+                "∇²w",
+                Some(10),
+                mat(N, N),
+                true,
+            ),
+            Quantity::Criterion => {
+                info("criterion", "criterion", "H", Some(5), mat(One, One), true)
+            }
+            Quantity::CriterionGradient => info(
+                "criterion_gradient",
+                "criterion_gradient",
+                "∇H",
+                Some(6),
+                mat(N, One),
+                true,
+            ),
+            Quantity::CriterionHessian => info(
+                "criterion_hessian",
+                "criterion_hessian",
                 "∇²H",
                 Some(10),
                 mat(N, N),
@@ -314,7 +342,7 @@ impl Quantity {
     /// ```
     /// use nullspace_core::Quantity;
     /// let bundle: Vec<_> = Quantity::ALL.iter().filter(|q| q.in_bundle()).map(|q| q.name()).collect();
-    /// assert_eq!(bundle.len(), 8);
+    /// assert_eq!(bundle.len(), 11);
     /// assert_eq!(bundle.last(), Some(&"null_basis"));
     /// ```
     pub const fn in_bundle(self) -> bool {
@@ -328,10 +356,10 @@ impl Quantity {
     /// use nullspace_core::Quantity;
     /// let constraint = Quantity::methods().find(|m| m[0].method() == "optimality_constraint").unwrap();
     /// assert_eq!(constraint, [Quantity::OptimalityConstraint, Quantity::ConstraintJacobian]);
-    /// assert_eq!(Quantity::methods().count(), 11);
+    /// assert_eq!(Quantity::methods().count(), 14);
     /// ```
     pub fn methods() -> impl Iterator<Item = &'static [Quantity]> {
-        const ALL: [Quantity; 12] = Quantity::ALL;
+        const ALL: [Quantity; 15] = Quantity::ALL;
         ALL.chunk_by(|a, b| a.method() == b.method())
     }
 }
@@ -348,7 +376,7 @@ mod tests {
             }
         }
         // a method's quantities are adjacent, so `methods` groups each once
-        let mut seen: [&str; 12] = [""; 12];
+        let mut seen: [&str; 15] = [""; 15];
         for (k, m) in Quantity::methods().enumerate() {
             assert!(!seen.contains(&m[0].method()), "{} split", m[0].method());
             seen[k] = m[0].method();

@@ -65,6 +65,44 @@ pub enum DhError {
         "a pose task needs at least one revolute joint: with prismatic joints only, the orientation never changes"
     )]
     OrientationUncontrolled,
+    /// A joint's limits are not finite with lo < hi.
+    #[error("joint {joint}: limits ({lo}, {hi}) must be finite with lo < hi")]
+    BadLimits {
+        /// Index of the joint, base = 0.
+        joint: usize,
+        /// The lower limit given.
+        lo: f64,
+        /// The upper limit given.
+        hi: f64,
+    },
+    /// A criterion reads joint limits but no joint has any.
+    #[error(
+        "the criterion `{measure}` needs limits on at least one joint: add `limits: (lo, hi)` to the joints it should keep away from their limits"
+    )]
+    NoLimits {
+        /// The measure that reads them.
+        measure: &'static str,
+    },
+    /// A criterion names a joint coordinate the arm does not have.
+    #[error("the criterion reads q[{joint}] but the arm has {joints} joints (q[0] to q[{}])", joints - 1)]
+    CriterionJoint {
+        /// The index written.
+        joint: usize,
+        /// n.
+        joints: usize,
+    },
+    /// A criterion names a parameter the arm does not have.
+    #[error("the criterion reads parameter {index}, which the arm does not have")]
+    CriterionParam {
+        /// The index.
+        index: usize,
+    },
+    /// A criterion's constant is NaN or infinite.
+    #[error("the criterion has the constant {value}, which is not finite")]
+    CriterionConstant {
+        /// The constant.
+        value: f64,
+    },
     /// The task's dimension is not the `M` of the arm's type (`DhArm<N, M, R>`).
     #[error("task {task} has {required} coordinates but the arm type has M = {m}")]
     TaskDimension {
@@ -157,4 +195,26 @@ pub fn validate<V: Literal>(task: Task, joints: &[Joint<V>]) -> Result<(), DhErr
         first.get_or_insert(e);
     });
     first.map_or(Ok(()), Err)
+}
+
+/// Every limit finite with lo < hi.
+///
+/// # Errors
+/// [`DhError::BadLimits`] for the first joint whose limits are not.
+///
+/// # Example
+/// ```
+/// use nullspace_core::{DhError, check_limits};
+/// assert_eq!(check_limits(&[Some((-1.0, 1.0)), None]), Ok(()));
+/// assert_eq!(check_limits(&[Some((1.0, 1.0))]), Err(DhError::BadLimits { joint: 0, lo: 1.0, hi: 1.0 }));
+/// ```
+pub fn check_limits(limits: &[Option<(f64, f64)>]) -> Result<(), DhError> {
+    for (joint, l) in limits.iter().enumerate() {
+        if let Some((lo, hi)) = *l
+            && !(lo.is_finite() && hi.is_finite() && lo < hi)
+        {
+            return Err(DhError::BadLimits { joint, lo, hi });
+        }
+    }
+    Ok(())
 }

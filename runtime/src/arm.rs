@@ -33,6 +33,12 @@ pub struct Evaluation<const N: usize, const M: usize, const R: usize, T = f64> {
     pub manipulability_gradient: SVector<T, N>,
     /// ∇²H; not finite where D = 0.
     pub manipulability_hessian: SMatrix<T, N, N>,
+    /// The criterion H(θ) (Eq. 5); the manipulability unless the arm chose another.
+    pub criterion: T,
+    /// Its gradient; not finite where the criterion is not differentiable.
+    pub criterion_gradient: SVector<T, N>,
+    /// Its Hessian; not finite where the criterion is not differentiable.
+    pub criterion_hessian: SMatrix<T, N, N>,
     /// Z of Eq. 11; not finite where det J_m = 0.
     pub null_basis: SMatrix<T, N, R>,
 }
@@ -64,6 +70,9 @@ impl<const N: usize, const M: usize, const R: usize, T: Real> Evaluation<N, M, R
             Quantity::Manipulability => vec![self.manipulability],
             Quantity::ManipulabilityGradient => row_major(&self.manipulability_gradient),
             Quantity::ManipulabilityHessian => row_major(&self.manipulability_hessian),
+            Quantity::Criterion => vec![self.criterion],
+            Quantity::CriterionGradient => row_major(&self.criterion_gradient),
+            Quantity::CriterionHessian => row_major(&self.criterion_hessian),
             Quantity::NullBasis => row_major(&self.null_basis),
             Quantity::AdjugateNullBasis
             | Quantity::OptimalityConstraint
@@ -95,6 +104,9 @@ impl<const N: usize, const M: usize, const R: usize> Evaluation<N, M, R> {
             Quantity::Manipulability => self.manipulability.is_finite(),
             Quantity::ManipulabilityGradient => finite(self.manipulability_gradient.as_slice()),
             Quantity::ManipulabilityHessian => finite(self.manipulability_hessian.as_slice()),
+            Quantity::Criterion => self.criterion.is_finite(),
+            Quantity::CriterionGradient => finite(self.criterion_gradient.as_slice()),
+            Quantity::CriterionHessian => finite(self.criterion_hessian.as_slice()),
             Quantity::NullBasis => finite(self.null_basis.as_slice()),
             Quantity::AdjugateNullBasis
             | Quantity::OptimalityConstraint
@@ -176,6 +188,51 @@ pub trait PlanarArm<const N: usize, const M: usize, const R: usize, T: Real = f6
     /// ∇²H = ∇²D/(2H) − ∇D∇Dᵀ/(4H³). Not finite where D = 0.
     fn manipulability_hessian(&self, q: &SVector<T, N>) -> SMatrix<T, N, N>;
 
+    /// The criterion H(θ) that g, y, λ, ZᵀBZ and every analysis maximise (Eq. 5).
+    /// The default is the manipulability; `#[arm(criterion = ...)]` (or
+    /// [`DhArm::with_criterion`]) chooses another. Not finite where a term is
+    /// undefined (a joint at or beyond a limit of `joint_limit_barrier`, the log of
+    /// a non-positive number).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{Criterion, DhArm, Measure, PlanarArm};
+    /// let q = [0.3, 1.2, -0.7].into();
+    /// let arm = DhArm::paper();
+    /// assert_eq!(arm.criterion(&q), arm.manipulability(&q));
+    /// let arm = arm.with_criterion(Criterion::Measure(Measure::InverseCondition)).unwrap();
+    /// assert!(arm.criterion(&q) > 0.0 && arm.criterion(&q) < 1.0);
+    /// ```
+    fn criterion(&self, q: &SVector<T, N>) -> T {
+        self.manipulability(q)
+    }
+
+    /// ∇H of the criterion (Eq. 6). Not finite where it is not differentiable: D = 0
+    /// for the manipulability and the singular-value measures, σ₁ = σ₂ for the
+    /// latter, a limit reached for the barrier.
+    fn criterion_gradient(&self, q: &SVector<T, N>) -> SVector<T, N> {
+        self.manipulability_gradient(q)
+    }
+
+    /// ∇²H of the criterion. Not finite where [`PlanarArm::criterion_gradient`] is not.
+    fn criterion_hessian(&self, q: &SVector<T, N>) -> SMatrix<T, N, N> {
+        self.manipulability_hessian(q)
+    }
+
+    /// Each joint's limits (lo, hi), where it has some: what the joint-limit
+    /// measures read and the safe layer checks. None by default.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, PlanarArm};
+    /// assert_eq!(DhArm::paper().joint_limits(), [None; 3]);
+    /// let arm = DhArm::paper().with_limits([None, Some((-2.0, 2.0)), None]).unwrap();
+    /// assert_eq!(arm.joint_limits()[1], Some((-2.0, 2.0)));
+    /// ```
+    fn joint_limits(&self) -> [Option<(f64, f64)>; N] {
+        [None; N]
+    }
+
     /// Z = [J_m⁻¹ J_r ; −I_r] with J = [J_m | J_r] (Eq. 11, exactly as printed).
     ///
     /// Not finite where det J_m = 0, even where J has full rank there; it also
@@ -187,12 +244,12 @@ pub trait PlanarArm<const N: usize, const M: usize, const R: usize, T: Real = f6
     /// R = 1 of length H. Defined everywhere.
     fn adjugate_null_basis(&self, q: &SVector<T, N>) -> SMatrix<T, N, R>;
 
-    /// (g, y) for the adjugate basis: g = Z_adjᵀ∇H (Eq. 7) and y = ∂g/∂θ (Eq. 13),
+    /// (g, y) for the adjugate basis and the criterion: g = Z_adjᵀ∇H (Eq. 7) and y = ∂g/∂θ (Eq. 13),
     /// the rows the extended Jacobian adds to J. Not finite where D = 0.
     fn optimality_constraint(&self, q: &SVector<T, N>) -> (SVector<T, R>, SMatrix<T, R, N>);
 
-    /// Z_adjᵀ B Z_adj (r×r) with B = ∇²H − Σ λ_i ∇²F_i (Eq. 10, sign corrected) and
-    /// the adjugate basis. Its definiteness is that of ZᵀBZ in any basis; for R = 1,
+    /// Z_adjᵀ B Z_adj (r×r) with B = ∇²H − Σ λ_i ∇²F_i (Eq. 10, sign corrected) for
+    /// the criterion H, and the adjugate basis. Its definiteness is that of ZᵀBZ in any basis; for R = 1,
     /// dividing by D gives d²H/dl² (unit Z). Not finite where D = 0.
     fn adjugate_reduced_hessian(&self, q: &SVector<T, N>) -> SMatrix<T, R, R>;
 
@@ -284,6 +341,9 @@ pub trait PlanarArm<const N: usize, const M: usize, const R: usize, T: Real = f6
             manipulability: self.manipulability(q),
             manipulability_gradient: self.manipulability_gradient(q),
             manipulability_hessian: self.manipulability_hessian(q),
+            criterion: self.criterion(q),
+            criterion_gradient: self.criterion_gradient(q),
+            criterion_hessian: self.criterion_hessian(q),
             null_basis: self.null_basis(q),
         }
     }

@@ -1,5 +1,7 @@
 //! `DhArm`: the runtime description of a planar arm, validated on construction.
 
+#[cfg(feature = "std")]
+use crate::Criterion;
 use crate::{DhError, Dims, Joint, Task};
 
 /// The runtime description of a planar arm: N joints, base to tip, and a task of M coordinates.
@@ -22,6 +24,9 @@ use crate::{DhError, Dims, Joint, Task};
 pub struct DhArm<const N: usize, const M: usize, const R: usize> {
     task: Task,
     joints: [Joint; N],
+    limits: [Option<(f64, f64)>; N],
+    #[cfg(feature = "std")]
+    criterion: Criterion,
 }
 
 impl<const N: usize, const M: usize, const R: usize> DhArm<N, M, R> {
@@ -53,7 +58,13 @@ impl<const N: usize, const M: usize, const R: usize> DhArm<N, M, R> {
             });
         }
         crate::validate(task, &joints)?;
-        Ok(Self { task, joints })
+        Ok(Self {
+            task,
+            joints,
+            limits: [None; N],
+            #[cfg(feature = "std")]
+            criterion: Criterion::default(),
+        })
     }
 
     /// The task.
@@ -80,6 +91,64 @@ impl<const N: usize, const M: usize, const R: usize> DhArm<N, M, R> {
     }
 }
 
+impl<const N: usize, const M: usize, const R: usize> DhArm<N, M, R> {
+    /// The same arm with joint limits (lo, hi) where given: what the joint-limit
+    /// measures read and the safe layer checks.
+    ///
+    /// # Errors
+    /// [`DhError::BadLimits`] for limits that are not finite with lo < hi, or a
+    /// criterion error if the arm's criterion reads limits and none are left.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, DhError};
+    /// assert!(DhArm::paper().with_limits([None, Some((-2.0, 2.0)), None]).is_ok());
+    /// assert!(matches!(DhArm::paper().with_limits([Some((1.0, -1.0)), None, None]), Err(DhError::BadLimits { joint: 0, .. })));
+    /// ```
+    pub fn with_limits(mut self, limits: [Option<(f64, f64)>; N]) -> Result<Self, DhError> {
+        crate::check_limits(&limits)?;
+        self.limits = limits;
+        #[cfg(feature = "std")]
+        self.criterion.check(N, &self.limits, 0)?;
+        Ok(self)
+    }
+
+    /// Each joint's limits, where it has some.
+    pub fn limits(&self) -> &[Option<(f64, f64)>; N] {
+        &self.limits
+    }
+
+    /// The same arm maximising `criterion` instead of the manipulability: every
+    /// quantity built on H (∇H, ∇²H, g, y, λ, ZᵀBZ) and every analysis follow it.
+    ///
+    /// # Errors
+    /// What [`Criterion::check`] finds: a joint index ≥ N, a parameter (bind them
+    /// first with [`Criterion::bind`]), a constant that is not finite, a joint-limit
+    /// measure on an arm without limits.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{Criterion, DhArm, DhError, Measure, PlanarArm};
+    /// let c = Criterion::Measure(Measure::Manipulability) - Criterion::Const(0.1) * Criterion::Joint(2).powi(2);
+    /// let arm = DhArm::paper().with_criterion(c).unwrap();
+    /// let q = [0.3, 1.2, -0.7].into();
+    /// assert!((arm.criterion(&q) - (arm.manipulability(&q) - 0.1 * 0.49)).abs() < 1e-12);
+    /// assert!(matches!(DhArm::paper().with_criterion(Criterion::Joint(5)), Err(DhError::CriterionJoint { .. })));
+    /// ```
+    #[cfg(feature = "std")]
+    pub fn with_criterion(mut self, criterion: Criterion) -> Result<Self, DhError> {
+        criterion.check(N, &self.limits, 0)?;
+        self.criterion = criterion;
+        Ok(self)
+    }
+
+    /// The criterion H(θ) the arm maximises.
+    #[cfg(feature = "std")]
+    pub fn criterion_expr(&self) -> &Criterion {
+        &self.criterion
+    }
+}
+
 impl DhArm<3, 2, 1> {
     /// The arm of the paper's Section IV: three revolute links a = (3, 2.5, 2), position task.
     ///
@@ -97,6 +166,9 @@ impl DhArm<3, 2, 1> {
                 Joint::revolute(2.5),
                 Joint::revolute(2.0),
             ],
+            limits: [None; 3],
+            #[cfg(feature = "std")]
+            criterion: Criterion::default(),
         }
     }
 }

@@ -76,6 +76,16 @@ impl Real for F64x4 {
     fn powi(self, k: i32) -> Self {
         crate::math::repeated_squaring(self, k, F64x4::ONE)
     }
+    // lane by lane through the scalar functions, so that a map's cells equal the scalar
+    // methods' values bit for bit
+    #[inline(always)]
+    fn exp(self) -> Self {
+        pack(self.to_array().map(crate::math::exp))
+    }
+    #[inline(always)]
+    fn ln(self) -> Self {
+        pack(self.to_array().map(crate::math::ln))
+    }
 }
 
 /// The four `f64` cells in the lanes of `cell` (what derived `map_cells4` returns).

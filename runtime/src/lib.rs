@@ -49,9 +49,13 @@ pub use dh::DhArm;
 pub use nalgebra;
 pub use nalgebra::{SMatrix, SVector};
 pub use null_basis::NullBasis;
+/// A criterion expression (needs an allocator, so `std`).
+#[cfg(feature = "std")]
+pub use nullspace_core::Criterion;
 /// The shared vocabulary: joints, tasks, the validation rules and the quantity table.
 pub use nullspace_core::{
-    DhError, Dims, Joint, JointKind, MAX_JOINTS, Quantity, Task, Value, check, validate,
+    BinOp, DhError, Dims, Function, Joint, JointKind, MAX_JOINTS, Measure, Op, Quantity, Task,
+    Value, check, check_limits, validate,
 };
 /// The dual numbers [`Real`] is implemented for, re-exported so versions agree.
 #[cfg(feature = "std")]
@@ -67,4 +71,25 @@ pub use step::{extended_jacobian_velocity, task_error};
 #[doc(hidden)]
 pub mod __private {
     pub use nalgebra;
+
+    /// A derived arm's criterion (postfix steps, parameters as values) on its `DhArm`;
+    /// without `std` there is no reference, and the arm is returned as it is.
+    pub fn with_criterion<const N: usize, const M: usize, const R: usize>(
+        arm: crate::DhArm<N, M, R>,
+        steps: &[crate::Op],
+        params: &[f64],
+    ) -> Result<crate::DhArm<N, M, R>, crate::DhError> {
+        #[cfg(feature = "std")]
+        {
+            let c = crate::Criterion::from_postfix(steps)
+                .expect("the derive writes well-formed steps")
+                .bind(params);
+            arm.with_criterion(c)
+        }
+        #[cfg(not(feature = "std"))]
+        {
+            let _ = (steps, params);
+            Ok(arm)
+        }
+    }
 }

@@ -28,6 +28,32 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     }
 }
 
+/// eˣ.
+#[inline]
+pub fn exp(x: f64) -> f64 {
+    #[cfg(feature = "std")]
+    {
+        x.exp()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        libm::exp(x)
+    }
+}
+
+/// ln x.
+#[inline]
+pub fn ln(x: f64) -> f64 {
+    #[cfg(feature = "std")]
+    {
+        x.ln()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        libm::log(x)
+    }
+}
+
 /// The nearest integer (halves away from zero).
 #[inline]
 pub fn round(x: f64) -> f64 {

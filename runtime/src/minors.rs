@@ -216,8 +216,31 @@ pub fn kinematic_ratio<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>) -
     }
 }
 
+/// σ_min/σ_max of J's position rows (the first two), from the 2×2 Gram matrix's
+/// eigenvalues: 1 where the singular values are equal, 0 at a kinematic singularity
+/// (and for J = 0).
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{SMatrix, minors::position_inverse_condition};
+/// let j = SMatrix::<f64, 2, 3>::new(2.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+/// assert!((position_inverse_condition(&j) - 0.5).abs() < 1e-15);
+/// ```
+pub fn position_inverse_condition<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>) -> f64 {
+    let dot = |a: usize, b: usize| (0..N).map(|k| j[(a, k)] * j[(b, k)]).sum::<f64>();
+    let (a, b, c) = (dot(0, 0), dot(0, 1), dot(1, 1));
+    let disc = crate::math::sqrt((a - c) * (a - c) + 4.0 * b * b);
+    let max = 0.5 * (a + c + disc);
+    if max > 0.0 {
+        crate::math::sqrt(((a * c - b * b) / max).max(0.0) / max)
+    } else {
+        0.0
+    }
+}
+
 /// Whether [`kinematic_ratio`] ≤ `threshold`, for a caller that already has D = det(J Jᵀ)
 /// (a map cell): H ≤ threshold·‖J‖^m, without the ratio's division and, for m = 2, a root.
+#[cfg(feature = "std")]
 pub(crate) fn in_kinematic_band<const M: usize, const N: usize>(
     d: f64,
     j: &SMatrix<f64, M, N>,

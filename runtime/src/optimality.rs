@@ -83,13 +83,13 @@ pub fn extended_jacobian<const N: usize, const M: usize, const R: usize>(
 /// let e = arm.evaluate(&SVector::from([0.1, 0.7, -0.4]));
 /// let lambda = multiplier(&e);
 /// // Eq. 8 projected: J(∇H − Jᵀλ) = 0.
-/// assert!((e.jacobian * (e.manipulability_gradient - e.jacobian.transpose() * lambda)).norm() < 1e-10);
+/// assert!((e.jacobian * (e.criterion_gradient - e.jacobian.transpose() * lambda)).norm() < 1e-10);
 /// ```
 pub fn multiplier<const N: usize, const M: usize, const R: usize>(
     e: &Evaluation<N, M, R>,
 ) -> SVector<f64, M> {
     let jjt = e.jacobian * e.jacobian.transpose();
-    let rhs = e.jacobian * e.manipulability_gradient;
+    let rhs = e.jacobian * e.criterion_gradient;
     crate::linalg::solve(&jjt, &rhs).unwrap_or_else(|| SVector::from_element(f64::NAN))
 }
 
@@ -112,7 +112,7 @@ pub fn bordered_hessian<const N: usize, const M: usize, const R: usize>(
     e: &Evaluation<N, M, R>,
     lambda: &SVector<f64, M>,
 ) -> SMatrix<f64, N, N> {
-    let mut b = e.manipulability_hessian;
+    let mut b = e.criterion_hessian;
     for (h, l) in e.task_hessians.iter().zip(lambda.iter()) {
         b -= h * *l;
     }
@@ -151,7 +151,7 @@ pub fn classify<const R: usize>(reduced_hessian: &SMatrix<f64, R, R>, tol: f64) 
 /// let o = Optimality::new(&e, NullBasis::Unit);
 /// assert!((e.jacobian * o.z).norm() < 1e-12);
 /// // g is dH/dl along the unit tangent (Eq. 7).
-/// assert!((o.g[0] - e.manipulability_gradient.dot(&o.z.column(0))).abs() < 1e-12);
+/// assert!((o.g[0] - e.criterion_gradient.dot(&o.z.column(0))).abs() < 1e-12);
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Optimality<const N: usize, const M: usize, const R: usize> {
@@ -180,7 +180,7 @@ impl<const N: usize, const M: usize, const R: usize> Optimality<N, M, R> {
     /// use nullspace_runtime::{DhArm, NullBasis, Optimality, PlanarArm, SVector};
     /// let e = DhArm::paper().evaluate(&SVector::from([0.1, 0.7, -0.4]));
     /// let o = Optimality::new(&e, NullBasis::Adjugate);
-    /// assert!((o.g[0] - o.z.column(0).dot(&e.manipulability_gradient)).abs() < 1e-12); // Eq. 7
+    /// assert!((o.g[0] - o.z.column(0).dot(&e.criterion_gradient)).abs() < 1e-12); // Eq. 7
     /// ```
     pub fn new(e: &Evaluation<N, M, R>, basis: NullBasis) -> Self {
         let () = Dims::<N, M, R>::CHECK;
@@ -189,11 +189,11 @@ impl<const N: usize, const M: usize, const R: usize> Optimality<N, M, R> {
         let lambda = multiplier(e);
         let b = bordered_hessian(e, &lambda);
         let reduced_hessian = z.transpose() * b * z;
-        let g = z.transpose() * e.manipulability_gradient;
+        let g = z.transpose() * e.criterion_gradient;
         // Eq. 13: y_{k,l} = ∂/∂θ_l (Z_kᵀ ∇H) = (∂Z_k/∂θ_l)ᵀ∇H + Z_kᵀ (∇²H)_{:,l}.
-        let mut y = z.transpose() * e.manipulability_hessian;
+        let mut y = z.transpose() * e.criterion_hessian;
         for (l, dzl) in dz.iter().enumerate() {
-            let col = dzl.transpose() * e.manipulability_gradient;
+            let col = dzl.transpose() * e.criterion_gradient;
             for k in 0..R {
                 y[(k, l)] += col[k];
             }

@@ -3,8 +3,8 @@
 
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
-/// A number a generated solver can compute with: field arithmetic, sin, cos, sqrt
-/// and integer powers.
+/// A number a generated solver can compute with: field arithmetic, sin, cos, sqrt,
+/// integer powers, exp and ln.
 ///
 /// Implemented for `f64` and `f32` (from `std` or, without it, `libm`) and, with the
 /// `std` feature, for num-dual's `Dual`, `Dual2`, `Dual3`, `HyperDual` and
@@ -38,6 +38,10 @@ pub trait Real:
     fn sqrt(self) -> Self;
     /// xᵏ.
     fn powi(self, k: i32) -> Self;
+    /// eˣ (criteria written with `exp`).
+    fn exp(self) -> Self;
+    /// ln x (criteria written with `ln`).
+    fn ln(self) -> Self;
     /// sin x.
     #[inline]
     fn sin(self) -> Self {
@@ -66,6 +70,14 @@ impl Real for f64 {
     #[inline(always)]
     fn powi(self, k: i32) -> Self {
         crate::math::powi(self, k)
+    }
+    #[inline(always)]
+    fn exp(self) -> Self {
+        crate::math::exp(self)
+    }
+    #[inline(always)]
+    fn ln(self) -> Self {
+        crate::math::ln(self)
     }
 }
 
@@ -100,6 +112,28 @@ impl Real for f32 {
     fn powi(self, k: i32) -> Self {
         crate::math::repeated_squaring(self, k, 1.0)
     }
+    #[inline(always)]
+    fn exp(self) -> Self {
+        #[cfg(feature = "std")]
+        {
+            f32::exp(self)
+        }
+        #[cfg(not(feature = "std"))]
+        {
+            libm::expf(self)
+        }
+    }
+    #[inline(always)]
+    fn ln(self) -> Self {
+        #[cfg(feature = "std")]
+        {
+            f32::ln(self)
+        }
+        #[cfg(not(feature = "std"))]
+        {
+            libm::logf(self)
+        }
+    }
 }
 
 /// One impl per num-dual type, over any inner `T: Real` (so duals of duals work).
@@ -125,6 +159,14 @@ macro_rules! dual_real {
             #[inline]
             fn powi(self, k: i32) -> Self {
                 num_dual::DualNum::powi(&self, k)
+            }
+            #[inline]
+            fn exp(self) -> Self {
+                num_dual::DualNum::exp(&self)
+            }
+            #[inline]
+            fn ln(self) -> Self {
+                num_dual::DualNum::ln(&self)
             }
         }
     )*};

@@ -20,7 +20,7 @@
 use nalgebra::{Const, SMatrix, SVector};
 use num_dual::{Dual2Vec, DualNum, DualVec};
 
-use crate::{DhArm, JointKind, PlanarArm, Task};
+use crate::{BinOp, Criterion, DhArm, Function, JointKind, Measure, PlanarArm, Task};
 
 /// A dual scalar over f64 that the reference can differentiate through.
 ///
@@ -117,7 +117,27 @@ impl<const N: usize, const M: usize, const R: usize> DhArm<N, M, R> {
     /// H(θ) = sqrt(det(J Jᵀ)), J Jᵀ formed explicitly, generic over the scalar.
     /// NaN where rounding makes det(J Jᵀ) negative (only at kinematic singularities).
     fn manipulability_generic<D: Scalar>(&self, q: &SVector<D, N>) -> D {
-        let j = self.jacobian_generic(q);
+        manipulability_of(&self.jacobian_generic(q))
+    }
+
+    /// The arm's criterion, its expression interpreted over the scalar.
+    fn criterion_generic<D: Scalar>(&self, q: &SVector<D, N>) -> D {
+        let c = self.criterion_expr();
+        let needs_j = [
+            Measure::Manipulability,
+            Measure::InverseCondition,
+            Measure::MinSingularValue,
+        ]
+        .iter()
+        .any(|&m| c.uses(m));
+        let j = needs_j.then(|| self.jacobian_generic(q));
+        interpret(c, q, j.as_ref(), self.limits())
+    }
+}
+
+/// sqrt(det(J Jᵀ)), J Jᵀ formed explicitly.
+fn manipulability_of<D: Scalar, const M: usize, const N: usize>(j: &SMatrix<D, M, N>) -> D {
+    {
         let g = SMatrix::<D, M, M>::from_fn(|r, c| {
             (0..N).fold(D::from(0.0), |acc, k| acc + j[(r, k)] * j[(c, k)])
         });
@@ -129,6 +149,81 @@ impl<const N: usize, const M: usize, const R: usize> DhArm<N, M, R> {
                 + g[(0, 2)] * (g[(1, 0)] * g[(2, 1)] - g[(1, 1)] * g[(2, 0)])
         };
         det.sqrt()
+    }
+}
+
+/// The eigenvalues (λ_min, λ_max) of G = J_xy J_xyᵀ, J_xy the position rows, from
+/// the 2×2 closed form; λ_min = det G/λ_max avoids the cancellation of (tr − disc)/2.
+fn position_gram_eigenvalues<D: Scalar, const M: usize, const N: usize>(
+    j: &SMatrix<D, M, N>,
+) -> (D, D) {
+    let dot = |a: usize, b: usize| (0..N).fold(D::from(0.0), |acc, k| acc + j[(a, k)] * j[(b, k)]);
+    let (a, b, c) = (dot(0, 0), dot(0, 1), dot(1, 1));
+    let disc = ((a - c).powi(2) + b.powi(2) * 4.0).sqrt();
+    let max = (a + c + disc) * 0.5;
+    (((a * c) - b * b) / max, max)
+}
+
+/// A criterion's value over the scalar D (Eq. 5's H, for any expression).
+fn interpret<D: Scalar, const M: usize, const N: usize>(
+    c: &Criterion,
+    q: &SVector<D, N>,
+    j: Option<&SMatrix<D, M, N>>,
+    limits: &[Option<(f64, f64)>; N],
+) -> D {
+    let at = |a: &Criterion| interpret(a, q, j, limits);
+    let limited = || {
+        q.iter()
+            .zip(limits)
+            .filter_map(|(&x, l)| l.map(|(lo, hi)| (x, lo, hi)))
+    };
+    match c {
+        Criterion::Const(v) => D::from(*v),
+        Criterion::Joint(i) => q[*i],
+        // a reference criterion is bound: `with_criterion` refuses parameters
+        Criterion::Param(_) => D::from(f64::NAN),
+        Criterion::Measure(m) => match m {
+            Measure::Manipulability => manipulability_of(j.expect("J is computed for it")),
+            Measure::InverseCondition => {
+                let (min, max) = position_gram_eigenvalues(j.expect("J is computed for it"));
+                (min / max).sqrt()
+            }
+            Measure::MinSingularValue => {
+                position_gram_eigenvalues(j.expect("J is computed for it"))
+                    .0
+                    .sqrt()
+            }
+            Measure::JointLimits => limited().fold(D::from(0.0), |acc, (x, lo, hi)| {
+                acc - ((x - (lo + hi) * 0.5) / (hi - lo)).powi(2)
+            }),
+            // (hi − lo)²/(4(hi − θ)(θ − lo)) as a square over a square root: infinite at
+            // a limit and NaN beyond, rather than finite with the wrong sign
+            Measure::JointLimitBarrier => limited().fold(D::from(0.0), |acc, (x, lo, hi)| {
+                let root = ((-x + hi) * (x - lo)).sqrt();
+                acc - (D::from(hi - lo) / (root * 2.0)).powi(2)
+            }),
+        },
+        Criterion::Neg(a) => -at(a),
+        Criterion::Binary(op, a, b) => {
+            let (x, y) = (at(a), at(b));
+            match op {
+                BinOp::Add => x + y,
+                BinOp::Sub => x - y,
+                BinOp::Mul => x * y,
+                BinOp::Div => x / y,
+            }
+        }
+        Criterion::Powi(a, k) => at(a).powi(*k),
+        Criterion::Call(f, a) => {
+            let x = at(a);
+            match f {
+                Function::Sqrt => x.sqrt(),
+                Function::Sin => x.sin(),
+                Function::Cos => x.cos(),
+                Function::Exp => x.exp(),
+                Function::Ln => x.ln(),
+            }
+        }
     }
 }
 
@@ -175,6 +270,33 @@ impl<const N: usize, const M: usize, const R: usize> PlanarArm<N, M, R> for DhAr
             q,
         );
         h
+    }
+
+    fn criterion(&self, q: &SVector<f64, N>) -> f64 {
+        if self.criterion_expr().is_default() {
+            return self.manipulability(q);
+        }
+        self.criterion_generic(q)
+    }
+
+    fn criterion_gradient(&self, q: &SVector<f64, N>) -> SVector<f64, N> {
+        let (_, g) = num_dual::gradient(
+            |x: SVector<DualVec<f64, Const<N>>, N>| self.criterion_generic(&x),
+            q,
+        );
+        g
+    }
+
+    fn criterion_hessian(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
+        let (_, _, h) = num_dual::hessian(
+            |x: SVector<Dual2Vec<f64, Const<N>>, N>| self.criterion_generic(&x),
+            q,
+        );
+        h
+    }
+
+    fn joint_limits(&self) -> [Option<(f64, f64)>; N] {
+        *self.limits()
     }
 
     fn null_basis(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, R> {

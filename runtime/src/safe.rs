@@ -82,6 +82,29 @@ pub enum EvalError {
         /// The threshold it fell below.
         threshold: f64,
     },
+    /// A joint sits at or beyond one of its limits, where the criterion is undefined
+    /// (`joint_limit_barrier`).
+    #[error(
+        "joint {joint}: θ = {value} is at or beyond its limits ({lo}, {hi}), where the criterion is undefined"
+    )]
+    JointLimit {
+        /// Index of the joint.
+        joint: usize,
+        /// Its coordinate.
+        value: f64,
+        /// The lower limit.
+        lo: f64,
+        /// The upper limit.
+        hi: f64,
+    },
+    /// σ_min = σ_max: the singular-value criteria are not differentiable here.
+    #[error(
+        "σ_min = σ_max (σ_min/σ_max = {ratio}): the singular-value criterion is not differentiable here"
+    )]
+    EqualSingularValues {
+        /// σ_min/σ_max of the position rows of J.
+        ratio: f64,
+    },
     /// A result was not finite although the inputs passed every check (overflow, for instance).
     #[error("{quantity} is not finite at this configuration")]
     NonFiniteOutput {
@@ -121,6 +144,40 @@ fn check_kinematic<const M: usize, const N: usize>(
             threshold: tol.kinematic,
         })
     }
+}
+
+/// Why the criterion (or what is built on it) is not finite at q: a joint at a limit,
+/// a kinematic singularity, equal singular values, else the quantity itself.
+fn criterion_cause<const N: usize, const M: usize, const R: usize, A>(
+    arm: &A,
+    q: &SVector<f64, N>,
+    j: &SMatrix<f64, M, N>,
+    tol: &Tolerances,
+    quantity: &'static str,
+) -> EvalError
+where
+    A: PlanarArm<N, M, R> + ?Sized,
+{
+    for (joint, l) in arm.joint_limits().iter().enumerate() {
+        if let Some((lo, hi)) = *l
+            && !(lo < q[joint] && q[joint] < hi)
+        {
+            return EvalError::JointLimit {
+                joint,
+                value: q[joint],
+                lo,
+                hi,
+            };
+        }
+    }
+    if let Err(e) = check_kinematic(j, tol) {
+        return e;
+    }
+    let ratio = minors::position_inverse_condition(j);
+    if ratio > 1.0 - 1e-6 {
+        return EvalError::EqualSingularValues { ratio };
+    }
+    EvalError::NonFiniteOutput { quantity }
 }
 
 fn check_minor<const M: usize, const N: usize>(
@@ -216,6 +273,76 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
         finite("manipulability_hessian", h).map(|()| h)
     }
 
+    /// The criterion H(θ), or why it is undefined at q ([`EvalError::JointLimit`], …).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{Criterion, DhArm, EvalError, Measure, SafeArm, Tolerances};
+    /// let arm = DhArm::paper()
+    ///     .with_limits([None, Some((-2.0, 2.0)), None]).unwrap()
+    ///     .with_criterion(Criterion::Measure(Measure::JointLimitBarrier)).unwrap();
+    /// let tol = Tolerances::default();
+    /// assert_eq!(arm.try_criterion(&[0.0, 0.0, 1.0].into(), &tol), Ok(-1.0));
+    /// let e = arm.try_criterion(&[0.0, 2.5, 1.0].into(), &tol).unwrap_err();
+    /// assert!(matches!(e, EvalError::JointLimit { joint: 1, .. }));
+    /// ```
+    fn try_criterion(&self, q: &SVector<f64, N>, tol: &Tolerances) -> Result<f64, EvalError> {
+        finite_input(q)?;
+        let h = self.criterion(q);
+        self.criterion_checked(q, tol, "criterion", [h]).map(|()| h)
+    }
+
+    /// ∇H of the criterion, or why it is undefined at q: a limit reached, a kinematic
+    /// singularity ([`EvalError::KinematicSingularity`]), σ_min = σ_max
+    /// ([`EvalError::EqualSingularValues`]).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{Criterion, DhArm, EvalError, Measure, SafeArm, Tolerances};
+    /// let arm = DhArm::paper().with_criterion(Criterion::Measure(Measure::InverseCondition)).unwrap();
+    /// let tol = Tolerances::default();
+    /// assert!(arm.try_criterion_gradient(&[0.0, 1.0, 1.0].into(), &tol).is_ok());
+    /// let stretched = arm.try_criterion_gradient(&[0.0, 0.0, 0.0].into(), &tol);
+    /// assert!(matches!(stretched, Err(EvalError::KinematicSingularity { .. })));
+    /// ```
+    fn try_criterion_gradient(
+        &self,
+        q: &SVector<f64, N>,
+        tol: &Tolerances,
+    ) -> Result<SVector<f64, N>, EvalError> {
+        finite_input(q)?;
+        let g = self.criterion_gradient(q);
+        self.criterion_checked(q, tol, "criterion_gradient", g)
+            .map(|()| g)
+    }
+
+    /// ∇²H of the criterion, or why it is undefined at q.
+    fn try_criterion_hessian(
+        &self,
+        q: &SVector<f64, N>,
+        tol: &Tolerances,
+    ) -> Result<SMatrix<f64, N, N>, EvalError> {
+        finite_input(q)?;
+        let h = self.criterion_hessian(q);
+        self.criterion_checked(q, tol, "criterion_hessian", h)
+            .map(|()| h)
+    }
+
+    #[doc(hidden)]
+    /// `Ok` when `values` are finite, else the cause at q.
+    fn criterion_checked<T: AsRef<[f64]>>(
+        &self,
+        q: &SVector<f64, N>,
+        tol: &Tolerances,
+        quantity: &'static str,
+        values: T,
+    ) -> Result<(), EvalError> {
+        if values.as_ref().iter().all(|v| v.is_finite()) {
+            return Ok(());
+        }
+        Err(criterion_cause(self, q, &self.jacobian(q), tol, quantity))
+    }
+
     /// Z of Eq. 11, or [`EvalError::SingularMinor`] on its poles.
     fn try_null_basis(
         &self,
@@ -238,6 +365,8 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
         let e = self.evaluate(q);
         check_kinematic(&e.jacobian, tol)?;
         check_minor(&e.jacobian, tol)?;
+        self.criterion_checked(q, tol, "criterion_gradient", e.criterion_gradient)?;
+        self.criterion_checked(q, tol, "criterion_hessian", e.criterion_hessian)?;
         check_evaluation(&e)?;
         Ok(e)
     }
@@ -259,6 +388,8 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
         if basis == NullBasis::Eq11 || R > 1 {
             check_minor(&e.jacobian, tol)?;
         }
+        self.criterion_checked(q, tol, "criterion_gradient", e.criterion_gradient)?;
+        self.criterion_checked(q, tol, "criterion_hessian", e.criterion_hessian)?;
         let o = Optimality::new(&e, basis);
         finite("null_basis", o.z)?;
         finite("lambda", o.lambda)?;

@@ -279,6 +279,156 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         >::from_row_slice(&[0f64, 0f64, 0f64, 0f64, t316, t320, 0f64, t320, t324])
     }
     #[inline]
+    fn criterion(
+        &self,
+        q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
+    ) -> f64 {
+        let q1 = q[1usize];
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
+        let q2 = q[2usize];
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t15 = 2f64 * c13;
+        let t16 = 2f64 * s14;
+        let t17 = (2.5f64 * c6) + t15;
+        let t18 = (2.5f64 * s7) + t16;
+        let t19 = 3f64 + t17;
+        let t67 = -(t15 * t18);
+        let t78 = ::nullspace::Real::sqrt(
+            ((::nullspace::Real::powi((t67 + (t16 * t17)), 2i32))
+                + ((::nullspace::Real::powi(((t18 * t19) - (t17 * t18)), 2i32))
+                    + (::nullspace::Real::powi((t67 + (t16 * t19)), 2i32)))),
+        );
+        t78
+    }
+    #[inline]
+    fn criterion_gradient(
+        &self,
+        q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
+    ) -> ::nullspace::__private::nalgebra::SVector<f64, 3usize> {
+        let q1 = q[1usize];
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
+        let q2 = q[2usize];
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t15 = 2f64 * c13;
+        let t16 = 2f64 * s14;
+        let t17 = (2.5f64 * c6) + t15;
+        let t18 = (2.5f64 * s7) + t16;
+        let t19 = 3f64 + t17;
+        let t60 = t17 * t18;
+        let t62 = t18 * t19;
+        let t67 = -(t15 * t18);
+        let t78 = ::nullspace::Real::sqrt(
+            ((::nullspace::Real::powi((t67 + (t16 * t17)), 2i32))
+                + ((::nullspace::Real::powi((t62 - t60), 2i32))
+                    + (::nullspace::Real::powi((t67 + (t16 * t19)), 2i32)))),
+        );
+        let t81 = t16 * t16;
+        let t84 = t81 + (2f64 * (t18 * t18));
+        let t85 = t15 * t16;
+        let t93 = t15 * t15;
+        let t95 = t93 + ((t19 * t19) + (t17 * t17));
+        let t118 = t17 + t19;
+        let t119 = 2f64 * t18;
+        let t123 = t15 + t118;
+        let t125 = 2f64 * (s14 + t18);
+        let t200 = 2f64 * (t85 + (t60 + t62));
+        let t307 = 1f64 / (2f64 * t78);
+        let t308 = (((t95 * (2f64 * (t85 + (t17 * t119))))
+            + (((t81 + (t18 * t119)) - (t93 + (t17 * t118))) * t200))
+            - (t84 * (2f64 * (t85 + (t18 * t118))))) * t307;
+        let t309 = (((t95 * (2f64 * (t15 * t125)))
+            + (((t16 * t125) - (t15 * t123)) * t200)) - (t84 * (2f64 * (t16 * t123))))
+            * t307;
+        ::nullspace::__private::nalgebra::SVector::<
+            f64,
+            3usize,
+        >::from_column_slice(&[0f64, t308, t309])
+    }
+    #[inline]
+    fn criterion_hessian(
+        &self,
+        q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
+    ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 3usize, 3usize> {
+        let q1 = q[1usize];
+        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
+        let q2 = q[2usize];
+        let t12 = q1 + q2;
+        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let t15 = 2f64 * c13;
+        let t16 = 2f64 * s14;
+        let t17 = (2.5f64 * c6) + t15;
+        let t18 = (2.5f64 * s7) + t16;
+        let t19 = 3f64 + t17;
+        let t60 = t17 * t18;
+        let t62 = t18 * t19;
+        let t67 = -(t15 * t18);
+        let t78 = ::nullspace::Real::sqrt(
+            ((::nullspace::Real::powi((t67 + (t16 * t17)), 2i32))
+                + ((::nullspace::Real::powi((t62 - t60), 2i32))
+                    + (::nullspace::Real::powi((t67 + (t16 * t19)), 2i32)))),
+        );
+        let t81 = t16 * t16;
+        let t84 = t81 + (2f64 * (t18 * t18));
+        let t85 = t15 * t16;
+        let t89 = t85 + (t60 + t62);
+        let t93 = t15 * t15;
+        let t95 = t93 + ((t19 * t19) + (t17 * t17));
+        let t97 = -(t18 * t95);
+        let t100 = t18 * t89;
+        let t101 = -t100;
+        let t104 = t17 * t89;
+        let t110 = t15 * t89;
+        let t111 = t110 - (t16 * t95);
+        let t112 = t16 * t89;
+        let t115 = (t15 * t84) - t112;
+        let t116 = (t97 + (t19 * t89)) + (t97 + t104);
+        let t117 = (t101 + (t19 * t84)) + (t101 + (t17 * t84));
+        let t118 = t17 + t19;
+        let t119 = 2f64 * t18;
+        let t123 = t15 + t118;
+        let t125 = 2f64 * (s14 + t18);
+        let t128 = t112 + (t15 * t95);
+        let t130 = t110 + (t16 * t84);
+        let t142 = t100 + (t17 * t95);
+        let t184 = 2f64 * (t85 + (t17 * t119));
+        let t185 = (t81 + (t18 * t119)) - (t93 + (t17 * t118));
+        let t186 = 2f64 * (t85 + (t18 * t118));
+        let t196 = 2f64 * (t15 * t125);
+        let t197 = (t16 * t125) - (t15 * t123);
+        let t198 = 2f64 * (t16 * t123);
+        let t200 = 2f64 * t89;
+        let t220 = 2f64 * t197;
+        let t228 = 2f64 * ((2f64 * t17) - t118);
+        let t268 = 2f64
+            * (((t123 * t128) + (t125 * t130))
+                - ((t15 * (t115 + t117)) - (t16 * (t111 + t116))));
+        let t269 = t184 * t186;
+        let t293 = t196 * t198;
+        let t307 = 1f64 / (2f64 * t78);
+        let t308 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t307;
+        let t309 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t307;
+        let t310 = 2f64 * t307;
+        let t312 = t309 * t310;
+        let t316 = ((((2f64
+            * ((((t15 * t128) + (t16 * t130)) - ((t15 * t115) - (t16 * t111)))
+                + (((t118 * t142) + (t119 * (t104 + (t18 * t84))))
+                    - ((t17 * t117) - (t18 * t116))))) + (t142 * t228))
+            - (t269 + (t269 + (t185 * (2f64 * t185))))) * t307) - (t308 * (t308 * t310));
+        let t320 = (((t268 + (t128 * t228))
+            - ((t186 * t196) + ((t184 * t198) + (t185 * t220)))) * t307) - (t308 * t312);
+        let t324 = (((t268
+            + ((t128 * (2f64 * ((6f64 * c13) - t123)))
+                + (t130 * (2f64 * ((6f64 * s14) - t125)))))
+            - (t293 + (t293 + (t197 * t220)))) * t307) - (t309 * t312);
+        ::nullspace::__private::nalgebra::SMatrix::<
+            f64,
+            3usize,
+            3usize,
+        >::from_row_slice(&[0f64, 0f64, 0f64, 0f64, t316, t320, 0f64, t320, t324])
+    }
+    #[inline]
     fn null_basis(
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
@@ -1008,6 +1158,16 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
                 3usize,
             >::from_column_slice(&[0f64, t308, t309]),
             manipulability_hessian: ::nullspace::__private::nalgebra::SMatrix::<
+                f64,
+                3usize,
+                3usize,
+            >::from_row_slice(&[0f64, 0f64, 0f64, 0f64, t316, t320, 0f64, t320, t324]),
+            criterion: t78,
+            criterion_gradient: ::nullspace::__private::nalgebra::SVector::<
+                f64,
+                3usize,
+            >::from_column_slice(&[0f64, t308, t309]),
+            criterion_hessian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
                 3usize,

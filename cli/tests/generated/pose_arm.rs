@@ -776,6 +776,477 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         )
     }
     #[inline]
+    fn criterion(
+        &self,
+        q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
+    ) -> f64 {
+        let p0: f64 = self.l1;
+        let p1: f64 = self.phi;
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
+        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
+        let q2 = q[2usize];
+        let t16 = p1 + ((-0.25f64) + q2);
+        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
+        let q3 = q[3usize];
+        let t23 = t16 + q3;
+        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
+        let q4 = q[4usize];
+        let t30 = t23 + q4;
+        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let t33 = 0.4f64 * c31;
+        let t34 = 0.4f64 * s32;
+        let t35 = (1.3f64 * c24) + t33;
+        let t36 = (1.3f64 * s25) + t34;
+        let t37 = (0.9f64 * c17) + t35;
+        let t38 = (0.9f64 * s18) + t36;
+        let t40 = (t7 * s9) + t38;
+        let t41 = p0 + ((t7 * c8) + t37);
+        let t119 = 0.25f64 * (t34 + (t36 + (t38 + t40)));
+        let t121 = t119 - t40;
+        let t122 = t119 - t38;
+        let t123 = t119 - t36;
+        let t124 = t119 - t34;
+        let t129 = -(0.25f64 * (t33 + (t35 + (t37 + t41))));
+        let t130 = t41 + t129;
+        let t131 = t37 + t129;
+        let t132 = t35 + t129;
+        let t133 = t33 + t129;
+        let t195 = ::nullspace::Real::sqrt(
+            (4f64
+                * ((::nullspace::Real::powi(((t123 * t133) - (t124 * t132)), 2i32))
+                    + ((::nullspace::Real::powi(((t122 * t133) - (t124 * t131)), 2i32))
+                        + ((::nullspace::Real::powi(
+                            ((t122 * t132) - (t123 * t131)),
+                            2i32,
+                        ))
+                            + ((::nullspace::Real::powi(
+                                ((c8 * t133) - (s9 * t124)),
+                                2i32,
+                            ))
+                                + ((::nullspace::Real::powi(
+                                    ((c8 * t132) - (s9 * t123)),
+                                    2i32,
+                                ))
+                                    + ((::nullspace::Real::powi(
+                                        ((c8 * t131) - (s9 * t122)),
+                                        2i32,
+                                    ))
+                                        + ((::nullspace::Real::powi(
+                                            ((t121 * t133) - (t124 * t130)),
+                                            2i32,
+                                        ))
+                                            + ((::nullspace::Real::powi(
+                                                ((t121 * t132) - (t123 * t130)),
+                                                2i32,
+                                            ))
+                                                + ((::nullspace::Real::powi(
+                                                    ((s9 * t121) - (c8 * t130)),
+                                                    2i32,
+                                                ))
+                                                    + (::nullspace::Real::powi(
+                                                        ((t121 * t131) - (t122 * t130)),
+                                                        2i32,
+                                                    )))))))))))),
+        );
+        t195
+    }
+    #[inline]
+    fn criterion_gradient(
+        &self,
+        q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
+    ) -> ::nullspace::__private::nalgebra::SVector<f64, 5usize> {
+        let p0: f64 = self.l1;
+        let p1: f64 = self.phi;
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
+        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
+        let q2 = q[2usize];
+        let t16 = p1 + ((-0.25f64) + q2);
+        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
+        let q3 = q[3usize];
+        let t23 = t16 + q3;
+        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
+        let q4 = q[4usize];
+        let t30 = t23 + q4;
+        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let t33 = 0.4f64 * c31;
+        let t34 = 0.4f64 * s32;
+        let t35 = (1.3f64 * c24) + t33;
+        let t36 = (1.3f64 * s25) + t34;
+        let t37 = (0.9f64 * c17) + t35;
+        let t38 = (0.9f64 * s18) + t36;
+        let t40 = (t7 * s9) + t38;
+        let t41 = p0 + ((t7 * c8) + t37);
+        let t113 = t38 + t40;
+        let t115 = t36 + t113;
+        let t117 = t34 + t115;
+        let t119 = 0.25f64 * t117;
+        let t121 = t119 - t40;
+        let t122 = t119 - t38;
+        let t123 = t119 - t36;
+        let t124 = t119 - t34;
+        let t125 = t37 + t41;
+        let t126 = t35 + t125;
+        let t127 = t33 + t126;
+        let t129 = -(0.25f64 * t127);
+        let t130 = t41 + t129;
+        let t131 = t37 + t129;
+        let t132 = t35 + t129;
+        let t133 = t33 + t129;
+        let t195 = ::nullspace::Real::sqrt(
+            (4f64
+                * ((::nullspace::Real::powi(((t123 * t133) - (t124 * t132)), 2i32))
+                    + ((::nullspace::Real::powi(((t122 * t133) - (t124 * t131)), 2i32))
+                        + ((::nullspace::Real::powi(
+                            ((t122 * t132) - (t123 * t131)),
+                            2i32,
+                        ))
+                            + ((::nullspace::Real::powi(
+                                ((c8 * t133) - (s9 * t124)),
+                                2i32,
+                            ))
+                                + ((::nullspace::Real::powi(
+                                    ((c8 * t132) - (s9 * t123)),
+                                    2i32,
+                                ))
+                                    + ((::nullspace::Real::powi(
+                                        ((c8 * t131) - (s9 * t122)),
+                                        2i32,
+                                    ))
+                                        + ((::nullspace::Real::powi(
+                                            ((t121 * t133) - (t124 * t130)),
+                                            2i32,
+                                        ))
+                                            + ((::nullspace::Real::powi(
+                                                ((t121 * t132) - (t123 * t130)),
+                                                2i32,
+                                            ))
+                                                + ((::nullspace::Real::powi(
+                                                    ((s9 * t121) - (c8 * t130)),
+                                                    2i32,
+                                                ))
+                                                    + (::nullspace::Real::powi(
+                                                        ((t121 * t131) - (t122 * t130)),
+                                                        2i32,
+                                                    )))))))))))),
+        );
+        let t201 = t36 * t36;
+        let t203 = t34 * t34;
+        let t208 = t203 + (t201 + ((t38 * t38) + ((t40 * t40) + (c8 * c8))));
+        let t214 = t35 * t36;
+        let t216 = t33 * t34;
+        let t221 = ((((c8 * s9) - (t40 * t41)) - (t37 * t38)) - t214) - t216;
+        let t225 = t35 * t35;
+        let t226 = t33 * t33;
+        let t230 = t226 + (t225 + ((t37 * t37) + ((t41 * t41) + (s9 * s9))));
+        let t236 = (4f64 * t230) - (t127 * t127);
+        let t249 = (4f64 * t208) - (t117 * t117);
+        let t381 = t214 + t216;
+        let t531 = 2f64 * ((4f64 * t221) + (t117 * t127));
+        let t533 = 2f64 * ((t127 * t221) + (t117 * t230));
+        let t534 = 2f64 * ((t127 * t208) + (t117 * t221));
+        let t1131 = 1f64 / (2f64 * t195);
+        let t1132 = (((t249 * (2f64 * (c8 * t41)))
+            + (((t236 * (2f64 * (s9 * t40))) + (((s9 * t41) + (c8 * t40)) * t531))
+                - (s9 * t533))) - (c8 * t534)) * t1131;
+        let t1133 = ((((t34 + t36) + (2f64 * t38)) * t534)
+            + ((((t236 * (2f64 * (t381 + (t37 * t113))))
+                - ((((t201 + t203) + (t38 * t113)) - ((t225 + t226) + (t37 * t125)))
+                    * t531)) - (((t33 + t35) + (2f64 * t37)) * t533))
+                - (t249 * (2f64 * (t381 + (t38 * t125)))))) * t1131;
+        let t1134 = (((t34 + (3f64 * t36)) * t534)
+            + ((((t236 * (2f64 * (t216 + (t35 * t115))))
+                - (((t203 + (t36 * t115)) - (t226 + (t35 * t126))) * t531))
+                - ((t33 + (3f64 * t35)) * t533))
+                - (t249 * (2f64 * (t216 + (t36 * t126)))))) * t1131;
+        let t1135 = (((1.6f64 * s32) * t534)
+            + ((((t236 * (2f64 * (t33 * t117))) - (((t34 * t117) - (t33 * t127)) * t531))
+                - ((1.6f64 * c31) * t533)) - (t249 * (2f64 * (t34 * t127))))) * t1131;
+        ::nullspace::__private::nalgebra::SVector::<
+            f64,
+            5usize,
+        >::from_column_slice(&[0f64, t1132, t1133, t1134, t1135])
+    }
+    #[inline]
+    fn criterion_hessian(
+        &self,
+        q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
+    ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 5usize, 5usize> {
+        let p0: f64 = self.l1;
+        let p1: f64 = self.phi;
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
+        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
+        let q2 = q[2usize];
+        let t16 = p1 + ((-0.25f64) + q2);
+        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
+        let q3 = q[3usize];
+        let t23 = t16 + q3;
+        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
+        let q4 = q[4usize];
+        let t30 = t23 + q4;
+        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let t33 = 0.4f64 * c31;
+        let t34 = 0.4f64 * s32;
+        let t35 = (1.3f64 * c24) + t33;
+        let t36 = (1.3f64 * s25) + t34;
+        let t37 = (0.9f64 * c17) + t35;
+        let t38 = (0.9f64 * s18) + t36;
+        let t40 = (t7 * s9) + t38;
+        let t41 = p0 + ((t7 * c8) + t37);
+        let t113 = t38 + t40;
+        let t115 = t36 + t113;
+        let t117 = t34 + t115;
+        let t119 = 0.25f64 * t117;
+        let t121 = t119 - t40;
+        let t122 = t119 - t38;
+        let t123 = t119 - t36;
+        let t124 = t119 - t34;
+        let t125 = t37 + t41;
+        let t126 = t35 + t125;
+        let t127 = t33 + t126;
+        let t129 = -(0.25f64 * t127);
+        let t130 = t41 + t129;
+        let t131 = t37 + t129;
+        let t132 = t35 + t129;
+        let t133 = t33 + t129;
+        let t195 = ::nullspace::Real::sqrt(
+            (4f64
+                * ((::nullspace::Real::powi(((t123 * t133) - (t124 * t132)), 2i32))
+                    + ((::nullspace::Real::powi(((t122 * t133) - (t124 * t131)), 2i32))
+                        + ((::nullspace::Real::powi(
+                            ((t122 * t132) - (t123 * t131)),
+                            2i32,
+                        ))
+                            + ((::nullspace::Real::powi(
+                                ((c8 * t133) - (s9 * t124)),
+                                2i32,
+                            ))
+                                + ((::nullspace::Real::powi(
+                                    ((c8 * t132) - (s9 * t123)),
+                                    2i32,
+                                ))
+                                    + ((::nullspace::Real::powi(
+                                        ((c8 * t131) - (s9 * t122)),
+                                        2i32,
+                                    ))
+                                        + ((::nullspace::Real::powi(
+                                            ((t121 * t133) - (t124 * t130)),
+                                            2i32,
+                                        ))
+                                            + ((::nullspace::Real::powi(
+                                                ((t121 * t132) - (t123 * t130)),
+                                                2i32,
+                                            ))
+                                                + ((::nullspace::Real::powi(
+                                                    ((s9 * t121) - (c8 * t130)),
+                                                    2i32,
+                                                ))
+                                                    + (::nullspace::Real::powi(
+                                                        ((t121 * t131) - (t122 * t130)),
+                                                        2i32,
+                                                    )))))))))))),
+        );
+        let t201 = t36 * t36;
+        let t203 = t34 * t34;
+        let t208 = t203 + (t201 + ((t38 * t38) + ((t40 * t40) + (c8 * c8))));
+        let t214 = t35 * t36;
+        let t216 = t33 * t34;
+        let t221 = ((((c8 * s9) - (t40 * t41)) - (t37 * t38)) - t214) - t216;
+        let t225 = t35 * t35;
+        let t226 = t33 * t33;
+        let t230 = t226 + (t225 + ((t37 * t37) + ((t41 * t41) + (s9 * s9))));
+        let t236 = (4f64 * t230) - (t127 * t127);
+        let t240 = (4f64 * t221) + (t117 * t127);
+        let t245 = (t127 * t221) + (t117 * t230);
+        let t249 = (4f64 * t208) - (t117 * t117);
+        let t253 = (t127 * t208) + (t117 * t221);
+        let t254 = -t253;
+        let t292 = t37 * t240;
+        let t297 = t38 * t240;
+        let t311 = t35 * t240;
+        let t315 = t245 - ((t36 * t236) + t311);
+        let t316 = t36 * t240;
+        let t320 = t254 + (t316 + (t35 * t249));
+        let t330 = t33 * t240;
+        let t334 = t245 - ((t34 * t236) + t330);
+        let t335 = t34 * t240;
+        let t339 = t254 + (t335 + (t33 * t249));
+        let t347 = (t245 - ((t40 * t236) + (t41 * t240)))
+            + (t245 - ((t38 * t236) + t292));
+        let t348 = (t254 + ((t40 * t240) + (t41 * t249)))
+            + (t254 + (t297 + (t37 * t249)));
+        let t349 = t315 + t347;
+        let t350 = t320 + t348;
+        let t354 = (t33 * t236) - t335;
+        let t356 = (t34 * t249) - t330;
+        let t365 = ((t33 * t354) + (t34 * t356)) - ((t33 * t339) - (t34 * t334));
+        let t368 = (t35 * t236) - t316;
+        let t370 = (t36 * t249) - t311;
+        let t381 = t214 + t216;
+        let t392 = (t37 * t236) - t297;
+        let t394 = (t38 * t249) - t292;
+        let t417 = (c8 * t240) + (s9 * t236);
+        let t420 = (s9 * t240) + (c8 * t249);
+        let t451 = s9 * t40;
+        let t457 = c8 * t41;
+        let t458 = 2f64 * t451;
+        let t459 = (s9 * t41) + (c8 * t40);
+        let t461 = 2f64 * t457;
+        let t464 = t381 + (t37 * t113);
+        let t469 = 2f64 * t37;
+        let t471 = (t33 + t35) + t469;
+        let t478 = t381 + (t38 * t125);
+        let t480 = 2f64 * t38;
+        let t482 = (t34 + t36) + t480;
+        let t484 = 2f64 * t464;
+        let t485 = ((t201 + t203) + (t38 * t113)) - ((t225 + t226) + (t37 * t125));
+        let t486 = 2f64 * t478;
+        let t490 = t216 + (t35 * t115);
+        let t495 = 3f64 * t35;
+        let t497 = t33 + t495;
+        let t504 = t216 + (t36 * t126);
+        let t506 = 3f64 * t36;
+        let t508 = t34 + t506;
+        let t510 = 2f64 * t490;
+        let t511 = (t203 + (t36 * t115)) - (t226 + (t35 * t126));
+        let t512 = 2f64 * t504;
+        let t514 = t33 * t117;
+        let t519 = 1.6f64 * c31;
+        let t523 = t34 * t127;
+        let t525 = 1.6f64 * s32;
+        let t527 = 2f64 * t514;
+        let t528 = (t34 * t117) - (t33 * t127);
+        let t529 = 2f64 * t523;
+        let t531 = 2f64 * t240;
+        let t533 = 2f64 * t245;
+        let t534 = 2f64 * t253;
+        let t706 = (2f64 * (t127 * t482)) - (8f64 * t478);
+        let t732 = (8f64 * t464) - (2f64 * (t117 * t471));
+        let t753 = 2f64 * ((4f64 * t485) - ((t117 * t482) - (t127 * t471)));
+        let t755 = 2f64
+            * (((t127 * t485) - (t221 * t482)) - ((t117 * t486) - (t230 * t471)));
+        let t756 = 2f64
+            * (((t127 * t484) - (t208 * t482)) + ((t221 * t471) + (t117 * t485)));
+        let t764 = (2f64 * (t127 * t508)) - (8f64 * t504);
+        let t790 = (8f64 * t490) - (2f64 * (t117 * t497));
+        let t811 = 2f64 * ((4f64 * t511) - ((t117 * t508) - (t127 * t497)));
+        let t813 = 2f64
+            * (((t127 * t511) - (t221 * t508)) - ((t117 * t512) - (t230 * t497)));
+        let t814 = 2f64
+            * (((t127 * t510) - (t208 * t508)) + ((t221 * t497) + (t117 * t511)));
+        let t822 = (2f64 * (t127 * t525)) - (8f64 * t523);
+        let t848 = (8f64 * t514) - (2f64 * (t117 * t519));
+        let t869 = 2f64 * ((4f64 * t528) - ((t117 * t525) - (t127 * t519)));
+        let t871 = 2f64
+            * (((t127 * t528) - (t221 * t525)) - ((t117 * t529) - (t230 * t519)));
+        let t872 = 2f64
+            * (((t127 * t527) - (t208 * t525)) + ((t221 * t519) + (t117 * t528)));
+        let t885 = 2f64 * (t469 - t125);
+        let t886 = 2f64 * (t480 - t113);
+        let t890 = 2f64 * (t495 - t126);
+        let t891 = 2f64 * (t506 - t115);
+        let t939 = 2f64
+            * (t365 + (((t126 * t368) + (t115 * t370)) - ((t35 * t350) - (t36 * t349))));
+        let t949 = 2f64
+            * (((t127 * t354) + (t117 * t356))
+                - ((t33 * (t339 + t350)) - (t34 * (t334 + t349))));
+        let t1131 = 1f64 / (2f64 * t195);
+        let t1132 = (((t249 * t461) + (((t236 * t458) + (t459 * t531)) - (s9 * t533)))
+            - (c8 * t534)) * t1131;
+        let t1133 = ((t482 * t534)
+            + ((((t236 * t484) - (t485 * t531)) - (t471 * t533)) - (t249 * t486)))
+            * t1131;
+        let t1134 = ((t508 * t534)
+            + ((((t236 * t510) - (t511 * t531)) - (t497 * t533)) - (t249 * t512)))
+            * t1131;
+        let t1135 = ((t525 * t534)
+            + ((((t236 * t527) - (t528 * t531)) - (t519 * t533)) - (t249 * t529)))
+            * t1131;
+        let t1136 = 2f64 * t1131;
+        let t1138 = t1133 * t1136;
+        let t1139 = t1134 * t1136;
+        let t1140 = t1135 * t1136;
+        let t1144 = (((((t461 * ((8f64 * t451) - (2f64 * (s9 * t117))))
+            + (((t458 * ((8f64 * t457) - (2f64 * (c8 * t127))))
+                + (t459 * (2f64 * (((s9 * t127) + (c8 * t117)) - (4f64 * t459)))))
+                - (s9
+                    * (2f64
+                        * (((c8 * t221) - (t127 * t459))
+                            + ((s9 * t230) + (t117 * t461)))))))
+            - (c8
+                * (2f64
+                    * (((t127 * t458) + (c8 * t208)) - ((t117 * t459) - (s9 * t221))))))
+            + (2f64 * ((s9 * t417) + (c8 * t420)))) * t1131) - (t1132 * (t1132 * t1136));
+        let t1148 = (((((t461 * t732) + (((t458 * t706) + (t459 * t753)) - (s9 * t755)))
+            - (c8 * t756)) - (2f64 * ((t38 * t420) - (t37 * t417)))) * t1131)
+            - (t1132 * t1138);
+        let t1152 = (((((t461 * t790) + (((t458 * t764) + (t459 * t811)) - (s9 * t813)))
+            - (c8 * t814)) - (2f64 * ((t36 * t420) - (t35 * t417)))) * t1131)
+            - (t1132 * t1139);
+        let t1156 = (((((t461 * t848) + (((t458 * t822) + (t459 * t869)) - (s9 * t871)))
+            - (c8 * t872)) - (2f64 * ((t34 * t420) - (t33 * t417)))) * t1131)
+            - (t1132 * t1140);
+        let t1160 = ((((t482 * t756)
+            + ((((t484 * t706) - (t485 * t753)) - (t471 * t755)) - (t486 * t732)))
+            + ((2f64
+                * ((t365
+                    + (((t35 * t368) + (t36 * t370)) - ((t35 * t320) - (t36 * t315))))
+                    + (((t125 * t392) + (t113 * t394)) - ((t37 * t348) - (t38 * t347)))))
+                + ((t392 * t885) + (t394 * t886)))) * t1131) - (t1133 * t1138);
+        let t1164 = ((((t482 * t814)
+            + ((((t484 * t764) - (t485 * t811)) - (t471 * t813)) - (t486 * t790)))
+            + (t939 + ((t368 * t885) + (t370 * t886)))) * t1131) - (t1133 * t1139);
+        let t1168 = ((((t482 * t872)
+            + ((((t484 * t822) - (t485 * t869)) - (t471 * t871)) - (t486 * t848)))
+            + (t949 + ((t354 * t885) + (t356 * t886)))) * t1131) - (t1133 * t1140);
+        let t1172 = ((((t508 * t814)
+            + ((((t510 * t764) - (t511 * t811)) - (t497 * t813)) - (t512 * t790)))
+            + (t939 + ((t368 * t890) + (t370 * t891)))) * t1131) - (t1134 * t1139);
+        let t1176 = ((((t508 * t872)
+            + ((((t510 * t822) - (t511 * t869)) - (t497 * t871)) - (t512 * t848)))
+            + (t949 + ((t354 * t890) + (t356 * t891)))) * t1131) - (t1134 * t1140);
+        let t1180 = ((((t525 * t872)
+            + ((((t527 * t822) - (t528 * t869)) - (t519 * t871)) - (t529 * t848)))
+            + (t949
+                + ((t354 * (2f64 * (t519 - t127))) + (t356 * (2f64 * (t525 - t117))))))
+            * t1131) - (t1135 * t1140);
+        ::nullspace::__private::nalgebra::SMatrix::<
+            f64,
+            5usize,
+            5usize,
+        >::from_row_slice(
+            &[
+                0f64,
+                0f64,
+                0f64,
+                0f64,
+                0f64,
+                0f64,
+                t1144,
+                t1148,
+                t1152,
+                t1156,
+                0f64,
+                t1148,
+                t1160,
+                t1164,
+                t1168,
+                0f64,
+                t1152,
+                t1164,
+                t1172,
+                t1176,
+                0f64,
+                t1156,
+                t1168,
+                t1176,
+                t1180,
+            ],
+        )
+    }
+    #[inline]
     fn null_basis(
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
@@ -2788,6 +3259,44 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                 5usize,
             >::from_column_slice(&[0f64, t1132, t1133, t1134, t1135]),
             manipulability_hessian: ::nullspace::__private::nalgebra::SMatrix::<
+                f64,
+                5usize,
+                5usize,
+            >::from_row_slice(
+                &[
+                    0f64,
+                    0f64,
+                    0f64,
+                    0f64,
+                    0f64,
+                    0f64,
+                    t1144,
+                    t1148,
+                    t1152,
+                    t1156,
+                    0f64,
+                    t1148,
+                    t1160,
+                    t1164,
+                    t1168,
+                    0f64,
+                    t1152,
+                    t1164,
+                    t1172,
+                    t1176,
+                    0f64,
+                    t1156,
+                    t1168,
+                    t1176,
+                    t1180,
+                ],
+            ),
+            criterion: t195,
+            criterion_gradient: ::nullspace::__private::nalgebra::SVector::<
+                f64,
+                5usize,
+            >::from_column_slice(&[0f64, t1132, t1133, t1134, t1135]),
+            criterion_hessian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 5usize,
                 5usize,

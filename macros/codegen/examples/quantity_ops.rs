@@ -17,6 +17,8 @@ fn main() {
             task,
             joints: (0..n).map(|k| joint(1.0 - 0.05 * k as f64)).collect(),
             params: vec![],
+            criterion: Default::default(),
+            limits: vec![],
         };
         let model = nullspace_codegen::model::Model::build(&spec);
         let mut acc = Vec::new();

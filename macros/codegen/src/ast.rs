@@ -6,7 +6,9 @@ use syn::{Attribute, Data, DeriveInput, Fields, Ident, Type};
 
 use crate::attr::{self, ArmAttr, JointAttr, ValueAttr};
 use crate::ctxt::Ctxt;
-use crate::spec::{ArmSpec, DhError, JointKind, JointSpec, MAX_JOINTS, Task, Value, check};
+use crate::spec::{
+    ArmSpec, Criterion, DhError, JointKind, JointSpec, MAX_JOINTS, Task, Value, check, check_limits,
+};
 
 /// What emission needs beyond the spec: the struct and its parameter fields.
 pub struct Input<'a> {
@@ -128,6 +130,9 @@ impl<'a> Input<'a> {
             });
         }
 
+        let (criterion, limits) =
+            criterion_and_limits(&cx, &arm, &joint_attrs, fields, scalar, &mut params);
+
         // A fallback impl needs valid dimensions.
         // (old-style #[dh] attributes still say how many joints were meant)
         let n = if joints_attr.is_none() {
@@ -144,6 +149,8 @@ impl<'a> Input<'a> {
             task,
             joints: joints.into_iter().map(Option::unwrap).collect(),
             params: params.iter().map(|(i, _)| i.to_string()).collect(),
+            criterion,
+            limits,
         };
         Ok(Input {
             ident: &input.ident,
@@ -151,6 +158,75 @@ impl<'a> Input<'a> {
             param_fields: params,
             scalar,
         })
+    }
+}
+
+/// The joints' limits (empty when none has any) and the criterion, read and checked:
+/// names in the criterion are measures or fields (which become parameters).
+fn criterion_and_limits<'a>(
+    cx: &Ctxt,
+    arm: &ArmAttr,
+    joints: &[JointAttr],
+    fields: Option<&'a Fields>,
+    scalar: Option<&Ident>,
+    params: &mut Vec<(&'a Ident, &'a Type)>,
+) -> (Criterion, Vec<Option<(f64, f64)>>) {
+    let mut limits: Vec<Option<(f64, f64)>> =
+        joints.iter().map(|j| j.limits.map(|l| l.0)).collect();
+    let limits_ok = match check_limits(&limits) {
+        Err(e @ DhError::BadLimits { joint, .. }) => {
+            cx.push(syn::Error::new(joints[joint].limits.unwrap().1, e));
+            false
+        }
+        _ => true,
+    };
+    if limits.iter().all(Option::is_none) {
+        limits.clear();
+    }
+    let Some(expr) = &arm.criterion else {
+        return (Criterion::default(), limits);
+    };
+    let names: Vec<String> = fields
+        .iter()
+        .flat_map(|f| f.iter())
+        .filter_map(|f| f.ident.as_ref().map(ToString::to_string))
+        .collect();
+    let mut field = |id: &Ident| -> Option<usize> {
+        fields?.iter().find(|f| f.ident.as_ref() == Some(id))?;
+        // a field of the wrong type is reported by `resolve`; 0 stands in
+        let role = "a parameter of the criterion";
+        match resolve(
+            cx,
+            role,
+            &ValueAttr::Field(id.clone()),
+            fields,
+            scalar,
+            params,
+        ) {
+            Some(Value::Param(k)) => Some(k as usize),
+            _ => Some(0),
+        }
+    };
+    match crate::criterion::parse(expr, joints.len(), &mut field, &names) {
+        Ok(c) => {
+            let n = joints.len();
+            // (limits already reported are not reported again through the criterion)
+            let checked = if limits_ok {
+                c.check(n, &limits, usize::MAX)
+            } else {
+                Ok(())
+            };
+            if let Err(e) = checked {
+                cx.error_spanned_by(expr, e);
+            }
+            (c, limits)
+        }
+        Err(errors) => {
+            for e in errors {
+                cx.push(e);
+            }
+            (Criterion::default(), limits)
+        }
     }
 }
 
@@ -210,7 +286,7 @@ fn joint<'a>(
     params: &mut Vec<(&'a Ident, &'a Type)>,
 ) -> Option<JointSpec> {
     let a = match &d.a {
-        Some((v, _)) => resolve(cx, v, fields, scalar, params),
+        Some((v, _)) => resolve(cx, JOINT_VALUE, v, fields, scalar, params),
         None if d.reported => None,
         None => {
             cx.push(syn::Error::new(
@@ -221,7 +297,7 @@ fn joint<'a>(
         }
     };
     let theta = match &d.theta {
-        Some((v, _)) => resolve(cx, v, fields, scalar, params),
+        Some((v, _)) => resolve(cx, JOINT_VALUE, v, fields, scalar, params),
         None => Some(Value::Const(0.0)),
     };
     Some(JointSpec {
@@ -233,6 +309,7 @@ fn joint<'a>(
 
 fn resolve<'a>(
     cx: &Ctxt,
+    role: &str,
     v: &ValueAttr,
     fields: Option<&'a Fields>,
     scalar: Option<&Ident>,
@@ -251,11 +328,11 @@ fn resolve<'a>(
                 let is_scalar =
                     matches!(&field.ty, Type::Path(p) if p.qself.is_none() && p.path.is_ident(t));
                 if !is_scalar {
-                    cx.error_spanned_by(&field.ty, format!("field `{name}` is a link length or angle in #[joints] of an arm generic over `{t}`, so its type must be `{t}`"));
+                    cx.error_spanned_by(&field.ty, format!("field `{name}` is {role} of an arm generic over `{t}`, so its type must be `{t}`"));
                     return None;
                 }
             } else if let Some(found) = wrong_primitive(&field.ty) {
-                cx.error_spanned_by(&field.ty, format!("field `{name}` is a link length or angle in #[joints], so it must be `f64`, not `{found}` (or make the arm generic: `struct Arm<T>` with `{name}: T`)"));
+                cx.error_spanned_by(&field.ty, format!("field `{name}` is {role}, so it must be `f64`, not `{found}` (or make the arm generic: `struct Arm<T>` with `{name}: T`)"));
                 return None;
             }
             let index = match params.iter().position(|(i, _)| *i == ident) {
@@ -269,6 +346,9 @@ fn resolve<'a>(
         }
     }
 }
+
+/// What a field read by `#[joints]` is, for errors.
+const JOINT_VALUE: &str = "a link length or angle in #[joints]";
 
 /// The name of a primitive type other than f64 (aliases are checked by the compiler
 /// instead, at a span on the field's type).

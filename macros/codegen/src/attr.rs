@@ -1,11 +1,12 @@
 //! The attribute grammar:
 //!
 //! ```text
-//! #[arm(task = position | pose)]
-//! #[joints(revolute { a: <value>, theta: <value> }, prismatic { a: <value> }, ...)]
+//! #[arm(task = position | pose, criterion = <expression>)]
+//! #[joints(revolute { a: <value>, theta: <value>, limits: (lo, hi) }, prismatic { a: <value> }, ...)]
 //! ```
 //!
-//! with `<value>` a number or a field name. All joints sit in one attribute with
+//! with `<value>` a number or a field name, and the criterion's grammar in
+//! [`criterion`](crate::criterion). All joints sit in one attribute with
 //! struct-like entries: clippy's `duplicated_attributes` flags repeated helper
 //! attributes (rust-clippy#13238), so one attribute per joint would make every user
 //! crate that denies warnings write an `allow`.
@@ -37,6 +38,8 @@ pub struct JointAttr {
     pub a: Option<(ValueAttr, Span)>,
     /// `theta: ...`, with the span of its value.
     pub theta: Option<(ValueAttr, Span)>,
+    /// `limits: (lo, hi)`, with the span of the tuple.
+    pub limits: Option<((f64, f64), Span)>,
     /// Whether reading it already reported an error (then nothing is "missing").
     pub reported: bool,
 }
@@ -46,6 +49,8 @@ pub struct JointAttr {
 pub struct ArmAttr {
     /// `task = ...`, with its span.
     pub task: Option<(Task, Span)>,
+    /// `criterion = ...`, as written.
+    pub criterion: Option<Expr>,
 }
 
 /// Parses `#[arm(...)]`, recording errors in `cx`.
@@ -66,9 +71,16 @@ pub fn parse_arm(cx: &Ctxt, attr: &Attribute, out: &mut ArmAttr) {
             } else {
                 out.task = Some((task, ident.span()));
             }
+        } else if meta.path.is_ident("criterion") {
+            let expr: Expr = meta.value()?.parse()?;
+            if out.criterion.is_some() {
+                cx.error_spanned_by(&meta.path, "duplicate key `criterion` in #[arm]: give the criterion once");
+            } else {
+                out.criterion = Some(expr);
+            }
         } else {
             let key = meta.path.get_ident().map_or_else(|| "?".into(), ToString::to_string);
-            cx.error_spanned_by(&meta.path, format!("unknown key `{key}` in #[arm]: the only key is `task = position | pose`"));
+            cx.error_spanned_by(&meta.path, format!("unknown key `{key}` in #[arm]: the keys are `task = position | pose` and `criterion = <expression>`"));
             skip_value(&meta)?;
         }
         Ok(())
@@ -165,10 +177,19 @@ fn joint(cx: &Ctxt, raw: RawJoint) -> JointAttr {
         kind,
         a: None,
         theta: None,
+        limits: None,
         reported: false,
     };
     for (key, expr) in &raw.fields {
         let key_name = key.to_string();
+        if key_name == "limits" {
+            if out.limits.is_some() {
+                cx.error_spanned_by(key, "duplicate key `limits` in this joint: give it once");
+            } else if let Some(l) = parse_limits(cx, expr) {
+                out.limits = Some((l, expr.span()));
+            }
+            continue;
+        }
         let slot = match key_name.as_str() {
             "a" => &mut out.a,
             "theta" => &mut out.theta,
@@ -180,7 +201,7 @@ fn joint(cx: &Ctxt, raw: RawJoint) -> JointAttr {
                 };
                 cx.error_spanned_by(
                     key,
-                    format!("unknown key `{key_name}` in #[joints]: expected `a` or `theta`{hint}"),
+                    format!("unknown key `{key_name}` in #[joints]: expected `a`, `theta` or `limits`{hint}"),
                 );
                 continue;
             }
@@ -245,6 +266,31 @@ fn parse_value(cx: &Ctxt, key: &str, expr: &Expr) -> Option<ValueAttr> {
             None
         }
     }
+}
+
+/// `(lo, hi)`, two number literals.
+fn parse_limits(cx: &Ctxt, expr: &Expr) -> Option<(f64, f64)> {
+    let bad = || {
+        cx.error_spanned_by(
+            expr,
+            "`limits` expects two numbers, lower then upper: `limits: (-1.5, 2.0)`",
+        );
+        None
+    };
+    let Expr::Tuple(t) = expr else {
+        return bad();
+    };
+    if t.elems.len() != 2 {
+        return bad();
+    }
+    let mut v = [0.0; 2];
+    for (slot, e) in v.iter_mut().zip(&t.elems) {
+        match parse_value(cx, "limits", e)? {
+            ValueAttr::Number(x) => *slot = x,
+            ValueAttr::Field(_) => return bad(),
+        }
+    }
+    Some((v[0], v[1]))
 }
 
 fn bad_value(cx: &Ctxt, key: &str, expr: &Expr) -> Option<ValueAttr> {

@@ -14,7 +14,7 @@ use crate::sym::{Graph, Id, Node};
 /// ```
 /// use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
 /// let joint = |a| JointSpec { kind: JointKind::Revolute, a: Value::Const(a), theta: Value::Const(0.0) };
-/// let spec = ArmSpec { task: Task::Position, joints: vec![joint(3.0), joint(2.5), joint(2.0)], params: vec![] };
+/// let spec = ArmSpec { task: Task::Position, joints: vec![joint(3.0), joint(2.5), joint(2.0)], params: vec![], criterion: Default::default(), limits: vec![] };
 /// let model = nullspace_codegen::model::Model::build(&spec);
 /// let b = nullspace_codegen::emit::block(&model.graph, &model.position, None);
 /// assert_eq!(b.outputs.len(), 2);
@@ -89,7 +89,7 @@ impl Emitter<'_> {
         let named = |id: Id| match g.node(id) {
             Node::Const(_) => false,
             Node::Var(_) | Node::Param(_) => true,
-            Node::Sin(_) | Node::Cos(_) | Node::Sqrt(_) => true,
+            Node::Sin(_) | Node::Cos(_) | Node::Sqrt(_) | Node::Exp(_) | Node::Ln(_) => true,
             _ => count[&id] > 1 || root_set.contains(&id),
         };
 
@@ -233,6 +233,14 @@ impl Emitter<'_> {
             Node::Sqrt(a) => {
                 let x = op(a);
                 quote!(::nullspace::Real::sqrt(#x))
+            }
+            Node::Exp(a) => {
+                let x = op(a);
+                quote!(::nullspace::Real::exp(#x))
+            }
+            Node::Ln(a) => {
+                let x = op(a);
+                quote!(::nullspace::Real::ln(#x))
             }
         }
     }

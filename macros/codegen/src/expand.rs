@@ -153,6 +153,17 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
     };
 
     let to_dh = to_dh_arm(input);
+    let joint_limits = if input.spec.limits.is_empty() {
+        quote!()
+    } else {
+        let limits = limits_tokens(&input.spec);
+        quote! {
+            #[inline]
+            fn joint_limits(&self) -> [::core::option::Option<(f64, f64)>; #n] {
+                #limits
+            }
+        }
+    };
     let kinds = input.spec.joints.iter().map(|j| joint_kind(j.kind));
     let (impl_generics, ty_generics) = match input.scalar {
         Some(t) => (quote!(<#t: ::nullspace::Real>), quote!(<#t>)),
@@ -166,6 +177,7 @@ pub fn expand(input: &Input) -> (TokenStream, Stats) {
             fn joint_kinds(&self) -> [::nullspace::JointKind; #n] {
                 [#(#kinds),*]
             }
+            #joint_limits
             #(#methods)*
             #jacobian_dot
             #bias_acceleration
@@ -248,13 +260,57 @@ fn to_dh_arm(input: &Input) -> TokenStream {
         Task::Position => quote!(::nullspace::Task::Position),
         Task::Pose => quote!(::nullspace::Task::Pose),
     };
+    let mut body = quote!(::nullspace::DhArm::new(#task, [#(#joints),*]));
+    if !spec.limits.is_empty() {
+        let limits = limits_tokens(spec);
+        body = quote!(#body?.with_limits(#limits));
+    }
+    if !spec.criterion.is_default() {
+        let steps = spec.criterion.postfix().into_iter().map(step_tokens);
+        let params = (0..spec.params.len()).map(|k| value(Value::Param(k as u16)));
+        body =
+            quote!(::nullspace::__private::with_criterion(#body?, &[#(#steps),*], &[#(#params),*]));
+    }
     quote! {
         #[automatically_derived]
         #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
         impl ::nullspace::ToDhArm<#n, #m, #r> for #ident #f64_instance {
             fn to_dh_arm(&self) -> ::core::result::Result<::nullspace::DhArm<#n, #m, #r>, ::nullspace::DhError> {
-                ::nullspace::DhArm::new(#task, [#(#joints),*])
+                #body
             }
+        }
+    }
+}
+
+/// `[None, Some((lo, hi)), ...]`, one entry per joint.
+fn limits_tokens(spec: &crate::spec::ArmSpec) -> TokenStream {
+    let entries = (0..spec.n()).map(|k| match spec.limit(k) {
+        Some((lo, hi)) => quote!(::core::option::Option::Some((#lo, #hi))),
+        None => quote!(::core::option::Option::None),
+    });
+    quote!([#(#entries),*])
+}
+
+/// One postfix step of a criterion as a `nullspace::Op` literal.
+fn step_tokens(op: nullspace_core::Op) -> TokenStream {
+    use nullspace_core::Op;
+    match op {
+        Op::Const(v) => quote!(::nullspace::Op::Const(#v)),
+        Op::Joint(i) => quote!(::nullspace::Op::Joint(#i)),
+        Op::Param(k) => quote!(::nullspace::Op::Param(#k)),
+        Op::Measure(m) => {
+            let v = format_ident!("{}", format!("{m:?}"));
+            quote!(::nullspace::Op::Measure(::nullspace::Measure::#v))
+        }
+        Op::Neg => quote!(::nullspace::Op::Neg),
+        Op::Binary(b) => {
+            let v = format_ident!("{}", format!("{b:?}"));
+            quote!(::nullspace::Op::Binary(::nullspace::BinOp::#v))
+        }
+        Op::Powi(k) => quote!(::nullspace::Op::Powi(#k)),
+        Op::Call(f) => {
+            let v = format_ident!("{}", format!("{f:?}"));
+            quote!(::nullspace::Op::Call(::nullspace::Function::#v))
         }
     }
 }

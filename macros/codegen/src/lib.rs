@@ -22,10 +22,12 @@
 mod ast;
 mod attr;
 mod chain;
+pub mod criterion;
 mod ctxt;
 pub mod emit;
 mod expand;
 mod fallback;
+pub mod jet;
 mod matrix;
 pub mod model;
 mod signature;
@@ -84,6 +86,8 @@ pub fn try_expand(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
 ///     task: Task::Position,
 ///     joints: vec![joint(Value::Const(3.0)), joint(Value::Param(0)), joint(Value::Const(2.0))],
 ///     params: vec!["l2".into()],
+///     criterion: Default::default(),
+///     limits: vec![],
 /// };
 /// let tokens = nullspace_codegen::expand_spec(&syn::parse_quote!(Arm), &spec).unwrap();
 /// assert!(tokens.to_string().contains("self . l2"));

@@ -16,6 +16,7 @@
 use nullspace_core::Quantity;
 
 use crate::chain::det_derivatives;
+use crate::jet::{self, Jet};
 use crate::matrix::{adjugate_matrix, minor, subsets, symmetric};
 use crate::spec::{ArmSpec, JointKind, Task, Value};
 use crate::sym::{Graph, Id};
@@ -26,7 +27,7 @@ use crate::sym::{Graph, Id};
 /// ```
 /// use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
 /// let joint = |a| JointSpec { kind: JointKind::Revolute, a: Value::Const(a), theta: Value::Const(0.0) };
-/// let spec = ArmSpec { task: Task::Position, joints: vec![joint(3.0), joint(2.5), joint(2.0)], params: vec![] };
+/// let spec = ArmSpec { task: Task::Position, joints: vec![joint(3.0), joint(2.5), joint(2.0)], params: vec![], criterion: Default::default(), limits: vec![] };
 /// let model = nullspace_codegen::model::Model::build(&spec);
 /// // Evaluate f at θ = 0 with the interpreter: the arm stretched along x.
 /// let v = model.graph.eval(&[0.0; 3], &[]);
@@ -56,6 +57,9 @@ pub struct Model {
     pub gradient: Vec<Id>,
     /// ∇²H (n × n).
     pub hessian: Vec<Vec<Id>>,
+    /// The criterion H(θ) with its gradient and Hessian (the manipulability's own ids
+    /// by default); g, y, λ and ZᵀBZ are built on it.
+    pub criterion: Jet,
     /// Z of Eq. 11 (n × r).
     pub null_basis: Vec<Vec<Id>>,
     /// det(J_m)·Z, the adjugate basis (n × r).
@@ -88,7 +92,7 @@ impl Model {
     /// ```
     /// use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
     /// let joint = |a| JointSpec { kind: JointKind::Revolute, a: Value::Const(a), theta: Value::Const(0.0) };
-    /// let spec = ArmSpec { task: Task::Position, joints: vec![joint(3.0), joint(2.5), joint(2.0)], params: vec![] };
+    /// let spec = ArmSpec { task: Task::Position, joints: vec![joint(3.0), joint(2.5), joint(2.0)], params: vec![], criterion: Default::default(), limits: vec![] };
     /// let model = nullspace_codegen::model::Model::build(&spec);
     /// let v = model.graph.eval(&[0.3, 1.2, -0.7], &[]);
     /// assert!(v[model.manipulability.0 as usize] > 0.0);
@@ -106,10 +110,23 @@ impl Model {
         };
         let kinds: Vec<JointKind> = spec.joints.iter().map(|j| j.kind).collect();
         let h = manipulability(&mut g, &jacobian_rel, &kinds, turn.is_some());
+        let inputs = jet::Inputs {
+            jacobian: &jacobian_rel,
+            det_jjt: h.det_jjt,
+            manipulability: &h.jet,
+            limits: &spec.limits,
+        };
+        let criterion = jet::criterion(&mut g, &spec.criterion, &inputs);
         let (adjugate, null_basis) = null_bases(&mut g, &jacobian_rel, n);
-        let (gvec, y) = optimality_constraint(&mut g, &adjugate, &h);
-        let (mut lambda, reduced_hessian) =
-            second_order(&mut g, &jacobian_rel, &task_hessians_rel, &adjugate, &h);
+        let (gvec, y) = optimality_constraint(&mut g, &adjugate, &criterion);
+        let (mut lambda, reduced_hessian) = second_order(
+            &mut g,
+            &jacobian_rel,
+            &task_hessians_rel,
+            &adjugate,
+            (&h.gram, h.det_jjt),
+            &criterion,
+        );
         // λ in the world frame: λ = R(β) λ′ on the position rows
         if let Some((c, s)) = turn {
             let (cx, sy) = (g.mul(c, lambda[0]), g.mul(s, lambda[1]));
@@ -131,9 +148,10 @@ impl Model {
             jacobian,
             task_hessians,
             det_jjt: h.det_jjt,
-            manipulability: h.value,
-            gradient: h.gradient,
-            hessian: h.hessian,
+            manipulability: h.jet.value,
+            gradient: h.jet.gradient,
+            hessian: h.jet.hessian,
+            criterion,
             null_basis,
             adjugate,
             g: gvec,
@@ -151,7 +169,7 @@ impl Model {
     /// use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
     /// use nullspace_core::Quantity;
     /// let joint = |a| JointSpec { kind: JointKind::Revolute, a: Value::Const(a), theta: Value::Const(0.0) };
-    /// let spec = ArmSpec { task: Task::Position, joints: vec![joint(3.0), joint(2.5), joint(2.0)], params: vec![] };
+    /// let spec = ArmSpec { task: Task::Position, joints: vec![joint(3.0), joint(2.5), joint(2.0)], params: vec![], criterion: Default::default(), limits: vec![] };
     /// let model = nullspace_codegen::model::Model::build(&spec);
     /// for q in Quantity::ALL {
     ///     assert_eq!(model.roots(q).len(), q.shape().len(3, 2), "{}", q.name());
@@ -167,6 +185,9 @@ impl Model {
             Quantity::Manipulability => vec![self.manipulability],
             Quantity::ManipulabilityGradient => self.gradient.clone(),
             Quantity::ManipulabilityHessian => flat(&self.hessian),
+            Quantity::Criterion => vec![self.criterion.value],
+            Quantity::CriterionGradient => self.criterion.gradient.clone(),
+            Quantity::CriterionHessian => flat(&self.criterion.hessian),
             Quantity::NullBasis => flat(&self.null_basis),
             Quantity::AdjugateNullBasis => flat(&self.adjugate),
             Quantity::OptimalityConstraint => self.g.clone(),
@@ -322,12 +343,8 @@ struct Manipulability {
     gram: Vec<Vec<Id>>,
     /// D = det(J Jᵀ), by Cauchy–Binet.
     det_jjt: Id,
-    /// H = sqrt(D) (Eq. 15).
-    value: Id,
-    /// ∇H.
-    gradient: Vec<Id>,
-    /// ∇²H.
-    hessian: Vec<Vec<Id>>,
+    /// H = sqrt(D) (Eq. 15) with ∇H and ∇²H.
+    jet: Jet,
 }
 
 /// D by Cauchy–Binet (a sum of squares, accurate near singularities); ∇D and ∇²D in
@@ -375,9 +392,11 @@ fn manipulability(
     Manipulability {
         gram,
         det_jjt,
-        value: manipulability,
-        gradient,
-        hessian,
+        jet: Jet {
+            value: manipulability,
+            gradient,
+            hessian,
+        },
     }
 }
 
@@ -470,11 +489,7 @@ fn null_bases(g: &mut Graph, jacobian: &[Vec<Id>], n: usize) -> (Vec<Vec<Id>>, V
 }
 
 /// g = Z_adjᵀ∇H (Eq. 7) and y = ∂g/∂θ = (∂Z_adj/∂θ)ᵀ∇H + Z_adjᵀ∇²H (Eq. 13).
-fn optimality_constraint(
-    g: &mut Graph,
-    adjugate: &[Vec<Id>],
-    h: &Manipulability,
-) -> (Vec<Id>, Vec<Vec<Id>>) {
+fn optimality_constraint(g: &mut Graph, adjugate: &[Vec<Id>], h: &Jet) -> (Vec<Id>, Vec<Vec<Id>>) {
     let (n, r) = (adjugate.len(), adjugate[0].len());
     let (gradient, hessian) = (&h.gradient, &h.hessian);
     let gvec: Vec<Id> = (0..r)
@@ -509,17 +524,18 @@ fn second_order(
     jacobian: &[Vec<Id>],
     task_hessians: &[Vec<Vec<Id>>],
     adjugate: &[Vec<Id>],
-    h: &Manipulability,
+    (gram, det_jjt): (&[Vec<Id>], Id),
+    h: &Jet,
 ) -> (Vec<Id>, Vec<Vec<Id>>) {
     let (n, m, r) = (adjugate.len(), jacobian.len(), adjugate[0].len());
-    let (gradient, hessian, det_jjt) = (&h.gradient, &h.hessian, h.det_jjt);
+    let (gradient, hessian) = (&h.gradient, &h.hessian);
     let jgrad: Vec<Id> = (0..m)
         .map(|a| {
             let terms: Vec<Id> = (0..n).map(|c| g.mul(jacobian[a][c], gradient[c])).collect();
             g.sum(terms)
         })
         .collect();
-    let adj_gram = adjugate_matrix(g, &h.gram);
+    let adj_gram = adjugate_matrix(g, gram);
     let lambda: Vec<Id> = (0..m)
         .map(|a| {
             let terms: Vec<Id> = (0..m).map(|b| g.mul(adj_gram[a][b], jgrad[b])).collect();

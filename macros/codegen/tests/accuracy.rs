@@ -70,6 +70,8 @@ fn spec(task: Task, lengths: &[f64]) -> ArmSpec {
         task,
         joints,
         params: vec![],
+        criterion: Default::default(),
+        limits: vec![],
     }
 }
 

@@ -51,6 +51,8 @@ fn spec_of<const N: usize, const M: usize, const R: usize>(
             task,
             joints,
             params: names,
+            criterion: Default::default(),
+            limits: vec![],
         },
         params,
     )
@@ -157,6 +159,10 @@ macro_rules! suite {
             fn $name(mut joints in prop::array::uniform::<_, $n>(joint()), raws in prop::array::uniform::<_, 8>(prop::array::uniform::<_, $n>(-3.1f64..3.1))) {
                 let task = if $m == 2 { nullspace_runtime::Task::Position } else { nullspace_runtime::Task::Pose };
                 joints[0] = Joint::$base(joints[0].a).with_theta(joints[0].theta);
+                // a pose arm needs a revolute joint (all prismatic is refused, rightly)
+                if $m == 3 {
+                    joints[$n - 1] = Joint::revolute(joints[$n - 1].a).with_theta(joints[$n - 1].theta);
+                }
                 let arm = DhArm::<$n, $m, $r>::new(task, joints).unwrap();
                 check(&arm, &raws)?;
             }
@@ -192,6 +198,8 @@ fn model_graph_is_hash_consed_and_topological() {
             })
             .collect(),
         params: vec![],
+        criterion: Default::default(),
+        limits: vec![],
     };
     let model = Model::build(&spec);
     let g = &model.graph;

@@ -129,7 +129,7 @@ fn classify_at<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M
     let eig = o.principal_curvatures();
     Ok(CriticalPoint {
         theta: *q,
-        h: arm.manipulability(q),
+        h: arm.criterion(q),
         curvature: if R == 1 {
             o.reduced_hessian[(0, 0)]
         } else {

@@ -268,7 +268,7 @@ fn genuine<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>
     );
     let b = Optimality::new(&e, NullBasis::Adjugate).b;
     let b = DMatrix::from_column_slice(N, N, b.as_slice());
-    let grad = DVector::from_column_slice(e.manipulability_gradient.as_slice());
+    let grad = DVector::from_column_slice(e.criterion_gradient.as_slice());
     let g = z.transpose() * grad;
     let zbz = z.transpose() * &b * &z;
     let curvatures = zbz.clone().symmetric_eigen().eigenvalues;
@@ -277,7 +277,7 @@ fn genuine<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>
         .map(|v| v.abs())
         .fold(f64::INFINITY, f64::min);
     let scale = b.norm().max(f64::MIN_POSITIVE);
-    g.norm() <= 1e-7 * (1.0 + e.manipulability_gradient.norm()) && smallest <= 1e-6 * scale
+    g.norm() <= 1e-7 * (1.0 + e.criterion_gradient.norm()) && smallest <= 1e-6 * scale
 }
 
 /// How far apart the kept samples of a pose task's algorithmic curves are, in radians.

@@ -246,10 +246,7 @@ where
             q
         })
         .collect();
-    let h = configurations
-        .iter()
-        .map(|q| arm.manipulability(q))
-        .collect();
+    let h = configurations.iter().map(|q| arm.criterion(q)).collect();
     Ok(ManifoldMesh {
         axes,
         components,

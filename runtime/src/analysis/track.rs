@@ -283,7 +283,7 @@ fn rates<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
             let v = task.velocity(t) + e * gain;
             let jp = j.transpose()
                 * linalg::solve(&(j * j.transpose()), &SMatrix::<f64, M, M>::identity())?;
-            let grad = arm.manipulability_gradient(q);
+            let grad = arm.criterion_gradient(q);
             let null = SMatrix::<f64, N, N>::identity() - jp * j;
             let dq = jp * v + null * grad * k;
             Some(Rates {
@@ -342,7 +342,7 @@ pub fn track<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, 
             theta: *q,
             sigma_j: r.sigma_j,
             sigma_je: r.sigma_je,
-            h: arm.manipulability(q),
+            h: arm.criterion(q),
             error: task_error(&task.position(t), &arm.position(q)).norm(),
             g: arm.optimality_constraint(q).0.norm(),
         });

@@ -81,6 +81,16 @@ impl Graph {
                 let den = self.mul(two, e);
                 self.div(da, den)
             }
+            // exp' = exp, reusing the node itself
+            Node::Exp(a) => {
+                let da = self.diff(a, k);
+                self.mul(e, da)
+            }
+            // ln' = 1/a
+            Node::Ln(a) => {
+                let da = self.diff(a, k);
+                self.div(da, a)
+            }
         };
         self.diff_memo.insert((e, k), d);
         d

@@ -45,6 +45,14 @@ pub trait Real:
     fn cos(self) -> Self;
     /// sqrt x.
     fn sqrt(self) -> Self;
+    /// eˣ; NaN unless the type has it (only criteria use it).
+    fn exp(self) -> Self {
+        Self::from_f64(f64::NAN)
+    }
+    /// ln x; NaN unless the type has it (only criteria use it).
+    fn ln(self) -> Self {
+        Self::from_f64(f64::NAN)
+    }
 }
 
 impl Real for f64 {
@@ -62,6 +70,12 @@ impl Real for f64 {
     }
     fn sqrt(self) -> Self {
         f64::sqrt(self)
+    }
+    fn exp(self) -> Self {
+        f64::exp(self)
+    }
+    fn ln(self) -> Self {
+        f64::ln(self)
     }
 }
 
@@ -167,6 +181,8 @@ impl Graph {
             Node::Sin(a) => at(a).sin(),
             Node::Cos(a) => at(a).cos(),
             Node::Sqrt(a) => at(a).sqrt(),
+            Node::Exp(a) => at(a).exp(),
+            Node::Ln(a) => at(a).ln(),
         }
     }
 }

@@ -53,6 +53,10 @@ pub enum Node {
     Cos(Id),
     /// sqrt a.
     Sqrt(Id),
+    /// e^a (criteria only).
+    Exp(Id),
+    /// ln a (criteria only).
+    Ln(Id),
 }
 
 /// The expression DAG. Every constructor simplifies, then hash-conses.
@@ -180,9 +184,13 @@ impl Graph {
             Node::Const(_) | Node::Param(_) => 0,
             Node::Var(k) => 1u64 << k,
             Node::Add(a, b) | Node::Mul(a, b) | Node::Div(a, b) => self.deps(a) | self.deps(b),
-            Node::Neg(a) | Node::Powi(a, _) | Node::Sin(a) | Node::Cos(a) | Node::Sqrt(a) => {
-                self.deps(a)
-            }
+            Node::Neg(a)
+            | Node::Powi(a, _)
+            | Node::Sin(a)
+            | Node::Cos(a)
+            | Node::Sqrt(a)
+            | Node::Exp(a)
+            | Node::Ln(a) => self.deps(a),
         };
         let id = Id(u32::try_from(self.nodes.len()).expect("fewer than 2^32 nodes"));
         debug_assert!(
@@ -536,6 +544,39 @@ impl Graph {
         }
     }
 
+    /// eᵃ.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::sym::Graph;
+    /// let mut g = Graph::new();
+    /// let x = g.var(0);
+    /// let e = g.exp(x);
+    /// let l = g.ln(e);
+    /// assert_eq!(g.eval(&[0.0], &[])[e.0 as usize], 1.0);
+    /// assert_eq!(g.eval(&[2.0], &[])[l.0 as usize], 2.0);
+    /// ```
+    pub fn exp(&mut self, a: Id) -> Id {
+        match self.node(a) {
+            Node::Const(_) => {
+                let v = self.as_const(a).unwrap().exp();
+                self.constant(v)
+            }
+            _ => self.intern(Node::Exp(a)),
+        }
+    }
+
+    /// ln a.
+    pub fn ln(&mut self, a: Id) -> Id {
+        match self.node(a) {
+            Node::Const(_) => {
+                let v = self.as_const(a).unwrap().ln();
+                self.constant(v)
+            }
+            _ => self.intern(Node::Ln(a)),
+        }
+    }
+
     /// Σ of the terms (0 for none).
     ///
     /// # Example
@@ -585,7 +626,13 @@ pub fn children(node: Node) -> Vec<Id> {
     match node {
         Node::Const(_) | Node::Var(_) | Node::Param(_) => vec![],
         Node::Add(a, b) | Node::Mul(a, b) | Node::Div(a, b) => vec![a, b],
-        Node::Neg(a) | Node::Powi(a, _) | Node::Sin(a) | Node::Cos(a) | Node::Sqrt(a) => vec![a],
+        Node::Neg(a)
+        | Node::Powi(a, _)
+        | Node::Sin(a)
+        | Node::Cos(a)
+        | Node::Sqrt(a)
+        | Node::Exp(a)
+        | Node::Ln(a) => vec![a],
     }
 }
 
