@@ -41,6 +41,36 @@ struct Pose4 {
 #[joints(revolute { a: 1.0 }, prismatic { a: 0.8, theta: 0.3 }, revolute { a: 0.6 })]
 struct Rpr;
 
+#[derive(PlanarArm)]
+#[arm(criterion = inverse_condition - 0.05 * joint_limits)]
+#[joints(
+    revolute { a: a1 },
+    revolute { a: a2, limits: (-2.5, 2.5) },
+    prismatic { a: a3, theta: 0.3, limits: (-0.5, 1.0) },
+    revolute { a: a4, limits: (-1.0, 2.0) },
+)]
+struct RrprCondition {
+    a1: f64,
+    a2: f64,
+    a3: f64,
+    a4: f64,
+}
+
+#[derive(PlanarArm)]
+#[arm(task = pose, criterion = min_singular_value.ln() + 0.1 * joint_limit_barrier)]
+#[joints(
+    revolute { a: a1, limits: (-3.0, 3.0) },
+    revolute { a: a2, limits: (-2.0, 2.0) },
+    revolute { a: a3 },
+    revolute { a: a4, limits: (-1.5, 1.5) },
+)]
+struct Pose4Barrier {
+    a1: f64,
+    a2: f64,
+    a3: f64,
+    a4: f64,
+}
+
 fn cases() -> u32 {
     if std::env::var_os("NULLSPACE_LONG_TESTS").is_some() {
         100_000
@@ -154,14 +184,81 @@ fn check_safe<const N: usize, const M: usize, const R: usize>(
             ),
             // overflow of a huge but finite design
             Err(EvalError::NonFiniteOutput { .. }) => prop_assert!(input_finite),
+            Err(e @ (EvalError::JointLimit { .. } | EvalError::EqualSingularValues { .. })) => {
+                criterion_error_is_called_for(arm, q, &e)?
+            }
             Err(e) => prop_assert!(false, "an error the safe layer does not document: {e}"),
         }
     }
     Ok(())
 }
 
+/// A criterion error names what an independent check finds at q: a joint at or beyond
+/// its limits, or σ_min = σ_max by nalgebra's SVD.
+fn criterion_error_is_called_for<const N: usize, const M: usize, const R: usize>(
+    arm: &impl PlanarArm<N, M, R>,
+    q: &SVector<f64, N>,
+    e: &EvalError,
+) -> Result<(), TestCaseError> {
+    match *e {
+        EvalError::JointLimit {
+            joint,
+            value,
+            lo,
+            hi,
+        } => {
+            prop_assert_eq!(arm.joint_limits()[joint], Some((lo, hi)));
+            prop_assert!(value == q[joint] && !(lo < value && value < hi), "{e}");
+        }
+        EvalError::EqualSingularValues { .. } => {
+            let j = arm.jacobian(q);
+            let rows = nalgebra::DMatrix::from_fn(2, N, |r, c| j[(r, c)]);
+            let sv = rows.svd(false, false).singular_values;
+            prop_assert!(sv.min() >= (1.0 - 1e-4) * sv.max(), "{e}: σ = {sv}");
+        }
+        _ => prop_assert!(false, "not a criterion error: {e}"),
+    }
+    Ok(())
+}
+
+/// The criterion's safe methods: finite values, or the error the inputs call for.
+fn check_criterion<const N: usize, const M: usize, const R: usize>(
+    arm: &impl PlanarArm<N, M, R>,
+    q: &SVector<f64, N>,
+) -> Result<(), TestCaseError> {
+    let t = Tolerances::default();
+    let results = [
+        arm.try_criterion(q, &t).map(|v| vec![v]),
+        arm.try_criterion_gradient(q, &t)
+            .map(|v| v.as_slice().to_vec()),
+        arm.try_criterion_hessian(q, &t)
+            .map(|v| v.as_slice().to_vec()),
+    ];
+    for r in results {
+        match r {
+            Ok(v) => prop_assert!(all_finite(v.iter())),
+            Err(EvalError::NonFiniteInput { joint, .. }) => prop_assert!(!q[joint].is_finite()),
+            // (NaN only for a design whose J is not finite, an infinite link say)
+            Err(EvalError::KinematicSingularity { ratio, .. }) => prop_assert!(
+                ratio <= 4.0 * t.kinematic
+                    || (ratio.is_nan() && !all_finite(arm.jacobian(q).iter())),
+                "refused as singular at {ratio:e}"
+            ),
+            Err(EvalError::NonFiniteOutput { .. }) => prop_assert!(all_finite(q.iter())),
+            Err(e) => criterion_error_is_called_for(arm, q, &e)?,
+        }
+    }
+    check_safe(arm, q)
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: cases(), failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn criteria_never_return_non_finite_values(a in prop::array::uniform4(length()), q in prop::array::uniform4(angle())) {
+        check_criterion(&RrprCondition { a1: a[0], a2: a[1], a3: a[2], a4: a[3] }, &SVector::from(q))?;
+        check_criterion(&Pose4Barrier { a1: a[0], a2: a[1], a3: a[2], a4: a[3] }, &SVector::from(q))?;
+    }
 
     #[test]
     fn generated_rrpr_never_returns_non_finite_values(

@@ -358,7 +358,8 @@ fn run<const N: usize, const M: usize, const R: usize>(
         .filter(|f| f.parent() == Some(out))
         .filter_map(|f| f.file_name().map(|s| s.to_string_lossy().into_owned()))
         .collect();
-    let tables = study.to_string();
+    // what H is, so that a table of "H" is read as the criterion it is
+    let tables = format!("Criterion: H = {}\n\n{study}", d.spec.criterion);
     let page = crate::report::html(&summary, &tables, out, &figures, &animations, work.command)?;
     output::write_atomic(&out.join("report.html"), page.as_bytes())?;
     Ok(Analysis {

@@ -4,7 +4,9 @@
 mod common;
 
 use nalgebra::{SMatrix, SVector};
-use nullspace_runtime::{DhArm, Joint, NullBasis, Optimality, PlanarArm, Task, linalg};
+use nullspace_runtime::{
+    Criterion, DhArm, Function, Joint, Measure, NullBasis, Optimality, PlanarArm, Task, linalg,
+};
 
 /// Newton on [f(θ) − x ; u·(θ − c) − s] = 0: the point of the manifold at
 /// pseudo-arclength s from c along the unit tangent u.
@@ -53,10 +55,10 @@ fn measured_curvature<const N: usize, const M: usize, const R: usize>(
 ) -> f64 {
     let x = arm.position(c);
     let u = unit_tangent(arm, c);
-    let h0 = arm.manipulability(c);
+    let h0 = arm.criterion(c);
     let second = |h: f64| {
-        let hp = arm.manipulability(&point_at(arm, &x, c, &u, h));
-        let hm = arm.manipulability(&point_at(arm, &x, c, &u, -h));
+        let hp = arm.criterion(&point_at(arm, &x, c, &u, h));
+        let hm = arm.criterion(&point_at(arm, &x, c, &u, -h));
         (hp + hm - 2.0 * h0) / (h * h)
     };
     let h = 2e-3;
@@ -90,7 +92,7 @@ fn compare_along<const N: usize, const M: usize, const R: usize>(
         let u = o.z.column(0).into_owned();
         let minus = o.reduced_hessian[(0, 0)];
         // The sign the paper prints: B = ∇²H + Σ λ_i ∇²F_i.
-        let mut b_plus = e.manipulability_hessian;
+        let mut b_plus = e.criterion_hessian;
         for (h, l) in e.task_hessians.iter().zip(o.lambda.iter()) {
             b_plus += h * *l;
         }
@@ -212,4 +214,56 @@ fn prismatic_arm_curvature_has_the_minus_sign() {
     .unwrap();
     let c = compare_along(&arm, SVector::from([0.3, 0.4, 1.2]), 100, 0.03);
     report("revolute-prismatic-revolute arm", &c);
+}
+
+/// Every built-in criterion and three expressions: d²H/dl² measured along the traced
+/// manifold against ZᵀBZ built from that criterion's ∇²H and λ, on arms that are not
+/// the paper's (position and pose).
+#[test]
+fn every_criterion_curvature_matches_the_trace() {
+    let m = Criterion::Measure;
+    let criteria = [
+        m(Measure::InverseCondition),
+        m(Measure::MinSingularValue),
+        m(Measure::JointLimits),
+        m(Measure::JointLimitBarrier),
+        m(Measure::Manipulability) - Criterion::Const(0.1) * Criterion::Joint(1).powi(2),
+        m(Measure::InverseCondition).call(Function::Ln) + Criterion::Joint(2).call(Function::Cos),
+        (m(Measure::MinSingularValue) * m(Measure::Manipulability)).call(Function::Sqrt)
+            / (Criterion::Const(1.0) + (-m(Measure::JointLimits)).call(Function::Exp)),
+    ];
+    let position = DhArm::<3, 2, 1>::new(
+        Task::Position,
+        [
+            Joint::revolute(1.0),
+            Joint::revolute(1.7).with_theta(0.4),
+            Joint::revolute(0.6),
+        ],
+    )
+    .unwrap()
+    .with_limits([None, Some((-4.0, 4.5)), Some((-3.5, 4.0))])
+    .unwrap();
+    let pose = DhArm::<4, 3, 1>::new(Task::Pose, [1.2, 1.0, 0.8, 0.5].map(Joint::revolute))
+        .unwrap()
+        .with_limits([
+            None,
+            Some((-4.0, 4.0)),
+            Some((-4.0, 3.0)),
+            Some((-3.0, 4.0)),
+        ])
+        .unwrap();
+    for c in criteria {
+        let arm = position.clone().with_criterion(c.clone()).unwrap();
+        let p = compare_along(&arm, SVector::from([-0.3, 0.8, 2.0]), 60, 0.03);
+        let arm = pose.clone().with_criterion(c.clone()).unwrap();
+        let q = compare_along(&arm, SVector::from([0.1, 0.9, -0.7, 1.1]), 60, 0.03);
+        println!(
+            "{c}: position {} points ({} on the MCL) worst {:.1e}; pose {} points ({} on the MCL) worst {:.1e}",
+            p.points, p.on_mcl, p.worst_minus, q.points, q.on_mcl, q.worst_minus
+        );
+        assert!(
+            p.worst_minus < 1e-5 && q.worst_minus < 1e-5,
+            "{c}: ZᵀBZ matches d²H/dl²"
+        );
+    }
 }
