@@ -255,13 +255,21 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
         return Err(at(span, format!("{e}{hint}")));
     }
 
+    // names in the criterion are parameters too (the [parameters] table gives their values)
+    let keys: Vec<String> = raw.parameters.keys().map(|k| k.get_ref().clone()).collect();
+    let criterion = match &raw.criterion {
+        None => Default::default(),
+        Some(c) => {
+            criterion(c, &joints, &limits, &mut params, &keys).map_err(|m| at(c.span(), m))?
+        }
+    };
     let mut values = vec![None; params.len()];
     for (key, v) in &raw.parameters {
         let Some(k) = params.iter().position(|p| p == key.get_ref()) else {
             return Err(at(
                 key.span(),
                 format!(
-                    "parameter `{}` is not used by any joint{}",
+                    "parameter `{}` is not used by any joint or the criterion{}",
                     key.get_ref(),
                     if params.is_empty() {
                         String::new()
@@ -279,10 +287,6 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
         }
         values[k] = Some(*v.get_ref());
     }
-    let criterion = match &raw.criterion {
-        None => Default::default(),
-        Some(c) => criterion(c, &joints, &limits, &params).map_err(|m| at(c.span(), m))?,
-    };
     Ok(Description {
         name,
         spec: ArmSpec {
@@ -302,12 +306,24 @@ fn criterion(
     c: &Spanned<String>,
     joints: &[JointSpec],
     limits: &[Option<(f64, f64)>],
-    params: &[String],
+    params: &mut Vec<String>,
+    keys: &[String],
 ) -> Result<nullspace_codegen::spec::Criterion, String> {
     let expr: syn::Expr = syn::parse_str(c.get_ref())
         .map_err(|e| format!("criterion `{}` is not an expression: {e}", c.get_ref()))?;
-    let mut field = |id: &syn::Ident| params.iter().position(|p| id == p);
-    let parsed = nullspace_codegen::criterion::parse(&expr, joints.len(), &mut field, params)
+    let mut known: Vec<String> = params.clone();
+    known.extend(keys.iter().filter(|k| !params.contains(k)).cloned());
+    let mut field = |id: &syn::Ident| {
+        let name = id.to_string();
+        if let Some(k) = params.iter().position(|p| *p == name) {
+            return Some(k);
+        }
+        keys.contains(&name).then(|| {
+            params.push(name);
+            params.len() - 1
+        })
+    };
+    let parsed = nullspace_codegen::criterion::parse(&expr, joints.len(), &mut field, &known)
         .map_err(|errors| {
             let all: Vec<String> = errors.iter().map(ToString::to_string).collect();
             format!("criterion `{}`: {}", c.get_ref(), all.join("; "))

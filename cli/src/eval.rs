@@ -66,7 +66,9 @@ impl ArmWork for Eval<'_> {
         let e = arm.evaluate(&q);
         let ratio = minors::kinematic_ratio(&e.jacobian);
         let singular = ratio.is_nan() || ratio <= KINEMATIC;
-        let defined = |v: Vec<Vec<f64>>| (!singular).then_some(v);
+        // the criterion's derivatives are shown wherever they are finite (a joint-limit
+        // criterion is defined at kinematic singularities too)
+        let finite_rows = |v: Vec<Vec<f64>>| v.iter().flatten().all(|x| x.is_finite()).then_some(v);
         let mut out = vec![
             Entry {
                 name: "f",
@@ -90,25 +92,30 @@ impl ArmWork for Eval<'_> {
             },
             Entry {
                 name: "manipulability",
-                symbol: "H",
+                symbol: "w = √D (manipulability)",
                 rows: Some(vec![vec![e.manipulability]]),
+            },
+            Entry {
+                name: "criterion",
+                symbol: "H (the criterion)",
+                rows: finite_rows(vec![vec![e.criterion]]),
             },
             Entry {
                 name: "gradient",
                 symbol: "∇H",
-                rows: defined(column(&e.manipulability_gradient)),
+                rows: finite_rows(column(&e.criterion_gradient)),
             },
             Entry {
                 name: "hessian",
                 symbol: "∇²H",
-                rows: defined(rows(&e.manipulability_hessian)),
+                rows: finite_rows(rows(&e.criterion_hessian)),
             },
         ];
         // an orthonormal Z (Gram–Schmidt on the adjugate basis), so that ZᵀBZ's
         // eigenvalues are the principal curvatures and a hand check needs no Gram matrix
         let o = Optimality::new(&e, NullBasis::Adjugate);
         let z = orthonormal(o.z);
-        let g = z.transpose() * e.manipulability_gradient;
+        let g = z.transpose() * e.criterion_gradient;
         let zbz = z.transpose() * o.b * z;
         let finite = z
             .iter()

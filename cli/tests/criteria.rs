@@ -183,3 +183,50 @@ fn every_criterion_agrees_on_25_random_designs() {
         worst.1
     );
 }
+
+/// The TOML key reads the criterion as the derive does: parameters named only by the
+/// criterion are parameters, limits come from the joints, errors carry line and column.
+#[test]
+fn toml_criteria_are_read_like_the_attribute() {
+    let joints = "[[joint]]\nkind = \"revolute\"\na = 1.0\nlimits = [-2.0, 2.0]\n".repeat(3);
+    let text = format!(
+        "criterion = \"manipulability - w * joint_limits\"\n{joints}[parameters]\nw = 0.1\n"
+    );
+    let d = nullspace_cli::description::parse("arm.toml", &text).unwrap();
+    assert_eq!(
+        d.spec.criterion.to_string(),
+        "manipulability - p0 * joint_limits"
+    );
+    assert_eq!(
+        (d.spec.params.clone(), d.values.clone()),
+        (vec!["w".to_string()], vec![Some(0.1)])
+    );
+    assert_eq!(d.spec.limit(2), Some((-2.0, 2.0)));
+    let arm = Interpreted::<3, 2, 1>::new(&d.spec, vec![0.1]).unwrap();
+    let q = SVector::from([0.2, 1.0, -0.5]);
+    // limits (−2, 2) on all three joints: widths 4, midpoints 0
+    let limits = -((0.2f64 / 4.0).powi(2) + (1.0f64 / 4.0).powi(2) + (0.5f64 / 4.0).powi(2));
+    let expected = arm.manipulability(&q) - 0.1 * limits;
+    assert!((arm.criterion(&q) - expected).abs() < 1e-14);
+
+    for (criterion, message) in [
+        ("q[3]", "q[3] is out of range"),
+        ("manipulability.abs()", "method `abs` is not supported"),
+        ("v * manipulability", "unknown name `v`"),
+        ("q[0] +", "is not an expression"),
+    ] {
+        let text = format!("criterion = \"{criterion}\"\n{joints}");
+        let e = nullspace_cli::description::parse("arm.toml", &text).unwrap_err();
+        assert_eq!((e.line, e.column), (1, 13), "{e}");
+        assert!(e.message.contains(message), "{e}");
+    }
+    let text = format!(
+        "criterion = \"joint_limits\"\n{}",
+        "[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)
+    );
+    let e = nullspace_cli::description::parse("arm.toml", &text).unwrap_err();
+    assert!(e.message.contains("needs limits"), "{e}");
+    let text = joints.replacen("limits = [-2.0, 2.0]", "limits = [2.0, -2.0]", 1);
+    let e = nullspace_cli::description::parse("arm.toml", &text).unwrap_err();
+    assert!(e.message.contains("lower then upper") && e.line == 4, "{e}");
+}

@@ -77,7 +77,7 @@ pub enum DhError {
     },
     /// A criterion reads joint limits but no joint has any.
     #[error(
-        "the criterion `{measure}` needs limits on at least one joint: add `limits: (lo, hi)` to the joints it should keep away from their limits"
+        "the criterion `{measure}` needs limits on at least one joint: give limits (lo, hi) to the joints it should keep away from them"
     )]
     NoLimits {
         /// The measure that reads them.
