@@ -254,6 +254,27 @@ fn check_criterion<const N: usize, const M: usize, const R: usize>(
 proptest! {
     #![proptest_config(ProptestConfig { cases: cases(), failure_persistence: None, ..ProptestConfig::default() })]
 
+    /// Every built-in criterion and three expressions, on the reference (the criterion is
+    /// a run-time value there), over the same hostile designs and configurations.
+    #[test]
+    fn every_criterion_is_safe_on_the_reference(a in prop::array::uniform4(length()), q in prop::array::uniform4(angle())) {
+        use nullspace::{Criterion, DhArm, Function, Joint, Measure, Task};
+        let m = Criterion::Measure;
+        let criteria = Measure::ALL.map(m).into_iter().chain([
+            m(Measure::Manipulability) - Criterion::Const(0.1) * Criterion::Joint(1).powi(2),
+            m(Measure::MinSingularValue).call(Function::Ln) + Criterion::Const(0.1) * m(Measure::JointLimitBarrier),
+            m(Measure::InverseCondition) / (Criterion::Const(1.0) + (-m(Measure::JointLimits)).call(Function::Exp)),
+        ]);
+        let joints = [Joint::revolute(a[0]), Joint::revolute(a[1]), Joint::prismatic(a[2]).with_theta(0.3), Joint::revolute(a[3])];
+        // a design that is not finite is refused by its description, as above
+        if let Ok(arm) = DhArm::<4, 2, 2>::new(Task::Position, joints) {
+            let arm = arm.with_limits([None, Some((-2.5, 2.5)), Some((-0.5, 1.0)), Some((-1.0, 2.0))]).unwrap();
+            for c in criteria {
+                check_criterion(&arm.clone().with_criterion(c).unwrap(), &SVector::from(q))?;
+            }
+        }
+    }
+
     #[test]
     fn criteria_never_return_non_finite_values(a in prop::array::uniform4(length()), q in prop::array::uniform4(angle())) {
         check_criterion(&RrprCondition { a1: a[0], a2: a[1], a3: a[2], a4: a[3] }, &SVector::from(q))?;
