@@ -51,7 +51,7 @@ fn main() {
 
     if let Some(path) = json_path {
         let dh = arm.to_dh_arm().expect("literal design");
-        let summary = study.summary(Some((dh.task(), dh.joints().to_vec())));
+        let summary = study.summary(Some(nullspace::analysis::DesignSummary::of(&dh)));
         let json = serde_json::to_string_pretty(&summary).expect("a study serialises");
         nullspace::io::write_atomic(std::path::Path::new(&path), json.as_bytes())
             .expect("writable JSON path");

@@ -329,7 +329,12 @@ fn run<const N: usize, const M: usize, const R: usize>(
     let study = study?;
     let files = study.write_figures(arm, out)?;
     let values = d.parameter_values().unwrap_or_default();
-    let design = (d.spec.task, d.joints_with(&values));
+    let design = nullspace_runtime::analysis::DesignSummary {
+        task: d.spec.task,
+        joints: d.joints_with(&values),
+        limits: (0..d.spec.n()).map(|k| d.spec.limit(k)).collect(),
+        criterion: d.spec.criterion.bind(&values).to_string(),
+    };
     let summary = study.summary(Some(design));
     let json = serde_json::to_string_pretty(&summary).map_err(|e| CliError::Internal {
         step: "serialising study.json",
@@ -359,7 +364,10 @@ fn run<const N: usize, const M: usize, const R: usize>(
         .filter_map(|f| f.file_name().map(|s| s.to_string_lossy().into_owned()))
         .collect();
     // what H is, so that a table of "H" is read as the criterion it is
-    let tables = format!("Criterion: H = {}\n\n{study}", d.spec.criterion);
+    let tables = format!(
+        "Criterion: H = {}\n\n{study}",
+        d.spec.criterion.bind(&values)
+    );
     let page = crate::report::html(&summary, &tables, out, &figures, &animations, work.command)?;
     output::write_atomic(&out.join("report.html"), page.as_bytes())?;
     Ok(Analysis {

@@ -156,6 +156,12 @@ fn check<const N: usize, const M: usize, const R: usize>(
                 spec.criterion
             );
             worst = (worst.0.max(first), worst.1.max(second));
+            if second > 1e-10 {
+                println!(
+                    "n = {N}, m = {M}, {}: {first:.1e} {second:.1e}",
+                    spec.criterion
+                );
+            }
         }
     }
     worst

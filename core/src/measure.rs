@@ -128,7 +128,7 @@ pub enum BinOp {
 }
 
 /// One step of a criterion in postfix order, with no allocation: how the derive
-/// writes a criterion into `no_std` code ([`Criterion::postfix`], [`Criterion::from_postfix`]).
+/// writes a criterion into `no_std` code (`Criterion::postfix` and `Criterion::from_postfix`, with the `alloc` feature).
 ///
 /// # Example
 /// ```

@@ -197,3 +197,73 @@ proptest! {
         }
     }
 }
+
+/// An arm whose J has equal singular values (rows orthonormal) and whose
+/// singular-value criterion is therefore not differentiable: what the safe layer reports.
+struct Isotropic;
+
+impl nullspace_runtime::PlanarArm<3, 2, 1> for Isotropic {
+    fn joint_kinds(&self) -> [nullspace_runtime::JointKind; 3] {
+        [nullspace_runtime::JointKind::Revolute; 3]
+    }
+    fn position(&self, _: &SVector<f64, 3>) -> SVector<f64, 2> {
+        SVector::zeros()
+    }
+    fn jacobian(&self, _: &SVector<f64, 3>) -> nalgebra::SMatrix<f64, 2, 3> {
+        nalgebra::SMatrix::<f64, 2, 3>::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+    }
+    fn task_hessians(&self, _: &SVector<f64, 3>) -> [nalgebra::SMatrix<f64, 3, 3>; 2] {
+        [nalgebra::SMatrix::zeros(); 2]
+    }
+    fn det_jjt(&self, _: &SVector<f64, 3>) -> f64 {
+        1.0
+    }
+    fn manipulability(&self, _: &SVector<f64, 3>) -> f64 {
+        1.0
+    }
+    fn manipulability_gradient(&self, _: &SVector<f64, 3>) -> SVector<f64, 3> {
+        SVector::zeros()
+    }
+    fn manipulability_hessian(&self, _: &SVector<f64, 3>) -> nalgebra::SMatrix<f64, 3, 3> {
+        nalgebra::SMatrix::zeros()
+    }
+    // the inverse condition number at σ_min = σ_max: 1, with an undefined derivative
+    fn criterion(&self, _: &SVector<f64, 3>) -> f64 {
+        1.0
+    }
+    fn criterion_gradient(&self, _: &SVector<f64, 3>) -> SVector<f64, 3> {
+        SVector::from_element(f64::NAN)
+    }
+    fn null_basis(&self, _: &SVector<f64, 3>) -> nalgebra::SMatrix<f64, 3, 1> {
+        nalgebra::SMatrix::from([[0.0, 0.0, -1.0]])
+    }
+    fn adjugate_null_basis(&self, q: &SVector<f64, 3>) -> nalgebra::SMatrix<f64, 3, 1> {
+        self.null_basis(q)
+    }
+    fn optimality_constraint(
+        &self,
+        _: &SVector<f64, 3>,
+    ) -> (SVector<f64, 1>, nalgebra::SMatrix<f64, 1, 3>) {
+        (
+            SVector::from_element(f64::NAN),
+            nalgebra::SMatrix::from_element(f64::NAN),
+        )
+    }
+    fn adjugate_reduced_hessian(&self, _: &SVector<f64, 3>) -> nalgebra::SMatrix<f64, 1, 1> {
+        nalgebra::SMatrix::from_element(f64::NAN)
+    }
+}
+
+#[test]
+fn equal_singular_values_are_named() {
+    let q = SVector::zeros();
+    let e = Isotropic.try_criterion_gradient(&q, &tol()).unwrap_err();
+    assert_eq!(e, EvalError::EqualSingularValues { ratio: 1.0 });
+    assert!(e.to_string().contains("σ_min = σ_max"));
+    // finite values pass through
+    assert_eq!(Isotropic.try_criterion(&q, &tol()), Ok(1.0));
+    let e = Isotropic
+        .try_optimality(&q, NullBasis::Unit, &tol())
+        .unwrap_err();
+    assert!(matches!(e, EvalError::EqualSingularValues { .. }), "{e}");
+}

@@ -6,7 +6,8 @@ use nalgebra::SVector;
 use super::manifold::Manifold;
 use super::{AnalysisError, torus_distance, wrap};
 use crate::{
-    Extremum, JointKind, NullBasis, Optimality, PlanarArm, SafeArm, Tolerances, linalg, task_error,
+    EvalError, Extremum, JointKind, NullBasis, Optimality, PlanarArm, SafeArm, Tolerances, linalg,
+    task_error,
 };
 
 /// One configuration of the MCL on a self-motion manifold.
@@ -182,7 +183,10 @@ where
     let mut found: Vec<CriticalPoint<N>> = Vec::new();
     for seed in seeds {
         if let Some(q) = new_point(arm, x, seed, tol, &revolute, &found) {
-            found.push(classify_at(arm, &q, rel_tol, tol, None)?);
+            match classify_at(arm, &q, rel_tol, tol, None) {
+                Err(AnalysisError::Eval(EvalError::JointLimit { .. })) => {}
+                r => found.push(r?),
+            }
         }
     }
     found.sort_by(|a, b| b.h.total_cmp(&a.h));
@@ -243,19 +247,29 @@ pub fn critical_points<const N: usize, const M: usize, const R: usize, A: Planar
         if m.stop == super::TraceStop::Closed {
             pts.push(m.points[0]);
         }
+        // beyond a joint's limits a criterion may be undefined (the barrier): g is NaN
+        // there, and no critical point is sought across it
         let gs: Vec<f64> = pts
             .iter()
-            .map(|q| constraint(arm, q, tol).map(|o| o.g[0]))
+            .map(|q| match constraint(arm, q, tol) {
+                Err(AnalysisError::Eval(EvalError::JointLimit { .. })) => Ok(f64::NAN),
+                r => r.map(|o| o.g[0]),
+            })
             .collect::<Result<_, _>>()?;
         for k in 0..pts.len().saturating_sub(1) {
-            if gs[k].signum() == gs[k + 1].signum() && gs[k] != 0.0 {
+            let undefined = gs[k].is_nan() || gs[k + 1].is_nan();
+            if undefined || (gs[k].signum() == gs[k + 1].signum() && gs[k] != 0.0) {
                 continue;
             }
             // secant guess between the two points, then Newton
             let s = gs[k] / (gs[k] - gs[k + 1]);
             let guess = pts[k] + (pts[k + 1] - pts[k]) * s;
             if let Some(q) = new_point(arm, x, &guess, tol, &revolute, &found) {
-                found.push(classify_at(arm, &q, rel_tol, tol, Some(component))?);
+                match classify_at(arm, &q, rel_tol, tol, Some(component)) {
+                    // Newton left the limits: not a critical point of the criterion
+                    Err(AnalysisError::Eval(EvalError::JointLimit { .. })) => {}
+                    r => found.push(r?),
+                }
             }
         }
     }

@@ -348,13 +348,21 @@ impl<const N: usize> TorusMap<N> {
         };
         let step = TAU / n as f64;
         let to_angle = |v: f64| -PI + step * v;
+        // a contour point beside an undefined cell (NaN: a kinematic singularity, or a
+        // criterion undefined beyond a joint limit) bounds that region, not the level set
+        let undefined = |px: f64, py: f64| {
+            let (x0, y0) = (px.floor().max(0.0) as usize, py.floor().max(0.0) as usize);
+            [(x0, y0), (x0 + 1, y0), (x0, y0 + 1), (x0 + 1, y0 + 1)]
+                .iter()
+                .any(|&(x, y)| x < m && y < m && padded[y * m + x] == f64::NEG_INFINITY)
+        };
         let border = |x: f64| x <= 0.5 || x >= m as f64 - 0.5;
         let mut curves = Vec::new();
         for line in lines {
             for ring in line.geometry().0.iter() {
                 let mut current = Curve::default();
                 for p in ring.0.iter() {
-                    if border(p.x) || border(p.y) {
+                    if border(p.x) || border(p.y) || undefined(p.x, p.y) {
                         if current.points.len() > 1 {
                             curves.push(std::mem::take(&mut current));
                         }

@@ -91,9 +91,16 @@ impl<const N: usize> fmt::Display for Study<N> {
                 )?;
             }
             if c.complete() == Some(false) {
+                // with limits, a criterion may be undefined or discontinuous on part of the
+                // manifold (beyond a limit, at the seam θ = ±π), where no count holds
+                let limits = if self.joint_limits.iter().any(Option::is_some) {
+                    ", or the criterion is undefined or discontinuous on part of it (joint limits; the seam θ = ±π)"
+                } else {
+                    ""
+                };
                 writeln!(
                     f,
-                    "warning: component {k}: the Morse count Σ(−1)^index = {} differs from χ = {}: a critical point was missed, or the manifold is not smooth (the target lies on a kinematic singularity's image)",
+                    "warning: component {k}: the Morse count Σ(−1)^index = {} differs from χ = {}: a critical point was missed, or the manifold is not smooth (the target lies on a kinematic singularity's image){limits}",
                     c.morse_sum,
                     c.euler_characteristic.unwrap_or_default()
                 )?;

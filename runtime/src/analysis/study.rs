@@ -285,6 +285,8 @@ pub struct Study<const N: usize> {
     pub dims: (usize, usize, usize),
     /// The kind of every joint.
     pub joint_kinds: [JointKind; N],
+    /// Each joint's limits, where it has some ([`PlanarArm::joint_limits`]).
+    pub joint_limits: [Option<(f64, f64)>; N],
     /// Components of the self-motion manifold of the target, traced (r = 1; empty for
     /// r > 1, whose manifolds are sampled).
     pub manifolds: Vec<Manifold<N>>,
@@ -489,6 +491,7 @@ impl<const N: usize> Study<N> {
             options: *options,
             dims: (N, M, R),
             joint_kinds: kinds,
+            joint_limits: arm.joint_limits(),
             manifolds,
             mesh,
             points,

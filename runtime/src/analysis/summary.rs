@@ -3,7 +3,7 @@
 
 use super::study::{Study, wrapped};
 use super::{AlgorithmicPoint, MeshComponent, MethodKind, Outcome, StudyOptions};
-use crate::{Extremum, Joint, Task};
+use crate::{DhArm, Extremum, Joint, Task};
 
 /// One critical point.
 ///
@@ -67,15 +67,16 @@ pub struct RunSummary {
     pub theta_end: Vec<f64>,
 }
 
-/// The arm the study ran on, when the caller knows it.
+/// The arm the study ran on, when the caller knows it, and the criterion it maximised.
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::{DhArm, Task};
+/// use nullspace_runtime::{Criterion, DhArm, Measure, Task};
 /// use nullspace_runtime::analysis::DesignSummary;
-/// let arm = DhArm::paper();
-/// let d = DesignSummary { task: arm.task(), joints: arm.joints().to_vec() };
+/// let arm = DhArm::paper().with_criterion(Criterion::Measure(Measure::InverseCondition)).unwrap();
+/// let d = DesignSummary::of(&arm);
 /// assert_eq!((d.task, d.joints[0].a), (Task::Position, 3.0));
+/// assert_eq!(d.criterion, "inverse_condition");
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
@@ -84,6 +85,22 @@ pub struct DesignSummary {
     pub task: Task,
     /// Base to tip.
     pub joints: Vec<Joint>,
+    /// Each joint's limits, where it has some.
+    pub limits: Vec<Option<(f64, f64)>>,
+    /// The criterion H, as an expression (`manipulability` by default).
+    pub criterion: String,
+}
+
+impl DesignSummary {
+    /// The description of a reference arm.
+    pub fn of<const N: usize, const M: usize, const R: usize>(arm: &DhArm<N, M, R>) -> Self {
+        Self {
+            task: arm.task(),
+            joints: arm.joints().to_vec(),
+            limits: arm.limits().to_vec(),
+            criterion: arm.criterion_expr().to_string(),
+        }
+    }
 }
 
 /// What produced a record: the version, the design if known, and every option as it ran.
@@ -275,16 +292,16 @@ impl<const N: usize> Study<N> {
     /// # Example
     /// ```
     /// use nullspace_runtime::DhArm;
-    /// use nullspace_runtime::analysis::{Study, StudyOptions};
+    /// use nullspace_runtime::analysis::{DesignSummary, Study, StudyOptions};
     /// let arm = DhArm::paper();
     /// use nullspace_runtime::analysis::TrackOptions;
     /// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
     /// let study = Study::run(&arm, &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
-    /// let s = study.summary(Some((arm.task(), arm.joints().to_vec())));
+    /// let s = study.summary(Some(DesignSummary::of(&arm)));
     /// assert_eq!(s.critical_points.len(), 12);
     /// assert_eq!(s.meta.design.unwrap().joints.len(), 3);
     /// ```
-    pub fn summary(&self, design: Option<(Task, Vec<Joint>)>) -> StudySummary {
+    pub fn summary(&self, design: Option<DesignSummary>) -> StudySummary {
         StudySummary {
             critical_points: self
                 .points
@@ -326,7 +343,7 @@ impl<const N: usize> Study<N> {
             algorithmic_singular_points: self.algorithmic.clone(),
             meta: Meta {
                 crate_version: env!("CARGO_PKG_VERSION"),
-                design: design.map(|(task, joints)| DesignSummary { task, joints }),
+                design,
                 options: self.options,
             },
         }

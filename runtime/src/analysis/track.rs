@@ -65,6 +65,8 @@ pub enum Outcome {
     StepLimit,
     /// The time limit was reached first.
     TimeLimit,
+    /// A joint reached one of its limits ([`PlanarArm::joint_limits`](crate::PlanarArm::joint_limits)).
+    JointLimit,
 }
 
 /// The report's name, as serde writes it (`completed`, `algorithmic_singularity`, …).
@@ -85,6 +87,7 @@ impl core::fmt::Display for Outcome {
             Outcome::AlgorithmicSingularity => "algorithmic_singularity",
             Outcome::StepLimit => "step_limit",
             Outcome::TimeLimit => "time_limit",
+            Outcome::JointLimit => "joint_limit",
         })
     }
 }
@@ -347,8 +350,14 @@ pub fn track<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, 
             g: arm.optimality_constraint(q).0.norm(),
         });
     };
-    let stop = |r: &Rates<N>| -> Option<Outcome> {
-        if r.sigma_j < opts.kinematic {
+    let limits = arm.joint_limits();
+    let stop = |q: &SVector<f64, N>, r: &Rates<N>| -> Option<Outcome> {
+        let outside = |(k, l): (usize, &Option<(f64, f64)>)| {
+            l.is_some_and(|(lo, hi)| !(lo < q[k] && q[k] < hi))
+        };
+        if limits.iter().enumerate().any(outside) {
+            Some(Outcome::JointLimit)
+        } else if r.sigma_j < opts.kinematic {
             Some(Outcome::KinematicSingularity)
         } else if r.sigma_je < opts.algorithmic {
             Some(Outcome::AlgorithmicSingularity)
@@ -377,7 +386,7 @@ pub fn track<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, 
         return finish(Outcome::AlgorithmicSingularity, t, q, samples);
     };
     record(t, &q, &k1, &mut samples);
-    if let Some(o) = stop(&k1) {
+    if let Some(o) = stop(&q, &k1) {
         return finish(o, t, q, samples);
     }
     let started = std::time::Instant::now();
@@ -407,7 +416,7 @@ pub fn track<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, 
                 return finish(Outcome::AlgorithmicSingularity, t, q, samples);
             };
             record(t, &q, &r, &mut samples);
-            if let Some(o) = stop(&r) {
+            if let Some(o) = stop(&q, &r) {
                 return finish(o, t, q, samples);
             }
             k1 = r;

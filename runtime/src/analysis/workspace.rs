@@ -69,7 +69,7 @@ fn radial_stop(o: Outcome) -> RadialStop {
         Outcome::Completed => RadialStop::End,
         Outcome::KinematicSingularity => RadialStop::Kinematic,
         Outcome::AlgorithmicSingularity => RadialStop::Algorithmic,
-        Outcome::StepLimit | Outcome::TimeLimit => RadialStop::Limit,
+        Outcome::StepLimit | Outcome::TimeLimit | Outcome::JointLimit => RadialStop::Limit,
     }
 }
 
