@@ -17,6 +17,21 @@ use nullspace::PlanarArm;
 )]
 pub struct Equal4;
 
+/// A criterion expression with a field, limits and every function: `criterion` and
+/// `limits` in the attributes leave nothing to allow either.
+#[derive(PlanarArm)]
+#[arm(task = pose, criterion = (min_singular_value * manipulability).sqrt().ln() - w * joint_limit_barrier + q[1].sin().powi(2) * q[2].cos().exp())]
+#[joints(
+    revolute { a: 1.0 },
+    revolute { a: 1.0, limits: (-2.0, 2.0) },
+    revolute { a: 1.0, limits: (-2.0, 2.0) },
+    revolute { a: 1.0 },
+)]
+pub struct Criterion4 {
+    /// Weight of the barrier.
+    pub w: f64,
+}
+
 /// Repeated kinds and repeated values, with field parameters, for a pose task.
 #[derive(PlanarArm)]
 #[arm(task = pose)]

@@ -31,6 +31,31 @@ pub fn control_step(
     extended_jacobian_velocity(arm, x_d, xdot_d, 10.0, q)
 }
 
+/// An arm that spends its redundancy on isotropy and on staying away from its joint
+/// limits: the criterion's derivatives are generated like the rest, with no allocation.
+#[derive(PlanarArm)]
+#[arm(criterion = inverse_condition - w * joint_limits)]
+#[joints(
+    revolute { a: 1.0 },
+    revolute { a: 0.8, limits: (-2.5, 2.5) },
+    revolute { a: 0.6, limits: (-2.0, 2.0) },
+    revolute { a: 0.4 },
+)]
+pub struct Isotropic4 {
+    /// Weight of the joint-limit term.
+    pub w: f64,
+}
+
+/// One control cycle for [`Isotropic4`]: g = Zᵀ∇H of its own criterion kept at 0.
+pub fn isotropic_step(
+    arm: &Isotropic4,
+    q: &SVector<f64, 4>,
+    x_d: &SVector<f64, 2>,
+    xdot_d: &SVector<f64, 2>,
+) -> Option<SVector<f64, 4>> {
+    extended_jacobian_velocity(arm, x_d, xdot_d, 10.0, q)
+}
+
 /// The same kind of arm in single precision, for FPUs without f64: generic over its
 /// scalar, used as `Arm3<f32>` (sin, cos and sqrt from libm's f32 functions).
 #[derive(PlanarArm)]
