@@ -222,15 +222,19 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
         limits.push(match &j.limits {
             None => None,
             Some(l) => match l.get_ref().as_slice() {
-                &[lo, hi] if lo.is_finite() && hi.is_finite() && lo < hi => Some((lo, hi)),
-                _ => {
-                    return Err(at(
-                        l.span(),
-                        "`limits` takes two finite numbers, lower then upper: `limits = [-1.5, 2.0]`".into(),
-                    ));
-                }
+                &[lo, hi] => Some((lo, hi)),
+                _ => return Err(at(l.span(), LIMITS_HINT.into())),
             },
         });
+    }
+    // the shared rule (finite, lo < hi), placed on the joint's `limits`
+    if let Err(e @ DhError::BadLimits { joint, .. }) = nullspace_core::check_limits(&limits) {
+        let span = raw.joint[joint]
+            .get_ref()
+            .limits
+            .as_ref()
+            .map(Spanned::span);
+        return Err(at(span.unwrap_or_default(), format!("{e} ({LIMITS_HINT})")));
     }
     if limits.iter().all(Option::is_none) {
         limits.clear();
@@ -299,6 +303,9 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
         values,
     })
 }
+
+const LIMITS_HINT: &str =
+    "`limits` takes two finite numbers, lower then upper: `limits = [-1.5, 2.0]`";
 
 /// The `criterion` string read as the derive reads `#[arm(criterion = ...)]`; names
 /// other than measures are the description's parameters.

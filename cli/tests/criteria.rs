@@ -5,7 +5,8 @@
 use nullspace_cli::interpreted::Interpreted;
 use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
 use nullspace_runtime::{
-    Criterion, DhArm, Function, Measure, NullBasis, Optimality, PlanarArm, SVector, ToDhArm, minors,
+    Criterion, DhArm, Function, Measure, PlanarArm, Quantity, SVector, ToDhArm,
+    compare_with_reference, minors,
 };
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
@@ -106,18 +107,6 @@ fn regular<const N: usize, const M: usize, const R: usize>(
     }
 }
 
-fn rel(a: &[f64], b: &[f64]) -> f64 {
-    let d: f64 = a
-        .iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).powi(2))
-        .sum::<f64>()
-        .sqrt();
-    let nb = b.iter().map(|y| y * y).sum::<f64>().sqrt();
-    let r = if nb > 0.0 { d / nb } else { d };
-    if r.is_nan() { f64::INFINITY } else { r }
-}
-
 /// The worst relative differences (value and gradient; second order) of one design
 /// over every criterion.
 fn check<const N: usize, const M: usize, const R: usize>(
@@ -133,27 +122,28 @@ fn check<const N: usize, const M: usize, const R: usize>(
         assert_eq!(reference.criterion_expr(), &spec.criterion);
         for _ in 0..CONFIGS {
             let q = regular(&reference, runner);
-            let e = arm.evaluate(&q);
-            let (h, dh, ddh) = (
-                reference.criterion(&q),
-                reference.criterion_gradient(&q),
-                reference.criterion_hessian(&q),
-            );
-            let o = Optimality::new(&reference.evaluate(&q), NullBasis::Adjugate);
-            let (g, y) = arm.optimality_constraint(&q);
-            let first = rel(&[e.criterion], &[h])
-                .max(rel(e.criterion_gradient.as_slice(), dh.as_slice()))
-                .max(rel(g.as_slice(), o.g.as_slice()));
-            let second = rel(e.criterion_hessian.as_slice(), ddh.as_slice())
-                .max(rel(y.as_slice(), o.y.as_slice()))
-                .max(rel(
-                    arm.adjugate_reduced_hessian(&q).as_slice(),
-                    o.reduced_hessian.as_slice(),
-                ));
+            let d = compare_with_reference(&arm, &q).unwrap();
+            let first = [
+                Quantity::Criterion,
+                Quantity::CriterionGradient,
+                Quantity::OptimalityConstraint,
+            ]
+            .map(|k| d.get(k));
+            let second = [
+                Quantity::CriterionHessian,
+                Quantity::ConstraintJacobian,
+                Quantity::AdjugateReducedHessian,
+            ]
+            .map(|k| d.get(k));
+            // (a NaN fails these, so the maxima below are of numbers)
             assert!(
-                first <= 1e-10 && second <= 1e-9,
-                "{}: {first:e} {second:e} at {q:?}",
+                first.iter().all(|&v| v <= 1e-10) && second.iter().all(|&v| v <= 1e-9),
+                "{}: {first:?} {second:?} at {q:?}",
                 spec.criterion
+            );
+            let (first, second) = (
+                first.into_iter().fold(0.0, f64::max),
+                second.into_iter().fold(0.0, f64::max),
             );
             worst = (worst.0.max(first), worst.1.max(second));
             if second > 1e-10 {

@@ -137,19 +137,17 @@ impl<const N: usize, const M: usize, const R: usize> DhArm<N, M, R> {
 
 /// sqrt(det(J Jᵀ)), J Jᵀ formed explicitly.
 fn manipulability_of<D: Scalar, const M: usize, const N: usize>(j: &SMatrix<D, M, N>) -> D {
-    {
-        let g = SMatrix::<D, M, M>::from_fn(|r, c| {
-            (0..N).fold(D::from(0.0), |acc, k| acc + j[(r, k)] * j[(c, k)])
-        });
-        let det = if M == 2 {
-            g[(0, 0)] * g[(1, 1)] - g[(0, 1)] * g[(1, 0)]
-        } else {
-            g[(0, 0)] * (g[(1, 1)] * g[(2, 2)] - g[(1, 2)] * g[(2, 1)])
-                - g[(0, 1)] * (g[(1, 0)] * g[(2, 2)] - g[(1, 2)] * g[(2, 0)])
-                + g[(0, 2)] * (g[(1, 0)] * g[(2, 1)] - g[(1, 1)] * g[(2, 0)])
-        };
-        det.sqrt()
-    }
+    let g = SMatrix::<D, M, M>::from_fn(|r, c| {
+        (0..N).fold(D::from(0.0), |acc, k| acc + j[(r, k)] * j[(c, k)])
+    });
+    let det = if M == 2 {
+        g[(0, 0)] * g[(1, 1)] - g[(0, 1)] * g[(1, 0)]
+    } else {
+        g[(0, 0)] * (g[(1, 1)] * g[(2, 2)] - g[(1, 2)] * g[(2, 1)])
+            - g[(0, 1)] * (g[(1, 0)] * g[(2, 2)] - g[(1, 2)] * g[(2, 0)])
+            + g[(0, 2)] * (g[(1, 0)] * g[(2, 1)] - g[(1, 1)] * g[(2, 0)])
+    };
+    det.sqrt()
 }
 
 /// The eigenvalues (λ_min, λ_max) of G = J_xy J_xyᵀ, J_xy the position rows, from

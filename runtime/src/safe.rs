@@ -146,18 +146,35 @@ fn check_kinematic<const M: usize, const N: usize>(
     }
 }
 
-/// Why the criterion (or what is built on it) is not finite at q: a joint at a limit,
-/// a kinematic singularity, equal singular values, else the quantity itself.
+/// `Ok` when the criterion's `values` are finite, else why they are not at q: a joint
+/// at a limit, a kinematic singularity, equal singular values, else the quantity itself.
+fn finite_criterion<const N: usize, const M: usize, const R: usize, A, T>(
+    arm: &A,
+    q: &SVector<f64, N>,
+    tol: &Tolerances,
+    quantity: &'static str,
+    values: T,
+) -> Result<(), EvalError>
+where
+    A: PlanarArm<N, M, R> + ?Sized,
+    T: AsRef<[f64]>,
+{
+    if values.as_ref().iter().all(|v| v.is_finite()) {
+        return Ok(());
+    }
+    Err(criterion_cause(arm, q, tol, quantity))
+}
+
 fn criterion_cause<const N: usize, const M: usize, const R: usize, A>(
     arm: &A,
     q: &SVector<f64, N>,
-    j: &SMatrix<f64, M, N>,
     tol: &Tolerances,
     quantity: &'static str,
 ) -> EvalError
 where
     A: PlanarArm<N, M, R> + ?Sized,
 {
+    let j = &arm.jacobian(q);
     for (joint, l) in arm.joint_limits().iter().enumerate() {
         if let Some((lo, hi)) = *l
             && !(lo < q[joint] && q[joint] < hi)
@@ -289,7 +306,7 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
     fn try_criterion(&self, q: &SVector<f64, N>, tol: &Tolerances) -> Result<f64, EvalError> {
         finite_input(q)?;
         let h = self.criterion(q);
-        self.criterion_checked(q, tol, "criterion", [h]).map(|()| h)
+        finite_criterion(self, q, tol, "criterion", [h]).map(|()| h)
     }
 
     /// ∇H of the criterion, or why it is undefined at q: a limit reached, a kinematic
@@ -312,8 +329,7 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
     ) -> Result<SVector<f64, N>, EvalError> {
         finite_input(q)?;
         let g = self.criterion_gradient(q);
-        self.criterion_checked(q, tol, "criterion_gradient", g)
-            .map(|()| g)
+        finite_criterion(self, q, tol, "criterion_gradient", g).map(|()| g)
     }
 
     /// ∇²H of the criterion, or why it is undefined at q.
@@ -324,23 +340,7 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
     ) -> Result<SMatrix<f64, N, N>, EvalError> {
         finite_input(q)?;
         let h = self.criterion_hessian(q);
-        self.criterion_checked(q, tol, "criterion_hessian", h)
-            .map(|()| h)
-    }
-
-    #[doc(hidden)]
-    /// `Ok` when `values` are finite, else the cause at q.
-    fn criterion_checked<T: AsRef<[f64]>>(
-        &self,
-        q: &SVector<f64, N>,
-        tol: &Tolerances,
-        quantity: &'static str,
-        values: T,
-    ) -> Result<(), EvalError> {
-        if values.as_ref().iter().all(|v| v.is_finite()) {
-            return Ok(());
-        }
-        Err(criterion_cause(self, q, &self.jacobian(q), tol, quantity))
+        finite_criterion(self, q, tol, "criterion_hessian", h).map(|()| h)
     }
 
     /// Z of Eq. 11, or [`EvalError::SingularMinor`] on its poles.
@@ -365,8 +365,8 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
         let e = self.evaluate(q);
         check_kinematic(&e.jacobian, tol)?;
         check_minor(&e.jacobian, tol)?;
-        self.criterion_checked(q, tol, "criterion_gradient", e.criterion_gradient)?;
-        self.criterion_checked(q, tol, "criterion_hessian", e.criterion_hessian)?;
+        finite_criterion(self, q, tol, "criterion_gradient", e.criterion_gradient)?;
+        finite_criterion(self, q, tol, "criterion_hessian", e.criterion_hessian)?;
         check_evaluation(&e)?;
         Ok(e)
     }
@@ -388,8 +388,8 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
         if basis == NullBasis::Eq11 || R > 1 {
             check_minor(&e.jacobian, tol)?;
         }
-        self.criterion_checked(q, tol, "criterion_gradient", e.criterion_gradient)?;
-        self.criterion_checked(q, tol, "criterion_hessian", e.criterion_hessian)?;
+        finite_criterion(self, q, tol, "criterion_gradient", e.criterion_gradient)?;
+        finite_criterion(self, q, tol, "criterion_hessian", e.criterion_hessian)?;
         let o = Optimality::new(&e, basis);
         finite("null_basis", o.z)?;
         finite("lambda", o.lambda)?;

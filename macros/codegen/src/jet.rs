@@ -3,7 +3,7 @@
 //! that a measure keeps its own formulation (the manipulability its O(n²) one from
 //! `chain.rs`) inside any expression.
 
-use crate::matrix::{minor, subsets, symmetric};
+use crate::matrix::{squared_minors, symmetric};
 use crate::spec::{BinOp, Criterion, Function, Measure};
 use crate::sym::{Graph, Id};
 
@@ -98,6 +98,8 @@ impl Jet {
 pub struct Inputs<'a> {
     /// J in the first link's frame (θ1-free for a revolute base), m × n.
     pub jacobian: &'a [Vec<Id>],
+    /// Its Gram matrix J Jᵀ, m × m.
+    pub gram: &'a [Vec<Id>],
     /// D = det(J Jᵀ) by Cauchy–Binet.
     pub det_jjt: Id,
     /// The manipulability with its O(n²) derivatives.
@@ -223,24 +225,14 @@ fn measure(g: &mut Graph, m: Measure, inputs: &Inputs) -> Jet {
             // G = J_xy J_xyᵀ = [[a, b], [b, c]]: λ_max = (a + c + disc)/2 with
             // disc = sqrt((a − c)² + 4b²), λ_min = det G/λ_max (no cancellation), so
             // σ_min/σ_max = 2 sqrt(det G)/(a + c + disc), σ_min = sqrt(2 det G/(a + c + disc)).
-            let rows = &inputs.jacobian[..2];
-            let dot = |g: &mut Graph, r: usize, s: usize| {
-                let terms: Vec<Id> = (0..n).map(|k| g.mul(rows[r][k], rows[s][k])).collect();
-                g.sum(terms)
-            };
-            let (a, b, c) = (dot(g, 0, 0), dot(g, 0, 1), dot(g, 1, 1));
+            // G is the position block of J Jᵀ
+            let gram = inputs.gram;
+            let (a, b, c) = (gram[0][0], gram[0][1], gram[1][1]);
             // det G: D itself for a position task; a sum of squared 2×2 minors of J_xy otherwise
             let det = if inputs.jacobian.len() == 2 {
                 inputs.det_jjt
             } else {
-                let terms: Vec<Id> = subsets(n, 2)
-                    .iter()
-                    .map(|cols| {
-                        let d = minor(g, rows, cols);
-                        g.powi(d, 2)
-                    })
-                    .collect();
-                g.sum(terms)
+                squared_minors(g, &inputs.jacobian[..2])
             };
             let diff = g.sub(a, c);
             let d2 = g.powi(diff, 2);

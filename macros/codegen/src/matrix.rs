@@ -39,6 +39,20 @@ pub(crate) fn minor(g: &mut Graph, j: &[Vec<Id>], cols: &[usize]) -> Id {
     det(g, &sub)
 }
 
+/// Σ of the squared k×k minors of the k rows `rows` over every choice of k columns: by
+/// Cauchy–Binet, det(A Aᵀ) as a sum of squares, which keeps its relative accuracy as it
+/// goes to 0.
+pub(crate) fn squared_minors(g: &mut Graph, rows: &[Vec<Id>]) -> Id {
+    let terms: Vec<Id> = subsets(rows[0].len(), rows.len())
+        .iter()
+        .map(|cols| {
+            let d = minor(g, rows, cols);
+            g.powi(d, 2)
+        })
+        .collect();
+    g.sum(terms)
+}
+
 /// The adjugate (transposed cofactors) of a 2×2 or 3×3 matrix of ids.
 pub(crate) fn adjugate_matrix(g: &mut Graph, a: &[Vec<Id>]) -> Vec<Vec<Id>> {
     let k = a.len();

@@ -17,7 +17,7 @@ use nullspace_core::Quantity;
 
 use crate::chain::det_derivatives;
 use crate::jet::{self, Jet};
-use crate::matrix::{adjugate_matrix, minor, subsets, symmetric};
+use crate::matrix::{adjugate_matrix, minor, squared_minors, symmetric};
 use crate::spec::{ArmSpec, JointKind, Task, Value};
 use crate::sym::{Graph, Id};
 
@@ -112,6 +112,7 @@ impl Model {
         let h = manipulability(&mut g, &jacobian_rel, &kinds, turn.is_some());
         let inputs = jet::Inputs {
             jacobian: &jacobian_rel,
+            gram: &h.gram,
             det_jjt: h.det_jjt,
             manipulability: &h.jet,
             limits: &spec.limits,
@@ -407,18 +408,8 @@ fn manipulability(
 /// of C(n, 2) squared 2×2 minors of J_xy P rather than C(n, 3) squared 3×3 minors of J.
 fn cauchy_binet(g: &mut Graph, jacobian: &[Vec<Id>], kinds: &[JointKind]) -> Id {
     let n = kinds.len();
-    let squares = |g: &mut Graph, rows: &[Vec<Id>]| {
-        let terms: Vec<Id> = subsets(n, 2)
-            .iter()
-            .map(|cols| {
-                let d = minor(g, rows, cols);
-                g.powi(d, 2)
-            })
-            .collect();
-        g.sum(terms)
-    };
     if jacobian.len() == 2 {
-        return squares(g, jacobian);
+        return squared_minors(g, jacobian);
     }
     let revolute = kinds.iter().filter(|&&k| k == JointKind::Revolute).count();
     if revolute == 0 {
@@ -442,7 +433,7 @@ fn cauchy_binet(g: &mut Graph, jacobian: &[Vec<Id>], kinds: &[JointKind]) -> Id 
                 .collect()
         })
         .collect();
-    let s = squares(g, &projected);
+    let s = squared_minors(g, &projected);
     let count = g.constant(revolute as f64);
     g.mul(count, s)
 }

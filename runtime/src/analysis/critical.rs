@@ -118,6 +118,15 @@ fn new_point<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, 
     (!known).then_some(q)
 }
 
+/// `None` where the criterion is undefined because a joint is beyond its limits (the
+/// barrier): no critical point is sought there; every other error stands.
+fn within_limits<T>(r: Result<T, AnalysisError>) -> Result<Option<T>, AnalysisError> {
+    match r {
+        Err(AnalysisError::Eval(EvalError::JointLimit { .. })) => Ok(None),
+        r => r.map(Some),
+    }
+}
+
 /// The class of a critical point q (g = 0): from ZᵀBZ with the unit basis (Eq. 10).
 fn classify_at<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
@@ -183,10 +192,7 @@ where
     let mut found: Vec<CriticalPoint<N>> = Vec::new();
     for seed in seeds {
         if let Some(q) = new_point(arm, x, seed, tol, &revolute, &found) {
-            match classify_at(arm, &q, rel_tol, tol, None) {
-                Err(AnalysisError::Eval(EvalError::JointLimit { .. })) => {}
-                r => found.push(r?),
-            }
+            found.extend(within_limits(classify_at(arm, &q, rel_tol, tol, None))?);
         }
     }
     found.sort_by(|a, b| b.h.total_cmp(&a.h));
@@ -251,11 +257,11 @@ pub fn critical_points<const N: usize, const M: usize, const R: usize, A: Planar
         // there, and no critical point is sought across it
         let gs: Vec<f64> = pts
             .iter()
-            .map(|q| match constraint(arm, q, tol) {
-                Err(AnalysisError::Eval(EvalError::JointLimit { .. })) => Ok(f64::NAN),
-                r => r.map(|o| o.g[0]),
+            .map(|q| {
+                let o = within_limits(constraint(arm, q, tol))?;
+                Ok(o.map_or(f64::NAN, |o| o.g[0]))
             })
-            .collect::<Result<_, _>>()?;
+            .collect::<Result<_, AnalysisError>>()?;
         for k in 0..pts.len().saturating_sub(1) {
             let undefined = gs[k].is_nan() || gs[k + 1].is_nan();
             if undefined || (gs[k].signum() == gs[k + 1].signum() && gs[k] != 0.0) {
@@ -265,11 +271,9 @@ pub fn critical_points<const N: usize, const M: usize, const R: usize, A: Planar
             let s = gs[k] / (gs[k] - gs[k + 1]);
             let guess = pts[k] + (pts[k + 1] - pts[k]) * s;
             if let Some(q) = new_point(arm, x, &guess, tol, &revolute, &found) {
-                match classify_at(arm, &q, rel_tol, tol, Some(component)) {
-                    // Newton left the limits: not a critical point of the criterion
-                    Err(AnalysisError::Eval(EvalError::JointLimit { .. })) => {}
-                    r => found.push(r?),
-                }
+                // (Newton may leave the limits: then it is no critical point of the criterion)
+                let point = classify_at(arm, &q, rel_tol, tol, Some(component));
+                found.extend(within_limits(point)?);
             }
         }
     }
