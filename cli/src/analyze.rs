@@ -99,6 +99,8 @@ pub struct Analysis {
 ///     slice: None,
 ///     command: "nullspace analyze arm.toml --out out".into(),
 ///     animations: false,
+///     starts: nullspace_runtime::analysis::Starts::All,
+///     basis: nullspace_runtime::NullBasis::Pivoted,
 /// };
 /// assert_eq!(r.path.point(0.0), [2.0, 0.0]);
 /// ```
@@ -117,6 +119,10 @@ pub struct Request {
     pub command: String,
     /// Whether to write the runs' animations (GIF) too.
     pub animations: bool,
+    /// Which critical points to track from.
+    pub starts: nullspace_runtime::analysis::Starts,
+    /// The null basis of the extended Jacobian method.
+    pub basis: nullspace_runtime::NullBasis,
 }
 
 /// Runs the study and writes `study.json` and the figures to `out`.
@@ -186,7 +192,15 @@ pub fn analyze(
         path: request.path,
         map_grid: request.grid,
         slice: request.slice,
+        starts: request.starts,
         ..StudyOptions::paper(reach(d))
+    };
+    let options = StudyOptions {
+        track: nullspace_runtime::analysis::TrackOptions {
+            basis: request.basis,
+            ..options.track
+        },
+        ..options
     };
     with_arm(
         d,

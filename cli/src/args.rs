@@ -96,6 +96,15 @@ pub enum Command {
         /// Output directory.
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
+        /// Which critical points to track the path from: all of them, or the maxima only
+        /// (the two-stage method's candidates; for r ≥ 3 most points are saddles).
+        #[arg(long, value_enum, default_value_t = StartsArg::All)]
+        starts: StartsArg,
+        /// The null basis of the extended Jacobian method's g and y: `pivoted` (of full
+        /// rank wherever J is), or `adjugate`, the paper's fixed pivot J_m, whose extra
+        /// stops where det J_m = 0 (r > 1) are reported as representational singularities.
+        #[arg(long, value_enum, default_value_t = BasisArg::Pivoted)]
+        basis: BasisArg,
         /// Skip the runs' animations (GIF).
         #[arg(long)]
         no_animations: bool,
@@ -130,6 +139,24 @@ pub enum Command {
         #[arg(short, long)]
         quiet: bool,
     },
+}
+
+/// `--starts`: which critical points a study tracks from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum StartsArg {
+    /// Every critical point.
+    All,
+    /// The maxima only.
+    Maxima,
+}
+
+/// `--basis`: the null basis of the extended Jacobian method.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum BasisArg {
+    /// The largest m×m minor as pivot: a basis wherever J has full rank.
+    Pivoted,
+    /// The paper's fixed pivot J_m (the first m columns).
+    Adjugate,
 }
 
 /// `K=LO:HI:COUNT`.

@@ -132,6 +132,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             out,
             no_animations,
             quiet,
+            starts,
+            basis,
         } => {
             let d = load(&arm)?;
             let file = arm.display().to_string();
@@ -158,6 +160,14 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 slice: slice.map(|[a, b]| [a - 1, b - 1]),
                 command: command_line(),
                 animations: !no_animations,
+                starts: match starts {
+                    args::StartsArg::All => nullspace_runtime::analysis::Starts::All,
+                    args::StartsArg::Maxima => nullspace_runtime::analysis::Starts::Maxima,
+                },
+                basis: match basis {
+                    args::BasisArg::Pivoted => nullspace_runtime::NullBasis::Pivoted,
+                    args::BasisArg::Adjugate => nullspace_runtime::NullBasis::Adjugate,
+                },
             };
             let done = analyze::analyze(&d, &file, &request, &out, quiet)?;
             report(&format!(

@@ -86,11 +86,44 @@ pub fn det_jjt<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>) -> f64 {
     d
 }
 
-/// The columns {0, …, m−1, m+k}: J_m and the k-th redundant column.
-fn block_columns<const M: usize>(k: usize) -> [usize; 4] {
-    let mut s = [0, 1, 2, 3];
-    s[M] = M + k;
+/// The m pivot columns of a null basis, increasing (the first M entries are used).
+pub(crate) type Pivot = [usize; 3];
+
+/// The pivot of Eq. 11: the first m columns, J_m.
+pub(crate) const FIRST_COLUMNS: Pivot = [0, 1, 2];
+
+/// The columns of the pivot followed by the k-th column outside it (in increasing order).
+fn block_columns<const M: usize, const N: usize>(pivot: &Pivot, k: usize) -> [usize; 4] {
+    let mut s = [0; 4];
+    s[..M].copy_from_slice(&pivot[..M]);
+    s[M] = (0..N)
+        .filter(|c| !pivot[..M].contains(c))
+        .nth(k)
+        .expect("R = N − M columns lie outside the pivot");
     s
+}
+
+/// The m columns whose minor |det J[:, P]| is largest (the first such subset on a tie):
+/// the pivot of [`pivoted_null_basis`]. Some minor is nonzero wherever J has full rank
+/// (Cauchy–Binet: D is their sum of squares), so that basis has full rank there.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{SMatrix, minors};
+/// // the first two columns are parallel: the best pivot avoids them
+/// let j = SMatrix::<f64, 2, 4>::new(1.0, 2.0, 0.0, 0.3, 1.0, 2.0, 1.0, -0.2);
+/// assert_eq!(minors::best_pivot::<2, 4>(&j)[..2], [1, 2]);
+/// ```
+pub fn best_pivot<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>) -> [usize; 3] {
+    let (mut best, mut size) = (FIRST_COLUMNS, -1.0);
+    for_each_subset::<M, N>(|cols| {
+        let d = det_cols(j, cols).abs();
+        if d > size {
+            size = d;
+            best[..M].copy_from_slice(cols);
+        }
+    });
+    best
 }
 
 /// det(J_m)·Z of Eq. 11: column k is the generalised cross product of the
@@ -111,7 +144,30 @@ fn block_columns<const M: usize>(k: usize) -> [usize; 4] {
 pub fn adjugate_null_basis<const N: usize, const M: usize, const R: usize>(
     j: &SMatrix<f64, M, N>,
 ) -> SMatrix<f64, N, R> {
-    adjugate_columns::<N, M, R>(|cols| det_cols(j, cols))
+    adjugate_columns::<N, M, R>(&FIRST_COLUMNS, |cols| det_cols(j, cols))
+}
+
+/// [`adjugate_null_basis`] with the pivot `pivot` in place of J_m: column k is the
+/// generalised cross product of the pivot's columns and the k-th column outside it, so
+/// its pivot rows are adj(J_P) J_{:,k} and its k-th free row is −det J_P. A basis
+/// wherever det J_P ≠ 0; with [`best_pivot`], wherever J has full rank.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{SMatrix, minors};
+/// // J_m = J[:, 0..2] is singular here, so the adjugate basis loses rank; the pivoted one does not
+/// let j = SMatrix::<f64, 2, 4>::new(1.0, 2.0, 0.0, 0.3, 1.0, 2.0, 1.0, -0.2);
+/// let fixed = minors::adjugate_null_basis::<4, 2, 2>(&j);
+/// let pivoted = minors::pivoted_null_basis::<4, 2, 2>(&j, &minors::best_pivot::<2, 4>(&j));
+/// assert!((j * pivoted).norm() < 1e-12);
+/// assert!((fixed.transpose() * fixed).determinant().abs() < 1e-12);
+/// assert!((pivoted.transpose() * pivoted).determinant() > 1e-2);
+/// ```
+pub fn pivoted_null_basis<const N: usize, const M: usize, const R: usize>(
+    j: &SMatrix<f64, M, N>,
+    pivot: &[usize; 3],
+) -> SMatrix<f64, N, R> {
+    adjugate_columns::<N, M, R>(pivot, |cols| det_cols(j, cols))
 }
 
 /// ∂/∂θ_l of [`adjugate_null_basis`], one n×r matrix per joint l.
@@ -134,19 +190,29 @@ pub fn adjugate_null_basis_derivatives<const N: usize, const M: usize, const R: 
     j: &SMatrix<f64, M, N>,
     hessians: &[SMatrix<f64, N, N>; M],
 ) -> [SMatrix<f64, N, R>; N] {
+    pivoted_null_basis_derivatives(j, hessians, &FIRST_COLUMNS)
+}
+
+/// ∂/∂θ_l of [`pivoted_null_basis`] with the pivot held, one n×r matrix per joint l.
+pub fn pivoted_null_basis_derivatives<const N: usize, const M: usize, const R: usize>(
+    j: &SMatrix<f64, M, N>,
+    hessians: &[SMatrix<f64, N, N>; M],
+    pivot: &[usize; 3],
+) -> [SMatrix<f64, N, R>; N] {
     core::array::from_fn(|l| {
-        adjugate_columns::<N, M, R>(|cols| det_cols_derivative(j, hessians, cols, l))
+        adjugate_columns::<N, M, R>(pivot, |cols| det_cols_derivative(j, hessians, cols, l))
     })
 }
 
 /// Fills the generalised cross products, with `minor(cols)` standing for det J[:, cols]
 /// or a derivative of it (both are linear in the same signed minors).
 fn adjugate_columns<const N: usize, const M: usize, const R: usize>(
+    pivot: &Pivot,
     minor: impl Fn(&[usize]) -> f64,
 ) -> SMatrix<f64, N, R> {
     let mut z = SMatrix::<f64, N, R>::zeros();
     for k in 0..R {
-        let s = block_columns::<M>(k);
+        let s = block_columns::<M, N>(pivot, k);
         for i in 0..=M {
             let rest = complement::<M>(&s, i);
             let sign = if (i + M + 1).is_multiple_of(2) {
@@ -183,8 +249,7 @@ fn complement<const M: usize>(s: &[usize; 4], i: usize) -> [usize; 3] {
 /// assert!((minors::det_jm(&j) - jm.determinant()).abs() < 1e-12);
 /// ```
 pub fn det_jm<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>) -> f64 {
-    let cols: [usize; 3] = [0, 1, 2];
-    det_cols(j, &cols[..M])
+    det_cols(j, &FIRST_COLUMNS[..M])
 }
 
 /// The gradient of det J_m, used where Eq. 11's Z is differentiated.
@@ -192,8 +257,7 @@ pub(crate) fn det_jm_gradient<const M: usize, const N: usize>(
     j: &SMatrix<f64, M, N>,
     hessians: &[SMatrix<f64, N, N>; M],
 ) -> SVector<f64, N> {
-    let cols: [usize; 3] = [0, 1, 2];
-    SVector::from_fn(|l, _| det_cols_derivative(j, hessians, &cols[..M], l))
+    SVector::from_fn(|l, _| det_cols_derivative(j, hessians, &FIRST_COLUMNS[..M], l))
 }
 
 /// H/‖J‖_F^m, about σ_min/σ_max of J and free of the arm's scale: how far from a

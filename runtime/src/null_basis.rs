@@ -11,11 +11,18 @@ use crate::minors;
 /// | `Eq11` | [J_m⁻¹ J_r ; −I] (Eq. 11) | det J_m ≠ 0 | no: a pole and a sign flip across det J_m = 0 |
 /// | `Adjugate` | det(J_m)·Z = [adj(J_m) J_r ; −det(J_m) I] | a basis where rank J = m (R = 1) or det J_m ≠ 0 (R > 1) | yes, polynomial in J |
 /// | `Unit` | each `Adjugate` column scaled to length 1 | every column nonzero: for R = 1, wherever H > 0 | yes, where valid |
+/// | `Pivoted` | `Adjugate` with the largest m×m minor J_P as pivot ([`minors::best_pivot`]) | wherever rank J = m | between pivot switches; for R = 1 it is `Adjugate` |
 ///
 /// For R = 1 the adjugate column is the vector of signed m×m minors of J
 /// (a generalised cross product) of length exactly H, so `Unit` is the unit
 /// tangent of the self-motion manifold with one orientation everywhere.
 /// Definiteness of ZᵀBZ does not depend on the basis (Sylvester's law of inertia).
+///
+/// For R > 1 the adjugate columns lose rank wherever det J_m = 0, although J has full
+/// rank there: g = Zᵀ∇H = 0 gains a spurious branch and J_e = [J ; y] a spurious
+/// singularity. `Pivoted` has neither: where two pivots P, P' are both valid,
+/// Z_P' = Z_P M with M invertible, so g' = Mᵀg and, where g = 0, y' = Mᵀy — the same
+/// MCL and the same extended-Jacobian flow, whichever pivot is used.
 ///
 /// # Example
 /// ```
@@ -27,6 +34,11 @@ use crate::minors;
 /// assert!((j * u).norm() < 1e-12);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize),
+    serde(rename_all = "snake_case")
+)]
 pub enum NullBasis {
     /// Eq. 11 exactly as printed.
     Eq11,
@@ -35,6 +47,20 @@ pub enum NullBasis {
     /// `Adjugate` with unit-length columns: the arc-length tangent for R = 1.
     #[default]
     Unit,
+    /// `Adjugate` pivoted on the largest m×m minor: a basis wherever J has full rank.
+    Pivoted,
+}
+
+/// The pivot a basis of this kind uses at J.
+fn pivot_of<const N: usize, const M: usize, const R: usize>(
+    kind: NullBasis,
+    j: &SMatrix<f64, M, N>,
+) -> minors::Pivot {
+    if kind == NullBasis::Pivoted && R > 1 {
+        minors::best_pivot(j)
+    } else {
+        minors::FIRST_COLUMNS
+    }
 }
 
 /// Z of Eq. 11 by solving J_m X = J_r (pivoted elimination); NaN entries where J_m is singular.
@@ -77,6 +103,7 @@ pub fn compute<const N: usize, const M: usize, const R: usize>(
     match kind {
         NullBasis::Eq11 => eq11(j),
         NullBasis::Adjugate => minors::adjugate_null_basis(j),
+        NullBasis::Pivoted => minors::pivoted_null_basis(j, &pivot_of::<N, M, R>(kind, j)),
         NullBasis::Unit => {
             let mut v: SMatrix<f64, N, R> = minors::adjugate_null_basis(j);
             for mut col in v.column_iter_mut() {
@@ -105,10 +132,11 @@ pub fn derivatives<const N: usize, const M: usize, const R: usize>(
     j: &SMatrix<f64, M, N>,
     hessians: &[SMatrix<f64, N, N>; M],
 ) -> [SMatrix<f64, N, R>; N] {
-    let v: SMatrix<f64, N, R> = minors::adjugate_null_basis(j);
-    let dv = minors::adjugate_null_basis_derivatives::<N, M, R>(j, hessians);
+    let pivot = pivot_of::<N, M, R>(kind, j);
+    let v: SMatrix<f64, N, R> = minors::pivoted_null_basis(j, &pivot);
+    let dv = minors::pivoted_null_basis_derivatives::<N, M, R>(j, hessians, &pivot);
     match kind {
-        NullBasis::Adjugate => dv,
+        NullBasis::Adjugate | NullBasis::Pivoted => dv,
         NullBasis::Eq11 => {
             // Z = V / d with d = det J_m.
             let d = minors::det_jm(j);

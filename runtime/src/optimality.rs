@@ -239,7 +239,9 @@ impl<const N: usize, const M: usize, const R: usize> Optimality<N, M, R> {
         self.z.transpose() * self.y.transpose()
     }
 
-    /// The classification of ZᵀBZ, with eigenvalues below `rel_tol`·‖B‖·max‖Z_k‖² called degenerate.
+    /// The classification of ZᵀBZ, with eigenvalues below `rel_tol`·‖B‖·max‖Z_k‖² called
+    /// degenerate (r = 1); for r > 1 from the principal curvatures, with those below
+    /// `rel_tol`·‖B‖ degenerate, so that no basis — orthogonal or not — changes the class.
     ///
     /// # Example
     /// ```
@@ -248,6 +250,10 @@ impl<const N: usize, const M: usize, const R: usize> Optimality<N, M, R> {
     /// assert_eq!(Optimality::new(&e, NullBasis::Unit).extremum(1e-9), Extremum::Maximum);
     /// ```
     pub fn extremum(&self, rel_tol: f64) -> Extremum {
+        if R > 1 {
+            let k = SMatrix::<f64, R, R>::from_diagonal(&self.principal_curvatures());
+            return classify(&k, rel_tol * self.b.norm());
+        }
         let zmax = self
             .z
             .column_iter()

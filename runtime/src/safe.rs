@@ -374,7 +374,8 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
     /// The optimality quantities with the given null basis.
     ///
     /// Eq. 11's poles are an error only for `NullBasis::Eq11` (and, for R > 1, for
-    /// every basis, since the adjugate columns then lose rank where det J_m = 0).
+    /// `Adjugate` and `Unit`, whose columns then lose rank where det J_m = 0);
+    /// `NullBasis::Pivoted` is a basis wherever J has full rank.
     fn try_optimality(
         &self,
         q: &SVector<f64, N>,
@@ -385,7 +386,7 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
         let e = self.evaluate(q);
         check_kinematic(&e.jacobian, tol)?;
         // Eq. 11 divides by det J_m; for R > 1 the adjugate columns also lose rank there.
-        if basis == NullBasis::Eq11 || R > 1 {
+        if basis == NullBasis::Eq11 || (R > 1 && basis != NullBasis::Pivoted) {
             check_minor(&e.jacobian, tol)?;
         }
         finite_criterion(self, q, tol, "criterion_gradient", e.criterion_gradient)?;

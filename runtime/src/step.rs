@@ -14,12 +14,12 @@ pub(crate) fn extended_system<
 >(
     arm: &A,
     j: &SMatrix<f64, M, N>,
+    (g, y): (SVector<f64, R>, SMatrix<f64, R, N>),
     x_d: &SVector<f64, M>,
     xdot_d: &SVector<f64, M>,
     gain: f64,
     q: &SVector<f64, N>,
 ) -> (SMatrix<f64, N, N>, SVector<f64, N>) {
-    let (g, y) = arm.optimality_constraint(q);
     let je = crate::extended_jacobian(j, &y);
     let mut rhs = SVector::<f64, N>::zeros();
     rhs.fixed_view_mut::<M, 1>(0, 0)
@@ -74,6 +74,7 @@ pub fn extended_jacobian_velocity<
     gain: f64,
     q: &SVector<f64, N>,
 ) -> Option<SVector<f64, N>> {
-    let (je, rhs) = extended_system(arm, &arm.jacobian(q), x_d, xdot_d, gain, q);
+    let gy = arm.optimality_constraint(q);
+    let (je, rhs) = extended_system(arm, &arm.jacobian(q), gy, x_d, xdot_d, gain, q);
     linalg::solve(&je, &rhs)
 }

@@ -43,13 +43,21 @@ pub struct CriticalPoint<const N: usize> {
     pub global_max: bool,
 }
 
-/// g and the extended Jacobian with the unit basis at q.
+/// g and the extended Jacobian at q: with the unit basis for r = 1 (d²H/dl² in arc
+/// length, one orientation along each loop), with the pivoted basis for r > 1, whose g = 0
+/// is the MCL alone wherever J has full rank (the fixed-pivot basis adds a spurious branch
+/// where det J_m = 0, and is undefined near it).
 fn constraint<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     q: &SVector<f64, N>,
     tol: &Tolerances,
 ) -> Result<Optimality<N, M, R>, AnalysisError> {
-    Ok(arm.try_optimality(q, NullBasis::Unit, tol)?)
+    let basis = if R == 1 {
+        NullBasis::Unit
+    } else {
+        NullBasis::Pivoted
+    };
+    Ok(arm.try_optimality(q, basis, tol)?)
 }
 
 /// Newton on [f(θ) − x ; g(θ)] = 0 with J_e = [J ; y] (the extended Jacobian, Eq. 13):

@@ -33,7 +33,7 @@ pub use newton::{NewtonOptions, project};
 pub use quotient::{AlgorithmicPoint, SfsEstimate, algorithmic_points, sfs_fraction};
 pub use samples::manifold_samples;
 pub use self_motion::{SelfMotion, self_motion};
-pub use study::{HeldPath, Stage, Study, StudyOptions, StudyPath, StudyRun, wrapped};
+pub use study::{HeldPath, Stage, Starts, Study, StudyOptions, StudyPath, StudyRun, wrapped};
 pub use summary::{
     ArmDims, ComponentSummary, DesignSummary, Meta, PointSummary, RunSummary, StudySummary,
 };

@@ -128,16 +128,28 @@ pub struct AlgorithmicPoint {
     pub heading: Option<f64>,
 }
 
-/// [g ; det(Z_adjᵀ B Z_adj)] at θ = (0, θ').
+/// [g ; Π κ_i] at θ = (0, θ') and y = ∂g/∂θ: g in a basis of full rank wherever J is
+/// (for r > 1 the fixed-pivot basis adds spurious roots where det J_m = 0), κ the
+/// principal curvatures, whose product det(ZᵀBZ)/det(ZᵀZ) no basis changes.
 fn residual<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     q: &SVector<f64, N>,
-) -> DVector<f64> {
-    let (g, _) = arm.optimality_constraint(q);
-    let det: f64 = linalg::symmetric_eigenvalues(&arm.adjugate_reduced_hessian(q))
-        .iter()
-        .product();
-    DVector::from_iterator(R + 1, g.iter().copied().chain([det]))
+) -> (DVector<f64>, nalgebra::SMatrix<f64, R, N>) {
+    let (g, y, det) = if R == 1 {
+        let (g, y) = arm.optimality_constraint(q);
+        let det = linalg::symmetric_eigenvalues(&arm.adjugate_reduced_hessian(q))
+            .iter()
+            .product::<f64>();
+        (g, y, det)
+    } else {
+        let o = Optimality::new(&arm.evaluate(q), NullBasis::Pivoted);
+        let det = o.principal_curvatures().iter().product::<f64>();
+        (o.g, o.y, det)
+    };
+    (
+        DVector::from_iterator(R + 1, g.iter().copied().chain([det])),
+        y,
+    )
 }
 
 /// The algorithmic singular set (g = 0, det ZᵀBZ = 0) on the quotient torus, θ1 = 0.
@@ -188,7 +200,7 @@ where
     let found: Vec<SVector<f64, N>> = (1..=seeds as u32)
         .into_par_iter()
         .filter_map(|k| newton(arm, quotient_point(k, &kinds, span)).map(wrapped))
-        .filter(|q| genuine(arm, q))
+        .filter(|q| off_base(arm, q) && genuine(arm, q))
         .collect();
     let mut out: Vec<SVector<f64, N>> = Vec::new();
     for q in found {
@@ -243,6 +255,17 @@ where
     Ok(points)
 }
 
+/// Whether the tip is off the base: where x = 0 a base rotation moves along the
+/// self-motion manifold itself, H is constant along it, and g = 0 with a singular ZᵀBZ
+/// holds on a whole circle of configurations, none of them an isolated fold.
+fn off_base<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    arm: &A,
+    q: &SVector<f64, N>,
+) -> bool {
+    let x = arm.position(q);
+    x[0].hypot(x[1]) > 1e-9 * arm.jacobian(q).norm()
+}
+
 /// Whether q is an algorithmic singular point in an orthonormal null basis too: for
 /// r > 1 the adjugate columns lose rank where det J_m = 0, where det(Z_adjᵀBZ_adj) and
 /// part of g vanish without ZᵀBZ being singular. Z here spans the eigenvalue-1 space of
@@ -294,8 +317,7 @@ fn newton<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>
         if minors::kinematic_ratio(&arm.jacobian(&q)) < 1e-6 {
             return None;
         }
-        let r = residual(arm, &q);
-        let (_, y) = arm.optimality_constraint(&q);
+        let (r, y) = residual(arm, &q);
         let mut jac = DMatrix::<f64>::zeros(R + 1, k);
         for i in 0..R {
             for j in 0..k {
@@ -307,7 +329,7 @@ fn newton<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>
             let (mut qp, mut qm) = (q, q);
             qp[j + 1] += h;
             qm[j + 1] -= h;
-            jac[(R, j)] = (residual(arm, &qp)[R] - residual(arm, &qm)[R]) / (2.0 * h);
+            jac[(R, j)] = (residual(arm, &qp).0[R] - residual(arm, &qm).0[R]) / (2.0 * h);
         }
         // square for a position task; for a pose task one unknown more than equations,
         // and the minimum-norm step moves straight onto the curve

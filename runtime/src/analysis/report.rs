@@ -133,7 +133,7 @@ impl<const N: usize> fmt::Display for Study<N> {
         for run in &self.runs {
             let t = &run.tracking;
             let closed = t.closed.map_or("-".to_string(), |b| b.to_string());
-            let range = match self.workspaces.get(run.start) {
+            let range = match self.workspaces.get(run.start).copied().flatten() {
                 Some(w) if run.method.kind() == MethodKind::ExtendedJacobian => {
                     let covers = if w.covers(lo, hi) {
                         format!(" ⊇ [{lo}, {hi}]")

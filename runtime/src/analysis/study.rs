@@ -110,6 +110,38 @@ impl<const M: usize> Trajectory<M> for HeldPath {
     }
 }
 
+/// Which critical points a study tracks the path from.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::{Starts, StudyOptions};
+/// assert_eq!(StudyOptions::paper(7.5).starts, Starts::All);
+/// assert_eq!(Starts::Maxima.to_string(), "maxima");
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize),
+    serde(rename_all = "snake_case")
+)]
+pub enum Starts {
+    /// Every critical point, as Section IV does.
+    #[default]
+    All,
+    /// The maxima only: the starts the two-stage method picks from. For r ≥ 3 a manifold
+    /// has many more saddles than maxima, and tracking from each dominates the time.
+    Maxima,
+}
+
+impl core::fmt::Display for Starts {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.pad(match self {
+            Starts::All => "all",
+            Starts::Maxima => "maxima",
+        })
+    }
+}
+
 /// What to study, and how finely.
 ///
 /// # Example
@@ -152,8 +184,10 @@ pub struct StudyOptions {
     pub extended_jacobian_gain: f64,
     /// (K, k) of gradient projection.
     pub gradient_projection: (f64, f64),
-    /// Error control and thresholds of every tracking run.
+    /// Error control, thresholds and basis of every tracking run.
     pub track: TrackOptions,
+    /// Which critical points to track from.
+    pub starts: Starts,
     /// Where g and ZᵀBZ count as undefined while finding critical points (the safe layer's).
     pub tolerances: Tolerances,
 }
@@ -185,6 +219,7 @@ impl StudyOptions {
             extended_jacobian_gain: 10.0,
             gradient_projection: (10.0, 1.0),
             track: TrackOptions::default(),
+            starts: Starts::All,
             tolerances: Tolerances::default(),
         }
     }
@@ -294,10 +329,10 @@ pub struct Study<const N: usize> {
     pub mesh: Option<ManifoldMesh<N>>,
     /// Critical points of H on the manifold, largest H first.
     pub points: Vec<CriticalPoint<N>>,
-    /// The invertible workspace of each start, by index (position tasks with a revolute
-    /// base; empty otherwise).
-    pub workspaces: Vec<InvertibleWorkspace>,
-    /// Two runs per start.
+    /// The invertible workspace of each critical point, by index: for the tracked starts
+    /// of position tasks with a revolute base (`None` for the others; empty otherwise).
+    pub workspaces: Vec<Option<InvertibleWorkspace>>,
+    /// Two runs per tracked start ([`StudyOptions::starts`]).
     pub runs: Vec<StudyRun<N>>,
     /// The θ2–θ3 maps: of the whole θ1-quotient for three revolute joints and a position
     /// task, of a slice through the global maximum ([`StudyOptions::slice`]) for n > 3
@@ -393,13 +428,23 @@ impl<const N: usize> Study<N> {
         };
         let mut workspaces = Vec::new();
         let mut runs = Vec::new();
+        let tracked = |c: &CriticalPoint<N>| {
+            options.starts == Starts::All || c.kind == crate::Extremum::Maximum
+        };
+        let total = points.iter().filter(|c| tracked(c)).count();
         for (i, c) in points.iter().enumerate() {
+            if M == 2 && revolute_base {
+                workspaces.push(None);
+            }
+            if !tracked(c) {
+                continue;
+            }
             observe(Stage::Tracking {
-                done: i,
-                total: points.len(),
+                done: runs.len() / 2,
+                total,
             });
             if M == 2 && revolute_base {
-                workspaces.push(invertible_workspace(
+                workspaces[i] = Some(invertible_workspace(
                     arm,
                     &c.theta,
                     options.reach,
@@ -415,10 +460,7 @@ impl<const N: usize> Study<N> {
                 });
             }
         }
-        observe(Stage::Tracking {
-            done: points.len(),
-            total: points.len(),
-        });
+        observe(Stage::Tracking { done: total, total });
         let whole = N == 3 && M == 2 && all_revolute;
         let map_options = MapOptions {
             grid: options.map_grid,

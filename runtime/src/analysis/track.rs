@@ -7,7 +7,7 @@ use super::dopri;
 use super::trajectory::Trajectory;
 use super::{AnalysisError, wrap};
 use crate::step::extended_system;
-use crate::{JointKind, PlanarArm, linalg, task_error};
+use crate::{JointKind, NullBasis, Optimality, PlanarArm, linalg, minors, task_error};
 
 /// The redundancy-resolution scheme.
 ///
@@ -59,8 +59,14 @@ pub enum Outcome {
     Completed,
     /// σ_min(J)/σ_max(J) fell below the threshold: J loses rank.
     KinematicSingularity,
-    /// J has full rank but σ_min(J_e)/σ_max(J_e) fell below the threshold (Eq. 14).
+    /// J has full rank and the principal curvatures of H on the self-motion manifold
+    /// (the eigenvalues of ZᵀBZ with an orthonormal Z) have one at zero: J_e is singular
+    /// for every basis (Eq. 14), a fold of the path in t.
     AlgorithmicSingularity,
+    /// J has full rank and ZᵀBZ is regular, but the null basis the method was told to use
+    /// lost rank (the fixed-pivot adjugate basis where det J_m = 0, r > 1): a singularity
+    /// of the representation, not of the arm.
+    RepresentationalSingularity,
     /// The step limit, or the smallest step, was reached first.
     StepLimit,
     /// The time limit was reached first.
@@ -85,6 +91,7 @@ impl core::fmt::Display for Outcome {
             Outcome::Completed => "completed",
             Outcome::KinematicSingularity => "kinematic_singularity",
             Outcome::AlgorithmicSingularity => "algorithmic_singularity",
+            Outcome::RepresentationalSingularity => "representational_singularity",
             Outcome::StepLimit => "step_limit",
             Outcome::TimeLimit => "time_limit",
             Outcome::JointLimit => "joint_limit",
@@ -164,8 +171,16 @@ pub struct TrackOptions {
     pub time_limit: Option<std::time::Duration>,
     /// Kinematic singularity below this σ_min(J)/σ_max(J).
     pub kinematic: f64,
-    /// Algorithmic singularity below this σ_min(J_e)/σ_max(J_e), rows of J_e scaled to unit length.
+    /// Algorithmic singularity below this σ_min(ZᵀBZ)/σ_max(BZ) with an orthonormal Z: the
+    /// smallest principal curvature against B's size along the manifold, which no choice of
+    /// basis changes (for r = 1, |d²H/dl²| / |B z|); for a basis with a fixed pivot,
+    /// also the representational singularity below this |det J_m| / max_P |det J_P|.
     pub algorithmic: f64,
+    /// The null basis of g and y in the extended Jacobian method: [`NullBasis::Pivoted`]
+    /// (the default), of full rank wherever J is, or [`NullBasis::Adjugate`], the paper's
+    /// fixed pivot J_m, which for r > 1 loses rank where det J_m = 0: its extra stops are
+    /// [`Outcome::RepresentationalSingularity`]. For r = 1 the two are one basis.
+    pub basis: NullBasis,
 }
 
 impl Default for TrackOptions {
@@ -178,6 +193,7 @@ impl Default for TrackOptions {
             time_limit: None,
             kinematic: 1e-3,
             algorithmic: 1e-3,
+            basis: NullBasis::Pivoted,
         }
     }
 }
@@ -193,7 +209,7 @@ impl Default for TrackOptions {
 /// let run = track(&DhArm::paper(), &Circle { r: 1.0, c: 3.0 }, &ej, &[-1.52148, 1.95101, 1.35324].into(), &opts).unwrap();
 /// let s = &run.samples[0];
 /// assert_eq!(s.t, 0.0);
-/// assert!(s.sigma_j > 0.0 && s.sigma_je > 0.0 && (s.h - 8.6625).abs() < 1e-3);
+/// assert!(s.sigma_j > 0.0 && s.algorithmic_margin > 0.0 && (s.h - 8.6625).abs() < 1e-3);
 /// assert!(run.samples.windows(2).all(|w| w[0].t < w[1].t));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -204,8 +220,12 @@ pub struct Sample<const N: usize> {
     pub theta: SVector<f64, N>,
     /// σ_min(J)/σ_max(J).
     pub sigma_j: f64,
-    /// σ_min(J_e)/σ_max(J_e), rows scaled (extended Jacobian runs; NaN otherwise).
-    pub sigma_je: f64,
+    /// σ_min(ZᵀBZ)/σ_max(BZ) with an orthonormal Z (extended Jacobian runs; NaN
+    /// otherwise): zero at an algorithmic singularity, whatever the basis.
+    pub algorithmic_margin: f64,
+    /// |det J_m| / max_P |det J_P|: how far a fixed-pivot basis is from losing rank
+    /// (extended Jacobian runs with such a basis; NaN otherwise).
+    pub basis_margin: f64,
     /// H.
     pub h: f64,
     /// ‖f(θ) − x_d(t)‖.
@@ -242,65 +262,136 @@ pub struct Tracking<const N: usize> {
     pub samples: Vec<Sample<N>>,
 }
 
-/// The ratio σ_min/σ_max of a matrix with rows scaled to unit length.
-fn conditioning<const R: usize, const C: usize>(a: &SMatrix<f64, R, C>) -> f64 {
-    let mut s = *a;
-    for mut row in s.row_iter_mut() {
-        let n = row.norm();
-        if n > 0.0 {
-            row /= n;
-        }
-    }
-    let sv = linalg::singular_values(&s);
-    if sv[0] > 0.0 { sv[R - 1] / sv[0] } else { 0.0 }
+/// The margins to each kind of singularity at one configuration: σ(J) and the principal
+/// curvatures, which no choice of basis changes, and the fixed-pivot basis's own.
+#[derive(Clone, Copy)]
+struct Margins {
+    sigma_j: f64,
+    /// σ_min(ZᵀBZ)/σ_max(BZ), Z orthonormal (extended Jacobian runs; NaN otherwise).
+    algorithmic: f64,
+    /// The sign of det ZᵀBZ with an orthonormal Z (±1; 0 where undefined).
+    curvature_sign: f64,
+    /// |det J_m| / max_P |det J_P| where the basis has a fixed pivot that can lose rank.
+    basis: f64,
+    /// The sign of det J_m there (0 otherwise).
+    pivot_sign: f64,
 }
 
-struct Rates<const N: usize> {
-    dq: SVector<f64, N>,
-    sigma_j: f64,
-    sigma_je: f64,
+/// Whether `basis` pivots on J_m whatever J is, and so loses rank where det J_m = 0
+/// although J has full rank (for r = 1 the adjugate column does not: it is the vector
+/// of every m×m minor).
+fn fixed_pivot_degenerates<const R: usize>(basis: NullBasis) -> bool {
+    match basis {
+        NullBasis::Pivoted => false,
+        NullBasis::Eq11 => true,
+        NullBasis::Adjugate | NullBasis::Unit => R > 1,
+    }
+}
+
+fn margins<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    arm: &A,
+    method: &Method,
+    basis: NullBasis,
+    q: &SVector<f64, N>,
+) -> Margins {
+    let j = arm.jacobian(q);
+    let sv = linalg::singular_values(&j);
+    let mut m = Margins {
+        sigma_j: if sv[0] > 0.0 { sv[M - 1] / sv[0] } else { 0.0 },
+        algorithmic: f64::NAN,
+        curvature_sign: 0.0,
+        basis: f64::NAN,
+        pivot_sign: 0.0,
+    };
+    if let Method::ExtendedJacobian { .. } = method {
+        let o = Optimality::new(&arm.evaluate(q), NullBasis::Pivoted);
+        if let Some(z) = orthonormal(&o.z) {
+            let bz = o.b * z;
+            let k = linalg::symmetric_eigenvalues(&(z.transpose() * bz));
+            let scale = linalg::singular_values(&bz.transpose())[0];
+            if scale > 0.0 && k.iter().all(|v| v.is_finite()) {
+                m.algorithmic = k.iter().map(|v| v.abs()).fold(f64::INFINITY, f64::min) / scale;
+                if k.iter().all(|&v| v != 0.0) {
+                    m.curvature_sign = k.iter().map(|v| v.signum()).product();
+                }
+            }
+        }
+        if fixed_pivot_degenerates::<R>(basis) {
+            let best = minors::det_cols(&j, &minors::best_pivot(&j)[..M]).abs();
+            let d = minors::det_jm(&j);
+            m.basis = if best > 0.0 { d.abs() / best } else { 0.0 };
+            m.pivot_sign = d.signum();
+        }
+    }
+    m
+}
+
+/// Z L⁻ᵀ with ZᵀZ = LLᵀ: an orthonormal basis of the same space (`None` where Z loses rank).
+fn orthonormal<const N: usize, const R: usize>(
+    z: &SMatrix<f64, N, R>,
+) -> Option<SMatrix<f64, N, R>> {
+    let l = nalgebra::Cholesky::new(z.transpose() * z)?.l();
+    Some(z * l.try_inverse()?.transpose())
+}
+
+/// (g, y) in `basis`: the generated adjugate pair where that is the basis asked for.
+fn constraint<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    arm: &A,
+    basis: NullBasis,
+    q: &SVector<f64, N>,
+) -> (SVector<f64, R>, SMatrix<f64, R, N>) {
+    if basis == NullBasis::Adjugate || (basis == NullBasis::Pivoted && R == 1) {
+        arm.optimality_constraint(q)
+    } else {
+        let o = Optimality::new(&arm.evaluate(q), basis);
+        (o.g, o.y)
+    }
 }
 
 fn rates<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     task: &dyn Trajectory<M>,
     method: &Method,
+    basis: NullBasis,
     t: f64,
     q: &SVector<f64, N>,
-) -> Option<Rates<N>> {
+) -> Option<SVector<f64, N>> {
     let j = arm.jacobian(q);
-    let sv = linalg::singular_values(&j);
-    let sigma_j = if sv[0] > 0.0 { sv[M - 1] / sv[0] } else { 0.0 };
-    let e = task_error(&task.position(t), &arm.position(q));
     match *method {
         Method::ExtendedJacobian { gain } => {
-            let (je, rhs) = extended_system(arm, &j, &task.position(t), &task.velocity(t), gain, q);
-            let dq = linalg::solve(&je, &rhs)?;
-            Some(Rates {
-                dq,
-                sigma_j,
-                sigma_je: conditioning(&je),
-            })
+            let gy = constraint(arm, basis, q);
+            let (je, rhs) =
+                extended_system(arm, &j, gy, &task.position(t), &task.velocity(t), gain, q);
+            linalg::solve(&je, &rhs)
         }
         Method::GradientProjection { gain, k } => {
+            let e = task_error(&task.position(t), &arm.position(q));
             let v = task.velocity(t) + e * gain;
             let jp = j.transpose()
                 * linalg::solve(&(j * j.transpose()), &SMatrix::<f64, M, M>::identity())?;
             let grad = arm.criterion_gradient(q);
             let null = SMatrix::<f64, N, N>::identity() - jp * j;
-            let dq = jp * v + null * grad * k;
-            Some(Rates {
-                dq,
-                sigma_j,
-                sigma_je: f64::NAN,
-            })
+            Some(jp * v + null * grad * k)
         }
     }
+    .filter(|dq| dq.iter().all(|v| v.is_finite()))
 }
 
+/// Where a located event may lie, as a share of the task's duration: bisection stops
+/// when the bracket is this narrow.
+const LOCATE_TOLERANCE: f64 = 1e-10;
+
 /// Tracks `task` from `start` with `method`: integrates θ̇ by Dormand–Prince 5(4)
-/// with local error control, and stops at the end, at a kinematic or algorithmic
-/// singularity (by the thresholds in `opts`), or at the step limit.
+/// with local error control, and stops at the end, at a kinematic, algorithmic or
+/// representational singularity (by the margins and thresholds in `opts`), at a joint
+/// limit, or at the step limit.
+///
+/// Stops are classified by quantities no basis changes: σ_min(J)/σ_max(J) for a
+/// kinematic singularity; with J of full rank, a principal curvature at zero for an
+/// algorithmic one (Eq. 14 in every basis); only the fixed-pivot basis's own rank loss
+/// is representational. They are located, not sampled: a step that crosses a threshold,
+/// or over which det ZᵀBZ (or, for a fixed pivot, det J_m) changes sign, is cut back by
+/// bisection to the first time the event holds, so t_end does not depend on the step size.
 ///
 /// # Errors
 /// [`AnalysisError::NonFinite`] for a non-finite start, [`AnalysisError::InvalidOption`]
@@ -334,35 +425,62 @@ pub fn track<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, 
             "tolerances, max_step and the task duration must be positive".into(),
         ));
     }
+    let basis = opts.basis;
     let revolute = arm.joint_kinds().map(|k| k == JointKind::Revolute);
     let t_end = task.duration();
     let (mut t, mut q) = (0.0, *start);
     let mut h = opts.max_step * 0.1;
     let mut samples = Vec::new();
-    let record = |t: f64, q: &SVector<f64, N>, r: &Rates<N>, samples: &mut Vec<Sample<N>>| {
+    let record = |t: f64, q: &SVector<f64, N>, m: &Margins, samples: &mut Vec<Sample<N>>| {
         samples.push(Sample {
             t,
             theta: *q,
-            sigma_j: r.sigma_j,
-            sigma_je: r.sigma_je,
+            sigma_j: m.sigma_j,
+            algorithmic_margin: m.algorithmic,
+            basis_margin: m.basis,
             h: arm.criterion(q),
             error: task_error(&task.position(t), &arm.position(q)).norm(),
             g: arm.optimality_constraint(q).0.norm(),
         });
     };
     let limits = arm.joint_limits();
-    let stop = |q: &SVector<f64, N>, r: &Rates<N>| -> Option<Outcome> {
+    let stop = |q: &SVector<f64, N>, m: &Margins| -> Option<Outcome> {
         let outside = |(k, l): (usize, &Option<(f64, f64)>)| {
             l.is_some_and(|(lo, hi)| !(lo < q[k] && q[k] < hi))
         };
         if limits.iter().enumerate().any(outside) {
             Some(Outcome::JointLimit)
-        } else if r.sigma_j < opts.kinematic {
+        } else if m.sigma_j < opts.kinematic {
             Some(Outcome::KinematicSingularity)
-        } else if r.sigma_je < opts.algorithmic {
+        } else if m.algorithmic < opts.algorithmic {
             Some(Outcome::AlgorithmicSingularity)
+        } else if m.basis < opts.algorithmic {
+            Some(Outcome::RepresentationalSingularity)
         } else {
             None
+        }
+    };
+    // a stop at q, or a sign change since `before` that no threshold saw
+    let event = |before: &Margins, q: &SVector<f64, N>, m: &Margins| {
+        let crossed = if before.curvature_sign * m.curvature_sign < 0.0 {
+            Some(Outcome::AlgorithmicSingularity)
+        } else if before.pivot_sign * m.pivot_sign < 0.0 {
+            Some(Outcome::RepresentationalSingularity)
+        } else {
+            None
+        };
+        stop(q, m).or(crossed)
+    };
+    // where J_e cannot be solved, or the step collapses: the nearest margin names it
+    let failure = |m: &Margins| {
+        if m.sigma_j < 10.0 * opts.kinematic {
+            Outcome::KinematicSingularity
+        } else if m.basis < 10.0 * opts.algorithmic {
+            Outcome::RepresentationalSingularity
+        } else if m.algorithmic.is_finite() {
+            Outcome::AlgorithmicSingularity
+        } else {
+            Outcome::StepLimit
         }
     };
     let finish = |outcome, t, q: SVector<f64, N>, samples| {
@@ -382,13 +500,15 @@ pub fn track<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, 
             samples,
         })
     };
-    let Some(mut k1) = rates(arm, task, method, t, &q) else {
-        return finish(Outcome::AlgorithmicSingularity, t, q, samples);
-    };
-    record(t, &q, &k1, &mut samples);
-    if let Some(o) = stop(&q, &k1) {
+    let f = |ts: f64, qs: &SVector<f64, N>| rates(arm, task, method, basis, ts, qs);
+    let mut before = margins(arm, method, basis, &q);
+    record(t, &q, &before, &mut samples);
+    if let Some(o) = stop(&q, &before) {
         return finish(o, t, q, samples);
     }
+    let Some(mut k1) = f(t, &q) else {
+        return finish(failure(&before), t, q, samples);
+    };
     let started = std::time::Instant::now();
     for _ in 0..opts.max_steps {
         if t >= t_end {
@@ -398,28 +518,35 @@ pub fn track<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, 
             return finish(Outcome::TimeLimit, t, q, samples);
         }
         h = h.min(opts.max_step).min(t_end - t);
-        let (q5, err) = dopri::step(
-            |ts, qs| {
-                rates(arm, task, method, ts, qs)
-                    .map(|r| r.dq)
-                    .filter(|dq| dq.iter().all(|v| v.is_finite()))
-            },
-            (t, &q),
-            &k1.dq,
-            h,
-            (opts.atol, opts.rtol),
-        );
+        let tol = (opts.atol, opts.rtol);
+        let (q5, err) = dopri::step(f, (t, &q), &k1, h, tol);
         if err <= 1.0 {
+            let m = margins(arm, method, basis, &q5);
+            if let Some(o) = event(&before, &q5, &m) {
+                // bisect the step's length down to the first time the event holds
+                let (mut lo, mut hi, mut at) = (0.0, h, (q5, m, o));
+                while hi - lo > LOCATE_TOLERANCE * t_end {
+                    let mid = 0.5 * (lo + hi);
+                    let (qm, e) = dopri::step(f, (t, &q), &k1, mid, tol);
+                    let mm = margins(arm, method, basis, &qm);
+                    match event(&before, &qm, &mm) {
+                        Some(o) if e.is_finite() => (hi, at) = (mid, (qm, mm, o)),
+                        _ if !e.is_finite() => hi = mid,
+                        _ => lo = mid,
+                    }
+                }
+                let (qe, me, o) = at;
+                record(t + hi, &qe, &me, &mut samples);
+                return finish(o, t + hi, qe, samples);
+            }
             t += h;
             q = q5;
-            let Some(r) = rates(arm, task, method, t, &q) else {
-                return finish(Outcome::AlgorithmicSingularity, t, q, samples);
+            record(t, &q, &m, &mut samples);
+            let Some(r) = f(t, &q) else {
+                return finish(failure(&m), t, q, samples);
             };
-            record(t, &q, &r, &mut samples);
-            if let Some(o) = stop(&q, &r) {
-                return finish(o, t, q, samples);
-            }
             k1 = r;
+            before = m;
         }
         let factor = if err == 0.0 {
             5.0
@@ -430,14 +557,7 @@ pub fn track<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, 
         if h < 1e-12 * t_end {
             // The solution runs away faster than any step can follow: a singularity
             // the thresholds did not catch yet; classify by the last margins.
-            let o = if k1.sigma_j < 10.0 * opts.kinematic {
-                Outcome::KinematicSingularity
-            } else if k1.sigma_je.is_finite() {
-                Outcome::AlgorithmicSingularity
-            } else {
-                Outcome::StepLimit
-            };
-            return finish(o, t, q, samples);
+            return finish(failure(&before), t, q, samples);
         }
     }
     finish(Outcome::StepLimit, t, q, samples)

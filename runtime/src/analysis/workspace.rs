@@ -30,6 +30,8 @@ pub enum RadialStop {
     End,
     /// The integrator's limits were reached first.
     Limit,
+    /// The fixed-pivot null basis lost rank ([`TrackOptions::basis`](super::TrackOptions::basis)).
+    Representational,
 }
 
 /// The interval of |x| that the MCL branch through a start covers before a
@@ -69,6 +71,7 @@ fn radial_stop(o: Outcome) -> RadialStop {
         Outcome::Completed => RadialStop::End,
         Outcome::KinematicSingularity => RadialStop::Kinematic,
         Outcome::AlgorithmicSingularity => RadialStop::Algorithmic,
+        Outcome::RepresentationalSingularity => RadialStop::Representational,
         Outcome::StepLimit | Outcome::TimeLimit | Outcome::JointLimit => RadialStop::Limit,
     }
 }
