@@ -193,7 +193,7 @@ pub fn html(
     // components and the Morse check
     let _ = write!(
         s,
-        "<h2>Components and the Morse check</h2><p>On a closed component, Σ(−1)<sup>index</sup> over the critical points equals the Euler characteristic χ (for r = 2, V − E + F of the component's mesh).</p><table id=\"components\">"
+        "<h2>Components and the Morse check</h2><p>On a closed component, Σ(−1)<sup>index</sup> over the critical points equals the Euler characteristic χ (for r = 2, V − E + F of the component's mesh), and where the Betti numbers b<sub>k</sub> are known (every joint revolute: a planar polygon space) there are at least b<sub>k</sub> critical points of index k.</p><table id=\"components\">"
     );
     s += &head(&[
         "component",
@@ -202,13 +202,22 @@ pub fn html(
         "Σ(−1)^index",
         "χ",
         "V, E, F",
+        "Betti numbers",
+        "by index",
         "check",
     ]);
+    let tuple = |v: &[usize]| {
+        let parts: Vec<String> = v.iter().map(ToString::to_string).collect();
+        format!("({})", parts.join(", "))
+    };
     for (k, c) in summary.components.iter().enumerate() {
         let check = match c.complete() {
-            Some(true) => "✓ complete".to_string(),
-            Some(false) => "<span class=\"bad\">✗ a critical point was missed, or the manifold is not smooth</span>".to_string(),
-            None => "χ unknown".to_string(),
+            Some(true) => format!("✓ {}", c.check),
+            Some(false) => format!(
+                "<span class=\"bad\">✗ {}</span>",
+                escape(&c.check.to_string())
+            ),
+            None => escape(&c.check.to_string()),
         };
         s += &row(&[
             k.to_string(),
@@ -219,6 +228,8 @@ pub fn html(
             c.mesh.map_or("-".into(), |m| {
                 format!("{}, {}, {}", m.vertices, m.edges, m.faces)
             }),
+            c.betti.as_deref().map_or("-".into(), tuple),
+            tuple(&c.index_counts),
             check,
         ]);
     }

@@ -208,6 +208,42 @@ where
     Ok(found)
 }
 
+/// The counts c_0, …, c_r of critical points by Morse index, or how many are degenerate
+/// (where some principal curvature is zero the index says nothing, and no Morse
+/// inequality holds).
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, Tolerances};
+/// use nullspace_runtime::analysis::{TraceOptions, components, critical_points, index_counts, torus_seeds};
+/// let (arm, x) = (DhArm::paper(), [2.0, 0.0].into());
+/// let loops = components(&arm, &torus_seeds(&arm, &x, 48), &x, &TraceOptions::default()).unwrap();
+/// let points = critical_points(&arm, &x, &loops, 1e-9, &Tolerances::default()).unwrap();
+/// assert_eq!(index_counts(points.iter(), 1), Ok(vec![6, 6])); // 6 minima, 6 maxima
+/// ```
+///
+/// # Errors
+/// The number of degenerate points, where there are some.
+pub fn index_counts<'a, const N: usize>(
+    points: impl Iterator<Item = &'a CriticalPoint<N>>,
+    r: usize,
+) -> Result<Vec<usize>, usize> {
+    let mut counts = vec![0; r + 1];
+    let mut degenerate = 0;
+    for p in points {
+        if p.kind == Extremum::Degenerate || p.index > r {
+            degenerate += 1;
+        } else {
+            counts[p.index] += 1;
+        }
+    }
+    if degenerate == 0 {
+        Ok(counts)
+    } else {
+        Err(degenerate)
+    }
+}
+
 /// Marks every maximum whose H ties the largest maximum's to [`GLOBAL_TIE`] relative.
 fn mark_global_maxima<const N: usize>(points: &mut [CriticalPoint<N>]) {
     let maxima = points.iter().filter(|c| c.kind == Extremum::Maximum);

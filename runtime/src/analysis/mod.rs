@@ -19,12 +19,15 @@ mod self_motion;
 mod study;
 mod summary;
 mod surface;
+mod topology;
 mod track;
 mod trajectory;
 mod workspace;
 
 pub use crate::step::extended_jacobian_velocity;
-pub use critical::{CriticalPoint, critical_points, critical_points_from, refine_critical_point};
+pub use critical::{
+    CriticalPoint, critical_points, critical_points_from, index_counts, refine_critical_point,
+};
 pub use error::AnalysisError;
 pub use manifold::{Manifold, TraceOptions, TraceStop, components, torus_seeds, trace};
 pub use maps::{Curve, MAX_GRID, MapOptions, Slice, TorusMap, algorithmic_singular_points};
@@ -38,6 +41,10 @@ pub use summary::{
     ArmDims, ComponentSummary, DesignSummary, Meta, PointSummary, RunSummary, StudySummary,
 };
 pub use surface::{ManifoldMesh, manifold_mesh};
+pub use topology::{
+    GENERIC_TOLERANCE, TopologyCheck, euler_characteristic, is_generic, manifold_betti,
+    morse_check, polygon_betti,
+};
 pub use track::{Method, MethodKind, Outcome, Sample, TrackOptions, Tracking, track};
 pub use trajectory::{Circle, FnTrajectory, Line, Trajectory};
 pub use workspace::{InvertibleWorkspace, RadialStop, invertible_workspace, two_stage};

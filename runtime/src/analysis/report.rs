@@ -90,21 +90,22 @@ impl<const N: usize> fmt::Display for Study<N> {
                     c.morse_sum
                 )?;
             }
-            if c.complete() == Some(false) {
-                // with limits, a criterion may be undefined or discontinuous on part of the
-                // manifold (beyond a limit, at the seam θ = ±π), where no count holds
-                let limits = if self.joint_limits.iter().any(Option::is_some) {
-                    ", or the criterion is undefined or discontinuous on part of it (joint limits; the seam θ = ±π)"
+            let tuple = |v: &[usize]| {
+                let parts: Vec<String> = v.iter().map(ToString::to_string).collect();
+                format!("({})", parts.join(", "))
+            };
+            let betti = c.betti.as_deref().map_or("unknown".into(), tuple);
+            writeln!(
+                f,
+                "{}component {k}: Betti numbers {betti}, critical points by index {}: {}",
+                if c.complete() == Some(false) {
+                    "warning: "
                 } else {
                     ""
-                };
-                writeln!(
-                    f,
-                    "warning: component {k}: the Morse count Σ(−1)^index = {} differs from χ = {}: a critical point was missed, or the manifold is not smooth (the target lies on a kinematic singularity's image){limits}",
-                    c.morse_sum,
-                    c.euler_characteristic.unwrap_or_default()
-                )?;
-            }
+                },
+                tuple(&c.index_counts),
+                c.check
+            )?;
         }
         let (lo, hi) = match o.path {
             StudyPath::Circle(c) => {

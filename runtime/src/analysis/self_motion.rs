@@ -5,8 +5,9 @@
 use nalgebra::SVector;
 
 use super::{
-    AnalysisError, CriticalPoint, Manifold, ManifoldMesh, StudyOptions, TraceOptions, components,
-    critical_points, critical_points_from, manifold_mesh, manifold_samples, torus_seeds,
+    AnalysisError, CriticalPoint, Manifold, ManifoldMesh, StudyOptions, TopologyCheck,
+    TraceOptions, components, critical_points, critical_points_from, index_counts, manifold_betti,
+    manifold_mesh, manifold_samples, morse_check, torus_seeds,
 };
 use crate::{JointKind, PlanarArm};
 
@@ -35,6 +36,40 @@ pub struct SelfMotion<const N: usize> {
     pub mesh: Option<ManifoldMesh<N>>,
     /// The critical points.
     pub points: Vec<CriticalPoint<N>>,
+    /// The manifold's Betti numbers b_0, …, b_r ([`manifold_betti`]), or why none apply.
+    pub betti: Result<Vec<usize>, String>,
+    /// How many rounds of seeds the search took (1, or up to 3 while a check failed).
+    pub rounds: usize,
+}
+
+/// Whether the counts of all the points fail the Morse inequalities or χ of the whole
+/// manifold (the per-component checks come later, in the study's record).
+fn fails_topology<const N: usize>(
+    betti: &Result<Vec<usize>, String>,
+    points: &[CriticalPoint<N>],
+    r: usize,
+) -> bool {
+    match (betti, index_counts(points.iter(), r)) {
+        (Ok(b), Ok(c)) => matches!(morse_check(b, &c), TopologyCheck::Incomplete(_)),
+        _ => false,
+    }
+}
+
+/// The mirror image of q in the line through the origin and x: φᵢ ↦ 2 arg x − φᵢ for the
+/// link directions, i.e. θ₁ ↦ 2 arg x − θ₁ and θᵢ ↦ −θᵢ (revolute joints without offsets;
+/// prismatic coordinates stay). It reaches x too, and for a criterion symmetric under
+/// reflection (every kinematic measure) it is a critical point whenever q is: a seed
+/// that finds the partner of a point the samples found alone.
+fn mirror<const N: usize>(
+    q: &SVector<f64, N>,
+    kinds: &[JointKind; N],
+    arg: f64,
+) -> SVector<f64, N> {
+    SVector::from_fn(|i, _| match (i, kinds[i]) {
+        (_, JointKind::Prismatic) => q[i],
+        (0, JointKind::Revolute) => 2.0 * arg - q[0],
+        (_, JointKind::Revolute) => -q[i],
+    })
 }
 
 /// Σ(−1)^index of the points on each mesh component, against its χ: the components where
@@ -56,12 +91,18 @@ fn mismatched<const N: usize>(mesh: &ManifoldMesh<N>, points: &[CriticalPoint<N>
         .collect()
 }
 
+/// How many times the seeds are quadrupled while a check of the critical points fails:
+/// twice takes the samples from 512 to 8192, a bounded cost for n ≤ 7.
+const MORE_SEEDS: usize = 2;
+
 /// The self-motion manifold of `x0` and the critical points of H on it, for any arm:
 /// seeded on the θ2–θ3 contours for three revolute joints and a position task, by
 /// projected samples otherwise; for r = 1 its loops are traced and g's sign changes
 /// refined. For r ≥ 2 Newton on [f − x ; g] = 0 runs from every sample and, for r = 2,
 /// from the mesh's critical vertices; where a component's Morse count still differs from
-/// its χ, the samples are quadrupled (twice at most). What [`Study::run`](super::Study::run)
+/// its χ, or the counts fail the Morse inequalities of the manifold's Betti numbers
+/// ([`manifold_betti`]), the samples are quadrupled (twice at most) and the mirror image
+/// of every point found joins the seeds. What [`Study::run`](super::Study::run)
 /// and [`two_stage`](super::two_stage) start from.
 ///
 /// # Errors
@@ -90,6 +131,7 @@ where
     let kinds = arm.joint_kinds();
     let all_revolute = kinds.iter().all(|&k| k == JointKind::Revolute);
     let span = options.reach.max(1.0);
+    let betti = manifold_betti(arm, x0);
     let unreachable = || AnalysisError::Unreachable {
         target: x0.iter().copied().collect(),
         residual: None,
@@ -115,6 +157,8 @@ where
             manifolds,
             mesh: None,
             points,
+            betti,
+            rounds: 1,
         });
     }
     // the mesh's box holds every prismatic extension that can reach x0
@@ -133,8 +177,10 @@ where
     let within = 2.0 * 3f64.sqrt() * std::f64::consts::TAU / options.mesh_grid as f64;
     let mut count = options.samples;
     let mut round = 0;
+    let mut mirrors = Vec::new();
     loop {
         let mut seeds = vertex_seeds.clone();
+        seeds.extend(mirrors.iter().copied());
         seeds.extend(manifold_samples(arm, x0, count, span));
         if seeds.is_empty() {
             return Err(unreachable());
@@ -153,13 +199,23 @@ where
         }
         let complete = mesh
             .as_ref()
-            .is_none_or(|m| mismatched(m, &points).is_empty());
-        if complete || round == 2 {
+            .is_none_or(|m| mismatched(m, &points).is_empty())
+            && !fails_topology(&betti, &points, R);
+        if complete || round == MORE_SEEDS {
             return Ok(SelfMotion {
                 manifolds: Vec::new(),
                 mesh,
                 points,
+                betti,
+                rounds: round + 1,
             });
+        }
+        if M == 2 {
+            let arg = x0[1].atan2(x0[0]);
+            mirrors = points
+                .iter()
+                .map(|p| mirror(&p.theta, &kinds, arg))
+                .collect();
         }
         count *= 4;
         round += 1;

@@ -329,6 +329,10 @@ pub struct Study<const N: usize> {
     pub mesh: Option<ManifoldMesh<N>>,
     /// Critical points of H on the manifold, largest H first.
     pub points: Vec<CriticalPoint<N>>,
+    /// The manifold's Betti numbers, or why none apply ([`manifold_betti`](super::manifold_betti)).
+    pub betti: Result<Vec<usize>, String>,
+    /// Rounds of seeds the critical points took ([`self_motion`]).
+    pub seeding_rounds: usize,
     /// The invertible workspace of each critical point, by index: for the tracked starts
     /// of position tasks with a revolute base (`None` for the others; empty otherwise).
     pub workspaces: Vec<Option<InvertibleWorkspace>>,
@@ -420,6 +424,8 @@ impl<const N: usize> Study<N> {
             manifolds,
             mesh,
             points,
+            betti,
+            rounds,
         } = self_motion(arm, &x0, options)?;
         let all_revolute = kinds.iter().all(|&k| k == JointKind::Revolute);
         let path = HeldPath {
@@ -537,6 +543,8 @@ impl<const N: usize> Study<N> {
             manifolds,
             mesh,
             points,
+            betti,
+            seeding_rounds: rounds,
             workspaces,
             runs,
             map,

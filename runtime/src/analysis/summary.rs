@@ -2,7 +2,10 @@
 //! results database keeps (`Serialize` with the `serde` feature).
 
 use super::study::{Study, wrapped};
-use super::{AlgorithmicPoint, MeshComponent, MethodKind, Outcome, StudyOptions};
+use super::{
+    AlgorithmicPoint, MeshComponent, MethodKind, Outcome, StudyOptions, TopologyCheck,
+    index_counts, morse_check,
+};
 use crate::{DhArm, Extremum, Joint, Task};
 
 /// One critical point.
@@ -149,17 +152,22 @@ pub struct ArmDims {
     pub r: usize,
 }
 
-/// One component of the self-motion manifold and the Morse check of its critical
-/// points: Σ (−1)^index over them equals the component's Euler characteristic χ when
-/// none is missed (a closed loop: χ = 0, as many maxima as minima).
+/// One component of the self-motion manifold and the checks of its critical points
+/// against its topology: Σ (−1)^index over them equals the component's Euler
+/// characteristic χ when none is missed (a closed loop: χ = 0, as many maxima as
+/// minima), and where the Betti numbers are known (all-revolute arms) the counts by
+/// index meet the Morse inequalities c_k ≥ b_k.
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::analysis::ComponentSummary;
-/// let loop_ = ComponentSummary { dimension: 1, critical_points: vec![0, 3], morse_sum: 0, euler_characteristic: Some(0), mesh: None };
+/// use nullspace_runtime::analysis::{ComponentSummary, TopologyCheck};
+/// let loop_ = ComponentSummary {
+///     dimension: 1, critical_points: vec![0, 3], morse_sum: 0, euler_characteristic: Some(0),
+///     betti: Some(vec![1, 1]), index_counts: vec![1, 1], check: TopologyCheck::Complete, mesh: None,
+/// };
 /// assert_eq!(loop_.complete(), Some(true));
-/// let sampled = ComponentSummary { dimension: 2, critical_points: vec![1], morse_sum: -1, euler_characteristic: None, mesh: None };
-/// assert_eq!(sampled.complete(), None); // nothing to check against
+/// let prismatic = ComponentSummary { betti: None, check: TopologyCheck::Unchecked("a prismatic joint".into()), ..loop_ };
+/// assert_eq!(prismatic.complete(), None); // nothing to check against
 /// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
@@ -171,18 +179,30 @@ pub struct ComponentSummary {
     /// Σ (−1)^index over them.
     pub morse_sum: i64,
     /// χ, computed independently of the critical points (a closed loop: 0; a surface:
-    /// V − E + F of its mesh); `None` where it is not known (an open trace, a mesh that
-    /// reaches the box's bounds or changes under refinement, a manifold of r ≥ 3).
+    /// V − E + F of its mesh; otherwise Σ(−1)^k b_k); `None` where it is not known (an
+    /// open trace, a mesh that reaches the box's bounds or changes under refinement, a
+    /// manifold without Betti numbers).
     pub euler_characteristic: Option<i64>,
+    /// Its Betti numbers b_0, …, b_r (Farber–Schütz; where the manifold has two
+    /// components, the mirror images of each other, each has half of them).
+    pub betti: Option<Vec<usize>>,
+    /// c_0, …, c_r: its critical points by Morse index (degenerate ones left out).
+    pub index_counts: Vec<usize>,
+    /// The verdict: complete, incomplete (and what is missing) or unchecked (and why).
+    pub check: TopologyCheck,
     /// The counts of the component's mesh (r = 2).
     #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
     pub mesh: Option<MeshComponent>,
 }
 
 impl ComponentSummary {
-    /// Whether the Morse count matches χ; `None` where χ is unknown.
+    /// Whether the critical points passed the checks; `None` where none applies.
     pub fn complete(&self) -> Option<bool> {
-        self.euler_characteristic.map(|chi| chi == self.morse_sum)
+        match self.check {
+            TopologyCheck::Complete => Some(true),
+            TopologyCheck::Incomplete(_) => Some(false),
+            TopologyCheck::Unchecked(_) => None,
+        }
     }
 }
 
@@ -221,6 +241,15 @@ pub struct StudySummary {
     pub meta: Meta,
 }
 
+/// A component before its checks: its points, its χ where known independently, its
+/// mesh's counts, and why no check applies to it (an open trace or mesh).
+type Part = (
+    Vec<usize>,
+    Option<i64>,
+    Option<MeshComponent>,
+    Option<String>,
+);
+
 impl<const N: usize> Study<N> {
     /// The components of the manifold with their Morse checks: each traced loop (r = 1),
     /// each component of the mesh (r = 2; points off every meshed component follow as one
@@ -238,51 +267,91 @@ impl<const N: usize> Study<N> {
     /// assert_eq!((c.len(), c[0].complete()), (1, Some(true)));
     /// ```
     pub fn components(&self) -> Vec<ComponentSummary> {
+        let r = self.dims.2;
         let sign = |k: usize| if k.is_multiple_of(2) { 1 } else { -1 };
-        let entry = |points: Vec<usize>, dimension, chi, mesh| ComponentSummary {
-            dimension,
-            morse_sum: points.iter().map(|&i| sign(self.points[i].index)).sum(),
-            critical_points: points,
-            euler_characteristic: chi,
-            mesh,
-        };
+        // (points, χ known independently, the mesh's counts, why no check applies)
+        let mut parts: Vec<Part> = Vec::new();
         let on = |k: usize| -> Vec<usize> {
             (0..self.points.len())
                 .filter(|&i| self.points[i].component == Some(k))
                 .collect()
         };
         if let Some(m) = &self.mesh {
-            let mut out: Vec<ComponentSummary> = m
-                .components
-                .iter()
-                .enumerate()
-                .map(|(k, c)| {
-                    let chi = (c.closed && m.resolved).then(|| c.euler_characteristic());
-                    entry(on(k), 2, chi, Some(*c))
-                })
-                .collect();
+            for (k, c) in m.components.iter().enumerate() {
+                let chi = (c.closed && m.resolved).then(|| c.euler_characteristic());
+                let open = (!c.closed).then(|| "the mesh reaches its box".to_string());
+                parts.push((on(k), chi, Some(*c), open));
+            }
             let off: Vec<usize> = (0..self.points.len())
                 .filter(|&i| self.points[i].component.is_none())
                 .collect();
             if !off.is_empty() {
-                out.push(entry(off, 2, None, None));
+                parts.push((
+                    off,
+                    None,
+                    None,
+                    Some("points off every meshed component".into()),
+                ));
             }
-            return out;
-        }
-        if self.manifolds.is_empty() {
-            return vec![entry(
-                (0..self.points.len()).collect(),
-                self.dims.2,
-                None,
-                None,
-            )];
-        }
-        self.manifolds
-            .iter()
-            .enumerate()
-            .map(|(k, m)| {
+        } else if self.manifolds.is_empty() {
+            parts.push(((0..self.points.len()).collect(), None, None, None));
+        } else {
+            for (k, m) in self.manifolds.iter().enumerate() {
                 let closed = m.stop == super::TraceStop::Closed;
-                entry(on(k), 1, closed.then_some(0), None)
+                let open = (!closed).then(|| "an open trace".to_string());
+                parts.push((on(k), closed.then_some(0), None, open));
+            }
+        }
+        // the components found against b₀, where they are separated (r ≤ 2)
+        let separated = self.mesh.is_some() || !self.manifolds.is_empty();
+        let found = self
+            .mesh
+            .as_ref()
+            .map_or(self.manifolds.len(), |m| m.components.len());
+        let share = |b: &Vec<usize>| -> Result<Vec<usize>, String> {
+            if !separated {
+                return Ok(b.clone());
+            }
+            if found != b[0] {
+                return Err(format!("b₀ = {} component(s), {found} found", b[0]));
+            }
+            Ok(b.iter().map(|v| v / b[0]).collect())
+        };
+        parts
+            .into_iter()
+            .map(|(points, chi, mesh, open)| {
+                let counts = index_counts(points.iter().map(|&i| &self.points[i]), r);
+                let betti = self.betti.as_ref().ok().map(share);
+                let check = if let Some(why) = open {
+                    TopologyCheck::Unchecked(why)
+                } else if let Err(why) = &self.betti {
+                    TopologyCheck::Unchecked(why.clone())
+                } else if let Err(k) = counts {
+                    TopologyCheck::Unchecked(format!(
+                        "{k} degenerate critical point(s), where the criterion is not a Morse function"
+                    ))
+                } else {
+                    match (&betti, &counts) {
+                        (Some(Ok(b)), Ok(c)) => morse_check(b, c),
+                        (Some(Err(why)), _) => TopologyCheck::Incomplete(why.clone()),
+                        _ => TopologyCheck::Unchecked("no Betti numbers".into()),
+                    }
+                };
+                let betti = betti.and_then(Result::ok);
+                let on_it = || points.iter().map(|&i| &self.points[i]);
+                let regular = on_it().filter(|p| p.kind != Extremum::Degenerate);
+                let regular_counts = index_counts(regular, r).unwrap_or_default();
+                ComponentSummary {
+                    dimension: r,
+                    morse_sum: points.iter().map(|&i| sign(self.points[i].index)).sum(),
+                    critical_points: points,
+                    euler_characteristic: chi
+                        .or_else(|| betti.as_deref().map(super::euler_characteristic)),
+                    betti,
+                    index_counts: counts.unwrap_or(regular_counts),
+                    check,
+                    mesh,
+                }
             })
             .collect()
     }
