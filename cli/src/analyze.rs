@@ -138,7 +138,10 @@ pub struct Request {
 /// let d = nullspace_cli::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
 /// let out = std::env::temp_dir().join(format!("nullspace-doc-analyze-{}", std::process::id()));
 /// let path = StudyPath::Circle(Circle { r: 1.0, c: 3.0 });
-/// let request = Request { target: vec![2.0, 0.0], path, grid: 16, slice: None, command: "doc".into(), animations: false };
+/// let request = Request {
+///     target: vec![2.0, 0.0], path, grid: 16, slice: None, command: "doc".into(), animations: false,
+///     starts: nullspace_runtime::analysis::Starts::All, basis: nullspace_runtime::NullBasis::Pivoted,
+/// };
 /// let done = analyze(&d, "paper.toml", &request, &out, true).unwrap();
 /// assert_eq!(done.critical_points, 12);
 /// assert!(out.join("study.json").exists() && out.join("fig3_sfs.png").exists());
