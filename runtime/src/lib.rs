@@ -62,6 +62,7 @@ pub use nullspace_core::{
 pub use num_dual;
 pub use optimality::{
     Extremum, Optimality, bordered_hessian, classify, extended_jacobian, multiplier,
+    principal_curvatures,
 };
 pub use real::Real;
 pub use safe::{EvalError, SafeArm, Tolerances};

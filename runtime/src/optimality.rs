@@ -279,14 +279,41 @@ impl<const N: usize, const M: usize, const R: usize> Optimality<N, M, R> {
     /// assert!((ea - eb).norm() < 1e-9 * (1.0 + ea.norm()));
     /// ```
     pub fn principal_curvatures(&self) -> SVector<f64, R> {
-        let gram = self.z.transpose() * self.z;
-        let Some(chol) = nalgebra::Cholesky::new(gram) else {
-            return SVector::from_element(f64::NAN);
-        };
-        let l_inv = chol
-            .l()
-            .try_inverse()
-            .unwrap_or_else(|| SMatrix::from_element(f64::NAN));
-        crate::linalg::symmetric_eigenvalues(&(l_inv * self.reduced_hessian * l_inv.transpose()))
+        curvatures(&self.z, &self.reduced_hessian)
     }
+}
+
+/// The principal curvatures at one evaluation with the given basis, without g, y or the
+/// basis's derivatives ([`Optimality::principal_curvatures`] for less work).
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, Joint, NullBasis, Optimality, PlanarArm, SVector, Task, principal_curvatures};
+/// let arm = DhArm::<4, 2, 2>::new(Task::Position, [Joint::revolute(1.0); 4]).unwrap();
+/// let e = arm.evaluate(&SVector::from([0.1, 0.9, -0.6, 1.3]));
+/// let k = principal_curvatures(&e, NullBasis::Pivoted);
+/// assert!((k - Optimality::new(&e, NullBasis::Unit).principal_curvatures()).norm() < 1e-9);
+/// ```
+pub fn principal_curvatures<const N: usize, const M: usize, const R: usize>(
+    e: &Evaluation<N, M, R>,
+    basis: NullBasis,
+) -> SVector<f64, R> {
+    let z = null_basis::compute::<N, M, R>(basis, &e.jacobian);
+    let b = bordered_hessian(e, &multiplier(e));
+    curvatures(&z, &(z.transpose() * b * z))
+}
+
+/// The eigenvalues of L⁻¹(ZᵀBZ)L⁻ᵀ with ZᵀZ = LLᵀ: those of ZᵀBZ in an orthonormal basis.
+fn curvatures<const N: usize, const R: usize>(
+    z: &SMatrix<f64, N, R>,
+    zbz: &SMatrix<f64, R, R>,
+) -> SVector<f64, R> {
+    let Some(chol) = nalgebra::Cholesky::new(z.transpose() * z) else {
+        return SVector::from_element(f64::NAN);
+    };
+    let l_inv = chol
+        .l()
+        .try_inverse()
+        .unwrap_or_else(|| SMatrix::from_element(f64::NAN));
+    crate::linalg::symmetric_eigenvalues(&(l_inv * zbz * l_inv.transpose()))
 }

@@ -128,23 +128,35 @@ pub struct AlgorithmicPoint {
     pub heading: Option<f64>,
 }
 
-/// [g ; Π κ_i] at θ = (0, θ') and y = ∂g/∂θ: g in a basis of full rank wherever J is
-/// (for r > 1 the fixed-pivot basis adds spurious roots where det J_m = 0), κ the
-/// principal curvatures, whose product det(ZᵀBZ)/det(ZᵀZ) no basis changes.
+/// Π κ_i, the product of the principal curvatures: det(ZᵀBZ)/det(ZᵀZ), which no basis
+/// changes (for r > 1 in a basis of full rank wherever J is: the fixed-pivot one loses
+/// rank where det J_m = 0, adding spurious roots).
+fn curvature_product<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    arm: &A,
+    q: &SVector<f64, N>,
+) -> f64 {
+    if R == 1 {
+        linalg::symmetric_eigenvalues(&arm.adjugate_reduced_hessian(q))
+            .iter()
+            .product::<f64>()
+    } else {
+        crate::principal_curvatures(&arm.evaluate(q), NullBasis::Pivoted)
+            .iter()
+            .product::<f64>()
+    }
+}
+
+/// [g ; Π κ_i] at θ = (0, θ') and y = ∂g/∂θ, g in the basis of [`curvature_product`].
 fn residual<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     q: &SVector<f64, N>,
 ) -> (DVector<f64>, nalgebra::SMatrix<f64, R, N>) {
     let (g, y, det) = if R == 1 {
         let (g, y) = arm.optimality_constraint(q);
-        let det = linalg::symmetric_eigenvalues(&arm.adjugate_reduced_hessian(q))
-            .iter()
-            .product::<f64>();
-        (g, y, det)
+        (g, y, curvature_product(arm, q))
     } else {
         let o = Optimality::new(&arm.evaluate(q), NullBasis::Pivoted);
-        let det = o.principal_curvatures().iter().product::<f64>();
-        (o.g, o.y, det)
+        (o.g, o.y, o.principal_curvatures().iter().product())
     };
     (
         DVector::from_iterator(R + 1, g.iter().copied().chain([det])),
@@ -329,7 +341,7 @@ fn newton<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>
             let (mut qp, mut qm) = (q, q);
             qp[j + 1] += h;
             qm[j + 1] -= h;
-            jac[(R, j)] = (residual(arm, &qp).0[R] - residual(arm, &qm).0[R]) / (2.0 * h);
+            jac[(R, j)] = (curvature_product(arm, &qp) - curvature_product(arm, &qm)) / (2.0 * h);
         }
         // square for a position task; for a pose task one unknown more than equations,
         // and the minimum-norm step moves straight onto the curve

@@ -251,10 +251,11 @@ type Part = (
 );
 
 impl<const N: usize> Study<N> {
-    /// The components of the manifold with their Morse checks: each traced loop (r = 1),
-    /// each component of the mesh (r = 2; points off every meshed component follow as one
-    /// entry whose χ is unknown), or for r > 2 the sampled manifold as one entry whose χ
-    /// is not known.
+    /// The components of the manifold with their checks: each traced loop (r = 1), each
+    /// component of a resolved mesh (r = 2; points off every meshed component follow as one
+    /// unchecked entry), or otherwise (r > 2, or a mesh that changes under refinement) the
+    /// sampled manifold as one entry, checked against the Betti numbers of all its
+    /// components together.
     ///
     /// # Example
     /// ```
@@ -276,7 +277,7 @@ impl<const N: usize> Study<N> {
                 .filter(|&i| self.points[i].component == Some(k))
                 .collect()
         };
-        if let Some(m) = &self.mesh {
+        if let Some(m) = self.mesh.as_ref().filter(|m| m.resolved) {
             for (k, c) in m.components.iter().enumerate() {
                 let chi = (c.closed && m.resolved).then(|| c.euler_characteristic());
                 let open = (!c.closed).then(|| "the mesh reaches its box".to_string());
@@ -303,11 +304,9 @@ impl<const N: usize> Study<N> {
             }
         }
         // the components found against b₀, where they are separated (r ≤ 2)
-        let separated = self.mesh.is_some() || !self.manifolds.is_empty();
-        let found = self
-            .mesh
-            .as_ref()
-            .map_or(self.manifolds.len(), |m| m.components.len());
+        let resolved = self.mesh.as_ref().filter(|m| m.resolved);
+        let separated = resolved.is_some() || !self.manifolds.is_empty();
+        let found = resolved.map_or(self.manifolds.len(), |m| m.components.len());
         let share = |b: &Vec<usize>| -> Result<Vec<usize>, String> {
             if !separated {
                 return Ok(b.clone());
