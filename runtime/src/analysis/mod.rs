@@ -33,7 +33,10 @@ pub use manifold::{Manifold, TraceOptions, TraceStop, components, torus_seeds, t
 pub use maps::{Curve, MAX_GRID, MapOptions, Slice, TorusMap, algorithmic_singular_points};
 pub use mesh::{MeshAxis, MeshComponent, SurfaceMesh};
 pub use newton::{NewtonOptions, project};
-pub use quotient::{AlgorithmicPoint, SfsEstimate, algorithmic_points, sfs_fraction};
+pub use quotient::{
+    AlgorithmicPoint, AlgorithmicSearch, SearchRecord, SfsEstimate, algorithmic_points,
+    sfs_fraction,
+};
 pub use samples::manifold_samples;
 pub use self_motion::{SelfMotion, self_motion};
 pub use study::{HeldPath, Stage, Starts, Study, StudyOptions, StudyPath, StudyRun, wrapped};

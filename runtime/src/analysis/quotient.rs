@@ -179,12 +179,14 @@ fn residual<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R
 /// ```
 /// use nullspace_runtime::{DhArm, Joint, Task};
 /// use nullspace_runtime::analysis::{MapOptions, Slice, TorusMap, algorithmic_points, algorithmic_singular_points};
-/// // On the paper's arm, the same points as the θ2–θ3 map's contour crossings.
+/// // On the paper's arm, the same points as the θ2–θ3 map's contour crossings, but for
+/// // the two at the base (|x| = 0, where every base rotation is a self-motion)
 /// let arm = DhArm::paper();
 /// let points = algorithmic_points(&arm, 2000, 1.0).unwrap();
 /// let map = TorusMap::compute(&arm, Slice::theta23().unwrap(), &MapOptions { grid: 128, ..MapOptions::default() }).unwrap();
-/// let from_map = algorithmic_singular_points(&arm, &map);
-/// assert_eq!(points.len(), from_map.len());
+/// let at = |a: f64, b: f64| nullspace_runtime::PlanarArm::position(&arm, &[0.0, a, b].into()).norm();
+/// let from_map: Vec<_> = algorithmic_singular_points(&arm, &map).into_iter().filter(|&(a, b)| at(a, b) > 1e-6).collect();
+/// assert_eq!((points.len(), from_map.len()), (8, 8));
 /// for (a, b) in from_map {
 ///     assert!(points.iter().any(|p| (p.theta[0] - a).abs() < 1e-6 && (p.theta[1] - b).abs() < 1e-6));
 /// }
@@ -201,36 +203,151 @@ pub fn algorithmic_points<const N: usize, const M: usize, const R: usize, A>(
 where
     A: PlanarArm<N, M, R> + Sync,
 {
-    let kinds = arm.joint_kinds();
-    revolute_base(&kinds)?;
-    let wrapped = |q: SVector<f64, N>| {
-        SVector::<f64, N>::from_fn(|i, _| match kinds[i] {
-            JointKind::Revolute => wrap(q[i]),
-            JointKind::Prismatic => q[i],
-        })
-    };
-    let found: Vec<SVector<f64, N>> = (1..=seeds as u32)
-        .into_par_iter()
-        .filter_map(|k| newton(arm, quotient_point(k, &kinds, span)).map(wrapped))
-        .filter(|q| off_base(arm, q) && genuine(arm, q))
-        .collect();
-    let mut out: Vec<SVector<f64, N>> = Vec::new();
-    for q in found {
-        let same = |p: &SVector<f64, N>| {
-            (1..N).all(|i| {
-                let d = p[i] - q[i];
-                let d = if kinds[i] == JointKind::Revolute {
-                    wrap(d)
-                } else {
-                    d
-                };
-                d.abs() < 1e-7
-            })
-        };
-        let near = |p: &SVector<f64, N>| {
-            let d: f64 = (1..N)
+    let mut search = AlgorithmicSearch::default();
+    search.round(arm, seeds, span)?;
+    Ok(search.points)
+}
+
+/// The algorithmic singular points and how they were found: seeds in rounds, and points
+/// that tracking found where the seeds had not.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::AlgorithmicSearch;
+/// let arm = DhArm::paper();
+/// let s = AlgorithmicSearch::until_no_new_point(&arm, 500, 1.0, 8000).unwrap();
+/// // two successive rounds found nothing new (500, then 500, 1000, … more seeds): the
+/// // paper's ten points but the two at the base
+/// assert_eq!(s.points.len(), 8);
+/// assert!(s.record.converged && s.record.rounds >= 3 && s.record.seeds >= 2000);
+/// ```
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct AlgorithmicSearch {
+    /// The points, sorted by radius.
+    pub points: Vec<AlgorithmicPoint>,
+    /// How they were found.
+    pub record: SearchRecord,
+}
+
+/// How an [`AlgorithmicSearch`] went: what study.json records beside the points.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct SearchRecord {
+    /// Rounds of seeds run (0 where the points come from a map's contours).
+    pub rounds: usize,
+    /// Halton seeds used in all.
+    pub seeds: usize,
+    /// Whether the last two rounds added no point (the stopping rule was met, rather than
+    /// the seed limit).
+    pub converged: bool,
+    /// Points added from where a tracking run stopped ([`AlgorithmicSearch::add_from`]).
+    pub found_by_tracking: usize,
+}
+
+impl AlgorithmicSearch {
+    /// For a position task (finitely many points), rounds of `first`, `first`, 2·`first`,
+    /// 4·`first`, … new Halton seeds until two successive rounds add no point, or until
+    /// `max_seeds` are used; for a pose task (curves, sampled at a spacing) one round.
+    ///
+    /// # Errors
+    /// As [`algorithmic_points`].
+    pub fn until_no_new_point<const N: usize, const M: usize, const R: usize, A>(
+        arm: &A,
+        first: usize,
+        span: f64,
+        max_seeds: usize,
+    ) -> Result<Self, AnalysisError>
+    where
+        A: PlanarArm<N, M, R> + Sync,
+    {
+        let mut search = Self::default();
+        let mut size = first.max(1);
+        let mut quiet = 0;
+        loop {
+            let before = search.points.len();
+            search.round(arm, size, span)?;
+            quiet = if search.points.len() == before {
+                quiet + 1
+            } else {
+                0
+            };
+            let used = search.record.seeds;
+            if M == 3 || quiet == 2 || used >= max_seeds {
+                search.record.converged = quiet == 2;
+                return Ok(search);
+            }
+            size = used.min(max_seeds - used);
+        }
+    }
+
+    /// Newton from the next `count` Halton seeds; new points join, sorted by radius.
+    fn round<const N: usize, const M: usize, const R: usize, A>(
+        &mut self,
+        arm: &A,
+        count: usize,
+        span: f64,
+    ) -> Result<(), AnalysisError>
+    where
+        A: PlanarArm<N, M, R> + Sync,
+    {
+        let kinds = arm.joint_kinds();
+        revolute_base(&kinds)?;
+        let first = self.record.seeds as u32 + 1;
+        let found: Vec<SVector<f64, N>> = (first..first + count as u32)
+            .into_par_iter()
+            .filter_map(|k| refine(arm, quotient_point(k, &kinds, span)))
+            .collect();
+        for q in found {
+            self.insert(arm, &q);
+        }
+        self.record.seeds += count;
+        self.record.rounds += 1;
+        Ok(())
+    }
+
+    /// Refines from q (θ1 taken to 0) and adds the point reached if it is new: how an
+    /// algorithmic stop of a tracking run joins the points the seeds found. Returns
+    /// whether a point was added.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::DhArm;
+    /// use nullspace_runtime::analysis::AlgorithmicSearch;
+    /// let arm = DhArm::paper();
+    /// let mut s = AlgorithmicSearch::default();
+    /// // near the point at (θ2, θ3) = (-2.49344, 0.65782)
+    /// assert!(s.add_from(&arm, &[0.4, -2.49, 0.66].into()));
+    /// assert!(!s.add_from(&arm, &[0.0, -2.4934, 0.6578].into())); // the same point
+    /// assert_eq!((s.points.len(), s.record.found_by_tracking), (1, 1));
+    /// ```
+    pub fn add_from<const N: usize, const M: usize, const R: usize, A>(
+        &mut self,
+        arm: &A,
+        q: &SVector<f64, N>,
+    ) -> bool
+    where
+        A: PlanarArm<N, M, R>,
+    {
+        let mut q = *q;
+        q[0] = 0.0;
+        let added = refine(arm, q).is_some_and(|q| self.insert(arm, &q));
+        self.record.found_by_tracking += usize::from(added);
+        added
+    }
+
+    /// Adds q unless a point within 1e-7 (position tasks) or the curves' spacing (pose
+    /// tasks) is there already.
+    fn insert<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+        &mut self,
+        arm: &A,
+        q: &SVector<f64, N>,
+    ) -> bool {
+        let kinds = arm.joint_kinds();
+        let distance = |p: &AlgorithmicPoint| {
+            (1..N)
                 .map(|i| {
-                    let d = p[i] - q[i];
+                    let d = p.theta[i - 1] - q[i];
                     if kinds[i] == JointKind::Revolute {
                         wrap(d)
                     } else {
@@ -238,33 +355,43 @@ where
                     }
                 })
                 .map(|d| d * d)
-                .sum();
-            d.sqrt() < CURVE_SPACING
+                .sum::<f64>()
+                .sqrt()
         };
-        let same = |p: &SVector<f64, N>| if M == 2 { same(p) } else { near(p) };
-        if !out.iter().any(same) {
-            out.push(q);
+        let apart = if M == 2 { 1e-7 } else { CURVE_SPACING };
+        if self.points.iter().any(|p| distance(p) < apart) {
+            return false;
         }
+        let x = arm.position(q);
+        let point = AlgorithmicPoint {
+            theta: q.iter().skip(1).copied().collect(),
+            radius: x[0].hypot(x[1]),
+            heading: (M == 3).then(|| wrap(x[2] - x[1].atan2(x[0]))),
+        };
+        let at = self.points.partition_point(|p| {
+            p.radius.total_cmp(&point.radius).then(
+                p.theta
+                    .partial_cmp(&point.theta)
+                    .unwrap_or(core::cmp::Ordering::Equal),
+            ) == core::cmp::Ordering::Less
+        });
+        self.points.insert(at, point);
+        true
     }
-    let mut points: Vec<AlgorithmicPoint> = out
-        .iter()
-        .map(|q| {
-            let x = arm.position(q);
-            AlgorithmicPoint {
-                theta: q.iter().skip(1).copied().collect(),
-                radius: x[0].hypot(x[1]),
-                heading: (M == 3).then(|| wrap(x[2] - x[1].atan2(x[0]))),
-            }
-        })
-        .collect();
-    points.sort_by(|a, b| {
-        a.radius.total_cmp(&b.radius).then(
-            a.theta
-                .partial_cmp(&b.theta)
-                .unwrap_or(core::cmp::Ordering::Equal),
-        )
+}
+
+/// Newton from q, wrapped, kept where it is a genuine point off the base.
+fn refine<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    arm: &A,
+    q: SVector<f64, N>,
+) -> Option<SVector<f64, N>> {
+    let kinds = arm.joint_kinds();
+    let q = newton(arm, q)?;
+    let q = SVector::<f64, N>::from_fn(|i, _| match kinds[i] {
+        JointKind::Revolute => wrap(q[i]),
+        JointKind::Prismatic => q[i],
     });
-    Ok(points)
+    (off_base(arm, &q) && genuine(arm, &q)).then_some(q)
 }
 
 /// Whether the tip is off the base: where x = 0 a base rotation moves along the

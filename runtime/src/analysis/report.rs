@@ -203,10 +203,19 @@ impl<const N: usize> fmt::Display for Study<N> {
                 e.half_width
             )?;
             if m == 2 {
+                let a = self.algorithmic_search;
                 writeln!(
                     f,
-                    "{} algorithmic singular points (g = 0, det ZᵀBZ = 0, Newton-refined), by |x|:",
-                    self.algorithmic.len()
+                    "{} algorithmic singular points (g = 0, det ZᵀBZ = 0, Newton-refined; {} rounds, {} seeds, {}; {} found by tracking), by |x|:",
+                    self.algorithmic.len(),
+                    a.rounds,
+                    a.seeds,
+                    if a.converged {
+                        "the last two adding none"
+                    } else {
+                        "stopped at the seed limit with new points still coming: there may be more"
+                    },
+                    a.found_by_tracking
                 )?;
                 for p in &self.algorithmic {
                     let t: Vec<String> = p.theta.iter().map(|v| format!("{v:>8.5}")).collect();

@@ -7,12 +7,18 @@
 use nalgebra::SVector;
 
 use super::{
-    AlgorithmicPoint, AnalysisError, Circle, CriticalPoint, InvertibleWorkspace, Manifold,
-    ManifoldMesh, MapOptions, Method, MethodKind, SelfMotion, SfsEstimate, Slice, TorusMap,
-    TrackOptions, Tracking, Trajectory, algorithmic_points, algorithmic_singular_points,
+    AlgorithmicPoint, AlgorithmicSearch, AnalysisError, Circle, CriticalPoint, InvertibleWorkspace,
+    Manifold, ManifoldMesh, MapOptions, Method, MethodKind, Outcome, SearchRecord, SelfMotion,
+    SfsEstimate, Slice, TorusMap, TrackOptions, Tracking, Trajectory, algorithmic_singular_points,
     invertible_workspace, self_motion, sfs_fraction, track, wrap,
 };
 use crate::{JointKind, PlanarArm, Tolerances};
+
+/// The most Halton seeds, per [`StudyOptions::samples`], that the search for algorithmic
+/// points may use before two successive rounds come up empty: 8 × 512 = 4096 seeds take
+/// seconds on a 6- or 7-joint arm, whose hundreds of points need more (the record then
+/// says the rule was not met).
+const ALGORITHMIC_SEED_LIMIT: usize = 8;
 
 /// The path a study tracks in the plane. A pose task holds the orientation
 /// [`StudyOptions::phi`] along it.
@@ -349,6 +355,8 @@ pub struct Study<const N: usize> {
     /// for 3R arms, on the whole quotient for other position arms with a revolute base;
     /// for pose arms, samples of the algorithmic curves ([`algorithmic_points`]).
     pub algorithmic: Vec<AlgorithmicPoint>,
+    /// How the algorithmic points were found: rounds and seeds, and how many tracking found.
+    pub algorithmic_search: SearchRecord,
 }
 
 impl<const N: usize> Study<N> {
@@ -477,7 +485,7 @@ impl<const N: usize> Study<N> {
                 grid: options.map_grid,
             });
             let map = TorusMap::compute(arm, Slice::theta23()?, &map_options)?;
-            let algorithmic = algorithmic_singular_points(arm, &map)
+            let points = algorithmic_singular_points(arm, &map)
                 .into_iter()
                 .map(|(a, b)| AlgorithmicPoint {
                     theta: vec![a, b],
@@ -485,12 +493,21 @@ impl<const N: usize> Study<N> {
                     heading: None,
                 })
                 .collect();
-            (Some(map), algorithmic)
+            let from_map = AlgorithmicSearch {
+                points,
+                record: SearchRecord::default(),
+            };
+            (Some(map), from_map)
         } else if revolute_base {
             observe(Stage::Quotient {
                 samples: 8 * options.samples,
             });
-            let algorithmic = algorithmic_points(arm, 4 * options.samples, options.reach.max(1.0))?;
+            let algorithmic = AlgorithmicSearch::until_no_new_point(
+                arm,
+                options.samples,
+                options.reach.max(1.0),
+                ALGORITHMIC_SEED_LIMIT * options.samples,
+            )?;
             let revolute = |k: usize| k > 0 && k < N && kinds[k] == JointKind::Revolute;
             let mut free = (1..N).filter(|&k| revolute(k));
             let [a, b] = options
@@ -523,8 +540,19 @@ impl<const N: usize> Study<N> {
             };
             (map, algorithmic)
         } else {
-            (None, Vec::new())
+            (None, AlgorithmicSearch::default())
         };
+        // an extended-Jacobian run that stopped at an algorithmic singularity stopped next
+        // to an algorithmic point: one the seeds missed joins them
+        let mut algorithmic = algorithmic;
+        if revolute_base {
+            for run in &runs {
+                let t = &run.tracking;
+                if t.outcome == Outcome::AlgorithmicSingularity {
+                    algorithmic.add_from(arm, &t.theta_end);
+                }
+            }
+        }
         let sfs = if !whole && revolute_base {
             Some(sfs_fraction(
                 arm,
@@ -549,7 +577,8 @@ impl<const N: usize> Study<N> {
             runs,
             map,
             sfs,
-            algorithmic,
+            algorithmic: algorithmic.points,
+            algorithmic_search: algorithmic.record,
         })
     }
 

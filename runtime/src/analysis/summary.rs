@@ -3,8 +3,8 @@
 
 use super::study::{Study, wrapped};
 use super::{
-    AlgorithmicPoint, MeshComponent, MethodKind, Outcome, StudyOptions, TopologyCheck,
-    index_counts, morse_check,
+    AlgorithmicPoint, MeshComponent, MethodKind, Outcome, SearchRecord, StudyOptions,
+    TopologyCheck, index_counts, morse_check,
 };
 use crate::{DhArm, Extremum, Joint, Task};
 
@@ -237,6 +237,8 @@ pub struct StudySummary {
     pub sfs_half_width: Option<f64>,
     /// The algorithmic singular points: θ2, …, θn (θ1 = 0) and |f(θ)|.
     pub algorithmic_singular_points: Vec<AlgorithmicPoint>,
+    /// How they were found: rounds of seeds, seeds, and points found by tracking.
+    pub algorithmic_search: SearchRecord,
     /// What produced it.
     pub meta: Meta,
 }
@@ -409,6 +411,7 @@ impl<const N: usize> Study<N> {
                 .or(self.map.as_ref().map(super::TorusMap::sfs_fraction)),
             sfs_half_width: self.sfs.map(|e| e.half_width),
             algorithmic_singular_points: self.algorithmic.clone(),
+            algorithmic_search: self.algorithmic_search,
             meta: Meta {
                 crate_version: env!("CARGO_PKG_VERSION"),
                 design,
