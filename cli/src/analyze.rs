@@ -99,7 +99,7 @@ pub struct Analysis {
 ///     slice: None,
 ///     command: "nullspace analyze arm.toml --out out".into(),
 ///     animations: false,
-///     starts: nullspace_runtime::analysis::Starts::All,
+///     starts: None,
 ///     basis: nullspace_runtime::NullBasis::Pivoted,
 /// };
 /// assert_eq!(r.path.point(0.0), [2.0, 0.0]);
@@ -119,8 +119,8 @@ pub struct Request {
     pub command: String,
     /// Whether to write the runs' animations (GIF) too.
     pub animations: bool,
-    /// Which critical points to track from.
-    pub starts: nullspace_runtime::analysis::Starts,
+    /// Which critical points to track from; `None`: all for r ≤ 2, the maxima for r ≥ 3.
+    pub starts: Option<nullspace_runtime::analysis::Starts>,
     /// The null basis of the extended Jacobian method.
     pub basis: nullspace_runtime::NullBasis,
 }
@@ -140,7 +140,7 @@ pub struct Request {
 /// let path = StudyPath::Circle(Circle { r: 1.0, c: 3.0 });
 /// let request = Request {
 ///     target: vec![2.0, 0.0], path, grid: 16, slice: None, command: "doc".into(), animations: false,
-///     starts: nullspace_runtime::analysis::Starts::All, basis: nullspace_runtime::NullBasis::Pivoted,
+///     starts: None, basis: nullspace_runtime::NullBasis::Pivoted,
 /// };
 /// let done = analyze(&d, "paper.toml", &request, &out, true).unwrap();
 /// assert_eq!(done.critical_points, 12);
@@ -195,7 +195,11 @@ pub fn analyze(
         path: request.path,
         map_grid: request.grid,
         slice: request.slice,
-        starts: request.starts,
+        starts: request.starts.unwrap_or(if n - m >= 3 {
+            nullspace_runtime::analysis::Starts::Maxima
+        } else {
+            nullspace_runtime::analysis::Starts::All
+        }),
         ..StudyOptions::paper(reach(d))
     };
     let options = StudyOptions {

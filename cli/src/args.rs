@@ -97,9 +97,10 @@ pub enum Command {
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
         /// Which critical points to track the path from: all of them, or the maxima only
-        /// (the two-stage method's candidates; for r ≥ 3 most points are saddles).
-        #[arg(long, value_enum, default_value_t = StartsArg::All)]
-        starts: StartsArg,
+        /// (the two-stage method's candidates). Default: all for r ≤ 2, maxima for r ≥ 3,
+        /// whose manifolds have hundreds of saddles.
+        #[arg(long, value_enum)]
+        starts: Option<StartsArg>,
         /// The null basis of the extended Jacobian method's g and y: `pivoted` (of full
         /// rank wherever J is), or `adjugate`, the paper's fixed pivot J_m, whose extra
         /// stops where det J_m = 0 (r > 1) are reported as representational singularities.

@@ -160,10 +160,10 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 slice: slice.map(|[a, b]| [a - 1, b - 1]),
                 command: command_line(),
                 animations: !no_animations,
-                starts: match starts {
+                starts: starts.map(|s| match s {
                     args::StartsArg::All => nullspace_runtime::analysis::Starts::All,
                     args::StartsArg::Maxima => nullspace_runtime::analysis::Starts::Maxima,
-                },
+                }),
                 basis: match basis {
                     args::BasisArg::Pivoted => nullspace_runtime::NullBasis::Pivoted,
                     args::BasisArg::Adjugate => nullspace_runtime::NullBasis::Adjugate,

@@ -107,19 +107,23 @@ impl<const N: usize> fmt::Display for Study<N> {
                 c.check
             )?;
         }
+        let starts = match o.starts {
+            super::Starts::All => "start",
+            super::Starts::Maxima => "maximum (the other critical points are not tracked)",
+        };
         let (lo, hi) = match o.path {
             StudyPath::Circle(c) => {
                 writeln!(
                     f,
-                    "\nTracking the circle of Eq. 18 (r = {}, c = {}) from each start:",
-                    c.r, c.c
+                    "\nTracking the circle of Eq. 18 (r = {}, c = {}) from each {}:",
+                    c.r, c.c, starts
                 )?;
                 ((c.c - c.r).abs(), c.c + c.r)
             }
             StudyPath::Line { from, to } => {
                 writeln!(
                     f,
-                    "\nTracking the line from ({}, {}) to ({}, {}) from each start:",
+                    "\nTracking the line from ({}, {}) to ({}, {}) from each {starts}:",
                     from[0], from[1], to[0], to[1]
                 )?;
                 let (a, b) = (from[0].hypot(from[1]), to[0].hypot(to[1]));
