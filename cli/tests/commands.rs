@@ -248,7 +248,29 @@ fn analyze_takes_any_arm() {
         assert_eq!(c["dimension"], 2);
         assert!(c["mesh"]["closed"].as_bool().unwrap(), "{c}");
         assert_eq!(c["euler_characteristic"], c["morse_sum"], "{c}");
+        // and against the polygon space's Betti numbers: (1.2, 1, 0.8, 0.6, 1.7)
+        assert_eq!(c["betti"], serde_json::json!([1, 4, 1]), "{c}");
+        assert_eq!(c["check"], "complete", "{c}");
+        let counts: Vec<u64> = c["index_counts"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_u64().unwrap())
+            .collect();
+        assert!(
+            counts[0] >= 1 && counts[1] >= 4 && counts[2] >= 1,
+            "{counts:?}"
+        );
     }
+    assert!(
+        out.contains("component 0: Betti numbers (1, 4, 1), critical points by index"),
+        "{out}"
+    );
+    let search = &json["algorithmic_search"];
+    assert!(
+        search["converged"].as_bool().unwrap() && search["rounds"].as_u64().unwrap() >= 3,
+        "{search}"
+    );
     // no map for n = 4: the SFS fraction of the whole quotient torus, with its interval
     let (p, hw) = (
         json["sfs_fraction"].as_f64().unwrap(),
@@ -316,6 +338,10 @@ fn analyze_takes_any_arm() {
     for c in components {
         assert_eq!(c["dimension"], 1);
         assert_eq!(c["morse_sum"], c["euler_characteristic"], "{c}");
+        // a prismatic joint: no polygon space, and the record says so
+        assert!(c["betti"].is_null(), "{c}");
+        let check = c["check"].as_str().unwrap();
+        assert!(check.starts_with("unchecked: a prismatic joint"), "{check}");
     }
 
     // a pose arm (r = 2) with a prismatic joint and parameters, on a line

@@ -45,7 +45,7 @@ pub use summary::{
 };
 pub use surface::{ManifoldMesh, manifold_mesh};
 pub use topology::{
-    GENERIC_TOLERANCE, TopologyCheck, euler_characteristic, is_generic, manifold_betti,
+    GENERIC_TOLERANCE, NoBetti, TopologyCheck, euler_characteristic, is_generic, manifold_betti,
     morse_check, polygon_betti,
 };
 pub use track::{Method, MethodKind, Outcome, Sample, TrackOptions, Tracking, track};

@@ -37,7 +37,7 @@ pub struct SelfMotion<const N: usize> {
     /// The critical points.
     pub points: Vec<CriticalPoint<N>>,
     /// The manifold's Betti numbers b_0, …, b_r ([`manifold_betti`]), or why none apply.
-    pub betti: Result<Vec<usize>, String>,
+    pub betti: Result<Vec<usize>, super::NoBetti>,
     /// How many rounds of seeds the search took (1, or up to 3 while a check failed).
     pub rounds: usize,
 }
@@ -45,7 +45,7 @@ pub struct SelfMotion<const N: usize> {
 /// Whether the counts of all the points fail the Morse inequalities or χ of the whole
 /// manifold (the per-component checks come later, in the study's record).
 fn fails_topology<const N: usize>(
-    betti: &Result<Vec<usize>, String>,
+    betti: &Result<Vec<usize>, super::NoBetti>,
     points: &[CriticalPoint<N>],
     r: usize,
 ) -> bool {

@@ -336,7 +336,7 @@ pub struct Study<const N: usize> {
     /// Critical points of H on the manifold, largest H first.
     pub points: Vec<CriticalPoint<N>>,
     /// The manifold's Betti numbers, or why none apply ([`manifold_betti`](super::manifold_betti)).
-    pub betti: Result<Vec<usize>, String>,
+    pub betti: Result<Vec<usize>, super::NoBetti>,
     /// Rounds of seeds the critical points took ([`self_motion`]).
     pub seeding_rounds: usize,
     /// The invertible workspace of each critical point, by index: for the tracked starts

@@ -322,11 +322,22 @@ impl<const N: usize> Study<N> {
             .into_iter()
             .map(|(points, chi, mesh, open)| {
                 let counts = index_counts(points.iter().map(|&i| &self.points[i]), r);
+                let morse_sum: i64 = points.iter().map(|&i| sign(self.points[i].index)).sum();
                 let betti = self.betti.as_ref().ok().map(share);
                 let check = if let Some(why) = open {
                     TopologyCheck::Unchecked(why)
-                } else if let Err(why) = &self.betti {
-                    TopologyCheck::Unchecked(why.clone())
+                } else if let Err(why) = self.betti {
+                    // a closed loop or resolved mesh still has its χ, which its points
+                    // must match; with no b₀, whole components can still be missing
+                    match chi.filter(|_| why.closed_loops_still_count()) {
+                        Some(chi) if chi == morse_sum => TopologyCheck::Unchecked(format!(
+                            "{why}; on this component Σ(−1)^k c_k = χ = {chi}"
+                        )),
+                        Some(chi) => TopologyCheck::Incomplete(format!(
+                            "Σ(−1)^k c_k = {morse_sum} but χ = {chi} ({why})"
+                        )),
+                        None => TopologyCheck::Unchecked(why.to_string()),
+                    }
                 } else if let Err(k) = counts {
                     TopologyCheck::Unchecked(format!(
                         "{k} degenerate critical point(s), where the criterion is not a Morse function"
@@ -344,7 +355,7 @@ impl<const N: usize> Study<N> {
                 let regular_counts = index_counts(regular, r).unwrap_or_default();
                 ComponentSummary {
                     dimension: r,
-                    morse_sum: points.iter().map(|&i| sign(self.points[i].index)).sum(),
+                    morse_sum,
                     critical_points: points,
                     euler_characteristic: chi
                         .or_else(|| betti.as_deref().map(super::euler_characteristic)),

@@ -108,32 +108,29 @@ pub fn euler_characteristic(betti: &[usize]) -> i64 {
 /// to 1e-12 relative at three quasi-random configurations, for every joint i.
 ///
 /// # Errors
-/// The reason, in words, where no Betti numbers apply.
+/// [`NoBetti`]: why no Betti numbers apply.
 ///
 /// # Example
 /// ```
 /// use nullspace_runtime::{Criterion, DhArm, Joint, Measure, Task};
-/// use nullspace_runtime::analysis::manifold_betti;
+/// use nullspace_runtime::analysis::{NoBetti, manifold_betti};
 /// let four = DhArm::<4, 2, 2>::new(Task::Position, [Joint::revolute(1.2), Joint::revolute(1.0), Joint::revolute(0.8), Joint::revolute(0.6)]).unwrap();
 /// assert_eq!(manifold_betti(&four, &[1.7, 0.0].into()), Ok(vec![1, 4, 1]));
 /// let mixed = DhArm::<4, 2, 2>::new(Task::Position, [Joint::revolute(1.0), Joint::prismatic(0.5), Joint::revolute(0.8), Joint::revolute(0.6)]).unwrap();
-/// assert!(manifold_betti(&mixed, &[1.7, 0.0].into()).unwrap_err().contains("prismatic"));
+/// assert_eq!(manifold_betti(&mixed, &[1.7, 0.0].into()), Err(NoBetti::Prismatic));
 /// let limited = four.with_limits([None, Some((-2.0, 2.0)), None, None]).unwrap()
 ///     .with_criterion(Criterion::Measure(Measure::JointLimits)).unwrap();
-/// assert!(manifold_betti(&limited, &[1.7, 0.0].into()).unwrap_err().contains("periodic"));
+/// assert_eq!(manifold_betti(&limited, &[1.7, 0.0].into()), Err(NoBetti::NotPeriodic));
 /// ```
 pub fn manifold_betti<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     x: &SVector<f64, M>,
-) -> Result<Vec<usize>, String> {
-    if arm.joint_kinds().contains(&JointKind::Prismatic) {
-        return Err(
-            "a prismatic joint: the manifold is not compact (with limits, it has a boundary)"
-                .into(),
-        );
-    }
+) -> Result<Vec<usize>, NoBetti> {
     if !periodic(arm) {
-        return Err("the criterion is not 2π-periodic in the joints (joint limits, or a q[i] outside sin and cos): it is no function on the closed manifold".into());
+        return Err(NoBetti::NotPeriodic);
+    }
+    if arm.joint_kinds().contains(&JointKind::Prismatic) {
+        return Err(NoBetti::Prismatic);
     }
     let q0 = SVector::<f64, N>::zeros();
     let j = arm.jacobian(&q0);
@@ -161,17 +158,60 @@ pub fn manifold_betti<const N: usize, const M: usize, const R: usize, A: PlanarA
         .collect();
     let total: f64 = sides.iter().sum();
     if sides.iter().any(|&s| s <= GENERIC_TOLERANCE * total) {
-        return Err(
-            "a link of zero length turns freely: the manifold is a product with a circle".into(),
-        );
+        return Err(NoBetti::ZeroLength);
     }
     sides.push(reach.norm());
     if sides.len() < 4 {
-        return Err("fewer than two redundant joints: no polygon space".into());
+        return Err(NoBetti::TooFewJoints);
     }
-    polygon_betti(&sides).ok_or_else(|| {
-        "the target is not generic: it is the image of a kinematic singularity (a signed sum ±a₁ ± … ± |x| of the lengths vanishes), where the manifold is not smooth".into()
-    })
+    polygon_betti(&sides).ok_or(NoBetti::NotGeneric)
+}
+
+/// Why a self-motion manifold has no Betti numbers here ([`manifold_betti`]).
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::NoBetti;
+/// assert!(NoBetti::Prismatic.to_string().starts_with("a prismatic joint"));
+/// assert!(!NoBetti::NotGeneric.closed_loops_still_count());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NoBetti {
+    /// The criterion is not 2π-periodic in the joints.
+    NotPeriodic,
+    /// A joint is prismatic: the manifold is no polygon space, and not compact.
+    Prismatic,
+    /// A link of zero length turns freely.
+    ZeroLength,
+    /// Fewer than four sides.
+    TooFewJoints,
+    /// The target is the image of a kinematic singularity.
+    NotGeneric,
+}
+
+impl NoBetti {
+    /// Whether a closed component that was traced or meshed still has a known χ that the
+    /// critical points must match: yes where only the polygon-space formula fails (a
+    /// prismatic joint, a free link); no where the criterion is not a smooth function on
+    /// the manifold, or the manifold is not smooth.
+    pub fn closed_loops_still_count(self) -> bool {
+        matches!(
+            self,
+            NoBetti::Prismatic | NoBetti::ZeroLength | NoBetti::TooFewJoints
+        )
+    }
+}
+
+impl core::fmt::Display for NoBetti {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(match self {
+            NoBetti::NotPeriodic => "the criterion is not 2π-periodic in the joints (joint limits, or a q[i] outside sin and cos): it is no function on the closed manifold",
+            NoBetti::Prismatic => "a prismatic joint: the manifold is no polygon space, and not compact (with limits, it has a boundary)",
+            NoBetti::ZeroLength => "a link of zero length turns freely: the manifold is a product with a circle",
+            NoBetti::TooFewJoints => "fewer than two redundant joints: no polygon space",
+            NoBetti::NotGeneric => "the target is not generic: it is the image of a kinematic singularity (a signed sum ±a₁ ± … ± |x| of the lengths vanishes), where the manifold is not smooth",
+        })
+    }
 }
 
 /// Whether the arm's criterion repeats with period 2π in every joint, at three
