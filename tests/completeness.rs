@@ -236,10 +236,11 @@ fn non_generic_targets_and_prismatic_arms_are_not_checked() {
         l4: 1.0,
     };
     // |x| = 2: 1 + 2 = 1 + 1 + 1, a folded polygon on the manifold
-    let why = manifold_betti(&equal, &SVector::from([2.0, 0.0])).unwrap_err();
-    assert!(why.contains("not generic"), "{why}");
-    let why = manifold_betti(&Prismatic, &SVector::from([1.5, 0.5])).unwrap_err();
-    assert!(why.contains("prismatic"), "{why}");
+    let why = manifold_betti(&equal, &SVector::from([2.0, 0.0]));
+    assert_eq!(why, Err(NoBetti::NotGeneric));
+    assert!(NoBetti::NotGeneric.to_string().contains("not generic"));
+    let why = manifold_betti(&Prismatic, &SVector::from([1.5, 0.5]));
+    assert_eq!(why, Err(NoBetti::Prismatic));
     let s = self_motion(&Prismatic, &SVector::from([1.5, 0.5]), &options(3.0)).unwrap();
     assert!(s.betti.is_err());
 }

@@ -210,3 +210,48 @@ fn criteria_are_what_the_attribute_says() {
             - Criterion::Const(0.05) * Criterion::Measure(Measure::JointLimitBarrier))
     );
 }
+
+// Criteria at the bound on their size (nullspace_codegen::criterion::MAX_DEPTH, MAX_TOKENS)
+// compile, evaluate and agree with the reference; one past it is a compile error
+// (tests/ui/criterion-too-*.rs).
+mod at_the_size_bound {
+    use nullspace::{PlanarArm, SVector, compare_with_reference};
+
+    #[derive(PlanarArm)]
+    #[arm(criterion = (((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((q[0]))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))]
+    #[joints(revolute { a: 1.0 }, revolute { a: 0.8 }, revolute { a: 0.6 })]
+    struct Parens;
+
+    #[derive(PlanarArm)]
+    #[arm(criterion = -q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0] + q[0])]
+    #[joints(revolute { a: 1.0 }, revolute { a: 0.8 }, revolute { a: 0.6 })]
+    struct Sum;
+
+    #[derive(PlanarArm)]
+    #[arm(criterion = -------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------q[0])]
+    #[joints(revolute { a: 1.0 }, revolute { a: 0.8 }, revolute { a: 0.6 })]
+    struct Minus;
+
+    #[derive(PlanarArm)]
+    #[arm(criterion = -q[0].sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt().sqrt())]
+    #[joints(revolute { a: 1.0 }, revolute { a: 0.8 }, revolute { a: 0.6 })]
+    struct Sqrt;
+
+    #[test]
+    fn criteria_at_the_size_bound_agree_with_the_reference() {
+        let q = SVector::from([0.3, 1.2, -0.7]);
+        for worst in [
+            compare_with_reference(&Parens, &q).unwrap().worst(),
+            compare_with_reference(&Sum, &q).unwrap().worst(),
+            compare_with_reference(&Minus, &q).unwrap().worst(),
+            compare_with_reference(&Sqrt, &q).unwrap().worst(),
+        ] {
+            assert!(worst < 1e-9, "{worst}");
+        }
+        // the values the expressions stand for
+        assert!((Parens.criterion(&q) - 0.3).abs() < 1e-15);
+        assert!((Sum.criterion(&q) - 254.0 * 0.3).abs() < 1e-12);
+        assert!((Minus.criterion(&q) + 0.3).abs() < 1e-15); // an odd number of signs
+        assert!((Sqrt.criterion(&q) + 0.3f64.powf(0.5f64.powi(340))).abs() < 1e-12);
+    }
+}

@@ -33,16 +33,34 @@ pub fn study_arm<const N: usize, const M: usize, const R: usize>(
     d: &Description,
     file: &str,
 ) -> Result<Interpreted<N, M, R>, CliError> {
-    let values = d.parameter_values().map_err(|name| CliError::Unsupported {
-        file: file.to_string(),
-        message: format!("parameter `{name}` has no value: add `{name} = ...` under [parameters]"),
-    })?;
+    let values = values(d, file)?;
     Interpreted::new(&d.spec, values).ok_or_else(|| CliError::Internal {
         step: "building the interpreted arm",
         detail: format!(
             "a {}-joint spec does not fit PlanarArm<{N}, {M}, {R}>",
             d.spec.n()
         ),
+    })
+}
+
+/// Every parameter's value: what each command that evaluates the arm (`analyze`, `sweep`,
+/// `eval`) checks before it uses the description.
+///
+/// # Errors
+/// [`CliError::Unsupported`] (exit 65) naming the first parameter without a value.
+///
+/// # Example
+/// ```
+/// let d = nullspace_cli::description::parse("arm.toml",
+///     &format!("{}[[joint]]\nkind = \"revolute\"\na = \"l3\"\n", "[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(2))).unwrap();
+/// let e = nullspace_cli::analyze::values(&d, "arm.toml").unwrap_err();
+/// assert_eq!(e.exit_code(), 65);
+/// assert!(e.to_string().contains("parameter `l3` has no value"));
+/// ```
+pub fn values(d: &Description, file: &str) -> Result<Vec<f64>, CliError> {
+    d.parameter_values().map_err(|name| CliError::Unsupported {
+        file: file.to_string(),
+        message: format!("parameter `{name}` has no value: add `{name} = ...` under [parameters]"),
     })
 }
 
@@ -154,6 +172,7 @@ pub fn analyze(
     out: &Path,
     quiet: bool,
 ) -> Result<Analysis, CliError> {
+    values(d, file)?;
     let (n, m) = (d.spec.n(), d.spec.m());
     let usage = |message: String| CliError::Usage(message);
     let target = &request.target;

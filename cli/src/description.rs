@@ -316,8 +316,16 @@ fn criterion(
     params: &mut Vec<String>,
     keys: &[String],
 ) -> Result<nullspace_codegen::spec::Criterion, String> {
-    let expr: syn::Expr = syn::parse_str(c.get_ref())
-        .map_err(|e| format!("criterion `{}` is not an expression: {e}", c.get_ref()))?;
+    // bounded before the parser recurses into it (a 10 000-deep nesting overflowed the stack)
+    let shown = shorten(c.get_ref());
+    let tokens: proc_macro2::TokenStream = c
+        .get_ref()
+        .parse()
+        .map_err(|e| format!("criterion `{shown}` is not an expression: {e}"))?;
+    nullspace_codegen::criterion::check_size(&tokens)
+        .map_err(|m| format!("criterion `{shown}`: {m}"))?;
+    let expr: syn::Expr = syn::parse2(tokens)
+        .map_err(|e| format!("criterion `{shown}` is not an expression: {e}"))?;
     let mut known: Vec<String> = params.clone();
     known.extend(keys.iter().filter(|k| !params.contains(k)).cloned());
     let mut field = |id: &syn::Ident| {
@@ -333,12 +341,23 @@ fn criterion(
     let parsed = nullspace_codegen::criterion::parse(&expr, joints.len(), &mut field, &known)
         .map_err(|errors| {
             let all: Vec<String> = errors.iter().map(ToString::to_string).collect();
-            format!("criterion `{}`: {}", c.get_ref(), all.join("; "))
+            format!("criterion `{shown}`: {}", all.join("; "))
         })?;
     parsed
         .check(joints.len(), limits, params.len())
-        .map_err(|e| format!("criterion `{}`: {e}", c.get_ref()))?;
+        .map_err(|e| format!("criterion `{shown}`: {e}"))?;
     Ok(parsed)
+}
+
+/// The criterion as an error quotes it: whole up to 80 characters, else its ends.
+fn shorten(s: &str) -> String {
+    let chars: Vec<char> = s.chars().collect();
+    if chars.len() <= 80 {
+        return s.to_string();
+    }
+    let head: String = chars[..40].iter().collect();
+    let tail: String = chars[chars.len() - 20..].iter().collect();
+    format!("{head} … {tail}")
 }
 
 /// 1-based line and column (in characters) of byte offset `at`.
@@ -375,9 +394,10 @@ impl Description {
     /// assert_eq!(d.joints_with(&[2.0])[2].a, 2.0);
     /// ```
     pub fn joints_with(&self, values: &[f64]) -> Vec<nullspace_runtime::Joint> {
+        // (a parameter without a value reads as NaN; the commands refuse those first)
         let v = |x: Value| match x {
             Value::Const(c) => c,
-            Value::Param(k) => values[k as usize],
+            Value::Param(k) => values.get(k as usize).copied().unwrap_or(f64::NAN),
         };
         self.spec.joints.iter().map(|j| j.map(v)).collect()
     }

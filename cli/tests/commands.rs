@@ -703,3 +703,156 @@ fn eval_prints_every_quantity() {
     let (rc, _, _) = run(bin().args(["eval", "--q", "0,inf,0,0"]).arg(&arm));
     assert_eq!(rc, 2);
 }
+
+/// A link length that names a parameter given no value: every command that evaluates the
+/// arm refuses it the same way (exit 65, the parameter named, nothing written), and
+/// `codegen`, whose output reads it from a struct field at run time, writes the code.
+#[test]
+fn a_parameter_without_a_value_is_refused_by_every_command_that_evaluates() {
+    let dir = scratch("unvalued");
+    for a in ["\"l1\"", "\"abc\""] {
+        let arm = dir.join("arm.toml");
+        std::fs::write(
+            &arm,
+            format!(
+                "[[joint]]\nkind = \"revolute\"\na = {a}\n{}",
+                "[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(2)
+            ),
+        )
+        .unwrap();
+        let name = a.trim_matches('"');
+        let out = dir.join("out");
+        let csv = dir.join("sweep.csv");
+        for args in [
+            vec!["analyze", "-q", "--out", out.to_str().unwrap()],
+            vec![
+                "sweep",
+                "-q",
+                "--link",
+                "2=1:2:2",
+                "--out",
+                csv.to_str().unwrap(),
+            ],
+            vec!["eval", "--q", "0,1,-1"],
+        ] {
+            let (rc, _, err) = run(bin().args(&args).arg(&arm));
+            assert_eq!(rc, 65, "{args:?}: {err}");
+            assert!(
+                err.contains(&format!("parameter `{name}` has no value")),
+                "{args:?}: {err}"
+            );
+            assert!(err.contains("arm.toml"), "{err}");
+        }
+        assert!(!out.exists() && !csv.exists());
+        let rs = dir.join("arm.rs");
+        let (rc, _, err) = run(bin().arg("codegen").arg(&arm).arg("-o").arg(&rs));
+        assert_eq!(rc, 0, "{err}");
+        assert!(std::fs::read_to_string(&rs).unwrap().contains(name));
+    }
+}
+
+/// The four shapes that overflowed the stack (nesting, a long sum, a run of signs, a
+/// chain of calls): at the bound on a criterion's size they work, one past it and at the
+/// sizes that crashed they are located errors (exit 65) from every command, which writes
+/// nothing.
+#[test]
+fn hostile_criteria_are_located_errors() {
+    let dir = scratch("hostile");
+    let joints = "[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3);
+    let arm = |name: &str, criterion: &str| {
+        let p = dir.join(format!("{name}.toml"));
+        std::fs::write(&p, format!("criterion = \"{criterion}\"\n{joints}")).unwrap();
+        p
+    };
+    let (depth, tokens) = (64, 1024);
+    let at = [
+        (
+            "parens",
+            format!("{}q[0]{}", "(".repeat(depth - 1), ")".repeat(depth - 1)),
+        ),
+        (
+            "sum",
+            format!("-q[0]{}", " + q[0]".repeat((tokens - 4) / 4)),
+        ),
+        ("minus", format!("{}q[0]", "-".repeat(tokens - 3))),
+        (
+            "sqrt",
+            format!("-q[0]{}", ".sqrt()".repeat((tokens - 4) / 3)),
+        ),
+    ];
+    for (name, c) in &at {
+        let (rc, out, err) = run(bin()
+            .args(["eval", "--q", "0.3,1.2,-0.7"])
+            .arg(arm(name, c)));
+        assert_eq!(rc, 0, "{name} at the bound: {err}");
+        assert!(out.contains("H"), "{out}");
+    }
+    let past = [
+        (
+            "parens",
+            format!("{}q[0]{}", "(".repeat(depth), ")".repeat(depth)),
+            "nests",
+        ),
+        ("sum", format!("{} + 1", at[1].1), "more than 1024 tokens"),
+        ("minus", format!("-{}", at[2].1), "more than 1024 tokens"),
+        (
+            "sqrt",
+            format!("{}.sqrt()", at[3].1),
+            "more than 1024 tokens",
+        ),
+        (
+            "parens-10000",
+            format!("{}q[0]{}", "(".repeat(10_000), ")".repeat(10_000)),
+            "nests",
+        ),
+        (
+            "sum-20000",
+            format!("q[0]{}", " + q[0]".repeat(19_999)),
+            "tokens",
+        ),
+        (
+            "minus-50000",
+            format!("{}q[0]", "-".repeat(50_000)),
+            "tokens",
+        ),
+        (
+            "sqrt-50000",
+            format!("q[0]{}", ".sqrt()".repeat(50_000)),
+            "tokens",
+        ),
+    ];
+    for (name, c, says) in &past {
+        let file = arm(name, c);
+        let out = dir.join(format!("{name}-out"));
+        let (rs, csv) = (
+            dir.join(format!("{name}.rs")),
+            dir.join(format!("{name}.csv")),
+        );
+        for args in [
+            vec!["eval", "--q", "0.3,1.2,-0.7"],
+            vec!["codegen", "-o", rs.to_str().unwrap()],
+            vec!["analyze", "-q", "--out", out.to_str().unwrap()],
+            vec![
+                "sweep",
+                "-q",
+                "--link",
+                "2=1:2:2",
+                "--out",
+                csv.to_str().unwrap(),
+            ],
+        ] {
+            let (rc, _, err) = run(bin().args(&args).arg(&file));
+            assert_eq!(rc, 65, "{name} {args:?}: {err}");
+            assert!(err.contains(says), "{name} {args:?}: {err}");
+            assert!(err.contains(&format!("{name}.toml:1:")), "located: {err}");
+            assert!(
+                err.len() < 2000,
+                "the message quotes the criterion shortened: {err}"
+            );
+        }
+        assert!(
+            !out.exists() && !rs.exists() && !csv.exists(),
+            "{name}: partial output"
+        );
+    }
+}

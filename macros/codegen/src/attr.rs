@@ -72,7 +72,15 @@ pub fn parse_arm(cx: &Ctxt, attr: &Attribute, out: &mut ArmAttr) {
                 out.task = Some((task, ident.span()));
             }
         } else if meta.path.is_ident("criterion") {
-            let expr: Expr = meta.value()?.parse()?;
+            // the tokens up to the next key, bounded before the parser recurses into them
+            let value = meta.value()?;
+            let mut tokens = proc_macro2::TokenStream::new();
+            while !value.is_empty() && !value.peek(syn::Token![,]) {
+                tokens.extend([value.parse::<proc_macro2::TokenTree>()?]);
+            }
+            crate::criterion::check_size(&tokens)
+                .map_err(|m| syn::Error::new_spanned(&tokens, m))?;
+            let expr: Expr = syn::parse2(tokens)?;
             if out.criterion.is_some() {
                 cx.error_spanned_by(&meta.path, "duplicate key `criterion` in #[arm]: give the criterion once");
             } else {

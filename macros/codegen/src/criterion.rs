@@ -14,6 +14,57 @@ use syn::{BinOp as SynBinOp, Expr, Ident, Lit, UnOp};
 
 use crate::spec::{BinOp, Criterion, Function, Measure};
 
+/// The deepest nesting of `( )` and `[ ]` a criterion may have: every walk over the
+/// expression (the parser, the tree, the symbolic graph, the jets, the interpreters)
+/// recurses once per level, and this bound keeps them all far from the stack's end.
+pub const MAX_DEPTH: usize = 64;
+
+/// The most tokens a criterion may have (an identifier, number, punctuation mark or
+/// bracketed group each counts one): a bound on the expression tree's size and so on the
+/// depth of a chain like `- - - q[0]` or `q[0].sqrt().sqrt()…`. Real criteria use tens.
+pub const MAX_TOKENS: usize = 1024;
+
+/// Checks [`MAX_DEPTH`] and [`MAX_TOKENS`] over `tokens` without recursion, before
+/// anything parses them: the parser itself recurses per nesting level.
+///
+/// # Errors
+/// Which bound was passed, in words.
+///
+/// # Example
+/// ```
+/// use nullspace_codegen::criterion::{MAX_DEPTH, check_size};
+/// let ok: proc_macro2::TokenStream = "manipulability - 0.1 * q[1].powi(2)".parse().unwrap();
+/// assert!(check_size(&ok).is_ok());
+/// let deep: proc_macro2::TokenStream = format!("{}q[0]{}", "(".repeat(MAX_DEPTH + 1), ")".repeat(MAX_DEPTH + 1)).parse().unwrap();
+/// assert!(check_size(&deep).unwrap_err().contains("nests"));
+/// ```
+pub fn check_size(tokens: &proc_macro2::TokenStream) -> Result<(), String> {
+    let mut stack = vec![tokens.clone().into_iter()];
+    let mut count = 0usize;
+    while let Some(top) = stack.last_mut() {
+        let Some(tree) = top.next() else {
+            stack.pop();
+            continue;
+        };
+        count += 1;
+        if count > MAX_TOKENS {
+            return Err(format!(
+                "the criterion has more than {MAX_TOKENS} tokens: the limit bounds every walk over the expression"
+            ));
+        }
+        if let proc_macro2::TokenTree::Group(g) = tree {
+            // `[0]` of `q[0]` is a bracket level too
+            if stack.len() > MAX_DEPTH {
+                return Err(format!(
+                    "the criterion nests parentheses or brackets more than {MAX_DEPTH} deep"
+                ));
+            }
+            stack.push(g.stream().into_iter());
+        }
+    }
+    Ok(())
+}
+
 /// The measures, for hints.
 fn measure_list() -> String {
     Measure::ALL.map(Measure::name).join(", ")

@@ -105,7 +105,7 @@ pub fn euler_characteristic(betti: &[usize]) -> i64 {
 /// Works on any [`PlanarArm`]: the side lengths come from J at θ = 0 (with every joint
 /// revolute, J's column j is R90·p_j, p_j the vector from joint j to the tip, so
 /// |a_j| = |p_j − p_{j+1}|), and periodicity is checked numerically: H(θ + 2π e_i) = H(θ)
-/// to 1e-12 relative at three quasi-random configurations, for every joint i.
+/// to 1e-12 relative at three quasi-random configurations, for every revolute joint i.
 ///
 /// # Errors
 /// [`NoBetti`]: why no Betti numbers apply.
@@ -214,7 +214,7 @@ impl core::fmt::Display for NoBetti {
     }
 }
 
-/// Whether the arm's criterion repeats with period 2π in every joint, at three
+/// Whether the arm's criterion repeats with period 2π in every revolute joint, at three
 /// quasi-random configurations (see [`manifold_betti`]).
 fn periodic<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
@@ -224,7 +224,8 @@ fn periodic<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R
             core::f64::consts::PI * (2.0 * super::samples::halton(k, i) - 1.0)
         });
         let h = arm.criterion(&q);
-        (0..N).all(|i| {
+        let revolute = arm.joint_kinds().map(|k| k == JointKind::Revolute);
+        (0..N).filter(|&i| revolute[i]).all(|i| {
             let mut turned = q;
             turned[i] += core::f64::consts::TAU;
             let ht = arm.criterion(&turned);
