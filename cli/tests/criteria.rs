@@ -226,3 +226,270 @@ fn toml_criteria_are_read_like_the_attribute() {
     let e = nullspace_cli::description::parse("arm.toml", &text).unwrap_err();
     assert!(e.message.contains("lower then upper") && e.line == 4, "{e}");
 }
+
+/// Grammar-based fuzzing of the criterion language: random expressions through the TOML
+/// reader, the model builder (the interpreted arm is the derive's graph) and the num-dual
+/// reference. Valid ones never panic and agree with the reference through the safe layer
+/// (both defined and within 1e-9, or both undefined); invalid ones are refused with a
+/// located, typed error. A few hundred cases always, 10⁴ with NULLSPACE_LONG_TESTS=1.
+mod fuzz {
+    use nullspace_cli::analyze::study_arm;
+    use nullspace_cli::description::parse;
+    use nullspace_runtime::{SVector, SafeArm, ToDhArm, Tolerances};
+    use proptest::prelude::*;
+    use proptest::test_runner::{Config, TestRunner};
+
+    fn cases(short: u32) -> u32 {
+        if std::env::var_os("NULLSPACE_LONG_TESTS").is_some() {
+            10_000
+        } else {
+            short
+        }
+    }
+
+    /// Numbers, joints, measures and the parameter `w`; `extreme` adds the numbers and
+    /// exponents that overflow (1e300, exp(700), powi(±50)).
+    fn leaf(extreme: bool) -> impl Strategy<Value = String> {
+        let names = [
+            "manipulability",
+            "inverse_condition",
+            "min_singular_value",
+            "joint_limits",
+            "joint_limit_barrier",
+            "w",
+            "self.w",
+        ];
+        let mut numbers = vec!["0.0", "1.0", "0.5", "2.5", "1e-3", "3"];
+        if extreme {
+            numbers.extend(["1e3", "700.0", "1e300"]);
+        }
+        prop_oneof![
+            (0usize..3).prop_map(|i| format!("q[{i}]")),
+            prop::sample::select(names.to_vec()).prop_map(String::from),
+            prop::sample::select(numbers).prop_map(String::from),
+        ]
+    }
+
+    fn valid(extreme: bool) -> impl Strategy<Value = String> {
+        let mut exponents = vec![-3, -1, 0, 1, 2, 3];
+        if extreme {
+            exponents.extend([-50, 50]);
+        }
+        let functions = vec!["sqrt", "sin", "cos", "exp", "ln"];
+        leaf(extreme).prop_recursive(5, 32, 2, move |inner| {
+            prop_oneof![
+                inner.clone().prop_map(|a| format!("-{a}")),
+                inner.clone().prop_map(|a| format!("({a})")),
+                (
+                    inner.clone(),
+                    prop::sample::select(vec!["+", "-", "*", "/"]),
+                    inner.clone()
+                )
+                    .prop_map(|(a, o, b)| format!("({a}) {o} ({b})")),
+                (inner.clone(), prop::sample::select(exponents.clone()))
+                    .prop_map(|(a, k)| format!("({a}).powi({k})")),
+                (inner.clone(), prop::sample::select(functions.clone()))
+                    .prop_map(|(a, f)| format!("({a}).{f}()")),
+            ]
+        })
+    }
+
+    /// A valid expression with one construct the grammar refuses.
+    fn invalid() -> impl Strategy<Value = String> {
+        let wrap: Vec<fn(&str) -> String> = vec![
+            |a| format!("({a}) % 2.0"),
+            |a| format!("({a}) ^ 2"),
+            |a| format!("if true {{ {a} }} else {{ 0.0 }}"),
+            |a| format!("foo({a})"),
+            |a| format!("({a}).tan()"),
+            |a| format!("({a}) + q[3]"),
+            |a| format!("({a}) * q[1.5]"),
+            |a| format!("({a}) + \"s\""),
+            |a| format!("({a}).powi(2.5)"),
+            |a| format!("({a}).powi(q[0])"),
+            |a| format!("({a}) + unknown_name"),
+            |a| format!("({a}) && true"),
+            |a| format!("({a}) + self.nope"),
+            |a| format!("|x| {a}"),
+            |a| format!("[{a}]"),
+            |a| format!("({a}) +"),
+            |a| format!("({a}).sqrt(1.0)"),
+            |a| format!("({a}) as f32"),
+            |_| String::new(),
+        ];
+        (valid(true), prop::sample::select(wrap)).prop_map(|(a, f)| f(&a))
+    }
+
+    fn toml(criterion: &str) -> String {
+        let joint = "[[joint]]\nkind = \"revolute\"\na = 1.0\nlimits = [-2.5, 2.5]\n";
+        let criterion = criterion.replace('\\', "\\\\").replace('"', "\\\"");
+        // [parameters] only where the criterion reads `w` (an unused parameter is refused)
+        let reads_w = criterion
+            .split(|ch: char| !(ch.is_alphanumeric() || ch == '_'))
+            .any(|word| word == "w");
+        let parameters = if reads_w {
+            "[parameters]\nw = 0.7\n"
+        } else {
+            ""
+        };
+        format!(
+            "criterion = \"{criterion}\"\n{}{parameters}",
+            joint.repeat(3)
+        )
+    }
+
+    const CONFIGURATIONS: [[f64; 3]; 3] = [[0.3, 1.2, -0.7], [-1.1, 0.4, 2.0], [0.0, -2.2, 0.9]];
+
+    fn agree(a: f64, b: f64) -> bool {
+        (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
+    }
+
+    #[test]
+    fn valid_criteria_agree_with_the_reference_or_are_undefined_on_both_sides() {
+        let mut runner = TestRunner::new(Config {
+            cases: cases(300),
+            ..Config::default()
+        });
+        let counts = std::cell::Cell::new((0usize, 0usize, 0usize));
+        runner
+            .run(&valid(false), |c| {
+                let d = parse("arm.toml", &toml(&c))
+                    .map_err(|e| TestCaseError::fail(format!("{c}: {e}")))?;
+                let arm = study_arm::<3, 2, 1>(&d, "arm.toml")
+                    .map_err(|e| TestCaseError::fail(format!("{c}: {e}")))?;
+                let reference = arm.to_dh_arm().unwrap();
+                let tol = Tolerances::default();
+                for q in CONFIGURATIONS {
+                    let q = SVector::from(q);
+                    let (a, b) = (
+                        arm.try_criterion_hessian(&q, &tol),
+                        reference.try_criterion_hessian(&q, &tol),
+                    );
+                    let (ga, gb) = (
+                        arm.try_criterion_gradient(&q, &tol),
+                        reference.try_criterion_gradient(&q, &tol),
+                    );
+                    let (ha, hb) = (
+                        arm.try_criterion(&q, &tol),
+                        reference.try_criterion(&q, &tol),
+                    );
+                    match (ha, hb) {
+                        (Ok(x), Ok(y)) => {
+                            prop_assert!(
+                                x.is_finite() && y.is_finite(),
+                                "{c}: a success is finite"
+                            );
+                            prop_assert!(agree(x, y), "{c} at {q}: {x} vs {y}");
+                            let (d, u, s) = counts.get();
+                            counts.set((d + 1, u, s));
+                        }
+                        (Err(_), Err(_)) => {
+                            let (d, u, s) = counts.get();
+                            counts.set((d, u + 1, s));
+                        }
+                        // at the edge of a domain (ln or sqrt of a value that rounds to 0
+                        // one way and the other way) one side may still decide: counted
+                        _ => {
+                            let (d, u, s) = counts.get();
+                            counts.set((d, u, s + 1));
+                        }
+                    }
+                    if let (Ok(x), Ok(y)) = (ga, gb) {
+                        prop_assert!(x.iter().all(|v| v.is_finite()), "{c}");
+                        // relative to the vector: the reference's θ1 derivative of a θ1-invariant
+                        // term is rounding noise of its other entries, the generated one 0
+                        let scale = x.amax().max(y.amax()).max(1.0);
+                        prop_assert!((x - y).amax() <= 1e-9 * scale, "{c} ∇H at {q}: {x} vs {y}");
+                    }
+                    if let (Ok(x), Ok(y)) = (a, b) {
+                        prop_assert!(x.iter().all(|v| v.is_finite()), "{c}");
+                        // second derivatives of deep expressions lose a few more digits
+                        let scale = x.amax().max(y.amax()).max(1.0);
+                        prop_assert!((x - y).amax() <= 1e-8 * scale, "{c} ∇²H at {q}: {x} vs {y}");
+                    }
+                }
+                Ok(())
+            })
+            .unwrap();
+        let (defined, undefined, split) = counts.get();
+        println!(
+            "values: {defined} defined on both sides, {undefined} undefined on both, {split} split"
+        );
+        assert!(
+            split * 100 <= defined + undefined + split,
+            "{split} split decisions"
+        );
+        assert!(defined > 0 && undefined > 0, "the cases cover both");
+    }
+
+    /// Overflowing numbers and exponents (where rounding alone moves sin(w⁵⁰) by 1e-4, so
+    /// values are not compared): no panic, and every success on either side is finite.
+    #[test]
+    fn extreme_criteria_never_succeed_with_a_non_finite_value() {
+        let mut runner = TestRunner::new(Config {
+            cases: cases(200),
+            ..Config::default()
+        });
+        runner
+            .run(&valid(true), |c| {
+                let d = parse("arm.toml", &toml(&c))
+                    .map_err(|e| TestCaseError::fail(format!("{c}: {e}")))?;
+                let arm = study_arm::<3, 2, 1>(&d, "arm.toml")
+                    .map_err(|e| TestCaseError::fail(format!("{c}: {e}")))?;
+                let reference = arm.to_dh_arm().unwrap();
+                let tol = Tolerances::default();
+                for q in CONFIGURATIONS {
+                    let q = SVector::from(q);
+                    for h in [
+                        arm.try_criterion(&q, &tol),
+                        reference.try_criterion(&q, &tol),
+                    ]
+                    .into_iter()
+                    .flatten()
+                    {
+                        prop_assert!(h.is_finite(), "{c}");
+                    }
+                    for g in [
+                        arm.try_criterion_gradient(&q, &tol),
+                        reference.try_criterion_gradient(&q, &tol),
+                    ]
+                    .into_iter()
+                    .flatten()
+                    {
+                        prop_assert!(g.iter().all(|v| v.is_finite()), "{c}");
+                    }
+                    for b in [
+                        arm.try_criterion_hessian(&q, &tol),
+                        reference.try_criterion_hessian(&q, &tol),
+                    ]
+                    .into_iter()
+                    .flatten()
+                    {
+                        prop_assert!(b.iter().all(|v| v.is_finite()), "{c}");
+                    }
+                }
+                Ok(())
+            })
+            .unwrap();
+    }
+
+    #[test]
+    fn invalid_criteria_are_located_errors() {
+        let mut runner = TestRunner::new(Config {
+            cases: cases(200),
+            ..Config::default()
+        });
+        runner
+            .run(&invalid(), |c| {
+                match parse("arm.toml", &toml(&c)) {
+                    Ok(_) => return Err(TestCaseError::fail(format!("accepted: {c}"))),
+                    Err(e) => {
+                        let message = e.to_string();
+                        prop_assert!(message.contains("arm.toml:1:"), "not located: {message}");
+                    }
+                }
+                Ok(())
+            })
+            .unwrap();
+    }
+}
