@@ -117,3 +117,205 @@ fn dimensions_must_match() {
     assert!(Interpreted::<4, 2, 2>::new(&d.spec, vec![]).is_none());
     assert!(Interpreted::<3, 2, 1>::new(&d.spec, vec![1.0]).is_none());
 }
+
+/// A soak of the whole analysis: random designs (3 to 7 joints, position and pose tasks,
+/// prismatic joints, limits, every built-in criterion and expressions over them, lengths
+/// from 1e-3 to 1e3, targets inside, on the edge of and outside the workspace) through
+/// the study with a small budget. No panic, no design past the time bound, every failure
+/// a typed `AnalysisError`, and study.json written whole or not at all. 30 designs always,
+/// 1000 with NULLSPACE_LONG_TESTS=1; the counts by outcome and the slowest design are
+/// printed.
+mod soak {
+    use std::collections::BTreeMap;
+    use std::sync::mpsc;
+    use std::time::{Duration, Instant};
+
+    use nullspace_cli::analyze::{ArmWork, with_arm};
+    use nullspace_cli::description::parse;
+    use nullspace_cli::error::CliError;
+    use nullspace_cli::interpreted::Interpreted;
+    use nullspace_runtime::analysis::{
+        Circle, Starts, Study, StudyOptions, StudyPath, TrackOptions,
+    };
+
+    /// Far above the slowest design seen (a few seconds): a design past it hangs.
+    const BOUND: Duration = Duration::from_secs(240);
+
+    /// A xorshift generator: the designs are the same on every run.
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> f64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+        fn pick<'a>(&mut self, of: &[&'a str]) -> &'a str {
+            of[(self.next() * of.len() as f64) as usize % of.len()]
+        }
+    }
+
+    /// A design as TOML, its reach, and where its target lies.
+    fn design(rng: &mut Rng) -> (String, f64, &'static str, usize, usize) {
+        let pose = rng.next() < 0.3;
+        let (m, n) = if pose {
+            (3, 4 + (rng.next() * 4.0) as usize % 4)
+        } else {
+            (2, 3 + (rng.next() * 5.0) as usize % 5)
+        };
+        let scale = 10f64.powf(-3.0 + 6.0 * rng.next());
+        let mut text = format!("task = \"{}\"\n", if pose { "pose" } else { "position" });
+        let criteria = [
+            "manipulability",
+            "inverse_condition",
+            "min_singular_value",
+            "joint_limits",
+            "joint_limit_barrier",
+            "manipulability - 0.1 * (q[1].powi(2) + q[2].powi(2))",
+            "inverse_condition.ln() + 0.5 * q[2].cos()",
+            "(min_singular_value * manipulability).sqrt() / (1.0 + (-joint_limits).exp())",
+        ];
+        text += &format!("criterion = \"{}\"\n", rng.pick(&criteria));
+        let mut reach = 0.0;
+        for k in 0..n {
+            let prismatic = k > 0 && k + 1 < n && rng.next() < 0.2;
+            let a = scale * (0.2 + rng.next());
+            reach += a;
+            let limits = if prismatic {
+                (0.0, a)
+            } else {
+                (-2.5 - rng.next(), 2.5 + rng.next())
+            };
+            // limits on every joint: the joint-limit criteria need them
+            text += &format!(
+                "\n[[joint]]\nkind = \"{}\"\na = {a}\ntheta = {}\nlimits = [{}, {}]\n",
+                if prismatic { "prismatic" } else { "revolute" },
+                rng.next() - 0.5,
+                limits.0,
+                limits.1
+            );
+            if prismatic {
+                reach += a;
+            }
+        }
+        let place = rng.pick(&["inside", "inside", "edge", "outside"]);
+        (text, reach, place, n, m)
+    }
+
+    struct Run {
+        options: StudyOptions,
+        out: std::path::PathBuf,
+    }
+
+    impl ArmWork for Run {
+        type Output = usize;
+        fn on<const N: usize, const M: usize, const R: usize>(
+            self,
+            arm: &Interpreted<N, M, R>,
+        ) -> Result<usize, CliError> {
+            let study = Study::run(arm, &self.options)?;
+            let json =
+                serde_json::to_vec(&study.summary(None)).map_err(|e| CliError::Internal {
+                    step: "serialising",
+                    detail: e.to_string(),
+                })?;
+            nullspace_cli::output::write_atomic(&self.out, &json)?;
+            Ok(study.points.len())
+        }
+    }
+
+    #[test]
+    fn random_designs_through_the_whole_analysis() {
+        let count = if std::env::var_os("NULLSPACE_LONG_TESTS").is_some() {
+            1000
+        } else {
+            30
+        };
+        let dir = std::env::temp_dir().join(format!("nullspace-soak-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+        let mut outcomes: BTreeMap<String, usize> = BTreeMap::new();
+        let mut slowest = (Duration::ZERO, String::new());
+        for k in 0..count {
+            let (text, reach, place, n, m) = design(&mut rng);
+            let radius = match place {
+                "inside" => 0.5 * reach,
+                "edge" => reach * (1.0 - 1e-12),
+                _ => 1.5 * reach,
+            };
+            let angle = std::f64::consts::TAU * rng.next();
+            let target = [radius * angle.cos(), radius * angle.sin()];
+            let d = parse("soak.toml", &text).unwrap_or_else(|e| panic!("design {k}: {e}\n{text}"));
+            let out = dir.join(format!("{k}.json"));
+            let track = TrackOptions {
+                rtol: 1e-6,
+                atol: 1e-8,
+                max_step: 0.05,
+                max_steps: 5000,
+                time_limit: Some(Duration::from_secs(5)),
+                ..TrackOptions::default()
+            };
+            let options = StudyOptions {
+                target,
+                path: StudyPath::Circle(Circle {
+                    r: 0.1 * reach,
+                    c: radius + 0.1 * reach,
+                }),
+                samples: 64,
+                mesh_grid: 12,
+                map_grid: 16,
+                seed_grid: 32,
+                track,
+                starts: Starts::Maxima,
+                ..StudyOptions::paper(reach)
+            };
+            let (tx, rx) = mpsc::channel();
+            let work = Run {
+                options,
+                out: out.clone(),
+            };
+            let started = Instant::now();
+            let label = format!("design {k} (n = {n}, m = {m}, target {place})");
+            std::thread::spawn(move || {
+                let r = with_arm(&d, "soak.toml", work);
+                let _ = tx.send(r);
+            });
+            let result = match rx.recv_timeout(BOUND) {
+                Ok(r) => r,
+                Err(mpsc::RecvTimeoutError::Timeout) => {
+                    panic!("{label} ran past {BOUND:?}:\n{text}")
+                }
+                Err(mpsc::RecvTimeoutError::Disconnected) => panic!("{label} panicked:\n{text}"),
+            };
+            let took = started.elapsed();
+            if took > slowest.0 {
+                slowest = (took, label.clone());
+            }
+            let key = match &result {
+                Ok(_) => {
+                    let json: serde_json::Value =
+                        serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
+                    assert!(
+                        json["critical_points"].is_array(),
+                        "{label}: study.json whole"
+                    );
+                    "study written".to_string()
+                }
+                Err(CliError::Analysis(e)) => {
+                    assert!(!out.exists(), "{label}: no study.json after {e}");
+                    let debug = format!("{e:?}");
+                    let variant = debug.split([' ', '{', '(']).next().unwrap_or("");
+                    format!("AnalysisError::{variant}")
+                }
+                Err(e) => panic!("{label}: not an analysis error: {e}\n{text}"),
+            };
+            *outcomes.entry(key).or_default() += 1;
+        }
+        println!("{count} designs; slowest {:.1?}: {}", slowest.0, slowest.1);
+        for (k, v) in &outcomes {
+            println!("  {v:>5}  {k}");
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+        assert!(outcomes.get("study written").copied().unwrap_or(0) > 0);
+    }
+}
