@@ -235,7 +235,8 @@ fn toml_criteria_are_read_like_the_attribute() {
 mod fuzz {
     use nullspace_cli::analyze::study_arm;
     use nullspace_cli::description::parse;
-    use nullspace_runtime::{SVector, SafeArm, ToDhArm, Tolerances};
+    use nullspace_cli::interpreted::Interpreted;
+    use nullspace_runtime::{DhArm, SVector, SafeArm, ToDhArm, Tolerances};
     use proptest::prelude::*;
     use proptest::test_runner::{Config, TestRunner};
 
@@ -338,6 +339,15 @@ mod fuzz {
         )
     }
 
+    /// The interpreted arm of a criterion (the derive's graph) and its num-dual reference.
+    fn arms(c: &str) -> Result<(Interpreted<3, 2, 1>, DhArm<3, 2, 1>), TestCaseError> {
+        let fail = |e: &dyn std::fmt::Display| TestCaseError::fail(format!("{c}: {e}"));
+        let d = parse("arm.toml", &toml(c)).map_err(|e| fail(&e))?;
+        let arm = study_arm::<3, 2, 1>(&d, "arm.toml").map_err(|e| fail(&e))?;
+        let reference = arm.to_dh_arm().map_err(|e| fail(&e))?;
+        Ok((arm, reference))
+    }
+
     const CONFIGURATIONS: [[f64; 3]; 3] = [[0.3, 1.2, -0.7], [-1.1, 0.4, 2.0], [0.0, -2.2, 0.9]];
 
     fn agree(a: f64, b: f64) -> bool {
@@ -353,11 +363,7 @@ mod fuzz {
         let counts = std::cell::Cell::new((0usize, 0usize, 0usize));
         runner
             .run(&valid(false), |c| {
-                let d = parse("arm.toml", &toml(&c))
-                    .map_err(|e| TestCaseError::fail(format!("{c}: {e}")))?;
-                let arm = study_arm::<3, 2, 1>(&d, "arm.toml")
-                    .map_err(|e| TestCaseError::fail(format!("{c}: {e}")))?;
-                let reference = arm.to_dh_arm().unwrap();
+                let (arm, reference) = arms(&c)?;
                 let tol = Tolerances::default();
                 for q in CONFIGURATIONS {
                     let q = SVector::from(q);
@@ -432,11 +438,7 @@ mod fuzz {
         });
         runner
             .run(&valid(true), |c| {
-                let d = parse("arm.toml", &toml(&c))
-                    .map_err(|e| TestCaseError::fail(format!("{c}: {e}")))?;
-                let arm = study_arm::<3, 2, 1>(&d, "arm.toml")
-                    .map_err(|e| TestCaseError::fail(format!("{c}: {e}")))?;
-                let reference = arm.to_dh_arm().unwrap();
+                let (arm, reference) = arms(&c)?;
                 let tol = Tolerances::default();
                 for q in CONFIGURATIONS {
                     let q = SVector::from(q);
