@@ -240,6 +240,16 @@ mod fuzz {
     use proptest::prelude::*;
     use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 
+    /// A runner with a fixed seed (CI runs the cases that ran here) for `short` cases, or
+    /// 10⁴ with NULLSPACE_LONG_TESTS.
+    fn runner(short: u32) -> TestRunner {
+        let config = Config {
+            cases: cases(short),
+            ..Config::default()
+        };
+        TestRunner::new_with_rng(config, TestRng::deterministic_rng(RngAlgorithm::ChaCha))
+    }
+
     fn cases(short: u32) -> u32 {
         if std::env::var_os("NULLSPACE_LONG_TESTS").is_some() {
             10_000
@@ -420,14 +430,7 @@ mod fuzz {
 
     #[test]
     fn valid_criteria_agree_with_the_reference_or_are_undefined_on_both_sides() {
-        // a fixed seed: CI runs the cases that ran here
-        let mut runner = TestRunner::new_with_rng(
-            Config {
-                cases: cases(300),
-                ..Config::default()
-            },
-            TestRng::deterministic_rng(RngAlgorithm::ChaCha),
-        );
+        let mut runner = runner(300);
         let counts = std::cell::Cell::new((0usize, 0usize, 0usize));
         runner
             .run(&valid(false), |c| {
@@ -505,14 +508,7 @@ mod fuzz {
     /// values are not compared): no panic, and every success on either side is finite.
     #[test]
     fn extreme_criteria_never_succeed_with_a_non_finite_value() {
-        // a fixed seed: CI runs the cases that ran here
-        let mut runner = TestRunner::new_with_rng(
-            Config {
-                cases: cases(200),
-                ..Config::default()
-            },
-            TestRng::deterministic_rng(RngAlgorithm::ChaCha),
-        );
+        let mut runner = runner(200);
         runner
             .run(&valid(true), |c| {
                 let (arm, reference) = arms(&c)?;
@@ -554,14 +550,7 @@ mod fuzz {
 
     #[test]
     fn invalid_criteria_are_located_errors() {
-        // a fixed seed: CI runs the cases that ran here
-        let mut runner = TestRunner::new_with_rng(
-            Config {
-                cases: cases(200),
-                ..Config::default()
-            },
-            TestRng::deterministic_rng(RngAlgorithm::ChaCha),
-        );
+        let mut runner = runner(200);
         runner
             .run(&invalid(), |c| {
                 match parse("arm.toml", &toml(&c)) {
