@@ -353,7 +353,7 @@ pub struct Study<const N: usize> {
     pub sfs: Option<SfsEstimate>,
     /// The algorithmic singular points (MCL ∩ {det ZᵀBZ = 0}), Newton-refined: on the map
     /// for 3R arms, on the whole quotient for other position arms with a revolute base;
-    /// for pose arms, samples of the algorithmic curves ([`algorithmic_points`]).
+    /// for pose arms, samples of the algorithmic curves ([`super::algorithmic_points`]).
     pub algorithmic: Vec<AlgorithmicPoint>,
     /// How the algorithmic points were found: rounds and seeds, and how many tracking found.
     pub algorithmic_search: SearchRecord,
