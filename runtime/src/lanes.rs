@@ -7,7 +7,7 @@
 //! (4·10⁶ points over |x| ≤ 8π, 10⁶ each over |x| ≤ 10³, 10⁶, 10⁷, 10⁸): at most 2 ulp
 //! everywhere up to 10⁸; at 10⁹ its range reduction breaks down (errors of 6·10⁻⁸).
 //! Lanes are therefore computed by wide only while every |x| ≤ [`VECTOR_SIN_COS_LIMIT`];
-//! otherwise (or for a NaN) each lane takes the scalar `sin_cos`. `tests/lanes.rs` checks
+//! otherwise (or for a NaN) each lane takes the scalar `sin_cos`. `tests/suite/lanes.rs` checks
 //! both the bound and the generated bodies lane by lane against the scalar path.
 //!
 //! # Example

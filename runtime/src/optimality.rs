@@ -97,7 +97,7 @@ pub fn multiplier<const N: usize, const M: usize, const R: usize>(
 ///
 /// The paper prints B = ∇²H **+** Σ λ_i ∇²F_i. Eqs. 4 and 8 give, along the
 /// self-motion manifold, ∇Hᵀ dZ/dl = λᵀ J dZ/dl = −Σ λ_i Zᵀ∇²F_i Z, hence the minus
-/// sign. The test `tests/curvature.rs` confirms it by measuring d²H/dl² along traced
+/// sign. The test `tests/suite/curvature.rs` confirms it by measuring d²H/dl² along traced
 /// manifolds: with unit Z, d²H/dl² = ZᵀBZ holds with the minus sign, on and off the
 /// MCL, and the printed sign misses by the size of the λ term.
 ///

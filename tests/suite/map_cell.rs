@@ -5,7 +5,7 @@
 use nullspace::{MapCell, PlanarArm, SVector, ToDhArm};
 use proptest::prelude::*;
 
-mod arms;
+use super::arms;
 use arms::{FourR, PoseArm};
 
 fn separate<const N: usize, const M: usize, const R: usize>(

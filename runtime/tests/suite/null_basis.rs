@@ -1,6 +1,6 @@
 //! Null bases and the optimality quantities against independent checks.
 
-mod common;
+use super::common;
 
 use common::*;
 use nalgebra::{SMatrix, SVector};

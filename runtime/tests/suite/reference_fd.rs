@@ -1,6 +1,6 @@
 //! The num-dual reference against central finite differences, over random designs.
 
-mod common;
+use super::common;
 
 use common::*;
 use nalgebra::SVector;

@@ -5,7 +5,7 @@
 use nullspace::{PlanarArm, SVector, ToDhArm};
 use proptest::prelude::*;
 
-mod arms;
+use super::arms;
 use arms::{FourR, PoseArm};
 
 fn check<const N: usize, const M: usize, const R: usize>(

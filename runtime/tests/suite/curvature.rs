@@ -1,8 +1,6 @@
 //! Settles the sign of B (Eq. 10) by measurement: d²H/dl² along traced
 //! self-motion manifolds against uᵀBu, on and off the measure constraint locus.
 
-mod common;
-
 use nalgebra::{SMatrix, SVector};
 use nullspace_runtime::{
     Criterion, DhArm, Function, Joint, Measure, NullBasis, Optimality, PlanarArm, Task, linalg,

@@ -1,6 +1,7 @@
 //! Every criterion on 25 random designs: the expressions the derive would emit (run by
 //! the interpreter over the same graph) against the num-dual reference interpreting
-//! the criterion, at 1,000 regular configurations per design and criterion.
+//! the criterion, at 200 regular configurations per design and criterion (1,000 with
+//! NULLSPACE_LONG_TESTS=1: the longer run took 94 s of the test suite's 133).
 
 use nullspace_cli::interpreted::Interpreted;
 use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
@@ -13,7 +14,13 @@ use proptest::strategy::ValueTree;
 use proptest::test_runner::TestRunner;
 
 const DESIGNS: usize = 25;
-const CONFIGS: usize = 1000;
+fn configs() -> usize {
+    if std::env::var_os("NULLSPACE_LONG_TESTS").is_some() {
+        1000
+    } else {
+        200
+    }
+}
 
 /// The built-in measures and three expressions over them, joints and constants.
 fn criteria() -> Vec<Criterion> {
@@ -120,7 +127,7 @@ fn check<const N: usize, const M: usize, const R: usize>(
         let arm = Interpreted::<N, M, R>::new(&spec, vec![]).unwrap();
         let reference = arm.to_dh_arm().unwrap();
         assert_eq!(reference.criterion_expr(), &spec.criterion);
-        for _ in 0..CONFIGS {
+        for _ in 0..configs() {
             let q = regular(&reference, runner);
             let d = compare_with_reference(&arm, &q).unwrap();
             let first = [
@@ -173,8 +180,9 @@ fn every_criterion_agrees_on_25_random_designs() {
         worst = (worst.0.max(w.0), worst.1.max(w.1));
     }
     println!(
-        "{DESIGNS} designs × {} criteria × {CONFIGS} configurations: worst relative difference {:.1e} (H, ∇H, g), {:.1e} (∇²H, y, ZᵀBZ)",
+        "{DESIGNS} designs × {} criteria × {} configurations: worst relative difference {:.1e} (H, ∇H, g), {:.1e} (∇²H, y, ZᵀBZ)",
         criteria().len(),
+        configs(),
         worst.0,
         worst.1
     );

@@ -8,8 +8,8 @@ use nullspace::{PlanarArm, SVector};
 use proptest::prelude::*;
 
 mod generated {
-    include!("generated/paper_arm.rs");
-    include!("generated/pose_arm.rs");
+    include!("../generated/paper_arm.rs");
+    include!("../generated/pose_arm.rs");
 }
 
 #[derive(PlanarArm)]

@@ -1,7 +1,5 @@
 //! The safe layer and `DhArm` validation: typed errors, never a NaN in an `Ok`.
 
-mod common;
-
 use nalgebra::SVector;
 use nullspace_runtime::{
     DhArm, DhError, EvalError, Joint, NullBasis, PlanarArm, SafeArm, Task, Tolerances,
