@@ -1,5 +1,9 @@
 //! The generated bundle, the map kernel and one step of the extended Jacobian method allocate nothing:
 //! a global allocator counts every allocation made while they run.
+//!
+//! `assert_no_alloc` counts only with debug assertions (its release build is a no-op
+//! without counters), so under `--release` this binary is empty rather than unbuildable.
+#![cfg(debug_assertions)]
 
 use assert_no_alloc::{AllocDisabler, assert_no_alloc, reset_violation_count, violation_count};
 use nullspace::analysis::extended_jacobian_velocity;

@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use indicatif::{ProgressBar, ProgressStyle};
+use nullspace_runtime::ToDhArm;
 use nullspace_runtime::analysis::{Stage, Study, StudyOptions, StudyPath};
 
 use crate::description::Description;
@@ -232,7 +233,6 @@ pub fn analyze(
         d,
         file,
         Run {
-            d,
             options: &options,
             command: &request.command,
             animations: request.animations,
@@ -310,7 +310,6 @@ pub fn with_arm<W: ArmWork>(d: &Description, file: &str, work: W) -> Result<W::O
 
 /// `analyze`'s work: the study, its JSON and its figures.
 struct Run<'a> {
-    d: &'a Description,
     options: &'a StudyOptions,
     command: &'a str,
     animations: bool,
@@ -324,14 +323,13 @@ impl ArmWork for Run<'_> {
         self,
         arm: &Interpreted<N, M, R>,
     ) -> Result<Analysis, CliError> {
-        run(arm, self.d, &self, self.out, self.quiet)
+        run(arm, &self, self.out, self.quiet)
     }
 }
 
 /// The study of one arm type, its JSON and its figures.
 fn run<const N: usize, const M: usize, const R: usize>(
     arm: &Interpreted<N, M, R>,
-    d: &Description,
     work: &Run<'_>,
     out: &Path,
     quiet: bool,
@@ -368,13 +366,14 @@ fn run<const N: usize, const M: usize, const R: usize>(
     bar.finish_and_clear();
     let study = study?;
     let files = study.write_figures(arm, out)?;
-    let values = d.parameter_values().unwrap_or_default();
-    let design = nullspace_runtime::analysis::DesignSummary {
-        task: d.spec.task,
-        joints: d.joints_with(&values),
-        limits: (0..d.spec.n()).map(|k| d.spec.limit(k)).collect(),
-        criterion: d.spec.criterion.bind(&values).to_string(),
-    };
+    let design = arm
+        .to_dh_arm()
+        .map(|a| nullspace_runtime::analysis::DesignSummary::of(&a))
+        .map_err(|e| CliError::Internal {
+            step: "describing the design for study.json",
+            detail: e.to_string(),
+        })?;
+    let criterion = design.criterion.clone();
     let summary = study.summary(Some(design));
     let json = serde_json::to_string_pretty(&summary).map_err(|e| CliError::Internal {
         step: "serialising study.json",
@@ -404,10 +403,7 @@ fn run<const N: usize, const M: usize, const R: usize>(
         .filter_map(|f| f.file_name().map(|s| s.to_string_lossy().into_owned()))
         .collect();
     // what H is, so that a table of "H" is read as the criterion it is
-    let tables = format!(
-        "Criterion: H = {}\n\n{study}",
-        d.spec.criterion.bind(&values)
-    );
+    let tables = format!("Criterion: H = {criterion}\n\n{study}");
     let page = crate::report::html(&summary, &tables, out, &figures, &animations, work.command)?;
     output::write_atomic(&out.join("report.html"), page.as_bytes())?;
     Ok(Analysis {

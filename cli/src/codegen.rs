@@ -39,8 +39,15 @@ pub fn structure(d: &Description) -> syn::ItemStruct {
 /// let code = nullspace_cli::codegen::generate(&d, "arm.toml").unwrap();
 /// assert!(code.contains("impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for Arm"));
 /// assert!(code.contains("//     #[joints(revolute { a: 1.0 }, revolute { a: 1.0 }, revolute { a: 1.0 })]"));
+/// // the criterion and the limits it was generated with are in the header too
+/// let text = format!("criterion = \"manipulability - w * joint_limits\"\n{}[parameters]\nw = 0.1\n",
+///     "[[joint]]\nkind = \"revolute\"\na = 1.0\nlimits = [-2.0, 2.0]\n".repeat(3));
+/// let d = nullspace_cli::description::parse("arm.toml", &text).unwrap();
+/// let code = nullspace_cli::codegen::generate(&d, "arm.toml").unwrap();
+/// assert!(code.contains("//     #[arm(task = position, criterion = manipulability - w * joint_limits)]"), "{code}");
+/// assert!(code.contains("revolute { a: 1.0, limits: (-2.0, 2.0) }"), "{code}");
 /// ```
-pub fn generate(d: &Description, source: &str) -> Result<String, String> {
+pub fn generate(d: &Description, source: &str) -> Result<String, nullspace_codegen::SpecError> {
     let strukt = structure(d);
     let impls = nullspace_codegen::expand_spec(&strukt.ident, &d.spec)?;
     let file: syn::File = syn::parse_quote! {
@@ -57,7 +64,8 @@ pub fn generate(d: &Description, source: &str) -> Result<String, String> {
     ))
 }
 
-/// The attributes as a user would write them, for the header.
+/// The attributes as a user would write them, for the header: the task, the criterion
+/// unless it is the default, every joint with its offset and limits where it has them.
 fn attribute_lines(d: &Description) -> Vec<String> {
     let value = |v: Value| match v {
         Value::Const(c) => format!("{c:?}"),
@@ -67,18 +75,28 @@ fn attribute_lines(d: &Description) -> Vec<String> {
         .spec
         .joints
         .iter()
-        .map(|j| match j.theta {
-            Value::Const(0.0) => format!("{} {{ a: {} }}", j.kind, value(j.a)),
-            _ => format!(
-                "{} {{ a: {}, theta: {} }}",
-                j.kind,
-                value(j.a),
-                value(j.theta)
-            ),
+        .enumerate()
+        .map(|(k, j)| {
+            let mut keys = vec![format!("a: {}", value(j.a))];
+            if j.theta != Value::Const(0.0) {
+                keys.push(format!("theta: {}", value(j.theta)));
+            }
+            if let Some((lo, hi)) = d.spec.limit(k) {
+                keys.push(format!("limits: ({lo:?}, {hi:?})"));
+            }
+            format!("{} {{ {} }}", j.kind, keys.join(", "))
         })
         .collect();
+    let criterion = if d.spec.criterion.is_default() {
+        String::new()
+    } else {
+        format!(
+            ", criterion = {}",
+            d.spec.criterion.with_names(&d.spec.params)
+        )
+    };
     vec![
-        format!("//     #[arm(task = {})]", d.spec.task),
+        format!("//     #[arm(task = {}{criterion})]", d.spec.task),
         format!("//     #[joints({})]", joints.join(", ")),
     ]
 }

@@ -164,17 +164,12 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
             n.get_ref().clone()
         }
     };
-    let task = match raw.task.as_ref().map(|t| (t.get_ref().as_str(), t.span())) {
-        None | Some(("position", _)) => Task::Position,
-        Some(("pose", _)) => Task::Pose,
-        Some((other, span)) => {
-            return Err(at(
-                span,
-                format!(
-                    "unknown task `{other}`: expected \"position\" (x, y) or \"pose\" (x, y, φ)"
-                ),
-            ));
-        }
+    let task = match &raw.task {
+        None => Task::Position,
+        Some(t) => t
+            .get_ref()
+            .parse::<Task>()
+            .map_err(|e| at(t.span(), format!("unknown task `{}`: {e}", t.get_ref())))?,
     };
     let task_span = raw.task.as_ref().map_or(0..0, |t| t.span());
 
@@ -203,16 +198,12 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
     let mut limits = Vec::new();
     for j in &raw.joint {
         let j = j.get_ref();
-        let kind = match j.kind.get_ref().as_str() {
-            "revolute" => JointKind::Revolute,
-            "prismatic" => JointKind::Prismatic,
-            other => {
-                return Err(at(
-                    j.kind.span(),
-                    format!("unknown joint kind `{other}`: expected \"revolute\" or \"prismatic\""),
-                ));
-            }
-        };
+        let kind = j.kind.get_ref().parse::<JointKind>().map_err(|e| {
+            at(
+                j.kind.span(),
+                format!("unknown joint kind `{}`: {e}", j.kind.get_ref()),
+            )
+        })?;
         let a = value(&j.a)?;
         let theta = match &j.theta {
             Some(t) => value(t)?,

@@ -52,7 +52,7 @@ pub enum CliError {
     Analysis(#[from] nullspace_runtime::analysis::AnalysisError),
     /// The code generator rejected what the description accepted (a bug).
     #[error("code generation failed: {0}")]
-    Codegen(String),
+    Codegen(#[from] nullspace_codegen::SpecError),
     /// A step that cannot fail on valid input failed (a bug): which step, and why.
     #[error("internal error while {step}: {detail}")]
     Internal {
@@ -63,6 +63,22 @@ pub enum CliError {
     },
 }
 
+/// The exit codes, sysexits.h's names.
+pub mod exit {
+    /// EX_USAGE: an argument is wrong (clap's own usage errors exit with 2).
+    pub const USAGE: u8 = 64;
+    /// EX_DATAERR: the description is not valid, or the command cannot take it.
+    pub const DATA: u8 = 65;
+    /// EX_NOINPUT: the description cannot be read.
+    pub const NO_INPUT: u8 = 66;
+    /// EX_SOFTWARE: an internal error (a bug).
+    pub const SOFTWARE: u8 = 70;
+    /// EX_CANTCREAT: an output cannot be written.
+    pub const CANT_CREATE: u8 = 73;
+    /// The analysis ran and stopped without a result.
+    pub const ANALYSIS: u8 = 1;
+}
+
 impl CliError {
     /// The process exit code: 65 bad input data, 66 unreadable input, 64 usage,
     /// 73 cannot create output, 70 internal error, 1 analysis failure.
@@ -70,16 +86,17 @@ impl CliError {
     /// # Example
     /// ```
     /// let e = nullspace_cli::description::parse("a.toml", "[[joint]").unwrap_err();
-    /// assert_eq!(nullspace_cli::error::CliError::from(e).exit_code(), 65);
+    /// use nullspace_cli::error::{CliError, exit};
+    /// assert_eq!(CliError::from(e).exit_code(), exit::DATA);
     /// ```
     pub fn exit_code(&self) -> u8 {
         match self {
-            CliError::Read { .. } => 66,
-            CliError::Description(_) | CliError::Unsupported { .. } => 65,
-            CliError::Usage(_) => 64,
-            CliError::Write { .. } | CliError::Plot(_) => 73,
-            CliError::Codegen(_) | CliError::Internal { .. } => 70,
-            CliError::Analysis(_) => 1,
+            CliError::Read { .. } => exit::NO_INPUT,
+            CliError::Description(_) | CliError::Unsupported { .. } => exit::DATA,
+            CliError::Usage(_) => exit::USAGE,
+            CliError::Write { .. } | CliError::Plot(_) => exit::CANT_CREATE,
+            CliError::Codegen(_) | CliError::Internal { .. } => exit::SOFTWARE,
+            CliError::Analysis(_) => exit::ANALYSIS,
         }
     }
 }

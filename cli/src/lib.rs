@@ -111,8 +111,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Codegen { arm, output } => {
             let d = load(&arm)?;
-            let code = codegen::generate(&d, &arm.display().to_string())
-                .map_err(|e| CliError::Codegen(e.to_string()))?;
+            let code = codegen::generate(&d, &arm.display().to_string())?;
             match output {
                 Some(path) => output::write_atomic(&path, code.as_bytes())?,
                 None => report(&code)?,

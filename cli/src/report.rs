@@ -247,7 +247,7 @@ pub fn html(
             r.method.to_string(),
             r.outcome.to_string(),
             format!("{:.4}", r.t_end),
-            r.closed.map_or("-".into(), |b| b.to_string()),
+            yes_no(r.closed).to_string(),
         ]);
     }
     s += "</table>";
@@ -265,7 +265,7 @@ pub fn html(
             summary.critical_points[i].h,
             r.outcome,
             r.t_end,
-            r.closed.map_or("-".into(), |b| b.to_string())
+            yes_no(r.closed)
         );
     }
 
@@ -328,4 +328,13 @@ pub fn html(
         summary.meta.crate_version
     );
     Ok(s)
+}
+
+/// Whether the joint path closed, in words ("-" for a run that did not complete).
+fn yes_no(closed: Option<bool>) -> &'static str {
+    match closed {
+        Some(true) => "yes",
+        Some(false) => "no",
+        None => "-",
+    }
 }

@@ -296,7 +296,7 @@ pub fn csv(rows: &[Row]) -> String {
             opt(r.sfs_fraction),
             opt(r.sfs_half_width),
             opt(r.start_h),
-            r.outcome.map_or(String::new(), |o| o.to_string()),
+            r.outcome.map_or(String::new(), |o| o.name().to_string()),
             opt(r.t_end),
             r.closed.map_or(String::new(), |b| b.to_string()),
         );

@@ -120,7 +120,7 @@ impl Criterion {
     /// ```
     /// use nullspace_core::{Criterion, DhError, Measure};
     /// let c = Criterion::Measure(Measure::JointLimits);
-    /// assert_eq!(c.check(3, &[None; 3], 0), Err(DhError::NoLimits { measure: "joint_limits" }));
+    /// assert_eq!(c.check(3, &[None; 3], 0), Err(DhError::NoLimits { measure: Measure::JointLimits }));
     /// assert_eq!(c.check(3, &[None, Some((-1.0, 1.0)), None], 0), Ok(()));
     /// assert_eq!(Criterion::Joint(3).check(3, &[], 0), Err(DhError::CriterionJoint { joint: 3, joints: 3 }));
     /// ```
@@ -143,7 +143,7 @@ impl Criterion {
                     Some(DhError::CriterionConstant { value: v })
                 }
                 Criterion::Measure(m) if m.needs_limits() && limits.iter().all(Option::is_none) => {
-                    Some(DhError::NoLimits { measure: m.name() })
+                    Some(DhError::NoLimits { measure: m })
                 }
                 _ => None,
             };
@@ -188,46 +188,89 @@ impl Criterion {
 }
 
 /// The expression in the Rust syntax the derive and the TOML key accept; parameters
-/// print as `p0`, `p1`, …
+/// print as `p0`, `p1`, … ([`Criterion::with_names`] prints their names).
 impl fmt::Display for Criterion {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let wrap = |f: &mut fmt::Formatter<'_>, c: &Criterion, min: u8| {
-            if c.precedence() < min {
-                write!(f, "({c})")
-            } else {
-                write!(f, "{c}")
-            }
-        };
-        match self {
-            // Debug keeps the point: 2.0, not 2
-            Criterion::Const(v) => write!(f, "{v:?}"),
-            Criterion::Joint(i) => write!(f, "q[{i}]"),
-            Criterion::Param(k) => write!(f, "p{k}"),
-            Criterion::Measure(m) => f.write_str(m.name()),
-            Criterion::Neg(a) => {
-                f.write_str("-")?;
-                wrap(f, a, 3)
-            }
-            Criterion::Binary(op, a, b) => {
-                let (sym, p) = match op {
-                    BinOp::Add => ("+", 1),
-                    BinOp::Sub => ("-", 1),
-                    BinOp::Mul => ("*", 2),
-                    BinOp::Div => ("/", 2),
-                };
-                wrap(f, a, p)?;
-                write!(f, " {sym} ")?;
-                // a − (b + c), a / (b · c): the right operand binds tighter
-                wrap(f, b, p + 1)
-            }
-            Criterion::Powi(a, k) => {
-                wrap(f, a, 4)?;
-                write!(f, ".powi({k})")
-            }
-            Criterion::Call(func, a) => {
-                wrap(f, a, 4)?;
-                write!(f, ".{}()", func.name())
-            }
+        write(f, self, &[] as &[&str])
+    }
+}
+
+/// A [`Criterion`] printed with its parameters' names ([`Criterion::with_names`]).
+#[derive(Clone, Copy, Debug)]
+pub struct WithNames<'a, S> {
+    criterion: &'a Criterion,
+    names: &'a [S],
+}
+
+impl<S: AsRef<str>> fmt::Display for WithNames<'_, S> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write(f, self.criterion, self.names)
+    }
+}
+
+impl Criterion {
+    /// The expression as the user wrote it: `Param(k)` printed as `names[k]` (as `pk`
+    /// where `names` has no k-th entry).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_core::{Criterion, Measure};
+    /// let c = Criterion::Measure(Measure::Manipulability) - Criterion::Param(0) * Criterion::Joint(1).powi(2);
+    /// assert_eq!(c.to_string(), "manipulability - p0 * q[1].powi(2)");
+    /// assert_eq!(c.with_names(&["w"]).to_string(), "manipulability - w * q[1].powi(2)");
+    /// ```
+    pub fn with_names<'a, S: AsRef<str>>(&'a self, names: &'a [S]) -> WithNames<'a, S> {
+        WithNames {
+            criterion: self,
+            names,
+        }
+    }
+}
+
+/// The one printer behind both: recursive, as the tree's depth is bounded
+/// (the code generator's `check_size` refuses deep input before a tree is built).
+fn write<S: AsRef<str>>(f: &mut fmt::Formatter<'_>, c: &Criterion, names: &[S]) -> fmt::Result {
+    let wrap = |f: &mut fmt::Formatter<'_>, c: &Criterion, min: u8| {
+        if c.precedence() < min {
+            f.write_str("(")?;
+            write(f, c, names)?;
+            f.write_str(")")
+        } else {
+            write(f, c, names)
+        }
+    };
+    match c {
+        // Debug keeps the point: 2.0, not 2
+        Criterion::Const(v) => write!(f, "{v:?}"),
+        Criterion::Joint(i) => write!(f, "q[{i}]"),
+        Criterion::Param(k) => match names.get(*k) {
+            Some(name) => f.write_str(name.as_ref()),
+            None => write!(f, "p{k}"),
+        },
+        Criterion::Measure(m) => f.write_str(m.name()),
+        Criterion::Neg(a) => {
+            f.write_str("-")?;
+            wrap(f, a, 3)
+        }
+        Criterion::Binary(op, a, b) => {
+            let (sym, p) = match op {
+                BinOp::Add => ("+", 1),
+                BinOp::Sub => ("-", 1),
+                BinOp::Mul => ("*", 2),
+                BinOp::Div => ("/", 2),
+            };
+            wrap(f, a, p)?;
+            write!(f, " {sym} ")?;
+            // a − (b + c), a / (b · c): the right operand binds tighter
+            wrap(f, b, p + 1)
+        }
+        Criterion::Powi(a, k) => {
+            wrap(f, a, 4)?;
+            write!(f, ".powi({k})")
+        }
+        Criterion::Call(func, a) => {
+            wrap(f, a, 4)?;
+            write!(f, ".{}()", func.name())
         }
     }
 }

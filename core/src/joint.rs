@@ -32,6 +32,44 @@ impl fmt::Display for JointKind {
     }
 }
 
+/// Parses the name the derive and the TOML key use; a refusal says what was meant where
+/// it can tell (`"rotary"` → revolute).
+///
+/// # Example
+/// ```
+/// use nullspace_core::JointKind;
+/// assert_eq!("prismatic".parse(), Ok(JointKind::Prismatic));
+/// let e = "slider".parse::<JointKind>().unwrap_err();
+/// assert_eq!(e.to_string(), "expected `revolute` or `prismatic` (a sliding joint is `prismatic`)");
+/// ```
+impl core::str::FromStr for JointKind {
+    type Err = UnknownJointKind;
+    fn from_str(name: &str) -> Result<Self, Self::Err> {
+        match name {
+            "revolute" => Ok(JointKind::Revolute),
+            "prismatic" => Ok(JointKind::Prismatic),
+            _ => Err(UnknownJointKind {
+                hint: match name {
+                    "spherical" | "fixed" | "helical" | "cylindrical" => {
+                        " (planar arms have revolute and prismatic joints)"
+                    }
+                    "rotary" | "hinge" | "r" | "R" => " (a rotating joint is `revolute`)",
+                    "linear" | "slider" | "p" | "P" => " (a sliding joint is `prismatic`)",
+                    _ => "",
+                },
+            }),
+        }
+    }
+}
+
+/// A name that is not a [`JointKind`]'s.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("expected `revolute` or `prismatic`{hint}")]
+pub struct UnknownJointKind {
+    /// What the name may have meant, as a parenthesis after a space, or "".
+    pub hint: &'static str,
+}
+
 /// What the end effector must do.
 ///
 /// # Example
@@ -77,6 +115,30 @@ impl fmt::Display for Task {
         })
     }
 }
+
+/// Parses the name the derive and the TOML key use.
+///
+/// # Example
+/// ```
+/// use nullspace_core::Task;
+/// assert_eq!("pose".parse(), Ok(Task::Pose));
+/// assert!("orientation".parse::<Task>().is_err());
+/// ```
+impl core::str::FromStr for Task {
+    type Err = UnknownTask;
+    fn from_str(name: &str) -> Result<Self, Self::Err> {
+        match name {
+            "position" => Ok(Task::Position),
+            "pose" => Ok(Task::Pose),
+            _ => Err(UnknownTask),
+        }
+    }
+}
+
+/// A name that is not a [`Task`]'s.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("expected `position` (x, y) or `pose` (x, y, φ)")]
+pub struct UnknownTask;
 
 /// A link length or angle of a description that is compiled: folded into the code,
 /// or read at run time from a field of the arm.

@@ -36,9 +36,9 @@ mod quantity;
 mod validate;
 
 #[cfg(feature = "alloc")]
-pub use criterion::Criterion;
+pub use criterion::{Criterion, WithNames};
 pub use dims::{Dims, MAX_JOINTS};
-pub use joint::{Joint, JointKind, Task, Value};
+pub use joint::{Joint, JointKind, Task, UnknownJointKind, UnknownTask, Value};
 pub use measure::{BinOp, Function, Measure, Op};
 pub use quantity::{Dim, Quantity, Shape};
 pub use validate::{DhError, Literal, check, check_limits, validate};

@@ -65,6 +65,13 @@ impl Measure {
     }
 }
 
+/// Its name, as an expression writes it.
+impl core::fmt::Display for Measure {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// A function a criterion expression can apply (as a Rust method: `x.sqrt()`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Function {

@@ -4,7 +4,7 @@
 
 use thiserror::Error;
 
-use crate::{Joint, JointKind, MAX_JOINTS, Task, Value};
+use crate::{Joint, JointKind, MAX_JOINTS, Measure, Task, Value};
 
 /// Why an arm description was rejected.
 ///
@@ -81,7 +81,7 @@ pub enum DhError {
     )]
     NoLimits {
         /// The measure that reads them.
-        measure: &'static str,
+        measure: Measure,
     },
     /// A criterion names a joint coordinate the arm does not have.
     #[error("the criterion reads q[{joint}] but the arm has {joints} joints (q[0] to q[{}])", joints - 1)]

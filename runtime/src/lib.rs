@@ -65,7 +65,7 @@ pub use optimality::{
     principal_curvatures,
 };
 pub use real::Real;
-pub use safe::{EvalError, SafeArm, Tolerances};
+pub use safe::{CheckedQuantity, EvalError, SafeArm, Tolerances};
 pub use step::{extended_jacobian_velocity, task_error};
 
 /// Re-exports for generated code; not a stable API.

@@ -3,7 +3,7 @@
 use nalgebra::{SMatrix, SVector};
 use thiserror::Error;
 
-use crate::{Evaluation, NullBasis, Optimality, PlanarArm, minors};
+use crate::{Evaluation, NullBasis, Optimality, PlanarArm, Quantity, minors};
 
 /// Thresholds that decide when a configuration counts as singular.
 ///
@@ -109,8 +109,40 @@ pub enum EvalError {
     #[error("{quantity} is not finite at this configuration")]
     NonFiniteOutput {
         /// Which quantity.
-        quantity: &'static str,
+        quantity: CheckedQuantity,
     },
+}
+
+/// A quantity the safe layer checks for finiteness: one of the quantity table's, or a
+/// part of [`Optimality`] the table does not list.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{CheckedQuantity, Quantity};
+/// assert_eq!(CheckedQuantity::Table(Quantity::NullBasis).to_string(), "null_basis");
+/// assert_eq!(CheckedQuantity::Lambda.to_string(), "lambda");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CheckedQuantity {
+    /// A quantity of the table, printed by its name.
+    Table(Quantity),
+    /// λ = J⁺ᵀ∇H (Eq. 9).
+    Lambda,
+    /// The bordered Hessian B (Eq. 10).
+    BorderedHessian,
+    /// ZᵀBZ with the orthonormal Z.
+    ReducedHessian,
+}
+
+impl core::fmt::Display for CheckedQuantity {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(match self {
+            CheckedQuantity::Table(q) => q.name(),
+            CheckedQuantity::Lambda => "lambda",
+            CheckedQuantity::BorderedHessian => "bordered_hessian",
+            CheckedQuantity::ReducedHessian => "reduced_hessian",
+        })
+    }
 }
 
 fn finite_input<const N: usize>(q: &SVector<f64, N>) -> Result<(), EvalError> {
@@ -123,11 +155,22 @@ fn finite_input<const N: usize>(q: &SVector<f64, N>) -> Result<(), EvalError> {
     }
 }
 
-fn finite<T: AsRef<[f64]>>(quantity: &'static str, values: T) -> Result<(), EvalError> {
+fn finite<T: AsRef<[f64]>>(
+    quantity: impl Into<CheckedQuantity>,
+    values: T,
+) -> Result<(), EvalError> {
     if values.as_ref().iter().all(|v| v.is_finite()) {
         Ok(())
     } else {
-        Err(EvalError::NonFiniteOutput { quantity })
+        Err(EvalError::NonFiniteOutput {
+            quantity: quantity.into(),
+        })
+    }
+}
+
+impl From<Quantity> for CheckedQuantity {
+    fn from(q: Quantity) -> Self {
+        CheckedQuantity::Table(q)
     }
 }
 
@@ -152,7 +195,7 @@ fn finite_criterion<const N: usize, const M: usize, const R: usize, A, T>(
     arm: &A,
     q: &SVector<f64, N>,
     tol: &Tolerances,
-    quantity: &'static str,
+    quantity: Quantity,
     values: T,
 ) -> Result<(), EvalError>
 where
@@ -169,7 +212,7 @@ fn criterion_cause<const N: usize, const M: usize, const R: usize, A>(
     arm: &A,
     q: &SVector<f64, N>,
     tol: &Tolerances,
-    quantity: &'static str,
+    quantity: Quantity,
 ) -> EvalError
 where
     A: PlanarArm<N, M, R> + ?Sized,
@@ -194,7 +237,9 @@ where
     if ratio > 1.0 - 1e-6 {
         return EvalError::EqualSingularValues { ratio };
     }
-    EvalError::NonFiniteOutput { quantity }
+    EvalError::NonFiniteOutput {
+        quantity: CheckedQuantity::Table(quantity),
+    }
 }
 
 fn check_minor<const M: usize, const N: usize>(
@@ -239,14 +284,14 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
     fn try_position(&self, q: &SVector<f64, N>) -> Result<SVector<f64, M>, EvalError> {
         finite_input(q)?;
         let x = self.position(q);
-        finite("position", x).map(|()| x)
+        finite(Quantity::Position, x).map(|()| x)
     }
 
     /// J(θ).
     fn try_jacobian(&self, q: &SVector<f64, N>) -> Result<SMatrix<f64, M, N>, EvalError> {
         finite_input(q)?;
         let j = self.jacobian(q);
-        finite("jacobian", j).map(|()| j)
+        finite(Quantity::Jacobian, j).map(|()| j)
     }
 
     /// ∇²F_i.
@@ -254,7 +299,7 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
         finite_input(q)?;
         let h = self.task_hessians(q);
         for hi in &h {
-            finite("task_hessians", hi)?;
+            finite(Quantity::TaskHessians, hi)?;
         }
         Ok(h)
     }
@@ -263,7 +308,7 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
     fn try_manipulability(&self, q: &SVector<f64, N>) -> Result<f64, EvalError> {
         finite_input(q)?;
         let h = self.manipulability(q);
-        finite("manipulability", [h]).map(|()| h)
+        finite(Quantity::Manipulability, [h]).map(|()| h)
     }
 
     /// ∇H, or [`EvalError::KinematicSingularity`].
@@ -275,7 +320,7 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
         finite_input(q)?;
         check_kinematic(&self.jacobian(q), tol)?;
         let g = self.manipulability_gradient(q);
-        finite("manipulability_gradient", g).map(|()| g)
+        finite(Quantity::ManipulabilityGradient, g).map(|()| g)
     }
 
     /// ∇²H, or [`EvalError::KinematicSingularity`].
@@ -287,7 +332,7 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
         finite_input(q)?;
         check_kinematic(&self.jacobian(q), tol)?;
         let h = self.manipulability_hessian(q);
-        finite("manipulability_hessian", h).map(|()| h)
+        finite(Quantity::ManipulabilityHessian, h).map(|()| h)
     }
 
     /// The criterion H(θ), or why it is undefined at q ([`EvalError::JointLimit`], …).
@@ -306,7 +351,7 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
     fn try_criterion(&self, q: &SVector<f64, N>, tol: &Tolerances) -> Result<f64, EvalError> {
         finite_input(q)?;
         let h = self.criterion(q);
-        finite_criterion(self, q, tol, "criterion", [h]).map(|()| h)
+        finite_criterion(self, q, tol, Quantity::Criterion, [h]).map(|()| h)
     }
 
     /// ∇H of the criterion, or why it is undefined at q: a limit reached, a kinematic
@@ -329,7 +374,7 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
     ) -> Result<SVector<f64, N>, EvalError> {
         finite_input(q)?;
         let g = self.criterion_gradient(q);
-        finite_criterion(self, q, tol, "criterion_gradient", g).map(|()| g)
+        finite_criterion(self, q, tol, Quantity::CriterionGradient, g).map(|()| g)
     }
 
     /// ∇²H of the criterion, or why it is undefined at q.
@@ -340,7 +385,7 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
     ) -> Result<SMatrix<f64, N, N>, EvalError> {
         finite_input(q)?;
         let h = self.criterion_hessian(q);
-        finite_criterion(self, q, tol, "criterion_hessian", h).map(|()| h)
+        finite_criterion(self, q, tol, Quantity::CriterionHessian, h).map(|()| h)
     }
 
     /// Z of Eq. 11, or [`EvalError::SingularMinor`] on its poles.
@@ -352,7 +397,7 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
         finite_input(q)?;
         check_minor(&self.jacobian(q), tol)?;
         let z = self.null_basis(q);
-        finite("null_basis", z).map(|()| z)
+        finite(Quantity::NullBasis, z).map(|()| z)
     }
 
     /// Every quantity; fails where any of them is undefined (including Eq. 11's poles).
@@ -365,8 +410,20 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
         let e = self.evaluate(q);
         check_kinematic(&e.jacobian, tol)?;
         check_minor(&e.jacobian, tol)?;
-        finite_criterion(self, q, tol, "criterion_gradient", e.criterion_gradient)?;
-        finite_criterion(self, q, tol, "criterion_hessian", e.criterion_hessian)?;
+        finite_criterion(
+            self,
+            q,
+            tol,
+            Quantity::CriterionGradient,
+            e.criterion_gradient,
+        )?;
+        finite_criterion(
+            self,
+            q,
+            tol,
+            Quantity::CriterionHessian,
+            e.criterion_hessian,
+        )?;
         check_evaluation(&e)?;
         Ok(e)
     }
@@ -389,15 +446,27 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
         if basis == NullBasis::Eq11 || (R > 1 && basis != NullBasis::Pivoted) {
             check_minor(&e.jacobian, tol)?;
         }
-        finite_criterion(self, q, tol, "criterion_gradient", e.criterion_gradient)?;
-        finite_criterion(self, q, tol, "criterion_hessian", e.criterion_hessian)?;
+        finite_criterion(
+            self,
+            q,
+            tol,
+            Quantity::CriterionGradient,
+            e.criterion_gradient,
+        )?;
+        finite_criterion(
+            self,
+            q,
+            tol,
+            Quantity::CriterionHessian,
+            e.criterion_hessian,
+        )?;
         let o = Optimality::new(&e, basis);
-        finite("null_basis", o.z)?;
-        finite("lambda", o.lambda)?;
-        finite("bordered_hessian", o.b)?;
-        finite("reduced_hessian", o.reduced_hessian)?;
-        finite("optimality_constraint", o.g)?;
-        finite("constraint_jacobian", o.y)?;
+        finite(Quantity::NullBasis, o.z)?;
+        finite(CheckedQuantity::Lambda, o.lambda)?;
+        finite(CheckedQuantity::BorderedHessian, o.b)?;
+        finite(CheckedQuantity::ReducedHessian, o.reduced_hessian)?;
+        finite(Quantity::OptimalityConstraint, o.g)?;
+        finite(Quantity::ConstraintJacobian, o.y)?;
         Ok(o)
     }
 }
@@ -406,7 +475,9 @@ fn check_evaluation<const N: usize, const M: usize, const R: usize>(
     e: &Evaluation<N, M, R>,
 ) -> Result<(), EvalError> {
     match e.first_non_finite() {
-        Some(q) => Err(EvalError::NonFiniteOutput { quantity: q.name() }),
+        Some(q) => Err(EvalError::NonFiniteOutput {
+            quantity: CheckedQuantity::Table(q),
+        }),
         None => Ok(()),
     }
 }

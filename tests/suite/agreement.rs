@@ -2,8 +2,6 @@
 //! position and pose, revolute and prismatic, literal and field parameters;
 //! every quantity at 1,000 random configurations away from singular sets.
 
-// Repeated #[dh(revolute, ...)] trips a false positive of clippy (rust-clippy#13238).
-
 use nullspace::{Discrepancy, PlanarArm, SVector, ToDhArm, compare_with_reference, minors};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;

@@ -3,8 +3,6 @@
 //! parameters) are checked against central differences of the `f64` solver, and whose
 //! derivatives with respect to joint angles against the generated ∇H.
 
-// Repeated #[dh(revolute, ...)] trips a false positive of clippy (rust-clippy#13238).
-
 use nullspace::nalgebra::{Const, U1};
 use nullspace::num_dual::{Dual64, DualSVec64};
 use nullspace::{PlanarArm, Real, SVector, compare_with_reference};

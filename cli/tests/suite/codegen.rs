@@ -5,7 +5,6 @@
 use std::path::Path;
 
 use nullspace::{PlanarArm, SVector};
-use proptest::prelude::*;
 
 mod generated {
     include!("../generated/paper_arm.rs");
@@ -31,33 +30,62 @@ struct DerivedPose {
     phi: f64,
 }
 
-/// Every quantity of both arms, flattened, bit for bit.
+/// Every quantity of both arms, flattened, bit for bit: the golden file and the derive
+/// run one `expand`, so they differ only if the TOML reader and the attributes built
+/// different specs (a parameter order, an offset, a criterion) — which shows at any
+/// regular configuration; a few suffice.
 fn same<const N: usize, const M: usize, const R: usize>(
     a: &impl PlanarArm<N, M, R>,
     b: &impl PlanarArm<N, M, R>,
     q: &SVector<f64, N>,
-) -> Result<(), TestCaseError> {
-    let (ea, eb) = (a.evaluate(q), b.evaluate(q));
-    prop_assert_eq!(&ea, &eb);
-    prop_assert_eq!(a.optimality_constraint(q), b.optimality_constraint(q));
-    prop_assert_eq!(a.adjugate_reduced_hessian(q), b.adjugate_reduced_hessian(q));
-    prop_assert_eq!(a.adjugate_null_basis(q), b.adjugate_null_basis(q));
-    prop_assert_eq!(a.det_jjt(q).to_bits(), b.det_jjt(q).to_bits());
-    prop_assert_eq!(a.joint_kinds(), b.joint_kinds());
-    Ok(())
+) {
+    assert_eq!(a.evaluate(q), b.evaluate(q));
+    assert_eq!(a.optimality_constraint(q), b.optimality_constraint(q));
+    assert_eq!(a.adjugate_reduced_hessian(q), b.adjugate_reduced_hessian(q));
+    assert_eq!(a.adjugate_null_basis(q), b.adjugate_null_basis(q));
+    assert_eq!(a.det_jjt(q).to_bits(), b.det_jjt(q).to_bits());
+    assert_eq!(a.joint_kinds(), b.joint_kinds());
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig { cases: 500, failure_persistence: None, ..ProptestConfig::default() })]
+/// The golden file against the num-dual reference interpreting its own description
+/// (independent of `expand`), every quantity.
+fn agrees<const N: usize, const M: usize, const R: usize>(
+    arm: &(impl PlanarArm<N, M, R> + nullspace::ToDhArm<N, M, R>),
+    q: &SVector<f64, N>,
+) {
+    let d = nullspace::compare_with_reference(arm, q).unwrap();
+    // (a NaN fails this)
+    assert!(d.worst() <= 1e-10, "{d:?} at {q}");
+}
 
-    #[test]
-    fn generated_paper_arm_is_the_derive(q in prop::array::uniform3(-4.0..4.0f64)) {
-        same(&generated::PaperArm, &DerivedPaper, &q.into())?;
+const PAPER_CONFIGURATIONS: [[f64; 3]; 3] = [[0.3, 1.2, -0.7], [-2.0, 0.5, 2.2], [1.0, -1.9, 0.4]];
+const POSE_CONFIGURATIONS: [[f64; 5]; 3] = [
+    [0.3, 0.4, 1.2, -0.7, 0.9],
+    [-2.0, 0.1, 0.5, 2.2, -1.1],
+    [1.0, 0.8, -1.9, 0.4, 2.5],
+];
+
+#[test]
+fn generated_paper_arm_is_the_derive_and_the_reference() {
+    for q in PAPER_CONFIGURATIONS.map(SVector::from) {
+        same(&generated::PaperArm, &DerivedPaper, &q);
+        agrees(&generated::PaperArm, &q);
     }
+}
 
-    #[test]
-    fn generated_pose_arm_is_the_derive(q in prop::array::uniform5(-4.0..4.0f64), l1 in 0.1..2.0f64, phi in -3.0..3.0f64) {
-        same(&generated::PoseArm { l1, phi }, &DerivedPose { l1, phi }, &q.into())?;
+#[test]
+fn generated_pose_arm_is_the_derive_and_the_reference() {
+    for (q, (l1, phi)) in POSE_CONFIGURATIONS.map(SVector::from).into_iter().zip([
+        (0.8, 0.3),
+        (1.7, -2.0),
+        (0.2, 1.1),
+    ]) {
+        same(
+            &generated::PoseArm { l1, phi },
+            &DerivedPose { l1, phi },
+            &q,
+        );
+        agrees(&generated::PoseArm { l1, phi }, &q);
     }
 }
 

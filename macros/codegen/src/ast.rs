@@ -44,7 +44,6 @@ impl<'a> Input<'a> {
         let mut joints_attr: Option<&Attribute> = None;
         let mut joint_attrs = Vec::new();
         let mut readable_syntax = true;
-        let mut legacy = 0;
         for a in &input.attrs {
             if a.path().is_ident("arm") {
                 if arm_seen {
@@ -65,14 +64,11 @@ impl<'a> Input<'a> {
                         None => readable_syntax = false,
                     }
                 }
-            } else if a.path().is_ident("dh") {
-                legacy += 1;
-                cx.error_spanned_by(a, "#[dh] is no longer supported: list the joints in one attribute, base to tip, e.g. `#[joints(revolute { a: 3.0 }, revolute { a: 2.5, theta: 0.1 })]` (one #[dh] per joint tripped clippy's `duplicated_attributes`)");
             }
         }
         for f in fields.iter().flat_map(|f| f.iter()) {
             for a in &f.attrs {
-                if ["joints", "arm", "dh"].iter().any(|n| a.path().is_ident(n)) {
+                if ["joints", "arm"].iter().any(|n| a.path().is_ident(n)) {
                     cx.error_spanned_by(a, "#[joints] and #[arm] go on the struct, not on a field");
                 }
             }
@@ -134,12 +130,7 @@ impl<'a> Input<'a> {
             criterion_and_limits(&cx, &arm, &joint_attrs, fields, scalar, &mut params);
 
         // A fallback impl needs valid dimensions.
-        // (old-style #[dh] attributes still say how many joints were meant)
-        let n = if joints_attr.is_none() {
-            legacy
-        } else {
-            joints.len()
-        };
+        let n = joints.len();
         let m = task.dim();
         let shape_ok = n > m && n <= MAX_JOINTS && fields.is_some() && scalar_ok(&input.generics);
         if let Err(e) = cx.check() {

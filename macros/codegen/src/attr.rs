@@ -58,11 +58,11 @@ pub fn parse_arm(cx: &Ctxt, attr: &Attribute, out: &mut ArmAttr) {
     let result = attr.parse_nested_meta(|meta| {
         if meta.path.is_ident("task") {
             let ident: Ident = meta.value()?.parse()?;
-            let task = match ident.to_string().as_str() {
-                "position" => Task::Position,
-                "pose" => Task::Pose,
-                other => {
-                    cx.error_spanned_by(&ident, format!("unknown task `{other}` in #[arm]: expected `position` (x, y) or `pose` (x, y, φ)"));
+            let other = ident.to_string();
+            let task = match other.parse::<Task>() {
+                Ok(task) => task,
+                Err(e) => {
+                    cx.error_spanned_by(&ident, format!("unknown task `{other}` in #[arm]: {e}"));
                     return Ok(());
                 }
             };
@@ -164,19 +164,13 @@ fn raw_joint(input: ParseStream) -> syn::Result<RawJoint> {
 fn joint(cx: &Ctxt, raw: RawJoint) -> JointAttr {
     let before = cx.len();
     let name = raw.kind.to_string();
-    let kind = match name.as_str() {
-        "revolute" => Some(JointKind::Revolute),
-        "prismatic" => Some(JointKind::Prismatic),
-        _ => {
-            let hint = match name.as_str() {
-                "spherical" | "fixed" | "helical" | "cylindrical" => {
-                    " (planar arms have revolute and prismatic joints)"
-                }
-                "rotary" | "hinge" | "r" | "R" => " (a rotating joint is `revolute`)",
-                "linear" | "slider" | "p" | "P" => " (a sliding joint is `prismatic`)",
-                _ => "",
-            };
-            cx.error_spanned_by(&raw.kind, format!("unknown joint kind `{name}` in #[joints]: expected `revolute` or `prismatic`{hint}"));
+    let kind = match name.parse::<JointKind>() {
+        Ok(kind) => Some(kind),
+        Err(e) => {
+            cx.error_spanned_by(
+                &raw.kind,
+                format!("unknown joint kind `{name}` in #[joints]: {e}"),
+            );
             None
         }
     };

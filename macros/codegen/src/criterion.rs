@@ -70,6 +70,14 @@ fn measure_list() -> String {
     Measure::ALL.map(Measure::name).join(", ")
 }
 
+/// The methods a criterion can call: `powi` and every [`Function`].
+fn method_list() -> String {
+    core::iter::once("powi")
+        .chain(Function::ALL.map(Function::name))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// Reads `expr` as a criterion for an arm of `n` joints. `field` resolves a name that
 /// is not a measure to a parameter index (`None`: no such parameter); `fields` lists
 /// the names it knows, for the hint.
@@ -143,8 +151,8 @@ impl Reader<'_> {
                     Some(op) => Criterion::Binary(op, Box::new(l), Box::new(r)),
                     None => {
                         let hint = match b.op {
-                            SynBinOp::BitXor(_) => ": for a power write `x.powi(2)`",
-                            _ => ": a criterion uses + - * / and the functions powi, sqrt, sin, cos, exp, ln",
+                            SynBinOp::BitXor(_) => ": for a power write `x.powi(2)`".to_string(),
+                            _ => format!(": a criterion uses + - * / and the functions {}", method_list()),
                         };
                         let op = quote::ToTokens::to_token_stream(&b.op).to_string();
                         self.error(b.op.span(), format!("operator `{op}` is not supported in a criterion{hint}"))
@@ -172,7 +180,7 @@ impl Reader<'_> {
                 };
                 self.error(c.func.span(), format!("function calls are not supported in a criterion{hint}"))
             }
-            _ => self.error(e.span(), format!("this is not supported in a criterion: write arithmetic (+ - * /) over numbers, `q[i]`, the measures ({}) and fields, with the methods powi, sqrt, sin, cos, exp, ln", measure_list())),
+            _ => self.error(e.span(), format!("this is not supported in a criterion: write arithmetic (+ - * /) over numbers, `q[i]`, the measures ({}) and fields, with the methods {}", measure_list(), method_list())),
         }
     }
 
@@ -284,7 +292,13 @@ impl Reader<'_> {
                 "tan" => ": write `x.sin() / x.cos()`".into(),
                 _ => String::new(),
             };
-            return self.error(m.method.span(), format!("method `{name}` is not supported in a criterion{hint}: the methods are powi, sqrt, sin, cos, exp, ln"));
+            return self.error(
+                m.method.span(),
+                format!(
+                    "method `{name}` is not supported in a criterion{hint}: the methods are {}",
+                    method_list()
+                ),
+            );
         };
         if !m.args.is_empty() {
             return self.error(

@@ -70,13 +70,24 @@ pub fn try_expand(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
     Ok(expand::expand(&valid).0)
 }
 
+/// Why [`expand_spec`] refused a spec.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SpecError {
+    /// It breaks a rule of [`check`](nullspace_core::check) or of the criterion.
+    #[error(transparent)]
+    Invalid(#[from] spec::DhError),
+    /// A parameter name is not a Rust identifier, so it cannot be a field.
+    #[error("`{0}` is not an identifier")]
+    NotAnIdentifier(String),
+}
+
 /// The impls for a spec that another front end (a TOML file, say) validated, for a
 /// struct named `ident` whose fields, named by `spec.params`, are `f64`: exactly
 /// what the derive emits for the same description.
 ///
 /// # Errors
-/// The [`DhError`](spec::DhError) of a spec that breaks a rule of
-/// [`check`](nullspace_core::check), or a parameter name that is not an identifier.
+/// [`SpecError::Invalid`] for a spec that breaks a rule of [`check`](nullspace_core::check),
+/// [`SpecError::NotAnIdentifier`] for a parameter name that cannot be a field.
 ///
 /// # Example
 /// ```
@@ -92,12 +103,12 @@ pub fn try_expand(input: &syn::DeriveInput) -> Result<TokenStream, syn::Error> {
 /// let tokens = nullspace_codegen::expand_spec(&syn::parse_quote!(Arm), &spec).unwrap();
 /// assert!(tokens.to_string().contains("self . l2"));
 /// ```
-pub fn expand_spec(ident: &syn::Ident, spec: &spec::ArmSpec) -> Result<TokenStream, String> {
-    spec::validate(spec).map_err(|e| e.to_string())?;
+pub fn expand_spec(ident: &syn::Ident, spec: &spec::ArmSpec) -> Result<TokenStream, SpecError> {
+    spec::validate(spec)?;
     let names = spec
         .params
         .iter()
-        .map(|p| syn::parse_str::<syn::Ident>(p).map_err(|_| format!("`{p}` is not an identifier")))
+        .map(|p| syn::parse_str::<syn::Ident>(p).map_err(|_| SpecError::NotAnIdentifier(p.clone())))
         .collect::<Result<Vec<_>, _>>()?;
     let f64_type: syn::Type = syn::parse_quote!(f64);
     let input = ast::Input {

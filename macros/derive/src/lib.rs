@@ -31,7 +31,7 @@ use proc_macro::TokenStream;
 /// assert_eq!((x[0], x[1]), (7.5, 0.0)); // stretched along x
 /// ```
 // `dh` stays registered so that the old syntax gets a migration message, not "unknown attribute".
-#[proc_macro_derive(PlanarArm, attributes(arm, joints, dh))]
+#[proc_macro_derive(PlanarArm, attributes(arm, joints))]
 pub fn derive_planar_arm(input: TokenStream) -> TokenStream {
     let input = syn::parse_macro_input!(input as syn::DeriveInput);
     nullspace_codegen::derive_planar_arm(&input).into()

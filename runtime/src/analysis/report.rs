@@ -137,7 +137,7 @@ impl<const N: usize> fmt::Display for Study<N> {
         )?;
         for run in &self.runs {
             let t = &run.tracking;
-            let closed = t.closed.map_or("-".to_string(), |b| b.to_string());
+            let closed = yes_no(t.closed);
             let range = match self.workspaces.get(run.start).copied().flatten() {
                 Some(w) if run.method.kind() == MethodKind::ExtendedJacobian => {
                     let covers = if w.covers(lo, hi) {
@@ -165,8 +165,11 @@ impl<const N: usize> fmt::Display for Study<N> {
             let t = &run.tracking;
             writeln!(
                 f,
-                "\nTwo-stage choice: start #{i} (H = {:.4}, the global maximum): {} at t = {:.4}, joint path closed: {:?}",
-                self.points[i].h, t.outcome, t.t_end, t.closed
+                "\nTwo-stage choice: start #{i} (H = {:.4}, the global maximum): {} at t = {:.4}, joint path closed: {}",
+                self.points[i].h,
+                t.outcome,
+                t.t_end,
+                yes_no(t.closed)
             )?;
         }
         let slice = self.map.as_ref().filter(|_| N > 3);
@@ -242,5 +245,14 @@ impl<const N: usize> fmt::Display for Study<N> {
             }
         }
         Ok(())
+    }
+}
+
+/// Whether the joint path closed, in words ("-" for a run that did not complete).
+fn yes_no(closed: Option<bool>) -> &'static str {
+    match closed {
+        Some(true) => "yes",
+        Some(false) => "no",
+        None => "-",
     }
 }

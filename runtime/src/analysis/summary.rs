@@ -6,7 +6,13 @@ use super::{
     AlgorithmicPoint, MeshComponent, MethodKind, Outcome, SearchRecord, StudyOptions,
     TopologyCheck, index_counts, morse_check,
 };
-use crate::{DhArm, Extremum, Joint, Task};
+use crate::{Criterion, DhArm, Extremum, Joint, Task};
+
+/// A criterion in the record: its expression, as the TOML key and the derive take it.
+#[cfg(feature = "serde")]
+fn expression<S: serde::Serializer>(c: &Criterion, s: S) -> Result<S::Ok, S::Error> {
+    s.collect_str(c)
+}
 
 /// One critical point.
 ///
@@ -79,7 +85,7 @@ pub struct RunSummary {
 /// let arm = DhArm::paper().with_criterion(Criterion::Measure(Measure::InverseCondition)).unwrap();
 /// let d = DesignSummary::of(&arm);
 /// assert_eq!((d.task, d.joints[0].a), (Task::Position, 3.0));
-/// assert_eq!(d.criterion, "inverse_condition");
+/// assert_eq!(d.criterion, Criterion::Measure(Measure::InverseCondition));
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
@@ -90,8 +96,10 @@ pub struct DesignSummary {
     pub joints: Vec<Joint>,
     /// Each joint's limits, where it has some.
     pub limits: Vec<Option<(f64, f64)>>,
-    /// The criterion H, as an expression (`manipulability` by default).
-    pub criterion: String,
+    /// The criterion H (`manipulability` by default), every parameter bound to its value;
+    /// the record writes it as the expression.
+    #[cfg_attr(feature = "serde", serde(serialize_with = "expression"))]
+    pub criterion: Criterion,
 }
 
 impl DesignSummary {
@@ -101,7 +109,7 @@ impl DesignSummary {
             task: arm.task(),
             joints: arm.joints().to_vec(),
             limits: arm.limits().to_vec(),
-            criterion: arm.criterion_expr().to_string(),
+            criterion: arm.criterion_expr().clone(),
         }
     }
 }
@@ -137,9 +145,11 @@ pub struct Meta {
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::analysis::ArmDims;
-/// let d = ArmDims { n: 4, m: 2, r: 2 };
-/// assert_eq!(d.n, d.m + d.r);
+/// use nullspace_runtime::DhArm;
+/// use nullspace_runtime::analysis::{ArmDims, Study, StudyOptions, TrackOptions};
+/// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+/// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
+/// assert_eq!(study.summary(None).arm, ArmDims { n: 3, m: 2, r: 1 });
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]

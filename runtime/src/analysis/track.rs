@@ -75,7 +75,8 @@ pub enum Outcome {
     JointLimit,
 }
 
-/// The report's name, as serde writes it (`completed`, `algorithmic_singularity`, …).
+/// Its two names: the record's (`completed`, `algorithmic_singularity`, …, as serde writes
+/// it) and the words tables and figures print.
 ///
 /// # Example
 /// ```
@@ -83,11 +84,19 @@ pub enum Outcome {
 /// use nullspace_runtime::analysis::{Circle, Method, TrackOptions, track};
 /// let opts = TrackOptions { max_steps: 3, ..TrackOptions::default() };
 /// let run = track(&DhArm::paper(), &Circle { r: 1.0, c: 3.0 }, &Method::ExtendedJacobian { gain: 10.0 }, &[-1.52148, 1.95101, 1.35324].into(), &opts).unwrap();
-/// assert_eq!(run.outcome.to_string(), "step_limit");
+/// assert_eq!((run.outcome.name(), run.outcome.to_string().as_str()), ("step_limit", "step limit"));
 /// ```
-impl core::fmt::Display for Outcome {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.pad(match self {
+impl Outcome {
+    /// The record's name, as `study.json` and the sweep's CSV write it.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::analysis::Outcome;
+    /// let o = Outcome::AlgorithmicSingularity;
+    /// assert_eq!((o.name(), o.to_string().as_str()), ("algorithmic_singularity", "algorithmic singularity"));
+    /// ```
+    pub const fn name(self) -> &'static str {
+        match self {
             Outcome::Completed => "completed",
             Outcome::KinematicSingularity => "kinematic_singularity",
             Outcome::AlgorithmicSingularity => "algorithmic_singularity",
@@ -95,6 +104,21 @@ impl core::fmt::Display for Outcome {
             Outcome::StepLimit => "step_limit",
             Outcome::TimeLimit => "time_limit",
             Outcome::JointLimit => "joint_limit",
+        }
+    }
+}
+
+/// In words, for people (tables, figures): the record's name with spaces.
+impl core::fmt::Display for Outcome {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.pad(match self {
+            Outcome::Completed => "completed",
+            Outcome::KinematicSingularity => "kinematic singularity",
+            Outcome::AlgorithmicSingularity => "algorithmic singularity",
+            Outcome::RepresentationalSingularity => "representational singularity",
+            Outcome::StepLimit => "step limit",
+            Outcome::TimeLimit => "time limit",
+            Outcome::JointLimit => "joint limit",
         })
     }
 }
@@ -105,7 +129,7 @@ impl core::fmt::Display for Outcome {
 /// ```
 /// use nullspace_runtime::analysis::{Method, MethodKind};
 /// let m = Method::GradientProjection { gain: 10.0, k: 1.0 };
-/// assert_eq!((m.kind(), m.kind().to_string()), (MethodKind::GradientProjection, "gradient_projection".into()));
+/// assert_eq!((m.kind(), m.kind().to_string()), (MethodKind::GradientProjection, "gradient projection".into()));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(
@@ -120,11 +144,29 @@ pub enum MethodKind {
     GradientProjection,
 }
 
+impl MethodKind {
+    /// The record's name, as `study.json` writes it and the animations' file names use it.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::analysis::MethodKind;
+    /// let m = MethodKind::ExtendedJacobian;
+    /// assert_eq!((m.name(), m.to_string().as_str()), ("extended_jacobian", "extended Jacobian"));
+    /// ```
+    pub const fn name(self) -> &'static str {
+        match self {
+            MethodKind::ExtendedJacobian => "extended_jacobian",
+            MethodKind::GradientProjection => "gradient_projection",
+        }
+    }
+}
+
+/// In words, for people (tables, figures).
 impl core::fmt::Display for MethodKind {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.pad(match self {
-            MethodKind::ExtendedJacobian => "extended_jacobian",
-            MethodKind::GradientProjection => "gradient_projection",
+            MethodKind::ExtendedJacobian => "extended Jacobian",
+            MethodKind::GradientProjection => "gradient projection",
         })
     }
 }

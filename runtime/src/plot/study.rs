@@ -235,11 +235,11 @@ impl<const N: usize> Study<N> {
                 frames,
                 duration: 1.0,
             };
-            let path = dir.join(format!("motion_{method}.gif"));
+            let path = dir.join(format!("motion_{}.gif", method.name()));
             motion.write_gif(&path)?;
             files.push(path);
             // a still halfway, for pages and prints that do not animate
-            let still = dir.join(format!("motion_{method}_still.png"));
+            let still = dir.join(format!("motion_{}_still.png", method.name()));
             motion.write_still(&still, 0.5)?;
             files.push(still);
             // and each run on its own, to share or embed alone
@@ -253,9 +253,9 @@ impl<const N: usize> Study<N> {
                     columns: 1,
                     ..motion
                 };
-                let path = dir
-                    .join("motion")
-                    .join(format!("{method}_{}.gif", start.start));
+                let path =
+                    dir.join("motion")
+                        .join(format!("{}_{}.gif", method.name(), start.start));
                 single.write_gif(&path)?;
                 files.push(path);
             }

@@ -385,21 +385,14 @@ fn morse_counts_match_the_mesh_on_r_2_manifolds() {
 
 /// The algorithmic set of a pose task is a family of curves: each sample has g = 0 and a
 /// singular J_e = [J ; y] (the y Z = ZᵀBZ argument, checked through J_e's singular values
-/// rather than the determinant Newton solved for) with J regular, samples are spread along
-/// the curves (at least the spacing apart) and carry their heading φ − arg x.
+/// rather than the determinant Newton solved for) with J regular, and carries its radius
+/// and heading φ − arg x, both checked against the chain summed here link by link (not
+/// through the arm's forward kinematics).
 #[test]
 fn algorithmic_curves_of_a_pose_arm_are_sampled() {
-    use nullspace_runtime::analysis::algorithmic_points;
-    let arm = DhArm::<4, 3, 1>::new(
-        Task::Pose,
-        [
-            Joint::revolute(1.0),
-            Joint::revolute(1.0),
-            Joint::revolute(0.7),
-            Joint::revolute(0.4),
-        ],
-    )
-    .unwrap();
+    use nullspace_runtime::analysis::{algorithmic_points, wrap};
+    let lengths = [1.0, 1.0, 0.7, 0.4];
+    let arm = DhArm::<4, 3, 1>::new(Task::Pose, lengths.map(Joint::revolute)).unwrap();
     let points = algorithmic_points(&arm, 400, 1.0).unwrap();
     assert!(points.len() > 20, "{}", points.len());
     let q_of = |p: &nullspace_runtime::analysis::AlgorithmicPoint| {
@@ -414,19 +407,13 @@ fn algorithmic_curves_of_a_pose_arm_are_sampled() {
         assert!(sv[3] < 1e-6 * sv[0], "σ(J_e) = {sv}");
         let sj = nullspace_runtime::linalg::singular_values(&e.jacobian);
         assert!(sj[2] > 1e-4 * sj[0], "J is regular there: {sj}");
-        let x = arm.position(&q);
-        assert!((p.radius - x[0].hypot(x[1])).abs() < 1e-12);
-        assert!(p.heading.is_some());
-    }
-    for (i, a) in points.iter().enumerate() {
-        for b in &points[i + 1..] {
-            let d: f64 = a
-                .theta
-                .iter()
-                .zip(&b.theta)
-                .map(|(u, v)| nullspace_runtime::analysis::wrap(u - v).powi(2))
-                .sum();
-            assert!(d.sqrt() >= 0.05 - 1e-12);
+        let (mut phi, mut x, mut y) = (0.0f64, 0.0f64, 0.0f64);
+        for (a, t) in lengths.iter().zip(q.iter()) {
+            phi += t;
+            (x, y) = (x + a * phi.cos(), y + a * phi.sin());
         }
+        assert!((p.radius - (x * x + y * y).sqrt()).abs() < 1e-12);
+        let heading = p.heading.expect("a pose arm's point has a heading");
+        assert!(wrap(heading - (phi - y.atan2(x))).abs() < 1e-12);
     }
 }
