@@ -213,7 +213,7 @@ fn criteria_are_what_the_attribute_says() {
 
 // Criteria at the bound on their size (nullspace_codegen::criterion::MAX_DEPTH, MAX_TOKENS)
 // compile, evaluate and agree with the reference; one past it is a compile error
-// (tests/ui/criterion-too-*.rs).
+// (checks/ui/tests/ui/criterion-too-*.rs).
 mod at_the_size_bound {
     use nullspace::{PlanarArm, SVector, compare_with_reference};
 

@@ -12,4 +12,3 @@ mod msrv;
 mod paper;
 mod safe_properties;
 mod scalars;
-mod ui;
