@@ -117,7 +117,7 @@ pub struct Analysis {
 ///     grid: 64,
 ///     slice: None,
 ///     command: "nullspace analyze arm.toml --out out".into(),
-///     animations: false,
+///     animations: Some(48),
 ///     starts: None,
 ///     basis: nullspace_runtime::NullBasis::Pivoted,
 /// };
@@ -136,8 +136,8 @@ pub struct Request {
     pub slice: Option<[usize; 2]>,
     /// The command line, as the report quotes it.
     pub command: String,
-    /// Whether to write the runs' animations (GIF) too.
-    pub animations: bool,
+    /// The runs' animations (GIF) too, with this many frames each; `None`: none.
+    pub animations: Option<usize>,
     /// Which critical points to track from; `None`: all for r ≤ 2, the maxima for r ≥ 3.
     pub starts: Option<nullspace_runtime::analysis::Starts>,
     /// The null basis of the extended Jacobian method.
@@ -158,7 +158,7 @@ pub struct Request {
 /// let out = std::env::temp_dir().join(format!("nullspace-doc-analyze-{}", std::process::id()));
 /// let path = StudyPath::Circle(Circle { r: 1.0, c: 3.0 });
 /// let request = Request {
-///     target: vec![2.0, 0.0], path, grid: 16, slice: None, command: "doc".into(), animations: false,
+///     target: vec![2.0, 0.0], path, grid: 16, slice: None, command: "doc".into(), animations: None,
 ///     starts: None, basis: nullspace_runtime::NullBasis::Pivoted,
 /// };
 /// let done = analyze(&d, "paper.toml", &request, &out, true).unwrap();
@@ -312,7 +312,7 @@ pub fn with_arm<W: ArmWork>(d: &Description, file: &str, work: W) -> Result<W::O
 struct Run<'a> {
     options: &'a StudyOptions,
     command: &'a str,
-    animations: bool,
+    animations: Option<usize>,
     out: &'a Path,
     quiet: bool,
 }
@@ -385,9 +385,9 @@ fn run<const N: usize, const M: usize, const R: usize>(
         .filter_map(|f| f.file_stem().map(|s| s.to_string_lossy().into_owned()))
         .collect();
     figures.dedup();
-    let written = if work.animations {
+    let written = if let Some(frames) = work.animations {
         bar.set_message("animating the runs");
-        study.write_animations(arm, out, 48)?
+        study.write_animations(arm, out, frames)?
     } else {
         Vec::new()
     };

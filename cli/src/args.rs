@@ -109,6 +109,10 @@ pub enum Command {
         /// Skip the runs' animations (GIF).
         #[arg(long)]
         no_animations: bool,
+        /// Frames per animation: fewer are quicker to write (GIF encoding is most of
+        /// `analyze`'s time on small arms).
+        #[arg(long, default_value_t = 48, value_parser = clap::value_parser!(u16).range(2..=960))]
+        frames: u16,
         /// No progress bars.
         #[arg(short, long)]
         quiet: bool,

@@ -130,6 +130,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             slice,
             out,
             no_animations,
+            frames,
             quiet,
             starts,
             basis,
@@ -158,7 +159,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 grid: grid as usize,
                 slice: slice.map(|[a, b]| [a - 1, b - 1]),
                 command: command_line(),
-                animations: !no_animations,
+                animations: (!no_animations).then_some(usize::from(frames)),
                 starts: starts.map(|s| match s {
                     args::StartsArg::All => nullspace_runtime::analysis::Starts::All,
                     args::StartsArg::Maxima => nullspace_runtime::analysis::Starts::Maxima,

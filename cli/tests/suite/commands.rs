@@ -487,7 +487,7 @@ fn analyze_writes_the_study_and_figures() {
     let paper = root().join("examples/paper.toml");
     let (rc, out, err) = run(bin()
         .args([
-            "analyze", "-q", "--target", "2,0", "--circle", "1,3", "--grid", "64",
+            "analyze", "-q", "--target", "2,0", "--circle", "1,3", "--grid", "64", "--frames", "6",
         ])
         .arg(&paper)
         .arg("--out")
@@ -507,7 +507,7 @@ fn analyze_writes_the_study_and_figures() {
     // the runs animated, one GIF per method, and inline in the report
     for m in ["extended_jacobian", "gradient_projection"] {
         let gif = std::fs::read(dir.join(format!("motion_{m}.gif"))).unwrap();
-        assert!(gif.starts_with(b"GIF89a") && gif.len() > 10_000, "{m}");
+        assert!(gif.starts_with(b"GIF89a") && gif.len() > 2_000, "{m}");
     }
     let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
     assert_eq!(html.matches("data:image/gif;base64,").count(), 2);

@@ -160,7 +160,7 @@ fn the_report_renders_in_a_browser() {
     let cases = [
         (
             root.join("examples/paper.toml"),
-            vec!["--grid", "64"],
+            vec!["--grid", "64", "--frames", "4"],
             "paper",
         ),
         (
