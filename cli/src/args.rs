@@ -55,9 +55,11 @@ pub enum Command {
         #[arg(short, long)]
         output: Option<PathBuf>,
     },
-    /// Print every quantity at one configuration: f, J, σ(J), D, H, ∇H, ∇²H, Z, λ, g, ZᵀBZ.
+    /// Print every quantity at one configuration: the quantity table (f, J, ∇²F_i, D, w, ∇w,
+    /// ∇²w, H, ∇H, ∇²H, Z, g, y, …), then σ(J), λ, an orthonormal Z with its g and ZᵀBZ, the
+    /// principal curvatures, and with --qd J̇ and J̇θ̇.
     #[command(
-        after_help = "Example:\n  nullspace eval examples/paper.toml --q 0,1,-0.5\n  nullspace eval examples/four_r.toml --q 0.1,0.5,0.5,0.5 --json"
+        after_help = "Example:\n  nullspace eval examples/paper.toml --q 0,1,-0.5\n  nullspace eval examples/four_r.toml --q 0.1,0.5,0.5,0.5 --qd 1,0,0,-1 --json"
     )]
     Eval {
         /// The arm description (TOML): any arm `analyze` takes.
@@ -65,6 +67,9 @@ pub enum Command {
         /// The configuration θ, one value per joint (radians; a prismatic joint's extension).
         #[arg(long, value_name = "Q1,Q2,...", value_parser = configuration, allow_negative_numbers = true)]
         q: Configuration,
+        /// Joint velocities θ̇: adds J̇ and J̇θ̇ (the bias acceleration).
+        #[arg(long, value_name = "QD1,QD2,...", value_parser = configuration, allow_negative_numbers = true)]
+        qd: Option<Configuration>,
         /// JSON instead of a table (undefined quantities are null, named under "undefined").
         #[arg(long)]
         json: bool,

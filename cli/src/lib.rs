@@ -117,9 +117,10 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 None => report(&code)?,
             }
         }
-        Command::Eval { arm, q, json } => {
+        Command::Eval { arm, q, qd, json } => {
             let d = load(&arm)?;
-            report(&eval::eval(&d, &arm.display().to_string(), &q.0, json)?)?;
+            let qd = qd.as_ref().map(|v| v.0.as_slice());
+            report(&eval::eval(&d, &arm.display().to_string(), &q.0, qd, json)?)?;
         }
         Command::Analyze {
             arm,

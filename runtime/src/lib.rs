@@ -54,8 +54,8 @@ pub use null_basis::NullBasis;
 pub use nullspace_core::Criterion;
 /// The shared vocabulary: joints, tasks, the validation rules and the quantity table.
 pub use nullspace_core::{
-    BinOp, DhError, Dims, Function, Joint, JointKind, MAX_JOINTS, Measure, Op, Quantity, Task,
-    Value, check, check_limits, validate,
+    BinOp, DhError, Dim, Dims, Function, Joint, JointKind, MAX_JOINTS, Measure, Op, Quantity,
+    Shape, Task, UnknownJointKind, UnknownTask, Value, WithNames, check, check_limits, validate,
 };
 /// The dual numbers [`Real`] is implemented for, re-exported so versions agree.
 #[cfg(feature = "std")]

@@ -156,3 +156,23 @@ pub fn min_norm_solve<const R: usize, const C: usize>(
 ) -> Option<SVector<f64, C>> {
     solve(&(a * a.transpose()), b).map(|w| a.transpose() * w)
 }
+
+/// Z L⁻ᵀ with ZᵀZ = LLᵀ: an orthonormal basis of Z's column space (`None` where Z loses
+/// rank). The one orthonormal null basis: from the adjugate or pivoted Z it is
+/// independent of the pivot up to a rotation, so ZᵀBZ's eigenvalues (the principal
+/// curvatures) and σ(ZᵀBZ) are the same from either.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, PlanarArm, SMatrix, SVector, linalg};
+/// let (arm, q) = (DhArm::<4, 2, 2>::new(nullspace_runtime::Task::Position, [nullspace_runtime::Joint::revolute(1.0); 4]).unwrap(), SVector::from([0.3, 1.2, -0.7, 0.4]));
+/// let z = linalg::orthonormal_columns(&arm.null_basis(&q)).unwrap();
+/// assert!((z.transpose() * z - SMatrix::<f64, 2, 2>::identity()).norm() < 1e-12);
+/// assert!((arm.jacobian(&q) * z).norm() < 1e-12);
+/// ```
+pub fn orthonormal_columns<const N: usize, const R: usize>(
+    z: &SMatrix<f64, N, R>,
+) -> Option<SMatrix<f64, N, R>> {
+    let l = nalgebra::Cholesky::new(z.transpose() * z)?.l();
+    Some(z * l.try_inverse()?.transpose())
+}

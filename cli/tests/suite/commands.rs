@@ -647,8 +647,10 @@ fn sweep_writes_one_row_per_design() {
     assert!(paper_row.contains(",completed,1,true,"), "{paper_row}");
 }
 
-/// `eval` on an arm that is not the paper's: the JSON's Z is an orthonormal null basis of
-/// its J (J·Z = 0, ZᵀZ = I), g = Zᵀ∇H, and bad input is refused with a usage error.
+/// `eval` on an arm that is not the paper's: the JSON's orthonormal Z is a null basis of
+/// its J (J·Z = 0, ZᵀZ = I), and so is the table's Eq. 11 Z; g = Zᵀ∇H; the task Hessians
+/// are (m, n, n) and symmetric; with --qd, J̇ is the central difference of J along θ̇
+/// (from two more calls); bad input is refused with a usage error.
 #[test]
 fn eval_prints_every_quantity() {
     let dir = scratch("eval");
@@ -666,26 +668,61 @@ fn eval_prints_every_quantity() {
         ),
     )
     .unwrap();
-    let (rc, out, err) = run(bin()
-        .args(["eval", "--q", "0.1,0.2,0.5,-0.5", "--json"])
-        .arg(&arm));
-    assert_eq!(rc, 0, "{err}");
-    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let eval = |q: [f64; 4]| -> serde_json::Value {
+        let q = q.map(|x| x.to_string()).join(",");
+        let (rc, out, err) = run(bin()
+            .args(["eval", "--q", &q, "--qd", "0.5,-0.3,1.0,0.2", "--json"])
+            .arg(&arm));
+        assert_eq!(rc, 0, "{err}");
+        serde_json::from_str(&out).unwrap()
+    };
+    let q = [0.1, 0.2, 0.5, -0.5];
+    let v = eval(q);
     let m = |k: &str| -> Vec<Vec<f64>> { serde_json::from_value(v[k].clone()).unwrap() };
-    let (j, z, grad, g) = (m("jacobian"), m("null_basis"), m("gradient"), m("g"));
+    let vector = |k: &str| -> Vec<f64> { serde_json::from_value(v[k].clone()).unwrap() };
+    let (j, z, z11) = (m("jacobian"), m("orthonormal_null_basis"), m("null_basis"));
+    let (grad, g) = (vector("criterion_gradient"), vector("g"));
     assert_eq!((j.len(), j[0].len(), z.len(), z[0].len()), (2, 4, 4, 2));
     for r in 0..2 {
         for c in 0..2 {
             let jz: f64 = (0..4).map(|k| j[r][k] * z[k][c]).sum();
+            let jz11: f64 = (0..4).map(|k| j[r][k] * z11[k][c]).sum();
             let ztz: f64 = (0..4).map(|k| z[k][r] * z[k][c]).sum();
-            assert!(jz.abs() < 1e-12, "J·Z = {jz}");
+            assert!(jz.abs() < 1e-12 && jz11.abs() < 1e-12, "J·Z = {jz}, {jz11}");
             assert!(
                 (ztz - f64::from(u8::from(r == c))).abs() < 1e-12,
                 "ZᵀZ = {ztz}"
             );
         }
-        let ztg: f64 = (0..4).map(|k| z[k][r] * grad[0][k]).sum();
-        assert!((ztg - g[0][r]).abs() < 1e-12);
+        let ztg: f64 = (0..4).map(|k| z[k][r] * grad[k]).sum();
+        assert!((ztg - g[r]).abs() < 1e-12);
+    }
+    let hessians: Vec<Vec<Vec<f64>>> = serde_json::from_value(v["task_hessians"].clone()).unwrap();
+    assert_eq!(
+        (hessians.len(), hessians[0].len(), hessians[0][0].len()),
+        (2, 4, 4)
+    );
+    assert!(
+        hessians
+            .iter()
+            .all(|h| (0..4).all(|a| (0..4).all(|b| h[a][b] == h[b][a])))
+    );
+    let step = 1e-5;
+    let qd = [0.5, -0.3, 1.0, 0.2];
+    let at = |sign: f64| {
+        let v = eval(std::array::from_fn(|k| q[k] + sign * step * qd[k]));
+        serde_json::from_value::<Vec<Vec<f64>>>(v["jacobian"].clone()).unwrap()
+    };
+    let (plus, minus, jdot) = (at(1.0), at(-1.0), m("jacobian_dot"));
+    for r in 0..2 {
+        for c in 0..4 {
+            let fd = (plus[r][c] - minus[r][c]) / (2.0 * step);
+            assert!(
+                (fd - jdot[r][c]).abs() < 1e-8,
+                "J̇ = {}, by differences {fd}",
+                jdot[r][c]
+            );
+        }
     }
     assert_eq!(v["undefined"], serde_json::json!([]));
     // stretched out, a 4R arm is singular: what divides by H is undefined, and said so
@@ -694,7 +731,7 @@ fn eval_prints_every_quantity() {
     let (rc, out, _) = run(bin().args(["eval", "--q", "0,0,0,0"]).arg(&four_r));
     assert_eq!(rc, 0);
     assert!(
-        out.contains("∇H: undefined") && out.contains("kinematic singularity"),
+        out.contains("∇H (Eq. 6): undefined") && out.contains("kinematic singularity"),
         "{out}"
     );
     let (rc, _, err) = run(bin().args(["eval", "--q", "0,0"]).arg(&arm));

@@ -347,7 +347,7 @@ fn margins<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>
     };
     if let Method::ExtendedJacobian { .. } = method {
         let o = Optimality::new(&arm.evaluate(q), NullBasis::Pivoted);
-        if let Some(z) = orthonormal(&o.z) {
+        if let Some(z) = crate::linalg::orthonormal_columns(&o.z) {
             let bz = o.b * z;
             let k = linalg::symmetric_eigenvalues(&(z.transpose() * bz));
             let scale = linalg::singular_values(&bz.transpose())[0];
@@ -366,14 +366,6 @@ fn margins<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>
         }
     }
     m
-}
-
-/// Z L⁻ᵀ with ZᵀZ = LLᵀ: an orthonormal basis of the same space (`None` where Z loses rank).
-fn orthonormal<const N: usize, const R: usize>(
-    z: &SMatrix<f64, N, R>,
-) -> Option<SMatrix<f64, N, R>> {
-    let l = nalgebra::Cholesky::new(z.transpose() * z)?.l();
-    Some(z * l.try_inverse()?.transpose())
 }
 
 /// (g, y) in `basis`: the generated adjugate pair where that is the basis asked for.
