@@ -49,14 +49,14 @@ pub use dh::DhArm;
 pub use nalgebra;
 pub use nalgebra::{SMatrix, SVector};
 pub use null_basis::NullBasis;
-/// A criterion expression (needs an allocator, so `std`).
-#[cfg(feature = "std")]
-pub use nullspace_core::Criterion;
 /// The shared vocabulary: joints, tasks, the validation rules and the quantity table.
 pub use nullspace_core::{
     BinOp, DhError, Dim, Dims, Function, Joint, JointKind, MAX_JOINTS, Measure, Op, Quantity,
-    Shape, Task, UnknownJointKind, UnknownTask, Value, WithNames, check, check_limits, validate,
+    Shape, Task, UnknownJointKind, UnknownTask, Value, check, check_limits, validate,
 };
+/// A criterion expression (needs an allocator, so `std`).
+#[cfg(feature = "std")]
+pub use nullspace_core::{Criterion, WithNames};
 /// The dual numbers [`Real`] is implemented for, re-exported so versions agree.
 #[cfg(feature = "std")]
 pub use num_dual;
