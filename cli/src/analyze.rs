@@ -12,37 +12,11 @@ use nullspace_runtime::analysis::{Stage, Study, StudyOptions, StudyPath};
 
 use crate::description::Description;
 use crate::error::CliError;
-use crate::interpreted::Interpreted;
 use crate::output;
+use nullspace_interp::{ArmWork, DispatchError, Interpreted};
 
 /// The most joints `analyze` takes (the analysis is instantiated once per (n, m)).
-pub const MAX_ANALYZED_JOINTS: usize = 7;
-
-/// The arm of a description as the analysis runs it: every parameter given.
-///
-/// # Errors
-/// [`CliError::Unsupported`] naming a parameter without a value.
-///
-/// # Example
-/// ```
-/// let d = nullspace_cli::description::parse("arm.toml",
-///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
-/// let arm = nullspace_cli::analyze::study_arm::<3, 2, 1>(&d, "arm.toml").unwrap();
-/// # let _ = arm;
-/// ```
-pub fn study_arm<const N: usize, const M: usize, const R: usize>(
-    d: &Description,
-    file: &str,
-) -> Result<Interpreted<N, M, R>, CliError> {
-    let values = values(d, file)?;
-    Interpreted::new(&d.spec, values).ok_or_else(|| CliError::Internal {
-        step: "building the interpreted arm",
-        detail: format!(
-            "a {}-joint spec does not fit PlanarArm<{N}, {M}, {R}>",
-            d.spec.n()
-        ),
-    })
-}
+pub const MAX_ANALYZED_JOINTS: usize = nullspace_interp::MAX_JOINTS;
 
 /// Every parameter's value: what each command that evaluates the arm (`analyze`, `sweep`,
 /// `eval`) checks before it uses the description.
@@ -242,23 +216,8 @@ pub fn analyze(
     )
 }
 
-/// Work on an arm whose dimensions are type parameters: what [`with_arm`] runs once the
-/// description's (n, m) picks the instantiation.
-pub trait ArmWork {
-    /// What the work returns.
-    type Output;
-    /// Does the work on the arm.
-    ///
-    /// # Errors
-    /// [`CliError`] as the work decides.
-    fn on<const N: usize, const M: usize, const R: usize>(
-        self,
-        arm: &Interpreted<N, M, R>,
-    ) -> Result<Self::Output, CliError>;
-}
-
-/// Builds the arm of a description with its dimensions as type parameters (one
-/// instantiation per supported (n, m)) and runs `work` on it.
+/// Runs `work` on the described arm, its dimensions as type parameters
+/// ([`nullspace_interp::with_arm`]), once every parameter has its value.
 ///
 /// # Errors
 /// [`CliError::Unsupported`] for more than [`MAX_ANALYZED_JOINTS`] joints or a parameter
@@ -266,46 +225,55 @@ pub trait ArmWork {
 ///
 /// # Example
 /// ```
-/// use nullspace_cli::analyze::{ArmWork, with_arm};
-/// use nullspace_cli::{error::CliError, interpreted::Interpreted};
+/// use nullspace_cli::analyze::with_arm;
+/// use nullspace_cli::error::CliError;
+/// use nullspace_interp::{ArmWork, Interpreted};
 /// struct Joints;
 /// impl ArmWork for Joints {
-///     type Output = usize;
-///     fn on<const N: usize, const M: usize, const R: usize>(self, _: &Interpreted<N, M, R>) -> Result<usize, CliError> {
+///     type Output = Result<usize, CliError>;
+///     fn on<const N: usize, const M: usize, const R: usize>(self, _: &Interpreted<N, M, R>) -> Self::Output {
 ///         Ok(N)
 ///     }
 /// }
 /// let d = nullspace_cli::description::parse("arm.toml",
 ///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(5)).unwrap();
 /// assert_eq!(with_arm(&d, "arm.toml", Joints).unwrap(), 5);
+/// let long = nullspace_cli::description::parse("arm.toml",
+///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(8)).unwrap();
+/// assert_eq!(with_arm(&long, "arm.toml", Joints).unwrap_err().exit_code(), 65);
 /// ```
-pub fn with_arm<W: ArmWork>(d: &Description, file: &str, work: W) -> Result<W::Output, CliError> {
+pub fn with_arm<T, W>(d: &Description, file: &str, work: W) -> Result<T, CliError>
+where
+    W: ArmWork<Output = Result<T, CliError>>,
+{
+    let values = values(d, file)?;
+    nullspace_interp::with_arm(&d.spec, values, work).map_err(|e| supported(file, e))?
+}
+
+/// Refuses an arm no instantiation takes, as every command that evaluates one does.
+///
+/// # Errors
+/// [`CliError::Unsupported`] unless [`nullspace_interp::supports`] the arm's (n, m).
+pub fn check_supported(d: &Description, file: &str) -> Result<(), CliError> {
     let (n, m) = (d.spec.n(), d.spec.m());
-    macro_rules! dispatch {
-        ($(($n:literal, $m:literal, $r:literal)),*) => {
-            match (n, m) {
-                $(($n, $m) => work.on(&study_arm::<$n, $m, $r>(d, file)?),)*
-                _ => Err(CliError::Unsupported {
-                    file: file.to_string(),
-                    message: format!(
-                        "`analyze` and `sweep` take arms of up to {MAX_ANALYZED_JOINTS} joints; this one has {n}. `nullspace codegen` takes up to {} joints.",
-                        nullspace_runtime::MAX_JOINTS
-                    ),
-                }),
-            }
-        };
+    if nullspace_interp::supports(n, m) {
+        Ok(())
+    } else {
+        Err(supported(file, DispatchError::Unsupported { n, m }))
     }
-    dispatch!(
-        (3, 2, 1),
-        (4, 2, 2),
-        (5, 2, 3),
-        (6, 2, 4),
-        (7, 2, 5),
-        (4, 3, 1),
-        (5, 3, 2),
-        (6, 3, 3),
-        (7, 3, 4)
-    )
+}
+
+fn supported(file: &str, e: DispatchError) -> CliError {
+    CliError::Unsupported {
+        file: file.to_string(),
+        message: match e {
+            DispatchError::Unsupported { n, .. } => format!(
+                "`analyze` and `sweep` take arms of up to {MAX_ANALYZED_JOINTS} joints; this one has {n}. `nullspace codegen` takes up to {} joints.",
+                nullspace_runtime::MAX_JOINTS
+            ),
+            DispatchError::Parameters { .. } => e.to_string(),
+        },
+    }
 }
 
 /// `analyze`'s work: the study, its JSON and its figures.
@@ -318,11 +286,11 @@ struct Run<'a> {
 }
 
 impl ArmWork for Run<'_> {
-    type Output = Analysis;
+    type Output = Result<Analysis, CliError>;
     fn on<const N: usize, const M: usize, const R: usize>(
         self,
         arm: &Interpreted<N, M, R>,
-    ) -> Result<Analysis, CliError> {
+    ) -> Self::Output {
         run(arm, &self, self.out, self.quiet)
     }
 }

@@ -12,10 +12,10 @@ use nullspace_runtime::{
 };
 use serde_json::{Value as Json, json};
 
-use crate::analyze::{ArmWork, with_arm};
+use crate::analyze::with_arm;
 use crate::description::Description;
 use crate::error::CliError;
-use crate::interpreted::Interpreted;
+use nullspace_interp::{ArmWork, Interpreted};
 
 /// H/‖J‖^m below which the quantities that divide by H are reported as undefined.
 const KINEMATIC: f64 = 1e-12;
@@ -69,11 +69,11 @@ struct Eval<'a> {
 }
 
 impl ArmWork for Eval<'_> {
-    type Output = (Vec<Entry>, Option<String>);
+    type Output = Result<(Vec<Entry>, Option<String>), CliError>;
     fn on<const N: usize, const M: usize, const R: usize>(
         self,
         arm: &Interpreted<N, M, R>,
-    ) -> Result<Self::Output, CliError> {
+    ) -> Self::Output {
         for (flag, v) in [("--q", Some(self.q)), ("--qd", self.qd)] {
             if let Some(v) = v
                 && v.len() != N

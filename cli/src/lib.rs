@@ -6,9 +6,8 @@
 //! | `args.rs` | the command line (clap) |
 //! | `description.rs` | TOML → validated spec, errors with line and column |
 //! | `codegen.rs` | spec → the derive's Rust |
-//! | `interpreted.rs` | spec → a `PlanarArm` evaluating the symbolic model |
 //! | `eval.rs` | every quantity at one configuration |
-//! | `analyze.rs` | the study, its JSON and figures |
+//! | `analyze.rs` | the study, its JSON and figures (the arm from `nullspace-interp`) |
 //! | `sweep.rs` | designs over link lengths → CSV |
 //! | `report.rs` | the study as one self-contained HTML page |
 //! | `output.rs` | atomic writes |
@@ -29,7 +28,6 @@ pub mod codegen;
 pub mod description;
 pub mod error;
 pub mod eval;
-pub mod interpreted;
 pub mod output;
 pub mod report;
 pub mod sweep;

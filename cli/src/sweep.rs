@@ -13,10 +13,11 @@ use nullspace_runtime::analysis::{
 };
 use rayon::prelude::*;
 
-use crate::analyze::{ArmWork, reach, with_arm};
+use crate::analyze::{check_supported, reach, values, with_arm};
 use crate::args::LinkRange;
 use crate::description::Description;
 use crate::error::CliError;
+use nullspace_interp::{ArmWork, Interpreted};
 
 /// The most designs one sweep runs.
 ///
@@ -122,11 +123,11 @@ struct Design<'a> {
 }
 
 impl ArmWork for Design<'_> {
-    type Output = ();
+    type Output = Result<(), CliError>;
     fn on<const N: usize, const M: usize, const R: usize>(
         self,
-        arm: &crate::interpreted::Interpreted<N, M, R>,
-    ) -> Result<(), CliError> {
+        arm: &Interpreted<N, M, R>,
+    ) -> Self::Output {
         let kinds = nullspace_runtime::PlanarArm::joint_kinds(arm);
         let revolute = kinds
             .iter()
@@ -221,18 +222,9 @@ pub fn sweep(
     grid: usize,
     quiet: bool,
 ) -> Result<Vec<Row>, CliError> {
-    // Fail early on an arm no design of which the sweep can take.
-    struct Check;
-    impl ArmWork for Check {
-        type Output = ();
-        fn on<const N: usize, const M: usize, const R: usize>(
-            self,
-            _: &crate::interpreted::Interpreted<N, M, R>,
-        ) -> Result<(), CliError> {
-            Ok(())
-        }
-    }
-    with_arm(d, file, Check)?;
+    // Fail early on an arm no design of which the sweep can take (nothing is built).
+    values(d, file)?;
+    check_supported(d, file)?;
     let all = designs(d, links)?;
     let circle = Circle {
         r: circle.0,

@@ -12,11 +12,10 @@ use nullspace_runtime::{
 ///
 /// # Example
 /// ```
-/// use nullspace_cli::{description, interpreted::Interpreted};
-/// use nullspace_runtime::{PlanarArm, SVector};
-/// let d = description::parse("arm.toml",
-///     "[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3).as_str()).unwrap();
-/// let arm = Interpreted::<3, 2, 1>::new(&d.spec, vec![]).unwrap();
+/// use nullspace_codegen::spec::ArmSpec;
+/// use nullspace_interp::Interpreted;
+/// use nullspace_runtime::{Joint, PlanarArm, SVector, Task};
+/// let arm = Interpreted::<3, 2, 1>::new(&ArmSpec::of_joints(Task::Position, &[Joint::revolute(1.0); 3]), vec![]).unwrap();
 /// let x = arm.position(&SVector::from([0.0, 0.0, 0.0]));
 /// assert!((x[0] - 3.0).abs() < 1e-15);
 /// ```
@@ -43,11 +42,12 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
     ///
     /// # Example
     /// ```
-    /// let d = nullspace_cli::description::parse("arm.toml",
-    ///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
-    /// use nullspace_cli::interpreted::Interpreted;
-    /// assert!(Interpreted::<3, 2, 1>::new(&d.spec, vec![]).is_some());
-    /// assert!(Interpreted::<4, 3, 1>::new(&d.spec, vec![]).is_none()); // not a pose arm
+    /// use nullspace_codegen::spec::ArmSpec;
+    /// use nullspace_interp::Interpreted;
+    /// use nullspace_runtime::{Joint, Task};
+    /// let spec = ArmSpec::of_joints(Task::Position, &[Joint::revolute(1.0); 3]);
+    /// assert!(Interpreted::<3, 2, 1>::new(&spec, vec![]).is_some());
+    /// assert!(Interpreted::<4, 3, 1>::new(&spec, vec![]).is_none()); // not a pose arm
     /// ```
     pub fn new(spec: &ArmSpec, params: Vec<f64>) -> Option<Self> {
         if spec.n() != N || spec.m() != M || N != M + R || params.len() != spec.params.len() {

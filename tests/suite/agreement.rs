@@ -334,7 +334,7 @@ where
         });
         let j = reference.jacobian(&q);
         let ratio = minors::det_jjt(&j).sqrt() / j.norm().powi(M as i32);
-        let jm = minors::det_jm(&j).abs() / j.fixed_view::<M, M>(0, 0).norm().powi(M as i32);
+        let jm = nullspace_testkit::scaled_minor(&j);
         if ratio < 1e-2 || jm < 1e-2 || reference.null_basis(&q).norm() > 50.0 {
             continue;
         }

@@ -7,21 +7,7 @@ use nullspace::lanes::{F64x4, VECTOR_SIN_COS_LIMIT, lane, pack};
 use nullspace::{Evaluation, PlanarArm, Real, SVector};
 use proptest::prelude::*;
 
-/// A pose arm with a prismatic joint and an angle parameter (r = 2).
-#[derive(PlanarArm, Clone, Copy, Debug)]
-#[arm(task = pose)]
-#[joints(
-    revolute { a: l1 },
-    prismatic { a: 0.6, theta: phi },
-    revolute { a: 0.9 },
-    revolute { a: l4 },
-    revolute { a: 0.4 },
-)]
-struct PoseArm<T> {
-    l1: T,
-    phi: T,
-    l4: T,
-}
+use super::arms::GenericPoseArm;
 
 /// A 4R position arm (r = 2) with every length a parameter.
 #[derive(PlanarArm, Clone, Copy, Debug)]
@@ -97,14 +83,14 @@ proptest! {
         designs in prop::array::uniform4((0.3f64..2.0, -1.5f64..1.5, 0.3f64..2.0)),
         qs in prop::array::uniform4(prop::array::uniform5(-3.2f64..3.2)),
     ) {
-        let wide_arm = PoseArm {
+        let wide_arm = GenericPoseArm {
             l1: pack(designs.map(|d| d.0)),
             phi: pack(designs.map(|d| d.1)),
             l4: pack(designs.map(|d| d.2)),
         };
         let e = wide_arm.evaluate(&lanes_of(&qs));
         for i in 0..4 {
-            let arm = PoseArm { l1: designs[i].0, phi: designs[i].1, l4: designs[i].2 };
+            let arm = GenericPoseArm { l1: designs[i].0, phi: designs[i].1, l4: designs[i].2 };
             let scalar = arm.evaluate(&SVector::from(qs[i]));
             agree(&flat(&e, |x| lane(x, i)), &scalar, 1e-9)?;
         }

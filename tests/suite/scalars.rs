@@ -8,6 +8,8 @@ use nullspace::num_dual::{Dual64, DualSVec64};
 use nullspace::{PlanarArm, Real, SVector, compare_with_reference};
 use proptest::prelude::*;
 
+use super::arms::GenericPoseArm;
+
 /// The paper's arm with its link lengths as parameters, in any scalar.
 #[derive(PlanarArm, Clone, Copy, Debug)]
 #[joints(revolute { a: l1 }, revolute { a: l2 }, revolute { a: l3 })]
@@ -15,22 +17,6 @@ struct Arm<T> {
     l1: T,
     l2: T,
     l3: T,
-}
-
-/// A pose arm with a prismatic joint and an angle parameter.
-#[derive(PlanarArm, Clone, Copy, Debug)]
-#[arm(task = pose)]
-#[joints(
-    revolute { a: l1 },
-    prismatic { a: 0.6, theta: phi },
-    revolute { a: 0.9 },
-    revolute { a: l4 },
-    revolute { a: 0.4 },
-)]
-struct PoseArm<T> {
-    l1: T,
-    phi: T,
-    l4: T,
 }
 
 fn arm<T: Real>(l: [f64; 3]) -> Arm<T> {
@@ -151,7 +137,7 @@ proptest! {
 #[test]
 fn pose_arm_parameter_derivatives_match_central_differences() {
     let q = SVector::from([0.4, 0.7, -0.9, 1.1, 0.6]);
-    let outputs = |a: &PoseArm<Dual64>| {
+    let outputs = |a: &GenericPoseArm<Dual64>| {
         let qd = lift::<Dual64, 5>(&q);
         let c = a.adjugate_reduced_hessian(&qd);
         [a.manipulability(&qd), c.trace(), c.determinant()]
@@ -162,7 +148,7 @@ fn pose_arm_parameter_derivatives_match_central_differences() {
             let x = Dual64::from(p[i]);
             if k == Some(i) { x.derivative() } else { x }
         };
-        PoseArm {
+        GenericPoseArm {
             l1: v(0),
             phi: v(1),
             l4: v(2),

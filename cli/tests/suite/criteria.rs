@@ -3,14 +3,13 @@
 //! the criterion, at 200 regular configurations per design and criterion (1,000 with
 //! NULLSPACE_LONG_TESTS=1: the longer run took 94 s of the test suite's 133).
 
-use nullspace_cli::interpreted::Interpreted;
 use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
+use nullspace_interp::Interpreted;
 use nullspace_runtime::{
     Criterion, DhArm, Function, Measure, PlanarArm, Quantity, SVector, ToDhArm,
     compare_with_reference, minors,
 };
-use proptest::prelude::*;
-use proptest::strategy::ValueTree;
+use nullspace_testkit::uniform;
 use proptest::test_runner::TestRunner;
 
 const DESIGNS: usize = 25;
@@ -40,10 +39,6 @@ fn criteria() -> Vec<Criterion> {
             - Criterion::Const(0.05) * m(Measure::JointLimitBarrier),
     );
     all
-}
-
-fn uniform(runner: &mut TestRunner, lo: f64, hi: f64) -> f64 {
-    (lo..hi).new_tree(runner).unwrap().current()
 }
 
 /// A random arm of n joints: lengths, offsets, a prismatic joint now and then, and
@@ -103,7 +98,7 @@ fn regular<const N: usize, const M: usize, const R: usize>(
             (None, nullspace_runtime::JointKind::Prismatic) => uniform(runner, -0.2, 1.0),
         });
         let j = arm.jacobian(&q);
-        let jm = minors::det_jm(&j).abs() / j.fixed_view::<M, M>(0, 0).norm().powi(M as i32);
+        let jm = nullspace_testkit::scaled_minor(&j);
         if minors::kinematic_ratio(&j) >= 1e-2
             && jm >= 1e-2
             && minors::position_inverse_condition(&j) <= 0.99
@@ -241,9 +236,9 @@ fn toml_criteria_are_read_like_the_attribute() {
 /// (both defined and within 1e-9, or both undefined); invalid ones are refused with a
 /// located, typed error. A few hundred cases always, 10⁴ with NULLSPACE_LONG_TESTS=1.
 mod fuzz {
-    use nullspace_cli::analyze::study_arm;
+    use nullspace_cli::analyze::values;
     use nullspace_cli::description::parse;
-    use nullspace_cli::interpreted::Interpreted;
+    use nullspace_interp::Interpreted;
     use nullspace_runtime::{DhArm, SVector, SafeArm, ToDhArm, Tolerances};
     use proptest::prelude::*;
     use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
@@ -399,7 +394,9 @@ mod fuzz {
     fn arms(c: &str) -> Result<(Interpreted<3, 2, 1>, DhArm<3, 2, 1>), TestCaseError> {
         let fail = |e: &dyn std::fmt::Display| TestCaseError::fail(format!("{c}: {e}"));
         let d = parse("arm.toml", &toml(c)).map_err(|e| fail(&e))?;
-        let arm = study_arm::<3, 2, 1>(&d, "arm.toml").map_err(|e| fail(&e))?;
+        let values = values(&d, "arm.toml").map_err(|e| fail(&e))?;
+        let arm = Interpreted::<3, 2, 1>::new(&d.spec, values)
+            .ok_or_else(|| fail(&"not a 3-joint position arm"))?;
         let reference = arm.to_dh_arm().map_err(|e| fail(&e))?;
         Ok((arm, reference))
     }

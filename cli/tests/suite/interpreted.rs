@@ -3,18 +3,13 @@
 
 use std::path::Path;
 
-use nullspace_cli::interpreted::Interpreted;
+use nullspace_interp::Interpreted;
 use nullspace_runtime::{DhArm, PlanarArm, SVector, Task};
 use proptest::prelude::*;
 
+/// ‖a − b‖ / max(‖b‖, 1).
 fn rel(a: &[f64], b: &[f64]) -> f64 {
-    let d: f64 = a
-        .iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).powi(2))
-        .sum::<f64>()
-        .sqrt();
-    d / b.iter().map(|y| y * y).sum::<f64>().sqrt().max(1.0)
+    nullspace_testkit::relative_error(a, b, 1.0)
 }
 
 fn check<const N: usize, const M: usize, const R: usize>(
@@ -130,10 +125,10 @@ mod soak {
     use std::sync::mpsc;
     use std::time::{Duration, Instant};
 
-    use nullspace_cli::analyze::{ArmWork, with_arm};
+    use nullspace_cli::analyze::with_arm;
     use nullspace_cli::description::parse;
     use nullspace_cli::error::CliError;
-    use nullspace_cli::interpreted::Interpreted;
+    use nullspace_interp::{ArmWork, Interpreted};
     use nullspace_runtime::analysis::{
         Circle, Starts, Study, StudyOptions, StudyPath, TrackOptions,
     };
@@ -208,11 +203,11 @@ mod soak {
     }
 
     impl ArmWork for Run {
-        type Output = usize;
+        type Output = Result<usize, CliError>;
         fn on<const N: usize, const M: usize, const R: usize>(
             self,
             arm: &Interpreted<N, M, R>,
-        ) -> Result<usize, CliError> {
+        ) -> Self::Output {
             let study = Study::run(arm, &self.options)?;
             let json =
                 serde_json::to_vec(&study.summary(None)).map_err(|e| CliError::Internal {

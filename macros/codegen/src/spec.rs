@@ -36,6 +36,26 @@ pub struct ArmSpec {
 }
 
 impl ArmSpec {
+    /// The spec of these joints, literal values only: the manipulability as criterion,
+    /// no limits, no parameters (set the fields for more).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::spec::{ArmSpec, Task};
+    /// use nullspace_core::Joint;
+    /// let spec = ArmSpec::of_joints(Task::Position, &[Joint::revolute(1.0), Joint::prismatic(0.5), Joint::revolute(0.8)]);
+    /// assert_eq!((spec.n(), spec.r(), spec.criterion.is_default()), (3, 1, true));
+    /// ```
+    pub fn of_joints(task: Task, joints: &[nullspace_core::Joint]) -> Self {
+        Self {
+            task,
+            joints: joints.iter().map(|j| j.map(Value::Const)).collect(),
+            params: Vec::new(),
+            criterion: Criterion::default(),
+            limits: Vec::new(),
+        }
+    }
+
     /// n, the number of joints.
     pub fn n(&self) -> usize {
         self.joints.len()

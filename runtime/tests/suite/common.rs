@@ -5,15 +5,7 @@ use nalgebra::{SMatrix, SVector};
 use nullspace_runtime::{DhArm, Joint, JointKind, PlanarArm, Task};
 use proptest::prelude::*;
 
-/// ‖a − b‖_F ≤ rel·‖b‖_F + abs.
-pub fn close<const A: usize, const B: usize>(
-    a: &SMatrix<f64, A, B>,
-    b: &SMatrix<f64, A, B>,
-    rel: f64,
-    abs: f64,
-) -> bool {
-    (a - b).norm() <= rel * b.norm() + abs
-}
+pub use nullspace_testkit::{close, fd_jacobian};
 
 /// ‖a − b‖_F / max(‖b‖_F, floor).
 pub fn rel_err<const A: usize, const B: usize>(
@@ -21,24 +13,7 @@ pub fn rel_err<const A: usize, const B: usize>(
     b: &SMatrix<f64, A, B>,
     floor: f64,
 ) -> f64 {
-    (a - b).norm() / b.norm().max(floor)
-}
-
-/// Central differences of a vector function: column l is ∂f/∂θ_l.
-pub fn fd_jacobian<const N: usize, const K: usize>(
-    f: impl Fn(&SVector<f64, N>) -> SVector<f64, K>,
-    q: &SVector<f64, N>,
-    h: f64,
-) -> SMatrix<f64, K, N> {
-    let mut out = SMatrix::<f64, K, N>::zeros();
-    for l in 0..N {
-        let mut qp = *q;
-        let mut qm = *q;
-        qp[l] += h;
-        qm[l] -= h;
-        out.set_column(l, &((f(&qp) - f(&qm)) / (2.0 * h)));
-    }
-    out
+    nullspace_testkit::relative_error(a.as_slice(), b.as_slice(), floor)
 }
 
 /// A random joint: mostly revolute, link lengths in [0.3, 3], offsets in [−π, π].

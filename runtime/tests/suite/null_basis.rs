@@ -16,7 +16,7 @@ fn check<const N: usize, const M: usize, const R: usize>(
     let q = config_for(arm, raw);
     let j = arm.jacobian(&q);
     let ratio = singularity_ratio(arm, &q);
-    let det_jm = minors::det_jm(&j).abs() / j.fixed_view::<M, M>(0, 0).norm().powi(M as i32);
+    let det_jm = nullspace_testkit::scaled_minor(&j);
     // Away from kinematic singularities and from the poles of Eq. 11, where
     // finite differences of Z lose their accuracy.
     prop_assume!(ratio > 1e-2 && det_jm > 1e-2 && arm.null_basis(&q).norm() < 20.0);

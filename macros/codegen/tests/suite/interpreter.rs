@@ -7,16 +7,9 @@ use nullspace_codegen::sym::Id;
 use nullspace_runtime::{DhArm, Joint, NullBasis, Optimality, PlanarArm, SVector};
 use proptest::prelude::*;
 
-/// Relative error ‖a − b‖ / max(‖b‖, 1) over flattened entries.
+/// ‖a − b‖ / max(‖b‖, 1).
 fn rel(a: &[f64], b: &[f64]) -> f64 {
-    let d: f64 = a
-        .iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).powi(2))
-        .sum::<f64>()
-        .sqrt();
-    let nb: f64 = b.iter().map(|y| y * y).sum::<f64>().sqrt();
-    d / nb.max(1.0)
+    nullspace_testkit::relative_error(a, b, 1.0)
 }
 
 /// The spec of a runtime arm, with every length and angle a runtime parameter
