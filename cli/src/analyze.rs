@@ -247,7 +247,7 @@ where
     W: ArmWork<Output = Result<T, CliError>>,
 {
     let values = values(d, file)?;
-    nullspace_interp::with_arm(&d.spec, values, work).map_err(|e| supported(file, e))?
+    nullspace_interp::with_arm(&d.spec, values, work).map_err(|e| unsupported(file, e))?
 }
 
 /// Refuses an arm no instantiation takes, as every command that evaluates one does.
@@ -259,11 +259,11 @@ pub fn check_supported(d: &Description, file: &str) -> Result<(), CliError> {
     if nullspace_interp::supports(n, m) {
         Ok(())
     } else {
-        Err(supported(file, DispatchError::Unsupported { n, m }))
+        Err(unsupported(file, DispatchError::Unsupported { n, m }))
     }
 }
 
-fn supported(file: &str, e: DispatchError) -> CliError {
+fn unsupported(file: &str, e: DispatchError) -> CliError {
     CliError::Unsupported {
         file: file.to_string(),
         message: match e {

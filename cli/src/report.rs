@@ -6,7 +6,7 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use nullspace_runtime::analysis::{MethodKind, StudySummary};
+use nullspace_runtime::analysis::{MethodKind, StudySummary, closed_in_words};
 
 use crate::error::CliError;
 
@@ -247,7 +247,7 @@ pub fn html(
             r.method.to_string(),
             r.outcome.to_string(),
             format!("{:.4}", r.t_end),
-            yes_no(r.closed).to_string(),
+            closed_in_words(r.closed).to_string(),
         ]);
     }
     s += "</table>";
@@ -265,7 +265,7 @@ pub fn html(
             summary.critical_points[i].h,
             r.outcome,
             r.t_end,
-            yes_no(r.closed)
+            closed_in_words(r.closed)
         );
     }
 
@@ -328,13 +328,4 @@ pub fn html(
         summary.meta.crate_version
     );
     Ok(s)
-}
-
-/// Whether the joint path closed, in words ("-" for a run that did not complete).
-fn yes_no(closed: Option<bool>) -> &'static str {
-    match closed {
-        Some(true) => "yes",
-        Some(false) => "no",
-        None => "-",
-    }
 }

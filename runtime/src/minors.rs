@@ -280,6 +280,26 @@ pub fn kinematic_ratio<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>) -
     }
 }
 
+/// |det J_m|/‖J_m‖_F^m for J_m the first m columns: how far Eq. 11's fixed-pivot basis is
+/// from its poles, free of the arm's scale (0 for J_m = 0). The safe layer compares it with
+/// [`Tolerances::minor`](crate::Tolerances::minor).
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{SMatrix, minors::minor_ratio};
+/// let j = SMatrix::<f64, 2, 3>::new(1.0, 0.0, 5.0, 0.0, 1.0, 5.0);
+/// assert!((minor_ratio(&j) - 0.5).abs() < 1e-15); // det 1, ‖J_m‖² = 2
+/// assert_eq!(minor_ratio(&SMatrix::<f64, 2, 3>::zeros()), 0.0);
+/// ```
+pub fn minor_ratio<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>) -> f64 {
+    let scale = crate::math::powi(j.fixed_view::<M, M>(0, 0).norm(), M as i32);
+    if scale > 0.0 {
+        det_jm(j).abs() / scale
+    } else {
+        0.0
+    }
+}
+
 /// σ_min/σ_max of J's position rows (the first two), from the 2×2 Gram matrix's
 /// eigenvalues: 1 where the singular values are equal, 0 at a kinematic singularity
 /// (and for J = 0).

@@ -145,6 +145,12 @@ impl core::fmt::Display for CheckedQuantity {
     }
 }
 
+impl From<Quantity> for CheckedQuantity {
+    fn from(q: Quantity) -> Self {
+        CheckedQuantity::Table(q)
+    }
+}
+
 fn finite_input<const N: usize>(q: &SVector<f64, N>) -> Result<(), EvalError> {
     match q.iter().position(|v| !v.is_finite()) {
         Some(joint) => Err(EvalError::NonFiniteInput {
@@ -165,12 +171,6 @@ fn finite<T: AsRef<[f64]>>(
         Err(EvalError::NonFiniteOutput {
             quantity: quantity.into(),
         })
-    }
-}
-
-impl From<Quantity> for CheckedQuantity {
-    fn from(q: Quantity) -> Self {
-        CheckedQuantity::Table(q)
     }
 }
 
@@ -206,6 +206,26 @@ where
         return Ok(());
     }
     Err(criterion_cause(arm, q, tol, quantity))
+}
+
+/// ∇H and ∇²H of an evaluation, each finite or the cause of its not being so.
+fn finite_criterion_derivatives<const N: usize, const M: usize, const R: usize, A>(
+    arm: &A,
+    q: &SVector<f64, N>,
+    tol: &Tolerances,
+    e: &Evaluation<N, M, R>,
+) -> Result<(), EvalError>
+where
+    A: PlanarArm<N, M, R> + ?Sized,
+{
+    finite_criterion(
+        arm,
+        q,
+        tol,
+        Quantity::CriterionGradient,
+        e.criterion_gradient,
+    )?;
+    finite_criterion(arm, q, tol, Quantity::CriterionHessian, e.criterion_hessian)
 }
 
 fn criterion_cause<const N: usize, const M: usize, const R: usize, A>(
@@ -246,13 +266,7 @@ fn check_minor<const M: usize, const N: usize>(
     j: &SMatrix<f64, M, N>,
     tol: &Tolerances,
 ) -> Result<(), EvalError> {
-    let jm = j.fixed_view::<M, M>(0, 0);
-    let scale = crate::math::powi(jm.norm(), M as i32);
-    let ratio = if scale > 0.0 {
-        minors::det_jm(j).abs() / scale
-    } else {
-        0.0
-    };
+    let ratio = minors::minor_ratio(j);
     if ratio >= tol.minor {
         Ok(())
     } else {
@@ -410,20 +424,7 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
         let e = self.evaluate(q);
         check_kinematic(&e.jacobian, tol)?;
         check_minor(&e.jacobian, tol)?;
-        finite_criterion(
-            self,
-            q,
-            tol,
-            Quantity::CriterionGradient,
-            e.criterion_gradient,
-        )?;
-        finite_criterion(
-            self,
-            q,
-            tol,
-            Quantity::CriterionHessian,
-            e.criterion_hessian,
-        )?;
+        finite_criterion_derivatives(self, q, tol, &e)?;
         check_evaluation(&e)?;
         Ok(e)
     }
@@ -446,20 +447,7 @@ pub trait SafeArm<const N: usize, const M: usize, const R: usize>: PlanarArm<N, 
         if basis == NullBasis::Eq11 || (R > 1 && basis != NullBasis::Pivoted) {
             check_minor(&e.jacobian, tol)?;
         }
-        finite_criterion(
-            self,
-            q,
-            tol,
-            Quantity::CriterionGradient,
-            e.criterion_gradient,
-        )?;
-        finite_criterion(
-            self,
-            q,
-            tol,
-            Quantity::CriterionHessian,
-            e.criterion_hessian,
-        )?;
+        finite_criterion_derivatives(self, q, tol, &e)?;
         let o = Optimality::new(&e, basis);
         finite(Quantity::NullBasis, o.z)?;
         finite(CheckedQuantity::Lambda, o.lambda)?;

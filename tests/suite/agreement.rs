@@ -334,7 +334,7 @@ where
         });
         let j = reference.jacobian(&q);
         let ratio = minors::det_jjt(&j).sqrt() / j.norm().powi(M as i32);
-        let jm = nullspace_testkit::scaled_minor(&j);
+        let jm = minors::minor_ratio(&j);
         if ratio < 1e-2 || jm < 1e-2 || reference.null_basis(&q).norm() > 50.0 {
             continue;
         }

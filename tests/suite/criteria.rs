@@ -102,7 +102,7 @@ pub fn regular<const N: usize, const M: usize, const R: usize>(
         });
         let j = arm.jacobian(&q);
         let ratio = minors::kinematic_ratio(&j);
-        let jm = nullspace_testkit::scaled_minor(&j);
+        let jm = minors::minor_ratio(&j);
         let sv = minors::position_inverse_condition(&j);
         if ratio >= 1e-2 && jm >= 1e-2 && sv <= 0.99 && arm.null_basis(&q).norm() <= 50.0 {
             return q;

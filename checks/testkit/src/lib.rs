@@ -1,6 +1,6 @@
 //! What the workspace's tests share, written once: the relative error every comparison
-//! uses, central differences, a scale-free distance of J_m from singularity, and a
-//! uniform draw from a proptest runner. Dev-only (`publish = false`).
+//! uses, central differences, and a uniform draw from a proptest runner. Dev-only
+//! (`publish = false`).
 //!
 //! # Example
 //! ```
@@ -68,46 +68,6 @@ pub fn fd_jacobian<const N: usize, const K: usize>(
         out.set_column(l, &((f(&qp) - f(&qm)) / (2.0 * h)));
     }
     out
-}
-
-/// |det J_m| / ‖J_m‖_F^m for J_m the first m columns of J: how far the fixed-pivot
-/// adjugate basis (Eq. 11) is from losing rank, without units.
-///
-/// # Example
-/// ```
-/// use nalgebra::SMatrix;
-/// let j = SMatrix::<f64, 2, 3>::new(1.0, 0.0, 5.0, 0.0, 1.0, 5.0);
-/// assert!((nullspace_testkit::scaled_minor(&j) - 0.5).abs() < 1e-15);
-/// ```
-pub fn scaled_minor<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>) -> f64 {
-    let jm: SMatrix<f64, M, M> = j.fixed_view::<M, M>(0, 0).into_owned();
-    determinant(jm).abs() / jm.norm().powi(M as i32)
-}
-
-/// Gaussian elimination with partial pivoting (nalgebra's `determinant` needs typenum
-/// dimensions, not a const generic).
-fn determinant<const M: usize>(mut a: SMatrix<f64, M, M>) -> f64 {
-    let mut det = 1.0;
-    for c in 0..M {
-        let p = (c..M)
-            .max_by(|&x, &y| a[(x, c)].abs().total_cmp(&a[(y, c)].abs()))
-            .unwrap_or(c);
-        if a[(p, c)] == 0.0 {
-            return 0.0;
-        }
-        if p != c {
-            a.swap_rows(p, c);
-            det = -det;
-        }
-        det *= a[(c, c)];
-        for r in c + 1..M {
-            let f = a[(r, c)] / a[(c, c)];
-            for k in c..M {
-                a[(r, k)] -= f * a[(c, k)];
-            }
-        }
-    }
-    det
 }
 
 /// A uniform draw from [lo, hi) by `runner`'s generator.

@@ -98,7 +98,7 @@ fn regular<const N: usize, const M: usize, const R: usize>(
             (None, nullspace_runtime::JointKind::Prismatic) => uniform(runner, -0.2, 1.0),
         });
         let j = arm.jacobian(&q);
-        let jm = nullspace_testkit::scaled_minor(&j);
+        let jm = minors::minor_ratio(&j);
         if minors::kinematic_ratio(&j) >= 1e-2
             && jm >= 1e-2
             && minors::position_inverse_condition(&j) <= 0.99

@@ -37,6 +37,7 @@ pub use quotient::{
     AlgorithmicPoint, AlgorithmicSearch, SearchRecord, SfsEstimate, algorithmic_points,
     sfs_fraction,
 };
+pub use report::closed_in_words;
 pub use samples::manifold_samples;
 pub use self_motion::{SelfMotion, self_motion};
 pub use study::{HeldPath, Stage, Starts, Study, StudyOptions, StudyPath, StudyRun, wrapped};

@@ -137,7 +137,7 @@ impl<const N: usize> fmt::Display for Study<N> {
         )?;
         for run in &self.runs {
             let t = &run.tracking;
-            let closed = yes_no(t.closed);
+            let closed = closed_in_words(t.closed);
             let range = match self.workspaces.get(run.start).copied().flatten() {
                 Some(w) if run.method.kind() == MethodKind::ExtendedJacobian => {
                     let covers = if w.covers(lo, hi) {
@@ -169,7 +169,7 @@ impl<const N: usize> fmt::Display for Study<N> {
                 self.points[i].h,
                 t.outcome,
                 t.t_end,
-                yes_no(t.closed)
+                closed_in_words(t.closed)
             )?;
         }
         let slice = self.map.as_ref().filter(|_| N > 3);
@@ -248,8 +248,15 @@ impl<const N: usize> fmt::Display for Study<N> {
     }
 }
 
-/// Whether the joint path closed, in words ("-" for a run that did not complete).
-fn yes_no(closed: Option<bool>) -> &'static str {
+/// Whether a run's joint path closed, in words: "yes", "no", or "-" for a run that did
+/// not complete. What the text report and the HTML report print.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::closed_in_words;
+/// assert_eq!([Some(true), Some(false), None].map(closed_in_words), ["yes", "no", "-"]);
+/// ```
+pub fn closed_in_words(closed: Option<bool>) -> &'static str {
     match closed {
         Some(true) => "yes",
         Some(false) => "no",

@@ -16,7 +16,7 @@ fn check<const N: usize, const M: usize, const R: usize>(
     let q = config_for(arm, raw);
     let j = arm.jacobian(&q);
     let ratio = singularity_ratio(arm, &q);
-    let det_jm = nullspace_testkit::scaled_minor(&j);
+    let det_jm = minors::minor_ratio(&j);
     // Away from kinematic singularities and from the poles of Eq. 11, where
     // finite differences of Z lose their accuracy.
     prop_assume!(ratio > 1e-2 && det_jm > 1e-2 && arm.null_basis(&q).norm() < 20.0);
