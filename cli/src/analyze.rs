@@ -8,7 +8,7 @@ use std::time::Duration;
 
 use indicatif::{ProgressBar, ProgressStyle};
 use nullspace_runtime::ToDhArm;
-use nullspace_runtime::analysis::{Stage, Study, StudyOptions, StudyPath};
+use nullspace_runtime::analysis::{Stage, Study, StudyOptions, StudyPath, StudySummary};
 
 use crate::description::Description;
 use crate::error::CliError;
@@ -147,6 +147,45 @@ pub fn analyze(
     out: &Path,
     quiet: bool,
 ) -> Result<Analysis, CliError> {
+    let options = study_options(d, file, request)?;
+    with_arm(
+        d,
+        file,
+        Run {
+            options: &options,
+            command: &request.command,
+            animations: request.animations,
+            out,
+            quiet,
+        },
+    )
+}
+
+/// The study's options for `request` on the described arm: the paper's, with the
+/// request's target, path, map and starts.
+///
+/// # Errors
+/// [`CliError::Usage`] for a target with more coordinates than the task or a slice the
+/// map cannot take; [`CliError::Unsupported`] for a parameter without a value.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::analysis::{Circle, StudyPath};
+/// let d = nullspace_cli::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
+/// let mut request = nullspace_cli::analyze::Request {
+///     target: vec![2.0, 0.0], path: StudyPath::Circle(Circle { r: 1.0, c: 3.0 }), grid: 64,
+///     slice: None, command: "doc".into(), animations: None, starts: None,
+///     basis: nullspace_runtime::NullBasis::Pivoted,
+/// };
+/// assert_eq!(nullspace_cli::analyze::study_options(&d, "paper.toml", &request).unwrap().map_grid, 64);
+/// request.target = vec![2.0, 0.0, 0.5]; // a position task has two coordinates
+/// assert!(nullspace_cli::analyze::study_options(&d, "paper.toml", &request).is_err());
+/// ```
+pub fn study_options(
+    d: &Description,
+    file: &str,
+    request: &Request,
+) -> Result<StudyOptions, CliError> {
     values(d, file)?;
     let (n, m) = (d.spec.n(), d.spec.m());
     let usage = |message: String| CliError::Usage(message);
@@ -196,24 +235,13 @@ pub fn analyze(
         }),
         ..StudyOptions::paper(reach(d))
     };
-    let options = StudyOptions {
+    Ok(StudyOptions {
         track: nullspace_runtime::analysis::TrackOptions {
             basis: request.basis,
             ..options.track
         },
         ..options
-    };
-    with_arm(
-        d,
-        file,
-        Run {
-            options: &options,
-            command: &request.command,
-            animations: request.animations,
-            out,
-            quiet,
-        },
-    )
+    })
 }
 
 /// Runs `work` on the described arm, its dimensions as type parameters
@@ -302,8 +330,31 @@ fn run<const N: usize, const M: usize, const R: usize>(
     out: &Path,
     quiet: bool,
 ) -> Result<Analysis, CliError> {
-    let options = work.options;
+    // an unwritable `out` fails before the study, not after it
     output::create_dir(out)?;
+    let study = observe(arm, work.options, quiet)?;
+    write(
+        arm,
+        &study,
+        out,
+        &Outputs {
+            figures: true,
+            report: true,
+            animations: work.animations,
+            command: work.command,
+        },
+    )
+}
+
+/// The study, its stages shown on a progress display unless `quiet`.
+///
+/// # Errors
+/// [`CliError::Analysis`] when the analysis stops without a result.
+pub fn observe<const N: usize, const M: usize, const R: usize>(
+    arm: &Interpreted<N, M, R>,
+    options: &StudyOptions,
+    quiet: bool,
+) -> Result<Study<N>, CliError> {
     let bar = progress(quiet);
     bar.enable_steady_tick(Duration::from_millis(120));
     let study = Study::run_observed(arm, options, &mut |stage| match stage {
@@ -332,8 +383,30 @@ fn run<const N: usize, const M: usize, const R: usize>(
         _ => {}
     });
     bar.finish_and_clear();
-    let study = study?;
-    let files = study.write_figures(arm, out)?;
+    Ok(study?)
+}
+
+/// What [`write()`] writes beside `study.json`.
+#[derive(Clone, Copy, Debug)]
+pub struct Outputs<'a> {
+    /// The figures (PNG and SVG).
+    pub figures: bool,
+    /// `report.html` (it shows the figures, so it needs `figures`).
+    pub report: bool,
+    /// The runs' animations with this many frames each; `None`: none.
+    pub animations: Option<usize>,
+    /// The command line, as the report quotes it.
+    pub command: &'a str,
+}
+
+/// The study's summary with the arm's design, as `study.json` holds it.
+///
+/// # Errors
+/// [`CliError::Internal`] if the arm has no description (it always has).
+pub fn summary<const N: usize, const M: usize, const R: usize>(
+    arm: &Interpreted<N, M, R>,
+    study: &Study<N>,
+) -> Result<StudySummary, CliError> {
     let design = arm
         .to_dh_arm()
         .map(|a| nullspace_runtime::analysis::DesignSummary::of(&a))
@@ -341,20 +414,52 @@ fn run<const N: usize, const M: usize, const R: usize>(
             step: "describing the design for study.json",
             detail: e.to_string(),
         })?;
-    let criterion = design.criterion.clone();
-    let summary = study.summary(Some(design));
+    Ok(study.summary(Some(design)))
+}
+
+/// The tables as `analyze` prints them: the criterion, then the study.
+pub fn tables<const N: usize>(summary: &StudySummary, study: &Study<N>) -> String {
+    // what H is, so that a table of "H" is read as the criterion it is
+    match &summary.meta.design {
+        Some(design) => format!("Criterion: H = {}\n\n{study}", design.criterion),
+        None => study.to_string(),
+    }
+}
+
+/// Writes `study.json` and what `outputs` asks for to `out`, as `analyze` does.
+///
+/// # Errors
+/// [`CliError::Write`] or [`CliError::Plot`] for an unwritable `out`;
+/// [`CliError::Usage`] for a report without its figures.
+pub fn write<const N: usize, const M: usize, const R: usize>(
+    arm: &Interpreted<N, M, R>,
+    study: &Study<N>,
+    out: &Path,
+    outputs: &Outputs<'_>,
+) -> Result<Analysis, CliError> {
+    if outputs.report && !outputs.figures {
+        return Err(CliError::Usage(
+            "the report shows the figures: write them too".into(),
+        ));
+    }
+    output::create_dir(out)?;
+    let summary = summary(arm, study)?;
     let json = serde_json::to_string_pretty(&summary).map_err(|e| CliError::Internal {
         step: "serialising study.json",
         detail: e.to_string(),
     })?;
     output::write_atomic(&out.join("study.json"), json.as_bytes())?;
+    let files = if outputs.figures {
+        study.write_figures(arm, out)?
+    } else {
+        Vec::new()
+    };
     let mut figures: Vec<String> = files
         .iter()
         .filter_map(|f| f.file_stem().map(|s| s.to_string_lossy().into_owned()))
         .collect();
     figures.dedup();
-    let written = if let Some(frames) = work.animations {
-        bar.set_message("animating the runs");
+    let written = if let Some(frames) = outputs.animations {
         study.write_animations(arm, out, frames)?
     } else {
         Vec::new()
@@ -370,10 +475,18 @@ fn run<const N: usize, const M: usize, const R: usize>(
         .filter(|f| f.parent() == Some(out))
         .filter_map(|f| f.file_name().map(|s| s.to_string_lossy().into_owned()))
         .collect();
-    // what H is, so that a table of "H" is read as the criterion it is
-    let tables = format!("Criterion: H = {criterion}\n\n{study}");
-    let page = crate::report::html(&summary, &tables, out, &figures, &animations, work.command)?;
-    output::write_atomic(&out.join("report.html"), page.as_bytes())?;
+    let tables = tables(&summary, study);
+    if outputs.report {
+        let page = crate::report::html(
+            &summary,
+            &tables,
+            out,
+            &figures,
+            &animations,
+            outputs.command,
+        )?;
+        output::write_atomic(&out.join("report.html"), page.as_bytes())?;
+    }
     Ok(Analysis {
         report: tables,
         figures,

@@ -393,3 +393,57 @@ impl Description {
         self.spec.joints.iter().map(|j| j.map(v)).collect()
     }
 }
+
+/// The description as TOML that [`parse`] reads back to the same description.
+///
+/// # Example
+/// ```
+/// let text = "name = \"Two\"\ntask = \"position\"\ncriterion = \"inverse_condition\"\n\n[[joint]]\nkind = \"revolute\"\na = 1.0\n\n[[joint]]\nkind = \"prismatic\"\na = \"l\"\ntheta = 0.5\nlimits = [0.0, 1.0]\n\n[[joint]]\nkind = \"revolute\"\na = 1.0\n\n[parameters]\nl = 0.5\n";
+/// let d = nullspace_cli::description::parse("arm.toml", text).unwrap();
+/// let again = nullspace_cli::description::to_toml(&d);
+/// assert_eq!(nullspace_cli::description::parse("arm.toml", &again).unwrap(), d);
+/// ```
+pub fn to_toml(d: &Description) -> String {
+    use std::fmt::Write as _;
+    // a TOML basic string: JSON's escapes are TOML's
+    let quoted = |s: &str| serde_json::to_string(s).unwrap_or_default();
+    let value = |v: Value| match v {
+        Value::Const(c) => format!("{c:?}"),
+        Value::Param(k) => quoted(&d.spec.params[usize::from(k)]),
+    };
+    let mut s = String::new();
+    let _ = writeln!(s, "name = {}", quoted(&d.name));
+    let _ = writeln!(s, "task = {}", quoted(&d.spec.task.to_string()));
+    if d.spec.criterion != Default::default() {
+        let criterion = d.spec.criterion.with_names(&d.spec.params).to_string();
+        let _ = writeln!(s, "criterion = {}", quoted(&criterion));
+    }
+    for (k, j) in d.spec.joints.iter().enumerate() {
+        let _ = write!(
+            s,
+            "\n[[joint]]\nkind = {}\na = {}\n",
+            quoted(&j.kind.to_string()),
+            value(j.a)
+        );
+        if j.theta != Value::Const(0.0) {
+            let _ = writeln!(s, "theta = {}", value(j.theta));
+        }
+        if let Some((lo, hi)) = d.spec.limit(k) {
+            let _ = writeln!(s, "limits = [{lo:?}, {hi:?}]");
+        }
+    }
+    let given: Vec<(&String, f64)> = d
+        .spec
+        .params
+        .iter()
+        .zip(&d.values)
+        .filter_map(|(p, v)| v.map(|v| (p, v)))
+        .collect();
+    if !given.is_empty() {
+        s.push_str("\n[parameters]\n");
+        for (p, v) in given {
+            let _ = writeln!(s, "{} = {v:?}", quoted(p));
+        }
+    }
+    s
+}

@@ -93,6 +93,69 @@ fn report(text: &str) -> Result<(), CliError> {
     }
 }
 
+/// What a parsed `analyze` command asks for, quoting `command_line` in its report;
+/// `None` for another command.
+///
+/// # Example
+/// ```
+/// use clap::Parser;
+/// let cli = nullspace_cli::args::Cli::try_parse_from([
+///     "nullspace", "analyze", "arm.toml", "--line", "1,0,2,0", "--out", "out",
+/// ]).unwrap();
+/// let r = nullspace_cli::analyze_request(&cli.command, "nullspace analyze".into()).unwrap();
+/// assert_eq!(r.target, vec![1.0, 0.0]); // where the path starts
+/// assert_eq!((r.grid, r.animations), (256, Some(48)));
+/// ```
+pub fn analyze_request(command: &Command, command_line: String) -> Option<analyze::Request> {
+    let Command::Analyze {
+        target,
+        circle,
+        line,
+        grid,
+        slice,
+        no_animations,
+        frames,
+        starts,
+        basis,
+        ..
+    } = command
+    else {
+        return None;
+    };
+    let path = match *line {
+        Some([x0, y0, x1, y1]) => StudyPath::Line {
+            from: [x0, y0],
+            to: [x1, y1],
+        },
+        None => StudyPath::Circle(Circle {
+            r: circle.0,
+            c: circle.1,
+        }),
+    };
+    // The stage-1 target is where the path starts unless given.
+    // (+ 0.0 turns the −0 of −r sin 0 into 0 for the report)
+    let target = target.as_ref().map_or_else(
+        || path.point(0.0).iter().map(|v| v + 0.0).collect(),
+        |t| t.0.clone(),
+    );
+    Some(analyze::Request {
+        target,
+        path,
+        grid: *grid as usize,
+        slice: slice.map(|[a, b]| [a - 1, b - 1]),
+        command: command_line,
+        animations: (!no_animations).then_some(usize::from(*frames)),
+        starts: starts.map(|s| match s {
+            args::StartsArg::All => nullspace_runtime::analysis::Starts::All,
+            args::StartsArg::Maxima => nullspace_runtime::analysis::Starts::Maxima,
+        }),
+        basis: match basis {
+            args::BasisArg::Pivoted => nullspace_runtime::NullBasis::Pivoted,
+            args::BasisArg::Adjugate => nullspace_runtime::NullBasis::Adjugate,
+        },
+    })
+}
+
 /// Runs one command, printing its report to standard output.
 ///
 /// # Errors
@@ -121,54 +184,16 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             report(&eval::eval(&d, &arm.display().to_string(), &q.0, qd, json)?)?;
         }
         Command::Analyze {
-            arm,
-            target,
-            circle,
-            line,
-            grid,
-            slice,
-            out,
-            no_animations,
-            frames,
+            ref arm,
+            ref out,
             quiet,
-            starts,
-            basis,
+            ..
         } => {
-            let d = load(&arm)?;
+            let d = load(arm)?;
             let file = arm.display().to_string();
-            let path = match line {
-                Some([x0, y0, x1, y1]) => StudyPath::Line {
-                    from: [x0, y0],
-                    to: [x1, y1],
-                },
-                None => StudyPath::Circle(Circle {
-                    r: circle.0,
-                    c: circle.1,
-                }),
-            };
-            // The stage-1 target is where the path starts unless given.
-            // (+ 0.0 turns the −0 of −r sin 0 into 0 for the report)
-            let target = target.map_or_else(
-                || path.point(0.0).iter().map(|v| v + 0.0).collect(),
-                |t| t.0,
-            );
-            let request = analyze::Request {
-                target,
-                path,
-                grid: grid as usize,
-                slice: slice.map(|[a, b]| [a - 1, b - 1]),
-                command: command_line(),
-                animations: (!no_animations).then_some(usize::from(frames)),
-                starts: starts.map(|s| match s {
-                    args::StartsArg::All => nullspace_runtime::analysis::Starts::All,
-                    args::StartsArg::Maxima => nullspace_runtime::analysis::Starts::Maxima,
-                }),
-                basis: match basis {
-                    args::BasisArg::Pivoted => nullspace_runtime::NullBasis::Pivoted,
-                    args::BasisArg::Adjugate => nullspace_runtime::NullBasis::Adjugate,
-                },
-            };
-            let done = analyze::analyze(&d, &file, &request, &out, quiet)?;
+            let request = analyze_request(&cli.command, command_line())
+                .ok_or(CliError::Usage("not an analyze command".into()))?;
+            let done = analyze::analyze(&d, &file, &request, out, quiet)?;
             report(&format!(
                 "{}\nWrote {}/study.json, report.html and the figures ({}; PNG and SVG){}.\n",
                 done.report,

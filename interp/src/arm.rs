@@ -4,9 +4,16 @@
 use nullspace_codegen::model::Model;
 use nullspace_codegen::spec::{ArmSpec, Value};
 use nullspace_codegen::sym::Id;
+
+use crate::tape::Tape;
 use nullspace_runtime::{
     DhArm, DhError, Evaluation, Joint, JointKind, PlanarArm, Quantity, SMatrix, SVector, ToDhArm,
 };
+
+thread_local! {
+    /// Node values, one buffer per thread (see [`Interpreted::with_values`]).
+    static SCRATCH: core::cell::RefCell<Vec<f64>> = const { core::cell::RefCell::new(Vec::new()) };
+}
 
 /// The model of a spec with its parameter values, as a [`PlanarArm`].
 ///
@@ -27,9 +34,9 @@ pub struct Interpreted<const N: usize, const M: usize, const R: usize> {
     roots: Vec<Vec<Id>>,
     /// For each quantity, the nodes its method's outputs depend on: a call evaluates
     /// only those (J alone needs a small part of a graph that also holds ∇²H and ZᵀBZ).
-    plans: Vec<Vec<Id>>,
+    plans: Vec<Tape>,
     /// The same for `evaluate`.
-    bundle: Vec<Id>,
+    bundle: Tape,
     /// The description with its parameters' values, as the runtime's reference takes it.
     design: Result<DhArm<N, M, R>, DhError>,
     /// Each joint's limits.
@@ -56,10 +63,10 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
         let kinds = core::array::from_fn(|k| spec.joints[k].kind);
         let model = Model::build(spec);
         let roots: Vec<Vec<Id>> = Quantity::ALL.iter().map(|&q| model.roots(q)).collect();
-        let mut plans = vec![Vec::new(); Quantity::ALL.len()];
+        let mut plans = vec![Tape::default(); Quantity::ALL.len()];
         for qs in Quantity::methods() {
             let all: Vec<Id> = qs.iter().flat_map(|q| roots[q.index()].clone()).collect();
-            let plan = model.graph.plan(&all);
+            let plan = Tape::new(&model.graph, &model.graph.plan(&all));
             for q in qs {
                 plans[q.index()] = plan.clone();
             }
@@ -69,7 +76,7 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
             .filter(|q| q.in_bundle())
             .flat_map(|q| roots[q.index()].clone())
             .collect();
-        let bundle = model.graph.plan(&in_bundle);
+        let bundle = Tape::new(&model.graph, &model.graph.plan(&in_bundle));
         let value = |v: Value| match v {
             Value::Const(c) => c,
             Value::Param(k) => params[usize::from(k)],
@@ -91,13 +98,21 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
         })
     }
 
-    /// Node values at q, computed for the nodes of `plan` only.
-    fn values(&self, plan: &[Id], q: &SVector<f64, N>) -> Vec<f64> {
-        let mut v = vec![f64::NAN; self.model.graph.len()];
-        self.model
-            .graph
-            .eval_plan(plan, q.as_slice(), &self.params, &mut v);
-        v
+    /// `read` of the node values at q, computed for the nodes of `plan` only (the rest
+    /// NaN) in this thread's buffer: a call allocates nothing, so that many threads
+    /// evaluating at once do not contend for the allocator.
+    fn with_values<T>(
+        &self,
+        plan: &Tape,
+        q: &SVector<f64, N>,
+        read: impl FnOnce(&[f64]) -> T,
+    ) -> T {
+        SCRATCH.with_borrow_mut(|v| {
+            v.clear();
+            v.resize(self.model.graph.len(), f64::NAN);
+            plan.run(q.as_slice(), &self.params, v);
+            read(v)
+        })
     }
 
     /// The `A`×`B` matrix (row-major entries) of quantity `which` among node values `v`.
@@ -116,7 +131,7 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
         which: Quantity,
         q: &SVector<f64, N>,
     ) -> SMatrix<f64, A, B> {
-        self.read(&self.values(&self.plans[which.index()], q), which)
+        self.with_values(&self.plans[which.index()], q, |v| self.read(v, which))
     }
 
     fn hessians(&self, v: &[f64]) -> [SMatrix<f64, N, N>; M] {
@@ -143,7 +158,9 @@ impl<const N: usize, const M: usize, const R: usize> PlanarArm<N, M, R> for Inte
         self.get(Quantity::Jacobian, q)
     }
     fn task_hessians(&self, q: &SVector<f64, N>) -> [SMatrix<f64, N, N>; M] {
-        self.hessians(&self.values(&self.plans[Quantity::TaskHessians.index()], q))
+        self.with_values(&self.plans[Quantity::TaskHessians.index()], q, |v| {
+            self.hessians(v)
+        })
     }
     fn det_jjt(&self, q: &SVector<f64, N>) -> f64 {
         self.get::<1, 1>(Quantity::DetJjt, q)[0]
@@ -176,29 +193,33 @@ impl<const N: usize, const M: usize, const R: usize> PlanarArm<N, M, R> for Inte
         self.get(Quantity::AdjugateNullBasis, q)
     }
     fn optimality_constraint(&self, q: &SVector<f64, N>) -> (SVector<f64, R>, SMatrix<f64, R, N>) {
-        let v = self.values(&self.plans[Quantity::OptimalityConstraint.index()], q);
-        (
-            self.read(&v, Quantity::OptimalityConstraint),
-            self.read(&v, Quantity::ConstraintJacobian),
+        self.with_values(
+            &self.plans[Quantity::OptimalityConstraint.index()],
+            q,
+            |v| {
+                (
+                    self.read(v, Quantity::OptimalityConstraint),
+                    self.read(v, Quantity::ConstraintJacobian),
+                )
+            },
         )
     }
     fn adjugate_reduced_hessian(&self, q: &SVector<f64, N>) -> SMatrix<f64, R, R> {
         self.get(Quantity::AdjugateReducedHessian, q)
     }
     fn evaluate(&self, q: &SVector<f64, N>) -> Evaluation<N, M, R> {
-        let v = self.values(&self.bundle, q);
-        Evaluation {
-            position: self.read(&v, Quantity::Position),
-            jacobian: self.read(&v, Quantity::Jacobian),
-            task_hessians: self.hessians(&v),
-            det_jjt: self.read::<1, 1>(&v, Quantity::DetJjt)[0],
-            manipulability: self.read::<1, 1>(&v, Quantity::Manipulability)[0],
-            manipulability_gradient: self.read(&v, Quantity::ManipulabilityGradient),
-            manipulability_hessian: self.read(&v, Quantity::ManipulabilityHessian),
-            criterion: self.read::<1, 1>(&v, Quantity::Criterion)[0],
-            criterion_gradient: self.read(&v, Quantity::CriterionGradient),
-            criterion_hessian: self.read(&v, Quantity::CriterionHessian),
-            null_basis: self.read(&v, Quantity::NullBasis),
-        }
+        self.with_values(&self.bundle, q, |v| Evaluation {
+            position: self.read(v, Quantity::Position),
+            jacobian: self.read(v, Quantity::Jacobian),
+            task_hessians: self.hessians(v),
+            det_jjt: self.read::<1, 1>(v, Quantity::DetJjt)[0],
+            manipulability: self.read::<1, 1>(v, Quantity::Manipulability)[0],
+            manipulability_gradient: self.read(v, Quantity::ManipulabilityGradient),
+            manipulability_hessian: self.read(v, Quantity::ManipulabilityHessian),
+            criterion: self.read::<1, 1>(v, Quantity::Criterion)[0],
+            criterion_gradient: self.read(v, Quantity::CriterionGradient),
+            criterion_hessian: self.read(v, Quantity::CriterionHessian),
+            null_basis: self.read(v, Quantity::NullBasis),
+        })
     }
 }

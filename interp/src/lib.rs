@@ -23,6 +23,7 @@
 
 mod arm;
 mod dispatch;
+mod tape;
 
 pub use arm::Interpreted;
 pub use dispatch::{ArmWork, DispatchError, MAX_JOINTS, SUPPORTED, supports, with_arm};

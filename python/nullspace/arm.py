@@ -1,0 +1,319 @@
+"""Arms: described by keywords, TOML or a Robotics Toolbox model; evaluated with numpy."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from dataclasses import dataclass
+from typing import Any, Iterable, Mapping, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _native
+from .errors import ArgumentError
+from .study import Study
+
+__all__ = ["Joint", "revolute", "prismatic", "Arm", "Evaluation", "MAX_JOINTS"]
+
+#: The most joints :meth:`Arm.evaluate` and :meth:`Arm.analyze` take.
+MAX_JOINTS: int = _native.MAX_JOINTS
+
+Number = Union[float, str]
+
+
+@dataclass(frozen=True)
+class Joint:
+    """One planar Denavit–Hartenberg joint and the link after it.
+
+    ``kind`` is ``"revolute"`` (the joint variable adds to the link's angle, ``theta`` is
+    a constant offset) or ``"prismatic"`` (the variable adds to the link's length ``a``,
+    ``theta`` is its fixed angle). ``a`` and ``theta`` are numbers or the names of
+    parameters; ``limits`` is ``(lower, upper)`` or ``None``.
+
+    >>> revolute(3.0)
+    Joint(kind='revolute', a=3.0, theta=0.0, limits=None)
+    """
+
+    kind: str
+    a: Number
+    theta: Number = 0.0
+    limits: Optional[Tuple[float, float]] = None
+
+
+def revolute(a: Number, theta: Number = 0.0, limits: Optional[Tuple[float, float]] = None) -> Joint:
+    """A revolute joint with link length ``a``.
+
+    >>> revolute("l2", limits=(-2.0, 2.0)).limits
+    (-2.0, 2.0)
+    """
+    return Joint("revolute", a, theta, None if limits is None else (float(limits[0]), float(limits[1])))
+
+
+def prismatic(a: Number, theta: Number = 0.0, limits: Optional[Tuple[float, float]] = None) -> Joint:
+    """A prismatic joint: length ``a`` plus the joint variable, at fixed angle ``theta``.
+
+    >>> prismatic(0.5, theta=0.3).kind
+    'prismatic'
+    """
+    return Joint("prismatic", a, theta, None if limits is None else (float(limits[0]), float(limits[1])))
+
+
+def _toml_string(s: str) -> str:
+    # JSON's escapes are TOML's basic-string escapes
+    return json.dumps(s, ensure_ascii=False)
+
+
+def _toml_number(x: Any, what: str) -> str:
+    if isinstance(x, str):
+        return _toml_string(x)
+    try:
+        v = float(x)
+    except (TypeError, ValueError):
+        raise ArgumentError(f"{what} must be a number or a parameter's name, not {x!r}") from None
+    if not math.isfinite(v):
+        raise ArgumentError(f"{what} must be finite, not {v!r}")
+    return repr(v)
+
+
+def _to_toml(
+    joints: Sequence[Joint],
+    task: str,
+    criterion: Optional[str],
+    parameters: Optional[Mapping[str, float]],
+    name: str,
+) -> str:
+    lines = [f"name = {_toml_string(name)}", f"task = {_toml_string(task)}"]
+    if criterion is not None:
+        lines.append(f"criterion = {_toml_string(criterion)}")
+    for k, j in enumerate(joints, start=1):
+        if not isinstance(j, Joint):
+            raise ArgumentError(f"joint {k} is {j!r}: give nullspace.revolute(...) or nullspace.prismatic(...)")
+        lines += ["", "[[joint]]", f"kind = {_toml_string(j.kind)}", f"a = {_toml_number(j.a, f'joint {k}: a')}"]
+        lines.append(f"theta = {_toml_number(j.theta, f'joint {k}: theta')}")
+        if j.limits is not None:
+            lo, hi = j.limits
+            lines.append(f"limits = [{_toml_number(lo, f'joint {k}: limits')}, {_toml_number(hi, f'joint {k}: limits')}]")
+    if parameters:
+        lines += ["", "[parameters]"]
+        for key, v in parameters.items():
+            lines.append(f"{_toml_string(str(key))} = {_toml_number(v, f'parameter {key}')}")
+    return "\n".join(lines) + "\n"
+
+
+class Evaluation(dict):
+    """The quantities at one configuration (scalars as ``float``, the rest as arrays;
+    ``None`` where undefined, with ``reason`` saying why) or at k configurations (arrays
+    stacked along a first axis of length k, NaN where undefined, ``reasons`` per row)."""
+
+    reason: Optional[str]
+    reasons: list
+
+
+def _array_2d(q: Any, n: int, what: str) -> Tuple[np.ndarray, bool]:
+    try:
+        a = np.asarray(q, dtype=np.float64)
+    except (TypeError, ValueError) as e:
+        raise ArgumentError(f"{what} is not an array of numbers: {e}") from None
+    if a.ndim == 1:
+        return np.ascontiguousarray(a.reshape(1, -1)), True
+    if a.ndim == 2:
+        return np.ascontiguousarray(a), False
+    raise ArgumentError(f"{what} has shape {a.shape}: give ({n},) or (k, {n})")
+
+
+class Arm:
+    """A planar arm: joints base to tip, a task and the criterion H to maximise.
+
+    >>> import nullspace
+    >>> arm = nullspace.Arm(joints=[nullspace.revolute(3.0), nullspace.revolute(2.5), nullspace.revolute(2.0)])
+    >>> (arm.n, arm.m, arm.r)
+    (3, 2, 1)
+    >>> round(arm.evaluate([0.0, 1.0, -0.5])["manipulability"], 6)
+    7.034453
+    """
+
+    _native: _native.Arm
+
+    def __init__(
+        self,
+        joints: Sequence[Joint],
+        task: str = "position",
+        criterion: Optional[str] = None,
+        parameters: Optional[Mapping[str, float]] = None,
+        name: str = "Arm",
+    ):
+        text = _to_toml(list(joints), task, criterion, parameters, name)
+        self._native = _native.Arm(text, "<arm>")
+
+    @classmethod
+    def _of(cls, native: _native.Arm) -> "Arm":
+        arm = cls.__new__(cls)
+        arm._native = native
+        return arm
+
+    @classmethod
+    def from_toml(cls, source: Union[str, os.PathLike]) -> "Arm":
+        """An arm from a TOML description: a path, or the text itself (a string with a
+        newline or an ``=`` in it). Errors raise :class:`DescriptionError` with the line
+        and column.
+
+        >>> Arm.from_toml('[[joint]]\\nkind = "revolute"\\na = 1.0\\n' * 3).n
+        3
+        """
+        if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source and "=" not in source):
+            path = os.fspath(source)
+            try:
+                with open(path, encoding="utf-8") as f:
+                    text = f.read()
+            except OSError as e:
+                from .errors import OutputError
+
+                raise OutputError(f"cannot read {path}: {e.strerror or e}") from e
+            return cls._of(_native.Arm(text, path))
+        if not isinstance(source, str):
+            raise ArgumentError(f"from_toml takes a path or TOML text, not {type(source).__name__}")
+        return cls._of(_native.Arm(source, "<toml>"))
+
+    @classmethod
+    def from_rtb(cls, robot: Any, task: str = "position", criterion: Optional[str] = None) -> "Arm":
+        """An arm from a Robotics Toolbox robot (or its ETS) that is a planar chain of
+        ``Rz``/``R`` and ``tx`` elements, fixed or variable. Anything else raises
+        :class:`RtbError` naming the element."""
+        from .rtb import joints_of
+
+        import re
+
+        name = re.sub(r"\W", "", str(getattr(robot, "name", "") or ""))
+        if not name or not name[0].isalpha():
+            name = "Arm"
+        return cls(joints_of(robot, task), task=task, criterion=criterion, name=name)
+
+    def to_toml(self) -> str:
+        """The description as TOML (``Arm.from_toml`` reads it back)."""
+        return self._native.to_toml()
+
+    @property
+    def name(self) -> str:
+        """The struct name :meth:`codegen` writes."""
+        return self._native.name
+
+    @property
+    def task(self) -> str:
+        """``"position"`` (x, y) or ``"pose"`` (x, y, φ)."""
+        return self._native.task
+
+    @property
+    def criterion(self) -> str:
+        """The criterion H as an expression."""
+        return self._native.criterion
+
+    @property
+    def n(self) -> int:
+        """Joints."""
+        return self._native.n
+
+    @property
+    def m(self) -> int:
+        """Task coordinates."""
+        return self._native.m
+
+    @property
+    def r(self) -> int:
+        """Redundancy n − m."""
+        return self.n - self.m
+
+    @property
+    def joints(self) -> list:
+        """The joints, base to tip."""
+        return [Joint(k, a, t, lim) for (k, a, t, lim) in self._native.joints]
+
+    @property
+    def parameters(self) -> dict:
+        """Each parameter's value (``None`` where none is given)."""
+        return dict(self._native.parameters)
+
+    def __repr__(self) -> str:
+        return f"Arm(name={self.name!r}, task={self.task!r}, n={self.n}, criterion={self.criterion!r})"
+
+    def evaluate(self, q: Any, qd: Any = None, quantities: Optional[Iterable[str]] = None) -> Evaluation:
+        """Every quantity of the table (or those named in ``quantities``) at ``q``.
+
+        ``q`` of shape (n,) gives scalars as floats and arrays in their own shapes
+        (``jacobian`` (m, n), ``task_hessians`` (m, n, n), ``null_basis`` (n, r), ...);
+        ``q`` of shape (k, n) stacks each along a first axis of length k, computed in
+        parallel with the GIL released. With ``qd`` (same shape as ``q``), J̇ and J̇θ̇ too.
+        """
+        q2, single = _array_2d(q, self.n, "q")
+        qd2 = None
+        if qd is not None:
+            qd2, _ = _array_2d(qd, self.n, "qd")
+            if qd2.shape != q2.shape:
+                raise ArgumentError(f"qd has shape {np.shape(qd)} but q has {np.shape(q)}")
+        names = None if quantities is None else [str(x) for x in quantities]
+        columns, values, reasons = self._native.evaluate(q2, qd2, names)
+        out = Evaluation()
+        at = 0
+        for name, dims in columns:
+            size = int(np.prod(dims)) if dims else 1
+            block = values[:, at : at + size]
+            at += size
+            if single:
+                v = block[0]
+                if np.isnan(v).any():
+                    out[name] = None
+                elif not dims:
+                    out[name] = float(v[0])
+                else:
+                    out[name] = v.reshape(dims).copy()
+            else:
+                out[name] = block.reshape((values.shape[0], *dims))
+        out.reason = reasons[0] if single else None
+        out.reasons = reasons
+        return out
+
+    def analyze(
+        self,
+        target: Optional[Sequence[float]] = None,
+        circle: Optional[Tuple[float, float]] = None,
+        line: Optional[Tuple[float, float, float, float]] = None,
+        grid: int = 256,
+        slice: Optional[Tuple[int, int]] = None,
+        starts: Optional[str] = None,
+        basis: str = "pivoted",
+    ) -> Study:
+        """The study ``nullspace analyze`` runs, with its options as keywords: the
+        self-motion manifold of ``target`` and its critical points, tracking along the
+        circle ``(r, c)`` (Eq. 18; default ``(1, 3)``) or the ``line`` (x0, y0, x1, y1),
+        the maps on a ``grid``², ``slice`` (joints J, K numbered from 1, for n > 3),
+        ``starts`` (``"all"`` or ``"maxima"``) and ``basis`` (``"pivoted"`` or
+        ``"adjugate"``). Runs with the GIL released."""
+        args: list = []
+
+        def numbers(xs: Any, what: str) -> str:
+            try:
+                vals = [float(x) for x in xs]
+            except (TypeError, ValueError):
+                raise ArgumentError(f"{what} must be numbers, not {xs!r}") from None
+            return ",".join(repr(v) for v in vals)
+
+        if target is not None:
+            args.append(f"--target={numbers(target, 'target')}")
+        if circle is not None and line is not None:
+            raise ArgumentError("give circle= or line=, not both")
+        if circle is not None:
+            args.append(f"--circle={numbers(circle, 'circle')}")
+        if line is not None:
+            args.append(f"--line={numbers(line, 'line')}")
+        args.append(f"--grid={int(grid)}")
+        if slice is not None:
+            args.append("--slice=" + ",".join(str(int(x)) for x in slice))
+        if starts is not None:
+            args.append(f"--starts={starts}")
+        args.append(f"--basis={basis}")
+        return Study(self._native.analyze(args), self)
+
+    def codegen(self) -> str:
+        """The Rust source ``nullspace codegen`` writes: the derive's attributes for
+        this arm and the code the derive would emit."""
+        return self._native.codegen()

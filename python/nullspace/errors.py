@@ -1,0 +1,62 @@
+"""The exceptions nullspace raises. Every one is a :class:`NullspaceError`; those caused by
+what was passed in are also :class:`ValueError` (or :class:`OSError` for files), so
+``except ValueError`` catches bad input as it would anywhere in Python.
+
+>>> import nullspace
+>>> try:
+...     nullspace.Arm.from_toml('[[joint]]\\nkind = "revolut"\\na = 1.0\\n')
+... except nullspace.DescriptionError as e:
+...     print(e.line, e.column)
+2 8
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "NullspaceError",
+    "DescriptionError",
+    "UnsupportedArmError",
+    "ArgumentError",
+    "AnalysisError",
+    "OutputError",
+    "RtbError",
+]
+
+
+class NullspaceError(Exception):
+    """Base class of every exception nullspace raises."""
+
+
+class DescriptionError(NullspaceError, ValueError):
+    """An arm description that is not valid: ``file``, 1-based ``line`` and ``column``
+    of the offending token, and ``message`` (what is wrong and how to fix it)."""
+
+    def __init__(self, text: str, file: str = "<arm>", line: int = 0, column: int = 0):
+        super().__init__(text)
+        self.file = file
+        self.line = line
+        self.column = column
+        prefix = f"{file}:{line}:{column}: "
+        self.message = text[len(prefix):] if text.startswith(prefix) else text
+
+
+class UnsupportedArmError(NullspaceError, ValueError):
+    """A valid arm that this call cannot take: more joints than the analysis is built
+    for, or a parameter without a value."""
+
+
+class ArgumentError(NullspaceError, ValueError):
+    """An argument out of range for this arm: a configuration of the wrong length or with
+    a value that is not finite, a target with too many coordinates, an unknown quantity."""
+
+
+class AnalysisError(NullspaceError, RuntimeError):
+    """The analysis stopped without a result (a target out of reach, say)."""
+
+
+class OutputError(NullspaceError, OSError):
+    """A file could not be read or written; nothing partial is left behind."""
+
+
+class RtbError(NullspaceError, ValueError):
+    """A Robotics Toolbox model that is not a planar chain of ``Rz`` and ``tx``."""

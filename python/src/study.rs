@@ -1,0 +1,130 @@
+//! `nullspace._native.Study`: one analysis of one arm, kept with its arm so that its
+//! files can be written later, as the CLI writes them.
+
+use std::path::Path;
+
+use nullspace_cli::analyze::{self, Outputs, Request};
+use nullspace_cli::description::Description;
+use nullspace_cli::error::CliError;
+use nullspace_interp::{ArmWork, Interpreted};
+use nullspace_runtime::analysis;
+use pyo3::prelude::*;
+
+use crate::error::to_py;
+
+/// A study of an arm of one static shape, and its arm.
+trait Kept: Send + Sync {
+    fn write(&self, out: &Path, outputs: &Outputs<'_>) -> Result<Vec<String>, CliError>;
+}
+
+struct Held<const N: usize, const M: usize, const R: usize> {
+    arm: Interpreted<N, M, R>,
+    study: analysis::Study<N>,
+}
+
+impl<const N: usize, const M: usize, const R: usize> Kept for Held<N, M, R> {
+    fn write(&self, out: &Path, outputs: &Outputs<'_>) -> Result<Vec<String>, CliError> {
+        let done = analyze::write(&self.arm, &self.study, out, outputs)?;
+        Ok(done.figures)
+    }
+}
+
+/// One analysis: what `nullspace analyze` prints and writes.
+#[pyclass(frozen, module = "nullspace._native", name = "Study")]
+pub struct Study {
+    kept: Box<dyn Kept>,
+    json: String,
+    tables: String,
+    command: String,
+}
+
+/// The study's work on the arm's static shape.
+struct Run<'a> {
+    d: &'a Description,
+    params: Vec<f64>,
+    options: analysis::StudyOptions,
+    command: String,
+}
+
+impl ArmWork for Run<'_> {
+    type Output = Result<Study, CliError>;
+    fn on<const N: usize, const M: usize, const R: usize>(
+        self,
+        arm: &Interpreted<N, M, R>,
+    ) -> Self::Output {
+        let study = analyze::observe(arm, &self.options, true)?;
+        let summary = analyze::summary(arm, &study)?;
+        let json = serde_json::to_string_pretty(&summary).map_err(|e| CliError::Internal {
+            step: "serialising study.json",
+            detail: e.to_string(),
+        })?;
+        let tables = analyze::tables(&summary, &study);
+        // the arm again, owned, to draw the figures from later
+        let arm =
+            Interpreted::<N, M, R>::new(&self.d.spec, self.params).ok_or(CliError::Internal {
+                step: "keeping the arm with its study",
+                detail: "the description no longer builds an arm".into(),
+            })?;
+        Ok(Study {
+            kept: Box::new(Held { arm, study }),
+            json,
+            tables,
+            command: self.command,
+        })
+    }
+}
+
+impl Study {
+    /// Runs the study `request` asks for on the described arm.
+    pub fn run(d: &Description, file: &str, request: Request) -> Result<Self, CliError> {
+        let options = analyze::study_options(d, file, &request)?;
+        let params = analyze::values(d, file)?;
+        let command = request.command.clone();
+        analyze::with_arm(
+            d,
+            file,
+            Run {
+                d,
+                params,
+                options,
+                command,
+            },
+        )
+    }
+}
+
+#[pymethods]
+impl Study {
+    /// `study.json`, as the CLI writes it.
+    fn summary_json(&self) -> &str {
+        &self.json
+    }
+
+    /// The tables, as the CLI prints them.
+    fn tables(&self) -> &str {
+        &self.tables
+    }
+
+    /// Writes `study.json`, and with `figures`, `report` and `animations` (frames per
+    /// run) the figures, `report.html` and the GIFs, to `out` (GIL released); the
+    /// figures' stems.
+    #[pyo3(signature = (out, figures=true, report=true, animations=None))]
+    fn write(
+        &self,
+        py: Python<'_>,
+        out: std::path::PathBuf,
+        figures: bool,
+        report: bool,
+        animations: Option<usize>,
+    ) -> PyResult<Vec<String>> {
+        let outputs = Outputs {
+            figures,
+            report,
+            animations,
+            command: &self.command,
+        };
+        let kept = &self.kept;
+        py.detach(|| kept.write(&out, &outputs))
+            .map_err(|e| to_py(py, e))
+    }
+}

@@ -1,0 +1,110 @@
+"""The study from Python is the CLI's: the same study.json, the same files."""
+
+import json
+import os
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+import nullspace
+from conftest import EXAMPLES, ROOT, require_peers
+
+
+def cli() -> str:
+    """The `nullspace` command: $NULLSPACE_BIN, else the workspace's build."""
+    for path in [os.environ.get("NULLSPACE_BIN"), ROOT / "target/release/nullspace", ROOT / "target/debug/nullspace"]:
+        if path and os.access(path, os.X_OK):
+            return str(path)
+    if require_peers():
+        pytest.fail("no nullspace command: set NULLSPACE_BIN or `cargo build --release -p nullspace-cli`")
+    pytest.skip("no nullspace command: `cargo build --release -p nullspace-cli`")
+
+
+@pytest.fixture(scope="module")
+def paper_study():
+    arm = nullspace.Arm.from_toml(EXAMPLES / "paper.toml")
+    return arm.analyze(target=(2, 0), circle=(1, 3), grid=64)
+
+
+def test_the_paper_has_twelve_critical_points(paper_study):
+    s = paper_study
+    assert len(s.critical_points) == 12
+    kinds = sorted(p.kind for p in s.critical_points)
+    # a circle: as many maxima as minima (Morse: χ = 0), two of them the global maximum
+    assert kinds.count("maximum") == 6 and kinds.count("minimum") == 6
+    assert sum(p.global_max for p in s.critical_points) == 2
+    assert all(isinstance(p.theta, np.ndarray) and p.theta.shape == (3,) for p in s.critical_points)
+    assert s.components[0].check == "complete"
+    assert 0.0 < s.sfs_fraction < 1.0
+    assert {r.outcome for r in s.tracking} <= {"completed", "algorithmic_singularity", "kinematic_singularity", "joint_limit", "diverged", "time_limit", "step_limit", "unreachable"}
+
+
+def run_cli(args, out):
+    subprocess.run([cli(), "analyze", *args, "--out", str(out), "--quiet", "--no-animations"], check=True, capture_output=True)
+    return json.loads((out / "study.json").read_text())
+
+
+@pytest.mark.parametrize(
+    "file, keywords, args",
+    [
+        ("paper.toml", dict(target=(2, 0), circle=(1, 3), grid=64), ["--target", "2,0", "--circle", "1,3", "--grid", "64"]),
+        ("four_r.toml", dict(circle=(0.3, 2.0), grid=32), ["--circle", "0.3,2.0", "--grid", "32"]),
+        ("paper_joint_limits.toml", dict(line=(2.0, 0.0, 2.5, 1.0), grid=32, basis="adjugate"), ["--line=2,0,2.5,1", "--grid", "32", "--basis", "adjugate"]),
+    ],
+)
+def test_to_dict_is_the_clis_study_json(tmp_path, file, keywords, args):
+    arm = nullspace.Arm.from_toml(EXAMPLES / file)
+    study = arm.analyze(**keywords)
+    expected = run_cli([str(EXAMPLES / file), *args], tmp_path / "cli")
+    assert study.to_dict() == expected
+    study.write(tmp_path / "py", animations=None)
+    assert json.loads((tmp_path / "py" / "study.json").read_text()) == expected
+    assert sorted(os.listdir(tmp_path / "py")) == sorted(os.listdir(tmp_path / "cli"))
+
+
+def test_write_writes_what_is_asked(tmp_path, paper_study):
+    only = tmp_path / "json"
+    assert paper_study.write(only, figures=False, report=False) == []
+    assert os.listdir(only) == ["study.json"]
+    with pytest.raises(nullspace.ArgumentError, match="figures"):
+        paper_study.write(tmp_path / "x", figures=False, report=True)
+    full = tmp_path / "full"
+    names = paper_study.write(full, animations=3)
+    assert "fig3_sfs" in names and (full / "report.html").stat().st_size > 0
+    assert any(f.endswith(".gif") for f in os.listdir(full))
+
+
+def test_an_unwritable_directory_is_an_os_error(tmp_path, paper_study):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    with pytest.raises(nullspace.OutputError) as e:
+        paper_study.write(blocker / "out")
+    assert isinstance(e.value, OSError)
+
+
+def test_the_notebook_view_shows_the_tables_and_figures(paper_study):
+    page = paper_study._repr_html_()
+    assert "Critical points" in page and page.count("<img") >= 3 and "data:image/png;base64," in page
+    assert "global max" in str(paper_study)
+
+
+@pytest.mark.parametrize(
+    "keywords, error, match",
+    [
+        (dict(target=(2, 0, 1)), nullspace.ArgumentError, "coordinates"),
+        (dict(circle=(-1, 3)), nullspace.ArgumentError, "radius"),
+        (dict(circle=(1, 3), line=(0, 0, 1, 1)), nullspace.ArgumentError, "not both"),
+        (dict(grid=4), nullspace.ArgumentError, "grid"),
+        (dict(slice=(2, 3)), nullspace.ArgumentError, "slice"),
+        (dict(starts="some"), nullspace.ArgumentError, "starts"),
+        (dict(basis="qr"), nullspace.ArgumentError, "basis"),
+        (dict(target=("a", 0)), nullspace.ArgumentError, "numbers"),
+        (dict(target=(50, 0)), nullspace.AnalysisError, "not reachable"),
+    ],
+)
+def test_bad_options_raise(keywords, error, match):
+    arm = nullspace.Arm.from_toml(EXAMPLES / "paper.toml")
+    with pytest.raises(error, match=match):
+        arm.analyze(**{"grid": 16, **keywords})
