@@ -11,7 +11,7 @@ from typing import Any, Iterable, Mapping, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from . import _native
-from .errors import ArgumentError
+from .errors import ArgumentError, DescriptionError
 from .study import Study
 
 __all__ = ["Joint", "revolute", "prismatic", "Arm", "Evaluation", "MAX_JOINTS"]
@@ -144,7 +144,13 @@ class Arm:
         name: str = "Arm",
     ):
         text = _to_toml(list(joints), task, criterion, parameters, name)
-        self._native = _native.Arm(text, "<arm>")
+        try:
+            self._native = _native.Arm(text, "<arm>")
+        except DescriptionError as e:
+            # the TOML is ours, not the caller's: quote its line instead of a position in it
+            lines = text.splitlines()
+            at = lines[e.line - 1].strip() if 0 < e.line <= len(lines) else ""
+            raise DescriptionError(f"{e.message} (at `{at}`)" if at else e.message) from None
 
     @classmethod
     def _of(cls, native: _native.Arm) -> "Arm":

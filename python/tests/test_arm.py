@@ -119,3 +119,9 @@ def test_every_example_file_loads():
         arm = nullspace.Arm.from_toml(path)
         assert arm.n >= 3, path
     assert len(ARMS) >= 4
+
+
+def test_an_error_in_a_keyword_arm_quotes_the_offending_value_not_a_position():
+    with pytest.raises(nullspace.DescriptionError) as e:
+        nullspace.Arm(joints=[nullspace.Joint("hinge", 1.0)] * 3)
+    assert "hinge" in str(e.value) and "<arm>:" not in str(e.value)

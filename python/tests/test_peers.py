@@ -96,3 +96,18 @@ def test_values_agree_with_pinocchio(prismatic):
         # ∇²F_i against central differences of Pinocchio's J
         fd = np.stack([(jacobian(q + h * d) - jacobian(q - h * d)) / (2 * h) for d in np.eye(arm.n)], axis=2)
         assert np.abs(fd - e["task_hessians"]).max() < 1e-7
+
+
+def test_a_2d_rtb_robot_is_a_pose_arm():
+    rtb = peer("roboticstoolbox")
+    ET2 = rtb.ET2
+    robot = rtb.Robot2(rtb.ETS2([e for a in (1.0, 0.8, 0.6, 0.4) for e in (ET2.R(), ET2.tx(a))]))
+    arm = nullspace.Arm.from_rtb(robot, task="pose")
+    assert (arm.n, arm.m) == (4, 3)
+    for q in configurations(arm, 10, seed=14):
+        e = arm.evaluate(q)
+        T = robot.fkine(q).A
+        np.testing.assert_allclose(e["position"][:2], T[:2, 2], atol=1e-13)
+        np.testing.assert_allclose(e["jacobian"], robot.jacob0(q), atol=1e-13)
+    with pytest.raises(nullspace.DescriptionError, match="at least 4 joints"):
+        nullspace.Arm.from_rtb(rtb.models.ETS.Planar2(), task="pose")
