@@ -48,12 +48,13 @@ def main():
         rtb = None
     k = 100_000
     print(f"per configuration, {os.cpu_count()} cores, k = {k} (batched), best of 5")
-    print(f"{'arm':<8} {'derive evaluate':>16} {'Python, bundle':>15} {'Python, all':>12} {'RTB jacobm':>11}  bundle/derive  RTB/bundle")
+    print(f"derive evaluate_batch on {compiled['threads']} threads: paper {compiled['paper_batch']:.0f} ns, 7R {compiled['seven_r_batch']:.0f} ns per configuration")
+    print(f"{'arm':<8} {'derive evaluate':>16} {'Python, bundle':>15} {'Python, all':>12} {'RTB jacobm':>11}  bundle/derive  bundle/derive batch  RTB/bundle")
     for name, arm in arms.items():
         q = np.random.default_rng(0).uniform(-np.pi, np.pi, (k, arm.n))
         bundle = best_of(lambda: arm.evaluate(q, quantities=BUNDLE)) / k * 1e9
         everything = best_of(lambda: arm.evaluate(q), repeats=2) / k * 1e9
-        derive = compiled[name]
+        derive, derive_batch = compiled[name], compiled[name + "_batch"]
         jacobm = float("nan")
         if rtb is not None:
             ets = rtb.ETS([e for j in arm.joints for e in (rtb.ET.Rz(), rtb.ET.tx(j.a))])
@@ -63,7 +64,7 @@ def main():
             jacobm = best_of(lambda: [robot.jacobm(x, axes=axes) for x in few], repeats=3) / len(few) * 1e9
         print(
             f"{name:<8} {derive:>13.0f} ns {bundle:>12.0f} ns {everything:>9.0f} ns {jacobm:>8.0f} ns"
-            f"  {bundle / derive:>12.1f}×  {jacobm / bundle:>9.0f}×"
+            f"  {bundle / derive:>12.1f}×  {bundle / derive_batch:>19.1f}×  {jacobm / bundle:>9.0f}×"
         )
 
 

@@ -23,6 +23,8 @@
 pub mod analysis;
 mod arm;
 #[cfg(feature = "std")]
+mod batch;
+#[cfg(feature = "std")]
 mod compare;
 mod dh;
 #[cfg(feature = "std")]
@@ -42,6 +44,8 @@ mod safe;
 mod step;
 
 pub use arm::{Evaluation, MapCell, PlanarArm, ToDhArm};
+#[cfg(feature = "std")]
+pub use batch::evaluate_batch;
 #[cfg(feature = "std")]
 pub use compare::{Discrepancy, compare_with_reference, quantity_values};
 pub use dh::DhArm;
