@@ -98,8 +98,8 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
         })
     }
 
-    /// `read` of the node values at q, computed for the nodes of `plan` only (the rest
-    /// NaN) in this thread's buffer: a call allocates nothing, so that many threads
+    /// `read` of the node values at q, computed for the nodes of `plan` only, in this
+    /// thread's buffer: a call allocates nothing, so that many threads
     /// evaluating at once do not contend for the allocator.
     fn with_values<T>(
         &self,
@@ -108,8 +108,16 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
         read: impl FnOnce(&[f64]) -> T,
     ) -> T {
         SCRATCH.with_borrow_mut(|v| {
-            v.clear();
-            v.resize(self.model.graph.len(), f64::NAN);
+            let len = self.model.graph.len();
+            // A plan holds every node its outputs need (tape.rs's test), so the other
+            // entries are never read; refilling them costs more than a small plan's run
+            // (6.6% of a 6R study). With debug assertions they are NaN at every call, so
+            // that a node missing from a plan reads as NaN in the tests.
+            if cfg!(debug_assertions) || v.len() < len {
+                v.clear();
+                v.resize(len, f64::NAN);
+            }
+            let v = &mut v[..len];
             plan.run(q.as_slice(), &self.params, v);
             read(v)
         })
