@@ -161,13 +161,14 @@ class Arm:
     @classmethod
     def from_toml(cls, source: Union[str, os.PathLike]) -> "Arm":
         """An arm from a TOML description: a path, or the text itself (a string with a
-        newline or an ``=`` in it). Errors raise :class:`DescriptionError` with the line
+        newline or an ``=`` in it, or nothing but blanks). Errors raise :class:`DescriptionError` with the line
         and column.
 
         >>> Arm.from_toml('[[joint]]\\nkind = "revolute"\\na = 1.0\\n' * 3).n
         3
         """
-        if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source and "=" not in source):
+        is_path = isinstance(source, str) and source.strip() and "\n" not in source and "=" not in source
+        if isinstance(source, os.PathLike) or is_path:
             path = os.fspath(source)
             try:
                 with open(path, encoding="utf-8") as f:

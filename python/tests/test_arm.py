@@ -59,6 +59,7 @@ def test_a_file_that_does_not_exist_is_an_os_error(tmp_path):
         (lambda: nullspace.Arm(joints=[nullspace.revolute(1.0)] * 3, criterion="manipulability +"), nullspace.DescriptionError),
         (lambda: nullspace.Arm(joints=[nullspace.revolute(1.0)] * 3, criterion="q[7]"), nullspace.DescriptionError),
         (lambda: nullspace.Arm.from_toml("name = 3\n"), nullspace.DescriptionError),
+        (lambda: nullspace.Arm.from_toml(""), nullspace.DescriptionError),
         (lambda: nullspace.Arm.from_toml(b"[[joint]]"), nullspace.ArgumentError),
     ],
 )
