@@ -167,7 +167,7 @@ fn row<const N: usize, const M: usize, const R: usize>(
         .collect();
 
     let ratio = minors::kinematic_ratio(&e.jacobian);
-    let singular = ratio.is_nan() || ratio <= KINEMATIC;
+    let singular = singular(ratio);
     let defined = |v: Vec<f64>| finite(v).filter(|_| !singular);
     let mut push = |name: &'static str,
                     symbol: &'static str,
@@ -262,9 +262,15 @@ fn row<const N: usize, const M: usize, const R: usize>(
     }
 }
 
+/// Whether H/‖J‖^m = `ratio` is a kinematic singularity, where what divides by H is
+/// undefined.
+fn singular(ratio: f64) -> bool {
+    ratio.is_nan() || ratio <= KINEMATIC
+}
+
 /// Why the quantities that divide by H are undefined, at a kinematic singularity.
 fn reason(ratio: f64) -> Option<String> {
-    (ratio.is_nan() || ratio <= KINEMATIC).then(|| {
+    singular(ratio).then(|| {
         format!("a kinematic singularity (H/‖J‖^m = {ratio:.3e}): λ, the orthonormal Z, g and ZᵀBZ are undefined there")
     })
 }
@@ -276,33 +282,7 @@ fn put_bundle<const N: usize, const M: usize, const R: usize>(
     k: Quantity,
     out: &mut [f64],
 ) {
-    fn rows<const A: usize, const B: usize>(m: &SMatrix<f64, A, B>, out: &mut [f64]) {
-        for i in 0..A {
-            for j in 0..B {
-                out[i * B + j] = m[(i, j)];
-            }
-        }
-    }
-    match k {
-        Quantity::Position => rows(&e.position, out),
-        Quantity::Jacobian => rows(&e.jacobian, out),
-        Quantity::TaskHessians => {
-            for (h, o) in e.task_hessians.iter().zip(out.chunks_mut(N * N)) {
-                rows(h, o);
-            }
-        }
-        Quantity::DetJjt => out[0] = e.det_jjt,
-        Quantity::Manipulability => out[0] = e.manipulability,
-        Quantity::ManipulabilityGradient => rows(&e.manipulability_gradient, out),
-        Quantity::ManipulabilityHessian => rows(&e.manipulability_hessian, out),
-        Quantity::Criterion => out[0] = e.criterion,
-        Quantity::CriterionGradient => rows(&e.criterion_gradient, out),
-        Quantity::CriterionHessian => rows(&e.criterion_hessian, out),
-        Quantity::NullBasis => rows(&e.null_basis, out),
-        // not in the bundle: never asked of it
-        _ => out.fill(f64::NAN),
-    }
-    if !out.iter().all(|x| x.is_finite()) {
+    if !e.write_values(k, out) || !out.iter().all(|x| x.is_finite()) {
         out.fill(f64::NAN);
     }
 }
@@ -412,7 +392,8 @@ impl ArmWork for Fill<'_> {
                 q.in_bundle().then(|| (q, e.dims.iter().product()))
             })
             .collect();
-        if let (Some(bundle), Some(_)) = (bundle, self.want)
+        // (with every quantity asked for, the analysis's are too: `bundle` is None)
+        if let Some(bundle) = bundle
             && width > 0
         {
             values

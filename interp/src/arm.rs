@@ -26,6 +26,7 @@ thread_local! {
 /// let x = arm.position(&SVector::from([0.0, 0.0, 0.0]));
 /// assert!((x[0] - 3.0).abs() < 1e-15);
 /// ```
+#[derive(Clone)]
 pub struct Interpreted<const N: usize, const M: usize, const R: usize> {
     model: Model,
     params: Vec<f64>,

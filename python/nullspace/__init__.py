@@ -12,7 +12,7 @@ manifold's critical points, tracking, the singularity-free space) and write its 
 (2, 3)
 """
 
-from . import _native
+from . import _native, errors
 from .arm import MAX_JOINTS, Arm, Evaluation, Joint, prismatic, revolute
 from .errors import (
     AnalysisError,
@@ -36,11 +36,5 @@ __all__ = [
     "Study",
     "Record",
     "MAX_JOINTS",
-    "NullspaceError",
-    "DescriptionError",
-    "UnsupportedArmError",
-    "ArgumentError",
-    "AnalysisError",
-    "OutputError",
-    "RtbError",
 ]
+__all__ += errors.__all__

@@ -39,14 +39,12 @@ pub struct Study {
 }
 
 /// The study's work on the arm's static shape.
-struct Run<'a> {
-    d: &'a Description,
-    params: Vec<f64>,
+struct Run {
     options: analysis::StudyOptions,
     command: String,
 }
 
-impl ArmWork for Run<'_> {
+impl ArmWork for Run {
     type Output = Result<Study, CliError>;
     fn on<const N: usize, const M: usize, const R: usize>(
         self,
@@ -59,14 +57,12 @@ impl ArmWork for Run<'_> {
             detail: e.to_string(),
         })?;
         let tables = analyze::tables(&summary, &study);
-        // the arm again, owned, to draw the figures from later
-        let arm =
-            Interpreted::<N, M, R>::new(&self.d.spec, self.params).ok_or(CliError::Internal {
-                step: "keeping the arm with its study",
-                detail: "the description no longer builds an arm".into(),
-            })?;
         Ok(Study {
-            kept: Box::new(Held { arm, study }),
+            // the arm kept with its study, to draw the figures from later
+            kept: Box::new(Held {
+                arm: arm.clone(),
+                study,
+            }),
             json,
             tables,
             command: self.command,
@@ -78,18 +74,8 @@ impl Study {
     /// Runs the study `request` asks for on the described arm.
     pub fn run(d: &Description, file: &str, request: Request) -> Result<Self, CliError> {
         let options = analyze::study_options(d, file, &request)?;
-        let params = analyze::values(d, file)?;
-        let command = request.command.clone();
-        analyze::with_arm(
-            d,
-            file,
-            Run {
-                d,
-                params,
-                options,
-                command,
-            },
-        )
+        let command = request.command;
+        analyze::with_arm(d, file, Run { options, command })
     }
 }
 

@@ -62,23 +62,60 @@ impl<const N: usize, const M: usize, const R: usize, T: Real> Evaluation<N, M, R
     /// ```
     #[cfg(feature = "std")]
     pub fn values(&self, q: Quantity) -> Option<Vec<T>> {
-        Some(match q {
-            Quantity::Position => row_major(&self.position),
-            Quantity::Jacobian => row_major(&self.jacobian),
-            Quantity::TaskHessians => self.task_hessians.iter().flat_map(row_major).collect(),
-            Quantity::DetJjt => vec![self.det_jjt],
-            Quantity::Manipulability => vec![self.manipulability],
-            Quantity::ManipulabilityGradient => row_major(&self.manipulability_gradient),
-            Quantity::ManipulabilityHessian => row_major(&self.manipulability_hessian),
-            Quantity::Criterion => vec![self.criterion],
-            Quantity::CriterionGradient => row_major(&self.criterion_gradient),
-            Quantity::CriterionHessian => row_major(&self.criterion_hessian),
-            Quantity::NullBasis => row_major(&self.null_basis),
+        let s = q.shape();
+        let len = [s.count, s.rows, s.cols]
+            .iter()
+            .map(|d| d.of(N, M))
+            .product();
+        let mut v = vec![T::from_f64(0.0); len];
+        self.write_values(q, &mut v).then_some(v)
+    }
+
+    /// [`values`](Self::values) into `out` without allocating: whether `q` is in the
+    /// bundle (`out` is left as it was if not).
+    ///
+    /// # Panics
+    /// If `out` is shorter than the quantity (its shape's count × rows × cols).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, PlanarArm, Quantity};
+    /// let e = DhArm::paper().evaluate(&[0.3, 1.0, -0.5].into());
+    /// let mut j = [0.0; 6];
+    /// assert!(e.write_values(Quantity::Jacobian, &mut j));
+    /// assert_eq!(j[1], e.jacobian[(0, 1)]); // row-major
+    /// assert!(!e.write_values(Quantity::OptimalityConstraint, &mut j));
+    /// ```
+    pub fn write_values(&self, q: Quantity, out: &mut [T]) -> bool {
+        fn rows<T: Real, const A: usize, const B: usize>(m: &SMatrix<T, A, B>, out: &mut [T]) {
+            for i in 0..A {
+                for j in 0..B {
+                    out[i * B + j] = m[(i, j)];
+                }
+            }
+        }
+        match q {
+            Quantity::Position => rows(&self.position, out),
+            Quantity::Jacobian => rows(&self.jacobian, out),
+            Quantity::TaskHessians => {
+                for (h, o) in self.task_hessians.iter().zip(out.chunks_mut(N * N)) {
+                    rows(h, o);
+                }
+            }
+            Quantity::DetJjt => out[0] = self.det_jjt,
+            Quantity::Manipulability => out[0] = self.manipulability,
+            Quantity::ManipulabilityGradient => rows(&self.manipulability_gradient, out),
+            Quantity::ManipulabilityHessian => rows(&self.manipulability_hessian, out),
+            Quantity::Criterion => out[0] = self.criterion,
+            Quantity::CriterionGradient => rows(&self.criterion_gradient, out),
+            Quantity::CriterionHessian => rows(&self.criterion_hessian, out),
+            Quantity::NullBasis => rows(&self.null_basis, out),
             Quantity::AdjugateNullBasis
             | Quantity::OptimalityConstraint
             | Quantity::ConstraintJacobian
-            | Quantity::AdjugateReducedHessian => return None,
-        })
+            | Quantity::AdjugateReducedHessian => return false,
+        }
+        true
     }
 }
 

@@ -34,6 +34,7 @@ use crate::sym::{Graph, Id};
 /// assert_eq!(v[model.position[0].0 as usize], 7.5);
 /// assert_eq!(model.jacobian.len(), 2);
 /// ```
+#[derive(Clone)]
 pub struct Model {
     /// The expression DAG.
     pub graph: Graph,

@@ -69,7 +69,7 @@ pub enum Node {
 /// let (a, b) = (g.sin(x), g.sin(x));
 /// assert_eq!(a, b); // hash-consed: one node for sin θ0
 /// ```
-#[derive(Default)]
+#[derive(Clone, Default)]
 pub struct Graph {
     nodes: Vec<Node>,
     index: HashMap<Node, Id>,
