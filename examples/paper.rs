@@ -10,6 +10,7 @@
 use std::time::Instant;
 
 use nullspace::analysis::{Study, StudyOptions};
+use nullspace::plot::StudyFigures;
 use nullspace::{PlanarArm, ToDhArm};
 
 /// The arm of Section IV: l1 = 3, l2 = 2.5, l3 = 2, position task.

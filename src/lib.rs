@@ -2,7 +2,16 @@
 //! kinematically redundant planar arms.
 //!
 //! This facade re-exports the runtime ([`PlanarArm`], [`DhArm`], the optimality
-//! quantities) and the derive macro.
+//! quantities), the derive macro, and by feature the crates of the other jobs:
+//!
+//! | feature | module | crate |
+//! |---|---|---|
+//! | `std` | the reference, `evaluate_batch` | `nullspace-runtime` with `std` |
+//! | `analysis` | [`analysis`]: manifolds, critical points, maps, tracking, the study | `nullspace-analysis` |
+//! | `plot` | [`plot`]: figures, animations, the HTML report | `nullspace-plot` |
+//!
+//! The default (`std`, `analysis`, `plot`) runs the README's main job; without default
+//! features the solvers build for `no_std` targets.
 //!
 //! # Example
 //! ```
@@ -17,6 +26,13 @@
 
 pub use nullspace_derive::PlanarArm;
 pub use nullspace_runtime::*;
+
+/// The analysis of Sections III–IV (feature `analysis`): the `nullspace-analysis` crate.
+#[cfg(feature = "analysis")]
+pub use nullspace_analysis as analysis;
+/// Figures, animations and the HTML report (feature `plot`): the `nullspace-plot` crate.
+#[cfg(feature = "plot")]
+pub use nullspace_plot as plot;
 
 /// The README's examples, compiled and run as doctests.
 #[cfg(doctest)]

@@ -7,8 +7,9 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use indicatif::{ProgressBar, ProgressStyle};
+use nullspace_analysis::{Stage, Study, StudyOptions, StudyPath, StudySummary};
+use nullspace_plot::StudyFigures;
 use nullspace_runtime::ToDhArm;
-use nullspace_runtime::analysis::{Stage, Study, StudyOptions, StudyPath, StudySummary};
 
 use crate::description::Description;
 use crate::error::CliError;
@@ -84,7 +85,7 @@ pub struct Analysis {
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::analysis::{Circle, StudyPath};
+/// use nullspace_analysis::{Circle, StudyPath};
 /// let r = nullspace_cli::analyze::Request {
 ///     target: vec![2.0, 0.0],
 ///     path: StudyPath::Circle(Circle { r: 1.0, c: 3.0 }),
@@ -113,7 +114,7 @@ pub struct Request {
     /// The runs' animations (GIF) too, with this many frames each; `None`: none.
     pub animations: Option<usize>,
     /// Which critical points to track from; `None`: all for r ≤ 2, the maxima for r ≥ 3.
-    pub starts: Option<nullspace_runtime::analysis::Starts>,
+    pub starts: Option<nullspace_analysis::Starts>,
     /// The null basis of the extended Jacobian method.
     pub basis: nullspace_runtime::NullBasis,
 }
@@ -126,7 +127,7 @@ pub struct Request {
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::analysis::{Circle, StudyPath};
+/// use nullspace_analysis::{Circle, StudyPath};
 /// use nullspace_cli::analyze::{Request, analyze};
 /// let d = nullspace_cli::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
 /// let out = std::env::temp_dir().join(format!("nullspace-doc-analyze-{}", std::process::id()));
@@ -170,7 +171,7 @@ pub fn analyze(
 ///
 /// # Example
 /// ```
-/// use nullspace_runtime::analysis::{Circle, StudyPath};
+/// use nullspace_analysis::{Circle, StudyPath};
 /// let d = nullspace_cli::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
 /// let mut request = nullspace_cli::analyze::Request {
 ///     target: vec![2.0, 0.0], path: StudyPath::Circle(Circle { r: 1.0, c: 3.0 }), grid: 64,
@@ -229,14 +230,14 @@ pub fn study_options(
         map_grid: request.grid,
         slice: request.slice,
         starts: request.starts.unwrap_or(if n - m >= 3 {
-            nullspace_runtime::analysis::Starts::Maxima
+            nullspace_analysis::Starts::Maxima
         } else {
-            nullspace_runtime::analysis::Starts::All
+            nullspace_analysis::Starts::All
         }),
         ..StudyOptions::paper(reach(d))
     };
     Ok(StudyOptions {
-        track: nullspace_runtime::analysis::TrackOptions {
+        track: nullspace_analysis::TrackOptions {
             basis: request.basis,
             ..options.track
         },
@@ -409,7 +410,7 @@ pub fn summary<const N: usize, const M: usize, const R: usize>(
 ) -> Result<StudySummary, CliError> {
     let design = arm
         .to_dh_arm()
-        .map(|a| nullspace_runtime::analysis::DesignSummary::of(&a))
+        .map(|a| nullspace_analysis::DesignSummary::of(&a))
         .map_err(|e| CliError::Internal {
             step: "describing the design for study.json",
             detail: e.to_string(),
@@ -477,7 +478,7 @@ pub fn write<const N: usize, const M: usize, const R: usize>(
         .collect();
     let tables = tables(&summary, study);
     if outputs.report {
-        let page = crate::report::html(
+        let page = nullspace_plot::report::html(
             &summary,
             &tables,
             out,

@@ -46,10 +46,10 @@ pub enum CliError {
     },
     /// Figures could not be written.
     #[error("cannot write figures: {0}")]
-    Plot(#[from] nullspace_runtime::plot::PlotError),
+    Plot(#[from] nullspace_plot::PlotError),
     /// The analysis stopped without a result.
     #[error("analysis failed: {0}")]
-    Analysis(#[from] nullspace_runtime::analysis::AnalysisError),
+    Analysis(#[from] nullspace_analysis::AnalysisError),
     /// The code generator rejected what the description accepted (a bug).
     #[error("code generation failed: {0}")]
     Codegen(#[from] nullspace_codegen::SpecError),

@@ -9,7 +9,6 @@
 //! | `eval.rs` | every quantity at one configuration |
 //! | `analyze.rs` | the study, its JSON and figures (the arm from `nullspace-interp`) |
 //! | `sweep.rs` | designs over link lengths → CSV |
-//! | `report.rs` | the study as one self-contained HTML page |
 //! | `output.rs` | atomic writes |
 //! | `error.rs` | failures and exit codes |
 //!
@@ -29,7 +28,6 @@ pub mod description;
 pub mod error;
 pub mod eval;
 pub mod output;
-pub mod report;
 pub mod sweep;
 
 use std::io::Write as _;
@@ -37,7 +35,7 @@ use std::path::Path;
 
 use args::{Cli, Command};
 use error::CliError;
-use nullspace_runtime::analysis::{Circle, StudyPath};
+use nullspace_analysis::{Circle, StudyPath};
 
 /// This process's command line, arguments with spaces or quotes single-quoted.
 fn command_line() -> String {
@@ -146,8 +144,8 @@ pub fn analyze_request(command: &Command, command_line: String) -> Option<analyz
         command: command_line,
         animations: (!no_animations).then_some(usize::from(*frames)),
         starts: starts.map(|s| match s {
-            args::StartsArg::All => nullspace_runtime::analysis::Starts::All,
-            args::StartsArg::Maxima => nullspace_runtime::analysis::Starts::Maxima,
+            args::StartsArg::All => nullspace_analysis::Starts::All,
+            args::StartsArg::Maxima => nullspace_analysis::Starts::Maxima,
         }),
         basis: match basis {
             args::BasisArg::Pivoted => nullspace_runtime::NullBasis::Pivoted,
@@ -224,7 +222,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             output::write_atomic(&out, sweep::csv(&rows).as_bytes())?;
             let completed = rows
                 .iter()
-                .filter(|r| r.outcome == Some(nullspace_runtime::analysis::Outcome::Completed))
+                .filter(|r| r.outcome == Some(nullspace_analysis::Outcome::Completed))
                 .count();
             report(&format!(
                 "{} designs: the two-stage method completed the circle for {completed}; CSV written to {}\n",

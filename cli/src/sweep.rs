@@ -6,11 +6,11 @@
 use std::fmt::Write as _;
 
 use indicatif::{ProgressBar, ProgressStyle};
-use nullspace_codegen::spec::Value;
-use nullspace_runtime::analysis::{
+use nullspace_analysis::{
     Circle, HeldPath, MapOptions, Outcome, Slice, StudyPath, TorusMap, TrackOptions, sfs_fraction,
     two_stage,
 };
+use nullspace_codegen::spec::Value;
 use rayon::prelude::*;
 
 use crate::analyze::{check_supported, reach, values, with_arm};
@@ -211,7 +211,7 @@ fn evaluate(d: &Description, file: &str, circle: &Circle, phi: f64, grid: usize)
 /// let links = [LinkRange { link: 3, lo: 1.8, hi: 2.0, count: 2 }];
 /// let rows = nullspace_cli::sweep::sweep(&d, "arm.toml", &links, (1.0, 3.0), 0.0, 16, true).unwrap();
 /// assert_eq!(rows.len(), 2);
-/// assert_eq!(rows[1].outcome, Some(nullspace_runtime::analysis::Outcome::Completed)); // the paper's design
+/// assert_eq!(rows[1].outcome, Some(nullspace_analysis::Outcome::Completed)); // the paper's design
 /// ```
 pub fn sweep(
     d: &Description,
@@ -257,7 +257,7 @@ pub fn sweep(
 /// # Example
 /// ```
 /// use nullspace_cli::sweep::{Row, csv};
-/// use nullspace_runtime::analysis::Outcome;
+/// use nullspace_analysis::Outcome;
 /// let row = Row { lengths: vec![3.0, 2.5, 2.0], sfs_fraction: Some(0.5), sfs_half_width: None,
 ///     start_h: Some(8.6), outcome: Some(Outcome::Completed), t_end: Some(1.0), closed: Some(true), error: None };
 /// let text = csv(&[row]);

@@ -3,11 +3,11 @@
 
 use std::path::Path;
 
+use nullspace_analysis as analysis;
 use nullspace_cli::analyze::{self, Outputs, Request};
 use nullspace_cli::description::Description;
 use nullspace_cli::error::CliError;
 use nullspace_interp::{ArmWork, Interpreted};
-use nullspace_runtime::analysis;
 use pyo3::prelude::*;
 
 use crate::error::to_py;

@@ -1,7 +1,9 @@
 //! Runtime of **nullspace**: the [`PlanarArm`] trait that generated solvers implement,
-//! the num-dual reference [`DhArm`], and the optimality analysis of redundant planar arms.
+//! the num-dual reference [`DhArm`], the optimality quantities at one configuration, the
+//! safe layer and one step of the extended Jacobian method. The analysis over whole
+//! manifolds and paths is the `nullspace-analysis` crate; figures are `nullspace-plot`.
 //!
-//! The analysis follows *On the Singularities of Optimality Constraint-based Resolved
+//! The quantities follow *On the Singularities of Optimality Constraint-based Resolved
 //! Motion Methods for a Redundant Manipulator*; equation numbers in the docs are the paper's.
 //! See `docs/theory.md` for the map from each equation to the item implementing it.
 //!
@@ -19,8 +21,6 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-#[cfg(feature = "std")]
-pub mod analysis;
 mod arm;
 #[cfg(feature = "std")]
 mod batch;
@@ -35,8 +35,6 @@ mod math;
 pub mod minors;
 pub mod null_basis;
 mod optimality;
-#[cfg(feature = "plot")]
-pub mod plot;
 mod real;
 #[cfg(feature = "std")]
 pub mod reference;
@@ -70,7 +68,7 @@ pub use optimality::{
 };
 pub use real::Real;
 pub use safe::{CheckedQuantity, EvalError, SafeArm, Tolerances};
-pub use step::{extended_jacobian_velocity, task_error};
+pub use step::{extended_jacobian_velocity, extended_system, task_error};
 
 /// Re-exports for generated code; not a stable API.
 #[doc(hidden)]

@@ -18,11 +18,15 @@ fn det_small(size: usize, entry: &dyn Fn(usize, usize) -> f64) -> f64 {
     }
 }
 
-/// det of the square submatrix J[:, cols].
-pub(crate) fn det_cols<const M: usize, const N: usize>(
-    j: &SMatrix<f64, M, N>,
-    cols: &[usize],
-) -> f64 {
+/// det of the square submatrix J[:, cols] (`cols`: m distinct column indices).
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{SMatrix, minors::det_cols};
+/// let j = SMatrix::<f64, 2, 3>::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0);
+/// assert_eq!(det_cols(&j, &[0, 2]), 1.0 * 6.0 - 3.0 * 4.0);
+/// ```
+pub fn det_cols<const M: usize, const N: usize>(j: &SMatrix<f64, M, N>, cols: &[usize]) -> f64 {
     det_small(M, &|r, c| j[(r, cols[c])])
 }
 
@@ -324,8 +328,17 @@ pub fn position_inverse_condition<const M: usize, const N: usize>(j: &SMatrix<f6
 
 /// Whether [`kinematic_ratio`] ≤ `threshold`, for a caller that already has D = det(J Jᵀ)
 /// (a map cell): H ≤ threshold·‖J‖^m, without the ratio's division and, for m = 2, a root.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{SMatrix, minors::{det_jjt, in_kinematic_band}};
+/// let j = SMatrix::<f64, 2, 3>::new(1.0, 0.0, 0.0, 0.0, 1e-9, 0.0);
+/// assert!(in_kinematic_band(det_jjt(&j), &j, 1e-6));
+/// let j = SMatrix::<f64, 2, 3>::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+/// assert!(!in_kinematic_band(det_jjt(&j), &j, 1e-6));
+/// ```
 #[cfg(feature = "std")]
-pub(crate) fn in_kinematic_band<const M: usize, const N: usize>(
+pub fn in_kinematic_band<const M: usize, const N: usize>(
     d: f64,
     j: &SMatrix<f64, M, N>,
     threshold: f64,

@@ -5,13 +5,23 @@ use nalgebra::{SMatrix, SVector};
 
 use crate::{PlanarArm, linalg};
 
-/// J_e = [J ; y] and the right-hand side [ẋ_d + K e ; −K g] of the extended Jacobian method.
-pub(crate) fn extended_system<
-    const N: usize,
-    const M: usize,
-    const R: usize,
-    A: PlanarArm<N, M, R>,
->(
+/// J_e = [J ; y] and the right-hand side [ẋ_d + K e ; −K g] of the extended Jacobian method
+/// (Eq. 12 with the task error and g fed back with gain K), for a caller that chose its own
+/// (g, y) — the analysis' tracker does, to switch null bases; [`extended_jacobian_velocity`]
+/// solves it with Eq. 11's basis.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, NullBasis, Optimality, PlanarArm, SVector, extended_system};
+/// let arm = DhArm::paper();
+/// let q = SVector::from([0.3, 1.2, -0.8]);
+/// let o = Optimality::new(&arm.evaluate(&q), NullBasis::Unit);
+/// let j = arm.jacobian(&q);
+/// let (je, rhs) = extended_system(&arm, &j, (o.g, o.y), &arm.position(&q), &SVector::zeros(), 2.0, &q);
+/// assert_eq!(je.fixed_rows::<2>(0), j);
+/// assert!((rhs[2] + 2.0 * o.g[0]).abs() < 1e-12);
+/// ```
+pub fn extended_system<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     j: &SMatrix<f64, M, N>,
     (g, y): (SVector<f64, R>, SMatrix<f64, R, N>),

@@ -125,13 +125,11 @@ mod soak {
     use std::sync::mpsc;
     use std::time::{Duration, Instant};
 
+    use nullspace_analysis::{Circle, Starts, Study, StudyOptions, StudyPath, TrackOptions};
     use nullspace_cli::analyze::with_arm;
     use nullspace_cli::description::parse;
     use nullspace_cli::error::CliError;
     use nullspace_interp::{ArmWork, Interpreted};
-    use nullspace_runtime::analysis::{
-        Circle, Starts, Study, StudyOptions, StudyPath, TrackOptions,
-    };
 
     /// Far above the slowest design seen (a few seconds): a design past it hangs.
     const BOUND: Duration = Duration::from_secs(240);

@@ -1,0 +1,5 @@
+//! The crate's integration tests, one binary (linking one binary instead of many is most
+//! of what `cargo test` costs on a fresh clone).
+
+mod any_arm;
+mod limits;

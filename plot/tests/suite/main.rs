@@ -1,0 +1,4 @@
+//! The crate's integration tests, one binary (linking one binary instead of many is most
+//! of what `cargo test` costs on a fresh clone).
+
+mod figures;
