@@ -130,7 +130,7 @@ where
 {
     let kinds = arm.joint_kinds();
     let all_revolute = kinds.iter().all(|&k| k == JointKind::Revolute);
-    let span = options.reach.max(1.0);
+    let span = options.prismatic_span();
     let betti = manifold_betti(arm, x0);
     let unreachable = || AnalysisError::Unreachable {
         target: x0.iter().copied().collect(),

@@ -20,6 +20,20 @@ use nullspace_runtime::{JointKind, PlanarArm, Tolerances};
 /// says the rule was not met).
 const ALGORITHMIC_SEED_LIMIT: usize = 8;
 
+/// Quasi-Monte Carlo points of the SFS fraction per [`StudyOptions::samples`]: 8 × 512 =
+/// 4096 points put the fraction's error near 1/√4096 ≈ 1.6 %, below what the tables print
+/// a difference for, in about the time the map of the same arm takes.
+const SFS_POINTS_PER_SAMPLE: usize = 8;
+
+/// A position target within this fraction of the reach (or absolutely, for an arm shorter
+/// than 1) of the base is the base: far below any target a user types, far above the
+/// rounding of one that was meant as the origin.
+const BASE_TOLERANCE: f64 = 1e-12;
+
+/// The least half-range over which prismatic joints are sampled (see
+/// [`StudyOptions::prismatic_span`]).
+const MIN_PRISMATIC_SPAN: f64 = 1.0;
+
 /// The path a study tracks in the plane. A pose task holds the orientation
 /// [`StudyOptions::phi`] along it.
 ///
@@ -247,6 +261,20 @@ impl StudyOptions {
             Method::GradientProjection { gain, k },
         ]
     }
+
+    /// Half the range, [−span, span], over which seeds and samples put a prismatic joint:
+    /// the reach, since no extension beyond it reaches a target; at least 1, so that an arm
+    /// of short links is still sampled over extensions that move its tip.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_analysis::StudyOptions;
+    /// assert_eq!(StudyOptions::paper(7.5).prismatic_span(), 7.5);
+    /// assert_eq!(StudyOptions::paper(0.2).prismatic_span(), 1.0);
+    /// ```
+    pub fn prismatic_span(&self) -> f64 {
+        self.reach.max(MIN_PRISMATIC_SPAN)
+    }
 }
 
 /// One tracking run: from which start, with which method, and how it went.
@@ -422,7 +450,7 @@ impl<const N: usize> Study<N> {
             return Err(AnalysisError::NonFinite { what: "target" });
         }
         let planar = x0.fixed_view::<2, 1>(0, 0).norm();
-        if M == 2 && planar <= 1e-12 * options.reach.max(1.0) && revolute_base {
+        if M == 2 && planar <= BASE_TOLERANCE * options.reach.max(1.0) && revolute_base {
             return Err(AnalysisError::DegenerateTarget {
                 target,
                 reason: "the base: its self-motion manifold is a rotation about joint 1 with the other joints fixed, along which H is constant, so no critical point is isolated",
@@ -500,12 +528,12 @@ impl<const N: usize> Study<N> {
             (Some(map), from_map)
         } else if revolute_base {
             observe(Stage::Quotient {
-                samples: 8 * options.samples,
+                samples: SFS_POINTS_PER_SAMPLE * options.samples,
             });
             let algorithmic = AlgorithmicSearch::until_no_new_point(
                 arm,
                 options.samples,
-                options.reach.max(1.0),
+                options.prismatic_span(),
                 ALGORITHMIC_SEED_LIMIT * options.samples,
             )?;
             let revolute = |k: usize| k > 0 && k < N && kinds[k] == JointKind::Revolute;
@@ -556,9 +584,9 @@ impl<const N: usize> Study<N> {
         let sfs = if !whole && revolute_base {
             Some(sfs_fraction(
                 arm,
-                8 * options.samples,
+                SFS_POINTS_PER_SAMPLE * options.samples,
                 options.map_kinematic,
-                options.reach.max(1.0),
+                options.prismatic_span(),
             )?)
         } else {
             None
