@@ -4,7 +4,7 @@
 use nalgebra::SVector;
 
 use super::manifold::Manifold;
-use super::{AnalysisError, Torus};
+use super::{AnalysisError, NewtonStep, NewtonSteps, NoConvergence, Torus, damped_newton};
 use nullspace_runtime::{
     EvalError, Extremum, NullBasis, Optimality, PlanarArm, SafeArm, Tolerances, linalg, task_error,
 };
@@ -83,25 +83,25 @@ pub fn refine_critical_point<const N: usize, const M: usize, const R: usize, A>(
 where
     A: PlanarArm<N, M, R>,
 {
-    let mut q = *seed;
-    for _ in 0..40 {
-        let o = constraint(arm, &q, tol).ok()?;
+    let steps = NewtonSteps {
+        max_iterations: 40,
+        step_tolerance: 1e-14,
+        relative: true,
+        ..NewtonSteps::DAMPED
+    };
+    let q = match damped_newton(*seed, &steps, |q| {
+        let o = constraint(arm, q, tol).ok()?;
         let mut r = SVector::<f64, N>::zeros();
         r.fixed_view_mut::<M, 1>(0, 0)
-            .copy_from(&task_error(x, &arm.position(&q)));
+            .copy_from(&task_error(x, &arm.position(q)));
         r.fixed_view_mut::<R, 1>(M, 0).copy_from(&-o.g);
-        let je = o.extended_jacobian(&arm.jacobian(&q));
-        let mut dq = linalg::solve(&je, &r)?;
-        // damp long steps: far from a root Newton can jump between branches
-        let len = dq.norm();
-        if len > 0.5 {
-            dq *= 0.5 / len;
-        }
-        q += dq;
-        if len < 1e-14 * (1.0 + q.norm()) {
-            break;
-        }
-    }
+        let je = o.extended_jacobian(&arm.jacobian(q));
+        linalg::solve(&je, &r).map(NewtonStep::Step)
+    }) {
+        // out of iterations is not yet a failure: the residual below decides
+        Ok(q) | Err(NoConvergence::Exhausted { at: q }) => q,
+        Err(NoConvergence::Failed { .. }) => return None,
+    };
     let o = constraint(arm, &q, tol).ok()?;
     let ok = task_error(x, &arm.position(&q)).norm() < 1e-11 * (1.0 + x.norm())
         && o.g.norm() < 1e-10 * (1.0 + o.b.norm());

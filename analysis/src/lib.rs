@@ -37,7 +37,7 @@ pub use error::AnalysisError;
 pub use manifold::{Manifold, TraceOptions, TraceStop, components, torus_seeds, trace};
 pub use maps::{Curve, MAX_GRID, MapOptions, Slice, TorusMap, algorithmic_singular_points};
 pub use mesh::{MeshAxis, MeshComponent, SurfaceMesh};
-pub use newton::{NewtonOptions, project};
+pub use newton::{NewtonOptions, NewtonStep, NewtonSteps, NoConvergence, damped_newton, project};
 pub use nullspace_runtime::extended_jacobian_velocity;
 pub use quotient::{
     AlgorithmicPoint, AlgorithmicSearch, SearchRecord, SfsEstimate, algorithmic_points,

@@ -7,7 +7,7 @@ use std::f64::consts::{PI, TAU};
 use nalgebra::{SMatrix, SVector};
 use rayon::prelude::*;
 
-use super::{AnalysisError, wrap};
+use super::{AnalysisError, NewtonStep, NewtonSteps, damped_newton, wrap};
 use nullspace_runtime::{NullBasis, Optimality, PlanarArm, linalg, minors};
 
 /// Which two joints a map varies, and the values of the others.
@@ -447,10 +447,18 @@ pub fn algorithmic_singular_points<
         }
     }
     let mut out: Vec<(f64, f64)> = Vec::new();
+    // plain Newton (the seeds are on both curves' polylines already)
+    let steps = NewtonSteps {
+        max_iterations: 30,
+        max_step: f64::INFINITY,
+        step_tolerance: 1e-12,
+        relative: false,
+    };
     for (a0, b0) in seeds {
-        let (mut a, mut b) = (a0, b0);
-        let mut ok = false;
-        for _ in 0..30 {
+        // the residual and the Jacobian's size at the last step, for the final test
+        let mut last = (f64::INFINITY, 0.0);
+        let root = damped_newton(SVector::from([a0, b0]), &steps, |p| {
+            let (a, b) = (p[0], p[1]);
             let r = mcl_and_inflection(arm, &map.slice, a, b);
             let h = 1e-6;
             let ja = (mcl_and_inflection(arm, &map.slice, a + h, b)
@@ -460,17 +468,12 @@ pub fn algorithmic_singular_points<
                 - mcl_and_inflection(arm, &map.slice, a, b - h))
                 / (2.0 * h);
             let jac = SMatrix::<f64, 2, 2>::from_columns(&[ja, jb]);
-            let Some(d) = linalg::solve(&jac, &(-r)) else {
-                break;
-            };
-            a += d[0];
-            b += d[1];
-            if d.norm() < 1e-12 {
-                ok = r.norm() < 1e-8 * (1.0 + jac.norm());
-                break;
-            }
-        }
-        let (a, b) = (wrap(a), wrap(b));
+            last = (r.norm(), jac.norm());
+            linalg::solve(&jac, &(-r)).map(NewtonStep::Step)
+        });
+        let Ok(p) = root else { continue };
+        let ok = last.0 < 1e-8 * (1.0 + last.1);
+        let (a, b) = (wrap(p[0]), wrap(p[1]));
         if ok
             && !out
                 .iter()

@@ -6,7 +6,7 @@
 use nalgebra::{DMatrix, DVector, SVector};
 use rayon::prelude::*;
 
-use super::{AnalysisError, Torus, wrap};
+use super::{AnalysisError, NewtonStep, NewtonSteps, Torus, damped_newton, wrap};
 use nullspace_runtime::{JointKind, NullBasis, Optimality, PlanarArm, linalg, minors};
 
 /// The k-th point of a Halton sequence on the quotient: θ1 = 0, revolute joints over
@@ -428,14 +428,21 @@ const CURVE_SPACING: f64 = 0.05;
 /// converge to a regular point of J.
 fn newton<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
-    mut q: SVector<f64, N>,
+    q: SVector<f64, N>,
 ) -> Option<SVector<f64, N>> {
     let k = N - 1;
-    for _ in 0..40 {
-        if minors::kinematic_ratio(&arm.jacobian(&q)) < 1e-6 {
+    // the residual and the Jacobian's size at the last step, for the final test
+    let mut last = (f64::INFINITY, 0.0);
+    let steps = NewtonSteps {
+        max_iterations: 40,
+        step_tolerance: 1e-13,
+        ..NewtonSteps::DAMPED
+    };
+    let q = damped_newton(q, &steps, |q| {
+        if minors::kinematic_ratio(&arm.jacobian(q)) < 1e-6 {
             return None;
         }
-        let (r, y) = residual(arm, &q);
+        let (r, y) = residual(arm, q);
         let mut jac = DMatrix::<f64>::zeros(R + 1, k);
         for i in 0..R {
             for j in 0..k {
@@ -444,7 +451,7 @@ fn newton<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>
         }
         let h = 1e-6;
         for j in 0..k {
-            let (mut qp, mut qm) = (q, q);
+            let (mut qp, mut qm) = (*q, *q);
             qp[j + 1] += h;
             qm[j + 1] -= h;
             jac[(R, j)] = (curvature_product(arm, &qp) - curvature_product(arm, &qm)) / (2.0 * h);
@@ -457,15 +464,12 @@ fn newton<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>
             let jjt = &jac * jac.transpose();
             jac.transpose() * jjt.lu().solve(&(-&r))?
         };
-        let len = dq.norm();
-        let scale = if len > 0.5 { 0.5 / len } else { 1.0 };
-        for j in 0..k {
-            q[j + 1] += dq[j] * scale;
-        }
-        if len < 1e-13 {
-            let ok = r.norm() <= 1e-8 * (1.0 + jac.norm());
-            return ok.then_some(q);
-        }
-    }
-    None
+        last = (r.norm(), jac.norm());
+        // θ1 stays 0
+        Some(NewtonStep::Step(SVector::from_fn(|i, _| {
+            if i == 0 { 0.0 } else { dq[i - 1] }
+        })))
+    })
+    .ok()?;
+    (last.0 <= 1e-8 * (1.0 + last.1)).then_some(q)
 }
