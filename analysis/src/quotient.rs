@@ -386,38 +386,24 @@ fn off_base<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R
 
 /// Whether q is an algorithmic singular point in an orthonormal null basis too: for
 /// r > 1 the adjugate columns lose rank where det J_m = 0, where det(Z_adjᵀBZ_adj) and
-/// part of g vanish without ZᵀBZ being singular. Z here spans the eigenvalue-1 space of
-/// the projector I − J⁺J.
+/// part of g vanish without ZᵀBZ being singular. Z here is the one orthonormal basis,
+/// [`linalg::orthonormal_columns`] of the pivoted basis (full rank wherever J is).
 fn genuine<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     q: &SVector<f64, N>,
 ) -> bool {
     let e = arm.evaluate(q);
-    let j = DMatrix::from_column_slice(M, N, e.jacobian.as_slice());
-    let Some(jjt_inv) = (&j * j.transpose()).try_inverse() else {
+    let o = Optimality::new(&e, NullBasis::Pivoted);
+    let Some(z) = linalg::orthonormal_columns(&o.z) else {
         return false;
     };
-    let projector = DMatrix::<f64>::identity(N, N) - j.transpose() * jjt_inv * &j;
-    let eig = projector.symmetric_eigen();
-    let mut order: Vec<usize> = (0..N).collect();
-    order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]));
-    let z = DMatrix::from_columns(
-        &order[..R]
-            .iter()
-            .map(|&k| eig.eigenvectors.column(k).into_owned())
-            .collect::<Vec<_>>(),
-    );
-    let b = Optimality::new(&e, NullBasis::Adjugate).b;
-    let b = DMatrix::from_column_slice(N, N, b.as_slice());
-    let grad = DVector::from_column_slice(e.criterion_gradient.as_slice());
-    let g = z.transpose() * grad;
-    let zbz = z.transpose() * &b * &z;
-    let curvatures = zbz.clone().symmetric_eigen().eigenvalues;
+    let g = z.transpose() * e.criterion_gradient;
+    let curvatures = linalg::symmetric_eigenvalues(&(z.transpose() * o.b * z));
     let smallest = curvatures
         .iter()
         .map(|v| v.abs())
         .fold(f64::INFINITY, f64::min);
-    let scale = b.norm().max(f64::MIN_POSITIVE);
+    let scale = o.b.norm().max(f64::MIN_POSITIVE);
     g.norm() <= 1e-7 * (1.0 + e.criterion_gradient.norm()) && smallest <= 1e-6 * scale
 }
 

@@ -38,22 +38,14 @@ fn pose_rprr() -> DhArm<5, 3, 2> {
     .unwrap()
 }
 
-/// An orthonormal basis of null(J), by Gram–Schmidt on the adjugate columns.
+/// An orthonormal basis of null(J): the library's one (its J·Z = 0 and ZᵀZ = I are the
+/// runtime's tests), from the adjugate columns.
 fn orthonormal_null<const N: usize, const M: usize, const R: usize>(
     arm: &impl PlanarArm<N, M, R>,
     q: &SVector<f64, N>,
 ) -> SMatrix<f64, N, R> {
-    let mut z = arm.adjugate_null_basis(q);
-    for k in 0..R {
-        for l in 0..k {
-            let proj = z.column(l).dot(&z.column(k));
-            let zl = z.column(l).into_owned();
-            z.column_mut(k).axpy(-proj, &zl, 1.0);
-        }
-        let n = z.column(k).norm();
-        z.column_mut(k).scale_mut(1.0 / n);
-    }
-    z
+    nullspace_runtime::linalg::orthonormal_columns(&arm.adjugate_null_basis(q))
+        .expect("the adjugate basis has full rank at these points")
 }
 
 /// Moves from q along the null direction u by arc length s, then back onto f = x
