@@ -2,6 +2,7 @@
 //! square system [f(θ) − x ; g(θ)] = 0 and classified by ZᵀBZ (Eq. 10).
 
 use nalgebra::SVector;
+use rayon::prelude::*;
 
 use super::manifold::Manifold;
 use super::{AnalysisError, NewtonStep, NewtonSteps, NoConvergence, Torus, damped_newton};
@@ -117,10 +118,17 @@ fn new_point<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, 
     torus: &Torus<N>,
     found: &[CriticalPoint<N>],
 ) -> Option<SVector<f64, N>> {
-    let q = refine_critical_point(arm, x, seed, tol)?;
-    let q = torus.wrap(&q);
-    let known = torus.contains(found.iter().map(|c| &c.theta), &q, 1e-7);
-    (!known).then_some(q)
+    let q = torus.wrap(&refine_critical_point(arm, x, seed, tol)?);
+    (!known(torus, found, &q)).then_some(q)
+}
+
+/// Whether q is one of `found` already (Newton's roots agree to far better than 1e-7).
+fn known<const N: usize>(
+    torus: &Torus<N>,
+    found: &[CriticalPoint<N>],
+    q: &SVector<f64, N>,
+) -> bool {
+    torus.contains(found.iter().map(|c| &c.theta), q, 1e-7)
 }
 
 /// `None` where the criterion is undefined because a joint is beyond its limits (the
@@ -191,12 +199,18 @@ pub fn critical_points_from<const N: usize, const M: usize, const R: usize, A>(
     tol: &Tolerances,
 ) -> Result<Vec<CriticalPoint<N>>, AnalysisError>
 where
-    A: PlanarArm<N, M, R>,
+    A: PlanarArm<N, M, R> + Sync,
 {
     let torus = Torus::of_arm(arm);
+    // Newton from every seed at once (each is on its own); then, in seed order, the first
+    // arrival at each point is kept, so the result is the one a loop over the seeds gives
+    let refined: Vec<Option<SVector<f64, N>>> = seeds
+        .par_iter()
+        .map(|seed| refine_critical_point(arm, x, seed, tol).map(|q| torus.wrap(&q)))
+        .collect();
     let mut found: Vec<CriticalPoint<N>> = Vec::new();
-    for seed in seeds {
-        if let Some(q) = new_point(arm, x, seed, tol, &torus, &found) {
+    for q in refined.into_iter().flatten() {
+        if !known(&torus, &found, &q) {
             found.extend(within_limits(classify_at(arm, &q, rel_tol, tol, None))?);
         }
     }

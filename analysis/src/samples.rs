@@ -3,6 +3,7 @@
 //! and the search for critical points (any r).
 
 use nalgebra::SVector;
+use rayon::prelude::*;
 
 use super::{NewtonOptions, Torus, project};
 use nullspace_runtime::PlanarArm;
@@ -33,11 +34,13 @@ pub fn manifold_samples<const N: usize, const M: usize, const R: usize, A>(
     prismatic_span: f64,
 ) -> Vec<SVector<f64, N>>
 where
-    A: PlanarArm<N, M, R>,
+    A: PlanarArm<N, M, R> + Sync,
 {
     let torus = Torus::of_arm(arm);
     let opts = NewtonOptions::default();
+    // in parallel; rayon's collect keeps the sequence's order
     (1..=count as u32)
+        .into_par_iter()
         .filter_map(|k| {
             let seed = torus.halton(k, 0, prismatic_span);
             let q = project(arm, &seed, x, &opts).ok()?;

@@ -92,8 +92,9 @@ fn mismatched<const N: usize>(mesh: &ManifoldMesh<N>, points: &[CriticalPoint<N>
 }
 
 /// How many times the seeds are quadrupled while a check of the critical points fails:
-/// twice takes the samples from 512 to 8192, a bounded cost for n ≤ 7.
-const MORE_SEEDS: usize = 2;
+/// three times takes the samples from 512 to 32768, a bounded cost for n ≤ 7 (a 7R arm's
+/// 634 points at (2, 0), whose χ the 8192 seeds of one round fewer missed, in about 12 s).
+const MORE_SEEDS: usize = 3;
 
 /// The self-motion manifold of `x0` and the critical points of H on it, for any arm:
 /// seeded on the θ2–θ3 contours for three revolute joints and a position task, by
@@ -101,7 +102,7 @@ const MORE_SEEDS: usize = 2;
 /// refined. For r ≥ 2 Newton on [f − x ; g] = 0 runs from every sample and, for r = 2,
 /// from the mesh's critical vertices; where a component's Morse count still differs from
 /// its χ, or the counts fail the Morse inequalities of the manifold's Betti numbers
-/// ([`manifold_betti`]), the samples are quadrupled (twice at most) and the mirror image
+/// ([`manifold_betti`]), the samples are quadrupled (three times at most) and the mirror image
 /// of every point found joins the seeds. What [`Study::run`](super::Study::run)
 /// and [`two_stage`](super::two_stage) start from.
 ///

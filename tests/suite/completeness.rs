@@ -186,6 +186,17 @@ fn six_and_seven_joints() {
     );
 }
 
+/// The 7R arm at (2, 0), where every Betti number but b₀ and b₅ exceeds 1: complete only
+/// after the third quadrupling of the seeds (634 points; 8192 seeds left Σ = −2), 7 s in
+/// the test profile.
+#[test]
+fn seven_joints_with_every_betti_number() {
+    let seven = [1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 2.0];
+    let (b, c) = complete(&Seven, SVector::from([2.0, 0.0]), &seven);
+    assert_eq!(b, [1, 7, 12, 12, 7, 1]);
+    assert!(c.iter().sum::<usize>() >= 600, "{c:?}");
+}
+
 #[test]
 fn a_pose_arm_through_its_wrist() {
     // the wrist of (2, 0.5, φ = 0.3) is 0.4 back along φ

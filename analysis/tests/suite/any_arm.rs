@@ -152,7 +152,7 @@ fn critical_points_of_a_pose_arm_with_a_prismatic_joint() {
 /// The extended Jacobian method for r = 2: from a maximum of H on the manifold of the
 /// path's start, every accepted step stays on the path and on the MCL (‖g‖ ≤ 1e-6).
 fn tracks_within_tolerances<const N: usize, const M: usize, const R: usize>(
-    arm: &impl PlanarArm<N, M, R>,
+    arm: &(impl PlanarArm<N, M, R> + Sync),
     path: &dyn Trajectory<M>,
 ) -> Outcome {
     let x0 = path.position(0.0);
