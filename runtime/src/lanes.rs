@@ -38,7 +38,8 @@ pub const VECTOR_SIN_COS_LIMIT: f64 = 1e8;
 /// ```
 #[inline(always)]
 pub fn pack(v: [f64; 4]) -> F64x4 {
-    F64x4::new(v)
+    // `From`, which every wide 1.x has (1.8 renamed `new` to `from_array`)
+    F64x4::from(v)
 }
 
 /// Lane `i` of `x`.
