@@ -2,7 +2,9 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use super::newton::{NewtonOptions, project};
+use super::newton::{
+    NewtonOptions, NewtonStep, NewtonSteps, NoConvergence, damped_newton, project,
+};
 use super::{AnalysisError, Torus, wrap};
 use nullspace_runtime::{NullBasis, PlanarArm, linalg, null_basis, task_error};
 
@@ -112,21 +114,33 @@ pub(crate) fn correct<const N: usize, const M: usize, const R: usize, A: PlanarA
     opts: &NewtonOptions,
 ) -> Option<(SVector<f64, N>, usize)> {
     let scale = 1.0 + x.norm();
-    let mut q = *p;
-    for it in 0..opts.max_iterations {
-        let r = task_error(x, &arm.position(&q));
+    // plain Newton, the residual deciding; the iterations taken steer the step length
+    let steps = NewtonSteps {
+        max_iterations: opts.max_iterations,
+        max_step: f64::INFINITY,
+        step_tolerance: 0.0,
+        relative: false,
+    };
+    let mut it = 0;
+    let q = match damped_newton(*p, &steps, |q| {
+        let r = task_error(x, &arm.position(q));
         if r.norm() <= opts.tolerance * scale && it > 0 {
-            return Some((q, it));
+            return Some(NewtonStep::Converged);
         }
+        it += 1;
         // [J ; uᵀ], square for r = 1 (the only r tracing runs for)
         let mut a = SMatrix::<f64, N, N>::zeros();
-        a.fixed_view_mut::<M, N>(0, 0).copy_from(&arm.jacobian(&q));
+        a.fixed_view_mut::<M, N>(0, 0).copy_from(&arm.jacobian(q));
         a.set_row(M, &u.transpose());
         let mut rhs = SVector::<f64, N>::zeros();
         rhs.fixed_view_mut::<M, 1>(0, 0).copy_from(&r);
         rhs[M] = -u.dot(&(q - p));
-        q += linalg::solve(&a, &rhs)?;
-    }
+        linalg::solve(&a, &rhs).map(NewtonStep::Step)
+    }) {
+        Ok(q) => return Some((q, it)),
+        Err(NoConvergence::Exhausted { at }) => at,
+        Err(NoConvergence::Failed { .. }) => return None,
+    };
     let ok = task_error(x, &arm.position(&q)).norm() <= opts.tolerance * scale;
     ok.then_some((q, opts.max_iterations))
 }

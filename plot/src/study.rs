@@ -108,53 +108,15 @@ impl<const N: usize> StudyFigures<N> for Study<N> {
     where
         A: PlanarArm<N, M, R> + ToDhArm<N, M, R>,
     {
-        Plotted(self).write_figures(arm, dir)
-    }
-    fn write_animations<const M: usize, const R: usize, A>(
-        &self,
-        arm: &A,
-        dir: &Path,
-        frames: usize,
-    ) -> Result<Vec<PathBuf>, PlotError>
-    where
-        A: PlanarArm<N, M, R> + ToDhArm<N, M, R>,
-    {
-        Plotted(self).write_animations(arm, dir, frames)
-    }
-    fn text_layouts(&self) -> Result<Vec<(String, TextLayout)>, PlotError> {
-        Plotted(self).text_layouts()
-    }
-}
-
-/// A study being drawn: the methods behind [`StudyFigures`], and the helpers they share.
-struct Plotted<'a, const N: usize>(&'a Study<N>);
-
-impl<const N: usize> std::ops::Deref for Plotted<'_, N> {
-    type Target = Study<N>;
-    fn deref(&self) -> &Study<N> {
-        self.0
-    }
-}
-
-impl<const N: usize> Plotted<'_, N> {
-    /// See [`StudyFigures::write_figures`].
-    fn write_figures<const M: usize, const R: usize, A>(
-        &self,
-        arm: &A,
-        dir: &Path,
-    ) -> Result<Vec<PathBuf>, PlotError>
-    where
-        A: PlanarArm<N, M, R> + ToDhArm<N, M, R>,
-    {
         let points = &self.points;
         let mut files = Vec::new();
         if let Some(map) = &self.map {
-            self.torus_figures(map, &mut |fig, stem| {
+            torus_figures(self, map, &mut |fig, stem| {
                 files.extend(fig.write(dir, stem)?);
                 Ok(())
             })?;
         }
-        self.surface_figure(&mut |fig, stem| {
+        surface_figure(self, &mut |fig, stem| {
             files.extend(fig.write(dir, stem)?);
             Ok(())
         })?;
@@ -186,7 +148,7 @@ impl<const N: usize> Plotted<'_, N> {
         files.extend(write_trajectories(&panels, 3, dir, "fig4_trajectories")?);
 
         // Task space.
-        let desired = self.desired_path();
+        let desired = desired_path(self);
         let paths: Vec<TaskPath> = ej
             .iter()
             .map(|(i, _, r)| {
@@ -262,7 +224,6 @@ impl<const N: usize> Plotted<'_, N> {
         Ok(files)
     }
 
-    /// See [`StudyFigures::write_animations`].
     fn write_animations<const M: usize, const R: usize, A>(
         &self,
         arm: &A,
@@ -275,7 +236,7 @@ impl<const N: usize> Plotted<'_, N> {
         let design = arm
             .to_dh_arm()
             .map_err(|e| PlotError::Draw(format!("the arm's geometry: {e}")))?;
-        let desired = self.desired_path();
+        let desired = desired_path(self);
         let mut files = Vec::new();
         for method in [MethodKind::ExtendedJacobian, MethodKind::GradientProjection] {
             let all = self.runs.iter().filter(|r| r.method.kind() == method);
@@ -352,264 +313,262 @@ impl<const N: usize> Plotted<'_, N> {
         Ok(files)
     }
 
-    /// Figs. 2–3: the MCL with self-motion manifolds, and the SFS with the critical points.
-    /// The desired path in the plane, 201 points along it.
-    fn desired_path(&self) -> Vec<(f64, f64)> {
-        (0..=200)
-            .map(|k| self.options.path.point(f64::from(k) / 200.0))
-            .map(|x| (x[0], x[1]))
-            .collect()
-    }
-
-    /// See [`StudyFigures::text_layouts`].
     fn text_layouts(&self) -> Result<Vec<(String, TextLayout)>, PlotError> {
         let mut out = Vec::new();
         if let Some(map) = &self.map {
-            self.torus_figures(map, &mut |fig, stem| {
+            torus_figures(self, map, &mut |fig, stem| {
                 out.push((stem.to_string(), fig.text_layout()?));
                 Ok(())
             })?;
         }
-        self.surface_figure(&mut |fig, stem| {
+        surface_figure(self, &mut |fig, stem| {
             out.push((stem.to_string(), fig.text_layout()?));
             Ok(())
         })?;
         Ok(out)
     }
+}
 
-    /// The r = 2 manifold coloured by H, handed to `emit` with its file stem (no mesh, no
-    /// figure).
-    fn surface_figure(
-        &self,
-        emit: &mut dyn FnMut(&SurfaceFigure<'_>, &str) -> Result<(), PlotError>,
-    ) -> Result<(), PlotError> {
-        let Some(mesh) = &self.mesh else {
-            return Ok(());
-        };
-        let points = &self.points;
-        // (θ2, θ3) of each vertex, H there; the critical points by class
-        let verts: Vec<(f64, f64, f64)> = mesh
-            .mesh
-            .vertices
+/// The desired path in the plane, 201 points along it.
+fn desired_path<const N: usize>(study: &Study<N>) -> Vec<(f64, f64)> {
+    (0..=200)
+        .map(|k| study.options.path.point(f64::from(k) / 200.0))
+        .map(|x| (x[0], x[1]))
+        .collect()
+}
+
+/// The r = 2 manifold coloured by H, handed to `emit` with its file stem (no mesh, no
+/// figure).
+fn surface_figure<const N: usize>(
+    study: &Study<N>,
+    emit: &mut dyn FnMut(&SurfaceFigure<'_>, &str) -> Result<(), PlotError>,
+) -> Result<(), PlotError> {
+    let Some(mesh) = &study.mesh else {
+        return Ok(());
+    };
+    let points = &study.points;
+    // (θ2, θ3) of each vertex, H there; the critical points by class
+    let verts: Vec<(f64, f64, f64)> = mesh
+        .mesh
+        .vertices
+        .iter()
+        .zip(&mesh.h)
+        .map(|(v, &h)| (v[0], v[1], h))
+        .collect();
+    let markers = points
+        .iter()
+        .enumerate()
+        .map(|(i, c)| Marker {
+            at: (wrap(c.theta[1]), wrap(c.theta[2])),
+            label: format!("#{i}"),
+            color: class_color(c.kind),
+        })
+        .collect();
+    let [x, y] = study.options.target;
+    let phi = if study.dims.1 == 3 {
+        format!(", {}", study.options.phi)
+    } else {
+        String::new()
+    };
+    let legend = [Extremum::Maximum, Extremum::Saddle, Extremum::Minimum]
+        .into_iter()
+        .filter(|&k| points.iter().any(|c| c.kind == k))
+        .map(|k| (k.to_string(), class_color(k)))
+        .collect();
+    let fig = SurfaceFigure {
+        title: format!("Self-motion manifold of ({x}, {y}{phi}): H, largest over θ4"),
+        axes: ("θ2 [rad]".into(), "θ3 [rad]".into()),
+        points: &verts,
+        triangles: &mesh.mesh.triangles,
+        markers,
+        legend,
+    };
+    emit(&fig, "manifold")
+}
+
+/// Figs. 2–3, each handed to `emit` with its file stem.
+fn torus_figures<const N: usize>(
+    study: &Study<N>,
+    map: &TorusMap<N>,
+    emit: &mut dyn FnMut(&TorusFigure<'_>, &str) -> Result<(), PlotError>,
+) -> Result<(), PlotError> {
+    let points = &study.points;
+    let alg: Vec<(f64, f64)> = study
+        .algorithmic
+        .iter()
+        .map(|p| (p.theta[0], p.theta[1]))
+        .collect();
+    let (blue, red, green, black): (RGBColor, RGBColor, RGBColor, RGBColor) = (
+        RGBColor(31, 119, 180),
+        RGBColor(214, 39, 40),
+        RGBColor(44, 160, 44),
+        RGBColor(0, 0, 0),
+    );
+    let (ja, jb) = map.slice.axes;
+    let axes = (format!("θ{} [rad]", ja + 1), format!("θ{} [rad]", jb + 1));
+    // n > 3: a slice through the global maximum, on which |x| = ρ traces the
+    // manifolds and only the slice's base is a critical point for sure
+    let sliced = N > 3;
+    let position = study.dims.1 == 2;
+    let base = study.two_stage_start().unwrap_or_default();
+    let mcl = map.mcl();
+    let radii: Vec<(f64, Vec<Curve>)> = if position {
+        manifold_radii(study.options.reach)
+            .into_iter()
+            .map(|r| (r, map.manifold(r)))
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let radii_label = format!(
+        "{} |x| = {}",
+        if sliced {
+            "traces of self-motion manifolds"
+        } else {
+            "self-motion manifolds"
+        },
+        radii
             .iter()
-            .zip(&mesh.h)
-            .map(|(v, &h)| (v[0], v[1], h))
-            .collect();
-        let markers = points
-            .iter()
-            .enumerate()
-            .map(|(i, c)| Marker {
-                at: (wrap(c.theta[1]), wrap(c.theta[2])),
-                label: format!("#{i}"),
-                color: class_color(c.kind),
-            })
-            .collect();
-        let [x, y] = self.options.target;
-        let phi = if self.dims.1 == 3 {
-            format!(", {}", self.options.phi)
+            .map(|(r, _)| format!("{r}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+
+    // Fig. 2: the MCL (dotted) with self-motion manifolds (solid).
+    let mut curves = vec![CurveSet {
+        curves: &mcl,
+        color: red,
+        dotted: true,
+        label: if study.dims.2 == 1 {
+            "MCL: g = Zᵀ∇H = 0".into()
         } else {
             String::new()
-        };
-        let legend = [Extremum::Maximum, Extremum::Saddle, Extremum::Minimum]
-            .into_iter()
-            .filter(|&k| points.iter().any(|c| c.kind == k))
-            .map(|k| (k.to_string(), class_color(k)))
-            .collect();
-        let fig = SurfaceFigure {
-            title: format!("Self-motion manifold of ({x}, {y}{phi}): H, largest over θ4"),
-            axes: ("θ2 [rad]".into(), "θ3 [rad]".into()),
-            points: &verts,
-            triangles: &mesh.mesh.triangles,
-            markers,
-            legend,
-        };
-        emit(&fig, "manifold")
-    }
-
-    /// Figs. 2–3, each handed to `emit` with its file stem.
-    fn torus_figures(
-        &self,
-        map: &TorusMap<N>,
-        emit: &mut dyn FnMut(&TorusFigure<'_>, &str) -> Result<(), PlotError>,
-    ) -> Result<(), PlotError> {
-        let points = &self.points;
-        let alg: Vec<(f64, f64)> = self
-            .algorithmic
-            .iter()
-            .map(|p| (p.theta[0], p.theta[1]))
-            .collect();
-        let (blue, red, green, black): (RGBColor, RGBColor, RGBColor, RGBColor) = (
-            RGBColor(31, 119, 180),
-            RGBColor(214, 39, 40),
-            RGBColor(44, 160, 44),
-            RGBColor(0, 0, 0),
-        );
-        let (ja, jb) = map.slice.axes;
-        let axes = (format!("θ{} [rad]", ja + 1), format!("θ{} [rad]", jb + 1));
-        // n > 3: a slice through the global maximum, on which |x| = ρ traces the
-        // manifolds and only the slice's base is a critical point for sure
-        let sliced = N > 3;
-        let position = self.dims.1 == 2;
-        let base = self.two_stage_start().unwrap_or_default();
-        let mcl = map.mcl();
-        let radii: Vec<(f64, Vec<Curve>)> = if position {
-            manifold_radii(self.options.reach)
-                .into_iter()
-                .map(|r| (r, map.manifold(r)))
-                .collect()
-        } else {
-            Vec::new()
-        };
-        let radii_label = format!(
-            "{} |x| = {}",
-            if sliced {
-                "traces of self-motion manifolds"
-            } else {
-                "self-motion manifolds"
-            },
-            radii
-                .iter()
-                .map(|(r, _)| format!("{r}"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        );
-
-        // Fig. 2: the MCL (dotted) with self-motion manifolds (solid).
-        let mut curves = vec![CurveSet {
-            curves: &mcl,
-            color: red,
-            dotted: true,
-            label: if self.dims.2 == 1 {
-                "MCL: g = Zᵀ∇H = 0".into()
+        },
+    }];
+    for (k, (_, c)) in radii.iter().enumerate() {
+        curves.push(CurveSet {
+            curves: c,
+            color: blue,
+            dotted: false,
+            label: if k == 0 {
+                radii_label.clone()
             } else {
                 String::new()
             },
-        }];
-        for (k, (_, c)) in radii.iter().enumerate() {
-            curves.push(CurveSet {
-                curves: c,
-                color: blue,
-                dotted: false,
-                label: if k == 0 {
-                    radii_label.clone()
-                } else {
-                    String::new()
-                },
-            });
-        }
-        let where_ = if sliced {
-            format!(" on the θ{}–θ{} slice through #{base}", ja + 1, jb + 1)
-        } else {
-            String::new()
-        };
-        let manifold_word = if sliced {
-            "trace of manifold"
-        } else {
-            "self-motion manifold"
-        };
-        let fig2 = TorusFigure {
-            title: if self.dims.2 == 1 {
-                format!("Fig. 2: MCL with self-motion manifolds{where_}")
-            } else {
-                format!(
-                    "Fig. 2: self-motion manifolds{where_} (r = {})",
-                    self.dims.2
-                )
-            },
-            axes: axes.clone(),
-            shade: None,
-            curves,
-            markers: vec![],
-        };
-        emit(&fig2, "fig2_mcl")?;
-
-        // Fig. 3: the SFS (unshaded), inflection curves, the manifolds of the target and
-        // of the path's farthest point (the paper: |x| = 2 and 4), critical points.
-        let inflection = map.inflection();
-        let start_radius = self.options.target[0].hypot(self.options.target[1]);
-        let far_radius = self.options.path.farthest();
-        let (start_curves, far_curves) = if position {
-            (map.manifold(start_radius), map.manifold(far_radius))
-        } else {
-            (Vec::new(), Vec::new())
-        };
-        let markers: Vec<Marker> = points
-            .iter()
-            .enumerate()
-            .filter(|&(i, _)| !sliced || i == base)
-            .map(|(i, c)| Marker {
-                at: (wrap(c.theta[ja]), wrap(c.theta[jb])),
-                label: format!("#{i} {}", point_name(c)),
-                color: class_color(c.kind),
-            })
-            .chain(alg.iter().filter(|_| !sliced).map(|&at| Marker {
-                at,
-                label: "alg.".into(),
-                color: black,
-            }))
-            .collect();
-        let fig3 = TorusFigure {
-            title: format!(
-                "Fig. 3: {}{where_}, {}",
-                if sliced {
-                    "SFS (unshaded)"
-                } else {
-                    "singularity-free space (unshaded)"
-                },
-                match self.options.path {
-                    StudyPath::Circle(c) => format!("r = {}, c = {}", c.r, c.c),
-                    StudyPath::Line { from, to } =>
-                        format!("line ({}, {}) → ({}, {})", from[0], from[1], to[0], to[1]),
-                }
-            ),
-            axes: axes.clone(),
-            shade: Some((
-                &map.max_eigenvalue,
-                map.grid,
-                "ZᵀBZ ≥ 0 (outside the SFS)".into(),
-            )),
-            curves: vec![
-                CurveSet {
-                    curves: &inflection,
-                    color: black,
-                    dotted: false,
-                    label: "inflection: ZᵀBZ = 0".into(),
-                },
-                CurveSet {
-                    curves: &mcl,
-                    color: red,
-                    dotted: true,
-                    label: if mcl.is_empty() {
-                        String::new()
-                    } else {
-                        "MCL".into()
-                    },
-                },
-                CurveSet {
-                    curves: &start_curves,
-                    color: blue,
-                    dotted: true,
-                    label: format!("{manifold_word} |x| = {start_radius} (start)"),
-                },
-                CurveSet {
-                    curves: &far_curves,
-                    color: green,
-                    dotted: true,
-                    label: format!(
-                        "{manifold_word} |x| = {far_radius} (farthest on the {})",
-                        if self.options.path.is_closed() {
-                            "circle"
-                        } else {
-                            "line"
-                        }
-                    ),
-                },
-            ],
-            markers,
-        };
-        emit(&fig3, "fig3_sfs")?;
-        Ok(())
+        });
     }
+    let where_ = if sliced {
+        format!(" on the θ{}–θ{} slice through #{base}", ja + 1, jb + 1)
+    } else {
+        String::new()
+    };
+    let manifold_word = if sliced {
+        "trace of manifold"
+    } else {
+        "self-motion manifold"
+    };
+    let fig2 = TorusFigure {
+        title: if study.dims.2 == 1 {
+            format!("Fig. 2: MCL with self-motion manifolds{where_}")
+        } else {
+            format!(
+                "Fig. 2: self-motion manifolds{where_} (r = {})",
+                study.dims.2
+            )
+        },
+        axes: axes.clone(),
+        shade: None,
+        curves,
+        markers: vec![],
+    };
+    emit(&fig2, "fig2_mcl")?;
+
+    // Fig. 3: the SFS (unshaded), inflection curves, the manifolds of the target and
+    // of the path's farthest point (the paper: |x| = 2 and 4), critical points.
+    let inflection = map.inflection();
+    let start_radius = study.options.target[0].hypot(study.options.target[1]);
+    let far_radius = study.options.path.farthest();
+    let (start_curves, far_curves) = if position {
+        (map.manifold(start_radius), map.manifold(far_radius))
+    } else {
+        (Vec::new(), Vec::new())
+    };
+    let markers: Vec<Marker> = points
+        .iter()
+        .enumerate()
+        .filter(|&(i, _)| !sliced || i == base)
+        .map(|(i, c)| Marker {
+            at: (wrap(c.theta[ja]), wrap(c.theta[jb])),
+            label: format!("#{i} {}", point_name(c)),
+            color: class_color(c.kind),
+        })
+        .chain(alg.iter().filter(|_| !sliced).map(|&at| Marker {
+            at,
+            label: "alg.".into(),
+            color: black,
+        }))
+        .collect();
+    let fig3 = TorusFigure {
+        title: format!(
+            "Fig. 3: {}{where_}, {}",
+            if sliced {
+                "SFS (unshaded)"
+            } else {
+                "singularity-free space (unshaded)"
+            },
+            match study.options.path {
+                StudyPath::Circle(c) => format!("r = {}, c = {}", c.r, c.c),
+                StudyPath::Line { from, to } =>
+                    format!("line ({}, {}) → ({}, {})", from[0], from[1], to[0], to[1]),
+            }
+        ),
+        axes: axes.clone(),
+        shade: Some((
+            &map.max_eigenvalue,
+            map.grid,
+            "ZᵀBZ ≥ 0 (outside the SFS)".into(),
+        )),
+        curves: vec![
+            CurveSet {
+                curves: &inflection,
+                color: black,
+                dotted: false,
+                label: "inflection: ZᵀBZ = 0".into(),
+            },
+            CurveSet {
+                curves: &mcl,
+                color: red,
+                dotted: true,
+                label: if mcl.is_empty() {
+                    String::new()
+                } else {
+                    "MCL".into()
+                },
+            },
+            CurveSet {
+                curves: &start_curves,
+                color: blue,
+                dotted: true,
+                label: format!("{manifold_word} |x| = {start_radius} (start)"),
+            },
+            CurveSet {
+                curves: &far_curves,
+                color: green,
+                dotted: true,
+                label: format!(
+                    "{manifold_word} |x| = {far_radius} (farthest on the {})",
+                    if study.options.path.is_closed() {
+                        "circle"
+                    } else {
+                        "line"
+                    }
+                ),
+            },
+        ],
+        markers,
+    };
+    emit(&fig3, "fig3_sfs")?;
+    Ok(())
 }
 
 /// What a figure calls a critical point: "global max" or its class.
