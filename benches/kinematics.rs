@@ -5,17 +5,27 @@
 //! group also times CasADi's C for the same bundle, after checking that it computes the
 //! same numbers.
 //!
-//! Run: `python3 benches/casadi_peer.py` (optional), `cargo bench --bench kinematics`;
-//! ratios: `python3 benches/report.py`. Both sides on the native target:
-//! `RUSTFLAGS="-C target-cpu=native" cargo bench --bench kinematics`.
+//! With the Pinocchio peer (benches/peer/pinocchio.cpp, compiled here against the `pin`
+//! wheel's headers), each position group also times Pinocchio's frame Jacobian and
+//! kinematic Hessian beside `jacobian` and `jacobian` + `task_hessians`, after the same
+//! kind of check.
+//!
+//! Run: `sh benches/peers.sh` (optional: both peers in target/peers), then
+//! `cargo bench --bench kinematics`, which ends with a table of the ratios (or says which
+//! peer was skipped and why); more columns: `python3 benches/report.py`. Both sides on
+//! the native target: `RUSTFLAGS="-C target-cpu=native" cargo bench --bench kinematics`.
 
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use nullspace::{DhArm, Evaluation, PlanarArm, SVector, ToDhArm};
+use nullspace::{DhArm, Evaluation, JointKind, PlanarArm, SVector, ToDhArm};
 
 #[path = "peer/casadi.rs"]
 mod casadi;
+#[path = "peer/pinocchio.rs"]
+mod pinocchio;
+#[path = "peer/summary.rs"]
+mod summary;
 
 #[derive(PlanarArm)]
 #[arm(task = position)]
@@ -188,9 +198,33 @@ struct Pose10;
 )]
 struct Pose12;
 
+/// The largest difference, relative where |b| > 1; a NaN on either side is infinitely
+/// far, so it can never read as agreement.
+fn worst_difference(ours: &[f64], theirs: &[f64]) -> f64 {
+    assert_eq!(ours.len(), theirs.len());
+    ours.iter()
+        .zip(theirs)
+        .map(|(a, b)| (a - b).abs() / b.abs().max(1.0))
+        .fold(
+            0.0f64,
+            |w, e| if e.is_nan() { f64::INFINITY } else { w.max(e) },
+        )
+}
+
 /// A configuration away from singularities.
 fn config<const N: usize>() -> SVector<f64, N> {
     SVector::from_fn(|k, _| 0.3 + 0.45 * k as f64)
+}
+
+/// Four configurations: the timed one and three others, for checks and for four lanes.
+fn configs<const N: usize>() -> [SVector<f64, N>; 4] {
+    let q = config::<N>();
+    [
+        q,
+        q.map(|x| x + 0.1),
+        q.map(|x| x - 0.2),
+        q.map(|x| 0.5 * x),
+    ]
 }
 
 /// The bundle in benches/casadi_peer.py's layout: f, J, ∇²F_i, D, H, ∇H, ∇²H, Z, with
@@ -228,14 +262,7 @@ fn bench_arm<const N: usize, const M: usize, const R: usize, A>(
     if let Some(mut bundle) = peer.and_then(|p| p.bundle(name, ours.len())) {
         // the same numbers first: a peer that computes something else is not timed
         let theirs = bundle.call(q.as_slice()).to_vec();
-        let worst = ours
-            .iter()
-            .zip(&theirs)
-            .map(|(a, b)| (a - b).abs() / b.abs().max(1.0))
-            .fold(
-                0.0f64,
-                |w, e| if e.is_nan() { f64::INFINITY } else { w.max(e) },
-            );
+        let worst = worst_difference(&ours, &theirs);
         assert!(
             worst <= 1e-9,
             "{name}: CasADi's bundle differs from ours by {worst:e}"
@@ -259,12 +286,7 @@ fn bench_arm<const N: usize, const M: usize, const R: usize, A>(
         b.iter(|| black_box(arm).map_cell(black_box(&q)))
     });
     // four configurations per call: the time per call, four cells
-    let qs = [
-        q,
-        q.map(|x| x + 0.1),
-        q.map(|x| x - 0.2),
-        q.map(|x| 0.5 * x),
-    ];
+    let qs = configs::<N>();
     g.bench_function(BenchmarkId::new("generated_map_cells4", N), |b| {
         b.iter(|| black_box(arm).map_cells4(black_box(&qs)))
     });
@@ -285,7 +307,79 @@ fn bench_arm<const N: usize, const M: usize, const R: usize, A>(
     g.finish();
 }
 
+/// Pinocchio's frame Jacobian and kinematic Hessian of the same chain beside `jacobian`
+/// and `jacobian` + `task_hessians`, after checking at four configurations that both
+/// compute the same numbers (rows x, y of Pinocchio's LOCAL_WORLD_ALIGNED tensors).
+fn bench_pinocchio<const N: usize, const R: usize, A>(
+    c: &mut Criterion,
+    name: &str,
+    arm: &A,
+    pin: &pinocchio::Pinocchio,
+) where
+    A: PlanarArm<N, 2, R> + ToDhArm<N, 2, R>,
+{
+    let reference: DhArm<N, 2, R> = arm.to_dh_arm().unwrap();
+    let joints = reference.joints();
+    if joints
+        .iter()
+        .any(|j| j.kind != JointKind::Revolute || j.theta != 0.0)
+    {
+        return; // the shim builds plain revolute chains only
+    }
+    let a: Vec<f64> = joints.iter().map(|j| j.a).collect();
+    let mut chain = pin.chain(&a).expect("the shim's symbols");
+    for q in configs::<N>() {
+        chain.jacobian_hessian(q.as_slice());
+        let (j, h) = (arm.jacobian(&q), arm.task_hessians(&q));
+        let (mut ours, mut theirs) = (Vec::new(), Vec::new());
+        for i in 0..2 {
+            for c in 0..N {
+                ours.push(j[(i, c)]);
+                theirs.push(chain.j(i, c));
+                for k in 0..N {
+                    ours.push(h[i][(c, k)]);
+                    theirs.push(chain.h(i, c, k));
+                }
+            }
+        }
+        let worst = worst_difference(&ours, &theirs);
+        assert!(
+            worst <= 1e-9,
+            "{name}: Pinocchio's J and kinematic Hessian differ from ours by {worst:e}"
+        );
+        chain.jacobian(q.as_slice());
+        let worst = worst_difference(
+            &j.iter().copied().collect::<Vec<_>>(),
+            &(0..N)
+                .flat_map(|c| [chain.j(0, c), chain.j(1, c)])
+                .collect::<Vec<_>>(),
+        );
+        assert!(
+            worst <= 1e-9,
+            "{name}: Pinocchio's computeFrameJacobian differs from ours by {worst:e}"
+        );
+    }
+    let q = config::<N>();
+    // the group of bench_arm again: one folder per arm for benches/report.py
+    let mut g = c.benchmark_group(name);
+    g.bench_function(BenchmarkId::new("pinocchio_jacobian", N), |b| {
+        b.iter(|| chain.jacobian(black_box(q.as_slice())))
+    });
+    g.bench_function(BenchmarkId::new("generated_jacobian_hessians", N), |b| {
+        b.iter(|| {
+            let arm = black_box(arm);
+            let q = black_box(&q);
+            (arm.jacobian(q), arm.task_hessians(q))
+        })
+    });
+    g.bench_function(BenchmarkId::new("pinocchio_jacobian_hessians", N), |b| {
+        b.iter(|| chain.jacobian_hessian(black_box(q.as_slice())))
+    });
+    g.finish();
+}
+
 fn kinematics(c: &mut Criterion) {
+    let started = std::time::SystemTime::now();
     let peer = match casadi::Casadi::load() {
         Ok(p) => {
             eprintln!("CasADi peer: cc {}", p.cflags);
@@ -297,6 +391,25 @@ fn kinematics(c: &mut Criterion) {
         }
     };
     let peer = peer.as_ref();
+    let pin = match pinocchio::Pinocchio::load() {
+        Ok(p) => {
+            eprintln!(
+                "Pinocchio peer: c++ {} with {}",
+                pinocchio::CXXFLAGS,
+                p.prefix.display()
+            );
+            Some(p)
+        }
+        Err(why) => {
+            eprintln!("Pinocchio peer skipped: {why}");
+            None
+        }
+    };
+    if let Some(pin) = &pin {
+        bench_pinocchio::<3, 1, _>(c, "position_3", &Position3, pin);
+        bench_pinocchio::<7, 5, _>(c, "position_7", &Position7, pin);
+        bench_pinocchio::<12, 10, _>(c, "position_12", &Position12, pin);
+    }
     bench_arm::<3, 2, 1, _>(c, "position_3", &Position3, peer);
     bench_arm::<4, 2, 2, _>(c, "position_4", &Position4, peer);
     bench_arm::<6, 2, 4, _>(c, "position_6", &Position6, peer);
@@ -310,6 +423,7 @@ fn kinematics(c: &mut Criterion) {
     bench_arm::<8, 3, 5, _>(c, "pose_8", &Pose8, peer);
     bench_arm::<10, 3, 7, _>(c, "pose_10", &Pose10, peer);
     bench_arm::<12, 3, 9, _>(c, "pose_12", &Pose12, peer);
+    summary::print(started);
 }
 
 criterion_group! {
