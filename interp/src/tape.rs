@@ -7,6 +7,7 @@
 //! grouped, one run of `evaluate` in a loop; the compiled derive: 0.12 µs).
 
 use nullspace_codegen::sym::{Graph, Id, Node, children};
+use nullspace_runtime::Real;
 
 /// One operation of the tape.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -118,8 +119,9 @@ impl Tape {
                 Op::Neg => each!(|i| -at(v, i.a)),
                 Op::Div => each!(|i| at(v, i.a) / at(v, i.b)),
                 Op::Powi => each!(|i| at(v, i.a).powi(i.b as i32)),
-                Op::Sin => each!(|i| at(v, i.a).sin()),
-                Op::Cos => each!(|i| at(v, i.a).cos()),
+                // the generated code's sine and cosine (musl's), so both compute alike
+                Op::Sin => each!(|i| Real::sin(at(v, i.a))),
+                Op::Cos => each!(|i| Real::cos(at(v, i.a))),
                 Op::Sqrt => each!(|i| at(v, i.a).sqrt()),
                 Op::Exp => each!(|i| at(v, i.a).exp()),
                 Op::Ln => each!(|i| at(v, i.a).ln()),

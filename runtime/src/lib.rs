@@ -39,6 +39,7 @@ mod real;
 #[cfg(feature = "std")]
 pub mod reference;
 mod safe;
+mod sincos;
 mod step;
 
 pub use arm::{Evaluation, MapCell, PlanarArm, ToDhArm};

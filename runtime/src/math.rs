@@ -15,17 +15,10 @@ pub fn sqrt(x: f64) -> f64 {
     }
 }
 
-/// (sin x, cos x).
-#[inline]
+/// (sin x, cos x): musl's, inlined (crate::sincos), with or without `std`.
+#[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    #[cfg(feature = "std")]
-    {
-        x.sin_cos()
-    }
-    #[cfg(not(feature = "std"))]
-    {
-        libm::sincos(x)
-    }
+    crate::sincos::sin_cos(x)
 }
 
 /// eˣ.

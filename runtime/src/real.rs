@@ -34,6 +34,21 @@ pub trait Real:
     fn from_f64(c: f64) -> Self;
     /// (sin x, cos x), from one call.
     fn sin_cos(self) -> (Self, Self);
+    /// [`sin_cos`](Real::sin_cos) of K values at once: generated bodies take all their
+    /// joint angles' sines and cosines from one call, which `f64` computes in one
+    /// branch-free block (the same numbers as K calls).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::Real;
+    /// let [(s, c), (s2, c2)] = Real::sin_cos_all([0.5f64, 2.0]);
+    /// assert_eq!((s, c), Real::sin_cos(0.5f64));
+    /// assert_eq!((s2, c2), Real::sin_cos(2.0f64));
+    /// ```
+    #[inline(always)]
+    fn sin_cos_all<const K: usize>(x: [Self; K]) -> [(Self, Self); K] {
+        x.map(Self::sin_cos)
+    }
     /// √x.
     fn sqrt(self) -> Self;
     /// xᵏ.
@@ -62,6 +77,10 @@ impl Real for f64 {
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
         crate::math::sin_cos(self)
+    }
+    #[inline(always)]
+    fn sin_cos_all<const K: usize>(x: [Self; K]) -> [(Self, Self); K] {
+        crate::sincos::sin_cos_all(x)
     }
     #[inline(always)]
     fn sqrt(self) -> Self {

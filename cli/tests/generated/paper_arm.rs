@@ -24,19 +24,24 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
     ) -> ::nullspace::__private::nalgebra::SVector<f64, 2usize> {
         let q0 = q[0usize];
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s21, c20), (s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([
+            q0,
+            q1,
+            t12,
+        ]);
         let t18 = (2.5f64 * s7) + (2f64 * s14);
         let t19 = 3f64 + ((2.5f64 * c6) + (2f64 * c13));
-        let (s21, c20) = ::nullspace::Real::sin_cos(q0);
         let t27 = (t19 * c20) - (t18 * s21);
         let t28 = (t19 * s21) + (t18 * c20);
-        ::nullspace::__private::nalgebra::SVector::<
+        ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             2usize,
-        >::from_column_slice(&[t27, t28])
+            1usize,
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([[t27, t28]]),
+        )
     }
     #[inline]
     fn jacobian(
@@ -45,16 +50,18 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 2usize, 3usize> {
         let q0 = q[0usize];
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s21, c20), (s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([
+            q0,
+            q1,
+            t12,
+        ]);
         let t15 = 2f64 * c13;
         let t16 = 2f64 * s14;
         let t17 = (2.5f64 * c6) + t15;
         let t18 = (2.5f64 * s7) + t16;
         let t19 = 3f64 + t17;
-        let (s21, c20) = ::nullspace::Real::sin_cos(q0);
         let t25 = t18 * c20;
         let t26 = -(t18 * s21);
         let t27 = (t19 * c20) + t26;
@@ -67,7 +74,13 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
             f64,
             2usize,
             3usize,
-        >::from_row_slice(&[t32, t41, t47, t27, t49, t53])
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([
+                [t32, t27],
+                [t41, t49],
+                [t47, t53],
+            ]),
+        )
     }
     #[inline]
     fn task_hessians(
@@ -76,16 +89,18 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
     ) -> [::nullspace::__private::nalgebra::SMatrix<f64, 3usize, 3usize>; 2usize] {
         let q0 = q[0usize];
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s21, c20), (s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([
+            q0,
+            q1,
+            t12,
+        ]);
         let t15 = 2f64 * c13;
         let t16 = 2f64 * s14;
         let t17 = (2.5f64 * c6) + t15;
         let t18 = (2.5f64 * s7) + t16;
         let t19 = 3f64 + t17;
-        let (s21, c20) = ::nullspace::Real::sin_cos(q0);
         let t25 = t18 * c20;
         let t26 = -(t18 * s21);
         let t32 = -((t19 * s21) + t25);
@@ -99,12 +114,24 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
                 f64,
                 3usize,
                 3usize,
-            >::from_row_slice(&[t54, t55, t56, t55, t55, t56, t56, t56, t56]),
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([
+                    [t54, t55, t56],
+                    [t55, t55, t56],
+                    [t56, t56, t56],
+                ]),
+            ),
             ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
                 3usize,
-            >::from_row_slice(&[t32, t41, t47, t41, t41, t47, t47, t47, t47]),
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([
+                    [t32, t41, t47],
+                    [t41, t41, t47],
+                    [t47, t47, t47],
+                ]),
+            ),
         ]
     }
     #[inline]
@@ -113,10 +140,9 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> f64 {
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([q1, t12]);
         let t15 = 2f64 * c13;
         let t16 = 2f64 * s14;
         let t17 = (2.5f64 * c6) + t15;
@@ -134,10 +160,9 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> f64 {
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([q1, t12]);
         let t15 = 2f64 * c13;
         let t16 = 2f64 * s14;
         let t17 = (2.5f64 * c6) + t15;
@@ -157,10 +182,9 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> ::nullspace::__private::nalgebra::SVector<f64, 3usize> {
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([q1, t12]);
         let t15 = 2f64 * c13;
         let t16 = 2f64 * s14;
         let t17 = (2.5f64 * c6) + t15;
@@ -191,10 +215,13 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let t309 = (((t95 * (2f64 * (t15 * t125)))
             + (((t16 * t125) - (t15 * t123)) * t200)) - (t84 * (2f64 * (t16 * t123))))
             * t307;
-        ::nullspace::__private::nalgebra::SVector::<
+        ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             3usize,
-        >::from_column_slice(&[0f64, t308, t309])
+            1usize,
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([[0f64, t308, t309]]),
+        )
     }
     #[inline]
     fn manipulability_hessian(
@@ -202,10 +229,9 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 3usize, 3usize> {
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([q1, t12]);
         let t15 = 2f64 * c13;
         let t16 = 2f64 * s14;
         let t17 = (2.5f64 * c6) + t15;
@@ -276,7 +302,13 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
             f64,
             3usize,
             3usize,
-        >::from_row_slice(&[0f64, 0f64, 0f64, 0f64, t316, t320, 0f64, t320, t324])
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([
+                [0f64, 0f64, 0f64],
+                [0f64, t316, t320],
+                [0f64, t320, t324],
+            ]),
+        )
     }
     #[inline]
     fn criterion(
@@ -284,10 +316,9 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> f64 {
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([q1, t12]);
         let t15 = 2f64 * c13;
         let t16 = 2f64 * s14;
         let t17 = (2.5f64 * c6) + t15;
@@ -307,10 +338,9 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> ::nullspace::__private::nalgebra::SVector<f64, 3usize> {
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([q1, t12]);
         let t15 = 2f64 * c13;
         let t16 = 2f64 * s14;
         let t17 = (2.5f64 * c6) + t15;
@@ -341,10 +371,13 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let t309 = (((t95 * (2f64 * (t15 * t125)))
             + (((t16 * t125) - (t15 * t123)) * t200)) - (t84 * (2f64 * (t16 * t123))))
             * t307;
-        ::nullspace::__private::nalgebra::SVector::<
+        ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             3usize,
-        >::from_column_slice(&[0f64, t308, t309])
+            1usize,
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([[0f64, t308, t309]]),
+        )
     }
     #[inline]
     fn criterion_hessian(
@@ -352,10 +385,9 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 3usize, 3usize> {
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([q1, t12]);
         let t15 = 2f64 * c13;
         let t16 = 2f64 * s14;
         let t17 = (2.5f64 * c6) + t15;
@@ -426,7 +458,13 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
             f64,
             3usize,
             3usize,
-        >::from_row_slice(&[0f64, 0f64, 0f64, 0f64, t316, t320, 0f64, t320, t324])
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([
+                [0f64, 0f64, 0f64],
+                [0f64, t316, t320],
+                [0f64, t320, t324],
+            ]),
+        )
     }
     #[inline]
     fn null_basis(
@@ -434,10 +472,9 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 3usize, 1usize> {
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([q1, t12]);
         let t15 = 2f64 * c13;
         let t16 = 2f64 * s14;
         let t17 = (2.5f64 * c6) + t15;
@@ -451,7 +488,9 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
             f64,
             3usize,
             1usize,
-        >::from_row_slice(&[t328, t329, (-1f64)])
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([[t328, t329, (-1f64)]]),
+        )
     }
     #[inline]
     fn adjugate_null_basis(
@@ -459,10 +498,9 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 3usize, 1usize> {
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([q1, t12]);
         let t15 = 2f64 * c13;
         let t16 = 2f64 * s14;
         let t17 = (2.5f64 * c6) + t15;
@@ -476,7 +514,9 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
             f64,
             3usize,
             1usize,
-        >::from_row_slice(&[t325, t70, t326])
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([[t325, t70, t326]]),
+        )
     }
     #[inline]
     fn optimality_constraint(
@@ -487,10 +527,9 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         ::nullspace::__private::nalgebra::SMatrix<f64, 1usize, 3usize>,
     ) {
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([q1, t12]);
         let t15 = 2f64 * c13;
         let t16 = 2f64 * s14;
         let t17 = (2.5f64 * c6) + t15;
@@ -573,15 +612,20 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
                         + (t130 * (2f64 * ((6f64 * s14) - t125)))))
                     - (t293 + (t293 + (t197 * t220)))) * t307) - (t309 * t312)));
         (
-            ::nullspace::__private::nalgebra::SVector::<
+            ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 1usize,
-            >::from_column_slice(&[t334]),
+                1usize,
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([[t334]]),
+            ),
             ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 1usize,
                 3usize,
-            >::from_row_slice(&[0f64, t357, t374]),
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([[0f64], [t357], [t374]]),
+            ),
         )
     }
     #[inline]
@@ -590,10 +634,9 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         q: &::nullspace::__private::nalgebra::SVector<f64, 3usize>,
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 1usize, 1usize> {
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([q1, t12]);
         let t15 = 2f64 * c13;
         let t16 = 2f64 * s14;
         let t17 = (2.5f64 * c6) + t15;
@@ -680,7 +723,7 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
             f64,
             1usize,
             1usize,
-        >::from_row_slice(&[t437])
+        >::from_array_storage(::nullspace::__private::nalgebra::ArrayStorage([[t437]]))
     }
     #[inline]
     fn jacobian_dot(
@@ -690,16 +733,18 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 2usize, 3usize> {
         let q0 = q[0usize];
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s21, c20), (s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([
+            q0,
+            q1,
+            t12,
+        ]);
         let t15 = 2f64 * c13;
         let t16 = 2f64 * s14;
         let t17 = (2.5f64 * c6) + t15;
         let t18 = (2.5f64 * s7) + t16;
         let t19 = 3f64 + t17;
-        let (s21, c20) = ::nullspace::Real::sin_cos(q0);
         let t25 = t18 * c20;
         let t26 = -(t18 * s21);
         let t40 = t25 + (t17 * s21);
@@ -723,7 +768,13 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
             f64,
             2usize,
             3usize,
-        >::from_row_slice(&[t457, t463, t471, t481, t487, t495])
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([
+                [t457, t481],
+                [t463, t487],
+                [t471, t495],
+            ]),
+        )
     }
     #[inline]
     fn bias_acceleration(
@@ -733,16 +784,18 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
     ) -> ::nullspace::__private::nalgebra::SVector<f64, 2usize> {
         let q0 = q[0usize];
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s21, c20), (s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([
+            q0,
+            q1,
+            t12,
+        ]);
         let t15 = 2f64 * c13;
         let t16 = 2f64 * s14;
         let t17 = (2.5f64 * c6) + t15;
         let t18 = (2.5f64 * s7) + t16;
         let t19 = 3f64 + t17;
-        let (s21, c20) = ::nullspace::Real::sin_cos(q0);
         let t25 = t18 * c20;
         let t26 = -(t18 * s21);
         let t40 = t25 + (t17 * s21);
@@ -762,10 +815,13 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let t515 = -((qd2 * (t476 + ((t46 * qd0) + (t46 * qd1))))
             + ((qd0 * (t476 + ((((t19 * s21) + t25) * qd0) + t474)))
                 + (qd1 * (t476 + (t474 + (t40 * qd0))))));
-        ::nullspace::__private::nalgebra::SVector::<
+        ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             2usize,
-        >::from_column_slice(&[t505, t515])
+            1usize,
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([[t505, t515]]),
+        )
     }
     #[inline]
     fn map_cell(
@@ -774,16 +830,18 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
     ) -> ::nullspace::MapCell<3usize, 2usize, 1usize, f64> {
         let q0 = q[0usize];
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s21, c20), (s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([
+            q0,
+            q1,
+            t12,
+        ]);
         let t15 = 2f64 * c13;
         let t16 = 2f64 * s14;
         let t17 = (2.5f64 * c6) + t15;
         let t18 = (2.5f64 * s7) + t16;
         let t19 = 3f64 + t17;
-        let (s21, c20) = ::nullspace::Real::sin_cos(q0);
         let t25 = t18 * c20;
         let t26 = -(t18 * s21);
         let t27 = (t19 * c20) + t26;
@@ -872,25 +930,39 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
                             - (t293 + (t293 + (t197 * t220)))) * t307) - (t309 * t312))
                             + t406))));
         ::nullspace::MapCell {
-            position: ::nullspace::__private::nalgebra::SVector::<
+            position: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 2usize,
-            >::from_column_slice(&[t27, t28]),
+                1usize,
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([[t27, t28]]),
+            ),
             jacobian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 2usize,
                 3usize,
-            >::from_row_slice(&[t32, t41, t47, t27, t49, t53]),
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([
+                    [t32, t27],
+                    [t41, t49],
+                    [t47, t53],
+                ]),
+            ),
             det_jjt: t77,
-            optimality_constraint: ::nullspace::__private::nalgebra::SVector::<
+            optimality_constraint: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 1usize,
-            >::from_column_slice(&[t334]),
+                1usize,
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([[t334]]),
+            ),
             adjugate_reduced_hessian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 1usize,
                 1usize,
-            >::from_row_slice(&[t437]),
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([[t437]]),
+            ),
         }
     }
     #[inline]
@@ -905,16 +977,18 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         { ::nullspace::lanes::pack([qs[0][k], qs[1][k], qs[2][k], qs[3][k]]) });
         let q0 = q[0usize];
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s21, c20), (s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([
+            q0,
+            q1,
+            t12,
+        ]);
         let t15 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * c13;
         let t16 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * s14;
         let t17 = (<__Lanes as ::nullspace::Real>::from_f64(2.5f64) * c6) + t15;
         let t18 = (<__Lanes as ::nullspace::Real>::from_f64(2.5f64) * s7) + t16;
         let t19 = <__Lanes as ::nullspace::Real>::from_f64(3f64) + t17;
-        let (s21, c20) = ::nullspace::Real::sin_cos(q0);
         let t25 = t18 * c20;
         let t26 = -(t18 * s21);
         let t27 = (t19 * c20) + t26;
@@ -1015,25 +1089,39 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
                             - (t309 * t312)) + t406))));
         ::nullspace::lanes::unpack_cell(
             &::nullspace::MapCell {
-                position: ::nullspace::__private::nalgebra::SVector::<
+                position: ::nullspace::__private::nalgebra::SMatrix::<
                     __Lanes,
                     2usize,
-                >::from_column_slice(&[t27, t28]),
+                    1usize,
+                >::from_array_storage(
+                    ::nullspace::__private::nalgebra::ArrayStorage([[t27, t28]]),
+                ),
                 jacobian: ::nullspace::__private::nalgebra::SMatrix::<
                     __Lanes,
                     2usize,
                     3usize,
-                >::from_row_slice(&[t32, t41, t47, t27, t49, t53]),
+                >::from_array_storage(
+                    ::nullspace::__private::nalgebra::ArrayStorage([
+                        [t32, t27],
+                        [t41, t49],
+                        [t47, t53],
+                    ]),
+                ),
                 det_jjt: t77,
-                optimality_constraint: ::nullspace::__private::nalgebra::SVector::<
+                optimality_constraint: ::nullspace::__private::nalgebra::SMatrix::<
                     __Lanes,
                     1usize,
-                >::from_column_slice(&[t334]),
+                    1usize,
+                >::from_array_storage(
+                    ::nullspace::__private::nalgebra::ArrayStorage([[t334]]),
+                ),
                 adjugate_reduced_hessian: ::nullspace::__private::nalgebra::SMatrix::<
                     __Lanes,
                     1usize,
                     1usize,
-                >::from_row_slice(&[t437]),
+                >::from_array_storage(
+                    ::nullspace::__private::nalgebra::ArrayStorage([[t437]]),
+                ),
             },
         )
     }
@@ -1044,16 +1132,18 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
     ) -> ::nullspace::Evaluation<3usize, 2usize, 1usize, f64> {
         let q0 = q[0usize];
         let q1 = q[1usize];
-        let (s7, c6) = ::nullspace::Real::sin_cos(q1);
         let q2 = q[2usize];
         let t12 = q1 + q2;
-        let (s14, c13) = ::nullspace::Real::sin_cos(t12);
+        let [(s21, c20), (s7, c6), (s14, c13)] = ::nullspace::Real::sin_cos_all([
+            q0,
+            q1,
+            t12,
+        ]);
         let t15 = 2f64 * c13;
         let t16 = 2f64 * s14;
         let t17 = (2.5f64 * c6) + t15;
         let t18 = (2.5f64 * s7) + t16;
         let t19 = 3f64 + t17;
-        let (s21, c20) = ::nullspace::Real::sin_cos(q0);
         let t25 = t18 * c20;
         let t26 = -(t18 * s21);
         let t27 = (t19 * c20) + t26;
@@ -1130,53 +1220,94 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let t328 = -(t74 / t64);
         let t329 = t70 / t64;
         ::nullspace::Evaluation {
-            position: ::nullspace::__private::nalgebra::SVector::<
+            position: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 2usize,
-            >::from_column_slice(&[t27, t28]),
+                1usize,
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([[t27, t28]]),
+            ),
             jacobian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 2usize,
                 3usize,
-            >::from_row_slice(&[t32, t41, t47, t27, t49, t53]),
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([
+                    [t32, t27],
+                    [t41, t49],
+                    [t47, t53],
+                ]),
+            ),
             task_hessians: [
                 ::nullspace::__private::nalgebra::SMatrix::<
                     f64,
                     3usize,
                     3usize,
-                >::from_row_slice(&[t54, t55, t56, t55, t55, t56, t56, t56, t56]),
+                >::from_array_storage(
+                    ::nullspace::__private::nalgebra::ArrayStorage([
+                        [t54, t55, t56],
+                        [t55, t55, t56],
+                        [t56, t56, t56],
+                    ]),
+                ),
                 ::nullspace::__private::nalgebra::SMatrix::<
                     f64,
                     3usize,
                     3usize,
-                >::from_row_slice(&[t32, t41, t47, t41, t41, t47, t47, t47, t47]),
+                >::from_array_storage(
+                    ::nullspace::__private::nalgebra::ArrayStorage([
+                        [t32, t41, t47],
+                        [t41, t41, t47],
+                        [t47, t47, t47],
+                    ]),
+                ),
             ],
             det_jjt: t77,
             manipulability: t78,
-            manipulability_gradient: ::nullspace::__private::nalgebra::SVector::<
+            manipulability_gradient: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
-            >::from_column_slice(&[0f64, t308, t309]),
+                1usize,
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([[0f64, t308, t309]]),
+            ),
             manipulability_hessian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
                 3usize,
-            >::from_row_slice(&[0f64, 0f64, 0f64, 0f64, t316, t320, 0f64, t320, t324]),
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([
+                    [0f64, 0f64, 0f64],
+                    [0f64, t316, t320],
+                    [0f64, t320, t324],
+                ]),
+            ),
             criterion: t78,
-            criterion_gradient: ::nullspace::__private::nalgebra::SVector::<
+            criterion_gradient: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
-            >::from_column_slice(&[0f64, t308, t309]),
+                1usize,
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([[0f64, t308, t309]]),
+            ),
             criterion_hessian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
                 3usize,
-            >::from_row_slice(&[0f64, 0f64, 0f64, 0f64, t316, t320, 0f64, t320, t324]),
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([
+                    [0f64, 0f64, 0f64],
+                    [0f64, t316, t320],
+                    [0f64, t320, t324],
+                ]),
+            ),
             null_basis: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
                 1usize,
-            >::from_row_slice(&[t328, t329, (-1f64)]),
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([[t328, t329, (-1f64)]]),
+            ),
         }
     }
 }

@@ -27,53 +27,61 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
     ) -> ::nullspace::__private::nalgebra::SVector<f64, 3usize> {
-        let p0: f64 = self.l1;
         let p1: f64 = self.phi;
+        let p0: f64 = self.l1;
         let q0 = q[0usize];
-        let q1 = q[1usize];
-        let t7 = 0.6f64 + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
         let t16 = p1 + ((-0.25f64) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s43, c42), (s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            q0,
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
         let t40 = (t7 * s9) + ((0.9f64 * s18) + ((1.3f64 * s25) + (0.4f64 * s32)));
         let t41 = p0
             + ((t7 * c8) + ((0.9f64 * c17) + ((1.3f64 * c24) + (0.4f64 * c31))));
-        let (s43, c42) = ::nullspace::Real::sin_cos(q0);
         let t49 = (t41 * c42) - (t40 * s43);
         let t50 = (t41 * s43) + (t40 * c42);
         let t51 = q0 + t30;
-        ::nullspace::__private::nalgebra::SVector::<
+        ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             3usize,
-        >::from_column_slice(&[t49, t50, t51])
+            1usize,
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([[t49, t50, t51]]),
+        )
     }
     #[inline]
     fn jacobian(
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 3usize, 5usize> {
-        let p0: f64 = self.l1;
         let p1: f64 = self.phi;
+        let p0: f64 = self.l1;
         let q0 = q[0usize];
-        let q1 = q[1usize];
-        let t7 = 0.6f64 + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
         let t16 = p1 + ((-0.25f64) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s43, c42), (s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            q0,
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
         let t33 = 0.4f64 * c31;
         let t34 = 0.4f64 * s32;
         let t35 = (1.3f64 * c24) + t33;
@@ -82,7 +90,6 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let t38 = (0.9f64 * s18) + t36;
         let t40 = (t7 * s9) + t38;
         let t41 = p0 + ((t7 * c8) + t37);
-        let (s43, c42) = ::nullspace::Real::sin_cos(q0);
         let t49 = (t41 * c42) - (t40 * s43);
         let t55 = -((t41 * s43) + (t40 * c42));
         let t59 = (c8 * c42) - (s9 * s43);
@@ -97,24 +104,14 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
             f64,
             3usize,
             5usize,
-        >::from_row_slice(
-            &[
-                t55,
-                t59,
-                t73,
-                t79,
-                t85,
-                t49,
-                t88,
-                t92,
-                t96,
-                t100,
-                1f64,
-                0f64,
-                1f64,
-                1f64,
-                1f64,
-            ],
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([
+                [t55, t49, 1f64],
+                [t59, t88, 0f64],
+                [t73, t92, 1f64],
+                [t79, t96, 1f64],
+                [t85, t100, 1f64],
+            ]),
         )
     }
     #[inline]
@@ -122,21 +119,24 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
     ) -> [::nullspace::__private::nalgebra::SMatrix<f64, 5usize, 5usize>; 3usize] {
-        let p0: f64 = self.l1;
         let p1: f64 = self.phi;
+        let p0: f64 = self.l1;
         let q0 = q[0usize];
-        let q1 = q[1usize];
-        let t7 = 0.6f64 + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
         let t16 = p1 + ((-0.25f64) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s43, c42), (s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            q0,
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
         let t33 = 0.4f64 * c31;
         let t34 = 0.4f64 * s32;
         let t35 = (1.3f64 * c24) + t33;
@@ -145,7 +145,6 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let t38 = (0.9f64 * s18) + t36;
         let t40 = (t7 * s9) + t38;
         let t41 = p0 + ((t7 * c8) + t37);
-        let (s43, c42) = ::nullspace::Real::sin_cos(q0);
         let t55 = -((t41 * s43) + (t40 * c42));
         let t59 = (c8 * c42) - (s9 * s43);
         let t73 = -((t38 * c42) + (t37 * s43));
@@ -161,78 +160,40 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                 f64,
                 5usize,
                 5usize,
-            >::from_row_slice(
-                &[
-                    t101,
-                    t102,
-                    t103,
-                    t104,
-                    t105,
-                    t102,
-                    0f64,
-                    0f64,
-                    0f64,
-                    0f64,
-                    t103,
-                    0f64,
-                    t103,
-                    t104,
-                    t105,
-                    t104,
-                    0f64,
-                    t104,
-                    t104,
-                    t105,
-                    t105,
-                    0f64,
-                    t105,
-                    t105,
-                    t105,
-                ],
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([
+                    [t101, t102, t103, t104, t105],
+                    [t102, 0f64, 0f64, 0f64, 0f64],
+                    [t103, 0f64, t103, t104, t105],
+                    [t104, 0f64, t104, t104, t105],
+                    [t105, 0f64, t105, t105, t105],
+                ]),
             ),
             ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 5usize,
                 5usize,
-            >::from_row_slice(
-                &[
-                    t55,
-                    t59,
-                    t73,
-                    t79,
-                    t85,
-                    t59,
-                    0f64,
-                    0f64,
-                    0f64,
-                    0f64,
-                    t73,
-                    0f64,
-                    t73,
-                    t79,
-                    t85,
-                    t79,
-                    0f64,
-                    t79,
-                    t79,
-                    t85,
-                    t85,
-                    0f64,
-                    t85,
-                    t85,
-                    t85,
-                ],
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([
+                    [t55, t59, t73, t79, t85],
+                    [t59, 0f64, 0f64, 0f64, 0f64],
+                    [t73, 0f64, t73, t79, t85],
+                    [t79, 0f64, t79, t79, t85],
+                    [t85, 0f64, t85, t85, t85],
+                ]),
             ),
             ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 5usize,
                 5usize,
-            >::from_row_slice(
-                &[
-                    0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64,
-                    0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64,
-                    0f64, 0f64, 0f64,
-                ],
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([
+                    [0f64, 0f64, 0f64, 0f64, 0f64],
+                    [0f64, 0f64, 0f64, 0f64, 0f64],
+                    [0f64, 0f64, 0f64, 0f64, 0f64],
+                    [0f64, 0f64, 0f64, 0f64, 0f64],
+                    [0f64, 0f64, 0f64, 0f64, 0f64],
+                ]),
             ),
         ]
     }
@@ -241,20 +202,22 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
     ) -> f64 {
-        let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q1 = q[1usize];
-        let t7 = 0.6f64 + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
+        let p0: f64 = self.l1;
         let q2 = q[2usize];
         let t16 = p1 + ((-0.25f64) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
         let t33 = 0.4f64 * c31;
         let t34 = 0.4f64 * s32;
         let t35 = (1.3f64 * c24) + t33;
@@ -309,20 +272,22 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
     ) -> f64 {
-        let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q1 = q[1usize];
-        let t7 = 0.6f64 + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
+        let p0: f64 = self.l1;
         let q2 = q[2usize];
         let t16 = p1 + ((-0.25f64) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
         let t33 = 0.4f64 * c31;
         let t34 = 0.4f64 * s32;
         let t35 = (1.3f64 * c24) + t33;
@@ -385,20 +350,22 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
     ) -> ::nullspace::__private::nalgebra::SVector<f64, 5usize> {
-        let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q1 = q[1usize];
-        let t7 = 0.6f64 + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
+        let p0: f64 = self.l1;
         let q2 = q[2usize];
         let t16 = p1 + ((-0.25f64) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
         let t33 = 0.4f64 * c31;
         let t34 = 0.4f64 * s32;
         let t35 = (1.3f64 * c24) + t33;
@@ -492,30 +459,37 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let t1135 = (((1.6f64 * s32) * t534)
             + ((((t236 * (2f64 * (t33 * t117))) - (((t34 * t117) - (t33 * t127)) * t531))
                 - ((1.6f64 * c31) * t533)) - (t249 * (2f64 * (t34 * t127))))) * t1131;
-        ::nullspace::__private::nalgebra::SVector::<
+        ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             5usize,
-        >::from_column_slice(&[0f64, t1132, t1133, t1134, t1135])
+            1usize,
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([
+                [0f64, t1132, t1133, t1134, t1135],
+            ]),
+        )
     }
     #[inline]
     fn manipulability_hessian(
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 5usize, 5usize> {
-        let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q1 = q[1usize];
-        let t7 = 0.6f64 + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
+        let p0: f64 = self.l1;
         let q2 = q[2usize];
         let t16 = p1 + ((-0.25f64) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
         let t33 = 0.4f64 * c31;
         let t34 = 0.4f64 * s32;
         let t35 = (1.3f64 * c24) + t33;
@@ -745,34 +719,14 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
             f64,
             5usize,
             5usize,
-        >::from_row_slice(
-            &[
-                0f64,
-                0f64,
-                0f64,
-                0f64,
-                0f64,
-                0f64,
-                t1144,
-                t1148,
-                t1152,
-                t1156,
-                0f64,
-                t1148,
-                t1160,
-                t1164,
-                t1168,
-                0f64,
-                t1152,
-                t1164,
-                t1172,
-                t1176,
-                0f64,
-                t1156,
-                t1168,
-                t1176,
-                t1180,
-            ],
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([
+                [0f64, 0f64, 0f64, 0f64, 0f64],
+                [0f64, t1144, t1148, t1152, t1156],
+                [0f64, t1148, t1160, t1164, t1168],
+                [0f64, t1152, t1164, t1172, t1176],
+                [0f64, t1156, t1168, t1176, t1180],
+            ]),
         )
     }
     #[inline]
@@ -780,20 +734,22 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
     ) -> f64 {
-        let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q1 = q[1usize];
-        let t7 = 0.6f64 + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
+        let p0: f64 = self.l1;
         let q2 = q[2usize];
         let t16 = p1 + ((-0.25f64) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
         let t33 = 0.4f64 * c31;
         let t34 = 0.4f64 * s32;
         let t35 = (1.3f64 * c24) + t33;
@@ -856,20 +812,22 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
     ) -> ::nullspace::__private::nalgebra::SVector<f64, 5usize> {
-        let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q1 = q[1usize];
-        let t7 = 0.6f64 + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
+        let p0: f64 = self.l1;
         let q2 = q[2usize];
         let t16 = p1 + ((-0.25f64) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
         let t33 = 0.4f64 * c31;
         let t34 = 0.4f64 * s32;
         let t35 = (1.3f64 * c24) + t33;
@@ -963,30 +921,37 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let t1135 = (((1.6f64 * s32) * t534)
             + ((((t236 * (2f64 * (t33 * t117))) - (((t34 * t117) - (t33 * t127)) * t531))
                 - ((1.6f64 * c31) * t533)) - (t249 * (2f64 * (t34 * t127))))) * t1131;
-        ::nullspace::__private::nalgebra::SVector::<
+        ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             5usize,
-        >::from_column_slice(&[0f64, t1132, t1133, t1134, t1135])
+            1usize,
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([
+                [0f64, t1132, t1133, t1134, t1135],
+            ]),
+        )
     }
     #[inline]
     fn criterion_hessian(
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 5usize, 5usize> {
-        let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q1 = q[1usize];
-        let t7 = 0.6f64 + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
+        let p0: f64 = self.l1;
         let q2 = q[2usize];
         let t16 = p1 + ((-0.25f64) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
         let t33 = 0.4f64 * c31;
         let t34 = 0.4f64 * s32;
         let t35 = (1.3f64 * c24) + t33;
@@ -1216,34 +1181,14 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
             f64,
             5usize,
             5usize,
-        >::from_row_slice(
-            &[
-                0f64,
-                0f64,
-                0f64,
-                0f64,
-                0f64,
-                0f64,
-                t1144,
-                t1148,
-                t1152,
-                t1156,
-                0f64,
-                t1148,
-                t1160,
-                t1164,
-                t1168,
-                0f64,
-                t1152,
-                t1164,
-                t1172,
-                t1176,
-                0f64,
-                t1156,
-                t1168,
-                t1176,
-                t1180,
-            ],
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([
+                [0f64, 0f64, 0f64, 0f64, 0f64],
+                [0f64, t1144, t1148, t1152, t1156],
+                [0f64, t1148, t1160, t1164, t1168],
+                [0f64, t1152, t1164, t1172, t1176],
+                [0f64, t1156, t1168, t1176, t1180],
+            ]),
         )
     }
     #[inline]
@@ -1251,20 +1196,22 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 5usize, 2usize> {
-        let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q1 = q[1usize];
-        let t7 = 0.6f64 + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
+        let p0: f64 = self.l1;
         let q2 = q[2usize];
         let t16 = p1 + ((-0.25f64) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
         let t33 = 0.4f64 * c31;
         let t34 = 0.4f64 * s32;
         let t35 = (1.3f64 * c24) + t33;
@@ -1291,8 +1238,11 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
             f64,
             5usize,
             2usize,
-        >::from_row_slice(
-            &[t1237, t1238, t1240, t1242, t1243, t1244, (-1f64), 0f64, 0f64, (-1f64)],
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([
+                [t1237, t1240, t1243, (-1f64), 0f64],
+                [t1238, t1242, t1244, 0f64, (-1f64)],
+            ]),
         )
     }
     #[inline]
@@ -1300,20 +1250,22 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 5usize, 2usize> {
-        let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q1 = q[1usize];
-        let t7 = 0.6f64 + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
+        let p0: f64 = self.l1;
         let q2 = q[2usize];
         let t16 = p1 + ((-0.25f64) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
         let t33 = 0.4f64 * c31;
         let t34 = 0.4f64 * s32;
         let t35 = (1.3f64 * c24) + t33;
@@ -1340,8 +1292,11 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
             f64,
             5usize,
             2usize,
-        >::from_row_slice(
-            &[t1195, t1226, t1209, t1235, t1213, t1236, t1215, 0f64, 0f64, t1215],
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([
+                [t1195, t1209, t1213, t1215, 0f64],
+                [t1226, t1235, t1236, 0f64, t1215],
+            ]),
         )
     }
     #[inline]
@@ -1352,20 +1307,22 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         ::nullspace::__private::nalgebra::SVector<f64, 2usize>,
         ::nullspace::__private::nalgebra::SMatrix<f64, 2usize, 5usize>,
     ) {
-        let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q1 = q[1usize];
-        let t7 = 0.6f64 + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
+        let p0: f64 = self.l1;
         let q2 = q[2usize];
         let t16 = p1 + ((-0.25f64) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
         let t33 = 0.4f64 * c31;
         let t34 = 0.4f64 * s32;
         let t35 = (1.3f64 * c24) + t33;
@@ -1667,16 +1624,25 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                         + (t356 * (2f64 * (t525 - t117)))))) * t1131) - (t1135 * t1140))
                 * t1214);
         (
-            ::nullspace::__private::nalgebra::SVector::<
+            ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 2usize,
-            >::from_column_slice(&[t1252, t1259]),
+                1usize,
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([[t1252, t1259]]),
+            ),
             ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 2usize,
                 5usize,
-            >::from_row_slice(
-                &[0f64, t1289, t1332, t1355, t1396, 0f64, t1416, t1436, t1451, t1474],
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([
+                    [0f64, 0f64],
+                    [t1289, t1416],
+                    [t1332, t1436],
+                    [t1355, t1451],
+                    [t1396, t1474],
+                ]),
             ),
         )
     }
@@ -1685,20 +1651,22 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 2usize, 2usize> {
-        let p0: f64 = self.l1;
         let p1: f64 = self.phi;
-        let q1 = q[1usize];
-        let t7 = 0.6f64 + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
+        let p0: f64 = self.l1;
         let q2 = q[2usize];
         let t16 = p1 + ((-0.25f64) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
         let t33 = 0.4f64 * c31;
         let t34 = 0.4f64 * s32;
         let t35 = (1.3f64 * c24) + t33;
@@ -1977,7 +1945,12 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
             f64,
             2usize,
             2usize,
-        >::from_row_slice(&[t1621, t1630, t1639, t1648])
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([
+                [t1621, t1639],
+                [t1630, t1648],
+            ]),
+        )
     }
     #[inline]
     fn jacobian_dot(
@@ -1985,21 +1958,24 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
         qd: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
     ) -> ::nullspace::__private::nalgebra::SMatrix<f64, 3usize, 5usize> {
-        let p0: f64 = self.l1;
         let p1: f64 = self.phi;
+        let p0: f64 = self.l1;
         let q0 = q[0usize];
-        let q1 = q[1usize];
-        let t7 = 0.6f64 + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
         let t16 = p1 + ((-0.25f64) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s43, c42), (s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            q0,
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
         let t33 = 0.4f64 * c31;
         let t34 = 0.4f64 * s32;
         let t35 = (1.3f64 * c24) + t33;
@@ -2008,7 +1984,6 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let t38 = (0.9f64 * s18) + t36;
         let t40 = (t7 * s9) + t38;
         let t41 = p0 + ((t7 * c8) + t37);
-        let (s43, c42) = ::nullspace::Real::sin_cos(q0);
         let t59 = (c8 * c42) - (s9 * s43);
         let t72 = (t38 * c42) + (t37 * s43);
         let t78 = (t36 * c42) + (t35 * s43);
@@ -2044,24 +2019,14 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
             f64,
             3usize,
             5usize,
-        >::from_row_slice(
-            &[
-                t1678,
-                t1680,
-                t1688,
-                t1698,
-                t1710,
-                t1723,
-                t1724,
-                t1732,
-                t1742,
-                t1754,
-                0f64,
-                0f64,
-                0f64,
-                0f64,
-                0f64,
-            ],
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([
+                [t1678, t1723, 0f64],
+                [t1680, t1724, 0f64],
+                [t1688, t1732, 0f64],
+                [t1698, t1742, 0f64],
+                [t1710, t1754, 0f64],
+            ]),
         )
     }
     #[inline]
@@ -2070,21 +2035,24 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
         qd: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
     ) -> ::nullspace::__private::nalgebra::SVector<f64, 3usize> {
-        let p0: f64 = self.l1;
         let p1: f64 = self.phi;
+        let p0: f64 = self.l1;
         let q0 = q[0usize];
-        let q1 = q[1usize];
-        let t7 = 0.6f64 + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
         let t16 = p1 + ((-0.25f64) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s43, c42), (s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            q0,
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
         let t33 = 0.4f64 * c31;
         let t34 = 0.4f64 * s32;
         let t35 = (1.3f64 * c24) + t33;
@@ -2093,7 +2061,6 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let t38 = (0.9f64 * s18) + t36;
         let t40 = (t7 * s9) + t38;
         let t41 = p0 + ((t7 * c8) + t37);
-        let (s43, c42) = ::nullspace::Real::sin_cos(q0);
         let t59 = (c8 * c42) - (s9 * s43);
         let t72 = (t38 * c42) + (t37 * s43);
         let t78 = (t36 * c42) + (t35 * s43);
@@ -2128,31 +2095,37 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
             - (qd2 * (t1718 + (t1716 + (t1714 + (t72 * qd0))))))
             - (qd3 * (t1718 + (t1716 + ((t78 * qd0) + (t78 * qd2))))))
             - (qd4 * (t1718 + ((t84 * qd3) + ((t84 * qd0) + (t84 * qd2)))));
-        ::nullspace::__private::nalgebra::SVector::<
+        ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             3usize,
-        >::from_column_slice(&[t1772, t1784, 0f64])
+            1usize,
+        >::from_array_storage(
+            ::nullspace::__private::nalgebra::ArrayStorage([[t1772, t1784, 0f64]]),
+        )
     }
     #[inline]
     fn map_cell(
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
     ) -> ::nullspace::MapCell<5usize, 3usize, 2usize, f64> {
-        let p0: f64 = self.l1;
         let p1: f64 = self.phi;
+        let p0: f64 = self.l1;
         let q0 = q[0usize];
-        let q1 = q[1usize];
-        let t7 = 0.6f64 + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
         let t16 = p1 + ((-0.25f64) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s43, c42), (s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            q0,
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
         let t33 = 0.4f64 * c31;
         let t34 = 0.4f64 * s32;
         let t35 = (1.3f64 * c24) + t33;
@@ -2161,7 +2134,6 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let t38 = (0.9f64 * s18) + t36;
         let t40 = (t7 * s9) + t38;
         let t41 = p0 + ((t7 * c8) + t37);
-        let (s43, c42) = ::nullspace::Real::sin_cos(q0);
         let t49 = (t41 * c42) - (t40 * s43);
         let t50 = (t41 * s43) + (t40 * c42);
         let t51 = q0 + t30;
@@ -2443,43 +2415,44 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                                     + (t356 * (2f64 * (t525 - t117)))))) * t1131)
                             - (t1135 * t1140)) + t1540))));
         ::nullspace::MapCell {
-            position: ::nullspace::__private::nalgebra::SVector::<
+            position: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
-            >::from_column_slice(&[t49, t50, t51]),
+                1usize,
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([[t49, t50, t51]]),
+            ),
             jacobian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
                 5usize,
-            >::from_row_slice(
-                &[
-                    t55,
-                    t59,
-                    t73,
-                    t79,
-                    t85,
-                    t49,
-                    t88,
-                    t92,
-                    t96,
-                    t100,
-                    1f64,
-                    0f64,
-                    1f64,
-                    1f64,
-                    1f64,
-                ],
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([
+                    [t55, t49, 1f64],
+                    [t59, t88, 0f64],
+                    [t73, t92, 1f64],
+                    [t79, t96, 1f64],
+                    [t85, t100, 1f64],
+                ]),
             ),
             det_jjt: t194,
-            optimality_constraint: ::nullspace::__private::nalgebra::SVector::<
+            optimality_constraint: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 2usize,
-            >::from_column_slice(&[t1252, t1259]),
+                1usize,
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([[t1252, t1259]]),
+            ),
             adjugate_reduced_hessian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 2usize,
                 2usize,
-            >::from_row_slice(&[t1621, t1630, t1639, t1648]),
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([
+                    [t1621, t1639],
+                    [t1630, t1648],
+                ]),
+            ),
         }
     }
     #[inline]
@@ -2492,27 +2465,30 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
             k,
             _|
         { ::nullspace::lanes::pack([qs[0][k], qs[1][k], qs[2][k], qs[3][k]]) });
-        let p0 = <__Lanes as ::nullspace::Real>::from_f64({
-            let v: f64 = self.l1;
-            v
-        });
         let p1 = <__Lanes as ::nullspace::Real>::from_f64({
             let v: f64 = self.phi;
             v
         });
+        let p0 = <__Lanes as ::nullspace::Real>::from_f64({
+            let v: f64 = self.l1;
+            v
+        });
         let q0 = q[0usize];
-        let q1 = q[1usize];
-        let t7 = <__Lanes as ::nullspace::Real>::from_f64(0.6f64) + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
         let t16 = p1 + (<__Lanes as ::nullspace::Real>::from_f64((-0.25f64)) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s43, c42), (s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            q0,
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = <__Lanes as ::nullspace::Real>::from_f64(0.6f64) + q1;
         let t33 = <__Lanes as ::nullspace::Real>::from_f64(0.4f64) * c31;
         let t34 = <__Lanes as ::nullspace::Real>::from_f64(0.4f64) * s32;
         let t35 = (<__Lanes as ::nullspace::Real>::from_f64(1.3f64) * c24) + t33;
@@ -2521,7 +2497,6 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let t38 = (<__Lanes as ::nullspace::Real>::from_f64(0.9f64) * s18) + t36;
         let t40 = (t7 * s9) + t38;
         let t41 = p0 + ((t7 * c8) + t37);
-        let (s43, c42) = ::nullspace::Real::sin_cos(q0);
         let t49 = (t41 * c42) - (t40 * s43);
         let t50 = (t41 * s43) + (t40 * c42);
         let t51 = q0 + t30;
@@ -2835,43 +2810,44 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
                             + t1540))));
         ::nullspace::lanes::unpack_cell(
             &::nullspace::MapCell {
-                position: ::nullspace::__private::nalgebra::SVector::<
+                position: ::nullspace::__private::nalgebra::SMatrix::<
                     __Lanes,
                     3usize,
-                >::from_column_slice(&[t49, t50, t51]),
+                    1usize,
+                >::from_array_storage(
+                    ::nullspace::__private::nalgebra::ArrayStorage([[t49, t50, t51]]),
+                ),
                 jacobian: ::nullspace::__private::nalgebra::SMatrix::<
                     __Lanes,
                     3usize,
                     5usize,
-                >::from_row_slice(
-                    &[
-                        t55,
-                        t59,
-                        t73,
-                        t79,
-                        t85,
-                        t49,
-                        t88,
-                        t92,
-                        t96,
-                        t100,
-                        <__Lanes as ::nullspace::Real>::from_f64(1f64),
-                        <__Lanes as ::nullspace::Real>::from_f64(0f64),
-                        <__Lanes as ::nullspace::Real>::from_f64(1f64),
-                        <__Lanes as ::nullspace::Real>::from_f64(1f64),
-                        <__Lanes as ::nullspace::Real>::from_f64(1f64),
-                    ],
+                >::from_array_storage(
+                    ::nullspace::__private::nalgebra::ArrayStorage([
+                        [t55, t49, <__Lanes as ::nullspace::Real>::from_f64(1f64)],
+                        [t59, t88, <__Lanes as ::nullspace::Real>::from_f64(0f64)],
+                        [t73, t92, <__Lanes as ::nullspace::Real>::from_f64(1f64)],
+                        [t79, t96, <__Lanes as ::nullspace::Real>::from_f64(1f64)],
+                        [t85, t100, <__Lanes as ::nullspace::Real>::from_f64(1f64)],
+                    ]),
                 ),
                 det_jjt: t194,
-                optimality_constraint: ::nullspace::__private::nalgebra::SVector::<
+                optimality_constraint: ::nullspace::__private::nalgebra::SMatrix::<
                     __Lanes,
                     2usize,
-                >::from_column_slice(&[t1252, t1259]),
+                    1usize,
+                >::from_array_storage(
+                    ::nullspace::__private::nalgebra::ArrayStorage([[t1252, t1259]]),
+                ),
                 adjugate_reduced_hessian: ::nullspace::__private::nalgebra::SMatrix::<
                     __Lanes,
                     2usize,
                     2usize,
-                >::from_row_slice(&[t1621, t1630, t1639, t1648]),
+                >::from_array_storage(
+                    ::nullspace::__private::nalgebra::ArrayStorage([
+                        [t1621, t1639],
+                        [t1630, t1648],
+                    ]),
+                ),
             },
         )
     }
@@ -2880,21 +2856,24 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         &self,
         q: &::nullspace::__private::nalgebra::SVector<f64, 5usize>,
     ) -> ::nullspace::Evaluation<5usize, 3usize, 2usize, f64> {
-        let p0: f64 = self.l1;
         let p1: f64 = self.phi;
+        let p0: f64 = self.l1;
         let q0 = q[0usize];
-        let q1 = q[1usize];
-        let t7 = 0.6f64 + q1;
-        let (s9, c8) = ::nullspace::Real::sin_cos(p1);
         let q2 = q[2usize];
         let t16 = p1 + ((-0.25f64) + q2);
-        let (s18, c17) = ::nullspace::Real::sin_cos(t16);
         let q3 = q[3usize];
         let t23 = t16 + q3;
-        let (s25, c24) = ::nullspace::Real::sin_cos(t23);
         let q4 = q[4usize];
         let t30 = t23 + q4;
-        let (s32, c31) = ::nullspace::Real::sin_cos(t30);
+        let [(s43, c42), (s9, c8), (s18, c17), (s25, c24), (s32, c31)] = ::nullspace::Real::sin_cos_all([
+            q0,
+            p1,
+            t16,
+            t23,
+            t30,
+        ]);
+        let q1 = q[1usize];
+        let t7 = 0.6f64 + q1;
         let t33 = 0.4f64 * c31;
         let t34 = 0.4f64 * s32;
         let t35 = (1.3f64 * c24) + t33;
@@ -2903,7 +2882,6 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let t38 = (0.9f64 * s18) + t36;
         let t40 = (t7 * s9) + t38;
         let t41 = p0 + ((t7 * c8) + t37);
-        let (s43, c42) = ::nullspace::Real::sin_cos(q0);
         let t49 = (t41 * c42) - (t40 * s43);
         let t50 = (t41 * s43) + (t40 * c42);
         let t51 = q0 + t30;
@@ -3146,195 +3124,123 @@ impl ::nullspace::PlanarArm<5usize, 3usize, 2usize, f64> for PoseArm {
         let t1243 = (t1189 + t1212) / t1214;
         let t1244 = (t1212 + t1224) / t1214;
         ::nullspace::Evaluation {
-            position: ::nullspace::__private::nalgebra::SVector::<
+            position: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
-            >::from_column_slice(&[t49, t50, t51]),
+                1usize,
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([[t49, t50, t51]]),
+            ),
             jacobian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 3usize,
                 5usize,
-            >::from_row_slice(
-                &[
-                    t55,
-                    t59,
-                    t73,
-                    t79,
-                    t85,
-                    t49,
-                    t88,
-                    t92,
-                    t96,
-                    t100,
-                    1f64,
-                    0f64,
-                    1f64,
-                    1f64,
-                    1f64,
-                ],
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([
+                    [t55, t49, 1f64],
+                    [t59, t88, 0f64],
+                    [t73, t92, 1f64],
+                    [t79, t96, 1f64],
+                    [t85, t100, 1f64],
+                ]),
             ),
             task_hessians: [
                 ::nullspace::__private::nalgebra::SMatrix::<
                     f64,
                     5usize,
                     5usize,
-                >::from_row_slice(
-                    &[
-                        t101,
-                        t102,
-                        t103,
-                        t104,
-                        t105,
-                        t102,
-                        0f64,
-                        0f64,
-                        0f64,
-                        0f64,
-                        t103,
-                        0f64,
-                        t103,
-                        t104,
-                        t105,
-                        t104,
-                        0f64,
-                        t104,
-                        t104,
-                        t105,
-                        t105,
-                        0f64,
-                        t105,
-                        t105,
-                        t105,
-                    ],
+                >::from_array_storage(
+                    ::nullspace::__private::nalgebra::ArrayStorage([
+                        [t101, t102, t103, t104, t105],
+                        [t102, 0f64, 0f64, 0f64, 0f64],
+                        [t103, 0f64, t103, t104, t105],
+                        [t104, 0f64, t104, t104, t105],
+                        [t105, 0f64, t105, t105, t105],
+                    ]),
                 ),
                 ::nullspace::__private::nalgebra::SMatrix::<
                     f64,
                     5usize,
                     5usize,
-                >::from_row_slice(
-                    &[
-                        t55,
-                        t59,
-                        t73,
-                        t79,
-                        t85,
-                        t59,
-                        0f64,
-                        0f64,
-                        0f64,
-                        0f64,
-                        t73,
-                        0f64,
-                        t73,
-                        t79,
-                        t85,
-                        t79,
-                        0f64,
-                        t79,
-                        t79,
-                        t85,
-                        t85,
-                        0f64,
-                        t85,
-                        t85,
-                        t85,
-                    ],
+                >::from_array_storage(
+                    ::nullspace::__private::nalgebra::ArrayStorage([
+                        [t55, t59, t73, t79, t85],
+                        [t59, 0f64, 0f64, 0f64, 0f64],
+                        [t73, 0f64, t73, t79, t85],
+                        [t79, 0f64, t79, t79, t85],
+                        [t85, 0f64, t85, t85, t85],
+                    ]),
                 ),
                 ::nullspace::__private::nalgebra::SMatrix::<
                     f64,
                     5usize,
                     5usize,
-                >::from_row_slice(
-                    &[
-                        0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64,
-                        0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64, 0f64,
-                        0f64, 0f64, 0f64,
-                    ],
+                >::from_array_storage(
+                    ::nullspace::__private::nalgebra::ArrayStorage([
+                        [0f64, 0f64, 0f64, 0f64, 0f64],
+                        [0f64, 0f64, 0f64, 0f64, 0f64],
+                        [0f64, 0f64, 0f64, 0f64, 0f64],
+                        [0f64, 0f64, 0f64, 0f64, 0f64],
+                        [0f64, 0f64, 0f64, 0f64, 0f64],
+                    ]),
                 ),
             ],
             det_jjt: t194,
             manipulability: t195,
-            manipulability_gradient: ::nullspace::__private::nalgebra::SVector::<
+            manipulability_gradient: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 5usize,
-            >::from_column_slice(&[0f64, t1132, t1133, t1134, t1135]),
+                1usize,
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([
+                    [0f64, t1132, t1133, t1134, t1135],
+                ]),
+            ),
             manipulability_hessian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 5usize,
                 5usize,
-            >::from_row_slice(
-                &[
-                    0f64,
-                    0f64,
-                    0f64,
-                    0f64,
-                    0f64,
-                    0f64,
-                    t1144,
-                    t1148,
-                    t1152,
-                    t1156,
-                    0f64,
-                    t1148,
-                    t1160,
-                    t1164,
-                    t1168,
-                    0f64,
-                    t1152,
-                    t1164,
-                    t1172,
-                    t1176,
-                    0f64,
-                    t1156,
-                    t1168,
-                    t1176,
-                    t1180,
-                ],
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([
+                    [0f64, 0f64, 0f64, 0f64, 0f64],
+                    [0f64, t1144, t1148, t1152, t1156],
+                    [0f64, t1148, t1160, t1164, t1168],
+                    [0f64, t1152, t1164, t1172, t1176],
+                    [0f64, t1156, t1168, t1176, t1180],
+                ]),
             ),
             criterion: t195,
-            criterion_gradient: ::nullspace::__private::nalgebra::SVector::<
+            criterion_gradient: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 5usize,
-            >::from_column_slice(&[0f64, t1132, t1133, t1134, t1135]),
+                1usize,
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([
+                    [0f64, t1132, t1133, t1134, t1135],
+                ]),
+            ),
             criterion_hessian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 5usize,
                 5usize,
-            >::from_row_slice(
-                &[
-                    0f64,
-                    0f64,
-                    0f64,
-                    0f64,
-                    0f64,
-                    0f64,
-                    t1144,
-                    t1148,
-                    t1152,
-                    t1156,
-                    0f64,
-                    t1148,
-                    t1160,
-                    t1164,
-                    t1168,
-                    0f64,
-                    t1152,
-                    t1164,
-                    t1172,
-                    t1176,
-                    0f64,
-                    t1156,
-                    t1168,
-                    t1176,
-                    t1180,
-                ],
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([
+                    [0f64, 0f64, 0f64, 0f64, 0f64],
+                    [0f64, t1144, t1148, t1152, t1156],
+                    [0f64, t1148, t1160, t1164, t1168],
+                    [0f64, t1152, t1164, t1172, t1176],
+                    [0f64, t1156, t1168, t1176, t1180],
+                ]),
             ),
             null_basis: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 5usize,
                 2usize,
-            >::from_row_slice(
-                &[t1237, t1238, t1240, t1242, t1243, t1244, (-1f64), 0f64, 0f64, (-1f64)],
+            >::from_array_storage(
+                ::nullspace::__private::nalgebra::ArrayStorage([
+                    [t1237, t1240, t1243, (-1f64), 0f64],
+                    [t1238, t1242, t1244, 0f64, (-1f64)],
+                ]),
             ),
         }
     }

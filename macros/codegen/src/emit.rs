@@ -71,6 +71,46 @@ pub fn block(g: &Graph, roots: &[Id], scalar: Option<&Ident>) -> Block {
     e.block(roots)
 }
 
+/// What a block has emitted so far.
+#[derive(Default)]
+struct Out {
+    names: HashMap<Id, TokenStream>,
+    stmts: TokenStream,
+    lets: usize,
+    params_used: Vec<u16>,
+}
+
+/// The arguments of the reachable sines and cosines that depend on no sine or cosine, in
+/// order, each once.
+fn batch_angles(g: &Graph, reachable: &[Id]) -> Vec<Id> {
+    let mut angles: Vec<Id> = reachable
+        .iter()
+        .filter_map(|&id| match g.node(id) {
+            Node::Sin(a) | Node::Cos(a) => Some(a),
+            _ => None,
+        })
+        .filter(|&a| {
+            cone(g, a)
+                .iter()
+                .all(|&c| !matches!(g.node(c), Node::Sin(_) | Node::Cos(_)))
+        })
+        .collect();
+    angles.sort();
+    angles.dedup();
+    angles
+}
+
+/// `a` and every node it depends on.
+fn cone(g: &Graph, a: Id) -> Vec<Id> {
+    let (mut seen, mut stack) = (std::collections::HashSet::new(), vec![a]);
+    while let Some(id) = stack.pop() {
+        if seen.insert(id) {
+            stack.extend(crate::sym::children(g.node(id)));
+        }
+    }
+    seen.into_iter().collect()
+}
+
 /// The graph and the scalar it is emitted for.
 struct Emitter<'a> {
     g: &'a Graph,
@@ -84,85 +124,133 @@ impl Emitter<'_> {
         let mut reachable: Vec<Id> = count.keys().copied().collect();
         reachable.sort();
         let root_set: std::collections::HashSet<Id> = roots.iter().copied().collect();
+        let mut out = Out::default();
 
-        // A node gets a name if it is shared, an output, or a call worth naming.
-        let named = |id: Id| match g.node(id) {
-            Node::Const(_) => false,
-            Node::Var(_) | Node::Param(_) => true,
-            Node::Sin(_) | Node::Cos(_) | Node::Sqrt(_) | Node::Exp(_) | Node::Ln(_) => true,
-            _ => count[&id] > 1 || root_set.contains(&id),
-        };
-
-        let mut names: HashMap<Id, TokenStream> = HashMap::new();
-        let mut stmts = TokenStream::new();
-        let mut lets = 0;
-        let mut params_used = Vec::new();
-        for &id in &reachable {
-            match g.node(id) {
-                Node::Var(k) if k >= crate::sym::VELOCITY => {
-                    let k = (k - crate::sym::VELOCITY) as usize;
-                    let name = format_ident!("qd{}", k);
-                    stmts.extend(quote!(let #name = qd[#k];));
-                    names.insert(id, quote!(#name));
-                }
-                Node::Var(k) => {
-                    let k = k as usize;
-                    let name = format_ident!("q{}", k);
-                    stmts.extend(quote!(let #name = q[#k];));
-                    names.insert(id, quote!(#name));
-                }
-                Node::Param(k) => {
-                    params_used.push(k);
-                    let name = format_ident!("p{}", k);
-                    names.insert(id, quote!(#name));
-                }
-                Node::Sin(a) | Node::Cos(a) if !names.contains_key(&id) => {
-                    let arg = self.expr(a, &names);
-                    // sin and cos of one angle come from one sin_cos call.
-                    let sin = g.lookup(Node::Sin(a)).filter(|s| count.contains_key(s));
-                    let cos = g.lookup(Node::Cos(a)).filter(|c| count.contains_key(c));
-                    match (sin, cos) {
-                        (Some(s), Some(c)) => {
-                            let (sn, cn) = (format_ident!("s{}", s.0), format_ident!("c{}", c.0));
-                            stmts
-                                .extend(quote!(let (#sn, #cn) = ::nullspace::Real::sin_cos(#arg);));
-                            names.insert(s, quote!(#sn));
-                            names.insert(c, quote!(#cn));
-                        }
-                        _ => {
-                            let (name, call) = if matches!(g.node(id), Node::Sin(_)) {
-                                (format_ident!("s{}", id.0), quote!(sin))
-                            } else {
-                                (format_ident!("c{}", id.0), quote!(cos))
-                            };
-                            stmts.extend(quote!(let #name = ::nullspace::Real::#call(#arg);));
-                            names.insert(id, quote!(#name));
-                        }
-                    }
-                    lets += 1;
-                }
-                Node::Sin(_) | Node::Cos(_) => {}
-                _ if named(id) => {
-                    let e = self.expr_top(id, &names);
-                    let name = format_ident!("t{}", id.0);
-                    stmts.extend(quote!(let #name = #e;));
-                    names.insert(id, quote!(#name));
-                    lets += 1;
-                }
-                _ => {}
-            }
+        // The angles whose sines and cosines come from one `sin_cos_all` call: those that
+        // depend on no other sine or cosine (the joint angles). Their cones come first,
+        // then the call, then everything else in order.
+        let angles = batch_angles(g, &reachable);
+        let mut first: Vec<Id> = angles.iter().flat_map(|&a| cone(g, a)).collect();
+        first.sort();
+        first.dedup();
+        for &id in &first {
+            self.statement(id, &count, &root_set, &mut out);
         }
-        let outputs = roots.iter().map(|&r| self.expr(r, &names)).collect();
+        if angles.len() >= 2 {
+            self.batch(&angles, &count, &mut out);
+        }
+        for &id in &reachable {
+            self.statement(id, &count, &root_set, &mut out);
+        }
+        let outputs = roots.iter().map(|&r| self.expr(r, &out.names)).collect();
         let ops = reachable
             .iter()
             .filter(|&&id| !matches!(g.node(id), Node::Const(_) | Node::Var(_) | Node::Param(_)))
             .count();
         Block {
-            stmts,
+            stmts: out.stmts,
             outputs,
-            lets,
-            params_used,
+            lets: out.lets,
+            params_used: out.params_used,
             ops,
+        }
+    }
+
+    /// `let [(s.., c..), …] = Real::sin_cos_all([angle, …]);`, `_` for an unused half.
+    fn batch(&self, angles: &[Id], count: &HashMap<Id, usize>, out: &mut Out) {
+        let g = self.g;
+        let mut args = Vec::new();
+        let mut pats = Vec::new();
+        for &a in angles {
+            args.push(self.expr(a, &out.names));
+            let used = |n: Node| g.lookup(n).filter(|id| count.contains_key(id));
+            let mut half = |id: Option<Id>, prefix: &str| match id {
+                Some(id) => {
+                    let name = format_ident!("{}{}", prefix, id.0);
+                    out.names.insert(id, quote!(#name));
+                    quote!(#name)
+                }
+                None => quote!(_),
+            };
+            let (s, c) = (half(used(Node::Sin(a)), "s"), half(used(Node::Cos(a)), "c"));
+            pats.push(quote!((#s, #c)));
+        }
+        out.stmts
+            .extend(quote!(let [#(#pats),*] = ::nullspace::Real::sin_cos_all([#(#args),*]);));
+        out.lets += 1;
+    }
+
+    /// The `let` of node `id`, if it needs one and has none yet.
+    fn statement(
+        &self,
+        id: Id,
+        count: &HashMap<Id, usize>,
+        root_set: &std::collections::HashSet<Id>,
+        out: &mut Out,
+    ) {
+        let g = self.g;
+        if out.names.contains_key(&id) {
+            return;
+        }
+        // A node gets a name if it is shared, an output, or a call worth naming.
+        let named = match g.node(id) {
+            Node::Const(_) => false,
+            Node::Var(_) | Node::Param(_) => true,
+            Node::Sin(_) | Node::Cos(_) | Node::Sqrt(_) | Node::Exp(_) | Node::Ln(_) => true,
+            _ => count[&id] > 1 || root_set.contains(&id),
+        };
+        let names = &mut out.names;
+        let stmts = &mut out.stmts;
+        match g.node(id) {
+            Node::Var(k) if k >= crate::sym::VELOCITY => {
+                let k = (k - crate::sym::VELOCITY) as usize;
+                let name = format_ident!("qd{}", k);
+                stmts.extend(quote!(let #name = qd[#k];));
+                names.insert(id, quote!(#name));
+            }
+            Node::Var(k) => {
+                let k = k as usize;
+                let name = format_ident!("q{}", k);
+                stmts.extend(quote!(let #name = q[#k];));
+                names.insert(id, quote!(#name));
+            }
+            Node::Param(k) => {
+                out.params_used.push(k);
+                let name = format_ident!("p{}", k);
+                names.insert(id, quote!(#name));
+            }
+            Node::Sin(a) | Node::Cos(a) => {
+                let arg = self.expr(a, names);
+                // sin and cos of one angle come from one sin_cos call.
+                let sin = g.lookup(Node::Sin(a)).filter(|s| count.contains_key(s));
+                let cos = g.lookup(Node::Cos(a)).filter(|c| count.contains_key(c));
+                match (sin, cos) {
+                    (Some(s), Some(c)) => {
+                        let (sn, cn) = (format_ident!("s{}", s.0), format_ident!("c{}", c.0));
+                        stmts.extend(quote!(let (#sn, #cn) = ::nullspace::Real::sin_cos(#arg);));
+                        names.insert(s, quote!(#sn));
+                        names.insert(c, quote!(#cn));
+                    }
+                    _ => {
+                        let (name, call) = if matches!(g.node(id), Node::Sin(_)) {
+                            (format_ident!("s{}", id.0), quote!(sin))
+                        } else {
+                            (format_ident!("c{}", id.0), quote!(cos))
+                        };
+                        stmts.extend(quote!(let #name = ::nullspace::Real::#call(#arg);));
+                        names.insert(id, quote!(#name));
+                    }
+                }
+                out.lets += 1;
+            }
+            _ if named => {
+                let e = self.expr_top(id, names);
+                let name = format_ident!("t{}", id.0);
+                stmts.extend(quote!(let #name = #e;));
+                names.insert(id, quote!(#name));
+                out.lets += 1;
+            }
+            _ => {}
         }
     }
 

@@ -56,16 +56,20 @@ impl Sig {
         let (na, sc) = (na(), &self.sc);
         let Shape { count, rows, cols } = q.shape();
         let (r, c) = (self.dim(rows), self.dim(cols));
+        // column-major nested arrays moved into the storage: a slice constructor copied
+        // them, and with AVX targets LLVM built each matrix on the stack and called memcpy
+        let matrix = |m: &[TokenStream]| {
+            let columns = (0..c).map(|j| {
+                let column = (0..r).map(|i| &m[i * c + j]);
+                quote!([#(#column),*])
+            });
+            quote!(#na::SMatrix::<#sc, #r, #c>::from_array_storage(#na::ArrayStorage([#(#columns),*])))
+        };
         match (count, rows, cols) {
             (Dim::One, Dim::One, Dim::One) => o[0].clone(),
-            (Dim::One, _, Dim::One) => {
-                quote!(#na::SVector::<#sc, #r>::from_column_slice(&[#(#o),*]))
-            }
-            (Dim::One, _, _) => quote!(#na::SMatrix::<#sc, #r, #c>::from_row_slice(&[#(#o),*])),
+            (Dim::One, _, _) => matrix(o),
             _ => {
-                let mats = o
-                    .chunks(r * c)
-                    .map(|m| quote!(#na::SMatrix::<#sc, #r, #c>::from_row_slice(&[#(#m),*])));
+                let mats = o.chunks(r * c).map(matrix);
                 quote!([#(#mats),*])
             }
         }
