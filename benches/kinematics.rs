@@ -18,6 +18,7 @@
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use nullspace::lanes::{F64x4, lane, pack};
 use nullspace::{DhArm, Evaluation, JointKind, PlanarArm, SVector, ToDhArm};
 
 #[path = "peer/casadi.rs"]
@@ -198,6 +199,70 @@ struct Pose10;
 )]
 struct Pose12;
 
+// Generic arms (every length a field) for lanes against scalar: the same body at F64x4
+// and at f64.
+#[derive(PlanarArm, Clone, Copy)]
+#[joints(
+    revolute { a: a0 },
+    revolute { a: a1 },
+    revolute { a: a2 },
+)]
+struct Lanes3<T> {
+    a0: T,
+    a1: T,
+    a2: T,
+}
+
+#[derive(PlanarArm, Clone, Copy)]
+#[joints(
+    revolute { a: a0 },
+    revolute { a: a1 },
+    revolute { a: a2 },
+    revolute { a: a3 },
+    revolute { a: a4 },
+    revolute { a: a5 },
+    revolute { a: a6 },
+)]
+struct Lanes7<T> {
+    a0: T,
+    a1: T,
+    a2: T,
+    a3: T,
+    a4: T,
+    a5: T,
+    a6: T,
+}
+
+#[derive(PlanarArm, Clone, Copy)]
+#[joints(
+    revolute { a: a0 },
+    revolute { a: a1 },
+    revolute { a: a2 },
+    revolute { a: a3 },
+    revolute { a: a4 },
+    revolute { a: a5 },
+    revolute { a: a6 },
+    revolute { a: a7 },
+    revolute { a: a8 },
+    revolute { a: a9 },
+    revolute { a: a10 },
+    revolute { a: a11 },
+)]
+struct Lanes12<T> {
+    a0: T,
+    a1: T,
+    a2: T,
+    a3: T,
+    a4: T,
+    a5: T,
+    a6: T,
+    a7: T,
+    a8: T,
+    a9: T,
+    a10: T,
+    a11: T,
+}
+
 /// The largest difference, relative where |b| > 1; a NaN on either side is infinitely
 /// far, so it can never read as agreement.
 fn worst_difference(ours: &[f64], theirs: &[f64]) -> f64 {
@@ -259,7 +324,8 @@ fn bench_arm<const N: usize, const M: usize, const R: usize, A>(
         b.iter(|| black_box(arm).evaluate(black_box(&q)))
     });
     let ours = flatten(&arm.evaluate(&q));
-    if let Some(mut bundle) = peer.and_then(|p| p.bundle(name, ours.len())) {
+    let mut casadi = peer.and_then(|p| p.bundle(name, ours.len()));
+    if let Some(bundle) = &mut casadi {
         // the same numbers first: a peer that computes something else is not timed
         let theirs = bundle.call(q.as_slice()).to_vec();
         let worst = worst_difference(&ours, &theirs);
@@ -293,18 +359,37 @@ fn bench_arm<const N: usize, const M: usize, const R: usize, A>(
     g.bench_function(BenchmarkId::new("reference_bundle", N), |b| {
         b.iter(|| black_box(&reference).evaluate(black_box(&q)))
     });
-    g.bench_function(BenchmarkId::new("trig_floor", N), |b| {
-        b.iter(|| {
-            let q = black_box(q);
-            let mut acc = 0.0;
-            for k in 0..N {
-                let (s, c) = q[k].sin_cos();
-                acc += s + c;
-            }
-            acc
-        })
-    });
+    let trig = || {
+        let q = black_box(q);
+        let mut acc = 0.0;
+        for k in 0..N {
+            let (s, c) = q[k].sin_cos();
+            acc += s + c;
+        }
+        black_box(acc);
+    };
+    g.bench_function(BenchmarkId::new("trig_floor", N), |b| b.iter(trig));
     g.finish();
+    if let Some(bundle) = &mut casadi {
+        summary::paired(
+            (name, "casadi_bundle", N),
+            "bundle / CasADi",
+            || {
+                black_box(black_box(arm).evaluate(black_box(&q)));
+            },
+            || {
+                black_box(bundle.call(black_box(q.as_slice()))[0]);
+            },
+        );
+    }
+    summary::paired(
+        (name, "trig_floor", N),
+        "bundle / trig",
+        || {
+            black_box(black_box(arm).evaluate(black_box(&q)));
+        },
+        trig,
+    );
 }
 
 /// Pinocchio's frame Jacobian and kinematic Hessian of the same chain beside `jacobian`
@@ -376,10 +461,86 @@ fn bench_pinocchio<const N: usize, const R: usize, A>(
         b.iter(|| chain.jacobian_hessian(black_box(q.as_slice())))
     });
     g.finish();
+    summary::paired(
+        (name, "pinocchio_jacobian", N),
+        "J / Pinocchio",
+        || {
+            black_box(black_box(arm).jacobian(black_box(&q)));
+        },
+        || chain.jacobian(black_box(q.as_slice())),
+    );
+    summary::paired(
+        (name, "pinocchio_jacobian_hessians", N),
+        "(J, ∇²F) / Pinocchio",
+        || {
+            let arm = black_box(arm);
+            let q = black_box(&q);
+            black_box((arm.jacobian(q), arm.task_hessians(q)));
+        },
+        || chain.jacobian_hessian(black_box(q.as_slice())),
+    );
+}
+
+/// One generic body at f64 (one configuration a call) and at F64x4 (four a call): the
+/// bundle and single methods; the ratio per configuration is lanes / 4 over scalar.
+fn bench_lanes<const N: usize, const R: usize, S, W>(c: &mut Criterion, scalar: &S, wide: &W)
+where
+    S: PlanarArm<N, 2, R, f64>,
+    W: PlanarArm<N, 2, R, F64x4>,
+{
+    let qs = configs::<N>();
+    let q = qs[0];
+    let q4: SVector<F64x4, N> =
+        SVector::from_fn(|k, _| pack([qs[0][k], qs[1][k], qs[2][k], qs[3][k]]));
+    // the lanes compute what the scalar body computes (the bundle's J and ∇²H, lane 0)
+    let (e, e4) = (scalar.evaluate(&q), wide.evaluate(&q4));
+    let lane0: Vec<f64> = e4
+        .manipulability_hessian
+        .iter()
+        .chain(e4.jacobian.iter())
+        .map(|&x| lane(x, 0))
+        .collect();
+    let one: Vec<f64> = e
+        .manipulability_hessian
+        .iter()
+        .chain(e.jacobian.iter())
+        .copied()
+        .collect();
+    let worst = worst_difference(&lane0, &one);
+    assert!(
+        worst <= 1e-9,
+        "lanes_{N}: lane 0 differs from the scalar body by {worst:e}"
+    );
+    let mut g = c.benchmark_group(format!("lanes_{N}"));
+    g.bench_function(BenchmarkId::new("scalar_bundle", N), |b| {
+        b.iter(|| black_box(scalar).evaluate(black_box(&q)))
+    });
+    g.bench_function(BenchmarkId::new("lanes_bundle", N), |b| {
+        b.iter(|| black_box(wide).evaluate(black_box(&q4)))
+    });
+    g.bench_function(BenchmarkId::new("scalar_jacobian", N), |b| {
+        b.iter(|| black_box(scalar).jacobian(black_box(&q)))
+    });
+    g.bench_function(BenchmarkId::new("lanes_jacobian", N), |b| {
+        b.iter(|| black_box(wide).jacobian(black_box(&q4)))
+    });
+    g.bench_function(BenchmarkId::new("scalar_manipulability_hessian", N), |b| {
+        b.iter(|| black_box(scalar).manipulability_hessian(black_box(&q)))
+    });
+    g.bench_function(BenchmarkId::new("lanes_manipulability_hessian", N), |b| {
+        b.iter(|| black_box(wide).manipulability_hessian(black_box(&q4)))
+    });
+    g.bench_function(BenchmarkId::new("scalar_optimality_constraint", N), |b| {
+        b.iter(|| black_box(scalar).optimality_constraint(black_box(&q)))
+    });
+    g.bench_function(BenchmarkId::new("lanes_optimality_constraint", N), |b| {
+        b.iter(|| black_box(wide).optimality_constraint(black_box(&q4)))
+    });
+    g.finish();
 }
 
 fn kinematics(c: &mut Criterion) {
-    let started = std::time::SystemTime::now();
+    summary::start();
     let peer = match casadi::Casadi::load() {
         Ok(p) => {
             eprintln!("CasADi peer: cc {}", p.cflags);
@@ -423,7 +584,85 @@ fn kinematics(c: &mut Criterion) {
     bench_arm::<8, 3, 5, _>(c, "pose_8", &Pose8, peer);
     bench_arm::<10, 3, 7, _>(c, "pose_10", &Pose10, peer);
     bench_arm::<12, 3, 9, _>(c, "pose_12", &Pose12, peer);
-    summary::print(started);
+    let l = |k: usize| 1.0 - 0.05 * k as f64;
+    let l3 = [3.0, 2.5, 2.0];
+    bench_lanes::<3, 1, _, _>(
+        c,
+        &Lanes3 {
+            a0: l3[0],
+            a1: l3[1],
+            a2: l3[2],
+        },
+        &Lanes3 {
+            a0: F64x4::splat(l3[0]),
+            a1: F64x4::splat(l3[1]),
+            a2: F64x4::splat(l3[2]),
+        },
+    );
+    macro_rules! lanes_arm {
+        ($arm:ident, $t:expr, $($f:ident = $k:expr),*) => { $arm { $($f: $t(l($k))),* } };
+    }
+    bench_lanes::<7, 5, _, _>(
+        c,
+        &lanes_arm!(
+            Lanes7,
+            |x| x,
+            a0 = 0,
+            a1 = 1,
+            a2 = 2,
+            a3 = 3,
+            a4 = 4,
+            a5 = 5,
+            a6 = 6
+        ),
+        &lanes_arm!(
+            Lanes7,
+            F64x4::splat,
+            a0 = 0,
+            a1 = 1,
+            a2 = 2,
+            a3 = 3,
+            a4 = 4,
+            a5 = 5,
+            a6 = 6
+        ),
+    );
+    bench_lanes::<12, 10, _, _>(
+        c,
+        &lanes_arm!(
+            Lanes12,
+            |x| x,
+            a0 = 0,
+            a1 = 1,
+            a2 = 2,
+            a3 = 3,
+            a4 = 4,
+            a5 = 5,
+            a6 = 6,
+            a7 = 7,
+            a8 = 8,
+            a9 = 9,
+            a10 = 10,
+            a11 = 11
+        ),
+        &lanes_arm!(
+            Lanes12,
+            F64x4::splat,
+            a0 = 0,
+            a1 = 1,
+            a2 = 2,
+            a3 = 3,
+            a4 = 4,
+            a5 = 5,
+            a6 = 6,
+            a7 = 7,
+            a8 = 8,
+            a9 = 9,
+            a10 = 10,
+            a11 = 11
+        ),
+    );
+    summary::print();
 }
 
 criterion_group! {

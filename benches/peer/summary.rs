@@ -3,7 +3,68 @@
 //! the run (a filtered run leaves the others' files behind) is not shown.
 
 use std::path::PathBuf;
-use std::time::SystemTime;
+use std::sync::{Mutex, OnceLock};
+use std::time::{Instant, SystemTime};
+
+/// When the run started: figures older than this are another run's.
+static STARTED: OnceLock<SystemTime> = OnceLock::new();
+
+/// Marks the start of the run.
+pub fn start() {
+    STARTED.get_or_init(SystemTime::now);
+}
+
+fn started() -> SystemTime {
+    *STARTED.get_or_init(SystemTime::now)
+}
+
+/// Paired ratios measured so far: (row, column, ours / theirs).
+static PAIRED: Mutex<Vec<(String, &'static str, f64)>> = Mutex::new(Vec::new());
+
+/// Ours over theirs from interleaved rounds: each round times a block of calls of each
+/// (the order alternating), and the ratio is the median over rounds of the two blocks'
+/// times. Both sides see the same moments of a shared, noisy machine, so the ratio
+/// holds where criterion's medians, taken minutes apart, do not.
+///
+/// Only for an arm whose criterion benchmark `row/function/n` ran in this run, so a
+/// filtered run pairs what it measures.
+pub fn paired(
+    (row, function, n): (&str, &str, usize),
+    column: &'static str,
+    mut ours: impl FnMut(),
+    mut theirs: impl FnMut(),
+) {
+    if median(row, function, n, started()).is_none() {
+        return;
+    }
+    let block = |f: &mut dyn FnMut(), calls: u32| {
+        let t = Instant::now();
+        for _ in 0..calls {
+            f();
+        }
+        t.elapsed().as_secs_f64()
+    };
+    // calls per block: about 20 µs of ours
+    let probe = block(&mut ours, 100) / 100.0;
+    let calls = ((20e-6 / probe.max(1e-9)) as u32).clamp(1, 10_000);
+    let mut ratios: Vec<f64> = (0..301)
+        .map(|round| {
+            let (a, b) = if round % 2 == 0 {
+                let a = block(&mut ours, calls);
+                (a, block(&mut theirs, calls))
+            } else {
+                let b = block(&mut theirs, calls);
+                (block(&mut ours, calls), b)
+            };
+            a / b
+        })
+        .collect();
+    ratios.sort_by(f64::total_cmp);
+    PAIRED
+        .lock()
+        .unwrap()
+        .push((row.into(), column, ratios[ratios.len() / 2]));
+}
 
 /// Where criterion writes (its own rule: CRITERION_HOME, else the target directory).
 fn root() -> PathBuf {
@@ -26,7 +87,8 @@ fn median(group: &str, function: &str, n: usize, since: SystemTime) -> Option<f6
 }
 
 /// Prints one row per arm that this run measured.
-pub fn print(since: SystemTime) {
+pub fn print() {
+    let since = started();
     let ratio = |a: Option<f64>, b: Option<f64>| match (a, b) {
         (Some(a), Some(b)) => format!("{:.2}", a / b),
         _ => "–".into(),
@@ -54,6 +116,8 @@ pub fn print(since: SystemTime) {
             ));
         }
     }
+    lanes(since, &ratio);
+    print_paired();
     if rows.is_empty() {
         return;
     }
@@ -64,5 +128,69 @@ pub fn print(since: SystemTime) {
     println!("|---|---|---|---|---|---|---|");
     for row in rows {
         println!("{row}");
+    }
+}
+
+/// Lanes against scalar per configuration: (time of one F64x4 call / 4) / one f64 call.
+fn lanes(since: SystemTime, ratio: &dyn Fn(Option<f64>, Option<f64>) -> String) {
+    let methods = [
+        "bundle",
+        "jacobian",
+        "manipulability_hessian",
+        "optimality_constraint",
+    ];
+    let mut rows = Vec::new();
+    for n in [3, 7, 12] {
+        let group = format!("lanes_{n}");
+        let cells: Vec<String> = methods
+            .iter()
+            .map(|m| {
+                let wide = median(&group, &format!("lanes_{m}"), n, since).map(|t| t / 4.0);
+                ratio(wide, median(&group, &format!("scalar_{m}"), n, since))
+            })
+            .collect();
+        if cells.iter().any(|c| c != "–") {
+            rows.push(format!("| {n} | {} |", cells.join(" | ")));
+        }
+    }
+    if rows.is_empty() {
+        return;
+    }
+    println!("\nLanes per configuration over scalar (below 1: the lanes gain):\n");
+    println!("| n | bundle | J | ∇²H | (g, y) |");
+    println!("|---|---|---|---|---|");
+    for row in rows {
+        println!("{row}");
+    }
+}
+
+/// The paired ratios, one row per arm.
+fn print_paired() {
+    let paired = PAIRED.lock().unwrap();
+    if paired.is_empty() {
+        return;
+    }
+    let mut columns: Vec<&str> = paired.iter().map(|p| p.1).collect();
+    let mut rows: Vec<&str> = paired.iter().map(|p| p.0.as_str()).collect();
+    let mut seen = std::collections::HashSet::new();
+    columns.retain(|c| seen.insert(*c));
+    let mut seen = std::collections::HashSet::new();
+    rows.retain(|r| seen.insert(*r));
+    println!(
+        "\nPaired ratios, ours / theirs (median of 301 interleaved rounds; – where not measured):\n"
+    );
+    println!("| arm | {} |", columns.join(" | "));
+    println!("|---|{}", "---|".repeat(columns.len()));
+    for row in rows {
+        let cells: Vec<String> = columns
+            .iter()
+            .map(|c| {
+                paired
+                    .iter()
+                    .find(|p| p.0 == row && p.1 == *c)
+                    .map_or("–".into(), |p| format!("{:.2}", p.2))
+            })
+            .collect();
+        println!("| {row} | {} |", cells.join(" | "));
     }
 }
