@@ -30,7 +30,7 @@ impl Casadi {
     pub fn load() -> Result<Casadi, String> {
         let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/casadi");
         let mut sources: Vec<PathBuf> = std::fs::read_dir(&dir)
-            .map_err(|_| format!("no {} (run python3 benches/casadi_peer.py)", dir.display()))?
+            .map_err(|_| format!("no {} (run sh benches/peers.sh)", dir.display()))?
             .filter_map(|e| e.ok().map(|e| e.path()))
             .filter(|p| p.extension().is_some_and(|x| x == "c"))
             .collect();
