@@ -1,6 +1,7 @@
 //! The benchmark peer: CasADi's generated C for the same bundle as `evaluate`
 //! (benches/casadi_peer.py, which `sh benches/peers.sh` runs, writes it to
-//! target/casadi), compiled here with `cc` into a shared library and called through CasADi's C API. The one place with `unsafe`: FFI.
+//! target/casadi), compiled here with `cc` into a shared library and called through
+//! CasADi's C API. The one place with `unsafe`: FFI.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
