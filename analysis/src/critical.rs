@@ -169,7 +169,8 @@ fn classify_at<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M
 /// Critical points of H on the self-motion manifold of `x`, for any redundancy r: each
 /// seed refined by Newton on [f − x ; g] = 0 ([`refine_critical_point`]), the results
 /// deduplicated (revolute coordinates modulo 2π) and classified by the principal
-/// curvatures; sorted by H, largest first, global maxima (ties included) marked.
+/// curvatures; sorted by H, largest first (ties to 1e-9 by θ), global maxima (ties
+/// included) marked.
 ///
 /// Seeds near the manifold ([`manifold_samples`](super::manifold_samples)) find the
 /// critical points near them; which ones a sparse set of seeds misses is for a
@@ -214,7 +215,7 @@ where
             found.extend(within_limits(classify_at(arm, &q, rel_tol, tol, None))?);
         }
     }
-    found.sort_by(|a, b| b.h.total_cmp(&a.h));
+    sort_for_report(&mut found);
     mark_global_maxima(&mut found);
     Ok(found)
 }
@@ -255,6 +256,33 @@ pub fn index_counts<'a, const N: usize>(
     }
 }
 
+/// Largest H first. H is compared at [`GLOBAL_TIE`] of the largest |H| and ties go by θ
+/// (each coordinate to 1e-9 rad): mirror images have the same H but for the last bits,
+/// and the order of the report, and of the tracking seeded from it, must not hang on
+/// those bits. Quantised keys keep the comparison a total order.
+fn sort_for_report<const N: usize>(found: &mut [CriticalPoint<N>]) {
+    let scale = found
+        .iter()
+        .map(|c| c.h.abs())
+        .filter(|h| h.is_finite())
+        .fold(f64::MIN_POSITIVE, f64::max);
+    let key = |x: f64, step: f64| (x / step).round();
+    found.sort_by(|a, b| {
+        let by_theta = || {
+            a.theta
+                .iter()
+                .zip(b.theta.iter())
+                .map(|(x, y)| key(*x, 1e-9).total_cmp(&key(*y, 1e-9)))
+                .find(|o| o.is_ne())
+                .unwrap_or(core::cmp::Ordering::Equal)
+        };
+        let step = GLOBAL_TIE * scale;
+        key(b.h, step)
+            .total_cmp(&key(a.h, step))
+            .then_with(by_theta)
+    });
+}
+
 /// Marks every maximum whose H ties the largest maximum's to [`GLOBAL_TIE`] relative.
 fn mark_global_maxima<const N: usize>(points: &mut [CriticalPoint<N>]) {
     let maxima = points.iter().filter(|c| c.kind == Extremum::Maximum);
@@ -271,7 +299,8 @@ fn mark_global_maxima<const N: usize>(points: &mut [CriticalPoint<N>]) {
 pub const GLOBAL_TIE: f64 = 1e-9;
 
 /// Every point of the traced manifolds where g = Zᵀ∇H changes sign, refined by
-/// Newton on the extended system and classified; sorted by H, largest first.
+/// Newton on the extended system and classified; sorted by H, largest first (ties to
+/// 1e-9 by θ).
 ///
 /// `rel_tol` decides degeneracy (see [`Optimality::extremum`]); `tol` where g is
 /// undefined (the safe layer's thresholds). Sign changes are
@@ -289,7 +318,8 @@ pub const GLOBAL_TIE: f64 = 1e-9;
 /// let manifolds = components(&arm, &torus_seeds(&arm, &x, 48), &x, &TraceOptions::default()).unwrap();
 /// let points = critical_points(&arm, &x, &manifolds, 1e-9, &Tolerances::default()).unwrap();
 /// assert_eq!(points.len(), 12); // six mirror pairs on the manifold of (2, 0)
-/// assert!(points.windows(2).all(|p| p[0].h >= p[1].h));
+/// // largest H first, mirror images (equal H to 1e-9) in a fixed order by θ
+/// assert!(points.windows(2).all(|p| p[0].h >= p[1].h - 1e-9 * points[0].h));
 /// ```
 pub fn critical_points<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
@@ -332,7 +362,7 @@ pub fn critical_points<const N: usize, const M: usize, const R: usize, A: Planar
             }
         }
     }
-    found.sort_by(|a, b| b.h.total_cmp(&a.h));
+    sort_for_report(&mut found);
     mark_global_maxima(&mut found);
     Ok(found)
 }
@@ -365,6 +395,41 @@ mod tests {
         mark_global_maxima(&mut p);
         let marked: Vec<bool> = p.iter().map(|c| c.global_max).collect();
         assert_eq!(marked, [false, true, true, false]);
+    }
+
+    #[test]
+    fn mirror_images_keep_their_order_whichever_h_rounds_higher() {
+        let at = |h: f64, t: [f64; 3]| CriticalPoint {
+            theta: SVector::from(t),
+            ..point(h, Extremum::Maximum)
+        };
+        let (left, right) = ([-1.52, 1.95, 1.35], [1.52, -1.95, -1.35]);
+        // the same pair with H's last bits one way, then the other, in either input order
+        let orders: Vec<Vec<f64>> = [
+            [
+                at(8.662536839903181, left),
+                at(8.662536839903174, right),
+                at(7.8, left),
+            ],
+            [
+                at(8.662536839903174, left),
+                at(8.662536839903181, right),
+                at(7.8, left),
+            ],
+            [
+                at(8.662536839903181, right),
+                at(8.662536839903174, left),
+                at(7.8, left),
+            ],
+        ]
+        .into_iter()
+        .map(|mut p| {
+            sort_for_report(&mut p);
+            p.iter().map(|c| c.theta[0]).collect()
+        })
+        .collect();
+        assert_eq!(orders[0], [-1.52, 1.52, -1.52]);
+        assert!(orders.iter().all(|o| *o == orders[0]), "{orders:?}");
     }
 
     #[test]
