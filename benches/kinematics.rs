@@ -199,69 +199,27 @@ struct Pose10;
 )]
 struct Pose12;
 
-// Generic arms (every length a field) for lanes against scalar: the same body at F64x4
-// and at f64.
-#[derive(PlanarArm, Clone, Copy)]
-#[joints(
-    revolute { a: a0 },
-    revolute { a: a1 },
-    revolute { a: a2 },
-)]
-struct Lanes3<T> {
-    a0: T,
-    a1: T,
-    a2: T,
+/// A generic arm (every length a field of type T) for lanes against scalar: the same
+/// body at F64x4 and at f64, built from an array of lengths.
+macro_rules! lanes_arm {
+    ($name:ident, $n:literal: $($a:ident),*) => {
+        #[derive(PlanarArm, Clone, Copy)]
+        #[joints($(revolute { a: $a }),*)]
+        struct $name<T> {
+            $($a: T),*
+        }
+
+        impl<T> $name<T> {
+            fn new([$($a),*]: [T; $n]) -> Self {
+                $name { $($a),* }
+            }
+        }
+    };
 }
 
-#[derive(PlanarArm, Clone, Copy)]
-#[joints(
-    revolute { a: a0 },
-    revolute { a: a1 },
-    revolute { a: a2 },
-    revolute { a: a3 },
-    revolute { a: a4 },
-    revolute { a: a5 },
-    revolute { a: a6 },
-)]
-struct Lanes7<T> {
-    a0: T,
-    a1: T,
-    a2: T,
-    a3: T,
-    a4: T,
-    a5: T,
-    a6: T,
-}
-
-#[derive(PlanarArm, Clone, Copy)]
-#[joints(
-    revolute { a: a0 },
-    revolute { a: a1 },
-    revolute { a: a2 },
-    revolute { a: a3 },
-    revolute { a: a4 },
-    revolute { a: a5 },
-    revolute { a: a6 },
-    revolute { a: a7 },
-    revolute { a: a8 },
-    revolute { a: a9 },
-    revolute { a: a10 },
-    revolute { a: a11 },
-)]
-struct Lanes12<T> {
-    a0: T,
-    a1: T,
-    a2: T,
-    a3: T,
-    a4: T,
-    a5: T,
-    a6: T,
-    a7: T,
-    a8: T,
-    a9: T,
-    a10: T,
-    a11: T,
-}
+lanes_arm!(Lanes3, 3: a0, a1, a2);
+lanes_arm!(Lanes7, 7: a0, a1, a2, a3, a4, a5, a6);
+lanes_arm!(Lanes12, 12: a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, a10, a11);
 
 /// The largest difference, relative where |b| > 1; a NaN on either side is infinitely
 /// far, so it can never read as agreement.
@@ -512,30 +470,22 @@ where
         "lanes_{N}: lane 0 differs from the scalar body by {worst:e}"
     );
     let mut g = c.benchmark_group(format!("lanes_{N}"));
-    g.bench_function(BenchmarkId::new("scalar_bundle", N), |b| {
-        b.iter(|| black_box(scalar).evaluate(black_box(&q)))
-    });
-    g.bench_function(BenchmarkId::new("lanes_bundle", N), |b| {
-        b.iter(|| black_box(wide).evaluate(black_box(&q4)))
-    });
-    g.bench_function(BenchmarkId::new("scalar_jacobian", N), |b| {
-        b.iter(|| black_box(scalar).jacobian(black_box(&q)))
-    });
-    g.bench_function(BenchmarkId::new("lanes_jacobian", N), |b| {
-        b.iter(|| black_box(wide).jacobian(black_box(&q4)))
-    });
-    g.bench_function(BenchmarkId::new("scalar_manipulability_hessian", N), |b| {
-        b.iter(|| black_box(scalar).manipulability_hessian(black_box(&q)))
-    });
-    g.bench_function(BenchmarkId::new("lanes_manipulability_hessian", N), |b| {
-        b.iter(|| black_box(wide).manipulability_hessian(black_box(&q4)))
-    });
-    g.bench_function(BenchmarkId::new("scalar_optimality_constraint", N), |b| {
-        b.iter(|| black_box(scalar).optimality_constraint(black_box(&q)))
-    });
-    g.bench_function(BenchmarkId::new("lanes_optimality_constraint", N), |b| {
-        b.iter(|| black_box(wide).optimality_constraint(black_box(&q4)))
-    });
+    macro_rules! both {
+        ($($method:ident as $name:literal),*) => {$(
+            g.bench_function(BenchmarkId::new(concat!("scalar_", $name), N), |b| {
+                b.iter(|| black_box(scalar).$method(black_box(&q)))
+            });
+            g.bench_function(BenchmarkId::new(concat!("lanes_", $name), N), |b| {
+                b.iter(|| black_box(wide).$method(black_box(&q4)))
+            });
+        )*};
+    }
+    both!(
+        evaluate as "bundle",
+        jacobian as "jacobian",
+        manipulability_hessian as "manipulability_hessian",
+        optimality_constraint as "optimality_constraint"
+    );
     g.finish();
 }
 
@@ -584,84 +534,13 @@ fn kinematics(c: &mut Criterion) {
     bench_arm::<8, 3, 5, _>(c, "pose_8", &Pose8, peer);
     bench_arm::<10, 3, 7, _>(c, "pose_10", &Pose10, peer);
     bench_arm::<12, 3, 9, _>(c, "pose_12", &Pose12, peer);
-    let l = |k: usize| 1.0 - 0.05 * k as f64;
+    // the lengths of Position3 and of the longer position arms
     let l3 = [3.0, 2.5, 2.0];
-    bench_lanes::<3, 1, _, _>(
-        c,
-        &Lanes3 {
-            a0: l3[0],
-            a1: l3[1],
-            a2: l3[2],
-        },
-        &Lanes3 {
-            a0: F64x4::splat(l3[0]),
-            a1: F64x4::splat(l3[1]),
-            a2: F64x4::splat(l3[2]),
-        },
-    );
-    macro_rules! lanes_arm {
-        ($arm:ident, $t:expr, $($f:ident = $k:expr),*) => { $arm { $($f: $t(l($k))),* } };
-    }
-    bench_lanes::<7, 5, _, _>(
-        c,
-        &lanes_arm!(
-            Lanes7,
-            |x| x,
-            a0 = 0,
-            a1 = 1,
-            a2 = 2,
-            a3 = 3,
-            a4 = 4,
-            a5 = 5,
-            a6 = 6
-        ),
-        &lanes_arm!(
-            Lanes7,
-            F64x4::splat,
-            a0 = 0,
-            a1 = 1,
-            a2 = 2,
-            a3 = 3,
-            a4 = 4,
-            a5 = 5,
-            a6 = 6
-        ),
-    );
-    bench_lanes::<12, 10, _, _>(
-        c,
-        &lanes_arm!(
-            Lanes12,
-            |x| x,
-            a0 = 0,
-            a1 = 1,
-            a2 = 2,
-            a3 = 3,
-            a4 = 4,
-            a5 = 5,
-            a6 = 6,
-            a7 = 7,
-            a8 = 8,
-            a9 = 9,
-            a10 = 10,
-            a11 = 11
-        ),
-        &lanes_arm!(
-            Lanes12,
-            F64x4::splat,
-            a0 = 0,
-            a1 = 1,
-            a2 = 2,
-            a3 = 3,
-            a4 = 4,
-            a5 = 5,
-            a6 = 6,
-            a7 = 7,
-            a8 = 8,
-            a9 = 9,
-            a10 = 10,
-            a11 = 11
-        ),
-    );
+    let l7: [f64; 7] = std::array::from_fn(|k| 1.0 - 0.05 * k as f64);
+    let l12: [f64; 12] = std::array::from_fn(|k| 1.0 - 0.05 * k as f64);
+    bench_lanes::<3, 1, _, _>(c, &Lanes3::new(l3), &Lanes3::new(l3.map(F64x4::splat)));
+    bench_lanes::<7, 5, _, _>(c, &Lanes7::new(l7), &Lanes7::new(l7.map(F64x4::splat)));
+    bench_lanes::<12, 10, _, _>(c, &Lanes12::new(l12), &Lanes12::new(l12.map(F64x4::splat)));
     summary::print();
 }
 

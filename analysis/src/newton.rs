@@ -36,7 +36,8 @@ impl Default for NewtonOptions {
 
 /// How a damped Newton iteration steps and when it stops: the one iteration behind the
 /// projection onto a manifold, the trace's corrector, the refinement of critical points,
-/// the algorithmic points and the map's MCL–inflection crossings. Each supplies its equations as a closure.
+/// the algorithmic points and the map's MCL–inflection crossings. Each supplies its
+/// equations as a closure.
 ///
 /// # Example
 /// ```

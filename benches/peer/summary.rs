@@ -118,14 +118,29 @@ pub fn print() {
     }
     lanes(since, &ratio);
     print_paired();
+    table(
+        "Ratios of this run (criterion medians; – where a peer or a figure is absent)",
+        &[
+            "task",
+            "n",
+            "bundle [ns]",
+            "bundle / CasADi",
+            "J / Pinocchio J",
+            "(J, ∇²F) / Pinocchio",
+            "bundle / trig",
+        ],
+        &rows,
+    );
+}
+
+/// A markdown table under its title, unless it has no rows.
+fn table(title: &str, header: &[&str], rows: &[String]) {
     if rows.is_empty() {
         return;
     }
-    println!("\nRatios of this run (criterion medians; – where a peer or a figure is absent):\n");
-    println!(
-        "| task | n | bundle [ns] | bundle / CasADi | J / Pinocchio J | (J, ∇²F) / Pinocchio | bundle / trig |"
-    );
-    println!("|---|---|---|---|---|---|---|");
+    println!("\n{title}:\n");
+    println!("| {} |", header.join(" | "));
+    println!("|{}", "---|".repeat(header.len()));
     for row in rows {
         println!("{row}");
     }
@@ -153,44 +168,43 @@ fn lanes(since: SystemTime, ratio: &dyn Fn(Option<f64>, Option<f64>) -> String) 
             rows.push(format!("| {n} | {} |", cells.join(" | ")));
         }
     }
-    if rows.is_empty() {
-        return;
-    }
-    println!("\nLanes per configuration over scalar (below 1: the lanes gain):\n");
-    println!("| n | bundle | J | ∇²H | (g, y) |");
-    println!("|---|---|---|---|---|");
-    for row in rows {
-        println!("{row}");
-    }
+    table(
+        "Lanes per configuration over scalar (below 1: the lanes gain)",
+        &["n", "bundle", "J", "∇²H", "(g, y)"],
+        &rows,
+    );
 }
 
 /// The paired ratios, one row per arm.
 fn print_paired() {
     let paired = PAIRED.lock().unwrap();
-    if paired.is_empty() {
-        return;
-    }
-    let mut columns: Vec<&str> = paired.iter().map(|p| p.1).collect();
-    let mut rows: Vec<&str> = paired.iter().map(|p| p.0.as_str()).collect();
-    let mut seen = std::collections::HashSet::new();
-    columns.retain(|c| seen.insert(*c));
-    let mut seen = std::collections::HashSet::new();
-    rows.retain(|r| seen.insert(*r));
-    println!(
-        "\nPaired ratios, ours / theirs (median of 301 interleaved rounds; – where not measured):\n"
+    let columns = first_seen(paired.iter().map(|p| p.1));
+    let arms = first_seen(paired.iter().map(|p| p.0.as_str()));
+    let rows: Vec<String> = arms
+        .iter()
+        .map(|arm| {
+            let cells: Vec<String> = columns
+                .iter()
+                .map(|c| {
+                    paired
+                        .iter()
+                        .find(|p| p.0 == *arm && p.1 == *c)
+                        .map_or("–".into(), |p| format!("{:.2}", p.2))
+                })
+                .collect();
+            format!("| {arm} | {} |", cells.join(" | "))
+        })
+        .collect();
+    let header: Vec<&str> = std::iter::once("arm").chain(columns).collect();
+    table(
+        "Paired ratios, ours / theirs (median of 301 interleaved rounds; – where not measured)",
+        &header,
+        &rows,
     );
-    println!("| arm | {} |", columns.join(" | "));
-    println!("|---|{}", "---|".repeat(columns.len()));
-    for row in rows {
-        let cells: Vec<String> = columns
-            .iter()
-            .map(|c| {
-                paired
-                    .iter()
-                    .find(|p| p.0 == row && p.1 == *c)
-                    .map_or("–".into(), |p| format!("{:.2}", p.2))
-            })
-            .collect();
-        println!("| {row} | {} |", cells.join(" | "));
-    }
+}
+
+/// Each distinct item once, in the order first met.
+fn first_seen<'a>(items: impl Iterator<Item = &'a str>) -> Vec<&'a str> {
+    let mut seen = std::collections::HashSet::new();
+    items.filter(|x| seen.insert(*x)).collect()
 }

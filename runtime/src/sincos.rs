@@ -5,9 +5,9 @@
 //! live values n times around the calls; inlined, the n angles also overlap.
 //!
 //! Results are those of musl's `sin` and `cos` (the `libm` crate, a port of musl) bit for
-//! bit wherever this path is taken, |x| ≤ π/4 without reduction as musl does; the rest (|x| ≥ 2²⁰·π/2, x within 2⁻¹⁶|x| of a
-//! multiple of π/2 where the reduction would lose bits, inf and NaN) goes to musl's
-//! `sincos` out of line. So an f64 solver computes the same numbers with and without
+//! bit wherever this path is taken, |x| ≤ π/4 without reduction as musl does; the rest
+//! (|x| ≥ 2²⁰·π/2, x within 2⁻¹⁶|x| of a multiple of π/2 where the reduction would lose
+//! bits, inf and NaN) goes to musl's `sincos` out of line. So an f64 solver computes the same numbers with and without
 //! `std`, on every platform. Tests: `sincos::tests` (against `libm` bit for bit, against
 //! `std` within 1 ulp).
 
@@ -39,32 +39,9 @@ const C6: f64 = f64::from_bits(0xBDA8_FAE9_BE88_38D4);
 /// (sin x, cos x); see the module's documentation.
 #[inline(always)]
 pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
-    let high = (x.to_bits() >> 32) as u32 & 0x7fff_ffff;
-    if high <= 0x3fe9_21fb {
-        // |x| ≲ π/4: no reduction; below 2⁻²⁷·√2, sin x = x and cos x = 1 to the last bit
-        if high < 0x3e46_a09e {
-            return (x, 1.0);
-        }
-        return (kernel_sin_exact(x), kernel_cos(x, 0.0));
-    }
-    if !medium(x) {
-        return fallback(x);
-    }
-    let k = x * INV_PIO2 + TO_INT - TO_INT;
-    let r = x - k * PIO2_1;
-    let w = k * PIO2_1T;
-    let y0 = r - w;
-    // cancellation of more than 16 bits: musl's second and third rounds, out of line
-    if exponent(x) - exponent(y0) > 16 {
-        return fallback(x);
-    }
-    let y1 = (r - y0) - w;
-    let (s, c) = (kernel_sin(y0, y1), kernel_cos(y0, y1));
-    match (k as i64) & 3 {
-        0 => (s, c),
-        1 => (c, -s),
-        2 => (-s, -c),
-        _ => (-c, s),
+    match branch_free(x) {
+        (_, _, true) => fallback(x),
+        (s, c, false) => (s, c),
     }
 }
 
@@ -87,7 +64,10 @@ pub(crate) fn sin_cos_all<const K: usize>(x: [f64; K]) -> [(f64, f64); K] {
     out
 }
 
-/// [`sin_cos`]'s easy cases with selects, and whether `x` is a hard one.
+/// musl's easy cases with selects, and whether `x` is a hard one (then the values are
+/// to be thrown away). |x| ≲ π/4 is not reduced, as in musl, and below 2⁻²⁷·√2 sin x = x
+/// and cos x = 1 to the last bit; otherwise one reduction round, good to 85 bits unless
+/// it cancels more than 16 bits (musl's second and third rounds: the fallback).
 #[inline(always)]
 fn branch_free(x: f64) -> (f64, f64, bool) {
     let high = (x.to_bits() >> 32) as u32 & 0x7fff_ffff;
@@ -138,23 +118,25 @@ fn exponent(x: f64) -> i64 {
     ((x.to_bits() >> 52) & 0x7ff) as i64
 }
 
+/// x², x³ and the polynomial r of fdlibm's `__kernel_sin`.
+#[inline(always)]
+fn sin_terms(x: f64) -> (f64, f64, f64) {
+    let z = x * x;
+    let w = z * z;
+    (z, z * x, S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6))
+}
+
 /// sin(x + y) for |x| ≤ π/4, y the tail of x (fdlibm's `__kernel_sin` with iy = 1).
 #[inline(always)]
 fn kernel_sin(x: f64, y: f64) -> f64 {
-    let z = x * x;
-    let w = z * z;
-    let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
-    let v = z * x;
+    let (z, v, r) = sin_terms(x);
     x - ((z * (0.5 * y - v * r) - y) - v * S1)
 }
 
 /// sin x for |x| ≤ π/4 and no tail (`__kernel_sin` with iy = 0, a different rounding).
 #[inline(always)]
 fn kernel_sin_exact(x: f64) -> f64 {
-    let z = x * x;
-    let w = z * z;
-    let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
-    let v = z * x;
+    let (z, v, r) = sin_terms(x);
     x + v * (S1 + z * r)
 }
 

@@ -80,35 +80,28 @@ struct Out {
     params_used: Vec<u16>,
 }
 
-/// The arguments of the reachable sines and cosines that depend on no sine or cosine, in
-/// order, each once.
+/// The arguments of the reachable sines and cosines that depend on no sine or cosine (the
+/// joint angles), in order, each once.
 fn batch_angles(g: &Graph, reachable: &[Id]) -> Vec<Id> {
-    let mut angles: Vec<Id> = reachable
-        .iter()
-        .filter_map(|&id| match g.node(id) {
-            Node::Sin(a) | Node::Cos(a) => Some(a),
-            _ => None,
-        })
-        .filter(|&a| {
-            cone(g, a)
-                .iter()
-                .all(|&c| !matches!(g.node(c), Node::Sin(_) | Node::Cos(_)))
-        })
-        .collect();
+    // ids are topological (children first), so one pass in order marks every node that
+    // depends on a sine or cosine
+    let mut trig = vec![false; g.len()];
+    let mut angles = Vec::new();
+    for &id in reachable {
+        let node = g.node(id);
+        if let Node::Sin(a) | Node::Cos(a) = node
+            && !trig[a.0 as usize]
+        {
+            angles.push(a);
+        }
+        trig[id.0 as usize] = matches!(node, Node::Sin(_) | Node::Cos(_))
+            || crate::sym::children(node)
+                .into_iter()
+                .any(|c| trig[c.0 as usize]);
+    }
     angles.sort();
     angles.dedup();
     angles
-}
-
-/// `a` and every node it depends on.
-fn cone(g: &Graph, a: Id) -> Vec<Id> {
-    let (mut seen, mut stack) = (std::collections::HashSet::new(), vec![a]);
-    while let Some(id) = stack.pop() {
-        if seen.insert(id) {
-            stack.extend(crate::sym::children(g.node(id)));
-        }
-    }
-    seen.into_iter().collect()
 }
 
 /// The graph and the scalar it is emitted for.
@@ -130,10 +123,7 @@ impl Emitter<'_> {
         // depend on no other sine or cosine (the joint angles). Their cones come first,
         // then the call, then everything else in order.
         let angles = batch_angles(g, &reachable);
-        let mut first: Vec<Id> = angles.iter().flat_map(|&a| cone(g, a)).collect();
-        first.sort();
-        first.dedup();
-        for &id in &first {
+        for id in g.plan(&angles) {
             self.statement(id, &count, &root_set, &mut out);
         }
         if angles.len() >= 2 {
