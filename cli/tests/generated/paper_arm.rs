@@ -208,19 +208,19 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let t123 = t15 + t118;
         let t125 = 2f64 * (s14 + t18);
         let t200 = 2f64 * (t85 + (t60 + t62));
-        let t307 = 1f64 / (2f64 * t78);
-        let t308 = (((t95 * (2f64 * (t85 + (t17 * t119))))
+        let t305 = 1f64 / (2f64 * t78);
+        let t306 = (((t95 * (2f64 * (t85 + (t17 * t119))))
             + (((t81 + (t18 * t119)) - (t93 + (t17 * t118))) * t200))
-            - (t84 * (2f64 * (t85 + (t18 * t118))))) * t307;
-        let t309 = (((t95 * (2f64 * (t15 * t125)))
+            - (t84 * (2f64 * (t85 + (t18 * t118))))) * t305;
+        let t307 = (((t95 * (2f64 * (t15 * t125)))
             + (((t16 * t125) - (t15 * t123)) * t200)) - (t84 * (2f64 * (t16 * t123))))
-            * t307;
+            * t305;
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             3usize,
             1usize,
         >::from_array_storage(
-            ::nullspace::__private::nalgebra::ArrayStorage([[0f64, t308, t309]]),
+            ::nullspace::__private::nalgebra::ArrayStorage([[0f64, t306, t307]]),
         )
     }
     #[inline]
@@ -275,29 +275,29 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let t197 = (t16 * t125) - (t15 * t123);
         let t198 = 2f64 * (t16 * t123);
         let t200 = 2f64 * t89;
-        let t220 = 2f64 * t197;
-        let t228 = 2f64 * ((2f64 * t17) - t118);
-        let t268 = 2f64
+        let t218 = 2f64 * t197;
+        let t226 = 2f64 * ((2f64 * t17) - t118);
+        let t266 = 2f64
             * (((t123 * t128) + (t125 * t130))
                 - ((t15 * (t115 + t117)) - (t16 * (t111 + t116))));
-        let t269 = t184 * t186;
-        let t293 = t196 * t198;
-        let t307 = 1f64 / (2f64 * t78);
-        let t308 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t307;
-        let t309 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t307;
-        let t310 = 2f64 * t307;
-        let t312 = t309 * t310;
-        let t316 = ((((2f64
+        let t267 = t184 * t186;
+        let t291 = t196 * t198;
+        let t305 = 1f64 / (2f64 * t78);
+        let t306 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t305;
+        let t307 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t305;
+        let t308 = 2f64 * t305;
+        let t310 = t307 * t308;
+        let t314 = ((((2f64
             * ((((t15 * t128) + (t16 * t130)) - ((t15 * t115) - (t16 * t111)))
                 + (((t118 * t142) + (t119 * (t104 + (t18 * t84))))
-                    - ((t17 * t117) - (t18 * t116))))) + (t142 * t228))
-            - (t269 + (t269 + (t185 * (2f64 * t185))))) * t307) - (t308 * (t308 * t310));
-        let t320 = (((t268 + (t128 * t228))
-            - ((t186 * t196) + ((t184 * t198) + (t185 * t220)))) * t307) - (t308 * t312);
-        let t324 = (((t268
+                    - ((t17 * t117) - (t18 * t116))))) + (t142 * t226))
+            - (t267 + (t267 + (t185 * (2f64 * t185))))) * t305) - (t306 * (t306 * t308));
+        let t318 = (((t266 + (t128 * t226))
+            - ((t186 * t196) + ((t184 * t198) + (t185 * t218)))) * t305) - (t306 * t310);
+        let t322 = (((t266
             + ((t128 * (2f64 * ((6f64 * c13) - t123)))
                 + (t130 * (2f64 * ((6f64 * s14) - t125)))))
-            - (t293 + (t293 + (t197 * t220)))) * t307) - (t309 * t312);
+            - (t291 + (t291 + (t197 * t218)))) * t305) - (t307 * t310);
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             3usize,
@@ -305,8 +305,8 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         >::from_array_storage(
             ::nullspace::__private::nalgebra::ArrayStorage([
                 [0f64, 0f64, 0f64],
-                [0f64, t316, t320],
-                [0f64, t320, t324],
+                [0f64, t314, t318],
+                [0f64, t318, t322],
             ]),
         )
     }
@@ -364,19 +364,19 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let t123 = t15 + t118;
         let t125 = 2f64 * (s14 + t18);
         let t200 = 2f64 * (t85 + (t60 + t62));
-        let t307 = 1f64 / (2f64 * t78);
-        let t308 = (((t95 * (2f64 * (t85 + (t17 * t119))))
+        let t305 = 1f64 / (2f64 * t78);
+        let t306 = (((t95 * (2f64 * (t85 + (t17 * t119))))
             + (((t81 + (t18 * t119)) - (t93 + (t17 * t118))) * t200))
-            - (t84 * (2f64 * (t85 + (t18 * t118))))) * t307;
-        let t309 = (((t95 * (2f64 * (t15 * t125)))
+            - (t84 * (2f64 * (t85 + (t18 * t118))))) * t305;
+        let t307 = (((t95 * (2f64 * (t15 * t125)))
             + (((t16 * t125) - (t15 * t123)) * t200)) - (t84 * (2f64 * (t16 * t123))))
-            * t307;
+            * t305;
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             3usize,
             1usize,
         >::from_array_storage(
-            ::nullspace::__private::nalgebra::ArrayStorage([[0f64, t308, t309]]),
+            ::nullspace::__private::nalgebra::ArrayStorage([[0f64, t306, t307]]),
         )
     }
     #[inline]
@@ -431,29 +431,29 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let t197 = (t16 * t125) - (t15 * t123);
         let t198 = 2f64 * (t16 * t123);
         let t200 = 2f64 * t89;
-        let t220 = 2f64 * t197;
-        let t228 = 2f64 * ((2f64 * t17) - t118);
-        let t268 = 2f64
+        let t218 = 2f64 * t197;
+        let t226 = 2f64 * ((2f64 * t17) - t118);
+        let t266 = 2f64
             * (((t123 * t128) + (t125 * t130))
                 - ((t15 * (t115 + t117)) - (t16 * (t111 + t116))));
-        let t269 = t184 * t186;
-        let t293 = t196 * t198;
-        let t307 = 1f64 / (2f64 * t78);
-        let t308 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t307;
-        let t309 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t307;
-        let t310 = 2f64 * t307;
-        let t312 = t309 * t310;
-        let t316 = ((((2f64
+        let t267 = t184 * t186;
+        let t291 = t196 * t198;
+        let t305 = 1f64 / (2f64 * t78);
+        let t306 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t305;
+        let t307 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t305;
+        let t308 = 2f64 * t305;
+        let t310 = t307 * t308;
+        let t314 = ((((2f64
             * ((((t15 * t128) + (t16 * t130)) - ((t15 * t115) - (t16 * t111)))
                 + (((t118 * t142) + (t119 * (t104 + (t18 * t84))))
-                    - ((t17 * t117) - (t18 * t116))))) + (t142 * t228))
-            - (t269 + (t269 + (t185 * (2f64 * t185))))) * t307) - (t308 * (t308 * t310));
-        let t320 = (((t268 + (t128 * t228))
-            - ((t186 * t196) + ((t184 * t198) + (t185 * t220)))) * t307) - (t308 * t312);
-        let t324 = (((t268
+                    - ((t17 * t117) - (t18 * t116))))) + (t142 * t226))
+            - (t267 + (t267 + (t185 * (2f64 * t185))))) * t305) - (t306 * (t306 * t308));
+        let t318 = (((t266 + (t128 * t226))
+            - ((t186 * t196) + ((t184 * t198) + (t185 * t218)))) * t305) - (t306 * t310);
+        let t322 = (((t266
             + ((t128 * (2f64 * ((6f64 * c13) - t123)))
                 + (t130 * (2f64 * ((6f64 * s14) - t125)))))
-            - (t293 + (t293 + (t197 * t220)))) * t307) - (t309 * t312);
+            - (t291 + (t291 + (t197 * t218)))) * t305) - (t307 * t310);
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             3usize,
@@ -461,8 +461,8 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         >::from_array_storage(
             ::nullspace::__private::nalgebra::ArrayStorage([
                 [0f64, 0f64, 0f64],
-                [0f64, t316, t320],
-                [0f64, t320, t324],
+                [0f64, t314, t318],
+                [0f64, t318, t322],
             ]),
         )
     }
@@ -482,14 +482,14 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let t19 = 3f64 + t17;
         let t64 = (t18 * t19) - (t17 * t18);
         let t67 = -(t15 * t18);
-        let t328 = -((t67 + (t16 * t17)) / t64);
-        let t329 = (t67 + (t16 * t19)) / t64;
+        let t326 = -((t67 + (t16 * t17)) / t64);
+        let t327 = (t67 + (t16 * t19)) / t64;
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             3usize,
             1usize,
         >::from_array_storage(
-            ::nullspace::__private::nalgebra::ArrayStorage([[t328, t329, (-1f64)]]),
+            ::nullspace::__private::nalgebra::ArrayStorage([[t326, t327, (-1f64)]]),
         )
     }
     #[inline]
@@ -508,14 +508,14 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let t19 = 3f64 + t17;
         let t67 = -(t15 * t18);
         let t70 = t67 + (t16 * t19);
-        let t325 = -(t67 + (t16 * t17));
-        let t326 = -((t18 * t19) - (t17 * t18));
+        let t323 = -(t67 + (t16 * t17));
+        let t324 = -((t18 * t19) - (t17 * t18));
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             3usize,
             1usize,
         >::from_array_storage(
-            ::nullspace::__private::nalgebra::ArrayStorage([[t325, t70, t326]]),
+            ::nullspace::__private::nalgebra::ArrayStorage([[t323, t70, t324]]),
         )
     }
     #[inline]
@@ -577,54 +577,54 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let t197 = (t16 * t125) - (t15 * t123);
         let t198 = 2f64 * (t16 * t123);
         let t200 = 2f64 * t89;
-        let t220 = 2f64 * t197;
-        let t228 = 2f64 * ((2f64 * t17) - t118);
-        let t268 = 2f64
+        let t218 = 2f64 * t197;
+        let t226 = 2f64 * ((2f64 * t17) - t118);
+        let t266 = 2f64
             * (((t123 * t128) + (t125 * t130))
                 - ((t15 * (t115 + t117)) - (t16 * (t111 + t116))));
-        let t269 = t184 * t186;
-        let t293 = t196 * t198;
-        let t307 = 1f64 / (2f64 * t78);
-        let t308 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t307;
-        let t309 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t307;
-        let t310 = 2f64 * t307;
-        let t312 = t309 * t310;
-        let t320 = (((t268 + (t128 * t228))
-            - ((t186 * t196) + ((t184 * t198) + (t185 * t220)))) * t307) - (t308 * t312);
-        let t334 = (t70 * t308) - (t64 * t309);
-        let t336 = -(t16 * t18);
-        let t340 = t15 * t19;
-        let t342 = (t336 + t340) - (t336 + (t15 * t17));
-        let t357 = (((t308 * t342)
+        let t267 = t184 * t186;
+        let t291 = t196 * t198;
+        let t305 = 1f64 / (2f64 * t78);
+        let t306 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t305;
+        let t307 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t305;
+        let t308 = 2f64 * t305;
+        let t310 = t307 * t308;
+        let t318 = (((t266 + (t128 * t226))
+            - ((t186 * t196) + ((t184 * t198) + (t185 * t218)))) * t305) - (t306 * t310);
+        let t332 = (t70 * t306) - (t64 * t307);
+        let t334 = -(t16 * t18);
+        let t338 = t15 * t19;
+        let t340 = (t334 + t338) - (t334 + (t15 * t17));
+        let t355 = (((t306 * t340)
             + (t70
                 * (((((2f64
                     * ((((t15 * t128) + (t16 * t130)) - ((t15 * t115) - (t16 * t111)))
                         + (((t118 * t142) + (t119 * (t104 + (t18 * t84))))
-                            - ((t17 * t117) - (t18 * t116))))) + (t142 * t228))
-                    - (t269 + (t269 + (t185 * (2f64 * t185))))) * t307)
-                    - (t308 * (t308 * t310)))))
-            - (t309 * ((t80 + (t17 * t19)) - (t80 + t92)))) - (t64 * t320);
-        let t374 = (((t308 * ((t340 - t81) - (t93 + t336))) + (t70 * t320))
-            - (t309 * t342))
+                            - ((t17 * t117) - (t18 * t116))))) + (t142 * t226))
+                    - (t267 + (t267 + (t185 * (2f64 * t185))))) * t305)
+                    - (t306 * (t306 * t308)))))
+            - (t307 * ((t80 + (t17 * t19)) - (t80 + t92)))) - (t64 * t318);
+        let t372 = (((t306 * ((t338 - t81) - (t93 + t334))) + (t70 * t318))
+            - (t307 * t340))
             - (t64
-                * ((((t268
+                * ((((t266
                     + ((t128 * (2f64 * ((6f64 * c13) - t123)))
                         + (t130 * (2f64 * ((6f64 * s14) - t125)))))
-                    - (t293 + (t293 + (t197 * t220)))) * t307) - (t309 * t312)));
+                    - (t291 + (t291 + (t197 * t218)))) * t305) - (t307 * t310)));
         (
             ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 1usize,
                 1usize,
             >::from_array_storage(
-                ::nullspace::__private::nalgebra::ArrayStorage([[t334]]),
+                ::nullspace::__private::nalgebra::ArrayStorage([[t332]]),
             ),
             ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 1usize,
                 3usize,
             >::from_array_storage(
-                ::nullspace::__private::nalgebra::ArrayStorage([[0f64], [t357], [t374]]),
+                ::nullspace::__private::nalgebra::ArrayStorage([[0f64], [t355], [t372]]),
             ),
         )
     }
@@ -680,50 +680,50 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let t197 = (t16 * t125) - (t15 * t123);
         let t198 = 2f64 * (t16 * t123);
         let t200 = 2f64 * t89;
-        let t220 = 2f64 * t197;
-        let t228 = 2f64 * ((2f64 * t17) - t118);
-        let t268 = 2f64
+        let t218 = 2f64 * t197;
+        let t226 = 2f64 * ((2f64 * t17) - t118);
+        let t266 = 2f64
             * (((t123 * t128) + (t125 * t130))
                 - ((t15 * (t115 + t117)) - (t16 * (t111 + t116))));
-        let t269 = t184 * t186;
-        let t293 = t196 * t198;
-        let t307 = 1f64 / (2f64 * t78);
-        let t308 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t307;
-        let t309 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t307;
-        let t310 = 2f64 * t307;
-        let t312 = t309 * t310;
-        let t379 = (t18 * t308) + (t16 * t309);
-        let t383 = (t17 * t308) + (t15 * t309);
-        let t388 = ((t89 * t383) - (t95 * t379)) / t77;
-        let t393 = ((t84 * t383) - (t89 * t379)) / t77;
-        let t396 = t18 * t393;
-        let t401 = t396 + (t17 * t388);
-        let t406 = (t15 * t388) + (t16 * t393);
-        let t408 = ((((t268 + (t128 * t228))
-            - ((t186 * t196) + ((t184 * t198) + (t185 * t220)))) * t307) - (t308 * t312))
-            + t406;
-        let t437 = ((t70
+        let t267 = t184 * t186;
+        let t291 = t196 * t198;
+        let t305 = 1f64 / (2f64 * t78);
+        let t306 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t305;
+        let t307 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t305;
+        let t308 = 2f64 * t305;
+        let t310 = t307 * t308;
+        let t377 = (t18 * t306) + (t16 * t307);
+        let t381 = (t17 * t306) + (t15 * t307);
+        let t386 = ((t89 * t381) - (t95 * t377)) / t77;
+        let t391 = ((t84 * t381) - (t89 * t377)) / t77;
+        let t394 = t18 * t391;
+        let t399 = t394 + (t17 * t386);
+        let t404 = (t15 * t386) + (t16 * t391);
+        let t406 = ((((t266 + (t128 * t226))
+            - ((t186 * t196) + ((t184 * t198) + (t185 * t218)))) * t305) - (t306 * t310))
+            + t404;
+        let t435 = ((t70
             * (((t70
                 * ((((((2f64
                     * ((((t15 * t128) + (t16 * t130)) - ((t15 * t115) - (t16 * t111)))
                         + (((t118 * t142) + (t119 * (t104 + (t18 * t84))))
-                            - ((t17 * t117) - (t18 * t116))))) + (t142 * t228))
-                    - (t269 + (t269 + (t185 * (2f64 * t185))))) * t307)
-                    - (t308 * (t308 * t310))) + t401)) - (t74 * t401)) - (t64 * t408)))
-            - (t74 * (((t70 * t401) - (t74 * ((t19 * t388) + t396))) - (t64 * t406))))
+                            - ((t17 * t117) - (t18 * t116))))) + (t142 * t226))
+                    - (t267 + (t267 + (t185 * (2f64 * t185))))) * t305)
+                    - (t306 * (t306 * t308))) + t399)) - (t74 * t399)) - (t64 * t406)))
+            - (t74 * (((t70 * t399) - (t74 * ((t19 * t386) + t394))) - (t64 * t404))))
             - (t64
-                * (((t70 * t408) - (t74 * t406))
+                * (((t70 * t406) - (t74 * t404))
                     - (t64
-                        * (((((t268
+                        * (((((t266
                             + ((t128 * (2f64 * ((6f64 * c13) - t123)))
                                 + (t130 * (2f64 * ((6f64 * s14) - t125)))))
-                            - (t293 + (t293 + (t197 * t220)))) * t307) - (t309 * t312))
-                            + t406))));
+                            - (t291 + (t291 + (t197 * t218)))) * t305) - (t307 * t310))
+                            + t404))));
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             1usize,
             1usize,
-        >::from_array_storage(::nullspace::__private::nalgebra::ArrayStorage([[t437]]))
+        >::from_array_storage(::nullspace::__private::nalgebra::ArrayStorage([[t435]]))
     }
     #[inline]
     fn jacobian_dot(
@@ -754,25 +754,25 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let qd0 = qd[0usize];
         let qd1 = qd[1usize];
         let qd2 = qd[2usize];
-        let t450 = t49 * qd1;
-        let t452 = t53 * qd2;
-        let t457 = -(t452 + ((((t19 * c20) + t26) * qd0) + t450));
-        let t463 = -(t452 + (t450 + (t49 * qd0)));
-        let t471 = -(t452 + ((t53 * qd0) + (t53 * qd1)));
-        let t474 = t40 * qd1;
-        let t476 = t46 * qd2;
-        let t481 = -(t476 + ((((t19 * s21) + t25) * qd0) + t474));
-        let t487 = -(t476 + (t474 + (t40 * qd0)));
-        let t495 = -(t476 + ((t46 * qd0) + (t46 * qd1)));
+        let t448 = t49 * qd1;
+        let t450 = t53 * qd2;
+        let t455 = -(t450 + ((((t19 * c20) + t26) * qd0) + t448));
+        let t461 = -(t450 + (t448 + (t49 * qd0)));
+        let t469 = -(t450 + ((t53 * qd0) + (t53 * qd1)));
+        let t472 = t40 * qd1;
+        let t474 = t46 * qd2;
+        let t479 = -(t474 + ((((t19 * s21) + t25) * qd0) + t472));
+        let t485 = -(t474 + (t472 + (t40 * qd0)));
+        let t493 = -(t474 + ((t46 * qd0) + (t46 * qd1)));
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             2usize,
             3usize,
         >::from_array_storage(
             ::nullspace::__private::nalgebra::ArrayStorage([
-                [t457, t481],
-                [t463, t487],
-                [t471, t495],
+                [t455, t479],
+                [t461, t485],
+                [t469, t493],
             ]),
         )
     }
@@ -805,22 +805,22 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let qd0 = qd[0usize];
         let qd1 = qd[1usize];
         let qd2 = qd[2usize];
-        let t450 = t49 * qd1;
-        let t452 = t53 * qd2;
-        let t474 = t40 * qd1;
-        let t476 = t46 * qd2;
-        let t505 = -((qd2 * (t452 + ((t53 * qd0) + (t53 * qd1))))
-            + ((qd0 * (t452 + ((((t19 * c20) + t26) * qd0) + t450)))
-                + (qd1 * (t452 + (t450 + (t49 * qd0))))));
-        let t515 = -((qd2 * (t476 + ((t46 * qd0) + (t46 * qd1))))
-            + ((qd0 * (t476 + ((((t19 * s21) + t25) * qd0) + t474)))
-                + (qd1 * (t476 + (t474 + (t40 * qd0))))));
+        let t448 = t49 * qd1;
+        let t450 = t53 * qd2;
+        let t472 = t40 * qd1;
+        let t474 = t46 * qd2;
+        let t503 = -((qd2 * (t450 + ((t53 * qd0) + (t53 * qd1))))
+            + ((qd0 * (t450 + ((((t19 * c20) + t26) * qd0) + t448)))
+                + (qd1 * (t450 + (t448 + (t49 * qd0))))));
+        let t513 = -((qd2 * (t474 + ((t46 * qd0) + (t46 * qd1))))
+            + ((qd0 * (t474 + ((((t19 * s21) + t25) * qd0) + t472)))
+                + (qd1 * (t474 + (t472 + (t40 * qd0))))));
         ::nullspace::__private::nalgebra::SMatrix::<
             f64,
             2usize,
             1usize,
         >::from_array_storage(
-            ::nullspace::__private::nalgebra::ArrayStorage([[t505, t515]]),
+            ::nullspace::__private::nalgebra::ArrayStorage([[t503, t513]]),
         )
     }
     #[inline]
@@ -889,46 +889,46 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let t197 = (t16 * t125) - (t15 * t123);
         let t198 = 2f64 * (t16 * t123);
         let t200 = 2f64 * t89;
-        let t220 = 2f64 * t197;
-        let t228 = 2f64 * ((2f64 * t17) - t118);
-        let t268 = 2f64
+        let t218 = 2f64 * t197;
+        let t226 = 2f64 * ((2f64 * t17) - t118);
+        let t266 = 2f64
             * (((t123 * t128) + (t125 * t130))
                 - ((t15 * (t115 + t117)) - (t16 * (t111 + t116))));
-        let t269 = t184 * t186;
-        let t293 = t196 * t198;
-        let t307 = 1f64 / (2f64 * t78);
-        let t308 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t307;
-        let t309 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t307;
-        let t310 = 2f64 * t307;
-        let t312 = t309 * t310;
-        let t334 = (t70 * t308) - (t64 * t309);
-        let t379 = (t18 * t308) + (t16 * t309);
-        let t383 = (t17 * t308) + (t15 * t309);
-        let t388 = ((t89 * t383) - (t95 * t379)) / t77;
-        let t393 = ((t84 * t383) - (t89 * t379)) / t77;
-        let t396 = t18 * t393;
-        let t401 = t396 + (t17 * t388);
-        let t406 = (t15 * t388) + (t16 * t393);
-        let t408 = ((((t268 + (t128 * t228))
-            - ((t186 * t196) + ((t184 * t198) + (t185 * t220)))) * t307) - (t308 * t312))
-            + t406;
-        let t437 = ((t70
+        let t267 = t184 * t186;
+        let t291 = t196 * t198;
+        let t305 = 1f64 / (2f64 * t78);
+        let t306 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t305;
+        let t307 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t305;
+        let t308 = 2f64 * t305;
+        let t310 = t307 * t308;
+        let t332 = (t70 * t306) - (t64 * t307);
+        let t377 = (t18 * t306) + (t16 * t307);
+        let t381 = (t17 * t306) + (t15 * t307);
+        let t386 = ((t89 * t381) - (t95 * t377)) / t77;
+        let t391 = ((t84 * t381) - (t89 * t377)) / t77;
+        let t394 = t18 * t391;
+        let t399 = t394 + (t17 * t386);
+        let t404 = (t15 * t386) + (t16 * t391);
+        let t406 = ((((t266 + (t128 * t226))
+            - ((t186 * t196) + ((t184 * t198) + (t185 * t218)))) * t305) - (t306 * t310))
+            + t404;
+        let t435 = ((t70
             * (((t70
                 * ((((((2f64
                     * ((((t15 * t128) + (t16 * t130)) - ((t15 * t115) - (t16 * t111)))
                         + (((t118 * t142) + (t119 * (t104 + (t18 * t84))))
-                            - ((t17 * t117) - (t18 * t116))))) + (t142 * t228))
-                    - (t269 + (t269 + (t185 * (2f64 * t185))))) * t307)
-                    - (t308 * (t308 * t310))) + t401)) - (t74 * t401)) - (t64 * t408)))
-            - (t74 * (((t70 * t401) - (t74 * ((t19 * t388) + t396))) - (t64 * t406))))
+                            - ((t17 * t117) - (t18 * t116))))) + (t142 * t226))
+                    - (t267 + (t267 + (t185 * (2f64 * t185))))) * t305)
+                    - (t306 * (t306 * t308))) + t399)) - (t74 * t399)) - (t64 * t406)))
+            - (t74 * (((t70 * t399) - (t74 * ((t19 * t386) + t394))) - (t64 * t404))))
             - (t64
-                * (((t70 * t408) - (t74 * t406))
+                * (((t70 * t406) - (t74 * t404))
                     - (t64
-                        * (((((t268
+                        * (((((t266
                             + ((t128 * (2f64 * ((6f64 * c13) - t123)))
                                 + (t130 * (2f64 * ((6f64 * s14) - t125)))))
-                            - (t293 + (t293 + (t197 * t220)))) * t307) - (t309 * t312))
-                            + t406))));
+                            - (t291 + (t291 + (t197 * t218)))) * t305) - (t307 * t310))
+                            + t404))));
         ::nullspace::MapCell {
             position: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
@@ -954,14 +954,14 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
                 1usize,
                 1usize,
             >::from_array_storage(
-                ::nullspace::__private::nalgebra::ArrayStorage([[t334]]),
+                ::nullspace::__private::nalgebra::ArrayStorage([[t332]]),
             ),
             adjugate_reduced_hessian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
                 1usize,
                 1usize,
             >::from_array_storage(
-                ::nullspace::__private::nalgebra::ArrayStorage([[t437]]),
+                ::nullspace::__private::nalgebra::ArrayStorage([[t435]]),
             ),
         }
     }
@@ -1036,48 +1036,48 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let t197 = (t16 * t125) - (t15 * t123);
         let t198 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * (t16 * t123);
         let t200 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * t89;
-        let t220 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * t197;
-        let t228 = <__Lanes as ::nullspace::Real>::from_f64(2f64)
+        let t218 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * t197;
+        let t226 = <__Lanes as ::nullspace::Real>::from_f64(2f64)
             * ((<__Lanes as ::nullspace::Real>::from_f64(2f64) * t17) - t118);
-        let t268 = <__Lanes as ::nullspace::Real>::from_f64(2f64)
+        let t266 = <__Lanes as ::nullspace::Real>::from_f64(2f64)
             * (((t123 * t128) + (t125 * t130))
                 - ((t15 * (t115 + t117)) - (t16 * (t111 + t116))));
-        let t269 = t184 * t186;
-        let t293 = t196 * t198;
-        let t307 = <__Lanes as ::nullspace::Real>::from_f64(1f64)
+        let t267 = t184 * t186;
+        let t291 = t196 * t198;
+        let t305 = <__Lanes as ::nullspace::Real>::from_f64(1f64)
             / (<__Lanes as ::nullspace::Real>::from_f64(2f64) * t78);
-        let t308 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t307;
-        let t309 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t307;
-        let t310 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * t307;
-        let t312 = t309 * t310;
-        let t334 = (t70 * t308) - (t64 * t309);
-        let t379 = (t18 * t308) + (t16 * t309);
-        let t383 = (t17 * t308) + (t15 * t309);
-        let t388 = ((t89 * t383) - (t95 * t379)) / t77;
-        let t393 = ((t84 * t383) - (t89 * t379)) / t77;
-        let t396 = t18 * t393;
-        let t401 = t396 + (t17 * t388);
-        let t406 = (t15 * t388) + (t16 * t393);
-        let t408 = ((((t268 + (t128 * t228))
-            - ((t186 * t196) + ((t184 * t198) + (t185 * t220)))) * t307) - (t308 * t312))
-            + t406;
-        let t437 = ((t70
+        let t306 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t305;
+        let t307 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t305;
+        let t308 = <__Lanes as ::nullspace::Real>::from_f64(2f64) * t305;
+        let t310 = t307 * t308;
+        let t332 = (t70 * t306) - (t64 * t307);
+        let t377 = (t18 * t306) + (t16 * t307);
+        let t381 = (t17 * t306) + (t15 * t307);
+        let t386 = ((t89 * t381) - (t95 * t377)) / t77;
+        let t391 = ((t84 * t381) - (t89 * t377)) / t77;
+        let t394 = t18 * t391;
+        let t399 = t394 + (t17 * t386);
+        let t404 = (t15 * t386) + (t16 * t391);
+        let t406 = ((((t266 + (t128 * t226))
+            - ((t186 * t196) + ((t184 * t198) + (t185 * t218)))) * t305) - (t306 * t310))
+            + t404;
+        let t435 = ((t70
             * (((t70
                 * ((((((<__Lanes as ::nullspace::Real>::from_f64(2f64)
                     * ((((t15 * t128) + (t16 * t130)) - ((t15 * t115) - (t16 * t111)))
                         + (((t118 * t142) + (t119 * (t104 + (t18 * t84))))
-                            - ((t17 * t117) - (t18 * t116))))) + (t142 * t228))
-                    - (t269
-                        + (t269
+                            - ((t17 * t117) - (t18 * t116))))) + (t142 * t226))
+                    - (t267
+                        + (t267
                             + (t185
                                 * (<__Lanes as ::nullspace::Real>::from_f64(2f64)
-                                    * t185))))) * t307) - (t308 * (t308 * t310))) + t401))
-                - (t74 * t401)) - (t64 * t408)))
-            - (t74 * (((t70 * t401) - (t74 * ((t19 * t388) + t396))) - (t64 * t406))))
+                                    * t185))))) * t305) - (t306 * (t306 * t308))) + t399))
+                - (t74 * t399)) - (t64 * t406)))
+            - (t74 * (((t70 * t399) - (t74 * ((t19 * t386) + t394))) - (t64 * t404))))
             - (t64
-                * (((t70 * t408) - (t74 * t406))
+                * (((t70 * t406) - (t74 * t404))
                     - (t64
-                        * (((((t268
+                        * (((((t266
                             + ((t128
                                 * (<__Lanes as ::nullspace::Real>::from_f64(2f64)
                                     * ((<__Lanes as ::nullspace::Real>::from_f64(6f64) * c13)
@@ -1085,8 +1085,8 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
                                 + (t130
                                     * (<__Lanes as ::nullspace::Real>::from_f64(2f64)
                                         * ((<__Lanes as ::nullspace::Real>::from_f64(6f64) * s14)
-                                            - t125))))) - (t293 + (t293 + (t197 * t220)))) * t307)
-                            - (t309 * t312)) + t406))));
+                                            - t125))))) - (t291 + (t291 + (t197 * t218)))) * t305)
+                            - (t307 * t310)) + t404))));
         ::nullspace::lanes::unpack_cell(
             &::nullspace::MapCell {
                 position: ::nullspace::__private::nalgebra::SMatrix::<
@@ -1113,14 +1113,14 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
                     1usize,
                     1usize,
                 >::from_array_storage(
-                    ::nullspace::__private::nalgebra::ArrayStorage([[t334]]),
+                    ::nullspace::__private::nalgebra::ArrayStorage([[t332]]),
                 ),
                 adjugate_reduced_hessian: ::nullspace::__private::nalgebra::SMatrix::<
                     __Lanes,
                     1usize,
                     1usize,
                 >::from_array_storage(
-                    ::nullspace::__private::nalgebra::ArrayStorage([[t437]]),
+                    ::nullspace::__private::nalgebra::ArrayStorage([[t435]]),
                 ),
             },
         )
@@ -1194,31 +1194,31 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
         let t197 = (t16 * t125) - (t15 * t123);
         let t198 = 2f64 * (t16 * t123);
         let t200 = 2f64 * t89;
-        let t220 = 2f64 * t197;
-        let t228 = 2f64 * ((2f64 * t17) - t118);
-        let t268 = 2f64
+        let t218 = 2f64 * t197;
+        let t226 = 2f64 * ((2f64 * t17) - t118);
+        let t266 = 2f64
             * (((t123 * t128) + (t125 * t130))
                 - ((t15 * (t115 + t117)) - (t16 * (t111 + t116))));
-        let t269 = t184 * t186;
-        let t293 = t196 * t198;
-        let t307 = 1f64 / (2f64 * t78);
-        let t308 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t307;
-        let t309 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t307;
-        let t310 = 2f64 * t307;
-        let t312 = t309 * t310;
-        let t316 = ((((2f64
+        let t267 = t184 * t186;
+        let t291 = t196 * t198;
+        let t305 = 1f64 / (2f64 * t78);
+        let t306 = (((t95 * t184) + (t185 * t200)) - (t84 * t186)) * t305;
+        let t307 = (((t95 * t196) + (t197 * t200)) - (t84 * t198)) * t305;
+        let t308 = 2f64 * t305;
+        let t310 = t307 * t308;
+        let t314 = ((((2f64
             * ((((t15 * t128) + (t16 * t130)) - ((t15 * t115) - (t16 * t111)))
                 + (((t118 * t142) + (t119 * (t104 + (t18 * t84))))
-                    - ((t17 * t117) - (t18 * t116))))) + (t142 * t228))
-            - (t269 + (t269 + (t185 * (2f64 * t185))))) * t307) - (t308 * (t308 * t310));
-        let t320 = (((t268 + (t128 * t228))
-            - ((t186 * t196) + ((t184 * t198) + (t185 * t220)))) * t307) - (t308 * t312);
-        let t324 = (((t268
+                    - ((t17 * t117) - (t18 * t116))))) + (t142 * t226))
+            - (t267 + (t267 + (t185 * (2f64 * t185))))) * t305) - (t306 * (t306 * t308));
+        let t318 = (((t266 + (t128 * t226))
+            - ((t186 * t196) + ((t184 * t198) + (t185 * t218)))) * t305) - (t306 * t310);
+        let t322 = (((t266
             + ((t128 * (2f64 * ((6f64 * c13) - t123)))
                 + (t130 * (2f64 * ((6f64 * s14) - t125)))))
-            - (t293 + (t293 + (t197 * t220)))) * t307) - (t309 * t312);
-        let t328 = -(t74 / t64);
-        let t329 = t70 / t64;
+            - (t291 + (t291 + (t197 * t218)))) * t305) - (t307 * t310);
+        let t326 = -(t74 / t64);
+        let t327 = t70 / t64;
         ::nullspace::Evaluation {
             position: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
@@ -1269,7 +1269,7 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
                 3usize,
                 1usize,
             >::from_array_storage(
-                ::nullspace::__private::nalgebra::ArrayStorage([[0f64, t308, t309]]),
+                ::nullspace::__private::nalgebra::ArrayStorage([[0f64, t306, t307]]),
             ),
             manipulability_hessian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
@@ -1278,8 +1278,8 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
             >::from_array_storage(
                 ::nullspace::__private::nalgebra::ArrayStorage([
                     [0f64, 0f64, 0f64],
-                    [0f64, t316, t320],
-                    [0f64, t320, t324],
+                    [0f64, t314, t318],
+                    [0f64, t318, t322],
                 ]),
             ),
             criterion: t78,
@@ -1288,7 +1288,7 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
                 3usize,
                 1usize,
             >::from_array_storage(
-                ::nullspace::__private::nalgebra::ArrayStorage([[0f64, t308, t309]]),
+                ::nullspace::__private::nalgebra::ArrayStorage([[0f64, t306, t307]]),
             ),
             criterion_hessian: ::nullspace::__private::nalgebra::SMatrix::<
                 f64,
@@ -1297,8 +1297,8 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
             >::from_array_storage(
                 ::nullspace::__private::nalgebra::ArrayStorage([
                     [0f64, 0f64, 0f64],
-                    [0f64, t316, t320],
-                    [0f64, t320, t324],
+                    [0f64, t314, t318],
+                    [0f64, t318, t322],
                 ]),
             ),
             null_basis: ::nullspace::__private::nalgebra::SMatrix::<
@@ -1306,7 +1306,7 @@ impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for PaperArm {
                 3usize,
                 1usize,
             >::from_array_storage(
-                ::nullspace::__private::nalgebra::ArrayStorage([[t328, t329, (-1f64)]]),
+                ::nullspace::__private::nalgebra::ArrayStorage([[t326, t327, (-1f64)]]),
             ),
         }
     }

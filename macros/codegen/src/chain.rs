@@ -12,13 +12,15 @@
 //! | R | P, k > c | R90 u_k | | R | R, P with l > max(c,k) | −u_l |
 //! | P | R, k < c | R90 u_c | | P | R, R both < c | −u_c |
 //!
-//! and 0 otherwise. With G = J Jᵀ, A = adj(G) and w_c = A J_c (Eqs. 6, 15):
+//! and 0 otherwise. For a position task, with G = J Jᵀ, A = adj(G) and w_c = A J_c
+//! (Eqs. 6, 15):
 //!
 //! ∂_k D = tr(A ∂_k G), ∂_k G = M_k + M_kᵀ, M_k = Σ_c T_ck J_cᵀ,
 //! ∂_kl D = tr(∂_l A ∂_k G) + 2 Σ_c (w_c · ∂_l T_ck + T_ckᵀ A T_cl),
 //!
 //! where every Σ_c over c ≤ k, k < c ≤ l and c > l becomes a prefix sum, a difference of
-//! prefix sums and a suffix sum, shared by all pairs.
+//! prefix sums and a suffix sum, shared by all pairs. A pose task comes down to the same
+//! 2 × 2 sums, with another A, plus rank-one terms (`Schur`).
 
 use crate::matrix::{adjugate_matrix, symmetric};
 use crate::spec::JointKind;
@@ -29,6 +31,10 @@ type V2 = [Id; 2];
 /// ∇D (n) and ∇²D (n × n) from J (m × n, m = 2 or 3), the joint kinds and G = J Jᵀ.
 /// With `invariant_base`, J is seen from the first link of a revolute base, D does not
 /// depend on θ1, and its row and column are exactly 0.
+///
+/// A pose task works on the position rows alone, through the Schur complement of the
+/// orientation row's N = eᵀe (see `Schur`): D = N det S with S = G_xy − s sᵀ/N 2 × 2,
+/// so every trace is over 2 × 2 matrices, as for a position task, plus rank-one terms.
 pub(crate) fn det_derivatives(
     g: &mut Graph,
     jacobian: &[Vec<Id>],
@@ -36,19 +42,32 @@ pub(crate) fn det_derivatives(
     gram: &[Vec<Id>],
     invariant_base: bool,
 ) -> (Vec<Id>, Vec<Vec<Id>>) {
-    let (m, n) = (jacobian.len(), kinds.len());
+    let n = kinds.len();
     let zero = g.constant(0.0);
     let two = g.constant(2.0);
-    let adj = adjugate_matrix(g, gram);
     let revolute: Vec<bool> = kinds.iter().map(|&k| k == JointKind::Revolute).collect();
-    let col = |c: usize| -> Vec<Id> { jacobian.iter().map(|row| row[c]).collect() };
+    let schur = match jacobian.len() {
+        2 => None,
+        _ => match Schur::new(g, gram, &revolute) {
+            Some(s) => Some(s),
+            // no revolute joint: the orientation row is 0, and so is D
+            None => return (vec![zero; n], vec![vec![zero; n]; n]),
+        },
+    };
+    // A = adj(G) (position), N adj(S) (pose); w_c = A J_c
+    let adj = match &schur {
+        None => adjugate_matrix(g, gram),
+        Some(s) => s.adj.clone(),
+    };
+    let xy = &jacobian[..2];
+    let col = |c: usize| -> Vec<Id> { xy.iter().map(|row| row[c]).collect() };
     // p_c (revolute) or u_c (prismatic), read off J_c
     let v: Vec<V2> = (0..n)
         .map(|c| {
             if revolute[c] {
-                [jacobian[1][c], g.neg(jacobian[0][c])]
+                [xy[1][c], g.neg(xy[0][c])]
             } else {
-                [jacobian[0][c], jacobian[1][c]]
+                [xy[0][c], xy[1][c]]
             }
         })
         .collect();
@@ -60,27 +79,27 @@ pub(crate) fn det_derivatives(
     let mut count = vec![0usize; n];
     let mut w_pre = vec![[zero; 2]; n];
     let mut p_pre = vec![[zero; 2]; n];
-    let mut j_pre = vec![vec![zero; m]; n];
-    let (mut nc, mut ws, mut ps, mut js) = (0, [zero; 2], [zero; 2], vec![zero; m]);
+    let mut j_pre = vec![[zero; 2]; n];
+    let (mut nc, mut ws, mut ps, mut js) = (0, [zero; 2], [zero; 2], [zero; 2]);
     for c in 0..n {
         if revolute[c] {
             nc += 1;
             ws = add2(g, ws, [w[c][0], w[c][1]]);
             ps = add2(g, ps, v[c]);
-            js = (0..m).map(|a| g.add(js[a], jacobian[a][c])).collect();
+            js = add2(g, js, [xy[0][c], xy[1][c]]);
         }
-        (count[c], w_pre[c], p_pre[c], j_pre[c]) = (nc, ws, ps, js.clone());
+        (count[c], w_pre[c], p_pre[c], j_pre[c]) = (nc, ws, ps, js);
     }
     // strict suffix sums (c > i): x_c, the pair term of the columns past l, and
-    // y_c = T_ck J_cᵀ for a revolute k < c (2 × m)
+    // y_c = T_ck J_cᵀ for a revolute k < c (2 × 2)
     let mut x_suf = vec![zero; n];
-    let mut y_suf = vec![vec![vec![zero; m]; 2]; n];
+    let mut y_suf = vec![[[zero; 2]; 2]; n];
     for i in (0..n.saturating_sub(1)).rev() {
         let c = i + 1;
         let (x, t) = if revolute[c] {
             // T_ck = −p_c, ∂_l T_ck = −R90 p_c = −J_c
             let q = quad(g, &a_pos, v[c], v[c]);
-            let wj = dot2(g, [w[c][0], w[c][1]], [jacobian[0][c], jacobian[1][c]]);
+            let wj = dot2(g, [w[c][0], w[c][1]], [xy[0][c], xy[1][c]]);
             (g.sub(q, wj), [g.neg(v[c][0]), g.neg(v[c][1])])
         } else {
             // T_ck = R90 u_c, ∂_l T_ck = −u_c
@@ -91,14 +110,21 @@ pub(crate) fn det_derivatives(
         };
         x_suf[i] = g.add(x, x_suf[c]);
         for a in 0..2 {
-            for b in 0..m {
-                let tj = g.mul(t[a], jacobian[b][c]);
+            for b in 0..2 {
+                let tj = g.mul(t[a], xy[b][c]);
                 y_suf[i][a][b] = g.add(tj, y_suf[c][a][b]);
             }
         }
     }
+    // N_k p_k − P_k (revolute k): half of ∂_kl D's lead, and part of a pose task's ∂_k s
+    // (hash-consed: built where each needs it, the same nodes)
+    let half_lead = |g: &mut Graph, k: usize| {
+        let nk = g.constant(count[k] as f64);
+        let np = [g.mul(nk, v[k][0]), g.mul(nk, v[k][1])];
+        sub2(g, np, p_pre[k])
+    };
 
-    // ∂_k G = M_k + M_kᵀ and ∂_k D = 2 tr(A M_k)
+    // ∂_k G_xy = M_k + M_kᵀ; a pose task's ∂_k S from it; ∂_k D = tr(A ∂_k S)
     let d_gram: Vec<Vec<Vec<Id>>> = (0..n)
         .map(|k| {
             let (t, rest) = if revolute[k] {
@@ -106,67 +132,85 @@ pub(crate) fn det_derivatives(
             } else {
                 (r90(g, v[k]), None)
             };
-            let mk: Vec<Vec<Id>> = (0..m)
+            let mk: Vec<Vec<Id>> = (0..2)
                 .map(|a| {
-                    (0..m)
-                        .map(|b| match a {
-                            2 => zero,
-                            _ => {
-                                let o = g.mul(t[a], j_pre[k][b]);
-                                rest.map_or(o, |y| g.add(o, y[a][b]))
-                            }
+                    (0..2)
+                        .map(|b| {
+                            let o = g.mul(t[a], j_pre[k][b]);
+                            rest.map_or(o, |y| g.add(o, y[a][b]))
                         })
                         .collect()
                 })
                 .collect();
-            symmetric(m, |a, b| g.add(mk[a][b], mk[b][a]))
+            symmetric(2, |a, b| g.add(mk[a][b], mk[b][a]))
         })
         .collect();
+    let s_dirs: Option<Vec<V2>> = schur.as_ref().map(|s| {
+        (0..n)
+            .map(|k| {
+                let h = half_lead(g, k);
+                s.minus_ds(g, revolute[k], count[k], h, v[k])
+            })
+            .collect()
+    });
+    let d_s: Vec<Vec<Vec<Id>>> = match (&schur, &s_dirs) {
+        (Some(s), Some(m)) => (0..n).map(|k| s.d_s(g, &d_gram[k], m[k])).collect(),
+        _ => d_gram,
+    };
     let adj_w = trace_weights(g, &adj);
     let grad: Vec<Id> = (0..n)
         .map(|k| match k {
             0 if invariant_base => zero,
-            _ => trace_product(g, &adj_w, &d_gram[k]),
+            _ => trace_product(g, &adj_w, &d_s[k]),
         })
         .collect();
 
     // ∂_kl D
-    let d_adj: Vec<Vec<Vec<Id>>> = d_gram
+    let d_adj: Vec<Vec<Vec<Id>>> = d_s
         .iter()
-        .map(|dg| {
-            let da = adjugate_direction(g, gram, dg);
-            trace_weights(g, &da)
-        })
+        .map(|ds| adjugate_weights(g, ds, schur.as_ref().map_or(1.0, |s| s.count)))
         .collect();
     let a_p: Vec<V2> = (0..n).map(|l| mat2_vec(g, &a_pos, v[l])).collect();
+    // a pose task's rank-one terms: v_l = A ∂_l s / N and what folds into lead and tail
+    let pose_terms: Option<Vec<V2>> = schur
+        .as_ref()
+        .zip(s_dirs.as_ref())
+        .map(|(s, m)| (0..n).map(|l| s.v(g, m[l])).collect());
     // revolute k: 2(N_k p_k − P_k) and, per revolute l, 2(P_lᵀ A p_l − W_l · R90 p_l + X_l)
     let lead: Vec<V2> = (0..n)
         .map(|k| {
-            let nk = g.constant(count[k] as f64);
-            let np = [g.mul(nk, v[k][0]), g.mul(nk, v[k][1])];
-            let lead = sub2(g, np, p_pre[k]);
-            [g.mul(two, lead[0]), g.mul(two, lead[1])]
+            let h = half_lead(g, k);
+            [g.mul(two, h[0]), g.mul(two, h[1])]
         })
         .collect();
     let tail: Vec<Id> = (0..n)
         .map(|l| {
             let pap = dot2(g, p_pre[l], a_p[l]);
-            let rp = [jacobian[0][l], jacobian[1][l]];
+            let rp = [xy[0][l], xy[1][l]];
             let wr = dot2(g, w_pre[l], rp);
             let e = g.sub(pap, wr);
             let t = g.add(e, x_suf[l]);
-            g.mul(two, t)
+            let t = g.mul(two, t);
+            match (&schur, &s_dirs) {
+                (Some(s), Some(m)) => s.tail(g, t, m[l]),
+                _ => t,
+            }
         })
         .collect();
+    let a_lead: Vec<V2> = match &pose_terms {
+        Some(vs) => (0..n).map(|l| add2(g, a_p[l], vs[l])).collect(),
+        None => a_p.clone(),
+    };
     let hess = symmetric(n, |k, l| {
         if invariant_base && k == 0 {
             return zero;
         }
-        let tr = trace_product(g, &d_adj[l], &d_gram[k]);
+        let tr = trace_product(g, &d_adj[l], &d_s[k]);
         // 2 Σ_c (w_c · ∂_l T_ck + T_ckᵀ A T_cl)
         let twice_sum = match (revolute[k], revolute[l]) {
+            // a pose task's rank-one terms are folded into a_lead and tail
             (true, true) => {
-                let la = dot2(g, lead[k], a_p[l]);
+                let la = dot2(g, lead[k], a_lead[l]);
                 g.add(la, tail[l])
             }
             (true, false) | (false, true) => {
@@ -175,7 +219,7 @@ pub(crate) fn det_derivatives(
                     let ru = r90(g, v[b]);
                     mat2_vec(g, &a_pos, ru)
                 };
-                if a < b {
+                let s = if a < b {
                     // −2 W_b·u_b − 2(N_a p_a − P_a + P_b)ᵀ A R90 u_b
                     let w_b = [g.mul(two, w_pre[b][0]), g.mul(two, w_pre[b][1])];
                     let s1 = dot2(g, w_b, v[b]);
@@ -189,18 +233,157 @@ pub(crate) fn det_derivatives(
                     let nb = g.constant(-2.0 * count[b] as f64);
                     let s2 = dot2(g, v[a], aru);
                     g.mul(nb, s2)
+                };
+                match (&schur, &s_dirs, &pose_terms) {
+                    (Some(sc), Some(m), Some(vs)) => {
+                        let u_b = (a < b).then(|| (count[b], v[b]));
+                        sc.pair(g, s, m[k], vs[l], u_b)
+                    }
+                    _ => s,
                 }
             }
             (false, false) => {
                 let nmin = g.constant(2.0 * count[k.min(l)] as f64);
                 let (rk, rl) = (r90(g, v[k]), r90(g, v[l]));
                 let q = quad(g, &a_pos, rk, rl);
-                g.mul(nmin, q)
+                let q = g.mul(nmin, q);
+                match (&schur, &s_dirs, &pose_terms) {
+                    (Some(sc), Some(m), Some(vs)) => sc.pair(g, q, m[k], vs[l], None),
+                    _ => q,
+                }
             }
         };
         g.add(tr, twice_sum)
     });
     (grad, hess)
+}
+
+/// A pose task through the Schur complement of its orientation row. The row is e (1 on
+/// revolute joints, 0 on prismatic ones) and constant, so with N = eᵀe and s = J_xy e,
+///
+/// G = [[G_xy, s], [sᵀ, N]], D = N det S, S = G_xy − s sᵀ/N (2 × 2),
+///
+/// ∂_k D = tr(A ∂_k S) and ∂_kl D = N tr(adj(∂_l S) ∂_k S) + tr(A ∂_kl S) with
+/// A = N adj(S) = adj(N G_xy − s sᵀ), where ∂_k S = ∂_k G_xy − (∂_k s sᵀ + s ∂_k sᵀ)/N and
+///
+/// tr(A ∂_kl S) = tr(A ∂_kl G_xy) − 2 (A s/N)·∂_kl s − (2/N) ∂_k sᵀ A ∂_l s.
+///
+/// The first term is the position task's chain sum with this A. ∂_k s = Σ_c T_ck over
+/// revolute c is −(N_k p_k − P_k + P) for a revolute k (P = Σ p_c) and N_k R90 u_k for a
+/// prismatic one, and ∂_kl s = R90 ∂_l s for revolute k ≤ l, so for revolute pairs the
+/// rank-one terms fold into per-joint vectors: a 2 × 2 trace and one dot product a pair,
+/// where the 3 × 3 form took a six-entry trace and a 3 × 3 adjugate's derivative a joint.
+struct Schur {
+    /// N = eᵀe, the number of revolute joints.
+    count: f64,
+    /// A = adj(N G_xy − s sᵀ).
+    adj: Vec<Vec<Id>>,
+    /// σ = s/N.
+    sigma: V2,
+    /// P = Σ p_c over revolute c.
+    p_total: V2,
+    /// 2 A σ.
+    two_a_sigma: V2,
+    /// What multiplies −∂_l s in the tail: 2 A P/N − R90ᵀ(2 A σ).
+    tail_weight: V2,
+}
+
+impl Schur {
+    fn new(g: &mut Graph, gram: &[Vec<Id>], revolute: &[bool]) -> Option<Schur> {
+        let count = revolute.iter().filter(|&&r| r).count() as f64;
+        if count == 0.0 {
+            return None;
+        }
+        let s = [gram[0][2], gram[1][2]];
+        let nc = g.constant(count);
+        let ns = symmetric(2, |a, b| {
+            let ng = g.mul(nc, gram[a][b]);
+            let ss = g.mul(s[a], s[b]);
+            g.sub(ng, ss)
+        });
+        let adj = adjugate_matrix(g, &ns);
+        let inv = g.constant(1.0 / count);
+        let sigma = [g.mul(inv, s[0]), g.mul(inv, s[1])];
+        // s = Σ J_c = R90 P over revolute c
+        let p_total = [s[1], g.neg(s[0])];
+        let a = [[adj[0][0], adj[0][1]], [adj[1][0], adj[1][1]]];
+        let a_sigma = mat2_vec(g, &a, sigma);
+        let two = g.constant(2.0);
+        let two_a_sigma = [g.mul(two, a_sigma[0]), g.mul(two, a_sigma[1])];
+        let two_inv = g.constant(2.0 / count);
+        let a_p = mat2_vec(g, &a, p_total);
+        let b = [g.mul(two_inv, a_p[0]), g.mul(two_inv, a_p[1])];
+        // R90ᵀ u = (u_1, −u_0)
+        let rt = [two_a_sigma[1], g.neg(two_a_sigma[0])];
+        let tail_weight = sub2(g, b, rt);
+        Some(Schur {
+            count,
+            adj,
+            sigma,
+            p_total,
+            two_a_sigma,
+            tail_weight,
+        })
+    }
+
+    /// −∂_k s: N_k p_k − P_k + P for a revolute k (from its `half_lead`), −N_k R90 u_k for a
+    /// prismatic one.
+    fn minus_ds(&self, g: &mut Graph, revolute: bool, count: usize, half_lead: V2, v: V2) -> V2 {
+        if revolute {
+            add2(g, half_lead, self.p_total)
+        } else {
+            // R90 u = (−u_1, u_0)
+            let c = g.constant(-(count as f64));
+            let ny = g.neg(v[1]);
+            [g.mul(c, ny), g.mul(c, v[0])]
+        }
+    }
+
+    /// ∂_k S = ∂_k G_xy + (m σᵀ + σ mᵀ) with m = −∂_k s.
+    fn d_s(&self, g: &mut Graph, d_gram: &[Vec<Id>], m: V2) -> Vec<Vec<Id>> {
+        symmetric(2, |a, b| {
+            let x = g.mul(m[a], self.sigma[b]);
+            let y = g.mul(self.sigma[a], m[b]);
+            let r = g.add(x, y);
+            g.add(d_gram[a][b], r)
+        })
+    }
+
+    /// v_l = A ∂_l s / N = −A m_l / N.
+    fn v(&self, g: &mut Graph, m: V2) -> V2 {
+        let a = [
+            [self.adj[0][0], self.adj[0][1]],
+            [self.adj[1][0], self.adj[1][1]],
+        ];
+        let am = mat2_vec(g, &a, m);
+        let c = g.constant(-1.0 / self.count);
+        [g.mul(c, am[0]), g.mul(c, am[1])]
+    }
+
+    /// A revolute l's tail with its rank-one terms: − tail_weight · m_l.
+    fn tail(&self, g: &mut Graph, tail: Id, m: V2) -> Id {
+        let t = dot2(g, self.tail_weight, m);
+        g.sub(tail, t)
+    }
+
+    /// A pair with a prismatic joint: `sum` − 2 (A σ)·∂_kl s − (2/N) ∂_k sᵀ A ∂_l s, where
+    /// ∂_kl s = −N_b u_b for a revolute a before a prismatic b and 0 otherwise.
+    fn pair(&self, g: &mut Graph, sum: Id, m_k: V2, v_l: V2, u_b: Option<(usize, V2)>) -> Id {
+        // −(2/N) ∂_k sᵀ A ∂_l s = 2 m_k · v_l
+        let mv = dot2(g, m_k, v_l);
+        let two = g.constant(2.0);
+        let mv = g.mul(two, mv);
+        let sum = g.add(sum, mv);
+        match u_b {
+            Some((count, u)) => {
+                let c = g.constant(count as f64);
+                let au = dot2(g, self.two_a_sigma, u);
+                let t = g.mul(c, au);
+                g.add(sum, t)
+            }
+            None => sum,
+        }
+    }
 }
 
 fn add2(g: &mut Graph, a: V2, b: V2) -> V2 {
@@ -255,34 +438,11 @@ fn trace_product(g: &mut Graph, xw: &[Vec<Id>], y: &[Vec<Id>]) -> Id {
     g.sum(terms)
 }
 
-/// The derivative of adj(G) along dG (symmetric, m = 2 or 3): adj is linear in G for
-/// m = 2 and quadratic for m = 3, so this is the product rule on each cofactor.
-fn adjugate_direction(g: &mut Graph, gram: &[Vec<Id>], dg: &[Vec<Id>]) -> Vec<Vec<Id>> {
-    let m = gram.len();
-    symmetric(m, |i, j| {
-        // cofactor (j, i): rows ≠ j, columns ≠ i
-        let rows: Vec<usize> = (0..m).filter(|&r| r != j).collect();
-        let cols: Vec<usize> = (0..m).filter(|&c| c != i).collect();
-        let d = match m {
-            2 => dg[rows[0]][cols[0]],
-            _ => {
-                let (r0, r1, c0, c1) = (rows[0], rows[1], cols[0], cols[1]);
-                let t = [
-                    g.mul(dg[r0][c0], gram[r1][c1]),
-                    g.mul(gram[r0][c0], dg[r1][c1]),
-                ];
-                let u = [
-                    g.mul(dg[r0][c1], gram[r1][c0]),
-                    g.mul(gram[r0][c1], dg[r1][c0]),
-                ];
-                let (ts, us) = (g.sum(t), g.sum(u));
-                g.sub(ts, us)
-            }
-        };
-        if (i + j).is_multiple_of(2) {
-            d
-        } else {
-            g.neg(d)
-        }
-    })
+/// c·adj(X) for a symmetric 2 × 2 X = [[x, y], [y, z]] as [`trace_weights`]:
+/// [[c z, −2c y], [−2c y, c x]]. adj is linear in X, so with X = ∂_l G this is
+/// c·∂_l adj(G).
+fn adjugate_weights(g: &mut Graph, x: &[Vec<Id>], c: f64) -> Vec<Vec<Id>> {
+    let (d, o) = (g.constant(c), g.constant(-2.0 * c));
+    let (d0, off, d1) = (g.mul(d, x[1][1]), g.mul(o, x[0][1]), g.mul(d, x[0][0]));
+    vec![vec![d0, off], vec![off, d1]]
 }
