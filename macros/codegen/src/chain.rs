@@ -46,7 +46,7 @@ pub(crate) fn det_derivatives(
     let zero = g.constant(0.0);
     let two = g.constant(2.0);
     let revolute: Vec<bool> = kinds.iter().map(|&k| k == JointKind::Revolute).collect();
-    let schur = match jacobian.len() {
+    let mut schur = match jacobian.len() {
         2 => None,
         _ => match Schur::new(g, gram, &revolute) {
             Some(s) => Some(s),
@@ -145,17 +145,13 @@ pub(crate) fn det_derivatives(
             symmetric(2, |a, b| g.add(mk[a][b], mk[b][a]))
         })
         .collect();
-    let s_dirs: Option<Vec<V2>> = schur.as_ref().map(|s| {
-        (0..n)
-            .map(|k| {
-                let h = half_lead(g, k);
-                s.minus_ds(g, revolute[k], count[k], h, v[k])
-            })
-            .collect()
-    });
-    let d_s: Vec<Vec<Vec<Id>>> = match (&schur, &s_dirs) {
-        (Some(s), Some(m)) => (0..n).map(|k| s.d_s(g, &d_gram[k], m[k])).collect(),
-        _ => d_gram,
+    if let Some(s) = schur.as_mut() {
+        let half: Vec<V2> = (0..n).map(|k| half_lead(g, k)).collect();
+        s.joints(g, &revolute, &count, &half, &v);
+    }
+    let d_s: Vec<Vec<Vec<Id>>> = match &schur {
+        Some(s) => (0..n).map(|k| s.d_s(g, k, &d_gram[k])).collect(),
+        None => d_gram,
     };
     let adj_w = trace_weights(g, &adj);
     let grad: Vec<Id> = (0..n)
@@ -171,11 +167,6 @@ pub(crate) fn det_derivatives(
         .map(|ds| adjugate_weights(g, ds, schur.as_ref().map_or(1.0, |s| s.count)))
         .collect();
     let a_p: Vec<V2> = (0..n).map(|l| mat2_vec(g, &a_pos, v[l])).collect();
-    // a pose task's rank-one terms: v_l = A ∂_l s / N and what folds into lead and tail
-    let pose_terms: Option<Vec<V2>> = schur
-        .as_ref()
-        .zip(s_dirs.as_ref())
-        .map(|(s, m)| (0..n).map(|l| s.v(g, m[l])).collect());
     // revolute k: 2(N_k p_k − P_k) and, per revolute l, 2(P_lᵀ A p_l − W_l · R90 p_l + X_l)
     let lead: Vec<V2> = (0..n)
         .map(|k| {
@@ -191,16 +182,16 @@ pub(crate) fn det_derivatives(
             let e = g.sub(pap, wr);
             let t = g.add(e, x_suf[l]);
             let t = g.mul(two, t);
-            match (&schur, &s_dirs) {
-                (Some(s), Some(m)) => s.tail(g, t, m[l]),
-                _ => t,
-            }
+            schur.as_ref().map_or(t, |s| s.tail(g, t, l))
         })
         .collect();
-    let a_lead: Vec<V2> = match &pose_terms {
-        Some(vs) => (0..n).map(|l| add2(g, a_p[l], vs[l])).collect(),
-        None => a_p.clone(),
-    };
+    let a_lead: Vec<V2> = (0..n)
+        .map(|l| {
+            schur
+                .as_ref()
+                .map_or(a_p[l], |s| s.lead_weight(g, a_p[l], l))
+        })
+        .collect();
     let hess = symmetric(n, |k, l| {
         if invariant_base && k == 0 {
             return zero;
@@ -234,23 +225,15 @@ pub(crate) fn det_derivatives(
                     let s2 = dot2(g, v[a], aru);
                     g.mul(nb, s2)
                 };
-                match (&schur, &s_dirs, &pose_terms) {
-                    (Some(sc), Some(m), Some(vs)) => {
-                        let u_b = (a < b).then(|| (count[b], v[b]));
-                        sc.pair(g, s, m[k], vs[l], u_b)
-                    }
-                    _ => s,
-                }
+                let u_b = (a < b).then(|| (count[b], v[b]));
+                schur.as_ref().map_or(s, |sc| sc.pair(g, s, k, l, u_b))
             }
             (false, false) => {
                 let nmin = g.constant(2.0 * count[k.min(l)] as f64);
                 let (rk, rl) = (r90(g, v[k]), r90(g, v[l]));
                 let q = quad(g, &a_pos, rk, rl);
                 let q = g.mul(nmin, q);
-                match (&schur, &s_dirs, &pose_terms) {
-                    (Some(sc), Some(m), Some(vs)) => sc.pair(g, q, m[k], vs[l], None),
-                    _ => q,
-                }
+                schur.as_ref().map_or(q, |sc| sc.pair(g, q, k, l, None))
             }
         };
         g.add(tr, twice_sum)
@@ -286,6 +269,10 @@ struct Schur {
     two_a_sigma: V2,
     /// What multiplies −∂_l s in the tail: 2 A P/N − R90ᵀ(2 A σ).
     tail_weight: V2,
+    /// Per joint: m_k = −∂_k s ([`Schur::joints`]).
+    m: Vec<V2>,
+    /// Per joint: v_k = A ∂_k s / N.
+    v: Vec<V2>,
 }
 
 impl Schur {
@@ -323,24 +310,44 @@ impl Schur {
             p_total,
             two_a_sigma,
             tail_weight,
+            m: Vec::new(),
+            v: Vec::new(),
         })
     }
 
-    /// −∂_k s: N_k p_k − P_k + P for a revolute k (from its `half_lead`), −N_k R90 u_k for a
-    /// prismatic one.
-    fn minus_ds(&self, g: &mut Graph, revolute: bool, count: usize, half_lead: V2, v: V2) -> V2 {
-        if revolute {
-            add2(g, half_lead, self.p_total)
-        } else {
-            // R90 u = (−u_1, u_0)
-            let c = g.constant(-(count as f64));
-            let ny = g.neg(v[1]);
-            [g.mul(c, ny), g.mul(c, v[0])]
-        }
+    /// The per-joint terms: m_k = −∂_k s, which is N_k p_k − P_k + P for a revolute k
+    /// (from its `half_lead`) and −N_k R90 u_k for a prismatic one, and v_k = −A m_k/N.
+    fn joints(&mut self, g: &mut Graph, revolute: &[bool], count: &[usize], half: &[V2], v: &[V2]) {
+        self.m = (0..v.len())
+            .map(|k| {
+                if revolute[k] {
+                    add2(g, half[k], self.p_total)
+                } else {
+                    // R90 u = (−u_1, u_0)
+                    let c = g.constant(-(count[k] as f64));
+                    let ny = g.neg(v[k][1]);
+                    [g.mul(c, ny), g.mul(c, v[k][0])]
+                }
+            })
+            .collect();
+        let a = [
+            [self.adj[0][0], self.adj[0][1]],
+            [self.adj[1][0], self.adj[1][1]],
+        ];
+        let c = g.constant(-1.0 / self.count);
+        self.v = self
+            .m
+            .iter()
+            .map(|&m| {
+                let am = mat2_vec(g, &a, m);
+                [g.mul(c, am[0]), g.mul(c, am[1])]
+            })
+            .collect();
     }
 
-    /// ∂_k S = ∂_k G_xy + (m σᵀ + σ mᵀ) with m = −∂_k s.
-    fn d_s(&self, g: &mut Graph, d_gram: &[Vec<Id>], m: V2) -> Vec<Vec<Id>> {
+    /// ∂_k S = ∂_k G_xy + (m_k σᵀ + σ m_kᵀ).
+    fn d_s(&self, g: &mut Graph, k: usize, d_gram: &[Vec<Id>]) -> Vec<Vec<Id>> {
+        let m = self.m[k];
         symmetric(2, |a, b| {
             let x = g.mul(m[a], self.sigma[b]);
             let y = g.mul(self.sigma[a], m[b]);
@@ -349,28 +356,22 @@ impl Schur {
         })
     }
 
-    /// v_l = A ∂_l s / N = −A m_l / N.
-    fn v(&self, g: &mut Graph, m: V2) -> V2 {
-        let a = [
-            [self.adj[0][0], self.adj[0][1]],
-            [self.adj[1][0], self.adj[1][1]],
-        ];
-        let am = mat2_vec(g, &a, m);
-        let c = g.constant(-1.0 / self.count);
-        [g.mul(c, am[0]), g.mul(c, am[1])]
+    /// What a revolute pair's lead multiplies: A p_l + v_l.
+    fn lead_weight(&self, g: &mut Graph, a_p: V2, l: usize) -> V2 {
+        add2(g, a_p, self.v[l])
     }
 
     /// A revolute l's tail with its rank-one terms: − tail_weight · m_l.
-    fn tail(&self, g: &mut Graph, tail: Id, m: V2) -> Id {
-        let t = dot2(g, self.tail_weight, m);
+    fn tail(&self, g: &mut Graph, tail: Id, l: usize) -> Id {
+        let t = dot2(g, self.tail_weight, self.m[l]);
         g.sub(tail, t)
     }
 
     /// A pair with a prismatic joint: `sum` − 2 (A σ)·∂_kl s − (2/N) ∂_k sᵀ A ∂_l s, where
     /// ∂_kl s = −N_b u_b for a revolute a before a prismatic b and 0 otherwise.
-    fn pair(&self, g: &mut Graph, sum: Id, m_k: V2, v_l: V2, u_b: Option<(usize, V2)>) -> Id {
+    fn pair(&self, g: &mut Graph, sum: Id, k: usize, l: usize, u_b: Option<(usize, V2)>) -> Id {
         // −(2/N) ∂_k sᵀ A ∂_l s = 2 m_k · v_l
-        let mv = dot2(g, m_k, v_l);
+        let mv = dot2(g, self.m[k], self.v[l]);
         let two = g.constant(2.0);
         let mv = g.mul(two, mv);
         let sum = g.add(sum, mv);
