@@ -30,7 +30,8 @@ type V2 = [Id; 2];
 
 /// ∇D (n) and ∇²D (n × n) from J (m × n, m = 2 or 3), the joint kinds and G = J Jᵀ.
 /// With `invariant_base`, J is seen from the first link of a revolute base, D does not
-/// depend on θ1, and its row and column are exactly 0.
+/// depend on θ1, and its row and column are exactly 0. For a pose task D does not depend
+/// on the last joint either, and its row and column are exactly 0 too.
 ///
 /// A pose task works on the position rows alone, through the Schur complement of the
 /// orientation row's N = eᵀe (see `Schur`): D = N det S with S = G_xy − s sᵀ/N 2 × 2,
@@ -59,6 +60,11 @@ pub(crate) fn det_derivatives(
         None => adjugate_matrix(g, gram),
         Some(s) => s.adj.clone(),
     };
+    // a pose task's last joint, revolute or prismatic, moves only the last link ℓ_n, so
+    // every revolute column's position rows move by the same vector R90 Δℓ_n (prismatic
+    // columns, the directions u_c, not at all): J' = E J with E = [[I, R90 Δℓ_n], [0, 1]],
+    // det E = 1, and D = det(J' J'ᵀ) is unchanged
+    let free_tip = schur.is_some();
     let xy = &jacobian[..2];
     let col = |c: usize| -> Vec<Id> { xy.iter().map(|row| row[c]).collect() };
     // p_c (revolute) or u_c (prismatic), read off J_c
@@ -157,6 +163,7 @@ pub(crate) fn det_derivatives(
     let grad: Vec<Id> = (0..n)
         .map(|k| match k {
             0 if invariant_base => zero,
+            _ if free_tip && k == n - 1 => zero,
             _ => trace_product(g, &adj_w, &d_s[k]),
         })
         .collect();
@@ -193,7 +200,7 @@ pub(crate) fn det_derivatives(
         })
         .collect();
     let hess = symmetric(n, |k, l| {
-        if invariant_base && k == 0 {
+        if (invariant_base && k == 0) || (free_tip && l == n - 1) {
             return zero;
         }
         let tr = trace_product(g, &d_adj[l], &d_s[k]);
@@ -446,4 +453,62 @@ fn adjugate_weights(g: &mut Graph, x: &[Vec<Id>], c: f64) -> Vec<Vec<Id>> {
     let (d, o) = (g.constant(c), g.constant(-2.0 * c));
     let (d0, off, d1) = (g.mul(d, x[1][1]), g.mul(o, x[0][1]), g.mul(d, x[0][0]));
     vec![vec![d0, off], vec![off, d1]]
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::model::Model;
+    use crate::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
+
+    fn arm(task: Task, kinds: &[JointKind]) -> Model {
+        let joint = |(i, &kind): (usize, &JointKind)| JointSpec {
+            kind,
+            a: Value::Const(0.4 + 0.3 * i as f64),
+            theta: Value::Const(0.2 * i as f64),
+        };
+        Model::build(&ArmSpec {
+            task,
+            joints: kinds.iter().enumerate().map(joint).collect(),
+            params: vec![],
+            criterion: Default::default(),
+            limits: vec![],
+        })
+    }
+
+    #[test]
+    fn a_pose_arms_last_joint_leaves_d_unchanged() {
+        use JointKind::{Prismatic as P, Revolute as R};
+        let q = [0.3, -1.1, 0.7, 1.9, -0.4];
+        for kinds in [
+            [R, R, R, R, R],
+            [R, P, R, R, R],
+            [P, R, R, P, R],
+            [R, R, P, R, P],
+        ] {
+            let m = arm(Task::Pose, &kinds);
+            let n = kinds.len();
+            // structurally zero, not rounding noise
+            assert_eq!(m.graph.as_const(m.gradient[n - 1]), Some(0.0), "{kinds:?}");
+            for k in 0..n {
+                assert_eq!(m.graph.as_const(m.hessian[k][n - 1]), Some(0.0));
+            }
+            // and D by Cauchy–Binet, which does not use the shortcut, agrees
+            let d = |t: f64| {
+                let mut q = q;
+                q[n - 1] = t;
+                m.graph.eval(&q, &[])[m.det_jjt.0 as usize]
+            };
+            for t in [-2.0, 0.5, 3.0] {
+                assert!(
+                    (d(t) - d(q[n - 1])).abs() <= 1e-12 * d(q[n - 1]),
+                    "{kinds:?}"
+                );
+            }
+        }
+        // not so for the joint before it, nor for a position task's last joint
+        let m = arm(Task::Pose, &[R, R, R, R, R]);
+        assert_eq!(m.graph.as_const(m.gradient[3]), None);
+        let m = arm(Task::Position, &[R, R, R, R, R]);
+        assert_eq!(m.graph.as_const(m.gradient[4]), None);
+    }
 }
