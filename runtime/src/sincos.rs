@@ -7,9 +7,9 @@
 //! Results are those of musl's `sin` and `cos` (the `libm` crate, a port of musl) bit for
 //! bit wherever this path is taken, |x| ≤ π/4 without reduction as musl does; the rest
 //! (|x| ≥ 2²⁰·π/2, x within 2⁻¹⁶|x| of a multiple of π/2 where the reduction would lose
-//! bits, inf and NaN) goes to musl's `sincos` out of line. So an f64 solver computes the same numbers with and without
-//! `std`, on every platform. Tests: `sincos::tests` (against `libm` bit for bit, against
-//! `std` within 1 ulp).
+//! bits, inf and NaN) goes to musl's `sincos` out of line. So an f64 solver computes the
+//! same numbers with and without `std`, on every platform. Tests: `sincos::tests`
+//! (against `libm` bit for bit, against `std` within 1 ulp).
 
 /// 2/π. The constants are musl's, as its bit patterns.
 const INV_PIO2: f64 = f64::from_bits(0x3FE4_5F30_6DC9_C883);

@@ -27,6 +27,7 @@ use crate::spec::JointKind;
 use crate::sym::{Graph, Id};
 
 type V2 = [Id; 2];
+type M2 = [[Id; 2]; 2];
 
 /// ∇D (n) and ∇²D (n × n) from J (m × n, m = 2 or 3), the joint kinds and G = J Jᵀ.
 /// With `invariant_base`, J is seen from the first link of a revolute base, D does not
@@ -56,9 +57,9 @@ pub(crate) fn det_derivatives(
         },
     };
     // A = adj(G) (position), N adj(S) (pose); w_c = A J_c
-    let adj = match &schur {
-        None => adjugate_matrix(g, gram),
-        Some(s) => s.adj.clone(),
+    let a_pos = match &schur {
+        None => block2(&adjugate_matrix(g, gram)),
+        Some(s) => s.adj,
     };
     // a pose task's last joint, revolute or prismatic, moves only the last link ℓ_n, so
     // every revolute column's position rows move by the same vector R90 Δℓ_n (prismatic
@@ -66,7 +67,6 @@ pub(crate) fn det_derivatives(
     // det E = 1, and D = det(J' J'ᵀ) is unchanged
     let free_tip = schur.is_some();
     let xy = &jacobian[..2];
-    let col = |c: usize| -> Vec<Id> { xy.iter().map(|row| row[c]).collect() };
     // p_c (revolute) or u_c (prismatic), read off J_c
     let v: Vec<V2> = (0..n)
         .map(|c| {
@@ -78,8 +78,9 @@ pub(crate) fn det_derivatives(
         })
         .collect();
     let r90 = |g: &mut Graph, x: V2| [g.neg(x[1]), x[0]];
-    let w: Vec<Vec<Id>> = (0..n).map(|c| mat_vec(g, &adj, &col(c))).collect();
-    let a_pos = [[adj[0][0], adj[0][1]], [adj[1][0], adj[1][1]]];
+    let w: Vec<V2> = (0..n)
+        .map(|c| mat2_vec(g, &a_pos, [xy[0][c], xy[1][c]]))
+        .collect();
 
     // inclusive prefix sums over revolute columns: count N, Σ w_c, Σ p_c, Σ J_c
     let mut count = vec![0usize; n];
@@ -90,7 +91,7 @@ pub(crate) fn det_derivatives(
     for c in 0..n {
         if revolute[c] {
             nc += 1;
-            ws = add2(g, ws, [w[c][0], w[c][1]]);
+            ws = add2(g, ws, w[c]);
             ps = add2(g, ps, v[c]);
             js = add2(g, js, [xy[0][c], xy[1][c]]);
         }
@@ -105,13 +106,13 @@ pub(crate) fn det_derivatives(
         let (x, t) = if revolute[c] {
             // T_ck = −p_c, ∂_l T_ck = −R90 p_c = −J_c
             let q = quad(g, &a_pos, v[c], v[c]);
-            let wj = dot2(g, [w[c][0], w[c][1]], [xy[0][c], xy[1][c]]);
+            let wj = dot2(g, w[c], [xy[0][c], xy[1][c]]);
             (g.sub(q, wj), [g.neg(v[c][0]), g.neg(v[c][1])])
         } else {
             // T_ck = R90 u_c, ∂_l T_ck = −u_c
             let ru = r90(g, v[c]);
             let q = quad(g, &a_pos, ru, ru);
-            let wu = dot2(g, [w[c][0], w[c][1]], v[c]);
+            let wu = dot2(g, w[c], v[c]);
             (g.sub(q, wu), ru)
         };
         x_suf[i] = g.add(x, x_suf[c]);
@@ -159,7 +160,7 @@ pub(crate) fn det_derivatives(
         Some(s) => (0..n).map(|k| s.d_s(g, k, &d_gram[k])).collect(),
         None => d_gram,
     };
-    let adj_w = trace_weights(g, &adj);
+    let adj_w = trace_weights(g, &a_pos.map(Vec::from));
     let grad: Vec<Id> = (0..n)
         .map(|k| match k {
             0 if invariant_base => zero,
@@ -267,7 +268,7 @@ struct Schur {
     /// N = eᵀe, the number of revolute joints.
     count: f64,
     /// A = adj(N G_xy − s sᵀ).
-    adj: Vec<Vec<Id>>,
+    adj: M2,
     /// σ = s/N.
     sigma: V2,
     /// P = Σ p_c over revolute c.
@@ -295,17 +296,16 @@ impl Schur {
             let ss = g.mul(s[a], s[b]);
             g.sub(ng, ss)
         });
-        let adj = adjugate_matrix(g, &ns);
+        let adj = block2(&adjugate_matrix(g, &ns));
         let inv = g.constant(1.0 / count);
         let sigma = [g.mul(inv, s[0]), g.mul(inv, s[1])];
         // s = Σ J_c = R90 P over revolute c
         let p_total = [s[1], g.neg(s[0])];
-        let a = [[adj[0][0], adj[0][1]], [adj[1][0], adj[1][1]]];
-        let a_sigma = mat2_vec(g, &a, sigma);
+        let a_sigma = mat2_vec(g, &adj, sigma);
         let two = g.constant(2.0);
         let two_a_sigma = [g.mul(two, a_sigma[0]), g.mul(two, a_sigma[1])];
         let two_inv = g.constant(2.0 / count);
-        let a_p = mat2_vec(g, &a, p_total);
+        let a_p = mat2_vec(g, &adj, p_total);
         let b = [g.mul(two_inv, a_p[0]), g.mul(two_inv, a_p[1])];
         // R90ᵀ u = (u_1, −u_0)
         let rt = [two_a_sigma[1], g.neg(two_a_sigma[0])];
@@ -337,16 +337,12 @@ impl Schur {
                 }
             })
             .collect();
-        let a = [
-            [self.adj[0][0], self.adj[0][1]],
-            [self.adj[1][0], self.adj[1][1]],
-        ];
         let c = g.constant(-1.0 / self.count);
         self.v = self
             .m
             .iter()
             .map(|&m| {
-                let am = mat2_vec(g, &a, m);
+                let am = mat2_vec(g, &self.adj, m);
                 [g.mul(c, am[0]), g.mul(c, am[1])]
             })
             .collect();
@@ -407,23 +403,19 @@ fn dot2(g: &mut Graph, a: V2, b: V2) -> Id {
     g.add(x, y)
 }
 
-fn mat2_vec(g: &mut Graph, a: &[[Id; 2]; 2], x: V2) -> V2 {
+fn mat2_vec(g: &mut Graph, a: &M2, x: V2) -> V2 {
     [dot2(g, a[0], x), dot2(g, a[1], x)]
 }
 
-/// xᵀ A y for the position block A.
-fn quad(g: &mut Graph, a: &[[Id; 2]; 2], x: V2, y: V2) -> Id {
+/// xᵀ A y for a 2 × 2 A.
+fn quad(g: &mut Graph, a: &M2, x: V2, y: V2) -> Id {
     let ay = mat2_vec(g, a, y);
     dot2(g, x, ay)
 }
 
-fn mat_vec(g: &mut Graph, a: &[Vec<Id>], x: &[Id]) -> Vec<Id> {
-    a.iter()
-        .map(|row| {
-            let terms: Vec<Id> = row.iter().zip(x).map(|(&r, &v)| g.mul(r, v)).collect();
-            g.sum(terms)
-        })
-        .collect()
+/// A 2 × 2 matrix of ids as an array.
+fn block2(a: &[Vec<Id>]) -> M2 {
+    [[a[0][0], a[0][1]], [a[1][0], a[1][1]]]
 }
 
 /// X with its off-diagonal entries doubled, the weights of [`trace_product`].
