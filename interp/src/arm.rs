@@ -28,8 +28,8 @@ thread_local! {
 /// ```
 #[derive(Clone)]
 pub struct Interpreted<const N: usize, const M: usize, const R: usize> {
-    model: Model,
-    params: Vec<f64>,
+    pub(crate) model: Model,
+    pub(crate) params: Vec<f64>,
     kinds: [JointKind; N],
     /// The expressions of each quantity, by [`Quantity::index`].
     roots: Vec<Vec<Id>>,
@@ -42,6 +42,10 @@ pub struct Interpreted<const N: usize, const M: usize, const R: usize> {
     design: Result<DhArm<N, M, R>, DhError>,
     /// Each joint's limits.
     limits: [Option<(f64, f64)>; N],
+    /// Whether the criterion is the manipulability (a certificate then proves D's points).
+    pub(crate) default_criterion: bool,
+    /// The tapes a certificate runs, built on first use.
+    pub(crate) enclosing: std::sync::OnceLock<crate::enclose::Tapes>,
 }
 
 impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
@@ -88,6 +92,8 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
             .and_then(|a| a.with_limits(limits))
             .and_then(|a| a.with_criterion(spec.criterion.bind(&params)));
         Some(Self {
+            default_criterion: spec.criterion.is_default(),
+            enclosing: std::sync::OnceLock::new(),
             design,
             limits,
             model,
@@ -119,7 +125,7 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
                 v.resize(len, f64::NAN);
             }
             let v = &mut v[..len];
-            plan.run(q.as_slice(), &self.params, v);
+            plan.run::<f64>(q.as_slice(), &self.params, v);
             read(v)
         })
     }

@@ -23,6 +23,7 @@
 
 mod arm;
 mod dispatch;
+mod enclose;
 mod tape;
 
 pub use arm::Interpreted;

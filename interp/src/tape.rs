@@ -96,10 +96,39 @@ impl Tape {
         tape
     }
 
-    /// Evaluates the tape into `v` (indexed by node id). A variable past `vars` (the
+    /// The tape of `plan` over compact slots: node `plan[i]` goes to slot `i`, so a run
+    /// needs a buffer of the plan's length, not the graph's (what evaluation in a wide
+    /// scalar, a jet of intervals, wants). Returns the slot of every node (`u32::MAX`
+    /// off the plan).
+    pub fn compact(graph: &Graph, plan: &[Id]) -> (Self, Vec<u32>) {
+        let mut slot = vec![u32::MAX; graph.len()];
+        for (i, id) in plan.iter().enumerate() {
+            slot[id.0 as usize] = i as u32;
+        }
+        let mut tape = Tape::new(graph, plan);
+        for &(op, start, end) in &tape.groups {
+            for i in &mut tape.instrs[start..end] {
+                i.dst = slot[i.dst as usize];
+                match op {
+                    Op::Add | Op::Mul | Op::Div => {
+                        i.a = slot[i.a as usize];
+                        i.b = slot[i.b as usize];
+                    }
+                    Op::Neg | Op::Powi | Op::Sin | Op::Cos | Op::Sqrt | Op::Exp | Op::Ln => {
+                        i.a = slot[i.a as usize];
+                    }
+                    Op::Const | Op::Var | Op::Param => {}
+                }
+            }
+        }
+        (tape, slot)
+    }
+
+    /// Evaluates the tape into `v` (indexed by node id, or by slot for a
+    /// [`compact`](Self::compact) tape), in any scalar. A variable past `vars` (the
     /// velocities θ̇, unless given) is NaN, so that what depends on it cannot pass for
     /// a value.
-    pub fn run(&self, vars: &[f64], params: &[f64], v: &mut [f64]) {
+    pub fn run<T: Real>(&self, vars: &[T], params: &[f64], v: &mut [T]) {
         for &(op, start, end) in &self.groups {
             let instrs = &self.instrs[start..end];
             macro_rules! each {
@@ -109,19 +138,22 @@ impl Tape {
                     }
                 };
             }
-            let at = |v: &[f64], k: u32| v[k as usize];
+            let at = |v: &[T], k: u32| v[k as usize];
             match op {
-                Op::Const => each!(|i| i.c),
-                Op::Var => each!(|i| vars.get(i.a as usize).copied().unwrap_or(f64::NAN)),
-                Op::Param => each!(|i| params[i.a as usize]),
+                Op::Const => each!(|i| T::from_f64(i.c)),
+                Op::Var => each!(|i| vars
+                    .get(i.a as usize)
+                    .copied()
+                    .unwrap_or(T::from_f64(f64::NAN))),
+                Op::Param => each!(|i| T::from_f64(params[i.a as usize])),
                 Op::Add => each!(|i| at(v, i.a) + at(v, i.b)),
                 Op::Mul => each!(|i| at(v, i.a) * at(v, i.b)),
                 Op::Neg => each!(|i| -at(v, i.a)),
                 Op::Div => each!(|i| at(v, i.a) / at(v, i.b)),
                 Op::Powi => each!(|i| at(v, i.a).powi(i.b as i32)),
                 // the generated code's sine and cosine (musl's), so both compute alike
-                Op::Sin => each!(|i| Real::sin(at(v, i.a))),
-                Op::Cos => each!(|i| Real::cos(at(v, i.a))),
+                Op::Sin => each!(|i| at(v, i.a).sin()),
+                Op::Cos => each!(|i| at(v, i.a).cos()),
                 Op::Sqrt => each!(|i| at(v, i.a).sqrt()),
                 Op::Exp => each!(|i| at(v, i.a).exp()),
                 Op::Ln => each!(|i| at(v, i.a).ln()),

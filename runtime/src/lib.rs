@@ -27,8 +27,11 @@ mod batch;
 #[cfg(feature = "std")]
 mod compare;
 mod dh;
+mod enclose;
+mod interval;
 #[cfg(feature = "std")]
 pub mod io;
+mod jet;
 pub mod lanes;
 pub mod linalg;
 mod math;
@@ -48,6 +51,9 @@ pub use batch::evaluate_batch;
 #[cfg(feature = "std")]
 pub use compare::{Discrepancy, compare_with_reference, quantity_values};
 pub use dh::DhArm;
+pub use enclose::{Enclose, Enclosure};
+pub use interval::Interval;
+pub use jet::Jet;
 /// The linear-algebra crate of every signature here, re-exported so versions agree.
 pub use nalgebra;
 pub use nalgebra::{SMatrix, SVector};

@@ -52,6 +52,9 @@ pub struct Model {
     pub task_hessians: Vec<Vec<Vec<Id>>>,
     /// D = det(J Jᵀ) by Cauchy–Binet.
     pub det_jjt: Id,
+    /// D with ∇D and ∇²D (in the first link's frame; D is the same in any): what a
+    /// certificate of the manipulability's critical points evaluates, without √.
+    pub det: Jet,
     /// H = sqrt(D).
     pub manipulability: Id,
     /// ∇H (n).
@@ -150,6 +153,7 @@ impl Model {
             jacobian,
             task_hessians,
             det_jjt: h.det_jjt,
+            det: h.det.clone(),
             manipulability: h.jet.value,
             gradient: h.jet.gradient,
             hessian: h.jet.hessian,
@@ -345,6 +349,8 @@ struct Manipulability {
     gram: Vec<Vec<Id>>,
     /// D = det(J Jᵀ), by Cauchy–Binet.
     det_jjt: Id,
+    /// D with ∇D and ∇²D.
+    det: Jet,
     /// H = sqrt(D) (Eq. 15) with ∇H and ∇²H.
     jet: Jet,
 }
@@ -394,6 +400,11 @@ fn manipulability(
     Manipulability {
         gram,
         det_jjt,
+        det: Jet {
+            value: det_jjt,
+            gradient: grad_d,
+            hessian: hess_d,
+        },
         jet: Jet {
             value: manipulability,
             gradient,

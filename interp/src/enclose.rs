@@ -1,0 +1,108 @@
+//! The interpreted arm in any scalar: the tapes a certificate runs over boxes.
+
+use nullspace_codegen::sym::Id;
+use nullspace_runtime::{Enclose, Enclosure, Real, SMatrix, SVector};
+
+use crate::Interpreted;
+use crate::tape::Tape;
+
+/// A compact tape and the slot of each output, in the order [`Enclosure`] reads them.
+#[derive(Clone, Debug)]
+struct Outputs {
+    tape: Tape,
+    /// f (m), J (m × n, row-major), the value, its gradient (n) and, for the full tape,
+    /// its Hessian (n × n) and the task Hessians (m × n × n).
+    slots: Vec<u32>,
+    len: usize,
+}
+
+/// What [`Enclose`] runs: f, J and the certified function's gradient, and the same
+/// with the Hessians.
+#[derive(Clone, Debug)]
+pub(crate) struct Tapes {
+    first: Outputs,
+    second: Outputs,
+}
+
+impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
+    fn outputs(&self, second: bool) -> Outputs {
+        let model = &self.model;
+        let jet = if self.default_criterion {
+            &model.det
+        } else {
+            &model.criterion
+        };
+        let mut roots: Vec<Id> = model.position.clone();
+        roots.extend(model.jacobian.iter().flatten());
+        roots.push(jet.value);
+        roots.extend(&jet.gradient);
+        if second {
+            roots.extend(jet.hessian.iter().flatten());
+            roots.extend(model.task_hessians.iter().flatten().flatten());
+        }
+        let plan = model.graph.plan(&roots);
+        let (tape, slot) = Tape::compact(&model.graph, &plan);
+        Outputs {
+            tape,
+            slots: roots.iter().map(|id| slot[id.0 as usize]).collect(),
+            len: plan.len(),
+        }
+    }
+
+    fn tapes(&self) -> &Tapes {
+        self.enclosing.get_or_init(|| Tapes {
+            first: self.outputs(false),
+            second: self.outputs(true),
+        })
+    }
+}
+
+impl<const N: usize, const M: usize, const R: usize> Enclose<N, M, R> for Interpreted<N, M, R> {
+    fn manipulability_is_certified_as_det(&self) -> bool {
+        self.default_criterion
+    }
+
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::spec::ArmSpec;
+    /// use nullspace_interp::Interpreted;
+    /// use nullspace_runtime::{Enclose, Interval, Joint, PlanarArm, SVector, Task};
+    /// let spec = ArmSpec::of_joints(Task::Position, &[Joint::revolute(1.0); 3]);
+    /// let arm = Interpreted::<3, 2, 1>::new(&spec, vec![]).unwrap();
+    /// let b = SVector::from([Interval::point(0.0), Interval::new(0.5, 0.6), Interval::new(-1.0, -0.9)]);
+    /// let e = arm.enclose(&b, false);
+    /// let q = SVector::from([0.0, 0.55, -0.95]);
+    /// assert!(e.value.contains(arm.det_jjt(&q)));
+    /// assert!(e.position[0].contains(arm.position(&q)[0]));
+    /// ```
+    fn enclose<T: Real>(&self, q: &SVector<T, N>, second: bool) -> Enclosure<N, M, T> {
+        let tapes = self.tapes();
+        let out = if second { &tapes.second } else { &tapes.first };
+        let mut v = vec![T::from_f64(f64::NAN); out.len];
+        out.tape.run(q.as_slice(), &self.params, &mut v);
+        let vals: Vec<T> = out.slots.iter().map(|&s| v[s as usize]).collect();
+        // row-major blocks, one after another, in the order `outputs` pushed them
+        let vals = &vals;
+        let block = |at: usize, cols: usize| move |i: usize, j: usize| vals[at + i * cols + j];
+        let (jac, val) = (M, M + M * N);
+        let position = SVector::from_fn(|i, _| vals[i]);
+        let jacobian = SMatrix::from_fn(block(jac, N));
+        let value = vals[val];
+        let gradient = SVector::from_fn(|i, _| vals[val + 1 + i]);
+        let second = second.then(|| {
+            let hess = val + 1 + N;
+            let tasks = hess + N * N;
+            (
+                SMatrix::from_fn(block(hess, N)),
+                core::array::from_fn(|k| SMatrix::from_fn(block(tasks + k * N * N, N))),
+            )
+        });
+        Enclosure {
+            position,
+            jacobian,
+            value,
+            gradient,
+            second,
+        }
+    }
+}
