@@ -66,6 +66,9 @@ pub enum AnalysisError {
         /// The arm's redundancy.
         r: usize,
     },
+    /// A certificate does not cover this arm or task, and why.
+    #[error("no certificate: {0}")]
+    NotCertifiable(String),
     /// A quantity was undefined at a configuration the analysis needed.
     #[error(transparent)]
     Eval(#[from] EvalError),

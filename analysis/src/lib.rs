@@ -10,6 +10,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+mod certify;
 mod critical;
 mod dopri;
 mod error;
@@ -30,6 +31,7 @@ mod track;
 mod trajectory;
 mod workspace;
 
+pub use certify::{CertifiedBox, CertifyOptions, SystemCertificate, certify_critical_points};
 pub use critical::{
     CriticalPoint, critical_points, critical_points_from, index_counts, refine_critical_point,
 };

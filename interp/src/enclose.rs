@@ -20,12 +20,24 @@ struct Outputs {
 /// with the Hessians.
 #[derive(Clone, Debug)]
 pub(crate) struct Tapes {
+    position: Outputs,
     first: Outputs,
     second: Outputs,
 }
 
 impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
-    fn outputs(&self, second: bool) -> Outputs {
+    fn outputs(&self, roots: Vec<Id>) -> Outputs {
+        let model = &self.model;
+        let plan = model.graph.plan(&roots);
+        let (tape, slot) = Tape::compact(&model.graph, &plan);
+        Outputs {
+            tape,
+            slots: roots.iter().map(|id| slot[id.0 as usize]).collect(),
+            len: plan.len(),
+        }
+    }
+
+    fn roots(&self, second: bool) -> Vec<Id> {
         let model = &self.model;
         let jet = if self.default_criterion {
             &model.det
@@ -40,19 +52,21 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
             roots.extend(jet.hessian.iter().flatten());
             roots.extend(model.task_hessians.iter().flatten().flatten());
         }
-        let plan = model.graph.plan(&roots);
-        let (tape, slot) = Tape::compact(&model.graph, &plan);
-        Outputs {
-            tape,
-            slots: roots.iter().map(|id| slot[id.0 as usize]).collect(),
-            len: plan.len(),
-        }
+        roots
+    }
+
+    /// The values of `out`'s outputs at q, in T.
+    fn run<T: Real>(&self, out: &Outputs, q: &SVector<T, N>) -> Vec<T> {
+        let mut v = vec![T::from_f64(f64::NAN); out.len];
+        out.tape.run(q.as_slice(), &self.params, &mut v);
+        out.slots.iter().map(|&s| v[s as usize]).collect()
     }
 
     fn tapes(&self) -> &Tapes {
         self.enclosing.get_or_init(|| Tapes {
-            first: self.outputs(false),
-            second: self.outputs(true),
+            position: self.outputs(self.model.position.clone()),
+            first: self.outputs(self.roots(false)),
+            second: self.outputs(self.roots(true)),
         })
     }
 }
@@ -78,9 +92,7 @@ impl<const N: usize, const M: usize, const R: usize> Enclose<N, M, R> for Interp
     fn enclose<T: Real>(&self, q: &SVector<T, N>, second: bool) -> Enclosure<N, M, T> {
         let tapes = self.tapes();
         let out = if second { &tapes.second } else { &tapes.first };
-        let mut v = vec![T::from_f64(f64::NAN); out.len];
-        out.tape.run(q.as_slice(), &self.params, &mut v);
-        let vals: Vec<T> = out.slots.iter().map(|&s| v[s as usize]).collect();
+        let vals = self.run(out, q);
         // row-major blocks, one after another, in the order `outputs` pushed them
         let vals = &vals;
         let block = |at: usize, cols: usize| move |i: usize, j: usize| vals[at + i * cols + j];
@@ -104,5 +116,10 @@ impl<const N: usize, const M: usize, const R: usize> Enclose<N, M, R> for Interp
             gradient,
             second,
         }
+    }
+
+    fn enclose_position<T: Real>(&self, q: &SVector<T, N>) -> SVector<T, M> {
+        let v = self.run(&self.tapes().position, q);
+        SVector::from_fn(|i, _| v[i])
     }
 }

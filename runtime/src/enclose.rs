@@ -61,4 +61,9 @@ pub trait Enclose<const N: usize, const M: usize, const R: usize> {
 
     /// The quantities at q, in T; the Hessians only if `second`.
     fn enclose<T: Real>(&self, q: &SVector<T, N>, second: bool) -> Enclosure<N, M, T>;
+
+    /// f(q) alone, in T: what screens a box against the target before anything else.
+    fn enclose_position<T: Real>(&self, q: &SVector<T, N>) -> SVector<T, M> {
+        self.enclose(q, false).position
+    }
 }

@@ -295,7 +295,7 @@ impl Real for Interval {
             return Interval::point(1.0);
         }
         let e = k.unsigned_abs();
-        let p = if e % 2 == 0 {
+        let p = if e.is_multiple_of(2) {
             Interval::new(self.mig(), self.mag()).powi_nonnegative(e)
         } else if self.lo >= 0.0 {
             self.powi_nonnegative(e)

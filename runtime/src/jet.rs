@@ -84,6 +84,7 @@ impl<T: Real, const K: usize> Neg for Jet<T, K> {
 
 impl<T: Real, const K: usize> Mul for Jet<T, K> {
     type Output = Self;
+    #[allow(clippy::suspicious_arithmetic_impl)] // the product rule adds
     fn mul(self, o: Self) -> Self {
         Jet {
             v: self.v * o.v,
@@ -95,6 +96,7 @@ impl<T: Real, const K: usize> Mul for Jet<T, K> {
 impl<T: Real, const K: usize> Div for Jet<T, K> {
     type Output = Self;
     /// (a/b)′ = (a′ − (a/b) b′)/b.
+    #[allow(clippy::suspicious_arithmetic_impl)] // the quotient rule subtracts and multiplies
     fn div(self, o: Self) -> Self {
         let q = self.v / o.v;
         Jet {

@@ -1,0 +1,54 @@
+//! Certificates of the critical points on a few arms: `cargo run --release -p nullspace-analysis --example certify`.
+use nullspace_analysis::{CertifyOptions, certify_critical_points};
+use nullspace_codegen::spec::ArmSpec;
+use nullspace_interp::Interpreted;
+use nullspace_runtime::{Joint, SVector, Task};
+
+fn show<const N: usize, const R: usize>(name: &str, links: [f64; N], x: [f64; 2]) {
+    let spec = ArmSpec::of_joints(Task::Position, &links.map(Joint::revolute));
+    let arm = Interpreted::<N, 2, R>::new(&spec, vec![]).expect("dims");
+    let c = certify_critical_points(
+        &arm,
+        &SVector::from(x),
+        &CertifyOptions {
+            seconds: 120.0,
+            ..Default::default()
+        },
+    )
+    .expect("certify");
+    let proven = c.boxes.iter().filter(|b| b.index.is_some()).count();
+    let mut by_index = vec![0; R + 1];
+    for b in &c.boxes {
+        if let Some(k) = b.index {
+            by_index[k] += 1;
+        }
+    }
+    println!(
+        "{name}: {} points, {proven} indices proven {by_index:?}, undecided {} boxes ({:.3e}), ambiguous {}, {} boxes, {:.3} s, check {:?}",
+        c.boxes.len(),
+        c.undecided_boxes,
+        c.undecided_volume,
+        c.ambiguous,
+        c.boxes_processed,
+        c.seconds,
+        c.verified
+    );
+}
+
+fn main() {
+    show::<3, 1>("paper (3, 2.5, 2) at (2, 0)", [3.0, 2.5, 2.0], [2.0, 0.0]);
+    show::<4, 2>("4R (1, 1, 1, 1) at (3.2, 0)", [1.0; 4], [3.2, 0.0]);
+    show::<4, 2>(
+        "4R (1.2, 1, 0.8, 0.6) at (2.9, 0)",
+        [1.2, 1.0, 0.8, 0.6],
+        [2.9, 0.0],
+    );
+    show::<5, 3>("5R (1, 1, 1, 1, 1) at (4.3, 0)", [1.0; 5], [4.3, 0.0]);
+    if std::env::args().any(|a| a == "--all") {
+        show::<4, 2>(
+            "4R (1.5, 0.7, 1.1, 0.4) at (1.7, 0)",
+            [1.5, 0.7, 1.1, 0.4],
+            [1.7, 0.0],
+        );
+    }
+}

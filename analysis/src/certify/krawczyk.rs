@@ -1,0 +1,167 @@
+//! The Krawczyk test on one box of a square system, and the small interval linear
+//! algebra it needs.
+//!
+//! With m the midpoint of X, C ≈ F′(m)⁻¹ and F′(X) an enclosure of the Jacobian over X,
+//! K(X) = m − C F(m) + (I − C F′(X))(X − m) holds every zero of F in X. K(X) ⊂ int X
+//! proves exactly one zero in X (and F′ regular on X); K(X) ∩ X = ∅ proves none
+//! (Krawczyk 1969, Moore 1977; Neumaier, *Interval methods for systems of equations*, 5.1).
+
+use nalgebra::DMatrix;
+use nullspace_runtime::Interval;
+
+/// A square system over boxes, with a choice the system makes per box (a pivot).
+pub(crate) trait BoxSystem: Sync {
+    /// What the system fixes per box so that F is one function over it.
+    type Choice: Copy + Send + Sync + core::fmt::Debug + PartialEq;
+    /// The number of unknowns (and equations).
+    fn dim(&self) -> usize;
+    /// Which coordinates are angles (2π-periodic).
+    fn periodic(&self) -> &[bool];
+    /// Whether an equation that needs no choice proves `x` empty: a cheap first screen,
+    /// and what decides a box where no choice exists.
+    fn screen(&self, x: &[Interval]) -> bool;
+    /// F(x) and F′(x), enclosed over the box `x` (a point box for a point), with `choice`
+    /// or, if `None`, the one the box's own enclosure makes (a pivot whose minor excludes
+    /// 0 there); `None` if there is none.
+    fn eval(&self, x: &[Interval], choice: Option<Self::Choice>) -> Option<(Eval, Self::Choice)>;
+}
+
+/// F and F′ over a box.
+#[derive(Clone, Debug)]
+pub(crate) struct Eval {
+    /// F (d).
+    pub f: Vec<Interval>,
+    /// F′ (d × d), row-major.
+    pub jac: Vec<Interval>,
+}
+
+/// What the test proved about a box.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum Verdict {
+    /// No zero in the box.
+    Empty,
+    /// Exactly one zero, inside the returned box (K(X) ∩ X, within X).
+    Unique(Vec<Interval>),
+    /// Every zero of the box lies in the returned, smaller box (K(X) ∩ X).
+    Contracted(Vec<Interval>),
+    /// Nothing proven.
+    Unknown,
+}
+
+pub(crate) fn mids(x: &[Interval]) -> Vec<f64> {
+    x.iter().map(|v| v.mid()).collect()
+}
+
+/// The midpoints' inverse, if the midpoint matrix is invertible.
+fn preconditioner(jac: &[Interval], d: usize) -> Option<DMatrix<f64>> {
+    let m = DMatrix::from_row_iterator(d, d, jac.iter().map(|v| v.mid()));
+    if m.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    m.try_inverse()
+}
+
+/// A point matrix times an interval vector.
+fn apply(c: &DMatrix<f64>, v: &[Interval]) -> Vec<Interval> {
+    (0..c.nrows())
+        .map(|i| {
+            v.iter()
+                .enumerate()
+                .fold(Interval::point(0.0), |acc, (j, &x)| {
+                    acc + Interval::point(c[(i, j)]) * x
+                })
+        })
+        .collect()
+}
+
+/// The Krawczyk test on `x` with the box's own choice (or `choice`): `None` if there is
+/// no choice for the box.
+pub(crate) fn krawczyk<S: BoxSystem>(
+    sys: &S,
+    x: &[Interval],
+    choice: Option<S::Choice>,
+) -> Option<(Verdict, S::Choice)> {
+    let (over, choice) = sys.eval(x, choice)?;
+    Some((test(sys, x, over, choice), choice))
+}
+
+fn test<S: BoxSystem>(sys: &S, x: &[Interval], over: Eval, choice: S::Choice) -> Verdict {
+    let d = sys.dim();
+    if over.f.iter().any(|f| !f.contains_zero()) {
+        return Verdict::Empty;
+    }
+    let m = mids(x);
+    let at: Vec<Interval> = m.iter().map(|&v| Interval::point(v)).collect();
+    let Some((point, _)) = sys.eval(&at, Some(choice)) else {
+        return Verdict::Unknown;
+    };
+    let dx: Vec<Interval> = x
+        .iter()
+        .zip(&m)
+        .map(|(&xi, &mi)| xi - Interval::point(mi))
+        .collect();
+    // the mean-value form F(m) + F′(X)(X − m) encloses F over X, often far tighter
+    for i in 0..d {
+        let mv = (0..d).fold(point.f[i], |acc, j| acc + over.jac[i * d + j] * dx[j]);
+        if !mv.contains_zero() {
+            return Verdict::Empty;
+        }
+    }
+    let Some(c) = preconditioner(&point.jac, d) else {
+        return Verdict::Unknown;
+    };
+    let cf = apply(&c, &point.f);
+    // I − C F′(X), row by row, times (X − m)
+    let mut k = Vec::with_capacity(d);
+    for i in 0..d {
+        let mut acc = Interval::point(m[i]) - cf[i];
+        for (j, &dxj) in dx.iter().enumerate() {
+            let cj = (0..d).fold(Interval::point(0.0), |s, l| {
+                s + Interval::point(c[(i, l)]) * over.jac[l * d + j]
+            });
+            let e = Interval::point(if i == j { 1.0 } else { 0.0 }) - cj;
+            acc = acc + e * dxj;
+        }
+        k.push(acc);
+    }
+    if k.iter().zip(x).all(|(ki, xi)| ki.interior_of(*xi)) {
+        return Verdict::Unique(k);
+    }
+    let mut cut = Vec::with_capacity(d);
+    for (ki, xi) in k.iter().zip(x) {
+        match ki.intersect(*xi) {
+            Some(v) => cut.push(v),
+            None => return Verdict::Empty,
+        }
+    }
+    if cut.iter().zip(x).any(|(c, x)| c.width() < 0.9 * x.width()) {
+        Verdict::Contracted(cut)
+    } else {
+        Verdict::Unknown
+    }
+}
+
+/// Newton from the midpoint of `x` with the box's choice (midpoint enclosures as
+/// values): an approximate zero, if the iteration settles within `steps`.
+pub(crate) fn newton<S: BoxSystem>(sys: &S, x: &[Interval], choice: S::Choice) -> Option<Vec<f64>> {
+    let d = sys.dim();
+    let mut p = mids(x);
+    for _ in 0..12 {
+        let at: Vec<Interval> = p.iter().map(|&v| Interval::point(v)).collect();
+        let (e, _) = sys.eval(&at, Some(choice))?;
+        let c = preconditioner(&e.jac, d)?;
+        let f: Vec<f64> = e.f.iter().map(|v| v.mid()).collect();
+        let step = &c * nalgebra::DVector::from_vec(f);
+        for (pi, si) in p.iter_mut().zip(step.iter()) {
+            *pi -= si;
+        }
+        if !p.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        let scale = p.iter().fold(1.0f64, |a, v| a.max(v.abs()));
+        if step.amax() <= 1e-14 * scale {
+            return Some(p);
+        }
+    }
+    None
+}

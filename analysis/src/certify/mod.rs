@@ -1,0 +1,246 @@
+//! Certificates: interval branch-and-prune with the Krawczyk test proves every critical
+//! point of the criterion on a self-motion manifold (each in a box that holds exactly one,
+//! with its Morse index proven where the enclosure allows) and proves the rest of the
+//! domain free of them, or lists what it left undecided.
+//!
+//! The enclosures come from the arm's own solvers run over intervals ([`Enclose`]); the
+//! proof rests on them and on the error bound of the sine, cosine, exp and ln used
+//! (`nullspace_runtime::Interval`). Every claim is tested again by a separate check
+//! before it is reported ([`SystemCertificate::verified`]). `docs/theory.md` says what a
+//! certificate proves and on which assumptions.
+
+mod critical;
+mod inertia;
+mod krawczyk;
+mod prune;
+mod verify;
+
+use nalgebra::SVector;
+use nullspace_runtime::{Enclose, Extremum, Interval, PlanarArm};
+
+use crate::AnalysisError;
+use prune::{Limits, pave};
+
+/// How far a certificate subdivides, and for how long.
+///
+/// # Example
+/// ```
+/// let o = nullspace_analysis::CertifyOptions::default();
+/// assert!(o.min_width > 0.0 && o.seconds > 0.0);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CertifyOptions {
+    /// Boxes narrower than this (radians, or length units for a prismatic joint) in
+    /// every coordinate are left undecided.
+    pub min_width: f64,
+    /// The time budget of one system, in seconds; what is left then is undecided.
+    pub seconds: f64,
+    /// The range ±span of a prismatic joint without limits (the certificate covers it).
+    pub prismatic_span: f64,
+}
+
+impl Default for CertifyOptions {
+    fn default() -> Self {
+        CertifyOptions {
+            min_width: 1e-9,
+            seconds: 300.0,
+            prismatic_span: 10.0,
+        }
+    }
+}
+
+/// One box proven to hold exactly one solution.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct CertifiedBox {
+    /// Lower corner over θ2…θn (θ1 = 0: the quotient by the base rotation).
+    pub lo: Vec<f64>,
+    /// Upper corner.
+    pub hi: Vec<f64>,
+    /// A configuration of the solution (θ1 turned so that the tip reaches the target),
+    /// from the midpoint of a tighter box around it.
+    pub theta: Vec<f64>,
+    /// The criterion there.
+    pub criterion: f64,
+    /// The Morse index (negative eigenvalues of ZᵀBZ), proven over the box; `None` if
+    /// the enclosure could not decide it.
+    pub index: Option<usize>,
+    /// What the index says: a maximum (index r), a minimum (0), a saddle, or
+    /// `Degenerate` where it is unproven.
+    pub kind: Extremum,
+}
+
+/// The certificate of one square system over the quotient's domain.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct SystemCertificate {
+    /// The system, in words.
+    pub system: String,
+    /// The domain over θ2…θn: (lo, hi) per coordinate.
+    pub domain: Vec<(f64, f64)>,
+    /// The solutions, each in a box proven to hold exactly one, largest criterion first.
+    pub boxes: Vec<CertifiedBox>,
+    /// The volume of the domain proven free of solutions other than those in `boxes`.
+    pub excluded_volume: f64,
+    /// The volume left undecided (0 for a complete certificate).
+    pub undecided_volume: f64,
+    /// How many boxes were left undecided.
+    pub undecided_boxes: usize,
+    /// Solutions whose tight boxes overlap without either proof holding the other: one
+    /// solution or two, undecided (0 in every case seen).
+    pub ambiguous: usize,
+    /// Boxes the search processed.
+    pub boxes_processed: usize,
+    /// Wall time of the search and the check, in seconds.
+    pub seconds: f64,
+    /// The separate check: `None` if every claim passed again, or the first that did not.
+    pub verified: Option<String>,
+}
+
+impl SystemCertificate {
+    /// Whether it proves that `boxes` are all the solutions: nothing undecided, nothing
+    /// ambiguous, every claim checked again.
+    pub fn is_complete(&self) -> bool {
+        self.undecided_boxes == 0 && self.ambiguous == 0 && self.verified.is_none()
+    }
+
+    /// Whether every box's index is proven.
+    pub fn indices_proven(&self) -> bool {
+        self.boxes.iter().all(|b| b.index.is_some())
+    }
+}
+
+fn kind(index: Option<usize>, r: usize) -> Extremum {
+    match index {
+        Some(k) if k == r => Extremum::Maximum,
+        Some(0) => Extremum::Minimum,
+        Some(_) => Extremum::Saddle,
+        None => Extremum::Degenerate,
+    }
+}
+
+/// Certifies the critical points of the criterion on the self-motion manifold of the
+/// position target `x`: [|p(θ2…θn)|² − |x|² ; Z_Pᵀ∇C] = 0 over the θ1-quotient, C = D =
+/// det(J Jᵀ) for the manipulability (the same points and indices where D > 0).
+///
+/// Needs a position task and a revolute first joint (the quotient); a pose task or a
+/// prismatic base is a typed error, not a weaker result.
+///
+/// # Example
+/// ```
+/// use nullspace_analysis::{CertifyOptions, certify_critical_points};
+/// use nullspace_codegen::spec::ArmSpec;
+/// use nullspace_interp::Interpreted;
+/// use nullspace_runtime::{Joint, SVector, Task};
+/// let spec = ArmSpec::of_joints(Task::Position, &[Joint::revolute(3.0), Joint::revolute(2.5), Joint::revolute(2.0)]);
+/// let arm = Interpreted::<3, 2, 1>::new(&spec, vec![]).unwrap();
+/// let c = certify_critical_points(&arm, &SVector::from([2.0, 0.0]), &CertifyOptions::default()).unwrap();
+/// assert!(c.is_complete() && c.indices_proven());
+/// assert_eq!(c.boxes.len(), 12); // the paper's arm: all 12, proven
+/// ```
+pub fn certify_critical_points<const N: usize, const M: usize, const R: usize, A>(
+    arm: &A,
+    x: &SVector<f64, M>,
+    options: &CertifyOptions,
+) -> Result<SystemCertificate, AnalysisError>
+where
+    A: Enclose<N, M, R> + PlanarArm<N, M, R> + Sync,
+{
+    if M != 2 {
+        return Err(AnalysisError::NotCertifiable(
+            "certificates cover position tasks (a pose task's quotient is not built yet)".into(),
+        ));
+    }
+    let kinds = arm.joint_kinds();
+    if kinds[0] != nullspace_runtime::JointKind::Revolute {
+        return Err(AnalysisError::NotCertifiable(
+            "a certificate works on the quotient by the base rotation, which needs a revolute first joint".into(),
+        ));
+    }
+    if !x.iter().all(|v| v.is_finite()) {
+        return Err(AnalysisError::NonFinite { what: "the target" });
+    }
+    if !(options.min_width > 0.0 && options.seconds > 0.0 && options.prismatic_span > 0.0) {
+        return Err(AnalysisError::InvalidOption(
+            "certify: min_width, seconds and prismatic_span must be positive".into(),
+        ));
+    }
+    let started = std::time::Instant::now();
+    let (x0, x1) = (Interval::point(x[0]), Interval::point(x[1]));
+    let sys = critical::Critical::<A, N, M, R> {
+        arm,
+        rho2: x0 * x0 + x1 * x1,
+        periodic: kinds[1..]
+            .iter()
+            .map(|k| *k == nullspace_runtime::JointKind::Revolute)
+            .collect(),
+    };
+    let domain = critical::Critical::<A, N, M, R>::domain(
+        &kinds,
+        &arm.joint_limits(),
+        options.prismatic_span,
+    );
+    let limits = Limits {
+        min_width: options.min_width,
+        inflation: 1e-7,
+        newton_width: 0.05,
+        seconds: options.seconds,
+    };
+    let paving = pave(&sys, domain.clone(), &limits);
+    let verified = verify::verify(&sys, &domain, &paving).err();
+    let mut boxes: Vec<CertifiedBox> = paving
+        .zeros
+        .iter()
+        .map(|z| {
+            let index = inertia::proven_index(&critical::reduced_hessian(arm, &z.tight, z.choice));
+            let theta = configuration(arm, &z.tight, x);
+            CertifiedBox {
+                lo: z.proof.iter().map(|v| v.lo).collect(),
+                hi: z.proof.iter().map(|v| v.hi).collect(),
+                criterion: arm.criterion(&theta),
+                theta: theta.iter().copied().collect(),
+                index,
+                kind: kind(index, R),
+            }
+        })
+        .collect();
+    boxes.sort_by(|a, b| {
+        b.criterion.total_cmp(&a.criterion).then(
+            a.lo.partial_cmp(&b.lo)
+                .unwrap_or(core::cmp::Ordering::Equal),
+        )
+    });
+    let volume = |bs: &[Vec<Interval>]| -> f64 {
+        bs.iter()
+            .map(|b| b.iter().map(|v| v.hi - v.lo).product::<f64>())
+            .fold(0.0, |s, v| s + v)
+    };
+    let whole: f64 = domain.iter().map(|v| v.hi - v.lo).product();
+    let undecided_volume = volume(&paving.undecided);
+    Ok(SystemCertificate {
+        system: "critical points: [|p|² − |x|² ; Z_Pᵀ∇C] = 0 on the θ1-quotient".into(),
+        domain: domain.iter().map(|v| (v.lo, v.hi)).collect(),
+        boxes,
+        excluded_volume: whole - undecided_volume,
+        undecided_volume,
+        undecided_boxes: paving.undecided.len(),
+        ambiguous: paving.ambiguous,
+        boxes_processed: paving.boxes,
+        seconds: started.elapsed().as_secs_f64(),
+        verified,
+    })
+}
+
+/// The configuration at the middle of `tight` (θ1 = 0 there), turned by θ1 so that the
+/// tip points at x: a revolute base turns the whole arm.
+fn configuration<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    arm: &A,
+    tight: &[Interval],
+    x: &SVector<f64, M>,
+) -> SVector<f64, N> {
+    let mut q = SVector::<f64, N>::from_fn(|k, _| if k == 0 { 0.0 } else { tight[k - 1].mid() });
+    let p = arm.position(&q);
+    let turn = x[1].atan2(x[0]) - p[1].atan2(p[0]);
+    q[0] = crate::wrap(turn);
+    q
+}

@@ -1,0 +1,125 @@
+//! The separate check every certificate passes before it is reported: each leaf of the
+//! paving evaluated again from scratch and its claim tested again, with code written
+//! apart from the search's (so that a slip in one is not repeated in the other).
+
+use nullspace_runtime::Interval;
+
+use super::krawczyk::BoxSystem;
+use super::prune::{Paving, inside_mod};
+
+/// The Krawczyk image of `x`, written out plainly: m − C F(m) + (I − C F′(X))(X − m).
+fn image<S: BoxSystem>(sys: &S, x: &[Interval], choice: S::Choice) -> Option<Vec<Interval>> {
+    let d = sys.dim();
+    let m: Vec<f64> = x.iter().map(|v| v.mid()).collect();
+    let at: Vec<Interval> = m.iter().map(|&v| Interval::point(v)).collect();
+    let (fm, _) = sys.eval(&at, Some(choice))?;
+    let (fx, _) = sys.eval(x, Some(choice))?;
+    let a = nalgebra::DMatrix::from_fn(d, d, |i, j| fm.jac[i * d + j].mid());
+    let c = a.try_inverse()?;
+    let ci = |i: usize, j: usize| Interval::point(c[(i, j)]);
+    let mut k = Vec::with_capacity(d);
+    for i in 0..d {
+        let mut v = Interval::point(m[i]);
+        for l in 0..d {
+            v = v - ci(i, l) * fm.f[l];
+        }
+        for j in 0..d {
+            let mut e = Interval::point(if i == j { 1.0 } else { 0.0 });
+            for l in 0..d {
+                e = e - ci(i, l) * fx.jac[l * d + j];
+            }
+            v = v + e * (x[j] - Interval::point(m[j]));
+        }
+        k.push(v);
+    }
+    Some(k)
+}
+
+/// Whether `x` is proven to hold no zero: some F_i(X) excludes 0, or K(X) misses X.
+fn empty<S: BoxSystem>(sys: &S, x: &[Interval]) -> bool {
+    if sys.screen(x) {
+        return true;
+    }
+    let Some((fx, choice)) = sys.eval(x, None) else {
+        return false;
+    };
+    if fx.f.iter().any(|f| f.lo > 0.0 || f.hi < 0.0) {
+        return true;
+    }
+    // the mean-value form, then Krawczyk
+    let d = sys.dim();
+    let m: Vec<Interval> = x.iter().map(|v| Interval::point(v.mid())).collect();
+    let Some((fm, _)) = sys.eval(&m, Some(choice)) else {
+        return false;
+    };
+    for i in 0..d {
+        let mut v = fm.f[i];
+        for j in 0..d {
+            v = v + fx.jac[i * d + j] * (x[j] - m[j]);
+        }
+        if v.lo > 0.0 || v.hi < 0.0 {
+            return true;
+        }
+    }
+    image(sys, x, choice).is_some_and(|k| k.iter().zip(x).any(|(k, x)| k.hi < x.lo || k.lo > x.hi))
+}
+
+/// Whether `x` is proven to hold exactly one zero: K(X) inside X's interior.
+fn unique<S: BoxSystem>(sys: &S, x: &[Interval], choice: S::Choice) -> bool {
+    image(sys, x, choice).is_some_and(|k| k.iter().zip(x).all(|(k, x)| x.lo < k.lo && k.hi < x.hi))
+}
+
+fn volume(x: &[Interval]) -> f64 {
+    x.iter().map(|v| v.hi - v.lo).product()
+}
+
+/// Every claim of `paving` over `domain`, tested again: proofs of uniqueness, tight boxes
+/// inside their proofs, empty leaves, covered leaves inside a proof, and leaves that tile
+/// the domain (their volumes add up to its own). The first failure, in words.
+pub(crate) fn verify<S: BoxSystem>(
+    sys: &S,
+    domain: &[Interval],
+    paving: &Paving<S::Choice>,
+) -> Result<(), String> {
+    let periodic = sys.periodic();
+    for (k, z) in paving.zeros.iter().enumerate() {
+        let proofs =
+            core::iter::once((&z.proof, z.choice)).chain(z.also.iter().map(|(b, c)| (b, *c)));
+        for (b, c) in proofs {
+            if !unique(sys, b, c) {
+                return Err(format!(
+                    "zero {k}: its box does not pass the uniqueness test again"
+                ));
+            }
+        }
+        if !inside_mod(&z.tight, &z.proof, periodic) {
+            return Err(format!("zero {k}: its tight box is not inside its proof"));
+        }
+    }
+    for x in &paving.excluded {
+        if !empty(sys, x) {
+            return Err(format!("a box proven empty does not pass again: {x:?}"));
+        }
+    }
+    for x in &paving.covered {
+        let inside = paving
+            .zeros
+            .iter()
+            .any(|z| z.proofs().any(|p| inside_mod(x, p, periodic)));
+        if !inside {
+            return Err(format!("a covered box lies in no zero's proof: {x:?}"));
+        }
+    }
+    let leaves: f64 = [&paving.excluded, &paving.covered, &paving.undecided]
+        .into_iter()
+        .flatten()
+        .map(|x| volume(x))
+        .sum();
+    let whole = volume(domain);
+    if (leaves - whole).abs() > 1e-9 * whole {
+        return Err(format!(
+            "the leaves' volume {leaves} is not the domain's {whole}"
+        ));
+    }
+    Ok(())
+}
