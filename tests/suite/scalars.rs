@@ -183,3 +183,38 @@ fn unseeded_parameters_have_no_derivative() {
     assert_eq!(out[1].re, 0.0);
     assert!(out.iter().enumerate().all(|(i, o)| i == 1 || o.re != 0.0));
 }
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// The derived solver in `Interval`: over a random box, at random points of it, every
+    /// f64 value of the same solver lies in the box's enclosure (H, ∇H, J, f).
+    #[test]
+    fn the_derived_solver_encloses_its_values_over_boxes(
+        l in [0.5..3.5f64, 0.5..3.5f64, 0.5..3.5f64],
+        centre in [-3.1..3.1f64, -3.1..3.1f64, -3.1..3.1f64],
+        half in [0.0..0.3f64, 0.0..0.3f64, 0.0..0.3f64],
+        at in proptest::collection::vec([-1.0..=1.0f64, -1.0..=1.0f64, -1.0..=1.0f64], 4),
+    ) {
+        use nullspace::Interval;
+        let boxed = arm::<Interval>(l);
+        let x = SVector::<Interval, 3>::from_fn(|k, _| {
+            Interval::new(centre[k] - half[k], centre[k] + half[k])
+        });
+        let (f, j, h, g) = (
+            boxed.position(&x),
+            boxed.jacobian(&x),
+            boxed.manipulability(&x),
+            boxed.manipulability_gradient(&x),
+        );
+        let point = arm::<f64>(l);
+        for t in at {
+            let q = SVector::<f64, 3>::from_fn(|k, _| centre[k] + half[k] * t[k]);
+            let inside = |e: Interval, v: f64| v.is_finite() && e.contains(v);
+            prop_assert!((0..2).all(|i| inside(f[i], point.position(&q)[i])));
+            prop_assert!(j.iter().zip(point.jacobian(&q).iter()).all(|(e, v)| inside(*e, *v)));
+            prop_assert!(inside(h, point.manipulability(&q)), "H {:?} vs {}", h, point.manipulability(&q));
+            prop_assert!(g.iter().zip(point.manipulability_gradient(&q).iter()).all(|(e, v)| inside(*e, *v)) || h.lo <= 0.0);
+        }
+    }
+}

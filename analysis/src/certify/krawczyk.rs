@@ -74,15 +74,43 @@ fn apply(c: &DMatrix<f64>, v: &[Interval]) -> Vec<Interval> {
         .collect()
 }
 
-/// The Krawczyk test on `x` with the box's own choice (or `choice`): `None` if there is
-/// no choice for the box.
+/// The Krawczyk test on `x` with the box's own choice (or `choice`), and the axis to
+/// split if it decides nothing: `None` if there is no choice for the box.
 pub(crate) fn krawczyk<S: BoxSystem>(
     sys: &S,
     x: &[Interval],
     choice: Option<S::Choice>,
-) -> Option<(Verdict, S::Choice)> {
+) -> Option<(Verdict, S::Choice, usize)> {
     let (over, choice) = sys.eval(x, choice)?;
-    Some((test(sys, x, over, choice), choice))
+    let axis = smear_axis(&over.jac, x);
+    Some((test(sys, x, over, choice), choice, axis))
+}
+
+/// The axis along which F varies most over `x`: the largest Σ_i |F′_ij| w_j / s_i, each
+/// row scaled by its own total s_i = Σ_j |F′_ij| w_j so that the constraint and the
+/// gradient rows count alike (Kearfott's smear, row-normalised). Splitting there shrinks
+/// the enclosures fastest; the widest axis (the fallback where F′ is unbounded) ignores
+/// how F depends on it.
+fn smear_axis(jac: &[Interval], x: &[Interval]) -> usize {
+    let d = x.len();
+    let mut score = vec![0.0; d];
+    for i in 0..d {
+        let row: Vec<f64> = (0..d)
+            .map(|j| jac[i * d + j].mag() * x[j].width())
+            .collect();
+        let total: f64 = row.iter().sum();
+        if total.is_finite() && total > 0.0 {
+            for j in 0..d {
+                score[j] += row[j] / total;
+            }
+        }
+    }
+    if score.iter().all(|s| *s == 0.0) {
+        return super::prune::widest(x);
+    }
+    (0..d)
+        .max_by(|&a, &b| score[a].total_cmp(&score[b]))
+        .unwrap_or(0)
 }
 
 fn test<S: BoxSystem>(sys: &S, x: &[Interval], over: Eval, choice: S::Choice) -> Verdict {

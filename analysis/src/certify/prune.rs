@@ -92,7 +92,7 @@ fn meet_mod(a: &[Interval], b: &[Interval], periodic: &[bool]) -> bool {
 /// K iterated on a proven box: a tight box around its zero.
 fn tighten<S: BoxSystem>(sys: &S, mut x: Vec<Interval>, choice: S::Choice) -> Vec<Interval> {
     for _ in 0..8 {
-        match krawczyk(sys, &x, Some(choice)).map(|(v, _)| v) {
+        match krawczyk(sys, &x, Some(choice)).map(|(v, _, _)| v) {
             Some(Verdict::Unique(k) | Verdict::Contracted(k)) => {
                 let k: Vec<Interval> = k
                     .iter()
@@ -120,14 +120,13 @@ enum Step<C> {
     Undecided,
 }
 
-fn widest(x: &[Interval]) -> usize {
+pub(crate) fn widest(x: &[Interval]) -> usize {
     (0..x.len())
         .max_by(|&a, &b| x[a].width().total_cmp(&x[b].width()))
         .unwrap_or(0)
 }
 
-fn split(x: &[Interval]) -> Vec<Vec<Interval>> {
-    let k = widest(x);
+fn split(x: &[Interval], k: usize) -> Vec<Vec<Interval>> {
     let (a, b) = x[k].bisect();
     let (mut l, mut r) = (x.to_vec(), x.to_vec());
     l[k] = a;
@@ -156,7 +155,7 @@ fn inflate<S: BoxSystem>(
         .map(|&v| Interval::point(v).inflate(lim.inflation))
         .collect();
     match krawczyk(sys, &y, None)? {
-        (Verdict::Unique(_), c) => Some(Zero {
+        (Verdict::Unique(_), c, _) => Some(Zero {
             tight: tighten(sys, y.clone(), c),
             proof: y,
             choice: c,
@@ -185,12 +184,12 @@ fn step<S: BoxSystem>(
     let small = x.iter().all(|v| v.width() <= lim.min_width);
     // (contraction, K(X) ∩ X, is left to `tighten`: leaves that tile the domain are what
     // the separate check re-verifies one by one)
-    let Some((verdict, choice)) = krawczyk(sys, &x, None) else {
+    let Some((verdict, choice, axis)) = krawczyk(sys, &x, None) else {
         // no pivot over the whole box
         return if small {
             Step::Undecided
         } else {
-            Step::Split(split(&x))
+            Step::Split(split(&x, widest(&x)))
         };
     };
     match verdict {
@@ -212,14 +211,14 @@ fn step<S: BoxSystem>(
         let rest = if inside_mod(&x, &z.proof, periodic) {
             vec![]
         } else {
-            split(&x)
+            split(&x, axis)
         };
         return Step::Proven(z, rest);
     }
     if x.iter().all(|v| v.width() <= lim.min_width) {
         return Step::Undecided;
     }
-    Step::Split(split(&x))
+    Step::Split(split(&x, axis))
 }
 
 /// Adds `z` unless it is a zero already known; counts the undecidable overlaps.

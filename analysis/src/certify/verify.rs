@@ -123,3 +123,74 @@ pub(crate) fn verify<S: BoxSystem>(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::critical::Critical;
+    use super::super::prune::{Limits, pave};
+    use super::*;
+    use nullspace_codegen::spec::ArmSpec;
+    use nullspace_interp::Interpreted;
+    use nullspace_runtime::{Joint, JointKind, Task};
+
+    /// The paper's arm at (2, 0): its system, domain and paving.
+    fn paper() -> Interpreted<3, 2, 1> {
+        let joints = [
+            Joint::revolute(3.0),
+            Joint::revolute(2.5),
+            Joint::revolute(2.0),
+        ];
+        Interpreted::new(&ArmSpec::of_joints(Task::Position, &joints), vec![]).unwrap()
+    }
+
+    #[test]
+    fn a_tampered_paving_fails_the_check() {
+        let arm = paper();
+        let sys = Critical::<_, 3, 2, 1> {
+            arm: &arm,
+            rho2: Interval::point(4.0),
+            periodic: vec![true, true],
+        };
+        let domain = Critical::<Interpreted<3, 2, 1>, 3, 2, 1>::domain(
+            &[JointKind::Revolute; 3],
+            &[None; 3],
+            10.0,
+        );
+        let lim = Limits {
+            min_width: 1e-9,
+            inflation: 1e-7,
+            newton_width: 0.05,
+            seconds: 60.0,
+        };
+        let paving = pave(&sys, domain.clone(), &lim);
+        assert_eq!(verify(&sys, &domain, &paving), Ok(()));
+        assert_eq!(paving.zeros.len(), 12);
+
+        // a leaf lost: the rest no longer tiles the domain
+        let mut lost = paving.clone();
+        lost.excluded.pop();
+        assert!(verify(&sys, &domain, &lost).unwrap_err().contains("volume"));
+
+        // a zero's box claimed empty
+        let mut hidden = paving.clone();
+        let z = hidden.zeros.pop().unwrap();
+        hidden.excluded.push(z.tight.clone());
+        assert!(verify(&sys, &domain, &hidden).is_err());
+
+        // a tight box moved off its proof
+        let mut moved = paving.clone();
+        for v in &mut moved.zeros[0].tight {
+            *v = *v + Interval::point(0.5);
+        }
+        assert!(verify(&sys, &domain, &moved).unwrap_err().contains("tight"));
+
+        // a proof box widened until it holds two zeros (or fails the test)
+        let mut wide = paving.clone();
+        wide.zeros[0].proof = domain.clone();
+        assert!(
+            verify(&sys, &domain, &wide)
+                .unwrap_err()
+                .contains("uniqueness")
+        );
+    }
+}

@@ -2,4 +2,6 @@
 //! of what `cargo test` costs on a fresh clone).
 
 mod any_arm;
+mod certify;
+mod enclosures;
 mod limits;

@@ -1,0 +1,232 @@
+//! Certificates of the critical points against the seeded search, on the paper's arm and
+//! on arms that are not: every point the search finds lies in exactly one certified box
+//! with the same Morse index, and no box is left without a point where the search is
+//! given enough seeds; given too few, the certificate holds what the search missed.
+
+use nalgebra::SVector;
+use nullspace_analysis::{
+    AnalysisError, CertifyOptions, CriticalPoint, SystemCertificate, certify_critical_points,
+    critical_points_from, manifold_samples,
+};
+use nullspace_codegen::spec::ArmSpec;
+use nullspace_interp::Interpreted;
+use nullspace_runtime::{Joint, JointKind, PlanarArm, Task, Tolerances};
+
+fn arm<const N: usize, const M: usize, const R: usize>(
+    task: Task,
+    joints: &[Joint],
+    limits: Vec<Option<(f64, f64)>>,
+) -> Interpreted<N, M, R> {
+    let mut spec = ArmSpec::of_joints(task, joints);
+    spec.limits = limits;
+    Interpreted::new(&spec, vec![]).expect("dimensions match")
+}
+
+/// Whether θ2…θn of `q` lie in the box (revolute coordinates modulo 2π).
+fn in_box<const N: usize>(
+    c: &SystemCertificate,
+    k: usize,
+    q: &SVector<f64, N>,
+    kinds: &[JointKind],
+) -> bool {
+    let b = &c.boxes[k];
+    (1..N).all(|j| {
+        let (lo, hi) = (b.lo[j - 1], b.hi[j - 1]);
+        if kinds[j] == JointKind::Prismatic {
+            return lo <= q[j] && q[j] <= hi;
+        }
+        let turn = std::f64::consts::TAU;
+        let v = lo + (q[j] - lo).rem_euclid(turn);
+        v <= hi
+    })
+}
+
+/// Each found point in exactly one box, with the box's proven index; returns for each
+/// box how many found points it holds.
+fn match_points<const N: usize>(
+    c: &SystemCertificate,
+    found: &[CriticalPoint<N>],
+    kinds: &[JointKind],
+) -> Vec<usize> {
+    let mut held = vec![0; c.boxes.len()];
+    for p in found {
+        let homes: Vec<usize> = (0..c.boxes.len())
+            .filter(|&k| in_box(c, k, &p.theta, kinds))
+            .collect();
+        assert_eq!(homes.len(), 1, "{:?} lies in boxes {homes:?}", p.theta);
+        let b = &c.boxes[homes[0]];
+        assert_eq!(b.index, Some(p.index), "index at {:?}", p.theta);
+        assert!(
+            (b.criterion - p.h).abs() <= 1e-9 * p.h.abs().max(1.0),
+            "criterion {} in the box, {} found",
+            b.criterion,
+            p.h
+        );
+        held[homes[0]] += 1;
+    }
+    held
+}
+
+fn search<const N: usize, const R: usize>(
+    a: &Interpreted<N, 2, R>,
+    x: &SVector<f64, 2>,
+    seeds: usize,
+) -> Vec<CriticalPoint<N>> {
+    let seeds = manifold_samples(a, x, seeds, 1.0);
+    critical_points_from(a, x, &seeds, 1e-9, &Tolerances::default()).unwrap()
+}
+
+/// The certificate equals the search: as many boxes as points, one point in each.
+fn agrees<const N: usize, const R: usize>(
+    joints: [Joint; N],
+    limits: Vec<Option<(f64, f64)>>,
+    x: [f64; 2],
+) -> SystemCertificate {
+    let a = arm::<N, 2, R>(Task::Position, &joints, limits);
+    let x = SVector::from(x);
+    let c = certify_critical_points(&a, &x, &CertifyOptions::default()).unwrap();
+    assert!(c.is_complete(), "{c:?}");
+    assert!(c.indices_proven(), "{c:?}");
+    let kinds: Vec<JointKind> = joints.iter().map(|j| j.kind).collect();
+    // the search does not stop at limits (only a barrier criterion does); the
+    // certificate's domain is within them
+    let found: Vec<_> = search(&a, &x, 512)
+        .into_iter()
+        .filter(|p| {
+            a.joint_limits()
+                .iter()
+                .zip(p.theta.iter())
+                .all(|(l, v)| l.is_none_or(|(lo, hi)| lo <= *v && *v <= hi))
+        })
+        .collect();
+    let held = match_points(&c, &found, &kinds);
+    assert!(held.iter().all(|&h| h == 1), "points per box {held:?}");
+    c
+}
+
+#[test]
+fn the_papers_arm_is_certified_with_its_twelve_points() {
+    let c = agrees::<3, 1>(
+        [
+            Joint::revolute(3.0),
+            Joint::revolute(2.5),
+            Joint::revolute(2.0),
+        ],
+        vec![],
+        [2.0, 0.0],
+    );
+    assert_eq!(c.boxes.len(), 12);
+    assert_eq!(c.undecided_volume, 0.0);
+    // two loops, three maxima and three minima on each
+    let maxima = c.boxes.iter().filter(|b| b.index == Some(1)).count();
+    assert_eq!(maxima, 6);
+}
+
+#[test]
+fn a_3r_arm_that_is_not_the_papers() {
+    let c = agrees::<3, 1>(
+        [
+            Joint::revolute(1.0),
+            Joint::revolute(2.0),
+            Joint::revolute(1.5),
+        ],
+        vec![],
+        [2.5, 0.5],
+    );
+    assert!(!c.boxes.is_empty());
+}
+
+#[test]
+fn an_arm_with_a_prismatic_joint_and_limits() {
+    let c = agrees::<3, 1>(
+        [
+            Joint::revolute(1.0),
+            Joint::prismatic(0.5).with_theta(0.4),
+            Joint::revolute(0.8),
+        ],
+        vec![None, Some((0.0, 1.5)), None],
+        [1.6, 0.3],
+    );
+    assert_eq!(c.domain[0], (0.0, 1.5));
+    assert!(!c.boxes.is_empty());
+}
+
+#[test]
+fn a_4r_arm_near_the_edge_of_its_workspace() {
+    agrees::<4, 2>(
+        [
+            Joint::revolute(1.2),
+            Joint::revolute(1.0),
+            Joint::revolute(0.8),
+            Joint::revolute(0.6),
+        ],
+        vec![],
+        [3.45, 0.0],
+    );
+}
+
+#[test]
+fn given_too_few_seeds_the_search_misses_points_the_certificate_holds() {
+    let a = arm::<3, 2, 1>(
+        Task::Position,
+        &[
+            Joint::revolute(3.0),
+            Joint::revolute(2.5),
+            Joint::revolute(2.0),
+        ],
+        vec![],
+    );
+    let x = SVector::from([2.0, 0.0]);
+    let found = search(&a, &x, 3);
+    let c = certify_critical_points(&a, &x, &CertifyOptions::default()).unwrap();
+    let kinds = [JointKind::Revolute; 3];
+    let held = match_points(&c, &found, &kinds);
+    let missed = held.iter().filter(|&&h| h == 0).count();
+    assert!(found.len() < 12 && missed == 12 - found.len(), "{held:?}");
+}
+
+#[test]
+fn a_budget_too_small_leaves_boxes_undecided_and_says_so() {
+    let a = arm::<4, 2, 2>(Task::Position, &[Joint::revolute(1.0); 4], vec![]);
+    let c = certify_critical_points(
+        &a,
+        &SVector::from([3.2, 0.0]),
+        &CertifyOptions {
+            seconds: 0.05,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert!(!c.is_complete() && c.undecided_boxes > 0 && c.undecided_volume > 0.0);
+    // what is undecided is not counted as proven empty
+    let whole: f64 = c.domain.iter().map(|(lo, hi)| hi - lo).product();
+    assert!((c.excluded_volume + c.undecided_volume - whole).abs() < 1e-9 * whole);
+    assert_eq!(c.verified, None, "what was claimed still passes");
+}
+
+#[test]
+fn what_cannot_be_certified_is_a_typed_error() {
+    let pose = arm::<4, 3, 1>(Task::Pose, &[Joint::revolute(1.0); 4], vec![]);
+    let e = certify_critical_points(&pose, &SVector::from([1.0, 0.5, 0.2]), &Default::default());
+    assert!(matches!(e, Err(AnalysisError::NotCertifiable(_))), "{e:?}");
+    let slide = arm::<3, 2, 1>(
+        Task::Position,
+        &[
+            Joint::prismatic(1.0),
+            Joint::revolute(1.0),
+            Joint::revolute(1.0),
+        ],
+        vec![],
+    );
+    let e = certify_critical_points(&slide, &SVector::from([1.0, 0.5]), &Default::default());
+    assert!(matches!(e, Err(AnalysisError::NotCertifiable(_))), "{e:?}");
+    let three = arm::<3, 2, 1>(Task::Position, &[Joint::revolute(1.0); 3], vec![]);
+    let e = certify_critical_points(&three, &SVector::from([f64::NAN, 0.5]), &Default::default());
+    assert!(matches!(e, Err(AnalysisError::NonFinite { .. })), "{e:?}");
+    let o = CertifyOptions {
+        min_width: 0.0,
+        ..Default::default()
+    };
+    let e = certify_critical_points(&three, &SVector::from([1.0, 0.5]), &o);
+    assert!(matches!(e, Err(AnalysisError::InvalidOption(_))), "{e:?}");
+}
