@@ -31,7 +31,9 @@ mod track;
 mod trajectory;
 mod workspace;
 
-pub use certify::{CertifiedBox, CertifyOptions, SystemCertificate, certify_critical_points};
+pub use certify::{
+    CertifiedBox, CertifyOptions, StudyCertificate, SystemCertificate, certify_critical_points,
+};
 pub use critical::{
     CriticalPoint, critical_points, critical_points_from, index_counts, refine_critical_point,
 };

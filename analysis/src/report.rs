@@ -98,7 +98,7 @@ impl<const N: usize> fmt::Display for Study<N> {
             writeln!(
                 f,
                 "{}component {k}: Betti numbers {betti}, critical points by index {}: {}",
-                if c.complete() == Some(false) {
+                if c.consistent() == Some(false) {
                     "warning: "
                 } else {
                     ""
@@ -106,6 +106,9 @@ impl<const N: usize> fmt::Display for Study<N> {
                 tuple(&c.index_counts),
                 c.check
             )?;
+        }
+        if let Some(c) = &self.certificate {
+            writeln!(f, "{}", super::certify::in_words(c))?;
         }
         let starts = match o.starts {
             super::Starts::All => "start",

@@ -385,6 +385,8 @@ pub struct Study<const N: usize> {
     pub algorithmic: Vec<AlgorithmicPoint>,
     /// How the algorithmic points were found: rounds and seeds, and how many tracking found.
     pub algorithmic_search: SearchRecord,
+    /// The proof of the critical points, if asked for ([`Study::certify`]).
+    pub certificate: Option<super::StudyCertificate>,
 }
 
 impl<const N: usize> Study<N> {
@@ -607,6 +609,7 @@ impl<const N: usize> Study<N> {
             sfs,
             algorithmic: algorithmic.points,
             algorithmic_search: algorithmic.record,
+            certificate: None,
         })
     }
 

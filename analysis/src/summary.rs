@@ -173,11 +173,11 @@ pub struct ArmDims {
 /// use nullspace_analysis::{ComponentSummary, TopologyCheck};
 /// let loop_ = ComponentSummary {
 ///     dimension: 1, critical_points: vec![0, 3], morse_sum: 0, euler_characteristic: Some(0),
-///     betti: Some(vec![1, 1]), index_counts: vec![1, 1], check: TopologyCheck::Complete, mesh: None,
+///     betti: Some(vec![1, 1]), index_counts: vec![1, 1], check: TopologyCheck::Consistent, mesh: None,
 /// };
-/// assert_eq!(loop_.complete(), Some(true));
+/// assert_eq!(loop_.consistent(), Some(true));
 /// let prismatic = ComponentSummary { betti: None, check: TopologyCheck::Unchecked("a prismatic joint".into()), ..loop_ };
-/// assert_eq!(prismatic.complete(), None); // nothing to check against
+/// assert_eq!(prismatic.consistent(), None); // nothing to check against
 /// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
@@ -198,7 +198,8 @@ pub struct ComponentSummary {
     pub betti: Option<Vec<usize>>,
     /// c_0, …, c_r: its critical points by Morse index (degenerate ones left out).
     pub index_counts: Vec<usize>,
-    /// The verdict: complete, incomplete (and what is missing) or unchecked (and why).
+    /// The verdict: consistent with the topology (a necessary condition, not a proof),
+    /// incomplete (and what is missing) or unchecked (and why).
     pub check: TopologyCheck,
     /// The counts of the component's mesh (r = 2).
     #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
@@ -206,10 +207,11 @@ pub struct ComponentSummary {
 }
 
 impl ComponentSummary {
-    /// Whether the critical points passed the checks; `None` where none applies.
-    pub fn complete(&self) -> Option<bool> {
+    /// Whether the critical points' counts passed the Morse check (consistent with the
+    /// topology: necessary for a complete set, not sufficient); `None` where none applies.
+    pub fn consistent(&self) -> Option<bool> {
         match self.check {
-            TopologyCheck::Complete => Some(true),
+            TopologyCheck::Consistent => Some(true),
             TopologyCheck::Incomplete(_) => Some(false),
             TopologyCheck::Unchecked(_) => None,
         }
@@ -249,6 +251,9 @@ pub struct StudySummary {
     pub algorithmic_singular_points: Vec<AlgorithmicPoint>,
     /// How they were found: rounds of seeds, seeds, and points found by tracking.
     pub algorithmic_search: SearchRecord,
+    /// The proof of the critical points, where one was asked for.
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
+    pub certificate: Option<super::StudyCertificate>,
     /// What produced it.
     pub meta: Meta,
 }
@@ -277,7 +282,7 @@ impl<const N: usize> Study<N> {
     /// let study = Study::run(&DhArm::paper(), &StudyOptions { map_grid: 16, track, ..StudyOptions::paper(7.5) }).unwrap();
     /// let c = study.components();
     /// // one closed loop; its maxima and minima alternate, so they are as many
-    /// assert_eq!((c.len(), c[0].complete()), (1, Some(true)));
+    /// assert_eq!((c.len(), c[0].consistent()), (1, Some(true)));
     /// ```
     pub fn components(&self) -> Vec<ComponentSummary> {
         let r = self.dims.2;
@@ -433,6 +438,7 @@ impl<const N: usize> Study<N> {
             sfs_half_width: self.sfs.map(|e| e.half_width),
             algorithmic_singular_points: self.algorithmic.clone(),
             algorithmic_search: self.algorithmic_search,
+            certificate: self.certificate.clone(),
             meta: Meta {
                 crate_version: env!("CARGO_PKG_VERSION"),
                 design,

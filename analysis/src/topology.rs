@@ -238,15 +238,16 @@ fn periodic<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R
 /// # Example
 /// ```
 /// use nullspace_analysis::{TopologyCheck, morse_check};
-/// assert_eq!(morse_check(&[1, 1], &[2, 2]), TopologyCheck::Complete);
+/// assert_eq!(morse_check(&[1, 1], &[2, 2]), TopologyCheck::Consistent);
 /// let missing = morse_check(&[1, 8, 1], &[1, 6, 1]);
 /// assert!(missing.to_string().starts_with("incomplete: index 1: 6 points found, b₁ = 8 needs at least 8"));
 /// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum TopologyCheck {
-    /// The counts meet every Morse inequality and Σ(−1)^k c_k = χ. (A pair of critical
-    /// points of adjacent index can still be missing together: no count can see it.)
-    Complete,
+    /// The counts meet every Morse inequality and Σ(−1)^k c_k = χ: a necessary condition
+    /// for having every critical point, not a proof (a pair of adjacent index can be
+    /// missing together and still pass; only a certificate proves the set).
+    Consistent,
     /// Some inequality or χ fails: critical points are missing (or misclassified). Says which.
     Incomplete(String),
     /// No check applies, and why.
@@ -254,16 +255,16 @@ pub enum TopologyCheck {
 }
 
 impl TopologyCheck {
-    /// Whether the counts passed.
-    pub fn is_complete(&self) -> bool {
-        *self == TopologyCheck::Complete
+    /// Whether the counts passed (consistent with the topology, not proven complete).
+    pub fn is_consistent(&self) -> bool {
+        *self == TopologyCheck::Consistent
     }
 }
 
 impl core::fmt::Display for TopologyCheck {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match self {
-            TopologyCheck::Complete => f.write_str("complete"),
+            TopologyCheck::Consistent => f.write_str("consistent with the topology"),
             TopologyCheck::Incomplete(why) => write!(f, "incomplete: {why}"),
             TopologyCheck::Unchecked(why) => write!(f, "unchecked: {why}"),
         }
@@ -315,7 +316,7 @@ pub fn morse_check(b: &[usize], c: &[usize]) -> TopologyCheck {
         failures.push(format!("Σ(−1)^k c_k = {found} but χ = {chi}"));
     }
     if failures.is_empty() {
-        TopologyCheck::Complete
+        TopologyCheck::Consistent
     } else {
         TopologyCheck::Incomplete(failures.join("; "))
     }

@@ -95,6 +95,7 @@ pub struct Analysis {
 ///     animations: Some(48),
 ///     starts: None,
 ///     basis: nullspace_runtime::NullBasis::Pivoted,
+///     certify: None,
 /// };
 /// assert_eq!(r.path.point(0.0), [2.0, 0.0]);
 /// ```
@@ -117,6 +118,8 @@ pub struct Request {
     pub starts: Option<nullspace_analysis::Starts>,
     /// The null basis of the extended Jacobian method.
     pub basis: nullspace_runtime::NullBasis,
+    /// Prove the critical points too, with these options ([`Study::certify`]).
+    pub certify: Option<nullspace_analysis::CertifyOptions>,
 }
 
 /// Runs the study and writes `study.json` and the figures to `out`.
@@ -135,9 +138,11 @@ pub struct Request {
 /// let request = Request {
 ///     target: vec![2.0, 0.0], path, grid: 16, slice: None, command: "doc".into(), animations: None,
 ///     starts: None, basis: nullspace_runtime::NullBasis::Pivoted,
+///     certify: Some(nullspace_analysis::CertifyOptions::default()),
 /// };
 /// let done = analyze(&d, "paper.toml", &request, &out, true).unwrap();
 /// assert_eq!(done.critical_points, 12);
+/// assert!(done.report.contains("its list is proven complete"));
 /// assert!(out.join("study.json").exists() && out.join("fig3_sfs.png").exists());
 /// # std::fs::remove_dir_all(&out).unwrap();
 /// ```
@@ -154,6 +159,7 @@ pub fn analyze(
         file,
         Run {
             options: &options,
+            certify: request.certify,
             command: &request.command,
             animations: request.animations,
             out,
@@ -176,7 +182,7 @@ pub fn analyze(
 /// let mut request = nullspace_cli::analyze::Request {
 ///     target: vec![2.0, 0.0], path: StudyPath::Circle(Circle { r: 1.0, c: 3.0 }), grid: 64,
 ///     slice: None, command: "doc".into(), animations: None, starts: None,
-///     basis: nullspace_runtime::NullBasis::Pivoted,
+///     basis: nullspace_runtime::NullBasis::Pivoted, certify: None,
 /// };
 /// assert_eq!(nullspace_cli::analyze::study_options(&d, "paper.toml", &request).unwrap().map_grid, 64);
 /// request.target = vec![2.0, 0.0, 0.5]; // a position task has two coordinates
@@ -308,6 +314,7 @@ fn unsupported(file: &str, e: DispatchError) -> CliError {
 /// `analyze`'s work: the study, its JSON and its figures.
 struct Run<'a> {
     options: &'a StudyOptions,
+    certify: Option<nullspace_analysis::CertifyOptions>,
     command: &'a str,
     animations: Option<usize>,
     out: &'a Path,
@@ -333,7 +340,7 @@ fn run<const N: usize, const M: usize, const R: usize>(
 ) -> Result<Analysis, CliError> {
     // an unwritable `out` fails before the study, not after it
     output::create_dir(out)?;
-    let study = observe(arm, work.options, quiet)?;
+    let study = observe(arm, work.options, work.certify.as_ref(), quiet)?;
     write(
         arm,
         &study,
@@ -347,13 +354,16 @@ fn run<const N: usize, const M: usize, const R: usize>(
     )
 }
 
-/// The study, its stages shown on a progress display unless `quiet`.
+/// The study, and its certificate if `certify` asks for one ([`Study::certify`]), the
+/// stages shown on a progress display unless `quiet`.
 ///
 /// # Errors
-/// [`CliError::Analysis`] when the analysis stops without a result.
+/// [`CliError::Analysis`] when the analysis stops without a result, or the certificate
+/// does not cover the arm.
 pub fn observe<const N: usize, const M: usize, const R: usize>(
     arm: &Interpreted<N, M, R>,
     options: &StudyOptions,
+    certify: Option<&nullspace_analysis::CertifyOptions>,
     quiet: bool,
 ) -> Result<Study<N>, CliError> {
     let bar = progress(quiet);
@@ -384,7 +394,16 @@ pub fn observe<const N: usize, const M: usize, const R: usize>(
         _ => {}
     });
     bar.finish_and_clear();
-    Ok(study?)
+    let mut study = study?;
+    if let Some(c) = certify {
+        let bar = progress(quiet);
+        bar.enable_steady_tick(Duration::from_millis(120));
+        bar.set_message("proving the critical points (interval branch-and-prune)");
+        let proof = study.certify(arm, c).map(|_| ());
+        bar.finish_and_clear();
+        proof?;
+    }
+    Ok(study)
 }
 
 /// What [`write()`] writes beside `study.json`.

@@ -111,6 +111,12 @@ pub enum Command {
         /// stops where det J_m = 0 (r > 1) are reported as representational singularities.
         #[arg(long, value_enum, default_value_t = BasisArg::Pivoted)]
         basis: BasisArg,
+        /// Prove the critical points too (interval branch-and-prune with the Krawczyk
+        /// test; position tasks, revolute base): every point in a box proven to hold
+        /// exactly one, its Morse index proven, the rest of the θ1-quotient proven free of
+        /// them, within SECONDS (`--certify=60`; default 300); what is left undecided is said.
+        #[arg(long, value_name = "SECONDS", num_args = 0..=1, require_equals = true, default_missing_value = "300", value_parser = seconds)]
+        certify: Option<f64>,
         /// Skip the runs' animations (GIF).
         #[arg(long)]
         no_animations: bool,
@@ -341,6 +347,14 @@ fn link_range(s: &str) -> Result<LinkRange, String> {
         hi,
         count,
     })
+}
+
+/// A time budget: a positive, finite number of seconds.
+fn seconds(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+        _ => Err(format!("`{s}` is not a positive number of seconds")),
+    }
 }
 
 #[cfg(test)]

@@ -115,6 +115,7 @@ pub fn analyze_request(command: &Command, command_line: String) -> Option<analyz
         frames,
         starts,
         basis,
+        certify,
         ..
     } = command
     else {
@@ -151,6 +152,10 @@ pub fn analyze_request(command: &Command, command_line: String) -> Option<analyz
             args::BasisArg::Pivoted => nullspace_runtime::NullBasis::Pivoted,
             args::BasisArg::Adjugate => nullspace_runtime::NullBasis::Adjugate,
         },
+        certify: certify.map(|seconds| nullspace_analysis::CertifyOptions {
+            seconds,
+            ..Default::default()
+        }),
     })
 }
 

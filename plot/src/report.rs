@@ -211,8 +211,9 @@ pub fn html(
         format!("({})", parts.join(", "))
     };
     for (k, c) in summary.components.iter().enumerate() {
-        let check = match c.complete() {
-            Some(true) => format!("✓ {}", c.check),
+        let check = match c.consistent() {
+            // a count that passes is consistent, not proven: no ✓ for it
+            Some(true) => c.check.to_string(),
             Some(false) => format!(
                 "<span class=\"bad\">✗ {}</span>",
                 escape(&c.check.to_string())

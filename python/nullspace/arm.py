@@ -288,13 +288,16 @@ class Arm:
         slice: Optional[Tuple[int, int]] = None,
         starts: Optional[str] = None,
         basis: str = "pivoted",
+        certify: Union[bool, float] = False,
     ) -> Study:
         """The study ``nullspace analyze`` runs, with its options as keywords: the
         self-motion manifold of ``target`` and its critical points, tracking along the
         circle ``(r, c)`` (Eq. 18; default ``(1, 3)``) or the ``line`` (x0, y0, x1, y1),
         the maps on a ``grid``², ``slice`` (joints J, K numbered from 1, for n > 3),
         ``starts`` (``"all"`` or ``"maxima"``) and ``basis`` (``"pivoted"`` or
-        ``"adjugate"``). Runs with the GIL released."""
+        ``"adjugate"``). ``certify=True`` (or a time budget in seconds) proves the
+        critical points too (position tasks with a revolute base): the study's
+        ``certificate`` then says what was proven. Runs with the GIL released."""
         args: list = []
 
         def numbers(xs: Any, what: str) -> str:
@@ -318,6 +321,14 @@ class Arm:
         if starts is not None:
             args.append(f"--starts={starts}")
         args.append(f"--basis={basis}")
+        if certify is True:
+            args.append("--certify")
+        elif certify is not False:
+            try:
+                budget = float(certify)
+            except (TypeError, ValueError):
+                raise ArgumentError(f"certify must be True, False or seconds, not {certify!r}") from None
+            args.append(f"--certify={budget!r}")
         return Study(self._native.analyze(args), self)
 
     def codegen(self) -> str:

@@ -39,7 +39,9 @@ class Study:
     Its attributes mirror ``study.json``: ``arm`` (n, m, r), ``critical_points`` (each
     with ``theta``, ``h``, ``kind``, ``index``, ``component``...), ``components`` (with
     their Morse checks), ``tracking`` (runs with their outcomes), ``sfs_fraction``,
-    ``algorithmic_singular_points``, ``algorithmic_search`` and ``meta``.
+    ``algorithmic_singular_points``, ``algorithmic_search``, ``meta`` and, where
+    ``analyze(certify=...)`` asked for it, ``certificate`` (``None`` otherwise: its
+    ``system.boxes``, each proven to hold one critical point, ``found_by_search``).
     :meth:`to_dict` is ``study.json`` itself.
     """
 
@@ -47,6 +49,7 @@ class Study:
         self._native = native
         self.arm_model = arm
         self._dict = json.loads(native.summary_json())
+        self.certificate: Any = None
         for k, v in self._dict.items():
             setattr(self, k, _record(v, k))
         self._html: Optional[str] = None

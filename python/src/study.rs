@@ -41,6 +41,7 @@ pub struct Study {
 /// The study's work on the arm's static shape.
 struct Run {
     options: analysis::StudyOptions,
+    certify: Option<analysis::CertifyOptions>,
     command: String,
 }
 
@@ -50,7 +51,7 @@ impl ArmWork for Run {
         self,
         arm: &Interpreted<N, M, R>,
     ) -> Self::Output {
-        let study = analyze::observe(arm, &self.options, true)?;
+        let study = analyze::observe(arm, &self.options, self.certify.as_ref(), true)?;
         let summary = analyze::summary(arm, &study)?;
         let json = serde_json::to_string_pretty(&summary).map_err(|e| CliError::Internal {
             step: "serialising study.json",
@@ -74,8 +75,16 @@ impl Study {
     /// Runs the study `request` asks for on the described arm.
     pub fn run(d: &Description, file: &str, request: Request) -> Result<Self, CliError> {
         let options = analyze::study_options(d, file, &request)?;
-        let command = request.command;
-        analyze::with_arm(d, file, Run { options, command })
+        let (command, certify) = (request.command, request.certify);
+        analyze::with_arm(
+            d,
+            file,
+            Run {
+                options,
+                certify,
+                command,
+            },
+        )
     }
 }
 

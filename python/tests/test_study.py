@@ -36,7 +36,7 @@ def test_the_paper_has_twelve_critical_points(paper_study):
     assert kinds.count("maximum") == 6 and kinds.count("minimum") == 6
     assert sum(p.global_max for p in s.critical_points) == 2
     assert all(isinstance(p.theta, np.ndarray) and p.theta.shape == (3,) for p in s.critical_points)
-    assert s.components[0].check == "complete"
+    assert s.components[0].check == "consistent with the topology"
     assert 0.0 < s.sfs_fraction < 1.0
     assert {r.outcome for r in s.tracking} <= {"completed", "algorithmic_singularity", "kinematic_singularity", "joint_limit", "diverged", "time_limit", "step_limit", "unreachable"}
 
@@ -108,3 +108,28 @@ def test_bad_options_raise(keywords, error, match):
     arm = nullspace.Arm.from_toml(EXAMPLES / "paper.toml")
     with pytest.raises(error, match=match):
         arm.analyze(**{"grid": 16, **keywords})
+
+
+def test_certify_proves_the_critical_points_of_an_arm_that_is_not_the_papers():
+    arm = nullspace.Arm(joints=[nullspace.revolute(1.0), nullspace.revolute(2.0), nullspace.revolute(1.5)])
+    s = arm.analyze(target=(2.5, 0.5), circle=(0.3, 2.6), grid=16, certify=True)
+    c = s.certificate
+    assert len(c.system.boxes) == len(s.critical_points) > 0
+    assert c.system.undecided_boxes == 0 and c.system.verified is None
+    assert all(b.index is not None for b in c.system.boxes)
+    assert sorted(c.found_by_search) == list(range(len(s.critical_points)))
+    assert "its list is proven complete" in s.tables()
+    assert arm.analyze(target=(2.5, 0.5), circle=(0.3, 2.6), grid=16).certificate is None
+
+
+@pytest.mark.parametrize("bad", ["soon", 0, -1.0, [60]])
+def test_certify_refuses_what_is_not_a_budget(bad):
+    arm = nullspace.Arm(joints=[nullspace.revolute(1.0)] * 3)
+    with pytest.raises(nullspace.ArgumentError):
+        arm.analyze(target=(1.5, 0.5), grid=16, certify=bad)
+
+
+def test_certify_says_why_a_pose_task_is_not_certified():
+    arm = nullspace.Arm(task="pose", joints=[nullspace.revolute(1.0)] * 4)
+    with pytest.raises(nullspace.AnalysisError, match="certificates cover position tasks"):
+        arm.analyze(target=(2.0, 0.5, 0.3), grid=16, certify=True)

@@ -88,7 +88,7 @@ fn complete<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R
     let c = index_counts(s.points.iter(), R).unwrap();
     assert_eq!(
         morse_check(&b, &c),
-        TopologyCheck::Complete,
+        TopologyCheck::Consistent,
         "b = {b:?}, c = {c:?}"
     );
     if let Some(mesh) = s.mesh.as_ref().filter(|m| m.resolved) {
@@ -215,7 +215,7 @@ fn a_missing_point_fails_the_check() {
     let mut points = s.points;
     assert_eq!(
         morse_check(&b, &index_counts(points.iter(), 2).unwrap()),
-        TopologyCheck::Complete
+        TopologyCheck::Consistent
     );
     for k in 0..points.len() {
         let mut fewer = points.clone();

@@ -9,6 +9,7 @@
 //! before it is reported ([`SystemCertificate::verified`]). `docs/theory.md` says what a
 //! certificate proves and on which assumptions.
 
+mod attach;
 mod critical;
 mod inertia;
 mod krawczyk;
@@ -17,6 +18,9 @@ mod verify;
 
 use nalgebra::SVector;
 use nullspace_runtime::{Enclose, Extremum, Interval, PlanarArm};
+
+pub use attach::StudyCertificate;
+pub(crate) use attach::in_words;
 
 use crate::AnalysisError;
 use prune::{Limits, pave};

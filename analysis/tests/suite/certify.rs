@@ -117,7 +117,7 @@ fn the_papers_arm_is_certified_with_its_twelve_points() {
     );
     assert_eq!(c.boxes.len(), 12);
     assert_eq!(c.undecided_volume, 0.0);
-    // two loops, three maxima and three minima on each
+    // one loop: six maxima, six minima
     let maxima = c.boxes.iter().filter(|b| b.index == Some(1)).count();
     assert_eq!(maxima, 6);
 }

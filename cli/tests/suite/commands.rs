@@ -250,7 +250,7 @@ fn analyze_takes_any_arm() {
         assert_eq!(c["euler_characteristic"], c["morse_sum"], "{c}");
         // and against the polygon space's Betti numbers: (1.2, 1, 0.8, 0.6, 1.7)
         assert_eq!(c["betti"], serde_json::json!([1, 4, 1]), "{c}");
-        assert_eq!(c["check"], "complete", "{c}");
+        assert_eq!(c["check"], "consistent with the topology", "{c}");
         let counts: Vec<u64> = c["index_counts"]
             .as_array()
             .unwrap()
@@ -890,6 +890,107 @@ fn hostile_criteria_are_located_errors() {
         assert!(
             !out.exists() && !rs.exists() && !csv.exists(),
             "{name}: partial output"
+        );
+    }
+}
+
+#[test]
+fn analyze_certify_proves_the_critical_points_or_says_why_not() {
+    let dir = scratch("certify");
+    let three = dir.join("three.toml");
+    std::fs::write(
+        &three,
+        arm_toml(
+            "position",
+            &[
+                ("revolute", 1.0, 0.0),
+                ("revolute", 2.0, 0.0),
+                ("revolute", 1.5, 0.0),
+            ],
+        ),
+    )
+    .unwrap();
+    let (rc, out, err) = run(bin()
+        .args([
+            "analyze",
+            "-q",
+            "--no-animations",
+            "--grid",
+            "16",
+            "--target",
+            "2.5,0.5",
+        ])
+        .args(["--circle", "0.3,2.6", "--certify"])
+        .arg(&three)
+        .arg("--out")
+        .arg(dir.join("three")));
+    assert_eq!(rc, 0, "{err}");
+    assert!(out.contains("its list is proven complete"), "{out}");
+    let json = study_json(&dir.join("three"));
+    let c = &json["certificate"];
+    let boxes = c["system"]["boxes"].as_array().unwrap();
+    assert_eq!(
+        boxes.len(),
+        json["critical_points"].as_array().unwrap().len()
+    );
+    assert_eq!(c["system"]["undecided_boxes"], 0, "{c}");
+    assert!(c["system"]["verified"].is_null(), "{c}");
+    for (k, b) in boxes.iter().enumerate() {
+        assert!(b["index"].is_u64(), "box {k}: {b}");
+        assert!(c["found_by_search"][k].is_u64(), "box {k} unmatched: {c}");
+    }
+    // without --certify there is no certificate in the record
+    let (rc, _, err) = run(bin()
+        .args([
+            "analyze",
+            "-q",
+            "--no-animations",
+            "--grid",
+            "16",
+            "--target",
+            "2.5,0.5",
+        ])
+        .args(["--circle", "0.3,2.6"])
+        .arg(&three)
+        .arg("--out")
+        .arg(dir.join("plain")));
+    assert_eq!(rc, 0, "{err}");
+    assert!(study_json(&dir.join("plain")).get("certificate").is_none());
+
+    // a pose task is refused with the reason, and so is a time budget that is not one
+    let pose = dir.join("pose.toml");
+    std::fs::write(&pose, arm_toml("pose", &[("revolute", 1.0, 0.0); 4])).unwrap();
+    let (rc, _, err) = run(bin()
+        .args([
+            "analyze",
+            "-q",
+            "--no-animations",
+            "--grid",
+            "16",
+            "--target",
+            "2,0.5,0.3",
+        ])
+        .arg("--certify")
+        .arg(&pose)
+        .arg("--out")
+        .arg(dir.join("pose")));
+    assert_eq!(rc, 1, "{err}");
+    assert!(err.contains("certificates cover position tasks"), "{err}");
+    for bad in [
+        "--certify=0",
+        "--certify=-3",
+        "--certify=soon",
+        "--certify=inf",
+    ] {
+        let (rc, _, err) = run(bin()
+            .args(["analyze", bad])
+            .arg(&three)
+            .arg("--out")
+            .arg(dir.join("bad")));
+        assert_eq!(rc, 2, "{bad}: {err}");
+        assert!(
+            err.contains("not a positive number of seconds"),
+            "{bad}: {err}"
         );
     }
 }
