@@ -1,5 +1,5 @@
 //! Certificates of the critical points on a few arms: `cargo run --release -p nullspace-analysis --example certify`.
-use nullspace_analysis::{CertifyOptions, certify_critical_points};
+use nullspace_analysis::{CertifyOptions, certify_algorithmic_points, certify_critical_points};
 use nullspace_codegen::spec::ArmSpec;
 use nullspace_interp::Interpreted;
 use nullspace_runtime::{Joint, SVector, Task};
@@ -35,7 +35,42 @@ fn show<const N: usize, const R: usize>(name: &str, links: [f64; N], x: [f64; 2]
     );
 }
 
+fn algorithmic<const N: usize, const R: usize>(name: &str, links: [f64; N]) {
+    let spec = ArmSpec::of_joints(Task::Position, &links.map(Joint::revolute));
+    let arm = Interpreted::<N, 2, R>::new(&spec, vec![]).expect("dims");
+    let band: f64 = std::env::var("BAND")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1e-6);
+    let o = CertifyOptions {
+        seconds: 120.0,
+        singular_band: band,
+        ..Default::default()
+    };
+    let c = certify_algorithmic_points(&arm, &o).expect("certify");
+    let whole: f64 = c.domain.iter().map(|(lo, hi)| hi - lo).product();
+    println!(
+        "{name}: {} algorithmic singular points, undecided {} boxes, band {:.2e} of the volume, ambiguous {}, {} boxes, {:.3} s, check {:?}",
+        c.boxes.len(),
+        c.undecided_boxes,
+        c.band_volume / whole,
+        c.ambiguous,
+        c.boxes_processed,
+        c.seconds,
+        c.verified
+    );
+    for b in &c.boxes {
+        let t: Vec<String> = b.theta[1..].iter().map(|v| format!("{v:.5}")).collect();
+        println!("  θ2… = ({}), |f| = {:.5}", t.join(", "), b.radius);
+    }
+}
+
 fn main() {
+    algorithmic::<3, 1>("paper (3, 2.5, 2)", [3.0, 2.5, 2.0]);
+    if std::env::args().any(|a| a == "--algorithmic") {
+        algorithmic::<4, 2>("4R (1.2, 1, 0.8, 0.6)", [1.2, 1.0, 0.8, 0.6]);
+        return;
+    }
     show::<3, 1>("paper (3, 2.5, 2) at (2, 0)", [3.0, 2.5, 2.0], [2.0, 0.0]);
     show::<4, 2>("4R (1, 1, 1, 1) at (3.2, 0)", [1.0; 4], [3.2, 0.0]);
     show::<4, 2>(

@@ -32,7 +32,8 @@ mod trajectory;
 mod workspace;
 
 pub use certify::{
-    CertifiedBox, CertifyOptions, StudyCertificate, SystemCertificate, certify_critical_points,
+    CertifiedBox, CertifyOptions, Matched, StudyCertificate, SystemCertificate,
+    certify_algorithmic_points, certify_critical_points,
 };
 pub use critical::{
     CriticalPoint, critical_points, critical_points_from, index_counts, refine_critical_point,

@@ -38,7 +38,8 @@ pub struct SelfMotion<const N: usize> {
     pub points: Vec<CriticalPoint<N>>,
     /// The manifold's Betti numbers b_0, …, b_r ([`manifold_betti`]), or why none apply.
     pub betti: Result<Vec<usize>, super::NoBetti>,
-    /// How many rounds of seeds the search took (1, or up to 3 while a check failed).
+    /// How many rounds of seeds the search took (r ≥ 2: at least 2, a passing round and
+    /// the quadrupling that confirmed it, at most 4).
     pub rounds: usize,
 }
 
@@ -91,9 +92,11 @@ fn mismatched<const N: usize>(mesh: &ManifoldMesh<N>, points: &[CriticalPoint<N>
         .collect()
 }
 
-/// How many times the seeds are quadrupled while a check of the critical points fails:
-/// three times takes the samples from 512 to 32768, a bounded cost for n ≤ 7 (a 7R arm's
-/// 634 points at (2, 0), whose χ the 8192 seeds of one round fewer missed, in about 12 s).
+/// How many times the seeds are quadrupled at most: while a check of the critical points
+/// fails, and once more after it passes (a passing count is necessary, not sufficient:
+/// points missing in pairs of adjacent index pass it). Three times takes the samples from
+/// 512 to 32768, a bounded cost for n ≤ 7 (a 7R arm's 634 points at (2, 0), whose χ the
+/// 8192 seeds of one round fewer missed, in about 12 s).
 const MORE_SEEDS: usize = 3;
 
 /// The self-motion manifold of `x0` and the critical points of H on it, for any arm:
@@ -102,8 +105,9 @@ const MORE_SEEDS: usize = 3;
 /// refined. For r ≥ 2 Newton on [f − x ; g] = 0 runs from every sample and, for r = 2,
 /// from the mesh's critical vertices; where a component's Morse count still differs from
 /// its χ, or the counts fail the Morse inequalities of the manifold's Betti numbers
-/// ([`manifold_betti`]), the samples are quadrupled (three times at most) and the mirror image
-/// of every point found joins the seeds. What [`Study::run`](super::Study::run)
+/// ([`manifold_betti`]), the samples are quadrupled and the mirror image of every point
+/// found joins the seeds; a round that passes is followed by one more quadrupling, and the
+/// search stops when that adds no point (or after three quadruplings). What [`Study::run`](super::Study::run)
 /// and [`two_stage`](super::two_stage) start from.
 ///
 /// # Errors
@@ -179,6 +183,8 @@ where
     let mut count = options.samples;
     let mut round = 0;
     let mut mirrors = Vec::new();
+    // the points of the last round that passed the checks
+    let mut passed: Option<usize> = None;
     loop {
         let mut seeds = vertex_seeds.clone();
         seeds.extend(mirrors.iter().copied());
@@ -202,7 +208,8 @@ where
             .as_ref()
             .is_none_or(|m| mismatched(m, &points).is_empty())
             && !fails_topology(&betti, &points, R);
-        if complete || round == MORE_SEEDS {
+        let settled = complete && passed == Some(points.len());
+        if settled || round == MORE_SEEDS {
             return Ok(SelfMotion {
                 manifolds: Vec::new(),
                 mesh,
@@ -218,6 +225,7 @@ where
                 .map(|p| mirror(&p.theta, &kinds, arg))
                 .collect();
         }
+        passed = complete.then_some(points.len());
         count *= 4;
         round += 1;
     }

@@ -160,11 +160,35 @@ pub fn manifold_betti<const N: usize, const M: usize, const R: usize, A: PlanarA
     if sides.iter().any(|&s| s <= GENERIC_TOLERANCE * total) {
         return Err(NoBetti::ZeroLength);
     }
+    if reach.norm() <= GENERIC_TOLERANCE * total {
+        return at_the_base(&sides);
+    }
     sides.push(reach.norm());
     if sides.len() < 4 {
         return Err(NoBetti::TooFewJoints);
     }
     polygon_betti(&sides).ok_or(NoBetti::NotGeneric)
+}
+
+/// The target (or the wrist) at the base: the closed polygons of the links alone, each in
+/// every rotation (nothing fixes it now), S¹ × M_ℓ, smooth where ℓ is generic. By
+/// Künneth b_k = b_k(M_ℓ) + b_{k−1}(M_ℓ); a generic triangle's M_ℓ is two points (the
+/// triangle and its mirror image).
+fn at_the_base(sides: &[f64]) -> Result<Vec<usize>, NoBetti> {
+    let total: f64 = sides.iter().sum();
+    let longest = sides.iter().copied().fold(0.0, f64::max);
+    let polygons = match sides.len() {
+        0..=2 => return Err(NoBetti::TooFewJoints),
+        // the links cannot close, or close only folded flat
+        _ if 2.0 * longest >= total || !is_generic(sides) => return Err(NoBetti::NotGeneric),
+        3 => vec![2],
+        _ => polygon_betti(sides).ok_or(NoBetti::NotGeneric)?,
+    };
+    Ok((0..=polygons.len())
+        .map(|k| {
+            polygons.get(k).copied().unwrap_or(0) + k.checked_sub(1).map_or(0, |j| polygons[j])
+        })
+        .collect())
 }
 
 /// Why a self-motion manifold has no Betti numbers here ([`manifold_betti`]).
@@ -347,6 +371,46 @@ mod tests {
     #[test]
     fn too_long_a_side_leaves_nothing() {
         assert_eq!(polygon_betti(&[10.0, 1.0, 1.0, 1.0]), None);
+    }
+
+    /// At the base the manifold is S¹ × M_ℓ; a target a little off the base gives a
+    /// tiny side, whose polygon space Farber–Schütz count on its own: the same numbers.
+    #[test]
+    fn the_base_is_a_circle_times_the_links_polygons() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            0.3 + 2.0 * (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut checked = 0;
+        for n in 3..=7 {
+            for _ in 0..40 {
+                let sides: Vec<f64> = (0..n).map(|_| next()).collect();
+                let Ok(base) = at_the_base(&sides) else {
+                    continue;
+                };
+                // smaller than every signed sum's distance from 0
+                let total: f64 = sides.iter().sum();
+                let gap = (0u32..1 << n)
+                    .map(|m| {
+                        let inside: f64 =
+                            (0..n).filter(|&i| m >> i & 1 == 1).map(|i| sides[i]).sum();
+                        (2.0 * inside - total).abs()
+                    })
+                    .fold(f64::INFINITY, f64::min);
+                let mut off = sides.clone();
+                off.push(0.25 * gap);
+                assert_eq!(Some(base.clone()), polygon_betti(&off), "{sides:?}");
+                assert_eq!(base.len(), n - 1);
+                checked += 1;
+            }
+        }
+        assert!(checked > 100, "{checked}");
+        // folded flat, or unable to close: no smooth manifold
+        assert_eq!(at_the_base(&[1.0, 1.0, 2.0]), Err(NoBetti::NotGeneric));
+        assert_eq!(at_the_base(&[1.0, 1.0, 3.0]), Err(NoBetti::NotGeneric));
     }
 
     #[test]

@@ -67,8 +67,12 @@ pub enum Outcome {
     /// lost rank (the fixed-pivot adjugate basis where det J_m = 0, r > 1): a singularity
     /// of the representation, not of the arm.
     RepresentationalSingularity,
-    /// The step limit, or the smallest step, was reached first.
+    /// The step limit was reached first.
     StepLimit,
+    /// The rates could not be solved or the step collapsed with every margin more than
+    /// ten times its threshold: a failure no singularity explains (or one the margins do
+    /// not see), not a located event.
+    Stalled,
     /// The time limit was reached first.
     TimeLimit,
     /// A joint reached one of its limits ([`PlanarArm::joint_limits`](nullspace_runtime::PlanarArm::joint_limits)).
@@ -102,6 +106,7 @@ impl Outcome {
             Outcome::AlgorithmicSingularity => "algorithmic_singularity",
             Outcome::RepresentationalSingularity => "representational_singularity",
             Outcome::StepLimit => "step_limit",
+            Outcome::Stalled => "stalled",
             Outcome::TimeLimit => "time_limit",
             Outcome::JointLimit => "joint_limit",
         }
@@ -117,6 +122,7 @@ impl core::fmt::Display for Outcome {
             Outcome::AlgorithmicSingularity => "algorithmic singularity",
             Outcome::RepresentationalSingularity => "representational singularity",
             Outcome::StepLimit => "step limit",
+            Outcome::Stalled => "stalled",
             Outcome::TimeLimit => "time limit",
             Outcome::JointLimit => "joint limit",
         })
@@ -506,16 +512,17 @@ pub fn track<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, 
         };
         stop(q, m).or(crossed)
     };
-    // where J_e cannot be solved, or the step collapses: the nearest margin names it
+    // where J_e cannot be solved, or the step collapses: a margin within ten times its
+    // threshold names it, and with none the run stalled
     let failure = |m: &Margins| {
         if m.sigma_j < 10.0 * opts.kinematic {
             Outcome::KinematicSingularity
         } else if m.basis < 10.0 * opts.algorithmic {
             Outcome::RepresentationalSingularity
-        } else if m.algorithmic.is_finite() {
+        } else if m.algorithmic < 10.0 * opts.algorithmic {
             Outcome::AlgorithmicSingularity
         } else {
-            Outcome::StepLimit
+            Outcome::Stalled
         }
     };
     let finish = |outcome, t, q: SVector<f64, N>, samples| {
@@ -553,21 +560,26 @@ pub fn track<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, 
         if err <= 1.0 {
             let m = margins(arm, method, basis, &q5);
             if let Some(o) = event(&before, &q5, &m) {
-                // bisect the step's length down to the first time the event holds
-                let (mut lo, mut hi, mut at) = (0.0, h, (q5, m, o));
+                // bisect the step's length down to the first time the event holds; a
+                // non-finite trial step narrows the bracket but has no state to report,
+                // so the stop is the last finite one, at its own time
+                let (mut lo, mut hi, mut at) = (0.0, h, (h, q5, m, o));
                 while hi - lo > LOCATE_TOLERANCE * t_end {
                     let mid = 0.5 * (lo + hi);
                     let (qm, e) = dopri::step(f, (t, &q), &k1, mid, tol);
+                    if !(e.is_finite() && qm.iter().all(|v| v.is_finite())) {
+                        hi = mid;
+                        continue;
+                    }
                     let mm = margins(arm, method, basis, &qm);
                     match event(&before, &qm, &mm) {
-                        Some(o) if e.is_finite() => (hi, at) = (mid, (qm, mm, o)),
-                        _ if !e.is_finite() => hi = mid,
-                        _ => lo = mid,
+                        Some(o) => (hi, at) = (mid, (mid, qm, mm, o)),
+                        None => lo = mid,
                     }
                 }
-                let (qe, me, o) = at;
-                record(t + hi, &qe, &me, &mut samples);
-                return finish(o, t + hi, qe, samples);
+                let (he, qe, me, o) = at;
+                record(t + he, &qe, &me, &mut samples);
+                return finish(o, t + he, qe, samples);
             }
             t += h;
             q = q5;
@@ -586,7 +598,7 @@ pub fn track<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, 
         h *= factor;
         if h < 1e-12 * t_end {
             // The solution runs away faster than any step can follow: a singularity
-            // the thresholds did not catch yet; classify by the last margins.
+            // the thresholds did not catch yet, if a margin is near one.
             return finish(failure(&before), t, q, samples);
         }
     }

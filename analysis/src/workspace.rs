@@ -72,7 +72,9 @@ fn radial_stop(o: Outcome) -> RadialStop {
         Outcome::KinematicSingularity => RadialStop::Kinematic,
         Outcome::AlgorithmicSingularity => RadialStop::Algorithmic,
         Outcome::RepresentationalSingularity => RadialStop::Representational,
-        Outcome::StepLimit | Outcome::TimeLimit | Outcome::JointLimit => RadialStop::Limit,
+        Outcome::StepLimit | Outcome::Stalled | Outcome::TimeLimit | Outcome::JointLimit => {
+            RadialStop::Limit
+        }
     }
 }
 

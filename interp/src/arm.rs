@@ -30,7 +30,7 @@ thread_local! {
 pub struct Interpreted<const N: usize, const M: usize, const R: usize> {
     pub(crate) model: Model,
     pub(crate) params: Vec<f64>,
-    kinds: [JointKind; N],
+    pub(crate) kinds: [JointKind; N],
     /// The expressions of each quantity, by [`Quantity::index`].
     roots: Vec<Vec<Id>>,
     /// For each quantity, the nodes its method's outputs depend on: a call evaluates

@@ -1,6 +1,7 @@
 //! The interpreted arm in any scalar: the tapes a certificate runs over boxes.
 
-use nullspace_codegen::sym::Id;
+use nullspace_codegen::spec::JointKind;
+use nullspace_codegen::sym::{Graph, Id};
 use nullspace_runtime::{Enclose, Enclosure, Real, SMatrix, SVector};
 
 use crate::Interpreted;
@@ -26,10 +27,9 @@ pub(crate) struct Tapes {
 }
 
 impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
-    fn outputs(&self, roots: Vec<Id>) -> Outputs {
-        let model = &self.model;
-        let plan = model.graph.plan(&roots);
-        let (tape, slot) = Tape::compact(&model.graph, &plan);
+    fn outputs(graph: &Graph, roots: Vec<Id>) -> Outputs {
+        let plan = graph.plan(&roots);
+        let (tape, slot) = Tape::compact(graph, &plan);
         Outputs {
             tape,
             slots: roots.iter().map(|id| slot[id.0 as usize]).collect(),
@@ -37,19 +37,55 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
         }
     }
 
-    fn roots(&self, second: bool) -> Vec<Id> {
+    /// The certified function's value, gradient and Hessian in `graph`. For the
+    /// manipulability: D by Cauchy–Binet, differentiated symbolically. The chain sums
+    /// the floating-point code uses (adj(G) ∂G, `chain.rs`) cancel terms of size |J|⁴,
+    /// and an interval pays for every cancelled term: over the same box their ∇D is 3 to 4
+    /// times wider than the sum of squared minors' (the paper's arm, boxes 0.016 to 0.25
+    /// wide). With a revolute base D does not depend on θ1, and its row is exactly 0.
+    fn certified(&self, graph: &mut Graph) -> (Id, Vec<Id>, Vec<Vec<Id>>) {
         let model = &self.model;
-        let jet = if self.default_criterion {
-            &model.det
-        } else {
-            &model.criterion
-        };
+        if !self.default_criterion {
+            let c = &model.criterion;
+            return (c.value, c.gradient.clone(), c.hessian.clone());
+        }
+        let d = model.det_jjt;
+        let zero = graph.constant(0.0);
+        let free = |k: usize| k > 0 || self.kinds[0] != JointKind::Revolute;
+        let gradient: Vec<Id> = (0..N)
+            .map(|k| {
+                if free(k) {
+                    graph.diff(d, k as u16)
+                } else {
+                    zero
+                }
+            })
+            .collect();
+        let hessian = (0..N)
+            .map(|k| {
+                (0..N)
+                    .map(|l| {
+                        if free(k) && free(l) {
+                            graph.diff(gradient[k], l as u16)
+                        } else {
+                            zero
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        (d, gradient, hessian)
+    }
+
+    fn roots(&self, graph: &mut Graph, second: bool) -> Vec<Id> {
+        let model = &self.model;
+        let (value, gradient, hessian) = self.certified(graph);
         let mut roots: Vec<Id> = model.position.clone();
         roots.extend(model.jacobian.iter().flatten());
-        roots.push(jet.value);
-        roots.extend(&jet.gradient);
+        roots.push(value);
+        roots.extend(&gradient);
         if second {
-            roots.extend(jet.hessian.iter().flatten());
+            roots.extend(hessian.iter().flatten());
             roots.extend(model.task_hessians.iter().flatten().flatten());
         }
         roots
@@ -63,10 +99,16 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
     }
 
     fn tapes(&self) -> &Tapes {
-        self.enclosing.get_or_init(|| Tapes {
-            position: self.outputs(self.model.position.clone()),
-            first: self.outputs(self.roots(false)),
-            second: self.outputs(self.roots(true)),
+        self.enclosing.get_or_init(|| {
+            // the certified function's derivatives are new nodes: a copy of the graph
+            // keeps the model the derive emits as it is
+            let mut graph = self.model.graph.clone();
+            let (first, second) = (self.roots(&mut graph, false), self.roots(&mut graph, true));
+            Tapes {
+                position: Self::outputs(&graph, self.model.position.clone()),
+                first: Self::outputs(&graph, first),
+                second: Self::outputs(&graph, second),
+            }
         })
     }
 }

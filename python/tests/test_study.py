@@ -38,7 +38,7 @@ def test_the_paper_has_twelve_critical_points(paper_study):
     assert all(isinstance(p.theta, np.ndarray) and p.theta.shape == (3,) for p in s.critical_points)
     assert s.components[0].check == "consistent with the topology"
     assert 0.0 < s.sfs_fraction < 1.0
-    assert {r.outcome for r in s.tracking} <= {"completed", "algorithmic_singularity", "kinematic_singularity", "joint_limit", "diverged", "time_limit", "step_limit", "unreachable"}
+    assert {r.outcome for r in s.tracking} <= {"completed", "algorithmic_singularity", "kinematic_singularity", "joint_limit", "diverged", "time_limit", "step_limit", "stalled", "unreachable"}
 
 
 def run_cli(args, out):
@@ -113,12 +113,20 @@ def test_bad_options_raise(keywords, error, match):
 def test_certify_proves_the_critical_points_of_an_arm_that_is_not_the_papers():
     arm = nullspace.Arm(joints=[nullspace.revolute(1.0), nullspace.revolute(2.0), nullspace.revolute(1.5)])
     s = arm.analyze(target=(2.5, 0.5), circle=(0.3, 2.6), grid=16, certify=True)
-    c = s.certificate
+    c = s.certificate.critical
     assert len(c.system.boxes) == len(s.critical_points) > 0
     assert c.system.undecided_boxes == 0 and c.system.verified is None
     assert all(b.index is not None for b in c.system.boxes)
     assert sorted(c.found_by_search) == list(range(len(s.critical_points)))
     assert "its list is proven complete" in s.tables()
+    # on the coarse grid the search finds half of the algorithmic singular points: every
+    # one it found is in a certified box, and the certificate holds the ones it missed
+    a = s.certificate.algorithmic
+    assert a.system.undecided_boxes == 0 and a.system.band and a.unexplained == []
+    found = [f for f in a.found_by_search if f is not None]
+    assert sorted(found) == list(range(len(s.algorithmic_singular_points)))
+    missed = len(a.system.boxes) - len(found)
+    assert missed > 0 and f"it missed {missed}" in s.tables()
     assert arm.analyze(target=(2.5, 0.5), circle=(0.3, 2.6), grid=16).certificate is None
 
 

@@ -78,6 +78,9 @@ proptest! {
     /// `Arm<f32>` computes the same quantities to f32 accuracy.
     #[test]
     fn f32_instance_matches_f64((l, q) in regular()) {
+        // f64 on the same, f32-rounded, inputs: what is compared is the arithmetic,
+        // not how the outputs' conditioning amplifies the inputs' rounding
+        let (l, q) = (l.map(|v| f64::from(v as f32)), q.map(|v| f64::from(v as f32)));
         let q64 = SVector::from(q);
         let want = design_outputs(&arm::<f64>(l), &q64);
         let got = design_outputs(&arm::<f32>(l), &q64.map(|x| x as f32));

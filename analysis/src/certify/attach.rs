@@ -4,11 +4,82 @@
 use nalgebra::SVector;
 use nullspace_runtime::{Enclose, JointKind, PlanarArm};
 
-use super::{CertifyOptions, SystemCertificate, certify_critical_points};
+use super::{
+    CertifyOptions, SystemCertificate, certify_algorithmic_points, certify_critical_points,
+};
 use crate::{AnalysisError, Study};
 
-/// The certificate of a study's critical points, matched with the points its search
-/// found.
+/// One system's certificate, matched with the points the study's search found.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct Matched {
+    /// The certificate.
+    pub system: SystemCertificate,
+    /// Per certified box, the study's point (by index into its list) inside it, or
+    /// `None` where the search missed it.
+    pub found_by_search: Vec<Option<usize>>,
+    /// The study's points in no certified box although inside the certified domain and
+    /// outside its band (a contradiction: such a point is not a solution to the search's
+    /// tolerance, or the certificate is wrong; always empty so far).
+    pub unexplained: Vec<usize>,
+}
+
+impl Matched {
+    /// How many certified solutions the search missed.
+    pub fn missed_by_search(&self) -> usize {
+        self.found_by_search.iter().filter(|f| f.is_none()).count()
+    }
+
+    /// Whether it proves the search found every solution (outside the band, if any):
+    /// the certificate is complete, every box holds a point of the search and every
+    /// point lies in a box.
+    pub fn proves_the_search_complete(&self) -> bool {
+        self.system.is_complete() && self.missed_by_search() == 0 && self.unexplained.is_empty()
+    }
+
+    /// Matches `found` (θ2…θn of each point) with the boxes of `system`.
+    fn of(
+        system: SystemCertificate,
+        found: &[Vec<f64>],
+        kinds: &[JointKind],
+        det_jjt: impl Fn(&[f64]) -> f64,
+    ) -> Self {
+        let holder = |q: &[f64]| {
+            (0..system.boxes.len())
+                .find(|&k| inside(q, &system.boxes[k].lo, &system.boxes[k].hi, kinds))
+        };
+        let in_domain = |q: &[f64]| {
+            q.iter()
+                .zip(&system.domain)
+                .zip(&kinds[1..])
+                .all(|((v, d), k)| *k == JointKind::Revolute || (d.0 <= *v && *v <= d.1))
+        };
+        let mut found_by_search = vec![None; system.boxes.len()];
+        let mut unexplained = Vec::new();
+        for (i, q) in found.iter().enumerate() {
+            match holder(q) {
+                Some(k) => {
+                    found_by_search[k].get_or_insert(i);
+                }
+                None if in_domain(q)
+                    && system.is_complete()
+                    && system.band_threshold.is_none_or(|d| det_jjt(q) >= d) =>
+                {
+                    unexplained.push(i)
+                }
+                None => {}
+            }
+        }
+        Matched {
+            system,
+            found_by_search,
+            unexplained,
+        }
+    }
+}
+
+/// The certificates of a study: its critical points, and its algorithmic singular
+/// points where the study has them (position tasks, revolute base).
 ///
 /// # Example
 /// ```
@@ -19,58 +90,37 @@ use crate::{AnalysisError, Study};
 /// let spec = ArmSpec::of_joints(Task::Position, &[Joint::revolute(1.0), Joint::revolute(2.0), Joint::revolute(1.5)]);
 /// let arm = Interpreted::<3, 2, 1>::new(&spec, vec![]).unwrap();
 /// let mut study = Study::run(&arm, &StudyOptions { target: [2.5, 0.5], map_grid: 16, ..StudyOptions::paper(4.5) }).unwrap();
-/// study.certify(&arm, &CertifyOptions::default()).unwrap();
-/// let c = study.certificate.as_ref().unwrap();
-/// assert!(c.proves_the_search_complete());
-/// assert_eq!(c.found_by_search.len(), c.system.boxes.len());
+/// let c = study.certify(&arm, &CertifyOptions { singular_band: 1e-3, ..Default::default() }).unwrap();
+/// assert!(c.critical.proves_the_search_complete());
+/// assert_eq!(c.critical.found_by_search.len(), c.critical.system.boxes.len());
+/// assert!(c.algorithmic.as_ref().unwrap().system.is_complete());
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StudyCertificate {
-    /// The certificate of system (a), the critical points.
-    pub system: SystemCertificate,
-    /// Per certified box, the study's point (by index into `Study::points`) inside it,
-    /// or `None` where the search missed it.
-    pub found_by_search: Vec<Option<usize>>,
-    /// The study's points in no certified box although inside the certified domain (a
-    /// contradiction: such a point is not a zero of the system to the search's
-    /// tolerance, or the certificate is wrong; always empty so far).
-    pub unexplained: Vec<usize>,
+    /// System (a): the critical points at the study's target.
+    pub critical: Matched,
+    /// System (b): the algorithmic singular points, for every target at once.
+    pub algorithmic: Option<Matched>,
 }
 
-impl StudyCertificate {
-    /// How many certified points the search missed.
-    pub fn missed_by_search(&self) -> usize {
-        self.found_by_search.iter().filter(|f| f.is_none()).count()
-    }
-
-    /// Whether it proves the search found every critical point: the certificate is
-    /// complete, and every box holds a point of the search and every point a box.
-    pub fn proves_the_search_complete(&self) -> bool {
-        self.system.is_complete() && self.missed_by_search() == 0 && self.unexplained.is_empty()
-    }
-}
-
-/// Whether θ2…θn of `q` lie in the box `lo..hi` (angles modulo 2π).
-fn inside<const N: usize>(
-    q: &SVector<f64, N>,
-    lo: &[f64],
-    hi: &[f64],
-    kinds: &[JointKind],
-) -> bool {
-    (1..N).all(|j| {
-        let (l, h) = (lo[j - 1], hi[j - 1]);
-        match kinds[j] {
-            JointKind::Prismatic => l <= q[j] && q[j] <= h,
-            JointKind::Revolute => l + (q[j] - l).rem_euclid(core::f64::consts::TAU) <= h,
+/// Whether θ2…θn `q` lie in the box `lo..hi` (angles modulo 2π).
+fn inside(q: &[f64], lo: &[f64], hi: &[f64], kinds: &[JointKind]) -> bool {
+    q.iter().enumerate().all(|(j, v)| {
+        let (l, h) = (lo[j], hi[j]);
+        match kinds[j + 1] {
+            JointKind::Prismatic => l <= *v && *v <= h,
+            JointKind::Revolute => l + (v - l).rem_euclid(core::f64::consts::TAU) <= h,
         }
     })
 }
 
 impl<const N: usize> Study<N> {
     /// Proves the critical points at the study's target ([`certify_critical_points`])
-    /// and matches them with the points the search found; the result is kept in
-    /// [`Study::certificate`] and printed with the study.
+    /// and, for a position task, the algorithmic singular points
+    /// ([`certify_algorithmic_points`]), each within `options.seconds`, and matches them
+    /// with the points the search found; kept in [`Study::certificate`] and printed with
+    /// the study.
     ///
     /// # Errors
     /// [`AnalysisError::NotCertifiable`] for what the certificates do not cover yet (pose
@@ -88,94 +138,115 @@ impl<const N: usize> Study<N> {
             1 => self.options.target[1],
             _ => self.options.phi,
         });
-        let system = certify_critical_points(arm, &x, options)?;
         let kinds = self.joint_kinds;
-        let holder = |q: &SVector<f64, N>| {
-            (0..system.boxes.len())
-                .find(|&k| inside(q, &system.boxes[k].lo, &system.boxes[k].hi, &kinds))
+        let points: Vec<Vec<f64>> = self
+            .points
+            .iter()
+            .map(|p| p.theta.as_slice()[1..].to_vec())
+            .collect();
+        // D at θ1 = 0, θ2…θn = q: whether a point lies outside a band
+        let det_jjt = |q: &[f64]| {
+            let t = SVector::<f64, N>::from_fn(|k, _| if k == 0 { 0.0 } else { q[k - 1] });
+            // position rows only (M = 2 here: the certificates refuse pose tasks first)
+            let j = arm.jacobian(&t);
+            let dot = |a: usize, b: usize| j.row(a).dot(&j.row(b));
+            dot(0, 0) * dot(1, 1) - dot(0, 1) * dot(0, 1)
         };
-        let mut found_by_search = vec![None; system.boxes.len()];
-        let mut unexplained = Vec::new();
-        let in_domain = |q: &SVector<f64, N>| {
-            (1..N).all(|j| {
-                kinds[j] == JointKind::Revolute
-                    || (system.domain[j - 1].0 <= q[j] && q[j] <= system.domain[j - 1].1)
-            })
-        };
-        for (i, p) in self.points.iter().enumerate() {
-            match holder(&p.theta) {
-                Some(k) => {
-                    found_by_search[k].get_or_insert(i);
-                }
-                None if in_domain(&p.theta) && system.is_complete() => unexplained.push(i),
-                None => {}
-            }
-        }
+        let system = certify_critical_points(arm, &x, options)?;
+        let critical = Matched::of(system, &points, &kinds, det_jjt);
+        let found: Vec<Vec<f64>> = self.algorithmic.iter().map(|p| p.theta.clone()).collect();
+        let system = certify_algorithmic_points(arm, options)?;
+        let algorithmic = Matched::of(system, &found, &kinds, det_jjt);
         Ok(self.certificate.insert(StudyCertificate {
-            system,
-            found_by_search,
-            unexplained,
+            critical,
+            algorithmic: Some(algorithmic),
         }))
     }
 }
 
-/// The certificate in words, as the study prints it: what was proven, and what was not.
+/// The certificates in words, as the study prints them: what was proven, and what was not.
 pub(crate) fn in_words(c: &StudyCertificate) -> String {
-    let s = &c.system;
-    let proven = s.boxes.iter().filter(|b| b.index.is_some()).count();
-    let mut by_index = std::collections::BTreeMap::new();
-    for b in &s.boxes {
-        if let Some(k) = b.index {
-            *by_index.entry(k).or_insert(0usize) += 1;
-        }
+    let mut t = system_in_words(&c.critical, "critical point", true);
+    if let Some(a) = &c.algorithmic {
+        t += "\n";
+        t += &system_in_words(a, "algorithmic singular point", false);
     }
-    let counts: Vec<String> = by_index
-        .iter()
-        .map(|(k, n)| format!("{n} of index {k}"))
-        .collect();
+    t
+}
+
+fn plural(n: usize, what: &str) -> String {
+    format!("{n} {what}{}", if n == 1 { "" } else { "s" })
+}
+
+fn system_in_words(m: &Matched, what: &str, indices: bool) -> String {
+    let s = &m.system;
     let mut t = format!(
-        "Certificate (interval branch-and-prune, Krawczyk test, checked again): {} critical point{}, each proven alone in its box; Morse index proven for {proven}{}",
-        s.boxes.len(),
-        if s.boxes.len() == 1 { "" } else { "s" },
-        if counts.is_empty() {
-            String::new()
-        } else {
-            format!(" ({})", counts.join(", "))
-        },
+        "Certificate of the {what}s (interval branch-and-prune, Krawczyk test, checked again): {}, each proven alone in its box",
+        plural(s.boxes.len(), what)
     );
-    if s.is_complete() {
+    if indices {
+        let proven = s.boxes.iter().filter(|b| b.index.is_some()).count();
+        let mut by_index = std::collections::BTreeMap::new();
+        for b in &s.boxes {
+            if let Some(k) = b.index {
+                *by_index.entry(k).or_insert(0usize) += 1;
+            }
+        }
+        let counts: Vec<String> = by_index
+            .iter()
+            .map(|(k, n)| format!("{n} of index {k}"))
+            .collect();
         t += &format!(
-            "; the rest of the θ1-quotient proven free of critical points ({} boxes, {:.2} s)",
+            "; Morse index proven for {proven}{}",
+            if counts.is_empty() {
+                String::new()
+            } else {
+                format!(" ({})", counts.join(", "))
+            }
+        );
+    }
+    let whole: f64 = s.domain.iter().map(|(lo, hi)| hi - lo).product();
+    let elsewhere = match &s.band {
+        Some(band) => format!(
+            "the rest of the θ1-quotient outside the band {band} ({:.1e} of it)",
+            s.band_volume / whole
+        ),
+        None => "the rest of the θ1-quotient".into(),
+    };
+    if let Some(why) = &s.verified {
+        t += &format!("; NOT a certificate: the separate check failed ({why})");
+    } else if s.is_complete() {
+        t += &format!(
+            "; {elsewhere} proven free of them ({} boxes, {:.2} s)",
             s.boxes_processed, s.seconds
         );
-    } else if let Some(why) = &s.verified {
-        t += &format!("; NOT a certificate: the separate check failed ({why})");
     } else {
-        let whole: f64 = s.domain.iter().map(|(lo, hi)| hi - lo).product();
         t += &format!(
-            "; {} boxes ({:.2e} of the quotient's volume) left undecided: there may be critical points the list lacks ({} boxes, {:.2} s)",
+            "; {} boxes ({:.2e} of the quotient's volume) left undecided: there may be {what}s the list lacks ({} boxes, {:.2} s)",
             s.undecided_boxes,
             s.undecided_volume / whole,
             s.boxes_processed,
             s.seconds
         );
     }
-    let missed = c.missed_by_search();
+    let missed = m.missed_by_search();
     t += &format!(
-        ".\nThe search found {} of the {} certified point{}{}",
+        ".\nThe search found {} of the {} certified{}",
         s.boxes.len() - missed,
         s.boxes.len(),
-        if s.boxes.len() == 1 { "" } else { "s" },
-        if c.proves_the_search_complete() {
-            ": its list is proven complete".to_string()
+        if m.proves_the_search_complete() {
+            match &s.band {
+                Some(_) => ": its list is proven complete outside the band".to_string(),
+                None => ": its list is proven complete".to_string(),
+            }
         } else if missed > 0 {
             format!("; it missed {missed}")
         } else {
             String::new()
         }
     );
-    if !c.unexplained.is_empty() {
-        t += &format!("; its points {:?} lie in no certified box", c.unexplained);
+    if !m.unexplained.is_empty() {
+        t += &format!("; its points {:?} lie in no certified box", m.unexplained);
     }
     t + "."
 }

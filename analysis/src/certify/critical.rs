@@ -50,17 +50,28 @@ pub(crate) fn pivoted_basis<T: Real, const N: usize>(
         .collect()
 }
 
+/// The quotient's configuration for unknowns `x` (θ1 = 0), as jets in θ2…θn.
+pub(crate) fn jets<const N: usize>(x: &[Interval]) -> SVector<J<N>, N> {
+    SVector::from_fn(|k, _| match k {
+        0 => J::<N>::constant(Interval::point(0.0)),
+        _ => J::<N>::variable(x[k - 1], k - 1),
+    })
+}
+
+/// The same as intervals, without derivatives.
+pub(crate) fn point<const N: usize>(x: &[Interval]) -> SVector<Interval, N> {
+    SVector::from_fn(|k, _| {
+        if k == 0 {
+            Interval::point(0.0)
+        } else {
+            x[k - 1]
+        }
+    })
+}
+
 impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize>
     Critical<'_, A, N, M, R>
 {
-    /// The quotient's configuration for unknowns `x` (θ1 = 0), as jets in θ2…θn.
-    fn jets(x: &[Interval]) -> SVector<J<N>, N> {
-        SVector::from_fn(|k, _| match k {
-            0 => J::<N>::constant(Interval::point(0.0)),
-            _ => J::<N>::variable(x[k - 1], k - 1),
-        })
-    }
-
     /// The domain: angles over one turn, a prismatic joint over its limits or `span`.
     pub fn domain(
         kinds: &[JointKind; N],
@@ -97,7 +108,7 @@ impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize>
     /// mean-value form |p(m)|² − |x|² + ∇|p|²(X)·(X − m), far tighter on small boxes
     /// (the natural one squares enclosures of sums of cosines).
     fn screen(&self, x: &[Interval]) -> bool {
-        let p = self.arm.enclose_position(&Self::jets(x));
+        let p = self.arm.enclose_position(&jets(x));
         let over = p[0] * p[0] + p[1] * p[1] - J::<N>::constant(self.rho2);
         if !over.v.contains_zero() {
             return true;
@@ -118,7 +129,7 @@ impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize>
 
     fn eval(&self, x: &[Interval], pivot: Option<[usize; 2]>) -> Option<(Eval, [usize; 2])> {
         let d = N - 1;
-        let e = self.arm.enclose(&Self::jets(x), false);
+        let e = self.arm.enclose(&jets(x), false);
         let jac = nalgebra::SMatrix::<J<N>, 2, N>::from_fn(|i, j| e.jacobian[(i, j)]);
         let pivot = match pivot {
             Some(p) => p,
@@ -145,7 +156,9 @@ impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize>
 }
 
 /// The pivot whose 2 × 2 minor of J is farthest from 0 over the box, if one excludes 0.
-fn choose<const N: usize>(jac: &nalgebra::SMatrix<Interval, 2, N>) -> Option<[usize; 2]> {
+pub(crate) fn choose<const N: usize>(
+    jac: &nalgebra::SMatrix<Interval, 2, N>,
+) -> Option<[usize; 2]> {
     let mut best: Option<([usize; 2], f64)> = None;
     for i in 0..N {
         for j in i + 1..N {

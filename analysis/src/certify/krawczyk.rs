@@ -20,6 +20,12 @@ pub(crate) trait BoxSystem: Sync {
     /// Whether an equation that needs no choice proves `x` empty: a cheap first screen,
     /// and what decides a box where no choice exists.
     fn screen(&self, x: &[Interval]) -> bool;
+    /// Whether `x` lies wholly in a band the system leaves out on purpose (near a
+    /// kinematic singularity, where its solutions are not isolated): such boxes are
+    /// neither searched nor counted as undecided, and the certificate says so.
+    fn band(&self, _x: &[Interval]) -> bool {
+        false
+    }
     /// F(x) and F′(x), enclosed over the box `x` (a point box for a point), with `choice`
     /// or, if `None`, the one the box's own enclosure makes (a pivot whose minor excludes
     /// 0 there); `None` if there is none.

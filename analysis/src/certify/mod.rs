@@ -9,6 +9,7 @@
 //! before it is reported ([`SystemCertificate::verified`]). `docs/theory.md` says what a
 //! certificate proves and on which assumptions.
 
+mod algorithmic;
 mod attach;
 mod critical;
 mod inertia;
@@ -19,8 +20,8 @@ mod verify;
 use nalgebra::SVector;
 use nullspace_runtime::{Enclose, Extremum, Interval, PlanarArm};
 
-pub use attach::StudyCertificate;
 pub(crate) use attach::in_words;
+pub use attach::{Matched, StudyCertificate};
 
 use crate::AnalysisError;
 use prune::{Limits, pave};
@@ -41,6 +42,9 @@ pub struct CertifyOptions {
     pub seconds: f64,
     /// The range ±span of a prismatic joint without limits (the certificate covers it).
     pub prismatic_span: f64,
+    /// The algorithmic singular points' band: boxes where D = det(J Jᵀ) < this · L⁴
+    /// are left out ([`certify_algorithmic_points`]).
+    pub singular_band: f64,
 }
 
 impl Default for CertifyOptions {
@@ -49,6 +53,7 @@ impl Default for CertifyOptions {
             min_width: 1e-9,
             seconds: 300.0,
             prismatic_span: 10.0,
+            singular_band: 1e-6,
         }
     }
 }
@@ -61,17 +66,42 @@ pub struct CertifiedBox {
     pub lo: Vec<f64>,
     /// Upper corner.
     pub hi: Vec<f64>,
-    /// A configuration of the solution (θ1 turned so that the tip reaches the target),
-    /// from the midpoint of a tighter box around it.
+    /// A configuration of the solution, from the midpoint of a tighter box around it:
+    /// for critical points θ1 turned so that the tip reaches the target; for
+    /// algorithmic singular points θ1 = 0.
     pub theta: Vec<f64>,
     /// The criterion there.
     pub criterion: f64,
+    /// |f(θ)|: the radius of the targets whose manifold holds the solution.
+    pub radius: f64,
     /// The Morse index (negative eigenvalues of ZᵀBZ), proven over the box; `None` if
-    /// the enclosure could not decide it.
+    /// the enclosure could not decide it, or for an algorithmic singular point (ZᵀBZ is
+    /// singular there).
     pub index: Option<usize>,
     /// What the index says: a maximum (index r), a minimum (0), a saddle, or
-    /// `Degenerate` where it is unproven.
+    /// `Degenerate` where it is unproven (always, for an algorithmic singular point: a
+    /// degenerate critical point of the criterion on its manifold).
     pub kind: Extremum,
+}
+
+impl CertifiedBox {
+    fn new<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+        arm: &A,
+        proof: &[Interval],
+        theta: &SVector<f64, N>,
+        index: Option<usize>,
+        kind: Extremum,
+    ) -> Self {
+        CertifiedBox {
+            lo: proof.iter().map(|v| v.lo).collect(),
+            hi: proof.iter().map(|v| v.hi).collect(),
+            criterion: arm.criterion(theta),
+            radius: arm.position(theta).norm(),
+            theta: theta.iter().copied().collect(),
+            index,
+            kind,
+        }
+    }
 }
 
 /// The certificate of one square system over the quotient's domain.
@@ -90,6 +120,14 @@ pub struct SystemCertificate {
     pub undecided_volume: f64,
     /// How many boxes were left undecided.
     pub undecided_boxes: usize,
+    /// The band left out on purpose, in words (system (b): near the kinematic
+    /// singularities), or `None`.
+    pub band: Option<String>,
+    /// Its volume (within the domain): not searched, and not counted as undecided.
+    pub band_volume: f64,
+    /// The band's bound δ: every box left out has D = det(J Jᵀ) < δ all over it, so a
+    /// configuration with D ≥ δ is outside the band.
+    pub band_threshold: Option<f64>,
     /// Solutions whose tight boxes overlap without either proof holding the other: one
     /// solution or two, undecided (0 in every case seen).
     pub ambiguous: usize,
@@ -102,8 +140,8 @@ pub struct SystemCertificate {
 }
 
 impl SystemCertificate {
-    /// Whether it proves that `boxes` are all the solutions: nothing undecided, nothing
-    /// ambiguous, every claim checked again.
+    /// Whether it proves that `boxes` are all the solutions (outside the `band`, if
+    /// any): nothing undecided, nothing ambiguous, every claim checked again.
     pub fn is_complete(&self) -> bool {
         self.undecided_boxes == 0 && self.ambiguous == 0 && self.verified.is_none()
     }
@@ -150,25 +188,11 @@ pub fn certify_critical_points<const N: usize, const M: usize, const R: usize, A
 where
     A: Enclose<N, M, R> + PlanarArm<N, M, R> + Sync,
 {
-    if M != 2 {
-        return Err(AnalysisError::NotCertifiable(
-            "certificates cover position tasks (a pose task's quotient is not built yet)".into(),
-        ));
-    }
-    let kinds = arm.joint_kinds();
-    if kinds[0] != nullspace_runtime::JointKind::Revolute {
-        return Err(AnalysisError::NotCertifiable(
-            "a certificate works on the quotient by the base rotation, which needs a revolute first joint".into(),
-        ));
-    }
+    check(arm, options)?;
     if !x.iter().all(|v| v.is_finite()) {
         return Err(AnalysisError::NonFinite { what: "the target" });
     }
-    if !(options.min_width > 0.0 && options.seconds > 0.0 && options.prismatic_span > 0.0) {
-        return Err(AnalysisError::InvalidOption(
-            "certify: min_width, seconds and prismatic_span must be positive".into(),
-        ));
-    }
+    let kinds = arm.joint_kinds();
     let started = std::time::Instant::now();
     let (x0, x1) = (Interval::point(x[0]), Interval::point(x[1]));
     let sys = critical::Critical::<A, N, M, R> {
@@ -184,30 +208,162 @@ where
         &arm.joint_limits(),
         options.prismatic_span,
     );
-    let limits = Limits {
-        min_width: options.min_width,
-        inflation: 1e-7,
-        newton_width: 0.05,
-        seconds: options.seconds,
-    };
+    let limits = limits(options);
     let paving = pave(&sys, domain.clone(), &limits);
     let verified = verify::verify(&sys, &domain, &paving).err();
-    let mut boxes: Vec<CertifiedBox> = paving
+    let boxes = paving
         .zeros
         .iter()
         .map(|z| {
             let index = inertia::proven_index(&critical::reduced_hessian(arm, &z.tight, z.choice));
             let theta = configuration(arm, &z.tight, x);
-            CertifiedBox {
-                lo: z.proof.iter().map(|v| v.lo).collect(),
-                hi: z.proof.iter().map(|v| v.hi).collect(),
-                criterion: arm.criterion(&theta),
-                theta: theta.iter().copied().collect(),
-                index,
-                kind: kind(index, R),
-            }
+            CertifiedBox::new(arm, &z.proof, &theta, index, kind(index, R))
         })
         .collect();
+    Ok(assemble(
+        "critical points: [|p|² − |x|² ; Z_Pᵀ∇C] = 0 on the θ1-quotient",
+        &domain,
+        &paving,
+        boxes,
+        None,
+        verified,
+        started,
+    ))
+}
+
+/// Certifies the algorithmic singular points of a position arm on its θ1-quotient:
+/// [Z_Pᵀ∇C ; det(Z_Pᵀ (D B) Z_P)] = 0 (the paper's Fig. 3 points, for every target at
+/// once: each solution's `radius` is the |x| whose manifold holds it). Near the
+/// kinematic singularities the system is degenerate (for the manipulability g = 0 on
+/// the whole set D = 0), so the boxes where D = det(J Jᵀ) < `singular_band` · L⁴ (L
+/// bounds |f| over the domain) are left out and reported as the certificate's `band`.
+///
+/// # Errors
+/// [`AnalysisError::NotCertifiable`] for a pose task or a prismatic base;
+/// [`AnalysisError::InvalidOption`] for options out of range.
+///
+/// # Example
+/// ```
+/// use nullspace_analysis::{CertifyOptions, certify_algorithmic_points};
+/// use nullspace_codegen::spec::ArmSpec;
+/// use nullspace_interp::Interpreted;
+/// use nullspace_runtime::{Joint, Task};
+/// let spec = ArmSpec::of_joints(Task::Position, &[Joint::revolute(3.0), Joint::revolute(2.5), Joint::revolute(2.0)]);
+/// let arm = Interpreted::<3, 2, 1>::new(&spec, vec![]).unwrap();
+/// let c = certify_algorithmic_points(&arm, &CertifyOptions::default()).unwrap();
+/// assert!(c.is_complete() && c.band.is_some());
+/// assert!(c.boxes.iter().all(|b| b.radius > 0.0 && b.index.is_none()));
+/// ```
+pub fn certify_algorithmic_points<const N: usize, const M: usize, const R: usize, A>(
+    arm: &A,
+    options: &CertifyOptions,
+) -> Result<SystemCertificate, AnalysisError>
+where
+    A: Enclose<N, M, R> + PlanarArm<N, M, R> + Sync,
+{
+    check(arm, options)?;
+    let started = std::time::Instant::now();
+    let kinds = arm.joint_kinds();
+    let domain = critical::Critical::<A, N, M, R>::domain(
+        &kinds,
+        &arm.joint_limits(),
+        options.prismatic_span,
+    );
+    // L ≥ |f| over the whole domain: the enclosure of f over it
+    let whole: SVector<Interval, N> = SVector::from_fn(|k, _| {
+        if k == 0 {
+            Interval::point(0.0)
+        } else {
+            domain[k - 1]
+        }
+    });
+    let p = arm.enclose_position(&whole);
+    let reach = p[0].mag().hypot(p[1].mag());
+    let delta = options.singular_band * reach.powi(4);
+    let sys = algorithmic::Algorithmic::<A, N, M, R> {
+        arm,
+        periodic: kinds[1..]
+            .iter()
+            .map(|k| *k == nullspace_runtime::JointKind::Revolute)
+            .collect(),
+        delta,
+    };
+    let paving = pave(&sys, domain.clone(), &limits(options));
+    let verified = verify::verify(&sys, &domain, &paving).err();
+    let boxes = paving
+        .zeros
+        .iter()
+        .map(|z| {
+            let theta =
+                SVector::<f64, N>::from_fn(|k, _| if k == 0 { 0.0 } else { z.tight[k - 1].mid() });
+            CertifiedBox::new(arm, &z.proof, &theta, None, Extremum::Degenerate)
+        })
+        .collect();
+    Ok(assemble(
+        "algorithmic singular points: [Z_Pᵀ∇C ; det Z_Pᵀ(D B)Z_P] = 0 on the θ1-quotient",
+        &domain,
+        &paving,
+        boxes,
+        Some((
+            format!(
+                "D = det(J Jᵀ) < {delta:.3e} ({:e} L⁴, L = {reach:.4}): within about {:.1e} rad of a kinematic singularity",
+                options.singular_band,
+                options.singular_band.sqrt()
+            ),
+            delta,
+        )),
+        verified,
+        started,
+    ))
+}
+
+/// The options' and the arm's checks, shared by both systems.
+fn check<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    arm: &A,
+    options: &CertifyOptions,
+) -> Result<(), AnalysisError> {
+    if M != 2 {
+        return Err(AnalysisError::NotCertifiable(
+            "certificates cover position tasks (a pose task's quotient is not built yet)".into(),
+        ));
+    }
+    if arm.joint_kinds()[0] != nullspace_runtime::JointKind::Revolute {
+        return Err(AnalysisError::NotCertifiable(
+            "a certificate works on the quotient by the base rotation, which needs a revolute first joint".into(),
+        ));
+    }
+    let positive = |v: f64| v.is_finite() && v > 0.0;
+    if !(positive(options.min_width)
+        && positive(options.seconds)
+        && positive(options.prismatic_span)
+        && positive(options.singular_band))
+    {
+        return Err(AnalysisError::InvalidOption(
+            "certify: min_width, seconds, prismatic_span and singular_band must be positive".into(),
+        ));
+    }
+    Ok(())
+}
+
+fn limits(options: &CertifyOptions) -> Limits {
+    Limits {
+        min_width: options.min_width,
+        inflation: 1e-7,
+        newton_width: 0.05,
+        seconds: options.seconds,
+    }
+}
+
+/// The certificate of a paving: its boxes largest criterion first, its volumes.
+fn assemble<C>(
+    system: &str,
+    domain: &[Interval],
+    paving: &prune::Paving<C>,
+    mut boxes: Vec<CertifiedBox>,
+    band: Option<(String, f64)>,
+    verified: Option<String>,
+    started: std::time::Instant,
+) -> SystemCertificate {
     boxes.sort_by(|a, b| {
         b.criterion.total_cmp(&a.criterion).then(
             a.lo.partial_cmp(&b.lo)
@@ -220,19 +376,22 @@ where
             .fold(0.0, |s, v| s + v)
     };
     let whole: f64 = domain.iter().map(|v| v.hi - v.lo).product();
-    let undecided_volume = volume(&paving.undecided);
-    Ok(SystemCertificate {
-        system: "critical points: [|p|² − |x|² ; Z_Pᵀ∇C] = 0 on the θ1-quotient".into(),
+    let (undecided_volume, band_volume) = (volume(&paving.undecided), volume(&paving.band));
+    SystemCertificate {
+        system: system.into(),
         domain: domain.iter().map(|v| (v.lo, v.hi)).collect(),
         boxes,
-        excluded_volume: whole - undecided_volume,
+        excluded_volume: whole - undecided_volume - band_volume,
         undecided_volume,
         undecided_boxes: paving.undecided.len(),
+        band_threshold: band.as_ref().map(|(_, delta)| *delta),
+        band: band.map(|(words, _)| words),
+        band_volume,
         ambiguous: paving.ambiguous,
         boxes_processed: paving.boxes,
         seconds: started.elapsed().as_secs_f64(),
         verified,
-    })
+    }
 }
 
 /// The configuration at the middle of `tight` (θ1 = 0 there), turned by θ1 so that the

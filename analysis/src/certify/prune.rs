@@ -59,6 +59,8 @@ pub(crate) struct Paving<C> {
     pub covered: Vec<Vec<Interval>>,
     /// Leaves left undecided.
     pub undecided: Vec<Vec<Interval>>,
+    /// Leaves in the system's excluded band ([`BoxSystem::band`]): not searched, and said so.
+    pub band: Vec<Vec<Interval>>,
     /// Zeros whose tight boxes overlap another's without either proof containing the
     /// other: possibly one zero, possibly two.
     pub ambiguous: usize,
@@ -118,6 +120,7 @@ enum Step<C> {
     Split(Vec<Vec<Interval>>),
     Proven(Zero<C>, Vec<Vec<Interval>>),
     Undecided,
+    Band,
 }
 
 pub(crate) fn widest(x: &[Interval]) -> usize {
@@ -181,9 +184,12 @@ fn step<S: BoxSystem>(
     if sys.screen(&x) {
         return Step::Excluded;
     }
+    if sys.band(&x) {
+        return Step::Band;
+    }
     let small = x.iter().all(|v| v.width() <= lim.min_width);
-    // (contraction, K(X) ∩ X, is left to `tighten`: leaves that tile the domain are what
-    // the separate check re-verifies one by one)
+    // (contraction, K(X) ∩ X, is left to `tighten`: cutting boxes by it saved 0.4–10 % of
+    // them on the example arms, not worth a second kind of record for the check)
     let Some((verdict, choice, axis)) = krawczyk(sys, &x, None) else {
         // no pivot over the whole box
         return if small {
@@ -258,6 +264,7 @@ pub(crate) fn pave<S: BoxSystem>(
         excluded: Vec::new(),
         covered: Vec::new(),
         undecided: Vec::new(),
+        band: Vec::new(),
         ambiguous: 0,
         boxes: 0,
         seconds: 0.0,
@@ -280,6 +287,7 @@ pub(crate) fn pave<S: BoxSystem>(
                 Step::Excluded => out.excluded.push(x),
                 Step::Known => out.covered.push(x),
                 Step::Undecided => out.undecided.push(x),
+                Step::Band => out.band.push(x),
                 Step::Split(children) => queue.extend(children),
                 Step::Proven(z, rest) => {
                     if rest.is_empty() {

@@ -110,11 +110,21 @@ pub(crate) fn verify<S: BoxSystem>(
             return Err(format!("a covered box lies in no zero's proof: {x:?}"));
         }
     }
-    let leaves: f64 = [&paving.excluded, &paving.covered, &paving.undecided]
-        .into_iter()
-        .flatten()
-        .map(|x| volume(x))
-        .sum();
+    for x in &paving.band {
+        if !sys.band(x) {
+            return Err(format!("a box in the excluded band is not in it: {x:?}"));
+        }
+    }
+    let leaves: f64 = [
+        &paving.excluded,
+        &paving.covered,
+        &paving.undecided,
+        &paving.band,
+    ]
+    .into_iter()
+    .flatten()
+    .map(|x| volume(x))
+    .sum();
     let whole = volume(domain);
     if (leaves - whole).abs() > 1e-9 * whole {
         return Err(format!(

@@ -165,9 +165,8 @@ fn a_4r_arm_near_the_edge_of_its_workspace() {
     );
 }
 
-#[test]
-fn given_too_few_seeds_the_search_misses_points_the_certificate_holds() {
-    let a = arm::<3, 2, 1>(
+fn paper() -> Interpreted<3, 2, 1> {
+    arm::<3, 2, 1>(
         Task::Position,
         &[
             Joint::revolute(3.0),
@@ -175,7 +174,12 @@ fn given_too_few_seeds_the_search_misses_points_the_certificate_holds() {
             Joint::revolute(2.0),
         ],
         vec![],
-    );
+    )
+}
+
+#[test]
+fn given_too_few_seeds_the_search_misses_points_the_certificate_holds() {
+    let a = paper();
     let x = SVector::from([2.0, 0.0]);
     let found = search(&a, &x, 3);
     let c = certify_critical_points(&a, &x, &CertifyOptions::default()).unwrap();
@@ -229,4 +233,76 @@ fn what_cannot_be_certified_is_a_typed_error() {
     };
     let e = certify_critical_points(&three, &SVector::from([1.0, 0.5]), &o);
     assert!(matches!(e, Err(AnalysisError::InvalidOption(_))), "{e:?}");
+}
+
+/// The algorithmic singular points of a 3R arm: the certificate's boxes hold exactly the
+/// study's points (found on the θ2–θ3 map), and the band is small.
+fn algorithmic_agrees(links: [f64; 3], x: [f64; 2], band: f64) -> SystemCertificate {
+    use nullspace_analysis::{Study, StudyOptions};
+    let a = arm::<3, 2, 1>(Task::Position, &links.map(Joint::revolute), vec![]);
+    let reach = links.iter().sum();
+    let mut study = Study::run(
+        &a,
+        &StudyOptions {
+            target: x,
+            map_grid: 128,
+            ..StudyOptions::paper(reach)
+        },
+    )
+    .unwrap();
+    let o = CertifyOptions {
+        singular_band: band,
+        ..Default::default()
+    };
+    let c = study.certify(&a, &o).unwrap().algorithmic.clone().unwrap();
+    assert!(c.system.is_complete(), "{:?}", c.system);
+    assert_eq!(c.unexplained, Vec::<usize>::new());
+    assert!(
+        c.found_by_search.iter().all(Option::is_some),
+        "{:?}",
+        c.found_by_search
+    );
+    assert_eq!(c.system.boxes.len(), study.algorithmic.len());
+    let whole: f64 = c.system.domain.iter().map(|(lo, hi)| hi - lo).product();
+    assert!(c.system.band_volume < 1e-2 * whole);
+    // each is on the MCL of its radius with ZᵀBZ = 0 there, to the box's width
+    for b in &c.system.boxes {
+        assert!(b.radius >= 0.0 && b.index.is_none());
+    }
+    c.system
+}
+
+#[test]
+fn the_papers_algorithmic_singular_points_are_certified() {
+    let c = algorithmic_agrees([3.0, 2.5, 2.0], [2.0, 0.0], 1e-4);
+    assert_eq!(c.boxes.len(), 10);
+}
+
+#[test]
+fn halving_the_band_keeps_the_algorithmic_singular_points() {
+    let a = paper();
+    let at = |band: f64| {
+        nullspace_analysis::certify_algorithmic_points(
+            &a,
+            &CertifyOptions {
+                singular_band: band,
+                ..Default::default()
+            },
+        )
+        .unwrap()
+    };
+    let (wide, narrow) = (at(1e-3), at(5e-4));
+    assert!(narrow.band_volume < wide.band_volume);
+    assert!(wide.is_complete() && narrow.is_complete());
+    assert!(!wide.boxes.is_empty());
+    let mids = |c: &SystemCertificate| -> Vec<Vec<i64>> {
+        let mut v: Vec<Vec<i64>> = c
+            .boxes
+            .iter()
+            .map(|b| b.theta.iter().map(|t| (t * 1e6).round() as i64).collect())
+            .collect();
+        v.sort();
+        v
+    };
+    assert_eq!(mids(&wide), mids(&narrow));
 }

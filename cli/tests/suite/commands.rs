@@ -920,14 +920,14 @@ fn analyze_certify_proves_the_critical_points_or_says_why_not() {
             "--target",
             "2.5,0.5",
         ])
-        .args(["--circle", "0.3,2.6", "--certify"])
+        .args(["--circle", "0.3,2.6", "--certify=3"])
         .arg(&three)
         .arg("--out")
         .arg(dir.join("three")));
     assert_eq!(rc, 0, "{err}");
     assert!(out.contains("its list is proven complete"), "{out}");
     let json = study_json(&dir.join("three"));
-    let c = &json["certificate"];
+    let c = &json["certificate"]["critical"];
     let boxes = c["system"]["boxes"].as_array().unwrap();
     assert_eq!(
         boxes.len(),
@@ -939,6 +939,21 @@ fn analyze_certify_proves_the_critical_points_or_says_why_not() {
         assert!(b["index"].is_u64(), "box {k}: {b}");
         assert!(c["found_by_search"][k].is_u64(), "box {k} unmatched: {c}");
     }
+    // the algorithmic singular points take longer than 3 s (24 s in this profile): the
+    // boxes left are listed, every point the search found lies in a box or in what is
+    // left, and the text says it is not proven
+    let a = &json["certificate"]["algorithmic"];
+    assert!(a["system"]["undecided_boxes"].as_u64() > Some(0), "{a}");
+    assert!(a["system"]["undecided_volume"].as_f64() > Some(0.0), "{a}");
+    assert!(
+        a["system"]["band"].is_string() && a["unexplained"] == serde_json::json!([]),
+        "{a}"
+    );
+    assert!(
+        out.contains("left undecided: there may be algorithmic singular points the list lacks"),
+        "{out}"
+    );
+    assert!(!out.contains("proven complete outside the band"), "{out}");
     // without --certify there is no certificate in the record
     let (rc, _, err) = run(bin()
         .args([

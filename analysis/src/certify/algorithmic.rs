@@ -1,0 +1,166 @@
+//! System (b): the algorithmic singular points on the θ1-quotient of a position arm,
+//! where the MCL (g = 0) meets det ZᵀBZ = 0 (the paper's Fig. 3 points; Eqs. 7, 10):
+//! F = [Z_Pᵀ∇C ; det(Z_Pᵀ (D B) Z_P)], n − 1 equations in θ2…θn.
+//!
+//! D B = D ∇²C − Σ_i (adj(G) J∇C)_i ∇²f_i with G = J Jᵀ and D = det G (B times D, so that
+//! no division by D is needed): where D > 0 its determinant on the null space vanishes
+//! exactly where ZᵀBZ is singular, in any basis of full rank. Where D = 0 the system
+//! degenerates (for the manipulability ∇D = 0 there, so g = 0 on the whole singular set),
+//! so boxes with D < δ over them are left out as a band, and the certificate says so.
+
+use nalgebra::SVector;
+use nullspace_runtime::{Enclose, Interval, Jet, Real};
+
+use super::critical::{jets, pivoted_basis, point};
+use super::krawczyk::{BoxSystem, Eval};
+
+/// The system on an arm with a position task (M = 2).
+pub(crate) struct Algorithmic<'a, A, const N: usize, const M: usize, const R: usize> {
+    pub arm: &'a A,
+    /// Which of θ2…θn are angles.
+    pub periodic: Vec<bool>,
+    /// Boxes whose D = det(J Jᵀ) stays below this are the band.
+    pub delta: f64,
+}
+
+type J<const N: usize> = Jet<Interval, N>;
+
+/// det of a small square matrix (r ≤ 4: the analysis's arms) by cofactors, in any scalar:
+/// no pivoting, so no choice that an interval could not make.
+pub(crate) fn det<T: Real>(a: &[Vec<T>]) -> T {
+    match a.len() {
+        0 => T::from_f64(1.0),
+        1 => a[0][0],
+        2 => a[0][0] * a[1][1] - a[0][1] * a[1][0],
+        n => (0..n).fold(T::from_f64(0.0), |acc, c| {
+            let minor: Vec<Vec<T>> = a[1..]
+                .iter()
+                .map(|row| {
+                    row.iter()
+                        .enumerate()
+                        .filter(|&(k, _)| k != c)
+                        .map(|(_, v)| *v)
+                        .collect()
+                })
+                .collect();
+            let term = a[0][c] * det(&minor);
+            if c % 2 == 0 { acc + term } else { acc - term }
+        }),
+    }
+}
+
+/// Z_Pᵀ (D B) Z_P (r × r) and g = Z_Pᵀ∇C from the enclosure's values, in any scalar.
+pub(crate) fn scaled_reduced_hessian<T: Real, const N: usize>(
+    jac: &nalgebra::SMatrix<T, 2, N>,
+    gradient: &SVector<T, N>,
+    hess: &nalgebra::SMatrix<T, N, N>,
+    tasks: [&nalgebra::SMatrix<T, N, N>; 2],
+    pivot: [usize; 2],
+) -> (Vec<T>, Vec<Vec<T>>) {
+    let zero = T::from_f64(0.0);
+    let dot = |a: usize, b: usize| (0..N).fold(zero, |s, c| s + jac[(a, c)] * jac[(b, c)]);
+    let (g00, g01, g11) = (dot(0, 0), dot(0, 1), dot(1, 1));
+    let d = g00 * g11 - g01 * g01;
+    let jg = |a: usize| (0..N).fold(zero, |s, c| s + jac[(a, c)] * gradient[c]);
+    let (w0, w1) = (jg(0), jg(1));
+    // D λ = adj(G) J∇C
+    let dl = [g11 * w0 - g01 * w1, g00 * w1 - g01 * w0];
+    let b =
+        |k: usize, l: usize| d * hess[(k, l)] - dl[0] * tasks[0][(k, l)] - dl[1] * tasks[1][(k, l)];
+    let z = pivoted_basis(jac, pivot);
+    let g = z
+        .iter()
+        .map(|zc| (0..N).fold(zero, |s, k| s + zc[k] * gradient[k]))
+        .collect();
+    let r = z.len();
+    let a = (0..r)
+        .map(|i| {
+            (0..r)
+                .map(|j| {
+                    let mut s = zero;
+                    for k in 0..N {
+                        let bz = (0..N).fold(zero, |s, l| s + b(k, l) * z[j][l]);
+                        s = s + z[i][k] * bz;
+                    }
+                    s
+                })
+                .collect()
+        })
+        .collect();
+    (g, a)
+}
+
+impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize> BoxSystem
+    for Algorithmic<'_, A, N, M, R>
+{
+    type Choice = [usize; 2];
+
+    fn dim(&self) -> usize {
+        N - 1
+    }
+
+    fn periodic(&self) -> &[bool] {
+        &self.periodic
+    }
+
+    /// g excludes 0 by its natural enclosure (first order, no Hessians).
+    fn screen(&self, x: &[Interval]) -> bool {
+        let e = self.arm.enclose(&point(x), false);
+        let jac = nalgebra::SMatrix::<Interval, 2, N>::from_fn(|i, j| e.jacobian[(i, j)]);
+        let Some(pivot) = super::critical::choose(&jac) else {
+            return false;
+        };
+        pivoted_basis(&jac, pivot).iter().any(|z| {
+            !(0..N)
+                .fold(Interval::point(0.0), |s, k| s + z[k] * e.gradient[k])
+                .contains_zero()
+        })
+    }
+
+    /// D = det(J Jᵀ) < δ over the whole box.
+    fn band(&self, x: &[Interval]) -> bool {
+        let p = self.arm.enclose(&point(x), false);
+        let j = p.jacobian;
+        let dot = |a: usize, b: usize| {
+            (0..N).fold(Interval::point(0.0), |s, c| s + j[(a, c)] * j[(b, c)])
+        };
+        let d = dot(0, 0) * dot(1, 1) - dot(0, 1) * dot(0, 1);
+        d.hi < self.delta
+    }
+
+    fn eval(&self, x: &[Interval], pivot: Option<[usize; 2]>) -> Option<(Eval, [usize; 2])> {
+        let d = N - 1;
+        let e = self.arm.enclose(&jets(x), true);
+        let jac = nalgebra::SMatrix::<J<N>, 2, N>::from_fn(|i, j| e.jacobian[(i, j)]);
+        let pivot = match pivot {
+            Some(p) => p,
+            None => super::critical::choose(&jac.map(|v| v.v))?,
+        };
+        let (hess, tasks) = e.second.as_ref()?;
+        let (g, a) = scaled_reduced_hessian(&jac, &e.gradient, hess, [&tasks[0], &tasks[1]], pivot);
+        let mut rows = g;
+        rows.push(det(&a));
+        let eval = Eval {
+            f: rows.iter().map(|r| r.v).collect(),
+            jac: rows.iter().flat_map(|r| r.d[..d].to_vec()).collect(),
+        };
+        Some((eval, pivot))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::det;
+
+    #[test]
+    fn cofactor_determinants() {
+        assert_eq!(det::<f64>(&[vec![2.0]]), 2.0);
+        assert_eq!(det::<f64>(&[vec![1.0, 2.0], vec![3.0, 4.0]]), -2.0);
+        let a = vec![
+            vec![2.0, 0.0, 1.0],
+            vec![1.0, 3.0, 2.0],
+            vec![1.0, 1.0, 1.0],
+        ];
+        assert_eq!(det::<f64>(&a), 2.0 * 1.0 - 0.0 + 1.0 * (1.0 - 3.0));
+    }
+}
