@@ -408,6 +408,13 @@ mod tests {
             }
         }
         assert!(checked > 100, "{checked}");
+        // the paper's arm with its tip at the base: two circles (the triangle 3, 2.5, 2
+        // and its mirror image, each turning freely)
+        let paper = nullspace_runtime::DhArm::paper();
+        assert_eq!(
+            manifold_betti(&paper, &SVector::from([0.0, 0.0])),
+            Ok(vec![2, 2])
+        );
         // folded flat, or unable to close: no smooth manifold
         assert_eq!(at_the_base(&[1.0, 1.0, 2.0]), Err(NoBetti::NotGeneric));
         assert_eq!(at_the_base(&[1.0, 1.0, 3.0]), Err(NoBetti::NotGeneric));

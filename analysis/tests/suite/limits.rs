@@ -70,3 +70,52 @@ fn barrier_critical_points_lie_inside_the_limits() {
         assert!(g[0].abs() < 1e-9 && p.h.is_finite(), "g = {g}, H = {}", p.h);
     }
 }
+
+/// The paper's circle, except that its velocity is not finite after t = 0.4.
+struct Broken;
+
+impl nullspace_analysis::Trajectory<2> for Broken {
+    fn position(&self, t: f64) -> SVector<f64, 2> {
+        Circle { r: 1.0, c: 3.0 }.position(t)
+    }
+    fn velocity(&self, t: f64) -> SVector<f64, 2> {
+        if t > 0.4 {
+            SVector::from([f64::NAN, 0.0])
+        } else {
+            Circle { r: 1.0, c: 3.0 }.velocity(t)
+        }
+    }
+    fn duration(&self) -> f64 {
+        1.0
+    }
+}
+
+#[test]
+fn a_failure_no_margin_explains_is_stalled_not_a_singularity() {
+    use nullspace_analysis::Trajectory;
+    // the global maximum: far from every singularity along the circle
+    let start = SVector::from([-1.52148, 1.95101, 1.35324]);
+    let arm = DhArm::paper();
+    for method in [
+        Method::ExtendedJacobian { gain: 10.0 },
+        Method::GradientProjection { gain: 10.0, k: 0.0 },
+    ] {
+        let run = track(&arm, &Broken, &method, &start, &TrackOptions::default()).unwrap();
+        assert_eq!(run.outcome, Outcome::Stalled, "{method:?}");
+        assert_eq!(run.outcome.name(), "stalled");
+        // the end is one finite state, at its own time, before the failure
+        assert!(run.t_end <= 0.4 && run.t_end > 0.3, "t = {}", run.t_end);
+        assert!(run.theta_end.iter().all(|v| v.is_finite()));
+        let last = run.samples.last().unwrap();
+        assert_eq!((last.t, last.theta), (run.t_end, run.theta_end));
+        let tip = arm.position(&run.theta_end);
+        assert!((tip - Broken.position(run.t_end)).norm() < 1e-6);
+        // the margins there are far from their thresholds (the algorithmic margin is
+        // the extended Jacobian's; gradient projection has none)
+        assert!(last.sigma_j > 1e-2, "{last:?}");
+        match method {
+            Method::ExtendedJacobian { .. } => assert!(last.algorithmic_margin > 1e-2),
+            Method::GradientProjection { .. } => assert!(last.algorithmic_margin.is_nan()),
+        }
+    }
+}
