@@ -284,7 +284,7 @@ fn sort_for_report<const N: usize>(found: &mut [CriticalPoint<N>]) {
 }
 
 /// Marks every maximum whose H ties the largest maximum's to [`GLOBAL_TIE`] relative.
-fn mark_global_maxima<const N: usize>(points: &mut [CriticalPoint<N>]) {
+pub(crate) fn mark_global_maxima<const N: usize>(points: &mut [CriticalPoint<N>]) {
     let maxima = points.iter().filter(|c| c.kind == Extremum::Maximum);
     let Some(best) = maxima.map(|c| c.h).reduce(f64::max) else {
         return;

@@ -361,7 +361,8 @@ pub struct Study<const N: usize> {
     pub manifolds: Vec<Manifold<N>>,
     /// The manifold meshed in (θ2, θ3, θ4) (r = 2, see [`manifold_mesh`](super::manifold_mesh)).
     pub mesh: Option<ManifoldMesh<N>>,
-    /// Critical points of H on the manifold, largest H first.
+    /// Critical points of H on the manifold, largest H first; after them any that a
+    /// certificate found and the search missed ([`Study::certify`]).
     pub points: Vec<CriticalPoint<N>>,
     /// The manifold's Betti numbers, or why none apply ([`manifold_betti`](super::manifold_betti)).
     pub betti: Result<Vec<usize>, super::NoBetti>,
@@ -381,7 +382,8 @@ pub struct Study<const N: usize> {
     pub sfs: Option<SfsEstimate>,
     /// The algorithmic singular points (MCL ∩ {det ZᵀBZ = 0}), Newton-refined: on the map
     /// for 3R arms, on the whole quotient for other position arms with a revolute base;
-    /// for pose arms, samples of the algorithmic curves ([`super::algorithmic_points`]).
+    /// for pose arms, samples of the algorithmic curves ([`super::algorithmic_points`]);
+    /// after them any that a certificate found and the search missed.
     pub algorithmic: Vec<AlgorithmicPoint>,
     /// How the algorithmic points were found: rounds and seeds, and how many tracking found.
     pub algorithmic_search: SearchRecord,

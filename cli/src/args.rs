@@ -111,10 +111,12 @@ pub enum Command {
         /// stops where det J_m = 0 (r > 1) are reported as representational singularities.
         #[arg(long, value_enum, default_value_t = BasisArg::Pivoted)]
         basis: BasisArg,
-        /// Prove the critical points too (interval branch-and-prune with the Krawczyk
-        /// test; position tasks, revolute base): every point in a box proven to hold
-        /// exactly one, its Morse index proven, the rest of the θ1-quotient proven free of
-        /// them, within SECONDS (`--certify=60`; default 300); what is left undecided is said.
+        /// Prove the critical points and the algorithmic singular points too (interval
+        /// branch-and-prune with the Krawczyk test; position tasks, revolute base): every
+        /// point in a box proven to hold exactly one, the critical points' Morse indices
+        /// proven, the rest of the θ1-quotient proven free of them; each system's search
+        /// stops after SECONDS (`--certify=60`; default 300), and what is left undecided
+        /// is said (the separate check that follows takes up to about as long again).
         #[arg(long, value_name = "SECONDS", num_args = 0..=1, require_equals = true, default_missing_value = "300", value_parser = seconds)]
         certify: Option<f64>,
         /// Skip the runs' animations (GIF).

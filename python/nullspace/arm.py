@@ -295,8 +295,9 @@ class Arm:
         circle ``(r, c)`` (Eq. 18; default ``(1, 3)``) or the ``line`` (x0, y0, x1, y1),
         the maps on a ``grid``², ``slice`` (joints J, K numbered from 1, for n > 3),
         ``starts`` (``"all"`` or ``"maxima"``) and ``basis`` (``"pivoted"`` or
-        ``"adjugate"``). ``certify=True`` (or a time budget in seconds) proves the
-        critical points too (position tasks with a revolute base): the study's
+        ``"adjugate"``). ``certify=True`` (or a time budget in seconds per system) proves
+        the critical points and the algorithmic singular points too (position tasks with a
+        revolute base), adding any the search missed to its lists: the study's
         ``certificate`` then says what was proven. Runs with the GIL released."""
         args: list = []
 

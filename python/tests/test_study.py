@@ -120,13 +120,16 @@ def test_certify_proves_the_critical_points_of_an_arm_that_is_not_the_papers():
     assert sorted(c.found_by_search) == list(range(len(s.critical_points)))
     assert "its list is proven complete" in s.tables()
     # on the coarse grid the search finds half of the algorithmic singular points: every
-    # one it found is in a certified box, and the certificate holds the ones it missed
+    # one it found is in a certified box, and the ones it missed join the study's list
     a = s.certificate.algorithmic
     assert a.system.undecided_boxes == 0 and a.system.band and a.unexplained == []
     found = [f for f in a.found_by_search if f is not None]
-    assert sorted(found) == list(range(len(s.algorithmic_singular_points)))
     missed = len(a.system.boxes) - len(found)
-    assert missed > 0 and f"it missed {missed}" in s.tables()
+    listed = len(s.algorithmic_singular_points)
+    assert missed > 0 and listed == len(a.system.boxes)
+    assert sorted(found) == list(range(listed - missed))
+    assert a.found_by_certificate == list(range(listed - missed, listed))
+    assert f"it missed {missed}, and {missed} of them are now in its list" in s.tables()
     assert arm.analyze(target=(2.5, 0.5), circle=(0.3, 2.6), grid=16).certificate is None
 
 

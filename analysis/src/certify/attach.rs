@@ -22,6 +22,9 @@ pub struct Matched {
     /// outside its band (a contradiction: such a point is not a solution to the search's
     /// tolerance, or the certificate is wrong; always empty so far).
     pub unexplained: Vec<usize>,
+    /// The points the search missed, added to the study's list from their boxes (by
+    /// index into it: after the search's own).
+    pub found_by_certificate: Vec<usize>,
 }
 
 impl Matched {
@@ -35,6 +38,16 @@ impl Matched {
     /// point lies in a box.
     pub fn proves_the_search_complete(&self) -> bool {
         self.system.is_complete() && self.missed_by_search() == 0 && self.unexplained.is_empty()
+    }
+
+    /// The boxes no point of the search lies in.
+    fn missed(&self) -> impl Iterator<Item = &super::CertifiedBox> {
+        self.system
+            .boxes
+            .iter()
+            .zip(&self.found_by_search)
+            .filter(|(_, f)| f.is_none())
+            .map(|(b, _)| b)
     }
 
     /// Matches `found` (θ2…θn of each point) with the boxes of `system`.
@@ -74,6 +87,7 @@ impl Matched {
             system,
             found_by_search,
             unexplained,
+            found_by_certificate: Vec::new(),
         }
     }
 }
@@ -93,7 +107,11 @@ impl Matched {
 /// let c = study.certify(&arm, &CertifyOptions { singular_band: 1e-3, ..Default::default() }).unwrap();
 /// assert!(c.critical.proves_the_search_complete());
 /// assert_eq!(c.critical.found_by_search.len(), c.critical.system.boxes.len());
-/// assert!(c.algorithmic.as_ref().unwrap().system.is_complete());
+/// let a = c.algorithmic.clone().unwrap();
+/// assert!(a.system.is_complete());
+/// // the coarse map's search missed some algorithmic singular points: they joined its list
+/// assert!(!a.found_by_certificate.is_empty());
+/// assert_eq!(study.algorithmic.len(), a.system.boxes.len());
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
@@ -153,10 +171,40 @@ impl<const N: usize> Study<N> {
             dot(0, 0) * dot(1, 1) - dot(0, 1) * dot(0, 1)
         };
         let system = certify_critical_points(arm, &x, options)?;
-        let critical = Matched::of(system, &points, &kinds, det_jjt);
+        let mut critical = Matched::of(system, &points, &kinds, det_jjt);
+        // what the search missed joins its list, refined and classified like its own
+        let seeds: Vec<SVector<f64, N>> = critical
+            .missed()
+            .map(|b| SVector::from_iterator(b.theta.iter().copied()))
+            .collect();
+        if !seeds.is_empty() {
+            let o = &self.options;
+            let added = crate::critical_points_from(
+                arm,
+                &x,
+                &seeds,
+                o.classification_rel_tol,
+                &o.tolerances,
+            )?;
+            critical.found_by_certificate =
+                (self.points.len()..self.points.len() + added.len()).collect();
+            self.points.extend(added);
+            crate::critical::mark_global_maxima(&mut self.points);
+        }
         let found: Vec<Vec<f64>> = self.algorithmic.iter().map(|p| p.theta.clone()).collect();
         let system = certify_algorithmic_points(arm, options)?;
-        let algorithmic = Matched::of(system, &found, &kinds, det_jjt);
+        let mut algorithmic = Matched::of(system, &found, &kinds, det_jjt);
+        let added: Vec<crate::AlgorithmicPoint> = algorithmic
+            .missed()
+            .map(|b| crate::AlgorithmicPoint {
+                theta: b.theta[1..].to_vec(),
+                radius: b.radius,
+                heading: None,
+            })
+            .collect();
+        algorithmic.found_by_certificate =
+            (self.algorithmic.len()..self.algorithmic.len() + added.len()).collect();
+        self.algorithmic.extend(added);
         Ok(self.certificate.insert(StudyCertificate {
             critical,
             algorithmic: Some(algorithmic),
@@ -181,8 +229,11 @@ fn plural(n: usize, what: &str) -> String {
 fn system_in_words(m: &Matched, what: &str, indices: bool) -> String {
     let s = &m.system;
     let mut t = format!(
-        "Certificate of the {what}s (interval branch-and-prune, Krawczyk test, checked again): {}, each proven alone in its box",
-        plural(s.boxes.len(), what)
+        "Certificate of the {what}s (interval branch-and-prune, Krawczyk test, checked again): {}",
+        match s.boxes.len() {
+            0 => format!("no {what} proven"),
+            n => format!("{}, each proven alone in its box", plural(n, what)),
+        }
     );
     if indices {
         let proven = s.boxes.iter().filter(|b| b.index.is_some()).count();
@@ -240,7 +291,15 @@ fn system_in_words(m: &Matched, what: &str, indices: bool) -> String {
                 None => ": its list is proven complete".to_string(),
             }
         } else if missed > 0 {
-            format!("; it missed {missed}")
+            format!(
+                "; it missed {missed}, and {} of them {} now in its list (found by the certificate)",
+                m.found_by_certificate.len(),
+                if m.found_by_certificate.len() == 1 {
+                    "is"
+                } else {
+                    "are"
+                }
+            )
         } else {
             String::new()
         }

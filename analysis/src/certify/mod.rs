@@ -38,7 +38,9 @@ pub struct CertifyOptions {
     /// Boxes narrower than this (radians, or length units for a prismatic joint) in
     /// every coordinate are left undecided.
     pub min_width: f64,
-    /// The time budget of one system, in seconds; what is left then is undecided.
+    /// The time budget of one system's search, in seconds; what is left then is
+    /// undecided (the separate check after it re-runs what was decided, which takes up to
+    /// about as long again).
     pub seconds: f64,
     /// The range ±span of a prismatic joint without limits (the certificate covers it).
     pub prismatic_span: f64,
