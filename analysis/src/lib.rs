@@ -32,7 +32,7 @@ mod trajectory;
 mod workspace;
 
 pub use certify::{
-    CertifiedBox, CertifyOptions, Matched, StudyCertificate, SystemCertificate,
+    CertifiedBox, CertifyOptions, Matched, StudyCertificate, SystemCertificate, certifiable,
     certify_algorithmic_points, certify_critical_points,
 };
 pub use critical::{

@@ -366,6 +366,10 @@ pub fn observe<const N: usize, const M: usize, const R: usize>(
     certify: Option<&nullspace_analysis::CertifyOptions>,
     quiet: bool,
 ) -> Result<Study<N>, CliError> {
+    // refused before the study, not after it
+    if let Some(c) = certify {
+        nullspace_analysis::certifiable(arm, c)?;
+    }
     let bar = progress(quiet);
     bar.enable_steady_tick(Duration::from_millis(120));
     let study = Study::run_observed(arm, options, &mut |stage| match stage {
@@ -398,7 +402,9 @@ pub fn observe<const N: usize, const M: usize, const R: usize>(
     if let Some(c) = certify {
         let bar = progress(quiet);
         bar.enable_steady_tick(Duration::from_millis(120));
-        bar.set_message("proving the critical points (interval branch-and-prune)");
+        bar.set_message(
+            "proving the critical and algorithmic singular points (interval branch-and-prune)",
+        );
         let proof = study.certify(arm, c).map(|_| ());
         bar.finish_and_clear();
         proof?;

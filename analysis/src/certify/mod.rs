@@ -190,7 +190,7 @@ pub fn certify_critical_points<const N: usize, const M: usize, const R: usize, A
 where
     A: Enclose<N, M, R> + PlanarArm<N, M, R> + Sync,
 {
-    check(arm, options)?;
+    certifiable(arm, options)?;
     if !x.iter().all(|v| v.is_finite()) {
         return Err(AnalysisError::NonFinite { what: "the target" });
     }
@@ -263,7 +263,7 @@ pub fn certify_algorithmic_points<const N: usize, const M: usize, const R: usize
 where
     A: Enclose<N, M, R> + PlanarArm<N, M, R> + Sync,
 {
-    check(arm, options)?;
+    certifiable(arm, options)?;
     let started = std::time::Instant::now();
     let kinds = arm.joint_kinds();
     let domain = critical::Critical::<A, N, M, R>::domain(
@@ -320,7 +320,23 @@ where
 }
 
 /// The options' and the arm's checks, shared by both systems.
-fn check<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+/// Whether [`certify_critical_points`] and [`certify_algorithmic_points`] cover `arm` with
+/// `options`: what a caller checks before the work that a certificate would follow.
+///
+/// # Errors
+/// [`AnalysisError::NotCertifiable`] for a pose task or a prismatic base,
+/// [`AnalysisError::InvalidOption`] for options that are not positive.
+///
+/// # Example
+/// ```
+/// use nullspace_analysis::{AnalysisError, CertifyOptions, certifiable};
+/// use nullspace_runtime::{DhArm, Joint, Task};
+/// assert!(certifiable(&DhArm::paper(), &CertifyOptions::default()).is_ok());
+/// let pose = DhArm::<4, 3, 1>::new(Task::Pose, [Joint::revolute(1.0); 4]).unwrap();
+/// let e = certifiable(&pose, &CertifyOptions::default());
+/// assert!(matches!(e, Err(AnalysisError::NotCertifiable(_))));
+/// ```
+pub fn certifiable<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     options: &CertifyOptions,
 ) -> Result<(), AnalysisError> {

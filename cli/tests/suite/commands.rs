@@ -991,6 +991,8 @@ fn analyze_certify_proves_the_critical_points_or_says_why_not() {
         .arg(dir.join("pose")));
     assert_eq!(rc, 1, "{err}");
     assert!(err.contains("certificates cover position tasks"), "{err}");
+    // refused before the study runs: no record is written
+    assert!(!dir.join("pose").join("study.json").exists());
     for bad in [
         "--certify=0",
         "--certify=-3",
