@@ -40,8 +40,10 @@ class Study:
     with ``theta``, ``h``, ``kind``, ``index``, ``component``...), ``components`` (with
     their Morse checks), ``tracking`` (runs with their outcomes), ``sfs_fraction``,
     ``algorithmic_singular_points``, ``algorithmic_search``, ``meta`` and, where
-    ``analyze(certify=...)`` asked for it, ``certificate`` (``None`` otherwise: its
-    ``system.boxes``, each proven to hold one critical point, ``found_by_search``).
+    ``analyze(certify=...)`` asked for it, ``certificate`` (``None`` otherwise): its
+    ``critical`` and ``algorithmic`` parts, each with ``system.boxes`` (each proven to
+    hold one point), ``found_by_search`` and ``found_by_certificate`` (the points the
+    search missed, added to the study's lists).
     :meth:`to_dict` is ``study.json`` itself.
     """
 
