@@ -164,11 +164,9 @@ impl<const N: usize> Study<N> {
             .collect();
         // D at θ1 = 0, θ2…θn = q: whether a point lies outside a band
         let det_jjt = |q: &[f64]| {
-            let t = SVector::<f64, N>::from_fn(|k, _| if k == 0 { 0.0 } else { q[k - 1] });
-            // position rows only (M = 2 here: the certificates refuse pose tasks first)
-            let j = arm.jacobian(&t);
-            let dot = |a: usize, b: usize| j.row(a).dot(&j.row(b));
-            dot(0, 0) * dot(1, 1) - dot(0, 1) * dot(0, 1)
+            arm.det_jjt(&SVector::<f64, N>::from_fn(|k, _| {
+                if k == 0 { 0.0 } else { q[k - 1] }
+            }))
         };
         let system = certify_critical_points(arm, &x, options)?;
         let mut critical = Matched::of(system, &points, &kinds, det_jjt);

@@ -200,10 +200,7 @@ where
     let sys = critical::Critical::<A, N, M, R> {
         arm,
         rho2: x0 * x0 + x1 * x1,
-        periodic: kinds[1..]
-            .iter()
-            .map(|k| *k == nullspace_runtime::JointKind::Revolute)
-            .collect(),
+        periodic: periodic(&kinds),
     };
     let domain = critical::Critical::<A, N, M, R>::domain(
         &kinds,
@@ -272,22 +269,12 @@ where
         options.prismatic_span,
     );
     // L ≥ |f| over the whole domain: the enclosure of f over it
-    let whole: SVector<Interval, N> = SVector::from_fn(|k, _| {
-        if k == 0 {
-            Interval::point(0.0)
-        } else {
-            domain[k - 1]
-        }
-    });
-    let p = arm.enclose_position(&whole);
+    let p = arm.enclose_position(&critical::point::<N>(&domain));
     let reach = p[0].mag().hypot(p[1].mag());
     let delta = options.singular_band * reach.powi(4);
     let sys = algorithmic::Algorithmic::<A, N, M, R> {
         arm,
-        periodic: kinds[1..]
-            .iter()
-            .map(|k| *k == nullspace_runtime::JointKind::Revolute)
-            .collect(),
+        periodic: periodic(&kinds),
         delta,
     };
     let paving = pave(&sys, domain.clone(), &limits(options));
@@ -361,6 +348,14 @@ pub fn certifiable<const N: usize, const M: usize, const R: usize, A: PlanarArm<
         ));
     }
     Ok(())
+}
+
+/// Which of θ2…θn are angles (their boxes wrap modulo 2π).
+fn periodic(kinds: &[nullspace_runtime::JointKind]) -> Vec<bool> {
+    kinds[1..]
+        .iter()
+        .map(|k| *k == nullspace_runtime::JointKind::Revolute)
+        .collect()
 }
 
 fn limits(options: &CertifyOptions) -> Limits {
