@@ -36,10 +36,12 @@ pub struct Interval {
     pub hi: f64,
 }
 
+#[inline]
 fn down(x: f64) -> f64 {
     x.next_down()
 }
 
+#[inline]
 fn up(x: f64) -> f64 {
     x.next_up()
 }
@@ -52,6 +54,7 @@ impl Interval {
     };
 
     /// [lo, hi]; [`ENTIRE`](Self::ENTIRE) if a bound is NaN or lo > hi.
+    #[inline]
     pub fn new(lo: f64, hi: f64) -> Interval {
         if lo <= hi {
             Interval { lo, hi }
@@ -61,31 +64,37 @@ impl Interval {
     }
 
     /// The one point x.
+    #[inline]
     pub fn point(x: f64) -> Interval {
         Interval::new(x, x)
     }
 
     /// [rn − 1 ulp, rn + 1 ulp]: what holds the exact result of one rounded operation.
+    #[inline]
     fn rounded(lo: f64, hi: f64) -> Interval {
         Interval::new(down(lo), up(hi))
     }
 
     /// Whether x lies in it (false for NaN).
+    #[inline]
     pub fn contains(self, x: f64) -> bool {
         self.lo <= x && x <= self.hi
     }
 
     /// Whether 0 lies in it.
+    #[inline]
     pub fn contains_zero(self) -> bool {
         self.contains(0.0)
     }
 
     /// hi − lo, rounded up.
+    #[inline]
     pub fn width(self) -> f64 {
         up(self.hi - self.lo)
     }
 
     /// A point inside, near the middle (0 for the entire line).
+    #[inline]
     pub fn mid(self) -> f64 {
         if self.lo.is_finite() && self.hi.is_finite() {
             let m = 0.5 * self.lo + 0.5 * self.hi;
@@ -100,6 +109,7 @@ impl Interval {
     }
 
     /// The largest |x| in it.
+    #[inline]
     pub fn mag(self) -> f64 {
         self.lo.abs().max(self.hi.abs())
     }
@@ -114,16 +124,19 @@ impl Interval {
     }
 
     /// Whether it lies inside the interior of `outer`.
+    #[inline]
     pub fn interior_of(self, outer: Interval) -> bool {
         outer.lo < self.lo && self.hi < outer.hi
     }
 
     /// Whether it lies inside `outer`.
+    #[inline]
     pub fn subset_of(self, outer: Interval) -> bool {
         outer.lo <= self.lo && self.hi <= outer.hi
     }
 
     /// The common part, if any.
+    #[inline]
     pub fn intersect(self, other: Interval) -> Option<Interval> {
         let (lo, hi) = (self.lo.max(other.lo), self.hi.min(other.hi));
         (lo <= hi).then_some(Interval { lo, hi })
@@ -162,6 +175,7 @@ impl Interval {
 
 impl Add for Interval {
     type Output = Interval;
+    #[inline]
     fn add(self, o: Interval) -> Interval {
         Interval::rounded(self.lo + o.lo, self.hi + o.hi)
     }
@@ -169,6 +183,7 @@ impl Add for Interval {
 
 impl Sub for Interval {
     type Output = Interval;
+    #[inline]
     fn sub(self, o: Interval) -> Interval {
         Interval::rounded(self.lo - o.hi, self.hi - o.lo)
     }
@@ -176,6 +191,7 @@ impl Sub for Interval {
 
 impl Neg for Interval {
     type Output = Interval;
+    #[inline]
     fn neg(self) -> Interval {
         Interval::new(-self.hi, -self.lo)
     }
@@ -183,6 +199,7 @@ impl Neg for Interval {
 
 impl Mul for Interval {
     type Output = Interval;
+    #[inline]
     fn mul(self, o: Interval) -> Interval {
         // exact zeros stay exact (0 · ∞ would be NaN): a constant 0 times anything is 0
         if (self.lo == 0.0 && self.hi == 0.0) || (o.lo == 0.0 && o.hi == 0.0) {
@@ -207,6 +224,7 @@ impl Mul for Interval {
 
 impl Div for Interval {
     type Output = Interval;
+    #[inline]
     fn div(self, o: Interval) -> Interval {
         if o.contains_zero() {
             return Interval::ENTIRE;

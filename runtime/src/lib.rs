@@ -44,6 +44,7 @@ pub mod reference;
 mod safe;
 mod sincos;
 mod step;
+mod taylor;
 
 pub use arm::{Evaluation, MapCell, PlanarArm, ToDhArm};
 #[cfg(feature = "std")]
@@ -76,6 +77,7 @@ pub use optimality::{
 pub use real::Real;
 pub use safe::{CheckedQuantity, EvalError, SafeArm, Tolerances};
 pub use step::{extended_jacobian_velocity, extended_system, task_error};
+pub use taylor::Taylor;
 
 /// Re-exports for generated code; not a stable API.
 #[doc(hidden)]

@@ -9,10 +9,10 @@
 //! so boxes with D < δ over them are left out as a band, and the certificate says so.
 
 use nalgebra::SVector;
-use nullspace_runtime::{Enclose, Interval, Jet, Real};
+use nullspace_runtime::{Enclose, Interval, Jet, Real, Taylor};
 
-use super::critical::{jets, pivoted_basis, point};
-use super::krawczyk::{BoxSystem, Eval};
+use super::critical::{jets, pivoted_basis, point, taylors};
+use super::krawczyk::{BoxSystem, Eval, Screen, judge};
 
 /// The system on an arm with a position task (M = 2).
 pub(crate) struct Algorithmic<'a, A, const N: usize, const M: usize, const R: usize> {
@@ -103,18 +103,33 @@ impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize>
         &self.periodic
     }
 
-    /// g excludes 0 by its natural enclosure (first order, no Hessians).
-    fn screen(&self, x: &[Interval]) -> bool {
+    /// g excludes 0 by its natural enclosure (first order, no Hessians), or some row of
+    /// F by its first-order Taylor model (tighter on small boxes by a factor that grows
+    /// as they shrink).
+    fn screen(&self, x: &[Interval]) -> Screen {
+        let open = Screen::Open { linear: false };
         let e = self.arm.enclose(&point(x), false);
         let jac = nalgebra::SMatrix::<Interval, 2, N>::from_fn(|i, j| e.jacobian[(i, j)]);
         let Some(pivot) = super::critical::choose(&jac) else {
-            return false;
+            return open;
         };
-        pivoted_basis(&jac, pivot).iter().any(|z| {
+        let natural = pivoted_basis(&jac, pivot).iter().any(|z| {
             !(0..N)
                 .fold(Interval::point(0.0), |s, k| s + z[k] * e.gradient[k])
                 .contains_zero()
-        })
+        });
+        if natural {
+            return Screen::Empty;
+        }
+        let t = self.arm.enclose(&taylors(x), true);
+        let Some((hess, tasks)) = t.second.as_ref() else {
+            return open;
+        };
+        let jac = nalgebra::SMatrix::<Taylor<N>, 2, N>::from_fn(|i, j| t.jacobian[(i, j)]);
+        let (mut rows, a) =
+            scaled_reduced_hessian(&jac, &t.gradient, hess, [&tasks[0], &tasks[1]], pivot);
+        rows.push(det(&a));
+        judge(&rows)
     }
 
     /// D = det(J Jᵀ) < δ over the whole box.

@@ -8,9 +8,9 @@
 //! there (with the fixed pivot, g also vanishes where det J_m = 0).
 
 use nalgebra::{DMatrix, SVector};
-use nullspace_runtime::{Enclose, Interval, Jet, JointKind, Real};
+use nullspace_runtime::{Enclose, Interval, Jet, JointKind, Real, Taylor};
 
-use super::krawczyk::{BoxSystem, Eval};
+use super::krawczyk::{BoxSystem, Eval, Screen, judge};
 
 /// The system on an arm with a position task (M = 2).
 pub(crate) struct Critical<'a, A, const N: usize, const M: usize, const R: usize> {
@@ -55,6 +55,14 @@ pub(crate) fn jets<const N: usize>(x: &[Interval]) -> SVector<J<N>, N> {
     SVector::from_fn(|k, _| match k {
         0 => J::<N>::constant(Interval::point(0.0)),
         _ => J::<N>::variable(x[k - 1], k - 1),
+    })
+}
+
+/// The same as first-order Taylor models over the box.
+pub(crate) fn taylors<const N: usize>(x: &[Interval]) -> SVector<Taylor<N>, N> {
+    SVector::from_fn(|k, _| match k {
+        0 => Taylor::constant(Interval::point(0.0)),
+        _ => Taylor::variable(x[k - 1], k - 1),
     })
 }
 
@@ -104,27 +112,30 @@ impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize>
         &self.periodic
     }
 
-    /// |p|² − |x|² excludes 0: by its natural enclosure over the box, or by the
-    /// mean-value form |p(m)|² − |x|² + ∇|p|²(X)·(X − m), far tighter on small boxes
-    /// (the natural one squares enclosures of sums of cosines).
-    fn screen(&self, x: &[Interval]) -> bool {
-        let p = self.arm.enclose_position(&jets(x));
-        let over = p[0] * p[0] + p[1] * p[1] - J::<N>::constant(self.rho2);
-        if !over.v.contains_zero() {
-            return true;
+    /// |p|² − |x|² excludes 0 by its natural enclosure over the box, or some row of F
+    /// by its first-order Taylor model (far tighter on small boxes: the natural one
+    /// squares enclosures of sums of cosines), with the pivot whose minor the models
+    /// bound farthest from 0.
+    fn screen(&self, x: &[Interval]) -> Screen {
+        let p = self.arm.enclose_position(&point(x));
+        if !(p[0] * p[0] + p[1] * p[1] - self.rho2).contains_zero() {
+            return Screen::Empty;
         }
-        let m: Vec<Interval> = x.iter().map(|v| Interval::point(v.mid())).collect();
-        let q: SVector<Interval, N> = SVector::from_fn(|k, _| {
-            if k == 0 {
-                Interval::point(0.0)
-            } else {
-                m[k - 1]
+        let t = self.arm.enclose(&taylors(x), false);
+        let p = t.position;
+        let mut rows = vec![p[0] * p[0] + p[1] * p[1] - Taylor::constant(self.rho2)];
+        let jac = nalgebra::SMatrix::<Taylor<N>, 2, N>::from_fn(|i, j| t.jacobian[(i, j)]);
+        if let Some(pivot) = choose(&jac.map(|v| v.bound())) {
+            for z in pivoted_basis(&jac, pivot) {
+                let zero = Taylor::constant(Interval::point(0.0));
+                rows.push((0..N).fold(zero, |acc, k| acc + z[k] * t.gradient[k]));
             }
-        });
-        let pm = self.arm.enclose_position(&q);
-        let at = pm[0] * pm[0] + pm[1] * pm[1] - self.rho2;
-        let mv = (0..N - 1).fold(at, |acc, k| acc + over.d[k] * (x[k] - m[k]));
-        !mv.contains_zero()
+        }
+        match judge(&rows) {
+            // without a pivot, the constraint alone can say nothing more
+            Screen::Open { .. } if rows.len() == 1 => Screen::Open { linear: false },
+            s => s,
+        }
     }
 
     fn eval(&self, x: &[Interval], pivot: Option<[usize; 2]>) -> Option<(Eval, [usize; 2])> {

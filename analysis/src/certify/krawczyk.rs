@@ -17,9 +17,10 @@ pub(crate) trait BoxSystem: Sync {
     fn dim(&self) -> usize;
     /// Which coordinates are angles (2π-periodic).
     fn periodic(&self) -> &[bool];
-    /// Whether an equation that needs no choice proves `x` empty: a cheap first screen,
-    /// and what decides a box where no choice exists.
-    fn screen(&self, x: &[Interval]) -> bool;
+    /// The enclosures without derivatives, before the Krawczyk test: whether they prove
+    /// `x` empty (what decides a box where no choice exists), and if not, where to split
+    /// and whether the test is worth its cost there.
+    fn screen(&self, x: &[Interval]) -> Screen;
     /// Whether `x` lies wholly in a band the system leaves out on purpose (near a
     /// kinematic singularity, where its solutions are not isolated): such boxes are
     /// neither searched nor counted as undecided, and the certificate says so.
@@ -30,6 +31,40 @@ pub(crate) trait BoxSystem: Sync {
     /// or, if `None`, the one the box's own enclosure makes (a pivot whose minor excludes
     /// 0 there); `None` if there is none.
     fn eval(&self, x: &[Interval], choice: Option<Self::Choice>) -> Option<(Eval, Self::Choice)>;
+}
+
+/// What [`BoxSystem::screen`] found.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Screen {
+    /// Some F_i(X) excludes 0: no zero in the box.
+    Empty,
+    /// Nothing proven.
+    Open {
+        /// Whether every row of F is nearly linear over the box: its Taylor remainder at
+        /// most [`LINEAR`] of its linear part's range. Where it is not, F′ varies over the
+        /// box as much as F′ is, and K(X) cannot fall inside X: the test is skipped and
+        /// the widest axis split (a slope says nothing of the curvature that keeps a
+        /// row from being linear), which changes what is proven nowhere, only how soon.
+        linear: bool,
+    },
+}
+
+/// The remainder's share of the linear part's range below which a row counts as
+/// nearly linear over a box ([`Screen::Open`]).
+pub(crate) const LINEAR: f64 = 0.25;
+
+/// The screen of rows of F as first-order Taylor models in θ1…θn over a box of
+/// θ2…θn (θ1 fixed): empty if a row's bound excludes 0, else whether every row is
+/// nearly linear.
+pub(crate) fn judge<const N: usize>(rows: &[nullspace_runtime::Taylor<N>]) -> Screen {
+    if rows.iter().any(|r| !r.bound().contains_zero()) {
+        return Screen::Empty;
+    }
+    let linear = rows.iter().all(|r| {
+        let slopes = r.g.iter().fold(0.0, |s, g| s + g.mag());
+        r.c.width() <= LINEAR * slopes
+    });
+    Screen::Open { linear }
 }
 
 /// F and F′ over a box.

@@ -13,7 +13,7 @@ use std::time::Instant;
 use nullspace_runtime::Interval;
 use rayon::prelude::*;
 
-use super::krawczyk::{BoxSystem, Verdict, krawczyk, newton};
+use super::krawczyk::{BoxSystem, Screen, Verdict, krawczyk, newton};
 
 /// When to stop splitting.
 #[derive(Clone, Copy, Debug)]
@@ -181,13 +181,16 @@ fn step<S: BoxSystem>(
     {
         return Step::Known;
     }
-    if sys.screen(&x) {
+    let Screen::Open { linear } = sys.screen(&x) else {
         return Step::Excluded;
-    }
+    };
     if sys.band(&x) {
         return Step::Band;
     }
     let small = x.iter().all(|v| v.width() <= lim.min_width);
+    if !linear && !small {
+        return Step::Split(split(&x, widest(&x)));
+    }
     // (contraction, K(X) ∩ X, is left to `tighten`: cutting boxes by it saved 0.4–10 % of
     // them on the example arms, not worth a second kind of record for the check)
     let Some((verdict, choice, axis)) = krawczyk(sys, &x, None) else {

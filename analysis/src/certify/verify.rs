@@ -4,7 +4,7 @@
 
 use nullspace_runtime::Interval;
 
-use super::krawczyk::BoxSystem;
+use super::krawczyk::{BoxSystem, Screen};
 use super::prune::{Paving, inside_mod};
 
 /// The Krawczyk image of `x`, written out plainly: m − C F(m) + (I − C F′(X))(X − m).
@@ -37,7 +37,7 @@ fn image<S: BoxSystem>(sys: &S, x: &[Interval], choice: S::Choice) -> Option<Vec
 
 /// Whether `x` is proven to hold no zero: some F_i(X) excludes 0, or K(X) misses X.
 fn empty<S: BoxSystem>(sys: &S, x: &[Interval]) -> bool {
-    if sys.screen(x) {
+    if sys.screen(x) == Screen::Empty {
         return true;
     }
     let Some((fx, choice)) = sys.eval(x, None) else {

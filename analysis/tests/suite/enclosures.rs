@@ -9,7 +9,9 @@ use nalgebra::Const;
 use nalgebra::SVector;
 use nullspace_codegen::spec::ArmSpec;
 use nullspace_interp::Interpreted;
-use nullspace_runtime::{Enclose, Interval, Joint, JointKind, PlanarArm, Real, Task, ToDhArm};
+use nullspace_runtime::{
+    Enclose, Enclosure, Interval, Joint, JointKind, PlanarArm, Real, Task, Taylor, ToDhArm,
+};
 use num_dual::{Dual2Vec, DualNum};
 use proptest::prelude::*;
 
@@ -96,7 +98,8 @@ fn terms<const N: usize>(joints: &[Joint], q: &SVector<f64, N>) -> f64 {
     (N as f64 * reach.max(1.0)).powi(4)
 }
 
-/// Every quantity at points of the box `centre ± half`, against the references.
+/// Every quantity at points of the box `centre ± half`, against the references, in
+/// both enclosures: intervals and first-order Taylor models.
 fn contains_reference<const N: usize, const M: usize, const R: usize>(
     joints: &[Joint],
     a: &Interpreted<N, M, R>,
@@ -104,12 +107,47 @@ fn contains_reference<const N: usize, const M: usize, const R: usize>(
     half: [f64; N],
     at: &[[f64; N]],
 ) -> Result<(), TestCaseError> {
-    let dh = a.to_dh_arm().unwrap();
     let x = SVector::<Interval, N>::from_fn(|k, _| {
         Interval::new(centre[k] - half[k], centre[k] + half[k])
     });
-    let e = a.enclose(&x, true);
-    let (hd, tasks) = e.second.expect("asked for");
+    let interval = a.enclose(&x, true);
+    let taylor = bounds(a.enclose(
+        &SVector::<Taylor<N>, N>::from_fn(|k, _| Taylor::variable(x[k], k)),
+        true,
+    ));
+    for e in [interval, taylor] {
+        at_points(joints, a, &e, centre, half, at)?;
+    }
+    Ok(())
+}
+
+/// A Taylor models' enclosure as intervals: each model's bound over the box.
+fn bounds<const N: usize, const M: usize>(
+    t: Enclosure<N, M, Taylor<N>>,
+) -> Enclosure<N, M, Interval> {
+    let b = |v: &Taylor<N>| v.bound();
+    Enclosure {
+        position: t.position.map(|v| b(&v)),
+        jacobian: t.jacobian.map(|v| b(&v)),
+        value: b(&t.value),
+        gradient: t.gradient.map(|v| b(&v)),
+        second: t
+            .second
+            .map(|(h, tasks)| (h.map(|v| b(&v)), tasks.map(|m| m.map(|v| b(&v))))),
+    }
+}
+
+/// The references at points of the box `centre ± half` inside the enclosure `e`.
+fn at_points<const N: usize, const M: usize, const R: usize>(
+    joints: &[Joint],
+    a: &Interpreted<N, M, R>,
+    e: &Enclosure<N, M, Interval>,
+    centre: [f64; N],
+    half: [f64; N],
+    at: &[[f64; N]],
+) -> Result<(), TestCaseError> {
+    let dh = a.to_dh_arm().unwrap();
+    let (hd, tasks) = e.second.as_ref().expect("asked for");
     for t in at {
         let q = SVector::<f64, N>::from_fn(|k, _| centre[k] + half[k] * t[k]);
         let (p, j) = (dh.position(&q), dh.jacobian(&q));
