@@ -920,7 +920,7 @@ fn analyze_certify_proves_the_critical_points_or_says_why_not() {
             "--target",
             "2.5,0.5",
         ])
-        .args(["--circle", "0.3,2.6", "--certify=3"])
+        .args(["--circle", "0.3,2.6", "--certify=120"])
         .arg(&three)
         .arg("--out")
         .arg(dir.join("three")));
@@ -939,21 +939,54 @@ fn analyze_certify_proves_the_critical_points_or_says_why_not() {
         assert!(b["index"].is_u64(), "box {k}: {b}");
         assert!(c["found_by_search"][k].is_u64(), "box {k} unmatched: {c}");
     }
-    // the algorithmic singular points take longer than 3 s (24 s in this profile): the
-    // boxes left are listed, every point the search found lies in a box or in what is
-    // left, and the text says it is not proven
+    // the algorithmic singular points: all proven outside the band, and the 16 × 16 map
+    // misses some that the certificate adds
     let a = &json["certificate"]["algorithmic"];
-    assert!(a["system"]["undecided_boxes"].as_u64() > Some(0), "{a}");
-    assert!(a["system"]["undecided_volume"].as_f64() > Some(0.0), "{a}");
+    assert_eq!(a["system"]["undecided_boxes"], 0, "{a}");
+    assert!(a["system"]["verified"].is_null(), "{a}");
     assert!(
         a["system"]["band"].is_string() && a["unexplained"] == serde_json::json!([]),
         "{a}"
     );
+    let added = a["found_by_certificate"].as_array().unwrap().len();
+    assert!(added > 0, "{a}");
     assert!(
-        out.contains("left undecided: there may be algorithmic singular points the list lacks"),
+        out.contains("proven free of them")
+            && out.contains(&format!(
+                "it missed {added}, and {added} of them are now in its list"
+            )),
         "{out}"
     );
-    assert!(!out.contains("proven complete outside the band"), "{out}");
+    // a budget too small for either system: the boxes left are listed, every point the
+    // search found lies in a box or in what is left, and the text says nothing is proven
+    let (rc, out, err) = run(bin()
+        .args([
+            "analyze",
+            "-q",
+            "--no-animations",
+            "--grid",
+            "16",
+            "--target",
+            "2.5,0.5",
+        ])
+        .args(["--circle", "0.3,2.6", "--certify=0.001"])
+        .arg(&three)
+        .arg("--out")
+        .arg(dir.join("hurried")));
+    assert_eq!(rc, 0, "{err}");
+    let json = study_json(&dir.join("hurried"));
+    for (system, what) in [
+        ("critical", "critical"),
+        ("algorithmic", "algorithmic singular"),
+    ] {
+        let s = &json["certificate"][system];
+        assert!(s["system"]["undecided_boxes"].as_u64() > Some(0), "{s}");
+        assert!(s["system"]["undecided_volume"].as_f64() > Some(0.0), "{s}");
+        assert!(s["unexplained"] == serde_json::json!([]), "{s}");
+        let words = format!("left undecided: there may be {what} points the list lacks");
+        assert!(out.contains(&words), "{out}");
+    }
+    assert!(!out.contains("proven complete"), "{out}");
     // without --certify there is no certificate in the record
     let (rc, _, err) = run(bin()
         .args([
