@@ -173,11 +173,22 @@ impl Interval {
     }
 }
 
+/// Outward rounding of a sum's bounds, except a bound that is 0: with gradual underflow
+/// a sum or difference that rounds to 0 is exactly 0 (IEEE 754), and keeping it so keeps
+/// exact zeros exact (a derivative slot that is 0 everywhere stays a cheap 0 instead of
+/// filling with subnormal numbers).
+#[inline]
+fn summed(lo: f64, hi: f64) -> Interval {
+    let lo = if lo == 0.0 { 0.0 } else { down(lo) };
+    let hi = if hi == 0.0 { 0.0 } else { up(hi) };
+    Interval::new(lo, hi)
+}
+
 impl Add for Interval {
     type Output = Interval;
     #[inline]
     fn add(self, o: Interval) -> Interval {
-        Interval::rounded(self.lo + o.lo, self.hi + o.hi)
+        summed(self.lo + o.lo, self.hi + o.hi)
     }
 }
 
@@ -185,7 +196,7 @@ impl Sub for Interval {
     type Output = Interval;
     #[inline]
     fn sub(self, o: Interval) -> Interval {
-        Interval::rounded(self.lo - o.hi, self.hi - o.lo)
+        summed(self.lo - o.hi, self.hi - o.lo)
     }
 }
 

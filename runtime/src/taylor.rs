@@ -56,13 +56,22 @@ impl<const K: usize> Taylor<K> {
         v
     }
 
+    /// Σ |g_k|, rounded up: the linear part ranges over ±this.
+    #[inline]
+    fn spread(&self) -> f64 {
+        let mut s = 0.0f64;
+        for g in &self.g {
+            let t = s + g.mag();
+            s = if t == 0.0 { 0.0 } else { t.next_up() };
+        }
+        s
+    }
+
     /// Σ g_k [−1, 1]: the range of the linear part.
     #[inline]
     fn linear(&self) -> Interval {
-        let unit = Interval::new(-1.0, 1.0);
-        self.g
-            .iter()
-            .fold(Interval::point(0.0), |s, &g| s + g * unit)
+        let s = self.spread();
+        Interval::new(-s, s)
     }
 
     /// An interval holding every value over the box.
@@ -108,33 +117,36 @@ impl<const K: usize> Taylor<K> {
 impl<const K: usize> Add for Taylor<K> {
     type Output = Self;
     #[inline]
-    fn add(self, o: Self) -> Self {
-        Taylor {
-            c: self.c + o.c,
-            g: core::array::from_fn(|k| self.g[k] + o.g[k]),
+    fn add(mut self, o: Self) -> Self {
+        self.c = self.c + o.c;
+        for (g, h) in self.g.iter_mut().zip(&o.g) {
+            *g = *g + *h;
         }
+        self
     }
 }
 
 impl<const K: usize> Sub for Taylor<K> {
     type Output = Self;
     #[inline]
-    fn sub(self, o: Self) -> Self {
-        Taylor {
-            c: self.c - o.c,
-            g: core::array::from_fn(|k| self.g[k] - o.g[k]),
+    fn sub(mut self, o: Self) -> Self {
+        self.c = self.c - o.c;
+        for (g, h) in self.g.iter_mut().zip(&o.g) {
+            *g = *g - *h;
         }
+        self
     }
 }
 
 impl<const K: usize> Neg for Taylor<K> {
     type Output = Self;
     #[inline]
-    fn neg(self) -> Self {
-        Taylor {
-            c: -self.c,
-            g: self.g.map(|g| -g),
+    fn neg(mut self) -> Self {
+        self.c = -self.c;
+        for g in &mut self.g {
+            *g = -*g;
         }
+        self
     }
 }
 
@@ -144,10 +156,19 @@ impl<const K: usize> Mul for Taylor<K> {
     /// bounded over the box.
     #[inline]
     fn mul(self, o: Self) -> Self {
-        Taylor {
-            c: self.c * o.c + self.linear() * o.linear(),
-            g: core::array::from_fn(|k| self.c * o.g[k] + o.c * self.g[k]),
+        let (a, b) = (self.spread(), o.spread());
+        // a product with an exact 0 is exact; any other is rounded up
+        let quad = if a == 0.0 || b == 0.0 {
+            0.0
+        } else {
+            (a * b).next_up()
+        };
+        let mut out = self;
+        out.c = self.c * o.c + Interval::new(-quad, quad);
+        for ((g, a), b) in out.g.iter_mut().zip(&self.g).zip(&o.g) {
+            *g = self.c * *b + o.c * *a;
         }
+        out
     }
 }
 

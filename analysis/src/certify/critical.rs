@@ -112,8 +112,8 @@ impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize>
         &self.periodic
     }
 
-    /// |p|² − |x|² excludes 0 by its natural enclosure over the box, or some row of F
-    /// by its first-order Taylor model (far tighter on small boxes: the natural one
+    /// |p|² − |x|² excludes 0 by its natural enclosure over the box or by its
+    /// first-order Taylor model, or some row of F by its model (far tighter on small boxes: the natural one
     /// squares enclosures of sums of cosines), with the pivot whose minor the models
     /// bound farthest from 0.
     fn screen(&self, x: &[Interval]) -> Screen {
@@ -121,9 +121,15 @@ impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize>
         if !(p[0] * p[0] + p[1] * p[1] - self.rho2).contains_zero() {
             return Screen::Empty;
         }
-        let t = self.arm.enclose(&taylors(x), false);
-        let p = t.position;
-        let mut rows = vec![p[0] * p[0] + p[1] * p[1] - Taylor::constant(self.rho2)];
+        // the constraint's model first: the position tape is a fraction of the full one
+        let q = taylors(x);
+        let p = self.arm.enclose_position(&q);
+        let constraint = p[0] * p[0] + p[1] * p[1] - Taylor::constant(self.rho2);
+        if !constraint.bound().contains_zero() {
+            return Screen::Empty;
+        }
+        let t = self.arm.enclose(&q, false);
+        let mut rows = vec![constraint];
         let jac = nalgebra::SMatrix::<Taylor<N>, 2, N>::from_fn(|i, j| t.jacobian[(i, j)]);
         if let Some(pivot) = choose(&jac.map(|v| v.bound())) {
             for z in pivoted_basis(&jac, pivot) {

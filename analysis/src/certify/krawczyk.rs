@@ -7,7 +7,7 @@
 //! (Krawczyk 1969, Moore 1977; Neumaier, *Interval methods for systems of equations*, 5.1).
 
 use nalgebra::DMatrix;
-use nullspace_runtime::Interval;
+use nullspace_runtime::{Interval, Taylor};
 
 /// A square system over boxes, with a choice the system makes per box (a pivot).
 pub(crate) trait BoxSystem: Sync {
@@ -54,10 +54,10 @@ pub(crate) enum Screen {
 pub(crate) const LINEAR: f64 = 0.25;
 
 /// The screen of rows of F as first-order Taylor models in θ1…θn over a box of
-/// θ2…θn (θ1 fixed): empty if a row's bound excludes 0, else whether every row is
-/// nearly linear.
-pub(crate) fn judge<const N: usize>(rows: &[nullspace_runtime::Taylor<N>]) -> Screen {
-    if rows.iter().any(|r| !r.bound().contains_zero()) {
+/// θ2…θn (θ1 fixed): empty if a row's bound excludes 0 or the linearisation has no
+/// zero in the box ([`linearly_empty`]), else whether every row is nearly linear.
+pub(crate) fn judge<const N: usize>(rows: &[Taylor<N>]) -> Screen {
+    if rows.iter().any(|r| !r.bound().contains_zero()) || linearly_empty(rows) {
         return Screen::Empty;
     }
     let linear = rows.iter().all(|r| {
@@ -65,6 +65,51 @@ pub(crate) fn judge<const N: usize>(rows: &[nullspace_runtime::Taylor<N>]) -> Sc
         r.c.width() <= LINEAR * slopes
     });
     Screen::Open { linear }
+}
+
+/// Whether 0 ∈ C + G t has no solution t ∈ [−1, 1]^d, where F(θ) ∈ C + G t(θ) over the
+/// box (the rows' Taylor models; θ_{k+2} is slot k, the last slot unused): one sweep of
+/// interval Gauss–Seidel on P C + (P G) t, P the inverse of G's midpoint. Each row
+/// alone may hold 0 while the rows together cannot vanish: the models' linear parts are
+/// exact to first order, so the preconditioned system sees how the rows move together
+/// (Neumaier 1990, 4.3, on a linear enclosure instead of the mean-value form).
+fn linearly_empty<const N: usize>(rows: &[Taylor<N>]) -> bool {
+    let d = rows.len();
+    if d + 1 != N {
+        return false;
+    }
+    let a = DMatrix::from_fn(d, d, |i, j| rows[i].g[j].mid());
+    if a.iter().any(|v| !v.is_finite()) {
+        return false;
+    }
+    let Some(p) = a.try_inverse() else {
+        return false;
+    };
+    let zero = Interval::point(0.0);
+    let pc: Vec<Interval> = (0..d)
+        .map(|i| (0..d).fold(zero, |s, l| s + Interval::point(p[(i, l)]) * rows[l].c))
+        .collect();
+    let pg = |i: usize, j: usize| {
+        (0..d).fold(zero, |s, l| s + Interval::point(p[(i, l)]) * rows[l].g[j])
+    };
+    let mut t = vec![Interval::new(-1.0, 1.0); d];
+    for i in 0..d {
+        let rest = (0..d)
+            .filter(|&j| j != i)
+            .fold(pc[i], |s, j| s + pg(i, j) * t[j]);
+        let diag = pg(i, i);
+        if diag.contains_zero() {
+            if !rest.contains_zero() && diag == zero {
+                return true;
+            }
+            continue;
+        }
+        match (-rest / diag).intersect(t[i]) {
+            Some(v) => t[i] = v,
+            None => return true,
+        }
+    }
+    false
 }
 
 /// F and F′ over a box.
@@ -233,4 +278,36 @@ pub(crate) fn newton<S: BoxSystem>(sys: &S, x: &[Interval], choice: S::Choice) -
         }
     }
     None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// c + g₀ t₀ + g₁ t₁ (the third slot unused, as θ1's is).
+    fn row(c: f64, g0: f64, g1: f64) -> Taylor<3> {
+        let p = Interval::point;
+        Taylor {
+            c: p(c),
+            g: [p(g0), p(g1), p(0.0)],
+        }
+    }
+
+    #[test]
+    fn rows_that_each_hold_zero_but_not_together_are_empty() {
+        // 1.5 + t₀ ± t₁: each ranges over [−0.5, 3.5], together they vanish only at
+        // t₀ = −1.5, outside the box
+        let apart = [row(1.5, 1.0, 1.0), row(1.5, 1.0, -1.0)];
+        assert!(apart.iter().all(|r| r.bound().contains_zero()));
+        assert!(linearly_empty(&apart));
+        assert_eq!(judge(&apart), Screen::Empty);
+        // at t₀ = −0.5 they vanish inside it
+        let inside = [row(0.5, 1.0, 1.0), row(0.5, 1.0, -1.0)];
+        assert!(!linearly_empty(&inside));
+        assert!(matches!(judge(&inside), Screen::Open { linear: true }));
+        // a remainder wider than the slopes' quarter: not nearly linear
+        let mut curved = inside;
+        curved[0].c = Interval::new(0.0, 1.0);
+        assert!(matches!(judge(&curved), Screen::Open { linear: false }));
+    }
 }
