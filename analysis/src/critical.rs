@@ -4,6 +4,7 @@
 use nalgebra::SVector;
 use rayon::prelude::*;
 
+use super::brackets::root_guesses;
 use super::manifold::Manifold;
 use super::{AnalysisError, NewtonStep, NewtonSteps, NoConvergence, Torus, damped_newton};
 use nullspace_runtime::{
@@ -47,7 +48,7 @@ pub struct CriticalPoint<const N: usize> {
 /// length, one orientation along each loop), with the pivoted basis for r > 1, whose g = 0
 /// is the MCL alone wherever J has full rank (the fixed-pivot basis adds a spurious branch
 /// where det J_m = 0, and is undefined near it).
-fn constraint<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+pub(crate) fn constraint<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     q: &SVector<f64, N>,
     tol: &Tolerances,
@@ -133,7 +134,7 @@ fn known<const N: usize>(
 
 /// `None` where the criterion is undefined because a joint is beyond its limits (the
 /// barrier): no critical point is sought there; every other error stands.
-fn within_limits<T>(r: Result<T, AnalysisError>) -> Result<Option<T>, AnalysisError> {
+pub(crate) fn within_limits<T>(r: Result<T, AnalysisError>) -> Result<Option<T>, AnalysisError> {
     match r {
         Err(AnalysisError::Eval(EvalError::JointLimit { .. })) => Ok(None),
         r => r.map(Some),
@@ -300,7 +301,9 @@ pub const GLOBAL_TIE: f64 = 1e-9;
 
 /// Every point of the traced manifolds where g = Zᵀ∇H changes sign, refined by
 /// Newton on the extended system and classified; sorted by H, largest first (ties to
-/// 1e-9 by θ).
+/// 1e-9 by θ). A trace step without a sign change is halved on the manifold until a
+/// bound from dg/dl rules out a pair of roots inside it, so a maximum–minimum pair
+/// within one step is found and the points do not depend on the trace's step.
 ///
 /// `rel_tol` decides degeneracy (see [`Optimality::extremum`]); `tol` where g is
 /// undefined (the safe layer's thresholds). Sign changes are
@@ -334,27 +337,7 @@ pub fn critical_points<const N: usize, const M: usize, const R: usize, A: Planar
     let torus = Torus::of_arm(arm);
     let mut found: Vec<CriticalPoint<N>> = Vec::new();
     for (component, m) in manifolds.iter().enumerate() {
-        let mut pts = m.points.clone();
-        if m.stop == super::TraceStop::Closed {
-            pts.push(m.points[0]);
-        }
-        // beyond a joint's limits a criterion may be undefined (the barrier): g is NaN
-        // there, and no critical point is sought across it
-        let gs: Vec<f64> = pts
-            .iter()
-            .map(|q| {
-                let o = within_limits(constraint(arm, q, tol))?;
-                Ok(o.map_or(f64::NAN, |o| o.g[0]))
-            })
-            .collect::<Result<_, AnalysisError>>()?;
-        for k in 0..pts.len().saturating_sub(1) {
-            let undefined = gs[k].is_nan() || gs[k + 1].is_nan();
-            if undefined || (gs[k].signum() == gs[k + 1].signum() && gs[k] != 0.0) {
-                continue;
-            }
-            // secant guess between the two points, then Newton
-            let s = gs[k] / (gs[k] - gs[k + 1]);
-            let guess = pts[k] + (pts[k + 1] - pts[k]) * s;
+        for guess in root_guesses(arm, x, m, tol)? {
             if let Some(q) = new_point(arm, x, &guess, tol, &torus, &found) {
                 // (Newton may leave the limits: then it is no critical point of the criterion)
                 let point = classify_at(arm, &q, rel_tol, tol, Some(component));

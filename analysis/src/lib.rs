@@ -10,6 +10,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+mod brackets;
 mod certify;
 mod critical;
 mod dopri;

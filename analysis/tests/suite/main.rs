@@ -5,3 +5,4 @@ mod any_arm;
 mod certify;
 mod enclosures;
 mod limits;
+mod loops;
