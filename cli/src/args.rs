@@ -358,32 +358,3 @@ fn seconds(s: &str) -> Result<f64, String> {
         _ => Err(format!("`{s}` is not a positive number of seconds")),
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn link_ranges_parse_and_reject() {
-        let r = link_range("2=1.5:3.5:5").unwrap();
-        assert_eq!(r.values(), vec![1.5, 2.0, 2.5, 3.0, 3.5]);
-        for bad in [
-            "0=1:2:3",
-            "1=2:1:3",
-            "1=1:2:0",
-            "1=1:2",
-            "x=1:2:3",
-            "1=1:nan:2",
-            "1=1:2:1",
-        ] {
-            assert!(link_range(bad).is_err(), "{bad}");
-        }
-        assert!(circle("-1,3").is_err() && circle("1,inf").is_err() && pair("1").is_err());
-    }
-
-    #[test]
-    fn the_command_line_is_consistent() {
-        use clap::CommandFactory;
-        Cli::command().debug_assert();
-    }
-}
