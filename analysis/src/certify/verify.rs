@@ -69,13 +69,9 @@ fn unique<S: BoxSystem>(sys: &S, x: &[Interval], choice: S::Choice) -> bool {
     image(sys, x, choice).is_some_and(|k| k.iter().zip(x).all(|(k, x)| x.lo < k.lo && k.hi < x.hi))
 }
 
-fn volume(x: &[Interval]) -> f64 {
-    x.iter().map(|v| v.hi - v.lo).product()
-}
-
 /// Every claim of `paving` over `domain`, tested again: proofs of uniqueness, tight boxes
 /// inside their proofs, empty leaves, covered leaves inside a proof, and leaves that tile
-/// the domain (their volumes add up to its own). The first failure, in words.
+/// the domain ([`tiles`]). The first failure, in words.
 pub(crate) fn verify<S: BoxSystem>(
     sys: &S,
     domain: &[Interval],
@@ -115,7 +111,7 @@ pub(crate) fn verify<S: BoxSystem>(
             return Err(format!("a box in the excluded band is not in it: {x:?}"));
         }
     }
-    let leaves: f64 = [
+    let leaves: Vec<&[Interval]> = [
         &paving.excluded,
         &paving.covered,
         &paving.undecided,
@@ -123,13 +119,43 @@ pub(crate) fn verify<S: BoxSystem>(
     ]
     .into_iter()
     .flatten()
-    .map(|x| volume(x))
-    .sum();
-    let whole = volume(domain);
-    if (leaves - whole).abs() > 1e-9 * whole {
-        return Err(format!(
-            "the leaves' volume {leaves} is not the domain's {whole}"
-        ));
+    .map(Vec::as_slice)
+    .collect();
+    tiles(domain, leaves)
+}
+
+/// Whether `leaves` are exactly the leaves of a bisection tree of `domain`, as the search
+/// splits boxes: each node is one leaf, bound for bound, or its leaves all lie on one
+/// side or the other of its midpoint along some axis, with leaves on both sides. So they
+/// cover the domain and no two overlap; a lost, doubled or moved leaf fails.
+fn tiles(domain: &[Interval], leaves: Vec<&[Interval]>) -> Result<(), String> {
+    let same =
+        |x: &[Interval], b: &[Interval]| x.iter().zip(b).all(|(x, b)| x.lo == b.lo && x.hi == b.hi);
+    let mut stack = vec![(domain.to_vec(), leaves)];
+    while let Some((b, s)) = stack.pop() {
+        if let [x] = s[..]
+            && same(x, &b)
+        {
+            continue;
+        }
+        let cut = (0..b.len()).find_map(|k| {
+            let (lo, hi) = b[k].bisect();
+            let (left, right): (Vec<&[Interval]>, Vec<&[Interval]>) =
+                s.iter().partition(|x| x[k].hi <= lo.hi);
+            let apart = right.iter().all(|x| x[k].lo >= hi.lo);
+            (apart && !left.is_empty() && !right.is_empty()).then_some((k, lo, hi, left, right))
+        });
+        let Some((k, lo, hi, left, right)) = cut else {
+            return Err(format!(
+                "the leaves do not tile the domain: {} of them in {b:?}, which is neither one of them nor split by them",
+                s.len()
+            ));
+        };
+        let (mut l, mut r) = (b.clone(), b);
+        l[k] = lo;
+        r[k] = hi;
+        stack.push((l, left));
+        stack.push((r, right));
     }
     Ok(())
 }
@@ -179,7 +205,30 @@ mod tests {
         // a leaf lost: the rest no longer tiles the domain
         let mut lost = paving.clone();
         lost.excluded.pop();
-        assert!(verify(&sys, &domain, &lost).unwrap_err().contains("volume"));
+        assert!(verify(&sys, &domain, &lost).unwrap_err().contains("tile"));
+
+        // a leaf in two places and another of the same size lost: the volumes still add
+        // up to the domain's, the tiling does not
+        let mut doubled = paving.clone();
+        let size = |x: &[Interval]| x.iter().map(|v| v.width()).collect::<Vec<_>>();
+        let a = doubled.excluded[0].clone();
+        let b = (1..doubled.excluded.len())
+            .find(|&i| size(&doubled.excluded[i]) == size(&a))
+            .expect("two leaves of one size");
+        doubled.excluded[b] = a;
+        let volume = |p: &Paving<_>| -> f64 {
+            [&p.excluded, &p.covered, &p.undecided, &p.band]
+                .into_iter()
+                .flatten()
+                .map(|x| x.iter().map(|v| v.width()).product::<f64>())
+                .sum()
+        };
+        assert_eq!(volume(&doubled), volume(&paving));
+        assert!(
+            verify(&sys, &domain, &doubled)
+                .unwrap_err()
+                .contains("tile")
+        );
 
         // a zero's box claimed empty
         let mut hidden = paving.clone();
