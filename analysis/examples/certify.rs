@@ -1,12 +1,23 @@
-//! Certificates of the critical points on a few arms: `cargo run --release -p nullspace-analysis --example certify`.
+//! Certificates of the critical points on a few arms: `cargo run --release -p nullspace-analysis --example certify`
+//! (`-- --pose` for the pose arms alone).
 use nullspace_analysis::{CertifyOptions, certify_algorithmic_points, certify_critical_points};
 use nullspace_codegen::spec::ArmSpec;
 use nullspace_interp::Interpreted;
 use nullspace_runtime::{Joint, SVector, Task};
 
 fn show<const N: usize, const R: usize>(name: &str, links: [f64; N], x: [f64; 2]) {
-    let spec = ArmSpec::of_joints(Task::Position, &links.map(Joint::revolute));
-    let arm = Interpreted::<N, 2, R>::new(&spec, vec![]).expect("dims");
+    show_on::<N, 2, R>(name, Task::Position, links.map(Joint::revolute), x);
+}
+
+/// Any task: a pose target is (x, y, φ).
+fn show_on<const N: usize, const M: usize, const R: usize>(
+    name: &str,
+    task: Task,
+    joints: [Joint; N],
+    x: [f64; M],
+) {
+    let spec = ArmSpec::of_joints(task, &joints);
+    let arm = Interpreted::<N, M, R>::new(&spec, vec![]).expect("dims");
     let c = certify_critical_points(
         &arm,
         &SVector::from(x),
@@ -65,7 +76,32 @@ fn algorithmic<const N: usize, const R: usize>(name: &str, links: [f64; N]) {
     }
 }
 
+fn pose() {
+    show_on::<4, 3, 1>(
+        "pose 4R (1, 0.8, 0.7, 0.5) at (1.5, 0.5, 0.3)",
+        Task::Pose,
+        [1.0, 0.8, 0.7, 0.5].map(Joint::revolute),
+        [1.5, 0.5, 0.3],
+    );
+    show_on::<5, 3, 2>(
+        "pose 5R (1, 0.9, 0.8, 0.7, 0.4) at (2.2, 0.6, 0.5)",
+        Task::Pose,
+        [1.0, 0.9, 0.8, 0.7, 0.4].map(Joint::revolute),
+        [2.2, 0.6, 0.5],
+    );
+    show_on::<6, 3, 3>(
+        "pose 6R (1, 0.9, 0.8, 0.7, 0.6, 0.4) at (2.8, 0.6, 0.5)",
+        Task::Pose,
+        [1.0, 0.9, 0.8, 0.7, 0.6, 0.4].map(Joint::revolute),
+        [2.8, 0.6, 0.5],
+    );
+}
+
 fn main() {
+    if std::env::args().any(|a| a == "--pose") {
+        pose();
+        return;
+    }
     algorithmic::<3, 1>("paper (3, 2.5, 2)", [3.0, 2.5, 2.0]);
     if std::env::args().any(|a| a == "--algorithmic") {
         algorithmic::<4, 2>("4R (1.2, 1, 0.8, 0.6)", [1.2, 1.0, 0.8, 0.6]);
@@ -84,6 +120,7 @@ fn main() {
         [4.6, 0.0],
     );
     show::<5, 3>("5R (1, 1, 1, 1, 1) at (4.3, 0)", [1.0; 5], [4.3, 0.0]);
+    pose();
     if std::env::args().any(|a| a == "--all") {
         show::<4, 2>(
             "4R (1.5, 0.7, 1.1, 0.4) at (1.7, 0)",

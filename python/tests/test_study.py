@@ -140,7 +140,16 @@ def test_certify_refuses_what_is_not_a_budget(bad):
         arm.analyze(target=(1.5, 0.5), grid=16, certify=bad)
 
 
-def test_certify_says_why_a_pose_task_is_not_certified():
-    arm = nullspace.Arm(task="pose", joints=[nullspace.revolute(1.0)] * 4)
-    with pytest.raises(nullspace.AnalysisError, match="certificates cover position tasks"):
-        arm.analyze(target=(2.0, 0.5, 0.3), grid=16, certify=True)
+def test_certify_proves_a_pose_tasks_critical_points_and_says_why_not_its_algorithmic_set():
+    arm = nullspace.Arm(task="pose", joints=[nullspace.revolute(a) for a in (1.0, 0.8, 0.7, 0.5)])
+    study = arm.analyze(target=(1.5, 0.5, 0.3), line=(1.5, 0.5, 1.6, 0.6), grid=16, certify=60)
+    c = study.to_dict()["certificate"]
+    assert c["critical"]["system"]["undecided_boxes"] == 0
+    assert len(c["critical"]["system"]["boxes"]) == len(study.critical_points) >= 4
+    assert c["algorithmic"] is None
+
+
+def test_certify_says_why_a_prismatic_base_is_not_certified():
+    arm = nullspace.Arm(joints=[nullspace.prismatic(0.5)] + [nullspace.revolute(1.0)] * 3)
+    with pytest.raises(nullspace.AnalysisError, match="needs a revolute first joint"):
+        arm.analyze(target=(1.5, 0.5), grid=16, certify=True)

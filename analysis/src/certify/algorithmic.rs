@@ -11,8 +11,9 @@
 use nalgebra::SVector;
 use nullspace_runtime::{Enclose, Interval, Jet, Real, Taylor};
 
-use super::critical::{jets, pivoted_basis, point, taylors};
+use super::critical::{jets, point, taylors};
 use super::krawczyk::{BoxSystem, Eval, Screen, judge};
+use super::pivot::pivoted_basis;
 
 /// The system on an arm with a position task (M = 2).
 pub(crate) struct Algorithmic<'a, A, const N: usize, const M: usize, const R: usize> {
@@ -110,7 +111,7 @@ impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize>
         let open = Screen::Open { linear: false };
         let e = self.arm.enclose(&point(x), false);
         let jac = nalgebra::SMatrix::<Interval, 2, N>::from_fn(|i, j| e.jacobian[(i, j)]);
-        let Some(pivot) = super::critical::choose(&jac) else {
+        let Some(pivot) = super::pivot::choose(&jac) else {
             return open;
         };
         let natural = pivoted_basis(&jac, pivot).iter().any(|z| {
@@ -149,7 +150,7 @@ impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize>
         let jac = nalgebra::SMatrix::<J<N>, 2, N>::from_fn(|i, j| e.jacobian[(i, j)]);
         let pivot = match pivot {
             Some(p) => p,
-            None => super::critical::choose(&jac.map(|v| v.v))?,
+            None => super::pivot::choose(&jac.map(|v| v.v))?,
         };
         let (hess, tasks) = e.second.as_ref()?;
         let (g, a) = scaled_reduced_hessian(&jac, &e.gradient, hess, [&tasks[0], &tasks[1]], pivot);

@@ -118,7 +118,8 @@ impl Matched {
 pub struct StudyCertificate {
     /// System (a): the critical points at the study's target.
     pub critical: Matched,
-    /// System (b): the algorithmic singular points, for every target at once.
+    /// System (b): the algorithmic singular points, for every target at once; `None` for a
+    /// pose task, which it does not cover.
     pub algorithmic: Option<Matched>,
 }
 
@@ -189,23 +190,29 @@ impl<const N: usize> Study<N> {
             self.points.extend(added);
             crate::critical::mark_global_maxima(&mut self.points);
         }
-        let found: Vec<Vec<f64>> = self.algorithmic.iter().map(|p| p.theta.clone()).collect();
-        let system = certify_algorithmic_points(arm, options)?;
-        let mut algorithmic = Matched::of(system, &found, &kinds, det_jjt);
-        let added: Vec<crate::AlgorithmicPoint> = algorithmic
-            .missed()
-            .map(|b| crate::AlgorithmicPoint {
-                theta: b.theta[1..].to_vec(),
-                radius: b.radius,
-                heading: None,
-            })
-            .collect();
-        algorithmic.found_by_certificate =
-            (self.algorithmic.len()..self.algorithmic.len() + added.len()).collect();
-        self.algorithmic.extend(added);
+        // a pose task's algorithmic set has no certificate yet: said, not hidden
+        let algorithmic = if M == 2 {
+            let found: Vec<Vec<f64>> = self.algorithmic.iter().map(|p| p.theta.clone()).collect();
+            let system = certify_algorithmic_points(arm, options)?;
+            let mut algorithmic = Matched::of(system, &found, &kinds, det_jjt);
+            let added: Vec<crate::AlgorithmicPoint> = algorithmic
+                .missed()
+                .map(|b| crate::AlgorithmicPoint {
+                    theta: b.theta[1..].to_vec(),
+                    radius: b.radius,
+                    heading: None,
+                })
+                .collect();
+            algorithmic.found_by_certificate =
+                (self.algorithmic.len()..self.algorithmic.len() + added.len()).collect();
+            self.algorithmic.extend(added);
+            Some(algorithmic)
+        } else {
+            None
+        };
         Ok(self.certificate.insert(StudyCertificate {
             critical,
-            algorithmic: Some(algorithmic),
+            algorithmic,
         }))
     }
 }
@@ -213,9 +220,15 @@ impl<const N: usize> Study<N> {
 /// The certificates in words, as the study prints them: what was proven, and what was not.
 pub(crate) fn in_words(c: &StudyCertificate) -> String {
     let mut t = system_in_words(&c.critical, "critical point", true);
-    if let Some(a) = &c.algorithmic {
-        t += "\n";
-        t += &system_in_words(a, "algorithmic singular point", false);
+    t += "\n";
+    match &c.algorithmic {
+        Some(a) => t += &system_in_words(a, "algorithmic singular point", false),
+        None => {
+            t += &format!(
+                "No certificate of the algorithmic singular points: {}.",
+                super::ALGORITHMIC_POSE
+            )
+        }
     }
     t
 }

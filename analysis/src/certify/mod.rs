@@ -14,6 +14,7 @@ mod attach;
 mod critical;
 mod inertia;
 mod krawczyk;
+mod pivot;
 mod prune;
 mod verify;
 
@@ -164,11 +165,14 @@ fn kind(index: Option<usize>, r: usize) -> Extremum {
 }
 
 /// Certifies the critical points of the criterion on the self-motion manifold of the
-/// position target `x`: [|p(θ2…θn)|² − |x|² ; Z_Pᵀ∇C] = 0 over the θ1-quotient, C = D =
-/// det(J Jᵀ) for the manipulability (the same points and indices where D > 0).
+/// target `x`: [the target's invariants ; Z_Pᵀ∇C] = 0 over the θ1-quotient, C = D =
+/// det(J Jᵀ) for the manipulability (the same points and indices where D > 0). The
+/// invariants are |p|² = |x|² for a position target (x, y) and, for a pose target
+/// (x, y, φ), the tip along and across the last link's direction e = (cos φ, sin φ):
+/// p·e and p × e.
 ///
-/// Needs a position task and a revolute first joint (the quotient); a pose task or a
-/// prismatic base is a typed error, not a weaker result.
+/// Needs a revolute first joint (the quotient); a prismatic base is a typed error, not a
+/// weaker result.
 ///
 /// # Example
 /// ```
@@ -196,10 +200,9 @@ where
     }
     let kinds = arm.joint_kinds();
     let started = std::time::Instant::now();
-    let (x0, x1) = (Interval::point(x[0]), Interval::point(x[1]));
     let sys = critical::Critical::<A, N, M, R> {
         arm,
-        rho2: x0 * x0 + x1 * x1,
+        target: critical::invariants(&x.map(Interval::point)),
         periodic: periodic(&kinds),
     };
     let domain = critical::Critical::<A, N, M, R>::domain(
@@ -238,8 +241,8 @@ where
 /// bounds |f| over the domain) are left out and reported as the certificate's `band`.
 ///
 /// # Errors
-/// [`AnalysisError::NotCertifiable`] for a pose task or a prismatic base;
-/// [`AnalysisError::InvalidOption`] for options out of range.
+/// [`AnalysisError::NotCertifiable`] for a pose task ([`certify_critical_points`] covers
+/// those) or a prismatic base; [`AnalysisError::InvalidOption`] for options out of range.
 ///
 /// # Example
 /// ```
@@ -261,6 +264,9 @@ where
     A: Enclose<N, M, R> + PlanarArm<N, M, R> + Sync,
 {
     certifiable(arm, options)?;
+    if M != 2 {
+        return Err(AnalysisError::NotCertifiable(ALGORITHMIC_POSE.into()));
+    }
     let started = std::time::Instant::now();
     let kinds = arm.joint_kinds();
     let domain = critical::Critical::<A, N, M, R>::domain(
@@ -306,12 +312,15 @@ where
     ))
 }
 
-/// The options' and the arm's checks, shared by both systems.
-/// Whether [`certify_critical_points`] and [`certify_algorithmic_points`] cover `arm` with
-/// `options`: what a caller checks before the work that a certificate would follow.
+/// Why a pose task's algorithmic singular points have no certificate.
+pub(crate) const ALGORITHMIC_POSE: &str = "the algorithmic system is built for position tasks only (a pose task's set is a curve at r = 1)";
+
+/// Whether [`certify_critical_points`] covers `arm` with `options` (and
+/// [`certify_algorithmic_points`] too, for a position task): what a caller checks before
+/// the work that a certificate would follow.
 ///
 /// # Errors
-/// [`AnalysisError::NotCertifiable`] for a pose task or a prismatic base,
+/// [`AnalysisError::NotCertifiable`] for a prismatic base,
 /// [`AnalysisError::InvalidOption`] for options that are not positive.
 ///
 /// # Example
@@ -319,19 +328,15 @@ where
 /// use nullspace_analysis::{AnalysisError, CertifyOptions, certifiable};
 /// use nullspace_runtime::{DhArm, Joint, Task};
 /// assert!(certifiable(&DhArm::paper(), &CertifyOptions::default()).is_ok());
-/// let pose = DhArm::<4, 3, 1>::new(Task::Pose, [Joint::revolute(1.0); 4]).unwrap();
-/// let e = certifiable(&pose, &CertifyOptions::default());
+/// let base = [Joint::prismatic(0.0), Joint::revolute(1.0), Joint::revolute(1.0)];
+/// let slider = DhArm::<3, 2, 1>::new(Task::Position, base).unwrap();
+/// let e = certifiable(&slider, &CertifyOptions::default());
 /// assert!(matches!(e, Err(AnalysisError::NotCertifiable(_))));
 /// ```
 pub fn certifiable<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     options: &CertifyOptions,
 ) -> Result<(), AnalysisError> {
-    if M != 2 {
-        return Err(AnalysisError::NotCertifiable(
-            "certificates cover position tasks (a pose task's quotient is not built yet)".into(),
-        ));
-    }
     if arm.joint_kinds()[0] != nullspace_runtime::JointKind::Revolute {
         return Err(AnalysisError::NotCertifiable(
             "a certificate works on the quotient by the base rotation, which needs a revolute first joint".into(),

@@ -184,7 +184,7 @@ mod tests {
         let arm = paper();
         let sys = Critical::<_, 3, 2, 1> {
             arm: &arm,
-            rho2: Interval::point(4.0),
+            target: vec![Interval::point(4.0)],
             periodic: vec![true, true],
         };
         let domain = Critical::<Interpreted<3, 2, 1>, 3, 2, 1>::domain(

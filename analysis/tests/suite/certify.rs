@@ -5,8 +5,8 @@
 
 use nalgebra::SVector;
 use nullspace_analysis::{
-    AnalysisError, CertifyOptions, CriticalPoint, SystemCertificate, certify_critical_points,
-    critical_points_from, manifold_samples,
+    AnalysisError, CertifyOptions, CriticalPoint, SystemCertificate, certify_algorithmic_points,
+    certify_critical_points, critical_points_from, manifold_samples,
 };
 use nullspace_codegen::spec::ArmSpec;
 use nullspace_interp::Interpreted;
@@ -67,9 +67,9 @@ fn match_points<const N: usize>(
     held
 }
 
-fn search<const N: usize, const R: usize>(
-    a: &Interpreted<N, 2, R>,
-    x: &SVector<f64, 2>,
+fn search<const N: usize, const M: usize, const R: usize>(
+    a: &Interpreted<N, M, R>,
+    x: &SVector<f64, M>,
     seeds: usize,
 ) -> Vec<CriticalPoint<N>> {
     let seeds = manifold_samples(a, x, seeds, 1.0);
@@ -82,7 +82,17 @@ fn agrees<const N: usize, const R: usize>(
     limits: Vec<Option<(f64, f64)>>,
     x: [f64; 2],
 ) -> SystemCertificate {
-    let a = arm::<N, 2, R>(Task::Position, &joints, limits);
+    agrees_on::<N, 2, R>(Task::Position, joints, limits, x)
+}
+
+/// The same for any task: a pose target is (x, y, φ).
+fn agrees_on<const N: usize, const M: usize, const R: usize>(
+    task: Task,
+    joints: [Joint; N],
+    limits: Vec<Option<(f64, f64)>>,
+    x: [f64; M],
+) -> SystemCertificate {
+    let a = arm::<N, M, R>(task, &joints, limits);
     let x = SVector::from(x);
     let c = certify_critical_points(&a, &x, &CertifyOptions::default()).unwrap();
     assert!(c.is_complete(), "{c:?}");
@@ -208,10 +218,43 @@ fn a_budget_too_small_leaves_boxes_undecided_and_says_so() {
     assert_eq!(c.verified, None, "what was claimed still passes");
 }
 
+/// Pose tasks, on the quotient by the base rotation with the tip's invariants along and
+/// across the last link: a 4R arm (r = 1) and an R-P-R-R-R arm (r = 2), every point the
+/// search finds in one proven box with its index, and no box without one.
+#[test]
+fn pose_arms_are_certified() {
+    let c = agrees_on::<4, 3, 1>(
+        Task::Pose,
+        [
+            Joint::revolute(1.0),
+            Joint::revolute(0.8),
+            Joint::revolute(0.7),
+            Joint::revolute(0.5),
+        ],
+        vec![],
+        [1.5, 0.5, 0.3],
+    );
+    assert!(c.boxes.len() >= 4, "{} points", c.boxes.len());
+    let c = agrees_on::<5, 3, 2>(
+        Task::Pose,
+        [
+            Joint::revolute(1.0),
+            Joint::prismatic(0.5).with_theta(0.3),
+            Joint::revolute(0.9),
+            Joint::revolute(0.7),
+            Joint::revolute(0.4),
+        ],
+        vec![None, Some((0.2, 1.2)), None, None, None],
+        [1.6, 0.7, 0.4],
+    );
+    assert!(!c.boxes.is_empty());
+}
+
 #[test]
 fn what_cannot_be_certified_is_a_typed_error() {
+    // a pose task's algorithmic singular points (a curve at r = 1) have no system yet
     let pose = arm::<4, 3, 1>(Task::Pose, &[Joint::revolute(1.0); 4], vec![]);
-    let e = certify_critical_points(&pose, &SVector::from([1.0, 0.5, 0.2]), &Default::default());
+    let e = certify_algorithmic_points(&pose, &Default::default());
     assert!(matches!(e, Err(AnalysisError::NotCertifiable(_))), "{e:?}");
     let slide = arm::<3, 2, 1>(
         Task::Position,

@@ -1005,9 +1005,50 @@ fn analyze_certify_proves_the_critical_points_or_says_why_not() {
     assert_eq!(rc, 0, "{err}");
     assert!(study_json(&dir.join("plain")).get("certificate").is_none());
 
-    // a pose task is refused with the reason, and so is a time budget that is not one
+    // a pose task: its critical points certified, its algorithmic set said not to be
     let pose = dir.join("pose.toml");
-    std::fs::write(&pose, arm_toml("pose", &[("revolute", 1.0, 0.0); 4])).unwrap();
+    let links = [
+        ("revolute", 1.0, 0.0),
+        ("revolute", 0.8, 0.0),
+        ("revolute", 0.7, 0.0),
+        ("revolute", 0.5, 0.0),
+    ];
+    std::fs::write(&pose, arm_toml("pose", &links)).unwrap();
+    let (rc, out, err) = run(bin()
+        .args([
+            "analyze",
+            "-q",
+            "--no-animations",
+            "--grid",
+            "16",
+            "--target",
+            "1.5,0.5,0.3",
+        ])
+        .args(["--line", "1.5,0.5,1.6,0.6", "--certify=60"])
+        .arg(&pose)
+        .arg("--out")
+        .arg(dir.join("pose")));
+    assert_eq!(rc, 0, "{err}");
+    let json = study_json(&dir.join("pose"));
+    let c = &json["certificate"]["critical"];
+    assert_eq!(c["system"]["undecided_boxes"], 0, "{c}");
+    let boxes = c["system"]["boxes"].as_array().unwrap().len();
+    assert!(boxes >= 4, "{c}");
+    assert_eq!(boxes, json["critical_points"].as_array().unwrap().len());
+    assert!(json["certificate"]["algorithmic"].is_null(), "{json}");
+    assert!(
+        out.contains("No certificate of the algorithmic singular points"),
+        "{out}"
+    );
+    // a prismatic base is refused with the reason, and so is a time budget that is not one
+    let slider = dir.join("slider.toml");
+    let joints = [
+        ("prismatic", 0.5, 0.0),
+        ("revolute", 1.0, 0.0),
+        ("revolute", 1.0, 0.0),
+        ("revolute", 1.0, 0.0),
+    ];
+    std::fs::write(&slider, arm_toml("position", &joints)).unwrap();
     let (rc, _, err) = run(bin()
         .args([
             "analyze",
@@ -1016,16 +1057,16 @@ fn analyze_certify_proves_the_critical_points_or_says_why_not() {
             "--grid",
             "16",
             "--target",
-            "2,0.5,0.3",
+            "1.5,0.5",
         ])
         .arg("--certify")
-        .arg(&pose)
+        .arg(&slider)
         .arg("--out")
-        .arg(dir.join("pose")));
+        .arg(dir.join("slider")));
     assert_eq!(rc, 1, "{err}");
-    assert!(err.contains("certificates cover position tasks"), "{err}");
+    assert!(err.contains("needs a revolute first joint"), "{err}");
     // refused before the study runs: no record is written
-    assert!(!dir.join("pose").join("study.json").exists());
+    assert!(!dir.join("slider").join("study.json").exists());
     for bad in [
         "--certify=0",
         "--certify=-3",
