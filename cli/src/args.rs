@@ -112,7 +112,8 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = BasisArg::Pivoted)]
         basis: BasisArg,
         /// Prove the critical points and the algorithmic singular points too (interval
-        /// branch-and-prune with the Krawczyk test; position tasks, revolute base): every
+        /// branch-and-prune with the Krawczyk test; a revolute base; the algorithmic points
+        /// of position tasks only): every
         /// point in a box proven to hold exactly one, the critical points' Morse indices
         /// proven, the rest of the θ1-quotient proven free of them; each system's search
         /// stops after SECONDS (`--certify=60`; default 300), and what is left undecided

@@ -296,8 +296,8 @@ class Arm:
         the maps on a ``grid``², ``slice`` (joints J, K numbered from 1, for n > 3),
         ``starts`` (``"all"`` or ``"maxima"``) and ``basis`` (``"pivoted"`` or
         ``"adjugate"``). ``certify=True`` (or a time budget in seconds per system) proves
-        the critical points and the algorithmic singular points too (position tasks with a
-        revolute base), adding any the search missed to its lists: the study's
+        the critical points and the algorithmic singular points too (a revolute base; the
+        algorithmic points of position tasks only), adding any the search missed to its lists: the study's
         ``certificate`` then says what was proven. Runs with the GIL released."""
         args: list = []
 

@@ -320,23 +320,31 @@ pub(crate) const ALGORITHMIC_POSE: &str = "the algorithmic system is built for p
 /// the work that a certificate would follow.
 ///
 /// # Errors
-/// [`AnalysisError::NotCertifiable`] for a prismatic base,
-/// [`AnalysisError::InvalidOption`] for options that are not positive.
+/// [`AnalysisError::NotCertifiable`] for a prismatic base, or a criterion that depends on
+/// θ1 (the quotient by the base rotation would then be wrong: a joint-limit criterion with
+/// limits on the first joint); [`AnalysisError::InvalidOption`] for options that are not
+/// positive.
 ///
 /// # Example
 /// ```
 /// use nullspace_analysis::{AnalysisError, CertifyOptions, certifiable};
-/// use nullspace_runtime::{DhArm, Joint, Task};
-/// assert!(certifiable(&DhArm::paper(), &CertifyOptions::default()).is_ok());
+/// use nullspace_codegen::spec::ArmSpec;
+/// use nullspace_interp::Interpreted;
+/// use nullspace_runtime::{Joint, Task};
+/// let spec = ArmSpec::of_joints(Task::Position, &[Joint::revolute(3.0), Joint::revolute(2.5), Joint::revolute(2.0)]);
+/// assert!(certifiable(&Interpreted::<3, 2, 1>::new(&spec, vec![]).unwrap(), &CertifyOptions::default()).is_ok());
 /// let base = [Joint::prismatic(0.0), Joint::revolute(1.0), Joint::revolute(1.0)];
-/// let slider = DhArm::<3, 2, 1>::new(Task::Position, base).unwrap();
+/// let slider = Interpreted::<3, 2, 1>::new(&ArmSpec::of_joints(Task::Position, &base), vec![]).unwrap();
 /// let e = certifiable(&slider, &CertifyOptions::default());
 /// assert!(matches!(e, Err(AnalysisError::NotCertifiable(_))));
 /// ```
-pub fn certifiable<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+pub fn certifiable<const N: usize, const M: usize, const R: usize, A>(
     arm: &A,
     options: &CertifyOptions,
-) -> Result<(), AnalysisError> {
+) -> Result<(), AnalysisError>
+where
+    A: Enclose<N, M, R> + PlanarArm<N, M, R> + Sync,
+{
     if arm.joint_kinds()[0] != nullspace_runtime::JointKind::Revolute {
         return Err(AnalysisError::NotCertifiable(
             "a certificate works on the quotient by the base rotation, which needs a revolute first joint".into(),
@@ -352,7 +360,40 @@ pub fn certifiable<const N: usize, const M: usize, const R: usize, A: PlanarArm<
             "certify: min_width, seconds, prismatic_span and singular_band must be positive".into(),
         ));
     }
+    if !base_free(arm, options) {
+        return Err(AnalysisError::NotCertifiable(
+            "the criterion depends on θ1 (limits on the first joint?), so the quotient by the base rotation does not hold".into(),
+        ));
+    }
     Ok(())
+}
+
+/// Whether the certified function is proven not to depend on θ1: its θ1 derivative,
+/// enclosed over every θ1 and the whole domain of θ2…θn, is exactly 0 (the generated
+/// kinematics build the invariant quantities without θ1, so their θ1 derivatives are
+/// zeros, not cancellations).
+fn base_free<const N: usize, const M: usize, const R: usize, A>(
+    arm: &A,
+    options: &CertifyOptions,
+) -> bool
+where
+    A: Enclose<N, M, R> + PlanarArm<N, M, R> + Sync,
+{
+    use nullspace_runtime::Jet;
+    let domain = critical::Critical::<A, N, M, R>::domain(
+        &arm.joint_kinds(),
+        &arm.joint_limits(),
+        options.prismatic_span,
+    );
+    let q = SVector::<Jet<Interval, 1>, N>::from_fn(|k, _| match k {
+        0 => Jet::variable(
+            Interval::new(-core::f64::consts::PI, core::f64::consts::PI),
+            0,
+        ),
+        _ => Jet::constant(domain[k - 1]),
+    });
+    let d = arm.enclose(&q, false).value.d[0];
+    d.lo == 0.0 && d.hi == 0.0
 }
 
 /// Which of θ2…θn are angles (their boxes wrap modulo 2π).

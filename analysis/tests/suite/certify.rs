@@ -267,6 +267,19 @@ fn what_cannot_be_certified_is_a_typed_error() {
     );
     let e = certify_critical_points(&slide, &SVector::from([1.0, 0.5]), &Default::default());
     assert!(matches!(e, Err(AnalysisError::NotCertifiable(_))), "{e:?}");
+    // a criterion of θ1: the quotient by the base rotation would be wrong (with the
+    // joint-limit criterion and limits on joint 1 it once certified 3 points where the
+    // search found 4, none of them in a box); one of θ2 alone is certified
+    let of_joint = |k: usize| {
+        let mut spec = ArmSpec::of_joints(Task::Position, &[Joint::revolute(1.0); 3]);
+        spec.criterion = nullspace_runtime::Criterion::Joint(k);
+        Interpreted::<3, 2, 1>::new(&spec, vec![]).unwrap()
+    };
+    let x = SVector::from([1.5, 0.5]);
+    let e = certify_critical_points(&of_joint(0), &x, &Default::default());
+    assert!(matches!(e, Err(AnalysisError::NotCertifiable(_))), "{e:?}");
+    let c = certify_critical_points(&of_joint(1), &x, &Default::default()).unwrap();
+    assert!(c.is_complete() && !c.boxes.is_empty(), "{c:?}");
     let three = arm::<3, 2, 1>(Task::Position, &[Joint::revolute(1.0); 3], vec![]);
     let e = certify_critical_points(&three, &SVector::from([f64::NAN, 0.5]), &Default::default());
     assert!(matches!(e, Err(AnalysisError::NonFinite { .. })), "{e:?}");
