@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import nullspace
-from conftest import ARMS, EXAMPLES, configurations
+from conftest import EXAMPLES, configurations
 
 
 def test_keywords_and_toml_describe_the_same_arm(arm):
@@ -116,10 +116,13 @@ def test_codegen_is_the_clis(paper):
 
 
 def test_every_example_file_loads():
+    loaded = {}
     for path in sorted(EXAMPLES.glob("*.toml")):
-        arm = nullspace.Arm.from_toml(path)
-        assert arm.n >= 3, path
-    assert len(ARMS) >= 4
+        loaded[path.stem] = nullspace.Arm.from_toml(path)
+    # the files the README and the guide name are there, with their shapes
+    shapes = {name: (arm.n, arm.m) for name, arm in loaded.items()}
+    assert shapes["paper"] == (3, 2) and shapes["four_r"] == (4, 2) and shapes["five_r"] == (5, 2), shapes
+    assert {"paper_joint_limits", "paper_joint_limit_barrier", "paper_inverse_condition"} <= set(shapes)
 
 
 def test_an_error_in_a_keyword_arm_quotes_the_offending_value_not_a_position():

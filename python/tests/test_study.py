@@ -1,5 +1,6 @@
 """The study from Python is the CLI's: the same study.json, the same files."""
 
+import collections
 import json
 import os
 import shutil
@@ -38,7 +39,18 @@ def test_the_paper_has_twelve_critical_points(paper_study):
     assert all(isinstance(p.theta, np.ndarray) and p.theta.shape == (3,) for p in s.critical_points)
     assert s.components[0].check == "consistent with the topology"
     assert 0.0 < s.sfs_fraction < 1.0
-    assert {r.outcome for r in s.tracking} <= {"completed", "algorithmic_singularity", "kinematic_singularity", "joint_limit", "diverged", "time_limit", "step_limit", "stalled", "unreachable"}
+    # Section IV: the gradient projection closes the circle from all twelve starts; the
+    # extended Jacobian from four, and meets algorithmic singularities from four and
+    # kinematic ones from four; from both global maxima it closes the circle
+    outcomes = collections.Counter((r.method, r.outcome) for r in s.tracking)
+    assert outcomes == {
+        ("gradient_projection", "completed"): 12,
+        ("extended_jacobian", "completed"): 4,
+        ("extended_jacobian", "algorithmic_singularity"): 4,
+        ("extended_jacobian", "kinematic_singularity"): 4,
+    }, outcomes
+    best = {k for k, p in enumerate(s.critical_points) if p.global_max}
+    assert all(r.outcome == "completed" for r in s.tracking if r.start in best)
 
 
 def run_cli(args, out):

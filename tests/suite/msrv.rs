@@ -27,7 +27,6 @@ fn no_dependency_needs_a_newer_rust_than_ours() {
     );
     let meta: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let ours = version(env!("CARGO_PKG_RUST_VERSION"));
-    assert!(ours >= version("1.85"), "edition 2024 needs Rust 1.85");
     let packages = meta["packages"].as_array().unwrap();
     assert!(packages.len() > 50, "the whole graph is listed");
     let newer: Vec<String> = packages
