@@ -110,17 +110,60 @@ where
     ok.then_some(q)
 }
 
-/// The critical point Newton reaches from `seed`, wrapped, unless it is one of `found`.
+/// The critical point Newton reaches from `seed`, wrapped to (−π, π].
+///
+/// A criterion that is not 2π-periodic (joint limits) is a function of the coordinates,
+/// not of the configuration, and wrapping moves a critical point off g = 0 (the paper's
+/// arm with Liégeois's criterion had two such points in its list, g ≈ −9 there). Its
+/// critical points are those in the chart (−π, π]: a point Newton reached outside it is
+/// refined again from its wrapped image and kept only if that stays inside.
+fn refine_in_chart<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    arm: &A,
+    x: &SVector<f64, M>,
+    seed: &SVector<f64, N>,
+    tol: &Tolerances,
+    chart: &Chart<N>,
+) -> Option<SVector<f64, N>> {
+    let q = refine_critical_point(arm, x, seed, tol)?;
+    let w = chart.torus.wrap(&q);
+    // wrapping rounds the last bits even inside the chart: a turn moves by about 2π
+    let turned = |a: &SVector<f64, N>, b: &SVector<f64, N>| (a - b).norm() > 1.0;
+    if chart.periodic || !turned(&w, &q) {
+        return Some(w);
+    }
+    let q = refine_critical_point(arm, x, &w, tol)?;
+    let w = chart.torus.wrap(&q);
+    (!turned(&w, &q)).then_some(w)
+}
+
+/// Where critical points are reported: revolute coordinates in (−π, π], and whether the
+/// criterion is 2π-periodic (then any representative is one).
+struct Chart<const N: usize> {
+    torus: Torus<N>,
+    periodic: bool,
+}
+
+impl<const N: usize> Chart<N> {
+    fn of<const M: usize, const R: usize>(arm: &impl PlanarArm<N, M, R>) -> Self {
+        Chart {
+            torus: Torus::of_arm(arm),
+            periodic: super::topology::periodic(arm),
+        }
+    }
+}
+
+/// The critical point Newton reaches from `seed` ([`refine_in_chart`]), unless it is one
+/// of `found`.
 fn new_point<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     x: &SVector<f64, M>,
     seed: &SVector<f64, N>,
     tol: &Tolerances,
-    torus: &Torus<N>,
+    chart: &Chart<N>,
     found: &[CriticalPoint<N>],
 ) -> Option<SVector<f64, N>> {
-    let q = torus.wrap(&refine_critical_point(arm, x, seed, tol)?);
-    (!known(torus, found, &q)).then_some(q)
+    let q = refine_in_chart(arm, x, seed, tol, chart)?;
+    (!known(&chart.torus, found, &q)).then_some(q)
 }
 
 /// Whether q is one of `found` already (Newton's roots agree to far better than 1e-7).
@@ -203,16 +246,16 @@ pub fn critical_points_from<const N: usize, const M: usize, const R: usize, A>(
 where
     A: PlanarArm<N, M, R> + Sync,
 {
-    let torus = Torus::of_arm(arm);
+    let chart = Chart::of(arm);
     // Newton from every seed at once (each is on its own); then, in seed order, the first
     // arrival at each point is kept, so the result is the one a loop over the seeds gives
     let refined: Vec<Option<SVector<f64, N>>> = seeds
         .par_iter()
-        .map(|seed| refine_critical_point(arm, x, seed, tol).map(|q| torus.wrap(&q)))
+        .map(|seed| refine_in_chart(arm, x, seed, tol, &chart))
         .collect();
     let mut found: Vec<CriticalPoint<N>> = Vec::new();
     for q in refined.into_iter().flatten() {
-        if !known(&torus, &found, &q) {
+        if !known(&chart.torus, &found, &q) {
             found.extend(within_limits(classify_at(arm, &q, rel_tol, tol, None))?);
         }
     }
@@ -334,11 +377,11 @@ pub fn critical_points<const N: usize, const M: usize, const R: usize, A: Planar
     if R != 1 {
         return Err(AnalysisError::NeedsLoop { r: R });
     }
-    let torus = Torus::of_arm(arm);
+    let chart = Chart::of(arm);
     let mut found: Vec<CriticalPoint<N>> = Vec::new();
     for (component, m) in manifolds.iter().enumerate() {
         for guess in root_guesses(arm, x, m, tol)? {
-            if let Some(q) = new_point(arm, x, &guess, tol, &torus, &found) {
+            if let Some(q) = new_point(arm, x, &guess, tol, &chart, &found) {
                 // (Newton may leave the limits: then it is no critical point of the criterion)
                 let point = classify_at(arm, &q, rel_tol, tol, Some(component));
                 found.extend(within_limits(point)?);

@@ -240,7 +240,7 @@ impl core::fmt::Display for NoBetti {
 
 /// Whether the arm's criterion repeats with period 2π in every revolute joint, at three
 /// quasi-random configurations (see [`manifold_betti`]).
-fn periodic<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+pub(crate) fn periodic<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
 ) -> bool {
     (1..=3u32).all(|k| {

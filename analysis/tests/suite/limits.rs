@@ -119,3 +119,61 @@ fn a_failure_no_margin_explains_is_stalled_not_a_singularity() {
         }
     }
 }
+
+/// A criterion that is not 2π-periodic (Liégeois's, on joints with limits) is a function
+/// of the coordinates in (−π, π], not of the configuration: every point reported is a
+/// zero of g where it is reported, the traced loops' (r = 1) and the sampled surface's
+/// (r = 2) alike. Newton used to converge 2π away and the point was wrapped off g = 0.
+#[test]
+fn critical_points_of_a_criterion_that_is_not_periodic_are_critical_where_reported() {
+    use nullspace_analysis::{critical_points_from, manifold_samples};
+    use nullspace_runtime::{Joint, Task};
+    let liegeois = Criterion::Measure(Measure::JointLimits);
+    let three = DhArm::<3, 2, 1>::new(
+        Task::Position,
+        [
+            Joint::revolute(1.0),
+            Joint::revolute(2.0),
+            Joint::revolute(1.5),
+        ],
+    )
+    .unwrap()
+    .with_limits([None, Some((-2.6, 2.6)), Some((-2.6, 2.6))])
+    .unwrap()
+    .with_criterion(liegeois.clone())
+    .unwrap();
+    let four = DhArm::<4, 2, 2>::new(Task::Position, [1.2, 1.0, 0.8, 0.6].map(Joint::revolute))
+        .unwrap()
+        .with_limits([None, Some((-2.5, 2.5)), Some((-2.0, 2.8)), None])
+        .unwrap()
+        .with_criterion(liegeois)
+        .unwrap();
+    fn on_g<const N: usize, const R: usize>(arm: &DhArm<N, 2, R>, theta: &SVector<f64, N>) {
+        let g = arm.optimality_constraint(theta).0.norm();
+        assert!(g < 1e-8, "g = {g} at the reported {theta:?}");
+        assert!(
+            theta.iter().all(|v| v.abs() <= std::f64::consts::PI),
+            "{theta:?}"
+        );
+    }
+    let x = SVector::from([2.5, 0.5]);
+    let loops = components(
+        &three,
+        &torus_seeds(&three, &x, 48),
+        &x,
+        &TraceOptions::default(),
+    )
+    .unwrap();
+    let points = critical_points(&three, &x, &loops, 1e-9, &Tolerances::default()).unwrap();
+    assert!(!points.is_empty());
+    for p in &points {
+        on_g(&three, &p.theta);
+    }
+    let x = SVector::from([1.7, 0.4]);
+    let seeds = manifold_samples(&four, &x, 512, 1.0);
+    let points = critical_points_from(&four, &x, &seeds, 1e-9, &Tolerances::default()).unwrap();
+    assert!(points.len() >= 2, "{}", points.len());
+    for p in &points {
+        on_g(&four, &p.theta);
+    }
+}
