@@ -66,9 +66,9 @@ pub(crate) fn root_guesses<
     arm: &A,
     x: &SVector<f64, M>,
     m: &Manifold<N>,
+    torus: &Torus<N>,
     tol: &Tolerances,
 ) -> Result<Vec<SVector<f64, N>>, AnalysisError> {
-    let torus = Torus::of_arm(arm);
     let mut pts = m.points.clone();
     if m.stop == super::TraceStop::Closed {
         pts.push(m.points[0]);
@@ -80,7 +80,7 @@ pub(crate) fn root_guesses<
     let mut guesses = Vec::new();
     for pair in samples.windows(2) {
         if let [Some(a), Some(b)] = pair {
-            halve(arm, x, &torus, tol, a, b, MAX_HALVINGS, &mut guesses)?;
+            halve(arm, x, torus, tol, a, b, MAX_HALVINGS, &mut guesses)?;
         }
     }
     Ok(guesses)

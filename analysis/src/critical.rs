@@ -380,7 +380,7 @@ pub fn critical_points<const N: usize, const M: usize, const R: usize, A: Planar
     let chart = Chart::of(arm);
     let mut found: Vec<CriticalPoint<N>> = Vec::new();
     for (component, m) in manifolds.iter().enumerate() {
-        for guess in root_guesses(arm, x, m, tol)? {
+        for guess in root_guesses(arm, x, m, &chart.torus, tol)? {
             if let Some(q) = new_point(arm, x, &guess, tol, &chart, &found) {
                 // (Newton may leave the limits: then it is no critical point of the criterion)
                 let point = classify_at(arm, &q, rel_tol, tol, Some(component));

@@ -77,28 +77,23 @@ pub(crate) fn pivoted_basis<T: Real, const M: usize, const N: usize>(
         .collect()
 }
 
-/// Every set of m columns out of n, ascending.
-fn pivots<const M: usize, const N: usize>() -> Vec<[usize; M]> {
-    let mut out = Vec::new();
-    let mut p = [0; M];
-    fn fill<const M: usize>(
-        p: &mut [usize; M],
-        k: usize,
-        from: usize,
-        n: usize,
-        out: &mut Vec<[usize; M]>,
-    ) {
-        if k == M {
-            out.push(*p);
-            return;
-        }
-        for c in from..n {
-            p[k] = c;
-            fill(p, k + 1, c + 1, n, out);
-        }
-    }
-    fill(&mut p, 0, 0, N, &mut out);
-    out
+/// Every set of m columns out of n, ascending, in lexicographic order; without
+/// allocating, since [`choose`] runs on every box the search screens.
+fn pivots<const M: usize, const N: usize>() -> impl Iterator<Item = [usize; M]> {
+    let mut next = Some(core::array::from_fn(|k| k));
+    core::iter::from_fn(move || {
+        let p: [usize; M] = next?;
+        // the rightmost column that can still move right, then the rest packed after it
+        next = (0..M).rev().find(|&k| p[k] < N - M + k).map(|k| {
+            let mut q = p;
+            q[k] += 1;
+            for j in k + 1..M {
+                q[j] = q[j - 1] + 1;
+            }
+            q
+        });
+        Some(p)
+    })
 }
 
 /// The pivot whose m × m minor of J is farthest from 0 over the box, if one excludes 0.
@@ -133,7 +128,7 @@ mod tests {
                 assert!(jz.norm() < 1e-12, "{p:?}: {jz}");
             }
         }
-        assert_eq!(pivots::<3, 5>().len(), 10);
+        assert_eq!(pivots::<3, 5>().count(), 10);
         let j2 = SMatrix::<f64, 2, 4>::from_fn(|i, j| ((i * 5 + j * 2) as f64 * 0.61).cos());
         for p in pivots::<2, 4>() {
             for z in pivoted_basis(&j2, p) {

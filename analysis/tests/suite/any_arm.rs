@@ -24,18 +24,19 @@ fn four_r() -> DhArm<4, 2, 2> {
     .unwrap()
 }
 
+/// An R-P-R-R-R pose arm's joints (r = 2), which the certificate tests use too.
+pub(crate) fn rprr_joints() -> [Joint; 5] {
+    [
+        Joint::revolute(1.0),
+        Joint::prismatic(0.5).with_theta(0.3),
+        Joint::revolute(0.9),
+        Joint::revolute(0.7),
+        Joint::revolute(0.4),
+    ]
+}
+
 fn pose_rprr() -> DhArm<5, 3, 2> {
-    DhArm::new(
-        Task::Pose,
-        [
-            Joint::revolute(1.0),
-            Joint::prismatic(0.5).with_theta(0.3),
-            Joint::revolute(0.9),
-            Joint::revolute(0.7),
-            Joint::revolute(0.4),
-        ],
-    )
-    .unwrap()
+    DhArm::new(Task::Pose, rprr_joints()).unwrap()
 }
 
 /// An orthonormal basis of null(J): the library's one (its J·Z = 0 and ZᵀZ = I are the

@@ -237,13 +237,7 @@ fn pose_arms_are_certified() {
     assert!(c.boxes.len() >= 4, "{} points", c.boxes.len());
     let c = agrees_on::<5, 3, 2>(
         Task::Pose,
-        [
-            Joint::revolute(1.0),
-            Joint::prismatic(0.5).with_theta(0.3),
-            Joint::revolute(0.9),
-            Joint::revolute(0.7),
-            Joint::revolute(0.4),
-        ],
+        super::any_arm::rprr_joints(),
         vec![None, Some((0.2, 1.2)), None, None, None],
         [1.6, 0.7, 0.4],
     );
