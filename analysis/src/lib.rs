@@ -19,6 +19,7 @@ mod manifold;
 mod maps;
 mod mesh;
 mod newton;
+mod options;
 mod quotient;
 mod report;
 mod samples;
@@ -41,10 +42,11 @@ pub use critical::{
 };
 pub use error::AnalysisError;
 pub use manifold::{Manifold, TraceOptions, TraceStop, components, torus_seeds, trace};
-pub use maps::{Curve, MAX_GRID, MapOptions, Slice, TorusMap, algorithmic_singular_points};
+pub use maps::{Curve, GRID_SIDES, MapOptions, Slice, TorusMap, algorithmic_singular_points};
 pub use mesh::{MeshAxis, MeshComponent, SurfaceMesh};
 pub use newton::{NewtonOptions, NewtonStep, NewtonSteps, NoConvergence, damped_newton, project};
 pub use nullspace_runtime::extended_jacobian_velocity;
+pub use options::{HeldPath, Starts, StudyOptions, StudyPath, map_slice};
 pub use quotient::{
     AlgorithmicPoint, AlgorithmicSearch, SearchRecord, SfsEstimate, algorithmic_points,
     sfs_fraction,
@@ -52,7 +54,7 @@ pub use quotient::{
 pub use report::closed_in_words;
 pub use samples::manifold_samples;
 pub use self_motion::{SelfMotion, self_motion};
-pub use study::{HeldPath, Stage, Starts, Study, StudyOptions, StudyPath, StudyRun, wrapped};
+pub use study::{Stage, Study, StudyRun, wrapped};
 pub use summary::{
     ArmDims, ComponentSummary, DesignSummary, Meta, PointSummary, RunSummary, StudySummary,
 };

@@ -64,16 +64,18 @@ impl<const N: usize> Slice<N> {
     }
 }
 
-/// The largest grid a map accepts: 2^14 cells a side, 2.7e8 cells (about a minute on two cores).
+/// The sides a map's grid may have, the one range every caller checks (the study, the
+/// command line, Python): from 8 (coarser shows nothing) to 4096, 1.7e7 cells, whose maps
+/// take about 1 GB.
 ///
 /// # Example
 /// ```
 /// use nullspace_runtime::DhArm;
-/// use nullspace_analysis::{MAX_GRID, MapOptions, Slice, TorusMap};
-/// let opts = MapOptions { grid: MAX_GRID + 1, ..MapOptions::default() };
+/// use nullspace_analysis::{GRID_SIDES, MapOptions, Slice, TorusMap};
+/// let opts = MapOptions { grid: GRID_SIDES.end() + 1, ..MapOptions::default() };
 /// assert!(TorusMap::compute(&DhArm::paper(), Slice::theta23().unwrap(), &opts).is_err());
 /// ```
-pub const MAX_GRID: usize = 16_384;
+pub const GRID_SIDES: core::ops::RangeInclusive<usize> = 8..=4096;
 
 /// Grid size and the scale-free kinematic threshold of a map.
 ///
@@ -159,7 +161,7 @@ impl<const N: usize> TorusMap<N> {
     /// Evaluates the map, rows in parallel (rayon).
     ///
     /// # Errors
-    /// [`AnalysisError::InvalidOption`] for a grid outside 4..=[`MAX_GRID`] or axes out of range
+    /// [`AnalysisError::InvalidOption`] for a grid outside [`GRID_SIDES`] or axes out of range
     /// or equal; [`AnalysisError::NonFinite`] for a non-finite base.
     ///
     /// # Example
@@ -175,9 +177,9 @@ impl<const N: usize> TorusMap<N> {
         opts: &MapOptions,
     ) -> Result<Self, AnalysisError> {
         let (a, b) = slice.axes;
-        if !(4..=MAX_GRID).contains(&opts.grid) || a >= N || b >= N || a == b {
+        if !GRID_SIDES.contains(&opts.grid) || a >= N || b >= N || a == b {
             return Err(AnalysisError::InvalidOption(format!(
-                "a map needs 4 ≤ grid ≤ {MAX_GRID} and two distinct joints below {N}: grid {}, axes {:?}",
+                "a map needs a grid in {GRID_SIDES:?} and two distinct joints below {N}: grid {}, axes {:?}",
                 opts.grid, slice.axes
             )));
         }

@@ -111,7 +111,7 @@ impl<const N: usize> fmt::Display for Study<N> {
             writeln!(f, "{}", super::certify::in_words(c))?;
         }
         let starts = match o.starts {
-            super::Starts::All => "start",
+            super::Starts::All | super::Starts::ByRedundancy => "start",
             super::Starts::Maxima => "maximum (the other critical points are not tracked)",
         };
         let (lo, hi) = match o.path {

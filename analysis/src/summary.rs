@@ -125,8 +125,8 @@ impl DesignSummary {
 /// let path = StudyPath::Circle(Circle { r: 0.5, c: 3.0 });
 /// let options = StudyOptions { map_grid: 16, map_kinematic: 1e-8, path, track, tolerances, ..StudyOptions::paper(7.5) };
 /// let s = Study::run(&DhArm::paper(), &options).unwrap().summary(None);
-/// // What ran is recorded, not the defaults.
-/// assert_eq!(s.meta.options, options);
+/// // What ran is recorded, not the defaults: the starts as the rule chose them (r = 1: all).
+/// assert_eq!(s.meta.options, StudyOptions { starts: nullspace_analysis::Starts::All, ..options });
 /// assert_eq!(s.meta.crate_version, env!("CARGO_PKG_VERSION"));
 /// assert!(s.meta.design.is_none());
 /// ```

@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use clap::{Parser, Subcommand};
+use nullspace_commands::sweep::LinkRange;
 
 const EXAMPLES: &str = "\
 Examples:
@@ -65,10 +66,10 @@ pub enum Command {
         /// The arm description (TOML): any arm `analyze` takes.
         arm: PathBuf,
         /// The configuration θ, one value per joint (radians; a prismatic joint's extension).
-        #[arg(long, value_name = "Q1,Q2,...", value_parser = configuration, allow_negative_numbers = true)]
+        #[arg(long, value_name = "Q1,Q2,...", value_parser = configuration, allow_hyphen_values = true)]
         q: Configuration,
         /// Joint velocities θ̇: adds J̇ and J̇θ̇ (the bias acceleration).
-        #[arg(long, value_name = "QD1,QD2,...", value_parser = configuration, allow_negative_numbers = true)]
+        #[arg(long, value_name = "QD1,QD2,...", value_parser = configuration, allow_hyphen_values = true)]
         qd: Option<Configuration>,
         /// JSON instead of a table (undefined quantities are null, named under "undefined").
         #[arg(long)]
@@ -83,17 +84,17 @@ pub enum Command {
         arm: PathBuf,
         /// The target x0 whose self-motion manifold holds the starts (default: the path's
         /// start); a pose task takes X,Y,PHI (PHI in radians, held along the path; default 0).
-        #[arg(long, value_name = "X,Y[,PHI]", value_parser = target)]
+        #[arg(long, value_name = "X,Y[,PHI]", value_parser = target, allow_hyphen_values = true)]
         target: Option<Target>,
         /// The task: a circle of radius R centred at (C, 0) (Eq. 18).
-        #[arg(long, value_name = "R,C", default_value = "1,3", value_parser = circle, conflicts_with = "line")]
+        #[arg(long, value_name = "R,C", default_value = "1,3", value_parser = circle, conflicts_with = "line", allow_hyphen_values = true)]
         circle: (f64, f64),
         /// The task: a straight line from (X0, Y0) to (X1, Y1) instead of the circle.
-        #[arg(long, value_name = "X0,Y0,X1,Y1", value_parser = line)]
+        #[arg(long, value_name = "X0,Y0,X1,Y1", value_parser = line, allow_hyphen_values = true)]
         line: Option<[f64; 4]>,
         /// Side of the θ2–θ3 map grid.
-        #[arg(long, default_value_t = 256, value_parser = clap::value_parser!(u32).range(8..=4096))]
-        grid: u32,
+        #[arg(long, default_value_t = 256)]
+        grid: usize,
         /// For n > 3, the two revolute joints J,K (numbered from 1, base excluded) of the
         /// map's slice through the global maximum (default: the first two after the base).
         #[arg(long, value_name = "J,K", value_parser = slice)]
@@ -116,17 +117,17 @@ pub enum Command {
         /// of position tasks only): every
         /// point in a box proven to hold exactly one, the critical points' Morse indices
         /// proven, the rest of the θ1-quotient proven free of them; each system's search
-        /// stops after SECONDS (`--certify=60`; default 300), and what is left undecided
+        /// stops after SECONDS (`--certify=60`; default 300, the library's), and what is left undecided
         /// is said (the separate check that follows takes up to about as long again).
-        #[arg(long, value_name = "SECONDS", num_args = 0..=1, require_equals = true, default_missing_value = "300", value_parser = seconds)]
-        certify: Option<f64>,
+        #[arg(long, value_name = "SECONDS", num_args = 0..=1, require_equals = true, value_parser = finite)]
+        certify: Option<Option<f64>>,
         /// Skip the runs' animations (GIF).
         #[arg(long)]
         no_animations: bool,
         /// Frames per animation: fewer are quicker to write (GIF encoding is most of
         /// `analyze`'s time on small arms).
-        #[arg(long, default_value_t = 48, value_parser = clap::value_parser!(u16).range(2..=960))]
-        frames: u16,
+        #[arg(long, default_value_t = 48)]
+        frames: usize,
         /// No progress bars.
         #[arg(short, long)]
         quiet: bool,
@@ -142,15 +143,15 @@ pub enum Command {
         #[arg(long = "link", value_name = "K=LO:HI:COUNT", value_parser = link_range, required = true)]
         links: Vec<LinkRange>,
         /// The target x0 = x_d(0) of the two-stage method is the circle's start; the circle as in `analyze`.
-        #[arg(long, value_name = "R,C", default_value = "1,3", value_parser = circle)]
+        #[arg(long, value_name = "R,C", default_value = "1,3", value_parser = circle, allow_hyphen_values = true)]
         circle: (f64, f64),
         /// For a pose task, the orientation held along the circle \[rad\].
-        #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+        #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
         phi: f64,
         /// Side of the θ2–θ3 grid for the SFS fraction (three revolute joints, position
         /// task); otherwise GRID² quasi-Monte Carlo samples of the θ1-quotient.
-        #[arg(long, default_value_t = 64, value_parser = clap::value_parser!(u32).range(8..=1024))]
-        grid: u32,
+        #[arg(long, default_value_t = 64)]
+        grid: usize,
         /// Output CSV file (written atomically).
         #[arg(long, value_name = "FILE")]
         out: PathBuf,
@@ -176,44 +177,6 @@ pub enum BasisArg {
     Pivoted,
     /// The paper's fixed pivot J_m (the first m columns).
     Adjugate,
-}
-
-/// `K=LO:HI:COUNT`.
-///
-/// # Example
-/// ```
-/// use clap::Parser;
-/// let bad = nullspace_cli::args::Cli::try_parse_from(["nullspace", "sweep", "arm.toml", "--link", "2=3:1:5", "--out", "s.csv"]);
-/// assert!(bad.unwrap_err().to_string().contains("LO (3) is above HI (1)"));
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct LinkRange {
-    /// 1-based link index.
-    pub link: usize,
-    /// Smallest length.
-    pub lo: f64,
-    /// Largest length.
-    pub hi: f64,
-    /// Number of lengths.
-    pub count: usize,
-}
-
-impl LinkRange {
-    /// The lengths.
-    ///
-    /// # Example
-    /// ```
-    /// use nullspace_cli::args::LinkRange;
-    /// assert_eq!(LinkRange { link: 1, lo: 1.0, hi: 2.0, count: 3 }.values(), vec![1.0, 1.5, 2.0]);
-    /// ```
-    pub fn values(&self) -> Vec<f64> {
-        if self.count == 1 {
-            return vec![self.lo];
-        }
-        (0..self.count)
-            .map(|i| self.lo + (self.hi - self.lo) * i as f64 / (self.count - 1) as f64)
-            .collect()
-    }
 }
 
 fn finite(s: &str) -> Result<f64, String> {
@@ -267,17 +230,13 @@ fn configuration(s: &str) -> Result<Configuration, String> {
 /// let cli = Cli::try_parse_from(["nullspace", "analyze", "arm.toml", "--target", "1,2,0.5", "--out", "o"]).unwrap();
 /// let Command::Analyze { target, .. } = cli.command else { panic!() };
 /// assert_eq!(target.unwrap().0, [1.0, 2.0, 0.5]);
-/// assert!(Cli::try_parse_from(["nullspace", "analyze", "arm.toml", "--target", "1", "--out", "o"]).is_err());
+/// assert!(Cli::try_parse_from(["nullspace", "analyze", "arm.toml", "--target", "1,x", "--out", "o"]).is_err());
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Target(pub Vec<f64>);
 
 fn target(s: &str) -> Result<Target, String> {
-    let v = numbers(s)?;
-    if !(2..=3).contains(&v.len()) {
-        return Err(format!("expected X,Y or X,Y,PHI, got `{s}`"));
-    }
-    Ok(Target(v))
+    numbers(s).map(Target)
 }
 
 fn line(s: &str) -> Result<[f64; 4], String> {
@@ -285,9 +244,6 @@ fn line(s: &str) -> Result<[f64; 4], String> {
     let [x0, y0, x1, y1] = v[..] else {
         return Err(format!("expected X0,Y0,X1,Y1, got `{s}`"));
     };
-    if (x0, y0) == (x1, y1) {
-        return Err("the line's ends coincide".into());
-    }
     Ok([x0, y0, x1, y1])
 }
 
@@ -300,20 +256,11 @@ fn slice(s: &str) -> Result<[usize; 2], String> {
     else {
         return Err(format!("expected two joint numbers J,K, got `{s}`"));
     };
-    if j < 2 || k < 2 || j == k {
-        return Err(format!(
-            "the slice needs two different joints after the base (numbered from 1), got {j},{k}"
-        ));
-    }
     Ok([j, k])
 }
 
 fn circle(s: &str) -> Result<(f64, f64), String> {
-    let (r, c) = pair(s)?;
-    if r <= 0.0 {
-        return Err(format!("the radius must be positive, got {r}"));
-    }
-    Ok((r, c))
+    pair(s)
 }
 
 fn link_range(s: &str) -> Result<LinkRange, String> {
@@ -327,35 +274,9 @@ fn link_range(s: &str) -> Result<LinkRange, String> {
         .trim()
         .parse()
         .map_err(|_| format!("link index `{k}` is not a positive integer"))?;
-    let (lo, hi) = (finite(lo)?, finite(hi)?);
     let count: usize = count
         .trim()
         .parse()
         .map_err(|_| format!("count `{count}` is not a positive integer"))?;
-    if link == 0 {
-        return Err("links are numbered from 1 (base) to n (tip)".into());
-    }
-    if lo > hi {
-        return Err(format!("LO ({lo}) is above HI ({hi})"));
-    }
-    if count == 0 || count > 1000 {
-        return Err(format!("COUNT must be 1 to 1000, got {count}"));
-    }
-    if count == 1 && lo != hi {
-        return Err("COUNT = 1 needs LO = HI".into());
-    }
-    Ok(LinkRange {
-        link,
-        lo,
-        hi,
-        count,
-    })
-}
-
-/// A time budget: a positive, finite number of seconds.
-fn seconds(s: &str) -> Result<f64, String> {
-    match s.parse::<f64>() {
-        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
-        _ => Err(format!("`{s}` is not a positive number of seconds")),
-    }
+    LinkRange::new(link, finite(lo)?, finite(hi)?, count)
 }

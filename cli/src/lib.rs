@@ -1,16 +1,13 @@
-//! The `nullspace` command: code generation and the paper's analysis for planar arms
-//! described in TOML, in the vocabulary of `#[derive(PlanarArm)]`.
+//! The `nullspace` command: the command line of [`nullspace_commands`]. Each subcommand's
+//! arguments convert into that command's typed request, and everything else (the
+//! description, the work, its outputs) is the library's; here are the parsing, the
+//! progress bars, the messages and the exit codes.
 //!
 //! | file | job |
 //! |---|---|
 //! | `args.rs` | the command line (clap) |
-//! | `description.rs` | TOML → validated spec, errors with line and column |
-//! | `codegen.rs` | spec → the derive's Rust |
-//! | `eval.rs` | every quantity at one configuration |
-//! | `analyze.rs` | the study, its JSON and figures (the arm from `nullspace-interp`) |
-//! | `sweep.rs` | designs over link lengths → CSV |
-//! | `output.rs` | atomic writes |
-//! | `error.rs` | failures and exit codes |
+//! | `progress.rs` | progress bars on standard error |
+//! | `lib.rs` | arguments → requests, running them, exit codes |
 //!
 //! # Example
 //! ```
@@ -21,21 +18,15 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-pub mod analyze;
 pub mod args;
-pub mod codegen;
-pub mod description;
-pub mod error;
-pub mod eval;
-pub mod output;
-pub mod sweep;
+pub mod progress;
 
 use std::io::Write as _;
 use std::path::Path;
 
 use args::{Cli, Command};
-use error::CliError;
 use nullspace_analysis::{Circle, StudyPath};
+use nullspace_commands::{Error, analyze, codegen, eval, load, output, sweep};
 
 /// This process's command line, arguments with spaces or quotes single-quoted.
 fn command_line() -> String {
@@ -60,30 +51,11 @@ fn command_line() -> String {
         .join(" ")
 }
 
-/// Reads and validates a description file.
-///
-/// # Errors
-/// [`CliError::Read`] or [`CliError::Description`].
-///
-/// # Example
-/// ```
-/// let path = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"));
-/// assert_eq!(nullspace_cli::load(path).unwrap().name, "PaperArm");
-/// assert!(nullspace_cli::load(std::path::Path::new("no/such.toml")).is_err());
-/// ```
-pub fn load(path: &Path) -> Result<description::Description, CliError> {
-    let text = std::fs::read_to_string(path).map_err(|source| CliError::Read {
-        path: path.to_path_buf(),
-        source,
-    })?;
-    Ok(description::parse(&path.display().to_string(), &text)?)
-}
-
 /// Writes `text` to standard output; a closed pipe (`| head`) is not an error.
-fn report(text: &str) -> Result<(), CliError> {
+fn report(text: &str) -> Result<(), Error> {
     let mut out = std::io::stdout().lock();
     match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
-        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(CliError::Write {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Error::Write {
             path: "<stdout>".into(),
             source: e,
         }),
@@ -91,8 +63,66 @@ fn report(text: &str) -> Result<(), CliError> {
     }
 }
 
-/// What a parsed `analyze` command asks for, quoting `command_line` in its report;
-/// `None` for another command.
+/// The exit codes, sysexits.h's names.
+pub mod exit {
+    /// EX_USAGE: an argument is wrong (clap's own usage errors exit with 2).
+    pub const USAGE: u8 = 64;
+    /// EX_DATAERR: the description is not valid, or the command cannot take it.
+    pub const DATA: u8 = 65;
+    /// EX_NOINPUT: the description cannot be read.
+    pub const NO_INPUT: u8 = 66;
+    /// EX_SOFTWARE: an internal error (a bug).
+    pub const SOFTWARE: u8 = 70;
+    /// EX_CANTCREAT: an output cannot be written.
+    pub const CANT_CREATE: u8 = 73;
+    /// The analysis ran and stopped without a result.
+    pub const ANALYSIS: u8 = 1;
+}
+
+/// The process exit code of `e`: 65 bad input data, 66 unreadable input, 64 usage, 73
+/// cannot create output, 70 internal error, 1 analysis failure.
+///
+/// # Example
+/// ```
+/// let e = nullspace_commands::description::parse("a.toml", "[[joint]").unwrap_err();
+/// use nullspace_cli::{exit, exit_code};
+/// assert_eq!(exit_code(&e.into()), exit::DATA);
+/// ```
+pub fn exit_code(e: &Error) -> u8 {
+    match e {
+        Error::Read { .. } => exit::NO_INPUT,
+        Error::Description(_) | Error::Unsupported { .. } => exit::DATA,
+        Error::Invalid { .. } => exit::USAGE,
+        Error::Write { .. } | Error::Plot(_) => exit::CANT_CREATE,
+        Error::Codegen(_) | Error::Internal { .. } => exit::SOFTWARE,
+        Error::Analysis(_) => exit::ANALYSIS,
+    }
+}
+
+/// `e` as the command line says it: a request's field by the flag that set it.
+///
+/// # Example
+/// ```
+/// use nullspace_commands::Error;
+/// let e = Error::Invalid { field: "links", message: "link 4: the arm has links 1 to 3".into() };
+/// assert_eq!(nullspace_cli::message(&e), "--link: link 4: the arm has links 1 to 3");
+/// ```
+pub fn message(e: &Error) -> String {
+    match e {
+        Error::Invalid { field, message } => {
+            let flag = match *field {
+                "links" => "link",
+                "animations" => "frames",
+                other => other,
+            };
+            format!("--{flag}: {message}")
+        }
+        other => other.to_string(),
+    }
+}
+
+/// The request of a parsed `analyze` command, quoting `provenance` in its report; `None`
+/// for another command.
 ///
 /// # Example
 /// ```
@@ -101,10 +131,10 @@ fn report(text: &str) -> Result<(), CliError> {
 ///     "nullspace", "analyze", "arm.toml", "--line", "1,0,2,0", "--out", "out",
 /// ]).unwrap();
 /// let r = nullspace_cli::analyze_request(&cli.command, "nullspace analyze".into()).unwrap();
-/// assert_eq!(r.target, vec![1.0, 0.0]); // where the path starts
-/// assert_eq!((r.grid, r.animations), (256, Some(48)));
+/// assert_eq!(r.target(), vec![1.0, 0.0]); // where the path starts
+/// assert_eq!((r.grid, r.animations), (256, Some(48))); // the request's defaults
 /// ```
-pub fn analyze_request(command: &Command, command_line: String) -> Option<analyze::Request> {
+pub fn analyze_request(command: &Command, provenance: String) -> Option<analyze::Request> {
     let Command::Analyze {
         target,
         circle,
@@ -131,47 +161,45 @@ pub fn analyze_request(command: &Command, command_line: String) -> Option<analyz
             c: circle.1,
         }),
     };
-    // The stage-1 target is where the path starts unless given.
-    // (+ 0.0 turns the −0 of −r sin 0 into 0 for the report)
-    let target = target.as_ref().map_or_else(
-        || path.point(0.0).iter().map(|v| v + 0.0).collect(),
-        |t| t.0.clone(),
-    );
     Some(analyze::Request {
-        target,
+        target: target.as_ref().map(|t| t.0.clone()),
         path,
-        grid: *grid as usize,
-        slice: slice.map(|[a, b]| [a - 1, b - 1]),
-        command: command_line,
-        animations: (!no_animations).then_some(usize::from(*frames)),
-        starts: starts.map(|s| match s {
-            args::StartsArg::All => nullspace_analysis::Starts::All,
-            args::StartsArg::Maxima => nullspace_analysis::Starts::Maxima,
-        }),
+        grid: *grid,
+        slice: *slice,
+        animations: (!no_animations).then_some(*frames),
+        starts: match starts {
+            None => nullspace_analysis::Starts::ByRedundancy,
+            Some(args::StartsArg::All) => nullspace_analysis::Starts::All,
+            Some(args::StartsArg::Maxima) => nullspace_analysis::Starts::Maxima,
+        },
         basis: match basis {
             args::BasisArg::Pivoted => nullspace_runtime::NullBasis::Pivoted,
             args::BasisArg::Adjugate => nullspace_runtime::NullBasis::Adjugate,
         },
-        certify: certify.map(|seconds| nullspace_analysis::CertifyOptions {
-            seconds,
-            ..Default::default()
+        certify: certify.map(|seconds| {
+            let defaults = nullspace_analysis::CertifyOptions::default();
+            nullspace_analysis::CertifyOptions {
+                seconds: seconds.unwrap_or(defaults.seconds),
+                ..defaults
+            }
         }),
+        provenance,
     })
 }
 
 /// Runs one command, printing its report to standard output.
 ///
 /// # Errors
-/// The command's [`CliError`]; nothing partial is left on disk.
+/// The command's [`Error`]; nothing partial is left on disk.
 ///
 /// # Example
 /// ```
 /// use clap::Parser;
 /// let cli = nullspace_cli::args::Cli::try_parse_from(["nullspace", "codegen", "no/such.toml"]).unwrap();
 /// let e = nullspace_cli::run(cli).unwrap_err();
-/// assert_eq!(e.exit_code(), 66);
+/// assert_eq!(nullspace_cli::exit_code(&e), 66);
 /// ```
-pub fn run(cli: Cli) -> Result<(), CliError> {
+pub fn run(cli: Cli) -> Result<(), Error> {
     match cli.command {
         Command::Codegen { arm, output } => {
             let d = load(&arm)?;
@@ -194,9 +222,16 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         } => {
             let d = load(arm)?;
             let file = arm.display().to_string();
-            let request = analyze_request(&cli.command, command_line())
-                .ok_or(CliError::Usage("not an analyze command".into()))?;
-            let done = analyze::analyze(&d, &file, &request, out, quiet)?;
+            let request = analyze_request(&cli.command, command_line()).ok_or(Error::Internal {
+                step: "reading the analyze command",
+                detail: "not an analyze command".into(),
+            })?;
+            let bar = progress::spinner(quiet);
+            let done = analyze::analyze(&d, &file, &request, out, &mut |step| {
+                progress::show(&bar, step)
+            });
+            bar.finish_and_clear();
+            let done = done?;
             report(&format!(
                 "{}\nWrote {}/study.json, report.html and the figures ({}; PNG and SVG){}.\n",
                 done.report,
@@ -220,10 +255,20 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         } => {
             let d = load(&arm)?;
             let file = arm.display().to_string();
-            if !phi.is_finite() {
-                return Err(CliError::Usage(format!("--phi {phi} is not finite")));
-            }
-            let rows = sweep::sweep(&d, &file, &links, circle, phi, grid as usize, quiet)?;
+            let total = links.iter().fold(1usize, |t, l| t.saturating_mul(l.count));
+            let request = sweep::Request {
+                links,
+                circle: Circle {
+                    r: circle.0,
+                    c: circle.1,
+                },
+                phi,
+                grid,
+            };
+            let bar = progress::designs(total, quiet);
+            let rows = sweep::sweep(&d, &file, &request, &|| bar.inc(1));
+            bar.finish_and_clear();
+            let rows = rows?;
             output::write_atomic(&out, sweep::csv(&rows).as_bytes())?;
             let completed = rows
                 .iter()

@@ -9,8 +9,8 @@ fn main() -> ExitCode {
     match nullspace_cli::run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e}");
-            ExitCode::from(e.exit_code())
+            eprintln!("error: {}", nullspace_cli::message(&e));
+            ExitCode::from(nullspace_cli::exit_code(&e))
         }
     }
 }

@@ -114,12 +114,12 @@ def _array_2d(q: Any, n: int, what: str) -> Tuple[np.ndarray, bool]:
     try:
         a = np.asarray(q, dtype=np.float64)
     except (TypeError, ValueError) as e:
-        raise ArgumentError(f"{what} is not an array of numbers: {e}") from None
+        raise ArgumentError(f"{what}: not an array of numbers: {e}") from None
     if a.ndim == 1:
         return np.ascontiguousarray(a.reshape(1, -1)), True
     if a.ndim == 2:
         return np.ascontiguousarray(a), False
-    raise ArgumentError(f"{what} has shape {a.shape}: give ({n},) or (k, {n})")
+    raise ArgumentError(f"{what}: shape {a.shape}, give ({n},) or (k, {n})")
 
 
 class Arm:
@@ -254,9 +254,8 @@ class Arm:
         q2, single = _array_2d(q, self.n, "q")
         qd2 = None
         if qd is not None:
+            # (its rows are checked against q's with q's, once, in the native module)
             qd2, _ = _array_2d(qd, self.n, "qd")
-            if qd2.shape != q2.shape:
-                raise ArgumentError(f"qd has shape {np.shape(qd)} but q has {np.shape(q)}")
         names = None if quantities is None else [str(x) for x in quantities]
         columns, values, reasons = self._native.evaluate(q2, qd2, names)
         out = Evaluation()
@@ -284,53 +283,59 @@ class Arm:
         target: Optional[Sequence[float]] = None,
         circle: Optional[Tuple[float, float]] = None,
         line: Optional[Tuple[float, float, float, float]] = None,
-        grid: int = 256,
+        grid: Optional[int] = None,
         slice: Optional[Tuple[int, int]] = None,
         starts: Optional[str] = None,
-        basis: str = "pivoted",
+        basis: Optional[str] = None,
         certify: Union[bool, float] = False,
     ) -> Study:
         """The study ``nullspace analyze`` runs, with its options as keywords: the
         self-motion manifold of ``target`` and its critical points, tracking along the
         circle ``(r, c)`` (Eq. 18; default ``(1, 3)``) or the ``line`` (x0, y0, x1, y1),
-        the maps on a ``grid``², ``slice`` (joints J, K numbered from 1, for n > 3),
-        ``starts`` (``"all"`` or ``"maxima"``) and ``basis`` (``"pivoted"`` or
-        ``"adjugate"``). ``certify=True`` (or a time budget in seconds per system) proves
+        the maps on a ``grid``² (default 256), ``slice`` (joints J, K numbered from 1, for
+        n > 3), ``starts`` (``"all"`` or ``"maxima"``; default all for r ≤ 2, the maxima
+        for r ≥ 3) and ``basis`` (``"pivoted"``, the default, or ``"adjugate"``): the
+        defaults are the command line's, from one place. ``certify=True`` (or a time budget in seconds per system) proves
         the critical points and the algorithmic singular points too (a revolute base; the
         algorithmic points of position tasks only), adding any the search missed to its lists: the study's
         ``certificate`` then says what was proven. Runs with the GIL released."""
-        args: list = []
-
-        def numbers(xs: Any, what: str) -> str:
+        def numbers(xs: Any, what: str, count: Optional[int] = None) -> Optional[list]:
+            if xs is None:
+                return None
             try:
                 vals = [float(x) for x in xs]
             except (TypeError, ValueError):
-                raise ArgumentError(f"{what} must be numbers, not {xs!r}") from None
-            return ",".join(repr(v) for v in vals)
+                raise ArgumentError(f"{what}: must be numbers, not {xs!r}") from None
+            if count is not None and len(vals) != count:
+                raise ArgumentError(f"{what}: {len(vals)} numbers, give {count}")
+            return tuple(vals)
 
-        if target is not None:
-            args.append(f"--target={numbers(target, 'target')}")
-        if circle is not None and line is not None:
-            raise ArgumentError("give circle= or line=, not both")
-        if circle is not None:
-            args.append(f"--circle={numbers(circle, 'circle')}")
-        if line is not None:
-            args.append(f"--line={numbers(line, 'line')}")
-        args.append(f"--grid={int(grid)}")
-        if slice is not None:
-            args.append("--slice=" + ",".join(str(int(x)) for x in slice))
-        if starts is not None:
-            args.append(f"--starts={starts}")
-        args.append(f"--basis={basis}")
-        if certify is True:
-            args.append("--certify")
-        elif certify is not False:
+        keywords = {
+            "target": numbers(target, "target"),
+            "circle": numbers(circle, "circle", 2),
+            "line": numbers(line, "line", 4),
+            "grid": grid,
+            "slice": None if slice is None else [int(x) for x in slice],
+            "starts": starts,
+            "basis": basis,
+        }
+        if certify is True or certify is False:
+            seconds = None
+        else:
             try:
-                budget = float(certify)
+                seconds = float(certify)
             except (TypeError, ValueError):
-                raise ArgumentError(f"certify must be True, False or seconds, not {certify!r}") from None
-            args.append(f"--certify={budget!r}")
-        return Study(self._native.analyze(args), self)
+                raise ArgumentError(f"certify: give True, False or seconds, not {certify!r}") from None
+        given = {k: v for k, v in keywords.items() if v is not None}
+        if certify is not False:
+            given["certify"] = certify
+        # the call as the report quotes it
+        provenance = "Arm.analyze(" + ", ".join(f"{k}={v!r}" for k, v in given.items()) + ")"
+        native = self._native.analyze(
+            provenance, **{k: v for k, v in keywords.items() if v is not None},
+            certify=certify is not False, seconds=seconds,
+        )
+        return Study(native, self)
 
     def codegen(self) -> str:
         """The Rust source ``nullspace codegen`` writes: the derive's attributes for

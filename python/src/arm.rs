@@ -1,11 +1,11 @@
 //! `nullspace._native.Arm`: a validated description, evaluated with numpy arrays.
 
-use clap::Parser as _;
-use nullspace_cli::description::{self, Description};
-use nullspace_cli::error::CliError;
-use nullspace_cli::eval;
-use nullspace_runtime::JointKind;
+use nullspace_analysis::{CertifyOptions, Circle, Starts, StudyPath};
+use nullspace_commands::analyze::Request;
+use nullspace_commands::description::{self, Description};
+use nullspace_commands::{Error, eval};
 use nullspace_runtime::Value;
+use nullspace_runtime::{JointKind, NullBasis};
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 
@@ -125,8 +125,8 @@ impl Arm {
 
     /// The Rust source `nullspace codegen` writes.
     fn codegen(&self, py: Python<'_>) -> PyResult<String> {
-        nullspace_cli::codegen::generate(&self.d, &self.file)
-            .map_err(|e| to_py(py, CliError::Codegen(e)))
+        nullspace_commands::codegen::generate(&self.d, &self.file)
+            .map_err(|e| to_py(py, Error::Codegen(e)))
     }
 
     /// The quantities at each row of `q` (k × n), in parallel with the GIL released:
@@ -141,21 +141,17 @@ impl Arm {
         quantities: Option<Vec<String>>,
     ) -> PyResult<Evaluated<'py>> {
         let n = self.d.spec.n();
-        let shape = |a: &PyReadonlyArray2<'py, f64>, what: &str| -> PyResult<()> {
-            let s = a.shape();
-            if s[1] != n || s[0] == 0 {
-                return Err(to_py(
-                    py,
-                    CliError::Usage(format!(
-                        "{what} has shape {s:?} but the arm has {n} joints: give ({n},) or (k, {n}) with k ≥ 1"
-                    )),
-                ));
+        // a row of another width is refused by its shape (the flat check would miscount it)
+        for (field, a) in [("q", Some(&q)), ("qd", qd.as_ref())] {
+            if let Some(a) = a
+                && a.shape()[1] != n
+            {
+                let message = format!(
+                    "shape {:?}, but the arm has {n} joints: give ({n},) or (k, {n})",
+                    a.shape()
+                );
+                return Err(to_py(py, Error::Invalid { field, message }));
             }
-            Ok(())
-        };
-        shape(&q, "q")?;
-        if let Some(qd) = &qd {
-            shape(qd, "qd")?;
         }
         let q = q.as_slice()?;
         let qd = qd.as_ref().map(|a| a.as_slice()).transpose()?;
@@ -172,33 +168,78 @@ impl Arm {
         Ok((columns, array, reasons))
     }
 
-    /// The study `nullspace analyze FILE ARGS...` runs (GIL released), for the CLI's
-    /// analyze options in `args` (`--out` and `--quiet` excepted).
-    fn analyze(&self, py: Python<'_>, args: Vec<String>) -> PyResult<Study> {
-        // (`--out` is required by the command line and unused here: `Study.write` takes it)
-        let argv = [
-            "nullspace",
-            "analyze",
-            self.file.as_str(),
-            "--out",
-            "-",
-            "--quiet",
-        ]
-        .into_iter()
-        .map(String::from)
-        .chain(args);
-        let command_line = argv.clone().collect::<Vec<_>>().join(" ");
-        let cli = nullspace_cli::args::Cli::try_parse_from(argv).map_err(|e| {
-            // clap's first line, without its usage text
-            let text = e.to_string();
-            let first = text.lines().next().unwrap_or_default();
-            to_py(
-                py,
-                CliError::Usage(first.trim_start_matches("error: ").to_string()),
-            )
-        })?;
-        let request = nullspace_cli::analyze_request(&cli.command, command_line)
-            .ok_or_else(|| to_py(py, CliError::Usage("not an analyze command".into())))?;
+    /// The study of [`Request`] with these keywords (the request's defaults for those not
+    /// given), run with the GIL released; `provenance` is the call as the report quotes it.
+    #[pyo3(signature = (provenance, target=None, circle=None, line=None, grid=None, slice=None, starts=None, basis=None, certify=false, seconds=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn analyze(
+        &self,
+        py: Python<'_>,
+        provenance: String,
+        target: Option<Vec<f64>>,
+        circle: Option<(f64, f64)>,
+        line: Option<[f64; 4]>,
+        grid: Option<usize>,
+        slice: Option<[usize; 2]>,
+        starts: Option<String>,
+        basis: Option<String>,
+        certify: bool,
+        seconds: Option<f64>,
+    ) -> PyResult<Study> {
+        let invalid =
+            |field: &'static str, message: String| to_py(py, Error::Invalid { field, message });
+        let defaults = Request::default();
+        let path = match (circle, line) {
+            (Some(_), Some(_)) => {
+                return Err(invalid("line", "give circle or line, not both".into()));
+            }
+            (Some((r, c)), None) => StudyPath::Circle(Circle { r, c }),
+            (None, Some([x0, y0, x1, y1])) => StudyPath::Line {
+                from: [x0, y0],
+                to: [x1, y1],
+            },
+            (None, None) => defaults.path,
+        };
+        let starts = match starts.as_deref() {
+            None => defaults.starts,
+            Some("all") => Starts::All,
+            Some("maxima") => Starts::Maxima,
+            Some(other) => {
+                return Err(invalid(
+                    "starts",
+                    format!("`{other}`: give \"all\" or \"maxima\""),
+                ));
+            }
+        };
+        let basis = match basis.as_deref() {
+            None => defaults.basis,
+            Some("pivoted") => NullBasis::Pivoted,
+            Some("adjugate") => NullBasis::Adjugate,
+            Some(other) => {
+                return Err(invalid(
+                    "basis",
+                    format!("`{other}`: give \"pivoted\" or \"adjugate\""),
+                ));
+            }
+        };
+        let request = Request {
+            target,
+            path,
+            grid: grid.unwrap_or(defaults.grid),
+            slice,
+            starts,
+            basis,
+            certify: certify.then(|| {
+                let defaults = CertifyOptions::default();
+                CertifyOptions {
+                    seconds: seconds.unwrap_or(defaults.seconds),
+                    ..defaults
+                }
+            }),
+            // the figures and animations are written by `Study.write`, which says how
+            animations: None,
+            provenance,
+        };
         let (d, file) = (&self.d, self.file.as_str());
         py.detach(|| Study::run(d, file, request))
             .map_err(|e| to_py(py, e))

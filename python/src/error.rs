@@ -1,21 +1,21 @@
-//! The CLI's errors as the exceptions of `nullspace.errors` (defined in Python, so that
+//! The commands' errors as the exceptions of `nullspace.errors` (defined in Python, so that
 //! they carry attributes and docstrings users can read).
 
-use nullspace_cli::error::CliError;
+use nullspace_commands::Error;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 
-/// `error` as the package's exception: a [`CliError::Description`] as a
+/// `error` as the package's exception: a [`Error::Description`] as a
 /// `DescriptionError` with its file, line and column, and so on.
-pub fn to_py(py: Python<'_>, error: CliError) -> PyErr {
+pub fn to_py(py: Python<'_>, error: Error) -> PyErr {
     let message = error.to_string();
     let (class, at) = match error {
-        CliError::Description(d) => ("DescriptionError", Some((d.file, d.line, d.column))),
-        CliError::Unsupported { .. } => ("UnsupportedArmError", None),
-        CliError::Usage(_) => ("ArgumentError", None),
-        CliError::Read { .. } | CliError::Write { .. } | CliError::Plot(_) => ("OutputError", None),
-        CliError::Analysis(_) => ("AnalysisError", None),
-        CliError::Codegen(_) | CliError::Internal { .. } => {
+        Error::Description(d) => ("DescriptionError", Some((d.file, d.line, d.column))),
+        Error::Unsupported { .. } => ("UnsupportedArmError", None),
+        Error::Invalid { .. } => ("ArgumentError", None),
+        Error::Read { .. } | Error::Write { .. } | Error::Plot(_) => ("OutputError", None),
+        Error::Analysis(_) => ("AnalysisError", None),
+        Error::Codegen(_) | Error::Internal { .. } => {
             return PyRuntimeError::new_err(format!(
                 "nullspace: {message} (a bug: please report it)"
             ));

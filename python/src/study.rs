@@ -4,9 +4,9 @@
 use std::path::Path;
 
 use nullspace_analysis as analysis;
-use nullspace_cli::analyze::{self, Outputs, Request};
-use nullspace_cli::description::Description;
-use nullspace_cli::error::CliError;
+use nullspace_commands::Error;
+use nullspace_commands::analyze::{self, Outputs, Request};
+use nullspace_commands::description::Description;
 use nullspace_interp::{ArmWork, Interpreted};
 use pyo3::prelude::*;
 
@@ -14,7 +14,7 @@ use crate::error::to_py;
 
 /// A study of an arm of one static shape, and its arm.
 trait Kept: Send + Sync {
-    fn write(&self, out: &Path, outputs: &Outputs<'_>) -> Result<Vec<String>, CliError>;
+    fn write(&self, out: &Path, outputs: &Outputs<'_>) -> Result<Vec<String>, Error>;
 }
 
 struct Held<const N: usize, const M: usize, const R: usize> {
@@ -23,7 +23,7 @@ struct Held<const N: usize, const M: usize, const R: usize> {
 }
 
 impl<const N: usize, const M: usize, const R: usize> Kept for Held<N, M, R> {
-    fn write(&self, out: &Path, outputs: &Outputs<'_>) -> Result<Vec<String>, CliError> {
+    fn write(&self, out: &Path, outputs: &Outputs<'_>) -> Result<Vec<String>, Error> {
         let done = analyze::write(&self.arm, &self.study, out, outputs)?;
         Ok(done.figures)
     }
@@ -46,14 +46,14 @@ struct Run {
 }
 
 impl ArmWork for Run {
-    type Output = Result<Study, CliError>;
+    type Output = Result<Study, Error>;
     fn on<const N: usize, const M: usize, const R: usize>(
         self,
         arm: &Interpreted<N, M, R>,
     ) -> Self::Output {
-        let study = analyze::observe(arm, &self.options, self.certify.as_ref(), true)?;
+        let study = analyze::observe(arm, &self.options, self.certify.as_ref(), &mut |_| {})?;
         let summary = analyze::summary(arm, &study)?;
-        let json = serde_json::to_string_pretty(&summary).map_err(|e| CliError::Internal {
+        let json = serde_json::to_string_pretty(&summary).map_err(|e| Error::Internal {
             step: "serialising study.json",
             detail: e.to_string(),
         })?;
@@ -73,9 +73,9 @@ impl ArmWork for Run {
 
 impl Study {
     /// Runs the study `request` asks for on the described arm.
-    pub fn run(d: &Description, file: &str, request: Request) -> Result<Self, CliError> {
-        let options = analyze::study_options(d, file, &request)?;
-        let (command, certify) = (request.command, request.certify);
+    pub fn run(d: &Description, file: &str, request: Request) -> Result<Self, Error> {
+        let options = request.options(d, file)?;
+        let (command, certify) = (request.provenance, request.certify);
         analyze::with_arm(
             d,
             file,
@@ -116,7 +116,7 @@ impl Study {
             figures,
             report,
             animations,
-            command: &self.command,
+            provenance: &self.command,
         };
         let kept = &self.kept;
         py.detach(|| kept.write(&out, &outputs))

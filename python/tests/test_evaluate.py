@@ -120,13 +120,13 @@ def test_a_subset_is_the_same_values(arm):
     [
         (lambda a: a.evaluate([0.0, 0.0]), "3 joints"),
         (lambda a: a.evaluate(np.zeros((4, 5))), "3 joints"),
-        (lambda a: a.evaluate(np.zeros((0, 3))), "k ≥ 1"),
+        (lambda a: a.evaluate(np.zeros((0, 3))), "q: 0 values"),
         (lambda a: a.evaluate(np.zeros((2, 2, 3))), "shape"),
         (lambda a: a.evaluate([0.0, float("inf"), 0.0]), "not finite"),
         (lambda a: a.evaluate(["a", "b", "c"]), "numbers"),
         (lambda a: a.evaluate([0.0, 0.0, 0.0], quantities=["jacobain"]), "no quantity is named `jacobain`"),
         (lambda a: a.evaluate([0.0, 0.0, 0.0], quantities=["jacobian_dot"]), "without qd"),
-        (lambda a: a.evaluate(np.zeros((2, 3)), qd=np.zeros((3, 3))), "qd"),
+        (lambda a: a.evaluate(np.zeros((2, 3)), qd=np.zeros((3, 3))), "qd: 3 rows, but q has 2"),
     ],
 )
 def test_bad_configurations_raise_argument_errors(paper, call, match):

@@ -64,6 +64,8 @@ def run_cli(args, out):
         ("paper.toml", dict(target=(2, 0), circle=(1, 3), grid=64), ["--target", "2,0", "--circle", "1,3", "--grid", "64"]),
         ("four_r.toml", dict(circle=(0.3, 2.0), grid=32), ["--circle", "0.3,2.0", "--grid", "32"]),
         ("paper_joint_limits.toml", dict(line=(2.0, 0.0, 2.5, 1.0), grid=32, basis="adjugate"), ["--line=2,0,2.5,1", "--grid", "32", "--basis", "adjugate"]),
+        # r = 3: both take the one default of the starts (the maxima), neither saying so
+        ("five_r.toml", dict(circle=(0.5, 2.6), grid=16), ["--circle", "0.5,2.6", "--grid", "16"]),
     ],
 )
 def test_to_dict_is_the_clis_study_json(tmp_path, file, keywords, args):
@@ -74,6 +76,14 @@ def test_to_dict_is_the_clis_study_json(tmp_path, file, keywords, args):
     study.write(tmp_path / "py", animations=None)
     assert json.loads((tmp_path / "py" / "study.json").read_text()) == expected
     assert sorted(os.listdir(tmp_path / "py")) == sorted(os.listdir(tmp_path / "cli"))
+
+
+def test_the_report_quotes_the_call_it_came_from(tmp_path):
+    arm = nullspace.Arm.from_toml(EXAMPLES / "paper.toml")
+    arm.analyze(target=(2, 0), grid=16).write(tmp_path, animations=None)
+    page = (tmp_path / "report.html").read_text()
+    assert "Arm.analyze(target=(2.0, 0.0), grid=16)" in page
+    assert "nullspace analyze" not in page
 
 
 def test_write_writes_what_is_asked(tmp_path, paper_study):
@@ -105,13 +115,13 @@ def test_the_notebook_view_shows_the_tables_and_figures(paper_study):
 @pytest.mark.parametrize(
     "keywords, error, match",
     [
-        (dict(target=(2, 0, 1)), nullspace.ArgumentError, "coordinates"),
+        (dict(target=(2, 0, 1)), nullspace.ArgumentError, "^target: 3 coordinates, but a position task has 2"),
         (dict(circle=(-1, 3)), nullspace.ArgumentError, "radius"),
         (dict(circle=(1, 3), line=(0, 0, 1, 1)), nullspace.ArgumentError, "not both"),
-        (dict(grid=4), nullspace.ArgumentError, "grid"),
-        (dict(slice=(2, 3)), nullspace.ArgumentError, "slice"),
-        (dict(starts="some"), nullspace.ArgumentError, "starts"),
-        (dict(basis="qr"), nullspace.ArgumentError, "basis"),
+        (dict(grid=4), nullspace.ArgumentError, r"^grid: 4 is not in 8\.\.=4096$"),
+        (dict(slice=(2, 3)), nullspace.ArgumentError, "^slice: 2,3: a 3-joint arm's map is the whole"),
+        (dict(starts="some"), nullspace.ArgumentError, "^starts: `some`"),
+        (dict(basis="qr"), nullspace.ArgumentError, "^basis: `qr`"),
         (dict(target=("a", 0)), nullspace.ArgumentError, "numbers"),
         (dict(target=(50, 0)), nullspace.AnalysisError, "not reachable"),
     ],

@@ -225,7 +225,7 @@ fn every_iterative_routine_stops_at_its_limits_with_what_it_has() {
     }
     // grids: the largest accepted size
     let too_big = MapOptions {
-        grid: MAX_GRID + 1,
+        grid: GRID_SIDES.end() + 1,
         ..MapOptions::default()
     };
     assert!(matches!(

@@ -44,13 +44,49 @@ fn link_ranges_parse_and_reject() {
             value,
         ])
     };
-    assert!(analyze("--circle", "1,3").is_ok());
+    // negative numbers are values, not flags
+    let eval = Cli::try_parse_from([
+        "nullspace",
+        "eval",
+        "arm.toml",
+        "--q",
+        "-1,0,0.5",
+        "--qd",
+        "-2,0,0",
+    ]);
+    assert!(eval.is_ok(), "{eval:?}");
+    for (flag, ok) in [
+        ("--circle", "1,3"),
+        ("--circle", "1,-3"),
+        ("--target", "-2,0"),
+        ("--line", "-1,0,-2,1"),
+    ] {
+        assert!(analyze(flag, ok).is_ok(), "{flag} {ok}");
+    }
     for (flag, bad) in [
-        ("--circle", "-1,3"),
         ("--circle", "1,inf"),
         ("--circle", "1"),
+        ("--line", "1,2,3"),
+        ("--slice", "2"),
+        ("--grid", "-4"),
     ] {
         assert!(analyze(flag, bad).is_err(), "{flag} {bad}");
+    }
+    // a value out of range parses: the request checks it, once, for Python too
+    // (commands/src/analyze.rs), and the binary says so with exit 64 (tests/suite/commands.rs)
+    for (flag, value) in [("--circle", "-1,3"), ("--grid", "2"), ("--slice", "1,1")] {
+        let cli = analyze(flag, value).unwrap();
+        let request = nullspace_cli::analyze_request(&cli.command, "test".into()).unwrap();
+        let d = nullspace_commands::load(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../examples/four_r.toml"
+        )))
+        .unwrap();
+        let field = match request.options(&d, "four_r.toml") {
+            Err(nullspace_commands::Error::Invalid { field, .. }) => field,
+            other => panic!("{flag} {value}: {other:?}"),
+        };
+        assert_eq!(format!("--{field}"), flag);
     }
 }
 

@@ -165,10 +165,11 @@ fn usage_errors_and_help() {
     // the rustdoc of the argument struct is not help text
     assert!(!out.contains("```") && !out.contains("use clap"), "{out}");
     assert!(out.contains("Closed-form solvers"), "{out}");
+    // what clap cannot parse: exit 2 with its usage
     for args in [
-        vec!["analyze", "--circle", "-1,3", "--out", "x"],
-        vec!["analyze", "--grid", "2", "--out", "x"],
-        vec!["analyze", "--target", "2", "--out", "x"],
+        vec!["analyze", "--circle", "-1", "--out", "x"],
+        vec!["analyze", "--grid", "many", "--out", "x"],
+        vec!["analyze", "--target", "2,y", "--out", "x"],
         vec!["sweep", "--link", "1=3:2:4", "--out", "x.csv"],
         vec!["sweep", "--out", "x.csv"],
         vec!["frobnicate"],
@@ -177,12 +178,53 @@ fn usage_errors_and_help() {
         assert_eq!(rc, 2, "{args:?}: {err}");
         assert!(err.contains("error:"), "{args:?}: {err}");
     }
-    let (rc, _, err) = run(bin()
-        .arg("sweep")
-        .arg(&paper)
-        .args(["--link", "4=1:2:2", "--out", "x.csv"]));
-    assert_eq!(rc, 64, "{err}");
-    assert!(err.contains("links 1 to 3"));
+    // what the request refuses: exit 64, named by its flag, before anything is written
+    for (args, message) in [
+        (
+            vec!["analyze", "--circle", "-1,3", "--out", "x"],
+            "--circle: (-1, 3): the radius must be positive",
+        ),
+        (
+            vec!["analyze", "--grid", "2", "--out", "x"],
+            "--grid: 2 is not in 8..=4096",
+        ),
+        (
+            vec!["analyze", "--target", "2", "--out", "x"],
+            "--target: 1 coordinate, but a position task has 2",
+        ),
+        (
+            vec!["analyze", "--frames", "1", "--out", "x"],
+            "--frames: 1 frames is not in 2..=960",
+        ),
+        (
+            vec!["analyze", "--line", "1,1,1,1", "--out", "x"],
+            "--line: [1.0, 1.0] to [1.0, 1.0]: the ends must be finite and distinct",
+        ),
+        (
+            vec!["sweep", "--link", "4=1:2:2", "--out", "x.csv"],
+            "--link: link 4: the arm has links 1 to 3",
+        ),
+        (
+            vec![
+                "sweep", "--link", "1=1:2:2", "--grid", "2000", "--out", "x.csv",
+            ],
+            "--grid: 2000 is not in 8..=1024",
+        ),
+        (
+            vec![
+                "sweep", "--link", "1=1:2:2", "--phi", "inf", "--out", "x.csv",
+            ],
+            "--phi: inf is not finite",
+        ),
+    ] {
+        let (rc, _, err) = run(bin().args(&args[..1]).arg(&paper).args(&args[1..]));
+        assert_eq!(rc, 64, "{args:?}: {err}");
+        assert!(
+            err.starts_with(&format!("error: {message}")),
+            "{args:?}: {err}"
+        );
+        assert!(!root().join("x").exists() && !root().join("x.csv").exists());
+    }
 }
 
 /// An arm description, joint by joint: (kind, a, theta).
@@ -345,7 +387,7 @@ fn analyze_takes_any_arm() {
     }
 
     // a pose arm (r = 2) with a prismatic joint and parameters, on a line
-    let pose = root().join("cli/tests/data/pose_arm.toml");
+    let pose = root().join("commands/tests/data/pose_arm.toml");
     let (rc, out, err) = run(bin()
         .args([
             "analyze",
@@ -380,13 +422,18 @@ fn analyze_and_sweep_refuse_what_they_cannot_take() {
     assert_eq!(rc, 65, "{err}");
     assert!(err.contains("up to 7 joints"), "{err}");
     assert!(!dir.join("out").exists());
-    let pose = root().join("cli/tests/data/pose_arm.toml");
+    let pose = root().join("commands/tests/data/pose_arm.toml");
     let (rc, _, err) = run(bin()
         .arg("analyze")
         .arg(&pose)
         .args(["--target", "1,2,3,4", "--out"])
         .arg(dir.join("out")));
-    assert_eq!(rc, 2, "{err}");
+    assert_eq!(rc, 64, "{err}");
+    assert!(
+        err.contains("--target: 4 coordinates, but a pose task has 3: give (x, y) or (x, y, φ)"),
+        "{err}"
+    );
+    assert!(!dir.join("out").exists());
     let (rc, _, err) = run(bin()
         .arg("sweep")
         .arg(&eight)
@@ -412,8 +459,13 @@ fn analyze_and_sweep_refuse_what_they_cannot_take() {
         .arg(&four)
         .args(["--slice", "1,2", "--out"])
         .arg(dir.join("out")));
-    assert_eq!(rc, 2, "{err}");
-    assert!(err.contains("after the base"), "{err}");
+    assert_eq!(rc, 64, "{err}");
+    assert!(
+        err.contains(
+            "--slice: 1,2: the map's slice needs two distinct revolute joints among 2..=4"
+        ),
+        "{err}"
+    );
 }
 
 /// `sweep` takes arms that are not the paper's: a 4R position arm (r = 2) and a 4R pose
@@ -1067,21 +1119,27 @@ fn analyze_certify_proves_the_critical_points_or_says_why_not() {
     assert!(err.contains("needs a revolute first joint"), "{err}");
     // refused before the study runs: no record is written
     assert!(!dir.join("slider").join("study.json").exists());
-    for bad in [
-        "--certify=0",
-        "--certify=-3",
-        "--certify=soon",
-        "--certify=inf",
+    for (bad, rc_expected, message) in [
+        (
+            "--certify=0",
+            64,
+            "--certify: 0 is not a positive number of seconds",
+        ),
+        (
+            "--certify=-3",
+            64,
+            "--certify: -3 is not a positive number of seconds",
+        ),
+        ("--certify=soon", 2, "`soon` is not a number"),
+        ("--certify=inf", 2, "`inf` is not finite"),
     ] {
         let (rc, _, err) = run(bin()
             .args(["analyze", bad])
             .arg(&three)
             .arg("--out")
             .arg(dir.join("bad")));
-        assert_eq!(rc, 2, "{bad}: {err}");
-        assert!(
-            err.contains("not a positive number of seconds"),
-            "{bad}: {err}"
-        );
+        assert_eq!(rc, rc_expected, "{bad}: {err}");
+        assert!(err.contains(message), "{bad}: {err}");
+        assert!(!dir.join("bad").exists());
     }
 }

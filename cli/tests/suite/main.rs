@@ -1,9 +1,6 @@
-//! The crate's integration tests, one binary: each module was its own test crate, and
-//! linking one binary instead of many is most of what `cargo test` costs on a fresh clone.
+//! The command line's integration tests, one binary: the `nullspace` executable end to
+//! end (its arguments, outputs, messages and exit codes) and the report in a browser.
 
 mod args;
-mod codegen;
 mod commands;
-mod criteria;
-mod interpreted;
 mod report;

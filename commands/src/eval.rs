@@ -14,7 +14,7 @@ use serde_json::{Value as Json, json};
 
 use crate::analyze::{check_supported, with_arm};
 use crate::description::Description;
-use crate::error::CliError;
+use crate::error::Error;
 use nullspace_interp::{ArmWork, Interpreted};
 
 /// H/‖J‖^m below which the quantities that divide by H are reported as undefined.
@@ -44,8 +44,8 @@ impl Entry {
     ///
     /// # Example
     /// ```
-    /// let d = nullspace_cli::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
-    /// let rows = nullspace_cli::eval::evaluate(&d, "paper.toml", &[0.0, 1.0, -0.5], None, Some(&["manipulability_hessian"])).unwrap();
+    /// let d = nullspace_commands::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
+    /// let rows = nullspace_commands::eval::evaluate(&d, "paper.toml", &[0.0, 1.0, -0.5], None, Some(&["manipulability_hessian"])).unwrap();
     /// assert_eq!(rows[0].entries[0].label(), "∇²w (Eq. 10)"); // w: the manipulability
     /// ```
     pub fn label(&self) -> String {
@@ -113,7 +113,7 @@ fn flat<const A: usize, const B: usize>(m: &SMatrix<f64, A, B>) -> Vec<f64> {
 ///
 /// # Example
 /// ```
-/// let names = nullspace_cli::eval::names(false);
+/// let names = nullspace_commands::eval::names(false);
 /// assert_eq!(names[0], "position");
 /// assert!(names.contains(&"principal_curvatures") && !names.contains(&"jacobian_dot"));
 /// ```
@@ -295,12 +295,11 @@ struct Eval<'a> {
 }
 
 impl ArmWork for Eval<'_> {
-    type Output = Result<Vec<Evaluated>, CliError>;
+    type Output = Result<Vec<Evaluated>, Error>;
     fn on<const N: usize, const M: usize, const R: usize>(
         self,
         arm: &Interpreted<N, M, R>,
     ) -> Self::Output {
-        check_rows::<N>(self.q, self.qd)?;
         let k = self.q.len() / N;
         let one = |i: usize| {
             let qd = self.qd.map(|v| &v[i * N..(i + 1) * N]);
@@ -345,13 +344,12 @@ struct Fill<'a> {
 }
 
 impl ArmWork for Fill<'_> {
-    type Output = Result<Table, CliError>;
+    type Output = Result<Table, Error>;
     fn on<const N: usize, const M: usize, const R: usize>(
         self,
         arm: &Interpreted<N, M, R>,
     ) -> Self::Output {
         use rayon::prelude::*;
-        check_rows::<N>(self.q, self.qd)?;
         let at = |i: usize| {
             let qd = self.qd.map(|v| &v[i * N..(i + 1) * N]);
             row(arm, &self.q[i * N..(i + 1) * N], qd, self.want)
@@ -426,26 +424,59 @@ impl ArmWork for Fill<'_> {
     }
 }
 
-/// q and qd hold whole rows of N values each, as many of one as of the other.
-fn check_rows<const N: usize>(q: &[f64], qd: Option<&[f64]>) -> Result<(), CliError> {
-    for (what, v) in [("q", Some(q)), ("qd", qd)] {
-        if let Some(v) = v
-            && (v.is_empty() || v.len() % N != 0)
-        {
-            return Err(CliError::Usage(format!(
-                "{what} has {} values but the arm has {N} joints",
-                v.len()
-            )));
+/// The one check of configurations, for every caller (the command line's one θ, Python's
+/// arrays, the tables): `q` and `qd` hold whole rows of `n` finite values each, as many
+/// rows of one as of the other; with `rows`, exactly that many.
+///
+/// # Errors
+/// [`Error::Invalid`] naming `q` or `qd`.
+///
+/// # Example
+/// ```
+/// use nullspace_commands::eval::check_configurations;
+/// assert!(check_configurations(3, &[0.0; 6], None, None).is_ok());
+/// let e = check_configurations(3, &[0.0; 6], None, Some(1)).unwrap_err();
+/// assert_eq!(e.to_string(), "q: 6 values, but the arm has 3 joints: give one value per joint");
+/// let e = check_configurations(3, &[0.0, f64::NAN, 0.0], None, None).unwrap_err();
+/// assert_eq!(e.to_string(), "q: NaN is not finite");
+/// ```
+pub fn check_configurations(
+    n: usize,
+    q: &[f64],
+    qd: Option<&[f64]>,
+    rows: Option<usize>,
+) -> Result<(), Error> {
+    for (field, v) in [("q", Some(q)), ("qd", qd)] {
+        let Some(v) = v else { continue };
+        if let Some(x) = v.iter().find(|x| !x.is_finite()) {
+            return Err(Error::Invalid {
+                field,
+                message: format!("{x} is not finite"),
+            });
+        }
+        let whole = !v.is_empty() && v.len() % n == 0;
+        if !whole || rows.is_some_and(|k| v.len() != k * n) {
+            return Err(Error::Invalid {
+                field,
+                message: format!(
+                    "{} values, but the arm has {n} joints: give {}",
+                    v.len(),
+                    match rows {
+                        Some(1) => "one value per joint".to_string(),
+                        Some(k) => format!("{k} rows of {n}"),
+                        None => format!("rows of {n}"),
+                    }
+                ),
+            });
         }
     }
     if let Some(qd) = qd
         && qd.len() != q.len()
     {
-        return Err(CliError::Usage(format!(
-            "qd has {} rows but q has {}",
-            qd.len() / N,
-            q.len() / N
-        )));
+        return Err(Error::Invalid {
+            field: "qd",
+            message: format!("{} rows, but q has {}", qd.len() / n, q.len() / n),
+        });
     }
     Ok(())
 }
@@ -458,8 +489,8 @@ fn check_rows<const N: usize>(q: &[f64], qd: Option<&[f64]>) -> Result<(), CliEr
 ///
 /// # Example
 /// ```
-/// let d = nullspace_cli::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
-/// let t = nullspace_cli::eval::evaluate_table(&d, "paper.toml", &[0.0, 1.0, -0.5, 0.0, 0.0, 0.0], None, Some(&["jacobian", "lambda"])).unwrap();
+/// let d = nullspace_commands::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
+/// let t = nullspace_commands::eval::evaluate_table(&d, "paper.toml", &[0.0, 1.0, -0.5, 0.0, 0.0, 0.0], None, Some(&["jacobian", "lambda"])).unwrap();
 /// assert_eq!(t.columns, vec![("jacobian", vec![2, 3]), ("lambda", vec![2])]);
 /// assert_eq!(t.values.len(), 2 * t.width());
 /// assert!(t.values[8 + 6].is_nan() && t.reasons[1].is_some()); // λ at a singularity
@@ -470,30 +501,34 @@ pub fn evaluate_table(
     q: &[f64],
     qd: Option<&[f64]>,
     want: Option<&[&str]>,
-) -> Result<Table, CliError> {
-    check_arguments(q, qd, want)?;
+) -> Result<Table, Error> {
+    check_arguments(d, q, qd, want)?;
     with_arm(d, file, Fill { q, qd, want })
 }
 
-/// Every value finite, every name known.
-fn check_arguments(q: &[f64], qd: Option<&[f64]>, want: Option<&[&str]>) -> Result<(), CliError> {
-    for (what, v) in [("q", Some(q)), ("qd", qd)] {
-        if let Some(x) = v.and_then(|v| v.iter().find(|x| !x.is_finite())) {
-            return Err(CliError::Usage(format!("{what}: {x} is not finite")));
-        }
-    }
+/// Every configuration whole and finite ([`check_configurations`]), every name known.
+fn check_arguments(
+    d: &Description,
+    q: &[f64],
+    qd: Option<&[f64]>,
+    want: Option<&[&str]>,
+) -> Result<(), Error> {
+    check_configurations(d.spec.n(), q, qd, None)?;
     if let Some(w) = want {
         let known = names(qd.is_some());
         if let Some(bad) = w.iter().find(|n| !known.contains(n)) {
-            return Err(CliError::Usage(format!(
-                "no quantity is named `{bad}`{}; the names: {}",
-                if VELOCITY.contains(bad) {
-                    " without qd"
-                } else {
-                    ""
-                },
-                known.join(", ")
-            )));
+            return Err(Error::Invalid {
+                field: "quantities",
+                message: format!(
+                    "no quantity is named `{bad}`{}; the names: {}",
+                    if VELOCITY.contains(bad) {
+                        " without qd"
+                    } else {
+                        ""
+                    },
+                    known.join(", ")
+                ),
+            });
         }
     }
     Ok(())
@@ -504,14 +539,14 @@ fn check_arguments(q: &[f64], qd: Option<&[f64]>, want: Option<&[&str]>) -> Resu
 /// more than one row; only those named in `want` when given (see [`names`]).
 ///
 /// # Errors
-/// [`CliError::Usage`] when `q` or `qd` is not a whole number of rows of one value per
-/// joint, or has a value that is not finite, or `want` names no quantity [`names`] has;
+/// [`Error::Invalid`] when `q` or `qd` is not a whole number of rows of one value per
+/// joint ([`check_configurations`]), or `want` names no quantity [`names`] has;
 /// as [`with_arm`] otherwise.
 ///
 /// # Example
 /// ```
-/// let d = nullspace_cli::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
-/// let rows = nullspace_cli::eval::evaluate(&d, "paper.toml", &[0.0, 1.0, -0.5, 0.0, 0.0, 0.0], None, Some(&["manipulability"])).unwrap();
+/// let d = nullspace_commands::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
+/// let rows = nullspace_commands::eval::evaluate(&d, "paper.toml", &[0.0, 1.0, -0.5, 0.0, 0.0, 0.0], None, Some(&["manipulability"])).unwrap();
 /// assert_eq!(rows.len(), 2);
 /// assert!(rows[0].entries[0].values.as_ref().unwrap()[0] > 0.0);
 /// assert_eq!(rows[1].entries[0].values, Some(vec![0.0])); // stretched out
@@ -522,8 +557,8 @@ pub fn evaluate(
     q: &[f64],
     qd: Option<&[f64]>,
     want: Option<&[&str]>,
-) -> Result<Vec<Evaluated>, CliError> {
-    check_arguments(q, qd, want)?;
+) -> Result<Vec<Evaluated>, Error> {
+    check_arguments(d, q, qd, want)?;
     with_arm(d, file, Eval { q, qd, want })
 }
 
@@ -553,15 +588,15 @@ fn number(v: f64) -> String {
 /// `"undefined"`.
 ///
 /// # Errors
-/// [`CliError::Usage`] when `q` or `qd` does not have one value per joint or is not
-/// finite; as [`with_arm`] otherwise.
+/// [`Error::Invalid`] when `q` or `qd` does not have one value per joint or is not
+/// finite ([`check_configurations`]); as [`with_arm`] otherwise.
 ///
 /// # Example
 /// ```
-/// let d = nullspace_cli::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
-/// let text = nullspace_cli::eval::eval(&d, "paper.toml", &[0.0, 1.0, -0.5], None, false).unwrap();
+/// let d = nullspace_commands::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
+/// let text = nullspace_commands::eval::eval(&d, "paper.toml", &[0.0, 1.0, -0.5], None, false).unwrap();
 /// assert!(text.contains("∇²H (Eq. 10)") && text.contains("ZᵀBZ"));
-/// let json: serde_json::Value = serde_json::from_str(&nullspace_cli::eval::eval(&d, "paper.toml", &[0.0, 0.0, 0.0], None, true).unwrap()).unwrap();
+/// let json: serde_json::Value = serde_json::from_str(&nullspace_commands::eval::eval(&d, "paper.toml", &[0.0, 0.0, 0.0], None, true).unwrap()).unwrap();
 /// assert_eq!(json["manipulability"], serde_json::json!(0.0)); // stretched out
 /// assert_eq!(json["jacobian"][0], serde_json::json!([0.0, 0.0, 0.0])); // rows
 /// assert!(json["criterion_gradient"].is_null() && json["reason"].is_string());
@@ -572,28 +607,18 @@ pub fn eval(
     q: &[f64],
     qd: Option<&[f64]>,
     json: bool,
-) -> Result<String, CliError> {
-    for (flag, v) in [("--q", Some(q)), ("--qd", qd)] {
-        if let Some(x) = v.and_then(|v| v.iter().find(|x| !x.is_finite())) {
-            return Err(CliError::Usage(format!("{flag}: {x} is not finite")));
-        }
-        if let Some(v) = v {
-            check_supported(d, file)?;
-            if v.len() != d.spec.n() {
-                return Err(CliError::Usage(format!(
-                    "{flag} has {} values but the arm has {} joints",
-                    v.len(),
-                    d.spec.n()
-                )));
-            }
-        }
-    }
+) -> Result<String, Error> {
+    check_supported(d, file)?;
+    check_configurations(d.spec.n(), q, qd, Some(1))?;
     let Evaluated {
         entries,
         reason: why,
     } = evaluate(d, file, q, qd, None)?
         .pop()
-        .ok_or(CliError::Usage("--q has no values".into()))?;
+        .ok_or(Error::Internal {
+            step: "evaluating one configuration",
+            detail: "no row".into(),
+        })?;
     if json {
         let mut object = serde_json::Map::new();
         object.insert("theta".into(), json!(q));

@@ -18,7 +18,7 @@ fn check<const N: usize, const M: usize, const R: usize>(
     q: [f64; N],
 ) -> Result<(), TestCaseError> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let d = nullspace_cli::load(&root.join(toml)).unwrap();
+    let d = nullspace_commands::load(&root.join(toml)).unwrap();
     let values = d.parameter_values().unwrap();
     let arm = Interpreted::<N, M, R>::new(&d.spec, values.clone()).unwrap();
     let joints: [nullspace_runtime::Joint; N] = d.joints_with(&values).try_into().unwrap();
@@ -101,14 +101,14 @@ proptest! {
 
     #[test]
     fn pose_arm_with_parameters(q in prop::array::uniform5(-3.2..3.2f64)) {
-        check::<5, 3, 2>("cli/tests/data/pose_arm.toml", Task::Pose, q)?;
+        check::<5, 3, 2>("commands/tests/data/pose_arm.toml", Task::Pose, q)?;
     }
 }
 
 #[test]
 fn dimensions_must_match() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let d = nullspace_cli::load(&root.join("examples/paper.toml")).unwrap();
+    let d = nullspace_commands::load(&root.join("examples/paper.toml")).unwrap();
     assert!(Interpreted::<4, 2, 2>::new(&d.spec, vec![]).is_none());
     assert!(Interpreted::<3, 2, 1>::new(&d.spec, vec![1.0]).is_none());
 }
@@ -126,9 +126,9 @@ mod soak {
     use std::time::{Duration, Instant};
 
     use nullspace_analysis::{Circle, Starts, Study, StudyOptions, StudyPath, TrackOptions};
-    use nullspace_cli::analyze::with_arm;
-    use nullspace_cli::description::parse;
-    use nullspace_cli::error::CliError;
+    use nullspace_commands::analyze::with_arm;
+    use nullspace_commands::description::parse;
+    use nullspace_commands::error::Error;
     use nullspace_interp::{ArmWork, Interpreted};
 
     /// Far above the slowest design seen (a few seconds): a design past it hangs.
@@ -201,18 +201,17 @@ mod soak {
     }
 
     impl ArmWork for Run {
-        type Output = Result<usize, CliError>;
+        type Output = Result<usize, Error>;
         fn on<const N: usize, const M: usize, const R: usize>(
             self,
             arm: &Interpreted<N, M, R>,
         ) -> Self::Output {
             let study = Study::run(arm, &self.options)?;
-            let json =
-                serde_json::to_vec(&study.summary(None)).map_err(|e| CliError::Internal {
-                    step: "serialising",
-                    detail: e.to_string(),
-                })?;
-            nullspace_cli::output::write_atomic(&self.out, &json)?;
+            let json = serde_json::to_vec(&study.summary(None)).map_err(|e| Error::Internal {
+                step: "serialising",
+                detail: e.to_string(),
+            })?;
+            nullspace_commands::output::write_atomic(&self.out, &json)?;
             Ok(study.points.len())
         }
     }
@@ -294,7 +293,7 @@ mod soak {
                     );
                     "study written".to_string()
                 }
-                Err(CliError::Analysis(e)) => {
+                Err(Error::Analysis(e)) => {
                     assert!(!out.exists(), "{label}: no study.json after {e}");
                     let debug = format!("{e:?}");
                     let variant = debug.split([' ', '{', '(']).next().unwrap_or("");

@@ -93,14 +93,17 @@ fn generated_pose_arm_is_the_derive_and_the_reference() {
 fn codegen_output_is_the_committed_file() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     for (toml, golden) in [
-        ("examples/paper.toml", "cli/tests/generated/paper_arm.rs"),
         (
-            "cli/tests/data/pose_arm.toml",
-            "cli/tests/generated/pose_arm.rs",
+            "examples/paper.toml",
+            "commands/tests/generated/paper_arm.rs",
+        ),
+        (
+            "commands/tests/data/pose_arm.toml",
+            "commands/tests/generated/pose_arm.rs",
         ),
     ] {
-        let d = nullspace_cli::load(&root.join(toml)).unwrap();
-        let code = nullspace_cli::codegen::generate(&d, toml).unwrap();
+        let d = nullspace_commands::load(&root.join(toml)).unwrap();
+        let code = nullspace_commands::codegen::generate(&d, toml).unwrap();
         let committed = std::fs::read_to_string(root.join(golden)).unwrap();
         assert!(
             code == committed,

@@ -12,9 +12,9 @@ use crate::description::Description;
 ///
 /// # Example
 /// ```
-/// let d = nullspace_cli::description::parse("arm.toml",
+/// let d = nullspace_commands::description::parse("arm.toml",
 ///     &format!("{}[[joint]]\nkind = \"revolute\"\na = \"l3\"\n", "[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(2))).unwrap();
-/// let s = nullspace_cli::codegen::structure(&d);
+/// let s = nullspace_commands::codegen::structure(&d);
 /// assert_eq!(quote::quote!(#s).to_string(), "pub struct Arm { pub l3 : f64 , }");
 /// ```
 pub fn structure(d: &Description) -> syn::ItemStruct {
@@ -34,16 +34,16 @@ pub fn structure(d: &Description) -> syn::ItemStruct {
 ///
 /// # Example
 /// ```
-/// let d = nullspace_cli::description::parse("arm.toml",
+/// let d = nullspace_commands::description::parse("arm.toml",
 ///     "[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3).as_str()).unwrap();
-/// let code = nullspace_cli::codegen::generate(&d, "arm.toml").unwrap();
+/// let code = nullspace_commands::codegen::generate(&d, "arm.toml").unwrap();
 /// assert!(code.contains("impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for Arm"));
 /// assert!(code.contains("//     #[joints(revolute { a: 1.0 }, revolute { a: 1.0 }, revolute { a: 1.0 })]"));
 /// // the criterion and the limits it was generated with are in the header too
 /// let text = format!("criterion = \"manipulability - w * joint_limits\"\n{}[parameters]\nw = 0.1\n",
 ///     "[[joint]]\nkind = \"revolute\"\na = 1.0\nlimits = [-2.0, 2.0]\n".repeat(3));
-/// let d = nullspace_cli::description::parse("arm.toml", &text).unwrap();
-/// let code = nullspace_cli::codegen::generate(&d, "arm.toml").unwrap();
+/// let d = nullspace_commands::description::parse("arm.toml", &text).unwrap();
+/// let code = nullspace_commands::codegen::generate(&d, "arm.toml").unwrap();
 /// assert!(code.contains("//     #[arm(task = position, criterion = manipulability - w * joint_limits)]"), "{code}");
 /// assert!(code.contains("revolute { a: 1.0, limits: (-2.0, 2.0) }"), "{code}");
 /// ```

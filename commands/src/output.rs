@@ -3,24 +3,24 @@
 
 use std::path::Path;
 
-use crate::error::CliError;
+use crate::error::Error;
 
 /// Writes `bytes` to `path` atomically.
 ///
 /// # Errors
-/// [`CliError::Write`]; the temporary file is removed and `path` is untouched.
+/// [`Error::Write`]; the temporary file is removed and `path` is untouched.
 ///
 /// # Example
 /// ```
 /// let dir = std::env::temp_dir().join(format!("nullspace-doc-{}", std::process::id()));
 /// std::fs::create_dir_all(&dir).unwrap();
-/// nullspace_cli::output::write_atomic(&dir.join("a.txt"), b"hello").unwrap();
+/// nullspace_commands::output::write_atomic(&dir.join("a.txt"), b"hello").unwrap();
 /// assert_eq!(std::fs::read(dir.join("a.txt")).unwrap(), b"hello");
-/// assert!(nullspace_cli::output::write_atomic(&dir.join("no/such/dir/a.txt"), b"x").is_err());
+/// assert!(nullspace_commands::output::write_atomic(&dir.join("no/such/dir/a.txt"), b"x").is_err());
 /// # std::fs::remove_dir_all(&dir).unwrap();
 /// ```
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
-    nullspace_runtime::io::write_atomic(path, bytes).map_err(|source| CliError::Write {
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), Error> {
+    nullspace_runtime::io::write_atomic(path, bytes).map_err(|source| Error::Write {
         path: path.to_path_buf(),
         source,
     })
@@ -29,17 +29,17 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
 /// Creates `dir` and its parents.
 ///
 /// # Errors
-/// [`CliError::Write`] naming `dir`.
+/// [`Error::Write`] naming `dir`.
 ///
 /// # Example
 /// ```
 /// let dir = std::env::temp_dir().join(format!("nullspace-doc-dir-{}", std::process::id()));
-/// nullspace_cli::output::create_dir(&dir.join("a/b")).unwrap();
+/// nullspace_commands::output::create_dir(&dir.join("a/b")).unwrap();
 /// assert!(dir.join("a/b").is_dir());
 /// # std::fs::remove_dir_all(&dir).unwrap();
 /// ```
-pub fn create_dir(dir: &Path) -> Result<(), CliError> {
-    std::fs::create_dir_all(dir).map_err(|source| CliError::Write {
+pub fn create_dir(dir: &Path) -> Result<(), Error> {
+    std::fs::create_dir_all(dir).map_err(|source| Error::Write {
         path: dir.to_path_buf(),
         source,
     })

@@ -5,7 +5,6 @@
 
 use std::fmt::Write as _;
 
-use indicatif::{ProgressBar, ProgressStyle};
 use nullspace_analysis::{
     Circle, HeldPath, MapOptions, Outcome, Slice, StudyPath, TorusMap, TrackOptions, sfs_fraction,
     two_stage,
@@ -14,21 +13,127 @@ use nullspace_codegen::spec::Value;
 use rayon::prelude::*;
 
 use crate::analyze::{check_supported, reach, values, with_arm};
-use crate::args::LinkRange;
 use crate::description::Description;
-use crate::error::CliError;
+use crate::error::Error;
 use nullspace_interp::{ArmWork, Interpreted};
+
+/// Grid sides a sweep takes: per design, GRID² map cells or quasi-Monte Carlo samples.
+pub const GRID: std::ops::RangeInclusive<usize> = 8..=1024;
+
+/// Lengths one link takes in a sweep: `count` evenly spaced from `lo` to `hi`.
+///
+/// # Example
+/// ```
+/// use nullspace_commands::sweep::LinkRange;
+/// assert_eq!(LinkRange::new(1, 1.0, 2.0, 3).unwrap().values(), vec![1.0, 1.5, 2.0]);
+/// assert!(LinkRange::new(2, 3.0, 1.0, 5).unwrap_err().contains("LO (3) is above HI (1)"));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinkRange {
+    /// 1-based link index.
+    pub link: usize,
+    /// Smallest length.
+    pub lo: f64,
+    /// Largest length.
+    pub hi: f64,
+    /// Number of lengths.
+    pub count: usize,
+}
+
+impl LinkRange {
+    /// A range, checked: a link numbered from 1, finite ends in order, 1 to 1000 lengths
+    /// (one only where the ends are equal).
+    ///
+    /// # Errors
+    /// What is wrong, in words.
+    pub fn new(link: usize, lo: f64, hi: f64, count: usize) -> Result<Self, String> {
+        if link == 0 {
+            return Err("links are numbered from 1 (base) to n (tip)".into());
+        }
+        if !(lo.is_finite() && hi.is_finite()) {
+            return Err(format!("the lengths {lo} and {hi} must be finite"));
+        }
+        if lo > hi {
+            return Err(format!("LO ({lo}) is above HI ({hi})"));
+        }
+        if count == 0 || count > 1000 {
+            return Err(format!("COUNT must be 1 to 1000, got {count}"));
+        }
+        if count == 1 && lo != hi {
+            return Err("COUNT = 1 needs LO = HI".into());
+        }
+        Ok(Self {
+            link,
+            lo,
+            hi,
+            count,
+        })
+    }
+
+    /// The lengths.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_commands::sweep::LinkRange;
+    /// assert_eq!(LinkRange { link: 1, lo: 1.0, hi: 2.0, count: 3 }.values(), vec![1.0, 1.5, 2.0]);
+    /// ```
+    pub fn values(&self) -> Vec<f64> {
+        if self.count == 1 {
+            return vec![self.lo];
+        }
+        (0..self.count)
+            .map(|i| self.lo + (self.hi - self.lo) * i as f64 / (self.count - 1) as f64)
+            .collect()
+    }
+}
+
+/// What to sweep: the links' ranges, the circle of the two-stage method, a pose task's
+/// orientation and the grid of the SFS fraction. [`Request::default`] is the one set of
+/// defaults (the command line's).
+///
+/// # Example
+/// ```
+/// let r = nullspace_commands::sweep::Request::default();
+/// assert_eq!((r.grid, r.phi, r.links.len()), (64, 0.0, 0));
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Request {
+    /// The ranges, at most one per link.
+    pub links: Vec<LinkRange>,
+    /// The circle (its start is the two-stage method's target).
+    pub circle: Circle,
+    /// For a pose task, the orientation held along the circle \[rad\].
+    pub phi: f64,
+    /// Side of the θ2–θ3 grid of the SFS fraction (three revolute joints, position task);
+    /// otherwise GRID² quasi-Monte Carlo samples of the θ1-quotient ([`GRID`]).
+    pub grid: usize,
+}
+
+impl Default for Request {
+    fn default() -> Self {
+        Self {
+            links: Vec::new(),
+            circle: Circle { r: 1.0, c: 3.0 },
+            phi: 0.0,
+            grid: 64,
+        }
+    }
+}
+
+fn invalid(field: &'static str, message: String) -> Error {
+    Error::Invalid { field, message }
+}
 
 /// The most designs one sweep runs.
 ///
 /// # Example
 /// ```
-/// let d = nullspace_cli::description::parse("arm.toml",
+/// let d = nullspace_commands::description::parse("arm.toml",
 ///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
-/// use nullspace_cli::args::LinkRange;
+/// use nullspace_commands::sweep::LinkRange;
 /// let wide = LinkRange { link: 1, lo: 1.0, hi: 2.0, count: 1000 };
 /// let too_many = [wide, LinkRange { link: 2, ..wide }];
-/// assert!(nullspace_cli::sweep::designs(&d, &too_many).is_err()); // 10⁶ > MAX_DESIGNS
+/// assert!(nullspace_commands::sweep::designs(&d, &too_many).is_err()); // 10⁶ > MAX_DESIGNS
 /// ```
 pub const MAX_DESIGNS: usize = 100_000;
 
@@ -36,7 +141,7 @@ pub const MAX_DESIGNS: usize = 100_000;
 ///
 /// # Example
 /// ```
-/// use nullspace_cli::sweep::{Row, csv};
+/// use nullspace_commands::sweep::{Row, csv};
 /// // A design without a result keeps its columns, the error last and quoted if need be.
 /// let failed = Row { lengths: vec![2.5, 2.5, 2.0], sfs_fraction: Some(0.55), sfs_half_width: None,
 ///     start_h: None, outcome: None, t_end: None, closed: None, error: Some("unreachable, x = 9".into()) };
@@ -65,37 +170,38 @@ pub struct Row {
 /// The designs: every combination of the swept lengths, others as described.
 ///
 /// # Errors
-/// [`CliError::Usage`] for a link index past the tip, a link given twice or too many designs.
+/// [`Error::Invalid`] (`links`) for a link index past the tip, a link given twice or too many designs.
 ///
 /// # Example
 /// ```
-/// let d = nullspace_cli::description::parse("arm.toml",
+/// let d = nullspace_commands::description::parse("arm.toml",
 ///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
-/// use nullspace_cli::args::LinkRange;
+/// use nullspace_commands::sweep::LinkRange;
 /// let links = [LinkRange { link: 1, lo: 1.0, hi: 2.0, count: 3 }, LinkRange { link: 3, lo: 0.5, hi: 0.5, count: 1 }];
-/// let all = nullspace_cli::sweep::designs(&d, &links).unwrap();
+/// let all = nullspace_commands::sweep::designs(&d, &links).unwrap();
 /// assert_eq!(all.len(), 3);
 /// ```
-pub fn designs(d: &Description, links: &[LinkRange]) -> Result<Vec<Description>, CliError> {
+pub fn designs(d: &Description, links: &[LinkRange]) -> Result<Vec<Description>, Error> {
     let n = d.spec.n();
     let mut seen = vec![false; n];
     let mut total = 1usize;
     for l in links {
         if l.link > n {
-            return Err(CliError::Usage(format!(
-                "--link {}: the arm has links 1 to {n}",
-                l.link
-            )));
+            return Err(invalid(
+                "links",
+                format!("link {}: the arm has links 1 to {n}", l.link),
+            ));
         }
         if std::mem::replace(&mut seen[l.link - 1], true) {
-            return Err(CliError::Usage(format!("--link {} is given twice", l.link)));
+            return Err(invalid("links", format!("link {} is given twice", l.link)));
         }
         total = total.saturating_mul(l.count);
     }
     if total > MAX_DESIGNS {
-        return Err(CliError::Usage(format!(
-            "{total} designs: at most {MAX_DESIGNS} per sweep"
-        )));
+        return Err(invalid(
+            "links",
+            format!("{total} designs: at most {MAX_DESIGNS} per sweep"),
+        ));
     }
     let mut out = vec![d.clone()];
     for l in links {
@@ -123,7 +229,7 @@ struct Design<'a> {
 }
 
 impl ArmWork for Design<'_> {
-    type Output = Result<(), CliError>;
+    type Output = Result<(), Error>;
     fn on<const N: usize, const M: usize, const R: usize>(
         self,
         arm: &Interpreted<N, M, R>,
@@ -189,15 +295,17 @@ fn evaluate(d: &Description, file: &str, circle: &Circle, phi: f64, grid: usize)
     row
 }
 
-/// Runs every design in parallel, in order of the grid.
+/// Runs every design of `request` in parallel, in order of the grid, calling `done` as
+/// each finishes (from the worker threads).
 ///
 /// # Errors
-/// As [`designs`]; a design that fails has its error in its row instead.
+/// [`Error::Invalid`] for no link, a `phi` that is not finite or a `grid` outside
+/// [`GRID`]; as [`designs`]; a design that fails has its error in its row instead.
 ///
 /// # Example
 /// ```
-/// use nullspace_cli::args::LinkRange;
-/// let d = nullspace_cli::description::parse("arm.toml", "
+/// use nullspace_commands::sweep::{LinkRange, Request, sweep};
+/// let d = nullspace_commands::description::parse("arm.toml", "
 /// [[joint]]
 /// kind = \"revolute\"
 /// a = 3.0
@@ -208,55 +316,55 @@ fn evaluate(d: &Description, file: &str, circle: &Circle, phi: f64, grid: usize)
 /// kind = \"revolute\"
 /// a = 2.0
 /// ").unwrap();
-/// let links = [LinkRange { link: 3, lo: 1.8, hi: 2.0, count: 2 }];
-/// let rows = nullspace_cli::sweep::sweep(&d, "arm.toml", &links, (1.0, 3.0), 0.0, 16, true).unwrap();
+/// let links = vec![LinkRange { link: 3, lo: 1.8, hi: 2.0, count: 2 }];
+/// let rows = sweep(&d, "arm.toml", &Request { links, grid: 16, ..Default::default() }, &|| {}).unwrap();
 /// assert_eq!(rows.len(), 2);
 /// assert_eq!(rows[1].outcome, Some(nullspace_analysis::Outcome::Completed)); // the paper's design
 /// ```
 pub fn sweep(
     d: &Description,
     file: &str,
-    links: &[LinkRange],
-    circle: (f64, f64),
-    phi: f64,
-    grid: usize,
-    quiet: bool,
-) -> Result<Vec<Row>, CliError> {
+    request: &Request,
+    done: &(dyn Fn() + Sync),
+) -> Result<Vec<Row>, Error> {
+    if request.links.is_empty() {
+        return Err(invalid("links", "no link to sweep".into()));
+    }
+    if !request.phi.is_finite() {
+        return Err(invalid("phi", format!("{} is not finite", request.phi)));
+    }
+    let Circle { r, c } = request.circle;
+    if !(r.is_finite() && c.is_finite() && r > 0.0) {
+        return Err(invalid(
+            "circle",
+            format!("({r}, {c}): the radius must be positive and both finite"),
+        ));
+    }
+    if !GRID.contains(&request.grid) {
+        return Err(invalid(
+            "grid",
+            format!("{} is not in {GRID:?}", request.grid),
+        ));
+    }
     // Fail early on an arm no design of which the sweep can take (nothing is built).
     values(d, file)?;
     check_supported(d, file)?;
-    let all = designs(d, links)?;
-    let circle = Circle {
-        r: circle.0,
-        c: circle.1,
-    };
-    let bar = if quiet {
-        ProgressBar::hidden()
-    } else {
-        ProgressBar::new(all.len() as u64)
-    };
-    bar.set_style(
-        ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} designs, {eta} left")
-            .unwrap_or(ProgressStyle::default_bar()),
-    );
-    bar.set_message("sweeping");
-    let rows = all
+    let all = designs(d, &request.links)?;
+    Ok(all
         .par_iter()
         .map(|x| {
-            let row = evaluate(x, file, &circle, phi, grid);
-            bar.inc(1);
+            let row = evaluate(x, file, &request.circle, request.phi, request.grid);
+            done();
             row
         })
-        .collect();
-    bar.finish_and_clear();
-    Ok(rows)
+        .collect())
 }
 
 /// The CSV: a header, then one line per design.
 ///
 /// # Example
 /// ```
-/// use nullspace_cli::sweep::{Row, csv};
+/// use nullspace_commands::sweep::{Row, csv};
 /// use nullspace_analysis::Outcome;
 /// let row = Row { lengths: vec![3.0, 2.5, 2.0], sfs_fraction: Some(0.5), sfs_half_width: None,
 ///     start_h: Some(8.6), outcome: Some(Outcome::Completed), t_end: Some(1.0), closed: Some(true), error: None };

@@ -1,0 +1,54 @@
+//! The nullspace commands as a library: an arm described in TOML (or built from typed
+//! parts) in, and for each command a typed request with one set of defaults, validated
+//! once, whose errors name the request's field. The `nullspace` command line and the
+//! Python package are two front ends that convert into these requests.
+//!
+//! | file | job |
+//! |---|---|
+//! | `description.rs` | TOML → validated spec, errors with line and column |
+//! | `codegen.rs` | spec → the derive's Rust |
+//! | `eval.rs` | every quantity at one or many configurations |
+//! | `analyze.rs` | the study, its JSON and figures (the arm from `nullspace-interp`) |
+//! | `sweep.rs` | designs over link lengths → CSV |
+//! | `output.rs` | atomic writes |
+//! | `error.rs` | what can go wrong |
+//!
+//! # Example
+//! ```
+//! let d = nullspace_commands::description::parse("arm.toml",
+//!     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
+//! assert!(nullspace_commands::codegen::generate(&d, "arm.toml").unwrap().contains("PlanarArm"));
+//! ```
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod analyze;
+pub mod codegen;
+pub mod description;
+pub mod error;
+pub mod eval;
+pub mod output;
+pub mod sweep;
+
+use std::path::Path;
+
+pub use error::Error;
+
+/// Reads and validates a description file.
+///
+/// # Errors
+/// [`Error::Read`] or [`Error::Description`].
+///
+/// # Example
+/// ```
+/// let path = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"));
+/// assert_eq!(nullspace_commands::load(path).unwrap().name, "PaperArm");
+/// assert!(nullspace_commands::load(std::path::Path::new("no/such.toml")).is_err());
+/// ```
+pub fn load(path: &Path) -> Result<description::Description, Error> {
+    let text = std::fs::read_to_string(path).map_err(|source| Error::Read {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    Ok(description::parse(&path.display().to_string(), &text)?)
+}

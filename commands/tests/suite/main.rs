@@ -1,0 +1,7 @@
+//! The commands library's integration tests, one binary: the TOML reader and the
+//! interpreter against the derive and the reference, criteria from TOML, and `codegen`'s
+//! committed output.
+
+mod codegen;
+mod criteria;
+mod interpreted;
