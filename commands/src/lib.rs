@@ -7,7 +7,9 @@
 //! |---|---|
 //! | `description.rs` | TOML → validated spec, errors with line and column |
 //! | `codegen.rs` | spec → the derive's Rust |
-//! | `eval.rs` | every quantity at one or many configurations |
+//! | `eval.rs` | the checks of configurations, one configuration as text or JSON |
+//! | `eval/quantities.rs` | the quantities of one configuration |
+//! | `eval/table.rs` | many configurations as one table, in parallel |
 //! | `analyze.rs` | the study, its JSON and figures (the arm from `nullspace-interp`) |
 //! | `sweep.rs` | designs over link lengths → CSV |
 //! | `output.rs` | atomic writes |

@@ -1,0 +1,144 @@
+//! Many configurations as one numpy-shaped table, the rows filled in parallel.
+
+use nullspace_runtime::{PlanarArm, Quantity, SVector, minors};
+
+use super::quantities::{Evaluated, put_bundle, reason, row};
+use super::{check_arguments, with_arm};
+use crate::description::Description;
+use crate::error::Error;
+use nullspace_interp::{ArmWork, Interpreted};
+
+/// The quantities at k configurations as one table: each row the entries of every
+/// quantity in turn (row-major, NaN where undefined), as a numpy caller wants them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Table {
+    /// Each quantity's name and array shape ([`Entry::dims`]), in column order.
+    pub columns: Vec<(&'static str, Vec<usize>)>,
+    /// k rows of the columns' total size, row-major.
+    pub values: Vec<f64>,
+    /// Each row's reason for what is undefined there.
+    pub reasons: Vec<Option<String>>,
+}
+
+impl Table {
+    /// The length of a row: the columns' total size.
+    pub fn width(&self) -> usize {
+        self.columns
+            .iter()
+            .map(|(_, d)| d.iter().product::<usize>())
+            .sum()
+    }
+}
+
+/// `evaluate_table`'s work: each row written into its place in one buffer.
+struct Fill<'a> {
+    q: &'a [f64],
+    qd: Option<&'a [f64]>,
+    want: Option<&'a [&'a str]>,
+}
+
+impl ArmWork for Fill<'_> {
+    type Output = Result<Table, Error>;
+    fn on<const N: usize, const M: usize, const R: usize>(
+        self,
+        arm: &Interpreted<N, M, R>,
+    ) -> Self::Output {
+        use rayon::prelude::*;
+        let at = |i: usize| {
+            let qd = self.qd.map(|v| &v[i * N..(i + 1) * N]);
+            row(arm, &self.q[i * N..(i + 1) * N], qd, self.want)
+        };
+        let first = at(0);
+        let columns: Vec<(&'static str, Vec<usize>)> = first
+            .entries
+            .iter()
+            .map(|e| (e.name, e.dims.clone()))
+            .collect();
+        let width: usize = columns
+            .iter()
+            .map(|(_, d)| d.iter().product::<usize>())
+            .sum();
+        let put = |row: Evaluated, out: &mut [f64]| {
+            let mut start = 0;
+            for e in row.entries {
+                let size: usize = e.dims.iter().product();
+                let cell = &mut out[start..start + size];
+                match e.values {
+                    Some(v) => cell.copy_from_slice(&v),
+                    None => cell.fill(f64::NAN),
+                }
+                start += size;
+            }
+            row.reason
+        };
+        let k = self.q.len() / N;
+        let mut values = vec![0.0; k * width];
+        let mut reasons = vec![None; k];
+        // Bundle quantities only: each row straight from `evaluate` into its place, the
+        // same numbers without a vector per entry.
+        let bundle: Option<Vec<(Quantity, usize)>> = first
+            .entries
+            .iter()
+            .map(|e| {
+                let q = Quantity::ALL.into_iter().find(|q| q.name() == e.name)?;
+                q.in_bundle().then(|| (q, e.dims.iter().product()))
+            })
+            .collect();
+        // (with every quantity asked for, the analysis's are too: `bundle` is None)
+        if let Some(bundle) = bundle
+            && width > 0
+        {
+            values
+                .par_chunks_mut(width)
+                .zip(reasons.par_iter_mut())
+                .enumerate()
+                .for_each(|(i, (out, reason))| {
+                    let q = SVector::<f64, N>::from_column_slice(&self.q[i * N..(i + 1) * N]);
+                    let e = arm.evaluate(&q);
+                    let mut start = 0;
+                    for &(k, size) in &bundle {
+                        put_bundle(&e, k, &mut out[start..start + size]);
+                        start += size;
+                    }
+                    *reason = self::reason(minors::kinematic_ratio(&e.jacobian));
+                });
+        } else if width > 0 {
+            reasons[0] = put(first, &mut values[..width]);
+            values[width..]
+                .par_chunks_mut(width)
+                .zip(reasons[1..].par_iter_mut())
+                .enumerate()
+                .for_each(|(i, (out, reason))| *reason = put(at(i + 1), out));
+        }
+        Ok(Table {
+            columns,
+            values,
+            reasons,
+        })
+    }
+}
+
+/// The quantities at k configurations as one [`Table`], the rows computed in parallel;
+/// `q`, `qd` and `want` as for [`evaluate`].
+///
+/// # Errors
+/// As [`evaluate`].
+///
+/// # Example
+/// ```
+/// let d = nullspace_commands::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
+/// let t = nullspace_commands::eval::evaluate_table(&d, "paper.toml", &[0.0, 1.0, -0.5, 0.0, 0.0, 0.0], None, Some(&["jacobian", "lambda"])).unwrap();
+/// assert_eq!(t.columns, vec![("jacobian", vec![2, 3]), ("lambda", vec![2])]);
+/// assert_eq!(t.values.len(), 2 * t.width());
+/// assert!(t.values[8 + 6].is_nan() && t.reasons[1].is_some()); // λ at a singularity
+/// ```
+pub fn evaluate_table(
+    d: &Description,
+    file: &str,
+    q: &[f64],
+    qd: Option<&[f64]>,
+    want: Option<&[&str]>,
+) -> Result<Table, Error> {
+    check_arguments(d, q, qd, want)?;
+    with_arm(d, file, Fill { q, qd, want })
+}
