@@ -1,6 +1,6 @@
 //! `nullspace eval`: every quantity at one configuration, as a table or JSON: the
 //! quickest way to check a design by hand. The names, symbols, equations and shapes
-//! are the quantity table's ([`Quantity`]); the basis-independent quantities an
+//! are the quantity table's ([`Quantity`](nullspace_runtime::Quantity)); the basis-independent quantities an
 //! analysis reads (σ(J), λ, an orthonormal Z with its g and ZᵀBZ, the principal
 //! curvatures) and, given θ̇, J̇ and J̇θ̇ follow.
 

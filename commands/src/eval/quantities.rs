@@ -100,7 +100,7 @@ pub(super) fn flat<const A: usize, const B: usize>(m: &SMatrix<f64, A, B>) -> Ve
         .collect()
 }
 
-/// The names [`evaluate`] reports, in order: the quantity table's, then the
+/// The names [`evaluate`](super::evaluate) reports, in order: the quantity table's, then the
 /// basis-independent quantities an analysis reads, then (given θ̇) J̇ and J̇θ̇.
 ///
 /// # Example

@@ -12,7 +12,7 @@ use nullspace_interp::{ArmWork, Interpreted};
 /// quantity in turn (row-major, NaN where undefined), as a numpy caller wants them.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Table {
-    /// Each quantity's name and array shape ([`Entry::dims`]), in column order.
+    /// Each quantity's name and array shape ([`Entry::dims`](super::Entry::dims)), in column order.
     pub columns: Vec<(&'static str, Vec<usize>)>,
     /// k rows of the columns' total size, row-major.
     pub values: Vec<f64>,
@@ -119,10 +119,10 @@ impl ArmWork for Fill<'_> {
 }
 
 /// The quantities at k configurations as one [`Table`], the rows computed in parallel;
-/// `q`, `qd` and `want` as for [`evaluate`].
+/// `q`, `qd` and `want` as for [`evaluate`](super::evaluate).
 ///
 /// # Errors
-/// As [`evaluate`].
+/// As [`evaluate`](super::evaluate).
 ///
 /// # Example
 /// ```
