@@ -66,7 +66,6 @@ impl StudyPath {
     }
 }
 
-/// A [`StudyPath`] as a task of M coordinates: (x, y), or (x, y, φ) with φ held.
 /// A [`StudyPath`] as a trajectory of any task: the path in the plane and, for a pose
 /// task (M = 3), the orientation held at `phi`; one unit of time end to end.
 ///

@@ -125,10 +125,6 @@ impl Default for Request {
     }
 }
 
-fn invalid(field: &'static str, message: String) -> Error {
-    Error::Invalid { field, message }
-}
-
 impl Request {
     /// The stage-1 target: the request's, or where the path starts.
     ///
@@ -169,7 +165,7 @@ impl Request {
         let (n, m) = (d.spec.n(), d.spec.m());
         let target = self.target();
         if !(2..=m).contains(&target.len()) {
-            return Err(invalid(
+            return Err(Error::invalid(
                 "target",
                 format!(
                     "{} coordinate{}, but a {} task has {m}: give (x, y){}",
@@ -181,28 +177,11 @@ impl Request {
             ));
         }
         if let Some(x) = target.iter().find(|x| !x.is_finite()) {
-            return Err(invalid("target", format!("{x} is not finite")));
+            return Err(Error::invalid("target", format!("{x} is not finite")));
         }
-        match self.path {
-            StudyPath::Circle(Circle { r, c }) => {
-                if !(r.is_finite() && c.is_finite() && r > 0.0) {
-                    return Err(invalid(
-                        "circle",
-                        format!("({r}, {c}): the radius must be positive and both finite"),
-                    ));
-                }
-            }
-            StudyPath::Line { from, to } => {
-                if from.iter().chain(&to).any(|v| !v.is_finite()) || from == to {
-                    return Err(invalid(
-                        "line",
-                        format!("{from:?} to {to:?}: the ends must be finite and distinct"),
-                    ));
-                }
-            }
-        }
+        check_path(&self.path)?;
         if !nullspace_analysis::GRID_SIDES.contains(&self.grid) {
-            return Err(invalid(
+            return Err(Error::invalid(
                 "grid",
                 format!(
                     "{} is not in {:?}",
@@ -213,7 +192,7 @@ impl Request {
         }
         let slice = match self.slice {
             Some([a, b]) if a == 0 || b == 0 => {
-                return Err(invalid(
+                return Err(Error::invalid(
                     "slice",
                     format!("{a},{b}: joints are numbered from 1 (the base) to {n}"),
                 ));
@@ -221,11 +200,11 @@ impl Request {
             other => other.map(|[a, b]| [a - 1, b - 1]),
         };
         let kinds: Vec<JointKind> = d.spec.joints.iter().map(|j| j.kind).collect();
-        nullspace_analysis::map_slice(&kinds, slice).map_err(|e| invalid("slice", e))?;
+        nullspace_analysis::map_slice(&kinds, slice).map_err(|e| Error::invalid("slice", e))?;
         if let Some(frames) = self.animations
             && !FRAMES.contains(&frames)
         {
-            return Err(invalid(
+            return Err(Error::invalid(
                 "animations",
                 format!("{frames} frames is not in {FRAMES:?}"),
             ));
@@ -233,7 +212,7 @@ impl Request {
         if let Some(c) = &self.certify
             && !(c.seconds.is_finite() && c.seconds > 0.0)
         {
-            return Err(invalid(
+            return Err(Error::invalid(
                 "certify",
                 format!("{} is not a positive number of seconds", c.seconds),
             ));
@@ -254,6 +233,31 @@ impl Request {
             },
             ..options
         })
+    }
+}
+
+/// A path any study can track: a circle of positive radius, or a line between two distinct
+/// points, every number finite (the one check, for `analyze` and `sweep`).
+///
+/// # Errors
+/// [`Error::Invalid`] naming `circle` or `line`.
+pub(crate) fn check_path(path: &StudyPath) -> Result<(), Error> {
+    match *path {
+        StudyPath::Circle(Circle { r, c }) if !(r.is_finite() && c.is_finite() && r > 0.0) => {
+            Err(Error::invalid(
+                "circle",
+                format!("({r}, {c}): the radius must be positive and both finite"),
+            ))
+        }
+        StudyPath::Line { from, to }
+            if from.iter().chain(&to).any(|v| !v.is_finite()) || from == to =>
+        {
+            Err(Error::invalid(
+                "line",
+                format!("{from:?} to {to:?}: the ends must be finite and distinct"),
+            ))
+        }
+        _ => Ok(()),
     }
 }
 
@@ -477,10 +481,10 @@ pub fn write<const N: usize, const M: usize, const R: usize>(
     outputs: &Outputs<'_>,
 ) -> Result<Analysis, Error> {
     if outputs.report && !outputs.figures {
-        return Err(Error::Invalid {
-            field: "report",
-            message: "the report shows the figures: write them too".into(),
-        });
+        return Err(Error::invalid(
+            "report",
+            "the report shows the figures: write them too",
+        ));
     }
     output::create_dir(out)?;
     let summary = summary(arm, study)?;

@@ -68,3 +68,13 @@ pub enum Error {
         detail: String,
     },
 }
+
+impl Error {
+    /// A request's `field` refused, and why.
+    pub(crate) fn invalid(field: &'static str, message: impl Into<String>) -> Self {
+        Error::Invalid {
+            field,
+            message: message.into(),
+        }
+    }
+}

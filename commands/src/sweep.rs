@@ -12,7 +12,7 @@ use nullspace_analysis::{
 use nullspace_codegen::spec::Value;
 use rayon::prelude::*;
 
-use crate::analyze::{check_supported, reach, values, with_arm};
+use crate::analyze::{check_path, check_supported, reach, values, with_arm};
 use crate::description::Description;
 use crate::error::Error;
 use nullspace_interp::{ArmWork, Interpreted};
@@ -120,10 +120,6 @@ impl Default for Request {
     }
 }
 
-fn invalid(field: &'static str, message: String) -> Error {
-    Error::Invalid { field, message }
-}
-
 /// The most designs one sweep runs.
 ///
 /// # Example
@@ -187,18 +183,21 @@ pub fn designs(d: &Description, links: &[LinkRange]) -> Result<Vec<Description>,
     let mut total = 1usize;
     for l in links {
         if l.link > n {
-            return Err(invalid(
+            return Err(Error::invalid(
                 "links",
                 format!("link {}: the arm has links 1 to {n}", l.link),
             ));
         }
         if std::mem::replace(&mut seen[l.link - 1], true) {
-            return Err(invalid("links", format!("link {} is given twice", l.link)));
+            return Err(Error::invalid(
+                "links",
+                format!("link {} is given twice", l.link),
+            ));
         }
         total = total.saturating_mul(l.count);
     }
     if total > MAX_DESIGNS {
-        return Err(invalid(
+        return Err(Error::invalid(
             "links",
             format!("{total} designs: at most {MAX_DESIGNS} per sweep"),
         ));
@@ -328,20 +327,17 @@ pub fn sweep(
     done: &(dyn Fn() + Sync),
 ) -> Result<Vec<Row>, Error> {
     if request.links.is_empty() {
-        return Err(invalid("links", "no link to sweep".into()));
+        return Err(Error::invalid("links", "no link to sweep"));
     }
     if !request.phi.is_finite() {
-        return Err(invalid("phi", format!("{} is not finite", request.phi)));
-    }
-    let Circle { r, c } = request.circle;
-    if !(r.is_finite() && c.is_finite() && r > 0.0) {
-        return Err(invalid(
-            "circle",
-            format!("({r}, {c}): the radius must be positive and both finite"),
+        return Err(Error::invalid(
+            "phi",
+            format!("{} is not finite", request.phi),
         ));
     }
+    check_path(&StudyPath::Circle(request.circle))?;
     if !GRID.contains(&request.grid) {
-        return Err(invalid(
+        return Err(Error::invalid(
             "grid",
             format!("{} is not in {GRID:?}", request.grid),
         ));
