@@ -35,7 +35,6 @@ fn main() {
     let study = Study::run(&arm, &StudyOptions::paper(7.5)).expect("the paper's study runs");
     print!("{study}");
 
-    #[cfg(feature = "plot")]
     match study.write_figures(&arm, std::path::Path::new(&out_dir)) {
         Ok(files) => {
             let names: Vec<String> = files
@@ -47,15 +46,12 @@ fn main() {
         }
         Err(e) => eprintln!("\nfigures not written: {e}"),
     }
-    #[cfg(not(feature = "plot"))]
-    let _ = out_dir;
 
     if let Some(path) = json_path {
         let dh = arm.to_dh_arm().expect("literal design");
         let summary = study.summary(Some(nullspace::analysis::DesignSummary::of(&dh)));
         let json = serde_json::to_string_pretty(&summary).expect("a study serialises");
-        nullspace::io::write_atomic(std::path::Path::new(&path), json.as_bytes())
-            .expect("writable JSON path");
+        std::fs::write(&path, json).expect("writable JSON path");
         println!("JSON written to {path}");
     }
     println!("\nDone in {:.2} s.", started.elapsed().as_secs_f64());

@@ -54,7 +54,7 @@ pub use quotient::{
 pub use report::closed_in_words;
 pub use samples::manifold_samples;
 pub use self_motion::{SelfMotion, self_motion};
-pub use study::{Stage, Study, StudyRun, wrapped};
+pub use study::{Stage, Study, StudyRun};
 pub use summary::{
     ArmDims, ComponentSummary, DesignSummary, Meta, PointSummary, RunSummary, StudySummary,
 };
@@ -63,7 +63,7 @@ pub use topology::{
     GENERIC_TOLERANCE, NoBetti, TopologyCheck, euler_characteristic, is_generic, manifold_betti,
     morse_check, polygon_betti,
 };
-pub use torus::{Torus, wrap};
+pub use torus::{Torus, wrap, wrapped};
 pub use track::{Method, MethodKind, Outcome, Sample, TrackOptions, Tracking, track};
 pub use trajectory::{Circle, FnTrajectory, Line, Trajectory};
 pub use workspace::{InvertibleWorkspace, RadialStop, invertible_workspace, two_stage};

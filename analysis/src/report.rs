@@ -3,7 +3,7 @@
 
 use core::fmt;
 
-use super::study::wrapped;
+use super::torus::wrapped;
 use super::{MethodKind, Study, StudyPath};
 
 /// The tables of the paper's Section IV, for any arm: a θ column per joint, the

@@ -9,7 +9,7 @@ use nalgebra::SVector;
 use super::{
     AlgorithmicPoint, AlgorithmicSearch, AnalysisError, CriticalPoint, HeldPath,
     InvertibleWorkspace, Manifold, ManifoldMesh, MapOptions, Method, MethodKind, Outcome,
-    SearchRecord, SelfMotion, SfsEstimate, Slice, Starts, StudyOptions, Torus, TorusMap, Tracking,
+    SearchRecord, SelfMotion, SfsEstimate, Slice, Starts, StudyOptions, TorusMap, Tracking,
     algorithmic_singular_points, invertible_workspace, map_slice, self_motion, sfs_fraction, track,
 };
 use nullspace_runtime::{JointKind, PlanarArm};
@@ -391,18 +391,4 @@ impl<const N: usize> Study<N> {
             .iter()
             .find(|r| r.start == start && r.method.kind() == method)
     }
-}
-
-/// θ with its revolute coordinates wrapped to (−π, π] (prismatic ones as they are).
-///
-/// # Example
-/// ```
-/// use nullspace_runtime::JointKind::{Prismatic, Revolute};
-/// use nullspace_analysis::wrapped;
-/// let w = wrapped(&[7.0, -4.0, 0.5].into(), &[Revolute, Prismatic, Revolute]);
-/// assert_eq!((w[1], w[2]), (-4.0, 0.5));
-/// assert!((w[0] - (7.0 - std::f64::consts::TAU)).abs() < 1e-15);
-/// ```
-pub fn wrapped<const N: usize>(q: &SVector<f64, N>, kinds: &[JointKind; N]) -> Vec<f64> {
-    Torus::new(kinds).wrap(q).iter().copied().collect()
 }

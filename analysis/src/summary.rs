@@ -1,7 +1,8 @@
 //! A [`Study`] as plain data, with what produced it: the record a JSON file or a
 //! results database keeps (`Serialize` with the `serde` feature).
 
-use super::study::{Study, wrapped};
+use super::study::Study;
+use super::torus::wrapped;
 use super::{
     AlgorithmicPoint, MeshComponent, MethodKind, Outcome, SearchRecord, StudyOptions,
     TopologyCheck, index_counts, morse_check,

@@ -22,6 +22,20 @@ pub fn wrap(a: f64) -> f64 {
     if w > PI { w - TAU } else { w }
 }
 
+/// θ with its revolute coordinates wrapped to (−π, π] (prismatic ones as they are).
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::JointKind::{Prismatic, Revolute};
+/// use nullspace_analysis::wrapped;
+/// let w = wrapped(&[7.0, -4.0, 0.5].into(), &[Revolute, Prismatic, Revolute]);
+/// assert_eq!((w[1], w[2]), (-4.0, 0.5));
+/// assert!((w[0] - (7.0 - std::f64::consts::TAU)).abs() < 1e-15);
+/// ```
+pub fn wrapped<const N: usize>(q: &SVector<f64, N>, kinds: &[JointKind; N]) -> Vec<f64> {
+    Torus::new(kinds).wrap(q).iter().copied().collect()
+}
+
 /// Coordinate `dim` of the k-th point of the Halton sequence, in [0, 1).
 pub(crate) fn halton(k: u32, dim: usize) -> f64 {
     radical_inverse(k, PRIMES[dim % PRIMES.len()])

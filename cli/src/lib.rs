@@ -84,7 +84,7 @@ pub mod exit {
 ///
 /// # Example
 /// ```
-/// let e = nullspace_commands::description::parse("a.toml", "[[joint]").unwrap_err();
+/// let e = nullspace_interp::description::parse("a.toml", "[[joint]").unwrap_err();
 /// use nullspace_cli::{exit, exit_code};
 /// assert_eq!(exit_code(&e.into()), exit::DATA);
 /// ```

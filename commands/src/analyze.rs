@@ -12,9 +12,9 @@ use nullspace_codegen::spec::JointKind;
 use nullspace_plot::StudyFigures;
 use nullspace_runtime::{NullBasis, ToDhArm};
 
-use crate::description::Description;
 use crate::error::Error;
 use crate::output;
+use nullspace_interp::description::Description;
 use nullspace_interp::{ArmWork, DispatchError, Interpreted};
 
 /// The most joints `analyze` takes (the analysis is instantiated once per (n, m)).
@@ -28,7 +28,7 @@ pub const MAX_ANALYZED_JOINTS: usize = nullspace_interp::MAX_JOINTS;
 ///
 /// # Example
 /// ```
-/// let d = nullspace_commands::description::parse("arm.toml",
+/// let d = nullspace_interp::description::parse("arm.toml",
 ///     &format!("{}[[joint]]\nkind = \"revolute\"\na = \"l3\"\n", "[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(2))).unwrap();
 /// let e = nullspace_commands::analyze::values(&d, "arm.toml").unwrap_err();
 /// assert!(matches!(e, nullspace_commands::Error::Unsupported { .. }));
@@ -45,7 +45,7 @@ pub fn values(d: &Description, file: &str) -> Result<Vec<f64>, Error> {
 ///
 /// # Example
 /// ```
-/// let d = nullspace_commands::description::parse("arm.toml",
+/// let d = nullspace_interp::description::parse("arm.toml",
 ///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
 /// assert_eq!(nullspace_commands::analyze::reach(&d), 3.0);
 /// ```
@@ -280,10 +280,10 @@ pub(crate) fn check_path(path: &StudyPath) -> Result<(), Error> {
 ///         Ok(N)
 ///     }
 /// }
-/// let d = nullspace_commands::description::parse("arm.toml",
+/// let d = nullspace_interp::description::parse("arm.toml",
 ///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(5)).unwrap();
 /// assert_eq!(with_arm(&d, "arm.toml", Joints).unwrap(), 5);
-/// let long = nullspace_commands::description::parse("arm.toml",
+/// let long = nullspace_interp::description::parse("arm.toml",
 ///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(8)).unwrap();
 /// assert!(matches!(with_arm(&long, "arm.toml", Joints), Err(Error::Unsupported { .. })));
 /// ```

@@ -5,14 +5,14 @@
 use nullspace_codegen::spec::Value;
 use quote::format_ident;
 
-use crate::description::Description;
+use nullspace_interp::description::Description;
 
 /// The struct the generated impls are for: the description's name, one `pub f64`
 /// field per parameter.
 ///
 /// # Example
 /// ```
-/// let d = nullspace_commands::description::parse("arm.toml",
+/// let d = nullspace_interp::description::parse("arm.toml",
 ///     &format!("{}[[joint]]\nkind = \"revolute\"\na = \"l3\"\n", "[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(2))).unwrap();
 /// let s = nullspace_commands::codegen::structure(&d);
 /// assert_eq!(quote::quote!(#s).to_string(), "pub struct Arm { pub l3 : f64 , }");
@@ -34,7 +34,7 @@ pub fn structure(d: &Description) -> syn::ItemStruct {
 ///
 /// # Example
 /// ```
-/// let d = nullspace_commands::description::parse("arm.toml",
+/// let d = nullspace_interp::description::parse("arm.toml",
 ///     "[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3).as_str()).unwrap();
 /// let code = nullspace_commands::codegen::generate(&d, "arm.toml").unwrap();
 /// assert!(code.contains("impl ::nullspace::PlanarArm<3usize, 2usize, 1usize, f64> for Arm"));
@@ -42,7 +42,7 @@ pub fn structure(d: &Description) -> syn::ItemStruct {
 /// // the criterion and the limits it was generated with are in the header too
 /// let text = format!("criterion = \"manipulability - w * joint_limits\"\n{}[parameters]\nw = 0.1\n",
 ///     "[[joint]]\nkind = \"revolute\"\na = 1.0\nlimits = [-2.0, 2.0]\n".repeat(3));
-/// let d = nullspace_commands::description::parse("arm.toml", &text).unwrap();
+/// let d = nullspace_interp::description::parse("arm.toml", &text).unwrap();
 /// let code = nullspace_commands::codegen::generate(&d, "arm.toml").unwrap();
 /// assert!(code.contains("//     #[arm(task = position, criterion = manipulability - w * joint_limits)]"), "{code}");
 /// assert!(code.contains("revolute { a: 1.0, limits: (-2.0, 2.0) }"), "{code}");

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use crate::description::DescriptionError;
+use nullspace_interp::description::DescriptionError;
 
 /// A failure of one command.
 ///

@@ -9,8 +9,8 @@ use std::fmt::Write as _;
 use serde_json::{Value as Json, json};
 
 use crate::analyze::{check_supported, with_arm};
-use crate::description::Description;
 use crate::error::Error;
+use nullspace_interp::description::Description;
 use nullspace_interp::{ArmWork, Interpreted};
 
 mod quantities;

@@ -1,11 +1,10 @@
-//! The nullspace commands as a library: an arm described in TOML (or built from typed
-//! parts) in, and for each command a typed request with one set of defaults, validated
+//! The nullspace commands as a library: an arm described in TOML (read by
+//! `nullspace_interp::description`) in, and for each command a typed request with one set of defaults, validated
 //! once, whose errors name the request's field. The `nullspace` command line and the
 //! Python package are two front ends that convert into these requests.
 //!
 //! | file | job |
 //! |---|---|
-//! | `description.rs` | TOML → validated spec, errors with line and column |
 //! | `codegen.rs` | spec → the derive's Rust |
 //! | `eval.rs` | the checks of configurations, one configuration as text or JSON |
 //! | `eval/quantities.rs` | the quantities of one configuration |
@@ -17,7 +16,7 @@
 //!
 //! # Example
 //! ```
-//! let d = nullspace_commands::description::parse("arm.toml",
+//! let d = nullspace_interp::description::parse("arm.toml",
 //!     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
 //! assert!(nullspace_commands::codegen::generate(&d, "arm.toml").unwrap().contains("PlanarArm"));
 //! ```
@@ -26,13 +25,14 @@
 
 pub mod analyze;
 pub mod codegen;
-pub mod description;
 pub mod error;
 pub mod eval;
 pub mod output;
 pub mod sweep;
 
 use std::path::Path;
+
+use nullspace_interp::description;
 
 pub use error::Error;
 

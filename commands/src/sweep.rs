@@ -13,8 +13,8 @@ use nullspace_codegen::spec::Value;
 use rayon::prelude::*;
 
 use crate::analyze::{check_path, check_supported, reach, values, with_arm};
-use crate::description::Description;
 use crate::error::Error;
+use nullspace_interp::description::Description;
 use nullspace_interp::{ArmWork, Interpreted};
 
 /// Grid sides a sweep takes: per design, GRID² map cells or quasi-Monte Carlo samples.
@@ -124,7 +124,7 @@ impl Default for Request {
 ///
 /// # Example
 /// ```
-/// let d = nullspace_commands::description::parse("arm.toml",
+/// let d = nullspace_interp::description::parse("arm.toml",
 ///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
 /// use nullspace_commands::sweep::LinkRange;
 /// let wide = LinkRange { link: 1, lo: 1.0, hi: 2.0, count: 1000 };
@@ -170,7 +170,7 @@ pub struct Row {
 ///
 /// # Example
 /// ```
-/// let d = nullspace_commands::description::parse("arm.toml",
+/// let d = nullspace_interp::description::parse("arm.toml",
 ///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
 /// use nullspace_commands::sweep::LinkRange;
 /// let links = [LinkRange { link: 1, lo: 1.0, hi: 2.0, count: 3 }, LinkRange { link: 3, lo: 0.5, hi: 0.5, count: 1 }];
@@ -304,7 +304,7 @@ fn evaluate(d: &Description, file: &str, circle: &Circle, phi: f64, grid: usize)
 /// # Example
 /// ```
 /// use nullspace_commands::sweep::{LinkRange, Request, sweep};
-/// let d = nullspace_commands::description::parse("arm.toml", "
+/// let d = nullspace_interp::description::parse("arm.toml", "
 /// [[joint]]
 /// kind = \"revolute\"
 /// a = 3.0

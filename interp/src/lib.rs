@@ -1,4 +1,5 @@
-//! Planar arms known only at run time: a TOML file, a Python call. [`Interpreted`]
+//! Planar arms known only at run time: a TOML file ([`description`]), a Python call.
+//! [`Interpreted`]
 //! evaluates the expressions `#[derive(PlanarArm)]` would emit for a spec (the code
 //! generator's symbolic model, interpreted instead of compiled), so its values are the
 //! derive's; [`with_arm`] hands it to work that is generic over the static dimensions
@@ -22,6 +23,7 @@
 //! ```
 
 mod arm;
+pub mod description;
 mod dispatch;
 mod enclose;
 mod tape;

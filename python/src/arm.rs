@@ -2,8 +2,8 @@
 
 use nullspace_analysis::{CertifyOptions, Circle, Starts, StudyPath};
 use nullspace_commands::analyze::Request;
-use nullspace_commands::description::{self, Description};
 use nullspace_commands::{Error, eval};
+use nullspace_interp::description::{self, Description};
 use nullspace_runtime::Value;
 use nullspace_runtime::{JointKind, NullBasis};
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods};

@@ -6,7 +6,7 @@ use std::path::Path;
 use nullspace_analysis as analysis;
 use nullspace_commands::Error;
 use nullspace_commands::analyze::{self, Outputs, Request};
-use nullspace_commands::description::Description;
+use nullspace_interp::description::Description;
 use nullspace_interp::{ArmWork, Interpreted};
 use pyo3::prelude::*;
 

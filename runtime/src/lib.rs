@@ -22,7 +22,7 @@
 #![warn(missing_docs)]
 
 mod arm;
-#[cfg(feature = "std")]
+#[cfg(feature = "parallel")]
 mod batch;
 #[cfg(feature = "std")]
 mod compare;
@@ -47,7 +47,7 @@ mod step;
 mod taylor;
 
 pub use arm::{Evaluation, MapCell, PlanarArm, ToDhArm};
-#[cfg(feature = "std")]
+#[cfg(feature = "parallel")]
 pub use batch::evaluate_batch;
 #[cfg(feature = "std")]
 pub use compare::{Discrepancy, compare_with_reference, quantity_values};

@@ -20,7 +20,7 @@
 use nalgebra::{Const, SMatrix, SVector};
 use num_dual::{Dual2Vec, DualNum, DualVec};
 
-use crate::{BinOp, Criterion, DhArm, Function, JointKind, Measure, PlanarArm, Task};
+use crate::{BinOp, Criterion, DhArm, Function, JointKind, Measure, Op, PlanarArm, Task};
 
 /// A dual scalar over f64 that the reference can differentiate through.
 ///
@@ -163,66 +163,76 @@ fn position_gram_eigenvalues<D: Scalar, const M: usize, const N: usize>(
 }
 
 /// A criterion's value over the scalar D (Eq. 5's H, for any expression).
+///
+/// A stack machine over the postfix steps, not a recursion over the tree: a criterion
+/// at the derive's size bound nests 340 deep, and with dual numbers in every frame the
+/// recursion overran a 2 MB thread stack. The steps evaluate in the tree's order, so the
+/// values are the recursion's.
 fn interpret<D: Scalar, const M: usize, const N: usize>(
     c: &Criterion,
     q: &SVector<D, N>,
     j: Option<&SMatrix<D, M, N>>,
     limits: &[Option<(f64, f64)>; N],
 ) -> D {
-    let at = |a: &Criterion| interpret(a, q, j, limits);
     let limited = || {
         q.iter()
             .zip(limits)
             .filter_map(|(&x, l)| l.map(|(lo, hi)| (x, lo, hi)))
     };
-    match c {
-        Criterion::Const(v) => D::from(*v),
-        Criterion::Joint(i) => q[*i],
-        // a reference criterion is bound: `with_criterion` refuses parameters
-        Criterion::Param(_) => D::from(f64::NAN),
-        Criterion::Measure(m) => match m {
-            Measure::Manipulability => manipulability_of(j.expect("J is computed for it")),
-            Measure::InverseCondition => {
-                let (min, max) = position_gram_eigenvalues(j.expect("J is computed for it"));
-                (min / max).sqrt()
-            }
-            Measure::MinSingularValue => {
-                position_gram_eigenvalues(j.expect("J is computed for it"))
-                    .0
-                    .sqrt()
-            }
-            Measure::JointLimits => limited().fold(D::from(0.0), |acc, (x, lo, hi)| {
-                acc - ((x - (lo + hi) * 0.5) / (hi - lo)).powi(2)
-            }),
-            // (hi − lo)²/(4(hi − θ)(θ − lo)) as a square over a square root: infinite at
-            // a limit and NaN beyond, rather than finite with the wrong sign
-            Measure::JointLimitBarrier => limited().fold(D::from(0.0), |acc, (x, lo, hi)| {
-                let root = ((-x + hi) * (x - lo)).sqrt();
-                acc - (D::from(hi - lo) / (root * 2.0)).powi(2)
-            }),
-        },
-        Criterion::Neg(a) => -at(a),
-        Criterion::Binary(op, a, b) => {
-            let (x, y) = (at(a), at(b));
-            match op {
-                BinOp::Add => x + y,
-                BinOp::Sub => x - y,
-                BinOp::Mul => x * y,
-                BinOp::Div => x / y,
-            }
+    let measure = |m: Measure| match m {
+        Measure::Manipulability => manipulability_of(j.expect("J is computed for it")),
+        Measure::InverseCondition => {
+            let (min, max) = position_gram_eigenvalues(j.expect("J is computed for it"));
+            (min / max).sqrt()
         }
-        Criterion::Powi(a, k) => at(a).powi(*k),
-        Criterion::Call(f, a) => {
-            let x = at(a);
-            match f {
-                Function::Sqrt => x.sqrt(),
-                Function::Sin => x.sin(),
-                Function::Cos => x.cos(),
-                Function::Exp => x.exp(),
-                Function::Ln => x.ln(),
+        Measure::MinSingularValue => position_gram_eigenvalues(j.expect("J is computed for it"))
+            .0
+            .sqrt(),
+        Measure::JointLimits => limited().fold(D::from(0.0), |acc, (x, lo, hi)| {
+            acc - ((x - (lo + hi) * 0.5) / (hi - lo)).powi(2)
+        }),
+        // (hi − lo)²/(4(hi − θ)(θ − lo)) as a square over a square root: infinite at
+        // a limit and NaN beyond, rather than finite with the wrong sign
+        Measure::JointLimitBarrier => limited().fold(D::from(0.0), |acc, (x, lo, hi)| {
+            let root = ((-x + hi) * (x - lo)).sqrt();
+            acc - (D::from(hi - lo) / (root * 2.0)).powi(2)
+        }),
+    };
+    let mut stack: Vec<D> = Vec::new();
+    let pop = |stack: &mut Vec<D>| stack.pop().expect("a criterion's steps are well formed");
+    for op in c.postfix() {
+        let v = match op {
+            Op::Const(v) => D::from(v),
+            Op::Joint(i) => q[i],
+            // a reference criterion is bound: `with_criterion` refuses parameters
+            Op::Param(_) => D::from(f64::NAN),
+            Op::Measure(m) => measure(m),
+            Op::Neg => -pop(&mut stack),
+            Op::Binary(op) => {
+                let y = pop(&mut stack);
+                let x = pop(&mut stack);
+                match op {
+                    BinOp::Add => x + y,
+                    BinOp::Sub => x - y,
+                    BinOp::Mul => x * y,
+                    BinOp::Div => x / y,
+                }
             }
-        }
+            Op::Powi(k) => pop(&mut stack).powi(k),
+            Op::Call(f) => {
+                let x = pop(&mut stack);
+                match f {
+                    Function::Sqrt => x.sqrt(),
+                    Function::Sin => x.sin(),
+                    Function::Cos => x.cos(),
+                    Function::Exp => x.exp(),
+                    Function::Ln => x.ln(),
+                }
+            }
+        };
+        stack.push(v);
     }
+    pop(&mut stack)
 }
 
 impl<const N: usize, const M: usize, const R: usize> PlanarArm<N, M, R> for DhArm<N, M, R> {

@@ -2,7 +2,8 @@
 //! position and pose, revolute and prismatic, literal and field parameters;
 //! every quantity at 1,000 random configurations away from singular sets.
 
-use nullspace::{Discrepancy, PlanarArm, SVector, ToDhArm, compare_with_reference, minors};
+use nullspace::{Discrepancy, PlanarArm, SVector, ToDhArm, compare_with_reference};
+use nullspace_runtime::minors;
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use proptest::test_runner::TestRunner;

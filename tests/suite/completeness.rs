@@ -351,7 +351,7 @@ fn det_jm<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>
     arm: &A,
     q: &SVector<f64, N>,
 ) -> f64 {
-    nullspace::minors::det_jm(&arm.jacobian(q))
+    nullspace_runtime::minors::det_jm(&arm.jacobian(q))
 }
 
 #[test]

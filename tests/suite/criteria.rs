@@ -5,8 +5,9 @@
 
 use nullspace::{
     Criterion, Discrepancy, JointKind, Measure, PlanarArm, Quantity, SVector, ToDhArm,
-    compare_with_reference, minors,
+    compare_with_reference,
 };
+use nullspace_runtime::minors;
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use proptest::test_runner::TestRunner;

@@ -34,7 +34,7 @@ fn measured_curvature(q: &SVector<f64, 3>) -> f64 {
             a.fixed_view_mut::<1, 3>(2, 0).copy_from(&u.transpose());
             let r = x - Paper.position(&p);
             let rhs = SVector::from([r[0], r[1], s - u.dot(&(p - q))]);
-            p += nullspace::linalg::solve(&a, &rhs).unwrap();
+            p += nullspace_runtime::linalg::solve(&a, &rhs).unwrap();
         }
         Paper.manipulability(&p)
     };

@@ -4,8 +4,8 @@ use nullspace_runtime::{PlanarArm, Quantity, SVector, minors};
 
 use super::quantities::{Evaluated, put_bundle, reason, row};
 use super::{check_arguments, with_arm};
-use crate::description::Description;
 use crate::error::Error;
+use nullspace_interp::description::Description;
 use nullspace_interp::{ArmWork, Interpreted};
 
 /// The quantities at k configurations as one table: each row the entries of every

@@ -191,7 +191,7 @@ fn toml_criteria_are_read_like_the_attribute() {
     let text = format!(
         "criterion = \"manipulability - w * joint_limits\"\n{joints}[parameters]\nw = 0.1\n"
     );
-    let d = nullspace_commands::description::parse("arm.toml", &text).unwrap();
+    let d = nullspace_interp::description::parse("arm.toml", &text).unwrap();
     assert_eq!(
         d.spec.criterion.to_string(),
         "manipulability - p0 * joint_limits"
@@ -215,7 +215,7 @@ fn toml_criteria_are_read_like_the_attribute() {
         ("q[0] +", "is not an expression"),
     ] {
         let text = format!("criterion = \"{criterion}\"\n{joints}");
-        let e = nullspace_commands::description::parse("arm.toml", &text).unwrap_err();
+        let e = nullspace_interp::description::parse("arm.toml", &text).unwrap_err();
         assert_eq!((e.line, e.column), (1, 13), "{e}");
         assert!(e.message.contains(message), "{e}");
     }
@@ -223,10 +223,10 @@ fn toml_criteria_are_read_like_the_attribute() {
         "criterion = \"joint_limits\"\n{}",
         "[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)
     );
-    let e = nullspace_commands::description::parse("arm.toml", &text).unwrap_err();
+    let e = nullspace_interp::description::parse("arm.toml", &text).unwrap_err();
     assert!(e.message.contains("needs limits"), "{e}");
     let text = joints.replacen("limits = [-2.0, 2.0]", "limits = [2.0, -2.0]", 1);
-    let e = nullspace_commands::description::parse("arm.toml", &text).unwrap_err();
+    let e = nullspace_interp::description::parse("arm.toml", &text).unwrap_err();
     assert!(e.message.contains("lower then upper") && e.line == 4, "{e}");
 }
 
@@ -237,8 +237,8 @@ fn toml_criteria_are_read_like_the_attribute() {
 /// located, typed error. A few hundred cases always, 10⁴ with NULLSPACE_LONG_TESTS=1.
 mod fuzz {
     use nullspace_commands::analyze::values;
-    use nullspace_commands::description::parse;
     use nullspace_interp::Interpreted;
+    use nullspace_interp::description::parse;
     use nullspace_runtime::{DhArm, SVector, SafeArm, ToDhArm, Tolerances};
     use proptest::prelude::*;
     use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};

@@ -127,8 +127,8 @@ mod soak {
 
     use nullspace_analysis::{Circle, Starts, Study, StudyOptions, StudyPath, TrackOptions};
     use nullspace_commands::analyze::with_arm;
-    use nullspace_commands::description::parse;
     use nullspace_commands::error::Error;
+    use nullspace_interp::description::parse;
     use nullspace_interp::{ArmWork, Interpreted};
 
     /// Far above the slowest design seen (a few seconds): a design past it hangs.

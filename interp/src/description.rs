@@ -30,7 +30,7 @@ use toml::Spanned;
 ///
 /// # Example
 /// ```
-/// let e = nullspace_commands::description::parse("arm.toml", "task = \"pose\"\n").unwrap_err();
+/// let e = nullspace_interp::description::parse("arm.toml", "task = \"pose\"\n").unwrap_err();
 /// assert_eq!(e.to_string(), format!("arm.toml:1:8: {}", e.message));
 /// ```
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -50,7 +50,7 @@ pub struct DescriptionError {
 ///
 /// # Example
 /// ```
-/// let d = nullspace_commands::description::parse("arm.toml",
+/// let d = nullspace_interp::description::parse("arm.toml",
 ///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
 /// assert_eq!((d.name.as_str(), d.spec.n()), ("Arm", 3));
 /// ```
@@ -116,7 +116,7 @@ impl<'de> Deserialize<'de> for RawValue {
 ///
 /// # Example
 /// ```
-/// let d = nullspace_commands::description::parse("arm.toml", r#"
+/// let d = nullspace_interp::description::parse("arm.toml", r#"
 /// [[joint]]
 /// kind = "revolute"
 /// a = 3.0
@@ -131,7 +131,7 @@ impl<'de> Deserialize<'de> for RawValue {
 /// "#).unwrap();
 /// assert_eq!((d.spec.n(), d.spec.params.clone(), d.values.clone()), (3, vec!["l2".to_string()], vec![Some(2.5)]));
 ///
-/// let e = nullspace_commands::description::parse("arm.toml", "[[joint]]\nkind = \"revolut\"\na = 1.0\n").unwrap_err();
+/// let e = nullspace_interp::description::parse("arm.toml", "[[joint]]\nkind = \"revolut\"\na = 1.0\n").unwrap_err();
 /// assert_eq!((e.line, e.column), (2, 8));
 /// ```
 pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
@@ -219,7 +219,7 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
         });
     }
     // the shared rule (finite, lo < hi), placed on the joint's `limits`
-    if let Err(e @ DhError::BadLimits { joint, .. }) = nullspace_core::check_limits(&limits) {
+    if let Err(e @ DhError::BadLimits { joint, .. }) = nullspace_runtime::check_limits(&limits) {
         let span = raw.joint[joint]
             .get_ref()
             .limits
@@ -231,7 +231,7 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
         limits.clear();
     }
     // The shared rules (nullspace_core::check), each error placed on what it names.
-    if let Err(e) = nullspace_core::validate(task, &joints) {
+    if let Err(e) = nullspace_runtime::validate(task, &joints) {
         let joint_span = |k: usize| raw.joint[k].span();
         let span = match &e {
             DhError::TooManyJoints { .. } => joint_span(MAX_JOINTS),
@@ -364,7 +364,7 @@ impl Description {
     ///
     /// # Example
     /// ```
-    /// let d = nullspace_commands::description::parse("arm.toml",
+    /// let d = nullspace_interp::description::parse("arm.toml",
     ///     &format!("{}[[joint]]\nkind = \"revolute\"\na = \"l3\"\n", "[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(2))).unwrap();
     /// assert_eq!(d.parameter_values(), Err("l3".to_string())); // no [parameters] value
     /// ```
@@ -380,7 +380,7 @@ impl Description {
     ///
     /// # Example
     /// ```
-    /// let d = nullspace_commands::description::parse("arm.toml",
+    /// let d = nullspace_interp::description::parse("arm.toml",
     ///     &format!("{}[[joint]]\nkind = \"revolute\"\na = \"l3\"\n", "[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(2))).unwrap();
     /// assert_eq!(d.joints_with(&[2.0])[2].a, 2.0);
     /// ```
@@ -399,9 +399,9 @@ impl Description {
 /// # Example
 /// ```
 /// let text = "name = \"Two\"\ntask = \"position\"\ncriterion = \"inverse_condition\"\n\n[[joint]]\nkind = \"revolute\"\na = 1.0\n\n[[joint]]\nkind = \"prismatic\"\na = \"l\"\ntheta = 0.5\nlimits = [0.0, 1.0]\n\n[[joint]]\nkind = \"revolute\"\na = 1.0\n\n[parameters]\nl = 0.5\n";
-/// let d = nullspace_commands::description::parse("arm.toml", text).unwrap();
-/// let again = nullspace_commands::description::to_toml(&d);
-/// assert_eq!(nullspace_commands::description::parse("arm.toml", &again).unwrap(), d);
+/// let d = nullspace_interp::description::parse("arm.toml", text).unwrap();
+/// let again = nullspace_interp::description::to_toml(&d);
+/// assert_eq!(nullspace_interp::description::parse("arm.toml", &again).unwrap(), d);
 /// ```
 pub fn to_toml(d: &Description) -> String {
     use std::fmt::Write as _;
