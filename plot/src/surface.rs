@@ -2,7 +2,6 @@
 //! the mesh's triangles rasterised on a grid, each cell showing the largest H over the
 //! sheets above it, with the critical points marked by class.
 
-use nullspace_analysis::wrap;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -112,6 +111,10 @@ impl SurfaceFigure<'_> {
         let step = 2.0 * PI / BINS as f64;
         let cell = |v: f64| (((v + PI) / step).floor().max(0.0) as usize).min(BINS - 1);
         let mut top = vec![f64::NEG_INFINITY; BINS * BINS];
+        // The bins' coordinate on the circle, [−π, π): half-open like the bins, so that
+        // every sample lands in one without clamping. Configurations wrap to (−π, π]
+        // (`nullspace_analysis::wrap`); this is the histogram's convention, not theirs.
+        let wrap = |v: f64| (v + PI).rem_euclid(2.0 * PI) - PI;
         // barycentric samples finer than a bin, with H interpolated; the corners are
         // unwrapped next to the first so a triangle across the seam stays small
         const K: usize = 8;
