@@ -212,7 +212,13 @@ pub fn run(cli: Cli) -> Result<(), Error> {
         Command::Eval { arm, q, qd, json } => {
             let d = load(&arm)?;
             let qd = qd.as_ref().map(|v| v.0.as_slice());
-            report(&eval::eval(&d, &arm.display().to_string(), &q.0, qd, json)?)?;
+            report(&eval::render(
+                &d,
+                &arm.display().to_string(),
+                &q.0,
+                qd,
+                json,
+            )?)?;
         }
         Command::Analyze {
             ref arm,

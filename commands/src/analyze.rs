@@ -1,6 +1,6 @@
 //! `nullspace analyze`: the paper's Section IV on a described arm, printed, with
 //! `study.json` and the figures in the output directory. Any arm the derive takes, up
-//! to [`MAX_ANALYZED_JOINTS`] joints: the arm's dimensions are type parameters of the
+//! to [`MAX_INTERPRETED_JOINTS`](nullspace_interp::MAX_INTERPRETED_JOINTS) joints: the arm's dimensions are type parameters of the
 //! analysis, so each supported (n, m) is one instantiation.
 
 use std::path::{Path, PathBuf};
@@ -16,9 +16,6 @@ use crate::error::Error;
 use crate::output;
 use nullspace_interp::description::Description;
 use nullspace_interp::{ArmWork, DispatchError, Interpreted};
-
-/// The most joints `analyze` takes (the analysis is instantiated once per (n, m)).
-pub const MAX_ANALYZED_JOINTS: usize = nullspace_interp::MAX_JOINTS;
 
 /// Every parameter's value: what each command that evaluates the arm (`analyze`, `sweep`,
 /// `eval`) checks before it uses the description.
@@ -265,12 +262,12 @@ pub(crate) fn check_path(path: &StudyPath) -> Result<(), Error> {
 /// ([`nullspace_interp::with_arm`]), once every parameter has its value.
 ///
 /// # Errors
-/// [`Error::Unsupported`] for more than [`MAX_ANALYZED_JOINTS`] joints or a parameter
+/// [`Error::Unsupported`] for more than [`MAX_INTERPRETED_JOINTS`](nullspace_interp::MAX_INTERPRETED_JOINTS) joints or a parameter
 /// without a value; whatever `work` returns.
 ///
 /// # Example
 /// ```
-/// use nullspace_commands::analyze::with_arm;
+/// use nullspace_commands::analyze::with_described_arm;
 /// use nullspace_commands::error::Error;
 /// use nullspace_interp::{ArmWork, Interpreted};
 /// struct Joints;
@@ -282,12 +279,12 @@ pub(crate) fn check_path(path: &StudyPath) -> Result<(), Error> {
 /// }
 /// let d = nullspace_interp::description::parse("arm.toml",
 ///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(5)).unwrap();
-/// assert_eq!(with_arm(&d, "arm.toml", Joints).unwrap(), 5);
+/// assert_eq!(with_described_arm(&d, "arm.toml", Joints).unwrap(), 5);
 /// let long = nullspace_interp::description::parse("arm.toml",
 ///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(8)).unwrap();
-/// assert!(matches!(with_arm(&long, "arm.toml", Joints), Err(Error::Unsupported { .. })));
+/// assert!(matches!(with_described_arm(&long, "arm.toml", Joints), Err(Error::Unsupported { .. })));
 /// ```
-pub fn with_arm<T, W>(d: &Description, file: &str, work: W) -> Result<T, Error>
+pub fn with_described_arm<T, W>(d: &Description, file: &str, work: W) -> Result<T, Error>
 where
     W: ArmWork<Output = Result<T, Error>>,
 {
@@ -313,7 +310,8 @@ fn unsupported(file: &str, e: DispatchError) -> Error {
         file: file.to_string(),
         message: match e {
             DispatchError::Unsupported { n, .. } => format!(
-                "`analyze` and `sweep` take arms of up to {MAX_ANALYZED_JOINTS} joints; this one has {n}. `nullspace codegen` takes up to {} joints.",
+                "`analyze` and `sweep` take arms of up to {} joints; this one has {n}. `nullspace codegen` takes up to {} joints.",
+                nullspace_interp::MAX_INTERPRETED_JOINTS,
                 nullspace_runtime::MAX_JOINTS
             ),
             DispatchError::Parameters { .. } => e.to_string(),
@@ -362,7 +360,7 @@ pub fn analyze(
     on: &mut dyn FnMut(Step),
 ) -> Result<Analysis, Error> {
     let options = request.options(d, file)?;
-    with_arm(
+    with_described_arm(
         d,
         file,
         Run {

@@ -8,7 +8,7 @@ use std::fmt::Write as _;
 
 use serde_json::{Value as Json, json};
 
-use crate::analyze::{check_supported, with_arm};
+use crate::analyze::{check_supported, with_described_arm};
 use crate::error::Error;
 use nullspace_interp::description::Description;
 use nullspace_interp::{ArmWork, Interpreted};
@@ -16,9 +16,9 @@ use nullspace_interp::{ArmWork, Interpreted};
 mod quantities;
 mod table;
 
-pub use quantities::{Entry, Evaluated, names};
+pub use quantities::{Entry, Quantities, names};
 use quantities::{VELOCITY, row};
-pub use table::{Table, evaluate_table};
+pub use table::{Table, table};
 
 /// `eval`'s work on one arm type: `rows` configurations of n values each, row-major.
 struct Eval<'a> {
@@ -28,7 +28,7 @@ struct Eval<'a> {
 }
 
 impl ArmWork for Eval<'_> {
-    type Output = Result<Vec<Evaluated>, Error>;
+    type Output = Result<Vec<Quantities>, Error>;
     fn on<const N: usize, const M: usize, const R: usize>(
         self,
         arm: &Interpreted<N, M, R>,
@@ -139,25 +139,25 @@ fn check_arguments(
 /// # Errors
 /// [`Error::Invalid`] when `q` or `qd` is not a whole number of rows of one value per
 /// joint ([`check_configurations`]), or `want` names no quantity [`names`] has;
-/// as [`with_arm`] otherwise.
+/// as [`with_described_arm`] otherwise.
 ///
 /// # Example
 /// ```
 /// let d = nullspace_commands::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
-/// let rows = nullspace_commands::eval::evaluate(&d, "paper.toml", &[0.0, 1.0, -0.5, 0.0, 0.0, 0.0], None, Some(&["manipulability"])).unwrap();
+/// let rows = nullspace_commands::eval::at(&d, "paper.toml", &[0.0, 1.0, -0.5, 0.0, 0.0, 0.0], None, Some(&["manipulability"])).unwrap();
 /// assert_eq!(rows.len(), 2);
 /// assert!(rows[0].entries[0].values.as_ref().unwrap()[0] > 0.0);
 /// assert_eq!(rows[1].entries[0].values, Some(vec![0.0])); // stretched out
 /// ```
-pub fn evaluate(
+pub fn at(
     d: &Description,
     file: &str,
     q: &[f64],
     qd: Option<&[f64]>,
     want: Option<&[&str]>,
-) -> Result<Vec<Evaluated>, Error> {
+) -> Result<Vec<Quantities>, Error> {
     check_arguments(d, q, qd, want)?;
-    with_arm(d, file, Eval { q, qd, want })
+    with_described_arm(d, file, Eval { q, qd, want })
 }
 
 /// A number as people read it: plain decimals from 10⁻³ to 10⁵, about seven significant
@@ -187,19 +187,19 @@ fn number(v: f64) -> String {
 ///
 /// # Errors
 /// [`Error::Invalid`] when `q` or `qd` does not have one value per joint or is not
-/// finite ([`check_configurations`]); as [`with_arm`] otherwise.
+/// finite ([`check_configurations`]); as [`with_described_arm`] otherwise.
 ///
 /// # Example
 /// ```
 /// let d = nullspace_commands::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
-/// let text = nullspace_commands::eval::eval(&d, "paper.toml", &[0.0, 1.0, -0.5], None, false).unwrap();
+/// let text = nullspace_commands::eval::render(&d, "paper.toml", &[0.0, 1.0, -0.5], None, false).unwrap();
 /// assert!(text.contains("∇²H (Eq. 10)") && text.contains("ZᵀBZ"));
-/// let json: serde_json::Value = serde_json::from_str(&nullspace_commands::eval::eval(&d, "paper.toml", &[0.0, 0.0, 0.0], None, true).unwrap()).unwrap();
+/// let json: serde_json::Value = serde_json::from_str(&nullspace_commands::eval::render(&d, "paper.toml", &[0.0, 0.0, 0.0], None, true).unwrap()).unwrap();
 /// assert_eq!(json["manipulability"], serde_json::json!(0.0)); // stretched out
 /// assert_eq!(json["jacobian"][0], serde_json::json!([0.0, 0.0, 0.0])); // rows
 /// assert!(json["criterion_gradient"].is_null() && json["reason"].is_string());
 /// ```
-pub fn eval(
+pub fn render(
     d: &Description,
     file: &str,
     q: &[f64],
@@ -208,15 +208,13 @@ pub fn eval(
 ) -> Result<String, Error> {
     check_supported(d, file)?;
     check_configurations(d.spec.n(), q, qd, Some(1))?;
-    let Evaluated {
+    let Quantities {
         entries,
         reason: why,
-    } = evaluate(d, file, q, qd, None)?
-        .pop()
-        .ok_or(Error::Internal {
-            step: "evaluating one configuration",
-            detail: "no row".into(),
-        })?;
+    } = at(d, file, q, qd, None)?.pop().ok_or(Error::Internal {
+        step: "evaluating one configuration",
+        detail: "no row".into(),
+    })?;
     if json {
         let mut object = serde_json::Map::new();
         object.insert("theta".into(), json!(q));

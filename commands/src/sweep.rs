@@ -12,7 +12,7 @@ use nullspace_analysis::{
 use nullspace_codegen::spec::Value;
 use rayon::prelude::*;
 
-use crate::analyze::{check_path, check_supported, reach, values, with_arm};
+use crate::analyze::{check_path, check_supported, reach, values, with_described_arm};
 use crate::error::Error;
 use nullspace_interp::description::Description;
 use nullspace_interp::{ArmWork, Interpreted};
@@ -288,7 +288,7 @@ fn evaluate(d: &Description, file: &str, circle: &Circle, phi: f64, grid: usize)
         span: reach(d).max(1.0),
         row: &mut row,
     };
-    if let Err(e) = with_arm(d, file, work) {
+    if let Err(e) = with_described_arm(d, file, work) {
         row.error = Some(e.to_string());
     }
     row

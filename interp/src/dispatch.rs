@@ -22,7 +22,7 @@ pub trait ArmWork {
 pub enum DispatchError {
     /// No instantiation for this shape ([`supports`]).
     #[error(
-        "arms of {n} joints and {m} task coordinates are not supported: up to {MAX_JOINTS} joints, position (m = 2) or pose (m = 3)"
+        "arms of {n} joints and {m} task coordinates are not supported: up to {MAX_INTERPRETED_JOINTS} joints, position (m = 2) or pose (m = 3)"
     )]
     Unsupported {
         /// Joints.
@@ -81,13 +81,14 @@ shapes!(
     (7, 3, 4),
 );
 
-/// The most joints of a supported shape.
+/// The most joints of an interpreted arm (of a shape in [`SUPPORTED`]); the derive takes
+/// more (`nullspace_runtime::MAX_JOINTS`), since it compiles each arm on its own.
 ///
 /// # Example
 /// ```
-/// assert_eq!(nullspace_interp::MAX_JOINTS, 7);
+/// assert_eq!(nullspace_interp::MAX_INTERPRETED_JOINTS, 7);
 /// ```
-pub const MAX_JOINTS: usize = {
+pub const MAX_INTERPRETED_JOINTS: usize = {
     let mut max = 0;
     let mut k = 0;
     while k < SUPPORTED.len() {
@@ -144,11 +145,14 @@ mod tests {
             let spec = ArmSpec::of_joints(task, &vec![Joint::revolute(0.5); n]);
             assert_eq!(with_arm(&spec, vec![], Dims), Ok((n, m, n - m)));
         }
-        let long = ArmSpec::of_joints(Task::Position, &[Joint::revolute(0.5); MAX_JOINTS + 1]);
+        let long = ArmSpec::of_joints(
+            Task::Position,
+            &[Joint::revolute(0.5); MAX_INTERPRETED_JOINTS + 1],
+        );
         assert_eq!(
             with_arm(&long, vec![], Dims),
             Err(DispatchError::Unsupported {
-                n: MAX_JOINTS + 1,
+                n: MAX_INTERPRETED_JOINTS + 1,
                 m: 2
             })
         );

@@ -29,4 +29,4 @@ mod enclose;
 mod tape;
 
 pub use arm::Interpreted;
-pub use dispatch::{ArmWork, DispatchError, MAX_JOINTS, SUPPORTED, supports, with_arm};
+pub use dispatch::{ArmWork, DispatchError, MAX_INTERPRETED_JOINTS, SUPPORTED, supports, with_arm};

@@ -16,7 +16,8 @@ from .study import Study
 
 __all__ = ["Joint", "revolute", "prismatic", "Arm", "Evaluation", "MAX_JOINTS"]
 
-#: The most joints :meth:`Arm.evaluate` and :meth:`Arm.analyze` take.
+#: The most joints :meth:`Arm.evaluate` and :meth:`Arm.analyze` take (the interpreter's
+#: limit, ``nullspace_interp::MAX_INTERPRETED_JOINTS`` in Rust; the derive takes 16).
 MAX_JOINTS: int = _native.MAX_JOINTS
 
 Number = Union[float, str]

@@ -160,7 +160,7 @@ impl Arm {
             .map(|v| v.iter().map(String::as_str).collect());
         let (d, file) = (&self.d, self.file.as_str());
         let table = py
-            .detach(|| eval::evaluate_table(d, file, q, qd, want.as_deref()))
+            .detach(|| eval::table(d, file, q, qd, want.as_deref()))
             .map_err(|e| to_py(py, e))?;
         let (k, width) = (table.reasons.len(), table.width());
         let array = table.values.into_pyarray(py).reshape([k, width])?;

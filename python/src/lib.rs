@@ -21,7 +21,8 @@ use pyo3::prelude::*;
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<arm::Arm>()?;
     m.add_class::<study::Study>()?;
-    m.add("MAX_JOINTS", nullspace_interp::MAX_JOINTS)?;
+    // Python's arms are all interpreted: its MAX_JOINTS is the interpreter's limit.
+    m.add("MAX_JOINTS", nullspace_interp::MAX_INTERPRETED_JOINTS)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -76,7 +76,7 @@ impl Study {
     pub fn run(d: &Description, file: &str, request: Request) -> Result<Self, Error> {
         let options = request.options(d, file)?;
         let (command, certify) = (request.provenance, request.certify);
-        analyze::with_arm(
+        analyze::with_described_arm(
             d,
             file,
             Run {

@@ -96,8 +96,10 @@ fn worse(a: f64, b: f64) -> f64 {
     }
 }
 
-/// ‖a − b‖ / ‖b‖ over flattened entries (absolute where ‖b‖ = 0); NaN propagates.
-fn rel(a: &[f64], b: &[f64]) -> f64 {
+/// ‖a − b‖ / ‖b‖ over flattened entries, absolute where ‖b‖ = 0; NaN propagates. (The
+/// tests' `nullspace_testkit::relative_error` divides by max(‖b‖, floor) instead, with
+/// the floor each check chooses.)
+fn relative_or_absolute(a: &[f64], b: &[f64]) -> f64 {
     let d = a
         .iter()
         .zip(b)
@@ -190,7 +192,7 @@ where
 {
     let reference = arm.to_dh_arm()?;
     let quantities = Quantity::ALL.map(|k| {
-        rel(
+        relative_or_absolute(
             &quantity_values(arm, k, q),
             &quantity_values(&reference, k, q),
         )
@@ -199,7 +201,12 @@ where
     let e = arm.evaluate(q);
     let bundle = Quantity::ALL
         .iter()
-        .filter_map(|&k| Some(rel(&e.values(k)?, &quantity_values(arm, k, q))))
+        .filter_map(|&k| {
+            Some(relative_or_absolute(
+                &e.values(k)?,
+                &quantity_values(arm, k, q),
+            ))
+        })
         .fold(0.0, worse);
     Ok(Discrepancy { quantities, bundle })
 }

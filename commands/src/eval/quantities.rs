@@ -37,7 +37,7 @@ impl Entry {
     /// # Example
     /// ```
     /// let d = nullspace_commands::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
-    /// let rows = nullspace_commands::eval::evaluate(&d, "paper.toml", &[0.0, 1.0, -0.5], None, Some(&["manipulability_hessian"])).unwrap();
+    /// let rows = nullspace_commands::eval::at(&d, "paper.toml", &[0.0, 1.0, -0.5], None, Some(&["manipulability_hessian"])).unwrap();
     /// assert_eq!(rows[0].entries[0].label(), "∇²w (Eq. 10)"); // w: the manipulability
     /// ```
     pub fn label(&self) -> String {
@@ -71,7 +71,7 @@ impl Entry {
 
 /// The quantities at one configuration, and why some are undefined there.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Evaluated {
+pub struct Quantities {
     /// Every quantity asked for, in the order of [`names`].
     pub entries: Vec<Entry>,
     /// Why the quantities that divide by H are undefined (a kinematic singularity).
@@ -100,7 +100,7 @@ pub(super) fn flat<const A: usize, const B: usize>(m: &SMatrix<f64, A, B>) -> Ve
         .collect()
 }
 
-/// The names [`evaluate`](super::evaluate) reports, in order: the quantity table's, then the
+/// The names [`at`](super::at) reports, in order: the quantity table's, then the
 /// basis-independent quantities an analysis reads, then (given θ̇) J̇ and J̇θ̇.
 ///
 /// # Example
@@ -134,7 +134,7 @@ pub(super) fn row<const N: usize, const M: usize, const R: usize>(
     q: &[f64],
     qd: Option<&[f64]>,
     want: Option<&[&str]>,
-) -> Evaluated {
+) -> Quantities {
     let wanted = |name: &str| want.is_none_or(|w| w.contains(&name));
     let q = SVector::<f64, N>::from_column_slice(q);
     let finite = |v: Vec<f64>| v.iter().all(|x| x.is_finite()).then_some(v);
@@ -248,7 +248,7 @@ pub(super) fn row<const N: usize, const M: usize, const R: usize>(
         );
     }
     let reason = reason(ratio);
-    Evaluated {
+    Quantities {
         entries: out,
         reason,
     }

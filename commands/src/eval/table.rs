@@ -2,8 +2,8 @@
 
 use nullspace_runtime::{PlanarArm, Quantity, SVector, minors};
 
-use super::quantities::{Evaluated, put_bundle, reason, row};
-use super::{check_arguments, with_arm};
+use super::quantities::{Quantities, put_bundle, reason, row};
+use super::{check_arguments, with_described_arm};
 use crate::error::Error;
 use nullspace_interp::description::Description;
 use nullspace_interp::{ArmWork, Interpreted};
@@ -30,7 +30,7 @@ impl Table {
     }
 }
 
-/// `evaluate_table`'s work: each row written into its place in one buffer.
+/// `table`'s work: each row written into its place in one buffer.
 struct Fill<'a> {
     q: &'a [f64],
     qd: Option<&'a [f64]>,
@@ -58,7 +58,7 @@ impl ArmWork for Fill<'_> {
             .iter()
             .map(|(_, d)| d.iter().product::<usize>())
             .sum();
-        let put = |row: Evaluated, out: &mut [f64]| {
+        let put = |row: Quantities, out: &mut [f64]| {
             let mut start = 0;
             for e in row.entries {
                 let size: usize = e.dims.iter().product();
@@ -119,20 +119,20 @@ impl ArmWork for Fill<'_> {
 }
 
 /// The quantities at k configurations as one [`Table`], the rows computed in parallel;
-/// `q`, `qd` and `want` as for [`evaluate`](super::evaluate).
+/// `q`, `qd` and `want` as for [`at`](super::at).
 ///
 /// # Errors
-/// As [`evaluate`](super::evaluate).
+/// As [`at`](super::at).
 ///
 /// # Example
 /// ```
 /// let d = nullspace_commands::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
-/// let t = nullspace_commands::eval::evaluate_table(&d, "paper.toml", &[0.0, 1.0, -0.5, 0.0, 0.0, 0.0], None, Some(&["jacobian", "lambda"])).unwrap();
+/// let t = nullspace_commands::eval::table(&d, "paper.toml", &[0.0, 1.0, -0.5, 0.0, 0.0, 0.0], None, Some(&["jacobian", "lambda"])).unwrap();
 /// assert_eq!(t.columns, vec![("jacobian", vec![2, 3]), ("lambda", vec![2])]);
 /// assert_eq!(t.values.len(), 2 * t.width());
 /// assert!(t.values[8 + 6].is_nan() && t.reasons[1].is_some()); // λ at a singularity
 /// ```
-pub fn evaluate_table(
+pub fn table(
     d: &Description,
     file: &str,
     q: &[f64],
@@ -140,5 +140,5 @@ pub fn evaluate_table(
     want: Option<&[&str]>,
 ) -> Result<Table, Error> {
     check_arguments(d, q, qd, want)?;
-    with_arm(d, file, Fill { q, qd, want })
+    with_described_arm(d, file, Fill { q, qd, want })
 }

@@ -126,7 +126,7 @@ mod soak {
     use std::time::{Duration, Instant};
 
     use nullspace_analysis::{Circle, Starts, Study, StudyOptions, StudyPath, TrackOptions};
-    use nullspace_commands::analyze::with_arm;
+    use nullspace_commands::analyze::with_described_arm;
     use nullspace_commands::error::Error;
     use nullspace_interp::description::parse;
     use nullspace_interp::{ArmWork, Interpreted};
@@ -269,7 +269,7 @@ mod soak {
             let started = Instant::now();
             let label = format!("design {k} (n = {n}, m = {m}, target {place})");
             std::thread::spawn(move || {
-                let r = with_arm(&d, "soak.toml", work);
+                let r = with_described_arm(&d, "soak.toml", work);
                 let _ = tx.send(r);
             });
             let result = match rx.recv_timeout(BOUND) {

@@ -8,7 +8,7 @@ use proptest::prelude::*;
 pub use nullspace_testkit::{close, fd_jacobian};
 
 /// ‖a − b‖_F / max(‖b‖_F, floor).
-pub fn rel_err<const A: usize, const B: usize>(
+pub fn matrix_relative_error<const A: usize, const B: usize>(
     a: &SMatrix<f64, A, B>,
     b: &SMatrix<f64, A, B>,
     floor: f64,
