@@ -159,6 +159,7 @@ fn check<const N: usize, const M: usize, const R: usize>(
     worst
 }
 
+#[ignore = "slow: CI runs it (cargo test --workspace --tests -- --ignored)"]
 #[test]
 fn every_criterion_agrees_on_25_random_designs() {
     let mut runner = TestRunner::deterministic();

@@ -67,10 +67,11 @@ fn check<const N: usize, const M: usize, const R: usize>(
 }
 
 macro_rules! suite {
-    ($($name:ident: $n:literal, $m:literal, $r:literal;)*) => {$(
+    ($($(#[$attr:meta])* $name:ident: $n:literal, $m:literal, $r:literal;)*) => {$(
         proptest! {
             #![proptest_config(ProptestConfig { cases: 60, failure_persistence: None, ..ProptestConfig::default() })]
             #[test]
+            $(#[$attr])*
             fn $name(arm in design::<$n, $m, $r>(), raw in configuration::<$n>()) {
                 check(&arm, raw)?;
             }
@@ -82,6 +83,7 @@ suite! {
     bases_position_3: 3, 2, 1;
     bases_position_5: 5, 2, 3;
     bases_pose_4: 4, 3, 1;
+    #[ignore = "slow: CI runs it (cargo test --workspace --tests -- --ignored)"]
     bases_pose_6: 6, 3, 3;
 }
 
