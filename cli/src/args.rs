@@ -3,7 +3,8 @@
 use std::path::PathBuf;
 
 use clap::{Parser, Subcommand};
-use nullspace_commands::sweep::LinkRange;
+use nullspace_commands::analyze;
+use nullspace_commands::sweep::{self, LinkRange};
 
 const EXAMPLES: &str = "\
 Examples:
@@ -93,7 +94,7 @@ pub enum Command {
         #[arg(long, value_name = "X0,Y0,X1,Y1", value_parser = line, allow_hyphen_values = true)]
         line: Option<[f64; 4]>,
         /// Side of the θ2–θ3 map grid.
-        #[arg(long, default_value_t = 256)]
+        #[arg(long, default_value_t = analyze::Request::default().grid)]
         grid: usize,
         /// For n > 3, the two revolute joints J,K (numbered from 1, base excluded) of the
         /// map's slice through the global maximum (default: the first two after the base).
@@ -110,7 +111,7 @@ pub enum Command {
         /// The null basis of the extended Jacobian method's g and y: `pivoted` (of full
         /// rank wherever J is), or `adjugate`, the paper's fixed pivot J_m, whose extra
         /// stops where det J_m = 0 (r > 1) are reported as representational singularities.
-        #[arg(long, value_enum, default_value_t = BasisArg::Pivoted)]
+        #[arg(long, value_enum, default_value_t = BasisArg::of(analyze::Request::default().basis))]
         basis: BasisArg,
         /// Prove the critical points and the algorithmic singular points too (interval
         /// branch-and-prune with the Krawczyk test; a revolute base; the algorithmic points
@@ -126,7 +127,7 @@ pub enum Command {
         no_animations: bool,
         /// Frames per animation: fewer are quicker to write (GIF encoding is most of
         /// `analyze`'s time on small arms).
-        #[arg(long, default_value_t = 48)]
+        #[arg(long, default_value_t = analyze::FRAMES_DEFAULT)]
         frames: usize,
         /// No progress bars.
         #[arg(short, long)]
@@ -150,7 +151,7 @@ pub enum Command {
         phi: f64,
         /// Side of the θ2–θ3 grid for the SFS fraction (three revolute joints, position
         /// task); otherwise GRID² quasi-Monte Carlo samples of the θ1-quotient.
-        #[arg(long, default_value_t = 64)]
+        #[arg(long, default_value_t = sweep::Request::default().grid)]
         grid: usize,
         /// Output CSV file (written atomically).
         #[arg(long, value_name = "FILE")]
@@ -177,6 +178,18 @@ pub enum BasisArg {
     Pivoted,
     /// The paper's fixed pivot J_m (the first m columns).
     Adjugate,
+}
+
+impl BasisArg {
+    /// The flag's value for a basis (the default is the request's, not written here).
+    pub fn of(basis: nullspace_runtime::NullBasis) -> Self {
+        match basis {
+            nullspace_runtime::NullBasis::Adjugate => Self::Adjugate,
+            // the flag offers the two bases of full rank where the method runs; a test
+            // checks that the request's default comes back unchanged
+            _ => Self::Pivoted,
+        }
+    }
 }
 
 fn finite(s: &str) -> Result<f64, String> {

@@ -67,6 +67,9 @@ pub struct Analysis {
 /// Frames an animation may have: 2 (a start and an end) to 960 (20 s at 48 frames a second).
 pub const FRAMES: std::ops::RangeInclusive<usize> = 2..=960;
 
+/// Frames per animation unless the request says otherwise (one second at 48 a second).
+pub const FRAMES_DEFAULT: usize = 48;
+
 /// What to analyse: the target, the path, the map and its slice, the starts, the basis, a
 /// certificate, the animations, and where the request came from. [`Request::default`] is
 /// the one set of defaults: the command line's and Python's, and what [`Request::options`]
@@ -116,7 +119,7 @@ impl Default for Request {
             starts: Starts::ByRedundancy,
             basis: NullBasis::Pivoted,
             certify: None,
-            animations: Some(48),
+            animations: Some(FRAMES_DEFAULT),
             provenance: "nullspace_commands::analyze::Request::default()".into(),
         }
     }

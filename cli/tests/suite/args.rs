@@ -94,3 +94,40 @@ fn link_ranges_parse_and_reject() {
 fn the_command_line_is_consistent() {
     Cli::command().debug_assert();
 }
+
+/// Flags not given are the request's defaults, whichever way clap writes them in `--help`
+/// (its `default_value_t`s are read from the requests, not written twice).
+#[test]
+fn flags_not_given_are_the_requests_defaults() {
+    let cli = Cli::try_parse_from(["nullspace", "analyze", "arm.toml", "--out", "o"]).unwrap();
+    let request = nullspace_cli::analyze_request(&cli.command, "test".into()).unwrap();
+    let defaults = nullspace_commands::analyze::Request::default();
+    assert_eq!(request.target, defaults.target);
+    assert_eq!(request.path, defaults.path);
+    assert_eq!(request.grid, defaults.grid);
+    assert_eq!(request.slice, defaults.slice);
+    assert_eq!(request.starts, defaults.starts);
+    assert_eq!(request.basis, defaults.basis);
+    assert_eq!(request.animations, defaults.animations);
+    assert!(request.certify.is_none() && defaults.certify.is_none());
+
+    let cli = Cli::try_parse_from([
+        "nullspace",
+        "sweep",
+        "arm.toml",
+        "--link",
+        "1=1:2:2",
+        "--out",
+        "s.csv",
+    ])
+    .unwrap();
+    let Command::Sweep {
+        circle, phi, grid, ..
+    } = cli.command
+    else {
+        panic!("a sweep");
+    };
+    let defaults = nullspace_commands::sweep::Request::default();
+    assert_eq!((circle.0, circle.1), (defaults.circle.r, defaults.circle.c));
+    assert_eq!((phi, grid), (defaults.phi, defaults.grid));
+}
