@@ -70,6 +70,53 @@ pub const FRAMES: std::ops::RangeInclusive<usize> = 2..=960;
 /// Frames per animation unless the request says otherwise (one second at 48 a second).
 pub const FRAMES_DEFAULT: usize = 48;
 
+/// The names of [`Starts`] a front end offers (`--starts`, Python's `starts=`), with
+/// what each means: one table for the CLI's help and Python's check.
+pub const STARTS: &[(&str, Starts, &str)] = &[
+    ("all", Starts::All, "every critical point"),
+    ("maxima", Starts::Maxima, "the maxima only"),
+];
+
+/// The names of the null bases a front end offers (`--basis`, Python's `basis=`).
+pub const BASES: &[(&str, NullBasis, &str)] = &[
+    (
+        "pivoted",
+        NullBasis::Pivoted,
+        "the largest m×m minor as pivot: a basis wherever J has full rank",
+    ),
+    (
+        "adjugate",
+        NullBasis::Adjugate,
+        "the paper's fixed pivot J_m (the first m columns)",
+    ),
+];
+
+/// The value `name` stands for in `table` ([`STARTS`], [`BASES`]).
+///
+/// # Errors
+/// [`Error::Invalid`] naming `field` and the names there are.
+///
+/// # Example
+/// ```
+/// use nullspace_commands::analyze::{BASES, STARTS, named};
+/// assert_eq!(named("starts", STARTS, "maxima").unwrap(), nullspace_analysis::Starts::Maxima);
+/// assert!(named("basis", BASES, "unit").unwrap_err().to_string().starts_with("basis: `unit`"));
+/// ```
+pub fn named<T: Copy>(
+    field: &'static str,
+    table: &[(&str, T, &str)],
+    name: &str,
+) -> Result<T, Error> {
+    table
+        .iter()
+        .find(|(n, _, _)| *n == name)
+        .map(|&(_, v, _)| v)
+        .ok_or_else(|| {
+            let names: Vec<String> = table.iter().map(|(n, _, _)| format!("\"{n}\"")).collect();
+            Error::invalid(field, format!("`{name}`: give {}", names.join(" or ")))
+        })
+}
+
 /// What to analyse: the target, the path, the map and its slice, the starts, the basis, a
 /// certificate, the animations, and where the request came from. [`Request::default`] is
 /// the one set of defaults: the command line's and Python's, and what [`Request::options`]

@@ -1,7 +1,7 @@
 //! `nullspace._native.Arm`: a validated description, evaluated with numpy arrays.
 
 use nullspace_analysis::{CertifyOptions, Circle, Starts, StudyPath};
-use nullspace_commands::analyze::Request;
+use nullspace_commands::analyze::{self, Request};
 use nullspace_commands::{Error, eval};
 use nullspace_interp::description::{self, Description};
 use nullspace_runtime::Value;
@@ -202,24 +202,14 @@ impl Arm {
         };
         let starts = match starts.as_deref() {
             None => defaults.starts,
-            Some("all") => Starts::All,
-            Some("maxima") => Starts::Maxima,
-            Some(other) => {
-                return Err(invalid(
-                    "starts",
-                    format!("`{other}`: give \"all\" or \"maxima\""),
-                ));
+            Some(name) => {
+                analyze::named("starts", analyze::STARTS, name).map_err(|e| to_py(py, e))?
             }
         };
         let basis = match basis.as_deref() {
             None => defaults.basis,
-            Some("pivoted") => NullBasis::Pivoted,
-            Some("adjugate") => NullBasis::Adjugate,
-            Some(other) => {
-                return Err(invalid(
-                    "basis",
-                    format!("`{other}`: give \"pivoted\" or \"adjugate\""),
-                ));
+            Some(name) => {
+                analyze::named("basis", analyze::BASES, name).map_err(|e| to_py(py, e))?
             }
         };
         let request = Request {

@@ -131,3 +131,71 @@ fn flags_not_given_are_the_requests_defaults() {
     assert_eq!((circle.0, circle.1), (defaults.circle.r, defaults.circle.c));
     assert_eq!((phi, grid), (defaults.phi, defaults.grid));
 }
+
+/// `--starts` and `--basis` offer exactly the names of the requests' tables, which Python
+/// checks its keywords against, and each name means the table's value.
+#[test]
+fn starts_and_basis_names_are_the_requests_tables() {
+    use clap::ValueEnum;
+    use nullspace_cli::args::{BasisArg, StartsArg};
+    use nullspace_commands::analyze::{BASES, STARTS};
+    let names = |v: Vec<Option<clap::builder::PossibleValue>>| -> Vec<String> {
+        v.into_iter()
+            .map(|p| p.unwrap().get_name().to_string())
+            .collect()
+    };
+    let clap_starts = names(
+        StartsArg::value_variants()
+            .iter()
+            .map(|v| v.to_possible_value())
+            .collect(),
+    );
+    let clap_bases = names(
+        BasisArg::value_variants()
+            .iter()
+            .map(|v| v.to_possible_value())
+            .collect(),
+    );
+    assert_eq!(
+        clap_starts,
+        STARTS
+            .iter()
+            .map(|(n, _, _)| n.to_string())
+            .collect::<Vec<_>>()
+    );
+    assert_eq!(
+        clap_bases,
+        BASES
+            .iter()
+            .map(|(n, _, _)| n.to_string())
+            .collect::<Vec<_>>()
+    );
+    for &(name, value, _) in STARTS {
+        let cli = Cli::try_parse_from([
+            "nullspace",
+            "analyze",
+            "a.toml",
+            "--out",
+            "o",
+            "--starts",
+            name,
+        ])
+        .unwrap();
+        let r = nullspace_cli::analyze_request(&cli.command, "test".into()).unwrap();
+        assert_eq!(r.starts, value, "{name}");
+    }
+    for &(name, value, _) in BASES {
+        let cli = Cli::try_parse_from([
+            "nullspace",
+            "analyze",
+            "a.toml",
+            "--out",
+            "o",
+            "--basis",
+            name,
+        ])
+        .unwrap();
+        let r = nullspace_cli::analyze_request(&cli.command, "test".into()).unwrap();
+        assert_eq!(r.basis, value, "{name}");
+    }
+}
