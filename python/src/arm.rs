@@ -1,11 +1,11 @@
 //! `nullspace._native.Arm`: a validated description, evaluated with numpy arrays.
 
-use nullspace_analysis::{CertifyOptions, Circle, Starts, StudyPath};
+use nullspace_analysis::{CertifyOptions, Circle, StudyPath};
 use nullspace_commands::analyze::{self, Request};
 use nullspace_commands::{Error, eval};
 use nullspace_interp::description::{self, Description};
+use nullspace_runtime::JointKind;
 use nullspace_runtime::Value;
-use nullspace_runtime::{JointKind, NullBasis};
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 
