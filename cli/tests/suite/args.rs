@@ -4,6 +4,18 @@
 use clap::{CommandFactory, Parser};
 use nullspace_cli::args::{Cli, Command};
 
+fn analyze(flag: &str, value: &str) -> Result<Cli, clap::Error> {
+    Cli::try_parse_from([
+        "nullspace",
+        "analyze",
+        "arm.toml",
+        "--out",
+        "o",
+        flag,
+        value,
+    ])
+}
+
 fn sweep(link: &str) -> Result<Cli, clap::Error> {
     Cli::try_parse_from([
         "nullspace",
@@ -33,17 +45,6 @@ fn link_ranges_parse_and_reject() {
     ] {
         assert!(sweep(bad).is_err(), "{bad}");
     }
-    let analyze = |flag: &str, value: &str| {
-        Cli::try_parse_from([
-            "nullspace",
-            "analyze",
-            "arm.toml",
-            "--out",
-            "o",
-            flag,
-            value,
-        ])
-    };
     // negative numbers are values, not flags
     let eval = Cli::try_parse_from([
         "nullspace",
@@ -111,16 +112,7 @@ fn flags_not_given_are_the_requests_defaults() {
     assert_eq!(request.animations, defaults.animations);
     assert!(request.certify.is_none() && defaults.certify.is_none());
 
-    let cli = Cli::try_parse_from([
-        "nullspace",
-        "sweep",
-        "arm.toml",
-        "--link",
-        "1=1:2:2",
-        "--out",
-        "s.csv",
-    ])
-    .unwrap();
+    let cli = sweep("1=1:2:2").unwrap();
     let Command::Sweep {
         circle, phi, grid, ..
     } = cli.command
@@ -138,64 +130,24 @@ fn flags_not_given_are_the_requests_defaults() {
 fn starts_and_basis_names_are_the_requests_tables() {
     use clap::ValueEnum;
     use nullspace_cli::args::{BasisArg, StartsArg};
-    use nullspace_commands::analyze::{BASES, STARTS};
-    let names = |v: Vec<Option<clap::builder::PossibleValue>>| -> Vec<String> {
-        v.into_iter()
-            .map(|p| p.unwrap().get_name().to_string())
-            .collect()
+    use nullspace_commands::analyze::{BASES, Request, STARTS};
+    fn names<V: ValueEnum>() -> Vec<String> {
+        let values = V::value_variants().iter().map(|v| v.to_possible_value());
+        values.map(|p| p.unwrap().get_name().to_string()).collect()
+    }
+    fn table<T>(t: &[(&str, T, &str)]) -> Vec<String> {
+        t.iter().map(|(n, _, _)| n.to_string()).collect()
+    }
+    assert_eq!(names::<StartsArg>(), table(STARTS));
+    assert_eq!(names::<BasisArg>(), table(BASES));
+    let request = |flag: &str, name: &str| -> Request {
+        let cli = analyze(flag, name).unwrap();
+        nullspace_cli::analyze_request(&cli.command, "test".into()).unwrap()
     };
-    let clap_starts = names(
-        StartsArg::value_variants()
-            .iter()
-            .map(|v| v.to_possible_value())
-            .collect(),
-    );
-    let clap_bases = names(
-        BasisArg::value_variants()
-            .iter()
-            .map(|v| v.to_possible_value())
-            .collect(),
-    );
-    assert_eq!(
-        clap_starts,
-        STARTS
-            .iter()
-            .map(|(n, _, _)| n.to_string())
-            .collect::<Vec<_>>()
-    );
-    assert_eq!(
-        clap_bases,
-        BASES
-            .iter()
-            .map(|(n, _, _)| n.to_string())
-            .collect::<Vec<_>>()
-    );
     for &(name, value, _) in STARTS {
-        let cli = Cli::try_parse_from([
-            "nullspace",
-            "analyze",
-            "a.toml",
-            "--out",
-            "o",
-            "--starts",
-            name,
-        ])
-        .unwrap();
-        let r = nullspace_cli::analyze_request(&cli.command, "test".into()).unwrap();
-        assert_eq!(r.starts, value, "{name}");
+        assert_eq!(request("--starts", name).starts, value, "{name}");
     }
     for &(name, value, _) in BASES {
-        let cli = Cli::try_parse_from([
-            "nullspace",
-            "analyze",
-            "a.toml",
-            "--out",
-            "o",
-            "--basis",
-            name,
-        ])
-        .unwrap();
-        let r = nullspace_cli::analyze_request(&cli.command, "test".into()).unwrap();
-        assert_eq!(r.basis, value, "{name}");
+        assert_eq!(request("--basis", name).basis, value, "{name}");
     }
 }
