@@ -18,11 +18,16 @@
 //!
 //! A top-level `criterion = "inverse_condition"` (any expression the derive's
 //! `#[arm(criterion = ...)]` takes, as a string) chooses what is maximised.
+//!
+//! The TOML is read into [`Parts`], validated by [`parts::build`] (as Python's keyword
+//! arms are), and an error placed on the line and column of the part it names.
 
 use std::collections::BTreeMap;
 use std::ops::Range;
 
-use nullspace_codegen::spec::{ArmSpec, DhError, JointKind, JointSpec, MAX_JOINTS, Task, Value};
+use nullspace_codegen::spec::{ArmSpec, Value};
+
+use crate::parts::{self, Field, JointParts, Number, Parts};
 use serde::Deserialize;
 use toml::Spanned;
 
@@ -80,39 +85,35 @@ struct Raw {
 #[serde(deny_unknown_fields)]
 struct RawJoint {
     kind: Spanned<String>,
-    a: Spanned<RawValue>,
-    theta: Option<Spanned<RawValue>>,
+    a: Spanned<Number>,
+    theta: Option<Spanned<Number>>,
     limits: Option<Spanned<Vec<f64>>>,
 }
 
-enum RawValue {
-    Number(f64),
-    Name(String),
-}
-
-impl<'de> Deserialize<'de> for RawValue {
+impl<'de> Deserialize<'de> for Number {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         struct Visitor;
         impl serde::de::Visitor<'_> for Visitor {
-            type Value = RawValue;
+            type Value = Number;
             fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
                 f.write_str("a number, or the name of a parameter as a string")
             }
-            fn visit_f64<E>(self, v: f64) -> Result<RawValue, E> {
-                Ok(RawValue::Number(v))
+            fn visit_f64<E>(self, v: f64) -> Result<Number, E> {
+                Ok(Number::Value(v))
             }
-            fn visit_i64<E>(self, v: i64) -> Result<RawValue, E> {
-                Ok(RawValue::Number(v as f64))
+            fn visit_i64<E>(self, v: i64) -> Result<Number, E> {
+                Ok(Number::Value(v as f64))
             }
-            fn visit_str<E>(self, v: &str) -> Result<RawValue, E> {
-                Ok(RawValue::Name(v.to_string()))
+            fn visit_str<E>(self, v: &str) -> Result<Number, E> {
+                Ok(Number::Name(v.to_string()))
             }
         }
         d.deserialize_any(Visitor)
     }
 }
 
-/// Parses and validates `text` (the contents of `file`); reports the first error.
+/// Parses and validates `text` (the contents of `file`); reports the first error, on the
+/// line and column of what it is about.
 ///
 /// # Example
 /// ```
@@ -148,207 +149,61 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
         let message = e.message().to_string();
         at(e.span().unwrap_or(0..0), message)
     })?;
-
-    let name = match &raw.name {
-        None => "Arm".to_string(),
-        Some(n) => {
-            if syn::parse_str::<syn::Ident>(n.get_ref()).is_err() {
-                return Err(at(
-                    n.span(),
-                    format!(
-                        "`{}` is not a Rust identifier: name the struct like `PaperArm`",
-                        n.get_ref()
-                    ),
-                ));
-            }
-            n.get_ref().clone()
-        }
-    };
-    let task = match &raw.task {
-        None => Task::Position,
-        Some(t) => t
-            .get_ref()
-            .parse::<Task>()
-            .map_err(|e| at(t.span(), format!("unknown task `{}`: {e}", t.get_ref())))?,
-    };
-    let task_span = raw.task.as_ref().map_or(0..0, |t| t.span());
-
-    let mut params: Vec<String> = Vec::new();
-    let mut value = |v: &Spanned<RawValue>| -> Result<Value, DescriptionError> {
-        match v.get_ref() {
-            RawValue::Number(x) => Ok(Value::Const(*x)),
-            RawValue::Name(name) => {
-                if syn::parse_str::<syn::Ident>(name).is_err() {
-                    return Err(at(
-                        v.span(),
-                        format!(
-                            "parameter name `{name}` is not a Rust identifier (it becomes a struct field)"
-                        ),
-                    ));
+    let parts = Parts {
+        name: raw.name.as_ref().map(|n| n.get_ref().clone()),
+        task: raw.task.as_ref().map(|t| t.get_ref().clone()),
+        joints: raw
+            .joint
+            .iter()
+            .map(|j| {
+                let j = j.get_ref();
+                JointParts {
+                    kind: j.kind.get_ref().clone(),
+                    a: j.a.get_ref().clone(),
+                    theta: j.theta.as_ref().map(|t| t.get_ref().clone()),
+                    limits: j.limits.as_ref().map(|l| l.get_ref().clone()),
                 }
-                let k = params.iter().position(|p| p == name).unwrap_or_else(|| {
-                    params.push(name.clone());
-                    params.len() - 1
-                });
-                Ok(Value::Param(k as u16))
-            }
-        }
+            })
+            .collect(),
+        parameters: raw
+            .parameters
+            .iter()
+            .map(|(k, v)| (k.get_ref().clone(), *v.get_ref()))
+            .collect(),
+        criterion: raw.criterion.as_ref().map(|c| c.get_ref().clone()),
     };
-    let mut joints = Vec::new();
-    let mut limits = Vec::new();
-    for j in &raw.joint {
-        let j = j.get_ref();
-        let kind = j.kind.get_ref().parse::<JointKind>().map_err(|e| {
-            at(
-                j.kind.span(),
-                format!("unknown joint kind `{}`: {e}", j.kind.get_ref()),
-            )
-        })?;
-        let a = value(&j.a)?;
-        let theta = match &j.theta {
-            Some(t) => value(t)?,
-            None => Value::Const(0.0),
-        };
-        joints.push(JointSpec { kind, a, theta });
-        limits.push(match &j.limits {
-            None => None,
-            Some(l) => match l.get_ref().as_slice() {
-                &[lo, hi] => Some((lo, hi)),
-                _ => return Err(at(l.span(), LIMITS_HINT.into())),
-            },
-        });
-    }
-    // the shared rule (finite, lo < hi), placed on the joint's `limits`
-    if let Err(e @ DhError::BadLimits { joint, .. }) = nullspace_runtime::check_limits(&limits) {
-        let span = raw.joint[joint]
-            .get_ref()
-            .limits
-            .as_ref()
-            .map(Spanned::span);
-        return Err(at(span.unwrap_or_default(), format!("{e} ({LIMITS_HINT})")));
-    }
-    if limits.iter().all(Option::is_none) {
-        limits.clear();
-    }
-    // The shared rules (nullspace_core::check), each error placed on what it names.
-    if let Err(e) = nullspace_runtime::validate(task, &joints) {
-        let joint_span = |k: usize| raw.joint[k].span();
-        let span = match &e {
-            DhError::TooManyJoints { .. } => joint_span(MAX_JOINTS),
-            DhError::NonFiniteLength { joint, .. } => raw.joint[*joint].get_ref().a.span(),
-            DhError::NonFiniteAngle { joint, .. } => raw.joint[*joint]
-                .get_ref()
-                .theta
-                .as_ref()
-                .map_or(joint_span(*joint), |t| t.span()),
-            _ => task_span,
-        };
-        let hint = match e {
-            DhError::NoJoints | DhError::NotRedundant { .. } => " ([[joint]] tables, base to tip)",
-            _ => "",
-        };
-        return Err(at(span, format!("{e}{hint}")));
-    }
-
-    // names in the criterion are parameters too (the [parameters] table gives their values)
-    let keys: Vec<String> = raw.parameters.keys().map(|k| k.get_ref().clone()).collect();
-    let criterion = match &raw.criterion {
-        None => Default::default(),
-        Some(c) => {
-            criterion(c, &joints, &limits, &mut params, &keys).map_err(|m| at(c.span(), m))?
-        }
-    };
-    let mut values = vec![None; params.len()];
-    for (key, v) in &raw.parameters {
-        let Some(k) = params.iter().position(|p| p == key.get_ref()) else {
-            return Err(at(
-                key.span(),
-                format!(
-                    "parameter `{}` is not used by any joint or the criterion{}",
-                    key.get_ref(),
-                    if params.is_empty() {
-                        String::new()
-                    } else {
-                        format!(" (the joints use: {})", params.join(", "))
-                    }
-                ),
-            ));
-        };
-        if !v.get_ref().is_finite() {
-            return Err(at(
-                v.span(),
-                format!("parameter `{}` must be finite", key.get_ref()),
-            ));
-        }
-        values[k] = Some(*v.get_ref());
-    }
-    Ok(Description {
-        name,
-        spec: ArmSpec {
-            task,
-            joints,
-            params,
-            criterion,
-            limits,
-        },
-        values,
-    })
+    parts::build(&parts).map_err(|e| at(span_of(&raw, &e.field), e.message))
 }
 
-const LIMITS_HINT: &str =
-    "`limits` takes two finite numbers, lower then upper: `limits = [-1.5, 2.0]`";
-
-/// The `criterion` string read as the derive reads `#[arm(criterion = ...)]`; names
-/// other than measures are the description's parameters.
-fn criterion(
-    c: &Spanned<String>,
-    joints: &[JointSpec],
-    limits: &[Option<(f64, f64)>],
-    params: &mut Vec<String>,
-    keys: &[String],
-) -> Result<nullspace_codegen::spec::Criterion, String> {
-    // bounded before the parser recurses into it (a 10 000-deep nesting overflowed the stack)
-    let shown = shorten(c.get_ref());
-    let tokens: proc_macro2::TokenStream = c
-        .get_ref()
-        .parse()
-        .map_err(|e| format!("criterion `{shown}` is not an expression: {e}"))?;
-    nullspace_codegen::criterion::check_size(&tokens)
-        .map_err(|m| format!("criterion `{shown}`: {m}"))?;
-    let expr: syn::Expr = syn::parse2(tokens)
-        .map_err(|e| format!("criterion `{shown}` is not an expression: {e}"))?;
-    let mut known: Vec<String> = params.clone();
-    known.extend(keys.iter().filter(|k| !params.contains(k)).cloned());
-    let mut field = |id: &syn::Ident| {
-        let name = id.to_string();
-        if let Some(k) = params.iter().position(|p| *p == name) {
-            return Some(k);
-        }
-        keys.contains(&name).then(|| {
-            params.push(name);
-            params.len() - 1
-        })
-    };
-    let parsed = nullspace_codegen::criterion::parse(&expr, joints.len(), &mut field, &known)
-        .map_err(|errors| {
-            let all: Vec<String> = errors.iter().map(ToString::to_string).collect();
-            format!("criterion `{shown}`: {}", all.join("; "))
-        })?;
-    parsed
-        .check(joints.len(), limits, params.len())
-        .map_err(|e| format!("criterion `{shown}`: {e}"))?;
-    Ok(parsed)
-}
-
-/// The criterion as an error quotes it: whole up to 80 characters, else its ends.
-fn shorten(s: &str) -> String {
-    let chars: Vec<char> = s.chars().collect();
-    if chars.len() <= 80 {
-        return s.to_string();
+/// Where in the text `field` is written (where it would be, if it is not).
+fn span_of(raw: &Raw, field: &Field) -> Range<usize> {
+    let joint = |k: usize| raw.joint.get(k);
+    let whole = |k: usize| joint(k).map_or(0..0, Spanned::span);
+    match field {
+        Field::Name => raw.name.as_ref().map_or(0..0, Spanned::span),
+        Field::Task => raw.task.as_ref().map_or(0..0, Spanned::span),
+        Field::Criterion => raw.criterion.as_ref().map_or(0..0, Spanned::span),
+        Field::Joint(k) => whole(*k),
+        Field::Kind(k) => joint(*k).map_or(0..0, |j| j.get_ref().kind.span()),
+        Field::A(k) => joint(*k).map_or(0..0, |j| j.get_ref().a.span()),
+        Field::Theta(k) => joint(*k)
+            .and_then(|j| j.get_ref().theta.as_ref().map(Spanned::span))
+            .unwrap_or_else(|| whole(*k)),
+        Field::Limits(k) => joint(*k)
+            .and_then(|j| j.get_ref().limits.as_ref().map(Spanned::span))
+            .unwrap_or_default(),
+        Field::Parameter(p) | Field::ParameterValue(p) => raw
+            .parameters
+            .iter()
+            .find(|(key, _)| key.get_ref() == p)
+            .map_or(0..0, |(key, v)| {
+                if matches!(field, Field::Parameter(_)) {
+                    key.span()
+                } else {
+                    v.span()
+                }
+            }),
     }
-    let head: String = chars[..40].iter().collect();
-    let tail: String = chars[chars.len() - 20..].iter().collect();
-    format!("{head} … {tail}")
 }
 
 /// 1-based line and column (in characters) of byte offset `at`.
@@ -446,4 +301,84 @@ pub fn to_toml(d: &Description) -> String {
         }
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const R: &str = "[[joint]]\nkind = \"revolute\"\na = 1.0\n";
+
+    /// Each part an error can name lands on the line and column where it is written,
+    /// with the message `parts::build` gives for it.
+    #[test]
+    fn each_field_is_placed_where_it_is_written() {
+        let cases: Vec<(String, Field, (usize, usize))> = vec![
+            (
+                format!("name = \"a b\"\n{}", R.repeat(3)),
+                Field::Name,
+                (1, 8),
+            ),
+            (
+                format!("task = \"up\"\n{}", R.repeat(3)),
+                Field::Task,
+                (1, 8),
+            ),
+            (R.to_string(), Field::Task, (1, 1)), // not redundant, no `task` written
+            (
+                format!("{R}{R}[[joint]]\nkind = \"hinge\"\na = 1.0\n"),
+                Field::Kind(2),
+                (8, 8),
+            ),
+            (
+                format!("{R}[[joint]]\nkind = \"revolute\"\na = \"1x\"\n{R}"),
+                Field::A(1),
+                (6, 5),
+            ),
+            (format!("{R}{R}{R}theta = nan\n"), Field::Theta(2), (10, 9)),
+            (
+                format!("{R}{R}{R}limits = [1.0]\n"),
+                Field::Limits(2),
+                (10, 10),
+            ),
+            (
+                format!("{R}limits = [2.0, 1.0]\n{R}{R}"),
+                Field::Limits(0),
+                (4, 10),
+            ),
+            (R.repeat(17), Field::Joint(16), (49, 1)),
+            (
+                format!("criterion = \"q[9]\"\n{}", R.repeat(3)),
+                Field::Criterion,
+                (1, 13),
+            ),
+            (
+                format!("{}[parameters]\nzz = 1.0\n", R.repeat(3)),
+                Field::Parameter("zz".into()),
+                (11, 1),
+            ),
+            (
+                format!("{R}{R}[[joint]]\nkind = \"revolute\"\na = \"l\"\n[parameters]\nl = inf\n"),
+                Field::ParameterValue("l".into()),
+                (11, 5),
+            ),
+        ];
+        for (text, field, (line, column)) in cases {
+            let e = parse("arm.toml", &text).unwrap_err();
+            assert_eq!((e.line, e.column), (line, column), "{field}: {e}\n{text}");
+            // and the error is about that field: its span starts there
+            let raw: Raw = toml::from_str(&text).unwrap();
+            assert_eq!(span_of(&raw, &field).start, {
+                let mut at = 0;
+                for (k, l) in text.split_inclusive('\n').enumerate() {
+                    if k + 1 == line {
+                        at += l.char_indices().nth(column - 1).map_or(0, |(b, _)| b);
+                        break;
+                    }
+                    at += l.len();
+                }
+                at
+            });
+        }
+    }
 }

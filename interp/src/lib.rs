@@ -26,6 +26,7 @@ mod arm;
 pub mod description;
 mod dispatch;
 mod enclose;
+pub mod parts;
 mod tape;
 
 pub use arm::Interpreted;

@@ -10,6 +10,14 @@ __version__: str
 
 class Arm:
     def __init__(self, text: str, file: str) -> None: ...
+    @staticmethod
+    def from_parts(
+        name: str,
+        task: str,
+        criterion: Optional[str],
+        joints: list[tuple[str, Union[float, str], Union[float, str], Optional[list[float]]]],
+        parameters: list[tuple[str, float]],
+    ) -> "Arm": ...
     @property
     def name(self) -> str: ...
     @property

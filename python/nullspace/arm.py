@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import math
 import os
 from dataclasses import dataclass
 from typing import Any, Iterable, Mapping, Optional, Sequence, Tuple, Union
@@ -11,7 +10,7 @@ from typing import Any, Iterable, Mapping, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from . import _native
-from .errors import ArgumentError, DescriptionError
+from .errors import ArgumentError
 from .study import Study
 
 __all__ = ["Joint", "revolute", "prismatic", "Arm", "Evaluation", "MAX_JOINTS"]
@@ -60,46 +59,31 @@ def prismatic(a: Number, theta: Number = 0.0, limits: Optional[Tuple[float, floa
     return Joint("prismatic", a, theta, None if limits is None else (float(limits[0]), float(limits[1])))
 
 
-def _toml_string(s: str) -> str:
-    # JSON's escapes are TOML's basic-string escapes
-    return json.dumps(s, ensure_ascii=False)
-
-
-def _toml_number(x: Any, what: str) -> str:
+def _number(x: Any, what: str) -> Union[float, str]:
+    # a parameter's name, or anything float() takes; the rest (finite, a Rust
+    # identifier) is the description's rule, checked once in Rust
     if isinstance(x, str):
-        return _toml_string(x)
+        return x
     try:
-        v = float(x)
+        return float(x)
     except (TypeError, ValueError):
         raise ArgumentError(f"{what} must be a number or a parameter's name, not {x!r}") from None
-    if not math.isfinite(v):
-        raise ArgumentError(f"{what} must be finite, not {v!r}")
-    return repr(v)
 
 
-def _to_toml(
-    joints: Sequence[Joint],
-    task: str,
-    criterion: Optional[str],
-    parameters: Optional[Mapping[str, float]],
-    name: str,
-) -> str:
-    lines = [f"name = {_toml_string(name)}", f"task = {_toml_string(task)}"]
-    if criterion is not None:
-        lines.append(f"criterion = {_toml_string(criterion)}")
-    for k, j in enumerate(joints, start=1):
+def _joint_parts(joints: Sequence[Joint]) -> list:
+    parts = []
+    for k, j in enumerate(joints):
         if not isinstance(j, Joint):
-            raise ArgumentError(f"joint {k} is {j!r}: give nullspace.revolute(...) or nullspace.prismatic(...)")
-        lines += ["", "[[joint]]", f"kind = {_toml_string(j.kind)}", f"a = {_toml_number(j.a, f'joint {k}: a')}"]
-        lines.append(f"theta = {_toml_number(j.theta, f'joint {k}: theta')}")
-        if j.limits is not None:
-            lo, hi = j.limits
-            lines.append(f"limits = [{_toml_number(lo, f'joint {k}: limits')}, {_toml_number(hi, f'joint {k}: limits')}]")
-    if parameters:
-        lines += ["", "[parameters]"]
-        for key, v in parameters.items():
-            lines.append(f"{_toml_string(str(key))} = {_toml_number(v, f'parameter {key}')}")
-    return "\n".join(lines) + "\n"
+            raise ArgumentError(f"joints[{k}] is {j!r}: give nullspace.revolute(...) or nullspace.prismatic(...)")
+        limits = None if j.limits is None else [_number(v, f"joints[{k}].limits") for v in j.limits]
+        if limits is not None and any(isinstance(v, str) for v in limits):
+            raise ArgumentError(f"joints[{k}].limits must be numbers, not {j.limits!r}")
+        parts.append((str(j.kind), _number(j.a, f"joints[{k}].a"), _number(j.theta, f"joints[{k}].theta"), limits))
+    return parts
+
+
+def _from_toml_text(text: str) -> "Arm":
+    return Arm._of(_native.Arm(text, "<toml>"))
 
 
 class Evaluation(dict):
@@ -144,14 +128,24 @@ class Arm:
         parameters: Optional[Mapping[str, float]] = None,
         name: str = "Arm",
     ):
-        text = _to_toml(list(joints), task, criterion, parameters, name)
-        try:
-            self._native = _native.Arm(text, "<arm>")
-        except DescriptionError as e:
-            # the TOML is ours, not the caller's: quote its line instead of a position in it
-            lines = text.splitlines()
-            at = lines[e.line - 1].strip() if 0 < e.line <= len(lines) else ""
-            raise DescriptionError(f"{e.message} (at `{at}`)" if at else e.message) from None
+        values = []
+        for key, v in (parameters or {}).items():
+            v = _number(v, f"parameters[{json.dumps(str(key))}]")
+            if isinstance(v, str):
+                raise ArgumentError(f"parameters[{json.dumps(str(key))}] must be a number, not {v!r}")
+            values.append((str(key), v))
+        self._native = _native.Arm.from_parts(name, task, criterion, _joint_parts(list(joints)), values)
+
+    def __reduce__(self) -> tuple:
+        # through the description: an arm pickles as its TOML and comes back equal
+        return (_from_toml_text, (self.to_toml(),))
+
+    def __eq__(self, other: object) -> bool:
+        """Arms are equal when their descriptions are (``to_toml`` is canonical)."""
+        return isinstance(other, Arm) and self.to_toml() == other.to_toml()
+
+    def __hash__(self) -> int:
+        return hash(self.to_toml())
 
     @classmethod
     def _of(cls, native: _native.Arm) -> "Arm":
@@ -336,7 +330,7 @@ class Arm:
             provenance, **{k: v for k, v in keywords.items() if v is not None},
             certify=certify is not False, seconds=seconds,
         )
-        return Study(native, self)
+        return Study(native, self, given)
 
     def codegen(self) -> str:
         """The Rust source ``nullspace codegen`` writes: the derive's attributes for

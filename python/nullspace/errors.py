@@ -12,6 +12,8 @@ what was passed in are also :class:`ValueError` (or :class:`OSError` for files),
 
 from __future__ import annotations
 
+from typing import Optional
+
 __all__ = [
     "NullspaceError",
     "DescriptionError",
@@ -28,16 +30,34 @@ class NullspaceError(Exception):
 
 
 class DescriptionError(NullspaceError, ValueError):
-    """An arm description that is not valid: ``file``, 1-based ``line`` and ``column``
-    of the offending token, and ``message`` (what is wrong and how to fix it)."""
+    """An arm description that is not valid: ``message`` says what is wrong and how to fix
+    it, and where it is: in a TOML description, the ``file`` and the 1-based ``line`` and
+    ``column`` of the offending token; in an arm built from keywords, ``field``, the
+    keyword's path (``"joints[1].a"``, 0-based), with ``line`` and ``column`` 0.
 
-    def __init__(self, text: str, file: str = "<arm>", line: int = 0, column: int = 0):
-        super().__init__(text)
+    >>> import nullspace
+    >>> try:
+    ...     nullspace.Arm(joints=[nullspace.revolute(1.0), nullspace.Joint("hinge", 1.0), nullspace.revolute(1.0)])
+    ... except nullspace.DescriptionError as e:
+    ...     print(e.field)
+    joints[1].kind
+    """
+
+    def __init__(self, message: str, file: str = "<arm>", line: int = 0, column: int = 0, field: Optional[str] = None):
+        # every part in args, so that the exception pickles with them
+        super().__init__(message, file, line, column, field)
+        self.message = message
         self.file = file
         self.line = line
         self.column = column
-        prefix = f"{file}:{line}:{column}: "
-        self.message = text[len(prefix):] if text.startswith(prefix) else text
+        self.field = field
+
+    def __str__(self) -> str:
+        if self.field is not None:
+            return f"{self.field}: {self.message}"
+        if self.line:
+            return f"{self.file}:{self.line}:{self.column}: {self.message}"
+        return self.message
 
 
 class UnsupportedArmError(NullspaceError, ValueError):

@@ -33,6 +33,12 @@ def _record(value: Any, key: Optional[str] = None) -> Any:
     return value
 
 
+def _restore(arm: Any, call: dict, summary: str, tables: str) -> "Study":
+    study = Study.__new__(Study)
+    study._set(None, arm, call, summary, tables)
+    return study
+
+
 class Study:
     """One analysis of one arm.
 
@@ -47,22 +53,40 @@ class Study:
     :meth:`to_dict` is ``study.json`` itself.
     """
 
-    def __init__(self, native: Any, arm: Any):
+    def __init__(self, native: Any, arm: Any, call: Optional[dict] = None):
+        self._set(native, arm, call or {}, native.summary_json(), native.tables())
+
+    def _set(self, native: Any, arm: Any, call: dict, summary: str, tables: str) -> None:
         self._native = native
         self.arm_model = arm
-        self._dict = json.loads(native.summary_json())
+        # the keywords of the `Arm.analyze` call, to run it again after unpickling
+        self._call = call
+        self._json = summary
+        self._tables = tables
+        self._dict = json.loads(summary)
         self.certificate: Any = None
         for k, v in self._dict.items():
             setattr(self, k, _record(v, k))
         self._html: Optional[str] = None
 
+    def __reduce__(self) -> tuple:
+        # the arm, the call and the results; not the native study (its figures are
+        # drawn from it), which `write` makes again by running the call
+        return (_restore, (self.arm_model, self._call, self._json, self._tables))
+
+    def __eq__(self, other: object) -> bool:
+        """Studies are equal when their arms and their ``study.json`` are."""
+        return isinstance(other, Study) and (self.arm_model, self._json) == (other.arm_model, other._json)
+
+    __hash__ = None  # type: ignore[assignment]
+
     def to_dict(self) -> dict:
         """``study.json`` as a dict (what the CLI writes for the same arm and options)."""
-        return json.loads(self._native.summary_json())
+        return json.loads(self._json)
 
     def tables(self) -> str:
         """The tables, as ``nullspace analyze`` prints them."""
-        return self._native.tables()
+        return self._tables
 
     def __str__(self) -> str:
         return self.tables()
@@ -83,7 +107,11 @@ class Study:
     ) -> list:
         """Writes ``study.json`` and, as asked, the figures (PNG and SVG), ``report.html``
         and the runs' animations (GIF, ``animations`` frames each) to ``out_dir``, as the
-        CLI does; returns the figures' names."""
+        CLI does; returns the figures' names. A study that was unpickled runs its
+        analysis again first (the figures are drawn from what the analysis keeps; the
+        results are the same, the timings in ``meta`` are the new run's)."""
+        if self._native is None:
+            self._native = self.arm_model.analyze(**self._call)._native
         return self._native.write(os.fspath(out_dir), figures, report, animations)
 
     def _repr_html_(self) -> str:

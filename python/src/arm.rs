@@ -4,6 +4,7 @@ use nullspace_analysis::{CertifyOptions, Circle, StudyPath};
 use nullspace_commands::analyze::{self, Request};
 use nullspace_commands::{Error, eval};
 use nullspace_interp::description::{self, Description};
+use nullspace_interp::parts;
 use nullspace_runtime::JointKind;
 use nullspace_runtime::Value;
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods};
@@ -13,7 +14,7 @@ use crate::error::to_py;
 use crate::study::Study;
 
 /// A joint value as Python sees it: a number, or the name of a parameter.
-#[derive(IntoPyObject)]
+#[derive(IntoPyObject, FromPyObject)]
 pub enum Number {
     /// A literal.
     Value(f64),
@@ -23,6 +24,9 @@ pub enum Number {
 
 /// A joint as Python sees it: `(kind, a, theta, limits)`.
 type JointTuple = (&'static str, Number, Number, Option<(f64, f64)>);
+
+/// A keyword joint as `from_parts` takes it: `(kind, a, theta, limits)`.
+type JointParts = (String, Number, Option<Number>, Option<Vec<f64>>);
 
 /// What `evaluate` returns: the columns' names and shapes, the values, the reasons.
 type Evaluated<'py> = (
@@ -47,6 +51,45 @@ impl Arm {
         Ok(Self {
             d,
             file: file.to_string(),
+        })
+    }
+
+    /// Builds the arm from keyword parts (no TOML in between): joints as
+    /// `(kind, a, theta, limits)`, parameters as `(name, value)`. An error is a
+    /// `DescriptionError` whose `field` names the keyword (`joints[1].a`).
+    #[staticmethod]
+    #[pyo3(signature = (name, task, criterion, joints, parameters))]
+    fn from_parts(
+        py: Python<'_>,
+        name: String,
+        task: String,
+        criterion: Option<String>,
+        joints: Vec<JointParts>,
+        parameters: Vec<(String, f64)>,
+    ) -> PyResult<Self> {
+        let number = |n: Number| match n {
+            Number::Value(v) => parts::Number::Value(v),
+            Number::Name(s) => parts::Number::Name(s),
+        };
+        let parts = parts::Parts {
+            name: Some(name),
+            task: Some(task),
+            joints: joints
+                .into_iter()
+                .map(|(kind, a, theta, limits)| parts::JointParts {
+                    kind,
+                    a: number(a),
+                    theta: theta.map(number),
+                    limits,
+                })
+                .collect(),
+            parameters,
+            criterion,
+        };
+        let d = parts::build(&parts).map_err(|e| crate::error::of_parts(py, e))?;
+        Ok(Self {
+            d,
+            file: "<arm>".to_string(),
         })
     }
 

@@ -1,5 +1,7 @@
 """Arms from keywords and TOML: the same description either way, and what is refused."""
 
+import pickle
+
 import numpy as np
 import pytest
 
@@ -34,9 +36,45 @@ def test_the_paper_file_reads_as_its_keywords(paper):
 def test_a_description_error_carries_line_and_column():
     with pytest.raises(nullspace.DescriptionError) as e:
         nullspace.Arm.from_toml('[[joint]]\nkind = "revolut"\na = 1.0\n')
-    assert (e.value.line, e.value.column) == (2, 8)
+    assert (e.value.file, e.value.line, e.value.column, e.value.field) == ("<toml>", 2, 8, None)
     assert "revolute" in e.value.message
+    assert str(e.value) == f"<toml>:2:8: {e.value.message}"
     assert isinstance(e.value, ValueError)
+    again = pickle.loads(pickle.dumps(e.value))
+    assert (again.file, again.line, again.column, again.message, str(again)) == (
+        "<toml>",
+        2,
+        8,
+        e.value.message,
+        str(e.value),
+    )
+
+
+R = nullspace.revolute
+
+
+@pytest.mark.parametrize(
+    "make, field",
+    [
+        (lambda: nullspace.Arm(joints=[R(1.0)] * 2), "task"),
+        (lambda: nullspace.Arm(joints=[R(1.0)] * 3, task="orientation"), "task"),
+        (lambda: nullspace.Arm(joints=[R(1.0)] * 3, name="my arm"), "name"),
+        (lambda: nullspace.Arm(joints=[R(1.0), R(float("nan")), R(1.0)]), "joints[1].a"),
+        (lambda: nullspace.Arm(joints=[R(1.0), R(1.0, theta="2x"), R(1.0)]), "joints[1].theta"),
+        (lambda: nullspace.Arm(joints=[R(1.0), R(1.0), nullspace.Joint("hinge", 1.0)]), "joints[2].kind"),
+        (lambda: nullspace.Arm(joints=[R(1.0), R(1.0, limits=(2.0, 1.0)), R(1.0)]), "joints[1].limits"),
+        (lambda: nullspace.Arm(joints=[R(1.0)] * 3, criterion="q[7]"), "criterion"),
+        (lambda: nullspace.Arm(joints=[R(1.0)] * 3, parameters={"unused": 1.0}), 'parameters["unused"]'),
+        (lambda: nullspace.Arm(joints=[R(1.0), R("l"), R(1.0)], parameters={"l": float("inf")}), 'parameters["l"]'),
+    ],
+)
+def test_a_keyword_arm_error_names_the_keyword(make, field):
+    with pytest.raises(nullspace.DescriptionError) as e:
+        make()
+    assert (e.value.field, e.value.line, e.value.column) == (field, 0, 0)
+    assert str(e.value) == f"{field}: {e.value.message}" and e.value.message
+    again = pickle.loads(pickle.dumps(e.value))
+    assert (type(again), again.field, again.message, str(again)) == (type(e.value), field, e.value.message, str(e.value))
 
 
 def test_a_file_that_does_not_exist_is_an_os_error(tmp_path):
@@ -50,7 +88,7 @@ def test_a_file_that_does_not_exist_is_an_os_error(tmp_path):
     [
         (lambda: nullspace.Arm(joints=[nullspace.revolute(1.0)] * 2), nullspace.DescriptionError),
         (lambda: nullspace.Arm(joints=[nullspace.revolute(1.0)] * 3, task="orientation"), nullspace.DescriptionError),
-        (lambda: nullspace.Arm(joints=[nullspace.revolute(float("nan"))] * 3), nullspace.ArgumentError),
+        (lambda: nullspace.Arm(joints=[nullspace.revolute(float("nan"))] * 3), nullspace.DescriptionError),
         (lambda: nullspace.Arm(joints=[nullspace.revolute([1.0])] * 3), nullspace.ArgumentError),
         (lambda: nullspace.Arm(joints=[1.0, 2.0, 3.0]), nullspace.ArgumentError),
         (lambda: nullspace.Arm(joints=[nullspace.Joint("hinge", 1.0)] * 3), nullspace.DescriptionError),
@@ -128,4 +166,4 @@ def test_every_example_file_loads():
 def test_an_error_in_a_keyword_arm_quotes_the_offending_value_not_a_position():
     with pytest.raises(nullspace.DescriptionError) as e:
         nullspace.Arm(joints=[nullspace.Joint("hinge", 1.0)] * 3)
-    assert "hinge" in str(e.value) and "<arm>:" not in str(e.value)
+    assert str(e.value).startswith("joints[0].kind: unknown joint kind `hinge`") and "<arm>:" not in str(e.value)
