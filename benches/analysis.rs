@@ -1,7 +1,7 @@
 //! Analysis throughput: the SFS map of the paper's arm (ZᵀBZ sign, g and D on an N×N
 //! grid) single-threaded and on every core, and extended-Jacobian tracking of Eq. 18.
 //!
-//! Run: `cargo bench --bench analysis`.
+//! Run: `cargo bench -p nullspace-benches --bench analysis`.
 
 use std::hint::black_box;
 

@@ -1,6 +1,6 @@
 //! Codegen cost: spec → tokens (parse, validate, model, emit) for n = 3..12.
 //!
-//! Run: `cargo bench -p nullspace-codegen --bench expand`.
+//! Run: `cargo bench -p nullspace-benches --bench expand`.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 

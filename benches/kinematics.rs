@@ -11,9 +11,9 @@
 //! kind of check.
 //!
 //! Run: `sh benches/peers.sh` (optional: both peers in target/peers), then
-//! `cargo bench --bench kinematics`, which ends with a table of the ratios (or says which
+//! `cargo bench -p nullspace-benches --bench kinematics`, which ends with a table of the ratios (or says which
 //! peer was skipped and why); more columns: `python3 benches/report.py`. Both sides on
-//! the native target: `RUSTFLAGS="-C target-cpu=native" cargo bench --bench kinematics`.
+//! the native target: `RUSTFLAGS="-C target-cpu=native" cargo bench -p nullspace-benches --bench kinematics`.
 
 use std::hint::black_box;
 

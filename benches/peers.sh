@@ -1,7 +1,7 @@
 #!/bin/sh
 # The benchmark peers, in a virtual environment of their own (target/peers): CasADi, which
 # generates its C for the bundle into target/casadi, and Pinocchio with Eigen's headers,
-# whose shim the kinematics bench compiles. Then: cargo bench --bench kinematics
+# whose shim the kinematics bench compiles. Then: cargo bench -p nullspace-benches --bench kinematics
 set -eu
 cd "$(dirname "$0")/.."
 python3 -m venv target/peers

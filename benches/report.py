@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Tables from criterion's estimates (target/criterion): ns per call (median) and the
-ratios measured in the same run. Run after `cargo bench --bench kinematics`; the CasADi
+ratios measured in the same run. Run after `cargo bench -p nullspace-benches --bench kinematics`; the CasADi
 columns appear when the peer ran (benches/casadi_peer.py)."""
 import json, math, pathlib, sys
 

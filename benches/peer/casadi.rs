@@ -29,7 +29,7 @@ impl Casadi {
     /// Compiles target/casadi/*.c (once per set of flags) and loads it; `Err` says why
     /// the peer is skipped.
     pub fn load() -> Result<Casadi, String> {
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/casadi");
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/casadi");
         let mut sources: Vec<PathBuf> = std::fs::read_dir(&dir)
             .map_err(|_| format!("no {} (run sh benches/peers.sh)", dir.display()))?
             .filter_map(|e| e.ok().map(|e| e.path()))

@@ -41,7 +41,7 @@ fn prefix() -> Result<PathBuf, String> {
     if let Some(p) = std::env::var_os("NULLSPACE_PINOCCHIO_PREFIX") {
         return Ok(PathBuf::from(p));
     }
-    let lib = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/peers/lib");
+    let lib = Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/peers/lib");
     let found = std::fs::read_dir(&lib).ok().and_then(|entries| {
         entries
             .filter_map(|e| e.ok())
@@ -65,8 +65,8 @@ impl Pinocchio {
             .into_iter()
             .find(|p| p.join("Eigen").is_dir())
             .ok_or("no Eigen headers (pip install cmeel-eigen, or libeigen3-dev)")?;
-        let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/peer/pinocchio.cpp");
-        let out = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/peers");
+        let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("peer/pinocchio.cpp");
+        let out = Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/peers");
         std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
         let lib_path = out.join("libpinocchio_peer.so");
         let modified = |p: &Path| p.metadata().and_then(|m| m.modified()).ok();
