@@ -5,10 +5,12 @@
 use std::f64::consts::{PI, TAU};
 
 use nalgebra::{SMatrix, SVector};
-use rayon::prelude::*;
 
 use super::{AnalysisError, NewtonStep, NewtonSteps, damped_newton, wrap};
 use nullspace_runtime::{NullBasis, Optimality, PlanarArm, linalg, minors};
+
+/// Blocks of four cells per parallel task: 256 cells, enough to outweigh the scheduling.
+const GROUPS: usize = 64;
 
 /// Which two joints a map varies, and the values of the others.
 ///
@@ -158,7 +160,7 @@ pub struct TorusMap<const N: usize> {
 }
 
 impl<const N: usize> TorusMap<N> {
-    /// Evaluates the map, rows in parallel (rayon).
+    /// Evaluates the map, bands of cells in parallel.
     ///
     /// # Errors
     /// [`AnalysisError::InvalidOption`] for a grid outside [`GRID_SIDES`] or axes out of range
@@ -198,42 +200,50 @@ impl<const N: usize> TorusMap<N> {
             vec![0.0; cells],
             vec![0.0; cells],
         );
-        det.par_chunks_mut(4)
-            .zip(g.par_chunks_mut(4))
-            .zip(max_eigenvalue.par_chunks_mut(4))
-            .zip(radius.par_chunks_mut(4))
-            .enumerate()
-            .for_each(|(group, (((d, g), c), r))| {
-                let ks: [usize; 4] = core::array::from_fn(|i| (4 * group + i).min(cells - 1));
-                let qs = ks.map(|k| slice.at(axis[k % n], axis[k / n]));
-                let values: [[f64; 4]; 4] = if R == 1 {
-                    arm.map_cells4(&qs).map(|cell| {
-                        let (dj, h) = (cell.det_jjt, cell.det_jjt.sqrt());
-                        // the adjugate null vector has length H: unit-Z values by scaling
-                        map_values(dj, &cell.jacobian, &cell.position, opts.kinematic, || {
-                            (
-                                cell.optimality_constraint[0] / h,
-                                cell.adjugate_reduced_hessian[(0, 0)] / dj,
-                            )
+        // bands of GROUPS blocks on rayon's threads, each block written in place after
+        let groups = cells.div_ceil(4);
+        let bands = groups.div_ceil(GROUPS);
+        let computed = nullspace_runtime::parallel::map(bands, |band| {
+            (band * GROUPS..((band + 1) * GROUPS).min(groups))
+                .map(|group| {
+                    let ks: [usize; 4] = core::array::from_fn(|i| (4 * group + i).min(cells - 1));
+                    let qs = ks.map(|k| slice.at(axis[k % n], axis[k / n]));
+                    let values: [[f64; 4]; 4] = if R == 1 {
+                        arm.map_cells4(&qs).map(|cell| {
+                            let (dj, h) = (cell.det_jjt, cell.det_jjt.sqrt());
+                            // the adjugate null vector has length H: unit-Z values by scaling
+                            map_values(dj, &cell.jacobian, &cell.position, opts.kinematic, || {
+                                (
+                                    cell.optimality_constraint[0] / h,
+                                    cell.adjugate_reduced_hessian[(0, 0)] / dj,
+                                )
+                            })
                         })
-                    })
-                } else {
-                    // the unit basis needs the whole evaluation, which has D, J and f too
-                    qs.map(|q| {
-                        let e = arm.evaluate(&q);
-                        map_values(e.det_jjt, &e.jacobian, &e.position, opts.kinematic, || {
-                            let o = Optimality::new(&e, NullBasis::Unit);
-                            (
-                                o.g[0],
-                                linalg::symmetric_eigenvalues(&o.reduced_hessian)[R - 1],
-                            )
+                    } else {
+                        // the unit basis needs the whole evaluation, which has D, J and f too
+                        qs.map(|q| {
+                            let e = arm.evaluate(&q);
+                            map_values(e.det_jjt, &e.jacobian, &e.position, opts.kinematic, || {
+                                let o = Optimality::new(&e, NullBasis::Unit);
+                                (
+                                    o.g[0],
+                                    linalg::symmetric_eigenvalues(&o.reduced_hessian)[R - 1],
+                                )
+                            })
                         })
-                    })
-                };
-                for i in 0..d.len() {
-                    [d[i], g[i], c[i], r[i]] = values[i];
+                    };
+                    values
+                })
+                .collect::<Vec<[[f64; 4]; 4]>>()
+        });
+        for (group, values) in computed.iter().flatten().enumerate() {
+            for (i, v) in values.iter().enumerate() {
+                let k = 4 * group + i;
+                if k < cells {
+                    [det[k], g[k], max_eigenvalue[k], radius[k]] = *v;
                 }
-            });
+            }
+        }
         Ok(Self {
             slice,
             grid: n,

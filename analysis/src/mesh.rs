@@ -7,8 +7,6 @@
 
 use std::collections::{HashMap, HashSet};
 
-use rayon::prelude::*;
-
 /// One axis of the box: [lo, hi), periodic or not.
 ///
 /// # Example
@@ -121,13 +119,10 @@ impl SurfaceMesh {
         let step = axes.map(|a| (a.hi - a.lo) / cells as f64);
         let coord = |k: usize, i: usize| axes[k].lo + step[k] * i as f64;
         let total = dims[0] * dims[1] * dims[2];
-        let values: Vec<f64> = (0..total)
-            .into_par_iter()
-            .map(|l| {
-                let (i, j, k) = (l % dims[0], l / dims[0] % dims[1], l / (dims[0] * dims[1]));
-                s([coord(0, i), coord(1, j), coord(2, k)])
-            })
-            .collect();
+        let values: Vec<f64> = nullspace_runtime::parallel::map(total, |l| {
+            let (i, j, k) = (l % dims[0], l / dims[0] % dims[1], l / (dims[0] * dims[1]));
+            s([coord(0, i), coord(1, j), coord(2, k)])
+        });
         // grid point (unwrapped integer coordinates) → linear index
         let index = |p: [usize; 3]| {
             let w = [p[0] % dims[0], p[1] % dims[1], p[2] % dims[2]];

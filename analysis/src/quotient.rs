@@ -4,7 +4,6 @@
 //! singular points, a finite set for every n (r + 1 = n − 1 equations in n − 1 unknowns).
 
 use nalgebra::{DMatrix, DVector, SVector};
-use rayon::prelude::*;
 
 use super::{AnalysisError, NewtonStep, NewtonSteps, Torus, damped_newton, wrap};
 use nullspace_runtime::{JointKind, NullBasis, Optimality, PlanarArm, linalg, minors};
@@ -84,17 +83,17 @@ where
     if samples == 0 {
         return Err(AnalysisError::InvalidOption("no samples".into()));
     }
-    let inside = (1..=samples as u32)
-        .into_par_iter()
-        .filter(|&k| {
-            let q = quotient_point(k, &kinds, span);
-            if minors::kinematic_ratio(&arm.jacobian(&q)) <= kinematic {
-                return false;
-            }
-            let o = Optimality::new(&arm.evaluate(&q), NullBasis::Adjugate);
-            linalg::symmetric_eigenvalues(&o.reduced_hessian)[R - 1] < 0.0
-        })
-        .count();
+    let inside = nullspace_runtime::parallel::map(samples, |i| {
+        let q = quotient_point(i as u32 + 1, &kinds, span);
+        if minors::kinematic_ratio(&arm.jacobian(&q)) <= kinematic {
+            return false;
+        }
+        let o = Optimality::new(&arm.evaluate(&q), NullBasis::Adjugate);
+        linalg::symmetric_eigenvalues(&o.reduced_hessian)[R - 1] < 0.0
+    })
+    .into_iter()
+    .filter(|&inside| inside)
+    .count();
     let p = inside as f64 / samples as f64;
     Ok(SfsEstimate {
         fraction: p,
@@ -284,10 +283,12 @@ impl AlgorithmicSearch {
         let kinds = arm.joint_kinds();
         revolute_base(&kinds)?;
         let first = self.record.seeds as u32 + 1;
-        let found: Vec<SVector<f64, N>> = (first..first + count as u32)
-            .into_par_iter()
-            .filter_map(|k| refine(arm, quotient_point(k, &kinds, span)))
-            .collect();
+        let found: Vec<SVector<f64, N>> = nullspace_runtime::parallel::map(count, |i| {
+            refine(arm, quotient_point(first + i as u32, &kinds, span))
+        })
+        .into_iter()
+        .flatten()
+        .collect();
         for q in found {
             self.insert(arm, &q);
         }

@@ -3,7 +3,6 @@
 //! and the search for critical points (any r).
 
 use nalgebra::SVector;
-use rayon::prelude::*;
 
 use super::{NewtonOptions, Torus, project};
 use nullspace_runtime::PlanarArm;
@@ -38,13 +37,13 @@ where
 {
     let torus = Torus::of_arm(arm);
     let opts = NewtonOptions::default();
-    // in parallel; rayon's collect keeps the sequence's order
-    (1..=count as u32)
-        .into_par_iter()
-        .filter_map(|k| {
-            let seed = torus.halton(k, 0, prismatic_span);
-            let q = project(arm, &seed, x, &opts).ok()?;
-            Some(torus.wrap(&q))
-        })
-        .collect()
+    // in parallel, in the sequence's order
+    nullspace_runtime::parallel::map(count, |i| {
+        let seed = torus.halton(i as u32 + 1, 0, prismatic_span);
+        let q = project(arm, &seed, x, &opts).ok()?;
+        Some(torus.wrap(&q))
+    })
+    .into_iter()
+    .flatten()
+    .collect()
 }

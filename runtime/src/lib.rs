@@ -38,6 +38,8 @@ mod math;
 pub mod minors;
 pub mod null_basis;
 mod optimality;
+#[cfg(feature = "parallel")]
+pub mod parallel;
 mod real;
 #[cfg(feature = "std")]
 pub mod reference;

@@ -11,7 +11,6 @@
 use std::time::Instant;
 
 use nullspace_runtime::Interval;
-use rayon::prelude::*;
 
 use super::krawczyk::{BoxSystem, Screen, Verdict, krawczyk, newton};
 
@@ -281,11 +280,10 @@ pub(crate) fn pave<S: BoxSystem>(
         let take = queue.len().min(256);
         let batch: Vec<Vec<Interval>> = queue.split_off(queue.len() - take);
         out.boxes += batch.len();
-        let steps: Vec<(Vec<Interval>, Step<S::Choice>)> = batch
-            .into_par_iter()
-            .map(|x| (x.clone(), step(sys, x, &out.zeros, lim)))
-            .collect();
-        for (x, s) in steps {
+        let steps: Vec<Step<S::Choice>> = nullspace_runtime::parallel::map(batch.len(), |i| {
+            step(sys, batch[i].clone(), &out.zeros, lim)
+        });
+        for (x, s) in batch.into_iter().zip(steps) {
             match s {
                 Step::Excluded => out.excluded.push(x),
                 Step::Known => out.covered.push(x),
