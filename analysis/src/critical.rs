@@ -248,10 +248,9 @@ where
     let chart = Chart::of(arm);
     // Newton from every seed at once (each is on its own); then, in seed order, the first
     // arrival at each point is kept, so the result is the one a loop over the seeds gives
-    let refined: Vec<Option<SVector<f64, N>>> =
-        nullspace_runtime::parallel::map(seeds.len(), |i| {
-            refine_in_chart(arm, x, &seeds[i], tol, &chart)
-        });
+    let refined: Vec<Option<SVector<f64, N>>> = crate::interrupt::map(seeds.len(), |i| {
+        refine_in_chart(arm, x, &seeds[i], tol, &chart)
+    })?;
     let mut found: Vec<CriticalPoint<N>> = Vec::new();
     for q in refined.into_iter().flatten() {
         if !known(&chart.torus, &found, &q) {

@@ -35,6 +35,10 @@ pub enum AnalysisError {
         /// Why, in words.
         reason: &'static str,
     },
+    /// The flag the study's thread watches was raised ([`crate::interrupt::watching`]):
+    /// Ctrl-C in Python.
+    #[error("interrupted")]
+    Interrupted,
     /// An input was NaN or infinite.
     #[error("{what} is not finite")]
     NonFinite {

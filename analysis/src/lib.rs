@@ -15,6 +15,7 @@ mod certify;
 mod critical;
 mod dopri;
 mod error;
+pub mod interrupt;
 mod manifold;
 mod maps;
 mod mesh;

@@ -203,7 +203,7 @@ impl<const N: usize> TorusMap<N> {
         // bands of GROUPS blocks on rayon's threads, each block written in place after
         let groups = cells.div_ceil(4);
         let bands = groups.div_ceil(GROUPS);
-        let computed = nullspace_runtime::parallel::map(bands, |band| {
+        let computed = crate::interrupt::map(bands, |band| {
             (band * GROUPS..((band + 1) * GROUPS).min(groups))
                 .map(|group| {
                     let ks: [usize; 4] = core::array::from_fn(|i| (4 * group + i).min(cells - 1));
@@ -235,7 +235,7 @@ impl<const N: usize> TorusMap<N> {
                     values
                 })
                 .collect::<Vec<[[f64; 4]; 4]>>()
-        });
+        })?;
         for (group, values) in computed.iter().flatten().enumerate() {
             for (i, v) in values.iter().enumerate() {
                 let k = 4 * group + i;

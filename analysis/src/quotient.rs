@@ -83,14 +83,14 @@ where
     if samples == 0 {
         return Err(AnalysisError::InvalidOption("no samples".into()));
     }
-    let inside = nullspace_runtime::parallel::map(samples, |i| {
+    let inside = crate::interrupt::map(samples, |i| {
         let q = quotient_point(i as u32 + 1, &kinds, span);
         if minors::kinematic_ratio(&arm.jacobian(&q)) <= kinematic {
             return false;
         }
         let o = Optimality::new(&arm.evaluate(&q), NullBasis::Adjugate);
         linalg::symmetric_eigenvalues(&o.reduced_hessian)[R - 1] < 0.0
-    })
+    })?
     .into_iter()
     .filter(|&inside| inside)
     .count();
@@ -283,9 +283,9 @@ impl AlgorithmicSearch {
         let kinds = arm.joint_kinds();
         revolute_base(&kinds)?;
         let first = self.record.seeds as u32 + 1;
-        let found: Vec<SVector<f64, N>> = nullspace_runtime::parallel::map(count, |i| {
+        let found: Vec<SVector<f64, N>> = crate::interrupt::map(count, |i| {
             refine(arm, quotient_point(first + i as u32, &kinds, span))
-        })
+        })?
         .into_iter()
         .flatten()
         .collect();

@@ -197,7 +197,12 @@ impl<const N: usize> Study<N> {
             starts: options.starts.resolve(R),
             ..*options
         };
-        observe(Stage::Manifold);
+        // each stage starts with a look at the flag the caller may raise (Ctrl-C)
+        let mut observe = |stage: Stage| {
+            observe(stage);
+            crate::interrupt::check()
+        };
+        observe(Stage::Manifold)?;
         let kinds = arm.joint_kinds();
         let revolute_base = kinds[0] == JointKind::Revolute;
         let target: Vec<f64> = options
@@ -246,7 +251,7 @@ impl<const N: usize> Study<N> {
             observe(Stage::Tracking {
                 done: runs.len() / 2,
                 total,
-            });
+            })?;
             if M == 2 && revolute_base {
                 workspaces[i] = Some(invertible_workspace(
                     arm,
@@ -264,7 +269,7 @@ impl<const N: usize> Study<N> {
                 });
             }
         }
-        observe(Stage::Tracking { done: total, total });
+        observe(Stage::Tracking { done: total, total })?;
         let whole = N == 3 && M == 2 && all_revolute;
         let map_options = MapOptions {
             grid: options.map_grid,
@@ -273,7 +278,7 @@ impl<const N: usize> Study<N> {
         let (map, algorithmic) = if whole {
             observe(Stage::Map {
                 grid: options.map_grid,
-            });
+            })?;
             let map = TorusMap::compute(arm, Slice::theta23()?, &map_options)?;
             let points = algorithmic_singular_points(arm, &map)
                 .into_iter()
@@ -291,7 +296,7 @@ impl<const N: usize> Study<N> {
         } else if revolute_base {
             observe(Stage::Quotient {
                 samples: SFS_POINTS_PER_SAMPLE * options.samples,
-            });
+            })?;
             let algorithmic = AlgorithmicSearch::until_no_new_point(
                 arm,
                 options.samples,
@@ -302,7 +307,7 @@ impl<const N: usize> Study<N> {
             let map = if let Some([a, b]) = slice {
                 observe(Stage::Map {
                     grid: options.map_grid,
-                });
+                })?;
                 let mut base = points
                     .iter()
                     .find(|c| c.global_max)

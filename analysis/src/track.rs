@@ -548,6 +548,7 @@ pub fn track<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, 
     };
     let started = std::time::Instant::now();
     for _ in 0..opts.max_steps {
+        crate::interrupt::check()?;
         if t >= t_end {
             return finish(Outcome::Completed, t, q, samples);
         }

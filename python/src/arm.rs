@@ -11,6 +11,7 @@ use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedAr
 use pyo3::prelude::*;
 
 use crate::error::to_py;
+use crate::interrupt::interruptible;
 use crate::study::Study;
 
 /// A joint value as Python sees it: a number, or the name of a parameter.
@@ -24,6 +25,9 @@ pub enum Number {
 
 /// A joint as Python sees it: `(kind, a, theta, limits)`.
 type JointTuple = (&'static str, Number, Number, Option<(f64, f64)>);
+
+/// Rows from which a batched `evaluate` stops on Ctrl-C (fewer take milliseconds).
+const INTERRUPTIBLE_ROWS: usize = 4096;
 
 /// A keyword joint as `from_parts` takes it: `(kind, a, theta, limits)`.
 type JointParts = (String, Number, Option<Number>, Option<Vec<f64>>);
@@ -202,9 +206,15 @@ impl Arm {
             .as_ref()
             .map(|v| v.iter().map(String::as_str).collect());
         let (d, file) = (&self.d, self.file.as_str());
-        let table = py
-            .detach(|| eval::table(d, file, q, qd, want.as_deref()))
-            .map_err(|e| to_py(py, e))?;
+        let work = || eval::table(d, file, q, qd, want.as_deref());
+        // a thread of its own only for batches that take long enough to want Ctrl-C
+        // (spawning one costs more than evaluating a few rows)
+        let table = if q.len() / self.d.spec.n().max(1) >= INTERRUPTIBLE_ROWS {
+            interruptible(py, work)?
+        } else {
+            py.detach(work)
+        }
+        .map_err(|e| to_py(py, e))?;
         let (k, width) = (table.reasons.len(), table.width());
         let array = table.values.into_pyarray(py).reshape([k, width])?;
         let (columns, reasons) = (table.columns, table.reasons);
@@ -274,7 +284,6 @@ impl Arm {
             provenance,
         };
         let (d, file) = (&self.d, self.file.as_str());
-        py.detach(|| Study::run(d, file, request))
-            .map_err(|e| to_py(py, e))
+        interruptible(py, || Study::run(d, file, request))?.map_err(|e| to_py(py, e))
     }
 }

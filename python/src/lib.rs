@@ -8,10 +8,12 @@
 //! | `arm.rs` | `Arm`: a parsed description, its values, its code |
 //! | `study.rs` | `Study`: one analysis, its JSON, tables and files |
 //! | `error.rs` | the CLI's errors as the package's exceptions |
+//! | `interrupt.rs` | long calls that stop on Ctrl-C |
 #![forbid(unsafe_code)]
 
 mod arm;
 mod error;
+mod interrupt;
 mod study;
 
 use pyo3::prelude::*;

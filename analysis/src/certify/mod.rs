@@ -211,7 +211,7 @@ where
         options.prismatic_span,
     );
     let limits = limits(options);
-    let paving = pave(&sys, domain.clone(), &limits);
+    let paving = pave(&sys, domain.clone(), &limits)?;
     let verified = verify::verify(&sys, &domain, &paving).err();
     let boxes = paving
         .zeros
@@ -283,7 +283,7 @@ where
         periodic: periodic(&kinds),
         delta,
     };
-    let paving = pave(&sys, domain.clone(), &limits(options));
+    let paving = pave(&sys, domain.clone(), &limits(options))?;
     let verified = verify::verify(&sys, &domain, &paving).err();
     let boxes = paving
         .zeros

@@ -12,6 +12,8 @@ use std::time::Instant;
 
 use nullspace_runtime::Interval;
 
+use crate::AnalysisError;
+
 use super::krawczyk::{BoxSystem, Screen, Verdict, krawczyk, newton};
 
 /// When to stop splitting.
@@ -257,7 +259,7 @@ pub(crate) fn pave<S: BoxSystem>(
     sys: &S,
     domain: Vec<Interval>,
     lim: &Limits,
-) -> Paving<S::Choice> {
+) -> Result<Paving<S::Choice>, AnalysisError> {
     let start = Instant::now();
     let periodic = sys.periodic().to_vec();
     let mut queue = vec![domain];
@@ -280,9 +282,9 @@ pub(crate) fn pave<S: BoxSystem>(
         let take = queue.len().min(256);
         let batch: Vec<Vec<Interval>> = queue.split_off(queue.len() - take);
         out.boxes += batch.len();
-        let steps: Vec<Step<S::Choice>> = nullspace_runtime::parallel::map(batch.len(), |i| {
+        let steps: Vec<Step<S::Choice>> = crate::interrupt::map(batch.len(), |i| {
             step(sys, batch[i].clone(), &out.zeros, lim)
-        });
+        })?;
         for (x, s) in batch.into_iter().zip(steps) {
             match s {
                 Step::Excluded => out.excluded.push(x),
@@ -301,5 +303,5 @@ pub(crate) fn pave<S: BoxSystem>(
         }
     }
     out.seconds = start.elapsed().as_secs_f64();
-    out
+    Ok(out)
 }

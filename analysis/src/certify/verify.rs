@@ -198,7 +198,7 @@ mod tests {
             newton_width: 0.05,
             seconds: 60.0,
         };
-        let paving = pave(&sys, domain.clone(), &lim);
+        let paving = pave(&sys, domain.clone(), &lim).unwrap();
         assert_eq!(verify(&sys, &domain, &paving), Ok(()));
         assert_eq!(paving.zeros.len(), 12);
 

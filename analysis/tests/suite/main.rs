@@ -4,5 +4,6 @@
 mod any_arm;
 mod certify;
 mod enclosures;
+mod interrupt;
 mod limits;
 mod loops;

@@ -43,7 +43,6 @@ impl ArmWork for Fill<'_> {
         self,
         arm: &Interpreted<N, M, R>,
     ) -> Self::Output {
-        use rayon::prelude::*;
         let at = |i: usize| {
             let qd = self.qd.map(|v| &v[i * N..(i + 1) * N]);
             row(arm, &self.q[i * N..(i + 1) * N], qd, self.want)
@@ -88,27 +87,26 @@ impl ArmWork for Fill<'_> {
         if let Some(bundle) = bundle
             && width > 0
         {
-            values
-                .par_chunks_mut(width)
-                .zip(reasons.par_iter_mut())
-                .enumerate()
-                .for_each(|(i, (out, reason))| {
-                    let q = SVector::<f64, N>::from_column_slice(&self.q[i * N..(i + 1) * N]);
-                    let e = arm.evaluate(&q);
-                    let mut start = 0;
-                    for &(k, size) in &bundle {
-                        put_bundle(&e, k, &mut out[start..start + size]);
-                        start += size;
-                    }
-                    *reason = self::reason(minors::kinematic_ratio(&e.jacobian));
-                });
+            blocks(&mut values, &mut reasons, width, |i, out, reason| {
+                let q = SVector::<f64, N>::from_column_slice(&self.q[i * N..(i + 1) * N]);
+                let e = arm.evaluate(&q);
+                let mut start = 0;
+                for &(k, size) in &bundle {
+                    put_bundle(&e, k, &mut out[start..start + size]);
+                    start += size;
+                }
+                *reason = self::reason(minors::kinematic_ratio(&e.jacobian));
+            })?;
         } else if width > 0 {
             reasons[0] = put(first, &mut values[..width]);
-            values[width..]
-                .par_chunks_mut(width)
-                .zip(reasons[1..].par_iter_mut())
-                .enumerate()
-                .for_each(|(i, (out, reason))| *reason = put(at(i + 1), out));
+            blocks(
+                &mut values[width..],
+                &mut reasons[1..],
+                width,
+                |i, out, reason| {
+                    *reason = put(at(i + 1), out);
+                },
+            )?;
         }
         Ok(Table {
             columns,
@@ -116,6 +114,32 @@ impl ArmWork for Fill<'_> {
             reasons,
         })
     }
+}
+
+/// Rows per block: the flag a caller may raise (Ctrl-C in Python) is read between blocks.
+const BLOCK: usize = 4096;
+
+/// `fill(i, row i's values, row i's reason)` for every row, in parallel within blocks of
+/// [`BLOCK`] rows; `Err(Interrupted)` between blocks once the caller's flag is raised.
+fn blocks(
+    values: &mut [f64],
+    reasons: &mut [Option<String>],
+    width: usize,
+    fill: impl Fn(usize, &mut [f64], &mut Option<String>) + Sync,
+) -> Result<(), Error> {
+    use rayon::prelude::*;
+    let chunks = values
+        .chunks_mut(BLOCK * width)
+        .zip(reasons.chunks_mut(BLOCK));
+    for (b, (values, reasons)) in chunks.enumerate() {
+        nullspace_analysis::interrupt::check()?;
+        values
+            .par_chunks_mut(width)
+            .zip(reasons.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, (out, reason))| fill(b * BLOCK + i, out, reason));
+    }
+    Ok(())
 }
 
 /// The quantities at k configurations as one [`Table`], the rows computed in parallel;

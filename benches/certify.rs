@@ -1,4 +1,4 @@
-//! Certificates of the critical points on a few arms: `cargo run --release -p nullspace-analysis --example certify`
+//! Certificates of the critical points on a few arms, timed: `cargo run --release -p nullspace-benches --example certify`
 //! (`-- --pose` for the pose arms alone).
 use nullspace_analysis::{CertifyOptions, certify_algorithmic_points, certify_critical_points};
 use nullspace_codegen::spec::ArmSpec;
