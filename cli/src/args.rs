@@ -36,6 +36,31 @@ pub struct Cli {
     pub command: Command,
 }
 
+/// Which chain of a URDF file is the arm (every command takes these with a `.urdf` arm).
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct UrdfArgs {
+    /// For a .urdf arm: the link the chain starts at (default: the root link).
+    #[arg(long, value_name = "LINK")]
+    pub base: Option<String>,
+    /// For a .urdf arm: the link the chain ends at (default: the one leaf below the base).
+    #[arg(long, value_name = "LINK")]
+    pub tip: Option<String>,
+    /// For a .urdf arm: `position` (default) or `pose` (x, y and the tip link's angle).
+    #[arg(long, value_name = "TASK")]
+    pub task: Option<String>,
+}
+
+impl UrdfArgs {
+    /// As the library takes them.
+    pub fn options(&self) -> nullspace_interp::urdf::UrdfOptions {
+        nullspace_interp::urdf::UrdfOptions {
+            base: self.base.clone(),
+            tip: self.tip.clone(),
+            task: self.task.clone(),
+        }
+    }
+}
+
 /// The subcommands.
 ///
 /// # Example
@@ -51,8 +76,11 @@ pub enum Command {
     /// Write the Rust that #[derive(PlanarArm)] generates for the arm.
     #[command(after_help = "Example:\n  nullspace codegen examples/paper.toml -o src/paper_arm.rs")]
     Codegen {
-        /// The arm description (TOML).
+        /// The arm: a TOML description, or a planar chain in a URDF file (.urdf).
         arm: PathBuf,
+        /// Which chain of a .urdf arm.
+        #[command(flatten)]
+        urdf: UrdfArgs,
         /// Output file (written atomically); standard output if absent.
         #[arg(short, long)]
         output: Option<PathBuf>,
@@ -64,8 +92,11 @@ pub enum Command {
         after_help = "Example:\n  nullspace eval examples/paper.toml --q 0,1,-0.5\n  nullspace eval examples/four_r.toml --q 0.1,0.5,0.5,0.5 --qd 1,0,0,-1 --json"
     )]
     Eval {
-        /// The arm description (TOML): any arm `analyze` takes.
+        /// The arm (TOML, or a planar chain in a .urdf file): any arm `analyze` takes.
         arm: PathBuf,
+        /// Which chain of a .urdf arm.
+        #[command(flatten)]
+        urdf: UrdfArgs,
         /// The configuration θ, one value per joint (radians; a prismatic joint's extension).
         #[arg(long, value_name = "Q1,Q2,...", value_parser = configuration, allow_hyphen_values = true)]
         q: Configuration,
@@ -81,8 +112,11 @@ pub enum Command {
         after_help = "Example:\n  nullspace analyze examples/paper.toml --target 2,0 --circle 1,3 --out out/cli\n\nWrites DIR/study.json and the figures (PNG and SVG); prints the tables."
     )]
     Analyze {
-        /// The arm description (TOML): any arm the derive takes (n ≤ 7 here).
+        /// The arm (TOML, or a planar chain in a .urdf file): any arm the derive takes (n ≤ 7 here).
         arm: PathBuf,
+        /// Which chain of a .urdf arm.
+        #[command(flatten)]
+        urdf: UrdfArgs,
         /// The target x0 whose self-motion manifold holds the starts (default: the path's
         /// start); a pose task takes X,Y,PHI (PHI in radians, held along the path; default 0).
         #[arg(long, value_name = "X,Y[,PHI]", value_parser = target, allow_hyphen_values = true)]
@@ -138,8 +172,11 @@ pub enum Command {
         after_help = "Example:\n  nullspace sweep examples/paper.toml --link 1=2.5:3.5:5 --link 3=1.5:2.5:5 --out sweep.csv\n\nLinks not swept keep their value from the description; designs run in parallel."
     )]
     Sweep {
-        /// The arm description (TOML): any arm `analyze` takes.
+        /// The arm (TOML, or a planar chain in a .urdf file): any arm `analyze` takes.
         arm: PathBuf,
+        /// Which chain of a .urdf arm.
+        #[command(flatten)]
+        urdf: UrdfArgs,
         /// A range for link K (1-based): COUNT evenly spaced lengths from LO to HI. Repeatable.
         #[arg(long = "link", value_name = "K=LO:HI:COUNT", value_parser = link_range, required = true)]
         links: Vec<LinkRange>,

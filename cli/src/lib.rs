@@ -26,7 +26,7 @@ use std::path::Path;
 
 use args::{Cli, Command};
 use nullspace_analysis::{Circle, StudyPath};
-use nullspace_commands::{Error, analyze, codegen, eval, load, output, sweep};
+use nullspace_commands::{Error, analyze, codegen, eval, output, sweep};
 
 /// This process's command line, arguments with spaces or quotes single-quoted.
 fn command_line() -> String {
@@ -49,6 +49,19 @@ fn command_line() -> String {
         .map(quote)
         .collect::<Vec<_>>()
         .join(" ")
+}
+
+/// The arm at `path`; for a URDF file, says on standard error which chain it read and
+/// the plane's coordinates (the task's x and y are in them).
+fn load(
+    path: &Path,
+    urdf: &args::UrdfArgs,
+) -> Result<nullspace_interp::description::Description, Error> {
+    let (d, plane) = nullspace_commands::load_arm(path, &urdf.options())?;
+    if let Some(plane) = plane {
+        eprintln!("{}: {plane}", path.display());
+    }
+    Ok(d)
 }
 
 /// Writes `text` to standard output; a closed pipe (`| head`) is not an error.
@@ -201,16 +214,22 @@ pub fn analyze_request(command: &Command, provenance: String) -> Option<analyze:
 /// ```
 pub fn run(cli: Cli) -> Result<(), Error> {
     match cli.command {
-        Command::Codegen { arm, output } => {
-            let d = load(&arm)?;
+        Command::Codegen { arm, urdf, output } => {
+            let d = load(&arm, &urdf)?;
             let code = codegen::generate(&d, &arm.display().to_string())?;
             match output {
                 Some(path) => output::write_atomic(&path, code.as_bytes())?,
                 None => report(&code)?,
             }
         }
-        Command::Eval { arm, q, qd, json } => {
-            let d = load(&arm)?;
+        Command::Eval {
+            arm,
+            urdf,
+            q,
+            qd,
+            json,
+        } => {
+            let d = load(&arm, &urdf)?;
             let qd = qd.as_ref().map(|v| v.0.as_slice());
             report(&eval::render(
                 &d,
@@ -222,11 +241,12 @@ pub fn run(cli: Cli) -> Result<(), Error> {
         }
         Command::Analyze {
             ref arm,
+            ref urdf,
             ref out,
             quiet,
             ..
         } => {
-            let d = load(arm)?;
+            let d = load(arm, urdf)?;
             let file = arm.display().to_string();
             let request = analyze_request(&cli.command, command_line()).ok_or(Error::Internal {
                 step: "reading the analyze command",
@@ -252,6 +272,7 @@ pub fn run(cli: Cli) -> Result<(), Error> {
         }
         Command::Sweep {
             arm,
+            urdf,
             links,
             circle,
             phi,
@@ -259,7 +280,7 @@ pub fn run(cli: Cli) -> Result<(), Error> {
             out,
             quiet,
         } => {
-            let d = load(&arm)?;
+            let d = load(&arm, &urdf)?;
             let file = arm.display().to_string();
             let total = links.iter().fold(1usize, |t, l| t.saturating_mul(l.count));
             let request = sweep::Request {

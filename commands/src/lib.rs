@@ -33,6 +33,7 @@ pub mod sweep;
 use std::path::Path;
 
 use nullspace_interp::description;
+use nullspace_interp::urdf::{Plane, UrdfOptions};
 
 pub use error::Error;
 
@@ -48,9 +49,51 @@ pub use error::Error;
 /// assert!(nullspace_commands::load(std::path::Path::new("no/such.toml")).is_err());
 /// ```
 pub fn load(path: &Path) -> Result<description::Description, Error> {
+    Ok(load_arm(path, &UrdfOptions::default())?.0)
+}
+
+/// The arm at `path`: a TOML description, or for a `.urdf` file the planar chain that
+/// `urdf` names, with the plane it moves in.
+///
+/// # Errors
+/// [`Error::Read`], [`Error::Description`] (the URDF's too, at its element), and
+/// [`Error::Invalid`] for URDF options given with a TOML file.
+///
+/// # Example
+/// ```
+/// use nullspace_interp::urdf::UrdfOptions;
+/// let path = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/urdf/three_r.urdf"));
+/// let (d, plane) = nullspace_commands::load_arm(path, &UrdfOptions::default()).unwrap();
+/// assert_eq!((d.spec.n(), plane.unwrap().joints.len()), (3, 3));
+/// ```
+pub fn load_arm(
+    path: &Path,
+    urdf: &UrdfOptions,
+) -> Result<(description::Description, Option<Plane>), Error> {
     let text = std::fs::read_to_string(path).map_err(|source| Error::Read {
         path: path.to_path_buf(),
         source,
     })?;
-    Ok(description::parse(&path.display().to_string(), &text)?)
+    let file = path.display().to_string();
+    if path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("urdf"))
+    {
+        let (d, plane) = nullspace_interp::urdf::parse(&file, &text, urdf)?;
+        return Ok((d, Some(plane)));
+    }
+    let given = [
+        ("base", &urdf.base),
+        ("tip", &urdf.tip),
+        ("task", &urdf.task),
+    ];
+    if let Some((field, _)) = given.iter().find(|(_, v)| v.is_some()) {
+        return Err(Error::Invalid {
+            field,
+            message: format!(
+                "applies to URDF files; {file} is a TOML description (its task is written in it)"
+            ),
+        });
+    }
+    Ok((description::parse(&file, &text)?, None))
 }

@@ -268,6 +268,51 @@ impl ArmWork for Design<'_> {
     }
 }
 
+/// One design: the row [`sweep`] gives the arm `d` (its SFS fraction and the two-stage
+/// run along `request`'s circle; `request.links` is not read). A front end that spreads a
+/// sweep's designs itself (Python on a Dask cluster) calls this once per design.
+///
+/// # Errors
+/// As [`sweep`] for the circle, `phi` and `grid`; what fails in the design itself is in
+/// the row's `error`.
+///
+/// # Example
+/// ```
+/// use nullspace_commands::sweep::{design, Request};
+/// let d = nullspace_interp::description::parse("arm.toml",
+///     "[[joint]]\nkind = \"revolute\"\na = 3.0\n[[joint]]\nkind = \"revolute\"\na = 2.5\n[[joint]]\nkind = \"revolute\"\na = 2.0\n").unwrap();
+/// let row = design(&d, "arm.toml", &Request { grid: 16, ..Default::default() }).unwrap();
+/// assert_eq!((row.lengths, row.outcome), (vec![3.0, 2.5, 2.0], Some(nullspace_analysis::Outcome::Completed)));
+/// ```
+pub fn design(d: &Description, file: &str, request: &Request) -> Result<Row, Error> {
+    check(request)?;
+    Ok(evaluate(
+        d,
+        file,
+        &request.circle,
+        request.phi,
+        request.grid,
+    ))
+}
+
+/// The request's own rules: a finite `phi`, a circle of positive radius, `grid` in [`GRID`].
+fn check(request: &Request) -> Result<(), Error> {
+    if !request.phi.is_finite() {
+        return Err(Error::invalid(
+            "phi",
+            format!("{} is not finite", request.phi),
+        ));
+    }
+    check_path(&StudyPath::Circle(request.circle))?;
+    if !GRID.contains(&request.grid) {
+        return Err(Error::invalid(
+            "grid",
+            format!("{} is not in {GRID:?}", request.grid),
+        ));
+    }
+    Ok(())
+}
+
 fn evaluate(d: &Description, file: &str, circle: &Circle, phi: f64, grid: usize) -> Row {
     let values = d.parameter_values().unwrap_or_default();
     let lengths = d.joints_with(&values).iter().map(|j| j.a).collect();
@@ -329,19 +374,7 @@ pub fn sweep(
     if request.links.is_empty() {
         return Err(Error::invalid("links", "no link to sweep"));
     }
-    if !request.phi.is_finite() {
-        return Err(Error::invalid(
-            "phi",
-            format!("{} is not finite", request.phi),
-        ));
-    }
-    check_path(&StudyPath::Circle(request.circle))?;
-    if !GRID.contains(&request.grid) {
-        return Err(Error::invalid(
-            "grid",
-            format!("{} is not in {GRID:?}", request.grid),
-        ));
-    }
+    check(request)?;
     // Fail early on an arm no design of which the sweep can take (nothing is built).
     values(d, file)?;
     check_supported(d, file)?;

@@ -28,6 +28,7 @@ mod dispatch;
 mod enclose;
 pub mod parts;
 mod tape;
+pub mod urdf;
 
 pub use arm::Interpreted;
 pub use dispatch::{ArmWork, DispatchError, MAX_INTERPRETED_JOINTS, SUPPORTED, supports, with_arm};

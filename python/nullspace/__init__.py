@@ -24,6 +24,8 @@ from .errors import (
     UnsupportedArmError,
 )
 from .study import Record, Study
+from .sweep import COLUMNS as SWEEP_COLUMNS
+from .sweep import design_grid, sweep
 
 __version__: str = _native.__version__
 
@@ -36,5 +38,8 @@ __all__ = [
     "Study",
     "Record",
     "MAX_JOINTS",
+    "sweep",
+    "design_grid",
+    "SWEEP_COLUMNS",
 ]
 __all__ += errors.__all__

@@ -1,6 +1,6 @@
 """The native half of nullspace (Rust, pyo3): use the ``nullspace`` package instead."""
 
-from typing import List, Optional, Sequence, Tuple, Union
+from typing import Callable, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -10,6 +10,10 @@ __version__: str
 
 class Arm:
     def __init__(self, text: str, file: str) -> None: ...
+    @staticmethod
+    def from_urdf(
+        text: str, file: str, base: Optional[str] = None, tip: Optional[str] = None, task: Optional[str] = None
+    ) -> Tuple["Arm", dict]: ...
     @staticmethod
     def from_parts(
         name: str,
@@ -40,7 +44,24 @@ class Arm:
         qd: Optional[npt.NDArray[np.float64]] = None,
         quantities: Optional[Sequence[str]] = None,
     ) -> Tuple[List[Tuple[str, List[int]]], npt.NDArray[np.float64], List[Optional[str]]]: ...
-    def analyze(self, args: List[str]) -> Study: ...
+    def analyze(
+        self,
+        provenance: str,
+        target: Optional[Sequence[float]] = None,
+        circle: Optional[Tuple[float, float]] = None,
+        line: Optional[Sequence[float]] = None,
+        grid: Optional[int] = None,
+        slice: Optional[Sequence[int]] = None,
+        starts: Optional[str] = None,
+        basis: Optional[str] = None,
+        certify: bool = False,
+        seconds: Optional[float] = None,
+        progress: Optional[Callable[[str, int, int], None]] = None,
+    ) -> Study: ...
+    def with_lengths(self, lengths: List[Tuple[int, float]]) -> "Arm": ...
+    def design(
+        self, circle: Optional[Tuple[float, float]] = None, phi: Optional[float] = None, grid: Optional[int] = None
+    ) -> tuple: ...
 
 class Study:
     def summary_json(self) -> str: ...

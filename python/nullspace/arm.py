@@ -82,8 +82,51 @@ def _joint_parts(joints: Sequence[Joint]) -> list:
     return parts
 
 
-def _from_toml_text(text: str) -> "Arm":
-    return Arm._of(_native.Arm(text, "<toml>"))
+def _text_of(source: Any, what: str, name: str, is_text: Any) -> Tuple[str, str]:
+    """The text of ``source`` (a path, or the text itself when ``is_text`` says so) and the
+    file name errors give."""
+    if isinstance(source, str) and is_text(source):
+        return source, name
+    if isinstance(source, (str, os.PathLike)):
+        path = os.fspath(source)
+        try:
+            with open(path, encoding="utf-8") as f:
+                return f.read(), path
+        except OSError as e:
+            from .errors import OutputError
+
+            raise OutputError(f"cannot read {path}: {e.strerror or e}") from e
+    raise ArgumentError(f"{what} takes a path or the text itself, not {type(source).__name__}")
+
+
+def _progress(progress: Any) -> Tuple[Any, Any]:
+    """The callback ``analyze`` passes down for ``progress=``, and the tqdm bar it draws on."""
+    if callable(progress):
+        return progress, None
+    if not progress:
+        return None, None
+    try:
+        from tqdm.auto import tqdm
+    except ImportError:
+        import warnings
+
+        warnings.warn("progress=True draws a tqdm bar: pip install tqdm", stacklevel=3)
+        return None, None
+    bar = tqdm(desc="analysing", total=None, leave=False)
+
+    def update(what: str, done: int, total: int) -> None:
+        bar.set_description(what, refresh=False)
+        if total:
+            bar.total, bar.n = total, done
+        bar.refresh()
+
+    return update, bar
+
+
+def _from_toml_text(text: str, plane: Optional[dict] = None) -> "Arm":
+    arm = Arm._of(_native.Arm(text, "<toml>"))
+    arm.plane = plane
+    return arm
 
 
 class Evaluation(dict):
@@ -136,9 +179,12 @@ class Arm:
             values.append((str(key), v))
         self._native = _native.Arm.from_parts(name, task, criterion, _joint_parts(list(joints)), values)
 
+    #: For an arm read from URDF, where its plane lies (``Arm.from_urdf``); else ``None``.
+    plane: Optional[dict] = None
+
     def __reduce__(self) -> tuple:
         # through the description: an arm pickles as its TOML and comes back equal
-        return (_from_toml_text, (self.to_toml(),))
+        return (_from_toml_text, (self.to_toml(), self.plane))
 
     def __eq__(self, other: object) -> bool:
         """Arms are equal when their descriptions are (``to_toml`` is canonical)."""
@@ -162,20 +208,31 @@ class Arm:
         >>> Arm.from_toml('[[joint]]\\nkind = "revolute"\\na = 1.0\\n' * 3).n
         3
         """
-        is_path = isinstance(source, str) and source.strip() and "\n" not in source and "=" not in source
-        if isinstance(source, os.PathLike) or is_path:
-            path = os.fspath(source)
-            try:
-                with open(path, encoding="utf-8") as f:
-                    text = f.read()
-            except OSError as e:
-                from .errors import OutputError
+        text, file = _text_of(source, "from_toml", "<toml>", lambda s: not s.strip() or "\n" in s or "=" in s)
+        return cls._of(_native.Arm(text, file))
 
-                raise OutputError(f"cannot read {path}: {e.strerror or e}") from e
-            return cls._of(_native.Arm(text, path))
-        if not isinstance(source, str):
-            raise ArgumentError(f"from_toml takes a path or TOML text, not {type(source).__name__}")
-        return cls._of(_native.Arm(source, "<toml>"))
+    @classmethod
+    def from_urdf(
+        cls,
+        source: Union[str, os.PathLike],
+        base: Optional[str] = None,
+        tip: Optional[str] = None,
+        task: str = "position",
+    ) -> "Arm":
+        """The planar chain of a URDF file (a path, or the XML text itself) from the link
+        ``base`` (default: the root link) to ``tip`` (default: the one leaf below it).
+        Every revolute or continuous axis must be parallel, prismatic axes in the plane
+        normal to them, and every joint in one such plane; fixed joints fold into the next
+        joint. ``arm.plane`` says where the plane lies in the base link's frame: the task
+        frame's ``origin`` (the first moving joint), its ``x``, ``y`` and ``normal`` axes,
+        the chain's ``joints``, and ``phi_offset`` (the tip link's angle is the pose task's
+        φ plus it). Anything else raises :class:`DescriptionError` at the joint, saying why.
+        """
+        text, file = _text_of(source, "from_urdf", "<urdf>", lambda s: s.lstrip().startswith("<"))
+        native, plane = _native.Arm.from_urdf(text, file, base, tip, task)
+        arm = cls._of(native)
+        arm.plane = plane
+        return arm
 
     @classmethod
     def from_rtb(cls, robot: Any, task: str = "position", criterion: Optional[str] = None) -> "Arm":
@@ -283,6 +340,7 @@ class Arm:
         starts: Optional[str] = None,
         basis: Optional[str] = None,
         certify: Union[bool, float] = False,
+        progress: Any = False,
     ) -> Study:
         """The study ``nullspace analyze`` runs, with its options as keywords: the
         self-motion manifold of ``target`` and its critical points, tracking along the
@@ -293,7 +351,11 @@ class Arm:
         defaults are the command line's, from one place. ``certify=True`` (or a time budget in seconds per system) proves
         the critical points and the algorithmic singular points too (a revolute base; the
         algorithmic points of position tasks only), adding any the search missed to its lists: the study's
-        ``certificate`` then says what was proven. Runs with the GIL released."""
+        ``certificate`` then says what was proven. Runs with the GIL released, and Ctrl-C
+        stops it (``KeyboardInterrupt``). ``progress=True`` shows a tqdm bar (in notebooks
+        and terminals) when tqdm is installed; a callable is called as
+        ``progress(what, done, total)`` as the study moves on (``total`` 0 where there is
+        no count)."""
         def numbers(xs: Any, what: str, count: Optional[int] = None) -> Optional[list]:
             if xs is None:
                 return None
@@ -326,10 +388,15 @@ class Arm:
             given["certify"] = certify
         # the call as the report quotes it
         provenance = "Arm.analyze(" + ", ".join(f"{k}={v!r}" for k, v in given.items()) + ")"
-        native = self._native.analyze(
-            provenance, **{k: v for k, v in keywords.items() if v is not None},
-            certify=certify is not False, seconds=seconds,
-        )
+        callback, bar = _progress(progress)
+        try:
+            native = self._native.analyze(
+                provenance, **{k: v for k, v in keywords.items() if v is not None},
+                certify=certify is not False, seconds=seconds, progress=callback,
+            )
+        finally:
+            if bar is not None:
+                bar.close()
         return Study(native, self, given)
 
     def codegen(self) -> str:

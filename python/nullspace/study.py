@@ -12,6 +12,8 @@ from typing import Any, Optional
 
 import numpy as np
 
+from .errors import ArgumentError
+
 __all__ = ["Study", "Record"]
 
 # Lists of numbers under these keys are configurations: numpy arrays.
@@ -114,21 +116,113 @@ class Study:
             self._native = self.arm_model.analyze(**self._call)._native
         return self._native.write(os.fspath(out_dir), figures, report, animations)
 
+    def _columns(self, table: str) -> "list[tuple[str, str, list]]":
+        """The columns of ``table`` as (name, type, values), type one of int, float, str,
+        bool (None where a value is missing)."""
+        n = self._dict["arm"]["n"]
+        if table == "critical_points":
+            rows = self._dict["critical_points"]
+            r = self._dict["arm"]["r"]
+            cols = [("point", "int", list(range(len(rows))))]
+            cols += [(f"theta_{k + 1}", "float", [p["theta"][k] for p in rows]) for k in range(n)]
+            cols += [("h", "float", [p["h"] for p in rows]), ("curvature", "float", [p["curvature"] for p in rows])]
+            cols += [
+                (f"kappa_{k + 1}", "float", [p["curvature_eigenvalues"][k] if k < len(p["curvature_eigenvalues"]) else None for p in rows])
+                for k in range(r)
+            ]
+            cols += [
+                ("kind", "str", [p["kind"] for p in rows]),
+                ("index", "int", [p["index"] for p in rows]),
+                ("component", "int", [p["component"] for p in rows]),
+                ("global_max", "bool", [p["global_max"] for p in rows]),
+            ]
+            return cols
+        if table == "runs":
+            rows = self._dict["tracking"]
+            cols = [
+                ("start", "int", [t["start"] for t in rows]),
+                ("method", "str", [t["method"] for t in rows]),
+                ("outcome", "str", [t["outcome"] for t in rows]),
+                ("t_end", "float", [t["t_end"] for t in rows]),
+                ("closed", "bool", [t["closed"] for t in rows]),
+            ]
+            cols += [(f"theta_end_{k + 1}", "float", [t["theta_end"][k] for t in rows]) for k in range(n)]
+            return cols
+        raise ArgumentError(f'table: `{table}`: give "critical_points" or "runs"')
+
+    def to_pandas(self, table: str = "critical_points") -> Any:
+        """The critical points (``table="critical_points"``: one row per point, θ per joint,
+        H, the curvatures, kind, Morse index, component) or the tracking runs
+        (``"runs"``: start, method, outcome, t_end, closed, θ at the end) as a pandas
+        DataFrame with typed columns: int64, float64, category for the words, boolean
+        (nullable) for the flags. pandas is imported only here (``pip install pandas``)."""
+        try:
+            import pandas as pd
+        except ImportError as e:
+            raise ImportError(f"to_pandas needs pandas: pip install pandas ({e})") from None
+        dtypes = {"int": "int64", "float": "float64", "str": "category", "bool": "boolean"}
+        return pd.DataFrame({name: pd.Series(values, dtype=dtypes[kind]) for name, kind, values in self._columns(table)})
+
+    def to_polars(self, table: str = "critical_points") -> Any:
+        """:meth:`to_pandas` as a polars DataFrame: Int64, Float64, Categorical, Boolean.
+        polars is imported only here (``pip install polars``)."""
+        try:
+            import polars as pl
+        except ImportError as e:
+            raise ImportError(f"to_polars needs polars: pip install polars ({e})") from None
+        dtypes = {"int": pl.Int64, "float": pl.Float64, "str": pl.Categorical, "bool": pl.Boolean}
+        return pl.DataFrame([pl.Series(name, values, dtype=dtypes[kind]) for name, kind, values in self._columns(table)])
+
     def _repr_html_(self) -> str:
+        """For notebooks: the tables as HTML and two figures, the SFS map (PNG) and the task
+        space (SVG), a few hundred kB; ``write`` is for the whole report."""
         if self._html is None:
-            with tempfile.TemporaryDirectory(prefix="nullspace-") as d:
-                names = self.write(d, figures=True, report=False)
-                order = ["fig3_sfs", "fig4_trajectories", "fig2_mcl", "manifold", "arms"]
-                shown = [n for n in order if n in names][:4]
-                images = []
-                for n in shown:
-                    with open(os.path.join(d, n + ".png"), "rb") as f:
-                        data = base64.b64encode(f.read()).decode("ascii")
-                    images.append(
-                        f'<figure style="display:inline-block;margin:4px"><img style="max-width:420px" '
-                        f'src="data:image/png;base64,{data}"><figcaption>{html.escape(n)}</figcaption></figure>'
-                    )
-            self._html = (
-                f"<div><pre style='font-size:11px'>{html.escape(self.tables())}</pre>{''.join(images)}</div>"
+            d = self._dict
+            a = d["arm"]
+            cell = lambda v: html.escape(f"{v:.5g}" if isinstance(v, float) else "–" if v is None else str(v))
+
+            def table(caption: str, headers: list, rows: list) -> str:
+                head = "".join(f"<th>{html.escape(h)}</th>" for h in headers)
+                body = "".join("<tr>" + "".join(f"<td>{cell(c)}</td>" for c in r) + "</tr>" for r in rows)
+                return (
+                    f"<table style='font-size:12px'><caption style='text-align:left'><b>{html.escape(caption)}</b></caption>"
+                    f"<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
+                )
+
+            points = table(
+                f"{len(d['critical_points'])} critical points of H",
+                ["#", "θ", "H", "max κ", "kind", "index", "component", ""],
+                [
+                    [k, ", ".join(f"{t:.4f}" for t in p["theta"]), p["h"], p["curvature"], p["kind"], p["index"], p["component"], "global max" if p["global_max"] else ""]
+                    for k, p in enumerate(d["critical_points"])
+                ],
             )
+            checks = table(
+                "components",
+                ["#", "dimension", "Betti numbers", "by Morse index", "check"],
+                [[k, c["dimension"], c.get("betti"), c.get("index_counts"), c["check"]] for k, c in enumerate(d["components"])],
+            )
+            runs = table(
+                "tracking runs",
+                ["start", "method", "outcome", "t_end", "closed"],
+                [[t["start"], t["method"].replace("_", " "), t["outcome"].replace("_", " "), t["t_end"], t["closed"]] for t in d["tracking"]],
+            )
+            head = (
+                f"<p>A {a['n']}-joint arm (m = {a['m']}, r = {a['r']}): SFS fraction {d['sfs_fraction']:.4f}, "
+                f"{len(d['algorithmic_singular_points'])} algorithmic singular points"
+                + ("; certified (see <code>study.certificate</code>)" if d.get("certificate") else "")
+                + "</p>"
+            )
+            figures = []
+            with tempfile.TemporaryDirectory(prefix="nullspace-") as tmp:
+                names = self.write(tmp, figures=True, report=False)
+                for stem, ext, mime in [("fig3_sfs", "png", "image/png"), ("task_space", "svg", "image/svg+xml")]:
+                    if stem in names:
+                        with open(os.path.join(tmp, f"{stem}.{ext}"), "rb") as f:
+                            data = base64.b64encode(f.read()).decode("ascii")
+                        figures.append(
+                            f'<figure style="display:inline-block;margin:4px"><img style="max-width:420px" '
+                            f'src="data:{mime};base64,{data}"><figcaption>{html.escape(stem)}</figcaption></figure>'
+                        )
+            self._html = f"<div>{head}{points}{checks}{runs}{''.join(figures)}</div>"
         return self._html

@@ -11,7 +11,7 @@ use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedAr
 use pyo3::prelude::*;
 
 use crate::error::to_py;
-use crate::interrupt::interruptible;
+use crate::interrupt::{interruptible, interruptible_with};
 use crate::study::Study;
 
 /// A joint value as Python sees it: a number, or the name of a parameter.
@@ -25,6 +25,18 @@ pub enum Number {
 
 /// A joint as Python sees it: `(kind, a, theta, limits)`.
 type JointTuple = (&'static str, Number, Number, Option<(f64, f64)>);
+
+/// A sweep's row as Python sees it (the CLI's CSV columns after the design number).
+type DesignRow = (
+    Vec<f64>,
+    Option<f64>,
+    Option<f64>,
+    Option<f64>,
+    Option<&'static str>,
+    Option<f64>,
+    Option<bool>,
+    Option<String>,
+);
 
 /// Rows from which a batched `evaluate` stops on Ctrl-C (fewer take milliseconds).
 const INTERRUPTIBLE_ROWS: usize = 4096;
@@ -95,6 +107,41 @@ impl Arm {
             d,
             file: "<arm>".to_string(),
         })
+    }
+
+    /// The planar chain of a URDF file from `base` to `tip`, and its plane as a dict
+    /// (base, tip, joints, origin, x, y, normal, phi_offset, normal_offset, text).
+    #[staticmethod]
+    #[pyo3(signature = (text, file, base=None, tip=None, task=None))]
+    fn from_urdf<'py>(
+        py: Python<'py>,
+        text: &str,
+        file: &str,
+        base: Option<String>,
+        tip: Option<String>,
+        task: Option<String>,
+    ) -> PyResult<(Self, Bound<'py, pyo3::types::PyDict>)> {
+        let options = nullspace_interp::urdf::UrdfOptions { base, tip, task };
+        let (d, plane) =
+            nullspace_interp::urdf::parse(file, text, &options).map_err(|e| to_py(py, e.into()))?;
+        let dict = pyo3::types::PyDict::new(py);
+        dict.set_item("base", &plane.base)?;
+        dict.set_item("tip", &plane.tip)?;
+        dict.set_item("joints", &plane.joints)?;
+        dict.set_item("origin", plane.origin.to_vec())?;
+        dict.set_item("x", plane.x.to_vec())?;
+        dict.set_item("y", plane.y.to_vec())?;
+        dict.set_item("normal", plane.normal.to_vec())?;
+        dict.set_item("phi_offset", plane.phi_offset)?;
+        dict.set_item("normal_offset", plane.normal_offset)?;
+        dict.set_item("text", plane.to_string())?;
+        Ok((
+            Self {
+                d,
+                file: file.to_string(),
+            },
+            dict,
+        ))
     }
 
     /// The struct name `codegen` writes.
@@ -221,9 +268,67 @@ impl Arm {
         Ok((columns, array, reasons))
     }
 
+    /// A copy with link k's length (1-based) set to each given value, as `sweep --link`
+    /// sets it (a parameter's link becomes a constant).
+    fn with_lengths(&self, py: Python<'_>, lengths: Vec<(usize, f64)>) -> PyResult<Self> {
+        let mut d = self.d.clone();
+        let n = d.spec.n();
+        for (k, a) in lengths {
+            if k == 0 || k > n || !a.is_finite() {
+                let message = format!("link {k} = {a}: give links 1 to {n} and finite lengths");
+                return Err(to_py(
+                    py,
+                    Error::Invalid {
+                        field: "designs",
+                        message,
+                    },
+                ));
+            }
+            d.spec.joints[k - 1].a = Value::Const(a);
+        }
+        Ok(Self {
+            d,
+            file: self.file.clone(),
+        })
+    }
+
+    /// This arm as one design of a sweep: `(lengths, sfs_fraction, sfs_half_width,
+    /// start_h, outcome, t_end, closed, error)`, the CLI's CSV row (GIL released).
+    /// Defaults are the CLI's (`sweep::Request::default()`).
+    #[pyo3(signature = (circle=None, phi=None, grid=None))]
+    fn design(
+        &self,
+        py: Python<'_>,
+        circle: Option<(f64, f64)>,
+        phi: Option<f64>,
+        grid: Option<usize>,
+    ) -> PyResult<DesignRow> {
+        let defaults = nullspace_commands::sweep::Request::default();
+        let request = nullspace_commands::sweep::Request {
+            circle: circle.map_or(defaults.circle, |(r, c)| Circle { r, c }),
+            phi: phi.unwrap_or(defaults.phi),
+            grid: grid.unwrap_or(defaults.grid),
+            ..defaults
+        };
+        let (d, file) = (&self.d, self.file.as_str());
+        let row = py
+            .detach(|| nullspace_commands::sweep::design(d, file, &request))
+            .map_err(|e| to_py(py, e))?;
+        Ok((
+            row.lengths,
+            row.sfs_fraction,
+            row.sfs_half_width,
+            row.start_h,
+            row.outcome.map(|o| o.name()),
+            row.t_end,
+            row.closed,
+            row.error,
+        ))
+    }
+
     /// The study of [`Request`] with these keywords (the request's defaults for those not
     /// given), run with the GIL released; `provenance` is the call as the report quotes it.
-    #[pyo3(signature = (provenance, target=None, circle=None, line=None, grid=None, slice=None, starts=None, basis=None, certify=false, seconds=None))]
+    #[pyo3(signature = (provenance, target=None, circle=None, line=None, grid=None, slice=None, starts=None, basis=None, certify=false, seconds=None, progress=None))]
     #[allow(clippy::too_many_arguments)]
     fn analyze(
         &self,
@@ -238,6 +343,7 @@ impl Arm {
         basis: Option<String>,
         certify: bool,
         seconds: Option<f64>,
+        progress: Option<Py<PyAny>>,
     ) -> PyResult<Study> {
         let invalid =
             |field: &'static str, message: String| to_py(py, Error::Invalid { field, message });
@@ -284,6 +390,17 @@ impl Arm {
             provenance,
         };
         let (d, file) = (&self.d, self.file.as_str());
-        interruptible(py, || Study::run(d, file, request))?.map_err(|e| to_py(py, e))
+        // `progress(what, done, total)` from the calling thread, as the step changes
+        let latest = crate::study::Progress::default();
+        let shared = latest.clone();
+        let mut tick = |py: Python<'_>| -> PyResult<()> {
+            let step = latest.lock().ok().and_then(|mut s| s.take());
+            match (&progress, step) {
+                (Some(f), Some(step)) => f.call1(py, step).map(drop),
+                _ => Ok(()),
+            }
+        };
+        interruptible_with(py, || Study::run(d, file, request, shared), &mut tick)?
+            .map_err(|e| to_py(py, e))
     }
 }

@@ -19,6 +19,16 @@ const POLL: Duration = Duration::from_millis(50);
 
 /// `work()`, stopped by Ctrl-C (or any signal whose handler raises).
 pub fn interruptible<T: Send>(py: Python<'_>, work: impl FnOnce() -> T + Send) -> PyResult<T> {
+    interruptible_with(py, work, &mut |_| Ok(()))
+}
+
+/// [`interruptible`], calling `tick` on the calling thread (with the GIL) at every poll:
+/// where a progress bar is drawn.
+pub fn interruptible_with<T: Send>(
+    py: Python<'_>,
+    work: impl FnOnce() -> T + Send,
+    tick: &mut dyn FnMut(Python<'_>) -> PyResult<()>,
+) -> PyResult<T> {
     let flag = Arc::new(AtomicBool::new(false));
     std::thread::scope(|s| {
         let (done, mut finished) = channel::<()>();
@@ -42,9 +52,10 @@ pub fn interruptible<T: Send>(py: Python<'_>, work: impl FnOnce() -> T + Send) -
                 Ok(()) | Err(RecvTimeoutError::Disconnected) => return join(worker),
                 Err(RecvTimeoutError::Timeout) => {}
             }
-            if let Err(signal) = py.check_signals() {
+            if let Err(signal) = py.check_signals().and_then(|()| tick(py)) {
                 flag.store(true, Ordering::Relaxed);
                 // the work stops at its next check; its result (Interrupted) is dropped
+                // (also when the tick raised: a progress callback's error ends the call)
                 let _ = py.detach(|| worker.join());
                 return Err(signal);
             }

@@ -38,11 +38,37 @@ pub struct Study {
     command: String,
 }
 
+/// The step a study is at, for a progress bar: what, how many done of how many (0, 0
+/// where there is no count). Written by the study's thread, read by the caller's.
+pub type Progress = std::sync::Arc<std::sync::Mutex<Option<(String, usize, usize)>>>;
+
+/// The step in words, as the CLI's progress line says it.
+fn describe(step: analyze::Step) -> (String, usize, usize) {
+    use analysis::Stage;
+    match step {
+        analyze::Step::Study(Stage::Manifold) => {
+            ("self-motion manifold and critical points".into(), 0, 0)
+        }
+        analyze::Step::Study(Stage::Tracking { done, total }) => {
+            ("tracking the path".into(), done, total)
+        }
+        analyze::Step::Study(Stage::Map { grid }) => {
+            (format!("maps on a {grid}×{grid} torus"), 0, 0)
+        }
+        analyze::Step::Study(Stage::Quotient { samples }) => {
+            (format!("quotient torus: {samples} samples"), 0, 0)
+        }
+        analyze::Step::Certificate => ("proving the critical and algorithmic points".into(), 0, 0),
+        _ => ("analysing".into(), 0, 0),
+    }
+}
+
 /// The study's work on the arm's static shape.
 struct Run {
     options: analysis::StudyOptions,
     certify: Option<analysis::CertifyOptions>,
     command: String,
+    progress: Progress,
 }
 
 impl ArmWork for Run {
@@ -51,7 +77,12 @@ impl ArmWork for Run {
         self,
         arm: &Interpreted<N, M, R>,
     ) -> Self::Output {
-        let study = analyze::observe(arm, &self.options, self.certify.as_ref(), &mut |_| {})?;
+        let progress = &self.progress;
+        let study = analyze::observe(arm, &self.options, self.certify.as_ref(), &mut |step| {
+            if let Ok(mut latest) = progress.lock() {
+                *latest = Some(describe(step));
+            }
+        })?;
         let summary = analyze::summary(arm, &study)?;
         let json = serde_json::to_string_pretty(&summary).map_err(|e| Error::Internal {
             step: "serialising study.json",
@@ -73,7 +104,12 @@ impl ArmWork for Run {
 
 impl Study {
     /// Runs the study `request` asks for on the described arm.
-    pub fn run(d: &Description, file: &str, request: Request) -> Result<Self, Error> {
+    pub fn run(
+        d: &Description,
+        file: &str,
+        request: Request,
+        progress: Progress,
+    ) -> Result<Self, Error> {
         let options = request.options(d, file)?;
         let (command, certify) = (request.provenance, request.certify);
         analyze::with_described_arm(
@@ -83,6 +119,7 @@ impl Study {
                 options,
                 certify,
                 command,
+                progress,
             },
         )
     }

@@ -27,6 +27,16 @@ def peer(module: str):
         pytest.skip(f"{module} is not installed ({e}): pip install {module}")
 
 
+def cli() -> str:
+    """The `nullspace` command: $NULLSPACE_BIN, else the workspace's build."""
+    for path in [os.environ.get("NULLSPACE_BIN"), ROOT / "target/release/nullspace", ROOT / "target/debug/nullspace"]:
+        if path and os.access(path, os.X_OK):
+            return str(path)
+    if require_peers():
+        pytest.fail("no nullspace command: set NULLSPACE_BIN or `cargo build --release -p nullspace-cli`")
+    pytest.skip("no nullspace command: `cargo build --release -p nullspace-cli`")
+
+
 @pytest.fixture
 def paper() -> nullspace.Arm:
     return nullspace.Arm.from_toml(EXAMPLES / "paper.toml")

@@ -52,3 +52,24 @@ def test_ctrl_c_stops_a_large_batched_evaluate():
     assert stopped < WITHIN, f"stopped {stopped:.3f} s after SIGINT"
     assert arm.evaluate(q[:3])["manipulability"].shape == (3,)
 
+
+
+def test_progress_reports_the_steps_and_a_tqdm_bar_draws_them(capsys):
+    arm = _seven_r()
+    seen = []
+    arm.analyze(target=(2.5, 1.0), grid=64, progress=lambda what, done, total: seen.append((what, done, total)))
+    whats = [w for w, _, _ in seen]
+    assert any("tracking" in w for w in whats), seen
+    tracking = [(d, t) for w, d, t in seen if "tracking" in w]
+    assert all(0 <= d <= t for d, t in tracking) and tracking == sorted(tracking)
+    # a callback that raises ends the call with its exception
+    def boom(*_):
+        raise ValueError("stop here")
+
+    with pytest.raises(ValueError, match="stop here"):
+        arm.analyze(target=(2.5, 1.0), grid=64, progress=boom)
+    from conftest import peer
+
+    peer("tqdm")
+    arm.analyze(target=(2.5, 1.0), grid=64, progress=True)
+    assert "tracking the path" in capsys.readouterr().err

@@ -10,17 +10,7 @@ import numpy as np
 import pytest
 
 import nullspace
-from conftest import EXAMPLES, ROOT, require_peers
-
-
-def cli() -> str:
-    """The `nullspace` command: $NULLSPACE_BIN, else the workspace's build."""
-    for path in [os.environ.get("NULLSPACE_BIN"), ROOT / "target/release/nullspace", ROOT / "target/debug/nullspace"]:
-        if path and os.access(path, os.X_OK):
-            return str(path)
-    if require_peers():
-        pytest.fail("no nullspace command: set NULLSPACE_BIN or `cargo build --release -p nullspace-cli`")
-    pytest.skip("no nullspace command: `cargo build --release -p nullspace-cli`")
+from conftest import EXAMPLES, ROOT, cli, peer, require_peers
 
 
 @pytest.fixture(scope="module")
@@ -106,10 +96,39 @@ def test_an_unwritable_directory_is_an_os_error(tmp_path, paper_study):
     assert isinstance(e.value, OSError)
 
 
-def test_the_notebook_view_shows_the_tables_and_figures(paper_study):
-    page = paper_study._repr_html_()
-    assert "Critical points" in page and page.count("<img") >= 3 and "data:image/png;base64," in page
-    assert "global max" in str(paper_study)
+def test_the_notebook_view_is_html_tables_and_two_figures():
+    # at the default grid, as a notebook user runs it: a few hundred kB, not megabytes
+    study = nullspace.Arm.from_toml(EXAMPLES / "paper.toml").analyze(target=(2, 0), circle=(1, 3))
+    page = study._repr_html_()
+    assert len(page.encode()) < 400_000, len(page.encode())
+    assert "<pre" not in page and page.count("<table") == 3
+    assert page.count("<tr>") == 1 + 12 + 1 + 1 + 1 + len(study.tracking)  # header rows + rows
+    assert "12 critical points of H" in page and "global max" in page and "consistent with the topology" in page
+    assert page.count("<img") == 2 and "data:image/png;base64," in page and "data:image/svg+xml;base64," in page
+    assert "global max" in str(study)
+
+
+def test_frames_have_named_typed_columns(paper_study):
+    pd = peer("pandas")
+    pl = peer("polars")
+    points = paper_study.to_pandas()
+    assert list(points.columns) == ["point", "theta_1", "theta_2", "theta_3", "h", "curvature", "kappa_1", "kind", "index", "component", "global_max"]
+    assert len(points) == 12 and points["kind"].dtype == "category" and points["global_max"].dtype == "boolean"
+    assert str(points["h"].dtype) == "float64" and str(points["index"].dtype) == "int64"
+    assert points.loc[points["global_max"], "h"].tolist() == [p.h for p in paper_study.critical_points if p.global_max]
+    np.testing.assert_array_equal(points[["theta_1", "theta_2", "theta_3"]].to_numpy(), np.array([p.theta for p in paper_study.critical_points]))
+    runs = paper_study.to_pandas("runs")
+    assert list(runs.columns)[:5] == ["start", "method", "outcome", "t_end", "closed"] and len(runs) == len(paper_study.tracking)
+    assert runs["outcome"].tolist() == [t.outcome for t in paper_study.tracking] and runs["outcome"].dtype == "category"
+    # undecided (a run that did not complete) is a missing value, not False
+    assert [None if v is pd.NA else v for v in runs["closed"].tolist()] == [t.closed for t in paper_study.tracking]
+    assert runs["closed"].isna().sum() == sum(t.closed is None for t in paper_study.tracking) > 0
+    frame = paper_study.to_polars()
+    assert frame.schema["kind"] == pl.Categorical and frame.schema["index"] == pl.Int64 and frame.schema["global_max"] == pl.Boolean
+    assert frame["h"].to_list() == points["h"].tolist()
+    assert paper_study.to_polars("runs").height == len(runs)
+    with pytest.raises(nullspace.ArgumentError, match="critical_points"):
+        paper_study.to_pandas("points")
 
 
 @pytest.mark.parametrize(

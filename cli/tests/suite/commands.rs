@@ -1143,3 +1143,77 @@ fn analyze_certify_proves_the_critical_points_or_says_why_not() {
         assert!(!dir.join("bad").exists());
     }
 }
+
+/// A URDF goes wherever a TOML goes: codegen writes the solver of the equivalent TOML,
+/// analyze runs on a chain with fixed joints and a branch (`--tip`), and the chain and
+/// plane are said on standard error; URDF options with a TOML file are refused.
+#[test]
+fn a_urdf_arm_goes_where_a_toml_arm_goes() {
+    let dir = scratch("urdf");
+    let urdf = root().join("examples/urdf/three_r.urdf");
+    let toml = dir.join("three_r.toml");
+    std::fs::write(
+        &toml,
+        "name = \"ThreeR\"\n[[joint]]\nkind = \"revolute\"\na = 1.0\nlimits = [-2.5, 2.5]\n\
+         [[joint]]\nkind = \"revolute\"\na = 0.8\nlimits = [-2.8, 2.8]\n\
+         [[joint]]\nkind = \"revolute\"\na = 0.6\n",
+    )
+    .unwrap();
+    let code = |arm: &Path| {
+        let (rc, out, err) = run(bin().arg("codegen").arg(arm));
+        assert_eq!(rc, 0, "{err}");
+        // the header names the file it came from; the code is the same
+        out.lines().skip(1).collect::<Vec<_>>().join("\n")
+    };
+    assert_eq!(code(&urdf), code(&toml));
+
+    let offsets = root().join("examples/urdf/four_r_offsets.urdf");
+    let out = dir.join("four");
+    let (rc, text, err) = run(bin()
+        .arg("analyze")
+        .arg(&offsets)
+        .args([
+            "--tip",
+            "flange",
+            "--target",
+            "1.5,0.8",
+            "--grid",
+            "16",
+            "--no-animations",
+            "-q",
+            "--out",
+        ])
+        .arg(&out));
+    assert_eq!(rc, 0, "{err}");
+    assert!(
+        err.contains("chain `world` → `flange` (j1, j2, j3, j4)")
+            && err.contains("the tip link's angle is φ + 0.500000 rad"),
+        "{err}"
+    );
+    assert!(
+        text.contains("global max") && out.join("study.json").exists(),
+        "{text}"
+    );
+
+    let (rc, _, err) = run(bin().arg("eval").arg(&offsets).args(["--q", "0,0,0,0"]));
+    assert_eq!(rc, 65, "{err}");
+    // placed on the <robot> element
+    let robot = std::fs::read_to_string(&offsets)
+        .unwrap()
+        .lines()
+        .position(|l| l.starts_with("<robot"))
+        .unwrap()
+        + 1;
+    assert!(
+        err.contains(&format!(
+            ":{robot}:1: 2 leaf links below `world` (flange, camera): name the tip"
+        )),
+        "{err}"
+    );
+    let (rc, _, err) = run(bin()
+        .arg("eval")
+        .arg(&toml)
+        .args(["--base", "b", "--q", "0,0,0"]));
+    assert_eq!(rc, 64, "{err}");
+    assert!(err.contains("--base: applies to URDF files"), "{err}");
+}
