@@ -362,9 +362,11 @@ where
     worst
 }
 
+// Three tests by size, not one: a failure names its group, and the harness can run them
+// side by side.
 #[test]
-fn generated_code_agrees_with_the_reference() {
-    let runs = [
+fn generated_code_agrees_with_the_reference_up_to_five_joints() {
+    report([
         agreement("Paper", &Paper),
         agreement(
             "PaperFields",
@@ -385,6 +387,12 @@ fn generated_code_agrees_with_the_reference() {
         agreement("R5", &R5),
         agreement("Pose5", &Pose5 { t: -0.7 }),
         agreement("Mixed5", &Mixed5),
+    ]);
+}
+
+#[test]
+fn generated_code_agrees_with_the_reference_with_six_and_seven_joints() {
+    report([
         agreement("R6", &R6),
         agreement("Pose6", &Pose6),
         agreement("Prrrrr", &Prrrrr),
@@ -399,6 +407,12 @@ fn generated_code_agrees_with_the_reference() {
         ),
         agreement("R7", &R7),
         agreement("PoseMixed7", &PoseMixed7),
+    ]);
+}
+
+#[test]
+fn generated_code_agrees_with_the_reference_with_eight_to_ten_joints() {
+    report([
         agreement("R8", &R8),
         agreement("Pose8", &Pose8),
         agreement("R9", &R9),
@@ -414,14 +428,15 @@ fn generated_code_agrees_with_the_reference() {
                 a7: 0.5,
             },
         ),
-    ];
+    ]);
+}
+
+/// The worst discrepancy per quantity over the designs (each design asserted its own).
+fn report<const K: usize>(runs: [Discrepancy; K]) {
     let worst = runs
         .into_iter()
         .fold(Discrepancy::default(), Discrepancy::max);
-    println!(
-        "worst per quantity over {} designs × {CONFIGS} configurations:",
-        25
-    );
+    println!("worst per quantity over {K} designs × {CONFIGS} configurations:");
     for (field, v) in worst.fields() {
         println!("  {field:>24}: {v:.2e}");
     }
