@@ -117,22 +117,25 @@ class Study:
         return self._native.write(os.fspath(out_dir), figures, report, animations)
 
     def _columns(self, table: str) -> "list[tuple[str, str, list]]":
-        """The columns of ``table`` as (name, type, values), type one of int, float, str,
-        bool (None where a value is missing)."""
+        """The columns of ``table`` as (name, type, values), type one of int, int? (with
+        missing values: a degenerate point has no Morse index), float, str, bool (None
+        where a value is missing)."""
         n = self._dict["arm"]["n"]
         if table == "critical_points":
             rows = self._dict["critical_points"]
             r = self._dict["arm"]["r"]
             cols = [("point", "int", list(range(len(rows))))]
             cols += [(f"theta_{k + 1}", "float", [p["theta"][k] for p in rows]) for k in range(n)]
-            cols += [("h", "float", [p["h"] for p in rows]), ("curvature", "float", [p["curvature"] for p in rows])]
+            # the largest principal curvature: what classifies a maximum (every r)
+            top = [max(p["curvature_eigenvalues"]) if p["curvature_eigenvalues"] else None for p in rows]
+            cols += [("h", "float", [p["h"] for p in rows]), ("max_kappa", "float", top)]
             cols += [
                 (f"kappa_{k + 1}", "float", [p["curvature_eigenvalues"][k] if k < len(p["curvature_eigenvalues"]) else None for p in rows])
                 for k in range(r)
             ]
             cols += [
                 ("kind", "str", [p["kind"] for p in rows]),
-                ("index", "int", [p["index"] for p in rows]),
+                ("index", "int?", [p["index"] for p in rows]),
                 ("component", "int", [p["component"] for p in rows]),
                 ("global_max", "bool", [p["global_max"] for p in rows]),
             ]
@@ -152,15 +155,16 @@ class Study:
 
     def to_pandas(self, table: str = "critical_points") -> Any:
         """The critical points (``table="critical_points"``: one row per point, θ per joint,
-        H, the curvatures, kind, Morse index, component) or the tracking runs
-        (``"runs"``: start, method, outcome, t_end, closed, θ at the end) as a pandas
-        DataFrame with typed columns: int64, float64, category for the words, boolean
+        H, the largest principal curvature and each one, kind, Morse index, component) or
+        the tracking runs (``"runs"``: start, method, outcome, t_end, closed, θ at the end)
+        as a pandas DataFrame with typed columns: int64 (Int64, nullable, for the Morse
+        index, which a degenerate point lacks), float64, category for the words, boolean
         (nullable) for the flags. pandas is imported only here (``pip install pandas``)."""
         try:
             import pandas as pd
         except ImportError as e:
             raise ImportError(f"to_pandas needs pandas: pip install pandas ({e})") from None
-        dtypes = {"int": "int64", "float": "float64", "str": "category", "bool": "boolean"}
+        dtypes = {"int": "int64", "int?": "Int64", "float": "float64", "str": "category", "bool": "boolean"}
         return pd.DataFrame({name: pd.Series(values, dtype=dtypes[kind]) for name, kind, values in self._columns(table)})
 
     def to_polars(self, table: str = "critical_points") -> Any:
@@ -170,7 +174,7 @@ class Study:
             import polars as pl
         except ImportError as e:
             raise ImportError(f"to_polars needs polars: pip install polars ({e})") from None
-        dtypes = {"int": pl.Int64, "float": pl.Float64, "str": pl.Categorical, "bool": pl.Boolean}
+        dtypes = {"int": pl.Int64, "int?": pl.Int64, "float": pl.Float64, "str": pl.Categorical, "bool": pl.Boolean}
         return pl.DataFrame([pl.Series(name, values, dtype=dtypes[kind]) for name, kind, values in self._columns(table)])
 
     def _repr_html_(self) -> str:
@@ -193,7 +197,7 @@ class Study:
                 f"{len(d['critical_points'])} critical points of H",
                 ["#", "θ", "H", "max κ", "kind", "index", "component", ""],
                 [
-                    [k, ", ".join(f"{t:.4f}" for t in p["theta"]), p["h"], p["curvature"], p["kind"], p["index"], p["component"], "global max" if p["global_max"] else ""]
+                    [k, ", ".join(f"{t:.4f}" for t in p["theta"]), p["h"], max(p["curvature_eigenvalues"], default=None), p["kind"], p["index"], p["component"], "global max" if p["global_max"] else ""]
                     for k, p in enumerate(d["critical_points"])
                 ],
             )

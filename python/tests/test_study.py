@@ -112,9 +112,9 @@ def test_frames_have_named_typed_columns(paper_study):
     pd = peer("pandas")
     pl = peer("polars")
     points = paper_study.to_pandas()
-    assert list(points.columns) == ["point", "theta_1", "theta_2", "theta_3", "h", "curvature", "kappa_1", "kind", "index", "component", "global_max"]
+    assert list(points.columns) == ["point", "theta_1", "theta_2", "theta_3", "h", "max_kappa", "kappa_1", "kind", "index", "component", "global_max"]
     assert len(points) == 12 and points["kind"].dtype == "category" and points["global_max"].dtype == "boolean"
-    assert str(points["h"].dtype) == "float64" and str(points["index"].dtype) == "int64"
+    assert str(points["h"].dtype) == "float64" and str(points["index"].dtype) == "Int64"
     assert points.loc[points["global_max"], "h"].tolist() == [p.h for p in paper_study.critical_points if p.global_max]
     np.testing.assert_array_equal(points[["theta_1", "theta_2", "theta_3"]].to_numpy(), np.array([p.theta for p in paper_study.critical_points]))
     runs = paper_study.to_pandas("runs")
@@ -129,6 +129,19 @@ def test_frames_have_named_typed_columns(paper_study):
     assert paper_study.to_polars("runs").height == len(runs)
     with pytest.raises(nullspace.ArgumentError, match="critical_points"):
         paper_study.to_pandas("points")
+
+
+def test_frames_and_the_notebook_view_of_an_arm_with_r_2():
+    # not the paper's: four joints, a surface of critical points with several curvatures each
+    peer("pandas")
+    arm = nullspace.Arm(joints=[nullspace.revolute(a) for a in (1.1, 0.9, 0.7, 0.5)])
+    study = arm.analyze(target=(1.5, 0.8), circle=(0.2, 1.6), grid=16)
+    points = study.to_pandas()
+    assert [c for c in points.columns if c.startswith("kappa_")] == ["kappa_1", "kappa_2"]
+    np.testing.assert_array_equal(points["max_kappa"], [max(p.curvature_eigenvalues) for p in study.critical_points])
+    assert (points.loc[points["kind"] == "maximum", "max_kappa"] < 0).all()
+    page = study._repr_html_()
+    assert page.count("<tr>") == 1 + len(points) + 1 + len(study.components) + 1 + len(study.tracking)
 
 
 @pytest.mark.parametrize(
