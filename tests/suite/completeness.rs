@@ -164,7 +164,7 @@ fn five_joints_two_topologies() {
     );
 }
 
-#[ignore = "slow: CI runs it (cargo test --workspace --tests -- --ignored)"]
+#[ignore = "slow: CI runs it (cargo test --tests -- --ignored)"]
 #[test]
 fn six_and_seven_joints() {
     let six = |x: f64| [1.0, 0.9, 0.8, 0.7, 0.6, 0.5, x];
@@ -190,7 +190,7 @@ fn six_and_seven_joints() {
 /// The 7R arm at (2, 0), where every Betti number but b₀ and b₅ exceeds 1: complete only
 /// after the third quadrupling of the seeds (634 points; 8192 seeds left Σ = −2), 7 s in
 /// the test profile.
-#[ignore = "slow: CI runs it (cargo test --workspace --tests -- --ignored)"]
+#[ignore = "slow: CI runs it (cargo test --tests -- --ignored)"]
 #[test]
 fn seven_joints_with_every_betti_number() {
     let seven = [1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 2.0];

@@ -215,7 +215,7 @@ fn tracking_for_r_2_position_and_pose() {
 /// equations on the θ1-quotient), each with g = 0, ZᵀBZ and J_e singular, and each
 /// algorithmic stop of an invertible-workspace sweep (found by tracking, another method)
 /// at the radius of one of them.
-#[ignore = "slow: CI runs it (cargo test --workspace --tests -- --ignored)"]
+#[ignore = "slow: CI runs it (cargo test --tests -- --ignored)"]
 #[test]
 fn algorithmic_points_of_a_4r_arm() {
     use nullspace_analysis::algorithmic_points;
@@ -314,7 +314,7 @@ fn two_stage_for_any_arm() {
 /// the critical points found equals χ = V − E + F of the component's mesh, computed from
 /// the level set alone. Position and pose tasks, revolute and prismatic joints, targets
 /// whose manifolds have different topologies (χ = 2, −2, −4, −6).
-#[ignore = "slow: CI runs it (cargo test --workspace --tests -- --ignored)"]
+#[ignore = "slow: CI runs it (cargo test --tests -- --ignored)"]
 #[test]
 fn morse_counts_match_the_mesh_on_r_2_manifolds() {
     use nullspace_analysis::{StudyOptions, self_motion};

@@ -159,7 +159,7 @@ fn check<const N: usize, const M: usize, const R: usize>(
     worst
 }
 
-#[ignore = "slow: CI runs it (cargo test --workspace --tests -- --ignored)"]
+#[ignore = "slow: CI runs it (cargo test --tests -- --ignored)"]
 #[test]
 fn every_criterion_agrees_on_25_random_designs() {
     let mut runner = TestRunner::deterministic();

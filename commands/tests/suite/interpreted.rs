@@ -216,7 +216,7 @@ mod soak {
         }
     }
 
-    #[ignore = "slow: CI runs it (cargo test --workspace --tests -- --ignored)"]
+    #[ignore = "slow: CI runs it (cargo test --tests -- --ignored)"]
     #[test]
     fn random_designs_through_the_whole_analysis() {
         let count = if std::env::var_os("NULLSPACE_LONG_TESTS").is_some() {

@@ -45,7 +45,7 @@ fn check(name: &str, l: &TextLayout) {
     }
 }
 
-#[ignore = "slow: CI runs it (cargo test --workspace --tests -- --ignored)"]
+#[ignore = "slow: CI runs it (cargo test --tests -- --ignored)"]
 #[test]
 fn labels_are_neither_clipped_nor_overlapping() {
     let track = TrackOptions {

@@ -83,7 +83,7 @@ suite! {
     bases_position_3: 3, 2, 1;
     bases_position_5: 5, 2, 3;
     bases_pose_4: 4, 3, 1;
-    #[ignore = "slow: CI runs it (cargo test --workspace --tests -- --ignored)"]
+    #[ignore = "slow: CI runs it (cargo test --tests -- --ignored)"]
     bases_pose_6: 6, 3, 3;
 }
 

@@ -89,7 +89,7 @@ fn expand(src: &str) -> Result<(), TestCaseError> {
 proptest! {
     #![proptest_config(ProptestConfig { cases: if std::env::var_os("NULLSPACE_LONG_TESTS").is_some() { 50_000 } else { 2000 }, failure_persistence: None, ..ProptestConfig::default() })]
     #[test]
-    #[ignore = "slow: CI runs it (cargo test --workspace --tests -- --ignored)"]
+    #[ignore = "slow: CI runs it (cargo test --tests -- --ignored)"]
     fn random_attributes_never_panic(src in item()) {
         expand(&src)?;
     }
