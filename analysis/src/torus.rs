@@ -9,18 +9,8 @@ use nullspace_runtime::{JointKind, PlanarArm};
 /// The first primes, one Halton base per joint (up to [`MAX_JOINTS`](nullspace_runtime::MAX_JOINTS)).
 const PRIMES: [u32; 16] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53];
 
-/// Wraps an angle to (−π, π].
-///
-/// # Example
-/// ```
-/// use nullspace_analysis::wrap;
-/// assert!((wrap(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-12);
-/// ```
-pub fn wrap(a: f64) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    let w = a.rem_euclid(TAU);
-    if w > PI { w - TAU } else { w }
-}
+// (in the runtime, where the URDF reader takes its angles to (−π, π] too)
+pub use nullspace_runtime::wrap;
 
 /// θ with its revolute coordinates wrapped to (−π, π] (prismatic ones as they are).
 ///

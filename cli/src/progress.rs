@@ -4,7 +4,6 @@
 use std::time::Duration;
 
 use indicatif::{ProgressBar, ProgressStyle};
-use nullspace_analysis::Stage;
 use nullspace_commands::analyze::Step;
 
 /// A spinner, hidden when `quiet`.
@@ -23,39 +22,21 @@ pub fn spinner(quiet: bool) -> ProgressBar {
     bar
 }
 
-/// Shows `step` of `analyze` on `bar`.
+/// Shows `step` of `analyze` on `bar`: its words, and a bar for a step that counts.
 pub fn show(bar: &ProgressBar, step: Step) {
-    match step {
-        Step::Study(Stage::Manifold) => {
-            bar.set_message("finding the self-motion manifold and its critical points")
-        }
-        Step::Study(Stage::Tracking { done, total }) => {
+    let (what, count) = step.describe();
+    match count {
+        Some((done, total)) => {
             bar.set_style(
                 ProgressStyle::with_template("{spinner} {msg} [{bar:30}] {pos}/{len}")
                     .unwrap_or(ProgressStyle::default_bar()),
             );
             bar.set_length(total as u64);
             bar.set_position(done as u64);
-            bar.set_message("tracking the path from each critical point");
         }
-        Step::Study(Stage::Map { grid }) => {
-            bar.set_style(ProgressStyle::default_spinner());
-            bar.set_message(format!("θ2–θ3 maps on a {grid}×{grid} torus"));
-        }
-        Step::Study(Stage::Quotient { samples }) => {
-            bar.set_style(ProgressStyle::default_spinner());
-            bar.set_message(format!(
-                "the θ1-quotient torus: {samples} samples, algorithmic singular points"
-            ));
-        }
-        Step::Certificate => {
-            bar.set_style(ProgressStyle::default_spinner());
-            bar.set_message(
-                "proving the critical and algorithmic singular points (interval branch-and-prune)",
-            );
-        }
-        _ => {}
+        None => bar.set_style(ProgressStyle::default_spinner()),
     }
+    bar.set_message(what);
 }
 
 /// A bar over `total` designs, hidden when `quiet`.

@@ -379,6 +379,45 @@ pub enum Step {
     Certificate,
 }
 
+impl Step {
+    /// What the step does, in words, and for a step that counts, how many of how many
+    /// are done: what every front end's progress display shows.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_analysis::Stage;
+    /// use nullspace_commands::analyze::Step;
+    /// let (what, count) = Step::Study(Stage::Tracking { done: 2, total: 12 }).describe();
+    /// assert_eq!((what.as_str(), count), ("tracking the path from each critical point", Some((2, 12))));
+    /// ```
+    pub fn describe(self) -> (String, Option<(usize, usize)>) {
+        match self {
+            Self::Study(Stage::Manifold) => (
+                "finding the self-motion manifold and its critical points".into(),
+                None,
+            ),
+            Self::Study(Stage::Tracking { done, total }) => (
+                "tracking the path from each critical point".into(),
+                Some((done, total)),
+            ),
+            Self::Study(Stage::Map { grid }) => {
+                (format!("θ2–θ3 maps on a {grid}×{grid} torus"), None)
+            }
+            Self::Study(Stage::Quotient { samples }) => (
+                format!("the θ1-quotient torus: {samples} samples, algorithmic singular points"),
+                None,
+            ),
+            Self::Certificate => (
+                "proving the critical and algorithmic singular points (interval branch-and-prune)"
+                    .into(),
+                None,
+            ),
+            // (Stage may grow)
+            Self::Study(_) => ("analysing".into(), None),
+        }
+    }
+}
+
 /// Runs the study `request` asks for and writes `study.json`, the figures, the report and
 /// the animations to `out`, calling `on` as each step starts.
 ///

@@ -18,7 +18,7 @@ mod table;
 
 pub use quantities::{Entry, Quantities, names};
 use quantities::{VELOCITY, row};
-pub use table::{Table, table};
+pub use table::{ROWS_PER_BLOCK, Table, table};
 
 /// `eval`'s work on one arm type: `rows` configurations of n values each, row-major.
 struct Eval<'a> {

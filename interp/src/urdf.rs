@@ -16,6 +16,7 @@
 //! [`DescriptionError`]s at the element's line and column.
 
 use nalgebra::{Matrix3, Rotation3, Vector3};
+use nullspace_runtime::wrap;
 
 use crate::description::{Description, DescriptionError};
 use crate::parts::{self, Field, JointParts, Number, Parts};
@@ -540,13 +541,6 @@ fn planar(
             },
         },
     ))
-}
-
-/// An angle in (−π, π].
-fn wrap(a: f64) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    let w = a - TAU * ((a + PI) / TAU).ceil() + TAU;
-    if w <= -PI { w + TAU } else { w }
 }
 
 #[cfg(test)]

@@ -173,9 +173,10 @@ class Arm:
     ):
         values = []
         for key, v in (parameters or {}).items():
-            v = _number(v, f"parameters[{json.dumps(str(key))}]")
+            where = f"parameters[{json.dumps(str(key))}]"
+            v = _number(v, where)
             if isinstance(v, str):
-                raise ArgumentError(f"parameters[{json.dumps(str(key))}] must be a number, not {v!r}")
+                raise ArgumentError(f"{where} must be a number, not {v!r}")
             values.append((str(key), v))
         self._native = _native.Arm.from_parts(name, task, criterion, _joint_parts(list(joints)), values)
 
@@ -221,12 +222,12 @@ class Arm:
     ) -> "Arm":
         """The planar chain of a URDF file (a path, or the XML text itself) from the link
         ``base`` (default: the root link) to ``tip`` (default: the one leaf below it).
-        Every revolute or continuous axis must be parallel, prismatic axes in the plane
-        normal to them, and every joint in one such plane; fixed joints fold into the next
-        joint. ``arm.plane`` says where the plane lies in the base link's frame: the task
-        frame's ``origin`` (the first moving joint), its ``x``, ``y`` and ``normal`` axes,
-        the chain's ``joints``, and ``phi_offset`` (the tip link's angle is the pose task's
-        φ plus it). Anything else raises :class:`DescriptionError` at the joint, saying why.
+        Every revolute or continuous axis must be parallel and prismatic axes in the plane
+        normal to them (offsets along the axes change nothing in the plane); fixed joints
+        fold into the next joint. ``arm.plane`` says where the plane lies in the base link's
+        frame: the task frame's ``origin`` (the first moving joint), its ``x``, ``y`` and
+        ``normal`` axes, the chain's ``joints``, ``phi_offset`` (the tip link's angle is the
+        pose task's φ plus it) and ``normal_offset`` (the tip's distance from the plane). Anything else raises :class:`DescriptionError` at the joint, saying why.
         """
         text, file = _text_of(source, "from_urdf", "<urdf>", lambda s: s.lstrip().startswith("<"))
         native, plane = _native.Arm.from_urdf(text, file, base, tip, task)

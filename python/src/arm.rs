@@ -38,9 +38,6 @@ type DesignRow = (
     Option<String>,
 );
 
-/// Rows from which a batched `evaluate` stops on Ctrl-C (fewer take milliseconds).
-const INTERRUPTIBLE_ROWS: usize = 4096;
-
 /// A keyword joint as `from_parts` takes it: `(kind, a, theta, limits)`.
 type JointParts = (String, Number, Option<Number>, Option<Vec<f64>>);
 
@@ -254,9 +251,9 @@ impl Arm {
             .map(|v| v.iter().map(String::as_str).collect());
         let (d, file) = (&self.d, self.file.as_str());
         let work = || eval::table(d, file, q, qd, want.as_deref());
-        // a thread of its own only for batches that take long enough to want Ctrl-C
-        // (spawning one costs more than evaluating a few rows)
-        let table = if q.len() / self.d.spec.n().max(1) >= INTERRUPTIBLE_ROWS {
+        // a thread of its own only for a batch of at least one block, the unit the table
+        // stops at (spawning one costs more than evaluating a few rows)
+        let table = if q.len() / self.d.spec.n().max(1) >= eval::ROWS_PER_BLOCK {
             interruptible(py, work)?
         } else {
             py.detach(work)

@@ -22,14 +22,7 @@ pub fn to_py(py: Python<'_>, error: Error) -> PyErr {
             ));
         }
     };
-    let raised = py
-        .import("nullspace.errors")
-        .and_then(|m| m.getattr(class))
-        .and_then(|class| class.call1((message,)));
-    match raised {
-        Ok(e) => PyErr::from_value(e),
-        Err(e) => e,
-    }
+    raise(py, class, (message,))
 }
 
 /// A keyword arm's error as a `DescriptionError` whose `field` is the keyword's path.
@@ -54,10 +47,16 @@ fn description(
     column: usize,
     field: Option<String>,
 ) -> PyErr {
+    raise(py, "DescriptionError", (message, file, line, column, field))
+}
+
+/// `nullspace.errors.<class>(*args)` as the error to raise (or the error that building it
+/// raised).
+fn raise<'py>(py: Python<'py>, class: &str, args: impl pyo3::call::PyCallArgs<'py>) -> PyErr {
     let raised = py
         .import("nullspace.errors")
-        .and_then(|m| m.getattr("DescriptionError"))
-        .and_then(|class| class.call1((message, file, line, column, field)));
+        .and_then(|m| m.getattr(class))
+        .and_then(|class| class.call1(args));
     match raised {
         Ok(e) => PyErr::from_value(e),
         Err(e) => e,

@@ -42,27 +42,6 @@ pub struct Study {
 /// where there is no count). Written by the study's thread, read by the caller's.
 pub type Progress = std::sync::Arc<std::sync::Mutex<Option<(String, usize, usize)>>>;
 
-/// The step in words, as the CLI's progress line says it.
-fn describe(step: analyze::Step) -> (String, usize, usize) {
-    use analysis::Stage;
-    match step {
-        analyze::Step::Study(Stage::Manifold) => {
-            ("self-motion manifold and critical points".into(), 0, 0)
-        }
-        analyze::Step::Study(Stage::Tracking { done, total }) => {
-            ("tracking the path".into(), done, total)
-        }
-        analyze::Step::Study(Stage::Map { grid }) => {
-            (format!("maps on a {grid}×{grid} torus"), 0, 0)
-        }
-        analyze::Step::Study(Stage::Quotient { samples }) => {
-            (format!("quotient torus: {samples} samples"), 0, 0)
-        }
-        analyze::Step::Certificate => ("proving the critical and algorithmic points".into(), 0, 0),
-        _ => ("analysing".into(), 0, 0),
-    }
-}
-
 /// The study's work on the arm's static shape.
 struct Run {
     options: analysis::StudyOptions,
@@ -80,7 +59,9 @@ impl ArmWork for Run {
         let progress = &self.progress;
         let study = analyze::observe(arm, &self.options, self.certify.as_ref(), &mut |step| {
             if let Ok(mut latest) = progress.lock() {
-                *latest = Some(describe(step));
+                let (what, count) = step.describe();
+                let (done, total) = count.unwrap_or((0, 0));
+                *latest = Some((what, done, total));
             }
         })?;
         let summary = analyze::summary(arm, &study)?;

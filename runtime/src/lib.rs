@@ -78,6 +78,8 @@ pub use optimality::{
 };
 pub use real::Real;
 pub use safe::{CheckedQuantity, EvalError, SafeArm, Tolerances};
+#[cfg(feature = "std")]
+pub use step::wrap;
 pub use step::{extended_jacobian_velocity, extended_system, task_error};
 pub use taylor::Taylor;
 

@@ -59,6 +59,20 @@ pub fn task_error<const M: usize>(x_d: &SVector<f64, M>, f: &SVector<f64, M>) ->
     e
 }
 
+/// Wraps an angle to (−π, π]: the one convention for configurations and angles read in.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::wrap;
+/// assert!((wrap(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-12);
+/// ```
+#[cfg(feature = "std")]
+pub fn wrap(a: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    let w = a.rem_euclid(TAU);
+    if w > PI { w - TAU } else { w }
+}
+
 /// One evaluation of the extended Jacobian method: θ̇ solving
 /// J_e θ̇ = [ẋ_d + K (x_d − f(θ)) ; −K g] with J_e = [J ; y] and the adjugate g, y
 /// (`PlanarArm::optimality_constraint`). No allocation; `None` where J_e is singular.

@@ -87,7 +87,7 @@ impl ArmWork for Fill<'_> {
         if let Some(bundle) = bundle
             && width > 0
         {
-            blocks(&mut values, &mut reasons, width, |i, out, reason| {
+            blocks(&mut values, &mut reasons, width, &|i, out, reason| {
                 let q = SVector::<f64, N>::from_column_slice(&self.q[i * N..(i + 1) * N]);
                 let e = arm.evaluate(&q);
                 let mut start = 0;
@@ -103,7 +103,7 @@ impl ArmWork for Fill<'_> {
                 &mut values[width..],
                 &mut reasons[1..],
                 width,
-                |i, out, reason| {
+                &|i, out, reason| {
                     *reason = put(at(i + 1), out);
                 },
             )?;
@@ -116,28 +116,33 @@ impl ArmWork for Fill<'_> {
     }
 }
 
-/// Rows per block: the flag a caller may raise (Ctrl-C in Python) is read between blocks.
-const BLOCK: usize = 4096;
+/// Rows per block: the flag a caller may raise (Ctrl-C in Python) is read between blocks,
+/// so a table of fewer rows is not worth watching.
+pub const ROWS_PER_BLOCK: usize = 4096;
+
+/// Writes row `i`'s values and its reason (why a value is undefined, if one is).
+type FillRow<'a> = dyn Fn(usize, &mut [f64], &mut Option<String>) + Sync + 'a;
 
 /// `fill(i, row i's values, row i's reason)` for every row, in parallel within blocks of
-/// [`BLOCK`] rows; `Err(Interrupted)` between blocks once the caller's flag is raised.
+/// [`ROWS_PER_BLOCK`] rows; `Err(Interrupted)` between blocks once the caller's flag is
+/// raised. (`fill` behind `dyn`: rayon's generics compiled once, not per arm shape.)
 fn blocks(
     values: &mut [f64],
     reasons: &mut [Option<String>],
     width: usize,
-    fill: impl Fn(usize, &mut [f64], &mut Option<String>) + Sync,
+    fill: &FillRow<'_>,
 ) -> Result<(), Error> {
     use rayon::prelude::*;
     let chunks = values
-        .chunks_mut(BLOCK * width)
-        .zip(reasons.chunks_mut(BLOCK));
+        .chunks_mut(ROWS_PER_BLOCK * width)
+        .zip(reasons.chunks_mut(ROWS_PER_BLOCK));
     for (b, (values, reasons)) in chunks.enumerate() {
         nullspace_analysis::interrupt::check()?;
         values
             .par_chunks_mut(width)
             .zip(reasons.par_iter_mut())
             .enumerate()
-            .for_each(|(i, (out, reason))| fill(b * BLOCK + i, out, reason));
+            .for_each(|(i, (out, reason))| fill(b * ROWS_PER_BLOCK + i, out, reason));
     }
     Ok(())
 }
