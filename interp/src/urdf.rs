@@ -105,6 +105,8 @@ struct Joint<'a> {
     translation: Vector3<f64>,
     axis: Vector3<f64>,
     limits: Option<(f64, f64)>,
+    /// The joint it mimics: refused on the chain, harmless off it (a gripper's fingers).
+    mimic: Option<String>,
 }
 
 /// Reads the arm between `options.base` and `options.tip` of the URDF `text` (the
@@ -290,12 +292,6 @@ fn joint<'a>(n: roxmltree::Node<'a, 'a>) -> Result<Joint<'a>, String> {
             )),
         }
     };
-    if let Some(m) = child("mimic") {
-        return Err(format!(
-            "joint `{name}` mimics `{}`: a mimic joint is not an independent joint variable",
-            m.attribute("joint").unwrap_or("?")
-        ));
-    }
     let [r, p, y] = numbers("origin", "rpy", [0.0; 3])?;
     let axis = Vector3::from(numbers("axis", "xyz", [1.0, 0.0, 0.0])?);
     // (a fixed joint's axis means nothing; some files write it as zero)
@@ -334,6 +330,7 @@ fn joint<'a>(n: roxmltree::Node<'a, 'a>) -> Result<Joint<'a>, String> {
         translation: Vector3::from(numbers("origin", "xyz", [0.0; 3])?),
         axis,
         limits,
+        mimic: child("mimic").map(|m| m.attribute("joint").unwrap_or("?").to_string()),
     })
 }
 
@@ -362,6 +359,15 @@ fn planar(
     // since the last moving joint, in its frame
     let (mut local_rot, mut local_pos) = (Matrix3::identity(), Vector3::zeros());
     for j in chain {
+        if let Some(of) = &j.mimic {
+            return Err(at(
+                j.node,
+                format!(
+                    "joint `{}` mimics `{of}`: a mimic joint is not an independent joint variable",
+                    j.name
+                ),
+            ));
+        }
         pos += rot * j.translation;
         rot *= j.rotation;
         local_pos += local_rot * j.translation;
@@ -711,6 +717,20 @@ mod tests {
         assert!(
             e.message.starts_with("no link named `gripper` for the tip"),
             "{e}"
+        );
+        // a mimic joint off the chain (as a gripper's are) does not matter
+        let mimic = text("four_r_offsets.urdf").replacen(
+            "<parent link=\"camera_mount\"/>",
+            "<mimic joint=\"j1\"/><parent link=\"camera_mount\"/>",
+            1,
+        );
+        let options = UrdfOptions {
+            tip: Some("flange".into()),
+            ..UrdfOptions::default()
+        };
+        assert_eq!(
+            parse("arm.urdf", &mimic, &options).unwrap(),
+            read("four_r_offsets.urdf", Some("flange"), None).unwrap()
         );
         let e = read("four_r_offsets.urdf", Some("camera"), None).unwrap_err();
         assert!(
