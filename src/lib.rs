@@ -40,8 +40,8 @@ pub use nullspace_runtime::evaluate_batch;
 pub use nullspace_runtime::{
     BinOp, CheckedQuantity, DhArm, DhError, Dim, Dims, Enclose, Enclosure, EvalError, Evaluation,
     Extremum, Function, Interval, Jet, Joint, JointKind, MAX_JOINTS, MapCell, Measure, NullBasis,
-    Op, Optimality, PlanarArm, Quantity, Real, SMatrix, SVector, SafeArm, Shape, Task, Taylor,
-    ToDhArm, Tolerances, UnknownJointKind, UnknownTask, Value, bordered_hessian, check,
+    Op, Optimality, Orthonormal, PlanarArm, Quantity, Real, SMatrix, SVector, SafeArm, Shape, Task,
+    Taylor, ToDhArm, Tolerances, UnknownJointKind, UnknownTask, Value, bordered_hessian, check,
     check_limits, classify, extended_jacobian, extended_jacobian_velocity, extended_system, lanes,
     multiplier, nalgebra, principal_curvatures, task_error, validate,
 };

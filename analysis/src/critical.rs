@@ -308,21 +308,29 @@ fn sort_for_report<const N: usize>(found: &mut [CriticalPoint<N>]) {
         .map(|c| c.h.abs())
         .filter(|h| h.is_finite())
         .fold(f64::MIN_POSITIVE, f64::max);
+    let step = GLOBAL_TIE * scale;
+    // largest first: −H quantises as H does, rounding being symmetric
+    found
+        .sort_by(|a, b| report_order((-a.h, a.theta.as_slice()), (-b.h, b.theta.as_slice()), step));
+}
+
+/// The order of reported points: by a value quantised to `step` (so that values equal but
+/// for the last bits, like mirror images', tie), then by θ, each coordinate to 1e-9 rad.
+/// Quantised keys keep the comparison a total order.
+pub(crate) fn report_order(
+    (a, a_theta): (f64, &[f64]),
+    (b, b_theta): (f64, &[f64]),
+    step: f64,
+) -> core::cmp::Ordering {
     let key = |x: f64, step: f64| (x / step).round();
-    found.sort_by(|a, b| {
-        let by_theta = || {
-            a.theta
-                .iter()
-                .zip(b.theta.iter())
-                .map(|(x, y)| key(*x, 1e-9).total_cmp(&key(*y, 1e-9)))
-                .find(|o| o.is_ne())
-                .unwrap_or(core::cmp::Ordering::Equal)
-        };
-        let step = GLOBAL_TIE * scale;
-        key(b.h, step)
-            .total_cmp(&key(a.h, step))
-            .then_with(by_theta)
-    });
+    key(a, step).total_cmp(&key(b, step)).then_with(|| {
+        a_theta
+            .iter()
+            .zip(b_theta)
+            .map(|(x, y)| key(*x, 1e-9).total_cmp(&key(*y, 1e-9)))
+            .find(|o| o.is_ne())
+            .unwrap_or(core::cmp::Ordering::Equal)
+    })
 }
 
 /// Marks every maximum whose H ties the largest maximum's to [`GLOBAL_TIE`] relative.

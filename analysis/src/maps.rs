@@ -225,10 +225,7 @@ impl<const N: usize> TorusMap<N> {
                             let e = arm.evaluate(&q);
                             map_values(e.det_jjt, &e.jacobian, &e.position, opts.kinematic, || {
                                 let o = Optimality::new(&e, NullBasis::Unit);
-                                (
-                                    o.g[0],
-                                    linalg::symmetric_eigenvalues(&o.reduced_hessian)[R - 1],
-                                )
+                                (o.g[0], o.principal_curvatures()[R - 1])
                             })
                         })
                     };
@@ -418,10 +415,7 @@ fn mcl_and_inflection<const N: usize, const M: usize, const R: usize, A: PlanarA
     b: f64,
 ) -> SVector<f64, 2> {
     let o = Optimality::new(&arm.evaluate(&slice.at(a, b)), NullBasis::Unit);
-    SVector::from([
-        o.g[0],
-        linalg::symmetric_eigenvalues(&o.reduced_hessian)[R - 1],
-    ])
+    SVector::from([o.g[0], o.principal_curvatures()[R - 1]])
 }
 
 /// The algorithmic singular points of the slice (Eqs. 13–14): where the MCL meets an

@@ -353,12 +353,15 @@ impl AlgorithmicSearch {
             radius: x[0].hypot(x[1]),
             heading: (M == 3).then(|| wrap(x[2] - x[1].atan2(x[0]))),
         };
+        // by |x| to 1e-9 relative (ln |x|; off the base, |x| > 0), mirror images tied and
+        // ordered by θ, so that the order does not hang on the last bits
         let at = self.points.partition_point(|p| {
-            p.radius.total_cmp(&point.radius).then(
-                p.theta
-                    .partial_cmp(&point.theta)
-                    .unwrap_or(core::cmp::Ordering::Equal),
-            ) == core::cmp::Ordering::Less
+            crate::critical::report_order(
+                (p.radius.ln(), &p.theta),
+                (point.radius.ln(), &point.theta),
+                1e-9,
+            )
+            .is_lt()
         });
         self.points.insert(at, point);
         true
@@ -388,19 +391,19 @@ fn off_base<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R
 /// Whether q is an algorithmic singular point in an orthonormal null basis too: for
 /// r > 1 the adjugate columns lose rank where det J_m = 0, where det(Z_adjᵀBZ_adj) and
 /// part of g vanish without ZᵀBZ being singular. Z here is the one orthonormal basis,
-/// [`linalg::orthonormal_columns`] of the pivoted basis (full rank wherever J is).
+/// [`Optimality::orthonormal`] of the pivoted basis (full rank wherever J is).
 fn genuine<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     q: &SVector<f64, N>,
 ) -> bool {
     let e = arm.evaluate(q);
     let o = Optimality::new(&e, NullBasis::Pivoted);
-    let Some(z) = linalg::orthonormal_columns(&o.z) else {
+    let Some(frame) = o.orthonormal() else {
         return false;
     };
-    let g = z.transpose() * e.criterion_gradient;
-    let curvatures = linalg::symmetric_eigenvalues(&(z.transpose() * o.b * z));
-    let smallest = curvatures
+    let g = frame.z.transpose() * e.criterion_gradient;
+    let smallest = frame
+        .principal_curvatures
         .iter()
         .map(|v| v.abs())
         .fold(f64::INFINITY, f64::min);

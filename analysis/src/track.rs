@@ -353,10 +353,9 @@ fn margins<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>
     };
     if let Method::ExtendedJacobian { .. } = method {
         let o = Optimality::new(&arm.evaluate(q), NullBasis::Pivoted);
-        if let Some(z) = nullspace_runtime::linalg::orthonormal_columns(&o.z) {
-            let bz = o.b * z;
-            let k = linalg::symmetric_eigenvalues(&(z.transpose() * bz));
-            let scale = linalg::singular_values(&bz.transpose())[0];
+        if let Some(frame) = o.orthonormal() {
+            let k = frame.principal_curvatures;
+            let scale = linalg::singular_values(&(o.b * frame.z).transpose())[0];
             if scale > 0.0 && k.iter().all(|v| v.is_finite()) {
                 m.algorithmic = k.iter().map(|v| v.abs()).fold(f64::INFINITY, f64::min) / scale;
                 if k.iter().all(|&v| v != 0.0) {

@@ -51,6 +51,24 @@ pub struct UrdfArgs {
 }
 
 impl UrdfArgs {
+    /// The flags as given, each with a leading space (for a provenance line).
+    ///
+    /// # Example
+    /// ```
+    /// let u = nullspace_cli::args::UrdfArgs { tip: Some("flange".into()), ..Default::default() };
+    /// assert_eq!(u.flags(), " --tip flange");
+    /// ```
+    pub fn flags(&self) -> String {
+        [
+            ("base", &self.base),
+            ("tip", &self.tip),
+            ("task", &self.task),
+        ]
+        .into_iter()
+        .filter_map(|(flag, v)| v.as_ref().map(|v| format!(" --{flag} {v}")))
+        .collect()
+    }
+
     /// As the library takes them.
     pub fn options(&self) -> nullspace_interp::urdf::UrdfOptions {
         nullspace_interp::urdf::UrdfOptions {

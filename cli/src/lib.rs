@@ -216,7 +216,10 @@ pub fn run(cli: Cli) -> Result<(), Error> {
     match cli.command {
         Command::Codegen { arm, urdf, output } => {
             let d = load(&arm, &urdf)?;
-            let code = codegen::generate(&d, &arm.display().to_string())?;
+            let request = codegen::Request {
+                provenance: format!("`nullspace codegen {}{}`", arm.display(), urdf.flags()),
+            };
+            let code = codegen::generate(&d, &request)?;
             match output {
                 Some(path) => output::write_atomic(&path, code.as_bytes())?,
                 None => report(&code)?,
@@ -230,12 +233,15 @@ pub fn run(cli: Cli) -> Result<(), Error> {
             json,
         } => {
             let d = load(&arm, &urdf)?;
-            let qd = qd.as_ref().map(|v| v.0.as_slice());
+            let request = eval::Request {
+                q: &q.0,
+                qd: qd.as_ref().map(|v| v.0.as_slice()),
+                quantities: None,
+            };
             report(&eval::render(
                 &d,
                 &arm.display().to_string(),
-                &q.0,
-                qd,
+                &request,
                 json,
             )?)?;
         }

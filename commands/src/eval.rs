@@ -20,12 +20,67 @@ pub use quantities::{Entry, Quantities, names};
 use quantities::{VELOCITY, row};
 pub use table::{ROWS_PER_BLOCK, Table, table};
 
-/// `eval`'s work on one arm type: `rows` configurations of n values each, row-major.
-struct Eval<'a> {
-    q: &'a [f64],
-    qd: Option<&'a [f64]>,
-    want: Option<&'a [&'a str]>,
+/// What `eval` is asked, from the command line's `--q`/`--qd` or Python's arrays alike:
+/// k configurations, their velocities, and which quantities. The default asks for
+/// nothing (no configuration), which [`Request::check`] refuses.
+///
+/// # Example
+/// ```
+/// use nullspace_commands::eval::Request;
+/// let q = [0.0, 1.0, -0.5];
+/// assert!(Request { q: &q, ..Request::default() }.check(3).is_ok());
+/// let e = Request { q: &q, quantities: Some(&["jacobean"]), ..Request::default() }.check(3).unwrap_err();
+/// assert!(e.to_string().starts_with("quantities: no quantity is named `jacobean`"), "{e}");
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Request<'a> {
+    /// k configurations of one value per joint each, row-major (radians; a prismatic
+    /// joint's extension).
+    pub q: &'a [f64],
+    /// Joint velocities θ̇ of the same shape: J̇ and J̇θ̇ follow.
+    pub qd: Option<&'a [f64]>,
+    /// Only these quantities (see [`names`]); every one when `None`.
+    pub quantities: Option<&'a [&'a str]>,
 }
+
+impl Request<'_> {
+    /// Every configuration whole and finite ([`check_configurations`]), every name known,
+    /// for an arm of `n` joints.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] naming `q`, `qd` or `quantities`.
+    pub fn check(&self, n: usize) -> Result<(), Error> {
+        check_configurations(n, self.q, self.qd, None)?;
+        let Some(w) = self.quantities else {
+            return Ok(());
+        };
+        let known = names(self.qd.is_some());
+        match w.iter().find(|n| !known.contains(n)) {
+            None => Ok(()),
+            Some(bad) => Err(Error::Invalid {
+                field: "quantities",
+                message: format!(
+                    "no quantity is named `{bad}`{}; the names: {}",
+                    if VELOCITY.contains(bad) {
+                        " without qd"
+                    } else {
+                        ""
+                    },
+                    known.join(", ")
+                ),
+            }),
+        }
+    }
+
+    /// Row `i`'s configuration and velocities, for an arm of `n` joints.
+    fn row(&self, n: usize, i: usize) -> (&[f64], Option<&[f64]>) {
+        let at = i * n..(i + 1) * n;
+        (&self.q[at.clone()], self.qd.map(|v| &v[at]))
+    }
+}
+
+/// `eval`'s work on one arm type: every row of the request.
+struct Eval<'a>(Request<'a>);
 
 impl ArmWork for Eval<'_> {
     type Output = Result<Vec<Quantities>, Error>;
@@ -33,17 +88,12 @@ impl ArmWork for Eval<'_> {
         self,
         arm: &Interpreted<N, M, R>,
     ) -> Self::Output {
-        let k = self.q.len() / N;
+        let r = self.0;
         let one = |i: usize| {
-            let qd = self.qd.map(|v| &v[i * N..(i + 1) * N]);
-            row(arm, &self.q[i * N..(i + 1) * N], qd, self.want)
+            let (q, qd) = r.row(N, i);
+            row(arm, q, qd, r.quantities)
         };
-        Ok(if k == 1 {
-            vec![one(0)]
-        } else {
-            use rayon::prelude::*;
-            (0..k).into_par_iter().map(one).collect()
-        })
+        Ok(nullspace_runtime::parallel::map(r.q.len() / N, one))
     }
 }
 
@@ -104,60 +154,26 @@ pub fn check_configurations(
     Ok(())
 }
 
-/// Every configuration whole and finite ([`check_configurations`]), every name known.
-fn check_arguments(
-    d: &Description,
-    q: &[f64],
-    qd: Option<&[f64]>,
-    want: Option<&[&str]>,
-) -> Result<(), Error> {
-    check_configurations(d.spec.n(), q, qd, None)?;
-    if let Some(w) = want {
-        let known = names(qd.is_some());
-        if let Some(bad) = w.iter().find(|n| !known.contains(n)) {
-            return Err(Error::Invalid {
-                field: "quantities",
-                message: format!(
-                    "no quantity is named `{bad}`{}; the names: {}",
-                    if VELOCITY.contains(bad) {
-                        " without qd"
-                    } else {
-                        ""
-                    },
-                    known.join(", ")
-                ),
-            });
-        }
-    }
-    Ok(())
-}
-
-/// The quantities of the described arm at each configuration of `q` (`k` rows of n
-/// values, row-major; with `qd`, of the same shape, J̇ and J̇θ̇ too), in parallel for
-/// more than one row; only those named in `want` when given (see [`names`]).
+/// The quantities of the described arm at each configuration of the request (with
+/// `qd`, J̇ and J̇θ̇ too), in parallel for more than one row; only those it names when
+/// it names some (see [`names`]).
 ///
 /// # Errors
-/// [`Error::Invalid`] when `q` or `qd` is not a whole number of rows of one value per
-/// joint ([`check_configurations`]), or `want` names no quantity [`names`] has;
-/// as [`with_described_arm`] otherwise.
+/// [`Error::Invalid`] as [`Request::check`] finds it; as [`with_described_arm`] otherwise.
 ///
 /// # Example
 /// ```
 /// let d = nullspace_commands::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
-/// let rows = nullspace_commands::eval::at(&d, "paper.toml", &[0.0, 1.0, -0.5, 0.0, 0.0, 0.0], None, Some(&["manipulability"])).unwrap();
+/// use nullspace_commands::eval::{Request, at};
+/// let q = [0.0, 1.0, -0.5, 0.0, 0.0, 0.0];
+/// let rows = at(&d, "paper.toml", &Request { q: &q, qd: None, quantities: Some(&["manipulability"]) }).unwrap();
 /// assert_eq!(rows.len(), 2);
 /// assert!(rows[0].entries[0].values.as_ref().unwrap()[0] > 0.0);
 /// assert_eq!(rows[1].entries[0].values, Some(vec![0.0])); // stretched out
 /// ```
-pub fn at(
-    d: &Description,
-    file: &str,
-    q: &[f64],
-    qd: Option<&[f64]>,
-    want: Option<&[&str]>,
-) -> Result<Vec<Quantities>, Error> {
-    check_arguments(d, q, qd, want)?;
-    with_described_arm(d, file, Eval { q, qd, want })
+pub fn at(d: &Description, file: &str, request: &Request) -> Result<Vec<Quantities>, Error> {
+    request.check(d.spec.n())?;
+    with_described_arm(d, file, Eval(*request))
 }
 
 /// A number as people read it: plain decimals from 10⁻³ to 10⁵, about seven significant
@@ -181,37 +197,34 @@ fn number(v: f64) -> String {
     }
 }
 
-/// The quantities of the described arm at `q` (and with `qd`, J̇ and J̇θ̇), as text or
-/// (with `json`) a JSON object whose undefined entries are `null` and named under
-/// `"undefined"`.
+/// The quantities of the described arm at the request's one configuration (and with
+/// `qd`, J̇ and J̇θ̇), as text or (with `json`) a JSON object whose undefined entries are
+/// `null` and named under `"undefined"`.
 ///
 /// # Errors
-/// [`Error::Invalid`] when `q` or `qd` does not have one value per joint or is not
-/// finite ([`check_configurations`]); as [`with_described_arm`] otherwise.
+/// [`Error::Invalid`] when the request does not hold exactly one configuration, or as
+/// [`Request::check`] finds it; as [`with_described_arm`] otherwise.
 ///
 /// # Example
 /// ```
 /// let d = nullspace_commands::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
-/// let text = nullspace_commands::eval::render(&d, "paper.toml", &[0.0, 1.0, -0.5], None, false).unwrap();
+/// use nullspace_commands::eval::{Request, render};
+/// let text = render(&d, "paper.toml", &Request { q: &[0.0, 1.0, -0.5], ..Request::default() }, false).unwrap();
 /// assert!(text.contains("∇²H (Eq. 10)") && text.contains("ZᵀBZ"));
-/// let json: serde_json::Value = serde_json::from_str(&nullspace_commands::eval::render(&d, "paper.toml", &[0.0, 0.0, 0.0], None, true).unwrap()).unwrap();
+/// let json = render(&d, "paper.toml", &Request { q: &[0.0; 3], ..Request::default() }, true).unwrap();
+/// let json: serde_json::Value = serde_json::from_str(&json).unwrap();
 /// assert_eq!(json["manipulability"], serde_json::json!(0.0)); // stretched out
 /// assert_eq!(json["jacobian"][0], serde_json::json!([0.0, 0.0, 0.0])); // rows
 /// assert!(json["criterion_gradient"].is_null() && json["reason"].is_string());
 /// ```
-pub fn render(
-    d: &Description,
-    file: &str,
-    q: &[f64],
-    qd: Option<&[f64]>,
-    json: bool,
-) -> Result<String, Error> {
+pub fn render(d: &Description, file: &str, request: &Request, json: bool) -> Result<String, Error> {
     check_supported(d, file)?;
+    let (q, qd) = (request.q, request.qd);
     check_configurations(d.spec.n(), q, qd, Some(1))?;
     let Quantities {
         entries,
         reason: why,
-    } = at(d, file, q, qd, None)?.pop().ok_or(Error::Internal {
+    } = at(d, file, request)?.pop().ok_or(Error::Internal {
         step: "evaluating one configuration",
         detail: "no row".into(),
     })?;

@@ -18,7 +18,8 @@
 //! ```
 //! let d = nullspace_interp::description::parse("arm.toml",
 //!     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
-//! assert!(nullspace_commands::codegen::generate(&d, "arm.toml").unwrap().contains("PlanarArm"));
+//! let code = nullspace_commands::codegen::generate(&d, &Default::default()).unwrap();
+//! assert!(code.contains("PlanarArm"));
 //! ```
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]

@@ -214,9 +214,12 @@ impl Arm {
         description::to_toml(&self.d)
     }
 
-    /// The Rust source `nullspace codegen` writes.
+    /// The Rust source `nullspace codegen` writes, its header quoting this call.
     fn codegen(&self, py: Python<'_>) -> PyResult<String> {
-        nullspace_commands::codegen::generate(&self.d, &self.file)
+        let request = nullspace_commands::codegen::Request {
+            provenance: format!("`Arm.codegen()` on {}", self.file),
+        };
+        nullspace_commands::codegen::generate(&self.d, &request)
             .map_err(|e| to_py(py, Error::Codegen(e)))
     }
 
@@ -249,8 +252,13 @@ impl Arm {
         let want: Option<Vec<&str>> = quantities
             .as_ref()
             .map(|v| v.iter().map(String::as_str).collect());
+        let request = eval::Request {
+            q,
+            qd,
+            quantities: want.as_deref(),
+        };
         let (d, file) = (&self.d, self.file.as_str());
-        let work = || eval::table(d, file, q, qd, want.as_deref());
+        let work = || eval::table(d, file, &request);
         // a thread of its own only for a batch of at least one block, the unit the table
         // stops at (spawning one costs more than evaluating a few rows)
         let table = if q.len() / self.d.spec.n().max(1) >= eval::ROWS_PER_BLOCK {

@@ -73,7 +73,7 @@ pub use nullspace_core::{Criterion, WithNames};
 #[cfg(feature = "std")]
 pub use num_dual;
 pub use optimality::{
-    Extremum, Optimality, bordered_hessian, classify, extended_jacobian, multiplier,
+    Extremum, Optimality, Orthonormal, bordered_hessian, classify, extended_jacobian, multiplier,
     principal_curvatures,
 };
 pub use real::Real;

@@ -265,7 +265,7 @@ impl<const N: usize, const M: usize, const R: usize> Optimality<N, M, R> {
     /// The eigenvalues of ZᵀBZ for an orthonormal basis of the null space, ascending.
     /// Where g = 0 they are the principal curvatures of H on the self-motion manifold
     /// (for r = 1, d²H/dl² in arc length); their signs give a critical point's class and
-    /// Morse index in any basis. With G = ZᵀZ = LLᵀ they are those of L⁻¹(ZᵀBZ)L⁻ᵀ,
+    /// Morse index in any basis. They are computed in [`Optimality::orthonormal`]'s basis,
     /// whatever basis Z this was computed with. NaN where Z is rank-deficient.
     ///
     /// # Example
@@ -279,7 +279,51 @@ impl<const N: usize, const M: usize, const R: usize> Optimality<N, M, R> {
     /// assert!((ea - eb).norm() < 1e-9 * (1.0 + ea.norm()));
     /// ```
     pub fn principal_curvatures(&self) -> SVector<f64, R> {
-        curvatures(&self.z, &self.reduced_hessian)
+        self.orthonormal()
+            .map_or(SVector::from_element(f64::NAN), |o| o.principal_curvatures)
+    }
+
+    /// The null space in its one orthonormal basis ([`linalg::orthonormal_columns`](crate::linalg::orthonormal_columns)
+    /// of Z), with ZᵀBZ and its eigenvalues there: what the principal curvatures and the
+    /// algorithmic margin are read from. `None` where Z is rank-deficient.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, NullBasis, Optimality, PlanarArm, SVector};
+    /// let e = DhArm::paper().evaluate(&SVector::from([0.1, 0.7, -0.4]));
+    /// let o = Optimality::new(&e, NullBasis::Adjugate);
+    /// let frame = o.orthonormal().unwrap();
+    /// assert!((frame.z.norm() - 1.0).abs() < 1e-12);
+    /// assert_eq!(frame.principal_curvatures[0], frame.reduced_hessian[(0, 0)]); // r = 1
+    /// ```
+    pub fn orthonormal(&self) -> Option<Orthonormal<N, R>> {
+        Orthonormal::new(&self.z, &self.b)
+    }
+}
+
+/// The null space in an orthonormal basis Z, with ZᵀBZ and its eigenvalues, the
+/// principal curvatures ([`Optimality::orthonormal`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Orthonormal<const N: usize, const R: usize> {
+    /// Z with orthonormal columns spanning the null space of J.
+    pub z: SMatrix<f64, N, R>,
+    /// ZᵀBZ in this basis (Eq. 10).
+    pub reduced_hessian: SMatrix<f64, R, R>,
+    /// Its eigenvalues, ascending.
+    pub principal_curvatures: SVector<f64, R>,
+}
+
+impl<const N: usize, const R: usize> Orthonormal<N, R> {
+    /// The one routine: any basis `z` of the null space orthonormalised, then ZᵀBZ and its
+    /// eigenvalues there.
+    fn new(z: &SMatrix<f64, N, R>, b: &SMatrix<f64, N, N>) -> Option<Self> {
+        let z = crate::linalg::orthonormal_columns(z)?;
+        let reduced_hessian = z.transpose() * b * z;
+        Some(Self {
+            z,
+            reduced_hessian,
+            principal_curvatures: crate::linalg::symmetric_eigenvalues(&reduced_hessian),
+        })
     }
 }
 
@@ -299,21 +343,6 @@ pub fn principal_curvatures<const N: usize, const M: usize, const R: usize>(
     basis: NullBasis,
 ) -> SVector<f64, R> {
     let z = null_basis::compute::<N, M, R>(basis, &e.jacobian);
-    let b = bordered_hessian(e, &multiplier(e));
-    curvatures(&z, &(z.transpose() * b * z))
-}
-
-/// The eigenvalues of L⁻¹(ZᵀBZ)L⁻ᵀ with ZᵀZ = LLᵀ: those of ZᵀBZ in an orthonormal basis.
-fn curvatures<const N: usize, const R: usize>(
-    z: &SMatrix<f64, N, R>,
-    zbz: &SMatrix<f64, R, R>,
-) -> SVector<f64, R> {
-    let Some(chol) = nalgebra::Cholesky::new(z.transpose() * z) else {
-        return SVector::from_element(f64::NAN);
-    };
-    let l_inv = chol
-        .l()
-        .try_inverse()
-        .unwrap_or_else(|| SMatrix::from_element(f64::NAN));
-    crate::linalg::symmetric_eigenvalues(&(l_inv * zbz * l_inv.transpose()))
+    Orthonormal::new(&z, &bordered_hessian(e, &multiplier(e)))
+        .map_or(SVector::from_element(f64::NAN), |o| o.principal_curvatures)
 }

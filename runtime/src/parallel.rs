@@ -16,6 +16,10 @@ use rayon::prelude::*;
 /// assert_eq!(squares, (0..1000).map(|i| i * i).collect::<Vec<_>>());
 /// ```
 pub fn map<U: Send>(count: usize, f: impl Fn(usize) -> U + Sync) -> Vec<U> {
+    // one task is not worth the pool (nor its start-up, on the first call)
+    if count == 1 {
+        return vec![f(0)];
+    }
     let slots: Vec<Mutex<Option<U>>> = (0..count).map(|_| Mutex::new(None)).collect();
     for_each(count, &|i| {
         let u = f(i);

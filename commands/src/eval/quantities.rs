@@ -37,7 +37,9 @@ impl Entry {
     /// # Example
     /// ```
     /// let d = nullspace_commands::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
-    /// let rows = nullspace_commands::eval::at(&d, "paper.toml", &[0.0, 1.0, -0.5], None, Some(&["manipulability_hessian"])).unwrap();
+    /// use nullspace_commands::eval::{Request, at};
+    /// let want = Some(&["manipulability_hessian"][..]);
+    /// let rows = at(&d, "paper.toml", &Request { q: &[0.0, 1.0, -0.5], qd: None, quantities: want }).unwrap();
     /// assert_eq!(rows[0].entries[0].label(), "∇²w (Eq. 10)"); // w: the manipulability
     /// ```
     pub fn label(&self) -> String {
@@ -186,8 +188,8 @@ pub(super) fn row<const N: usize, const M: usize, const R: usize>(
         // an orthonormal Z, so that ZᵀBZ's eigenvalues are the principal curvatures and a
         // hand check needs no Gram matrix
         let o = Optimality::new(&e, NullBasis::Pivoted);
-        let z = linalg::orthonormal_columns(&o.z).filter(|_| !singular);
-        let zbz = z.map(|z| z.transpose() * o.b * z);
+        let frame = o.orthonormal().filter(|_| !singular);
+        let (z, zbz) = (frame.map(|f| f.z), frame.map(|f| f.reduced_hessian));
         push("singular_values", "σ(J), descending", &[M], &|| {
             Some(
                 linalg::singular_values(&e.jacobian)
@@ -225,11 +227,7 @@ pub(super) fn row<const N: usize, const M: usize, const R: usize>(
             "principal_curvatures",
             "principal curvatures: eig ZᵀBZ, ascending",
             &[R],
-            &|| {
-                zbz.and_then(|m| {
-                    defined(linalg::symmetric_eigenvalues(&m).iter().copied().collect())
-                })
-            },
+            &|| frame.and_then(|f| defined(f.principal_curvatures.iter().copied().collect())),
         );
     }
     if let Some(qd) = qd {

@@ -3,7 +3,7 @@
 use nullspace_runtime::{PlanarArm, Quantity, SVector, minors};
 
 use super::quantities::{Quantities, put_bundle, reason, row};
-use super::{check_arguments, with_described_arm};
+use super::{Request, with_described_arm};
 use crate::error::Error;
 use nullspace_interp::description::Description;
 use nullspace_interp::{ArmWork, Interpreted};
@@ -31,11 +31,7 @@ impl Table {
 }
 
 /// `table`'s work: each row written into its place in one buffer.
-struct Fill<'a> {
-    q: &'a [f64],
-    qd: Option<&'a [f64]>,
-    want: Option<&'a [&'a str]>,
-}
+struct Fill<'a>(Request<'a>);
 
 impl ArmWork for Fill<'_> {
     type Output = Result<Table, Error>;
@@ -43,9 +39,10 @@ impl ArmWork for Fill<'_> {
         self,
         arm: &Interpreted<N, M, R>,
     ) -> Self::Output {
+        let r = self.0;
         let at = |i: usize| {
-            let qd = self.qd.map(|v| &v[i * N..(i + 1) * N]);
-            row(arm, &self.q[i * N..(i + 1) * N], qd, self.want)
+            let (q, qd) = r.row(N, i);
+            row(arm, q, qd, r.quantities)
         };
         let first = at(0);
         let columns: Vec<(&'static str, Vec<usize>)> = first
@@ -70,7 +67,7 @@ impl ArmWork for Fill<'_> {
             }
             row.reason
         };
-        let k = self.q.len() / N;
+        let k = r.q.len() / N;
         let mut values = vec![0.0; k * width];
         let mut reasons = vec![None; k];
         // Bundle quantities only: each row straight from `evaluate` into its place, the
@@ -88,7 +85,7 @@ impl ArmWork for Fill<'_> {
             && width > 0
         {
             blocks(&mut values, &mut reasons, width, &|i, out, reason| {
-                let q = SVector::<f64, N>::from_column_slice(&self.q[i * N..(i + 1) * N]);
+                let q = SVector::<f64, N>::from_column_slice(r.row(N, i).0);
                 let e = arm.evaluate(&q);
                 let mut start = 0;
                 for &(k, size) in &bundle {
@@ -148,7 +145,7 @@ fn blocks(
 }
 
 /// The quantities at k configurations as one [`Table`], the rows computed in parallel;
-/// `q`, `qd` and `want` as for [`at`](super::at).
+/// the request as for [`at`](super::at).
 ///
 /// # Errors
 /// As [`at`](super::at).
@@ -156,18 +153,14 @@ fn blocks(
 /// # Example
 /// ```
 /// let d = nullspace_commands::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
-/// let t = nullspace_commands::eval::table(&d, "paper.toml", &[0.0, 1.0, -0.5, 0.0, 0.0, 0.0], None, Some(&["jacobian", "lambda"])).unwrap();
+/// use nullspace_commands::eval::{Request, table};
+/// let q = [0.0, 1.0, -0.5, 0.0, 0.0, 0.0];
+/// let t = table(&d, "paper.toml", &Request { q: &q, qd: None, quantities: Some(&["jacobian", "lambda"]) }).unwrap();
 /// assert_eq!(t.columns, vec![("jacobian", vec![2, 3]), ("lambda", vec![2])]);
 /// assert_eq!(t.values.len(), 2 * t.width());
 /// assert!(t.values[8 + 6].is_nan() && t.reasons[1].is_some()); // λ at a singularity
 /// ```
-pub fn table(
-    d: &Description,
-    file: &str,
-    q: &[f64],
-    qd: Option<&[f64]>,
-    want: Option<&[&str]>,
-) -> Result<Table, Error> {
-    check_arguments(d, q, qd, want)?;
-    with_described_arm(d, file, Fill { q, qd, want })
+pub fn table(d: &Description, file: &str, request: &Request) -> Result<Table, Error> {
+    request.check(d.spec.n())?;
+    with_described_arm(d, file, Fill(*request))
 }

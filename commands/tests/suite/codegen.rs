@@ -103,7 +103,11 @@ fn codegen_output_is_the_committed_file() {
         ),
     ] {
         let d = nullspace_commands::load(&root.join(toml)).unwrap();
-        let code = nullspace_commands::codegen::generate(&d, toml).unwrap();
+        // the CLI's provenance, so that the file is the one `nullspace codegen` writes
+        let request = nullspace_commands::codegen::Request {
+            provenance: format!("`nullspace codegen {toml}`"),
+        };
+        let code = nullspace_commands::codegen::generate(&d, &request).unwrap();
         let committed = std::fs::read_to_string(root.join(golden)).unwrap();
         assert!(
             code == committed,
