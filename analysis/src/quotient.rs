@@ -463,3 +463,35 @@ fn newton<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>
     .ok()?;
     (last.0 <= 1e-8 * (1.0 + last.1)).then_some(q)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nullspace_runtime::{DhArm, Joint, Task};
+
+    /// Mirror images (θ ↦ −θ) have one |x| but for the last bits; whichever of them rounds
+    /// higher, and in whichever order they are found, the list is the same.
+    #[test]
+    fn mirror_images_keep_their_order_whichever_radius_rounds_higher() {
+        let arm = DhArm::<4, 2, 2>::new(Task::Position, [Joint::revolute(1.0); 4]).unwrap();
+        let (left, right) = ([0.0, 1.68, 2.54, -0.63], [0.0, -1.68, -2.54, 0.63]);
+        let nudge = |t: [f64; 4], by: f64| {
+            let mut q = SVector::from(t);
+            q[2] += by; // moves |x| by about 1e-15
+            q
+        };
+        let mut lists = Vec::new();
+        for (a, b) in [(1e-15, 0.0), (0.0, 1e-15)] {
+            for first_left in [true, false] {
+                let mut s = AlgorithmicSearch::default();
+                let (l, r) = (nudge(left, a), nudge(right, b));
+                let order = if first_left { [l, r] } else { [r, l] };
+                for q in order {
+                    assert!(s.insert(&arm, &q));
+                }
+                lists.push(s.points.iter().map(|p| p.theta[0] > 0.0).collect::<Vec<_>>());
+            }
+        }
+        assert!(lists.iter().all(|l| *l == [false, true]), "{lists:?}");
+    }
+}
