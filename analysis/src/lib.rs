@@ -64,7 +64,7 @@ pub use topology::{
     GENERIC_TOLERANCE, NoBetti, TopologyCheck, euler_characteristic, is_generic, manifold_betti,
     morse_check, polygon_betti,
 };
-pub use torus::{Torus, wrap, wrapped};
+pub use torus::{Torus, halton, wrap, wrapped};
 pub use track::{Method, MethodKind, Outcome, Sample, TrackOptions, Tracking, track};
 pub use trajectory::{Circle, FnTrajectory, Line, Trajectory};
 pub use workspace::{InvertibleWorkspace, RadialStop, invertible_workspace, two_stage};

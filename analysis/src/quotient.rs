@@ -489,7 +489,12 @@ mod tests {
                 for q in order {
                     assert!(s.insert(&arm, &q));
                 }
-                lists.push(s.points.iter().map(|p| p.theta[0] > 0.0).collect::<Vec<_>>());
+                lists.push(
+                    s.points
+                        .iter()
+                        .map(|p| p.theta[0] > 0.0)
+                        .collect::<Vec<_>>(),
+                );
             }
         }
         assert!(lists.iter().all(|l| *l == [false, true]), "{lists:?}");

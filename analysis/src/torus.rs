@@ -26,8 +26,14 @@ pub fn wrapped<const N: usize>(q: &SVector<f64, N>, kinds: &[JointKind; N]) -> V
     Torus::new(kinds).wrap(q).iter().copied().collect()
 }
 
-/// Coordinate `dim` of the k-th point of the Halton sequence, in [0, 1).
-pub(crate) fn halton(k: u32, dim: usize) -> f64 {
+/// Coordinate `dim` of the k-th point of the Halton sequence, in [0, 1): the radical
+/// inverse of k in the dim-th prime base (the bases repeat after 16 dimensions).
+///
+/// # Example
+/// ```
+/// assert_eq!(nullspace_analysis::halton(3, 0), 0.75); // 3 = 11₂ → 0.11₂
+/// ```
+pub fn halton(k: u32, dim: usize) -> f64 {
     radical_inverse(k, PRIMES[dim % PRIMES.len()])
 }
 

@@ -3,8 +3,8 @@
 use std::path::PathBuf;
 
 use clap::{Parser, Subcommand};
-use nullspace_commands::analyze;
 use nullspace_commands::sweep::{self, LinkRange};
+use nullspace_commands::{analyze, optimize};
 
 const EXAMPLES: &str = "\
 Examples:
@@ -212,6 +212,61 @@ pub enum Command {
         #[arg(long, value_name = "FILE")]
         out: PathBuf,
         /// No progress bar.
+        #[arg(short, long)]
+        quiet: bool,
+    },
+    /// Optimise the design for a task: link lengths, offsets or parameters within bounds,
+    /// maximising an objective of the two-stage method, the invertible workspace and the SFS.
+    #[command(
+        after_help = "Example:\n  nullspace optimize examples/paper.toml --vary a2=1.5:3.5 --vary a3=1:3 --objective two_stage_margin --circle 1,3 --out opt\n\nObjectives: two_stage_margin, invertible_range, sfs_fraction, or a weighted sum such as\n\"two_stage_margin + 0.1 * sfs_fraction\". Writes optimum.toml, trace.csv, the objective's\nfigure over the first two variables, and the optimum's study (study/)."
+    )]
+    Optimize {
+        /// The arm (TOML, or a planar chain in a .urdf file): any arm `analyze` takes.
+        arm: PathBuf,
+        /// Which chain of a .urdf arm.
+        #[command(flatten)]
+        urdf: UrdfArgs,
+        /// A design variable and its bounds: a link length aK, an offset thetaK (K from 1,
+        /// as in the TOML) or a parameter of the description. Repeatable.
+        #[arg(long, value_name = "NAME=LO:HI", required = true)]
+        vary: Vec<String>,
+        /// What to maximise: an objective or a weighted sum of them.
+        #[arg(long, default_value = "two_stage_margin")]
+        objective: String,
+        /// The task: a circle of radius R centred at (C, 0) (Eq. 18).
+        #[arg(long, value_name = "R,C", default_value = "1,3", value_parser = circle, conflicts_with = "line", allow_hyphen_values = true)]
+        circle: (f64, f64),
+        /// The task: a straight line from (X0, Y0) to (X1, Y1) instead of the circle.
+        #[arg(long, value_name = "X0,Y0,X1,Y1", value_parser = line, allow_hyphen_values = true)]
+        line: Option<[f64; 4]>,
+        /// For a pose task, the orientation held along the path \[rad\].
+        #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+        phi: f64,
+        /// At most this total length Σ|a_i|.
+        #[arg(long, value_name = "LENGTH")]
+        max_total_length: Option<f64>,
+        /// Nelder–Mead runs, each from its own Halton point of the box (in parallel).
+        #[arg(long, default_value_t = optimize::Request::default().restarts)]
+        restarts: usize,
+        /// Iterations per run, at most.
+        #[arg(long, default_value_t = optimize::Request::default().iterations)]
+        iterations: u64,
+        /// The first Halton point of the runs' starts: another seed, other starts.
+        #[arg(long, default_value_t = optimize::Request::default().seed)]
+        seed: usize,
+        /// Side of the SFS grid (or √ of its Halton samples) per design.
+        #[arg(long, default_value_t = optimize::Request::default().task.grid)]
+        grid: usize,
+        /// Side of the objective's figure over the first two variables (0: no figure).
+        #[arg(long, default_value_t = 12)]
+        figure_grid: usize,
+        /// Skip the optimum's study.
+        #[arg(long)]
+        no_study: bool,
+        /// Output directory.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        /// No progress bars.
         #[arg(short, long)]
         quiet: bool,
     },

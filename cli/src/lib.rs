@@ -26,7 +26,7 @@ use std::path::Path;
 
 use args::{Cli, Command};
 use nullspace_analysis::{Circle, StudyPath};
-use nullspace_commands::{Error, analyze, codegen, eval, output, sweep};
+use nullspace_commands::{Error, analyze, codegen, eval, optimize, output, sweep};
 
 /// This process's command line, arguments with spaces or quotes single-quoted.
 fn command_line() -> String {
@@ -126,6 +126,7 @@ pub fn message(e: &Error) -> String {
             let flag = match *field {
                 "links" => "link",
                 "animations" => "frames",
+                "max_total_length" => "max-total-length",
                 other => other,
             };
             format!("--{flag}: {message}")
@@ -164,16 +165,7 @@ pub fn analyze_request(command: &Command, provenance: String) -> Option<analyze:
     else {
         return None;
     };
-    let path = match *line {
-        Some([x0, y0, x1, y1]) => StudyPath::Line {
-            from: [x0, y0],
-            to: [x1, y1],
-        },
-        None => StudyPath::Circle(Circle {
-            r: circle.0,
-            c: circle.1,
-        }),
-    };
+    let path = study_path(*circle, *line);
     Some(analyze::Request {
         target: target.as_ref().map(|t| t.0.clone()),
         path,
@@ -198,6 +190,79 @@ pub fn analyze_request(command: &Command, provenance: String) -> Option<analyze:
         }),
         provenance,
     })
+}
+
+/// The request of a parsed `optimize` command for the arm `d` (whose names `--vary` reads).
+///
+/// # Errors
+/// [`Error::Invalid`] for a variable or objective the arm or the language does not have.
+///
+/// # Example
+/// ```
+/// use clap::Parser;
+/// let cli = nullspace_cli::args::Cli::try_parse_from([
+///     "nullspace", "optimize", "arm.toml", "--vary", "a2=1:3", "--out", "out",
+/// ]).unwrap();
+/// let d = nullspace_interp::description::parse("arm.toml",
+///     &"[[joint]]\nkind = \"revolute\"\na = 1.0\n".repeat(3)).unwrap();
+/// let r = nullspace_cli::optimize_request(&cli.command, &d).unwrap();
+/// assert_eq!((r.vary[0].name.as_str(), r.restarts), ("a2", 4)); // the request's defaults
+/// ```
+pub fn optimize_request(
+    command: &Command,
+    d: &nullspace_interp::description::Description,
+) -> Result<optimize::Request, Error> {
+    let Command::Optimize {
+        vary,
+        objective,
+        circle,
+        line,
+        phi,
+        max_total_length,
+        restarts,
+        iterations,
+        seed,
+        grid,
+        ..
+    } = command
+    else {
+        return Err(Error::Internal {
+            step: "reading the optimize command",
+            detail: "not an optimize command".into(),
+        });
+    };
+    let defaults = optimize::Request::default();
+    Ok(optimize::Request {
+        vary: vary
+            .iter()
+            .map(|v| optimize::Variable::parse(d, v))
+            .collect::<Result<_, _>>()?,
+        objective: optimize::Objective::parse(objective)?,
+        task: optimize::Task {
+            path: study_path(*circle, *line),
+            phi: *phi,
+            grid: *grid,
+            ..defaults.task
+        },
+        max_total_length: *max_total_length,
+        restarts: *restarts,
+        iterations: *iterations,
+        seed: *seed,
+    })
+}
+
+/// The path of `--circle` or `--line`.
+fn study_path(circle: (f64, f64), line: Option<[f64; 4]>) -> StudyPath {
+    match line {
+        Some([x0, y0, x1, y1]) => StudyPath::Line {
+            from: [x0, y0],
+            to: [x1, y1],
+        },
+        None => StudyPath::Circle(Circle {
+            r: circle.0,
+            c: circle.1,
+        }),
+    }
 }
 
 /// Runs one command, printing its report to standard output.
@@ -311,6 +376,74 @@ pub fn run(cli: Cli) -> Result<(), Error> {
                 "{} designs: the two-stage method completed the circle for {completed}; CSV written to {}\n",
                 rows.len(),
                 out.display()
+            ))?;
+        }
+
+        Command::Optimize {
+            ref arm,
+            ref urdf,
+            ref out,
+            quiet,
+            figure_grid,
+            no_study,
+            ..
+        } => {
+            let d = load(arm, urdf)?;
+            let file = arm.display().to_string();
+            let request = optimize_request(&cli.command, &d)?;
+            let bar = progress::spinner(quiet);
+            bar.set_message(format!(
+                "optimizing: {} runs of at most {} iterations",
+                request.restarts, request.iterations
+            ));
+            let best = optimize::optimize(&d, &file, &request);
+            bar.finish_and_clear();
+            let best = best?;
+            let study = analyze::Request {
+                path: request.task.path,
+                grid: 128,
+                animations: None,
+                provenance: command_line(),
+                ..analyze::Request::default()
+            };
+            let bar = progress::spinner(quiet);
+            bar.set_message("writing the figure and the optimum's study");
+            let written = optimize::write(
+                &d,
+                &file,
+                &request,
+                &best,
+                out,
+                figure_grid,
+                (!no_study).then_some(&study),
+            );
+            bar.finish_and_clear();
+            let written = written?;
+            let x: Vec<String> = request
+                .vary
+                .iter()
+                .zip(&best.x)
+                .map(|(v, x)| format!("{} = {x:.6}", v.name))
+                .collect();
+            let terms: Vec<String> = optimize::Term::ALL
+                .iter()
+                .zip(best.terms)
+                .filter_map(|((_, name), v)| v.map(|v| format!("{name} {v:.6}")))
+                .collect();
+            report(&format!(
+                "Optimum after {} designs ({} runs): {} (objective {:.6}; {})\nWrote {}/{}{}.\n",
+                best.trace.len(),
+                request.restarts,
+                x.join(", "),
+                best.objective,
+                terms.join(", "),
+                out.display(),
+                written.files.join(", "),
+                if written.study.is_some() {
+                    ", study/"
+                } else {
+                    ""
+                }
             ))?;
         }
     }

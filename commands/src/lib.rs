@@ -28,6 +28,7 @@ pub mod analyze;
 pub mod codegen;
 pub mod error;
 pub mod eval;
+pub mod optimize;
 pub mod output;
 pub mod sweep;
 

@@ -5,10 +5,7 @@
 
 use std::fmt::Write as _;
 
-use nullspace_analysis::{
-    Circle, HeldPath, MapOptions, Outcome, Slice, StudyPath, TorusMap, TrackOptions, sfs_fraction,
-    two_stage,
-};
+use nullspace_analysis::{Circle, HeldPath, Outcome, StudyPath, TrackOptions, two_stage};
 use nullspace_codegen::spec::Value;
 use rayon::prelude::*;
 
@@ -233,27 +230,13 @@ impl ArmWork for Design<'_> {
         self,
         arm: &Interpreted<N, M, R>,
     ) -> Self::Output {
-        let kinds = nullspace_runtime::PlanarArm::joint_kinds(arm);
-        let revolute = kinds
-            .iter()
-            .all(|&k| k == nullspace_runtime::JointKind::Revolute);
-        if N == 3 && M == 2 && revolute {
-            let opts = MapOptions {
-                grid: self.grid,
-                ..MapOptions::default()
-            };
-            let map = TorusMap::compute(arm, Slice::theta23()?, &opts)?;
-            self.row.sfs_fraction = Some(map.sfs_fraction());
-        } else if kinds[0] == nullspace_runtime::JointKind::Revolute {
-            // as many samples as the map has cells
-            let e = sfs_fraction(
-                arm,
-                self.grid * self.grid,
-                MapOptions::default().kinematic,
-                self.span,
-            )?;
-            self.row.sfs_fraction = Some(e.fraction);
-            self.row.sfs_half_width = Some(e.half_width);
+        // an arm without the θ1-quotient (a prismatic base) has no SFS fraction here
+        if nullspace_runtime::PlanarArm::joint_kinds(arm)[0]
+            == nullspace_runtime::JointKind::Revolute
+        {
+            let (fraction, half_width) = crate::optimize::sfs(arm, self.grid, self.span)?;
+            self.row.sfs_fraction = Some(fraction);
+            self.row.sfs_half_width = half_width;
         }
         let path = HeldPath {
             path: StudyPath::Circle(*self.circle),

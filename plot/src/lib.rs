@@ -11,6 +11,7 @@
 //! | `surface.rs` | [`SurfaceFigure`]: an r = 2 manifold in two coordinates, coloured by H |
 //! | `arms.rs` | [`ArmsFigure`]: the arm at each critical point, small multiples |
 //! | `motion.rs` | [`Motion`]: the runs animated (GIF), a panel each |
+//! | `objective.rs` | [`ObjectiveFigure`]: a design objective over one or two variables, with an optimiser's trace |
 //! | `study.rs` | all of them for a [`Study`](nullspace_analysis::Study) |
 //! | `report.rs` | [`report::html`]: the study as one self-contained page |
 
@@ -20,6 +21,7 @@
 mod arms;
 mod labels;
 mod motion;
+mod objective;
 pub mod report;
 mod study;
 mod surface;
@@ -30,6 +32,7 @@ mod trajectories;
 pub use arms::{ArmPanel, ArmsFigure};
 pub use labels::{PixelBox, Placed, TextLayout, emptiest_corner, place_labels};
 pub use motion::{Motion, MotionRun};
+pub use objective::ObjectiveFigure;
 /// Colours of curves and markers.
 pub use plotters::style::RGBColor;
 pub use study::StudyFigures;

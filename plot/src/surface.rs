@@ -50,7 +50,7 @@ pub struct SurfaceFigure<'a> {
 }
 
 /// A perceptually ordered ramp (viridis at five stops), t in [0, 1].
-fn ramp(t: f64) -> RGBColor {
+pub(crate) fn ramp(t: f64) -> RGBColor {
     const STOPS: [(u8, u8, u8); 5] = [
         (68, 1, 84),
         (59, 82, 139),

@@ -1217,3 +1217,65 @@ fn a_urdf_arm_goes_where_a_toml_arm_goes() {
     assert_eq!(rc, 64, "{err}");
     assert!(err.contains("--base: applies to URDF files"), "{err}");
 }
+
+/// `optimize` on a 4R arm (not the paper's): the optimum as a description that loads and
+/// analyses, the trace, the figure; a bad variable or objective is refused by its flag,
+/// with exit 64 and nothing written.
+#[test]
+fn optimize_writes_the_optimum_and_refuses_bad_variables() {
+    let dir = scratch("optimize");
+    let arm = root().join("examples/four_r.toml");
+    let out = dir.join("opt");
+    let (rc, stdout, err) = run(bin()
+        .args([
+            "optimize",
+            "-q",
+            "--vary",
+            "a4=0.3:1.0",
+            "--circle",
+            "0.3,2.0",
+        ])
+        .args([
+            "--restarts",
+            "1",
+            "--iterations",
+            "4",
+            "--figure-grid",
+            "3",
+            "--no-study",
+        ])
+        .arg(&arm)
+        .arg("--out")
+        .arg(&out));
+    assert_eq!(rc, 0, "{err}");
+    assert!(stdout.starts_with("Optimum after "), "{stdout}");
+    let optimum = nullspace_commands::load(&out.join("optimum.toml")).unwrap();
+    assert_eq!(optimum.spec.n(), 4);
+    let trace = std::fs::read_to_string(out.join("trace.csv")).unwrap();
+    assert!(
+        trace.starts_with("restart,evaluation,a4,objective\n0,0,"),
+        "{trace}"
+    );
+    assert!(out.join("objective.png").exists() && out.join("objective.svg").exists());
+    for (args, says) in [
+        (
+            ["--vary", "a9=1:2", "--objective", "two_stage_margin"],
+            "--vary: `a9`: the arm has joints 1 to 4",
+        ),
+        (
+            ["--vary", "a2=1:2", "--objective", "margin"],
+            "--objective: column 1: `margin` is no objective",
+        ),
+    ] {
+        let bad = dir.join("bad");
+        let (rc, _, err) = run(bin()
+            .arg("optimize")
+            .args(args)
+            .arg(&arm)
+            .arg("--out")
+            .arg(&bad));
+        assert_eq!(rc, 64, "{err}");
+        assert!(err.contains(says), "{err}");
+        assert!(!bad.exists());
+    }
+}

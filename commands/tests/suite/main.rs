@@ -5,3 +5,4 @@
 mod codegen;
 mod criteria;
 mod interpreted;
+mod optimize;
