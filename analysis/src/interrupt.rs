@@ -65,17 +65,29 @@ pub fn check() -> Result<(), AnalysisError> {
 }
 
 /// `f(0), …, f(count − 1)` in parallel and in index order, as
-/// `nullspace_runtime::parallel::map`; once the watched flag is raised the tasks not yet
-/// started are skipped and the whole is `Err(Interrupted)`.
-pub(crate) fn map<U: Send>(
-    count: usize,
-    f: impl Fn(usize) -> U + Sync,
-) -> Result<Vec<U>, AnalysisError> {
+/// `nullspace_runtime::parallel::map`, each task watching this thread's flag (so that the
+/// analysis inside a task stops too); once the flag is raised the tasks not yet started
+/// are skipped and the whole is `Err(Interrupted)`.
+///
+/// # Example
+/// ```
+/// use std::sync::Arc;
+/// use std::sync::atomic::AtomicBool;
+/// use nullspace_analysis::interrupt::{check, map, watching};
+/// assert_eq!(map(3, |i| i * i).unwrap(), vec![0, 1, 4]);
+/// // a task sees the flag of the thread that started the map
+/// let inner = watching(Arc::new(AtomicBool::new(false)), || map(2, |_| check().is_ok()));
+/// assert_eq!(inner.unwrap(), vec![true, true]);
+/// assert!(watching(Arc::new(AtomicBool::new(true)), || map(2, |i| i)).is_err());
+/// ```
+pub fn map<U: Send>(count: usize, f: impl Fn(usize) -> U + Sync) -> Result<Vec<U>, AnalysisError> {
     let Some(flag) = current() else {
         return Ok(nullspace_runtime::parallel::map(count, f));
     };
     let raised = || flag.load(Ordering::Relaxed);
-    let out = nullspace_runtime::parallel::map(count, |i| (!raised()).then(|| f(i)));
+    let out = nullspace_runtime::parallel::map(count, |i| {
+        (!raised()).then(|| watching(flag.clone(), || f(i)))
+    });
     if raised() {
         return Err(AnalysisError::Interrupted);
     }

@@ -8,7 +8,7 @@ use std::sync::Mutex;
 
 use argmin::core::{CostFunction, Executor};
 use argmin::solver::neldermead::NelderMead;
-use nullspace_analysis::{StudyPath, halton};
+use nullspace_analysis::{AnalysisError, StudyPath, halton, interrupt};
 use nullspace_interp::description::Description;
 
 use crate::analyze::{check_path, check_supported, reach, values, with_described_arm};
@@ -102,7 +102,9 @@ pub struct Optimum {
 /// evaluated.
 ///
 /// # Errors
-/// Only for a request that no design can satisfy (variables named twice).
+/// For a request that no design can satisfy (variables named twice), and
+/// [`AnalysisError::Interrupted`] once a watched flag is raised
+/// ([`interrupt::watching`]).
 pub fn objective_at(
     d: &Description,
     file: &str,
@@ -130,6 +132,10 @@ pub fn objective_at(
     };
     Ok(match with_described_arm(&design, file, work) {
         Ok(terms) => (request.objective.value(&terms).unwrap_or(PENALTY), terms),
+        // a stop from outside (Ctrl-C in Python) ends the search, not just this design
+        Err(Error::Analysis(AnalysisError::Interrupted)) => {
+            return Err(AnalysisError::Interrupted.into());
+        }
         Err(_) => (PENALTY, [None; 3]),
     })
 }
@@ -178,6 +184,8 @@ struct Problem<'a> {
     file: &'a str,
     request: &'a Request,
     trace: &'a Mutex<Vec<(Vec<f64>, f64)>>,
+    /// The error that ended the run, if one did (argmin's own type would lose it).
+    failed: &'a Mutex<Option<Error>>,
 }
 
 impl Problem<'_> {
@@ -196,7 +204,19 @@ impl CostFunction for Problem<'_> {
     type Output = f64;
     fn cost(&self, u: &Vec<f64>) -> Result<f64, argmin::core::Error> {
         let x = self.x(u);
-        let (value, _) = objective_at(self.d, self.file, self.request, &x)?;
+        let (value, _) = objective_at(self.d, self.file, self.request, &x).inspect_err(|e| {
+            if let Ok(mut f) = self.failed.lock() {
+                f.get_or_insert(match e {
+                    Error::Analysis(AnalysisError::Interrupted) => {
+                        AnalysisError::Interrupted.into()
+                    }
+                    other => Error::Internal {
+                        step: "the Nelder–Mead search",
+                        detail: other.to_string(),
+                    },
+                });
+            }
+        })?;
         if let Ok(mut t) = self.trace.lock() {
             t.push((x, value));
         }
@@ -242,29 +262,35 @@ fn simplex(dims: usize, point: usize) -> Vec<Vec<f64>> {
 pub fn optimize(d: &Description, file: &str, request: &Request) -> Result<Optimum, Error> {
     check(d, file, request)?;
     let dims = request.vary.len();
-    let runs = nullspace_runtime::parallel::map(request.restarts, |k| {
-        let trace = Mutex::new(Vec::new());
+    let runs = interrupt::map(request.restarts, |k| {
+        let (trace, failed) = (Mutex::new(Vec::new()), Mutex::new(None));
         let problem = Problem {
             d,
             file,
             request,
             trace: &trace,
+            failed: &failed,
+        };
+        let internal = |e: argmin::core::Error| Error::Internal {
+            step: "the Nelder–Mead search",
+            detail: e.to_string(),
         };
         let solver = NelderMead::new(simplex(dims, request.seed + k))
             .with_sd_tolerance(1e-7)
-            .map_err(|e| e.to_string())?;
-        Executor::new(problem, solver)
+            .map_err(internal)?;
+        let run = Executor::new(problem, solver)
             .configure(|s| s.max_iters(request.iterations))
             .run()
-            .map_err(|e| e.to_string())?;
-        Ok::<_, String>(trace.into_inner().unwrap_or_default())
-    });
+            .map(drop);
+        if let Some(e) = failed.into_inner().ok().flatten() {
+            return Err(e);
+        }
+        run.map_err(internal)?;
+        Ok(trace.into_inner().unwrap_or_default())
+    })?;
     let mut trace = Vec::new();
     for (restart, run) in runs.into_iter().enumerate() {
-        let evaluations = run.map_err(|detail| Error::Internal {
-            step: "the Nelder–Mead search",
-            detail,
-        })?;
+        let evaluations = run?;
         for (evaluation, (x, objective)) in evaluations.into_iter().enumerate() {
             trace.push(TraceRow {
                 restart,

@@ -23,6 +23,7 @@ from .errors import (
     RtbError,
     UnsupportedArmError,
 )
+from .optimize import Optimum
 from .study import Record, Study
 from .sweep import COLUMNS as SWEEP_COLUMNS
 from .sweep import design_grid, sweep
@@ -41,5 +42,6 @@ __all__ = [
     "sweep",
     "design_grid",
     "SWEEP_COLUMNS",
+    "Optimum",
 ]
 __all__ += errors.__all__

@@ -58,6 +58,19 @@ class Arm:
         seconds: Optional[float] = None,
         progress: Optional[Callable[[str, int, int], None]] = None,
     ) -> Study: ...
+    def optimize(
+        self,
+        vary: List[Tuple[str, float, float]],
+        objective: Optional[str] = None,
+        circle: Optional[Tuple[float, float]] = None,
+        line: Optional[Sequence[float]] = None,
+        phi: Optional[float] = None,
+        max_total_length: Optional[float] = None,
+        restarts: Optional[int] = None,
+        iterations: Optional[int] = None,
+        seed: Optional[int] = None,
+        grid: Optional[int] = None,
+    ) -> Tuple["Arm", List[float], float, List[Tuple[str, Optional[float]]], List[Tuple[int, int, List[float], float]]]: ...
     def with_lengths(self, lengths: List[Tuple[int, float]]) -> "Arm": ...
     def design(
         self, circle: Optional[Tuple[float, float]] = None, phi: Optional[float] = None, grid: Optional[int] = None

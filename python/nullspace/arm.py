@@ -5,13 +5,16 @@ from __future__ import annotations
 import json
 import os
 from dataclasses import dataclass
-from typing import Any, Iterable, Mapping, Optional, Sequence, Tuple, Union
+from typing import TYPE_CHECKING, Any, Iterable, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
 from . import _native
 from .errors import ArgumentError
 from .study import Study
+
+if TYPE_CHECKING:
+    from .optimize import Optimum
 
 __all__ = ["Joint", "revolute", "prismatic", "Arm", "Evaluation", "MAX_JOINTS"]
 
@@ -399,6 +402,67 @@ class Arm:
             if bar is not None:
                 bar.close()
         return Study(native, self, given)
+
+    def optimize(
+        self,
+        vary: Mapping[str, Tuple[float, float]],
+        objective: Optional[str] = None,
+        circle: Optional[Tuple[float, float]] = None,
+        line: Optional[Tuple[float, float, float, float]] = None,
+        phi: Optional[float] = None,
+        max_total_length: Optional[float] = None,
+        restarts: Optional[int] = None,
+        iterations: Optional[int] = None,
+        seed: Optional[int] = None,
+        grid: Optional[int] = None,
+    ) -> "Optimum":
+        """The design ``nullspace optimize`` finds: the variables of ``vary`` (a link length
+        ``"aK"``, an offset ``"thetaK"``, K from 1 as in the TOML, or a parameter, each
+        with ``(lo, hi)`` bounds) chosen to maximise ``objective`` (``"two_stage_margin"``,
+        the default; ``"invertible_range"``, ``"sfs_fraction"``, or a weighted sum such as
+        ``"two_stage_margin + 0.1 * sfs_fraction"``) for the task along ``circle`` (default
+        ``(1, 3)``) or ``line``, with Σ|a| at most ``max_total_length`` if given.
+        Nelder–Mead runs from ``restarts`` Halton points of the box (default 4, in
+        parallel) for at most ``iterations`` each (default 60); ``seed`` picks the points.
+        The defaults are the command line's. Runs with the GIL released; Ctrl-C stops it.
+
+        >>> import nullspace
+        >>> paper = nullspace.Arm.from_toml("examples/paper.toml")  # doctest: +SKIP
+        >>> best = paper.optimize({"a3": (1.5, 3.0)}, restarts=1)  # doctest: +SKIP
+        >>> best.terms["two_stage_margin"] > 0  # doctest: +SKIP
+        True
+        """
+        from .optimize import Optimum
+
+        if not isinstance(vary, Mapping) or not vary:
+            raise ArgumentError(f"vary: give a mapping of names to (lo, hi), not {vary!r}")
+        bounds = []
+        for name, b in vary.items():
+            try:
+                lo, hi = (float(x) for x in b)
+            except (TypeError, ValueError):
+                raise ArgumentError(f"vary[{name!r}]: give (lo, hi), not {b!r}") from None
+            bounds.append((str(name), lo, hi))
+        native, x, value, terms, trace = self._native.optimize(
+            bounds,
+            objective=objective,
+            circle=None if circle is None else tuple(float(v) for v in circle),
+            line=None if line is None else tuple(float(v) for v in line),
+            phi=phi,
+            max_total_length=max_total_length,
+            restarts=restarts,
+            iterations=iterations,
+            seed=seed,
+            grid=grid,
+        )
+        names = [b[0] for b in bounds]
+        return Optimum(
+            arm=Arm._of(native),
+            values=dict(zip(names, x)),
+            objective=value,
+            terms=dict(terms),
+            trace=[(r, e, tuple(xs), o) for r, e, xs, o in trace],
+        )
 
     def codegen(self) -> str:
         """The Rust source ``nullspace codegen`` writes: the derive's attributes for

@@ -2,7 +2,7 @@
 
 use nullspace_analysis::{CertifyOptions, Circle, StudyPath};
 use nullspace_commands::analyze::{self, Request};
-use nullspace_commands::{Error, eval};
+use nullspace_commands::{Error, eval, optimize};
 use nullspace_interp::description::{self, Description};
 use nullspace_interp::parts;
 use nullspace_runtime::JointKind;
@@ -36,6 +36,16 @@ type DesignRow = (
     Option<f64>,
     Option<bool>,
     Option<String>,
+);
+
+/// What `optimize` returns: the optimum's arm, its variables' values, its objective, each
+/// term's value and the trace `(restart, evaluation, x, objective)`.
+type Optimized = (
+    Arm,
+    Vec<f64>,
+    f64,
+    Vec<(&'static str, Option<f64>)>,
+    Vec<(usize, usize, Vec<f64>, f64)>,
 );
 
 /// A keyword joint as `from_parts` takes it: `(kind, a, theta, limits)`.
@@ -331,6 +341,68 @@ impl Arm {
         ))
     }
 
+    /// The design optimum of [`optimize::Request`] with these keywords (its defaults for
+    /// those not given), with the GIL released and Ctrl-C watched.
+    #[pyo3(signature = (vary, objective=None, circle=None, line=None, phi=None, max_total_length=None, restarts=None, iterations=None, seed=None, grid=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn optimize(
+        &self,
+        py: Python<'_>,
+        vary: Vec<(String, f64, f64)>,
+        objective: Option<String>,
+        circle: Option<(f64, f64)>,
+        line: Option<[f64; 4]>,
+        phi: Option<f64>,
+        max_total_length: Option<f64>,
+        restarts: Option<usize>,
+        iterations: Option<u64>,
+        seed: Option<usize>,
+        grid: Option<usize>,
+    ) -> PyResult<Optimized> {
+        let err = |e: Error| to_py(py, e);
+        let defaults = optimize::Request::default();
+        let vary = vary
+            .iter()
+            .map(|(name, lo, hi)| optimize::Variable::new(&self.d, name, *lo, *hi))
+            .collect::<Result<_, _>>()
+            .map_err(err)?;
+        let objective = match objective {
+            Some(text) => optimize::Objective::parse(&text).map_err(err)?,
+            None => defaults.objective,
+        };
+        let request = optimize::Request {
+            vary,
+            objective,
+            task: optimize::Task {
+                path: path_of(circle, line, defaults.task.path).map_err(err)?,
+                phi: phi.unwrap_or(defaults.task.phi),
+                grid: grid.unwrap_or(defaults.task.grid),
+                ..defaults.task
+            },
+            max_total_length,
+            restarts: restarts.unwrap_or(defaults.restarts),
+            iterations: iterations.unwrap_or(defaults.iterations),
+            seed: seed.unwrap_or(defaults.seed),
+        };
+        let (d, file) = (&self.d, self.file.as_str());
+        let best = interruptible(py, || optimize::optimize(d, file, &request))?.map_err(err)?;
+        let terms = optimize::Term::ALL
+            .iter()
+            .zip(best.terms)
+            .map(|((_, name), v)| (*name, v))
+            .collect();
+        let trace = best
+            .trace
+            .into_iter()
+            .map(|r| (r.restart, r.evaluation, r.x, r.objective))
+            .collect();
+        let arm = Self {
+            d: best.design,
+            file: self.file.clone(),
+        };
+        Ok((arm, best.x, best.objective, terms, trace))
+    }
+
     /// The study of [`Request`] with these keywords (the request's defaults for those not
     /// given), run with the GIL released; `provenance` is the call as the report quotes it.
     #[pyo3(signature = (provenance, target=None, circle=None, line=None, grid=None, slice=None, starts=None, basis=None, certify=false, seconds=None, progress=None))]
@@ -350,20 +422,8 @@ impl Arm {
         seconds: Option<f64>,
         progress: Option<Py<PyAny>>,
     ) -> PyResult<Study> {
-        let invalid =
-            |field: &'static str, message: String| to_py(py, Error::Invalid { field, message });
         let defaults = Request::default();
-        let path = match (circle, line) {
-            (Some(_), Some(_)) => {
-                return Err(invalid("line", "give circle or line, not both".into()));
-            }
-            (Some((r, c)), None) => StudyPath::Circle(Circle { r, c }),
-            (None, Some([x0, y0, x1, y1])) => StudyPath::Line {
-                from: [x0, y0],
-                to: [x1, y1],
-            },
-            (None, None) => defaults.path,
-        };
+        let path = path_of(circle, line, defaults.path).map_err(|e| to_py(py, e))?;
         let starts = match starts.as_deref() {
             None => defaults.starts,
             Some(name) => {
@@ -408,4 +468,26 @@ impl Arm {
         interruptible_with(py, || Study::run(d, file, request, shared), &mut tick)?
             .map_err(|e| to_py(py, e))
     }
+}
+
+/// The path of the `circle` or `line` keyword, `default` for neither.
+fn path_of(
+    circle: Option<(f64, f64)>,
+    line: Option<[f64; 4]>,
+    default: StudyPath,
+) -> Result<StudyPath, Error> {
+    Ok(match (circle, line) {
+        (Some(_), Some(_)) => {
+            return Err(Error::Invalid {
+                field: "line",
+                message: "give circle or line, not both".into(),
+            });
+        }
+        (Some((r, c)), None) => StudyPath::Circle(Circle { r, c }),
+        (None, Some([x0, y0, x1, y1])) => StudyPath::Line {
+            from: [x0, y0],
+            to: [x1, y1],
+        },
+        (None, None) => default,
+    })
 }

@@ -54,6 +54,16 @@ def test_ctrl_c_stops_a_large_batched_evaluate():
 
 
 
+def test_ctrl_c_stops_an_optimization():
+    # a 4R arm: each design's two-stage run takes a tenth of a second or so
+    arm = nullspace.Arm(joints=[nullspace.revolute(a) for a in (1.2, 1.0, 0.8, 0.6)])
+    sent = _sigint_after(0.5)
+    with pytest.raises(KeyboardInterrupt):
+        arm.optimize({"a4": (0.3, 1.0), "a3": (0.4, 1.2)}, circle=(0.3, 2.0), restarts=2, iterations=1000)
+    stopped = time.monotonic() - sent["at"]
+    # a design under way finishes first
+    assert stopped < 2 * WITHIN, f"stopped {stopped:.3f} s after SIGINT"
+
 def test_progress_reports_the_steps_and_a_tqdm_bar_draws_them(capsys):
     arm = _seven_r()
     seen = []

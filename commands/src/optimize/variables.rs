@@ -63,13 +63,30 @@ impl Variable {
                 .filter(|v| v.is_finite())
                 .ok_or_else(|| bad(format!("`{name}`: `{s}` is not a finite number")))
         };
-        let (lo, hi) = (number(lo)?, number(hi)?);
+        Self::new(d, name.trim(), number(lo)?, number(hi)?)
+    }
+
+    /// A variable from its parts, as Python gives them: the name checked against the
+    /// description, finite bounds with `lo` < `hi`.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] (`vary`) saying what is wrong.
+    pub fn new(d: &Description, name: &str, lo: f64, hi: f64) -> Result<Self, Error> {
+        if !(lo.is_finite() && hi.is_finite()) {
+            return Err(Error::invalid(
+                "vary",
+                format!("`{name}`: the bounds {lo} and {hi} must be finite"),
+            ));
+        }
         if lo >= hi {
-            return Err(bad(format!("`{name}`: LO ({lo}) must be below HI ({hi})")));
+            return Err(Error::invalid(
+                "vary",
+                format!("`{name}`: LO ({lo}) must be below HI ({hi})"),
+            ));
         }
         Ok(Self {
-            name: name.trim().to_string(),
-            knob: knob(d, name.trim())?,
+            name: name.to_string(),
+            knob: knob(d, name)?,
             lo,
             hi,
         })
