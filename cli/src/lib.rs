@@ -431,9 +431,10 @@ pub fn run(cli: Cli) -> Result<(), Error> {
                 .filter_map(|((_, name), v)| v.map(|v| format!("{name} {v:.6}")))
                 .collect();
             report(&format!(
-                "Optimum after {} designs ({} runs): {} (objective {:.6}; {})\nWrote {}/{}{}.\n",
+                "Optimum after {} designs ({} run{}): {} (objective {:.6}; {})\nWrote {}/{}{}.\n",
                 best.trace.len(),
                 request.restarts,
+                if request.restarts == 1 { "" } else { "s" },
                 x.join(", "),
                 best.objective,
                 terms.join(", "),
