@@ -70,6 +70,28 @@ pub fn fd_jacobian<const N: usize, const K: usize>(
     out
 }
 
+/// Central differences with Richardson extrapolation, (4·D(h/2) − D(h))/3: the h² term
+/// of the truncation error cancels, so a function with large third derivatives (near a
+/// singularity) is differentiated to O(h⁴) where [`fd_jacobian`] is O(h²).
+///
+/// # Example
+/// ```
+/// use nalgebra::SVector;
+/// let f = |q: &SVector<f64, 1>| SVector::<f64, 1>::new((10.0 * q[0]).sin());
+/// let q = SVector::from([0.3]);
+/// let exact = 10.0 * 3.0f64.cos();
+/// let plain = nullspace_testkit::fd_jacobian(f, &q, 1e-3)[0];
+/// let rich = nullspace_testkit::fd_jacobian_richardson(f, &q, 1e-3)[0];
+/// assert!((rich - exact).abs() < 1e-3 * (plain - exact).abs());
+/// ```
+pub fn fd_jacobian_richardson<const N: usize, const K: usize>(
+    f: impl Fn(&SVector<f64, N>) -> SVector<f64, K>,
+    q: &SVector<f64, N>,
+    h: f64,
+) -> SMatrix<f64, K, N> {
+    (fd_jacobian(&f, q, h / 2.0) * 4.0 - fd_jacobian(&f, q, h)) / 3.0
+}
+
 /// A uniform draw from [lo, hi) by `runner`'s generator.
 pub fn uniform(runner: &mut TestRunner, lo: f64, hi: f64) -> f64 {
     (lo..hi)

@@ -5,7 +5,7 @@ use nalgebra::{SMatrix, SVector};
 use nullspace_runtime::{DhArm, Joint, JointKind, PlanarArm, Task};
 use proptest::prelude::*;
 
-pub use nullspace_testkit::{close, fd_jacobian};
+pub use nullspace_testkit::{close, fd_jacobian, fd_jacobian_richardson};
 
 /// ‖a − b‖_F / max(‖b‖_F, floor).
 pub fn matrix_relative_error<const A: usize, const B: usize>(

@@ -31,14 +31,17 @@ fn check<const N: usize, const M: usize, const R: usize>(
         // ∂Z/∂θ against central differences of Z.
         let dz = null_basis::derivatives::<N, M, R>(basis, &j, &arm.task_hessians(&q));
         for (l, dzl) in dz.iter().enumerate() {
-            let h = 1e-5;
-            let mut qp = q;
-            let mut qm = q;
-            qp[l] += h;
-            qm[l] -= h;
-            let fd = (null_basis::compute::<N, M, R>(basis, &arm.jacobian(&qp))
-                - null_basis::compute::<N, M, R>(basis, &arm.jacobian(&qm)))
-                / (2.0 * h);
+            let central = |h: f64| {
+                let (mut qp, mut qm) = (q, q);
+                qp[l] += h;
+                qm[l] -= h;
+                (null_basis::compute::<N, M, R>(basis, &arm.jacobian(&qp))
+                    - null_basis::compute::<N, M, R>(basis, &arm.jacobian(&qm)))
+                    / (2.0 * h)
+            };
+            // Richardson-extrapolated (as `fd_jacobian_richardson`): near a pole of Eq. 11
+            // ∂Z reaches 10³ and plain differences at 1e-5 missed by 1e-6 relative
+            let fd = (central(1e-5) * 4.0 - central(2e-5)) / 3.0;
             prop_assert!(
                 close(dzl, &fd, 1e-6, 1e-7 * (1.0 + z.norm())),
                 "{basis:?} ∂Z/∂θ_{l}: {dzl} vs {fd}"
@@ -47,7 +50,9 @@ fn check<const N: usize, const M: usize, const R: usize>(
         // y = ∂g/∂θ (Eq. 13) against central differences of g (Eq. 7).
         let o = Optimality::new(&arm.evaluate(&q), basis);
         let g_of = |x: &SVector<f64, N>| Optimality::new(&arm.evaluate(x), basis).g;
-        let y_fd: SMatrix<f64, R, N> = fd_jacobian(g_of, &q, 1e-5);
+        // (extrapolated: near the kinematic singularities this test admits, g's third
+        // derivatives are large enough that plain differences missed by 2e-6 once)
+        let y_fd: SMatrix<f64, R, N> = fd_jacobian_richardson(g_of, &q, 2e-5);
         prop_assert!(
             close(&o.y, &y_fd, 1e-6, 1e-7 * (1.0 + o.g.norm() + o.y.norm())),
             "{basis:?} y: {} vs {y_fd}",
