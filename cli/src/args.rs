@@ -243,7 +243,7 @@ pub enum Command {
         #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
         phi: f64,
         /// At most this total length Σ|a_i|.
-        #[arg(long, value_name = "LENGTH")]
+        #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
         max_total_length: Option<f64>,
         /// Nelder–Mead runs, each from its own Halton point of the box (in parallel).
         #[arg(long, default_value_t = optimize::Request::default().restarts)]

@@ -391,6 +391,13 @@ pub fn run(cli: Cli) -> Result<(), Error> {
             let d = load(arm, urdf)?;
             let file = arm.display().to_string();
             let request = optimize_request(&cli.command, &d)?;
+            // an unwritable --out fails now, not after the search (and an --out made here
+            // is removed again if the search fails)
+            let made = !out.exists();
+            std::fs::create_dir_all(out).map_err(|source| Error::Write {
+                path: out.clone(),
+                source,
+            })?;
             let bar = progress::spinner(quiet);
             bar.set_message(format!(
                 "optimizing: {} runs of at most {} iterations",
@@ -398,7 +405,11 @@ pub fn run(cli: Cli) -> Result<(), Error> {
             ));
             let best = optimize::optimize(&d, &file, &request);
             bar.finish_and_clear();
-            let best = best?;
+            let best = best.inspect_err(|_| {
+                if made {
+                    let _ = std::fs::remove_dir(out);
+                }
+            })?;
             let study = analyze::Request {
                 path: request.task.path,
                 grid: 128,
@@ -430,14 +441,21 @@ pub fn run(cli: Cli) -> Result<(), Error> {
                 .zip(best.terms)
                 .filter_map(|((_, name), v)| v.map(|v| format!("{name} {v:.6}")))
                 .collect();
+            // a flat objective has no optimum to speak of: say so
+            let flat = best.trace.iter().all(|r| r.objective == best.objective);
             report(&format!(
-                "Optimum after {} designs ({} run{}): {} (objective {:.6}; {})\nWrote {}/{}{}.\n",
+                "Optimum after {} designs ({} run{}): {} (objective {:.6}; {}){}\nWrote {}/{}{}.\n",
                 best.trace.len(),
                 request.restarts,
                 if request.restarts == 1 { "" } else { "s" },
                 x.join(", "),
                 best.objective,
                 terms.join(", "),
+                if flat {
+                    "\nEvery design evaluated scored the same: the objective does not depend on these variables here."
+                } else {
+                    ""
+                },
                 out.display(),
                 written.files.join(", "),
                 if written.study.is_some() {

@@ -143,7 +143,14 @@ class Evaluation(dict):
 
 def _array_2d(q: Any, n: int, what: str) -> Tuple[np.ndarray, bool]:
     try:
-        a = np.asarray(q, dtype=np.float64)
+        a = np.asarray(q)
+    except (TypeError, ValueError) as e:
+        raise ArgumentError(f"{what}: not an array of numbers: {e}") from None
+    # numpy would drop the imaginary parts with only a warning
+    if np.iscomplexobj(a):
+        raise ArgumentError(f"{what}: complex values; give real joint values (take .real first if that is meant)")
+    try:
+        a = a.astype(np.float64, copy=False)
     except (TypeError, ValueError) as e:
         raise ArgumentError(f"{what}: not an array of numbers: {e}") from None
     if a.ndim == 1:

@@ -1279,3 +1279,54 @@ fn optimize_writes_the_optimum_and_refuses_bad_variables() {
         assert!(!bad.exists());
     }
 }
+
+/// The base's offset θ1 rotates the whole arm, which changes no sign of ZᵀBZ on the
+/// θ2–θ3 map: the report says no design is better instead of naming an optimum. An unwritable `--out` is refused
+/// before the search.
+#[test]
+fn optimize_says_when_the_objective_is_flat_and_refuses_an_unwritable_out_first() {
+    let dir = scratch("optimize_flat");
+    let paper = root().join("examples/paper.toml");
+    let (rc, stdout, err) = run(bin()
+        .args([
+            "optimize",
+            "-q",
+            "--vary",
+            "theta1=-0.5:0.5",
+            "--objective",
+            "sfs_fraction",
+        ])
+        .args([
+            "--restarts",
+            "1",
+            "--iterations",
+            "3",
+            "--figure-grid",
+            "0",
+            "--no-study",
+            "--grid",
+            "16",
+        ])
+        .arg(&paper)
+        .arg("--out")
+        .arg(dir.join("out")));
+    assert_eq!(rc, 0, "{err}");
+    assert!(
+        stdout.contains("Every design evaluated scored the same"),
+        "{stdout}"
+    );
+    // (were the search first, this call would run 4 × 10 000 iterations before failing)
+    let (rc, _, err) = run(bin()
+        .args([
+            "optimize",
+            "-q",
+            "--vary",
+            "a2=1:3",
+            "--iterations",
+            "10000",
+        ])
+        .arg(&paper)
+        .args(["--out", "/proc/no/such"]));
+    assert_eq!(rc, 73, "{err}");
+    assert!(err.contains("cannot write /proc/no/such"), "{err}");
+}
