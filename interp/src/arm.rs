@@ -130,6 +130,55 @@ impl<const N: usize, const M: usize, const R: usize> Interpreted<N, M, R> {
         })
     }
 
+    /// Quantity `which` at `q` with the derivative of each entry with respect to
+    /// parameter `param` (in `spec.params` order) at fixed θ: `(value, ∂/∂p)` per entry,
+    /// row-major. One forward pass of the quantity's plan in num-dual's `Dual64`, the
+    /// parameter seeded; what the design gradients of `optimize` are made of.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_codegen::spec::{ArmSpec, Value};
+    /// use nullspace_interp::Interpreted;
+    /// use nullspace_runtime::{Joint, Quantity, SVector, Task};
+    /// let mut spec = ArmSpec::of_joints(Task::Position, &[Joint::revolute(1.0); 3]);
+    /// spec.params = vec!["l3".into()];
+    /// spec.joints[2].a = Value::Param(0);
+    /// let arm = Interpreted::<3, 2, 1>::new(&spec, vec![2.0]).unwrap();
+    /// // x = cos θ1 + cos(θ1+θ2) + l3 cos(θ1+θ2+θ3): ∂x/∂l3 = cos(θ1+θ2+θ3)
+    /// let q = SVector::from([0.1, 0.2, 0.3]);
+    /// let x = arm.parameter_derivative(Quantity::Position, &q, 0);
+    /// assert!((x[0].1 - 0.6f64.cos()).abs() < 1e-15);
+    /// // H against central differences in l3
+    /// let h = |l3: f64| {
+    ///     let a = Interpreted::<3, 2, 1>::new(&spec, vec![l3]).unwrap();
+    ///     nullspace_runtime::PlanarArm::criterion(&a, &q)
+    /// };
+    /// let dh = arm.parameter_derivative(Quantity::Criterion, &q, 0)[0].1;
+    /// assert!((dh - (h(2.0 + 1e-6) - h(2.0 - 1e-6)) / 2e-6).abs() < 1e-8 * dh.abs());
+    /// ```
+    pub fn parameter_derivative(
+        &self,
+        which: Quantity,
+        q: &SVector<f64, N>,
+        param: usize,
+    ) -> Vec<(f64, f64)> {
+        use nullspace_runtime::num_dual::Dual64;
+        let vars: Vec<Dual64> = q.iter().map(|&x| Dual64::from_re(x)).collect();
+        let mut v = vec![Dual64::from_re(f64::NAN); self.model.graph.len()];
+        let value = |k: usize| {
+            let p = Dual64::from_re(self.params[k]);
+            if k == param { p.derivative() } else { p }
+        };
+        self.plans[which.index()].run_with(&vars, value, &mut v);
+        self.roots[which.index()]
+            .iter()
+            .map(|id| {
+                let d = v[id.0 as usize];
+                (d.re, d.eps)
+            })
+            .collect()
+    }
+
     /// The `A`×`B` matrix (row-major entries) of quantity `which` among node values `v`.
     fn read<const A: usize, const B: usize>(
         &self,

@@ -129,6 +129,13 @@ impl Tape {
     /// velocities θ̇, unless given) is NaN, so that what depends on it cannot pass for
     /// a value.
     pub fn run<T: Real>(&self, vars: &[T], params: &[f64], v: &mut [T]) {
+        self.run_with(vars, |k| T::from_f64(params[k]), v);
+    }
+
+    /// [`run`](Self::run) with each parameter's value in the scalar too (`param(k)`), so
+    /// that a dual number seeded in a parameter carries the derivative with respect to
+    /// the design.
+    pub fn run_with<T: Real>(&self, vars: &[T], param: impl Fn(usize) -> T, v: &mut [T]) {
         for &(op, start, end) in &self.groups {
             let instrs = &self.instrs[start..end];
             macro_rules! each {
@@ -145,7 +152,7 @@ impl Tape {
                     .get(i.a as usize)
                     .copied()
                     .unwrap_or(T::from_f64(f64::NAN))),
-                Op::Param => each!(|i| T::from_f64(params[i.a as usize])),
+                Op::Param => each!(|i| param(i.a as usize)),
                 Op::Add => each!(|i| at(v, i.a) + at(v, i.b)),
                 Op::Mul => each!(|i| at(v, i.a) * at(v, i.b)),
                 Op::Neg => each!(|i| -at(v, i.a)),
