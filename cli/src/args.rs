@@ -257,6 +257,10 @@ pub enum Command {
         /// Side of the SFS grid (or √ of its Halton samples) per design.
         #[arg(long, default_value_t = optimize::Request::default().task.grid)]
         grid: usize,
+        /// How to search: `nelder-mead` (any objective) or `gradient` (L-BFGS on the exact
+        /// design gradient, for the differentiable objective `start_h`).
+        #[arg(long, value_enum, default_value_t = MethodArg::NelderMead)]
+        method: MethodArg,
         /// Side of the objective's figure over the first two variables (0: no figure).
         #[arg(long, default_value_t = 12)]
         figure_grid: usize,
@@ -270,6 +274,15 @@ pub enum Command {
         #[arg(short, long)]
         quiet: bool,
     },
+}
+
+/// `--method`: how `optimize` searches.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum MethodArg {
+    /// Nelder–Mead, derivative-free.
+    NelderMead,
+    /// L-BFGS on the design gradient.
+    Gradient,
 }
 
 /// `--starts`: which critical points a study tracks from.

@@ -223,6 +223,7 @@ pub fn optimize_request(
         iterations,
         seed,
         grid,
+        method,
         ..
     } = command
     else {
@@ -248,6 +249,10 @@ pub fn optimize_request(
         restarts: *restarts,
         iterations: *iterations,
         seed: *seed,
+        method: match method {
+            args::MethodArg::NelderMead => optimize::Method::NelderMead,
+            args::MethodArg::Gradient => optimize::Method::Gradient,
+        },
     })
 }
 

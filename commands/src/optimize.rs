@@ -7,19 +7,23 @@ use std::fmt::Write as _;
 use std::sync::Mutex;
 
 use argmin::core::{CostFunction, Executor};
+use argmin::solver::linesearch::MoreThuenteLineSearch;
 use argmin::solver::neldermead::NelderMead;
+use argmin::solver::quasinewton::LBFGS;
 use nullspace_analysis::{AnalysisError, StudyPath, halton, interrupt};
 use nullspace_interp::description::Description;
 
 use crate::analyze::{check_path, check_supported, reach, values, with_described_arm};
 use crate::error::Error;
 
+mod gradient;
 mod objective;
 mod output;
 mod variables;
 
+pub use gradient::gradient_at;
 pub(crate) use objective::sfs;
-pub use objective::{Objective, Task, Term};
+pub use objective::{Objective, Task, Term, Terms};
 pub use output::{Written, write};
 pub use variables::{Knob, Variable, apply};
 
@@ -41,6 +45,20 @@ pub struct Request {
     pub iterations: u64,
     /// Which Halton points start the runs (the sequence from this index on).
     pub seed: usize,
+    /// How to search.
+    pub method: Method,
+}
+
+/// How [`optimize`] searches.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Method {
+    /// Nelder–Mead (derivative-free), for every objective.
+    #[default]
+    NelderMead,
+    /// L-BFGS with the Moré–Thuente line search on the exact design gradient
+    /// ([`gradient_at`]), for the differentiable objective `start_h`; the bounds through
+    /// x = lo + (hi − lo)(1 − cos u)/2.
+    Gradient,
 }
 
 impl Default for Request {
@@ -60,6 +78,7 @@ impl Default for Request {
             restarts: 4,
             iterations: 60,
             seed: 0,
+            method: Method::NelderMead,
         }
     }
 }
@@ -92,7 +111,7 @@ pub struct Optimum {
     /// Its objective.
     pub objective: f64,
     /// Each term's value there (`None` where the objective does not read it).
-    pub terms: [Option<f64>; 3],
+    pub terms: Terms,
     /// Every design evaluated, run by run.
     pub trace: Vec<TraceRow>,
 }
@@ -110,7 +129,7 @@ pub fn objective_at(
     file: &str,
     request: &Request,
     x: &[f64],
-) -> Result<(f64, [Option<f64>; 3]), Error> {
+) -> Result<(f64, Terms), Error> {
     let outside: f64 = request
         .vary
         .iter()
@@ -123,7 +142,7 @@ pub fn objective_at(
         .max_total_length
         .map_or(0.0, |l| (total - l).max(0.0));
     if outside > 0.0 || over > 0.0 || !x.iter().all(|v| v.is_finite()) {
-        return Ok((PENALTY - outside - over, [None; 3]));
+        return Ok((PENALTY - outside - over, [None; 4]));
     }
     let work = objective::Evaluate {
         objective: &request.objective,
@@ -136,7 +155,7 @@ pub fn objective_at(
         Err(Error::Analysis(AnalysisError::Interrupted)) => {
             return Err(AnalysisError::Interrupted.into());
         }
-        Err(_) => (PENALTY, [None; 3]),
+        Err(_) => (PENALTY, [None; 4]),
     })
 }
 
@@ -169,6 +188,9 @@ fn check(d: &Description, file: &str, request: &Request) -> Result<(), Error> {
             format!("{l}: give a positive length"),
         ));
     }
+    if request.method == Method::Gradient {
+        gradient::smooth_weight(request)?;
+    }
     if !(1..=64).contains(&request.restarts) {
         return Err(Error::invalid("restarts", "give 1 to 64 runs"));
     }
@@ -189,13 +211,56 @@ struct Problem<'a> {
 }
 
 impl Problem<'_> {
+    /// The variables at `u`: scaled to [0, 1] for Nelder–Mead; through
+    /// (1 − cos u)/2 for the gradient method, so that every u is inside the bounds.
     fn x(&self, u: &[f64]) -> Vec<f64> {
+        let smooth = self.request.method == Method::Gradient;
         self.request
             .vary
             .iter()
             .zip(u)
-            .map(|(v, &u)| v.at(u))
+            .map(|(v, &u)| v.at(if smooth { (1.0 - u.cos()) / 2.0 } else { u }))
             .collect()
+    }
+
+    /// Keeps the first error (argmin's own type would lose it).
+    fn fail(&self, e: &Error) {
+        if let Ok(mut f) = self.failed.lock() {
+            f.get_or_insert(match e {
+                Error::Analysis(AnalysisError::Interrupted) => AnalysisError::Interrupted.into(),
+                other => Error::Internal {
+                    step: "the design search",
+                    detail: other.to_string(),
+                },
+            });
+        }
+    }
+}
+
+impl argmin::core::Gradient for Problem<'_> {
+    type Param = Vec<f64>;
+    type Gradient = Vec<f64>;
+    fn gradient(&self, u: &Vec<f64>) -> Result<Vec<f64>, argmin::core::Error> {
+        let x = self.x(u);
+        let g = match gradient_at(self.d, self.file, self.request, &x) {
+            Ok((_, g)) => g,
+            // a design the analysis cannot take has no slope: the line search backs off
+            Err(Error::Analysis(AnalysisError::Interrupted)) => {
+                let e = AnalysisError::Interrupted.into();
+                self.fail(&e);
+                return Err(argmin::core::Error::msg("interrupted"));
+            }
+            Err(_) => vec![0.0; x.len()],
+        };
+        // d(−objective)/du through x = lo + (hi − lo)(1 − cos u)/2
+        Ok(self
+            .request
+            .vary
+            .iter()
+            .zip(u)
+            .zip(g)
+            .map(|((v, &u), g)| -g * (v.hi - v.lo) * u.sin() / 2.0)
+            .collect())
     }
 }
 
@@ -204,19 +269,8 @@ impl CostFunction for Problem<'_> {
     type Output = f64;
     fn cost(&self, u: &Vec<f64>) -> Result<f64, argmin::core::Error> {
         let x = self.x(u);
-        let (value, _) = objective_at(self.d, self.file, self.request, &x).inspect_err(|e| {
-            if let Ok(mut f) = self.failed.lock() {
-                f.get_or_insert(match e {
-                    Error::Analysis(AnalysisError::Interrupted) => {
-                        AnalysisError::Interrupted.into()
-                    }
-                    other => Error::Internal {
-                        step: "the Nelder–Mead search",
-                        detail: other.to_string(),
-                    },
-                });
-            }
-        })?;
+        let (value, _) =
+            objective_at(self.d, self.file, self.request, &x).inspect_err(|e| self.fail(e))?;
         if let Ok(mut t) = self.trace.lock() {
             t.push((x, value));
         }
@@ -272,16 +326,42 @@ pub fn optimize(d: &Description, file: &str, request: &Request) -> Result<Optimu
             failed: &failed,
         };
         let internal = |e: argmin::core::Error| Error::Internal {
-            step: "the Nelder–Mead search",
+            step: "the design search",
             detail: e.to_string(),
         };
-        let solver = NelderMead::new(simplex(dims, request.seed + k))
-            .with_sd_tolerance(1e-7)
-            .map_err(internal)?;
-        let run = Executor::new(problem, solver)
-            .configure(|s| s.max_iters(request.iterations))
-            .run()
-            .map(drop);
+        let start = simplex(dims, request.seed + k);
+        let run = match request.method {
+            Method::NelderMead => {
+                let solver = NelderMead::new(start)
+                    .with_sd_tolerance(1e-7)
+                    .map_err(internal)?;
+                Executor::new(problem, solver)
+                    .configure(|s| s.max_iters(request.iterations))
+                    .run()
+                    .map(drop)
+            }
+            Method::Gradient => {
+                // the simplex's first vertex, through x's (1 − cos u)/2
+                let u0: Vec<f64> = start[0].iter().map(|h| (1.0 - 2.0 * h).acos()).collect();
+                let line = MoreThuenteLineSearch::new();
+                let solver = LBFGS::new(line, 5)
+                    .with_tolerance_grad(1e-9)
+                    .map_err(internal)?;
+                let run = Executor::new(problem, solver)
+                    .configure(|s| s.param(u0).max_iters(request.iterations))
+                    .run()
+                    .map(drop);
+                // a line search that finds no better point ends the run: what it
+                // evaluated is the trace
+                run.or_else(|e| {
+                    if trace.lock().is_ok_and(|t| !t.is_empty()) {
+                        Ok(())
+                    } else {
+                        Err(e)
+                    }
+                })
+            }
+        };
         if let Some(e) = failed.into_inner().ok().flatten() {
             return Err(e);
         }

@@ -70,6 +70,7 @@ class Arm:
         iterations: Optional[int] = None,
         seed: Optional[int] = None,
         grid: Optional[int] = None,
+        method: Optional[str] = None,
     ) -> Tuple["Arm", List[float], float, List[Tuple[str, Optional[float]]], List[Tuple[int, int, List[float], float]]]: ...
     def with_lengths(self, lengths: List[Tuple[int, float]]) -> "Arm": ...
     def design(

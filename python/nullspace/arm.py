@@ -422,15 +422,18 @@ class Arm:
         iterations: Optional[int] = None,
         seed: Optional[int] = None,
         grid: Optional[int] = None,
+        method: Optional[str] = None,
     ) -> "Optimum":
         """The design ``nullspace optimize`` finds: the variables of ``vary`` (a link length
         ``"aK"``, an offset ``"thetaK"``, K from 1 as in the TOML, or a parameter, each
         with ``(lo, hi)`` bounds) chosen to maximise ``objective`` (``"two_stage_margin"``,
-        the default; ``"invertible_range"``, ``"sfs_fraction"``, or a weighted sum such as
+        the default; ``"invertible_range"``, ``"sfs_fraction"``, ``"start_h"``, or a weighted sum such as
         ``"two_stage_margin + 0.1 * sfs_fraction"``) for the task along ``circle`` (default
         ``(1, 3)``) or ``line``, with Σ|a| at most ``max_total_length`` if given.
         Nelder–Mead runs from ``restarts`` Halton points of the box (default 4, in
         parallel) for at most ``iterations`` each (default 60); ``seed`` picks the points.
+        ``method="gradient"`` runs L-BFGS on the exact design gradient instead, for the
+        differentiable objective ``"start_h"`` (H at the two-stage start).
         The defaults are the command line's. Runs with the GIL released; Ctrl-C stops it.
 
         >>> import nullspace
@@ -461,6 +464,7 @@ class Arm:
             iterations=iterations,
             seed=seed,
             grid=grid,
+            method=method,
         )
         names = [b[0] for b in bounds]
         return Optimum(

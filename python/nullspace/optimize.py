@@ -17,7 +17,7 @@ class Optimum:
 
     ``arm`` is the optimal :class:`Arm`; ``values`` the design variables there (by name);
     ``objective`` the objective's value; ``terms`` each objective's own value
-    (``two_stage_margin``, ``invertible_range``, ``sfs_fraction``; ``None`` where the
+    (``two_stage_margin``, ``invertible_range``, ``sfs_fraction``, ``start_h``; ``None`` where the
     objective does not read it); ``trace`` every design evaluated, as
     ``(restart, evaluation, values, objective)`` in the order of the runs.
     """

@@ -343,7 +343,7 @@ impl Arm {
 
     /// The design optimum of [`optimize::Request`] with these keywords (its defaults for
     /// those not given), with the GIL released and Ctrl-C watched.
-    #[pyo3(signature = (vary, objective=None, circle=None, line=None, phi=None, max_total_length=None, restarts=None, iterations=None, seed=None, grid=None))]
+    #[pyo3(signature = (vary, objective=None, circle=None, line=None, phi=None, max_total_length=None, restarts=None, iterations=None, seed=None, grid=None, method=None))]
     #[allow(clippy::too_many_arguments)]
     fn optimize(
         &self,
@@ -358,6 +358,7 @@ impl Arm {
         iterations: Option<u64>,
         seed: Option<usize>,
         grid: Option<usize>,
+        method: Option<String>,
     ) -> PyResult<Optimized> {
         let err = |e: Error| to_py(py, e);
         let defaults = optimize::Request::default();
@@ -383,6 +384,16 @@ impl Arm {
             restarts: restarts.unwrap_or(defaults.restarts),
             iterations: iterations.unwrap_or(defaults.iterations),
             seed: seed.unwrap_or(defaults.seed),
+            method: match method.as_deref() {
+                None | Some("nelder-mead") => optimize::Method::NelderMead,
+                Some("gradient") => optimize::Method::Gradient,
+                Some(other) => {
+                    return Err(err(Error::Invalid {
+                        field: "method",
+                        message: format!("`{other}`: give \"nelder-mead\" or \"gradient\""),
+                    }));
+                }
+            },
         };
         let (d, file) = (&self.d, self.file.as_str());
         let best = interruptible(py, || optimize::optimize(d, file, &request))?.map_err(err)?;

@@ -35,6 +35,17 @@ def test_optimize_is_deterministic_and_the_clis(paper, tmp_path):
     assert paper.optimize(**kw, seed=3).trace[0] != a.trace[0]
 
 
+def test_the_gradient_method_on_start_h(paper):
+    best = paper.optimize({"a3": (0.5, 4.0)}, objective="start_h", method="gradient", restarts=1)
+    # H at the two-stage start grows with the third link here: the bound
+    assert best.values["a3"] == pytest.approx(4.0, abs=1e-6)
+    assert best.terms["start_h"] == best.objective
+    with pytest.raises(nullspace.ArgumentError, match="needs a differentiable objective"):
+        paper.optimize({"a3": (0.5, 4.0)}, method="gradient")
+    with pytest.raises(nullspace.ArgumentError, match="method"):
+        paper.optimize({"a3": (0.5, 4.0)}, method="newton")
+
+
 def test_optimize_a_4r_arm_with_a_weighted_objective():
     arm = nullspace.Arm.from_toml(EXAMPLES / "four_r.toml")
     best = arm.optimize(

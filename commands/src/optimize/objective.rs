@@ -25,14 +25,20 @@ pub enum Term {
     /// The SFS fraction (where ZᵀBZ < 0, Eq. 10): of the θ2–θ3 grid for three revolute
     /// joints and a position task, else of GRID² fixed Halton points of the θ1-quotient.
     SfsFraction,
+    /// H at the two-stage start: the global maximum of the criterion on the self-motion
+    /// manifold of x_d(0). Differentiable in the design where that maximum is regular
+    /// (its gradient is [`gradient_at`](super::gradient_at)'s), so the gradient method
+    /// takes it.
+    StartH,
 }
 
 impl Term {
     /// Every term, by name.
-    pub const ALL: [(Term, &'static str); 3] = [
+    pub const ALL: [(Term, &'static str); 4] = [
         (Term::TwoStageMargin, "two_stage_margin"),
         (Term::InvertibleRange, "invertible_range"),
         (Term::SfsFraction, "sfs_fraction"),
+        (Term::StartH, "start_h"),
     ];
 
     /// Its name in an objective.
@@ -43,6 +49,9 @@ impl Term {
             .map_or("", |(_, n)| n)
     }
 }
+
+/// Each term's value for one design, in [`Term::ALL`] order (`None` where not asked for).
+pub type Terms = [Option<f64>; 4];
 
 /// A weighted sum of terms, Σ w_k · term_k.
 ///
@@ -129,7 +138,7 @@ impl Objective {
     }
 
     /// The weighted sum of the terms' values (in [`Term::ALL`] order).
-    pub fn value(&self, values: &[Option<f64>; 3]) -> Option<f64> {
+    pub fn value(&self, values: &Terms) -> Option<f64> {
         self.terms.iter().try_fold(0.0, |sum, (w, t)| {
             let i = Term::ALL.iter().position(|(u, _)| u == t)?;
             Some(sum + w * values[i]?)
@@ -158,12 +167,12 @@ pub(crate) struct Evaluate<'a> {
 }
 
 impl ArmWork for Evaluate<'_> {
-    type Output = Result<[Option<f64>; 3], Error>;
+    type Output = Result<Terms, Error>;
     fn on<const N: usize, const M: usize, const R: usize>(
         self,
         arm: &Interpreted<N, M, R>,
     ) -> Self::Output {
-        let mut out = [None; 3];
+        let mut out = [None; 4];
         let o = self.objective;
         let opts = TrackOptions {
             max_step: self.task.max_step,
@@ -175,6 +184,7 @@ impl ArmWork for Evaluate<'_> {
                 phi: self.task.phi,
             };
             let (start, run) = two_stage(arm, &path, 10.0, &opts)?;
+            out[3] = Some(start.h);
             out[0] = Some(if run.outcome == Outcome::Completed {
                 run.samples
                     .iter()
@@ -189,11 +199,38 @@ impl ArmWork for Evaluate<'_> {
                 out[1] = Some(w.outer.0 - w.inner.0);
             }
         }
+        if o.uses(Term::StartH) && out[3].is_none() {
+            out[3] = Some(global_maximum(arm, self.task)?.h);
+        }
         if o.uses(Term::SfsFraction) {
             out[2] = Some(sfs(arm, self.task.grid, self.reach.max(1.0))?.0);
         }
         Ok(out)
     }
+}
+
+/// The two-stage method's start: the global maximum of H on the self-motion manifold of
+/// x_d(0), with the paper's settings, as [`two_stage`] finds it.
+pub(crate) fn global_maximum<const N: usize, const M: usize, const R: usize>(
+    arm: &Interpreted<N, M, R>,
+    task: &Task,
+) -> Result<nullspace_analysis::CriticalPoint<N>, Error> {
+    let path = HeldPath {
+        path: task.path,
+        phi: task.phi,
+    };
+    let x0: nullspace_runtime::SVector<f64, M> =
+        nullspace_analysis::Trajectory::position(&path, 0.0);
+    let options = nullspace_analysis::StudyOptions::paper(1.0 + x0.norm());
+    nullspace_analysis::self_motion(arm, &x0, &options)?
+        .points
+        .into_iter()
+        .find(|c| c.global_max)
+        .ok_or_else(|| {
+            Error::Analysis(nullspace_analysis::AnalysisError::InvalidOption(
+                "the initial self-motion manifold has no maximum of H".into(),
+            ))
+        })
 }
 
 /// An undefined margin is no margin.

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use nullspace_commands::Error;
 use nullspace_commands::optimize::{
-    Objective, PENALTY, Request, Term, Variable, objective_at, optimize,
+    Method, Objective, PENALTY, Request, Term, Variable, gradient_at, objective_at, optimize,
 };
 use nullspace_interp::description::Description;
 
@@ -102,7 +102,7 @@ fn bounds_and_the_length_constraint_hold() {
     }
     // outside the constraint: the penalty, less the violation
     let (v, terms) = objective_at(&d, "paper.toml", &capped, &[4.0, 4.0]).unwrap();
-    assert_eq!((v, terms), (PENALTY - 3.0, [None; 3]));
+    assert_eq!((v, terms), (PENALTY - 3.0, [None; 4]));
 }
 
 /// The margin is a minimum over the tracker's steps: halving the largest step moves it
@@ -134,7 +134,7 @@ fn the_terms_on_the_papers_design() {
         &["a3=1.5:3"],
         "two_stage_margin + invertible_range + sfs_fraction",
     );
-    let (_, [margin, range, sfs]) = objective_at(&d, "paper.toml", &r, &[2.0]).unwrap();
+    let (_, [margin, range, sfs, _]) = objective_at(&d, "paper.toml", &r, &[2.0]).unwrap();
     let (margin, range, sfs) = (margin.unwrap(), range.unwrap(), sfs.unwrap());
     assert!(margin > 0.0 && margin <= 1.0, "{margin}");
     assert!(range >= 2.0, "{range}");
@@ -240,4 +240,85 @@ fn bad_variables_bounds_and_objectives_are_refused_by_field() {
         let e = field(optimize(&d, "paper.toml", &bad).unwrap_err());
         assert!(e.starts_with(says), "{e}");
     }
+}
+
+/// The design gradient of start_h (envelope theorem, num-dual through the tape) against
+/// central differences of the objective, in a length, an offset and on a 4R arm.
+#[test]
+fn the_design_gradient_agrees_with_central_differences() {
+    let d = paper();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let four = nullspace_commands::load(&root.join("examples/four_r.toml")).unwrap();
+    let cases = [
+        (
+            &d,
+            vec!["a2=1.5:3.5", "a3=1:3", "theta3=-0.5:0.5"],
+            vec![2.5, 2.0, 0.1],
+            (1.0, 3.0),
+        ),
+        (
+            &four,
+            vec!["a3=0.4:1.2", "a4=0.3:1.0"],
+            vec![0.8, 0.6],
+            (0.3, 2.0),
+        ),
+    ];
+    for (arm, vary, x, (r, c)) in cases {
+        let mut request = request(arm, &vary, "start_h");
+        request.task.path =
+            nullspace_analysis::StudyPath::Circle(nullspace_analysis::Circle { r, c });
+        let (h, g) = gradient_at(arm, "arm.toml", &request, &x).unwrap();
+        assert_eq!(h, objective_at(arm, "arm.toml", &request, &x).unwrap().0);
+        for k in 0..x.len() {
+            let at = |dx: f64| {
+                let mut y = x.clone();
+                y[k] += dx;
+                objective_at(arm, "arm.toml", &request, &y).unwrap().0
+            };
+            let fd = (at(1e-6) - at(-1e-6)) / 2e-6;
+            assert!(
+                (g[k] - fd).abs() <= 1e-5 * (1.0 + fd.abs()),
+                "{}: {} vs {fd}",
+                vary[k],
+                g[k]
+            );
+        }
+    }
+}
+
+/// The gradient method on start_h: inside the bounds, at least the best of a dense sweep
+/// of the same objective; it refuses the objectives that are not differentiable.
+#[test]
+fn the_gradient_method_maximises_start_h_and_refuses_other_objectives() {
+    let d = paper();
+    // (H* grows with the third link here: the optimum is the upper bound, 4)
+    let r = Request {
+        method: Method::Gradient,
+        ..request(&d, &["a3=0.5:4"], "start_h")
+    };
+    let best = optimize(&d, "paper.toml", &r).unwrap();
+    assert!((0.5..=4.0).contains(&best.x[0]), "{best:?}");
+    let top = (0..=70)
+        .map(|i| {
+            objective_at(&d, "paper.toml", &r, &[0.5 + 0.05 * f64::from(i)])
+                .unwrap()
+                .0
+        })
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!(best.objective >= top - 1e-9, "{} < {top}", best.objective);
+    assert!((best.x[0] - 4.0).abs() < 1e-6, "{best:?}");
+    let e = optimize(
+        &d,
+        "paper.toml",
+        &Request {
+            method: Method::Gradient,
+            ..request(&d, &["a3=0.5:4"], "two_stage_margin")
+        },
+    )
+    .unwrap_err();
+    assert!(
+        e.to_string()
+            .starts_with("method: the gradient method needs a differentiable objective"),
+        "{e}"
+    );
 }
