@@ -11,7 +11,7 @@ use crate::analyze::{self, Analysis};
 use crate::error::Error;
 use crate::output::write_atomic;
 
-/// What [`write`] wrote.
+/// What [`write()`] wrote.
 #[derive(Debug)]
 pub struct Written {
     /// The files, relative to the output directory.
