@@ -245,6 +245,9 @@ pub enum Command {
         /// At most this total length Σ|a_i|.
         #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
         max_total_length: Option<f64>,
+        /// For an all-revolute arm, only designs whose reach Σ|a_i| holds the whole path.
+        #[arg(long)]
+        within_reach: bool,
         /// Nelder–Mead runs, each from its own Halton point of the box (in parallel).
         #[arg(long, default_value_t = optimize::Request::default().restarts)]
         restarts: usize,

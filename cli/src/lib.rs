@@ -219,6 +219,7 @@ pub fn optimize_request(
         line,
         phi,
         max_total_length,
+        within_reach,
         restarts,
         iterations,
         seed,
@@ -246,6 +247,7 @@ pub fn optimize_request(
             ..defaults.task
         },
         max_total_length: *max_total_length,
+        within_reach: *within_reach,
         restarts: *restarts,
         iterations: *iterations,
         seed: *seed,

@@ -39,6 +39,9 @@ pub struct Request {
     pub task: Task,
     /// At most this Σ|a_i|, if given.
     pub max_total_length: Option<f64>,
+    /// The reach constraint: for an all-revolute arm, the whole path within
+    /// |x| ≤ Σ|a_i| (a design too short to reach it otherwise scores by how far its run got).
+    pub within_reach: bool,
     /// Nelder–Mead runs, each from its own Halton point of the box.
     pub restarts: usize,
     /// Iterations per run, at most.
@@ -75,6 +78,7 @@ impl Default for Request {
                 max_step: 0.01,
             },
             max_total_length: None,
+            within_reach: false,
             restarts: 4,
             iterations: 60,
             seed: 0,
@@ -96,9 +100,10 @@ pub struct TraceRow {
     pub objective: f64,
 }
 
-/// The objective of a design that breaks a bound or the length constraint, or that
-/// cannot be evaluated (the task out of its reach): below every attainable value (the
-/// margin's failure branch ends at −1), less the violation, so that the search is led back.
+/// The objective of a design that breaks a bound, the length constraint or (if asked
+/// for) the reach constraint (for an all-revolute arm the path within |x| ≤ Σ|a_i|), or that
+/// cannot be evaluated: below every attainable value (the margin's failure branch ends
+/// at −1), less the violation, so that the search is led back.
 pub const PENALTY: f64 = -2.0;
 
 /// The search's answer.
@@ -141,8 +146,21 @@ pub fn objective_at(
     let over = request
         .max_total_length
         .map_or(0.0, |l| (total - l).max(0.0));
-    if outside > 0.0 || over > 0.0 || !x.iter().all(|v| v.is_finite()) {
-        return Ok((PENALTY - outside - over, [None; 4]));
+    // the reach constraint: an all-revolute arm reaches |x| ≤ Σ|a_i|, and the whole path
+    // must lie inside (a prismatic joint's extension has no such bound)
+    let revolute = design
+        .spec
+        .joints
+        .iter()
+        .all(|j| j.kind == nullspace_runtime::JointKind::Revolute);
+    let beyond = if revolute && request.within_reach {
+        (farthest(&request.task.path) - total).max(0.0)
+    } else {
+        0.0
+    };
+    let violation = outside + over + beyond;
+    if violation > 0.0 || !x.iter().all(|v| v.is_finite()) {
+        return Ok((PENALTY - violation, [None; 4]));
     }
     let work = objective::Evaluate {
         objective: &request.objective,
@@ -157,6 +175,15 @@ pub fn objective_at(
         }
         Err(_) => (PENALTY, [None; 4]),
     })
+}
+
+/// The largest |x| along the path: a circle's centre distance plus its radius, a line's
+/// farther end.
+fn farthest(path: &StudyPath) -> f64 {
+    match *path {
+        StudyPath::Circle(c) => c.c.abs() + c.r.abs(),
+        StudyPath::Line { from, to } => from[0].hypot(from[1]).max(to[0].hypot(to[1])),
+    }
 }
 
 /// The request's own rules.

@@ -66,6 +66,7 @@ class Arm:
         line: Optional[Sequence[float]] = None,
         phi: Optional[float] = None,
         max_total_length: Optional[float] = None,
+        within_reach: bool = False,
         restarts: Optional[int] = None,
         iterations: Optional[int] = None,
         seed: Optional[int] = None,

@@ -418,6 +418,7 @@ class Arm:
         line: Optional[Tuple[float, float, float, float]] = None,
         phi: Optional[float] = None,
         max_total_length: Optional[float] = None,
+        within_reach: bool = False,
         restarts: Optional[int] = None,
         iterations: Optional[int] = None,
         seed: Optional[int] = None,
@@ -429,7 +430,8 @@ class Arm:
         with ``(lo, hi)`` bounds) chosen to maximise ``objective`` (``"two_stage_margin"``,
         the default; ``"invertible_range"``, ``"sfs_fraction"``, ``"start_h"``, or a weighted sum such as
         ``"two_stage_margin + 0.1 * sfs_fraction"``) for the task along ``circle`` (default
-        ``(1, 3)``) or ``line``, with Σ|a| at most ``max_total_length`` if given.
+        ``(1, 3)``) or ``line``, with Σ|a| at most ``max_total_length`` if given (and with ``within_reach``,
+        for an all-revolute arm, the whole path within the reach Σ|a|).
         Nelder–Mead runs from ``restarts`` Halton points of the box (default 4, in
         parallel) for at most ``iterations`` each (default 60); ``seed`` picks the points.
         ``method="gradient"`` runs L-BFGS on the exact design gradient instead, for the
@@ -460,6 +462,7 @@ class Arm:
             line=None if line is None else tuple(float(v) for v in line),
             phi=phi,
             max_total_length=max_total_length,
+            within_reach=bool(within_reach),
             restarts=restarts,
             iterations=iterations,
             seed=seed,

@@ -343,7 +343,7 @@ impl Arm {
 
     /// The design optimum of [`optimize::Request`] with these keywords (its defaults for
     /// those not given), with the GIL released and Ctrl-C watched.
-    #[pyo3(signature = (vary, objective=None, circle=None, line=None, phi=None, max_total_length=None, restarts=None, iterations=None, seed=None, grid=None, method=None))]
+    #[pyo3(signature = (vary, objective=None, circle=None, line=None, phi=None, max_total_length=None, within_reach=false, restarts=None, iterations=None, seed=None, grid=None, method=None))]
     #[allow(clippy::too_many_arguments)]
     fn optimize(
         &self,
@@ -354,6 +354,7 @@ impl Arm {
         line: Option<[f64; 4]>,
         phi: Option<f64>,
         max_total_length: Option<f64>,
+        within_reach: bool,
         restarts: Option<usize>,
         iterations: Option<u64>,
         seed: Option<usize>,
@@ -381,6 +382,7 @@ impl Arm {
                 ..defaults.task
             },
             max_total_length,
+            within_reach,
             restarts: restarts.unwrap_or(defaults.restarts),
             iterations: iterations.unwrap_or(defaults.iterations),
             seed: seed.unwrap_or(defaults.seed),

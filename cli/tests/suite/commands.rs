@@ -1234,6 +1234,7 @@ fn optimize_writes_the_optimum_and_refuses_bad_variables() {
             "a4=0.3:1.0",
             "--circle",
             "0.3,2.0",
+            "--within-reach",
         ])
         .args([
             "--restarts",

@@ -103,6 +103,13 @@ fn bounds_and_the_length_constraint_hold() {
     // outside the constraint: the penalty, less the violation
     let (v, terms) = objective_at(&d, "paper.toml", &capped, &[4.0, 4.0]).unwrap();
     assert_eq!((v, terms), (PENALTY - 3.0, [None; 4]));
+    // the reach: the circle (1, 3) reaches |x| = 4, beyond a1 + 2.5 + a3 = 3.5
+    let short = Request {
+        within_reach: true,
+        ..request(&d, &["a1=0.1:4", "a3=0.1:4"], "two_stage_margin")
+    };
+    let (v, _) = objective_at(&d, "paper.toml", &short, &[0.5, 0.5]).unwrap();
+    assert_eq!(v, PENALTY - 0.5);
 }
 
 /// The margin is a minimum over the tracker's steps: halving the largest step moves it
