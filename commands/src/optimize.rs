@@ -52,6 +52,20 @@ pub struct Request {
     pub method: Method,
 }
 
+/// The methods by name, as Python's `method=` takes them ([`crate::analyze::named`]).
+pub const METHODS: &[(&str, Method, &str)] = &[
+    (
+        "nelder-mead",
+        Method::NelderMead,
+        "derivative-free, every objective",
+    ),
+    (
+        "gradient",
+        Method::Gradient,
+        "L-BFGS on the design gradient of start_h",
+    ),
+];
+
 /// How [`optimize`] searches.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Method {
@@ -232,7 +246,8 @@ struct Problem<'a> {
     d: &'a Description,
     file: &'a str,
     request: &'a Request,
-    trace: &'a Mutex<Vec<(Vec<f64>, f64)>>,
+    /// Each evaluation: the variables, the objective and its terms.
+    trace: &'a Mutex<Vec<(Vec<f64>, f64, Terms)>>,
     /// The error that ended the run, if one did (argmin's own type would lose it).
     failed: &'a Mutex<Option<Error>>,
 }
@@ -296,10 +311,10 @@ impl CostFunction for Problem<'_> {
     type Output = f64;
     fn cost(&self, u: &Vec<f64>) -> Result<f64, argmin::core::Error> {
         let x = self.x(u);
-        let (value, _) =
+        let (value, terms) =
             objective_at(self.d, self.file, self.request, &x).inspect_err(|e| self.fail(e))?;
         if let Ok(mut t) = self.trace.lock() {
-            t.push((x, value));
+            t.push((x, value, terms));
         }
         // argmin minimises
         Ok(-value)
@@ -395,10 +410,15 @@ pub fn optimize(d: &Description, file: &str, request: &Request) -> Result<Optimu
         run.map_err(internal)?;
         Ok(trace.into_inner().unwrap_or_default())
     })?;
-    let mut trace = Vec::new();
+    let (mut trace, mut best) = (Vec::<TraceRow>::new(), None::<(usize, Terms)>);
     for (restart, run) in runs.into_iter().enumerate() {
         let evaluations = run?;
-        for (evaluation, (x, objective)) in evaluations.into_iter().enumerate() {
+        for (evaluation, (x, objective, terms)) in evaluations.into_iter().enumerate() {
+            // the best evaluation of all (the first of equals, so the order of runs
+            // decides ties), its terms kept so that it is not evaluated again
+            if best.is_none_or(|(b, _)| objective > trace[b].objective) {
+                best = Some((trace.len(), terms));
+            }
             trace.push(TraceRow {
                 restart,
                 evaluation,
@@ -407,19 +427,11 @@ pub fn optimize(d: &Description, file: &str, request: &Request) -> Result<Optimu
             });
         }
     }
-    // the best evaluation of all (the first of equals, so the order of runs decides ties)
-    let best = trace
-        .iter()
-        .fold(None::<&TraceRow>, |b, r| match b {
-            Some(b) if b.objective >= r.objective => Some(b),
-            _ => Some(r),
-        })
-        .ok_or(Error::Internal {
-            step: "the Nelder–Mead search",
-            detail: "no design was evaluated".into(),
-        })?;
-    let x = best.x.clone();
-    let (objective, terms) = objective_at(d, file, request, &x)?;
+    let (at, terms) = best.ok_or(Error::Internal {
+        step: "the design search",
+        detail: "no design was evaluated".into(),
+    })?;
+    let (x, objective) = (trace[at].x.clone(), trace[at].objective);
     Ok(Optimum {
         design: apply(d, &request.vary, &x)?,
         x,

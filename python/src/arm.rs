@@ -387,14 +387,8 @@ impl Arm {
             iterations: iterations.unwrap_or(defaults.iterations),
             seed: seed.unwrap_or(defaults.seed),
             method: match method.as_deref() {
-                None | Some("nelder-mead") => optimize::Method::NelderMead,
-                Some("gradient") => optimize::Method::Gradient,
-                Some(other) => {
-                    return Err(err(Error::Invalid {
-                        field: "method",
-                        message: format!("`{other}`: give \"nelder-mead\" or \"gradient\""),
-                    }));
-                }
+                None => defaults.method,
+                Some(name) => analyze::named("method", optimize::METHODS, name).map_err(err)?,
             },
         };
         let (d, file) = (&self.d, self.file.as_str());
