@@ -175,6 +175,36 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
     parts::build(&parts).map_err(|e| at(span_of(&raw, &e.field), e.message))
 }
 
+/// The bytes of a description file as text, or where they stop being UTF-8.
+///
+/// # Errors
+/// [`DescriptionError`] at the line and column of the first byte that is not UTF-8.
+///
+/// # Example
+/// ```
+/// use nullspace_interp::description::decode;
+/// assert_eq!(decode("arm.toml", b"task = \"pose\"\n").unwrap(), "task = \"pose\"\n");
+/// let e = decode("arm.toml", b"a = 1\nb = \"\xff\"\n").unwrap_err();
+/// assert_eq!(e.to_string(), "arm.toml:2:6: the file is not UTF-8 text: byte 0xff at byte offset 11");
+/// ```
+pub fn decode<'a>(file: &str, bytes: &'a [u8]) -> Result<&'a str, DescriptionError> {
+    std::str::from_utf8(bytes).map_err(|e| {
+        let at = e.valid_up_to();
+        // the valid part is text, so its lines and columns count as the editor's
+        let valid = std::str::from_utf8(&bytes[..at]).unwrap_or_default();
+        let (line, column) = line_column(valid, at);
+        DescriptionError {
+            file: file.to_string(),
+            line,
+            column,
+            message: format!(
+                "the file is not UTF-8 text: byte {:#04x} at byte offset {at}",
+                bytes[at]
+            ),
+        }
+    })
+}
+
 /// Where in the text `field` is written (where it would be, if it is not).
 fn span_of(raw: &Raw, field: &Field) -> Range<usize> {
     let joint = |k: usize| raw.joint.get(k);

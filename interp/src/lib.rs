@@ -26,6 +26,8 @@ mod arm;
 pub mod description;
 mod dispatch;
 mod enclose;
+#[cfg(test)]
+mod fuzz;
 pub mod parts;
 mod tape;
 pub mod urdf;

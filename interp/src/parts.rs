@@ -122,7 +122,7 @@ pub fn build(parts: &Parts) -> Result<Description, PartsError> {
     let name = match &parts.name {
         None => "Arm".to_string(),
         Some(n) => {
-            if syn::parse_str::<syn::Ident>(n).is_err() {
+            if !nullspace_codegen::is_identifier(n) {
                 return Err(err(
                     Field::Name,
                     format!("`{n}` is not a Rust identifier: name the struct like `PaperArm`"),
@@ -143,7 +143,7 @@ pub fn build(parts: &Parts) -> Result<Description, PartsError> {
         match v {
             Number::Value(x) => Ok(Value::Const(*x)),
             Number::Name(name) => {
-                if syn::parse_str::<syn::Ident>(name).is_err() {
+                if !nullspace_codegen::is_identifier(name) {
                     return Err(err(
                         field,
                         format!(

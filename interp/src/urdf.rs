@@ -505,8 +505,11 @@ fn planar(
         before = link;
     }
     let robot = root.attribute("name").unwrap_or("Arm");
-    let name = syn::parse_str::<syn::Ident>(robot)
-        .map_or_else(|_| "Arm".to_string(), |_| robot.to_string());
+    let name = if nullspace_codegen::is_identifier(robot) {
+        robot.to_string()
+    } else {
+        "Arm".to_string()
+    };
     let parts = Parts {
         name: Some(name),
         task: options.task.clone(),

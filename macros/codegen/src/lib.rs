@@ -35,6 +35,20 @@ pub mod spec;
 pub mod sym;
 
 pub use expand::Stats;
+
+/// Whether `s` is a Rust identifier (not a keyword), as a struct or field name must be.
+/// Only a word of letters, digits and `_` reaches syn: syn builds its token buffer by
+/// recursion, and a string nesting 10⁴ parentheses overflowed the stack there.
+///
+/// # Example
+/// ```
+/// use nullspace_codegen::is_identifier;
+/// assert!(is_identifier("l2") && is_identifier("Länge"));
+/// assert!(!is_identifier("fn") && !is_identifier("a b") && !is_identifier(&"(".repeat(100_000)));
+/// ```
+pub fn is_identifier(s: &str) -> bool {
+    s.chars().all(|c| c.is_alphanumeric() || c == '_') && syn::parse_str::<syn::Ident>(s).is_ok()
+}
 use proc_macro2::TokenStream;
 
 /// Expands `#[derive(PlanarArm)]` for the given item: the impls, or the errors
@@ -108,7 +122,11 @@ pub fn expand_spec(ident: &syn::Ident, spec: &spec::ArmSpec) -> Result<TokenStre
     let names = spec
         .params
         .iter()
-        .map(|p| syn::parse_str::<syn::Ident>(p).map_err(|_| SpecError::NotAnIdentifier(p.clone())))
+        .map(|p| {
+            is_identifier(p)
+                .then(|| syn::Ident::new(p, proc_macro2::Span::call_site()))
+                .ok_or_else(|| SpecError::NotAnIdentifier(p.clone()))
+        })
         .collect::<Result<Vec<_>, _>>()?;
     let f64_type: syn::Type = syn::parse_quote!(f64);
     let input = ast::Input {
