@@ -282,3 +282,96 @@ fn d_near_zero_holds_its_60_digit_value() {
         );
     }
 }
+
+/// The enclosures as an accuracy proof along the paths of docs/accuracy.md: at each f64
+/// configuration, the point enclosure (outward-rounded) of f, J, D, ∇D and ∇²D holds the
+/// f64 evaluation of the same expressions exactly (round-to-nearest lies inside
+/// outward rounding, op by op), and its relative width is a proven bound on that
+/// evaluation's error. The generated code's D (another expression of D, Cauchy–Binet) is
+/// checked against the enclosure too. `-- --nocapture` prints the widths the doc quotes.
+fn widths_along<const N: usize, const M: usize, const R: usize>(
+    name: &str,
+    a: &Interpreted<N, M, R>,
+    path: &dyn Fn(f64) -> [f64; N],
+) -> (usize, usize) {
+    let rel = |e: Interval| e.width() / e.mid().abs().max(f64::MIN_POSITIVE);
+    let worst = |es: &mut dyn Iterator<Item = Interval>| {
+        let all: Vec<Interval> = es.collect();
+        let scale = all.iter().map(|e| e.mid().abs()).fold(0.0, f64::max);
+        all.iter().map(|e| e.width()).fold(0.0, f64::max) / scale.max(f64::MIN_POSITIVE)
+    };
+    println!(
+        "\n{name}\n| ε | D | width/|D| | ∇D: width/‖∇D‖ | ∇²D: width/‖∇²D‖ | J: width/‖J‖ | generated D inside |"
+    );
+    println!("|---|---|---|---|---|---|---|");
+    let (mut inside, mut rows) = (0, 0);
+    for k in 0..=14 {
+        let eps = 10f64.powf(-(k as f64) / 2.0);
+        let q = SVector::<f64, N>::from(path(eps));
+        let e = a.enclose(&q.map(Interval::point), true);
+        let f = a.enclose(&q, true);
+        let (h, tasks) = e.second.as_ref().unwrap();
+        let (hf, tasks_f) = f.second.as_ref().unwrap();
+        // the same expressions in f64: inside, with no room at all
+        let pairs = e
+            .position
+            .iter()
+            .zip(f.position.iter())
+            .chain(e.jacobian.iter().zip(f.jacobian.iter()))
+            .chain([(&e.value, &f.value)])
+            .chain(e.gradient.iter().zip(f.gradient.iter()))
+            .chain(h.iter().zip(hf.iter()))
+            .chain(tasks.iter().flatten().zip(tasks_f.iter().flatten()));
+        for (i, v) in pairs {
+            assert!(
+                v.is_finite() && i.contains(*v),
+                "{name}, ε = {eps:e}: {v:e} outside [{:e}, {:e}]",
+                i.lo,
+                i.hi
+            );
+        }
+        let generated = a.evaluate(&q).det_jjt;
+        rows += 1;
+        if e.value.contains(generated) {
+            inside += 1;
+        }
+        println!(
+            "| {eps:.0e} | {:.1e} | {:.1e} | {:.1e} | {:.1e} | {:.1e} | {} |",
+            e.value.mid(),
+            rel(e.value),
+            worst(&mut e.gradient.iter().copied()),
+            worst(&mut h.iter().copied()),
+            worst(&mut e.jacobian.iter().copied()),
+            if e.value.contains(generated) {
+                "yes"
+            } else {
+                "no"
+            }
+        );
+    }
+    (inside, rows)
+}
+
+#[test]
+fn point_enclosures_bound_the_f64_errors_near_singularities() {
+    let paper = arm::<3, 2, 1>(Task::Position, &[3.0, 2.5, 2.0].map(Joint::revolute));
+    widths_along(
+        "paper arm, stretched: θ = (0.3, ε, −0.7ε)",
+        &paper,
+        &|e| [0.3, e, -0.7 * e],
+    );
+    widths_along(
+        "paper arm, folded: θ = (0.3, π − ε, ε/2)",
+        &paper,
+        &|e| [0.3, std::f64::consts::PI - e, 0.5 * e],
+    );
+    let six = arm::<6, 2, 4>(
+        Task::Position,
+        &[1.0, 0.9, 0.8, 0.7, 0.6, 0.5].map(Joint::revolute),
+    );
+    widths_along(
+        "6R position arm, stretched: θ = (0.3, ε·w)",
+        &six,
+        &|e| [0.3, e, -0.5 * e, 0.8 * e, -0.3 * e, 0.6 * e],
+    );
+}

@@ -4,7 +4,7 @@
 //! falls from about 1 to 1e-12, and held to the error model of docs/accuracy.md:
 //! relative error ≤ 100 u / (H/‖J‖^m), u = 2^-53. Prints one table per design.
 //!
-//! Tables: `cargo test --release -p nullspace-codegen --test accuracy -- --nocapture`
+//! Tables: `cargo test -p nullspace-codegen --test suite errors_near -- --nocapture`
 
 use nullspace_codegen::model::Model;
 use nullspace_codegen::spec::{ArmSpec, JointKind, JointSpec, Task, Value};
