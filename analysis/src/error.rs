@@ -19,7 +19,7 @@ use nullspace_runtime::EvalError;
 pub enum AnalysisError {
     /// The target is outside the arm's reach (or Newton found no configuration reaching
     /// it): its self-motion manifold is empty.
-    #[error("target {} is not reachable{}", Coords(target), residual.map_or(String::new(), |r| format!(": Newton's residual stayed at {r:.3e}")))]
+    #[error("target {} is not reachable{}: give a target inside the arm's workspace", Coords(target), residual.map_or(String::new(), |r| format!(" (Newton's residual stayed at {r:.3e})")))]
     Unreachable {
         /// The target: (x, y) or (x, y, φ).
         target: Vec<f64>,

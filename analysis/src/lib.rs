@@ -16,6 +16,7 @@ mod critical;
 mod dopri;
 mod error;
 pub mod interrupt;
+mod limit;
 mod manifold;
 mod maps;
 mod mesh;
@@ -42,6 +43,7 @@ pub use critical::{
     CriticalPoint, critical_points, critical_points_from, index_counts, refine_critical_point,
 };
 pub use error::AnalysisError;
+pub use limit::Partial;
 pub use manifold::{Manifold, TraceOptions, TraceStop, components, torus_seeds, trace};
 pub use maps::{Curve, GRID_SIDES, MapOptions, Slice, TorusMap, algorithmic_singular_points};
 pub use mesh::{MeshAxis, MeshComponent, SurfaceMesh};

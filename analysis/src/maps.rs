@@ -254,6 +254,20 @@ impl<const N: usize> TorusMap<N> {
         })
     }
 
+    /// Bytes a map of `grid` × `grid` cells needs at its peak: its four columns, the
+    /// cells computed before they are written in place, and a contour's padded copy
+    /// (measured: see docs/performance.md).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_analysis::TorusMap;
+    /// assert_eq!(TorusMap::<3>::bytes(256), 256 * 256 * 72);
+    /// ```
+    pub fn bytes(grid: usize) -> u64 {
+        const PER_CELL: u64 = 4 * 8 + 4 * 8 + 8;
+        (grid as u64).saturating_pow(2).saturating_mul(PER_CELL)
+    }
+
     /// The fraction of the slice inside the SFS (ZᵀBZ negative definite, Eq. 12).
     ///
     /// # Example

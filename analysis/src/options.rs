@@ -209,6 +209,9 @@ pub struct StudyOptions {
     pub starts: Starts,
     /// Where g and ZᵀBZ count as undefined while finding critical points (the safe layer's).
     pub tolerances: Tolerances,
+    /// Seconds after which the stages not yet started are skipped and the study is a
+    /// partial record ([`crate::Partial`]); the critical points are always found.
+    pub time_limit: Option<f64>,
 }
 
 impl StudyOptions {
@@ -240,6 +243,7 @@ impl StudyOptions {
             track: TrackOptions::default(),
             starts: Starts::ByRedundancy,
             tolerances: Tolerances::default(),
+            time_limit: None,
         }
     }
 

@@ -247,6 +247,14 @@ impl<const N: usize> fmt::Display for Study<N> {
                 )?;
             }
         }
+        if let Some(p) = &self.partial {
+            writeln!(
+                f,
+                "\nPartial: the time limit of {} s was reached; not done: {}.",
+                p.time_limit,
+                p.not_done.join("; ")
+            )?;
+        }
         Ok(())
     }
 }

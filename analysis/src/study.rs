@@ -9,10 +9,12 @@ use nalgebra::SVector;
 use super::{
     AlgorithmicPoint, AlgorithmicSearch, AnalysisError, CriticalPoint, HeldPath,
     InvertibleWorkspace, Manifold, ManifoldMesh, MapOptions, Method, MethodKind, Outcome,
-    SearchRecord, SelfMotion, SfsEstimate, Slice, Starts, StudyOptions, TorusMap, Tracking,
-    algorithmic_singular_points, invertible_workspace, map_slice, self_motion, sfs_fraction, track,
+    SearchRecord, SelfMotion, SfsEstimate, Slice, Starts, StudyOptions, TorusMap, TrackOptions,
+    Tracking, algorithmic_singular_points, invertible_workspace, map_slice, self_motion,
+    sfs_fraction, track,
 };
-use nullspace_runtime::{JointKind, PlanarArm};
+use crate::limit::Deadline;
+use nullspace_runtime::{EvalError, JointKind, PlanarArm};
 
 /// The most Halton seeds, per [`StudyOptions::samples`], that the search for algorithmic
 /// points may use before two successive rounds come up empty: 8 × 512 = 4096 seeds take
@@ -142,6 +144,8 @@ pub struct Study<const N: usize> {
     pub algorithmic_search: SearchRecord,
     /// The proof of the critical points, if asked for ([`Study::certify`]).
     pub certificate: Option<super::StudyCertificate>,
+    /// What [`StudyOptions::time_limit`] left undone; `None` for a whole study.
+    pub partial: Option<super::Partial>,
 }
 
 impl<const N: usize> Study<N> {
@@ -220,7 +224,7 @@ impl<const N: usize> Study<N> {
         if M == 2 && planar <= BASE_TOLERANCE * options.reach.max(1.0) && revolute_base {
             return Err(AnalysisError::DegenerateTarget {
                 target,
-                reason: "the base: its self-motion manifold is a rotation about joint 1 with the other joints fixed, along which H is constant, so no critical point is isolated",
+                reason: "the base: its self-motion manifold is a rotation about joint 1 with the other joints fixed, along which H is constant, so no critical point is isolated: give a target away from the base",
             });
         }
         let SelfMotion {
@@ -229,7 +233,19 @@ impl<const N: usize> Study<N> {
             points,
             betti,
             rounds,
-        } = self_motion(arm, &x0, options)?;
+        } = self_motion(arm, &x0, options).map_err(|e| match e {
+            // the manifold is not smooth there: a target on (or within the tolerance of)
+            // the image of a singular configuration, |x| = |a1 ± a2 ± …| for revolute arms
+            AnalysisError::Eval(EvalError::KinematicSingularity { .. }) => {
+                AnalysisError::DegenerateTarget {
+                    target: target.clone(),
+                    reason: "its self-motion manifold meets a kinematic singularity (H/‖J‖^m below the tolerance), where it is not a smooth manifold: move the target off the image of the singular configurations (for a revolute arm, the circles |x| = |a1 ± a2 ± …|)",
+                }
+            }
+            e => e,
+        })?;
+        // the critical points are the record's core: the limit applies from here on
+        let mut deadline = Deadline::new(options.time_limit);
         let all_revolute = kinds.iter().all(|&k| k == JointKind::Revolute);
         let path = HeldPath {
             path: options.path,
@@ -241,6 +257,7 @@ impl<const N: usize> Study<N> {
             options.starts == Starts::All || c.kind == nullspace_runtime::Extremum::Maximum
         };
         let total = points.iter().filter(|c| tracked(c)).count();
+        let mut untracked = Vec::new();
         for (i, c) in points.iter().enumerate() {
             if M == 2 && revolute_base {
                 workspaces.push(None);
@@ -248,20 +265,32 @@ impl<const N: usize> Study<N> {
             if !tracked(c) {
                 continue;
             }
+            if deadline.passed() {
+                untracked.push(format!("#{i}"));
+                continue;
+            }
             observe(Stage::Tracking {
                 done: runs.len() / 2,
                 total,
             })?;
+            // a run under way when the limit is reached stops there (Outcome::TimeLimit)
+            let track_options = TrackOptions {
+                time_limit: match (options.track.time_limit, deadline.remaining()) {
+                    (Some(a), Some(b)) => Some(a.min(b)),
+                    (a, b) => a.or(b),
+                },
+                ..options.track
+            };
             if M == 2 && revolute_base {
                 workspaces[i] = Some(invertible_workspace(
                     arm,
                     &c.theta,
                     options.reach,
-                    &options.track,
+                    &track_options,
                 )?);
             }
             for method in options.methods() {
-                let tracking = track(arm, &path, &method, &c.theta, &options.track)?;
+                let tracking = track(arm, &path, &method, &c.theta, &track_options)?;
                 runs.push(StudyRun {
                     start: i,
                     method,
@@ -269,13 +298,37 @@ impl<const N: usize> Study<N> {
                 });
             }
         }
+        let stopped = runs
+            .iter()
+            .filter(|r| r.tracking.outcome == Outcome::TimeLimit)
+            .count();
+        if stopped > 0 && deadline.passed() {
+            deadline.skip(format!(
+                "the rest of {stopped} tracking run{} the limit stopped (outcome time_limit)",
+                if stopped == 1 { "" } else { "s" }
+            ));
+        }
+        if !untracked.is_empty() {
+            deadline.skip(format!(
+                "tracking from {} of the {total} starts: {}",
+                untracked.len(),
+                untracked.join(", ")
+            ));
+        }
         observe(Stage::Tracking { done: total, total })?;
         let whole = N == 3 && M == 2 && all_revolute;
         let map_options = MapOptions {
             grid: options.map_grid,
             kinematic: options.map_kinematic,
         };
-        let (map, algorithmic) = if whole {
+        let (map, algorithmic) = if deadline.passed() && (whole || revolute_base) {
+            deadline.skip(if whole {
+                "the θ2–θ3 map and its algorithmic singular points"
+            } else {
+                "the algorithmic singular points and the θ2–θ3 slice map"
+            });
+            (None, AlgorithmicSearch::default())
+        } else if whole {
             observe(Stage::Map {
                 grid: options.map_grid,
             })?;
@@ -304,6 +357,13 @@ impl<const N: usize> Study<N> {
                 ALGORITHMIC_SEED_LIMIT * options.samples,
             )?;
             let slice = map_slice(&kinds, options.slice).map_err(AnalysisError::InvalidOption)?;
+            let slice = slice.filter(|_| {
+                let late = deadline.passed();
+                if late {
+                    deadline.skip("the θ2–θ3 slice map");
+                }
+                !late
+            });
             let map = if let Some([a, b]) = slice {
                 observe(Stage::Map {
                     grid: options.map_grid,
@@ -336,7 +396,10 @@ impl<const N: usize> Study<N> {
                 }
             }
         }
-        let sfs = if !whole && revolute_base {
+        let sfs = if !whole && revolute_base && deadline.passed() {
+            deadline.skip("the SFS fraction");
+            None
+        } else if !whole && revolute_base {
             Some(sfs_fraction(
                 arm,
                 SFS_POINTS_PER_SAMPLE * options.samples,
@@ -363,6 +426,7 @@ impl<const N: usize> Study<N> {
             algorithmic: algorithmic.points,
             algorithmic_search: algorithmic.record,
             certificate: None,
+            partial: deadline.partial(),
         })
     }
 

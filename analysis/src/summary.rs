@@ -255,6 +255,8 @@ pub struct StudySummary {
     /// The proof of the critical points, where one was asked for.
     #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
     pub certificate: Option<super::StudyCertificate>,
+    /// What the time limit left undone (`null`: the study is whole).
+    pub partial: Option<super::Partial>,
     /// What produced it.
     pub meta: Meta,
 }
@@ -440,6 +442,7 @@ impl<const N: usize> Study<N> {
             algorithmic_singular_points: self.algorithmic.clone(),
             algorithmic_search: self.algorithmic_search,
             certificate: self.certificate.clone(),
+            partial: self.partial.clone(),
             meta: Meta {
                 crate_version: env!("CARGO_PKG_VERSION"),
                 design,

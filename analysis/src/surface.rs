@@ -213,7 +213,7 @@ where
     if rho <= 1e-12 * (1.0 + planar(x).norm()) {
         return Err(AnalysisError::DegenerateTarget {
             target: x.iter().copied().collect(),
-            reason: "the point the first joints reach is the base: a rotation about joint 1 leaves the manifold and H unchanged",
+            reason: "the point the first joints reach is the base: a rotation about joint 1 leaves the manifold and H unchanged: give a target away from the base",
         });
     }
     let axes = [1, 2, 3].map(|k| match kinds[k] {

@@ -90,10 +90,13 @@ pub mod exit {
     pub const CANT_CREATE: u8 = 73;
     /// The analysis ran and stopped without a result.
     pub const ANALYSIS: u8 = 1;
+    /// EX_UNAVAILABLE: the machine has not the memory the request needs.
+    pub const UNAVAILABLE: u8 = 69;
 }
 
 /// The process exit code of `e`: 65 bad input data, 66 unreadable input, 64 usage, 73
-/// cannot create output, 70 internal error, 1 analysis failure.
+/// cannot create output, 69 not enough memory for the request, 70 internal error, 1
+/// analysis failure.
 ///
 /// # Example
 /// ```
@@ -106,6 +109,7 @@ pub fn exit_code(e: &Error) -> u8 {
         Error::Read { .. } => exit::NO_INPUT,
         Error::Description(_) | Error::Unsupported { .. } => exit::DATA,
         Error::Invalid { .. } => exit::USAGE,
+        Error::TooLarge { .. } => exit::UNAVAILABLE,
         Error::Write { .. } | Error::Plot(_) => exit::CANT_CREATE,
         Error::Codegen(_) | Error::Internal { .. } => exit::SOFTWARE,
         Error::Analysis(_) => exit::ANALYSIS,
@@ -121,15 +125,18 @@ pub fn exit_code(e: &Error) -> u8 {
 /// assert_eq!(nullspace_cli::message(&e), "--link: link 4: the arm has links 1 to 3");
 /// ```
 pub fn message(e: &Error) -> String {
+    let flag = |field: &str| match field {
+        "links" => "link".to_string(),
+        "animations" => "frames".to_string(),
+        other => other.replace('_', "-"),
+    };
     match e {
-        Error::Invalid { field, message } => {
-            let flag = match *field {
-                "links" => "link",
-                "animations" => "frames",
-                "max_total_length" => "max-total-length",
-                other => other,
-            };
-            format!("--{flag}: {message}")
+        Error::Invalid { field, message } => format!("--{}: {message}", flag(field)),
+        // the message without its field, which the flag replaces
+        Error::TooLarge { field, .. } => {
+            let text = e.to_string();
+            let rest = text.strip_prefix(&format!("{field}: ")).unwrap_or(&text);
+            format!("--{}: {rest}", flag(field))
         }
         other => other.to_string(),
     }
@@ -160,6 +167,7 @@ pub fn analyze_request(command: &Command, provenance: String) -> Option<analyze:
         starts,
         basis,
         certify,
+        time_limit,
         ..
     } = command
     else {
@@ -189,6 +197,7 @@ pub fn analyze_request(command: &Command, provenance: String) -> Option<analyze:
             }
         }),
         provenance,
+        time_limit: *time_limit,
     })
 }
 

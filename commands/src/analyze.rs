@@ -154,6 +154,9 @@ pub struct Request {
     /// Where the request came from, as the report quotes it: the command line, or the
     /// Python call with its keywords.
     pub provenance: String,
+    /// Seconds after which the stages not yet started are skipped: `study.json` is then
+    /// a partial record that says what was not done ([`nullspace_analysis::Partial`]).
+    pub time_limit: Option<f64>,
 }
 
 impl Default for Request {
@@ -168,6 +171,7 @@ impl Default for Request {
             certify: None,
             animations: Some(FRAMES_DEFAULT),
             provenance: "nullspace_commands::analyze::Request::default()".into(),
+            time_limit: None,
         }
     }
 }
@@ -195,7 +199,8 @@ impl Request {
     ///
     /// # Errors
     /// [`Error::Invalid`] naming the field (`target`, `circle`, `line`, `grid`, `slice`,
-    /// `animations`, `certify`) that the arm cannot take; [`Error::Unsupported`] for a
+    /// `animations`, `certify`, `time_limit`) that the arm cannot take; [`Error::TooLarge`]
+    /// for a map beyond the memory available; [`Error::Unsupported`] for a
     /// parameter without a value.
     ///
     /// # Example
@@ -227,16 +232,34 @@ impl Request {
             return Err(Error::invalid("target", format!("{x} is not finite")));
         }
         check_path(&self.path)?;
+        let map_bytes = nullspace_analysis::TorusMap::<3>::bytes(self.grid);
         if !nullspace_analysis::GRID_SIDES.contains(&self.grid) {
+            // above the range, what it would take
+            let need = if self.grid > *nullspace_analysis::GRID_SIDES.end() {
+                format!(
+                    " (a {}² map would need about {} of memory)",
+                    self.grid,
+                    crate::resources::size(map_bytes)
+                )
+            } else {
+                String::new()
+            };
             return Err(Error::invalid(
                 "grid",
                 format!(
-                    "{} is not in {:?}",
+                    "{} is not in {:?}{need}",
                     self.grid,
                     nullspace_analysis::GRID_SIDES
                 ),
             ));
         }
+        crate::resources::check("grid", map_bytes, |available| {
+            let side = (1..=self.grid)
+                .rev()
+                .find(|&g| nullspace_analysis::TorusMap::<3>::bytes(g) <= available)
+                .unwrap_or(0);
+            format!("a {}² map; give a grid of at most {side}", self.grid)
+        })?;
         let slice = match self.slice {
             Some([a, b]) if a == 0 || b == 0 => {
                 return Err(Error::invalid(
@@ -264,7 +287,16 @@ impl Request {
                 format!("{} is not a positive number of seconds", c.seconds),
             ));
         }
+        if let Some(t) = self.time_limit
+            && !(t.is_finite() && t > 0.0)
+        {
+            return Err(Error::invalid(
+                "time_limit",
+                format!("{t} is not a positive number of seconds"),
+            ));
+        }
         let options = StudyOptions {
+            time_limit: self.time_limit,
             target: [target[0], target[1]],
             phi: target.get(2).copied().unwrap_or(0.0),
             path: self.path,
@@ -508,10 +540,32 @@ pub fn observe<const N: usize, const M: usize, const R: usize>(
     if let Some(c) = certify {
         nullspace_analysis::certifiable(arm, c)?;
     }
+    let started = std::time::Instant::now();
     let mut study = Study::run_observed(arm, options, &mut |stage| on(Step::Study(stage)))?;
     if let Some(c) = certify {
-        on(Step::Certificate);
-        study.certify(arm, c)?;
+        // within the time limit: the search gets half of what is left (its check after
+        // it takes up to as long again), and nothing once the study was cut short
+        let left = options
+            .time_limit
+            .map(|limit| limit - started.elapsed().as_secs_f64());
+        if study.partial.is_some() || left.is_some_and(|l| l <= 0.0) {
+            let limit = options.time_limit.unwrap_or_default();
+            study
+                .partial
+                .get_or_insert_with(|| nullspace_analysis::Partial {
+                    time_limit: limit,
+                    not_done: Vec::new(),
+                })
+                .not_done
+                .push("the certificate".into());
+        } else {
+            on(Step::Certificate);
+            let c = CertifyOptions {
+                seconds: left.map_or(c.seconds, |l| c.seconds.min(l / 2.0)),
+                ..*c
+            };
+            study.certify(arm, &c)?;
+        }
     }
     Ok(study)
 }

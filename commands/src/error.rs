@@ -42,6 +42,19 @@ pub enum Error {
         /// What is wrong with it, and what would work.
         message: String,
     },
+    /// A request needs more memory than the machine has available: refused before the
+    /// work allocates it ([`crate::resources::check`]).
+    #[error("{field}: needs about {} of memory, more than the {} available: {advice}", crate::resources::size(*need), crate::resources::size(*available))]
+    TooLarge {
+        /// The request's field that sets the size (`q`, `grid`, ...).
+        field: &'static str,
+        /// The estimate, in bytes.
+        need: u64,
+        /// What was available, in bytes.
+        available: u64,
+        /// What would fit.
+        advice: String,
+    },
     /// An output could not be written (nothing partial is left behind).
     #[error("cannot write {}: {source}", path.display())]
     Write {

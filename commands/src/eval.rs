@@ -18,7 +18,7 @@ mod table;
 
 pub use quantities::{Entry, Quantities, names};
 use quantities::{VELOCITY, row};
-pub use table::{ROWS_PER_BLOCK, Table, table};
+pub use table::{ROWS_PER_BLOCK, Table, check_rows_fit, table};
 
 /// What `eval` is asked, from the command line's `--q`/`--qd` or Python's arrays alike:
 /// k configurations, their velocities, and which quantities. The default asks for

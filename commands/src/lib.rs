@@ -12,6 +12,7 @@
 //! | `analyze.rs` | the study, its JSON and figures (the arm from `nullspace-interp`) |
 //! | `sweep.rs` | designs over link lengths → CSV |
 //! | `output.rs` | atomic writes |
+//! | `resources.rs` | what a request needs of the machine, checked before it allocates |
 //! | `error.rs` | what can go wrong |
 //!
 //! # Example
@@ -30,6 +31,7 @@ pub mod error;
 pub mod eval;
 pub mod optimize;
 pub mod output;
+pub mod resources;
 pub mod sweep;
 
 use std::path::Path;
@@ -72,16 +74,17 @@ pub fn load_arm(
     path: &Path,
     urdf: &UrdfOptions,
 ) -> Result<(description::Description, Option<Plane>), Error> {
-    let text = std::fs::read_to_string(path).map_err(|source| Error::Read {
+    let bytes = std::fs::read(path).map_err(|source| Error::Read {
         path: path.to_path_buf(),
         source,
     })?;
     let file = path.display().to_string();
+    let text = nullspace_interp::description::decode(&file, &bytes)?;
     if path
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("urdf"))
     {
-        let (d, plane) = nullspace_interp::urdf::parse(&file, &text, urdf)?;
+        let (d, plane) = nullspace_interp::urdf::parse(&file, text, urdf)?;
         return Ok((d, Some(plane)));
     }
     let given = [
@@ -97,5 +100,5 @@ pub fn load_arm(
             ),
         });
     }
-    Ok((description::parse(&file, &text)?, None))
+    Ok((description::parse(&file, text)?, None))
 }

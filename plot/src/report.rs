@@ -145,6 +145,14 @@ pub fn html(
             escape(&joints.join("; "))
         );
     }
+    if let Some(p) = &summary.partial {
+        let _ = write!(
+            s,
+            "<p id=\"partial\" class=\"warning\"><strong>Partial:</strong> the time limit of {} s was reached; not done: {}.</p>",
+            p.time_limit,
+            escape(&p.not_done.join("; "))
+        );
+    }
 
     // critical points
     let _ = write!(

@@ -20,6 +20,7 @@ from .errors import (
     DescriptionError,
     NullspaceError,
     OutputError,
+    ResourceError,
     RtbError,
     UnsupportedArmError,
 )

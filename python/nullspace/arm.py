@@ -314,12 +314,18 @@ class Arm:
         ``q`` of shape (k, n) stacks each along a first axis of length k, computed in
         parallel with the GIL released. With ``qd`` (same shape as ``q``), J̇ and J̇θ̇ too.
         """
+        names = None if quantities is None else [str(x) for x in quantities]
+        # the size first: a (10**8, n) view (np.broadcast_to, say) costs nothing until copied
+        try:
+            shape = np.shape(q)
+        except (TypeError, ValueError):
+            shape = ()  # (ragged: refused with its reason below)
+        self._native.check_rows(shape[0] if len(shape) == 2 else 1, qd is not None, names)
         q2, single = _array_2d(q, self.n, "q")
         qd2 = None
         if qd is not None:
             # (its rows are checked against q's with q's, once, in the native module)
             qd2, _ = _array_2d(qd, self.n, "qd")
-        names = None if quantities is None else [str(x) for x in quantities]
         columns, values, reasons = self._native.evaluate(q2, qd2, names)
         out = Evaluation()
         at = 0
@@ -351,6 +357,7 @@ class Arm:
         starts: Optional[str] = None,
         basis: Optional[str] = None,
         certify: Union[bool, float] = False,
+        time_limit: Optional[float] = None,
         progress: Any = False,
     ) -> Study:
         """The study ``nullspace analyze`` runs, with its options as keywords: the
@@ -362,7 +369,9 @@ class Arm:
         defaults are the command line's, from one place. ``certify=True`` (or a time budget in seconds per system) proves
         the critical points and the algorithmic singular points too (a revolute base; the
         algorithmic points of position tasks only), adding any the search missed to its lists: the study's
-        ``certificate`` then says what was proven. Runs with the GIL released, and Ctrl-C
+        ``certificate`` then says what was proven. ``time_limit`` (seconds) skips the
+        stages not yet started once it is reached (the critical points are always found):
+        the study's ``partial`` then says what was not done. Runs with the GIL released, and Ctrl-C
         stops it (``KeyboardInterrupt``). ``progress=True`` shows a tqdm bar (in notebooks
         and terminals) when tqdm is installed; a callable is called as
         ``progress(what, done, total)`` as the study moves on (``total`` 0 where there is
@@ -378,14 +387,37 @@ class Arm:
                 raise ArgumentError(f"{what}: {len(vals)} numbers, give {count}")
             return tuple(vals)
 
+        def integer(x: Any, what: str) -> Optional[int]:
+            if x is None:
+                return None
+            if isinstance(x, bool) or not isinstance(x, (int, np.integer)) or x < 0:
+                raise ArgumentError(f"{what}: must be a whole number ≥ 0, not {x!r}")
+            return int(x)
+
+        def name(x: Any, what: str) -> Optional[str]:
+            if x is not None and not isinstance(x, str):
+                raise ArgumentError(f"{what}: must be a name (a str), not {x!r}")
+            return x
+
+        def seconds_of(x: Any, what: str) -> Optional[float]:
+            if x is None:
+                return None
+            try:
+                return float(x)
+            except (TypeError, ValueError):
+                raise ArgumentError(f"{what}: must be a number of seconds, not {x!r}") from None
+
+        if slice is not None and (isinstance(slice, (str, bytes)) or not hasattr(slice, "__len__") or len(slice) != 2):
+            raise ArgumentError(f"slice: give two joints (J, K), not {slice!r}")
         keywords = {
             "target": numbers(target, "target"),
             "circle": numbers(circle, "circle", 2),
             "line": numbers(line, "line", 4),
-            "grid": grid,
-            "slice": None if slice is None else [int(x) for x in slice],
-            "starts": starts,
-            "basis": basis,
+            "grid": integer(grid, "grid"),
+            "slice": None if slice is None else [integer(x, "slice") for x in slice],
+            "starts": name(starts, "starts"),
+            "basis": name(basis, "basis"),
+            "time_limit": seconds_of(time_limit, "time_limit"),
         }
         if certify is True or certify is False:
             seconds = None

@@ -21,6 +21,7 @@ __all__ = [
     "ArgumentError",
     "AnalysisError",
     "OutputError",
+    "ResourceError",
     "RtbError",
 ]
 
@@ -76,6 +77,12 @@ class AnalysisError(NullspaceError, RuntimeError):
 
 class OutputError(NullspaceError, OSError):
     """A file could not be read or written; nothing partial is left behind."""
+
+
+class ResourceError(NullspaceError, MemoryError):
+    """A request that needs more memory than the machine has available (a batch of
+    evaluations too large to hold, say), refused before anything was allocated; the
+    message gives the estimate and what would fit."""
 
 
 class RtbError(NullspaceError, ValueError):

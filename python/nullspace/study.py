@@ -51,7 +51,9 @@ class Study:
     ``analyze(certify=...)`` asked for it, ``certificate`` (``None`` otherwise): its
     ``critical`` and ``algorithmic`` parts, each with ``system.boxes`` (each proven to
     hold one point), ``found_by_search`` and ``found_by_certificate`` (the points the
-    search missed, added to the study's lists).
+    search missed, added to the study's lists). ``partial`` is ``None`` for a whole study;
+    after ``analyze(time_limit=...)`` cut it short, its ``time_limit`` and ``not_done``
+    (what was skipped, in words).
     :meth:`to_dict` is ``study.json`` itself.
     """
 

@@ -233,6 +233,23 @@ impl Arm {
             .map_err(|e| to_py(py, Error::Codegen(e)))
     }
 
+    /// Refuses `rows` configurations whose copy and table of values would not fit in
+    /// memory (before Python copies them): `ResourceError` with the estimate.
+    #[pyo3(signature = (rows, with_qd, quantities=None))]
+    fn check_rows(
+        &self,
+        py: Python<'_>,
+        rows: usize,
+        with_qd: bool,
+        quantities: Option<Vec<String>>,
+    ) -> PyResult<()> {
+        let want: Option<Vec<&str>> = quantities
+            .as_ref()
+            .map(|v| v.iter().map(String::as_str).collect());
+        eval::check_rows_fit(&self.d, &self.file, rows, with_qd, want.as_deref())
+            .map_err(|e| to_py(py, e))
+    }
+
     /// The quantities at each row of `q` (k × n), in parallel with the GIL released:
     /// their names and array shapes, the values (k × their total size, NaN where
     /// undefined) and each row's reason for what is undefined.
@@ -412,7 +429,7 @@ impl Arm {
 
     /// The study of [`Request`] with these keywords (the request's defaults for those not
     /// given), run with the GIL released; `provenance` is the call as the report quotes it.
-    #[pyo3(signature = (provenance, target=None, circle=None, line=None, grid=None, slice=None, starts=None, basis=None, certify=false, seconds=None, progress=None))]
+    #[pyo3(signature = (provenance, target=None, circle=None, line=None, grid=None, slice=None, starts=None, basis=None, certify=false, seconds=None, time_limit=None, progress=None))]
     #[allow(clippy::too_many_arguments)]
     fn analyze(
         &self,
@@ -427,6 +444,7 @@ impl Arm {
         basis: Option<String>,
         certify: bool,
         seconds: Option<f64>,
+        time_limit: Option<f64>,
         progress: Option<Py<PyAny>>,
     ) -> PyResult<Study> {
         let defaults = Request::default();
@@ -460,6 +478,7 @@ impl Arm {
             // the figures and animations are written by `Study.write`, which says how
             animations: None,
             provenance,
+            time_limit,
         };
         let (d, file) = (&self.d, self.file.as_str());
         // `progress(what, done, total)` from the calling thread, as the step changes

@@ -14,6 +14,7 @@ pub fn to_py(py: Python<'_>, error: Error) -> PyErr {
         Error::Description(d) => return description(py, d.message, d.file, d.line, d.column, None),
         Error::Unsupported { .. } => "UnsupportedArmError",
         Error::Invalid { .. } => "ArgumentError",
+        Error::TooLarge { .. } => "ResourceError",
         Error::Read { .. } | Error::Write { .. } | Error::Plot(_) => "OutputError",
         Error::Analysis(_) => "AnalysisError",
         Error::Codegen(_) | Error::Internal { .. } => {

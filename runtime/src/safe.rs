@@ -181,6 +181,11 @@ fn check_kinematic<const M: usize, const N: usize>(
     let ratio = minors::kinematic_ratio(j);
     if ratio >= tol.kinematic {
         Ok(())
+    } else if ratio.is_nan() {
+        // J or D overflowed (links of 1e200, say): not a singularity
+        Err(EvalError::NonFiniteOutput {
+            quantity: CheckedQuantity::Table(Quantity::DetJjt),
+        })
     } else {
         Err(EvalError::KinematicSingularity {
             ratio,

@@ -7,3 +7,4 @@ mod enclosures;
 mod interrupt;
 mod limits;
 mod loops;
+mod time_limit;

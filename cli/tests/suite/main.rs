@@ -3,4 +3,5 @@
 
 mod args;
 mod commands;
+mod limits;
 mod report;

@@ -2,8 +2,8 @@
 //! basis-independent ones an analysis reads, and J̇, J̇θ̇ with θ̇.
 
 use nullspace_runtime::{
-    Dim, Evaluation, NullBasis, Optimality, PlanarArm, Quantity, SMatrix, SVector, linalg, minors,
-    quantity_values,
+    Dim, Evaluation, NullBasis, Optimality, PlanarArm, Quantity, SMatrix, SVector, SafeArm,
+    Tolerances, linalg, minors, quantity_values,
 };
 use serde_json::{Value as Json, json};
 
@@ -245,7 +245,7 @@ pub(super) fn row<const N: usize, const M: usize, const R: usize>(
             &|| finite(arm.bias_acceleration(&q, &qd).iter().copied().collect()),
         );
     }
-    let reason = reason(ratio);
+    let reason = reason(arm, &q, &e);
     Quantities {
         entries: out,
         reason,
@@ -258,11 +258,39 @@ pub(super) fn singular(ratio: f64) -> bool {
     ratio.is_nan() || ratio <= KINEMATIC
 }
 
-/// Why the quantities that divide by H are undefined, at a kinematic singularity.
-pub(super) fn reason(ratio: f64) -> Option<String> {
-    singular(ratio).then(|| {
-        format!("a kinematic singularity (H/‖J‖^m = {ratio:.3e}): λ, the orthonormal Z, g and ZᵀBZ are undefined there")
-    })
+/// Why quantities are undefined at `q`: at a kinematic singularity, those that divide by
+/// H; elsewhere, where the criterion is not finite, the safe layer's cause (a joint at a
+/// limit of the barrier, σ_min = σ_max of a singular-value criterion, an overflow).
+pub(super) fn reason<const N: usize, const M: usize, const R: usize>(
+    arm: &Interpreted<N, M, R>,
+    q: &SVector<f64, N>,
+    e: &Evaluation<N, M, R>,
+) -> Option<String> {
+    let ratio = minors::kinematic_ratio(&e.jacobian);
+    if singular(ratio) && ratio.is_finite() {
+        return Some(format!(
+            "a kinematic singularity (H/‖J‖^m = {ratio:.3e}): λ, the orthonormal Z, g and ZᵀBZ are undefined there"
+        ));
+    }
+    let criterion = [e.criterion]
+        .iter()
+        .chain(e.criterion_gradient.iter())
+        .chain(e.criterion_hessian.iter())
+        .all(|v| v.is_finite());
+    if criterion && ratio.is_finite() {
+        return None;
+    }
+    let tol = Tolerances::default();
+    let cause = arm
+        .try_criterion(q, &tol)
+        .and(arm.try_criterion_gradient(q, &tol))
+        .and(arm.try_criterion_hessian(q, &tol))
+        .and(arm.try_evaluate(q, &tol))
+        .err();
+    Some(cause.map_or_else(
+        || "the criterion is not finite here".to_string(),
+        |c| format!("{c}: the criterion and what depends on it are undefined there"),
+    ))
 }
 
 /// The bundle's quantity `k` of `e` into `out`, row-major; NaN throughout unless every

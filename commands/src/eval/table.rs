@@ -1,6 +1,6 @@
 //! Many configurations as one numpy-shaped table, the rows filled in parallel.
 
-use nullspace_runtime::{PlanarArm, Quantity, SVector, minors};
+use nullspace_runtime::{PlanarArm, Quantity, SVector};
 
 use super::quantities::{Quantities, put_bundle, reason, row};
 use super::{Request, with_described_arm};
@@ -68,6 +68,7 @@ impl ArmWork for Fill<'_> {
             row.reason
         };
         let k = r.q.len() / N;
+        check_rows(k, width)?;
         let mut values = vec![0.0; k * width];
         let mut reasons = vec![None; k];
         // Bundle quantities only: each row straight from `evaluate` into its place, the
@@ -92,7 +93,7 @@ impl ArmWork for Fill<'_> {
                     put_bundle(&e, k, &mut out[start..start + size]);
                     start += size;
                 }
-                *reason = self::reason(minors::kinematic_ratio(&e.jacobian));
+                *reason = self::reason(arm, &q, &e);
             })?;
         } else if width > 0 {
             reasons[0] = put(first, &mut values[..width]);
@@ -163,4 +164,66 @@ fn blocks(
 pub fn table(d: &Description, file: &str, request: &Request) -> Result<Table, Error> {
     request.check(d.spec.n())?;
     with_described_arm(d, file, Fill(*request))
+}
+
+/// Bytes of a table of `rows` rows of `width` values: the values and each row's reason.
+fn table_bytes(rows: usize, width: usize) -> u64 {
+    let row = width * size_of::<f64>() + size_of::<Option<String>>();
+    (rows as u64).saturating_mul(row as u64)
+}
+
+/// [`Error::TooLarge`] (`q`) when a table of `rows` × `width` does not fit in memory.
+fn check_rows(rows: usize, width: usize) -> Result<(), Error> {
+    let per_row = table_bytes(1, width);
+    crate::resources::check("q", table_bytes(rows, width), |available| {
+        format!(
+            "{rows} rows of {width} values; give at most {} rows at a time, or fewer quantities",
+            available / per_row
+        )
+    })
+}
+
+/// Refuses a table of `rows` configurations of the described arm (with `qd` when
+/// `with_qd`, only `quantities` when some are named) whose values, with a copy of the
+/// configurations, do not fit in memory: for a caller (Python) that would copy `rows`
+/// configurations first.
+///
+/// # Errors
+/// [`Error::TooLarge`] (`q`); [`Error::Invalid`] for an unknown quantity.
+///
+/// # Example
+/// ```
+/// let d = nullspace_commands::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
+/// use nullspace_commands::eval::check_rows_fit;
+/// assert!(check_rows_fit(&d, "paper.toml", 1000, false, None).is_ok());
+/// if nullspace_commands::resources::available().is_some() {
+///     let e = check_rows_fit(&d, "paper.toml", 1 << 40, false, None).unwrap_err();
+///     assert!(e.to_string().contains("1099511627776 rows of"), "{e}");
+/// }
+/// ```
+pub fn check_rows_fit(
+    d: &Description,
+    file: &str,
+    rows: usize,
+    with_qd: bool,
+    quantities: Option<&[&str]>,
+) -> Result<(), Error> {
+    let n = d.spec.n();
+    let zeros = vec![0.0; n];
+    let probe = Request {
+        q: &zeros,
+        qd: with_qd.then_some(&zeros[..]),
+        quantities,
+    };
+    let width = table(d, file, &probe)?.width();
+    let copies =
+        (rows as u64).saturating_mul((n * size_of::<f64>() * (1 + usize::from(with_qd))) as u64);
+    let per_row = table_bytes(1, width) + copies / rows.max(1) as u64;
+    let need = table_bytes(rows, width).saturating_add(copies);
+    crate::resources::check("q", need, |available| {
+        format!(
+            "{rows} rows of {width} values; give at most {} rows at a time, or fewer quantities",
+            available / per_row
+        )
+    })
 }

@@ -4,5 +4,6 @@
 
 mod codegen;
 mod criteria;
+mod errors;
 mod interpreted;
 mod optimize;
