@@ -5,15 +5,50 @@
 //!
 //! The flag is scoped to the thread that runs the study ([`watching`]): nothing in the
 //! study's options or signatures changes, and a study run without one is never stopped.
+//! A study's time limit is watched the same way while a stage under it runs (the maps,
+//! the quotient's samples), so that such a stage stops within a task of the limit too.
 
 use std::cell::RefCell;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
 
 use crate::AnalysisError;
 
+/// What this thread watches: the caller's flag, and a study's deadline
+/// ([`crate::StudyOptions::time_limit`]) while a stage under it runs.
+#[derive(Clone, Default)]
+struct Watch {
+    flag: Option<Arc<AtomicBool>>,
+    deadline: Option<Instant>,
+}
+
+impl Watch {
+    fn raised(&self) -> bool {
+        self.flag
+            .as_ref()
+            .is_some_and(|f| f.load(Ordering::Relaxed))
+    }
+
+    fn stopped(&self) -> bool {
+        self.raised() || self.deadline.is_some_and(|d| Instant::now() >= d)
+    }
+
+    fn is_empty(&self) -> bool {
+        self.flag.is_none() && self.deadline.is_none()
+    }
+}
+
 thread_local! {
-    static FLAG: RefCell<Option<Arc<AtomicBool>>> = const { RefCell::new(None) };
+    static WATCH: RefCell<Watch> = RefCell::new(Watch::default());
+}
+
+/// `work` with this thread's watch replaced by `watch`, restored after it.
+fn with<T>(watch: Watch, work: impl FnOnce() -> T) -> T {
+    let before = WATCH.with(|w| w.replace(watch));
+    let out = work();
+    WATCH.with(|w| *w.borrow_mut() = before);
+    out
 }
 
 /// Runs `work` on this thread with `flag` watched: once another thread sets it, the
@@ -30,18 +65,37 @@ thread_local! {
 /// assert!(matches!(run, Err(AnalysisError::Interrupted)));
 /// ```
 pub fn watching<T>(flag: Arc<AtomicBool>, work: impl FnOnce() -> T) -> T {
-    let before = FLAG.with(|f| f.replace(Some(flag)));
-    let out = work();
-    FLAG.with(|f| *f.borrow_mut() = before);
-    out
+    let watch = Watch {
+        flag: Some(flag),
+        ..current()
+    };
+    with(watch, work)
 }
 
-/// The flag this thread watches, if any.
-fn current() -> Option<Arc<AtomicBool>> {
-    FLAG.with(|f| f.borrow().clone())
+/// Runs `work` with `deadline` watched too (the earlier of it and one already
+/// watched): past it, `work`'s checks return [`AnalysisError::Interrupted`], which the
+/// study tells from the caller's flag by [`raised`].
+pub(crate) fn until<T>(deadline: Option<Instant>, work: impl FnOnce() -> T) -> T {
+    let now = current();
+    let deadline = match (now.deadline, deadline) {
+        (Some(a), Some(b)) => Some(a.min(b)),
+        (a, b) => a.or(b),
+    };
+    with(Watch { deadline, ..now }, work)
 }
 
-/// `Err(Interrupted)` once the flag this thread watches is raised; `Ok` without one.
+/// What this thread watches.
+fn current() -> Watch {
+    WATCH.with(|w| w.borrow().clone())
+}
+
+/// Whether the caller's flag (not a deadline) is raised.
+pub(crate) fn raised() -> bool {
+    WATCH.with(|w| w.borrow().raised())
+}
+
+/// `Err(Interrupted)` once the flag this thread watches is raised (or the deadline of
+/// the stage it runs has passed); `Ok` without either.
 ///
 /// # Example
 /// ```
@@ -53,12 +107,7 @@ fn current() -> Option<Arc<AtomicBool>> {
 /// ```
 pub fn check() -> Result<(), AnalysisError> {
     // (no clone of the Arc: this runs at every step of a tracking run)
-    let raised = FLAG.with(|f| {
-        f.borrow()
-            .as_ref()
-            .is_some_and(|f| f.load(Ordering::Relaxed))
-    });
-    if raised {
+    if WATCH.with(|w| w.borrow().stopped()) {
         return Err(AnalysisError::Interrupted);
     }
     Ok(())
@@ -81,16 +130,15 @@ pub fn check() -> Result<(), AnalysisError> {
 /// assert!(watching(Arc::new(AtomicBool::new(true)), || map(2, |i| i)).is_err());
 /// ```
 pub fn map<U: Send>(count: usize, f: impl Fn(usize) -> U + Sync) -> Result<Vec<U>, AnalysisError> {
-    let Some(flag) = current() else {
+    let watch = current();
+    if watch.is_empty() {
         return Ok(nullspace_runtime::parallel::map(count, f));
-    };
-    let raised = || flag.load(Ordering::Relaxed);
+    }
     let out = nullspace_runtime::parallel::map(count, |i| {
-        (!raised()).then(|| watching(flag.clone(), || f(i)))
+        (!watch.stopped()).then(|| with(watch.clone(), || f(i)))
     });
-    if raised() {
+    if out.iter().any(Option::is_none) || watch.raised() {
         return Err(AnalysisError::Interrupted);
     }
-    // not raised after the map, so not before any task: every task ran
     Ok(out.into_iter().flatten().collect())
 }

@@ -1,12 +1,14 @@
-//! A study's time limit: the deadline its stages read before they start, and what the
-//! limit left undone. A study past its limit skips the stages still to come and is a
-//! partial record, whole in what it holds: every critical point (found first, always),
-//! the runs that started (a run under way stops with [`Outcome::TimeLimit`]), and the
-//! stages finished.
+//! A study's time limit: the deadline its stages run under, and what the limit left
+//! undone. A study past its limit skips the stages still to come and stops the one under
+//! way within a parallel task ([`crate::interrupt`]); it is a partial record, whole in
+//! what it holds: every critical point (found first, always), the runs that started (a run
+//! under way stops with [`Outcome::TimeLimit`]), and the stages finished.
 //!
 //! [`Outcome::TimeLimit`]: crate::Outcome::TimeLimit
 
 use std::time::{Duration, Instant};
+
+use crate::AnalysisError;
 
 /// What a study's time limit left undone ([`crate::StudyOptions::time_limit`]).
 ///
@@ -60,6 +62,26 @@ impl Deadline {
     /// `what` was not done.
     pub(crate) fn skip(&mut self, what: impl Into<String>) {
         self.not_done.push(what.into());
+    }
+
+    /// `work` under the deadline: `Ok(None)`, with `what` recorded as not done, when the
+    /// limit was reached before it or stopped it; the caller's flag still interrupts.
+    pub(crate) fn stage<T>(
+        &mut self,
+        what: &str,
+        work: impl FnOnce() -> Result<T, AnalysisError>,
+    ) -> Result<Option<T>, AnalysisError> {
+        if self.passed() {
+            self.skip(what);
+            return Ok(None);
+        }
+        match crate::interrupt::until(self.limit.map(|(_, at)| at), work) {
+            Err(AnalysisError::Interrupted) if self.passed() && !crate::interrupt::raised() => {
+                self.skip(what);
+                Ok(None)
+            }
+            r => r.map(Some),
+        }
     }
 
     /// `Some` when anything was skipped.

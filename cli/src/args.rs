@@ -174,10 +174,11 @@ pub enum Command {
         /// is said (the separate check that follows takes up to about as long again).
         #[arg(long, value_name = "SECONDS", num_args = 0..=1, require_equals = true, value_parser = finite)]
         certify: Option<Option<f64>>,
-        /// Stop after SECONDS: the stages not yet started (tracking from the starts still
-        /// to come, the maps, the SFS, the certificate) are skipped, a run under way stops
-        /// with the outcome `time_limit`, and study.json is a partial record whose
-        /// `partial` says what was not done. The critical points are always found.
+        /// Stop after SECONDS: the stages still to come (tracking from the starts not yet
+        /// tracked, the maps, the SFS, the certificate) are skipped and the one under way
+        /// is stopped (a run ends with the outcome `time_limit`), and study.json is a
+        /// partial record whose `partial` says what was not done. The critical points are
+        /// always found.
         #[arg(long, value_name = "SECONDS", value_parser = finite, allow_hyphen_values = true)]
         time_limit: Option<f64>,
         /// Skip the runs' animations (GIF).

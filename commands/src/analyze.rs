@@ -154,7 +154,7 @@ pub struct Request {
     /// Where the request came from, as the report quotes it: the command line, or the
     /// Python call with its keywords.
     pub provenance: String,
-    /// Seconds after which the stages not yet started are skipped: `study.json` is then
+    /// Seconds after which the stages still to come are skipped and the one under way stopped: `study.json` is then
     /// a partial record that says what was not done ([`nullspace_analysis::Partial`]).
     pub time_limit: Option<f64>,
 }

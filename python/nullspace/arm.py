@@ -370,7 +370,7 @@ class Arm:
         the critical points and the algorithmic singular points too (a revolute base; the
         algorithmic points of position tasks only), adding any the search missed to its lists: the study's
         ``certificate`` then says what was proven. ``time_limit`` (seconds) skips the
-        stages not yet started once it is reached (the critical points are always found):
+        stages still to come once it is reached, and stops the one under way (the critical points are always found):
         the study's ``partial`` then says what was not done. Runs with the GIL released, and Ctrl-C
         stops it (``KeyboardInterrupt``). ``progress=True`` shows a tqdm bar (in notebooks
         and terminals) when tqdm is installed; a callable is called as

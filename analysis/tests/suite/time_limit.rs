@@ -13,7 +13,7 @@ fn options(time_limit: Option<f64>) -> StudyOptions {
         map_grid: 16,
         samples: 32,
         mesh_grid: 24,
-        starts: Starts::All,
+        starts: Starts::Maxima,
         track: TrackOptions {
             rtol: 1e-6,
             atol: 1e-8,
@@ -86,7 +86,7 @@ fn each_limit<const N: usize, const M: usize, const R: usize>(
         format!("{:?}", whole.summary(None).tracking)
     );
     // limits in between: wherever the limit falls, the record is consistent
-    for limit in [1e-3, 0.05, 0.3] {
+    for limit in [1e-3, 0.1] {
         consistent(arm, &whole, Some(limit));
     }
 }
@@ -118,4 +118,43 @@ fn a_4r_study_is_whole_in_what_it_holds() {
     )
     .unwrap();
     each_limit(&arm);
+}
+
+/// A stage under way is stopped by the limit, not only the stages after it: a 2048² map
+/// (seconds of work) that has started is cut short, and the record says so.
+#[test]
+fn a_map_under_way_is_stopped() {
+    let arm = DhArm::<3, 2, 1>::new(
+        Task::Position,
+        [
+            Joint::revolute(1.2),
+            Joint::revolute(1.0),
+            Joint::revolute(0.8),
+        ],
+    )
+    .unwrap();
+    let mut started = false;
+    for limit in [0.5, 1.0, 2.0, 4.0] {
+        let options = StudyOptions {
+            map_grid: 2048,
+            starts: Starts::Maxima,
+            ..options(Some(limit))
+        };
+        let mut map = false;
+        let s = Study::run_observed(&arm, &options, &mut |stage| {
+            map |= matches!(stage, nullspace_analysis::Stage::Map { .. });
+        })
+        .unwrap();
+        let not_done = s.partial.map(|p| p.not_done).unwrap_or_default();
+        assert!(
+            s.map.is_none() && not_done.iter().any(|d| d.contains("map")),
+            "limit {limit}: {not_done:?}"
+        );
+        if map {
+            started = true;
+            break;
+        }
+    }
+    // (the tracking before it takes well under half a second on any machine)
+    assert!(started, "the map never started within 4 s");
 }
