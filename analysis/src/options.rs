@@ -209,8 +209,9 @@ pub struct StudyOptions {
     pub starts: Starts,
     /// Where g and ZᵀBZ count as undefined while finding critical points (the safe layer's).
     pub tolerances: Tolerances,
-    /// Seconds after which the stages not yet started are skipped and the study is a
-    /// partial record ([`crate::Partial`]); the critical points are always found.
+    /// Seconds after which the stages still to come are skipped, the one under way is
+    /// stopped, and the study is a partial record ([`crate::Partial`]); the critical
+    /// points are always found.
     pub time_limit: Option<f64>,
 }
 
@@ -245,6 +246,22 @@ impl StudyOptions {
             tolerances: Tolerances::default(),
             time_limit: None,
         }
+    }
+
+    /// Whether a study with these options tracks from `c`: every critical point for
+    /// [`Starts::All`], the maxima otherwise (the rule resolved by the study first).
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::DhArm;
+    /// use nullspace_analysis::{Starts, Study, StudyOptions, TrackOptions};
+    /// let track = TrackOptions { rtol: 1e-6, atol: 1e-8, max_step: 0.05, ..TrackOptions::default() };
+    /// let o = StudyOptions { starts: Starts::Maxima, map_grid: 16, track, ..StudyOptions::paper(7.5) };
+    /// let study = Study::run(&DhArm::paper(), &o).unwrap();
+    /// assert_eq!(study.runs.len(), 2 * study.points.iter().filter(|c| o.tracks(c)).count());
+    /// ```
+    pub fn tracks<const N: usize>(&self, c: &crate::CriticalPoint<N>) -> bool {
+        self.starts == Starts::All || c.kind == nullspace_runtime::Extremum::Maximum
     }
 
     /// The two methods with these options' gains, extended Jacobian first.

@@ -9,9 +9,8 @@ use nalgebra::SVector;
 use super::{
     AlgorithmicPoint, AlgorithmicSearch, AnalysisError, CriticalPoint, HeldPath,
     InvertibleWorkspace, Manifold, ManifoldMesh, MapOptions, Method, MethodKind, Outcome,
-    SearchRecord, SelfMotion, SfsEstimate, Slice, Starts, StudyOptions, TorusMap, TrackOptions,
-    Tracking, algorithmic_singular_points, invertible_workspace, map_slice, self_motion,
-    sfs_fraction, track,
+    SearchRecord, SelfMotion, SfsEstimate, Slice, StudyOptions, TorusMap, TrackOptions, Tracking,
+    algorithmic_singular_points, invertible_workspace, map_slice, self_motion, sfs_fraction, track,
 };
 use crate::limit::Deadline;
 use nullspace_runtime::{EvalError, JointKind, PlanarArm};
@@ -247,22 +246,15 @@ impl<const N: usize> Study<N> {
         // the critical points are the record's core: the limit applies from here on
         let mut deadline = Deadline::new(options.time_limit);
         let all_revolute = kinds.iter().all(|&k| k == JointKind::Revolute);
-        let path = HeldPath {
-            path: options.path,
-            phi: options.phi,
-        };
         let mut workspaces = Vec::new();
         let mut runs = Vec::new();
-        let tracked = |c: &CriticalPoint<N>| {
-            options.starts == Starts::All || c.kind == nullspace_runtime::Extremum::Maximum
-        };
-        let total = points.iter().filter(|c| tracked(c)).count();
+        let total = points.iter().filter(|c| options.tracks(c)).count();
         let mut untracked = Vec::new();
         for (i, c) in points.iter().enumerate() {
             if M == 2 && revolute_base {
                 workspaces.push(None);
             }
-            if !tracked(c) {
+            if !options.tracks(c) {
                 continue;
             }
             if deadline.passed() {
@@ -281,22 +273,11 @@ impl<const N: usize> Study<N> {
                 },
                 ..options.track
             };
+            let (workspace, from) = runs_from(arm, options, i, &c.theta, &track_options)?;
             if M == 2 && revolute_base {
-                workspaces[i] = Some(invertible_workspace(
-                    arm,
-                    &c.theta,
-                    options.reach,
-                    &track_options,
-                )?);
+                workspaces[i] = workspace;
             }
-            for method in options.methods() {
-                let tracking = track(arm, &path, &method, &c.theta, &track_options)?;
-                runs.push(StudyRun {
-                    start: i,
-                    method,
-                    tracking,
-                });
-            }
+            runs.extend(from);
         }
         let stopped = runs
             .iter()
@@ -321,65 +302,65 @@ impl<const N: usize> Study<N> {
             grid: options.map_grid,
             kinematic: options.map_kinematic,
         };
-        let (map, algorithmic) = if deadline.passed() && (whole || revolute_base) {
-            deadline.skip(if whole {
-                "the θ2–θ3 map and its algorithmic singular points"
-            } else {
-                "the algorithmic singular points and the θ2–θ3 slice map"
-            });
-            (None, AlgorithmicSearch::default())
-        } else if whole {
+        let (map, algorithmic) = if whole {
             observe(Stage::Map {
                 grid: options.map_grid,
             })?;
-            let map = TorusMap::compute(arm, Slice::theta23()?, &map_options)?;
-            let points = algorithmic_singular_points(arm, &map)
-                .into_iter()
-                .map(|(a, b)| AlgorithmicPoint {
-                    theta: vec![a, b],
-                    radius: arm.position(&map.slice.at(a, b)).norm(),
-                    heading: None,
-                })
-                .collect();
-            let from_map = AlgorithmicSearch {
-                points,
-                record: SearchRecord::default(),
-            };
-            (Some(map), from_map)
+            let found = deadline.stage(
+                "the θ2–θ3 map and its algorithmic singular points",
+                || {
+                    let map = TorusMap::compute(arm, Slice::theta23()?, &map_options)?;
+                    let points = algorithmic_singular_points(arm, &map)
+                        .into_iter()
+                        .map(|(a, b)| AlgorithmicPoint {
+                            theta: vec![a, b],
+                            radius: arm.position(&map.slice.at(a, b)).norm(),
+                            heading: None,
+                        })
+                        .collect();
+                    Ok((map, points))
+                },
+            )?;
+            match found {
+                Some((map, points)) => (
+                    Some(map),
+                    AlgorithmicSearch {
+                        points,
+                        record: SearchRecord::default(),
+                    },
+                ),
+                None => (None, AlgorithmicSearch::default()),
+            }
         } else if revolute_base {
             observe(Stage::Quotient {
                 samples: SFS_POINTS_PER_SAMPLE * options.samples,
             })?;
-            let algorithmic = AlgorithmicSearch::until_no_new_point(
-                arm,
-                options.samples,
-                options.prismatic_span(),
-                ALGORITHMIC_SEED_LIMIT * options.samples,
-            )?;
+            let algorithmic = deadline
+                .stage("the algorithmic singular points", || {
+                    AlgorithmicSearch::until_no_new_point(
+                        arm,
+                        options.samples,
+                        options.prismatic_span(),
+                        ALGORITHMIC_SEED_LIMIT * options.samples,
+                    )
+                })?
+                .unwrap_or_default();
             let slice = map_slice(&kinds, options.slice).map_err(AnalysisError::InvalidOption)?;
-            let slice = slice.filter(|_| {
-                let late = deadline.passed();
-                if late {
-                    deadline.skip("the θ2–θ3 slice map");
+            let map = match slice {
+                Some([a, b]) => {
+                    observe(Stage::Map {
+                        grid: options.map_grid,
+                    })?;
+                    let mut base = points
+                        .iter()
+                        .find(|c| c.global_max)
+                        .map_or_else(SVector::zeros, |c| c.theta);
+                    base[0] = 0.0;
+                    deadline.stage("the θ2–θ3 slice map", || {
+                        TorusMap::compute(arm, Slice { base, axes: (a, b) }, &map_options)
+                    })?
                 }
-                !late
-            });
-            let map = if let Some([a, b]) = slice {
-                observe(Stage::Map {
-                    grid: options.map_grid,
-                })?;
-                let mut base = points
-                    .iter()
-                    .find(|c| c.global_max)
-                    .map_or_else(SVector::zeros, |c| c.theta);
-                base[0] = 0.0;
-                Some(TorusMap::compute(
-                    arm,
-                    Slice { base, axes: (a, b) },
-                    &map_options,
-                )?)
-            } else {
-                None
+                None => None,
             };
             (map, algorithmic)
         } else {
@@ -396,16 +377,15 @@ impl<const N: usize> Study<N> {
                 }
             }
         }
-        let sfs = if !whole && revolute_base && deadline.passed() {
-            deadline.skip("the SFS fraction");
-            None
-        } else if !whole && revolute_base {
-            Some(sfs_fraction(
-                arm,
-                SFS_POINTS_PER_SAMPLE * options.samples,
-                options.map_kinematic,
-                options.prismatic_span(),
-            )?)
+        let sfs = if !whole && revolute_base {
+            deadline.stage("the SFS fraction", || {
+                sfs_fraction(
+                    arm,
+                    SFS_POINTS_PER_SAMPLE * options.samples,
+                    options.map_kinematic,
+                    options.prismatic_span(),
+                )
+            })?
         } else {
             None
         };
@@ -460,4 +440,43 @@ impl<const N: usize> Study<N> {
             .iter()
             .find(|r| r.start == start && r.method.kind() == method)
     }
+}
+
+/// The invertible workspace from start `i` at `theta` (position tasks with a revolute
+/// base; `None` otherwise) and the two runs from it, one per method: what the study
+/// records for each start it tracks, and for a start a certificate adds.
+pub(crate) fn runs_from<const N: usize, const M: usize, const R: usize, A>(
+    arm: &A,
+    options: &StudyOptions,
+    i: usize,
+    theta: &SVector<f64, N>,
+    track_options: &TrackOptions,
+) -> Result<(Option<InvertibleWorkspace>, Vec<StudyRun<N>>), AnalysisError>
+where
+    A: PlanarArm<N, M, R>,
+{
+    let path = HeldPath {
+        path: options.path,
+        phi: options.phi,
+    };
+    let workspace = if M == 2 && arm.joint_kinds()[0] == JointKind::Revolute {
+        Some(invertible_workspace(
+            arm,
+            theta,
+            options.reach,
+            track_options,
+        )?)
+    } else {
+        None
+    };
+    let mut runs = Vec::new();
+    for method in options.methods() {
+        let tracking = track(arm, &path, &method, theta, track_options)?;
+        runs.push(StudyRun {
+            start: i,
+            method,
+            tracking,
+        });
+    }
+    Ok((workspace, runs))
 }

@@ -189,6 +189,26 @@ impl<const N: usize> Study<N> {
                 (self.points.len()..self.points.len() + added.len()).collect();
             self.points.extend(added);
             crate::critical::mark_global_maxima(&mut self.points);
+            // and is a start like the others: its invertible workspace and its two runs
+            for i in critical.found_by_certificate.clone() {
+                if !self.workspaces.is_empty() || (M == 2 && kinds[0] == JointKind::Revolute) {
+                    self.workspaces.resize(i + 1, None);
+                }
+                let c = &self.points[i];
+                if self.options.tracks(c) {
+                    let (workspace, runs) = crate::study::runs_from(
+                        arm,
+                        &self.options,
+                        i,
+                        &c.theta,
+                        &self.options.track,
+                    )?;
+                    if let Some(w) = self.workspaces.get_mut(i) {
+                        *w = workspace;
+                    }
+                    self.runs.extend(runs);
+                }
+            }
         }
         // a pose task's algorithmic set has no certificate yet: said, not hidden
         let algorithmic = if M == 2 {

@@ -115,7 +115,8 @@ fn dimensions_must_match() {
 
 /// A soak of the whole analysis: random designs (3 to 7 joints, position and pose tasks,
 /// prismatic joints, limits, every built-in criterion and expressions over them, lengths
-/// from 1e-3 to 1e3, targets inside, on the edge of and outside the workspace) through
+/// from 1e-3 to 1e3, targets inside, on the edge of and outside the workspace, at the base
+/// and on the image of a folded configuration) through
 /// the study with a small budget. No panic, no design past the time bound, every failure
 /// a typed `AnalysisError`, and study.json written whole or not at all. 30 designs always,
 /// 1000 with NULLSPACE_LONG_TESTS=1; the counts by outcome and the slowest design are
@@ -148,8 +149,8 @@ mod soak {
         }
     }
 
-    /// A design as TOML, its reach, and where its target lies.
-    fn design(rng: &mut Rng) -> (String, f64, &'static str, usize, usize) {
+    /// A design as TOML, its reach, where its target lies, and its last link's length.
+    fn design(rng: &mut Rng) -> (String, f64, &'static str, usize, usize, f64) {
         let pose = rng.next() < 0.3;
         let (m, n) = if pose {
             (3, 4 + (rng.next() * 4.0) as usize % 4)
@@ -170,9 +171,11 @@ mod soak {
         ];
         text += &format!("criterion = \"{}\"\n", rng.pick(&criteria));
         let mut reach = 0.0;
+        let mut last = 0.0;
         for k in 0..n {
             let prismatic = k > 0 && k + 1 < n && rng.next() < 0.2;
             let a = scale * (0.2 + rng.next());
+            last = a;
             reach += a;
             let limits = if prismatic {
                 (0.0, a)
@@ -191,8 +194,8 @@ mod soak {
                 reach += a;
             }
         }
-        let place = rng.pick(&["inside", "inside", "edge", "outside"]);
-        (text, reach, place, n, m)
+        let place = rng.pick(&["inside", "inside", "edge", "outside", "base", "folded"]);
+        (text, reach, place, n, m, last)
     }
 
     struct Run {
@@ -230,10 +233,14 @@ mod soak {
         let mut outcomes: BTreeMap<String, usize> = BTreeMap::new();
         let mut slowest = (Duration::ZERO, String::new());
         for k in 0..count {
-            let (text, reach, place, n, m) = design(&mut rng);
+            let (text, reach, place, n, m, last) = design(&mut rng);
             let radius = match place {
                 "inside" => 0.5 * reach,
                 "edge" => reach * (1.0 - 1e-12),
+                // the base, and the image of the arm stretched but for its last link
+                // folded back (a kinematic singularity of an all-revolute arm)
+                "base" => 0.0,
+                "folded" => reach - 2.0 * last,
                 _ => 1.5 * reach,
             };
             let angle = std::f64::consts::TAU * rng.next();

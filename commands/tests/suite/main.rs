@@ -2,6 +2,7 @@
 //! interpreter against the derive and the reference, criteria from TOML, and `codegen`'s
 //! committed output.
 
+mod certified_starts;
 mod codegen;
 mod criteria;
 mod errors;
