@@ -31,7 +31,9 @@ pub enum DispatchError {
         m: usize,
     },
     /// Not one value per parameter of the spec.
-    #[error("{given} parameter values for {expected} parameters")]
+    #[error(
+        "{given} parameter values for {expected} parameters: give one value per parameter, in the order of the spec's `params`"
+    )]
     Parameters {
         /// Values given.
         given: usize,

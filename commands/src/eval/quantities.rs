@@ -289,7 +289,7 @@ pub(super) fn reason<const N: usize, const M: usize, const R: usize>(
         .err();
     Some(cause.map_or_else(
         || "the criterion is not finite here".to_string(),
-        |c| format!("{c}: the criterion and what depends on it are undefined there"),
+        |c| c.to_string(),
     ))
 }
 

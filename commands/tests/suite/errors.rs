@@ -407,7 +407,7 @@ fn dispatch_rows() -> Vec<Row> {
         row(
             "DispatchError::Parameters",
             "the interpreter given no value for an arm with one parameter",
-            "parameters",
+            "give one value per parameter",
             expect(
                 nullspace_interp::with_arm(&with_param.spec, vec![], Nothing),
                 |e| {
@@ -838,7 +838,7 @@ fn codegen_and_plot_rows() -> Vec<Row> {
         row(
             "SpecError::NotAnIdentifier",
             "`expand_spec` of a spec with the parameter `not an identifier`",
-            "not an identifier",
+            "name a parameter as a Rust field is named",
             expect(expand_spec(&ident, &named), |e| {
                 matches!(e, SpecError::NotAnIdentifier(_))
             }),

@@ -91,7 +91,9 @@ pub enum SpecError {
     #[error(transparent)]
     Invalid(#[from] spec::DhError),
     /// A parameter name is not a Rust identifier, so it cannot be a field.
-    #[error("`{0}` is not an identifier")]
+    #[error(
+        "`{0}` is not an identifier: name a parameter as a Rust field is named (`l2`, `link_3`)"
+    )]
     NotAnIdentifier(String),
 }
 
