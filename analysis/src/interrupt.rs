@@ -77,10 +77,7 @@ pub fn watching<T>(flag: Arc<AtomicBool>, work: impl FnOnce() -> T) -> T {
 /// study tells from the caller's flag by [`raised`].
 pub(crate) fn until<T>(deadline: Option<Instant>, work: impl FnOnce() -> T) -> T {
     let now = current();
-    let deadline = match (now.deadline, deadline) {
-        (Some(a), Some(b)) => Some(a.min(b)),
-        (a, b) => a.or(b),
-    };
+    let deadline = now.deadline.into_iter().chain(deadline).min();
     with(Watch { deadline, ..now }, work)
 }
 

@@ -267,10 +267,12 @@ impl<const N: usize> Study<N> {
             })?;
             // a run under way when the limit is reached stops there (Outcome::TimeLimit)
             let track_options = TrackOptions {
-                time_limit: match (options.track.time_limit, deadline.remaining()) {
-                    (Some(a), Some(b)) => Some(a.min(b)),
-                    (a, b) => a.or(b),
-                },
+                time_limit: options
+                    .track
+                    .time_limit
+                    .into_iter()
+                    .chain(deadline.remaining())
+                    .min(),
                 ..options.track
             };
             let (workspace, from) = runs_from(arm, options, i, &c.theta, &track_options)?;

@@ -125,21 +125,18 @@ pub fn exit_code(e: &Error) -> u8 {
 /// assert_eq!(nullspace_cli::message(&e), "--link: link 4: the arm has links 1 to 3");
 /// ```
 pub fn message(e: &Error) -> String {
-    let flag = |field: &str| match field {
+    let (Error::Invalid { field, .. } | Error::TooLarge { field, .. }) = e else {
+        return e.to_string();
+    };
+    let flag = match *field {
         "links" => "link".to_string(),
         "animations" => "frames".to_string(),
         other => other.replace('_', "-"),
     };
-    match e {
-        Error::Invalid { field, message } => format!("--{}: {message}", flag(field)),
-        // the message without its field, which the flag replaces
-        Error::TooLarge { field, .. } => {
-            let text = e.to_string();
-            let rest = text.strip_prefix(&format!("{field}: ")).unwrap_or(&text);
-            format!("--{}: {rest}", flag(field))
-        }
-        other => other.to_string(),
-    }
+    // both say `field: …`: the flag that set the field takes its place
+    let text = e.to_string();
+    let rest = text.strip_prefix(&format!("{field}: ")).unwrap_or(&text);
+    format!("--{flag}: {rest}")
 }
 
 /// The request of a parsed `analyze` command, quoting `provenance` in its report; `None`

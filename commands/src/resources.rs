@@ -20,7 +20,11 @@ pub fn available() -> Option<u64> {
     Some(kib.saturating_mul(1024))
 }
 
-/// `Ok` when `need` bytes fit in what is [`available`]; [`Error::TooLarge`] naming
+/// Requests of at most this many bytes (64 MiB) are never refused.
+pub const NEVER_REFUSED: u64 = 64 << 20;
+
+/// `Ok` when `need` bytes fit in what is [`available`] (or are at most
+/// [`NEVER_REFUSED`]); [`Error::TooLarge`] naming
 /// `field`, the estimate, what is available and `advice(available)` otherwise.
 ///
 /// # Errors
@@ -30,8 +34,9 @@ pub fn available() -> Option<u64> {
 /// ```
 /// use nullspace_commands::resources::check;
 /// assert!(check("q", 1 << 10, |_| "fewer rows".into()).is_ok());
-/// let e = check("q", 1 << 62, |_| "give fewer rows at a time".into()).unwrap_err();
+/// // (where the memory available cannot be read, nothing is refused)
 /// if nullspace_commands::resources::available().is_some() {
+///     let e = check("q", 1 << 62, |_| "give fewer rows at a time".into()).unwrap_err();
 ///     assert!(e.to_string().starts_with("q: needs about 4611686018.4 GB"), "{e}");
 /// }
 /// ```
@@ -40,6 +45,10 @@ pub fn check(
     need: u64,
     advice: impl FnOnce(u64) -> String,
 ) -> Result<(), Error> {
+    // (reading /proc/meminfo costs more than such a request: every small `eval` makes one)
+    if need <= NEVER_REFUSED {
+        return Ok(());
+    }
     match available() {
         Some(available) if need > available => Err(Error::TooLarge {
             field,

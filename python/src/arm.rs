@@ -246,8 +246,7 @@ impl Arm {
         let want: Option<Vec<&str>> = quantities
             .as_ref()
             .map(|v| v.iter().map(String::as_str).collect());
-        eval::check_rows_fit(&self.d, &self.file, rows, with_qd, want.as_deref())
-            .map_err(|e| to_py(py, e))
+        eval::check_rows_fit(&self.d, rows, with_qd, want.as_deref()).map_err(|e| to_py(py, e))
     }
 
     /// The quantities at each row of `q` (k × n), in parallel with the GIL released:

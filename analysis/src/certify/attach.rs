@@ -185,14 +185,16 @@ impl<const N: usize> Study<N> {
                 o.classification_rel_tol,
                 &o.tolerances,
             )?;
-            critical.found_by_certificate =
-                (self.points.len()..self.points.len() + added.len()).collect();
+            let new = self.points.len()..self.points.len() + added.len();
+            critical.found_by_certificate = new.clone().collect();
             self.points.extend(added);
             crate::critical::mark_global_maxima(&mut self.points);
             // and is a start like the others: its invertible workspace and its two runs
-            for i in critical.found_by_certificate.clone() {
-                if !self.workspaces.is_empty() || (M == 2 && kinds[0] == JointKind::Revolute) {
-                    self.workspaces.resize(i + 1, None);
+            // (one workspace entry per point for a position task, as the study keeps them;
+            // a certificate's base is revolute)
+            for i in new {
+                if M == 2 {
+                    self.workspaces.push(None);
                 }
                 let c = &self.points[i];
                 if self.options.tracks(c) {

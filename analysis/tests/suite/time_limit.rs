@@ -91,9 +91,8 @@ fn each_limit<const N: usize, const M: usize, const R: usize>(
     }
 }
 
-#[test]
-fn a_3r_study_is_whole_in_what_it_holds() {
-    let arm = DhArm::<3, 2, 1>::new(
+fn three_r() -> DhArm<3, 2, 1> {
+    DhArm::new(
         Task::Position,
         [
             Joint::revolute(1.2),
@@ -101,7 +100,12 @@ fn a_3r_study_is_whole_in_what_it_holds() {
             Joint::revolute(0.8),
         ],
     )
-    .unwrap();
+    .unwrap()
+}
+
+#[test]
+fn a_3r_study_is_whole_in_what_it_holds() {
+    let arm = three_r();
     each_limit(&arm);
 }
 
@@ -124,15 +128,7 @@ fn a_4r_study_is_whole_in_what_it_holds() {
 /// (seconds of work) that has started is cut short, and the record says so.
 #[test]
 fn a_map_under_way_is_stopped() {
-    let arm = DhArm::<3, 2, 1>::new(
-        Task::Position,
-        [
-            Joint::revolute(1.2),
-            Joint::revolute(1.0),
-            Joint::revolute(0.8),
-        ],
-    )
-    .unwrap();
+    let arm = three_r();
     let mut started = false;
     for limit in [0.5, 1.0, 2.0, 4.0] {
         let options = StudyOptions {

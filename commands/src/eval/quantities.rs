@@ -81,6 +81,24 @@ pub struct Quantities {
 }
 
 /// The table quantity's array shape: a `Dim::One` count or column is dropped.
+/// The dimensions of the quantity `name` for an arm of `n` joints and `m` task
+/// coordinates: the table's shape ([`dims_of`]), or those of the analysis's quantities and
+/// of J̇, J̇θ̇; what a row and the size of a table are both read from.
+pub(super) fn dims(name: &str, n: usize, m: usize) -> Vec<usize> {
+    let r = n - m;
+    match name {
+        "singular_values" | "lambda" | "bias_acceleration" => vec![m],
+        "orthonormal_null_basis" => vec![n, r],
+        "g" | "principal_curvatures" => vec![r],
+        "reduced_hessian" => vec![r, r],
+        "jacobian_dot" => vec![m, n],
+        _ => Quantity::ALL
+            .iter()
+            .find(|k| k.name() == name)
+            .map_or_else(Vec::new, |&k| dims_of(k, n, m)),
+    }
+}
+
 pub(super) fn dims_of(k: Quantity, n: usize, m: usize) -> Vec<usize> {
     let s = k.shape();
     let mut d = Vec::new();
@@ -163,34 +181,33 @@ pub(super) fn row<const N: usize, const M: usize, const R: usize>(
     let ratio = minors::kinematic_ratio(&e.jacobian);
     let singular = singular(ratio);
     let defined = |v: Vec<f64>| finite(v).filter(|_| !singular);
-    let mut push = |name: &'static str,
-                    symbol: &'static str,
-                    dims: &[usize],
-                    values: &dyn Fn() -> Option<Vec<f64>>| {
-        if wanted(name) {
-            let shape = match *dims {
-                [] => [1, 1, 1],
-                [a] => [1, a, 1],
-                [a, b] => [1, a, b],
-                [c, a, b, ..] => [c, a, b],
-            };
-            out.push(Entry {
-                name,
-                symbol,
-                equation: None,
-                shape,
-                dims: dims.to_vec(),
-                values: values(),
-            });
-        }
-    };
+    let mut push =
+        |name: &'static str, symbol: &'static str, values: &dyn Fn() -> Option<Vec<f64>>| {
+            if wanted(name) {
+                let dims = dims(name, N, M);
+                let shape = match *dims {
+                    [] => [1, 1, 1],
+                    [a] => [1, a, 1],
+                    [a, b] => [1, a, b],
+                    [c, a, b, ..] => [c, a, b],
+                };
+                out.push(Entry {
+                    name,
+                    symbol,
+                    equation: None,
+                    shape,
+                    dims,
+                    values: values(),
+                });
+            }
+        };
     if EXTRA.iter().any(|n| wanted(n)) {
         // an orthonormal Z, so that ZᵀBZ's eigenvalues are the principal curvatures and a
         // hand check needs no Gram matrix
         let o = Optimality::new(&e, NullBasis::Pivoted);
         let frame = o.orthonormal().filter(|_| !singular);
         let (z, zbz) = (frame.map(|f| f.z), frame.map(|f| f.reduced_hessian));
-        push("singular_values", "σ(J), descending", &[M], &|| {
+        push("singular_values", "σ(J), descending", &|| {
             Some(
                 linalg::singular_values(&e.jacobian)
                     .iter()
@@ -198,16 +215,13 @@ pub(super) fn row<const N: usize, const M: usize, const R: usize>(
                     .collect(),
             )
         });
-        push("lambda", "λ (Eq. 9)", &[M], &|| {
+        push("lambda", "λ (Eq. 9)", &|| {
             defined(o.lambda.iter().copied().collect())
         });
-        push(
-            "orthonormal_null_basis",
-            "Z, orthonormal (n×r)",
-            &[N, R],
-            &|| z.and_then(|z| defined(flat(&z))),
-        );
-        push("g", "g = Zᵀ∇H, Z orthonormal (Eq. 7)", &[R], &|| {
+        push("orthonormal_null_basis", "Z, orthonormal (n×r)", &|| {
+            z.and_then(|z| defined(flat(&z)))
+        });
+        push("g", "g = Zᵀ∇H, Z orthonormal (Eq. 7)", &|| {
             z.and_then(|z| {
                 defined(
                     (z.transpose() * e.criterion_gradient)
@@ -217,31 +231,23 @@ pub(super) fn row<const N: usize, const M: usize, const R: usize>(
                 )
             })
         });
-        push(
-            "reduced_hessian",
-            "ZᵀBZ, Z orthonormal (Eq. 10)",
-            &[R, R],
-            &|| zbz.and_then(|m| defined(flat(&m))),
-        );
+        push("reduced_hessian", "ZᵀBZ, Z orthonormal (Eq. 10)", &|| {
+            zbz.and_then(|m| defined(flat(&m)))
+        });
         push(
             "principal_curvatures",
             "principal curvatures: eig ZᵀBZ, ascending",
-            &[R],
             &|| frame.and_then(|f| defined(f.principal_curvatures.iter().copied().collect())),
         );
     }
     if let Some(qd) = qd {
         let qd = SVector::<f64, N>::from_column_slice(qd);
-        push(
-            "jacobian_dot",
-            "J̇ = Σ θ̇_k ∂J/∂θ_k",
-            &[M, N],
-            &|| finite(flat(&arm.jacobian_dot(&q, &qd))),
-        );
+        push("jacobian_dot", "J̇ = Σ θ̇_k ∂J/∂θ_k", &|| {
+            finite(flat(&arm.jacobian_dot(&q, &qd)))
+        });
         push(
             "bias_acceleration",
             "J̇θ̇ (the task acceleration at θ̈ = 0)",
-            &[M],
             &|| finite(arm.bias_acceleration(&q, &qd).iter().copied().collect()),
         );
     }

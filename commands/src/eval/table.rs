@@ -2,7 +2,7 @@
 
 use nullspace_runtime::{PlanarArm, Quantity, SVector};
 
-use super::quantities::{Quantities, put_bundle, reason, row};
+use super::quantities::{Quantities, dims, names, put_bundle, reason, row};
 use super::{Request, with_described_arm};
 use crate::error::Error;
 use nullspace_interp::description::Description;
@@ -68,7 +68,7 @@ impl ArmWork for Fill<'_> {
             row.reason
         };
         let k = r.q.len() / N;
-        check_rows(k, width)?;
+        check_rows(k, width, 0)?;
         let mut values = vec![0.0; k * width];
         let mut reasons = vec![None; k];
         // Bundle quantities only: each row straight from `evaluate` into its place, the
@@ -166,16 +166,12 @@ pub fn table(d: &Description, file: &str, request: &Request) -> Result<Table, Er
     with_described_arm(d, file, Fill(*request))
 }
 
-/// Bytes of a table of `rows` rows of `width` values: the values and each row's reason.
-fn table_bytes(rows: usize, width: usize) -> u64 {
-    let row = width * size_of::<f64>() + size_of::<Option<String>>();
-    (rows as u64).saturating_mul(row as u64)
-}
-
-/// [`Error::TooLarge`] (`q`) when a table of `rows` × `width` does not fit in memory.
-fn check_rows(rows: usize, width: usize) -> Result<(), Error> {
-    let per_row = table_bytes(1, width);
-    crate::resources::check("q", table_bytes(rows, width), |available| {
+/// [`Error::TooLarge`] (`q`) when a table of `rows` × `width` values, with `extra` bytes
+/// more per row, does not fit in memory.
+fn check_rows(rows: usize, width: usize, extra: usize) -> Result<(), Error> {
+    // the values and each row's reason
+    let per_row = (width * size_of::<f64>() + size_of::<Option<String>>() + extra) as u64;
+    crate::resources::check("q", (rows as u64).saturating_mul(per_row), |available| {
         format!(
             "{rows} rows of {width} values; give at most {} rows at a time, or fewer quantities",
             available / per_row
@@ -186,7 +182,7 @@ fn check_rows(rows: usize, width: usize) -> Result<(), Error> {
 /// Refuses a table of `rows` configurations of the described arm (with `qd` when
 /// `with_qd`, only `quantities` when some are named) whose values, with a copy of the
 /// configurations, do not fit in memory: for a caller (Python) that would copy `rows`
-/// configurations first.
+/// configurations first. The size comes from the quantities' shapes: no arm is built.
 ///
 /// # Errors
 /// [`Error::TooLarge`] (`q`); [`Error::Invalid`] for an unknown quantity.
@@ -195,35 +191,34 @@ fn check_rows(rows: usize, width: usize) -> Result<(), Error> {
 /// ```
 /// let d = nullspace_commands::load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/paper.toml"))).unwrap();
 /// use nullspace_commands::eval::check_rows_fit;
-/// assert!(check_rows_fit(&d, "paper.toml", 1000, false, None).is_ok());
+/// assert!(check_rows_fit(&d, 1000, false, None).is_ok());
 /// if nullspace_commands::resources::available().is_some() {
-///     let e = check_rows_fit(&d, "paper.toml", 1 << 40, false, None).unwrap_err();
-///     assert!(e.to_string().contains("1099511627776 rows of"), "{e}");
+///     let e = check_rows_fit(&d, 1 << 40, false, None).unwrap_err();
+///     assert!(e.to_string().contains("1099511627776 rows of 74 values"), "{e}");
 /// }
 /// ```
 pub fn check_rows_fit(
     d: &Description,
-    file: &str,
     rows: usize,
     with_qd: bool,
     quantities: Option<&[&str]>,
 ) -> Result<(), Error> {
-    let n = d.spec.n();
+    let (n, m) = (d.spec.n(), d.spec.m());
     let zeros = vec![0.0; n];
-    let probe = Request {
+    Request {
         q: &zeros,
         qd: with_qd.then_some(&zeros[..]),
         quantities,
-    };
-    let width = table(d, file, &probe)?.width();
-    let copies =
-        (rows as u64).saturating_mul((n * size_of::<f64>() * (1 + usize::from(with_qd))) as u64);
-    let per_row = table_bytes(1, width) + copies / rows.max(1) as u64;
-    let need = table_bytes(rows, width).saturating_add(copies);
-    crate::resources::check("q", need, |available| {
-        format!(
-            "{rows} rows of {width} values; give at most {} rows at a time, or fewer quantities",
-            available / per_row
-        )
-    })
+    }
+    .check(n)?;
+    let width: usize = names(with_qd)
+        .into_iter()
+        .filter(|name| quantities.is_none_or(|w| w.contains(name)))
+        .map(|name| dims(name, n, m).iter().product::<usize>())
+        .sum();
+    check_rows(
+        rows,
+        width,
+        n * size_of::<f64>() * (1 + usize::from(with_qd)),
+    )
 }

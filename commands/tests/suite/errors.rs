@@ -639,10 +639,9 @@ fn command_rows() -> Vec<Row> {
             "Error::TooLarge",
             "`eval`'s check of 2⁴⁰ rows (Python's `evaluate` of a (2**40, 3) view, before its copy)",
             "rows at a time",
-            expect(
-                eval::check_rows_fit(&d, "arm.toml", 1 << 40, false, None),
-                |e| matches!(e, Error::TooLarge { field: "q", .. }),
-            ),
+            expect(eval::check_rows_fit(&d, 1 << 40, false, None), |e| {
+                matches!(e, Error::TooLarge { field: "q", .. })
+            }),
         ),
         row(
             "Error::Write",
