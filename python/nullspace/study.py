@@ -213,11 +213,20 @@ class Study:
                 ["start", "method", "outcome", "t_end", "closed"],
                 [[t["start"], t["method"].replace("_", " "), t["outcome"].replace("_", " "), t["t_end"], t["closed"]] for t in d["tracking"]],
             )
+            # (no SFS fraction without a revolute base, or where a time limit skipped it)
+            sfs = "not computed" if d["sfs_fraction"] is None else f"{d['sfs_fraction']:.4f}"
+            partial = d.get("partial")
             head = (
-                f"<p>A {a['n']}-joint arm (m = {a['m']}, r = {a['r']}): SFS fraction {d['sfs_fraction']:.4f}, "
+                f"<p>A {a['n']}-joint arm (m = {a['m']}, r = {a['r']}): SFS fraction {sfs}, "
                 f"{len(d['algorithmic_singular_points'])} algorithmic singular points"
                 + ("; certified (see <code>study.certificate</code>)" if d.get("certificate") else "")
                 + "</p>"
+                + (
+                    f"<p><strong>Partial:</strong> the time limit of {partial['time_limit']} s was reached; "
+                    f"not done: {html.escape('; '.join(partial['not_done']))}.</p>"
+                    if partial
+                    else ""
+                )
             )
             figures = []
             with tempfile.TemporaryDirectory(prefix="nullspace-") as tmp:

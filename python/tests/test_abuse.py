@@ -136,5 +136,9 @@ def test_a_time_limit_gives_a_partial_record(arm):
     assert s.partial.not_done[0].startswith("tracking from")
     assert s.critical_points and not s.tracking
     assert "Partial: the time limit" in s.tables()
+    # the notebook view of a record without an SFS fraction (the limit skipped it)
+    assert s.sfs_fraction is None
+    view = s._repr_html_()
+    assert "SFS fraction not computed" in view and "<strong>Partial:</strong>" in view
     whole = arm.analyze(target=(2.5, 0.5), grid=16, starts="maxima")
     assert whole.partial is None
