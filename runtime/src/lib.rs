@@ -47,6 +47,7 @@ mod safe;
 mod sincos;
 mod step;
 mod taylor;
+mod taylor2;
 
 pub use arm::{Evaluation, MapCell, PlanarArm, ToDhArm};
 #[cfg(feature = "parallel")]
@@ -82,6 +83,7 @@ pub use safe::{CheckedQuantity, EvalError, SafeArm, Tolerances};
 pub use step::wrap;
 pub use step::{extended_jacobian_velocity, extended_system, task_error};
 pub use taylor::Taylor;
+pub use taylor2::Taylor2;
 
 /// Re-exports for generated code; not a stable API.
 #[doc(hidden)]

@@ -9,10 +9,10 @@
 //! so boxes with D < δ over them are left out as a band, and the certificate says so.
 
 use nalgebra::SVector;
-use nullspace_runtime::{Enclose, Interval, Jet, Real, Taylor};
+use nullspace_runtime::{Enclose, Interval, Jet, Real, Taylor2};
 
-use super::critical::{jets, point, taylors};
-use super::krawczyk::{BoxSystem, Eval, Screen, judge};
+use super::critical::{jets, point, taylors2};
+use super::krawczyk::{BoxSystem, Eval, Screen, judge2};
 use super::pivot::pivoted_basis;
 
 /// The system on an arm with a position task (M = 2).
@@ -50,6 +50,12 @@ pub(crate) fn det<T: Real>(a: &[Vec<T>]) -> T {
     }
 }
 
+/// D = det(J Jᵀ) of a 2 × n Jacobian, in any scalar.
+fn gram_det<T: Real, const M: usize, const N: usize>(j: &nalgebra::SMatrix<T, M, N>) -> T {
+    let dot = |a: usize, b: usize| (0..N).fold(T::from_f64(0.0), |s, c| s + j[(a, c)] * j[(b, c)]);
+    dot(0, 0) * dot(1, 1) - dot(0, 1) * dot(0, 1)
+}
+
 /// Z_Pᵀ (D B) Z_P (r × r) and g = Z_Pᵀ∇C from the enclosure's values, in any scalar.
 pub(crate) fn scaled_reduced_hessian<T: Real, const N: usize>(
     jac: &nalgebra::SMatrix<T, 2, N>,
@@ -66,28 +72,39 @@ pub(crate) fn scaled_reduced_hessian<T: Real, const N: usize>(
     let (w0, w1) = (jg(0), jg(1));
     // D λ = adj(G) J∇C
     let dl = [g11 * w0 - g01 * w1, g00 * w1 - g01 * w0];
-    let b =
-        |k: usize, l: usize| d * hess[(k, l)] - dl[0] * tasks[0][(k, l)] - dl[1] * tasks[1][(k, l)];
+    // B once, symmetric: D∇²C − Σ (Dλ)_i ∇²f_i
+    let mut b = vec![vec![zero; N]; N];
+    for k in 0..N {
+        for l in k..N {
+            let v = d * hess[(k, l)] - dl[0] * tasks[0][(k, l)] - dl[1] * tasks[1][(k, l)];
+            b[k][l] = v;
+            b[l][k] = v;
+        }
+    }
     let z = pivoted_basis(jac, pivot);
+    // column c of Z_P is zero off the pivot and its own free column: sums over those
+    let support: Vec<[usize; 3]> = super::pivot::split_columns::<N, 2>(pivot)
+        .into_iter()
+        .map(|f| [pivot[0], pivot[1], f])
+        .collect();
     let g = z
         .iter()
-        .map(|zc| (0..N).fold(zero, |s, k| s + zc[k] * gradient[k]))
+        .zip(&support)
+        .map(|(zc, sup)| sup.iter().fold(zero, |s, &k| s + zc[k] * gradient[k]))
         .collect();
     let r = z.len();
-    let a = (0..r)
-        .map(|i| {
-            (0..r)
-                .map(|j| {
-                    let mut s = zero;
-                    for k in 0..N {
-                        let bz = (0..N).fold(zero, |s, l| s + b(k, l) * z[j][l]);
-                        s = s + z[i][k] * bz;
-                    }
-                    s
-                })
-                .collect()
-        })
-        .collect();
+    let mut a = vec![vec![zero; r]; r];
+    for i in 0..r {
+        for j in i..r {
+            let mut s = zero;
+            for &k in &support[i] {
+                let bz = support[j].iter().fold(zero, |t, &l| t + b[k][l] * z[j][l]);
+                s = s + z[i][k] * bz;
+            }
+            a[i][j] = s;
+            a[j][i] = s;
+        }
+    }
     (g, a)
 }
 
@@ -108,7 +125,10 @@ impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize>
     /// F by its first-order Taylor model (tighter on small boxes by a factor that grows
     /// as they shrink).
     fn screen(&self, x: &[Interval]) -> Screen {
-        let open = Screen::Open { linear: false };
+        let open = Screen::Open {
+            linear: false,
+            axis: None,
+        };
         let e = self.arm.enclose(&point(x), false);
         let jac = nalgebra::SMatrix::<Interval, 2, N>::from_fn(|i, j| e.jacobian[(i, j)]);
         let Some(pivot) = super::pivot::choose(&jac) else {
@@ -122,26 +142,46 @@ impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize>
         if natural {
             return Screen::Empty;
         }
-        let t = self.arm.enclose(&taylors(x), true);
+        // g alone, second order: most boxes that are empty are empty by g, without the
+        // Hessians' cost (a third of the full model's)
+        let first = self.arm.enclose(&taylors2(x), false);
+        let jac1 = nalgebra::SMatrix::<Taylor2<N>, 2, N>::from_fn(|i, j| first.jacobian[(i, j)]);
+        let by_g = pivoted_basis(&jac1, pivot).iter().any(|z| {
+            let zero = Taylor2::from_f64(0.0);
+            !(0..N)
+                .fold(zero, |s, k| s + z[k] * first.gradient[k])
+                .bound()
+                .contains_zero()
+        });
+        if by_g {
+            return Screen::Empty;
+        }
+        let t = self.arm.enclose(&taylors2(x), true);
         let Some((hess, tasks)) = t.second.as_ref() else {
             return open;
         };
-        let jac = nalgebra::SMatrix::<Taylor<N>, 2, N>::from_fn(|i, j| t.jacobian[(i, j)]);
+        let jac = nalgebra::SMatrix::<Taylor2<N>, 2, N>::from_fn(|i, j| t.jacobian[(i, j)]);
         let (mut rows, a) =
             scaled_reduced_hessian(&jac, &t.gradient, hess, [&tasks[0], &tasks[1]], pivot);
         rows.push(det(&a));
-        judge(&rows)
+        judge2(&rows)
     }
 
-    /// D = det(J Jᵀ) < δ over the whole box.
+    /// D = det(J Jᵀ) < δ over the whole box: by intervals, or where those cannot tell
+    /// (some point of the box may have D < δ), by second-order models, which see the
+    /// band's boxes near a singular configuration at several times their width.
     fn band(&self, x: &[Interval]) -> bool {
-        let p = self.arm.enclose(&point(x), false);
-        let j = p.jacobian;
-        let dot = |a: usize, b: usize| {
-            (0..N).fold(Interval::point(0.0), |s, c| s + j[(a, c)] * j[(b, c)])
-        };
-        let d = dot(0, 0) * dot(1, 1) - dot(0, 1) * dot(0, 1);
-        d.hi < self.delta
+        let d = gram_det(&self.arm.enclose(&point(x), false).jacobian);
+        if d.hi < self.delta {
+            return true;
+        }
+        if d.lo >= self.delta {
+            return false;
+        }
+        gram_det(&self.arm.enclose(&taylors2(x), false).jacobian)
+            .bound()
+            .hi
+            < self.delta
     }
 
     fn eval(&self, x: &[Interval], pivot: Option<[usize; 2]>) -> Option<(Eval, [usize; 2])> {

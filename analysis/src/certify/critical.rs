@@ -10,9 +10,9 @@
 //! exactly on the MCL there (with the fixed pivot, g also vanishes where det J_m = 0).
 
 use nalgebra::{DMatrix, SVector};
-use nullspace_runtime::{Enclose, Interval, Jet, JointKind, Real, Taylor};
+use nullspace_runtime::{Enclose, Interval, Jet, JointKind, Real, Taylor, Taylor2};
 
-use super::krawczyk::{BoxSystem, Eval, Screen, judge};
+use super::krawczyk::{BoxSystem, Eval, Screen, judge, judge2};
 use super::pivot::{adjugate_times, choose, pivoted_basis};
 
 /// The system on an arm with a position (M = 2) or pose (M = 3) task.
@@ -54,6 +54,14 @@ pub(crate) fn taylors<const N: usize>(x: &[Interval]) -> SVector<Taylor<N>, N> {
     })
 }
 
+/// The same as second-order Taylor models over the box.
+pub(crate) fn taylors2<const N: usize>(x: &[Interval]) -> SVector<Taylor2<N>, N> {
+    SVector::from_fn(|k, _| match k {
+        0 => Taylor2::constant(Interval::point(0.0)),
+        _ => Taylor2::variable(x[k - 1], k - 1),
+    })
+}
+
 /// The same as intervals, without derivatives.
 pub(crate) fn point<const N: usize>(x: &[Interval]) -> SVector<Interval, N> {
     SVector::from_fn(|k, _| {
@@ -68,6 +76,35 @@ pub(crate) fn point<const N: usize>(x: &[Interval]) -> SVector<Interval, N> {
 impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize>
     Critical<'_, A, N, M, R>
 {
+    /// The screen's rows again as second-order models, for a position task where the
+    /// first-order ones left the box open and not nearly linear: three times their cost,
+    /// for a fraction of their excess (`benches/certify.rs`: 5R 31.8 → 23.8 s, the unit
+    /// 5R 106 → 65 s). A pose task's rows cost more at second order and gain less (the
+    /// pose 5R 43.9 → 58.7 s), so it keeps the first order.
+    fn second_order(&self, x: &[Interval]) -> Screen {
+        let q = taylors2(x);
+        let t = self.arm.enclose(&q, false);
+        let mut rows: Vec<Taylor2<N>> = invariants(&t.position)
+            .into_iter()
+            .zip(&self.target)
+            .map(|(p, t)| p - Taylor2::constant(*t))
+            .collect();
+        let constraints = rows.len();
+        if let Some(pivot) = choose(&t.jacobian.map(|v| v.bound())) {
+            for z in pivoted_basis(&t.jacobian, pivot) {
+                let zero = Taylor2::constant(Interval::point(0.0));
+                rows.push((0..N).fold(zero, |acc, k| acc + z[k] * t.gradient[k]));
+            }
+        }
+        match judge2(&rows) {
+            Screen::Open { .. } if rows.len() == constraints => Screen::Open {
+                linear: false,
+                axis: None,
+            },
+            s => s,
+        }
+    }
+
     /// The domain: angles over one turn, a prismatic joint over its limits or `span`.
     pub fn domain(
         kinds: &[JointKind; N],
@@ -132,7 +169,11 @@ impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize>
         }
         match judge(&rows) {
             // without a pivot, the constraints alone can say nothing more
-            Screen::Open { .. } if rows.len() == constraints => Screen::Open { linear: false },
+            Screen::Open { .. } if rows.len() == constraints => Screen::Open {
+                linear: false,
+                axis: None,
+            },
+            Screen::Open { linear: false, .. } if M == 2 => self.second_order(x),
             s => s,
         }
     }

@@ -7,7 +7,7 @@
 //! (Krawczyk 1969, Moore 1977; Neumaier, *Interval methods for systems of equations*, 5.1).
 
 use nalgebra::DMatrix;
-use nullspace_runtime::{Interval, Taylor};
+use nullspace_runtime::{Interval, Taylor, Taylor2};
 
 /// A square system over boxes, with a choice the system makes per box (a pivot).
 pub(crate) trait BoxSystem: Sync {
@@ -43,9 +43,12 @@ pub(crate) enum Screen {
         /// Whether every row of F is nearly linear over the box: its Taylor remainder at
         /// most [`LINEAR`] of its linear part's range. Where it is not, F′ varies over the
         /// box as much as F′ is, and K(X) cannot fall inside X: the test is skipped and
-        /// the widest axis split (a slope says nothing of the curvature that keeps a
-        /// row from being linear), which changes what is proven nowhere, only how soon.
+        /// split along `axis`, which changes what is proven nowhere, only how soon.
         linear: bool,
+        /// The coordinate along which the rows vary most over the box, by their models'
+        /// linear parts (each row's smear Σ_k |g_k| normalised to 1, summed over rows:
+        /// Kearfott's smear), or `None` without models.
+        axis: Option<usize>,
     },
 }
 
@@ -64,7 +67,28 @@ pub(crate) fn judge<const N: usize>(rows: &[Taylor<N>]) -> Screen {
         let slopes = r.g.iter().fold(0.0, |s, g| s + g.mag());
         r.c.width() <= LINEAR * slopes
     });
-    Screen::Open { linear }
+    let mut score = [0.0; N];
+    for r in rows {
+        let total = r.g.iter().fold(0.0, |s, g| s + g.mag());
+        if total.is_finite() && total > 0.0 {
+            for (s, g) in score.iter_mut().zip(&r.g) {
+                *s += g.mag() / total;
+            }
+        }
+    }
+    let axis = (0..N)
+        .filter(|&k| score[k] > 0.0)
+        .max_by(|&a, &b| score[a].total_cmp(&score[b]));
+    Screen::Open { linear, axis }
+}
+
+/// [`judge`] of second-order models: each row's own bound first (tighter than its
+/// first-order part's), then the first-order parts together.
+pub(crate) fn judge2<const N: usize>(rows: &[Taylor2<N>]) -> Screen {
+    if rows.iter().any(|r| !r.bound().contains_zero()) {
+        return Screen::Empty;
+    }
+    judge(&rows.iter().map(Taylor2::linearised).collect::<Vec<_>>())
 }
 
 /// Whether 0 ∈ C + G t has no solution t ∈ [−1, 1]^d, where F(θ) ∈ C + G t(θ) over the
@@ -304,10 +328,10 @@ mod tests {
         // at t₀ = −0.5 they vanish inside it
         let inside = [row(0.5, 1.0, 1.0), row(0.5, 1.0, -1.0)];
         assert!(!linearly_empty(&inside));
-        assert!(matches!(judge(&inside), Screen::Open { linear: true }));
+        assert!(matches!(judge(&inside), Screen::Open { linear: true, .. }));
         // a remainder wider than the slopes' quarter: not nearly linear
         let mut curved = inside;
         curved[0].c = Interval::new(0.0, 1.0);
-        assert!(matches!(judge(&curved), Screen::Open { linear: false }));
+        assert!(matches!(judge(&curved), Screen::Open { linear: false, .. }));
     }
 }

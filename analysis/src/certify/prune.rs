@@ -182,7 +182,7 @@ fn step<S: BoxSystem>(
     {
         return Step::Known;
     }
-    let Screen::Open { linear } = sys.screen(&x) else {
+    let Screen::Open { linear, axis } = sys.screen(&x) else {
         return Step::Excluded;
     };
     if sys.band(&x) {
@@ -190,7 +190,11 @@ fn step<S: BoxSystem>(
     }
     let small = x.iter().all(|v| v.width() <= lim.min_width);
     if !linear && !small {
-        return Step::Split(split(&x, widest(&x)));
+        // the rows' smear, unless it names a coordinate already at the floor
+        let k = axis
+            .filter(|&k| x[k].width() > lim.min_width)
+            .unwrap_or_else(|| widest(&x));
+        return Step::Split(split(&x, k));
     }
     // (contraction, K(X) ∩ X, is left to `tighten`: cutting boxes by it saved 0.4–10 % of
     // them on the example arms, not worth a second kind of record for the check)

@@ -10,7 +10,7 @@ use nalgebra::SVector;
 use nullspace_codegen::spec::ArmSpec;
 use nullspace_interp::Interpreted;
 use nullspace_runtime::{
-    Enclose, Enclosure, Interval, Joint, JointKind, PlanarArm, Real, Task, Taylor, ToDhArm,
+    Enclose, Enclosure, Interval, Joint, JointKind, PlanarArm, Real, Task, Taylor, Taylor2, ToDhArm,
 };
 use num_dual::{Dual2Vec, DualNum};
 use proptest::prelude::*;
@@ -99,7 +99,7 @@ fn terms<const N: usize>(joints: &[Joint], q: &SVector<f64, N>) -> f64 {
 }
 
 /// Every quantity at points of the box `centre ± half`, against the references, in
-/// both enclosures: intervals and first-order Taylor models.
+/// every enclosure: intervals, first- and second-order Taylor models.
 fn contains_reference<const N: usize, const M: usize, const R: usize>(
     joints: &[Joint],
     a: &Interpreted<N, M, R>,
@@ -115,17 +115,38 @@ fn contains_reference<const N: usize, const M: usize, const R: usize>(
         &SVector::<Taylor<N>, N>::from_fn(|k, _| Taylor::variable(x[k], k)),
         true,
     ));
-    for e in [interval, taylor] {
+    let second = bounds(a.enclose(
+        &SVector::<Taylor2<N>, N>::from_fn(|k, _| Taylor2::variable(x[k], k)),
+        true,
+    ));
+    for e in [interval, taylor, second] {
         at_points(joints, a, &e, centre, half, at)?;
     }
     Ok(())
 }
 
+/// A model over a box, with the interval that holds its values there.
+trait Model: Real {
+    fn range(&self) -> Interval;
+}
+
+impl<const N: usize> Model for Taylor<N> {
+    fn range(&self) -> Interval {
+        self.bound()
+    }
+}
+
+impl<const N: usize> Model for Taylor2<N> {
+    fn range(&self) -> Interval {
+        self.bound()
+    }
+}
+
 /// A Taylor models' enclosure as intervals: each model's bound over the box.
-fn bounds<const N: usize, const M: usize>(
-    t: Enclosure<N, M, Taylor<N>>,
+fn bounds<const N: usize, const M: usize, T: Model>(
+    t: Enclosure<N, M, T>,
 ) -> Enclosure<N, M, Interval> {
-    let b = |v: &Taylor<N>| v.bound();
+    let b = |v: &T| v.range();
     Enclosure {
         position: t.position.map(|v| b(&v)),
         jacobian: t.jacobian.map(|v| b(&v)),
