@@ -212,7 +212,7 @@ where
     );
     let limits = limits(options);
     let paving = pave(&sys, domain.clone(), &limits)?;
-    let verified = verify::verify(&sys, &domain, &paving).err();
+    let verified = verify::verify(&sys, &domain, &paving)?.err();
     let boxes = paving
         .zeros
         .iter()
@@ -284,7 +284,7 @@ where
         delta,
     };
     let paving = pave(&sys, domain.clone(), &limits(options))?;
-    let verified = verify::verify(&sys, &domain, &paving).err();
+    let verified = verify::verify(&sys, &domain, &paving)?.err();
     let boxes = paving
         .zeros
         .iter()

@@ -71,11 +71,25 @@ fn unique<S: BoxSystem>(sys: &S, x: &[Interval], choice: S::Choice) -> bool {
 
 /// Every claim of `paving` over `domain`, tested again: proofs of uniqueness, tight boxes
 /// inside their proofs, empty leaves, covered leaves inside a proof, and leaves that tile
-/// the domain ([`tiles`]). The first failure, in words.
+/// the domain ([`tiles`]). The first failure, in words (the leaves are tested in
+/// parallel, and the first in the paving's order is the one named); `Err` if the work was
+/// interrupted.
 pub(crate) fn verify<S: BoxSystem>(
     sys: &S,
     domain: &[Interval],
     paving: &Paving<S::Choice>,
+) -> Result<Result<(), String>, crate::AnalysisError> {
+    let empties =
+        crate::interrupt::map(paving.excluded.len(), |i| empty(sys, &paving.excluded[i]))?;
+    Ok(claims(sys, domain, paving, &empties))
+}
+
+/// [`verify`] with each excluded leaf's test done: `empties[i]` for `paving.excluded[i]`.
+fn claims<S: BoxSystem>(
+    sys: &S,
+    domain: &[Interval],
+    paving: &Paving<S::Choice>,
+    empties: &[bool],
 ) -> Result<(), String> {
     let periodic = sys.periodic();
     for (k, z) in paving.zeros.iter().enumerate() {
@@ -92,8 +106,8 @@ pub(crate) fn verify<S: BoxSystem>(
             return Err(format!("zero {k}: its tight box is not inside its proof"));
         }
     }
-    for x in &paving.excluded {
-        if !empty(sys, x) {
+    for (x, &empty) in paving.excluded.iter().zip(empties) {
+        if !empty {
             return Err(format!("a box proven empty does not pass again: {x:?}"));
         }
     }
@@ -199,13 +213,18 @@ mod tests {
             seconds: 60.0,
         };
         let paving = pave(&sys, domain.clone(), &lim).unwrap();
-        assert_eq!(verify(&sys, &domain, &paving), Ok(()));
+        assert_eq!(verify(&sys, &domain, &paving).unwrap(), Ok(()));
         assert_eq!(paving.zeros.len(), 12);
 
         // a leaf lost: the rest no longer tiles the domain
         let mut lost = paving.clone();
         lost.excluded.pop();
-        assert!(verify(&sys, &domain, &lost).unwrap_err().contains("tile"));
+        assert!(
+            verify(&sys, &domain, &lost)
+                .unwrap()
+                .unwrap_err()
+                .contains("tile")
+        );
 
         // a leaf in two places and another of the same size lost: the volumes still add
         // up to the domain's, the tiling does not
@@ -226,6 +245,7 @@ mod tests {
         assert_eq!(volume(&doubled), volume(&paving));
         assert!(
             verify(&sys, &domain, &doubled)
+                .unwrap()
                 .unwrap_err()
                 .contains("tile")
         );
@@ -234,20 +254,26 @@ mod tests {
         let mut hidden = paving.clone();
         let z = hidden.zeros.pop().unwrap();
         hidden.excluded.push(z.tight.clone());
-        assert!(verify(&sys, &domain, &hidden).is_err());
+        assert!(verify(&sys, &domain, &hidden).unwrap().is_err());
 
         // a tight box moved off its proof
         let mut moved = paving.clone();
         for v in &mut moved.zeros[0].tight {
             *v = *v + Interval::point(0.5);
         }
-        assert!(verify(&sys, &domain, &moved).unwrap_err().contains("tight"));
+        assert!(
+            verify(&sys, &domain, &moved)
+                .unwrap()
+                .unwrap_err()
+                .contains("tight")
+        );
 
         // a proof box widened until it holds two zeros (or fails the test)
         let mut wide = paving.clone();
         wide.zeros[0].proof = domain.clone();
         assert!(
             verify(&sys, &domain, &wide)
+                .unwrap()
                 .unwrap_err()
                 .contains("uniqueness")
         );
