@@ -167,7 +167,24 @@ pub fn manifold_betti<const N: usize, const M: usize, const R: usize, A: PlanarA
     if sides.len() < 4 {
         return Err(NoBetti::TooFewJoints);
     }
+    closes(&sides)?;
     polygon_betti(&sides).ok_or(NoBetti::NotGeneric)
+}
+
+/// Whether the sides close into smooth polygons: `Empty` where one side is longer than
+/// all the others together (beyond [`GENERIC_TOLERANCE`]: no polygon closes, the target is
+/// out of reach), `NotGeneric` where some signed sum vanishes (the polygons that close
+/// include a collinear one, a kinematic singularity).
+fn closes(sides: &[f64]) -> Result<(), NoBetti> {
+    let total: f64 = sides.iter().sum();
+    let longest = sides.iter().copied().fold(0.0, f64::max);
+    if 2.0 * longest - total > GENERIC_TOLERANCE * total {
+        return Err(NoBetti::Empty);
+    }
+    if !is_generic(sides) {
+        return Err(NoBetti::NotGeneric);
+    }
+    Ok(())
 }
 
 /// The target (or the wrist) at the base: the closed polygons of the links alone, each in
@@ -175,12 +192,10 @@ pub fn manifold_betti<const N: usize, const M: usize, const R: usize, A: PlanarA
 /// Künneth b_k = b_k(M_ℓ) + b_{k−1}(M_ℓ); a generic triangle's M_ℓ is two points (the
 /// triangle and its mirror image).
 fn at_the_base(sides: &[f64]) -> Result<Vec<usize>, NoBetti> {
-    let total: f64 = sides.iter().sum();
-    let longest = sides.iter().copied().fold(0.0, f64::max);
     let polygons = match sides.len() {
         0..=2 => return Err(NoBetti::TooFewJoints),
         // the links cannot close, or close only folded flat
-        _ if 2.0 * longest >= total || !is_generic(sides) => return Err(NoBetti::NotGeneric),
+        _ if closes(sides).is_err() => return Err(closes(sides).unwrap_err()),
         3 => vec![2],
         _ => polygon_betti(sides).ok_or(NoBetti::NotGeneric)?,
     };
@@ -211,6 +226,9 @@ pub enum NoBetti {
     TooFewJoints,
     /// The target is the image of a kinematic singularity.
     NotGeneric,
+    /// The links cannot reach the target (or, at the base, cannot close): the manifold
+    /// is empty.
+    Empty,
 }
 
 impl NoBetti {
@@ -234,6 +252,7 @@ impl core::fmt::Display for NoBetti {
             NoBetti::ZeroLength => "a link of zero length turns freely: the manifold is a product with a circle",
             NoBetti::TooFewJoints => "fewer than two redundant joints: no polygon space",
             NoBetti::NotGeneric => "the target is not generic: it is the image of a kinematic singularity (a signed sum ±a₁ ± … ± |x| of the lengths vanishes), where the manifold is not smooth",
+            NoBetti::Empty => "the links cannot reach the target (one side of the polygon, a link or |x|, is longer than all the others together): the manifold is empty",
         })
     }
 }
@@ -415,9 +434,28 @@ mod tests {
             manifold_betti(&paper, &SVector::from([0.0, 0.0])),
             Ok(vec![2, 2])
         );
-        // folded flat, or unable to close: no smooth manifold
+        // folded flat: no smooth manifold; unable to close: none at all
         assert_eq!(at_the_base(&[1.0, 1.0, 2.0]), Err(NoBetti::NotGeneric));
-        assert_eq!(at_the_base(&[1.0, 1.0, 3.0]), Err(NoBetti::NotGeneric));
+        assert_eq!(at_the_base(&[1.0, 1.0, 3.0]), Err(NoBetti::Empty));
+        // the same away from the base: beyond the reach 7.5, and on its boundary
+        assert_eq!(
+            manifold_betti(&paper, &SVector::from([8.0, 0.0])),
+            Err(NoBetti::Empty)
+        );
+        assert_eq!(
+            manifold_betti(&paper, &SVector::from([7.5, 0.0])),
+            Err(NoBetti::NotGeneric)
+        );
+        // a 4R whose first link is longer than the rest: the base is out of reach
+        let long = nullspace_runtime::DhArm::<4, 2, 2>::new(
+            nullspace_runtime::Task::Position,
+            [3.0, 1.0, 0.5, 0.5].map(nullspace_runtime::Joint::revolute),
+        )
+        .unwrap();
+        assert_eq!(
+            manifold_betti(&long, &SVector::from([0.0, 0.0])),
+            Err(NoBetti::Empty)
+        );
     }
 
     #[test]
