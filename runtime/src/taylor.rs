@@ -241,20 +241,14 @@ impl<const K: usize> Real for Taylor<K> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    /// f at points of the box lies in the model's enclosure, for each function.
-    #[test]
-    fn each_function_encloses_its_values() {
-        type T = Taylor<2>;
-        let boxes = [
-            (0.3, 0.9, -2.0, -1.2),
-            (1.4, 1.7, 0.1, 0.2),
-            (2.0, 2.0, -0.5, 0.5),
-        ];
-        type Case = (&'static str, fn(T, T) -> T, fn(f64, f64) -> f64);
-        let fs: [Case; 7] = [
+    pub(crate) type Case<T> = (&'static str, fn(T, T) -> T, fn(f64, f64) -> f64);
+
+    /// Functions of two variables and their f64 values, for every model's enclosure test.
+    pub(crate) fn cases<T: Real>() -> [Case<T>; 9] {
+        [
             ("sin", |x, y| (x + y).sin(), |x, y| (x + y).sin()),
             ("cos·x", |x, y| (x - y).cos() * x, |x, y| (x - y).cos() * x),
             (
@@ -273,12 +267,33 @@ mod tests {
                 |x, y| x / (y * y + T::from_f64(1.0)),
                 |x, y| x / (y * y + 1.0),
             ),
-            ("powi", |x, y| (x - y).powi(5), |x, y| (x - y).powi(5)),
+            ("powi 5", |x, y| (x - y).powi(5), |x, y| (x - y).powi(5)),
+            (
+                "powi −3",
+                |x, y| (x * x + y).powi(-3),
+                |x, y| (x * x + y).powi(-3),
+            ),
+            (
+                "x² y³ − sin(xy)",
+                |x, y| x * x * y.powi(3) - (x * y).sin(),
+                |x, y| x * x * y.powi(3) - (x * y).sin(),
+            ),
+        ]
+    }
+
+    /// f at points of the box lies in the model's enclosure, for each function.
+    #[test]
+    fn each_function_encloses_its_values() {
+        type T = Taylor<2>;
+        let boxes = [
+            (0.3, 0.9, -2.0, -1.2),
+            (1.4, 1.7, 0.1, 0.2),
+            (2.0, 2.0, -0.5, 0.5),
         ];
         for (a, b, c, d) in boxes {
             let (x, y) = (Interval::new(a, b), Interval::new(c, d));
             let (tx, ty) = (T::variable(x, 0), T::variable(y, 1));
-            for (name, model, exact) in fs {
+            for (name, model, exact) in cases::<T>() {
                 let e = model(tx, ty).bound();
                 for i in 0..=8 {
                     for j in 0..=8 {

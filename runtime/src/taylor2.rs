@@ -400,41 +400,6 @@ mod tests {
     use super::*;
 
     type T = Taylor2<2>;
-    type Case = (&'static str, fn(T, T) -> T, fn(f64, f64) -> f64);
-
-    fn cases() -> [Case; 9] {
-        [
-            ("sin", |x, y| (x + y).sin(), |x, y| (x + y).sin()),
-            ("cos·x", |x, y| (x - y).cos() * x, |x, y| (x - y).cos() * x),
-            (
-                "sqrt",
-                |x, y| (x * x + y * y).sqrt(),
-                |x, y| (x * x + y * y).sqrt(),
-            ),
-            ("exp", |x, y| (x * y).exp(), |x, y| (x * y).exp()),
-            (
-                "ln",
-                |x, y| (x * x + y * y).ln(),
-                |x, y| (x * x + y * y).ln(),
-            ),
-            (
-                "div",
-                |x, y| x / (y * y + T::from_f64(1.0)),
-                |x, y| x / (y * y + 1.0),
-            ),
-            ("powi 5", |x, y| (x - y).powi(5), |x, y| (x - y).powi(5)),
-            (
-                "powi −3",
-                |x, y| (x * x + y).powi(-3),
-                |x, y| (x * x + y).powi(-3),
-            ),
-            (
-                "x² y³ − sin(xy)",
-                |x, y| x * x * y.powi(3) - (x * y).sin(),
-                |x, y| x * x * y.powi(3) - (x * y).sin(),
-            ),
-        ]
-    }
 
     /// f at points of the box lies in the model's enclosure, for each function.
     #[test]
@@ -448,7 +413,7 @@ mod tests {
         for (a, b, c, d) in boxes {
             let (x, y) = (Interval::new(a, b), Interval::new(c, d));
             let (tx, ty) = (T::variable(x, 0), T::variable(y, 1));
-            for (name, model, exact) in cases() {
+            for (name, model, exact) in crate::taylor::tests::cases::<T>() {
                 let m = model(tx, ty);
                 let (e, lin) = (m.bound(), m.linearised().bound());
                 for i in 0..=12 {
