@@ -192,10 +192,12 @@ fn closes(sides: &[f64]) -> Result<(), NoBetti> {
 /// Künneth b_k = b_k(M_ℓ) + b_{k−1}(M_ℓ); a generic triangle's M_ℓ is two points (the
 /// triangle and its mirror image).
 fn at_the_base(sides: &[f64]) -> Result<Vec<usize>, NoBetti> {
+    if sides.len() < 3 {
+        return Err(NoBetti::TooFewJoints);
+    }
+    // the links cannot close, or close only folded flat
+    closes(sides)?;
     let polygons = match sides.len() {
-        0..=2 => return Err(NoBetti::TooFewJoints),
-        // the links cannot close, or close only folded flat
-        _ if closes(sides).is_err() => return Err(closes(sides).unwrap_err()),
         3 => vec![2],
         _ => polygon_betti(sides).ok_or(NoBetti::NotGeneric)?,
     };

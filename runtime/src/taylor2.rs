@@ -248,11 +248,11 @@ impl<const K: usize> Add for Taylor2<K> {
                 self.h[i][i + j] = self.h[i][i + j] + o.h[i][i + j];
             }
         }
-        let both = self.on | o.on;
-        self.on = both;
+        self.on |= o.on;
         self
     }
 }
+
 impl<const K: usize> Sub for Taylor2<K> {
     type Output = Self;
     #[inline]

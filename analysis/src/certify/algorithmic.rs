@@ -13,7 +13,7 @@ use nullspace_runtime::{Enclose, Interval, Jet, Real, Taylor2};
 
 use super::critical::{jets, point, taylors2};
 use super::krawczyk::{BoxSystem, Eval, Screen, judge2};
-use super::pivot::pivoted_basis;
+use super::pivot::{pivoted_basis, reduced_gradient, support};
 
 /// The system on an arm with a position task (M = 2).
 pub(crate) struct Algorithmic<'a, A, const N: usize, const M: usize, const R: usize> {
@@ -50,7 +50,7 @@ pub(crate) fn det<T: Real>(a: &[Vec<T>]) -> T {
     }
 }
 
-/// D = det(J Jᵀ) of a 2 × n Jacobian, in any scalar.
+/// D = det(J Jᵀ) of a position task's Jacobian (its two rows), in any scalar.
 fn gram_det<T: Real, const M: usize, const N: usize>(j: &nalgebra::SMatrix<T, M, N>) -> T {
     let dot = |a: usize, b: usize| (0..N).fold(T::from_f64(0.0), |s, c| s + j[(a, c)] * j[(b, c)]);
     dot(0, 0) * dot(1, 1) - dot(0, 1) * dot(0, 1)
@@ -82,16 +82,8 @@ pub(crate) fn scaled_reduced_hessian<T: Real, const N: usize>(
         }
     }
     let z = pivoted_basis(jac, pivot);
-    // column c of Z_P is zero off the pivot and its own free column: sums over those
-    let support: Vec<[usize; 3]> = super::pivot::split_columns::<N, 2>(pivot)
-        .into_iter()
-        .map(|f| [pivot[0], pivot[1], f])
-        .collect();
-    let g = z
-        .iter()
-        .zip(&support)
-        .map(|(zc, sup)| sup.iter().fold(zero, |s, &k| s + zc[k] * gradient[k]))
-        .collect();
+    let g = reduced_gradient(&z, gradient, pivot);
+    let support = support::<N, 2>(pivot);
     let r = z.len();
     let mut a = vec![vec![zero; r]; r];
     for i in 0..r {
@@ -134,26 +126,16 @@ impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize>
         let Some(pivot) = super::pivot::choose(&jac) else {
             return open;
         };
-        let natural = pivoted_basis(&jac, pivot).iter().any(|z| {
-            !(0..N)
-                .fold(Interval::point(0.0), |s, k| s + z[k] * e.gradient[k])
-                .contains_zero()
-        });
-        if natural {
+        let natural = reduced_gradient(&pivoted_basis(&jac, pivot), &e.gradient, pivot);
+        if natural.iter().any(|g| !g.contains_zero()) {
             return Screen::Empty;
         }
         // g alone, second order: most boxes that are empty are empty by g, without the
         // Hessians' cost (a third of the full model's)
         let first = self.arm.enclose(&taylors2(x), false);
         let jac1 = nalgebra::SMatrix::<Taylor2<N>, 2, N>::from_fn(|i, j| first.jacobian[(i, j)]);
-        let by_g = pivoted_basis(&jac1, pivot).iter().any(|z| {
-            let zero = Taylor2::from_f64(0.0);
-            !(0..N)
-                .fold(zero, |s, k| s + z[k] * first.gradient[k])
-                .bound()
-                .contains_zero()
-        });
-        if by_g {
+        let by_g = reduced_gradient(&pivoted_basis(&jac1, pivot), &first.gradient, pivot);
+        if by_g.iter().any(|g| !g.bound().contains_zero()) {
             return Screen::Empty;
         }
         let t = self.arm.enclose(&taylors2(x), true);

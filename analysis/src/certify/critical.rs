@@ -13,7 +13,7 @@ use nalgebra::{DMatrix, SVector};
 use nullspace_runtime::{Enclose, Interval, Jet, JointKind, Real, Taylor, Taylor2};
 
 use super::krawczyk::{BoxSystem, Eval, Screen, judge, judge2};
-use super::pivot::{adjugate_times, choose, pivoted_basis};
+use super::pivot::{adjugate_times, choose, pivoted_basis, reduced_gradient};
 
 /// The system on an arm with a position (M = 2) or pose (M = 3) task.
 pub(crate) struct Critical<'a, A, const N: usize, const M: usize, const R: usize> {
@@ -81,28 +81,20 @@ impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize>
     /// for a fraction of their excess (`benches/certify.rs`: 5R 31.8 → 23.8 s, the unit
     /// 5R 106 → 65 s). A pose task's rows cost more at second order and gain less (the
     /// pose 5R 43.9 → 58.7 s), so it keeps the first order.
-    fn second_order(&self, x: &[Interval]) -> Screen {
-        let q = taylors2(x);
-        let t = self.arm.enclose(&q, false);
+    /// The first order's pivot is kept: its minor excludes 0 over the box already.
+    fn second_order(&self, x: &[Interval], pivot: [usize; M]) -> Screen {
+        let t = self.arm.enclose(&taylors2(x), false);
         let mut rows: Vec<Taylor2<N>> = invariants(&t.position)
             .into_iter()
             .zip(&self.target)
             .map(|(p, t)| p - Taylor2::constant(*t))
             .collect();
-        let constraints = rows.len();
-        if let Some(pivot) = choose(&t.jacobian.map(|v| v.bound())) {
-            for z in pivoted_basis(&t.jacobian, pivot) {
-                let zero = Taylor2::constant(Interval::point(0.0));
-                rows.push((0..N).fold(zero, |acc, k| acc + z[k] * t.gradient[k]));
-            }
-        }
-        match judge2(&rows) {
-            Screen::Open { .. } if rows.len() == constraints => Screen::Open {
-                linear: false,
-                axis: None,
-            },
-            s => s,
-        }
+        rows.extend(reduced_gradient(
+            &pivoted_basis(&t.jacobian, pivot),
+            &t.gradient,
+            pivot,
+        ));
+        judge2(&rows)
     }
 
     /// The domain: angles over one turn, a prismatic joint over its limits or `span`.
@@ -159,21 +151,24 @@ impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize>
         if rows.iter().any(|r| !r.bound().contains_zero()) {
             return Screen::Empty;
         }
-        let constraints = rows.len();
         let t = self.arm.enclose(&q, false);
-        if let Some(pivot) = choose(&t.jacobian.map(|v| v.bound())) {
-            for z in pivoted_basis(&t.jacobian, pivot) {
-                let zero = Taylor::constant(Interval::point(0.0));
-                rows.push((0..N).fold(zero, |acc, k| acc + z[k] * t.gradient[k]));
-            }
-        }
-        match judge(&rows) {
+        let Some(pivot) = choose(&t.jacobian.map(|v| v.bound())) else {
             // without a pivot, the constraints alone can say nothing more
-            Screen::Open { .. } if rows.len() == constraints => Screen::Open {
-                linear: false,
-                axis: None,
-            },
-            Screen::Open { linear: false, .. } if M == 2 => self.second_order(x),
+            return match judge(&rows) {
+                Screen::Empty => Screen::Empty,
+                Screen::Open { .. } => Screen::Open {
+                    linear: false,
+                    axis: None,
+                },
+            };
+        };
+        rows.extend(reduced_gradient(
+            &pivoted_basis(&t.jacobian, pivot),
+            &t.gradient,
+            pivot,
+        ));
+        match judge(&rows) {
+            Screen::Open { linear: false, .. } if M == 2 => self.second_order(x, pivot),
             s => s,
         }
     }
@@ -190,15 +185,11 @@ impl<A: Enclose<N, M, R> + Sync, const N: usize, const M: usize, const R: usize>
             .zip(&self.target)
             .map(|(p, t)| p - J::<N>::constant(*t))
             .collect();
-        for z in pivoted_basis(&e.jacobian, pivot) {
-            let g = z
-                .iter()
-                .zip(e.gradient.iter())
-                .fold(J::<N>::constant(Interval::point(0.0)), |acc, (&zk, &gk)| {
-                    acc + zk * gk
-                });
-            rows.push(g);
-        }
+        rows.extend(reduced_gradient(
+            &pivoted_basis(&e.jacobian, pivot),
+            &e.gradient,
+            pivot,
+        ));
         let eval = Eval {
             f: rows.iter().map(|r| r.v).collect(),
             jac: rows.iter().flat_map(|r| r.d[..d].to_vec()).collect(),

@@ -63,16 +63,13 @@ pub(crate) fn judge<const N: usize>(rows: &[Taylor<N>]) -> Screen {
     if rows.iter().any(|r| !r.bound().contains_zero()) || linearly_empty(rows) {
         return Screen::Empty;
     }
-    let linear = rows.iter().all(|r| {
-        let slopes = r.g.iter().fold(0.0, |s, g| s + g.mag());
-        r.c.width() <= LINEAR * slopes
-    });
-    let mut score = [0.0; N];
+    let (mut linear, mut score) = (true, [0.0; N]);
     for r in rows {
-        let total = r.g.iter().fold(0.0, |s, g| s + g.mag());
-        if total.is_finite() && total > 0.0 {
+        let slopes = r.g.iter().fold(0.0, |s, g| s + g.mag());
+        linear &= r.c.width() <= LINEAR * slopes;
+        if slopes.is_finite() && slopes > 0.0 {
             for (s, g) in score.iter_mut().zip(&r.g) {
-                *s += g.mag() / total;
+                *s += g.mag() / slopes;
             }
         }
     }

@@ -77,6 +77,31 @@ pub(crate) fn pivoted_basis<T: Real, const M: usize, const N: usize>(
         .collect()
 }
 
+/// The rows where each column of Z_P can be nonzero: the pivot's and the column's own
+/// free one. The basis is an exact 0 elsewhere, so sums over these are the whole sums,
+/// without the zeros that an interval sum would round outward.
+pub(crate) fn support<const N: usize, const M: usize>(pivot: [usize; M]) -> Vec<Vec<usize>> {
+    split_columns::<N, M>(pivot)
+        .into_iter()
+        .map(|f| pivot.iter().copied().chain([f]).collect())
+        .collect()
+}
+
+/// g = Z_Pᵀ∇C for the basis `z` of `pivot` ([`pivoted_basis`]), in any scalar.
+pub(crate) fn reduced_gradient<T: Real, const M: usize, const N: usize>(
+    z: &[Vec<T>],
+    gradient: &SVector<T, N>,
+    pivot: [usize; M],
+) -> Vec<T> {
+    z.iter()
+        .zip(support::<N, M>(pivot))
+        .map(|(zc, rows)| {
+            rows.iter()
+                .fold(T::from_f64(0.0), |s, &k| s + zc[k] * gradient[k])
+        })
+        .collect()
+}
+
 /// Every set of m columns out of n, ascending, in lexicographic order; without
 /// allocating, since [`choose`] runs on every box the search screens.
 fn pivots<const M: usize, const N: usize>() -> impl Iterator<Item = [usize; M]> {
