@@ -13,6 +13,7 @@
 mod brackets;
 mod certify;
 mod critical;
+mod curves;
 mod dopri;
 mod error;
 pub mod interrupt;
@@ -42,6 +43,7 @@ pub use certify::{
 pub use critical::{
     CriticalPoint, critical_points, critical_points_from, index_counts, refine_critical_point,
 };
+pub use curves::{AlgorithmicCurve, CurveEnd, CurveOptions, CurveSearch};
 pub use error::AnalysisError;
 pub use limit::Partial;
 pub use manifold::{Manifold, TraceOptions, TraceStop, components, torus_seeds, trace};
@@ -59,7 +61,8 @@ pub use samples::manifold_samples;
 pub use self_motion::{SelfMotion, self_motion};
 pub use study::{Stage, Study, StudyRun};
 pub use summary::{
-    ArmDims, ComponentSummary, DesignSummary, Meta, PointSummary, RunSummary, StudySummary,
+    ArmDims, ComponentSummary, CurveSummary, DesignSummary, Meta, PointSummary, RunSummary,
+    StudySummary,
 };
 pub use surface::{ManifoldMesh, manifold_mesh};
 pub use topology::{

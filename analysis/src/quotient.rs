@@ -5,16 +5,22 @@
 
 use nalgebra::{DMatrix, DVector, SVector};
 
-use super::{AnalysisError, NewtonStep, NewtonSteps, Torus, damped_newton, wrap};
+use super::{
+    AnalysisError, CurveOptions, CurveSearch, NewtonStep, NewtonSteps, Torus, damped_newton, wrap,
+};
 use nullspace_runtime::{JointKind, NullBasis, Optimality, PlanarArm, linalg, minors};
 
 /// The k-th point of a Halton sequence on the quotient: θ1 = 0, revolute joints over
 /// (−π, π], prismatic ones over [−`span`, `span`].
-fn quotient_point<const N: usize>(k: u32, kinds: &[JointKind; N], span: f64) -> SVector<f64, N> {
+pub(crate) fn quotient_point<const N: usize>(
+    k: u32,
+    kinds: &[JointKind; N],
+    span: f64,
+) -> SVector<f64, N> {
     Torus::new(kinds).halton(k, 1, span)
 }
 
-fn revolute_base<const N: usize>(kinds: &[JointKind; N]) -> Result<(), AnalysisError> {
+pub(crate) fn revolute_base<const N: usize>(kinds: &[JointKind; N]) -> Result<(), AnalysisError> {
     if kinds[0] == JointKind::Revolute {
         Ok(())
     } else {
@@ -117,6 +123,22 @@ pub struct AlgorithmicPoint {
     pub heading: Option<f64>,
 }
 
+impl AlgorithmicPoint {
+    /// The point of q (θ1 = 0), its revolute coordinates wrapped.
+    pub(crate) fn at<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+        arm: &A,
+        q: &SVector<f64, N>,
+    ) -> Self {
+        let q = Torus::of_arm(arm).wrap(q);
+        let x = arm.position(&q);
+        Self {
+            theta: q.iter().skip(1).copied().collect(),
+            radius: x[0].hypot(x[1]),
+            heading: (M == 3).then(|| wrap(x[2] - x[1].atan2(x[0]))),
+        }
+    }
+}
+
 /// Π κ_i, the product of the principal curvatures: det(ZᵀBZ)/det(ZᵀZ), which no basis
 /// changes (for r > 1 in a basis of full rank wherever J is: the fixed-pivot one loses
 /// rank where det J_m = 0, adding spurious roots).
@@ -156,9 +178,9 @@ fn residual<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R
 /// The algorithmic singular set (g = 0, det ZᵀBZ = 0) on the quotient torus, θ1 = 0.
 /// For a position task it is a finite set of points: Newton on the square system
 /// [g ; det(Z_adjᵀBZ_adj)] = 0 in θ2, …, θn from `seeds` Halton points, converged ones
-/// deduplicated (modulo 2π). For a pose task the set is a family of curves (r + 1
-/// equations in r + 2 unknowns): minimum-norm Newton steps carry each seed onto it, and the
-/// points kept, at least 0.05 rad apart, sample it. Sorted by radius. ∂g/∂θ is the
+/// deduplicated (modulo 2π), sorted by radius. For a pose task the set is a family of
+/// curves (r + 1 equations in r + 2 unknowns): the samples, 0.05 rad apart, of the curves
+/// the seeds reach, each traced whole ([`CurveSearch`], one round). ∂g/∂θ is the
 /// generated y; the determinant's row comes from central differences.
 ///
 /// # Errors
@@ -192,6 +214,11 @@ pub fn algorithmic_points<const N: usize, const M: usize, const R: usize, A>(
 where
     A: PlanarArm<N, M, R> + Sync,
 {
+    if M == 3 {
+        let curves =
+            CurveSearch::until_no_new_curve(arm, seeds, span, seeds, &CurveOptions::default())?;
+        return Ok(curves.curves.into_iter().flat_map(|c| c.samples).collect());
+    }
     let mut search = AlgorithmicSearch::default();
     search.round(arm, seeds, span)?;
     Ok(search.points)
@@ -237,7 +264,8 @@ pub struct SearchRecord {
 impl AlgorithmicSearch {
     /// For a position task (finitely many points), rounds of `first`, `first`, 2·`first`,
     /// 4·`first`, … new Halton seeds until two successive rounds add no point, or until
-    /// `max_seeds` are used; for a pose task (curves, sampled at a spacing) one round.
+    /// `max_seeds` are used; for a pose task the samples of the curves that
+    /// [`CurveSearch::until_no_new_curve`] traces.
     ///
     /// # Errors
     /// As [`algorithmic_points`].
@@ -250,24 +278,26 @@ impl AlgorithmicSearch {
     where
         A: PlanarArm<N, M, R> + Sync,
     {
+        if M == 3 {
+            let curves = CurveSearch::until_no_new_curve(
+                arm,
+                first,
+                span,
+                max_seeds,
+                &CurveOptions::default(),
+            )?;
+            return Ok(Self {
+                points: curves.curves.into_iter().flat_map(|c| c.samples).collect(),
+                record: curves.record,
+            });
+        }
         let mut search = Self::default();
-        let mut size = first.max(1);
-        let mut quiet = 0;
-        loop {
+        search.record.converged = until_quiet(first, max_seeds, |size| {
             let before = search.points.len();
             search.round(arm, size, span)?;
-            quiet = if search.points.len() == before {
-                quiet + 1
-            } else {
-                0
-            };
-            let used = search.record.seeds;
-            if M == 3 || quiet == 2 || used >= max_seeds {
-                search.record.converged = quiet == 2;
-                return Ok(search);
-            }
-            size = used.min(max_seeds - used);
-        }
+            Ok(search.points.len() > before)
+        })?;
+        Ok(search)
     }
 
     /// Newton from the next `count` Halton seeds; new points join, sorted by radius.
@@ -347,12 +377,7 @@ impl AlgorithmicSearch {
         {
             return false;
         }
-        let x = arm.position(q);
-        let point = AlgorithmicPoint {
-            theta: q.iter().skip(1).copied().collect(),
-            radius: x[0].hypot(x[1]),
-            heading: (M == 3).then(|| wrap(x[2] - x[1].atan2(x[0]))),
-        };
+        let point = AlgorithmicPoint::at(arm, q);
         // by |x| to 1e-9 relative (ln |x|; off the base, |x| > 0), mirror images tied and
         // ordered by θ, so that the order does not hang on the last bits
         let at = self.points.partition_point(|p| {
@@ -368,8 +393,28 @@ impl AlgorithmicSearch {
     }
 }
 
+/// Rounds of `first`, `first`, 2·`first`, 4·`first`, … seeds (each as many as all before
+/// it) until two successive rounds add nothing, or until `max_seeds` are used: `round`
+/// runs one round of that many seeds and says whether it added anything. Returns whether
+/// the rule stopped it (rather than the limit).
+pub(crate) fn until_quiet(
+    first: usize,
+    max_seeds: usize,
+    mut round: impl FnMut(usize) -> Result<bool, AnalysisError>,
+) -> Result<bool, AnalysisError> {
+    let (mut size, mut used, mut quiet) = (first.max(1), 0, 0);
+    loop {
+        quiet = if round(size)? { 0 } else { quiet + 1 };
+        used += size;
+        if quiet == 2 || used >= max_seeds {
+            return Ok(quiet == 2);
+        }
+        size = used.min(max_seeds - used);
+    }
+}
+
 /// Newton from q, wrapped, kept where it is a genuine point off the base.
-fn refine<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+pub(crate) fn refine<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     q: SVector<f64, N>,
 ) -> Option<SVector<f64, N>> {
@@ -377,15 +422,21 @@ fn refine<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>
     (off_base(arm, &q) && genuine(arm, &q)).then_some(q)
 }
 
-/// Whether the tip is off the base: where x = 0 a base rotation moves along the
-/// self-motion manifold itself, H is constant along it, and g = 0 with a singular ZᵀBZ
+/// Whether the tip (for a pose task with a revolute last joint, the wrist) is off the
+/// base: where it is at the base a base rotation (turning the last joint back) moves along
+/// the self-motion manifold itself, H is constant along it, and g = 0 with a singular ZᵀBZ
 /// holds on a whole circle of configurations, none of them an isolated fold.
 fn off_base<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     q: &SVector<f64, N>,
 ) -> bool {
-    let x = arm.position(q);
-    x[0].hypot(x[1]) > 1e-9 * arm.jacobian(q).norm()
+    let p = if M == 3 && arm.joint_kinds()[N - 1] == JointKind::Revolute {
+        crate::surface::reach_point(arm, q)
+    } else {
+        let x = arm.position(q);
+        nalgebra::Vector2::new(x[0], x[1])
+    };
+    p.norm() > 1e-9 * arm.jacobian(q).norm()
 }
 
 /// Whether q is an algorithmic singular point in an orthonormal null basis too: for
@@ -412,15 +463,45 @@ fn genuine<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>
 }
 
 /// How far apart the kept samples of a pose task's algorithmic curves are, in radians.
-const CURVE_SPACING: f64 = 0.05;
+pub(crate) const CURVE_SPACING: f64 = 0.05;
+
+/// [g ; Π κ] at q (θ1 = 0) and its Jacobian over θ2, …, θn: the generated y for the g
+/// rows, central differences for the determinant's; `None` near a kinematic singularity
+/// (H/|J|^m below 1e-6), where Z and g are not defined.
+pub(crate) fn system<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    arm: &A,
+    q: &SVector<f64, N>,
+) -> Option<(DVector<f64>, DMatrix<f64>)> {
+    if minors::kinematic_ratio(&arm.jacobian(q)) < KINEMATIC_GATE {
+        return None;
+    }
+    let k = N - 1;
+    let (r, y) = residual(arm, q);
+    let mut jac = DMatrix::<f64>::zeros(R + 1, k);
+    for i in 0..R {
+        for j in 0..k {
+            jac[(i, j)] = y[(i, j + 1)];
+        }
+    }
+    let h = 1e-6;
+    for j in 0..k {
+        let (mut qp, mut qm) = (*q, *q);
+        qp[j + 1] += h;
+        qm[j + 1] -= h;
+        jac[(R, j)] = (curvature_product(arm, &qp) - curvature_product(arm, &qm)) / (2.0 * h);
+    }
+    (r.iter().chain(jac.iter()).all(|v| v.is_finite())).then_some((r, jac))
+}
+
+/// H/|J|^m below which [`system`] is undefined.
+pub(crate) const KINEMATIC_GATE: f64 = 1e-6;
 
 /// Newton on [g ; det] = 0 in θ2, …, θn from `q` (θ1 = 0); `None` where it does not
 /// converge to a regular point of J.
-fn newton<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+pub(crate) fn newton<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     q: SVector<f64, N>,
 ) -> Option<SVector<f64, N>> {
-    let k = N - 1;
     // the residual and the Jacobian's size at the last step, for the final test
     let mut last = (f64::INFINITY, 0.0);
     let steps = NewtonSteps {
@@ -429,23 +510,7 @@ fn newton<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>
         ..NewtonSteps::DAMPED
     };
     let q = damped_newton(q, &steps, |q| {
-        if minors::kinematic_ratio(&arm.jacobian(q)) < 1e-6 {
-            return None;
-        }
-        let (r, y) = residual(arm, q);
-        let mut jac = DMatrix::<f64>::zeros(R + 1, k);
-        for i in 0..R {
-            for j in 0..k {
-                jac[(i, j)] = y[(i, j + 1)];
-            }
-        }
-        let h = 1e-6;
-        for j in 0..k {
-            let (mut qp, mut qm) = (*q, *q);
-            qp[j + 1] += h;
-            qm[j + 1] -= h;
-            jac[(R, j)] = (curvature_product(arm, &qp) - curvature_product(arm, &qm)) / (2.0 * h);
-        }
+        let (r, jac) = system(arm, q)?;
         // square for a position task; for a pose task one unknown more than equations,
         // and the minimum-norm step moves straight onto the curve
         let dq = if M == 2 {

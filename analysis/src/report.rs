@@ -236,15 +236,42 @@ impl<const N: usize> fmt::Display for Study<N> {
                         t.join(", ")
                     )?;
                 }
-            } else if let (Some(lo), Some(hi)) = (
-                self.algorithmic.first().map(|p| p.radius),
-                self.algorithmic.last().map(|p| p.radius),
-            ) {
+            } else {
+                let a = self.algorithmic_search;
+                let c = &self.algorithmic_curves;
+                let closed = c.iter().filter(|c| c.closed).count();
                 writeln!(
                     f,
-                    "algorithmic singular curves (g = 0, det ZᵀBZ = 0; curves for a pose task): {} samples 0.05 rad apart, |x| from {lo:.4} to {hi:.4} (all in study.json)",
-                    self.algorithmic.len()
+                    "{} algorithmic singular curves (g = 0, det ZᵀBZ = 0, traced whole; {} closed, {} open; {} rounds, {} seeds, {}; {} found by tracking), by least |x|:",
+                    c.len(),
+                    closed,
+                    c.len() - closed,
+                    a.rounds,
+                    a.seeds,
+                    if a.converged {
+                        "the last two adding none"
+                    } else {
+                        "stopped at the seed limit with new curves still coming: there may be more"
+                    },
+                    a.found_by_tracking
                 )?;
+                for c in c {
+                    let wrist = c.wrist_radius.map_or(String::new(), |w| {
+                        format!(", wrist radius {:.5}–{:.5}", w[0], w[1])
+                    });
+                    let ends = if c.closed {
+                        "closed".to_string()
+                    } else {
+                        let words: Vec<String> =
+                            c.ends.iter().map(|e| e.words().to_string()).collect();
+                        format!("open, ending at {}", words.join(" and at "))
+                    };
+                    writeln!(
+                        f,
+                        "    {ends}, length {:.5}, |x| {:.5}–{:.5}{wrist}",
+                        c.length, c.radius[0], c.radius[1]
+                    )?;
+                }
             }
         }
         if let Some(p) = &self.partial {

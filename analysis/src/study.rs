@@ -7,8 +7,8 @@
 use nalgebra::SVector;
 
 use super::{
-    AlgorithmicPoint, AlgorithmicSearch, AnalysisError, CriticalPoint, HeldPath,
-    InvertibleWorkspace, Manifold, ManifoldMesh, MapOptions, Method, MethodKind, Outcome,
+    AlgorithmicPoint, AlgorithmicSearch, AnalysisError, CriticalPoint, CurveOptions, CurveSearch,
+    HeldPath, InvertibleWorkspace, Manifold, ManifoldMesh, MapOptions, Method, MethodKind, Outcome,
     SearchRecord, SelfMotion, SfsEstimate, Slice, StudyOptions, TorusMap, TrackOptions, Tracking,
     algorithmic_singular_points, invertible_workspace, map_slice, self_motion, sfs_fraction, track,
 };
@@ -136,11 +136,15 @@ pub struct Study<const N: usize> {
     pub sfs: Option<SfsEstimate>,
     /// The algorithmic singular points (MCL ∩ {det ZᵀBZ = 0}), Newton-refined: on the map
     /// for 3R arms, on the whole quotient for other position arms with a revolute base;
-    /// for pose arms, samples of the algorithmic curves ([`super::algorithmic_points`]);
+    /// for pose arms, samples 0.05 rad apart of the algorithmic curves;
     /// after them any that a certificate found and the search missed.
     pub algorithmic: Vec<AlgorithmicPoint>,
-    /// How the algorithmic points were found: rounds and seeds, and how many tracking found.
+    /// How the algorithmic points (the curves, for a pose task) were found: rounds and
+    /// seeds, and how many tracking found.
     pub algorithmic_search: SearchRecord,
+    /// For a pose task, the algorithmic singular curves, each traced whole
+    /// ([`CurveSearch`]); their samples are [`Study::algorithmic`]. Empty for a position task.
+    pub algorithmic_curves: Vec<super::AlgorithmicCurve>,
     /// The proof of the critical points, if asked for ([`Study::certify`]).
     pub certificate: Option<super::StudyCertificate>,
     /// What [`StudyOptions::time_limit`] left undone; `None` for a whole study.
@@ -304,6 +308,8 @@ impl<const N: usize> Study<N> {
             grid: options.map_grid,
             kinematic: options.map_kinematic,
         };
+        // the algorithmic curves of a pose task (none for a position task)
+        let mut curves = CurveSearch::<N>::default();
         let (map, algorithmic) = if whole {
             observe(Stage::Map {
                 grid: options.map_grid,
@@ -337,16 +343,31 @@ impl<const N: usize> Study<N> {
             observe(Stage::Quotient {
                 samples: SFS_POINTS_PER_SAMPLE * options.samples,
             })?;
-            let algorithmic = deadline
-                .stage("the algorithmic singular points", || {
-                    AlgorithmicSearch::until_no_new_point(
+            let algorithmic = if M == 3 {
+                // a curve takes many more seeds than a point: a quarter as many a round
+                let found = deadline.stage("the algorithmic singular curves", || {
+                    CurveSearch::until_no_new_curve(
                         arm,
-                        options.samples,
+                        (options.samples / 4).max(1),
                         options.prismatic_span(),
                         ALGORITHMIC_SEED_LIMIT * options.samples,
+                        &CurveOptions::default(),
                     )
-                })?
-                .unwrap_or_default();
+                })?;
+                curves = found.unwrap_or_default();
+                AlgorithmicSearch::default()
+            } else {
+                deadline
+                    .stage("the algorithmic singular points", || {
+                        AlgorithmicSearch::until_no_new_point(
+                            arm,
+                            options.samples,
+                            options.prismatic_span(),
+                            ALGORITHMIC_SEED_LIMIT * options.samples,
+                        )
+                    })?
+                    .unwrap_or_default()
+            };
             let slice = map_slice(&kinds, options.slice).map_err(AnalysisError::InvalidOption)?;
             let map = match slice {
                 Some([a, b]) => {
@@ -375,7 +396,11 @@ impl<const N: usize> Study<N> {
             for run in &runs {
                 let t = &run.tracking;
                 if t.outcome == Outcome::AlgorithmicSingularity {
-                    algorithmic.add_from(arm, &t.theta_end);
+                    if M == 3 {
+                        curves.add_from(arm, &t.theta_end);
+                    } else {
+                        algorithmic.add_from(arm, &t.theta_end);
+                    }
                 }
             }
         }
@@ -405,8 +430,21 @@ impl<const N: usize> Study<N> {
             runs,
             map,
             sfs,
-            algorithmic: algorithmic.points,
-            algorithmic_search: algorithmic.record,
+            algorithmic: if M == 3 {
+                curves
+                    .curves
+                    .iter()
+                    .flat_map(|c| c.samples.clone())
+                    .collect()
+            } else {
+                algorithmic.points
+            },
+            algorithmic_search: if M == 3 {
+                curves.record
+            } else {
+                algorithmic.record
+            },
+            algorithmic_curves: curves.curves,
             certificate: None,
             partial: deadline.partial(),
         })

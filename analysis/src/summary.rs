@@ -4,8 +4,8 @@
 use super::study::Study;
 use super::torus::wrapped;
 use super::{
-    AlgorithmicPoint, MeshComponent, MethodKind, Outcome, SearchRecord, StudyOptions,
-    TopologyCheck, index_counts, morse_check,
+    AlgorithmicCurve, AlgorithmicPoint, CurveEnd, MeshComponent, MethodKind, Outcome, SearchRecord,
+    StudyOptions, TopologyCheck, index_counts, morse_check,
 };
 use nullspace_runtime::{Criterion, DhArm, Extremum, Joint, Task};
 
@@ -219,6 +219,64 @@ impl ComponentSummary {
     }
 }
 
+/// One algorithmic singular curve of a pose task in study.json: [`AlgorithmicCurve`]
+/// with its samples given as a range of `algorithmic_singular_points`.
+///
+/// # Example
+/// ```
+/// use nullspace_runtime::{DhArm, Joint, Task};
+/// use nullspace_analysis::{CurveOptions, CurveSearch, CurveSummary};
+/// let arm = DhArm::<4, 3, 1>::new(Task::Pose, [Joint::revolute(1.0); 4]).unwrap();
+/// let s = CurveSearch::until_no_new_curve(&arm, 100, 1.0, 1600, &CurveOptions::default()).unwrap();
+/// let rows = CurveSummary::of(&s.curves);
+/// assert_eq!(rows[1].first_sample, rows[0].samples);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct CurveSummary {
+    /// Whether it closes.
+    pub closed: bool,
+    /// For an open curve, why each end ends.
+    pub ends: Vec<CurveEnd>,
+    /// Its arc length in θ2, …, θn.
+    pub length: f64,
+    /// The least and the greatest |x| on it.
+    pub radius: [f64; 2],
+    /// How often it passes through a kinematic singularity.
+    pub singular_crossings: usize,
+    /// The least and the greatest wrist radius, for a revolute last joint.
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
+    pub wrist_radius: Option<[f64; 2]>,
+    /// The index of its first sample in `algorithmic_singular_points`.
+    pub first_sample: usize,
+    /// How many samples it has there.
+    pub samples: usize,
+}
+
+impl CurveSummary {
+    /// The rows of `curves`, their samples taken in order.
+    pub fn of(curves: &[AlgorithmicCurve]) -> Vec<Self> {
+        let mut first = 0;
+        curves
+            .iter()
+            .map(|c| {
+                let row = Self {
+                    closed: c.closed,
+                    ends: c.ends.clone(),
+                    length: c.length,
+                    radius: c.radius,
+                    singular_crossings: c.singular_crossings,
+                    wrist_radius: c.wrist_radius,
+                    first_sample: first,
+                    samples: c.samples.len(),
+                };
+                first += c.samples.len();
+                row
+            })
+            .collect()
+    }
+}
+
 /// A study as a record.
 ///
 /// # Example
@@ -250,8 +308,12 @@ pub struct StudySummary {
     pub sfs_half_width: Option<f64>,
     /// The algorithmic singular points: θ2, …, θn (θ1 = 0) and |f(θ)|.
     pub algorithmic_singular_points: Vec<AlgorithmicPoint>,
-    /// How they were found: rounds of seeds, seeds, and points found by tracking.
+    /// How they were found: rounds of seeds, seeds, and points (curves, for a pose task)
+    /// found by tracking.
     pub algorithmic_search: SearchRecord,
+    /// For a pose task, the algorithmic singular curves, whose samples are
+    /// `algorithmic_singular_points` (empty for a position task).
+    pub algorithmic_curves: Vec<CurveSummary>,
     /// The proof of the critical points, where one was asked for.
     #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
     pub certificate: Option<super::StudyCertificate>,
@@ -441,6 +503,7 @@ impl<const N: usize> Study<N> {
             sfs_half_width: self.sfs.map(|e| e.half_width),
             algorithmic_singular_points: self.algorithmic.clone(),
             algorithmic_search: self.algorithmic_search,
+            algorithmic_curves: CurveSummary::of(&self.algorithmic_curves),
             certificate: self.certificate.clone(),
             partial: self.partial.clone(),
             meta: Meta {

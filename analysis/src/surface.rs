@@ -154,7 +154,7 @@ fn planar<const M: usize>(v: &SVector<f64, M>) -> Vector2<f64> {
 /// The point the first joints must reach, relative to the base, at q: the tip for a
 /// position task, the wrist (tip less the last link, read off the last Jacobian column:
 /// ∂p/∂θn is the link turned by 90°) for a pose task.
-fn reach_point<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+pub(crate) fn reach_point<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     q: &SVector<f64, N>,
 ) -> Vector2<f64> {

@@ -307,6 +307,31 @@ pub fn html(
         ]);
     }
     s += "</table>";
+    let curves = &summary.algorithmic_curves;
+    if !curves.is_empty() {
+        let _ = write!(
+            s,
+            "<p>They are samples, 0.05 rad apart, of {} algorithmic singular curves, each traced whole:</p><table id=\"algorithmic-curves\">",
+            curves.len()
+        );
+        s += &head(&["closed", "length", "|x|", "wrist radius", "samples"]);
+        for c in curves {
+            s += &row(&[
+                if c.closed {
+                    "closed".into()
+                } else {
+                    let ends: Vec<&str> = c.ends.iter().map(|e| e.words()).collect();
+                    format!("open: {}", ends.join("; "))
+                },
+                format!("{:.5}", c.length),
+                format!("{:.5} – {:.5}", c.radius[0], c.radius[1]),
+                c.wrist_radius
+                    .map_or("-".into(), |w| format!("{:.5} – {:.5}", w[0], w[1])),
+                format!("{} from row {}", c.samples, c.first_sample + 1),
+            ]);
+        }
+        s += "</table>";
+    }
 
     // figures
     let _ = write!(s, "<h2>Figures</h2>");

@@ -47,7 +47,9 @@ class Study:
     Its attributes mirror ``study.json``: ``arm`` (n, m, r), ``critical_points`` (each
     with ``theta``, ``h``, ``kind``, ``index``, ``component``...), ``components`` (with
     their Morse checks), ``tracking`` (runs with their outcomes), ``sfs_fraction``,
-    ``algorithmic_singular_points``, ``algorithmic_search``, ``meta`` and, where
+    ``algorithmic_singular_points``, ``algorithmic_search``, ``algorithmic_curves`` (for a
+    pose task the curves those points sample, each traced whole: ``closed``, ``length``,
+    ``radius``, ``first_sample``, ``samples``...; empty for a position task), ``meta`` and, where
     ``analyze(certify=...)`` asked for it, ``certificate`` (``None`` otherwise): its
     ``critical`` and ``algorithmic`` parts, each with ``system.boxes`` (each proven to
     hold one point), ``found_by_search`` and ``found_by_certificate`` (the points the
@@ -153,13 +155,33 @@ class Study:
             ]
             cols += [(f"theta_end_{k + 1}", "float", [t["theta_end"][k] for t in rows]) for k in range(n)]
             return cols
-        raise ArgumentError(f'table: `{table}`: give "critical_points" or "runs"')
+        if table == "algorithmic_curves":
+            rows = self._dict["algorithmic_curves"]
+            wrist = [c.get("wrist_radius") for c in rows]
+            return [
+                ("curve", "int", list(range(len(rows)))),
+                ("closed", "bool", [c["closed"] for c in rows]),
+                ("length", "float", [c["length"] for c in rows]),
+                ("radius_min", "float", [c["radius"][0] for c in rows]),
+                ("radius_max", "float", [c["radius"][1] for c in rows]),
+                ("wrist_radius_min", "float", [w[0] if w else None for w in wrist]),
+                ("wrist_radius_max", "float", [w[1] if w else None for w in wrist]),
+                ("singular_crossings", "int", [c["singular_crossings"] for c in rows]),
+                # an open curve's two ends, the end of least |x| first; none for a closed one
+                ("ends", "str", [" / ".join(c["ends"]) if c["ends"] else None for c in rows]),
+                ("first_sample", "int", [c["first_sample"] for c in rows]),
+                ("samples", "int", [c["samples"] for c in rows]),
+            ]
+        raise ArgumentError(f'table: `{table}`: give "critical_points", "runs" or "algorithmic_curves"')
 
     def to_pandas(self, table: str = "critical_points") -> Any:
         """The critical points (``table="critical_points"``: one row per point, θ per joint,
-        H, the largest principal curvature and each one, kind, Morse index, component) or
-        the tracking runs (``"runs"``: start, method, outcome, t_end, closed, θ at the end)
-        as a pandas DataFrame with typed columns: int64 (Int64, nullable, for the Morse
+        H, the largest principal curvature and each one, kind, Morse index, component), the
+        tracking runs (``"runs"``: start, method, outcome, t_end, closed, θ at the end) or,
+        for a pose task, the algorithmic singular curves (``"algorithmic_curves"``: closed,
+        length, range of |x| and of the wrist radius, kinematic singularities passed
+        through, the ends of an open one, its samples' rows in
+        ``algorithmic_singular_points``) as a pandas DataFrame with typed columns: int64 (Int64, nullable, for the Morse
         index, which a degenerate point lacks), float64, category for the words, boolean
         (nullable) for the flags. pandas is imported only here (``pip install pandas``)."""
         try:

@@ -207,3 +207,20 @@ def test_certify_says_why_a_prismatic_base_is_not_certified():
     arm = nullspace.Arm(joints=[nullspace.prismatic(0.5)] + [nullspace.revolute(1.0)] * 3)
     with pytest.raises(nullspace.AnalysisError, match="needs a revolute first joint"):
         arm.analyze(target=(1.5, 0.5), grid=16, certify=True)
+
+def test_a_pose_tasks_algorithmic_curves_are_a_table():
+    # the manipulability of a pose task does not change with the last joint: every curve
+    # is that joint's circle, of length 2π, through a fixed wrist
+    peer("pandas")
+    arm = nullspace.Arm(task="pose", joints=[nullspace.revolute(a) for a in (1.0, 0.8, 0.7, 0.5)])
+    study = arm.analyze(target=(1.5, 0.5, 0.3), line=(1.5, 0.5, 1.6, 0.6), grid=16)
+    curves = study.to_pandas("algorithmic_curves")
+    assert len(curves) == len(study.algorithmic_curves) >= 4
+    assert curves["closed"].all() and (curves["length"] - 2 * np.pi).abs().max() < 1e-6
+    assert (curves["wrist_radius_max"] - curves["wrist_radius_min"]).max() < 1e-9
+    assert curves["ends"].isna().all()
+    assert int(curves["samples"].sum()) == len(study.algorithmic_singular_points)
+    assert list(curves["first_sample"]) == list(np.cumsum([0] + list(curves["samples"]))[:-1])
+    # a position task has none
+    three = nullspace.Arm(joints=[nullspace.revolute(1.0)] * 3)
+    assert len(three.analyze(target=(1.5, 0.5), grid=16).to_pandas("algorithmic_curves")) == 0

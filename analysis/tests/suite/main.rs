@@ -3,6 +3,7 @@
 
 mod any_arm;
 mod certify;
+mod curves;
 mod enclosures;
 mod interrupt;
 mod limits;
