@@ -16,6 +16,7 @@ mod critical;
 mod curves;
 mod dopri;
 mod error;
+mod hidden;
 pub mod interrupt;
 mod limit;
 mod manifold;

@@ -4,6 +4,7 @@
 use nalgebra::{SMatrix, SVector};
 
 use super::dopri;
+use super::hidden::{Probe, first_hidden};
 use super::trajectory::Trajectory;
 use super::{AnalysisError, Torus};
 use nullspace_runtime::extended_system;
@@ -416,6 +417,13 @@ fn rates<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     .filter(|dq| dq.iter().all(|v| v.is_finite()))
 }
 
+/// Iterations over which a run must advance by [`STALL_PROGRESS`] of the task.
+const STALL_WINDOW: usize = 1000;
+
+/// The least share of the task a run advances in [`STALL_WINDOW`] iterations: slower is a
+/// stall (1e-7 of the task a step, where a run's steps are 1e-3 to 1e-1 of it).
+const STALL_PROGRESS: f64 = 1e-4;
+
 /// Where a located event may lie, as a share of the task's duration: bisection stops
 /// when the bracket is this narrow.
 const LOCATE_TOLERANCE: f64 = 1e-10;
@@ -511,6 +519,19 @@ pub fn track<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, 
         };
         stop(q, m).or(crossed)
     };
+    // how far the margins are from their thresholds, the least of them
+    let room = |m: &Margins| {
+        let above = |v: f64, threshold: f64| {
+            if v.is_nan() {
+                f64::INFINITY
+            } else {
+                v - threshold
+            }
+        };
+        above(m.sigma_j, opts.kinematic)
+            .min(above(m.algorithmic, opts.algorithmic))
+            .min(above(m.basis, opts.algorithmic))
+    };
     // where J_e cannot be solved, or the step collapses: a margin within ten times its
     // threshold names it, and with none the run stalled
     let failure = |m: &Margins| {
@@ -546,10 +567,20 @@ pub fn track<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, 
         return finish(failure(&before), t, q, samples);
     };
     let started = std::time::Instant::now();
-    for _ in 0..opts.max_steps {
+    // (iteration, t) where the current window of STALL_WINDOW iterations began
+    let mut window = (0, t);
+    for i in 0..opts.max_steps {
         crate::interrupt::check()?;
         if t >= t_end {
             return finish(Outcome::Completed, t, q, samples);
+        }
+        if i - window.0 == STALL_WINDOW {
+            // steps that stay 1e-7 of the task or shorter, without collapsing: the
+            // run chatters at a singularity the thresholds do not quite reach
+            if t - window.1 < STALL_PROGRESS * t_end {
+                return finish(failure(&before), t, q, samples);
+            }
+            window = (i, t);
         }
         if opts.time_limit.is_some_and(|l| started.elapsed() >= l) {
             return finish(Outcome::TimeLimit, t, q, samples);
@@ -559,11 +590,29 @@ pub fn track<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, 
         let (q5, err) = dopri::step(f, (t, &q), &k1, h, tol);
         if err <= 1.0 {
             let m = margins(arm, method, basis, &q5);
-            if let Some(o) = event(&before, &q5, &m) {
+            // an event at the step's end, or one its ends cannot show (two sign changes
+            // of det ZᵀBZ, a margin dipping below its threshold and back)
+            let found = event(&before, &q5, &m).map(|o| (h, q5, m, o)).or_else(|| {
+                let span = (q5 - q).norm();
+                let point = |s: f64, qs: SVector<f64, N>, ms: Margins| Probe {
+                    along: s,
+                    theta: span * s / h,
+                    room: event(&before, &qs, &ms).is_none().then(|| room(&ms)),
+                    state: (qs, ms),
+                };
+                let hit = first_hidden(point(0.0, q, before), point(h, q5, m), |s| {
+                    let (qs, e) = dopri::step(f, (t, &q), &k1, s, tol);
+                    (e.is_finite() && qs.iter().all(|v| v.is_finite()))
+                        .then(|| point(s, qs, margins(arm, method, basis, &qs)))
+                })?;
+                let (qs, ms) = hit.state;
+                Some((hit.along, qs, ms, event(&before, &qs, &ms)?))
+            });
+            if let Some((end, qe, me, o)) = found {
                 // bisect the step's length down to the first time the event holds; a
                 // non-finite trial step narrows the bracket but has no state to report,
                 // so the stop is the last finite one, at its own time
-                let (mut lo, mut hi, mut at) = (0.0, h, (h, q5, m, o));
+                let (mut lo, mut hi, mut at) = (0.0, end, (end, qe, me, o));
                 while hi - lo > LOCATE_TOLERANCE * t_end {
                     let mid = 0.5 * (lo + hi);
                     let (qm, e) = dopri::step(f, (t, &q), &k1, mid, tol);

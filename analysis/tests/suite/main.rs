@@ -8,4 +8,5 @@ mod enclosures;
 mod interrupt;
 mod limits;
 mod loops;
+mod stops;
 mod time_limit;
