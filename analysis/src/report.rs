@@ -266,9 +266,13 @@ impl<const N: usize> fmt::Display for Study<N> {
                             c.ends.iter().map(|e| e.words().to_string()).collect();
                         format!("open, ending at {}", words.join(" and at "))
                     };
+                    let through = match c.singular_crossings {
+                        0 => String::new(),
+                        k => format!(", through a kinematic singularity {k}×"),
+                    };
                     writeln!(
                         f,
-                        "    {ends}, length {:.5}, |x| {:.5}–{:.5}{wrist}",
+                        "    {ends}, length {:.5}, |x| {:.5}–{:.5}{wrist}{through}",
                         c.length, c.radius[0], c.radius[1]
                     )?;
                 }

@@ -314,7 +314,14 @@ pub fn html(
             "<p>They are samples, 0.05 rad apart, of {} algorithmic singular curves, each traced whole:</p><table id=\"algorithmic-curves\">",
             curves.len()
         );
-        s += &head(&["closed", "length", "|x|", "wrist radius", "samples"]);
+        s += &head(&[
+            "closed",
+            "length",
+            "|x|",
+            "wrist radius",
+            "kinematic singularities on it",
+            "samples (algorithmic_singular_points in study.json)",
+        ]);
         for c in curves {
             s += &row(&[
                 if c.closed {
@@ -327,7 +334,8 @@ pub fn html(
                 format!("{:.5} – {:.5}", c.radius[0], c.radius[1]),
                 c.wrist_radius
                     .map_or("-".into(), |w| format!("{:.5} – {:.5}", w[0], w[1])),
-                format!("{} from row {}", c.samples, c.first_sample + 1),
+                c.singular_crossings.to_string(),
+                format!("{}, from index {}", c.samples, c.first_sample),
             ]);
         }
         s += "</table>";
