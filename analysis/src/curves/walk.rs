@@ -1,0 +1,239 @@
+//! One direction's walk along an algorithmic curve: pseudo-arclength continuation, the
+//! tangent the null vector of [g ; det]'s Jacobian, the corrector Newton in the hyperplane
+//! normal to it; and the cubic Hermite arcs between its points.
+
+use nalgebra::{DMatrix, DVector, SVector};
+
+use super::CurveEnd;
+use super::CurveOptions;
+use crate::Torus;
+use crate::quotient::{self, KINEMATIC_GATE};
+use nullspace_runtime::{PlanarArm, minors};
+
+/// The most a step may turn the tangent, in radians, per unit of the step option: so that
+/// halving the step halves the turns too, where the curvature holds the steps short.
+pub(super) const MAX_TURN: f64 = 2.0;
+
+/// θ with its first coordinate (θ1) 0 and the others from v.
+pub(super) fn lift<const N: usize>(v: &DVector<f64>) -> SVector<f64, N> {
+    SVector::from_fn(|i, _| if i == 0 { 0.0 } else { v[i - 1] })
+}
+
+/// θ2, …, θn of q.
+pub(super) fn drop_base<const N: usize>(q: &SVector<f64, N>) -> DVector<f64> {
+    DVector::from_iterator(N - 1, q.iter().skip(1).copied())
+}
+
+/// The unit null vector of the (k − 1) × k `jac`: turned towards `along` when given
+/// (from the bordered system [jac; alongᵀ] t = e_k), else the eigenvector of jacᵀjac of
+/// least eigenvalue.
+pub(super) fn null_vector<const N: usize>(
+    jac: &DMatrix<f64>,
+    along: Option<&SVector<f64, N>>,
+) -> Option<SVector<f64, N>> {
+    let k = jac.ncols();
+    let t = match along {
+        Some(u) => {
+            let mut e = DVector::zeros(k);
+            e[k - 1] = 1.0;
+            bordered(jac, &drop_base(u)).lu().solve(&e)?
+        }
+        None => {
+            let eig = (jac.transpose() * jac).symmetric_eigen();
+            eig.eigenvectors.column(eig.eigenvalues.imin()).into_owned()
+        }
+    };
+    let n = t.norm();
+    (n.is_finite() && n > 0.0).then(|| lift(&(t / n)))
+}
+
+/// [jac; uᵀ]: square.
+fn bordered(jac: &DMatrix<f64>, u: &DVector<f64>) -> DMatrix<f64> {
+    let k = jac.ncols();
+    let mut a = jac.clone().insert_row(k - 1, 0.0);
+    a.set_row(k - 1, &u.transpose());
+    a
+}
+
+/// Why [`correct`] found no point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Miss {
+    /// An iterate came within the gate of a kinematic singularity.
+    Singular,
+    /// Newton did not contract.
+    Diverged,
+}
+
+/// Newton on [g ; det ; t·(q − p)] = 0 from p: the curve's point in the hyperplane through
+/// p normal to t, the equations' Jacobian there and the iterations taken.
+pub(super) fn correct<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    arm: &A,
+    p: &SVector<f64, N>,
+    t: &SVector<f64, N>,
+) -> Result<(SVector<f64, N>, DMatrix<f64>, usize), Miss> {
+    let system = |q: &SVector<f64, N>| {
+        quotient::system(arm, q).ok_or(
+            if minors::kinematic_ratio(&arm.jacobian(q)) < KINEMATIC_GATE {
+                Miss::Singular
+            } else {
+                Miss::Diverged
+            },
+        )
+    };
+    let mut q = *p;
+    let t = &drop_base(t);
+    let mut last = f64::INFINITY;
+    for it in 1..=10 {
+        let (r, jac) = system(&q)?;
+        let rhs = -r.clone().insert_row(r.len(), t.dot(&drop_base(&(q - p))));
+        let dq = bordered(&jac, t).lu().solve(&rhs).ok_or(Miss::Diverged)?;
+        let len = dq.norm();
+        if it > 2 && len > 0.5 * last {
+            return Err(Miss::Diverged);
+        }
+        q += lift::<N>(&dq);
+        last = len;
+        if len <= 1e-12 * (1.0 + q.norm()) {
+            let (r, jac) = system(&q)?;
+            return if r.norm() <= 1e-8 * (1.0 + jac.norm()) {
+                Ok((q, jac, it))
+            } else {
+                Err(Miss::Diverged)
+            };
+        }
+    }
+    Err(Miss::Diverged)
+}
+
+/// The tangents' length for the cubic Hermite arc from p to q with unit tangents t, u:
+/// c / cos²(θ/4) for a chord c and a turn θ, with which the cubic follows a circular arc
+/// to O(θ⁶) (the chord alone, to O(θ⁴)).
+pub(super) fn handle<const N: usize>(
+    p: &SVector<f64, N>,
+    t: &SVector<f64, N>,
+    q: &SVector<f64, N>,
+    u: &SVector<f64, N>,
+) -> f64 {
+    let turn = t.dot(u).clamp(-1.0, 1.0).acos();
+    (q - p).norm() / (turn / 4.0).cos().powi(2)
+}
+
+/// The length of the cubic Hermite arc from p to q with unit tangents t, u (3-point
+/// Gauss–Legendre), the curve's own to far less than the chord's O(h³) a step.
+fn hermite_length<const N: usize>(
+    p: &SVector<f64, N>,
+    t: &SVector<f64, N>,
+    q: &SVector<f64, N>,
+    u: &SVector<f64, N>,
+) -> f64 {
+    let chord = q - p;
+    let m = handle(p, t, q, u);
+    let speed = |s: f64| {
+        (chord * (6.0 * s - 6.0 * s * s)
+            + t * (m * (3.0 * s * s - 4.0 * s + 1.0))
+            + u * (m * (3.0 * s * s - 2.0 * s)))
+            .norm()
+    };
+    let a = (0.6f64).sqrt() / 2.0;
+    (5.0 * speed(0.5 - a) + 8.0 * speed(0.5) + 5.0 * speed(0.5 + a)) / 18.0
+}
+
+/// One direction's walk along a curve.
+pub(super) struct Walk<const N: usize> {
+    pub(super) points: Vec<SVector<f64, N>>,
+    pub(super) tangents: Vec<SVector<f64, N>>,
+    pub(super) arc: Vec<f64>,
+    /// `None` when it came back to the start.
+    pub(super) end: Option<CurveEnd>,
+}
+
+/// Walks from `start` along `t0` until the curve closes (if `close`) or ends.
+pub(super) fn walk<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    arm: &A,
+    start: &SVector<f64, N>,
+    t0: &SVector<f64, N>,
+    options: &CurveOptions,
+    close: bool,
+) -> Walk<N> {
+    let torus = Torus::of_arm(arm);
+    let mut w = Walk {
+        points: vec![*start],
+        tangents: vec![*t0],
+        arc: vec![0.0],
+        end: Some(CurveEnd::StepLimit),
+    };
+    let (mut q, mut t) = (*start, *t0);
+    let mut h = options.step;
+    let max_turn = MAX_TURN * options.step;
+    let mut left = false;
+    for _ in 0..options.max_steps {
+        let attempt = |h: f64, turn: f64| {
+            let p = q + t * h;
+            let (qn, jac, it) = correct(arm, &p, &t)?;
+            let tn = null_vector(&jac, Some(&t)).ok_or(Miss::Diverged)?;
+            // turned little and landed near the prediction
+            if tn.dot(&t) > turn.cos() && (qn - p).norm() < 0.25 * h {
+                Ok((qn, tn, it))
+            } else {
+                Err(Miss::Diverged)
+            }
+        };
+        let next = loop {
+            match attempt(h, max_turn) {
+                Ok(step) => break Some(step),
+                // a symmetric curve can pass through a kinematic singularity (a point
+                // where Z is undefined): step over it, with a longer step
+                Err(Miss::Singular) => {
+                    let over = (1..=4)
+                        .map(|j| h * f64::from(1 << j))
+                        .take_while(|&l| l <= 4.0 * options.step)
+                        .find_map(|l| attempt(l, 4.0 * max_turn).ok());
+                    if over.is_some() {
+                        break over;
+                    }
+                }
+                Err(Miss::Diverged) => {}
+            }
+            h *= 0.5;
+            if h < options.min_step {
+                break None;
+            }
+        };
+        let Some((qn, tn, it)) = next else {
+            let ratio = minors::kinematic_ratio(&arm.jacobian(&q));
+            w.end = Some(if ratio < 10.0 * KINEMATIC_GATE {
+                CurveEnd::KinematicSingularity
+            } else {
+                CurveEnd::Stalled
+            });
+            return w;
+        };
+        let arc = w.arc[w.arc.len() - 1];
+        if close && left {
+            // back at the start on the torus: it lies on this step's chord
+            let s = torus.difference(start, &q);
+            let d = qn - q;
+            let lambda = s.dot(&d) / d.dot(&d);
+            if (-1e-9..=1.0 + 1e-9).contains(&lambda)
+                && (s - d * lambda).norm() < 0.1 * d.norm()
+                && t.dot(t0) > 0.0
+            {
+                let end = q + s;
+                w.arc.push(arc + hermite_length(&q, &t, &end, t0));
+                w.points.push(end);
+                w.tangents.push(*t0);
+                w.end = None;
+                return w;
+            }
+        }
+        w.arc.push(arc + hermite_length(&q, &t, &qn, &tn));
+        left |= torus.distance(&qn, start) > 2.0 * (qn - q).norm();
+        if it <= 3 {
+            h = (1.5 * h).min(options.step);
+        }
+        w.points.push(qn);
+        w.tangents.push(tn);
+        (q, t) = (qn, tn);
+    }
+    w
+}
