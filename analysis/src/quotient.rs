@@ -217,7 +217,7 @@ where
     if M == 3 {
         let curves =
             CurveSearch::until_no_new_curve(arm, seeds, span, seeds, &CurveOptions::default())?;
-        return Ok(curves.curves.into_iter().flat_map(|c| c.samples).collect());
+        return Ok(curves.samples().points);
     }
     let mut search = AlgorithmicSearch::default();
     search.round(arm, seeds, span)?;
@@ -286,10 +286,7 @@ impl AlgorithmicSearch {
                 max_seeds,
                 &CurveOptions::default(),
             )?;
-            return Ok(Self {
-                points: curves.curves.into_iter().flat_map(|c| c.samples).collect(),
-                record: curves.record,
-            });
+            return Ok(curves.samples());
         }
         let mut search = Self::default();
         search.record.converged = until_quiet(first, max_seeds, |size| {

@@ -404,6 +404,9 @@ impl<const N: usize> Study<N> {
                 }
             }
         }
+        if M == 3 {
+            algorithmic = curves.samples();
+        }
         let sfs = if !whole && revolute_base {
             deadline.stage("the SFS fraction", || {
                 sfs_fraction(
@@ -430,20 +433,8 @@ impl<const N: usize> Study<N> {
             runs,
             map,
             sfs,
-            algorithmic: if M == 3 {
-                curves
-                    .curves
-                    .iter()
-                    .flat_map(|c| c.samples.clone())
-                    .collect()
-            } else {
-                algorithmic.points
-            },
-            algorithmic_search: if M == 3 {
-                curves.record
-            } else {
-                algorithmic.record
-            },
+            algorithmic: algorithmic.points,
+            algorithmic_search: algorithmic.record,
             algorithmic_curves: curves.curves,
             certificate: None,
             partial: deadline.partial(),

@@ -9,7 +9,7 @@ mod walk;
 
 use nalgebra::SVector;
 
-use super::quotient::{self, AlgorithmicPoint, SearchRecord};
+use super::quotient::{self, AlgorithmicPoint, AlgorithmicSearch, SearchRecord};
 use super::{AnalysisError, Torus};
 use nullspace_runtime::PlanarArm;
 use trace::Trace;
@@ -155,6 +155,26 @@ impl<const N: usize> CurveSearch<N> {
             Ok(search.add_seeds(arm, &seeds)? > 0)
         })?;
         Ok(search)
+    }
+
+    /// The curves' samples, in the curves' order, with how they were found: what
+    /// [`Study::algorithmic`](crate::Study::algorithmic) and `algorithmic_search` hold.
+    ///
+    /// # Example
+    /// ```
+    /// use nullspace_runtime::{DhArm, Joint, Task};
+    /// use nullspace_analysis::{CurveOptions, CurveSearch};
+    /// let arm = DhArm::<4, 3, 1>::new(Task::Pose, [Joint::revolute(1.0); 4]).unwrap();
+    /// let s = CurveSearch::until_no_new_curve(&arm, 100, 1.0, 1600, &CurveOptions::default()).unwrap();
+    /// let points = s.samples();
+    /// assert_eq!(points.points.len(), s.curves.iter().map(|c| c.samples.len()).sum::<usize>());
+    /// assert_eq!(points.record, s.record);
+    /// ```
+    pub fn samples(&self) -> AlgorithmicSearch {
+        AlgorithmicSearch {
+            points: self.curves.iter().flat_map(|c| c.samples.clone()).collect(),
+            record: self.record,
+        }
     }
 
     /// An empty search with these steps.

@@ -119,11 +119,10 @@ impl<const N: usize> Trace<N> {
         };
         let wrist = |q: &SVector<f64, N>| crate::surface::reach_point(arm, q).norm();
         let radii: Vec<f64> = self.points.iter().map(radius).collect();
-        let range = |f: &dyn Fn(&SVector<f64, N>) -> f64| {
-            let values: Vec<f64> = self.points.iter().map(f).collect();
+        let range = |values: &[f64], f: &dyn Fn(&SVector<f64, N>) -> f64| {
             [
-                self.extremum(arm, &values, f, 1.0).1,
-                self.extremum(arm, &values, f, -1.0).1,
+                self.extremum(arm, values, f, 1.0).1,
+                self.extremum(arm, values, f, -1.0).1,
             ]
         };
         let revolute_wrist = arm.joint_kinds()[N - 1] == JointKind::Revolute;
@@ -192,9 +191,12 @@ impl<const N: usize> Trace<N> {
             closed: self.ends.is_none(),
             ends,
             length,
-            radius: range(&radius),
+            radius: range(&radii, &radius),
             singular_crossings: self.crossings(arm),
-            wrist_radius: revolute_wrist.then(|| range(&wrist)),
+            wrist_radius: revolute_wrist.then(|| {
+                let wrists: Vec<f64> = self.points.iter().map(wrist).collect();
+                range(&wrists, &wrist)
+            }),
             samples,
         }
     }
