@@ -240,7 +240,12 @@ class Study:
             partial = d.get("partial")
             head = (
                 f"<p>A {a['n']}-joint arm (m = {a['m']}, r = {a['r']}): SFS fraction {sfs}, "
-                f"{len(d['algorithmic_singular_points'])} algorithmic singular points"
+                # a pose task's points are samples of its curves: count the curves
+                + (
+                    f"{len(d['algorithmic_curves'])} algorithmic singular curves"
+                    if d["algorithmic_curves"]
+                    else f"{len(d['algorithmic_singular_points'])} algorithmic singular points"
+                )
                 + ("; certified (see <code>study.certificate</code>)" if d.get("certificate") else "")
                 + "</p>"
                 + (

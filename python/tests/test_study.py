@@ -221,6 +221,8 @@ def test_a_pose_tasks_algorithmic_curves_are_a_table():
     assert curves["ends"].isna().all()
     assert int(curves["samples"].sum()) == len(study.algorithmic_singular_points)
     assert list(curves["first_sample"]) == list(np.cumsum([0] + list(curves["samples"]))[:-1])
+    # the notebook view counts curves, not their samples
+    assert f"{len(curves)} algorithmic singular curves" in study._repr_html_()
     # a position task has none
     three = nullspace.Arm(joints=[nullspace.revolute(1.0)] * 3)
     assert len(three.analyze(target=(1.5, 0.5), grid=16).to_pandas("algorithmic_curves")) == 0
