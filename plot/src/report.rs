@@ -287,12 +287,21 @@ pub fn html(
         let _ = write!(s, "<p>SFS fraction {p:.4}{hw}.</p>");
     }
     let alg = &summary.algorithmic_singular_points;
+    // a pose task's points are samples of its curves, in the curves' order
+    let (what, order) = if summary.algorithmic_curves.is_empty() {
+        ("algorithmic singular points", "by radius")
+    } else {
+        (
+            "samples of the algorithmic singular curves",
+            "in the curves' order",
+        )
+    };
     let _ = write!(
         s,
-        "<p>{} algorithmic singular points (g = 0, det ZᵀBZ = 0){}.</p><table id=\"algorithmic\">",
+        "<p>{} {what} (g = 0, det ZᵀBZ = 0){}.</p><table id=\"algorithmic\">",
         alg.len(),
         if alg.len() > ALGORITHMIC_ROWS {
-            format!("; the first {ALGORITHMIC_ROWS} by radius, all in study.json")
+            format!("; the first {ALGORITHMIC_ROWS} {order}, all in study.json")
         } else {
             String::new()
         }
@@ -311,7 +320,7 @@ pub fn html(
     if !curves.is_empty() {
         let _ = write!(
             s,
-            "<p>They are samples, 0.05 rad apart, of {} algorithmic singular curves, each traced whole:</p><table id=\"algorithmic-curves\">",
+            "<p>The samples, 0.05 rad of arc apart, are of {} algorithmic singular curves, each traced whole:</p><table id=\"algorithmic-curves\">",
             curves.len()
         );
         s += &head(&[
