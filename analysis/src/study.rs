@@ -393,14 +393,21 @@ impl<const N: usize> Study<N> {
         // to an algorithmic point: one the seeds missed joins them
         let mut algorithmic = algorithmic;
         if revolute_base {
-            for run in &runs {
-                let t = &run.tracking;
-                if t.outcome == Outcome::AlgorithmicSingularity {
-                    if M == 3 {
-                        curves.add_from(arm, &t.theta_end);
-                    } else {
-                        algorithmic.add_from(arm, &t.theta_end);
+            let stops = runs
+                .iter()
+                .map(|run| &run.tracking)
+                .filter(|t| t.outcome == Outcome::AlgorithmicSingularity);
+            if M == 3 {
+                // a curve is traced whole, which can take long: under the deadline
+                deadline.stage("the algorithmic curves where runs stopped", || {
+                    for t in stops {
+                        curves.add_from(arm, &t.theta_end)?;
                     }
+                    Ok(())
+                })?;
+            } else {
+                for t in stops {
+                    algorithmic.add_from(arm, &t.theta_end);
                 }
             }
         }

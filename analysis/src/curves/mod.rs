@@ -55,8 +55,12 @@ pub enum CurveEnd {
     /// followed until H/|J|^m falls to 1e-6).
     KinematicSingularity,
     /// The corrector fails at the smallest step away from a kinematic singularity: where
-    /// two curves meet or the equations' Jacobian loses rank.
+    /// two curves meet (the equations' Jacobian loses rank), or where the criterion's
+    /// derivatives change faster than the central differences of det ZᵀBZ follow.
     Stalled,
+    /// It comes back onto a stretch it has passed already, not through its start: where
+    /// two branches meet, or run closer than the steps can tell apart.
+    Rejoined,
     /// The step limit came first.
     StepLimit,
 }
@@ -72,7 +76,10 @@ impl CurveEnd {
     pub fn words(self) -> &'static str {
         match self {
             Self::KinematicSingularity => "a kinematic singularity",
-            Self::Stalled => "a point where the corrector fails (curves meeting)",
+            Self::Stalled => {
+                "a point where the corrector fails (curves meeting, or steep derivatives)"
+            }
+            Self::Rejoined => "a stretch of itself passed before (branches meeting)",
             Self::StepLimit => "the step limit",
         }
     }
@@ -134,7 +141,8 @@ impl<const N: usize> CurveSearch<N> {
     ///
     /// # Errors
     /// [`AnalysisError::InvalidOption`] for a position task, without a revolute base, or
-    /// for steps not 0 < `min_step` ≤ `step`; [`AnalysisError::Interrupted`] on Ctrl-C.
+    /// for steps not 0 < `min_step` ≤ `step`; [`AnalysisError::Interrupted`] on Ctrl-C or
+    /// past the study's deadline.
     pub fn until_no_new_curve<const M: usize, const R: usize, A>(
         arm: &A,
         first: usize,
@@ -234,8 +242,7 @@ impl<const N: usize> CurveSearch<N> {
         })?;
         let before = self.traces.len();
         for q in landed.into_iter().flatten() {
-            crate::interrupt::check()?;
-            self.add(arm, &q);
+            self.add(arm, &q)?;
         }
         self.record.seeds += seeds.len();
         self.record.rounds += 1;
@@ -254,18 +261,24 @@ impl<const N: usize> CurveSearch<N> {
     /// let mut s = CurveSearch::until_no_new_curve(&arm, 200, 1.0, 3200, &CurveOptions::default()).unwrap();
     /// let on = &s.curves[0].samples[3];
     /// let q = [0.3, on.theta[0], on.theta[1], on.theta[2]].into();
-    /// assert!(!s.add_from(&arm, &q)); // on a curve traced already
+    /// assert!(!s.add_from(&arm, &q).unwrap()); // on a curve traced already
     /// ```
+    ///
+    /// # Errors
+    /// [`AnalysisError::Interrupted`] on Ctrl-C or past the study's deadline.
     pub fn add_from<const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
         &mut self,
         arm: &A,
         q: &SVector<f64, N>,
-    ) -> bool {
+    ) -> Result<bool, AnalysisError> {
         let mut q = *q;
         q[0] = 0.0;
-        let added = quotient::refine(arm, q).is_some_and(|q| self.add(arm, &q));
+        let added = match quotient::refine(arm, q) {
+            Some(q) => self.add(arm, &q)?,
+            None => false,
+        };
         self.record.found_by_tracking += usize::from(added);
-        added
+        Ok(added)
     }
 
     /// Traces the curve through q, a point of the set, unless q lies on one traced already.
@@ -273,23 +286,23 @@ impl<const N: usize> CurveSearch<N> {
         &mut self,
         arm: &A,
         q: &SVector<f64, N>,
-    ) -> bool {
+    ) -> Result<bool, AnalysisError> {
         let options = self.options.unwrap_or_default();
         let torus = Torus::of_arm(arm);
         // a projected seed lies on its curve, and a chord of a step h turning at most
         // MAX_TURN·h strays less than MAX_TURN·h²/8 ≤ 0.025 h from it (h ≤ 0.1)
         let near = 0.1 * options.step;
         if self.traces.iter().any(|t| t.distance(&torus, q) < near) {
-            return false;
+            return Ok(false);
         }
-        let Some(trace) = Trace::through(arm, q, &options) else {
-            return false;
+        let Some(trace) = Trace::through(arm, q, &options)? else {
+            return Ok(false);
         };
         let curve = trace.curve(arm);
         let at = self.curves.partition_point(|c| order(c, &curve).is_lt());
         self.curves.insert(at, curve);
         self.traces.push(trace);
-        true
+        Ok(true)
     }
 }
 

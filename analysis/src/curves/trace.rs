@@ -7,7 +7,7 @@ use nalgebra::SVector;
 use super::walk::{correct, handle, null_vector, walk};
 use super::{AlgorithmicCurve, CurveEnd, CurveOptions};
 use crate::quotient::{AlgorithmicPoint, CURVE_SPACING, KINEMATIC_GATE};
-use crate::{Torus, quotient};
+use crate::{AnalysisError, Torus, quotient};
 use nullspace_runtime::{JointKind, PlanarArm, minors};
 
 /// A traced curve: points on it (θ1 = 0, unwrapped along the curve), the unit tangent at
@@ -23,24 +23,28 @@ pub(super) struct Trace<const N: usize> {
 
 impl<const N: usize> Trace<N> {
     /// The whole curve through q: one walk if it closes, else one each way, joined.
+    ///
+    /// # Errors
+    /// [`AnalysisError::Interrupted`] on Ctrl-C or past the study's deadline.
     pub(super) fn through<const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
         arm: &A,
         q: &SVector<f64, N>,
         options: &CurveOptions,
-    ) -> Option<Self> {
-        let (_, jac) = quotient::system(arm, q)?;
-        let t0 = null_vector(&jac, None)?;
-        let ahead = walk(arm, q, &t0, options, true);
+    ) -> Result<Option<Self>, AnalysisError> {
+        let Some(t0) = quotient::system(arm, q).and_then(|(_, jac)| null_vector(&jac, None)) else {
+            return Ok(None);
+        };
+        let ahead = walk(arm, q, &t0, options, true)?;
         let Some(finish) = ahead.end else {
-            return Some(Self {
+            return Ok(Some(Self {
                 points: ahead.points,
                 tangents: ahead.tangents,
                 arc: ahead.arc,
                 ends: None,
             })
-            .filter(|t| t.points.len() >= 3);
+            .filter(|t| t.points.len() >= 3));
         };
-        let back = walk(arm, q, &-t0, options, false);
+        let back = walk(arm, q, &-t0, options, false)?;
         let start = back.end.unwrap_or(CurveEnd::Stalled);
         let total = back.arc[back.arc.len() - 1];
         let mut trace = Self {
@@ -53,7 +57,7 @@ impl<const N: usize> Trace<N> {
         trace.tangents.extend(&ahead.tangents[1..]);
         trace.arc.extend(ahead.arc[1..].iter().map(|a| a + total));
         // a point alone (both walks failed at once) is no curve
-        (trace.points.len() >= 2).then_some(trace)
+        Ok((trace.points.len() >= 2).then_some(trace))
     }
 
     fn length(&self) -> f64 {

@@ -2,12 +2,14 @@
 //! tangent the null vector of [g ; det]'s Jacobian, the corrector Newton in the hyperplane
 //! normal to it; and the cubic Hermite arcs between its points.
 
+use std::collections::HashMap;
+
 use nalgebra::{DMatrix, DVector, SVector};
 
 use super::CurveEnd;
 use super::CurveOptions;
-use crate::Torus;
 use crate::quotient::{self, KINEMATIC_GATE};
+use crate::{AnalysisError, Torus};
 use nullspace_runtime::{PlanarArm, minors};
 
 /// The most a step may turn the tangent, in radians, per unit of the step option: so that
@@ -138,6 +140,70 @@ fn hermite_length<const N: usize>(
     (5.0 * speed(0.5 - a) + 8.0 * speed(0.5) + 5.0 * speed(0.5 + a)) / 18.0
 }
 
+/// The walk's points by cell of the torus (two steps wide): where a walk that comes back
+/// onto itself other than through its start is caught, so that it ends rather than
+/// circling until the step limit.
+struct Visited<const N: usize> {
+    torus: Torus<N>,
+    /// The step: every chord's ends lie within it of any point on the chord.
+    step: f64,
+    cells: HashMap<[i64; N], Vec<usize>>,
+}
+
+impl<const N: usize> Visited<N> {
+    fn cell(&self, x: f64) -> i64 {
+        (x / (2.0 * self.step)).floor() as i64
+    }
+
+    fn insert(&mut self, i: usize, q: &SVector<f64, N>) {
+        let q = self.torus.wrap(q);
+        let key = std::array::from_fn(|k| self.cell(q[k]));
+        self.cells.entry(key).or_default().push(i);
+    }
+
+    /// The points in the cells the box of a step about q meets (at most two a coordinate).
+    fn near(&self, q: &SVector<f64, N>) -> Vec<usize> {
+        let q = self.torus.wrap(q);
+        // (θ1 is 0 throughout)
+        let span: [(i64, i64); N] = std::array::from_fn(|k| {
+            let h = if k == 0 { 0.0 } else { self.step };
+            (self.cell(q[k] - h), self.cell(q[k] + h))
+        });
+        let mut found = Vec::new();
+        for mask in 0..1usize << N {
+            if (0..N).any(|k| mask >> k & 1 == 1 && span[k].0 == span[k].1) {
+                continue;
+            }
+            let key = std::array::from_fn(|k| {
+                if mask >> k & 1 == 1 {
+                    span[k].1
+                } else {
+                    span[k].0
+                }
+            });
+            found.extend(self.cells.get(&key).into_iter().flatten());
+        }
+        found
+    }
+
+    /// Whether qn, going along u, lies on a chord of `w` at least `behind` of arc back.
+    fn passed(&self, w: &Walk<N>, qn: &SVector<f64, N>, u: &SVector<f64, N>, behind: f64) -> bool {
+        let now = w.arc[w.arc.len() - 1];
+        self.near(qn).into_iter().any(|j| {
+            let Some(next) = w.points.get(j + 1) else {
+                return false;
+            };
+            let s = self.torus.difference(qn, &w.points[j]);
+            let d = next - w.points[j];
+            let lambda = s.dot(&d) / d.dot(&d);
+            now - w.arc[j + 1] > behind
+                && (0.0..=1.0).contains(&lambda)
+                && (s - d * lambda).norm() < 0.1 * d.norm()
+                && w.tangents[j].dot(u) > 0.0
+        })
+    }
+}
+
 /// One direction's walk along a curve.
 pub(super) struct Walk<const N: usize> {
     pub(super) points: Vec<SVector<f64, N>>,
@@ -148,13 +214,16 @@ pub(super) struct Walk<const N: usize> {
 }
 
 /// Walks from `start` along `t0` until the curve closes (if `close`) or ends.
+///
+/// # Errors
+/// [`AnalysisError::Interrupted`] on Ctrl-C or past the study's deadline.
 pub(super) fn walk<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
     arm: &A,
     start: &SVector<f64, N>,
     t0: &SVector<f64, N>,
     options: &CurveOptions,
     close: bool,
-) -> Walk<N> {
+) -> Result<Walk<N>, AnalysisError> {
     let torus = Torus::of_arm(arm);
     let mut w = Walk {
         points: vec![*start],
@@ -166,7 +235,14 @@ pub(super) fn walk<const N: usize, const M: usize, const R: usize, A: PlanarArm<
     let mut h = options.step;
     let max_turn = MAX_TURN * options.step;
     let mut left = false;
+    let mut visited = Visited {
+        torus,
+        step: options.step,
+        cells: HashMap::new(),
+    };
+    visited.insert(0, start);
     for _ in 0..options.max_steps {
+        crate::interrupt::check()?;
         let attempt = |h: f64, turn: f64| {
             let p = q + t * h;
             let (qn, jac, it) = correct(arm, &p, &t)?;
@@ -206,7 +282,7 @@ pub(super) fn walk<const N: usize, const M: usize, const R: usize, A: PlanarArm<
             } else {
                 CurveEnd::Stalled
             });
-            return w;
+            return Ok(w);
         };
         let arc = w.arc[w.arc.len() - 1];
         if close && left {
@@ -223,17 +299,97 @@ pub(super) fn walk<const N: usize, const M: usize, const R: usize, A: PlanarArm<
                 w.points.push(end);
                 w.tangents.push(*t0);
                 w.end = None;
-                return w;
+                return Ok(w);
             }
+        }
+        if visited.passed(&w, &qn, &tn, 4.0 * options.step) {
+            w.end = Some(CurveEnd::Rejoined);
+            return Ok(w);
         }
         w.arc.push(arc + hermite_length(&q, &t, &qn, &tn));
         left |= torus.distance(&qn, start) > 2.0 * (qn - q).norm();
         if it <= 3 {
             h = (1.5 * h).min(options.step);
         }
+        visited.insert(w.points.len(), &qn);
         w.points.push(qn);
         w.tangents.push(tn);
         (q, t) = (qn, tn);
     }
-    w
+    Ok(w)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nullspace_runtime::JointKind;
+
+    /// A walk of `laps` turns round the circle of radius 0.5 about (1, 1) in θ2–θ3, 0.05 of
+    /// arc a step, its points indexed as the walk indexes them.
+    fn circle(laps: f64) -> (Walk<3>, Visited<3>) {
+        let torus = Torus::new(&[JointKind::Revolute; 3]);
+        let at = |s: f64| {
+            let a = s / 0.5;
+            (
+                SVector::<f64, 3>::new(0.0, 1.0 + 0.5 * a.cos(), 1.0 + 0.5 * a.sin()),
+                SVector::<f64, 3>::new(0.0, -a.sin(), a.cos()),
+            )
+        };
+        let steps = (laps * std::f64::consts::TAU * 0.5 / 0.05) as usize;
+        let mut w = Walk {
+            points: vec![],
+            tangents: vec![],
+            arc: vec![],
+            end: None,
+        };
+        let mut visited = Visited {
+            torus,
+            step: 0.05,
+            cells: HashMap::new(),
+        };
+        for k in 0..=steps {
+            let (p, t) = at(0.05 * k as f64);
+            visited.insert(k, &p);
+            w.points.push(p);
+            w.tangents.push(t);
+            w.arc.push(0.05 * k as f64);
+        }
+        (w, visited)
+    }
+
+    /// Whether the point of arc s of the circle, `off` outside it, going the way `dir`
+    /// says, lies on a stretch of `w` 0.2 or more of arc back.
+    fn passed(w: &Walk<3>, visited: &Visited<3>, s: f64, dir: f64, off: f64) -> bool {
+        let a = s / 0.5;
+        let r = 0.5 + off;
+        let p = SVector::<f64, 3>::new(0.0, 1.0 + r * a.cos(), 1.0 + r * a.sin());
+        let t = SVector::<f64, 3>::new(0.0, -a.sin(), a.cos()) * dir;
+        visited.passed(w, &p, &t, 0.2)
+    }
+
+    #[test]
+    fn a_walk_that_comes_round_again_is_caught_where_it_passed() {
+        let (w, visited) = circle(1.5);
+        // between two points of the first lap, the way it went: caught, wherever the
+        // cells' edges fall
+        for k in 0..40 {
+            assert!(passed(&w, &visited, 0.3 + 0.0123 * f64::from(k), 1.0, 0.0));
+        }
+        // the other way, or a branch 0.01 beside it: not the same stretch
+        assert!(!passed(&w, &visited, 1.0125, -1.0, 0.0));
+        assert!(!passed(&w, &visited, 1.0125, 1.0, 0.01));
+        // wrapped by 2π in θ3 it is the same place on the torus
+        let p = (w.points[20] + w.points[21]) * 0.5;
+        let shifted = p + SVector::<f64, 3>::new(0.0, 0.0, std::f64::consts::TAU);
+        assert!(visited.passed(&w, &shifted, &w.tangents[20], 0.2));
+    }
+
+    #[test]
+    fn the_stretch_just_walked_is_no_return() {
+        let (w, visited) = circle(0.9);
+        let end = w.arc[w.arc.len() - 1];
+        assert!(!passed(&w, &visited, end - 0.1, 1.0, 0.0));
+        // but 0.2 of arc back it is
+        assert!(passed(&w, &visited, end - 0.3, 1.0, 0.0));
+    }
 }

@@ -132,7 +132,12 @@ mod soak {
     use nullspace_interp::description::parse;
     use nullspace_interp::{ArmWork, Interpreted};
 
-    /// Far above the slowest design seen (a few seconds): a design past it hangs.
+    /// Each study's time limit: most designs take a few seconds, but the algorithmic
+    /// curves of a 7R pose arm take minutes (design 14: 164 s in release), and a study
+    /// cut short by its limit is a result too (the stage under way stops).
+    const LIMIT: f64 = 60.0;
+
+    /// Far above the limit: a design past it hangs.
     const BOUND: Duration = Duration::from_secs(240);
 
     /// A xorshift generator: the designs are the same on every run.
@@ -204,18 +209,22 @@ mod soak {
     }
 
     impl ArmWork for Run {
-        type Output = Result<usize, Error>;
+        type Output = Result<bool, Error>;
         fn on<const N: usize, const M: usize, const R: usize>(
             self,
             arm: &Interpreted<N, M, R>,
         ) -> Self::Output {
             let study = Study::run(arm, &self.options)?;
+            if let Some(partial) = &study.partial {
+                // what was left undone is named
+                assert!(!partial.not_done.is_empty());
+            }
             let json = serde_json::to_vec(&study.summary(None)).map_err(|e| Error::Internal {
                 step: "serialising",
                 detail: e.to_string(),
             })?;
             nullspace_commands::output::write_atomic(&self.out, &json)?;
-            Ok(study.points.len())
+            Ok(study.partial.is_some())
         }
     }
 
@@ -267,6 +276,7 @@ mod soak {
                 seed_grid: 32,
                 track,
                 starts: Starts::Maxima,
+                time_limit: Some(LIMIT),
                 ..StudyOptions::paper(reach)
             };
             let (tx, rx) = mpsc::channel();
@@ -292,14 +302,18 @@ mod soak {
                 slowest = (took, label.clone());
             }
             let key = match &result {
-                Ok(_) => {
+                Ok(cut) => {
                     let json: serde_json::Value =
                         serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
                     assert!(
                         json["critical_points"].is_array(),
                         "{label}: study.json whole"
                     );
-                    "study written".to_string()
+                    if *cut {
+                        "study written, cut short by the time limit".to_string()
+                    } else {
+                        "study written".to_string()
+                    }
                 }
                 Err(Error::Analysis(e)) => {
                     assert!(!out.exists(), "{label}: no study.json after {e}");
