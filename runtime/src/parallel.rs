@@ -40,6 +40,17 @@ pub fn map<U: Send>(count: usize, f: impl Fn(usize) -> U + Sync) -> Vec<U> {
         .collect()
 }
 
+/// How many tasks run at once: the size of rayon's pool (`RAYON_NUM_THREADS`, else the
+/// machine's cores).
+///
+/// # Example
+/// ```
+/// assert!(nullspace_runtime::parallel::threads() >= 1);
+/// ```
+pub fn threads() -> usize {
+    rayon::current_num_threads()
+}
+
 /// `f(i)` for every `i < count`, in parallel.
 ///
 /// # Example

@@ -241,8 +241,29 @@ impl<const N: usize> CurveSearch<N> {
             quotient::refine(arm, q)
         })?;
         let before = self.traces.len();
-        for q in landed.into_iter().flatten() {
-            self.add(arm, &q)?;
+        let options = self.options.unwrap_or_default();
+        let mut landed = landed.into_iter().flatten();
+        // as many traces at once as there are threads, then kept in the seeds' order: the
+        // curves a sequential loop would trace (a point on a curve kept before it in its
+        // batch is dropped), at the cost of a curve traced twice in a batch
+        loop {
+            let batch: Vec<SVector<f64, N>> = landed
+                .by_ref()
+                .filter(|q| !self.on_traced(arm, q))
+                .take(nullspace_runtime::parallel::threads())
+                .collect();
+            if batch.is_empty() {
+                break;
+            }
+            let traces =
+                crate::interrupt::map(batch.len(), |i| Trace::through(arm, &batch[i], &options))?;
+            for (q, trace) in batch.iter().zip(traces) {
+                if let Some(trace) = trace?
+                    && !self.on_traced(arm, q)
+                {
+                    self.insert(arm, trace);
+                }
+            }
         }
         self.record.seeds += seeds.len();
         self.record.rounds += 1;
@@ -287,22 +308,39 @@ impl<const N: usize> CurveSearch<N> {
         arm: &A,
         q: &SVector<f64, N>,
     ) -> Result<bool, AnalysisError> {
-        let options = self.options.unwrap_or_default();
+        if self.on_traced(arm, q) {
+            return Ok(false);
+        }
+        let Some(trace) = Trace::through(arm, q, &self.options.unwrap_or_default())? else {
+            return Ok(false);
+        };
+        self.insert(arm, trace);
+        Ok(true)
+    }
+
+    /// Whether q lies on a curve traced already.
+    fn on_traced<const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+        &self,
+        arm: &A,
+        q: &SVector<f64, N>,
+    ) -> bool {
         let torus = Torus::of_arm(arm);
         // a projected seed lies on its curve, and a chord of a step h turning at most
         // MAX_TURN·h strays less than MAX_TURN·h²/8 ≤ 0.025 h from it (h ≤ 0.1)
-        let near = 0.1 * options.step;
-        if self.traces.iter().any(|t| t.distance(&torus, q) < near) {
-            return Ok(false);
-        }
-        let Some(trace) = Trace::through(arm, q, &options)? else {
-            return Ok(false);
-        };
+        let near = 0.1 * self.options.unwrap_or_default().step;
+        self.traces.iter().any(|t| t.distance(&torus, q) < near)
+    }
+
+    /// Reports the trace and keeps it, the curves in their order.
+    fn insert<const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+        &mut self,
+        arm: &A,
+        trace: Trace<N>,
+    ) {
         let curve = trace.curve(arm);
         let at = self.curves.partition_point(|c| order(c, &curve).is_lt());
         self.curves.insert(at, curve);
         self.traces.push(trace);
-        Ok(true)
     }
 }
 
