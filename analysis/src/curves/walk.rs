@@ -16,6 +16,13 @@ use nullspace_runtime::{PlanarArm, minors};
 /// halving the step halves the turns too, where the curvature holds the steps short.
 pub(super) const MAX_TURN: f64 = 2.0;
 
+/// A walk whose steps of the last `CRAWL_WINDOW` average less than `CRAWL_FRACTION` of
+/// the step option ends there, as one whose corrector fails: next to a kinematic
+/// singularity a walk can creep on at 1e-7 a step, above the smallest step, for the
+/// whole step limit (a 5R pose arm's did, for minutes).
+const CRAWL_WINDOW: usize = 1000;
+const CRAWL_FRACTION: f64 = 1e-3;
+
 /// θ with its first coordinate (θ1) 0 and the others from v.
 pub(super) fn lift<const N: usize>(v: &DVector<f64>) -> SVector<f64, N> {
     SVector::from_fn(|i, _| if i == 0 { 0.0 } else { v[i - 1] })
@@ -241,6 +248,8 @@ pub(super) fn walk<const N: usize, const M: usize, const R: usize, A: PlanarArm<
         cells: HashMap::new(),
     };
     visited.insert(0, start);
+    // the step count and the arc at the start of the window
+    let mut crawl = (0, 0.0);
     for _ in 0..options.max_steps {
         crate::interrupt::check()?;
         let attempt = |h: f64, turn: f64| {
@@ -276,12 +285,7 @@ pub(super) fn walk<const N: usize, const M: usize, const R: usize, A: PlanarArm<
             }
         };
         let Some((qn, tn, it)) = next else {
-            let ratio = minors::kinematic_ratio(&arm.jacobian(&q));
-            w.end = Some(if ratio < 10.0 * KINEMATIC_GATE {
-                CurveEnd::KinematicSingularity
-            } else {
-                CurveEnd::Stalled
-            });
+            w.end = Some(failure(arm, &q));
             return Ok(w);
         };
         let arc = w.arc[w.arc.len() - 1];
@@ -315,8 +319,28 @@ pub(super) fn walk<const N: usize, const M: usize, const R: usize, A: PlanarArm<
         w.points.push(qn);
         w.tangents.push(tn);
         (q, t) = (qn, tn);
+        let (steps, arc) = (w.points.len() - 1, w.arc[w.arc.len() - 1]);
+        if steps - crawl.0 == CRAWL_WINDOW {
+            if arc - crawl.1 < CRAWL_WINDOW as f64 * CRAWL_FRACTION * options.step {
+                w.end = Some(failure(arm, &q));
+                return Ok(w);
+            }
+            crawl = (steps, arc);
+        }
     }
     Ok(w)
+}
+
+/// Why a walk that cannot go on ends at q.
+fn failure<const N: usize, const M: usize, const R: usize, A: PlanarArm<N, M, R>>(
+    arm: &A,
+    q: &SVector<f64, N>,
+) -> CurveEnd {
+    if minors::kinematic_ratio(&arm.jacobian(q)) < 10.0 * KINEMATIC_GATE {
+        CurveEnd::KinematicSingularity
+    } else {
+        CurveEnd::Stalled
+    }
 }
 
 #[cfg(test)]

@@ -236,3 +236,28 @@ fn a_position_task_or_bad_steps_are_refused() {
         Err(AnalysisError::InvalidOption(_))
     ));
 }
+
+/// Next to the folded configuration of a 5R pose arm a walk crept on at 1e-7 a step,
+/// above the smallest step, for the whole step limit (minutes at 200,000 steps): it now
+/// ends there, at the kinematic singularity or as stalled, never at the step limit.
+#[test]
+fn a_walk_creeping_at_a_singularity_ends_there() {
+    let mut spec = ArmSpec::of_joints(Task::Pose, &[0.9, 0.8, 0.7, 0.6, 0.4].map(Joint::revolute));
+    spec.criterion = Criterion::Measure(Measure::InverseCondition);
+    let arm = Interpreted::<5, 3, 2>::new(&spec, vec![]).unwrap();
+    let options = CurveOptions {
+        max_steps: 20_000,
+        ..CurveOptions::default()
+    };
+    // the seeds of a study of 64 samples (the creeping walk starts from one of the last 256)
+    let search = CurveSearch::until_no_new_curve(&arm, 16, 1.0, 512, &options).unwrap();
+    assert!(!search.curves.is_empty());
+    for c in &search.curves {
+        assert!(
+            !c.ends.contains(&nullspace_analysis::CurveEnd::StepLimit),
+            "a curve of {} samples ran to the step limit: {:?}",
+            c.samples.len(),
+            c.ends
+        );
+    }
+}
