@@ -147,6 +147,13 @@ fn hermite_length<const N: usize>(
     (5.0 * speed(0.5 - a) + 8.0 * speed(0.5) + 5.0 * speed(0.5 + a)) / 18.0
 }
 
+/// Where the point s from a chord's start falls along the chord d (0 at its start, 1 at
+/// its end), and how far it lies from the chord's line.
+fn along_chord<const N: usize>(s: &SVector<f64, N>, d: &SVector<f64, N>) -> (f64, f64) {
+    let lambda = s.dot(d) / d.dot(d);
+    (lambda, (s - d * lambda).norm())
+}
+
 /// The walk's points by cell of the torus (two steps wide): where a walk that comes back
 /// onto itself other than through its start is caught, so that it ends rather than
 /// circling until the step limit.
@@ -202,10 +209,10 @@ impl<const N: usize> Visited<N> {
             };
             let s = self.torus.difference(qn, &w.points[j]);
             let d = next - w.points[j];
-            let lambda = s.dot(&d) / d.dot(&d);
+            let (lambda, off) = along_chord(&s, &d);
             now - w.arc[j + 1] > behind
                 && (0.0..=1.0).contains(&lambda)
-                && (s - d * lambda).norm() < 0.1 * d.norm()
+                && off < 0.1 * d.norm()
                 && w.tangents[j].dot(u) > 0.0
         })
     }
@@ -293,11 +300,8 @@ pub(super) fn walk<const N: usize, const M: usize, const R: usize, A: PlanarArm<
             // back at the start on the torus: it lies on this step's chord
             let s = torus.difference(start, &q);
             let d = qn - q;
-            let lambda = s.dot(&d) / d.dot(&d);
-            if (-1e-9..=1.0 + 1e-9).contains(&lambda)
-                && (s - d * lambda).norm() < 0.1 * d.norm()
-                && t.dot(t0) > 0.0
-            {
+            let (lambda, off) = along_chord(&s, &d);
+            if (-1e-9..=1.0 + 1e-9).contains(&lambda) && off < 0.1 * d.norm() && t.dot(t0) > 0.0 {
                 let end = q + s;
                 w.arc.push(arc + hermite_length(&q, &t, &end, t0));
                 w.points.push(end);
